@@ -1,0 +1,350 @@
+//! Diagnostics: every error weft reports carries spans into the material files and is
+//! rendered with codespan-reporting (file:line:column, a caret, what was expected).
+//!
+//! All spans in weft are [`Span`]s in one *global* byte space: each loaded source file gets
+//! a base offset in a [`SourceMap`], so a span alone says which file it points into. This
+//! lets spans travel through naga's arenas (whose `Span` has no file id) and come back.
+
+use codespan_reporting::diagnostic as cs;
+use codespan_reporting::files::{self, Files};
+use codespan_reporting::term;
+use std::ops::Range;
+
+/// A byte range in the global source space of a [`SourceMap`]. `start == end == 0` is "no span".
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Span {
+    pub start: u32,
+    pub end: u32,
+}
+
+impl Span {
+    pub const NONE: Span = Span { start: 0, end: 0 };
+
+    pub fn new(start: u32, end: u32) -> Self {
+        Span { start, end }
+    }
+
+    pub fn is_none(&self) -> bool {
+        self.start == 0 && self.end == 0
+    }
+
+    /// The smallest span covering both.
+    pub fn join(self, other: Span) -> Span {
+        if self.is_none() {
+            return other;
+        }
+        if other.is_none() {
+            return self;
+        }
+        Span::new(self.start.min(other.start), self.end.max(other.end))
+    }
+
+    pub fn to_naga(self) -> naga::Span {
+        if self.is_none() {
+            naga::Span::UNDEFINED
+        } else {
+            naga::Span::new(self.start, self.end)
+        }
+    }
+
+    pub fn from_naga(span: naga::Span) -> Span {
+        match span.to_range() {
+            Some(r) => Span::new(r.start as u32, r.end as u32),
+            None => Span::NONE,
+        }
+    }
+}
+
+/// Identifies a file in a [`SourceMap`].
+pub type FileId = usize;
+
+struct SourceFile {
+    name: String,
+    text: String,
+    base: u32,
+    line_starts: Vec<usize>,
+}
+
+/// All source files of one compilation, each placed at its own base offset in a global
+/// byte space (base offsets start at 1 so that offset 0 means "no position").
+#[derive(Default)]
+pub struct SourceMap {
+    files: Vec<SourceFile>,
+    next_base: u32,
+}
+
+impl SourceMap {
+    pub fn new() -> Self {
+        SourceMap {
+            files: Vec::new(),
+            next_base: 1,
+        }
+    }
+
+    /// Adds a file; returns its id. `name` is what diagnostics print (usually the path).
+    pub fn add(&mut self, name: impl Into<String>, text: impl Into<String>) -> FileId {
+        let text = text.into();
+        let base = self.next_base;
+        // One byte of gap after each file so an end-of-file span stays inside it.
+        self.next_base = base.saturating_add(text.len() as u32).saturating_add(1);
+        let line_starts = files::line_starts(&text).collect();
+        self.files.push(SourceFile {
+            name: name.into(),
+            text,
+            base,
+            line_starts,
+        });
+        self.files.len() - 1
+    }
+
+    pub fn name(&self, id: FileId) -> &str {
+        &self.files[id].name
+    }
+
+    pub fn text(&self, id: FileId) -> &str {
+        &self.files[id].text
+    }
+
+    /// The global span of `range` (bytes) in file `id`.
+    pub fn span(&self, id: FileId, range: Range<usize>) -> Span {
+        let base = self.files[id].base;
+        Span::new(base + range.start as u32, base + range.end as u32)
+    }
+
+    /// The global offset of byte 0 of file `id`.
+    pub fn base(&self, id: FileId) -> u32 {
+        self.files[id].base
+    }
+
+    /// Which file a global span points into, and the local byte range.
+    pub fn locate(&self, span: Span) -> Option<(FileId, Range<usize>)> {
+        if span.is_none() {
+            return None;
+        }
+        let idx = self
+            .files
+            .partition_point(|f| f.base <= span.start)
+            .checked_sub(1)?;
+        let f = &self.files[idx];
+        let start = (span.start - f.base) as usize;
+        let end = ((span.end.max(span.start) - f.base) as usize).min(f.text.len());
+        if start > f.text.len() {
+            return None;
+        }
+        Some((idx, start..end))
+    }
+
+    /// 1-based line and column of a global offset.
+    pub fn line_col(&self, span: Span) -> Option<(FileId, usize, usize)> {
+        let (id, range) = self.locate(span)?;
+        let f = &self.files[id];
+        let line = f.line_starts.partition_point(|&s| s <= range.start) - 1;
+        let col = f.text[f.line_starts[line]..range.start].chars().count() + 1;
+        Some((id, line + 1, col))
+    }
+}
+
+impl<'a> Files<'a> for SourceMap {
+    type FileId = FileId;
+    type Name = &'a str;
+    type Source = &'a str;
+
+    fn name(&'a self, id: FileId) -> Result<&'a str, files::Error> {
+        self.files
+            .get(id)
+            .map(|f| f.name.as_str())
+            .ok_or(files::Error::FileMissing)
+    }
+
+    fn source(&'a self, id: FileId) -> Result<&'a str, files::Error> {
+        self.files
+            .get(id)
+            .map(|f| f.text.as_str())
+            .ok_or(files::Error::FileMissing)
+    }
+
+    fn line_index(&'a self, id: FileId, byte_index: usize) -> Result<usize, files::Error> {
+        let f = self.files.get(id).ok_or(files::Error::FileMissing)?;
+        Ok(f.line_starts.partition_point(|&s| s <= byte_index) - 1)
+    }
+
+    fn line_range(&'a self, id: FileId, line_index: usize) -> Result<Range<usize>, files::Error> {
+        let f = self.files.get(id).ok_or(files::Error::FileMissing)?;
+        let start = *f.line_starts.get(line_index).ok_or(files::Error::LineTooLarge {
+            given: line_index,
+            max: f.line_starts.len() - 1,
+        })?;
+        let end = f
+            .line_starts
+            .get(line_index + 1)
+            .copied()
+            .unwrap_or(f.text.len());
+        Ok(start..end)
+    }
+}
+
+/// How bad a diagnostic is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    Error,
+    Warning,
+    /// A bug in weft or naga, not in the input (exit code 2).
+    Internal,
+}
+
+/// A labelled span in a diagnostic.
+#[derive(Clone, Debug)]
+pub struct Label {
+    pub span: Span,
+    pub message: String,
+    pub primary: bool,
+}
+
+/// One problem, with where it is and what was expected.
+#[derive(Clone, Debug)]
+pub struct Diagnostic {
+    pub severity: Severity,
+    pub message: String,
+    pub labels: Vec<Label>,
+    pub notes: Vec<String>,
+}
+
+impl Diagnostic {
+    pub fn error(message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Error,
+            message: message.into(),
+            labels: Vec::new(),
+            notes: Vec::new(),
+        }
+    }
+
+    pub fn internal(message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Internal,
+            ..Diagnostic::error(message)
+        }
+    }
+
+    pub fn warning(message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(message)
+        }
+    }
+
+    /// Adds the primary label (the caret).
+    pub fn at(mut self, span: Span, message: impl Into<String>) -> Self {
+        self.labels.push(Label {
+            span,
+            message: message.into(),
+            primary: true,
+        });
+        self
+    }
+
+    /// Adds a secondary label.
+    pub fn also(mut self, span: Span, message: impl Into<String>) -> Self {
+        self.labels.push(Label {
+            span,
+            message: message.into(),
+            primary: false,
+        });
+        self
+    }
+
+    pub fn note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+
+    pub fn is_error(&self) -> bool {
+        !matches!(self.severity, Severity::Warning)
+    }
+
+    /// Renders as plain text (no colour) against `sources`.
+    pub fn render(&self, sources: &SourceMap) -> String {
+        let diag = self.to_codespan(sources);
+        let config = term::Config::default();
+        term::emit_into_string(&config, sources, &diag)
+            .unwrap_or_else(|_| format!("error: {}\n", self.message))
+    }
+
+    fn to_codespan(&self, sources: &SourceMap) -> cs::Diagnostic<FileId> {
+        let mut d = match self.severity {
+            Severity::Error => cs::Diagnostic::error(),
+            Severity::Warning => cs::Diagnostic::warning(),
+            Severity::Internal => cs::Diagnostic::bug(),
+        }
+        .with_message(&self.message);
+        let mut notes = self.notes.clone();
+        for l in &self.labels {
+            match sources.locate(l.span) {
+                Some((file, range)) => {
+                    let label = if l.primary {
+                        cs::Label::primary(file, range)
+                    } else {
+                        cs::Label::secondary(file, range)
+                    };
+                    d.labels.push(label.with_message(&l.message));
+                }
+                None if !l.message.is_empty() => notes.push(l.message.clone()),
+                None => {}
+            }
+        }
+        d.with_notes(notes)
+    }
+}
+
+/// Renders all diagnostics, one after another.
+pub fn render_all(diags: &[Diagnostic], sources: &SourceMap) -> String {
+    diags.iter().map(|d| d.render(sources)).collect()
+}
+
+/// Picks the known name closest to `name` (edit distance at most a third of its length).
+pub fn did_you_mean<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = (name.chars().count() / 3).max(1);
+    known
+        .into_iter()
+        .map(|k| (edit_distance(name, k), k))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, k)| (*d, *k))
+        .map(|(_, k)| k)
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut cur = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// Appends a "did you mean" note when a close name exists, else lists what is allowed.
+pub fn suggest<'a>(
+    diag: Diagnostic,
+    name: &str,
+    known: impl IntoIterator<Item = &'a str> + Clone,
+    what: &str,
+) -> Diagnostic {
+    match did_you_mean(name, known.clone()) {
+        Some(k) => diag.note(format!("help: did you mean `{k}`?")),
+        None => {
+            let list: Vec<String> = known.into_iter().map(|k| format!("`{k}`")).collect();
+            if list.is_empty() {
+                diag.note(format!("no {what} is declared"))
+            } else if list.len() <= 12 {
+                diag.note(format!("known {what}s: {}", list.join(", ")))
+            } else {
+                diag
+            }
+        }
+    }
+}

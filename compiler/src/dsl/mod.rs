@@ -1,0 +1,506 @@
+//! The shading DSL: a pest grammar, a parser to [`ast`], spans mapped into the material file.
+
+pub mod ast;
+
+use crate::diag::{Diagnostic, Span};
+use ast::*;
+use pest::iterators::Pair;
+use pest::Parser as _;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "dsl/grammar.pest"]
+struct Grammar;
+
+/// Deepest bracket nesting accepted (guards the recursive parser and later passes).
+pub const MAX_NESTING: usize = 64;
+/// Most operands in one chain of binary operators.
+pub const MAX_CHAIN: usize = 256;
+
+/// Parses one `[code]` chunk. `base` is the global offset of byte 0 of `text`.
+pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagnostic> {
+    check_nesting(text, base)?;
+    let mut pairs = Grammar::parse(Rule::program, text).map_err(|e| syntax_error(e, base))?;
+    let program = pairs.next().ok_or_else(|| Diagnostic::internal("empty parse"))?;
+    let p = P { base, origin };
+    let mut items = Vec::new();
+    for pair in program.into_inner() {
+        match pair.as_rule() {
+            Rule::fn_decl => items.push(Item::Fn(p.fn_decl(pair)?)),
+            Rule::struct_decl => items.push(Item::Struct(p.struct_decl(pair))),
+            Rule::const_decl => items.push(Item::Const(p.const_decl(pair)?)),
+            Rule::EOI => {}
+            r => return Err(Diagnostic::internal(format!("unexpected rule {r:?}"))),
+        }
+    }
+    Ok(items)
+}
+
+fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
+    let mut depth = 0usize;
+    let mut chain_if = 0usize;
+    let bytes = text.as_bytes();
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' | '[' | '{' => {
+                depth += 1;
+                if depth > MAX_NESTING {
+                    return Err(Diagnostic::error("code is nested too deeply")
+                        .at(Span::new(base + i as u32, base + i as u32 + 1), format!("more than {MAX_NESTING} levels of brackets")));
+                }
+            }
+            ')' | ']' | '}' => depth = depth.saturating_sub(1),
+            'i' if bytes.get(i + 1) == Some(&b'f') && (i == 0 || !is_ident_byte(bytes[i - 1])) && !bytes.get(i + 2).is_some_and(|b| is_ident_byte(*b)) => {
+                chain_if += 1;
+                if chain_if > 4 * MAX_NESTING * MAX_NESTING {
+                    return Err(Diagnostic::error("too many `if`s in one code entry")
+                        .at(Span::new(base + i as u32, base + i as u32 + 2), "here"));
+                }
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+fn is_ident_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
+fn rule_name(r: &Rule) -> &'static str {
+    match r {
+        Rule::ident => "an identifier",
+        Rule::expr | Rule::bin_expr | Rule::unary | Rule::postfix => "an expression",
+        Rule::ty => "a type",
+        Rule::block => "`{`",
+        Rule::fn_decl => "`fn`",
+        Rule::struct_decl => "`struct`",
+        Rule::const_decl | Rule::const_stmt => "`const`",
+        Rule::EOI => "end of code",
+        Rule::stmt => "a statement",
+        Rule::let_stmt => "`let`",
+        Rule::var_stmt => "`var`",
+        Rule::if_stmt | Rule::if_expr => "`if`",
+        Rule::for_stmt => "`for`",
+        Rule::return_stmt => "`return`",
+        Rule::assign_op => "`=`",
+        Rule::bin_op => "an operator",
+        Rule::call_args => "`(`",
+        Rule::member => "`.`",
+        Rule::index => "`[`",
+        Rule::param => "a parameter",
+        Rule::struct_field => "a field",
+        Rule::int_lit => "an integer",
+        Rule::float_lit => "a number",
+        Rule::inout => "`inout`",
+        _ => "",
+    }
+}
+
+fn syntax_error(e: pest::error::Error<Rule>, base: u32) -> Diagnostic {
+    use pest::error::{ErrorVariant, InputLocation};
+    let (start, end) = match e.location {
+        InputLocation::Pos(p) => (p, p + 1),
+        InputLocation::Span((a, b)) => (a, b.max(a + 1)),
+    };
+    let span = Span::new(base + start as u32, base + end as u32);
+    let expected = match &e.variant {
+        ErrorVariant::ParsingError { positives, .. } => {
+            let mut names: Vec<&str> = positives.iter().map(rule_name).filter(|n| !n.is_empty()).collect();
+            names.sort();
+            names.dedup();
+            match names.len() {
+                0 => "valid syntax".to_string(),
+                1 => names[0].to_string(),
+                _ => {
+                    let last = names.pop().unwrap_or_default();
+                    format!("{} or {}", names.join(", "), last)
+                }
+            }
+        }
+        ErrorVariant::CustomError { message } => message.clone(),
+    };
+    Diagnostic::error("syntax error in shading code").at(span, format!("expected {expected}"))
+}
+
+struct P<'a> {
+    base: u32,
+    origin: &'a Origin,
+}
+
+type R<T> = Result<T, Diagnostic>;
+
+impl P<'_> {
+    fn span(&self, pair: &Pair<Rule>) -> Span {
+        let s = pair.as_span();
+        Span::new(self.base + s.start() as u32, self.base + s.end() as u32)
+    }
+
+    fn ident(&self, pair: Pair<Rule>) -> Ident {
+        Ident {
+            name: pair.as_str().to_string(),
+            span: self.span(&pair),
+        }
+    }
+
+    fn ty(&self, pair: Pair<Rule>) -> TypeExpr {
+        let span = self.span(&pair);
+        let mut inner = pair.into_inner();
+        let name = inner.next().map(|p| self.ident(p)).unwrap_or(Ident { name: String::new(), span });
+        let args = inner
+            .map(|a| match a.as_rule() {
+                Rule::int_lit => {
+                    let sp = self.span(&a);
+                    TypeArg::Int(parse_int(a.as_str()).map(|(v, _)| v).unwrap_or(0), sp)
+                }
+                _ => TypeArg::Type(self.ty(a)),
+            })
+            .collect();
+        TypeExpr { name, args, span }
+    }
+
+    fn struct_decl(&self, pair: Pair<Rule>) -> StructDecl {
+        let span = self.span(&pair);
+        let mut inner = pair.into_inner();
+        let name = self.ident(inner.next().expect("grammar: struct name"));
+        let fields = inner
+            .map(|f| {
+                let mut fi = f.into_inner();
+                let n = self.ident(fi.next().expect("grammar: field name"));
+                let t = self.ty(fi.next().expect("grammar: field type"));
+                (n, t)
+            })
+            .collect();
+        StructDecl { name, fields, span, origin: self.origin.clone() }
+    }
+
+    fn const_decl(&self, pair: Pair<Rule>) -> R<ConstDecl> {
+        let span = self.span(&pair);
+        let mut name = None;
+        let mut ty = None;
+        let mut value = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::ident => name = Some(self.ident(p)),
+                Rule::ty => ty = Some(self.ty(p)),
+                _ => value = Some(self.expr(p)?),
+            }
+        }
+        Ok(ConstDecl {
+            name: name.expect("grammar: const name"),
+            ty,
+            value: value.expect("grammar: const value"),
+            span,
+            origin: self.origin.clone(),
+        })
+    }
+
+    fn fn_decl(&self, pair: Pair<Rule>) -> R<FnDecl> {
+        let span = self.span(&pair);
+        let mut name = None;
+        let mut params = Vec::new();
+        let mut ret = None;
+        let mut body = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::ident => name = Some(self.ident(p)),
+                Rule::param => {
+                    let mut pi = p.into_inner();
+                    let n = self.ident(pi.next().expect("grammar: param name"));
+                    let mut next = pi.next().expect("grammar: param type");
+                    let inout = next.as_rule() == Rule::inout;
+                    if inout {
+                        next = pi.next().expect("grammar: param type");
+                    }
+                    params.push(ParamDecl { name: n, inout, ty: self.ty(next) });
+                }
+                Rule::ty => ret = Some(self.ty(p)),
+                Rule::block => body = Some(self.block(p)?),
+                r => return Err(Diagnostic::internal(format!("fn: unexpected {r:?}"))),
+            }
+        }
+        Ok(FnDecl {
+            name: name.expect("grammar: fn name"),
+            params,
+            ret,
+            body: body.expect("grammar: fn body"),
+            span,
+            origin: self.origin.clone(),
+        })
+    }
+
+    fn block(&self, pair: Pair<Rule>) -> R<Block> {
+        let span = self.span(&pair);
+        let mut stmts = Vec::new();
+        for p in pair.into_inner() {
+            if let Some(s) = self.stmt(p)? {
+                stmts.push(s);
+            }
+        }
+        Ok(Block { stmts, span })
+    }
+
+    fn stmt(&self, pair: Pair<Rule>) -> R<Option<Stmt>> {
+        let span = self.span(&pair);
+        let rule = pair.as_rule();
+        let kind = match rule {
+            Rule::empty_stmt => return Ok(None),
+            Rule::block => StmtKind::Block(self.block(pair)?),
+            Rule::let_stmt | Rule::const_stmt | Rule::var_stmt => {
+                let mut name = None;
+                let mut ty = None;
+                let mut init = None;
+                for p in pair.into_inner() {
+                    match p.as_rule() {
+                        Rule::ident => name = Some(self.ident(p)),
+                        Rule::ty => ty = Some(self.ty(p)),
+                        _ => init = Some(self.expr(p)?),
+                    }
+                }
+                let name = name.expect("grammar: binding name");
+                if rule == Rule::var_stmt {
+                    StmtKind::Var { name, ty, init }
+                } else {
+                    StmtKind::Let { name, ty, init: init.expect("grammar: let value") }
+                }
+            }
+            Rule::if_stmt => {
+                let mut inner = pair.into_inner();
+                let cond = self.expr(inner.next().expect("grammar: if cond"))?;
+                let then = self.block(inner.next().expect("grammar: if body"))?;
+                let otherwise = match inner.next() {
+                    None => None,
+                    Some(p) => self.stmt(p)?.map(Box::new),
+                };
+                StmtKind::If { cond, then, otherwise }
+            }
+            Rule::for_stmt => {
+                let mut inner = pair.into_inner();
+                let var = self.ident(inner.next().expect("grammar: for var"));
+                let from = self.expr(inner.next().expect("grammar: for from"))?;
+                let to = self.expr(inner.next().expect("grammar: for to"))?;
+                let body = self.block(inner.next().expect("grammar: for body"))?;
+                StmtKind::For { var, from, to, body }
+            }
+            Rule::return_stmt => StmtKind::Return(match pair.into_inner().next() {
+                Some(e) => Some(self.expr(e)?),
+                None => None,
+            }),
+            Rule::break_stmt => StmtKind::Break,
+            Rule::continue_stmt => StmtKind::Continue,
+            Rule::discard_stmt => StmtKind::Discard,
+            Rule::assign_stmt => {
+                let mut inner = pair.into_inner();
+                let target = self.postfix(inner.next().expect("grammar: target"))?;
+                let op = match inner.next().expect("grammar: op").as_str() {
+                    "=" => None,
+                    "+=" => Some(BinOp::Add),
+                    "-=" => Some(BinOp::Sub),
+                    "*=" => Some(BinOp::Mul),
+                    "/=" => Some(BinOp::Div),
+                    "%=" => Some(BinOp::Rem),
+                    "&=" => Some(BinOp::BitAnd),
+                    "|=" => Some(BinOp::BitOr),
+                    _ => Some(BinOp::BitXor),
+                };
+                let value = self.expr(inner.next().expect("grammar: value"))?;
+                StmtKind::Assign { target, op, value }
+            }
+            Rule::expr_stmt => StmtKind::Expr(self.expr(pair.into_inner().next().expect("grammar: expr"))?),
+            r => return Err(Diagnostic::internal(format!("stmt: unexpected {r:?}"))),
+        };
+        Ok(Some(Stmt { kind, span }))
+    }
+
+    fn expr(&self, pair: Pair<Rule>) -> R<Expr> {
+        match pair.as_rule() {
+            Rule::expr => self.expr(pair.into_inner().next().expect("grammar: expr")),
+            Rule::if_expr => {
+                let span = self.span(&pair);
+                let mut inner = pair.into_inner();
+                let c = self.expr(inner.next().expect("grammar"))?;
+                let a = self.expr(inner.next().expect("grammar"))?;
+                let b = self.expr(inner.next().expect("grammar"))?;
+                Ok(Expr { kind: ExprKind::If(Box::new(c), Box::new(a), Box::new(b)), span })
+            }
+            Rule::bin_expr => self.bin_expr(pair),
+            Rule::unary => self.unary(pair),
+            Rule::postfix => self.postfix(pair),
+            _ => self.primary(pair),
+        }
+    }
+
+    fn bin_expr(&self, pair: Pair<Rule>) -> R<Expr> {
+        let mut operands = Vec::new();
+        let mut ops = Vec::new();
+        for p in pair.into_inner() {
+            if p.as_rule() == Rule::bin_op {
+                let sp = self.span(&p);
+                ops.push((bin_op(p.as_str()), sp));
+            } else {
+                operands.push(self.unary(p)?);
+            }
+        }
+        if operands.len() > MAX_CHAIN {
+            return Err(Diagnostic::error("expression is too long")
+                .at(operands[0].span.join(operands[operands.len() - 1].span), format!("more than {MAX_CHAIN} operands in one chain; split it with `let`")));
+        }
+        // Precedence climbing over the flat list (all operators left-associative).
+        let mut operands = operands.into_iter();
+        let first = operands.next().expect("grammar: operand");
+        let rest: Vec<(BinOp, Span, Expr)> = ops.into_iter().zip(operands).map(|((o, s), e)| (o, s, e)).collect();
+        let mut iter = rest.into_iter().peekable();
+        Ok(climb(first, 0, &mut iter))
+    }
+
+    fn unary(&self, pair: Pair<Rule>) -> R<Expr> {
+        let span = self.span(&pair);
+        let mut ops = Vec::new();
+        let mut operand = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::unary_op => ops.push((p.as_str().to_string(), self.span(&p))),
+                _ => operand = Some(self.postfix(p)?),
+            }
+        }
+        let mut e = operand.expect("grammar: unary operand");
+        for (op, sp) in ops.into_iter().rev() {
+            let op = match op.as_str() {
+                "-" => UnOp::Neg,
+                "!" => UnOp::Not,
+                _ => UnOp::BitNot,
+            };
+            e = Expr { span: sp.join(e.span).join(span), kind: ExprKind::Unary(op, Box::new(e)) };
+        }
+        Ok(e)
+    }
+
+    fn postfix(&self, pair: Pair<Rule>) -> R<Expr> {
+        let mut inner = pair.into_inner();
+        let first = inner.next().expect("grammar: primary");
+        let mut e = self.primary(first)?;
+        let mut pending_generics: Option<(Ident, Vec<TypeExpr>)> = None;
+        if let ExprKind::Call { callee, generics, args } = &e.kind {
+            if args.is_empty() && !generics.is_empty() {
+                pending_generics = Some((callee.clone(), generics.clone()));
+            }
+        }
+        for p in inner {
+            let sp = self.span(&p);
+            match p.as_rule() {
+                Rule::member => {
+                    let id = self.ident(p.into_inner().next().expect("grammar: member"));
+                    e = Expr { span: e.span.join(sp), kind: ExprKind::Member(Box::new(e), id) };
+                }
+                Rule::index => {
+                    let i = self.expr(p.into_inner().next().expect("grammar: index"))?;
+                    e = Expr { span: e.span.join(sp), kind: ExprKind::Index(Box::new(e), Box::new(i)) };
+                }
+                Rule::call_args => {
+                    let args = p.into_inner().map(|a| self.expr(a)).collect::<R<Vec<_>>>()?;
+                    let (callee, generics) = match (pending_generics.take(), &e.kind) {
+                        (Some(g), _) => g,
+                        (None, ExprKind::Name(n)) => (Ident { name: n.clone(), span: e.span }, Vec::new()),
+                        _ => {
+                            return Err(Diagnostic::error("only named functions can be called")
+                                .at(e.span, "this is not a function name")
+                                .note("methods are written as functions: `to_world(s, v)`, not `s.to_world(v)`"))
+                        }
+                    };
+                    e = Expr { span: e.span.join(sp), kind: ExprKind::Call { callee, generics, args } };
+                }
+                r => return Err(Diagnostic::internal(format!("postfix: unexpected {r:?}"))),
+            }
+        }
+        Ok(e)
+    }
+
+    fn primary(&self, pair: Pair<Rule>) -> R<Expr> {
+        let span = self.span(&pair);
+        let kind = match pair.as_rule() {
+            Rule::float_lit => {
+                let t = pair.as_str().trim_end_matches('f');
+                match t.parse::<f64>() {
+                    Ok(v) if v.is_finite() && v <= f32::MAX as f64 => ExprKind::Float(v),
+                    _ => return Err(Diagnostic::error("float literal out of range").at(span, "does not fit in f32")),
+                }
+            }
+            Rule::int_lit => match parse_int(pair.as_str()) {
+                Some((v, suffix)) => ExprKind::Int(v, suffix),
+                None => return Err(Diagnostic::error("integer literal out of range").at(span, "does not fit in 32 bits")),
+            },
+            Rule::bool_lit => ExprKind::Bool(pair.as_str() == "true"),
+            Rule::ident => ExprKind::Name(pair.as_str().to_string()),
+            Rule::feature_ref => ExprKind::Feature(self.ident(pair.into_inner().next().expect("grammar: feature"))),
+            Rule::paren => return self.expr(pair.into_inner().next().expect("grammar: paren")),
+            Rule::generic_call => {
+                let mut inner = pair.into_inner();
+                let callee = self.ident(inner.next().expect("grammar: callee"));
+                let generics = inner.map(|t| self.ty(t)).collect();
+                ExprKind::Call { callee, generics, args: Vec::new() }
+            }
+            _ => return self.expr(pair),
+        };
+        Ok(Expr { kind, span })
+    }
+}
+
+fn climb(mut lhs: Expr, min_prec: u8, rest: &mut std::iter::Peekable<std::vec::IntoIter<(BinOp, Span, Expr)>>) -> Expr {
+    while let Some((op, _, _)) = rest.peek() {
+        let prec = op.precedence();
+        if prec < min_prec {
+            break;
+        }
+        let (op, _, mut rhs) = rest.next().expect("peeked");
+        while let Some((next, _, _)) = rest.peek() {
+            if next.precedence() > prec {
+                rhs = climb(rhs, prec + 1, rest);
+            } else {
+                break;
+            }
+        }
+        let span = lhs.span.join(rhs.span);
+        lhs = Expr { kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), span };
+    }
+    lhs
+}
+
+fn bin_op(s: &str) -> BinOp {
+    use BinOp::*;
+    match s {
+        "||" => Or,
+        "&&" => And,
+        "==" => Eq,
+        "!=" => Ne,
+        "<=" => Le,
+        ">=" => Ge,
+        "<<" => Shl,
+        ">>" => Shr,
+        "<" => Lt,
+        ">" => Gt,
+        "+" => Add,
+        "-" => Sub,
+        "*" => Mul,
+        "/" => Div,
+        "%" => Rem,
+        "&" => BitAnd,
+        "|" => BitOr,
+        _ => BitXor,
+    }
+}
+
+/// Integer literal text -> value and suffix; `None` if it does not fit in 32 bits.
+fn parse_int(s: &str) -> Option<(u64, IntSuffix)> {
+    let (body, suffix) = if let Some(b) = s.strip_suffix('u') {
+        (b, IntSuffix::U)
+    } else if let Some(b) = s.strip_suffix('i') {
+        (b, IntSuffix::I)
+    } else {
+        (s, IntSuffix::None)
+    };
+    let v = if let Some(h) = body.strip_prefix("0x") {
+        u64::from_str_radix(h, 16).ok()?
+    } else {
+        body.parse::<u64>().ok()?
+    };
+    (v <= u32::MAX as u64).then_some((v, suffix))
+}

@@ -1,0 +1,4 @@
+//! weft-compiler: clothing-material descriptions to validated shaders.
+pub mod diag;
+pub mod dsl;
+pub mod material;
