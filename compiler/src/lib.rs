@@ -1,4 +1,5 @@
 //! weft-compiler: clothing-material descriptions to validated shaders.
+pub mod check;
 pub mod diag;
 pub mod dsl;
 pub mod material;
