@@ -1,5 +1,198 @@
-//! weft-compiler: clothing-material descriptions to validated shaders.
+//! weft-compiler: clothing-material descriptions (TOML + a small typed DSL) to validated
+//! WGSL, SPIR-V, GLSL, HLSL and MSL, one variant per combination of static features,
+//! plus a reflection manifest.
+//!
+//! The stages, one module each: [`material`] (TOML with spans) -> [`dsl`] (pest parser)
+//! -> [`check`] (types, names) -> [`variants`] (the feature space) -> [`lower`] (naga IR
+//! through [`ir`]) -> [`emit`] (validation and back ends) -> [`reflect`] (manifest).
+//! [`build`] writes a whole directory atomically; [`Build`] is the `build.rs` front.
+//!
+//! The library neither prints nor panics on input: every problem is a [`diag::Diagnostic`].
+
+pub mod build;
 pub mod check;
 pub mod diag;
 pub mod dsl;
+pub mod emit;
+pub mod ir;
+pub mod lower;
 pub mod material;
+pub mod reflect;
+pub mod variants;
+
+pub use build::{Build, BuildSummary};
+pub use emit::Target;
+
+use diag::{Diagnostic, SourceMap, Span};
+use material::Material;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::Path;
+use variants::VariantKey;
+
+/// The compiler's version, recorded in manifests.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// What to compile.
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub targets: Vec<Target>,
+    /// Compile every allowed variant, not only the material's `[variants] build` filter.
+    pub all_variants: bool,
+    /// Refuse materials whose static feature space is larger than this.
+    pub max_variants: u64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { targets: Target::ALL.to_vec(), all_variants: false, max_variants: variants::DEFAULT_VARIANT_BUDGET }
+    }
+}
+
+/// A material that loaded and type-checked: ready to lower any of its variants.
+pub struct Frontend {
+    pub material: Material,
+    pub program: check::typed::Program,
+}
+
+/// One compiled variant.
+pub struct CompiledVariant {
+    pub key: VariantKey,
+    pub outputs: Vec<emit::Output>,
+    pub usage: lower::Usage,
+    /// SHA-256 of the WGSL text, identifying the module's structure.
+    pub module_hash: String,
+}
+
+pub struct CompiledMaterial {
+    pub frontend: Frontend,
+    pub variants: Vec<CompiledVariant>,
+}
+
+/// Loads and checks the material at `path` (and its `extends` chain).
+pub fn load(sources: &mut SourceMap, path: &Path) -> Result<Frontend, Vec<Diagnostic>> {
+    let material = material::Loader::new(sources).load_path(path)?;
+    frontend(sources, material)
+}
+
+/// Loads and checks a material from text (`name` is what diagnostics print).
+pub fn load_str(sources: &mut SourceMap, name: &str, text: &str) -> Result<Frontend, Vec<Diagnostic>> {
+    if text.len() > material::MAX_FILE_BYTES {
+        return Err(vec![Diagnostic::error(format!(
+            "`{name}` is {} bytes; material files are limited to {} bytes",
+            text.len(),
+            material::MAX_FILE_BYTES
+        ))]);
+    }
+    let file = sources.add(name, text);
+    let material = material::Loader::new(sources).load_file(file, Path::new(name), &mut Vec::new())?;
+    frontend(sources, material)
+}
+
+fn frontend(sources: &mut SourceMap, material: Material) -> Result<Frontend, Vec<Diagnostic>> {
+    let prelude = sources.add("weft:prelude", check::PRELUDE);
+    let base = sources.base(prelude);
+    let checked = check::check(&material, base)?;
+    Ok(Frontend { material, program: checked.program })
+}
+
+/// Lowers, validates and emits one variant for `targets`. Panics anywhere inside are
+/// caught and reported as internal errors naming material, variant and target.
+pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> Result<CompiledVariant, Diagnostic> {
+    let m = &fe.material;
+    let (module, usage) = guarded(m, key, "lowering", || lower::lower(m, &fe.program, key))?;
+    let vm = emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?;
+    let mut outputs = Vec::new();
+    // WGSL always: it identifies the module for deduplication.
+    let wgsl = emit::emit(&vm, Target::Wgsl).map_err(|e| backend_diagnostic(m, key, Target::Wgsl, e))?;
+    let module_hash = reflect::sha256_hex(&wgsl[0].bytes);
+    for &t in targets {
+        if t == Target::Wgsl {
+            outputs.extend(wgsl.iter().cloned());
+        } else {
+            outputs.extend(emit::emit(&vm, t).map_err(|e| backend_diagnostic(m, key, t, e))?);
+        }
+    }
+    Ok(CompiledVariant { key: key.clone(), outputs, usage, module_hash })
+}
+
+fn guarded<T>(m: &Material, key: &VariantKey, stage: &str, f: impl FnOnce() -> Result<T, Diagnostic>) -> Result<T, Diagnostic> {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(r) => r,
+        Err(p) => {
+            let msg = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            Err(Diagnostic::internal(format!(
+                "internal compiler error while {stage} material `{}`, variant `{}`: {msg}",
+                m.name,
+                key.display(m)
+            )))
+        }
+    }
+}
+
+fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) -> Diagnostic {
+    let m = &fe.material;
+    match e {
+        emit::EmitError::Invalid { message, spans, function } => {
+            let hook = function.as_deref().and_then(|f| fe.program.function(f)).map(|i| &fe.program.functions[i]);
+            let place = match (hook, function.as_deref()) {
+                (Some(f), _) => format!(" in `{}` ([code] {} of material `{}`)", f.name, f.origin.hook, f.origin.material),
+                (None, Some(f)) => format!(" in `{f}`"),
+                (None, None) => String::new(),
+            };
+            let mut d = Diagnostic::error(format!(
+                "naga rejected variant `{}` of material `{}`{place}",
+                key.display(m),
+                m.name
+            ));
+            let mut labelled = false;
+            for (span, label) in spans {
+                let s = Span::from_naga(span);
+                if !s.is_none() {
+                    d = if labelled { d.also(s, label) } else { d.at(s, label) };
+                    labelled = true;
+                }
+            }
+            if !labelled {
+                if let Some(f) = hook {
+                    d = d.at(f.span, "in this function");
+                }
+            }
+            d.note(message)
+        }
+        other => backend_diagnostic(m, key, Target::Wgsl, other),
+    }
+}
+
+fn backend_diagnostic(m: &Material, key: &VariantKey, target: Target, e: emit::EmitError) -> Diagnostic {
+    Diagnostic::internal(format!(
+        "internal compiler error: material `{}`, variant `{}`, target {}: {e}",
+        m.name,
+        key.display(m),
+        target.name()
+    ))
+}
+
+/// Compiles the selected variants of a checked material, in parallel.
+pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMaterial, Vec<Diagnostic>> {
+    use rayon::prelude::*;
+    let keys = variants::selected(&fe.material, options.all_variants, options.max_variants)?;
+    let results: Vec<Result<CompiledVariant, Diagnostic>> =
+        keys.par_iter().map(|k| compile_variant(&fe, k, &options.targets)).collect();
+    let mut variants = Vec::new();
+    let mut diags = Vec::new();
+    for r in results {
+        match r {
+            Ok(v) => variants.push(v),
+            Err(d) => diags.push(d),
+        }
+    }
+    if diags.is_empty() {
+        Ok(CompiledMaterial { frontend: fe, variants })
+    } else {
+        Err(diags)
+    }
+}

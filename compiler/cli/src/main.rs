@@ -1,1 +1,186 @@
-fn main(){}
+//! `weft`: the command-line front of weft-compiler. A thin layer: parse arguments, call the
+//! library, print its diagnostics. Exit codes: 0 success, 1 user error, 2 internal error.
+
+use clap::{Parser, Subcommand};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use weft_compiler::diag::{render_all, Diagnostic, Severity, SourceMap};
+use weft_compiler::{variants, Options, Target};
+
+#[derive(Parser)]
+#[command(name = "weft", version, about = "Compile clothing materials (TOML + DSL) to WGSL, SPIR-V, GLSL, HLSL and MSL")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Compile every material in DIR (default `materials`) into OUT (default `shaders-out`).
+    Build {
+        dir: Option<PathBuf>,
+        #[arg(short, long)]
+        out: Option<PathBuf>,
+        /// Comma-separated: wgsl,spirv,glsl,glsl-es,hlsl,msl (default all).
+        #[arg(long, value_delimiter = ',')]
+        targets: Option<Vec<String>>,
+        /// Compile every allowed variant, not only each material's `[variants] build` filter.
+        #[arg(long)]
+        all_variants: bool,
+        /// Refuse materials with more static variants than this.
+        #[arg(long, default_value_t = variants::DEFAULT_VARIANT_BUDGET)]
+        max_variants: u64,
+    },
+    /// Check materials and print diagnostics; write nothing.
+    Check {
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// Also lower and validate every variant (not only the default filter).
+        #[arg(long)]
+        all_variants: bool,
+    },
+    /// List every canonical variant key of a material, and the count.
+    Variants { file: PathBuf },
+    /// Print one output of one variant to stdout.
+    Emit {
+        file: PathBuf,
+        /// Full or partial key, e.g. `curve=sin,control=custom` (others take their default).
+        #[arg(long, default_value = "")]
+        variant: String,
+        #[arg(long, default_value = "wgsl")]
+        target: String,
+        /// For per-stage targets (GLSL): vertex or fragment.
+        #[arg(long)]
+        stage: Option<String>,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let mut sources = SourceMap::new();
+    let result = match cli.command {
+        Command::Build { dir, out, targets, all_variants, max_variants } => build(dir, out, targets, all_variants, max_variants),
+        Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
+        Command::Variants { file } => list_variants(&mut sources, &file),
+        Command::Emit { file, variant, target, stage } => emit(&mut sources, &file, &variant, &target, stage.as_deref()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure { diags, sources: own }) => {
+            let text = render_all(&diags, own.as_ref().unwrap_or(&sources));
+            let _ = std::io::stderr().write_all(text.as_bytes());
+            let internal = diags.iter().any(|d| d.severity == Severity::Internal);
+            ExitCode::from(if internal { 2 } else { 1 })
+        }
+    }
+}
+
+struct Failure {
+    diags: Vec<Diagnostic>,
+    sources: Option<SourceMap>,
+}
+
+impl From<Vec<Diagnostic>> for Failure {
+    fn from(diags: Vec<Diagnostic>) -> Self {
+        Failure { diags, sources: None }
+    }
+}
+
+fn usage(msg: String) -> Failure {
+    Failure { diags: vec![Diagnostic::error(msg)], sources: None }
+}
+
+fn parse_targets(list: Option<Vec<String>>) -> Result<Vec<Target>, Failure> {
+    match list {
+        None => Ok(Target::ALL.to_vec()),
+        Some(names) => names
+            .iter()
+            .map(|n| {
+                Target::parse(n.trim()).ok_or_else(|| {
+                    usage(format!("unknown target `{n}`; expected one of: wgsl, spirv, glsl, glsl-es, hlsl, msl"))
+                })
+            })
+            .collect(),
+    }
+}
+
+fn build(dir: Option<PathBuf>, out: Option<PathBuf>, targets: Option<Vec<String>>, all_variants: bool, max_variants: u64) -> Result<(), Failure> {
+    let targets = parse_targets(targets)?;
+    let dir = dir.unwrap_or_else(|| PathBuf::from("materials"));
+    let out = out.unwrap_or_else(|| PathBuf::from("shaders-out"));
+    let options = Options { targets, all_variants, max_variants };
+    match weft_compiler::build::build_dir(&dir, &out, &options) {
+        Ok(summary) => {
+            println!("{summary}");
+            Ok(())
+        }
+        Err(f) => Err(Failure { diags: f.diagnostics, sources: Some(f.sources) }),
+    }
+}
+
+fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Result<(), Failure> {
+    let mut diags = Vec::new();
+    let mut count = 0usize;
+    for f in files {
+        match weft_compiler::load(sources, f) {
+            Err(d) => diags.extend(d),
+            Ok(fe) => {
+                let options = Options { all_variants, targets: vec![Target::Wgsl], ..Options::default() };
+                match weft_compiler::compile_material(fe, &options) {
+                    Ok(cm) => count += cm.variants.len(),
+                    Err(d) => diags.extend(d),
+                }
+            }
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags.into());
+    }
+    println!("weft: {} file(s) ok, {count} variant(s) validated", files.len());
+    Ok(())
+}
+
+fn list_variants(sources: &mut SourceMap, file: &PathBuf) -> Result<(), Failure> {
+    let fe = weft_compiler::load(sources, file)?;
+    let m = &fe.material;
+    let all = variants::enumerate(m, u64::MAX).map_err(|d| vec![d])?;
+    let built = variants::selected(m, false, u64::MAX)?;
+    let mut out = String::new();
+    for k in &all {
+        let mark = if built.contains(k) { "*" } else { " " };
+        let text = k.display(m).to_string();
+        out.push_str(&format!("{mark} {}\n", if text.is_empty() { "default".into() } else { text }));
+    }
+    out.push_str(&format!(
+        "{} variants ({} in the feature space, {} excluded by constraints); {} built by default (*)\n",
+        all.len(),
+        variants::space_size(m),
+        variants::space_size(m) - all.len() as u64,
+        built.len()
+    ));
+    print!("{out}");
+    Ok(())
+}
+
+fn emit(sources: &mut SourceMap, file: &PathBuf, variant: &str, target: &str, stage: Option<&str>) -> Result<(), Failure> {
+    let target = parse_targets(Some(vec![target.to_string()]))?[0];
+    let fe = weft_compiler::load(sources, file)?;
+    let key = variants::parse_key(&fe.material, variant).map_err(usage)?;
+    let v = weft_compiler::compile_variant(&fe, &key, &[target]).map_err(|d| vec![d])?;
+    let stage = match stage {
+        None => None,
+        Some("vertex") => Some(weft_compiler::emit::Stage::Vertex),
+        Some("fragment") => Some(weft_compiler::emit::Stage::Fragment),
+        Some(other) => return Err(usage(format!("unknown stage `{other}`; expected vertex or fragment"))),
+    };
+    let picked: Vec<_> = v.outputs.iter().filter(|o| stage.is_none() || o.stage.is_none() || o.stage == stage).collect();
+    if picked.len() > 1 && stage.is_none() {
+        return Err(usage(format!("target {} has one file per stage; pass --stage vertex or --stage fragment", target.name())));
+    }
+    let mut stdout = std::io::stdout();
+    for o in picked {
+        let _ = stdout.write_all(&o.bytes);
+    }
+    Ok(())
+}

@@ -103,7 +103,8 @@ pub(super) fn call(cx: &mut Checker, name: &str, generics: &[ast::TypeExpr], arg
         if !c.arity(&args, 1) || any_error {
             (Builtin::Math(f), Ty::Error)
         } else {
-            args[0] = float_arg(c.cx, args.remove(0));
+            let a = args.remove(0);
+            args.insert(0, float_arg(c.cx, a));
             let t = args[0].ty.clone();
             let ty = if t.scalar() == Some(Scalar::F32) && t.width().is_some() { t } else { c.fail(format!("expected f32 or vecN<f32>, found {}", c.cx.ty_name(&t))) };
             (Builtin::Math(f), ty)
@@ -141,7 +142,8 @@ pub(super) fn call(cx: &mut Checker, name: &str, generics: &[ast::TypeExpr], arg
                 if !c.arity(&args, 1) || any_error {
                     (b, Ty::Error)
                 } else {
-                    args[0] = float_arg(c.cx, args.remove(0));
+                    let a = args.remove(0);
+            args.insert(0, float_arg(c.cx, a));
                     let t = args[0].ty.clone();
                     let ok = t.scalar() == Some(Scalar::F32) && t.width().is_some() && (name != "normalize" || matches!(t, Ty::Vector(..)));
                     let ty = match (ok, name) {
@@ -251,7 +253,7 @@ pub(super) fn call(cx: &mut Checker, name: &str, generics: &[ast::TypeExpr], arg
                     (b, Ty::Error)
                 } else {
                     let coord = match (&args[0].kind, &args[0].ty) {
-                        (ExprKind::Texture(_), Ty::Texture2d) => Some(Ty::vec(2)),
+                        (ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment), Ty::Texture2d) => Some(Ty::vec(2)),
                         (ExprKind::Texture(_), Ty::TextureCube) => Some(Ty::vec(3)),
                         _ => None,
                     };
@@ -277,7 +279,7 @@ pub(super) fn call(cx: &mut Checker, name: &str, generics: &[ast::TypeExpr], arg
             "texture_size" => {
                 if !c.arity(&args, 1) || any_error {
                     (Builtin::TextureSize, Ty::Error)
-                } else if matches!(args[0].kind, ExprKind::Texture(_)) {
+                } else if matches!(args[0].kind, ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment)) {
                     (Builtin::TextureSize, Ty::Vector(2, Scalar::U32))
                 } else {
                     let sp = args[0].span;
@@ -304,7 +306,8 @@ pub(super) fn call(cx: &mut Checker, name: &str, generics: &[ast::TypeExpr], arg
                         if !c.arity(&args, 1) || any_error {
                             (Builtin::Bitcast(s), Ty::Error)
                         } else {
-                            args[0] = c.cx.concretize(args.remove(0));
+                            let a = args.remove(0);
+                            args.insert(0, c.cx.concretize(a));
                             let ty = match args[0].ty.width() {
                                 Some(w) if args[0].ty.scalar() != Some(Scalar::Bool) => Ty::with_width(s, w),
                                 _ => c.fail("expected a 32-bit scalar or vector".into()),

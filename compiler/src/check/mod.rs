@@ -51,14 +51,18 @@ pub fn check(material: &Material, prelude_base: u32) -> Result<Checked, Vec<Diag
             Err(d) => cx.diags.push(d),
         }
     }
+    let parse_failed = !cx.diags.is_empty();
     cx.declare(&items);
     let bodies = std::mem::take(&mut cx.pending);
     for (idx, decl) in bodies {
         cx.check_fn(idx, &decl);
     }
     cx.check_recursion();
-    cx.check_entry(VERTEX_MAIN, "VertexInput", "Varyings", material);
-    cx.check_entry(FRAGMENT_MAIN, "Varyings", "vec4<f32>", material);
+    // A chunk that failed to parse may hold the stage functions: do not pile on.
+    if !parse_failed {
+        cx.check_entry(VERTEX_MAIN, "VertexInput", "Varyings", material);
+        cx.check_entry(FRAGMENT_MAIN, "Varyings", "vec4<f32>", material);
+    }
     if cx.diags.iter().any(Diagnostic::is_error) {
         return Err(cx.diags);
     }
@@ -811,6 +815,7 @@ impl Checker<'_> {
                     return mk(ExprKind::Engine(EngineGlobal::Draw), Ty::Struct(id));
                 }
             }
+            "environment" => return mk(ExprKind::Engine(EngineGlobal::Environment), Ty::Texture2d),
             _ => {}
         }
         let mut known: Vec<String> = scope.visible_names();

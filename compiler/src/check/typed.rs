@@ -132,6 +132,9 @@ pub enum EngineGlobal {
     Frame,
     /// `draw`: object transform and shell count, group 2 binding 0.
     Draw,
+    /// `environment`: the reflection map (equirectangular, linear HDR, mips prefiltered by
+    /// roughness), group 0 bindings 1 and 2. Sample it with `sample_level`.
+    Environment,
 }
 
 /// Math and texture builtins.
@@ -248,5 +251,24 @@ impl Program {
     }
     pub fn struct_id(&self, name: &str) -> Option<StructId> {
         self.structs.iter().position(|s| s.name == name)
+    }
+}
+
+impl Program {
+    /// A type as written in the DSL (`vec3<f32>`, `Surface`).
+    pub fn ty_name(&self, ty: &Ty) -> String {
+        match ty {
+            Ty::Scalar(s) => s.name().into(),
+            Ty::Vector(n, s) => format!("vec{n}<{}>", s.name()),
+            Ty::Matrix(c, r) => format!("mat{c}x{r}<f32>"),
+            Ty::Array(t, n) => format!("array<{}, {n}>", self.ty_name(t)),
+            Ty::Struct(id) => self.structs.get(*id).map(|s| s.name.clone()).unwrap_or_default(),
+            Ty::Texture2d => "texture_2d".into(),
+            Ty::TextureCube => "texture_cube".into(),
+            Ty::Void => "void".into(),
+            Ty::AbstractInt => "integer literal".into(),
+            Ty::AbstractFloat => "float literal".into(),
+            Ty::Error => "{error}".into(),
+        }
     }
 }

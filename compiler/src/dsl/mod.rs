@@ -300,7 +300,8 @@ impl P<'_> {
                     "%=" => Some(BinOp::Rem),
                     "&=" => Some(BinOp::BitAnd),
                     "|=" => Some(BinOp::BitOr),
-                    _ => Some(BinOp::BitXor),
+                    "^=" => Some(BinOp::BitXor),
+                    other => return Err(Diagnostic::internal(format!("unknown assignment operator `{other}`"))),
                 };
                 let value = self.expr(inner.next().expect("grammar: value"))?;
                 StmtKind::Assign { target, op, value }

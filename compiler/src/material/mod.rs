@@ -347,20 +347,21 @@ impl<'s> Loader<'s> {
                     .at(name_span, "expected letters, digits and `_`, not starting with a digit"),
             );
         }
-        if let Some((_, first)) = stack.iter().find(|(n, _)| *n == name) {
+        // Identity is the file (or built-in), not the name: `standard` may extend `weft:standard`.
+        let identity = std::fs::canonicalize(path).map(|p| p.display().to_string()).unwrap_or_else(|_| path.display().to_string());
+        if let Some((_, first)) = stack.iter().find(|(n, _)| *n == identity) {
             let mut d = Diagnostic::error(format!("`extends` cycle through material `{name}`"))
                 .at(name_span, "this material is reached again");
             if !first.is_none() {
-                d = d.also(*first, "first extended here");
+                d = d.also(*first, "extended here");
             }
-            let chain: Vec<&str> = stack.iter().map(|(n, _)| n.as_str()).collect();
-            return Err(vec![d.note(format!("chain: {} -> {name}", chain.join(" -> ")))]);
+            return Err(vec![d.note(format!("the chain returns to `{}`", path.display()))]);
         }
         if stack.len() >= MAX_EXTENDS_DEPTH {
             return Err(vec![Diagnostic::error("`extends` chain too deep")
                 .at(name_span, format!("more than {MAX_EXTENDS_DEPTH} levels"))]);
         }
-        stack.push((name.clone(), name_span));
+        stack.push((identity, name_span));
 
         // The parent first: our items are merged on top of it.
         let mut base = match &raw.material.get_ref().extends {

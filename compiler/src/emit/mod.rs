@@ -1,0 +1,290 @@
+//! Validation and the back ends. A [`ValidatedModule`] can only be made by [`validate`];
+//! every back end takes one. Writer options are explicit so outputs do not depend on the
+//! build profile, and bindings map the same way for every target:
+//!
+//! | resource | WGSL / SPIR-V | GLSL | HLSL | MSL |
+//! |---|---|---|---|---|
+//! | uniform block in group g | `@group(g) @binding(0)` | block binding g | `register(b0, space g)` | buffer g |
+//! | texture at (g, b) | `@group(g) @binding(b)` | texture unit (see manifest) | `register(t b, space g)` | texture unit |
+//! | sampler at (g, b) | `@group(g) @binding(b)` | combined with its texture | sampler heap (wgpu DX12 model) | sampler unit |
+
+use crate::lower::{FS_ENTRY, VS_ENTRY};
+use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
+use naga::ResourceBinding;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Output languages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Target {
+    Wgsl,
+    SpirV,
+    /// GLSL 450 core, one file per stage.
+    Glsl,
+    /// GLSL ES 300, one file per stage.
+    GlslEs,
+    /// HLSL shader model 5.1.
+    Hlsl,
+    /// Metal Shading Language 2.1.
+    Msl,
+}
+
+impl Target {
+    pub const ALL: [Target; 6] = [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Wgsl => "wgsl",
+            Target::SpirV => "spirv",
+            Target::Glsl => "glsl",
+            Target::GlslEs => "glsl-es",
+            Target::Hlsl => "hlsl",
+            Target::Msl => "msl",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Target> {
+        Target::ALL.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
+    }
+}
+
+/// Shader stages, re-exported so users need not depend on naga.
+pub use naga::ShaderStage as Stage;
+
+/// One emitted file: a suffix for the variant's file stem, and its bytes.
+#[derive(Clone, Debug)]
+pub struct Output {
+    pub target: Target,
+    /// Stage for per-stage targets (GLSL); `None` when both stages share the file.
+    pub stage: Option<naga::ShaderStage>,
+    /// `wgsl`, `spv`, `vert.glsl`, `es.frag.glsl`, ...
+    pub suffix: &'static str,
+    pub bytes: Vec<u8>,
+}
+
+/// A module that passed naga's validator with every check on. Only [`validate`] makes one.
+pub struct ValidatedModule {
+    module: naga::Module,
+    info: ModuleInfo,
+}
+
+impl ValidatedModule {
+    pub fn module(&self) -> &naga::Module {
+        &self.module
+    }
+    pub fn info(&self) -> &ModuleInfo {
+        &self.info
+    }
+}
+
+/// Why validation or a back end failed.
+#[derive(Debug, thiserror::Error)]
+pub enum EmitError {
+    /// naga's validator refused the module: message chain, labelled spans, function name.
+    #[error("{message}")]
+    Invalid { message: String, spans: Vec<(naga::Span, String)>, function: Option<String> },
+    #[error("{target} back end: {message}")]
+    Backend { target: &'static str, message: String },
+    /// naga panicked.
+    #[error("naga panicked in {stage}: {message}")]
+    Panic { stage: String, message: String },
+}
+
+fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut src = e.source();
+    while let Some(c) = src {
+        s.push_str(": ");
+        s.push_str(&c.to_string());
+        src = c.source();
+    }
+    s
+}
+
+/// Validates with `ValidationFlags::all()`; a panic inside naga becomes an error.
+pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&module)
+    }));
+    match result {
+        Ok(Ok(info)) => Ok(ValidatedModule { module, info }),
+        Ok(Err(e)) => {
+            let function = match e.as_inner() {
+                naga::valid::ValidationError::Function { name, .. } => Some(name.clone()),
+                naga::valid::ValidationError::EntryPoint { name, .. } => Some(name.clone()),
+                _ => None,
+            };
+            Err(EmitError::Invalid {
+                message: error_chain(e.as_inner()),
+                spans: e.spans().cloned().collect(),
+                function,
+            })
+        }
+        Err(p) => Err(EmitError::Panic { stage: "validation".into(), message: panic_message(p) }),
+    }
+}
+
+/// GLSL uniform-block binding points and texture units (GL has one namespace each).
+fn glsl_binding_map(m: &naga::Module) -> naga::back::glsl::BindingMap {
+    let mut map = naga::back::glsl::BindingMap::default();
+    let mut textures: Vec<ResourceBinding> = Vec::new();
+    for (_, g) in m.global_variables.iter() {
+        let Some(rb) = g.binding else { continue };
+        match m.types[g.ty].inner {
+            naga::TypeInner::Image { .. } => textures.push(rb),
+            naga::TypeInner::Sampler { .. } => {}
+            _ => {
+                map.insert(rb, rb.group as u8);
+            }
+        }
+    }
+    textures.sort();
+    for (unit, rb) in textures.iter().enumerate() {
+        map.insert(*rb, unit as u8);
+        // The sampler paired with a texture sits at the next binding.
+        map.insert(ResourceBinding { group: rb.group, binding: rb.binding + 1 }, unit as u8);
+    }
+    map
+}
+
+fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
+    use naga::back::hlsl::{BindTarget, Options, SamplerIndexBufferKey, ShaderModel};
+    let target = |space: u32, register: u32| BindTarget {
+        space: space as u8,
+        register,
+        binding_array_size: None,
+        dynamic_storage_buffer_offsets_index: None,
+        restrict_indexing: false,
+    };
+    let mut opts = Options { shader_model: ShaderModel::V5_1, ..Options::default() };
+    for (_, g) in m.global_variables.iter() {
+        let Some(rb) = g.binding else { continue };
+        let register = match m.types[g.ty].inner {
+            // Samplers: the index into the group's sampler index buffer.
+            naga::TypeInner::Sampler { .. } => rb.binding / 2,
+            naga::TypeInner::Image { .. } => rb.binding,
+            _ => 0,
+        };
+        opts.binding_map.insert(rb, target(rb.group, register));
+    }
+    for group in 0..3u32 {
+        opts.sampler_buffer_binding_map.insert(SamplerIndexBufferKey { group }, target(group, 64));
+    }
+    opts
+}
+
+fn msl_options(m: &naga::Module) -> naga::back::msl::Options {
+    use naga::back::msl::{BindSamplerTarget, BindTarget, EntryPointResources, Options};
+    let mut resources = naga::back::msl::BindingMap::default();
+    let (mut tex, mut smp) = (0u8, 0u8);
+    let mut globals: Vec<(ResourceBinding, bool, bool)> = m
+        .global_variables
+        .iter()
+        .filter_map(|(_, g)| {
+            let rb = g.binding?;
+            let inner = &m.types[g.ty].inner;
+            Some((rb, matches!(inner, naga::TypeInner::Image { .. }), matches!(inner, naga::TypeInner::Sampler { .. })))
+        })
+        .collect();
+    globals.sort_by_key(|(rb, ..)| *rb);
+    for (rb, is_tex, is_smp) in globals {
+        let mut t = BindTarget::default();
+        if is_tex {
+            t.texture = Some(tex);
+            tex += 1;
+        } else if is_smp {
+            t.sampler = Some(BindSamplerTarget::Resource(smp));
+            smp += 1;
+        } else {
+            t.buffer = Some(rb.group as u8);
+        }
+        resources.insert(rb, t);
+    }
+    let mut opts = Options { lang_version: (2, 1), fake_missing_bindings: false, ..Options::default() };
+    for ep in [VS_ENTRY, FS_ENTRY] {
+        opts.per_entry_point_map.insert(
+            ep.to_string(),
+            EntryPointResources { resources: resources.clone(), immediates_buffer: None, sizes_buffer: Some(30) },
+        );
+    }
+    opts
+}
+
+/// Runs one back end on a validated module.
+pub fn emit(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
+    let result = catch_unwind(AssertUnwindSafe(|| emit_inner(vm, target)));
+    match result {
+        Ok(r) => r,
+        Err(p) => Err(EmitError::Panic { stage: format!("the {} back end", target.name()), message: panic_message(p) }),
+    }
+}
+
+fn backend(target: Target, e: impl std::error::Error) -> EmitError {
+    EmitError::Backend { target: target.name(), message: error_chain(&e) }
+}
+
+fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
+    let (m, info) = (&vm.module, &vm.info);
+    let one = |suffix, bytes| Ok(vec![Output { target, stage: None, suffix, bytes }]);
+    match target {
+        Target::Wgsl => {
+            let s = naga::back::wgsl::write_string(m, info, naga::back::wgsl::WriterFlags::empty()).map_err(|e| backend(target, e))?;
+            one("wgsl", s.into_bytes())
+        }
+        Target::SpirV => {
+            use naga::back::spv;
+            let opts = spv::Options {
+                lang_version: (1, 0),
+                flags: spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH,
+                ..spv::Options::default()
+            };
+            let words = spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?;
+            one("spv", words.iter().flat_map(|w| w.to_le_bytes()).collect())
+        }
+        Target::Glsl | Target::GlslEs => {
+            use naga::back::glsl;
+            let version = if target == Target::Glsl { glsl::Version::Desktop(450) } else { glsl::Version::new_gles(300) };
+            let opts = glsl::Options {
+                version,
+                writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
+                binding_map: glsl_binding_map(m),
+                zero_initialize_workgroup_memory: false,
+            };
+            let mut out = Vec::new();
+            for (stage, entry, suffix) in [
+                (naga::ShaderStage::Vertex, VS_ENTRY, if target == Target::Glsl { "vert" } else { "es.vert" }),
+                (naga::ShaderStage::Fragment, FS_ENTRY, if target == Target::Glsl { "frag" } else { "es.frag" }),
+            ] {
+                let pipeline = glsl::PipelineOptions { shader_stage: stage, entry_point: entry.to_string(), multiview: None };
+                let mut s = String::new();
+                let mut w = glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
+                    .map_err(|e| backend(target, e))?;
+                w.write().map_err(|e| backend(target, e))?;
+                out.push(Output { target, stage: Some(stage), suffix, bytes: s.into_bytes() });
+            }
+            Ok(out)
+        }
+        Target::Hlsl => {
+            use naga::back::hlsl;
+            let opts = hlsl_options(m);
+            let mut s = String::new();
+            let pipeline = hlsl::PipelineOptions::default();
+            let mut w = hlsl::Writer::new(&mut s, &opts, &pipeline);
+            w.write(m, info, None).map_err(|e| backend(target, e))?;
+            one("hlsl", s.into_bytes())
+        }
+        Target::Msl => {
+            use naga::back::msl;
+            let opts = msl_options(m);
+            let pipeline = msl::PipelineOptions::default();
+            let (s, _) = msl::write_string(m, info, &opts, &pipeline).map_err(|e| backend(target, e))?;
+            one("metal", s.into_bytes())
+        }
+    }
+}

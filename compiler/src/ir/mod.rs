@@ -1,0 +1,458 @@
+//! The naga IR builder: the only place in weft that constructs naga types, expressions
+//! and statements. It owns the two classic hazards of hand-built naga IR:
+//!
+//! - **Emit ranges.** Every non-pre-emitted expression is covered by exactly one
+//!   `Statement::Emit` before use; pre-emitted kinds and `CallResult` never are. A
+//!   [`naga::proc::Emitter`] runs at all times and is flushed before any statement, any
+//!   pre-emitted expression and any change of block.
+//! - **Layout.** Struct member offsets, spans and array strides come from
+//!   [`naga::proc::Layouter`], padded to the uniform address space's rules (16-byte
+//!   aligned structs and arrays, spans multiple of 16), so every struct may live in a
+//!   uniform buffer and the manifest can report the same offsets the GPU uses.
+
+use naga::proc::{Emitter, Layouter};
+use naga::{
+    AddressSpace, BinaryOperator, Binding, Block, Expression, Function, FunctionArgument, FunctionResult, GlobalVariable,
+    Handle, Literal, LocalVariable, MathFunction, Module, ResourceBinding, Scalar, Span, Statement, StructMember, Type,
+    TypeInner, UnaryOperator, VectorSize,
+};
+
+/// Converts a width 2..=4 to naga's vector size.
+pub fn vector_size(n: u8) -> VectorSize {
+    match n {
+        2 => VectorSize::Bi,
+        3 => VectorSize::Tri,
+        _ => VectorSize::Quad,
+    }
+}
+
+/// Offsets and size of a struct built by [`ModuleBuilder::struct_type`].
+#[derive(Clone, Debug)]
+pub struct StructLayout {
+    /// (member name, byte offset, byte size)
+    pub members: Vec<(String, u32, u32)>,
+    pub span: u32,
+}
+
+/// Builds one `naga::Module`.
+pub struct ModuleBuilder {
+    module: Module,
+    layouter: Layouter,
+}
+
+impl Default for ModuleBuilder {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl ModuleBuilder {
+    pub fn new() -> Self {
+        ModuleBuilder { module: Module::default(), layouter: Layouter::default() }
+    }
+
+    /// The finished module (not yet validated).
+    pub fn finish(self) -> Module {
+        self.module
+    }
+
+    fn intern(&mut self, inner: TypeInner, name: Option<String>) -> Handle<Type> {
+        self.module.types.insert(Type { name, inner }, Span::UNDEFINED)
+    }
+
+    pub fn scalar(&mut self, s: Scalar) -> Handle<Type> {
+        self.intern(TypeInner::Scalar(s), None)
+    }
+
+    pub fn vector(&mut self, n: u8, s: Scalar) -> Handle<Type> {
+        self.intern(TypeInner::Vector { size: vector_size(n), scalar: s }, None)
+    }
+
+    pub fn matrix(&mut self, columns: u8, rows: u8) -> Handle<Type> {
+        self.intern(
+            TypeInner::Matrix { columns: vector_size(columns), rows: vector_size(rows), scalar: Scalar::F32 },
+            None,
+        )
+    }
+
+    pub fn texture(&mut self, cube: bool) -> Handle<Type> {
+        let dim = if cube { naga::ImageDimension::Cube } else { naga::ImageDimension::D2 };
+        self.intern(
+            TypeInner::Image {
+                dim,
+                arrayed: false,
+                class: naga::ImageClass::Sampled { kind: naga::ScalarKind::Float, multi: false },
+            },
+            None,
+        )
+    }
+
+    pub fn sampler(&mut self) -> Handle<Type> {
+        self.intern(TypeInner::Sampler { comparison: false }, None)
+    }
+
+    pub fn pointer(&mut self, base: Handle<Type>, space: AddressSpace) -> Handle<Type> {
+        self.intern(TypeInner::Pointer { base, space }, None)
+    }
+
+    fn layout(&mut self, ty: Handle<Type>) -> Result<naga::proc::TypeLayout, String> {
+        self.layouter.update(self.module.to_ctx()).map_err(|e| format!("layout: {e}"))?;
+        Ok(self.layouter[ty])
+    }
+
+    /// Size and alignment in the uniform address space.
+    fn uniform_layout(&mut self, ty: Handle<Type>) -> Result<(u32, naga::proc::Alignment), String> {
+        let l = self.layout(ty)?;
+        let align = match self.module.types[ty].inner {
+            TypeInner::Struct { .. } | TypeInner::Array { .. } => l.alignment.max(naga::proc::Alignment::SIXTEEN),
+            _ => l.alignment,
+        };
+        Ok((l.size, align))
+    }
+
+    /// A fixed-size array with a uniform-compatible stride (a multiple of 16).
+    pub fn array(&mut self, base: Handle<Type>, len: u32) -> Result<Handle<Type>, String> {
+        let (size, align) = self.uniform_layout(base)?;
+        let stride = naga::proc::Alignment::SIXTEEN.round_up(align.round_up(size));
+        let size = naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or("array of length 0")?);
+        Ok(self.intern(TypeInner::Array { base, size, stride }, None))
+    }
+
+    /// A struct laid out by the uniform rules. `bindings` gives entry-point IO bindings.
+    pub fn struct_type(
+        &mut self,
+        name: &str,
+        members: &[(String, Handle<Type>, Option<Binding>)],
+    ) -> Result<(Handle<Type>, StructLayout), String> {
+        let mut offset = 0u32;
+        let mut max_align = naga::proc::Alignment::SIXTEEN;
+        let mut out = Vec::new();
+        let mut layout = Vec::new();
+        for (n, ty, binding) in members {
+            let (size, align) = self.uniform_layout(*ty)?;
+            offset = align.round_up(offset);
+            max_align = max_align.max(align);
+            out.push(StructMember { name: Some(n.clone()), ty: *ty, binding: binding.clone(), offset });
+            layout.push((n.clone(), offset, size));
+            offset += size;
+        }
+        let span = max_align.round_up(offset.max(1));
+        let ty = self.intern(TypeInner::Struct { members: out, span }, Some(name.to_string()));
+        Ok((ty, StructLayout { members: layout, span }))
+    }
+
+    pub fn global(
+        &mut self,
+        name: &str,
+        space: AddressSpace,
+        binding: Option<(u32, u32)>,
+        ty: Handle<Type>,
+    ) -> Handle<GlobalVariable> {
+        self.module.global_variables.append(
+            GlobalVariable {
+                name: Some(name.to_string()),
+                space,
+                binding: binding.map(|(group, binding)| ResourceBinding { group, binding }),
+                ty,
+                init: None,
+                memory_decorations: Default::default(),
+            },
+            Span::UNDEFINED,
+        )
+    }
+
+    /// Appends a finished function; callees must be added before their callers.
+    pub fn add_function(&mut self, f: Function, span: Span) -> Handle<naga::Function> {
+        self.module.functions.append(f, span)
+    }
+
+    pub fn add_entry_point(&mut self, name: &str, stage: naga::ShaderStage, function: Function) {
+        self.module.entry_points.push(naga::EntryPoint {
+            name: name.to_string(),
+            stage,
+            early_depth_test: None,
+            workgroup_size: [0; 3],
+            workgroup_size_overrides: None,
+            function,
+            mesh_info: None,
+            task_payload: None,
+            incoming_ray_payload: None,
+        });
+    }
+
+    /// The layout of a struct type made by [`Self::struct_type`].
+    pub fn struct_layout(&mut self, ty: Handle<Type>) -> Option<StructLayout> {
+        let TypeInner::Struct { members, span } = &self.module.types[ty].inner else { return None };
+        let (members, span) = (members.clone(), *span);
+        let mut out = Vec::new();
+        for mem in members {
+            let size = self.layout(mem.ty).ok()?.size;
+            out.push((mem.name.unwrap_or_default(), mem.offset, size));
+        }
+        Some(StructLayout { members: out, span })
+    }
+
+    /// Inner type of a handle (for lowering decisions).
+    pub fn inner(&self, ty: Handle<Type>) -> &TypeInner {
+        &self.module.types[ty].inner
+    }
+
+    /// Starts a function body.
+    pub fn function(&mut self, name: &str) -> FnBuilder<'_> {
+        let func = Function { name: Some(name.to_string()), ..Function::default() };
+        let mut emitter = Emitter::default();
+        emitter.start(&func.expressions);
+        FnBuilder { mb: self, func, emitter, blocks: vec![Block::new()] }
+    }
+}
+
+/// Builds one function's expressions and statements, keeping emit ranges right.
+pub struct FnBuilder<'m> {
+    pub mb: &'m mut ModuleBuilder,
+    func: Function,
+    emitter: Emitter,
+    /// Open blocks; the last receives statements.
+    blocks: Vec<Block>,
+}
+
+impl FnBuilder<'_> {
+    fn flush(&mut self) {
+        if let Some((stmt, span)) = self.emitter.finish(&self.func.expressions) {
+            self.blocks.last_mut().expect("open block").push(stmt, span);
+        }
+    }
+
+    fn restart(&mut self) {
+        self.emitter.start(&self.func.expressions);
+    }
+
+    /// Appends an expression, emitted or pre-emitted as naga requires.
+    fn expr(&mut self, e: Expression, span: Span) -> Handle<Expression> {
+        if e.needs_pre_emit() {
+            self.flush();
+            let h = self.func.expressions.append(e, span);
+            self.restart();
+            h
+        } else {
+            self.func.expressions.append(e, span)
+        }
+    }
+
+    /// Pushes a statement after emitting everything it may use.
+    pub fn stmt(&mut self, s: Statement, span: Span) {
+        self.flush();
+        self.blocks.last_mut().expect("open block").push(s, span);
+        self.restart();
+    }
+
+    pub fn add_argument(&mut self, name: &str, ty: Handle<Type>, binding: Option<Binding>) -> u32 {
+        self.func.arguments.push(FunctionArgument { name: Some(name.to_string()), ty, binding });
+        self.func.arguments.len() as u32 - 1
+    }
+
+    pub fn set_result(&mut self, ty: Handle<Type>, binding: Option<Binding>) {
+        self.func.result = Some(FunctionResult { ty, binding });
+    }
+
+    pub fn argument(&mut self, index: u32, span: Span) -> Handle<Expression> {
+        self.expr(Expression::FunctionArgument(index), span)
+    }
+
+    pub fn argument_type(&self, index: u32) -> Handle<Type> {
+        self.func.arguments[index as usize].ty
+    }
+
+    pub fn local(&mut self, name: &str, ty: Handle<Type>, span: Span) -> Handle<Expression> {
+        let lv = self.func.local_variables.append(LocalVariable { name: Some(name.to_string()), ty, init: None }, span);
+        self.expr(Expression::LocalVariable(lv), span)
+    }
+
+    pub fn global(&mut self, g: Handle<GlobalVariable>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::GlobalVariable(g), span)
+    }
+
+    /// Gives an expression a name in the output (from a `let`).
+    pub fn name(&mut self, h: Handle<Expression>, name: &str) {
+        if !self.func.expressions[h].needs_pre_emit() && !self.func.named_expressions.contains_key(&h) {
+            self.func.named_expressions.insert(h, name.to_string());
+        }
+    }
+
+    pub fn literal(&mut self, l: Literal, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Literal(l), span)
+    }
+
+    pub fn zero(&mut self, ty: Handle<Type>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::ZeroValue(ty), span)
+    }
+
+    pub fn load(&mut self, pointer: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Load { pointer }, span)
+    }
+
+    pub fn store(&mut self, pointer: Handle<Expression>, value: Handle<Expression>, span: Span) {
+        self.stmt(Statement::Store { pointer, value }, span);
+    }
+
+    pub fn access_index(&mut self, base: Handle<Expression>, index: u32, span: Span) -> Handle<Expression> {
+        self.expr(Expression::AccessIndex { base, index }, span)
+    }
+
+    pub fn access(&mut self, base: Handle<Expression>, index: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Access { base, index }, span)
+    }
+
+    pub fn compose(&mut self, ty: Handle<Type>, components: Vec<Handle<Expression>>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Compose { ty, components }, span)
+    }
+
+    pub fn splat(&mut self, n: u8, value: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Splat { size: vector_size(n), value }, span)
+    }
+
+    pub fn swizzle(&mut self, vector: Handle<Expression>, comps: &[u8], span: Span) -> Handle<Expression> {
+        let mut pattern = [naga::SwizzleComponent::X; 4];
+        for (i, c) in comps.iter().enumerate() {
+            pattern[i] = match c {
+                0 => naga::SwizzleComponent::X,
+                1 => naga::SwizzleComponent::Y,
+                2 => naga::SwizzleComponent::Z,
+                _ => naga::SwizzleComponent::W,
+            };
+        }
+        self.expr(Expression::Swizzle { size: vector_size(comps.len() as u8), vector, pattern }, span)
+    }
+
+    pub fn unary(&mut self, op: UnaryOperator, expr: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Unary { op, expr }, span)
+    }
+
+    pub fn binary(&mut self, op: BinaryOperator, left: Handle<Expression>, right: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Binary { op, left, right }, span)
+    }
+
+    pub fn select(&mut self, condition: Handle<Expression>, accept: Handle<Expression>, reject: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Select { condition, accept, reject }, span)
+    }
+
+    pub fn math(&mut self, fun: MathFunction, args: &[Handle<Expression>], span: Span) -> Handle<Expression> {
+        self.expr(
+            Expression::Math {
+                fun,
+                arg: args[0],
+                arg1: args.get(1).copied(),
+                arg2: args.get(2).copied(),
+                arg3: args.get(3).copied(),
+            },
+            span,
+        )
+    }
+
+    pub fn relational(&mut self, fun: naga::RelationalFunction, argument: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Relational { fun, argument }, span)
+    }
+
+    pub fn derivative(&mut self, axis: naga::DerivativeAxis, expr: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::Derivative { axis, ctrl: naga::DerivativeControl::None, expr }, span)
+    }
+
+    /// Numeric conversion (`convert = Some(4)`) or bit reinterpretation (`None`).
+    pub fn cast(&mut self, expr: Handle<Expression>, kind: naga::ScalarKind, convert: Option<u8>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::As { expr, kind, convert }, span)
+    }
+
+    pub fn sample(
+        &mut self,
+        image: Handle<Expression>,
+        sampler: Handle<Expression>,
+        coordinate: Handle<Expression>,
+        level: naga::SampleLevel,
+        span: Span,
+    ) -> Handle<Expression> {
+        self.expr(
+            Expression::ImageSample {
+                image,
+                sampler,
+                gather: None,
+                coordinate,
+                array_index: None,
+                offset: None,
+                level,
+                depth_ref: None,
+                clamp_to_edge: false,
+            },
+            span,
+        )
+    }
+
+    pub fn image_size(&mut self, image: Handle<Expression>, span: Span) -> Handle<Expression> {
+        self.expr(Expression::ImageQuery { image, query: naga::ImageQuery::Size { level: None } }, span)
+    }
+
+    /// Calls `function`; returns its result expression when it has one.
+    pub fn call(&mut self, function: Handle<Function>, arguments: Vec<Handle<Expression>>, has_result: bool, span: Span) -> Option<Handle<Expression>> {
+        self.flush();
+        let result = has_result.then(|| self.func.expressions.append(Expression::CallResult(function), span));
+        self.blocks.last_mut().expect("open block").push(Statement::Call { function, arguments, result }, span);
+        self.restart();
+        result
+    }
+
+    /// Opens a nested block (an `if` arm or a loop body).
+    pub fn begin_block(&mut self) {
+        self.flush();
+        self.blocks.push(Block::new());
+        self.restart();
+    }
+
+    /// Closes the innermost block and returns it.
+    pub fn end_block(&mut self) -> Block {
+        self.flush();
+        let b = self.blocks.pop().expect("open block");
+        self.restart();
+        b
+    }
+
+    pub fn push_if(&mut self, condition: Handle<Expression>, accept: Block, reject: Block, span: Span) {
+        self.stmt(Statement::If { condition, accept, reject }, span);
+    }
+
+    pub fn push_loop(&mut self, body: Block, continuing: Block, span: Span) {
+        self.stmt(Statement::Loop { body, continuing, break_if: None }, span);
+    }
+
+    pub fn push_return(&mut self, value: Option<Handle<Expression>>, span: Span) {
+        self.stmt(Statement::Return { value }, span);
+    }
+
+    pub fn push_break(&mut self, span: Span) {
+        self.stmt(Statement::Break, span);
+    }
+
+    pub fn push_continue(&mut self, span: Span) {
+        self.stmt(Statement::Continue, span);
+    }
+
+    pub fn push_kill(&mut self, span: Span) {
+        self.stmt(Statement::Kill, span);
+    }
+
+    /// Whether the current block already ends in a terminator.
+    pub fn terminated(&self) -> bool {
+        self.blocks.last().and_then(|b| b.last()).is_some_and(|s| {
+            matches!(s, Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue)
+        })
+    }
+
+    /// Closes the body and returns the function, ensuring it ends in a return.
+    pub fn finish(mut self) -> Function {
+        self.flush();
+        let body = self.blocks.pop().unwrap_or_default();
+        let mut f = self.func;
+        f.body = body;
+        if f.result.is_none() {
+            naga::proc::ensure_block_returns(&mut f.body);
+        }
+        f
+    }
+}

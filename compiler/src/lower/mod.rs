@@ -1,0 +1,1139 @@
+//! Lowering: a checked program and one [`VariantKey`] -> one `naga::Module`.
+//!
+//! Static feature conditions are folded here: the code of a disabled branch is never
+//! built, and functions only such code calls are never emitted. All naga construction
+//! goes through [`crate::ir`].
+
+use crate::check::typed::*;
+use crate::check::{FRAGMENT_MAIN, VERTEX_MAIN};
+use crate::diag::{Diagnostic, Span};
+use crate::dsl::ast::{BinOp, UnOp};
+use crate::ir::{FnBuilder, ModuleBuilder, StructLayout};
+use crate::material::{FeatureMode, Material, ParamType, TextureDim};
+use crate::variants::VariantKey;
+use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
+use std::collections::HashMap;
+
+/// Bind group of the engine's per-frame resources.
+pub const GROUP_FRAME: u32 = 0;
+/// Bind group of the material: its uniform block (binding 0) and texture/sampler pairs.
+pub const GROUP_MATERIAL: u32 = 1;
+/// Bind group of the per-draw uniform.
+pub const GROUP_DRAW: u32 = 2;
+
+/// Entry point names in every output.
+pub const VS_ENTRY: &str = "vs_main";
+pub const FS_ENTRY: &str = "fs_main";
+
+/// Binding of texture `i` of a material (its sampler is the next binding).
+pub fn texture_binding(i: usize) -> u32 {
+    1 + 2 * i as u32
+}
+
+/// Vertex attributes by `VertexInput` field name: (field, location, format).
+pub const VERTEX_ATTRIBUTES: &[(&str, u32, &str)] = &[
+    ("position", 0, "float32x3"),
+    ("normal", 1, "float32x3"),
+    ("tangent", 2, "float32x4"),
+    ("uv0", 3, "float32x2"),
+    ("uv1", 4, "float32x2"),
+];
+
+/// The member list of the material's uniform block: every param, then one u32 per
+/// dynamic feature (`feature_NAME`, holding the value index).
+pub fn material_block_members(m: &Material) -> Vec<(String, BlockMember)> {
+    let mut out: Vec<(String, BlockMember)> = m.params.iter().map(|p| (p.name.clone(), BlockMember::Param(p.ty))).collect();
+    for f in &m.features {
+        if f.mode == FeatureMode::Dynamic {
+            out.push((format!("feature_{}", f.name), BlockMember::Feature));
+        }
+    }
+    out
+}
+
+#[derive(Clone, Copy, Debug)]
+pub enum BlockMember {
+    Param(ParamType),
+    Feature,
+}
+
+/// Builds the material block struct type (same layout in every variant).
+pub fn material_block(mb: &mut ModuleBuilder, m: &Material) -> Result<Option<(Handle<naga::Type>, StructLayout)>, String> {
+    let members = material_block_members(m);
+    if members.is_empty() {
+        return Ok(None);
+    }
+    let mut fields = Vec::new();
+    for (name, kind) in members {
+        let ty = match kind {
+            BlockMember::Param(ParamType::F32) => mb.scalar(naga::Scalar::F32),
+            BlockMember::Param(ParamType::Vec2) => mb.vector(2, naga::Scalar::F32),
+            BlockMember::Param(ParamType::Vec3) => mb.vector(3, naga::Scalar::F32),
+            BlockMember::Param(ParamType::Vec4 | ParamType::Color) => mb.vector(4, naga::Scalar::F32),
+            BlockMember::Param(ParamType::I32) => mb.scalar(naga::Scalar::I32),
+            BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => mb.scalar(naga::Scalar::U32),
+        };
+        fields.push((name, ty, None));
+    }
+    let name = format!("{}Params", camel(&m.name));
+    mb.struct_type(&name, &fields).map(Some)
+}
+
+fn camel(s: &str) -> String {
+    s.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            match c.next() {
+                Some(f) => f.to_ascii_uppercase().to_string() + c.as_str(),
+                None => String::new(),
+            }
+        })
+        .collect()
+}
+
+/// Which resources a variant's module uses.
+#[derive(Clone, Debug, Default)]
+pub struct Usage {
+    pub frame: bool,
+    pub draw: bool,
+    pub environment: bool,
+    pub material_block: bool,
+    /// Indices of the material textures sampled.
+    pub textures: Vec<usize>,
+    /// Names of the functions emitted, in order.
+    pub functions: Vec<String>,
+}
+
+/// Lowers one variant. Errors here are internal (the checker accepted the program).
+pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga::Module, Usage), Diagnostic> {
+    let mut lw = Lowerer {
+        m,
+        p: program,
+        key,
+        mb: ModuleBuilder::new(),
+        types: HashMap::new(),
+        structs: HashMap::new(),
+        fns: HashMap::new(),
+        globals: HashMap::new(),
+        usage: Usage::default(),
+    };
+    let vs = program.function(VERTEX_MAIN).ok_or_else(|| Diagnostic::internal("no vertex_main"))?;
+    let fs = program.function(FRAGMENT_MAIN).ok_or_else(|| Diagnostic::internal("no fragment_main"))?;
+    // Functions in callee-first order, each reachable under this variant.
+    let mut order = Vec::new();
+    let mut seen = vec![false; program.functions.len()];
+    for root in [vs, fs] {
+        lw.collect(root, &mut seen, &mut order);
+    }
+    for f in order {
+        lw.lower_function(f).map_err(|e| internal(m, key, &program.functions[f].name, e))?;
+    }
+    lw.entry_points(vs, fs).map_err(|e| internal(m, key, "entry points", e))?;
+    let usage = lw.usage;
+    Ok((lw.mb.finish(), usage))
+}
+
+fn internal(m: &Material, key: &VariantKey, func: &str, e: String) -> Diagnostic {
+    Diagnostic::internal(format!("lowering `{func}` of material `{}`, variant `{}`: {e}", m.name, key.display(m)))
+}
+
+#[derive(Clone, Copy, Hash, PartialEq, Eq)]
+enum GlobalKey {
+    Frame,
+    Draw,
+    EnvTexture,
+    EnvSampler,
+    MaterialBlock,
+    Texture(usize),
+    Sampler(usize),
+}
+
+struct Lowerer<'a> {
+    m: &'a Material,
+    p: &'a Program,
+    key: &'a VariantKey,
+    mb: ModuleBuilder,
+    types: HashMap<Ty, Handle<naga::Type>>,
+    structs: HashMap<StructId, Handle<naga::Type>>,
+    fns: HashMap<usize, Handle<naga::Function>>,
+    globals: HashMap<GlobalKey, Handle<naga::GlobalVariable>>,
+    usage: Usage,
+}
+
+type R<T> = Result<T, String>;
+
+/// Folds a condition over static features and constants; `None` if it depends on run-time values.
+fn fold(e: &Expr, m: &Material, key: &VariantKey) -> Option<bool> {
+    match &e.kind {
+        ExprKind::Literal(Literal::Bool(b)) => Some(*b),
+        ExprKind::FeatureIs { feature, values } => {
+            if m.features[*feature].mode == FeatureMode::Dynamic {
+                return None;
+            }
+            let v = key.value(*feature)?;
+            Some(values & (1 << v) != 0)
+        }
+        ExprKind::Unary(UnOp::Not, x) => fold(x, m, key).map(|b| !b),
+        ExprKind::Binary(BinOp::And, a, b) => match (fold(a, m, key), fold(b, m, key)) {
+            (Some(false), _) | (_, Some(false)) => Some(false),
+            (Some(true), Some(true)) => Some(true),
+            _ => None,
+        },
+        ExprKind::Binary(BinOp::Or, a, b) => match (fold(a, m, key), fold(b, m, key)) {
+            (Some(true), _) | (_, Some(true)) => Some(true),
+            (Some(false), Some(false)) => Some(false),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+impl<'a> Lowerer<'a> {
+    fn fold(&self, e: &Expr) -> Option<bool> {
+        fold(e, self.m, self.key)
+    }
+
+    // ---- reachability -------------------------------------------------------------
+
+    fn collect(&self, f: usize, seen: &mut [bool], order: &mut Vec<usize>) {
+        if seen[f] {
+            return;
+        }
+        seen[f] = true;
+        let mut calls = Vec::new();
+        self.calls_in_block(&self.p.functions[f].body, &mut calls);
+        for c in calls {
+            self.collect(c, seen, order);
+        }
+        order.push(f);
+    }
+
+    fn calls_in_block(&self, stmts: &[Stmt], out: &mut Vec<usize>) {
+        for s in stmts {
+            match &s.kind {
+                StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => self.calls_in_expr(e, out),
+                StmtKind::Assign { place, value, .. } => {
+                    self.calls_in_expr(place, out);
+                    self.calls_in_expr(value, out);
+                }
+                StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
+                    Some(true) => self.calls_in_block(then, out),
+                    Some(false) => self.calls_in_block(otherwise, out),
+                    None => {
+                        self.calls_in_expr(cond, out);
+                        self.calls_in_block(then, out);
+                        self.calls_in_block(otherwise, out);
+                    }
+                },
+                StmtKind::For { body, .. } | StmtKind::Block(body) => self.calls_in_block(body, out),
+                _ => {}
+            }
+        }
+    }
+
+    fn calls_in_expr(&self, e: &Expr, out: &mut Vec<usize>) {
+        match &e.kind {
+            ExprKind::Call(f, args) => {
+                args.iter().for_each(|a| self.calls_in_expr(a, out));
+                out.push(*f);
+            }
+            ExprKind::If(c, a, b) => match self.fold(c) {
+                Some(true) => self.calls_in_expr(a, out),
+                Some(false) => self.calls_in_expr(b, out),
+                None => [c, a, b].iter().for_each(|x| self.calls_in_expr(x, out)),
+            },
+            ExprKind::Binary(op @ (BinOp::And | BinOp::Or), a, b) if self.fold(e).is_none() => {
+                // A constant side is dropped by lowering; only the other side is built.
+                let _ = op;
+                for x in [a, b] {
+                    if self.fold(x).is_none() {
+                        self.calls_in_expr(x, out);
+                    }
+                }
+            }
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => self.calls_in_expr(x, out),
+            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+                self.calls_in_expr(a, out);
+                self.calls_in_expr(b, out);
+            }
+            ExprKind::Builtin(_, args) | ExprKind::Construct(args) => args.iter().for_each(|a| self.calls_in_expr(a, out)),
+            _ => {}
+        }
+    }
+
+    // ---- types and globals --------------------------------------------------------
+
+    fn ty(&mut self, t: &Ty) -> R<Handle<naga::Type>> {
+        if let Some(h) = self.types.get(t) {
+            return Ok(*h);
+        }
+        let h = match t {
+            Ty::Scalar(s) => self.mb.scalar(naga_scalar(*s)),
+            Ty::Vector(n, s) => self.mb.vector(*n, naga_scalar(*s)),
+            Ty::Matrix(c, r) => self.mb.matrix(*c, *r),
+            Ty::Array(inner, n) => {
+                let base = self.ty(inner)?;
+                self.mb.array(base, *n)?
+            }
+            Ty::Struct(id) => self.struct_ty(*id)?,
+            Ty::Texture2d => self.mb.texture(false),
+            Ty::TextureCube => self.mb.texture(true),
+            other => return Err(format!("type {other:?} has no naga form")),
+        };
+        self.types.insert(t.clone(), h);
+        Ok(h)
+    }
+
+    fn struct_ty(&mut self, id: StructId) -> R<Handle<naga::Type>> {
+        if let Some(h) = self.structs.get(&id) {
+            return Ok(*h);
+        }
+        let def = &self.p.structs[id];
+        let mut members = Vec::new();
+        let mut location = 0u32;
+        for (name, fty) in &def.fields {
+            let h = self.ty(fty)?;
+            let binding = match def.name.as_str() {
+                "VertexInput" => Some(match name.as_str() {
+                    "instance" => Binding::BuiltIn(naga::BuiltIn::InstanceIndex),
+                    "vertex_index" => Binding::BuiltIn(naga::BuiltIn::VertexIndex),
+                    other => {
+                        let loc = VERTEX_ATTRIBUTES
+                            .iter()
+                            .find(|(n, _, _)| *n == other)
+                            .map(|(_, l, _)| *l)
+                            .ok_or_else(|| format!("VertexInput field `{other}` is not a known attribute"))?;
+                        Binding::Location { location: loc, interpolation: None, sampling: None, blend_src: None, per_primitive: false }
+                    }
+                }),
+                "Varyings" => Some(if name == "clip_position" {
+                    Binding::BuiltIn(naga::BuiltIn::Position { invariant: false })
+                } else {
+                    let flat = fty.scalar().is_some_and(|s| s.is_integer());
+                    let b = Binding::Location {
+                        location,
+                        interpolation: Some(if flat { naga::Interpolation::Flat } else { naga::Interpolation::Perspective }),
+                        sampling: Some(if flat { naga::Sampling::Either } else { naga::Sampling::Center }),
+                        blend_src: None,
+                        per_primitive: false,
+                    };
+                    location += 1;
+                    b
+                }),
+                _ => None,
+            };
+            members.push((name.clone(), h, binding));
+        }
+        let name = def.name.clone();
+        let (h, _) = self.mb.struct_type(&name, &members)?;
+        self.structs.insert(id, h);
+        Ok(h)
+    }
+
+    fn global(&mut self, k: GlobalKey) -> R<Handle<naga::GlobalVariable>> {
+        if let Some(g) = self.globals.get(&k) {
+            return Ok(*g);
+        }
+        let uniform = AddressSpace::Uniform;
+        let handle = AddressSpace::Handle;
+        let g = match k {
+            GlobalKey::Frame | GlobalKey::Draw => {
+                let (name, sname, group) = match k {
+                    GlobalKey::Frame => ("frame", "FrameUniforms", GROUP_FRAME),
+                    _ => ("draw", "DrawUniforms", GROUP_DRAW),
+                };
+                let id = self.p.struct_id(sname).ok_or(format!("prelude lacks {sname}"))?;
+                let ty = self.struct_ty(id)?;
+                if k == GlobalKey::Frame {
+                    self.usage.frame = true;
+                } else {
+                    self.usage.draw = true;
+                }
+                self.mb.global(name, uniform, Some((group, 0)), ty)
+            }
+            GlobalKey::EnvTexture => {
+                self.usage.environment = true;
+                let ty = self.mb.texture(false);
+                self.mb.global("environment", handle, Some((GROUP_FRAME, 1)), ty)
+            }
+            GlobalKey::EnvSampler => {
+                let ty = self.mb.sampler();
+                self.mb.global("environment_sampler", handle, Some((GROUP_FRAME, 2)), ty)
+            }
+            GlobalKey::MaterialBlock => {
+                self.usage.material_block = true;
+                let (ty, _) = material_block(&mut self.mb, self.m)?.ok_or("material has no uniform block")?;
+                self.mb.global("material", uniform, Some((GROUP_MATERIAL, 0)), ty)
+            }
+            GlobalKey::Texture(i) => {
+                if !self.usage.textures.contains(&i) {
+                    self.usage.textures.push(i);
+                    self.usage.textures.sort_unstable();
+                }
+                let t = &self.m.textures[i];
+                let ty = self.mb.texture(t.dim == TextureDim::Cube);
+                let name = t.name.clone();
+                self.mb.global(&name, handle, Some((GROUP_MATERIAL, texture_binding(i))), ty)
+            }
+            GlobalKey::Sampler(i) => {
+                let ty = self.mb.sampler();
+                let name = format!("{}_sampler", self.m.textures[i].name);
+                self.mb.global(&name, handle, Some((GROUP_MATERIAL, texture_binding(i) + 1)), ty)
+            }
+        };
+        self.globals.insert(k, g);
+        Ok(g)
+    }
+
+    // ---- functions ----------------------------------------------------------------
+
+    fn lower_function(&mut self, fi: usize) -> R<()> {
+        let f = &self.p.functions[fi];
+        let mut param_tys = Vec::new();
+        for p in &f.params {
+            let t = self.ty(&p.ty)?;
+            param_tys.push(if p.inout { self.mb.pointer(t, AddressSpace::Function) } else { t });
+        }
+        let ret = if f.ret == Ty::Void { None } else { Some(self.ty(&f.ret)?) };
+        // Pre-create every type the body needs, so the builder borrow below is exclusive.
+        let mut local_tys = Vec::new();
+        for l in &f.locals {
+            local_tys.push(if l.ty.is_error() { None } else { Some(self.ty(&l.ty)?) });
+        }
+        let mut fx = FnCx { lw: self, locals: vec![None; f.locals.len()], local_tys };
+        let handle = fx.build(f, &param_tys, ret)?;
+        self.fns.insert(fi, handle);
+        self.usage.functions.push(f.name.clone());
+        Ok(())
+    }
+
+    fn entry_points(&mut self, vs: usize, fs: usize) -> R<()> {
+        let vin = self.p.struct_id("VertexInput").ok_or("no VertexInput struct")?;
+        let vout = self.p.struct_id("Varyings").ok_or("no Varyings struct")?;
+        let vin_ty = self.struct_ty(vin)?;
+        let vout_ty = self.struct_ty(vout)?;
+        let vec4 = self.ty(&Ty::vec(4))?;
+        let vs_fn = *self.fns.get(&vs).ok_or("vertex_main not lowered")?;
+        let fs_fn = *self.fns.get(&fs).ok_or("fragment_main not lowered")?;
+        let stages = [
+            (VS_ENTRY, naga::ShaderStage::Vertex, vin_ty, vout_ty, None, vs_fn),
+            (
+                FS_ENTRY,
+                naga::ShaderStage::Fragment,
+                vout_ty,
+                vec4,
+                Some(Binding::Location { location: 0, interpolation: None, sampling: None, blend_src: None, per_primitive: false }),
+                fs_fn,
+            ),
+        ];
+        for (name, stage, input, output, out_binding, callee) in stages {
+            let mut fb = self.mb.function(name);
+            fb.add_argument("input", input, None);
+            fb.set_result(output, out_binding);
+            let arg = fb.argument(0, naga::Span::UNDEFINED);
+            let r = fb.call(callee, vec![arg], true, naga::Span::UNDEFINED);
+            fb.push_return(r, naga::Span::UNDEFINED);
+            let f = fb.finish();
+            self.mb.add_entry_point(name, stage, f);
+        }
+        Ok(())
+    }
+}
+
+/// How a local is reached: a `let` value or a `var` pointer.
+#[derive(Clone, Copy)]
+enum Slot {
+    Value(Handle<naga::Expression>),
+    Pointer(Handle<naga::Expression>),
+}
+
+struct FnCx<'l, 'a> {
+    lw: &'l mut Lowerer<'a>,
+    locals: Vec<Option<Slot>>,
+    local_tys: Vec<Option<Handle<naga::Type>>>,
+}
+
+impl<'a> FnCx<'_, 'a> {
+    fn build(&mut self, f: &'a Function, param_tys: &[Handle<naga::Type>], ret: Option<Handle<naga::Type>>) -> R<Handle<naga::Function>> {
+        // Gather all types and globals first: the function builder then holds the module.
+        let mut pre = Prepared::default();
+        self.prepare_block(&f.body, &mut pre)?;
+        let lw: &mut Lowerer<'a> = self.lw;
+        let lw_program = lw.p;
+        let m = lw.m;
+        let key = lw.key;
+        let fns = lw.fns.clone();
+        let mut fb = lw.mb.function(&f.name);
+        for (p, t) in f.params.iter().zip(param_tys) {
+            fb.add_argument(&p.name, *t, None);
+        }
+        if let Some(r) = ret {
+            fb.set_result(r, None);
+        }
+        let mut b = Body { fb, m, key, pre: &pre, fns: &fns, f, p: lw_program, locals: &mut self.locals, local_tys: &self.local_tys };
+        b.block(&f.body)?;
+        if ret.is_some() && !b.fb.terminated() {
+            // Every path returns (checked); this only closes naga's view of the block.
+            let z = b.fb.zero(ret.expect("checked"), naga::Span::UNDEFINED);
+            b.fb.push_return(Some(z), naga::Span::UNDEFINED);
+        }
+        let func = b.fb.finish();
+        Ok(self.lw.mb.add_function(func, f.span.to_naga()))
+    }
+
+    fn prepare_block(&mut self, stmts: &[Stmt], pre: &mut Prepared) -> R<()> {
+        for s in stmts {
+            match &s.kind {
+                StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => self.prepare_expr(e, pre)?,
+                StmtKind::Assign { place, value, .. } => {
+                    self.prepare_expr(place, pre)?;
+                    self.prepare_expr(value, pre)?;
+                }
+                StmtKind::If { cond, then, otherwise } => match self.lw.fold(cond) {
+                    Some(true) => self.prepare_block(then, pre)?,
+                    Some(false) => self.prepare_block(otherwise, pre)?,
+                    None => {
+                        self.prepare_expr(cond, pre)?;
+                        self.prepare_block(then, pre)?;
+                        self.prepare_block(otherwise, pre)?;
+                    }
+                },
+                StmtKind::For { body, from, .. } => {
+                    let t = lit_ty(*from);
+                    let h = self.lw.ty(&t)?;
+                    pre.types.insert(t, h);
+                    self.prepare_block(body, pre)?
+                }
+                StmtKind::Block(body) => self.prepare_block(body, pre)?,
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    fn prepare_expr(&mut self, e: &Expr, pre: &mut Prepared) -> R<()> {
+        if !matches!(e.ty, Ty::Void | Ty::Texture2d | Ty::TextureCube | Ty::Error) && !e.ty.is_abstract() {
+            let h = self.lw.ty(&e.ty)?;
+            pre.types.insert(e.ty.clone(), h);
+        }
+        match &e.kind {
+            ExprKind::Param(_) => {
+                let g = self.lw.global(GlobalKey::MaterialBlock)?;
+                pre.globals.insert(GlobalKey::MaterialBlock, g);
+                let u = self.lw.ty(&Ty::U32)?;
+                pre.types.insert(Ty::U32, u);
+            }
+            ExprKind::FeatureIs { feature, .. } if self.lw.m.features[*feature].mode == FeatureMode::Dynamic => {
+                let g = self.lw.global(GlobalKey::MaterialBlock)?;
+                pre.globals.insert(GlobalKey::MaterialBlock, g);
+                let u = self.lw.ty(&Ty::U32)?;
+                pre.types.insert(Ty::U32, u);
+            }
+            ExprKind::Texture(i) => {
+                for k in [GlobalKey::Texture(*i), GlobalKey::Sampler(*i)] {
+                    let g = self.lw.global(k)?;
+                    pre.globals.insert(k, g);
+                }
+            }
+            ExprKind::Engine(EngineGlobal::Environment) => {
+                for k in [GlobalKey::EnvTexture, GlobalKey::EnvSampler] {
+                    let g = self.lw.global(k)?;
+                    pre.globals.insert(k, g);
+                }
+            }
+            ExprKind::Engine(g) => {
+                let k = if *g == EngineGlobal::Frame { GlobalKey::Frame } else { GlobalKey::Draw };
+                let h = self.lw.global(k)?;
+                pre.globals.insert(k, h);
+            }
+            _ => {}
+        }
+        match &e.kind {
+            ExprKind::If(c, a, b) => match self.lw.fold(c) {
+                Some(true) => self.prepare_expr(a, pre)?,
+                Some(false) => self.prepare_expr(b, pre)?,
+                None => {
+                    for x in [c, a, b] {
+                        self.prepare_expr(x, pre)?;
+                    }
+                }
+            },
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => self.prepare_expr(x, pre)?,
+            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+                self.prepare_expr(a, pre)?;
+                self.prepare_expr(b, pre)?;
+            }
+            ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
+                for a in args {
+                    self.prepare_expr(a, pre)?;
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+fn lit_ty(l: Literal) -> Ty {
+    match l {
+        Literal::F32(_) => Ty::F32,
+        Literal::I32(_) => Ty::I32,
+        Literal::U32(_) => Ty::U32,
+        Literal::Bool(_) => Ty::BOOL,
+    }
+}
+
+fn naga_scalar(s: Scalar) -> naga::Scalar {
+    match s {
+        Scalar::F32 => naga::Scalar::F32,
+        Scalar::I32 => naga::Scalar::I32,
+        Scalar::U32 => naga::Scalar::U32,
+        Scalar::Bool => naga::Scalar::BOOL,
+    }
+}
+
+fn scalar_kind(s: Scalar) -> naga::ScalarKind {
+    match s {
+        Scalar::F32 => naga::ScalarKind::Float,
+        Scalar::I32 => naga::ScalarKind::Sint,
+        Scalar::U32 => naga::ScalarKind::Uint,
+        Scalar::Bool => naga::ScalarKind::Bool,
+    }
+}
+
+/// Types and globals a function body needs, created before its builder opens.
+#[derive(Default)]
+struct Prepared {
+    types: HashMap<Ty, Handle<naga::Type>>,
+    globals: HashMap<GlobalKey, Handle<naga::GlobalVariable>>,
+}
+
+struct Body<'b, 'm> {
+    fb: FnBuilder<'m>,
+    m: &'b Material,
+    key: &'b VariantKey,
+    pre: &'b Prepared,
+    fns: &'b HashMap<usize, Handle<naga::Function>>,
+    f: &'b Function,
+    p: &'b Program,
+    locals: &'b mut Vec<Option<Slot>>,
+    local_tys: &'b [Option<Handle<naga::Type>>],
+}
+
+type H = Handle<naga::Expression>;
+
+impl Body<'_, '_> {
+    fn ty(&self, t: &Ty) -> R<Handle<naga::Type>> {
+        self.pre.types.get(t).copied().ok_or_else(|| format!("type {t:?} was not prepared"))
+    }
+
+    fn global(&mut self, k: GlobalKey, span: naga::Span) -> R<H> {
+        let g = *self.pre.globals.get(&k).ok_or("global was not prepared")?;
+        Ok(self.fb.global(g, span))
+    }
+
+    fn fold(&self, e: &Expr) -> Option<bool> {
+        fold(e, self.m, self.key)
+    }
+
+    /// Lowers statements; stops after a terminator (the rest is unreachable).
+    fn block(&mut self, stmts: &[Stmt]) -> R<()> {
+        for s in stmts {
+            if self.fb.terminated() {
+                break;
+            }
+            self.stmt(s)?;
+        }
+        Ok(())
+    }
+
+    fn nested(&mut self, stmts: &[Stmt]) -> R<naga::Block> {
+        self.fb.begin_block();
+        self.block(stmts)?;
+        Ok(self.fb.end_block())
+    }
+
+    fn stmt(&mut self, s: &Stmt) -> R<()> {
+        let span = s.span.to_naga();
+        match &s.kind {
+            StmtKind::Let(id, e) => {
+                let h = self.expr(e)?;
+                self.fb.name(h, &self.f.locals[*id].name);
+                self.locals[*id] = Some(Slot::Value(h));
+            }
+            StmtKind::Var(id, init) => {
+                let ty = self.local_tys[*id].ok_or("untyped local")?;
+                let name = self.f.locals[*id].name.clone();
+                let ptr = self.fb.local(&name, ty, span);
+                if let Some(e) = init {
+                    let v = self.expr(e)?;
+                    self.fb.store(ptr, v, span);
+                } else {
+                    let z = self.fb.zero(ty, span);
+                    self.fb.store(ptr, z, span);
+                }
+                self.locals[*id] = Some(Slot::Pointer(ptr));
+            }
+            StmtKind::Assign { place, op, value } => {
+                let ptr = self.place(place)?.ok_or("assignment target is not a place")?;
+                let v = self.expr(value)?;
+                let v = match op {
+                    None => v,
+                    Some(op) => {
+                        let cur = self.fb.load(ptr, span);
+                        self.binary_values(*op, cur, &place.ty, v, &value.ty, &place.ty, span)?
+                    }
+                };
+                self.fb.store(ptr, v, span);
+            }
+            StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
+                Some(true) => self.block(then)?,
+                Some(false) => self.block(otherwise)?,
+                None => {
+                    let c = self.expr(cond)?;
+                    let a = self.nested(then)?;
+                    let b = self.nested(otherwise)?;
+                    self.fb.push_if(c, a, b, span);
+                }
+            },
+            StmtKind::For { var, from, to, body } => {
+                let t = lit_ty(*from);
+                let ty = self.ty(&t)?;
+                let name = self.f.locals[*var].name.clone();
+                let ptr = self.fb.local(&name, ty, span);
+                let start = self.fb.literal(naga_lit(*from), span);
+                self.fb.store(ptr, start, span);
+                self.locals[*var] = Some(Slot::Pointer(ptr));
+                // loop { if !(i < to) { break; } body } continuing { i += 1 }
+                self.fb.begin_block();
+                let i = self.fb.load(ptr, span);
+                let end = self.fb.literal(naga_lit(*to), span);
+                let cmp = self.fb.binary(B::Less, i, end, span);
+                self.fb.begin_block();
+                let accept = self.fb.end_block();
+                self.fb.begin_block();
+                self.fb.push_break(span);
+                let reject = self.fb.end_block();
+                self.fb.push_if(cmp, accept, reject, span);
+                self.block(body)?;
+                let body_block = self.fb.end_block();
+                self.fb.begin_block();
+                let cur = self.fb.load(ptr, span);
+                let one = self.fb.literal(naga_lit(match from {
+                    Literal::U32(_) => Literal::U32(1),
+                    _ => Literal::I32(1),
+                }), span);
+                let next = self.fb.binary(B::Add, cur, one, span);
+                self.fb.store(ptr, next, span);
+                let continuing = self.fb.end_block();
+                self.fb.push_loop(body_block, continuing, span);
+            }
+            StmtKind::Return(v) => {
+                let h = match v {
+                    Some(e) => Some(self.expr(e)?),
+                    None => None,
+                };
+                self.fb.push_return(h, span);
+            }
+            StmtKind::Break => self.fb.push_break(span),
+            StmtKind::Continue => self.fb.push_continue(span),
+            StmtKind::Discard => self.fb.push_kill(span),
+            StmtKind::Expr(e) => {
+                self.expr_maybe_void(e)?;
+            }
+            StmtKind::Block(b) => self.block(b)?,
+        }
+        Ok(())
+    }
+
+    /// A pointer to `e`, if it names storage (var, inout argument, uniform, or a part of one).
+    fn place(&mut self, e: &Expr) -> R<Option<H>> {
+        let span = e.span.to_naga();
+        Ok(match &e.kind {
+            ExprKind::Local(id) => match self.locals[*id] {
+                Some(Slot::Pointer(p)) => Some(p),
+                _ => None,
+            },
+            ExprKind::Arg(i) if self.f.params[*i as usize].inout => Some(self.fb.argument(*i, span)),
+            ExprKind::Param(i) => {
+                let block = self.global(GlobalKey::MaterialBlock, span)?;
+                Some(self.fb.access_index(block, *i as u32, span))
+            }
+            ExprKind::Engine(EngineGlobal::Frame) => Some(self.global(GlobalKey::Frame, span)?),
+            ExprKind::Engine(EngineGlobal::Draw) => Some(self.global(GlobalKey::Draw, span)?),
+            ExprKind::Field(base, i) => match self.place(base)? {
+                Some(p) => Some(self.fb.access_index(p, *i, span)),
+                None => None,
+            },
+            ExprKind::Swizzle(base, comps) if comps.len() == 1 => match self.place(base)? {
+                Some(p) => Some(self.fb.access_index(p, comps[0] as u32, span)),
+                None => None,
+            },
+            ExprKind::Index(base, index) => match self.place(base)? {
+                Some(p) => {
+                    if let Some(k) = const_index(index) {
+                        Some(self.fb.access_index(p, k, span))
+                    } else {
+                        let i = self.expr(index)?;
+                        Some(self.fb.access(p, i, span))
+                    }
+                }
+                None => None,
+            },
+            _ => None,
+        })
+    }
+
+    fn expr_maybe_void(&mut self, e: &Expr) -> R<Option<H>> {
+        if let ExprKind::Call(fi, args) = &e.kind {
+            return self.call(*fi, args, e);
+        }
+        self.expr(e).map(Some)
+    }
+
+    fn call(&mut self, fi: usize, args: &[Expr], e: &Expr) -> R<Option<H>> {
+        let span = e.span.to_naga();
+        let callee = *self.fns.get(&fi).ok_or("callee not lowered before caller")?;
+        let inout: Vec<bool> = self.p.functions[fi].params.iter().map(|p| p.inout).collect();
+        let mut hs = Vec::new();
+        for (a, io) in args.iter().zip(inout) {
+            hs.push(if io { self.place(a)?.ok_or("inout argument is not a place")? } else { self.expr(a)? });
+        }
+        Ok(self.fb.call(callee, hs, e.ty != Ty::Void, span))
+    }
+
+    /// Lowers a value expression.
+    fn expr(&mut self, e: &Expr) -> R<H> {
+        let span = e.span.to_naga();
+        match &e.kind {
+            ExprKind::Literal(l) => Ok(self.fb.literal(naga_lit(*l), span)),
+            ExprKind::Local(id) => match self.locals[*id] {
+                Some(Slot::Value(h)) => Ok(h),
+                Some(Slot::Pointer(p)) => Ok(self.fb.load(p, span)),
+                None => Err(format!("local `{}` used before it was built", self.f.locals[*id].name)),
+            },
+            ExprKind::Arg(i) => {
+                let a = self.fb.argument(*i, span);
+                if self.f.params[*i as usize].inout {
+                    Ok(self.fb.load(a, span))
+                } else {
+                    Ok(a)
+                }
+            }
+            ExprKind::Param(i) => {
+                let ptr = self.place(e)?.ok_or("param place")?;
+                let v = self.fb.load(ptr, span);
+                if self.m.params[*i].ty == ParamType::Bool {
+                    let zero = self.fb.literal(naga::Literal::U32(0), span);
+                    Ok(self.fb.binary(B::NotEqual, v, zero, span))
+                } else {
+                    Ok(v)
+                }
+            }
+            ExprKind::FeatureIs { feature, values } => {
+                if let Some(b) = self.fold(e) {
+                    return Ok(self.fb.literal(naga::Literal::Bool(b), span));
+                }
+                // A dynamic feature: its value index lives in the material block.
+                let member = material_block_members(self.m)
+                    .iter()
+                    .position(|(n, _)| *n == format!("feature_{}", self.m.features[*feature].name))
+                    .ok_or("dynamic feature missing from the block")? as u32;
+                let block = self.global(GlobalKey::MaterialBlock, span)?;
+                let ptr = self.fb.access_index(block, member, span);
+                let v = self.fb.load(ptr, span);
+                if values.count_ones() == 1 {
+                    let want = self.fb.literal(naga::Literal::U32(values.trailing_zeros()), span);
+                    Ok(self.fb.binary(B::Equal, v, want, span))
+                } else {
+                    let one = self.fb.literal(naga::Literal::U32(1), span);
+                    let bit = self.fb.binary(B::ShiftLeft, one, v, span);
+                    let set = self.fb.literal(naga::Literal::U32(*values as u32), span);
+                    let hit = self.fb.binary(B::And, bit, set, span);
+                    let zero = self.fb.literal(naga::Literal::U32(0), span);
+                    Ok(self.fb.binary(B::NotEqual, hit, zero, span))
+                }
+            }
+            ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment) => Err("a texture is not a value".into()),
+            ExprKind::Engine(_) => {
+                let p = self.place(e)?.ok_or("engine place")?;
+                Ok(self.fb.load(p, span))
+            }
+            ExprKind::Unary(op, x) => {
+                let v = self.expr(x)?;
+                let op = match op {
+                    UnOp::Neg => naga::UnaryOperator::Negate,
+                    UnOp::Not => naga::UnaryOperator::LogicalNot,
+                    UnOp::BitNot => naga::UnaryOperator::BitwiseNot,
+                };
+                Ok(self.fb.unary(op, v, span))
+            }
+            ExprKind::Binary(op @ (BinOp::And | BinOp::Or), a, b) => {
+                if let Some(v) = self.fold(e) {
+                    return Ok(self.fb.literal(naga::Literal::Bool(v), span));
+                }
+                // One side may be static: `true && x` is `x`, `false || x` is `x`.
+                match (self.fold(a), self.fold(b)) {
+                    (Some(_), None) => self.expr(b),
+                    (None, Some(_)) => self.expr(a),
+                    _ => {
+                        let (l, r) = (self.expr(a)?, self.expr(b)?);
+                        let op = if *op == BinOp::And { B::LogicalAnd } else { B::LogicalOr };
+                        Ok(self.fb.binary(op, l, r, span))
+                    }
+                }
+            }
+            ExprKind::Binary(op, a, b) => {
+                let (l, r) = (self.expr(a)?, self.expr(b)?);
+                self.binary_values(*op, l, &a.ty, r, &b.ty, &e.ty, span)
+            }
+            ExprKind::Field(base, i) => {
+                if let Some(p) = self.place(e)? {
+                    return Ok(self.fb.load(p, span));
+                }
+                let _ = base;
+                let v = self.expr(base)?;
+                Ok(self.fb.access_index(v, *i, span))
+            }
+            ExprKind::Swizzle(base, comps) => {
+                if comps.len() == 1 {
+                    if let Some(p) = self.place(e)? {
+                        return Ok(self.fb.load(p, span));
+                    }
+                    let v = self.expr(base)?;
+                    return Ok(self.fb.access_index(v, comps[0] as u32, span));
+                }
+                let v = self.expr(base)?;
+                Ok(self.fb.swizzle(v, comps, span))
+            }
+            ExprKind::Index(base, index) => {
+                if let Some(p) = self.place(e)? {
+                    return Ok(self.fb.load(p, span));
+                }
+                let v = self.expr(base)?;
+                match const_index(index) {
+                    Some(k) => Ok(self.fb.access_index(v, k, span)),
+                    None => {
+                        let i = self.expr(index)?;
+                        Ok(self.fb.access(v, i, span))
+                    }
+                }
+            }
+            ExprKind::Call(fi, args) => self.call(*fi, args, e)?.ok_or_else(|| "a call without a value used as a value".into()),
+            ExprKind::Builtin(b, args) => self.builtin(*b, args, e),
+            ExprKind::Construct(args) => self.construct(&e.ty, args, span),
+            ExprKind::Convert(x) => {
+                let v = self.expr(x)?;
+                let s = e.ty.scalar().ok_or("conversion to a non-scalar type")?;
+                let width = if s == Scalar::Bool { 1 } else { 4 };
+                Ok(self.fb.cast(v, scalar_kind(s), Some(width), span))
+            }
+            ExprKind::If(c, a, b) => match self.fold(c) {
+                Some(true) => self.expr(a),
+                Some(false) => self.expr(b),
+                None => {
+                    let cv = self.expr(c)?;
+                    let (av, bv) = (self.expr(a)?, self.expr(b)?);
+                    Ok(self.fb.select(cv, av, bv, span))
+                }
+            },
+        }
+    }
+
+    /// Splats a scalar to `width` when the other operand is a vector.
+    fn widen(&mut self, v: H, ty: &Ty, width: u8, span: naga::Span) -> H {
+        if width > 1 && ty.width() == Some(1) {
+            self.fb.splat(width, v, span)
+        } else {
+            v
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn binary_values(&mut self, op: BinOp, l: H, lt: &Ty, r: H, rt: &Ty, result: &Ty, span: naga::Span) -> R<H> {
+        let nop = match op {
+            BinOp::Add => B::Add,
+            BinOp::Sub => B::Subtract,
+            BinOp::Mul => B::Multiply,
+            BinOp::Div => B::Divide,
+            BinOp::Rem => B::Modulo,
+            BinOp::Eq => B::Equal,
+            BinOp::Ne => B::NotEqual,
+            BinOp::Lt => B::Less,
+            BinOp::Le => B::LessEqual,
+            BinOp::Gt => B::Greater,
+            BinOp::Ge => B::GreaterEqual,
+            BinOp::And => B::LogicalAnd,
+            BinOp::Or => B::LogicalOr,
+            BinOp::BitAnd => {
+                if lt.scalar() == Some(Scalar::Bool) {
+                    B::LogicalAnd
+                } else {
+                    B::And
+                }
+            }
+            BinOp::BitOr => {
+                if lt.scalar() == Some(Scalar::Bool) {
+                    B::LogicalOr
+                } else {
+                    B::InclusiveOr
+                }
+            }
+            BinOp::BitXor => B::ExclusiveOr,
+            BinOp::Shl => B::ShiftLeft,
+            BinOp::Shr => B::ShiftRight,
+        };
+        // naga takes vector-scalar mixes only for `*`; splat the scalar for the rest.
+        let matrices = matches!(lt, Ty::Matrix(..)) || matches!(rt, Ty::Matrix(..));
+        let (l, r) = if nop == B::Multiply || matrices {
+            (l, r)
+        } else {
+            let w = lt.width().unwrap_or(1).max(rt.width().unwrap_or(1));
+            let l = self.widen(l, lt, w, span);
+            let r = self.widen(r, rt, w, span);
+            (l, r)
+        };
+        let _ = result;
+        Ok(self.fb.binary(nop, l, r, span))
+    }
+
+    fn builtin(&mut self, b: Builtin, args: &[Expr], e: &Expr) -> R<H> {
+        let span = e.span.to_naga();
+        match b {
+            Builtin::Math(f) => {
+                let width = e.ty.width().unwrap_or(1);
+                let componentwise = matches!(
+                    f,
+                    naga::MathFunction::Min
+                        | naga::MathFunction::Max
+                        | naga::MathFunction::Clamp
+                        | naga::MathFunction::Mix
+                        | naga::MathFunction::SmoothStep
+                        | naga::MathFunction::Step
+                        | naga::MathFunction::Pow
+                        | naga::MathFunction::Atan2
+                        | naga::MathFunction::Fma
+                );
+                let mut hs = Vec::new();
+                for a in args {
+                    let v = self.expr(a)?;
+                    hs.push(if componentwise { self.widen(v, &a.ty, width, span) } else { v });
+                }
+                Ok(self.fb.math(f, &hs, span))
+            }
+            Builtin::Relational(f) => {
+                let v = self.expr(&args[0])?;
+                if args[0].ty == Ty::BOOL {
+                    return Ok(v);
+                }
+                Ok(self.fb.relational(f, v, span))
+            }
+            Builtin::Derivative(axis) => {
+                let v = self.expr(&args[0])?;
+                Ok(self.fb.derivative(axis, v, span))
+            }
+            Builtin::Select => {
+                let f = self.expr(&args[0])?;
+                let t = self.expr(&args[1])?;
+                let c = self.expr(&args[2])?;
+                Ok(self.fb.select(c, t, f, span))
+            }
+            Builtin::Sample | Builtin::SampleLevel | Builtin::SampleBias | Builtin::SampleGrad | Builtin::TextureSize => {
+                let (tk, sk) = match args[0].kind {
+                    ExprKind::Texture(i) => (GlobalKey::Texture(i), GlobalKey::Sampler(i)),
+                    _ => (GlobalKey::EnvTexture, GlobalKey::EnvSampler),
+                };
+                let image = self.global(tk, span)?;
+                if b == Builtin::TextureSize {
+                    return Ok(self.fb.image_size(image, span));
+                }
+                let sampler = self.global(sk, span)?;
+                let coord = self.expr(&args[1])?;
+                let level = match b {
+                    Builtin::Sample => naga::SampleLevel::Auto,
+                    Builtin::SampleLevel => naga::SampleLevel::Exact(self.expr(&args[2])?),
+                    Builtin::SampleBias => naga::SampleLevel::Bias(self.expr(&args[2])?),
+                    _ => {
+                        let x = self.expr(&args[2])?;
+                        let y = self.expr(&args[3])?;
+                        naga::SampleLevel::Gradient { x, y }
+                    }
+                };
+                Ok(self.fb.sample(image, sampler, coord, level, span))
+            }
+            Builtin::Bitcast(s) => {
+                let v = self.expr(&args[0])?;
+                Ok(self.fb.cast(v, scalar_kind(s), None, span))
+            }
+        }
+    }
+
+    fn construct(&mut self, ty: &Ty, args: &[Expr], span: naga::Span) -> R<H> {
+        let t = self.ty(ty)?;
+        if args.is_empty() {
+            return Ok(self.fb.zero(t, span));
+        }
+        if let (Ty::Vector(n, _), [a]) = (ty, args) {
+            if a.ty.width() == Some(1) {
+                let v = self.expr(a)?;
+                return Ok(self.fb.splat(*n, v, span));
+            }
+        }
+        let mut hs = Vec::new();
+        for a in args {
+            hs.push(self.expr(a)?);
+        }
+        Ok(self.fb.compose(t, hs, span))
+    }
+}
+
+fn const_index(e: &Expr) -> Option<u32> {
+    match e.kind {
+        ExprKind::Literal(Literal::I32(v)) if v >= 0 => Some(v as u32),
+        ExprKind::Literal(Literal::U32(v)) => Some(v),
+        _ => None,
+    }
+}
+
+fn naga_lit(l: Literal) -> naga::Literal {
+    match l {
+        Literal::F32(v) => naga::Literal::F32(v),
+        Literal::I32(v) => naga::Literal::I32(v),
+        Literal::U32(v) => naga::Literal::U32(v),
+        Literal::Bool(b) => naga::Literal::Bool(b),
+    }
+}
+
+/// Byte layout of a program struct (as the GPU sees it in a uniform buffer).
+pub fn struct_layout(program: &Program, name: &str) -> Option<StructLayout> {
+    let id = program.struct_id(name)?;
+    let m = Material {
+        name: String::new(),
+        doc: String::new(),
+        path: Default::default(),
+        file: 0,
+        chain: Vec::new(),
+        params: Vec::new(),
+        textures: Vec::new(),
+        features: Vec::new(),
+        state: Default::default(),
+        passes: Vec::new(),
+        filter: Vec::new(),
+        code: Vec::new(),
+        name_span: Span::NONE,
+    };
+    let key = VariantKey { values: Vec::new() };
+    let mut lw = Lowerer {
+        m: &m,
+        p: program,
+        key: &key,
+        mb: ModuleBuilder::new(),
+        types: HashMap::new(),
+        structs: HashMap::new(),
+        fns: HashMap::new(),
+        globals: HashMap::new(),
+        usage: Usage::default(),
+    };
+    let h = lw.struct_ty(id).ok()?;
+    lw.mb.struct_layout(h)
+}
