@@ -1,1 +1,85 @@
-fn main(){}
+//! `tests/fail/*.toml`: malformed materials, one test each. Each file's diagnostics, as
+//! `weft check` renders them, must equal `NAME.stderr` beside it exactly. A missing
+//! `.stderr` file fails the test. `WEFT_BLESS=1 cargo test -p weft-tests --test fail`
+//! rewrites them after a reviewed change.
+
+use libtest_mimic::{Arguments, Failed, Trial};
+use std::path::{Path, PathBuf};
+use weft_compiler::diag::{render_all, SourceMap};
+use weft_compiler::Options;
+
+/// What `weft check` prints for one file, or `None` if it compiled.
+fn diagnostics(path: &Path) -> Option<String> {
+    let mut sources = SourceMap::new();
+    let result = weft_compiler::load(&mut sources, path).and_then(|fe| {
+        weft_compiler::compile_material(
+            fe,
+            &Options {
+                targets: vec![weft_compiler::Target::Wgsl],
+                ..Options::default()
+            },
+        )
+    });
+    match result {
+        Ok(_) => None,
+        Err(d) => Some(render_all(&d, &sources)),
+    }
+}
+
+fn run(path: PathBuf) -> Result<(), Failed> {
+    let expected_path = path.with_extension("stderr");
+    let Some(actual) = diagnostics(&path) else {
+        return Err(format!(
+            "{} compiled without errors; every file in tests/fail must fail",
+            path.display()
+        )
+        .into());
+    };
+    if std::env::var_os("WEFT_BLESS").is_some() {
+        std::fs::write(&expected_path, &actual)
+            .map_err(|e| format!("cannot write {}: {e}", expected_path.display()))?;
+        return Ok(());
+    }
+    let expected = std::fs::read_to_string(&expected_path).map_err(|_| {
+        format!(
+            "{} is missing; the diagnostic was:\n{actual}\nreview it, then bless with WEFT_BLESS=1",
+            expected_path.display()
+        )
+    })?;
+    if expected != actual {
+        return Err(format!(
+            "diagnostics of {} changed.\n--- expected\n{expected}\n--- actual\n{actual}",
+            path.display()
+        )
+        .into());
+    }
+    Ok(())
+}
+
+fn main() {
+    let args = Arguments::from_args();
+    // Relative paths, so the diagnostics (and the .stderr files) do not depend on the checkout.
+    let dir = Path::new("fail");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("tests/fail exists")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    assert!(
+        files.len() >= 25,
+        "tests/fail holds {} cases; at least 25 are required",
+        files.len()
+    );
+    let trials = files
+        .into_iter()
+        .map(|p| {
+            let name = p
+                .file_stem()
+                .map(|s| s.to_string_lossy().to_string())
+                .unwrap_or_default();
+            Trial::test(name, move || run(p))
+        })
+        .collect();
+    libtest_mimic::run(&args, trials).exit();
+}

@@ -3,13 +3,17 @@
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use weft_compiler::diag::{render_all, Diagnostic, Severity, SourceMap};
 use weft_compiler::{variants, Options, Target};
 
 #[derive(Parser)]
-#[command(name = "weft", version, about = "Compile clothing materials (TOML + DSL) to WGSL, SPIR-V, GLSL, HLSL and MSL")]
+#[command(
+    name = "weft",
+    version,
+    about = "Compile clothing materials (TOML + DSL) to WGSL, SPIR-V, GLSL, HLSL and MSL"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -60,14 +64,31 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let mut sources = SourceMap::new();
     let result = match cli.command {
-        Command::Build { dir, out, targets, all_variants, max_variants } => build(dir, out, targets, all_variants, max_variants),
-        Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
+        Command::Build {
+            dir,
+            out,
+            targets,
+            all_variants,
+            max_variants,
+        } => build(dir, out, targets, all_variants, max_variants),
+        Command::Check {
+            files,
+            all_variants,
+        } => check(&mut sources, &files, all_variants),
         Command::Variants { file } => list_variants(&mut sources, &file),
-        Command::Emit { file, variant, target, stage } => emit(&mut sources, &file, &variant, &target, stage.as_deref()),
+        Command::Emit {
+            file,
+            variant,
+            target,
+            stage,
+        } => emit(&mut sources, &file, &variant, &target, stage.as_deref()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(Failure { diags, sources: own }) => {
+        Err(Failure {
+            diags,
+            sources: own,
+        }) => {
             let text = render_all(&diags, own.as_ref().unwrap_or(&sources));
             let _ = std::io::stderr().write_all(text.as_bytes());
             let internal = diags.iter().any(|d| d.severity == Severity::Internal);
@@ -83,12 +104,18 @@ struct Failure {
 
 impl From<Vec<Diagnostic>> for Failure {
     fn from(diags: Vec<Diagnostic>) -> Self {
-        Failure { diags, sources: None }
+        Failure {
+            diags,
+            sources: None,
+        }
     }
 }
 
 fn usage(msg: String) -> Failure {
-    Failure { diags: vec![Diagnostic::error(msg)], sources: None }
+    Failure {
+        diags: vec![Diagnostic::error(msg)],
+        sources: None,
+    }
 }
 
 fn parse_targets(list: Option<Vec<String>>) -> Result<Vec<Target>, Failure> {
@@ -105,17 +132,30 @@ fn parse_targets(list: Option<Vec<String>>) -> Result<Vec<Target>, Failure> {
     }
 }
 
-fn build(dir: Option<PathBuf>, out: Option<PathBuf>, targets: Option<Vec<String>>, all_variants: bool, max_variants: u64) -> Result<(), Failure> {
+fn build(
+    dir: Option<PathBuf>,
+    out: Option<PathBuf>,
+    targets: Option<Vec<String>>,
+    all_variants: bool,
+    max_variants: u64,
+) -> Result<(), Failure> {
     let targets = parse_targets(targets)?;
     let dir = dir.unwrap_or_else(|| PathBuf::from("materials"));
     let out = out.unwrap_or_else(|| PathBuf::from("shaders-out"));
-    let options = Options { targets, all_variants, max_variants };
+    let options = Options {
+        targets,
+        all_variants,
+        max_variants,
+    };
     match weft_compiler::build::build_dir(&dir, &out, &options) {
         Ok(summary) => {
             println!("{summary}");
             Ok(())
         }
-        Err(f) => Err(Failure { diags: f.diagnostics, sources: Some(f.sources) }),
+        Err(f) => Err(Failure {
+            diags: f.diagnostics,
+            sources: Some(f.sources),
+        }),
     }
 }
 
@@ -126,7 +166,11 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
         match weft_compiler::load(sources, f) {
             Err(d) => diags.extend(d),
             Ok(fe) => {
-                let options = Options { all_variants, targets: vec![Target::Wgsl], ..Options::default() };
+                let options = Options {
+                    all_variants,
+                    targets: vec![Target::Wgsl],
+                    ..Options::default()
+                };
                 match weft_compiler::compile_material(fe, &options) {
                     Ok(cm) => count += cm.variants.len(),
                     Err(d) => diags.extend(d),
@@ -137,11 +181,14 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags.into());
     }
-    println!("weft: {} file(s) ok, {count} variant(s) validated", files.len());
+    println!(
+        "weft: {} file(s) ok, {count} variant(s) validated",
+        files.len()
+    );
     Ok(())
 }
 
-fn list_variants(sources: &mut SourceMap, file: &PathBuf) -> Result<(), Failure> {
+fn list_variants(sources: &mut SourceMap, file: &Path) -> Result<(), Failure> {
     let fe = weft_compiler::load(sources, file)?;
     let m = &fe.material;
     let all = variants::enumerate(m, u64::MAX).map_err(|d| vec![d])?;
@@ -150,7 +197,14 @@ fn list_variants(sources: &mut SourceMap, file: &PathBuf) -> Result<(), Failure>
     for k in &all {
         let mark = if built.contains(k) { "*" } else { " " };
         let text = k.display(m).to_string();
-        out.push_str(&format!("{mark} {}\n", if text.is_empty() { "default".into() } else { text }));
+        out.push_str(&format!(
+            "{mark} {}\n",
+            if text.is_empty() {
+                "default".into()
+            } else {
+                text
+            }
+        ));
     }
     out.push_str(&format!(
         "{} variants ({} in the feature space, {} excluded by constraints); {} built by default (*)\n",
@@ -163,7 +217,13 @@ fn list_variants(sources: &mut SourceMap, file: &PathBuf) -> Result<(), Failure>
     Ok(())
 }
 
-fn emit(sources: &mut SourceMap, file: &PathBuf, variant: &str, target: &str, stage: Option<&str>) -> Result<(), Failure> {
+fn emit(
+    sources: &mut SourceMap,
+    file: &Path,
+    variant: &str,
+    target: &str,
+    stage: Option<&str>,
+) -> Result<(), Failure> {
     let target = parse_targets(Some(vec![target.to_string()]))?[0];
     let fe = weft_compiler::load(sources, file)?;
     let key = variants::parse_key(&fe.material, variant).map_err(usage)?;
@@ -172,11 +232,22 @@ fn emit(sources: &mut SourceMap, file: &PathBuf, variant: &str, target: &str, st
         None => None,
         Some("vertex") => Some(weft_compiler::emit::Stage::Vertex),
         Some("fragment") => Some(weft_compiler::emit::Stage::Fragment),
-        Some(other) => return Err(usage(format!("unknown stage `{other}`; expected vertex or fragment"))),
+        Some(other) => {
+            return Err(usage(format!(
+                "unknown stage `{other}`; expected vertex or fragment"
+            )))
+        }
     };
-    let picked: Vec<_> = v.outputs.iter().filter(|o| stage.is_none() || o.stage.is_none() || o.stage == stage).collect();
+    let picked: Vec<_> = v
+        .outputs
+        .iter()
+        .filter(|o| stage.is_none() || o.stage.is_none() || o.stage == stage)
+        .collect();
     if picked.len() > 1 && stage.is_none() {
-        return Err(usage(format!("target {} has one file per stage; pass --stage vertex or --stage fragment", target.name())));
+        return Err(usage(format!(
+            "target {} has one file per stage; pass --stage vertex or --stage fragment",
+            target.name()
+        )));
     }
     let mut stdout = std::io::stdout();
     for o in picked {

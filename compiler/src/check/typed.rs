@@ -32,7 +32,7 @@ impl Scalar {
 /// Index into [`Program::structs`].
 pub type StructId = usize;
 
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Ty {
     Scalar(Scalar),
     /// Size 2..=4.
@@ -43,6 +43,7 @@ pub enum Ty {
     Struct(StructId),
     Texture2d,
     TextureCube,
+    #[default]
     Void,
     /// An integer literal not yet given a type.
     AbstractInt,
@@ -153,7 +154,7 @@ pub enum Builtin {
     SampleBias,
     /// `sample_grad(tex, uv, ddx, ddy)`.
     SampleGrad,
-    /// `texture_size(tex)`: level 0 size in texels, vec2<u32>.
+    /// `texture_size(tex)`: level 0 size in texels, `vec2<u32>`.
     TextureSize,
     /// `bitcast<T>(x)`.
     Bitcast(Scalar),
@@ -172,7 +173,10 @@ pub enum ExprKind {
     Engine(EngineGlobal),
     /// `feature.F` compared with a set of values: true when the feature's value is in
     /// the bit set. Static features fold per variant; dynamic ones read the uniform.
-    FeatureIs { feature: usize, values: u64 },
+    FeatureIs {
+        feature: usize,
+        values: u64,
+    },
     Unary(UnOp, Box<Expr>),
     Binary(BinOp, Box<Expr>, Box<Expr>),
     /// Struct field by index.
@@ -202,10 +206,23 @@ pub enum StmtKind {
     Let(LocalId, Expr),
     Var(LocalId, Option<Expr>),
     /// `place (op)= value`; the place is evaluated once.
-    Assign { place: Expr, op: Option<BinOp>, value: Expr },
-    If { cond: Expr, then: Vec<Stmt>, otherwise: Vec<Stmt> },
+    Assign {
+        place: Expr,
+        op: Option<BinOp>,
+        value: Expr,
+    },
+    If {
+        cond: Expr,
+        then: Vec<Stmt>,
+        otherwise: Vec<Stmt>,
+    },
     /// `for var in from..to` with constant bounds, counting up by one.
-    For { var: LocalId, from: Literal, to: Literal, body: Vec<Stmt> },
+    For {
+        var: LocalId,
+        from: Literal,
+        to: Literal,
+        body: Vec<Stmt>,
+    },
     Return(Option<Expr>),
     Break,
     Continue,
@@ -262,7 +279,11 @@ impl Program {
             Ty::Vector(n, s) => format!("vec{n}<{}>", s.name()),
             Ty::Matrix(c, r) => format!("mat{c}x{r}<f32>"),
             Ty::Array(t, n) => format!("array<{}, {n}>", self.ty_name(t)),
-            Ty::Struct(id) => self.structs.get(*id).map(|s| s.name.clone()).unwrap_or_default(),
+            Ty::Struct(id) => self
+                .structs
+                .get(*id)
+                .map(|s| s.name.clone())
+                .unwrap_or_default(),
             Ty::Texture2d => "texture_2d".into(),
             Ty::TextureCube => "texture_cube".into(),
             Ty::Void => "void".into(),

@@ -170,10 +170,13 @@ impl<'a> Files<'a> for SourceMap {
 
     fn line_range(&'a self, id: FileId, line_index: usize) -> Result<Range<usize>, files::Error> {
         let f = self.files.get(id).ok_or(files::Error::FileMissing)?;
-        let start = *f.line_starts.get(line_index).ok_or(files::Error::LineTooLarge {
-            given: line_index,
-            max: f.line_starts.len() - 1,
-        })?;
+        let start = *f
+            .line_starts
+            .get(line_index)
+            .ok_or(files::Error::LineTooLarge {
+                given: line_index,
+                max: f.line_starts.len() - 1,
+            })?;
         let end = f
             .line_starts
             .get(line_index + 1)
@@ -312,19 +315,31 @@ pub fn did_you_mean<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) ->
         .map(|(_, k)| k)
 }
 
+/// Optimal string alignment distance: insertions, deletions, substitutions and swaps of
+/// neighbours each cost 1 (`nosie` is one edit from `noise`).
 fn edit_distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
     for i in 1..=a.len() {
-        let mut cur = vec![i; b.len() + 1];
         for j in 1..=b.len() {
             let cost = usize::from(a[i - 1] != b[j - 1]);
-            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+            let mut v = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                v = v.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = v;
         }
-        prev = cur;
     }
-    prev[b.len()]
+    d[a.len()][b.len()]
 }
 
 /// Appends a "did you mean" note when a close name exists, else lists what is allowed.
@@ -346,5 +361,31 @@ pub fn suggest<'a>(
                 diag
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestions_allow_one_swap_and_small_typos() {
+        assert_eq!(did_you_mean("nosie", ["noise", "curve"]), Some("noise"));
+        assert_eq!(
+            did_you_mean("normalise", ["normalize", "length"]),
+            Some("normalize")
+        );
+        assert_eq!(did_you_mean("xyz", ["noise", "curve"]), None);
+    }
+
+    #[test]
+    fn spans_map_back_to_their_file_line_and_column() {
+        let mut sm = SourceMap::new();
+        let a = sm.add("a.toml", "one\ntwo\n");
+        let b = sm.add("b.toml", "x = 1\n");
+        let span = sm.span(b, 4..5);
+        assert_eq!(sm.locate(span), Some((b, 4..5)));
+        assert_eq!(sm.line_col(sm.span(a, 5..6)), Some((a, 2, 2)));
+        assert!(sm.locate(Span::NONE).is_none());
     }
 }

@@ -5,8 +5,10 @@
 //! | resource | WGSL / SPIR-V | GLSL | HLSL | MSL |
 //! |---|---|---|---|---|
 //! | uniform block in group g | `@group(g) @binding(0)` | block binding g | `register(b0, space g)` | buffer g |
-//! | texture at (g, b) | `@group(g) @binding(b)` | texture unit (see manifest) | `register(t b, space g)` | texture unit |
-//! | sampler at (g, b) | `@group(g) @binding(b)` | combined with its texture | sampler heap (wgpu DX12 model) | sampler unit |
+//! | texture at (g, b) | `@group(g) @binding(b)` | unit [`texture_unit`] | `register(t b, space g)` | `texture(`[`texture_unit`]`)` |
+//! | sampler at (g, b) | `@group(g) @binding(b)` | combined with its texture | sampler heap (wgpu DX12 model) | `sampler(`[`texture_unit`]`)` |
+//!
+//! [`texture_unit`] is 0 for the environment map and 1 + i for material texture i.
 
 use crate::lower::{FS_ENTRY, VS_ENTRY};
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
@@ -29,7 +31,14 @@ pub enum Target {
 }
 
 impl Target {
-    pub const ALL: [Target; 6] = [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl];
+    pub const ALL: [Target; 6] = [
+        Target::Wgsl,
+        Target::SpirV,
+        Target::Glsl,
+        Target::GlslEs,
+        Target::Hlsl,
+        Target::Msl,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -43,7 +52,9 @@ impl Target {
     }
 
     pub fn parse(s: &str) -> Option<Target> {
-        Target::ALL.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
+        Target::ALL
+            .into_iter()
+            .find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
     }
 }
 
@@ -56,9 +67,12 @@ pub struct Output {
     pub target: Target,
     /// Stage for per-stage targets (GLSL); `None` when both stages share the file.
     pub stage: Option<naga::ShaderStage>,
-    /// `wgsl`, `spv`, `vert.glsl`, `es.frag.glsl`, ...
+    /// `wgsl`, `spv`, `vert`, `es.frag`, `hlsl`, `metal`
     pub suffix: &'static str,
     pub bytes: Vec<u8>,
+    /// GLSL only: resource name (as in the manifest) -> the name naga gave it in this
+    /// file (uniform blocks and combined samplers), for engines that bind by name.
+    pub glsl_names: Vec<(String, String)>,
 }
 
 /// A module that passed naga's validator with every check on. Only [`validate`] makes one.
@@ -81,9 +95,16 @@ impl ValidatedModule {
 pub enum EmitError {
     /// naga's validator refused the module: message chain, labelled spans, function name.
     #[error("{message}")]
-    Invalid { message: String, spans: Vec<(naga::Span, String)>, function: Option<String> },
+    Invalid {
+        message: String,
+        spans: Vec<(naga::Span, String)>,
+        function: Option<String>,
+    },
     #[error("{target} back end: {message}")]
-    Backend { target: &'static str, message: String },
+    Backend {
+        target: &'static str,
+        message: String,
+    },
     /// naga panicked.
     #[error("naga panicked in {stage}: {message}")]
     Panic { stage: String, message: String },
@@ -110,7 +131,9 @@ fn error_chain(e: &dyn std::error::Error) -> String {
 /// Validates with `ValidationFlags::all()`; a panic inside naga becomes an error.
 pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&module)
+        Validator::new(ValidationFlags::all(), Capabilities::default())
+            .validate(&module)
+            .map_err(Box::new)
     }));
     match result {
         Ok(Ok(info)) => Ok(ValidatedModule { module, info }),
@@ -126,29 +149,32 @@ pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
                 function,
             })
         }
-        Err(p) => Err(EmitError::Panic { stage: "validation".into(), message: panic_message(p) }),
+        Err(p) => Err(EmitError::Panic {
+            stage: "validation".into(),
+            message: panic_message(p),
+        }),
     }
 }
 
-/// GLSL uniform-block binding points and texture units (GL has one namespace each).
+/// The texture unit (GLSL) or texture/sampler slot (MSL) of a texture or sampler binding:
+/// the environment is 0, material texture i is 1 + i, the same in every variant.
+pub fn texture_unit(rb: ResourceBinding) -> u8 {
+    match rb.group {
+        crate::lower::GROUP_MATERIAL => (1 + rb.binding.saturating_sub(1) / 2) as u8,
+        _ => 0,
+    }
+}
+
+/// GLSL uniform-block binding points (the bind group index) and texture units.
 fn glsl_binding_map(m: &naga::Module) -> naga::back::glsl::BindingMap {
     let mut map = naga::back::glsl::BindingMap::default();
-    let mut textures: Vec<ResourceBinding> = Vec::new();
     for (_, g) in m.global_variables.iter() {
         let Some(rb) = g.binding else { continue };
-        match m.types[g.ty].inner {
-            naga::TypeInner::Image { .. } => textures.push(rb),
-            naga::TypeInner::Sampler { .. } => {}
-            _ => {
-                map.insert(rb, rb.group as u8);
-            }
-        }
-    }
-    textures.sort();
-    for (unit, rb) in textures.iter().enumerate() {
-        map.insert(*rb, unit as u8);
-        // The sampler paired with a texture sits at the next binding.
-        map.insert(ResourceBinding { group: rb.group, binding: rb.binding + 1 }, unit as u8);
+        let slot = match m.types[g.ty].inner {
+            naga::TypeInner::Image { .. } | naga::TypeInner::Sampler { .. } => texture_unit(rb),
+            _ => rb.group as u8,
+        };
+        map.insert(rb, slot);
     }
     map
 }
@@ -162,7 +188,10 @@ fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
         dynamic_storage_buffer_offsets_index: None,
         restrict_indexing: false,
     };
-    let mut opts = Options { shader_model: ShaderModel::V5_1, ..Options::default() };
+    let mut opts = Options {
+        shader_model: ShaderModel::V5_1,
+        ..Options::default()
+    };
     for (_, g) in m.global_variables.iter() {
         let Some(rb) = g.binding else { continue };
         let register = match m.types[g.ty].inner {
@@ -174,7 +203,8 @@ fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
         opts.binding_map.insert(rb, target(rb.group, register));
     }
     for group in 0..3u32 {
-        opts.sampler_buffer_binding_map.insert(SamplerIndexBufferKey { group }, target(group, 64));
+        opts.sampler_buffer_binding_map
+            .insert(SamplerIndexBufferKey { group }, target(group, 64));
     }
     opts
 }
@@ -182,35 +212,31 @@ fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
 fn msl_options(m: &naga::Module) -> naga::back::msl::Options {
     use naga::back::msl::{BindSamplerTarget, BindTarget, EntryPointResources, Options};
     let mut resources = naga::back::msl::BindingMap::default();
-    let (mut tex, mut smp) = (0u8, 0u8);
-    let mut globals: Vec<(ResourceBinding, bool, bool)> = m
-        .global_variables
-        .iter()
-        .filter_map(|(_, g)| {
-            let rb = g.binding?;
-            let inner = &m.types[g.ty].inner;
-            Some((rb, matches!(inner, naga::TypeInner::Image { .. }), matches!(inner, naga::TypeInner::Sampler { .. })))
-        })
-        .collect();
-    globals.sort_by_key(|(rb, ..)| *rb);
-    for (rb, is_tex, is_smp) in globals {
+    for (_, g) in m.global_variables.iter() {
+        let Some(rb) = g.binding else { continue };
         let mut t = BindTarget::default();
-        if is_tex {
-            t.texture = Some(tex);
-            tex += 1;
-        } else if is_smp {
-            t.sampler = Some(BindSamplerTarget::Resource(smp));
-            smp += 1;
-        } else {
-            t.buffer = Some(rb.group as u8);
+        match m.types[g.ty].inner {
+            naga::TypeInner::Image { .. } => t.texture = Some(texture_unit(rb)),
+            naga::TypeInner::Sampler { .. } => {
+                t.sampler = Some(BindSamplerTarget::Resource(texture_unit(rb)))
+            }
+            _ => t.buffer = Some(rb.group as u8),
         }
         resources.insert(rb, t);
     }
-    let mut opts = Options { lang_version: (2, 1), fake_missing_bindings: false, ..Options::default() };
+    let mut opts = Options {
+        lang_version: (2, 1),
+        fake_missing_bindings: false,
+        ..Options::default()
+    };
     for ep in [VS_ENTRY, FS_ENTRY] {
         opts.per_entry_point_map.insert(
             ep.to_string(),
-            EntryPointResources { resources: resources.clone(), immediates_buffer: None, sizes_buffer: Some(30) },
+            EntryPointResources {
+                resources: resources.clone(),
+                immediates_buffer: None,
+                sizes_buffer: Some(30),
+            },
         );
     }
     opts
@@ -221,20 +247,35 @@ pub fn emit(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitErr
     let result = catch_unwind(AssertUnwindSafe(|| emit_inner(vm, target)));
     match result {
         Ok(r) => r,
-        Err(p) => Err(EmitError::Panic { stage: format!("the {} back end", target.name()), message: panic_message(p) }),
+        Err(p) => Err(EmitError::Panic {
+            stage: format!("the {} back end", target.name()),
+            message: panic_message(p),
+        }),
     }
 }
 
 fn backend(target: Target, e: impl std::error::Error) -> EmitError {
-    EmitError::Backend { target: target.name(), message: error_chain(&e) }
+    EmitError::Backend {
+        target: target.name(),
+        message: error_chain(&e),
+    }
 }
 
 fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
     let (m, info) = (&vm.module, &vm.info);
-    let one = |suffix, bytes| Ok(vec![Output { target, stage: None, suffix, bytes }]);
+    let one = |suffix, bytes| {
+        Ok(vec![Output {
+            target,
+            stage: None,
+            suffix,
+            bytes,
+            glsl_names: Vec::new(),
+        }])
+    };
     match target {
         Target::Wgsl => {
-            let s = naga::back::wgsl::write_string(m, info, naga::back::wgsl::WriterFlags::empty()).map_err(|e| backend(target, e))?;
+            let s = naga::back::wgsl::write_string(m, info, naga::back::wgsl::WriterFlags::empty())
+                .map_err(|e| backend(target, e))?;
             one("wgsl", s.into_bytes())
         }
         Target::SpirV => {
@@ -249,7 +290,11 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
         }
         Target::Glsl | Target::GlslEs => {
             use naga::back::glsl;
-            let version = if target == Target::Glsl { glsl::Version::Desktop(450) } else { glsl::Version::new_gles(300) };
+            let version = if target == Target::Glsl {
+                glsl::Version::Desktop(450)
+            } else {
+                glsl::Version::new_gles(300)
+            };
             let opts = glsl::Options {
                 version,
                 writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
@@ -258,15 +303,57 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             };
             let mut out = Vec::new();
             for (stage, entry, suffix) in [
-                (naga::ShaderStage::Vertex, VS_ENTRY, if target == Target::Glsl { "vert" } else { "es.vert" }),
-                (naga::ShaderStage::Fragment, FS_ENTRY, if target == Target::Glsl { "frag" } else { "es.frag" }),
+                (
+                    naga::ShaderStage::Vertex,
+                    VS_ENTRY,
+                    if target == Target::Glsl {
+                        "vert"
+                    } else {
+                        "es.vert"
+                    },
+                ),
+                (
+                    naga::ShaderStage::Fragment,
+                    FS_ENTRY,
+                    if target == Target::Glsl {
+                        "frag"
+                    } else {
+                        "es.frag"
+                    },
+                ),
             ] {
-                let pipeline = glsl::PipelineOptions { shader_stage: stage, entry_point: entry.to_string(), multiview: None };
+                let pipeline = glsl::PipelineOptions {
+                    shader_stage: stage,
+                    entry_point: entry.to_string(),
+                    multiview: None,
+                };
                 let mut s = String::new();
-                let mut w = glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
-                    .map_err(|e| backend(target, e))?;
-                w.write().map_err(|e| backend(target, e))?;
-                out.push(Output { target, stage: Some(stage), suffix, bytes: s.into_bytes() });
+                let mut w = glsl::Writer::new(
+                    &mut s,
+                    m,
+                    info,
+                    &opts,
+                    &pipeline,
+                    naga::proc::BoundsCheckPolicies::default(),
+                )
+                .map_err(|e| backend(target, e))?;
+                let info = w.write().map_err(|e| backend(target, e))?;
+                let global_name = |h: naga::Handle<naga::GlobalVariable>| {
+                    m.global_variables[h].name.clone().unwrap_or_default()
+                };
+                let mut glsl_names: Vec<(String, String)> =
+                    info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect();
+                glsl_names.extend(
+                    info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())),
+                );
+                glsl_names.sort();
+                out.push(Output {
+                    target,
+                    stage: Some(stage),
+                    suffix,
+                    bytes: s.into_bytes(),
+                    glsl_names,
+                });
             }
             Ok(out)
         }
@@ -283,7 +370,8 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             use naga::back::msl;
             let opts = msl_options(m);
             let pipeline = msl::PipelineOptions::default();
-            let (s, _) = msl::write_string(m, info, &opts, &pipeline).map_err(|e| backend(target, e))?;
+            let (s, _) =
+                msl::write_string(m, info, &opts, &pipeline).map_err(|e| backend(target, e))?;
             one("metal", s.into_bytes())
         }
     }

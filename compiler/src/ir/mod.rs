@@ -6,15 +6,17 @@
 //!   [`naga::proc::Emitter`] runs at all times and is flushed before any statement, any
 //!   pre-emitted expression and any change of block.
 //! - **Layout.** Struct member offsets, spans and array strides come from
-//!   [`naga::proc::Layouter`], padded to the uniform address space's rules (16-byte
-//!   aligned structs and arrays, spans multiple of 16), so every struct may live in a
-//!   uniform buffer and the manifest can report the same offsets the GPU uses.
+//!   [`naga::proc::Layouter`]: WGSL's natural layout, so the WGSL text (which carries no
+//!   explicit offsets) means exactly the IR, and the manifest reports the offsets the GPU
+//!   uses. The uniform blocks weft declares satisfy the uniform address space's extra
+//!   rules by construction (the validator checks them).
 
 use naga::proc::{Emitter, Layouter};
 use naga::{
-    AddressSpace, BinaryOperator, Binding, Block, Expression, Function, FunctionArgument, FunctionResult, GlobalVariable,
-    Handle, Literal, LocalVariable, MathFunction, Module, ResourceBinding, Scalar, Span, Statement, StructMember, Type,
-    TypeInner, UnaryOperator, VectorSize,
+    AddressSpace, BinaryOperator, Binding, Block, Expression, Function, FunctionArgument,
+    FunctionResult, GlobalVariable, Handle, Literal, LocalVariable, MathFunction, Module,
+    ResourceBinding, Scalar, Span, Statement, StructMember, Type, TypeInner, UnaryOperator,
+    VectorSize,
 };
 
 /// Converts a width 2..=4 to naga's vector size.
@@ -48,7 +50,10 @@ impl Default for ModuleBuilder {
 
 impl ModuleBuilder {
     pub fn new() -> Self {
-        ModuleBuilder { module: Module::default(), layouter: Layouter::default() }
+        ModuleBuilder {
+            module: Module::default(),
+            layouter: Layouter::default(),
+        }
     }
 
     /// The finished module (not yet validated).
@@ -57,7 +62,9 @@ impl ModuleBuilder {
     }
 
     fn intern(&mut self, inner: TypeInner, name: Option<String>) -> Handle<Type> {
-        self.module.types.insert(Type { name, inner }, Span::UNDEFINED)
+        self.module
+            .types
+            .insert(Type { name, inner }, Span::UNDEFINED)
     }
 
     pub fn scalar(&mut self, s: Scalar) -> Handle<Type> {
@@ -65,23 +72,40 @@ impl ModuleBuilder {
     }
 
     pub fn vector(&mut self, n: u8, s: Scalar) -> Handle<Type> {
-        self.intern(TypeInner::Vector { size: vector_size(n), scalar: s }, None)
+        self.intern(
+            TypeInner::Vector {
+                size: vector_size(n),
+                scalar: s,
+            },
+            None,
+        )
     }
 
     pub fn matrix(&mut self, columns: u8, rows: u8) -> Handle<Type> {
         self.intern(
-            TypeInner::Matrix { columns: vector_size(columns), rows: vector_size(rows), scalar: Scalar::F32 },
+            TypeInner::Matrix {
+                columns: vector_size(columns),
+                rows: vector_size(rows),
+                scalar: Scalar::F32,
+            },
             None,
         )
     }
 
     pub fn texture(&mut self, cube: bool) -> Handle<Type> {
-        let dim = if cube { naga::ImageDimension::Cube } else { naga::ImageDimension::D2 };
+        let dim = if cube {
+            naga::ImageDimension::Cube
+        } else {
+            naga::ImageDimension::D2
+        };
         self.intern(
             TypeInner::Image {
                 dim,
                 arrayed: false,
-                class: naga::ImageClass::Sampled { kind: naga::ScalarKind::Float, multi: false },
+                class: naga::ImageClass::Sampled {
+                    kind: naga::ScalarKind::Float,
+                    multi: false,
+                },
             },
             None,
         )
@@ -96,49 +120,62 @@ impl ModuleBuilder {
     }
 
     fn layout(&mut self, ty: Handle<Type>) -> Result<naga::proc::TypeLayout, String> {
-        self.layouter.update(self.module.to_ctx()).map_err(|e| format!("layout: {e}"))?;
+        self.layouter
+            .update(self.module.to_ctx())
+            .map_err(|e| format!("layout: {e}"))?;
         Ok(self.layouter[ty])
     }
 
-    /// Size and alignment in the uniform address space.
-    fn uniform_layout(&mut self, ty: Handle<Type>) -> Result<(u32, naga::proc::Alignment), String> {
+    /// Size and alignment (WGSL rules).
+    fn size_align(&mut self, ty: Handle<Type>) -> Result<(u32, naga::proc::Alignment), String> {
         let l = self.layout(ty)?;
-        let align = match self.module.types[ty].inner {
-            TypeInner::Struct { .. } | TypeInner::Array { .. } => l.alignment.max(naga::proc::Alignment::SIXTEEN),
-            _ => l.alignment,
-        };
-        Ok((l.size, align))
+        Ok((l.size, l.alignment))
     }
 
-    /// A fixed-size array with a uniform-compatible stride (a multiple of 16).
+    /// A fixed-size array with WGSL's stride.
     pub fn array(&mut self, base: Handle<Type>, len: u32) -> Result<Handle<Type>, String> {
-        let (size, align) = self.uniform_layout(base)?;
-        let stride = naga::proc::Alignment::SIXTEEN.round_up(align.round_up(size));
-        let size = naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or("array of length 0")?);
+        let (size, align) = self.size_align(base)?;
+        let stride = align.round_up(size);
+        let size =
+            naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or("array of length 0")?);
         Ok(self.intern(TypeInner::Array { base, size, stride }, None))
     }
 
-    /// A struct laid out by the uniform rules. `bindings` gives entry-point IO bindings.
+    /// A struct with WGSL's natural layout. The bindings are for entry-point IO structs.
     pub fn struct_type(
         &mut self,
         name: &str,
         members: &[(String, Handle<Type>, Option<Binding>)],
     ) -> Result<(Handle<Type>, StructLayout), String> {
         let mut offset = 0u32;
-        let mut max_align = naga::proc::Alignment::SIXTEEN;
+        let mut max_align = naga::proc::Alignment::ONE;
         let mut out = Vec::new();
         let mut layout = Vec::new();
         for (n, ty, binding) in members {
-            let (size, align) = self.uniform_layout(*ty)?;
+            let (size, align) = self.size_align(*ty)?;
             offset = align.round_up(offset);
             max_align = max_align.max(align);
-            out.push(StructMember { name: Some(n.clone()), ty: *ty, binding: binding.clone(), offset });
+            out.push(StructMember {
+                name: Some(n.clone()),
+                ty: *ty,
+                binding: binding.clone(),
+                offset,
+            });
             layout.push((n.clone(), offset, size));
             offset += size;
         }
-        let span = max_align.round_up(offset.max(1));
-        let ty = self.intern(TypeInner::Struct { members: out, span }, Some(name.to_string()));
-        Ok((ty, StructLayout { members: layout, span }))
+        let span = max_align.round_up(offset);
+        let ty = self.intern(
+            TypeInner::Struct { members: out, span },
+            Some(name.to_string()),
+        );
+        Ok((
+            ty,
+            StructLayout {
+                members: layout,
+                span,
+            },
+        ))
     }
 
     pub fn global(
@@ -182,7 +219,9 @@ impl ModuleBuilder {
 
     /// The layout of a struct type made by [`Self::struct_type`].
     pub fn struct_layout(&mut self, ty: Handle<Type>) -> Option<StructLayout> {
-        let TypeInner::Struct { members, span } = &self.module.types[ty].inner else { return None };
+        let TypeInner::Struct { members, span } = &self.module.types[ty].inner else {
+            return None;
+        };
         let (members, span) = (members.clone(), *span);
         let mut out = Vec::new();
         for mem in members {
@@ -199,10 +238,18 @@ impl ModuleBuilder {
 
     /// Starts a function body.
     pub fn function(&mut self, name: &str) -> FnBuilder<'_> {
-        let func = Function { name: Some(name.to_string()), ..Function::default() };
+        let func = Function {
+            name: Some(name.to_string()),
+            ..Function::default()
+        };
         let mut emitter = Emitter::default();
         emitter.start(&func.expressions);
-        FnBuilder { mb: self, func, emitter, blocks: vec![Block::new()] }
+        FnBuilder {
+            mb: self,
+            func,
+            emitter,
+            blocks: vec![Block::new()],
+        }
     }
 }
 
@@ -246,7 +293,11 @@ impl FnBuilder<'_> {
     }
 
     pub fn add_argument(&mut self, name: &str, ty: Handle<Type>, binding: Option<Binding>) -> u32 {
-        self.func.arguments.push(FunctionArgument { name: Some(name.to_string()), ty, binding });
+        self.func.arguments.push(FunctionArgument {
+            name: Some(name.to_string()),
+            ty,
+            binding,
+        });
         self.func.arguments.len() as u32 - 1
     }
 
@@ -263,7 +314,14 @@ impl FnBuilder<'_> {
     }
 
     pub fn local(&mut self, name: &str, ty: Handle<Type>, span: Span) -> Handle<Expression> {
-        let lv = self.func.local_variables.append(LocalVariable { name: Some(name.to_string()), ty, init: None }, span);
+        let lv = self.func.local_variables.append(
+            LocalVariable {
+                name: Some(name.to_string()),
+                ty,
+                init: None,
+            },
+            span,
+        );
         self.expr(Expression::LocalVariable(lv), span)
     }
 
@@ -273,7 +331,9 @@ impl FnBuilder<'_> {
 
     /// Gives an expression a name in the output (from a `let`).
     pub fn name(&mut self, h: Handle<Expression>, name: &str) {
-        if !self.func.expressions[h].needs_pre_emit() && !self.func.named_expressions.contains_key(&h) {
+        if !self.func.expressions[h].needs_pre_emit()
+            && !self.func.named_expressions.contains_key(&h)
+        {
             self.func.named_expressions.insert(h, name.to_string());
         }
     }
@@ -294,23 +354,49 @@ impl FnBuilder<'_> {
         self.stmt(Statement::Store { pointer, value }, span);
     }
 
-    pub fn access_index(&mut self, base: Handle<Expression>, index: u32, span: Span) -> Handle<Expression> {
+    pub fn access_index(
+        &mut self,
+        base: Handle<Expression>,
+        index: u32,
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(Expression::AccessIndex { base, index }, span)
     }
 
-    pub fn access(&mut self, base: Handle<Expression>, index: Handle<Expression>, span: Span) -> Handle<Expression> {
+    pub fn access(
+        &mut self,
+        base: Handle<Expression>,
+        index: Handle<Expression>,
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(Expression::Access { base, index }, span)
     }
 
-    pub fn compose(&mut self, ty: Handle<Type>, components: Vec<Handle<Expression>>, span: Span) -> Handle<Expression> {
+    pub fn compose(
+        &mut self,
+        ty: Handle<Type>,
+        components: Vec<Handle<Expression>>,
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(Expression::Compose { ty, components }, span)
     }
 
     pub fn splat(&mut self, n: u8, value: Handle<Expression>, span: Span) -> Handle<Expression> {
-        self.expr(Expression::Splat { size: vector_size(n), value }, span)
+        self.expr(
+            Expression::Splat {
+                size: vector_size(n),
+                value,
+            },
+            span,
+        )
     }
 
-    pub fn swizzle(&mut self, vector: Handle<Expression>, comps: &[u8], span: Span) -> Handle<Expression> {
+    pub fn swizzle(
+        &mut self,
+        vector: Handle<Expression>,
+        comps: &[u8],
+        span: Span,
+    ) -> Handle<Expression> {
         let mut pattern = [naga::SwizzleComponent::X; 4];
         for (i, c) in comps.iter().enumerate() {
             pattern[i] = match c {
@@ -320,22 +406,58 @@ impl FnBuilder<'_> {
                 _ => naga::SwizzleComponent::W,
             };
         }
-        self.expr(Expression::Swizzle { size: vector_size(comps.len() as u8), vector, pattern }, span)
+        self.expr(
+            Expression::Swizzle {
+                size: vector_size(comps.len() as u8),
+                vector,
+                pattern,
+            },
+            span,
+        )
     }
 
-    pub fn unary(&mut self, op: UnaryOperator, expr: Handle<Expression>, span: Span) -> Handle<Expression> {
+    pub fn unary(
+        &mut self,
+        op: UnaryOperator,
+        expr: Handle<Expression>,
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(Expression::Unary { op, expr }, span)
     }
 
-    pub fn binary(&mut self, op: BinaryOperator, left: Handle<Expression>, right: Handle<Expression>, span: Span) -> Handle<Expression> {
+    pub fn binary(
+        &mut self,
+        op: BinaryOperator,
+        left: Handle<Expression>,
+        right: Handle<Expression>,
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(Expression::Binary { op, left, right }, span)
     }
 
-    pub fn select(&mut self, condition: Handle<Expression>, accept: Handle<Expression>, reject: Handle<Expression>, span: Span) -> Handle<Expression> {
-        self.expr(Expression::Select { condition, accept, reject }, span)
+    pub fn select(
+        &mut self,
+        condition: Handle<Expression>,
+        accept: Handle<Expression>,
+        reject: Handle<Expression>,
+        span: Span,
+    ) -> Handle<Expression> {
+        self.expr(
+            Expression::Select {
+                condition,
+                accept,
+                reject,
+            },
+            span,
+        )
     }
 
-    pub fn math(&mut self, fun: MathFunction, args: &[Handle<Expression>], span: Span) -> Handle<Expression> {
+    pub fn math(
+        &mut self,
+        fun: MathFunction,
+        args: &[Handle<Expression>],
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(
             Expression::Math {
                 fun,
@@ -348,17 +470,47 @@ impl FnBuilder<'_> {
         )
     }
 
-    pub fn relational(&mut self, fun: naga::RelationalFunction, argument: Handle<Expression>, span: Span) -> Handle<Expression> {
+    pub fn relational(
+        &mut self,
+        fun: naga::RelationalFunction,
+        argument: Handle<Expression>,
+        span: Span,
+    ) -> Handle<Expression> {
         self.expr(Expression::Relational { fun, argument }, span)
     }
 
-    pub fn derivative(&mut self, axis: naga::DerivativeAxis, expr: Handle<Expression>, span: Span) -> Handle<Expression> {
-        self.expr(Expression::Derivative { axis, ctrl: naga::DerivativeControl::None, expr }, span)
+    pub fn derivative(
+        &mut self,
+        axis: naga::DerivativeAxis,
+        expr: Handle<Expression>,
+        span: Span,
+    ) -> Handle<Expression> {
+        self.expr(
+            Expression::Derivative {
+                axis,
+                ctrl: naga::DerivativeControl::None,
+                expr,
+            },
+            span,
+        )
     }
 
     /// Numeric conversion (`convert = Some(4)`) or bit reinterpretation (`None`).
-    pub fn cast(&mut self, expr: Handle<Expression>, kind: naga::ScalarKind, convert: Option<u8>, span: Span) -> Handle<Expression> {
-        self.expr(Expression::As { expr, kind, convert }, span)
+    pub fn cast(
+        &mut self,
+        expr: Handle<Expression>,
+        kind: naga::ScalarKind,
+        convert: Option<u8>,
+        span: Span,
+    ) -> Handle<Expression> {
+        self.expr(
+            Expression::As {
+                expr,
+                kind,
+                convert,
+            },
+            span,
+        )
     }
 
     pub fn sample(
@@ -386,14 +538,37 @@ impl FnBuilder<'_> {
     }
 
     pub fn image_size(&mut self, image: Handle<Expression>, span: Span) -> Handle<Expression> {
-        self.expr(Expression::ImageQuery { image, query: naga::ImageQuery::Size { level: None } }, span)
+        self.expr(
+            Expression::ImageQuery {
+                image,
+                query: naga::ImageQuery::Size { level: None },
+            },
+            span,
+        )
     }
 
     /// Calls `function`; returns its result expression when it has one.
-    pub fn call(&mut self, function: Handle<Function>, arguments: Vec<Handle<Expression>>, has_result: bool, span: Span) -> Option<Handle<Expression>> {
+    pub fn call(
+        &mut self,
+        function: Handle<Function>,
+        arguments: Vec<Handle<Expression>>,
+        has_result: bool,
+        span: Span,
+    ) -> Option<Handle<Expression>> {
         self.flush();
-        let result = has_result.then(|| self.func.expressions.append(Expression::CallResult(function), span));
-        self.blocks.last_mut().expect("open block").push(Statement::Call { function, arguments, result }, span);
+        let result = has_result.then(|| {
+            self.func
+                .expressions
+                .append(Expression::CallResult(function), span)
+        });
+        self.blocks.last_mut().expect("open block").push(
+            Statement::Call {
+                function,
+                arguments,
+                result,
+            },
+            span,
+        );
         self.restart();
         result
     }
@@ -413,12 +588,32 @@ impl FnBuilder<'_> {
         b
     }
 
-    pub fn push_if(&mut self, condition: Handle<Expression>, accept: Block, reject: Block, span: Span) {
-        self.stmt(Statement::If { condition, accept, reject }, span);
+    pub fn push_if(
+        &mut self,
+        condition: Handle<Expression>,
+        accept: Block,
+        reject: Block,
+        span: Span,
+    ) {
+        self.stmt(
+            Statement::If {
+                condition,
+                accept,
+                reject,
+            },
+            span,
+        );
     }
 
     pub fn push_loop(&mut self, body: Block, continuing: Block, span: Span) {
-        self.stmt(Statement::Loop { body, continuing, break_if: None }, span);
+        self.stmt(
+            Statement::Loop {
+                body,
+                continuing,
+                break_if: None,
+            },
+            span,
+        );
     }
 
     pub fn push_return(&mut self, value: Option<Handle<Expression>>, span: Span) {
@@ -440,7 +635,10 @@ impl FnBuilder<'_> {
     /// Whether the current block already ends in a terminator.
     pub fn terminated(&self) -> bool {
         self.blocks.last().and_then(|b| b.last()).is_some_and(|s| {
-            matches!(s, Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue)
+            matches!(
+                s,
+                Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue
+            )
         })
     }
 

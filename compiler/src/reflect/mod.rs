@@ -5,7 +5,10 @@
 use crate::check::typed::Program;
 use crate::emit::{Output, Target};
 use crate::lower::{self, texture_binding, BlockMember, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL};
-use crate::material::{Blend, BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, Material, ParamType, RenderState, TextureDim};
+use crate::material::{
+    Blend, BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, Material, ParamType,
+    RenderState, TextureDim,
+};
 use crate::variants::VariantKey;
 use crate::CompiledMaterial;
 use serde_json::{json, Map, Value};
@@ -13,9 +16,19 @@ use sha2::{Digest, Sha256};
 
 pub const FORMAT_VERSION: u32 = 1;
 
-/// One written file: target, stage (per-stage targets), path relative to the output
-/// directory, SHA-256 of its bytes.
-pub type FileEntry = (Target, Option<naga::ShaderStage>, String, String);
+/// One written file.
+#[derive(Clone, Debug)]
+pub struct FileEntry {
+    pub target: Target,
+    /// For per-stage targets (GLSL).
+    pub stage: Option<naga::ShaderStage>,
+    /// Relative to the output directory.
+    pub path: String,
+    /// SHA-256 of the bytes.
+    pub hash: String,
+    /// GLSL resource names (see [`Output::glsl_names`]).
+    pub glsl_names: Vec<(String, String)>,
+}
 
 pub fn sha256_hex(bytes: &[u8]) -> String {
     let d = Sha256::digest(bytes);
@@ -28,14 +41,19 @@ pub fn output_path(m: &Material, key: &VariantKey, out: &Output) -> String {
 }
 
 fn layout_json(program: &Program, name: &str) -> Value {
-    let Some(l) = lower::struct_layout(program, name) else { return Value::Null };
+    let Some(l) = lower::struct_layout(program, name) else {
+        return Value::Null;
+    };
     let id = program.struct_id(name);
     let fields: Vec<Value> = l
         .members
         .iter()
         .enumerate()
         .map(|(i, (n, off, size))| {
-            let ty = id.and_then(|id| program.structs[id].fields.get(i)).map(|(_, t)| program.ty_name(t)).unwrap_or_default();
+            let ty = id
+                .and_then(|id| program.structs[id].fields.get(i))
+                .map(|(_, t)| program.ty_name(t))
+                .unwrap_or_default();
             json!({"name": n, "type": ty, "offset": off, "size": size})
         })
         .collect();
@@ -55,7 +73,11 @@ fn engine_json(program: &Program) -> Value {
         .map(|s| s.name.clone())
         .collect();
     let mut structs = Map::new();
-    for n in ["FrameUniforms", "DrawUniforms"].iter().map(|s| s.to_string()).chain(nested) {
+    for n in ["FrameUniforms", "DrawUniforms"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(nested)
+    {
         structs.insert(n.clone(), layout_json(program, &n));
     }
     json!({
@@ -148,7 +170,10 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
     let m = &cm.frontend.material;
     let block = {
         let mut mb = crate::ir::ModuleBuilder::new();
-        lower::material_block(&mut mb, m).ok().flatten().map(|(_, l)| l)
+        lower::material_block(&mut mb, m)
+            .ok()
+            .flatten()
+            .map(|(_, l)| l)
     };
     let members = lower::material_block_members(m);
     let offset_of = |name: &str| -> (Value, Value) {
@@ -188,6 +213,7 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
                 "color": match t.color { ColorSpace::Srgb => "srgb", ColorSpace::Linear => "linear" },
                 "fallback": match t.fallback { Fallback::White => "white", Fallback::Black => "black", Fallback::Grey => "grey", Fallback::Normal => "normal" },
                 "group": GROUP_MATERIAL, "binding": texture_binding(i), "sampler_binding": texture_binding(i) + 1,
+                "unit": crate::emit::texture_unit(naga::ResourceBinding { group: GROUP_MATERIAL, binding: texture_binding(i) }),
                 "feature": feature, "label": t.label, "doc": t.doc, "ui_group": t.group,
             })
         })
@@ -221,16 +247,18 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
             }
             let mut out = Map::new();
             let mut hashes = Map::new();
-            for (t, stage, path, hash) in fs {
-                hashes.insert(path.clone(), json!(hash));
-                match stage {
+            for f in fs {
+                hashes.insert(f.path.clone(), json!(f.hash));
+                match f.stage {
                     None => {
-                        out.insert(t.name().into(), json!(path));
+                        out.insert(f.target.name().into(), json!(f.path));
                     }
                     Some(s) => {
-                        let entry = out.entry(t.name().to_string()).or_insert_with(|| json!({}));
-                        let k = if *s == naga::ShaderStage::Vertex { "vertex" } else { "fragment" };
-                        entry[k] = json!(path);
+                        let entry = out.entry(f.target.name().to_string()).or_insert_with(|| json!({"names": {}}));
+                        let k = if s == naga::ShaderStage::Vertex { "vertex" } else { "fragment" };
+                        entry[k] = json!(f.path);
+                        let names: Map<String, Value> = f.glsl_names.iter().map(|(a, b)| (a.clone(), json!(b))).collect();
+                        entry["names"][k] = Value::Object(names);
                     }
                 }
             }
@@ -260,10 +288,12 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
             .zip(&members)
             .map(|((n, o, s), (_, kind))| {
                 let ty = match kind {
-                    BlockMember::Param(ParamType::Bool) => "u32",
-                    BlockMember::Param(ParamType::Color) => "vec4<f32>",
-                    BlockMember::Param(t) => param_type(*t),
-                    BlockMember::Feature => "u32",
+                    BlockMember::Param(ParamType::F32) => "f32",
+                    BlockMember::Param(ParamType::Vec2) => "vec2<f32>",
+                    BlockMember::Param(ParamType::Vec3) => "vec3<f32>",
+                    BlockMember::Param(ParamType::Vec4 | ParamType::Color) => "vec4<f32>",
+                    BlockMember::Param(ParamType::I32) => "i32",
+                    BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => "u32",
                 };
                 json!({"name": n, "type": ty, "offset": o, "size": s})
             })
@@ -278,8 +308,14 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
 }
 
 /// The whole manifest.
-pub fn manifest(materials: &[(&CompiledMaterial, Vec<Vec<FileEntry>>)], targets: &[Target]) -> Value {
-    let engine = materials.first().map(|(cm, _)| engine_json(&cm.frontend.program)).unwrap_or(Value::Null);
+pub fn manifest(
+    materials: &[(&CompiledMaterial, Vec<Vec<FileEntry>>)],
+    targets: &[Target],
+) -> Value {
+    let engine = materials
+        .first()
+        .map(|(cm, _)| engine_json(&cm.frontend.program))
+        .unwrap_or(Value::Null);
     json!({
         "format_version": FORMAT_VERSION,
         "compiler": format!("weft {}", crate::VERSION),

@@ -1,0 +1,188 @@
+//! The `weft` binary: commands, exit codes (0 ok, 1 user error, 2 internal error) and
+//! atomic output.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn weft(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("run weft")
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).to_string()
+}
+
+/// Every file under `dir` with its bytes, sorted by path.
+fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).expect("readable").flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.push((
+                    p.strip_prefix(dir).expect("inside").to_path_buf(),
+                    std::fs::read(&p).expect("readable"),
+                ));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn check_accepts_the_bundled_materials() {
+    let o = weft(&["check", "materials/standard.toml"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("ok"));
+}
+
+#[test]
+fn check_reports_user_errors_with_exit_code_1() {
+    let o = weft(&["check", "tests/fail/unknown_name.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = text(&o.stderr);
+    assert!(err.contains("unknown name `colr`"), "{err}");
+    assert!(
+        err.contains("tests/fail/unknown_name.toml:8:17"),
+        "file:line:col in {err}"
+    );
+    assert!(err.contains("did you mean `color`?"));
+}
+
+#[test]
+fn missing_file_is_a_user_error() {
+    let o = weft(&["check", "materials/no_such_material.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("cannot read"));
+}
+
+#[test]
+fn variants_lists_every_key_and_the_count() {
+    let o = weft(&["variants", "materials/standard.toml"]);
+    assert!(o.status.success());
+    let out = text(&o.stdout);
+    assert_eq!(
+        out.lines().filter(|l| l.contains("alpha_mode=")).count(),
+        64
+    );
+    assert!(out.contains("64 variants"), "{out}");
+    assert!(
+        out.contains("* alpha_mode=opaque,normal_map=off,metallic_map=off,emission=off,detail=off")
+    );
+}
+
+#[test]
+fn emit_prints_one_output() {
+    let o = weft(&[
+        "emit",
+        "materials/standard.toml",
+        "--variant",
+        "normal_map=on",
+        "--target",
+        "glsl",
+        "--stage",
+        "fragment",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.starts_with("#version 450 core"));
+    assert!(
+        out.contains("normal_map") || out.contains("_group_1_binding_5_fs"),
+        "normal map bound"
+    );
+
+    let o = weft(&["emit", "materials/standard.toml", "--target", "glsl"]);
+    assert_eq!(o.status.code(), Some(1), "per-stage target without --stage");
+    let o = weft(&[
+        "emit",
+        "materials/standard.toml",
+        "--variant",
+        "normal_map=maybe",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("has no value `maybe`"));
+}
+
+#[test]
+fn a_failed_build_leaves_the_previous_output_byte_identical() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mats = tmp.path().join("materials");
+    std::fs::create_dir_all(&mats).expect("mkdir");
+    std::fs::copy(
+        root().join("materials/standard.toml"),
+        mats.join("standard.toml"),
+    )
+    .expect("copy");
+    let out = tmp.path().join("out");
+    let good = weft(&[
+        "build",
+        &mats.to_string_lossy(),
+        "-o",
+        &out.to_string_lossy(),
+        "--targets",
+        "wgsl,spirv",
+    ]);
+    assert!(good.status.success(), "{}", text(&good.stderr));
+    assert!(
+        text(&good.stdout).starts_with("weft: 1 materials, 12 variants"),
+        "{}",
+        text(&good.stdout)
+    );
+    let before = snapshot(&out);
+    assert!(before.len() > 12);
+
+    // A second material that fails to check: the build stops before writing anything.
+    std::fs::copy(
+        root().join("tests/fail/type_mismatch.toml"),
+        mats.join("broken.toml"),
+    )
+    .expect("copy");
+    let bad = weft(&[
+        "build",
+        &mats.to_string_lossy(),
+        "-o",
+        &out.to_string_lossy(),
+    ]);
+    assert_eq!(bad.status.code(), Some(1));
+    assert_eq!(
+        snapshot(&out),
+        before,
+        "output changed after a failed build"
+    );
+    let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
+        .expect("list")
+        .flatten()
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(
+        leftovers.len(),
+        2,
+        "no temporary directories left behind: {leftovers:?}"
+    );
+}
+
+#[test]
+fn unknown_target_is_refused() {
+    let o = weft(&[
+        "build",
+        "materials",
+        "-o",
+        "/nonexistent/never",
+        "--targets",
+        "dxil",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("unknown target `dxil`"));
+}

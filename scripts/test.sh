@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The test command: formatting, lints, docs, every test, then the golden check.
+# `cargo test` regenerates shaders-out/; a difference from the committed files fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+cargo test --workspace
+git diff --exit-code --stat -- shaders-out
+if [ -n "$(git status --porcelain -- shaders-out)" ]; then
+    echo "shaders-out/ has files that are not committed:" >&2
+    git status --porcelain -- shaders-out >&2
+    exit 1
+fi
+echo "shaders-out/ matches a fresh build"

@@ -1,0 +1,128 @@
+//! Static features are resolved while building the IR: a variant with every feature off is
+//! the same module as the plain Standard, and disabled code is never built.
+
+use weft_compiler::diag::{render_all, SourceMap};
+use weft_compiler::{compile_variant, load_str, variants, Frontend, Target};
+
+const SPARKLE: &str = r#"
+[material]
+name = "sparkle_test"
+extends = "weft:standard"
+
+[textures.sparkle_map]
+color = "linear"
+fallback = "black"
+feature = "sparkle"
+
+[features.sparkle]
+values = [false, true]
+
+[features.tint]
+values = ["none", "warm", "cool"]
+
+[code]
+surface = '''
+fn sparkle_weight(uv: vec2<f32>) -> f32 {
+    return sample(sparkle_map, uv * 40.0).r;
+}
+
+fn tint_color() -> vec3<f32> {
+    if feature.tint == warm {
+        return vec3<f32>(1.0, 0.9, 0.8);
+    }
+    return vec3<f32>(0.8, 0.9, 1.0);
+}
+
+fn surface(s: inout Surface) {
+    if feature.sparkle {
+        s.emission += vec3<f32>(sparkle_weight(s.uv));
+    }
+    if feature.tint != none {
+        s.albedo *= tint_color();
+    }
+}
+'''
+"#;
+
+fn frontend(name: &str, text: &str) -> Frontend {
+    let mut sources = SourceMap::new();
+    load_str(&mut sources, name, text).unwrap_or_else(|d| panic!("{}", render_all(&d, &sources)))
+}
+
+fn wgsl(fe: &Frontend, key: &str) -> String {
+    let key = variants::parse_key(&fe.material, key).expect("valid key");
+    let v = compile_variant(fe, &key, &[Target::Wgsl]).expect("compiles");
+    String::from_utf8(v.outputs[0].bytes.clone()).expect("utf-8")
+}
+
+/// The default `surface` hook is empty; an overriding hook whose code is all disabled
+/// lowers to the same empty function.
+#[test]
+fn all_features_off_is_the_plain_standard() {
+    let standard = frontend(
+        "standard.toml",
+        "[material]\nname = \"standard\"\nextends = \"weft:standard\"\n",
+    );
+    let sparkle = frontend("sparkle_test.toml", SPARKLE);
+    let plain = wgsl(&standard, "");
+    let off = wgsl(&sparkle, "sparkle=off,tint=none");
+    assert_eq!(
+        plain, off,
+        "the all-off variant must be the plain Standard module"
+    );
+}
+
+#[test]
+fn disabled_branches_and_their_callees_are_not_built() {
+    let fe = frontend("sparkle_test.toml", SPARKLE);
+    let on = wgsl(&fe, "sparkle=on,tint=none");
+    assert!(
+        on.contains("fn sparkle_weight("),
+        "enabled callee is emitted"
+    );
+    assert!(on.contains("sparkle_map"), "enabled texture is bound");
+    assert!(
+        !on.contains("fn tint_color("),
+        "callee of a disabled branch is not emitted"
+    );
+
+    let warm = wgsl(&fe, "sparkle=off,tint=warm");
+    assert!(warm.contains("fn tint_color("));
+    assert!(
+        !warm.contains("sparkle_map"),
+        "texture of a disabled feature is not bound"
+    );
+    // Inside tint_color the `feature.tint == warm` test folded away: no branch remains.
+    let body = warm
+        .split("fn tint_color(")
+        .nth(1)
+        .expect("tint_color body");
+    let body = &body[..body.find("\n}\n").expect("end of function")];
+    assert!(!body.contains("if "), "static condition was folded: {body}");
+    assert!(body.contains("0.9f"));
+}
+
+#[test]
+fn dynamic_features_branch_on_the_uniform_block() {
+    let text = SPARKLE.replace(
+        "[features.tint]\nvalues = [\"none\", \"warm\", \"cool\"]",
+        "[features.tint]\nvalues = [\"none\", \"warm\", \"cool\"]\nmode = \"dynamic\"",
+    );
+    let fe = frontend("sparkle_test.toml", &text);
+    // 64 Standard variants x 2 for sparkle: tint is not part of the key.
+    assert_eq!(
+        variants::enumerate(&fe.material, 1000)
+            .expect("space")
+            .len(),
+        128
+    );
+    let code = wgsl(&fe, "sparkle=off");
+    assert!(
+        code.contains("feature_tint: u32"),
+        "the block carries the dynamic feature"
+    );
+    assert!(
+        code.contains("fn tint_color("),
+        "dynamic code is built once"
+    );
+}
