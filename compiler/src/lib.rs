@@ -218,7 +218,11 @@ fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) ->
             }
             d.note(message)
         }
-        other => backend_diagnostic(m, key, Target::Wgsl, other),
+        other => Diagnostic::internal(format!(
+            "internal compiler error: material `{}`, variant `{}`, naga validation: {other}",
+            m.name,
+            key.display(m)
+        )),
     }
 }
 

@@ -341,10 +341,15 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 let global_name = |h: naga::Handle<naga::GlobalVariable>| {
                     m.global_variables[h].name.clone().unwrap_or_default()
                 };
-                let mut glsl_names: Vec<(String, String)> =
-                    info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect();
+                let mut glsl_names: Vec<(String, String)> = info
+                    .uniforms
+                    .iter()
+                    .map(|(h, n)| (global_name(*h), n.clone()))
+                    .collect();
                 glsl_names.extend(
-                    info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())),
+                    info.texture_mapping
+                        .iter()
+                        .map(|(n, t)| (global_name(t.texture), n.clone())),
                 );
                 glsl_names.sort();
                 out.push(Output {

@@ -282,22 +282,23 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
         })
         .collect();
     let block_json = block.as_ref().map(|l| {
-        let fields: Vec<Value> = l
-            .members
-            .iter()
-            .zip(&members)
-            .map(|((n, o, s), (_, kind))| {
-                let ty = match kind {
-                    BlockMember::Param(ParamType::F32) => "f32",
-                    BlockMember::Param(ParamType::Vec2) => "vec2<f32>",
-                    BlockMember::Param(ParamType::Vec3) => "vec3<f32>",
-                    BlockMember::Param(ParamType::Vec4 | ParamType::Color) => "vec4<f32>",
-                    BlockMember::Param(ParamType::I32) => "i32",
-                    BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => "u32",
-                };
-                json!({"name": n, "type": ty, "offset": o, "size": s})
-            })
-            .collect();
+        let fields: Vec<Value> =
+            l.members
+                .iter()
+                .zip(&members)
+                .map(|((n, o, s), (_, kind))| {
+                    let ty = match kind {
+                        BlockMember::Param(ParamType::F32) => "f32",
+                        BlockMember::Param(ParamType::Vec2) => "vec2<f32>",
+                        BlockMember::Param(ParamType::Vec3) => "vec3<f32>",
+                        BlockMember::Param(ParamType::Vec4 | ParamType::Color) => "vec4<f32>",
+                        BlockMember::Param(ParamType::I32) => "i32",
+                        BlockMember::Param(ParamType::U32 | ParamType::Bool)
+                        | BlockMember::Feature => "u32",
+                    };
+                    json!({"name": n, "type": ty, "offset": o, "size": s})
+                })
+                .collect();
         json!({"group": GROUP_MATERIAL, "binding": 0, "size": l.span, "fields": fields})
     });
     json!({
