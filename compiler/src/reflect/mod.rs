@@ -302,7 +302,7 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
         json!({"group": GROUP_MATERIAL, "binding": 0, "size": l.span, "fields": fields})
     });
     json!({
-        "name": m.name, "doc": m.doc, "extends": m.chain[1..], "source": m.path.display().to_string(),
+        "name": m.name, "doc": m.doc, "extends": m.chain[1..], "source": m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
         "uniform_block": block_json, "params": params, "textures": textures, "features": features,
         "variants": variants,
     })
