@@ -7,6 +7,8 @@ cd "$(dirname "$0")/.."
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+# Mesa warns when XDG_RUNTIME_DIR is unset; give lavapipe a private one.
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 cargo test --workspace
 git diff --exit-code --stat -- shaders-out
 if [ -n "$(git status --porcelain -- shaders-out)" ]; then

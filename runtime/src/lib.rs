@@ -1,1 +1,35 @@
+//! weft-runtime: loads what `weft build` wrote (or embedded bytes) and renders it with
+//! wgpu 30 — headless for tests and `weft render`, or into a window.
+//!
+//! ```no_run
+//! use weft_runtime::*;
+//! let gpu = Gpu::new()?;
+//! let lib = Library::open("shaders-out")?;
+//! let mut m = lib.instance("standard")?;
+//! m.set("smoothness", 0.8)?;
+//! let mut scene = Scene::new(Camera::perspective_default());
+//! scene.add(std::sync::Arc::new(Mesh::uv_sphere(128, 64)), m);
+//! let image = Renderer::new(&gpu)?.render(&lib, &scene, 512, 512)?;
+//! # Ok::<(), weft_runtime::Error>(())
+//! ```
+//!
+//! Conventions tests rely on: `Camera::ortho_front()` looks from +Z toward the origin along
+//! -Z, up is +Y, and maps world x, y in [-1, 1] exactly onto the image (x right, y up);
+//! `Mesh::uv_sphere` is the unit sphere at the origin; the background has alpha 0.
 
+pub mod error;
+pub mod gpu;
+pub mod library;
+pub mod manifest;
+pub mod mesh;
+pub mod render;
+pub mod scene;
+pub mod texture;
+
+pub use error::{Error, Result};
+pub use gpu::Gpu;
+pub use library::{Library, MaterialInstance, Value};
+pub use mesh::Mesh;
+pub use render::{tone_map, Renderer};
+pub use scene::{Aov, Camera, DirectionalLight, Environment, Object, PointLight, Scene};
+pub use texture::{ColorSpace, Image, Pixels, Texture};

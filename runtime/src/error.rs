@@ -1,0 +1,109 @@
+//! The runtime's errors. Every failure is an `Err` with a message; nothing panics on bad data.
+
+use std::path::PathBuf;
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error(
+        "no GPU adapter found ({0}). weft renders through Vulkan; without a GPU install the software driver: \
+         `apt-get install mesa-vulkan-drivers libvulkan1` (Debian/Ubuntu: lavapipe)"
+    )]
+    NoAdapter(String),
+    #[error("cannot create the GPU device: {0}")]
+    Device(String),
+    #[error("cannot read `{path}`: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("invalid manifest `{path}`: {message}")]
+    Manifest { path: String, message: String },
+    #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} (rebuild the shaders with a matching weft)")]
+    FormatVersion {
+        path: String,
+        found: i64,
+        expected: u32,
+    },
+    #[error("unknown material `{name}`; the library has: {known}")]
+    UnknownMaterial { name: String, known: String },
+    #[error("material `{material}` has no parameter `{name}`{hint}")]
+    UnknownParam {
+        material: String,
+        name: String,
+        hint: String,
+    },
+    #[error("parameter `{name}` is {expected}, but the value given is {given}")]
+    WrongType {
+        name: String,
+        expected: String,
+        given: String,
+    },
+    #[error("parameter `{name}` = {value} is outside its range [{min}, {max}]")]
+    OutOfRange {
+        name: String,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    #[error("material `{material}` has no feature `{name}`{hint}")]
+    UnknownFeature {
+        material: String,
+        name: String,
+        hint: String,
+    },
+    #[error("feature `{feature}` has no value `{value}`; values: {values}")]
+    UnknownFeatureValue {
+        feature: String,
+        value: String,
+        values: String,
+    },
+    #[error("variant `{key}` of material `{material}` was not built; build it with `weft build --all-variants` or add it to the material's [variants] build patterns")]
+    VariantNotBuilt { material: String, key: String },
+    #[error("material `{material}` has no texture `{name}`{hint}")]
+    UnknownTexture {
+        material: String,
+        name: String,
+        hint: String,
+    },
+    #[error("`{path}` is not a usable PNG: {message}")]
+    Png { path: String, message: String },
+    #[error("mesh `{path}`: {message}")]
+    Mesh { path: String, message: String },
+    #[error("shader file `{path}` is missing from the library: {message}")]
+    MissingShader { path: String, message: String },
+    #[error("GPU error while {during}: {message}")]
+    Gpu { during: String, message: String },
+    #[error("{0}")]
+    Invalid(String),
+}
+
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// A " (did you mean `x`?)" hint when a close name exists.
+pub(crate) fn hint<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> String {
+    let mut best: Option<(usize, &str)> = None;
+    for k in known {
+        let d = distance(name, k);
+        if d <= (name.len() / 3).max(1) && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, k));
+        }
+    }
+    best.map(|(_, k)| format!(" (did you mean `{k}`?)"))
+        .unwrap_or_default()
+}
+
+fn distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut cur = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            cur[j] = (prev[j] + 1)
+                .min(cur[j - 1] + 1)
+                .min(prev[j - 1] + usize::from(a[i - 1] != b[j - 1]));
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}

@@ -1,0 +1,124 @@
+//! The GPU: instance, adapter, device and queue, and error scopes that turn wgpu's
+//! validation errors into `Err` instead of wgpu's default panic.
+
+use crate::error::{Error, Result};
+use std::sync::{Arc, Mutex};
+
+/// A wgpu device and queue.
+pub struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub adapter_info: wgpu::AdapterInfo,
+    /// Errors raised outside any scope (kept so they are never lost, never a panic).
+    uncaptured: Arc<Mutex<Vec<String>>>,
+}
+
+impl Gpu {
+    /// Opens the first adapter the Vulkan/Metal/DX12 loader offers, falling back to a
+    /// software adapter (lavapipe). No adapter at all is an `Err` naming what to install.
+    pub fn new() -> Result<Gpu> {
+        pollster::block_on(Self::open())
+    }
+
+    async fn open() -> Result<Gpu> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends: wgpu::Backends::PRIMARY,
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        });
+        let mut options = wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            force_fallback_adapter: false,
+            compatible_surface: None,
+            apply_limit_buckets: false,
+        };
+        let adapter = match instance.request_adapter(&options).await {
+            Ok(a) => a,
+            Err(_) => {
+                options.force_fallback_adapter = true;
+                instance
+                    .request_adapter(&options)
+                    .await
+                    .map_err(|e| Error::NoAdapter(e.to_string()))?
+            }
+        };
+        let adapter_info = adapter.get_info();
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("weft"),
+                required_features: wgpu::Features::empty(),
+                required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
+                experimental_features: wgpu::ExperimentalFeatures::disabled(),
+                memory_hints: wgpu::MemoryHints::Performance,
+                trace: wgpu::Trace::Off,
+            })
+            .await
+            .map_err(|e| Error::Device(e.to_string()))?;
+        let uncaptured = Arc::new(Mutex::new(Vec::new()));
+        let sink = uncaptured.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        Ok(Gpu {
+            device,
+            queue,
+            adapter_info,
+            uncaptured,
+        })
+    }
+
+    /// A description of the adapter, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".
+    pub fn describe(&self) -> String {
+        format!(
+            "{} ({:?})",
+            self.adapter_info.name, self.adapter_info.backend
+        )
+    }
+
+    /// Runs `f` inside validation, out-of-memory and internal error scopes; any error
+    /// they catch (or one raised outside every scope meanwhile) becomes `Err`.
+    pub fn scoped<T>(&self, during: &str, f: impl FnOnce() -> T) -> Result<T> {
+        let internal = self.device.push_error_scope(wgpu::ErrorFilter::Internal);
+        let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let value = f();
+        let errors = pollster::block_on(async {
+            let mut errors = Vec::new();
+            for e in [
+                validation.pop().await,
+                oom.pop().await,
+                internal.pop().await,
+            ]
+            .into_iter()
+            .flatten()
+            {
+                errors.push(e.to_string());
+            }
+            errors
+        });
+        let mut all = errors;
+        if let Ok(mut v) = self.uncaptured.lock() {
+            all.append(&mut v);
+        }
+        if all.is_empty() {
+            Ok(value)
+        } else {
+            Err(Error::Gpu {
+                during: during.to_string(),
+                message: all.join("; "),
+            })
+        }
+    }
+
+    /// Waits for all submitted work.
+    pub fn wait(&self) -> Result<()> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| Error::Gpu {
+                during: "waiting for the GPU".into(),
+                message: e.to_string(),
+            })
+    }
+}

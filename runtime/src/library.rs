@@ -1,0 +1,609 @@
+//! A compiled material library (a `shaders-out/` directory or embedded bytes) and material
+//! instances: parameters packed by the manifest's offsets, features, textures.
+
+use crate::error::{hint, Error, Result};
+use crate::manifest::{
+    FeatureInfo, Manifest, MaterialInfo, ParamInfo, VariantInfo, FORMAT_VERSION,
+};
+use crate::texture::{ColorSpace, Texture};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+/// Where shader files come from.
+enum Source {
+    Dir(PathBuf),
+    /// path -> bytes, e.g. from `include_bytes!` in a build.rs-generated table.
+    Embedded(HashMap<String, &'static [u8]>),
+}
+
+/// The materials of one manifest, and the GPU objects made from them (created lazily,
+/// cached, never recompiled).
+pub struct Library {
+    pub manifest: Manifest,
+    source: Source,
+    materials: Vec<Arc<MaterialInfo>>,
+    pub(crate) cache: Mutex<crate::render::PipelineCache>,
+}
+
+fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
+    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| Error::Manifest {
+        path: path.to_string(),
+        message: e.to_string(),
+    })?;
+    match value.get("format_version").and_then(|v| v.as_i64()) {
+        Some(v) if v == FORMAT_VERSION as i64 => {}
+        Some(found) => {
+            return Err(Error::FormatVersion {
+                path: path.to_string(),
+                found,
+                expected: FORMAT_VERSION,
+            })
+        }
+        None => {
+            return Err(Error::Manifest {
+                path: path.to_string(),
+                message: "no `format_version`".into(),
+            })
+        }
+    }
+    serde_json::from_value(value).map_err(|e| Error::Manifest {
+        path: path.to_string(),
+        message: e.to_string(),
+    })
+}
+
+impl Library {
+    /// Opens `DIR/manifest.json` as written by `weft build`.
+    pub fn open(dir: impl AsRef<Path>) -> Result<Library> {
+        let dir = dir.as_ref();
+        let path = dir.join("manifest.json");
+        let text = std::fs::read_to_string(&path).map_err(|e| Error::Io {
+            path: path.clone(),
+            source: e,
+        })?;
+        let manifest = parse_manifest(&text, &path.display().to_string())?;
+        Ok(Self::new(manifest, Source::Dir(dir.to_path_buf())))
+    }
+
+    /// A library embedded in the binary: the manifest text and every file it names.
+    pub fn embedded(manifest: &str, files: &[(&str, &'static [u8])]) -> Result<Library> {
+        let manifest = parse_manifest(manifest, "<embedded>")?;
+        let files = files.iter().map(|(p, b)| (p.to_string(), *b)).collect();
+        Ok(Self::new(manifest, Source::Embedded(files)))
+    }
+
+    fn new(manifest: Manifest, source: Source) -> Library {
+        let materials = manifest.materials.iter().cloned().map(Arc::new).collect();
+        Library {
+            manifest,
+            source,
+            materials,
+            cache: Mutex::new(Default::default()),
+        }
+    }
+
+    pub fn material_names(&self) -> Vec<&str> {
+        self.materials.iter().map(|m| m.name.as_str()).collect()
+    }
+
+    pub fn material(&self, name: &str) -> Result<&Arc<MaterialInfo>> {
+        self.materials
+            .iter()
+            .find(|m| m.name == name)
+            .ok_or_else(|| Error::UnknownMaterial {
+                name: name.to_string(),
+                known: self.material_names().join(", "),
+            })
+    }
+
+    /// A new instance of `name` with every parameter, feature and texture at its default.
+    pub fn instance(&self, name: &str) -> Result<MaterialInstance> {
+        MaterialInstance::new(self.material(name)?.clone())
+    }
+
+    /// The bytes of a file the manifest names.
+    pub fn read_file(&self, rel: &str) -> Result<Vec<u8>> {
+        match &self.source {
+            Source::Dir(d) => {
+                let p = d.join(rel);
+                std::fs::read(&p).map_err(|e| Error::MissingShader {
+                    path: p.display().to_string(),
+                    message: e.to_string(),
+                })
+            }
+            Source::Embedded(map) => {
+                map.get(rel)
+                    .map(|b| b.to_vec())
+                    .ok_or_else(|| Error::MissingShader {
+                        path: rel.to_string(),
+                        message: "not embedded".into(),
+                    })
+            }
+        }
+    }
+
+    /// How many render pipelines this library has created so far.
+    pub fn pipelines_created(&self) -> usize {
+        self.cache.lock().map(|c| c.created).unwrap_or(0)
+    }
+}
+
+/// A typed parameter value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    F32(f32),
+    Vec2([f32; 2]),
+    Vec3([f32; 3]),
+    Vec4([f32; 4]),
+    I32(i32),
+    U32(u32),
+    Bool(bool),
+}
+
+impl Value {
+    fn describe(&self) -> String {
+        match self {
+            Value::F32(v) => format!("f32 {v}"),
+            Value::Vec2(v) => format!("vec2 {v:?}"),
+            Value::Vec3(v) => format!("vec3 {v:?}"),
+            Value::Vec4(v) => format!("vec4 {v:?}"),
+            Value::I32(v) => format!("i32 {v}"),
+            Value::U32(v) => format!("u32 {v}"),
+            Value::Bool(v) => format!("bool {v}"),
+        }
+    }
+
+    fn components(&self) -> Vec<f64> {
+        match *self {
+            Value::F32(v) => vec![v as f64],
+            Value::Vec2(v) => v.iter().map(|x| *x as f64).collect(),
+            Value::Vec3(v) => v.iter().map(|x| *x as f64).collect(),
+            Value::Vec4(v) => v.iter().map(|x| *x as f64).collect(),
+            Value::I32(v) => vec![v as f64],
+            Value::U32(v) => vec![v as f64],
+            Value::Bool(v) => vec![f64::from(u8::from(v))],
+        }
+    }
+
+    /// Parses text the CLI gets (`2.0`, `0.5,0.5,1`, `true`) as a value of `ty`.
+    pub fn parse(ty: &str, text: &str) -> std::result::Result<Value, String> {
+        let nums = || -> std::result::Result<Vec<f32>, String> {
+            text.split(',')
+                .map(|s| {
+                    s.trim()
+                        .parse::<f32>()
+                        .map_err(|_| format!("`{text}` is not a number list"))
+                })
+                .collect()
+        };
+        let n = |k: usize| -> std::result::Result<Vec<f32>, String> {
+            let v = nums()?;
+            if v.len() == k {
+                Ok(v)
+            } else {
+                Err(format!(
+                    "expected {k} comma-separated numbers, got {}",
+                    v.len()
+                ))
+            }
+        };
+        Ok(match ty {
+            "f32" => Value::F32(n(1)?[0]),
+            "vec2" => {
+                let v = n(2)?;
+                Value::Vec2([v[0], v[1]])
+            }
+            "vec3" => {
+                let v = n(3)?;
+                Value::Vec3([v[0], v[1], v[2]])
+            }
+            "vec4" => {
+                let v = n(4)?;
+                Value::Vec4([v[0], v[1], v[2], v[3]])
+            }
+            "color" => {
+                let v = nums()?;
+                match v.len() {
+                    3 => Value::Vec4([v[0], v[1], v[2], 1.0]),
+                    4 => Value::Vec4([v[0], v[1], v[2], v[3]]),
+                    k => return Err(format!("a colour is 3 or 4 numbers, got {k}")),
+                }
+            }
+            "i32" => Value::I32(
+                text.trim()
+                    .parse()
+                    .map_err(|_| format!("`{text}` is not an i32"))?,
+            ),
+            "u32" => Value::U32(
+                text.trim()
+                    .parse()
+                    .map_err(|_| format!("`{text}` is not a u32"))?,
+            ),
+            "bool" => Value::Bool(match text.trim() {
+                "true" | "on" | "1" => true,
+                "false" | "off" | "0" => false,
+                _ => return Err(format!("`{text}` is not a bool (true/false/on/off)")),
+            }),
+            other => return Err(format!("unknown parameter type `{other}`")),
+        })
+    }
+}
+
+impl From<f32> for Value {
+    fn from(v: f32) -> Self {
+        Value::F32(v)
+    }
+}
+impl From<[f32; 2]> for Value {
+    fn from(v: [f32; 2]) -> Self {
+        Value::Vec2(v)
+    }
+}
+impl From<[f32; 3]> for Value {
+    fn from(v: [f32; 3]) -> Self {
+        Value::Vec3(v)
+    }
+}
+impl From<[f32; 4]> for Value {
+    fn from(v: [f32; 4]) -> Self {
+        Value::Vec4(v)
+    }
+}
+impl From<i32> for Value {
+    fn from(v: i32) -> Self {
+        Value::I32(v)
+    }
+}
+impl From<u32> for Value {
+    fn from(v: u32) -> Self {
+        Value::U32(v)
+    }
+}
+impl From<bool> for Value {
+    fn from(v: bool) -> Self {
+        Value::Bool(v)
+    }
+}
+
+/// One material's state: the uniform block bytes, the feature values, bound textures.
+#[derive(Clone)]
+pub struct MaterialInstance {
+    pub info: Arc<MaterialInfo>,
+    block: Vec<u8>,
+    /// Value index per feature, in declaration order.
+    features: Vec<usize>,
+    textures: Vec<Option<Texture>>,
+}
+
+impl MaterialInstance {
+    fn new(info: Arc<MaterialInfo>) -> Result<MaterialInstance> {
+        let size = info.uniform_block.as_ref().map_or(0, |b| b.size as usize);
+        let features = info
+            .features
+            .iter()
+            .map(|f| f.values.iter().position(|v| *v == f.default).unwrap_or(0))
+            .collect();
+        let mut m = MaterialInstance {
+            textures: vec![None; info.textures.len()],
+            info,
+            block: vec![0; size],
+            features,
+        };
+        for p in m.info.params.clone() {
+            let v = default_value(&p).map_err(Error::Invalid)?;
+            m.write(&p, v)?;
+        }
+        for (i, f) in m.info.features.clone().iter().enumerate() {
+            m.write_dynamic(f, m.features[i])?;
+        }
+        Ok(m)
+    }
+
+    pub fn name(&self) -> &str {
+        &self.info.name
+    }
+
+    fn param(&self, name: &str) -> Result<&ParamInfo> {
+        self.info
+            .params
+            .iter()
+            .find(|p| p.name == name)
+            .ok_or_else(|| Error::UnknownParam {
+                material: self.info.name.clone(),
+                name: name.to_string(),
+                hint: hint(name, self.info.params.iter().map(|p| p.name.as_str())),
+            })
+    }
+
+    /// Sets a parameter; `Err` on an unknown name, a wrong type or a value out of range.
+    pub fn set(&mut self, name: &str, value: impl Into<Value>) -> Result<()> {
+        let value = value.into();
+        let p = self.param(name)?.clone();
+        let value = coerce(&p, value)?;
+        if let Some([lo, hi]) = p.range {
+            for c in value.components() {
+                if c < lo || c > hi || c.is_nan() {
+                    return Err(Error::OutOfRange {
+                        name: name.into(),
+                        value: c,
+                        min: lo,
+                        max: hi,
+                    });
+                }
+            }
+        }
+        self.write(&p, value)
+    }
+
+    /// Sets a parameter from text (`--set NAME=VALUE`).
+    pub fn set_text(&mut self, name: &str, text: &str) -> Result<()> {
+        let ty = self.param(name)?.ty.clone();
+        let v = Value::parse(&ty, text).map_err(|m| Error::WrongType {
+            name: name.into(),
+            expected: ty.clone(),
+            given: m,
+        })?;
+        self.set(name, v)
+    }
+
+    /// Reads a parameter back from the uniform block.
+    pub fn get(&self, name: &str) -> Result<Value> {
+        let p = self.param(name)?;
+        let off = p
+            .offset
+            .ok_or_else(|| Error::Invalid(format!("parameter `{name}` has no offset")))?
+            as usize;
+        let f = |i: usize| {
+            f32::from_le_bytes(
+                self.block[off + 4 * i..off + 4 * i + 4]
+                    .try_into()
+                    .unwrap_or([0; 4]),
+            )
+        };
+        let u = u32::from_le_bytes(self.block[off..off + 4].try_into().unwrap_or([0; 4]));
+        Ok(match p.ty.as_str() {
+            "f32" => Value::F32(f(0)),
+            "vec2" => Value::Vec2([f(0), f(1)]),
+            "vec3" => Value::Vec3([f(0), f(1), f(2)]),
+            "vec4" | "color" => Value::Vec4([f(0), f(1), f(2), f(3)]),
+            "i32" => Value::I32(u as i32),
+            "u32" => Value::U32(u),
+            _ => Value::Bool(u != 0),
+        })
+    }
+
+    fn write(&mut self, p: &ParamInfo, v: Value) -> Result<()> {
+        let off = p
+            .offset
+            .ok_or_else(|| Error::Invalid(format!("parameter `{}` has no offset", p.name)))?
+            as usize;
+        let bytes: Vec<u8> = match v {
+            Value::F32(x) => x.to_le_bytes().to_vec(),
+            Value::Vec2(a) => bytemuck::cast_slice(&a).to_vec(),
+            Value::Vec3(a) => bytemuck::cast_slice(&a).to_vec(),
+            Value::Vec4(a) => bytemuck::cast_slice(&a).to_vec(),
+            Value::I32(x) => x.to_le_bytes().to_vec(),
+            Value::U32(x) => x.to_le_bytes().to_vec(),
+            Value::Bool(b) => u32::from(b).to_le_bytes().to_vec(),
+        };
+        let end = off + bytes.len();
+        if end > self.block.len() {
+            return Err(Error::Invalid(format!(
+                "parameter `{}` lies outside the uniform block",
+                p.name
+            )));
+        }
+        self.block[off..end].copy_from_slice(&bytes);
+        Ok(())
+    }
+
+    fn write_dynamic(&mut self, f: &FeatureInfo, value: usize) -> Result<()> {
+        if let Some(off) = f.uniform_offset {
+            let off = off as usize;
+            if off + 4 > self.block.len() {
+                return Err(Error::Invalid(format!(
+                    "feature `{}` lies outside the uniform block",
+                    f.name
+                )));
+            }
+            self.block[off..off + 4].copy_from_slice(&(value as u32).to_le_bytes());
+        }
+        Ok(())
+    }
+
+    /// The uniform block as the shader reads it.
+    pub fn block_bytes(&self) -> &[u8] {
+        &self.block
+    }
+
+    fn feature_index(&self, name: &str) -> Result<usize> {
+        self.info
+            .features
+            .iter()
+            .position(|f| f.name == name)
+            .ok_or_else(|| Error::UnknownFeature {
+                material: self.info.name.clone(),
+                name: name.to_string(),
+                hint: hint(name, self.info.features.iter().map(|f| f.name.as_str())),
+            })
+    }
+
+    /// Selects a feature value (toggles also take on/off/true/false). A static feature picks
+    /// the variant: `Err` if that variant was not built, and the instance stays as it was.
+    pub fn set_feature(&mut self, name: &str, value: &str) -> Result<()> {
+        let fi = self.feature_index(name)?;
+        let f = self.info.features[fi].clone();
+        let v = match (f.toggle, value) {
+            (true, "true") => "on",
+            (true, "false") => "off",
+            _ => value,
+        };
+        let vi =
+            f.values
+                .iter()
+                .position(|x| x == v)
+                .ok_or_else(|| Error::UnknownFeatureValue {
+                    feature: name.into(),
+                    value: value.into(),
+                    values: f.values.join(", "),
+                })?;
+        let old = self.features[fi];
+        self.features[fi] = vi;
+        if f.mode == "static" {
+            if let Err(e) = self.variant() {
+                self.features[fi] = old;
+                return Err(e);
+            }
+        } else {
+            self.write_dynamic(&f, vi)?;
+        }
+        Ok(())
+    }
+
+    pub fn feature(&self, name: &str) -> Result<&str> {
+        let fi = self.feature_index(name)?;
+        Ok(&self.info.features[fi].values[self.features[fi]])
+    }
+
+    /// The canonical key of the current static feature values.
+    pub fn variant_key(&self) -> String {
+        let parts: Vec<String> = self
+            .info
+            .features
+            .iter()
+            .zip(&self.features)
+            .filter(|(f, _)| f.mode == "static")
+            .map(|(f, v)| format!("{}={}", f.name, f.values[*v]))
+            .collect();
+        if parts.is_empty() {
+            "default".into()
+        } else {
+            parts.join(",")
+        }
+    }
+
+    /// The built variant for the current features.
+    pub fn variant(&self) -> Result<&VariantInfo> {
+        let key = self.variant_key();
+        self.info
+            .variants
+            .iter()
+            .find(|v| v.key == key)
+            .ok_or(Error::VariantNotBuilt {
+                material: self.info.name.clone(),
+                key,
+            })
+    }
+
+    /// Binds a texture. It must be in the colour space the slot declares. Binding a
+    /// feature-linked texture switches that feature on.
+    pub fn set_texture(&mut self, name: &str, texture: Texture) -> Result<()> {
+        let ti = self
+            .info
+            .textures
+            .iter()
+            .position(|t| t.name == name)
+            .ok_or_else(|| Error::UnknownTexture {
+                material: self.info.name.clone(),
+                name: name.to_string(),
+                hint: hint(name, self.info.textures.iter().map(|t| t.name.as_str())),
+            })?;
+        let declared = ColorSpace::from_manifest(&self.info.textures[ti].color);
+        if texture.space != declared {
+            return Err(Error::Invalid(format!(
+                "texture `{name}` is declared {}, but the texture given was uploaded as {:?}",
+                self.info.textures[ti].color, texture.space
+            )));
+        }
+        if let Some(fr) = self.info.textures[ti].feature.clone() {
+            self.set_feature(&fr.name, &fr.value)?;
+        }
+        self.textures[ti] = Some(texture);
+        Ok(())
+    }
+
+    /// The colour space a texture slot declares.
+    pub fn texture_space(&self, name: &str) -> Result<ColorSpace> {
+        self.info
+            .textures
+            .iter()
+            .find(|t| t.name == name)
+            .map(|t| ColorSpace::from_manifest(&t.color))
+            .ok_or_else(|| Error::UnknownTexture {
+                material: self.info.name.clone(),
+                name: name.into(),
+                hint: String::new(),
+            })
+    }
+
+    pub(crate) fn bound_texture(&self, i: usize) -> Option<&Texture> {
+        self.textures.get(i).and_then(|t| t.as_ref())
+    }
+}
+
+fn default_value(p: &ParamInfo) -> std::result::Result<Value, String> {
+    let d = &p.default;
+    let arr = |n: usize| -> std::result::Result<Vec<f32>, String> {
+        let a = d
+            .as_array()
+            .ok_or(format!("default of `{}` is not an array", p.name))?;
+        if a.len() != n {
+            return Err(format!(
+                "default of `{}` has {} components",
+                p.name,
+                a.len()
+            ));
+        }
+        a.iter()
+            .map(|x| {
+                x.as_f64()
+                    .map(|v| v as f32)
+                    .ok_or(format!("default of `{}` is not numeric", p.name))
+            })
+            .collect()
+    };
+    Ok(match p.ty.as_str() {
+        "f32" => Value::F32(
+            d.as_f64()
+                .ok_or(format!("default of `{}` is not a number", p.name))? as f32,
+        ),
+        "vec2" => {
+            let v = arr(2)?;
+            Value::Vec2([v[0], v[1]])
+        }
+        "vec3" => {
+            let v = arr(3)?;
+            Value::Vec3([v[0], v[1], v[2]])
+        }
+        "vec4" | "color" => {
+            let v = arr(4)?;
+            Value::Vec4([v[0], v[1], v[2], v[3]])
+        }
+        "i32" => Value::I32(d.as_i64().ok_or("not an integer")? as i32),
+        "u32" => Value::U32(d.as_u64().ok_or("not an unsigned integer")? as u32),
+        "bool" => Value::Bool(d.as_bool().ok_or("not a bool")?),
+        other => return Err(format!("unknown parameter type `{other}`")),
+    })
+}
+
+/// Accepts the value if it has the parameter's type (a colour also takes RGB; integers
+/// take any integer value that fits).
+fn coerce(p: &ParamInfo, v: Value) -> Result<Value> {
+    let wrong = || Error::WrongType {
+        name: p.name.clone(),
+        expected: p.ty.clone(),
+        given: v.describe(),
+    };
+    Ok(match (p.ty.as_str(), v) {
+        ("f32", Value::F32(_))
+        | ("vec2", Value::Vec2(_))
+        | ("vec3", Value::Vec3(_))
+        | ("vec4" | "color", Value::Vec4(_)) => v,
+        ("color", Value::Vec3(c)) => Value::Vec4([c[0], c[1], c[2], 1.0]),
+        ("i32", Value::I32(_)) | ("u32", Value::U32(_)) | ("bool", Value::Bool(_)) => v,
+        ("u32", Value::I32(i)) if i >= 0 => Value::U32(i as u32),
+        ("i32", Value::U32(u)) if u <= i32::MAX as u32 => Value::I32(u as i32),
+        _ => return Err(wrong()),
+    })
+}

@@ -1,0 +1,998 @@
+//! Headless rendering: an HDR (`Rgba16Float`) target, draws in queue order (opaque front to
+//! back, then transparent back to front), shells as one instanced draw, readback to a
+//! linear float [`Image`], and a tone map for beauty output.
+
+use crate::error::{Error, Result};
+use crate::gpu::Gpu;
+use crate::library::{Library, MaterialInstance};
+use crate::manifest::{PassInfo, StructInfo};
+use crate::mesh::{Mesh, Vertex};
+use crate::scene::{Aov, Scene};
+use crate::texture::{ColorSpace, Image, Texture};
+use glam::{Mat4, Vec3};
+use std::collections::HashMap;
+use std::sync::Arc;
+use wgpu::util::DeviceExt;
+
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// GPU objects made from a library: created on first use, reused after.
+#[derive(Default)]
+pub struct PipelineCache {
+    modules: HashMap<String, Arc<wgpu::ShaderModule>>,
+    layouts: HashMap<String, Arc<wgpu::BindGroupLayout>>,
+    pipelines: HashMap<(String, String, usize, wgpu::TextureFormat), Arc<wgpu::RenderPipeline>>,
+    /// Number of pipelines created.
+    pub created: usize,
+}
+
+/// Renders scenes with one GPU.
+pub struct Renderer<'g> {
+    gpu: &'g Gpu,
+    frame_layout: wgpu::BindGroupLayout,
+    draw_layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    env_sampler: wgpu::Sampler,
+    environment: Texture,
+    environment_mips: u32,
+    fallbacks: HashMap<(String, bool), Texture>,
+}
+
+fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn texture_entry(binding: u32, cube: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable: true },
+            view_dimension: if cube {
+                wgpu::TextureViewDimension::Cube
+            } else {
+                wgpu::TextureViewDimension::D2
+            },
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+fn sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+        count: None,
+    }
+}
+
+fn blend_factor(s: &str) -> Result<wgpu::BlendFactor> {
+    use wgpu::BlendFactor as F;
+    Ok(match s {
+        "zero" => F::Zero,
+        "one" => F::One,
+        "src-alpha" => F::SrcAlpha,
+        "one-minus-src-alpha" => F::OneMinusSrcAlpha,
+        "dst-alpha" => F::DstAlpha,
+        "one-minus-dst-alpha" => F::OneMinusDstAlpha,
+        "src-color" => F::Src,
+        "one-minus-src-color" => F::OneMinusSrc,
+        "dst-color" => F::Dst,
+        "one-minus-dst-color" => F::OneMinusDst,
+        other => {
+            return Err(Error::Invalid(format!(
+                "unknown blend factor `{other}` in the manifest"
+            )))
+        }
+    })
+}
+
+fn blend_state(pass: &PassInfo) -> Result<Option<wgpu::BlendState>> {
+    let Some(b) = &pass.blend else {
+        return Ok(None);
+    };
+    let operation = match b.op.as_str() {
+        "add" => wgpu::BlendOperation::Add,
+        "subtract" => wgpu::BlendOperation::Subtract,
+        "reverse-subtract" => wgpu::BlendOperation::ReverseSubtract,
+        "min" => wgpu::BlendOperation::Min,
+        "max" => wgpu::BlendOperation::Max,
+        other => {
+            return Err(Error::Invalid(format!(
+                "unknown blend op `{other}` in the manifest"
+            )))
+        }
+    };
+    let (src, dst) = (blend_factor(&b.src)?, blend_factor(&b.dst)?);
+    let (src, dst) = if matches!(
+        operation,
+        wgpu::BlendOperation::Min | wgpu::BlendOperation::Max
+    ) {
+        (wgpu::BlendFactor::One, wgpu::BlendFactor::One)
+    } else {
+        (src, dst)
+    };
+    Ok(Some(wgpu::BlendState {
+        color: wgpu::BlendComponent {
+            src_factor: src,
+            dst_factor: dst,
+            operation,
+        },
+        // Coverage accumulates as "over", so the image's alpha is the scene's opacity.
+        alpha: wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::One,
+            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+            operation: wgpu::BlendOperation::Add,
+        },
+    }))
+}
+
+/// Writes `bytes` at `offset`, growing nothing: fields outside `buf` are an error.
+fn put(buf: &mut [u8], offset: Option<u32>, bytes: &[u8], what: &str) -> Result<()> {
+    let off = offset
+        .ok_or_else(|| Error::Invalid(format!("the manifest lacks the field `{what}`")))?
+        as usize;
+    let end = off + bytes.len();
+    if end > buf.len() {
+        return Err(Error::Invalid(format!(
+            "field `{what}` lies outside its struct"
+        )));
+    }
+    buf[off..end].copy_from_slice(bytes);
+    Ok(())
+}
+
+fn struct_info<'a>(lib: &'a Library, name: &str) -> Result<&'a StructInfo> {
+    lib.manifest
+        .engine
+        .structs
+        .get(name)
+        .ok_or_else(|| Error::Invalid(format!("the manifest lacks struct `{name}`")))
+}
+
+/// The procedural sky: zenith blue, warm horizon, grey ground, a sun toward +Y+Z.
+pub fn sky(d: Vec3) -> Vec3 {
+    let d = d.normalize_or(Vec3::Y);
+    let up = d.y;
+    let zenith = Vec3::new(0.25, 0.45, 0.9);
+    let horizon = Vec3::new(1.0, 0.92, 0.8);
+    let ground = Vec3::new(0.22, 0.2, 0.18);
+    let sky = if up >= 0.0 {
+        horizon.lerp(zenith, up.powf(0.5))
+    } else {
+        horizon.lerp(ground, (-up).powf(0.35))
+    };
+    let sun_dir = Vec3::new(-0.3, 0.7, 0.65).normalize();
+    let sun = d.dot(sun_dir).max(0.0).powf(600.0) * 40.0;
+    sky + Vec3::splat(sun)
+}
+
+/// Equirectangular direction of texel (u, v) (inverse of the stdlib's `equirect_uv`).
+fn equirect_dir(u: f32, v: f32) -> Vec3 {
+    let phi = (u - 0.5) * 2.0 * std::f32::consts::PI;
+    let theta = v * std::f32::consts::PI;
+    Vec3::new(
+        theta.sin() * phi.sin(),
+        theta.cos(),
+        -theta.sin() * phi.cos(),
+    )
+}
+
+/// The sky prefiltered with a GGX lobe per mip, Unity's mapping: mip = r' * 6 where
+/// r' = r (1.7 - 0.7 r) for perceptual roughness r.
+fn environment_levels(width: u32) -> Vec<(u32, u32, Vec<[f32; 4]>)> {
+    let mut levels = Vec::new();
+    let (mut w, mut h) = (width, width / 2);
+    let mut level = 0;
+    loop {
+        let r_prime = (level as f32 / 6.0).min(1.0);
+        // Solve r' = r (1.7 - 0.7 r) for r.
+        let r = if r_prime <= 0.0 {
+            0.0
+        } else {
+            (1.7 - (1.7f32 * 1.7 - 2.8 * r_prime).max(0.0).sqrt()) / 1.4
+        };
+        let alpha = (r * r).max(1e-4);
+        let samples: u32 = if level == 0 { 1 } else { 96 };
+        let mut px = Vec::with_capacity((w * h) as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let n = equirect_dir((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
+                px.push(prefilter(n, alpha, samples).extend(1.0).into());
+            }
+        }
+        levels.push((w, h, px));
+        if w == 1 && h == 1 {
+            break;
+        }
+        w = (w / 2).max(1);
+        h = (h / 2).max(1);
+        level += 1;
+    }
+    levels
+}
+
+fn prefilter(n: Vec3, alpha: f32, samples: u32) -> Vec3 {
+    if samples <= 1 {
+        return sky(n);
+    }
+    let up = if n.y.abs() < 0.99 { Vec3::Y } else { Vec3::X };
+    let t = up.cross(n).normalize();
+    let b = n.cross(t);
+    let (mut sum, mut weight) = (Vec3::ZERO, 0.0);
+    for i in 0..samples {
+        // Hammersley point, GGX importance sample of the half vector; N = V = R.
+        let u1 = (i as f32 + 0.5) / samples as f32;
+        let u2 = (i.reverse_bits() as f32) / 4_294_967_296.0;
+        let phi = 2.0 * std::f32::consts::PI * u2;
+        let cos_t = ((1.0 - u1) / (1.0 + (alpha * alpha - 1.0) * u1)).sqrt();
+        let sin_t = (1.0 - cos_t * cos_t).max(0.0).sqrt();
+        let h = t * (sin_t * phi.cos()) + b * (sin_t * phi.sin()) + n * cos_t;
+        let l = 2.0 * n.dot(h) * h - n;
+        let nl = n.dot(l);
+        if nl > 0.0 {
+            sum += sky(l) * nl;
+            weight += nl;
+        }
+    }
+    if weight > 0.0 {
+        sum / weight
+    } else {
+        sky(n)
+    }
+}
+
+impl<'g> Renderer<'g> {
+    pub fn new(gpu: &'g Gpu) -> Result<Renderer<'g>> {
+        let (frame_layout, draw_layout, sampler, env_sampler) =
+            gpu.scoped("creating the renderer", || {
+                let frame_layout =
+                    gpu.device
+                        .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                            label: Some("weft frame"),
+                            entries: &[uniform_entry(0), texture_entry(1, false), sampler_entry(2)],
+                        });
+                let draw_layout =
+                    gpu.device
+                        .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                            label: Some("weft draw"),
+                            entries: &[uniform_entry(0)],
+                        });
+                let linear = |mode| wgpu::SamplerDescriptor {
+                    label: Some("weft sampler"),
+                    address_mode_u: mode,
+                    address_mode_v: mode,
+                    address_mode_w: mode,
+                    mag_filter: wgpu::FilterMode::Linear,
+                    min_filter: wgpu::FilterMode::Linear,
+                    mipmap_filter: wgpu::MipmapFilterMode::Linear,
+                    ..Default::default()
+                };
+                let sampler = gpu
+                    .device
+                    .create_sampler(&linear(wgpu::AddressMode::Repeat));
+                let env_sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+                    address_mode_v: wgpu::AddressMode::ClampToEdge,
+                    ..linear(wgpu::AddressMode::Repeat)
+                });
+                (frame_layout, draw_layout, sampler, env_sampler)
+            })?;
+        let levels = environment_levels(256);
+        let environment_mips = levels.len() as u32;
+        let environment = gpu.scoped("uploading the environment", || {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("weft environment"),
+                size: wgpu::Extent3d {
+                    width: levels[0].0,
+                    height: levels[0].1,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: environment_mips,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba16Float,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            for (i, (w, h, px)) in levels.iter().enumerate() {
+                let data: Vec<u16> = px
+                    .iter()
+                    .flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits()))
+                    .collect();
+                gpu.queue.write_texture(
+                    wgpu::TexelCopyTextureInfo {
+                        texture: &texture,
+                        mip_level: i as u32,
+                        origin: wgpu::Origin3d::ZERO,
+                        aspect: wgpu::TextureAspect::All,
+                    },
+                    bytemuck::cast_slice(&data),
+                    wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(8 * w),
+                        rows_per_image: Some(*h),
+                    },
+                    wgpu::Extent3d {
+                        width: *w,
+                        height: *h,
+                        depth_or_array_layers: 1,
+                    },
+                );
+            }
+            let view = texture.create_view(&Default::default());
+            Texture {
+                texture,
+                view,
+                space: ColorSpace::Linear,
+                width: levels[0].0,
+                height: levels[0].1,
+            }
+        })?;
+        Ok(Renderer {
+            gpu,
+            frame_layout,
+            draw_layout,
+            sampler,
+            env_sampler,
+            environment,
+            environment_mips,
+            fallbacks: HashMap::new(),
+        })
+    }
+
+    fn fallback(&mut self, kind: &str, space: ColorSpace) -> Result<Texture> {
+        let key = (kind.to_string(), space == ColorSpace::Srgb);
+        if let Some(t) = self.fallbacks.get(&key) {
+            return Ok(t.clone());
+        }
+        let t = Texture::fallback(self.gpu, kind, space)?;
+        self.fallbacks.insert(key, t.clone());
+        Ok(t)
+    }
+
+    fn material_layout(
+        &self,
+        lib: &Library,
+        m: &MaterialInstance,
+    ) -> Result<Arc<wgpu::BindGroupLayout>> {
+        let mut cache = lib
+            .cache
+            .lock()
+            .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+        if let Some(l) = cache.layouts.get(&m.info.name) {
+            return Ok(l.clone());
+        }
+        let mut entries = Vec::new();
+        if m.info.uniform_block.is_some() {
+            entries.push(uniform_entry(0));
+        }
+        for t in &m.info.textures {
+            entries.push(texture_entry(t.binding, t.dimension == "cube"));
+            entries.push(sampler_entry(t.sampler_binding));
+        }
+        let layout = self.gpu.scoped("creating a material layout", || {
+            self.gpu
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some(&m.info.name),
+                    entries: &entries,
+                })
+        })?;
+        let layout = Arc::new(layout);
+        cache.layouts.insert(m.info.name.clone(), layout.clone());
+        Ok(layout)
+    }
+
+    /// The pipeline of (material, current variant, pass) for the HDR target.
+    pub fn pipeline(
+        &self,
+        lib: &Library,
+        m: &MaterialInstance,
+        pass_index: usize,
+    ) -> Result<Arc<wgpu::RenderPipeline>> {
+        let variant = m.variant()?;
+        let key = (
+            m.info.name.clone(),
+            variant.key.clone(),
+            pass_index,
+            COLOR_FORMAT,
+        );
+        if let Some(p) = lib
+            .cache
+            .lock()
+            .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?
+            .pipelines
+            .get(&key)
+        {
+            return Ok(p.clone());
+        }
+        let material_layout = self.material_layout(lib, m)?;
+        let path = variant
+            .file("wgsl")
+            .ok_or_else(|| Error::MissingShader {
+                path: variant.key.clone(),
+                message: "the library has no WGSL for this variant".into(),
+            })?
+            .to_string();
+        let module = {
+            let cached = lib
+                .cache
+                .lock()
+                .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?
+                .modules
+                .get(&path)
+                .cloned();
+            match cached {
+                Some(m) => m,
+                None => {
+                    let bytes = lib.read_file(&path)?;
+                    let text = String::from_utf8(bytes).map_err(|_| Error::MissingShader {
+                        path: path.clone(),
+                        message: "not UTF-8".into(),
+                    })?;
+                    let module = self.gpu.scoped(&format!("compiling {path}"), || {
+                        self.gpu
+                            .device
+                            .create_shader_module(wgpu::ShaderModuleDescriptor {
+                                label: Some(&path),
+                                source: wgpu::ShaderSource::Wgsl(text.into()),
+                            })
+                    })?;
+                    let module = Arc::new(module);
+                    lib.cache
+                        .lock()
+                        .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?
+                        .modules
+                        .insert(path.clone(), module.clone());
+                    module
+                }
+            }
+        };
+        let pass = variant
+            .passes
+            .get(pass_index)
+            .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
+        let blend = blend_state(pass)?;
+        let cull = match pass.cull.as_str() {
+            "back" => Some(wgpu::Face::Back),
+            "front" => Some(wgpu::Face::Front),
+            _ => None,
+        };
+        let ep = &lib.manifest.engine.entry_points;
+        let pipeline = self.gpu.scoped(
+            &format!("creating the pipeline of {} / {}", m.info.name, variant.key),
+            || {
+                let layout =
+                    self.gpu
+                        .device
+                        .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                            label: None,
+                            bind_group_layouts: &[
+                                Some(&self.frame_layout),
+                                Some(&material_layout),
+                                Some(&self.draw_layout),
+                            ],
+                            immediate_size: 0,
+                        });
+                self.gpu
+                    .device
+                    .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                        label: Some(&variant.key),
+                        layout: Some(&layout),
+                        vertex: wgpu::VertexState {
+                            module: &module,
+                            entry_point: Some(&ep.vertex),
+                            compilation_options: Default::default(),
+                            buffers: &[Some(Vertex::layout())],
+                        },
+                        primitive: wgpu::PrimitiveState {
+                            cull_mode: cull,
+                            front_face: wgpu::FrontFace::Ccw,
+                            ..Default::default()
+                        },
+                        depth_stencil: Some(wgpu::DepthStencilState {
+                            format: DEPTH_FORMAT,
+                            depth_write_enabled: Some(pass.depth_write),
+                            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                            stencil: Default::default(),
+                            bias: Default::default(),
+                        }),
+                        multisample: Default::default(),
+                        fragment: Some(wgpu::FragmentState {
+                            module: &module,
+                            entry_point: Some(&ep.fragment),
+                            compilation_options: Default::default(),
+                            targets: &[Some(wgpu::ColorTargetState {
+                                format: COLOR_FORMAT,
+                                blend,
+                                write_mask: wgpu::ColorWrites::ALL,
+                            })],
+                        }),
+                        multiview_mask: None,
+                        cache: None,
+                    })
+            },
+        )?;
+        let pipeline = Arc::new(pipeline);
+        let mut cache = lib
+            .cache
+            .lock()
+            .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+        cache.created += 1;
+        cache.pipelines.insert(key, pipeline.clone());
+        Ok(pipeline)
+    }
+
+    fn frame_bytes(&self, lib: &Library, scene: &Scene, aspect: f32) -> Result<Vec<u8>> {
+        let info = struct_info(lib, "FrameUniforms")?;
+        let light = struct_info(lib, "PointLight")?;
+        let mut b = vec![0u8; info.size as usize];
+        let f = |v: f32| v.to_le_bytes();
+        let v3 = |v: Vec3| bytemuck::cast::<[f32; 3], [u8; 12]>(v.into());
+        put(
+            &mut b,
+            info.offset("view_proj"),
+            bytemuck::cast_slice(&scene.camera.view_proj(aspect).to_cols_array()),
+            "view_proj",
+        )?;
+        put(
+            &mut b,
+            info.offset("camera_position"),
+            &v3(scene.camera.eye()),
+            "camera_position",
+        )?;
+        put(&mut b, info.offset("time"), &f(scene.time), "time")?;
+        put(
+            &mut b,
+            info.offset("camera_direction"),
+            &v3(scene.camera.direction()),
+            "camera_direction",
+        )?;
+        put(
+            &mut b,
+            info.offset("orthographic"),
+            &u32::from(scene.camera.is_orthographic()).to_le_bytes(),
+            "orthographic",
+        )?;
+        put(
+            &mut b,
+            info.offset("main_light_direction"),
+            &v3(scene.main_light.direction.normalize_or(Vec3::Y)),
+            "main_light_direction",
+        )?;
+        put(
+            &mut b,
+            info.offset("main_light_color"),
+            &v3(scene.main_light.color),
+            "main_light_color",
+        )?;
+        let lights = scene.point_lights.len().min(4);
+        put(
+            &mut b,
+            info.offset("point_light_count"),
+            &(lights as u32).to_le_bytes(),
+            "point_light_count",
+        )?;
+        put(
+            &mut b,
+            info.offset("environment_intensity"),
+            &f(scene.environment.intensity),
+            "environment_intensity",
+        )?;
+        put(
+            &mut b,
+            info.offset("ambient"),
+            &v3(scene.ambient),
+            "ambient",
+        )?;
+        put(
+            &mut b,
+            info.offset("environment_mips"),
+            &f(self.environment_mips as f32),
+            "environment_mips",
+        )?;
+        put(
+            &mut b,
+            info.offset("debug_output"),
+            &scene.aov.code().to_le_bytes(),
+            "debug_output",
+        )?;
+        let base = info
+            .offset("point_lights")
+            .ok_or_else(|| Error::Invalid("the manifest lacks `point_lights`".into()))?;
+        for (i, l) in scene.point_lights.iter().take(4).enumerate() {
+            let at = |name: &str| light.offset(name).map(|o| base + i as u32 * light.size + o);
+            put(&mut b, at("position"), &v3(l.position), "position")?;
+            put(&mut b, at("range"), &f(l.range), "range")?;
+            put(&mut b, at("color"), &v3(l.color), "color")?;
+        }
+        Ok(b)
+    }
+
+    fn draw_bytes(&self, lib: &Library, model: Mat4, shells: u32) -> Result<Vec<u8>> {
+        let info = struct_info(lib, "DrawUniforms")?;
+        let mut b = vec![0u8; info.size as usize];
+        put(
+            &mut b,
+            info.offset("model"),
+            bytemuck::cast_slice(&model.to_cols_array()),
+            "model",
+        )?;
+        let normal = model.inverse().transpose();
+        put(
+            &mut b,
+            info.offset("normal_matrix"),
+            bytemuck::cast_slice(&normal.to_cols_array()),
+            "normal_matrix",
+        )?;
+        put(
+            &mut b,
+            info.offset("shell_count"),
+            &shells.to_le_bytes(),
+            "shell_count",
+        )?;
+        Ok(b)
+    }
+
+    fn material_bind_group(
+        &mut self,
+        lib: &Library,
+        m: &MaterialInstance,
+    ) -> Result<wgpu::BindGroup> {
+        let layout = self.material_layout(lib, m)?;
+        let mut views = Vec::new();
+        for (i, t) in m.info.textures.iter().enumerate() {
+            let tex = match m.bound_texture(i) {
+                Some(t) => t.clone(),
+                None => self.fallback(&t.fallback, ColorSpace::from_manifest(&t.color))?,
+            };
+            views.push((t.binding, t.sampler_binding, tex));
+        }
+        let gpu = self.gpu;
+        let sampler = &self.sampler;
+        gpu.scoped("binding a material", || {
+            let block = m.info.uniform_block.as_ref().map(|_| {
+                gpu.device
+                    .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("material block"),
+                        contents: m.block_bytes(),
+                        usage: wgpu::BufferUsages::UNIFORM,
+                    })
+            });
+            let mut entries = Vec::new();
+            if let Some(b) = &block {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: b.as_entire_binding(),
+                });
+            }
+            for (tb, sb, tex) in &views {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: *tb,
+                    resource: wgpu::BindingResource::TextureView(&tex.view),
+                });
+                entries.push(wgpu::BindGroupEntry {
+                    binding: *sb,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                });
+            }
+            gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(&m.info.name),
+                layout: &layout,
+                entries: &entries,
+            })
+        })
+    }
+
+    /// Renders `scene` at `width` x `height`: the linear HDR image (for beauty) or the AOV
+    /// the scene selects, background alpha 0.
+    pub fn render(
+        &mut self,
+        lib: &Library,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+    ) -> Result<Image> {
+        if width == 0 || height == 0 || width > 8192 || height > 8192 {
+            return Err(Error::Invalid(format!(
+                "image size {width}x{height} is outside 1..=8192"
+            )));
+        }
+        let aspect = width as f32 / height as f32;
+        let eye = scene.camera.eye();
+        // Draw list: (queue, distance, object, pass index, pipeline, instances).
+        struct Draw {
+            queue: i32,
+            distance: f32,
+            object: usize,
+            pass: usize,
+            instances: u32,
+            shells: u32,
+        }
+        let mut draws = Vec::new();
+        for (oi, o) in scene.objects.iter().enumerate() {
+            let variant = o.material.variant()?;
+            let center = o.transform.transform_point3(o.mesh.center());
+            for (pi, p) in variant.passes.iter().enumerate() {
+                let shells = if p.shells {
+                    o.shells.unwrap_or(p.instances).max(1)
+                } else {
+                    0
+                };
+                draws.push(Draw {
+                    queue: p.queue,
+                    distance: (center - eye).length(),
+                    object: oi,
+                    pass: pi,
+                    instances: shells.max(1),
+                    shells,
+                });
+            }
+        }
+        // Opaque (queue <= 2500) front to back; transparent back to front; queue first.
+        draws.sort_by(|a, b| {
+            a.queue
+                .cmp(&b.queue)
+                .then_with(|| {
+                    let d = a
+                        .distance
+                        .partial_cmp(&b.distance)
+                        .unwrap_or(std::cmp::Ordering::Equal);
+                    if a.queue > 2500 {
+                        d.reverse()
+                    } else {
+                        d
+                    }
+                })
+                .then(a.object.cmp(&b.object))
+                .then(a.pass.cmp(&b.pass))
+        });
+        let mut prepared = Vec::new();
+        for d in &draws {
+            let o = &scene.objects[d.object];
+            let pipeline = self.pipeline(lib, &o.material, d.pass)?;
+            let material = self.material_bind_group(lib, &o.material)?;
+            let draw_bytes = self.draw_bytes(lib, o.transform, d.shells)?;
+            prepared.push((pipeline, material, draw_bytes, d.object, d.instances));
+        }
+        let frame_bytes = self.frame_bytes(lib, scene, aspect)?;
+        let gpu = self.gpu;
+        let meshes: Vec<Arc<Mesh>> = scene.objects.iter().map(|o| o.mesh.clone()).collect();
+        let padded = (width * 8).div_ceil(256) * 256;
+        let readback = gpu.scoped("rendering", || {
+            let color = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("weft hdr"),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: COLOR_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+            let depth = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("weft depth"),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: DEPTH_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            });
+            let color_view = color.create_view(&Default::default());
+            let depth_view = depth.create_view(&Default::default());
+            let frame_buf = gpu
+                .device
+                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("frame"),
+                    contents: &frame_bytes,
+                    usage: wgpu::BufferUsages::UNIFORM,
+                });
+            let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("frame"),
+                layout: &self.frame_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: frame_buf.as_entire_binding(),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::TextureView(&self.environment.view),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 2,
+                        resource: wgpu::BindingResource::Sampler(&self.env_sampler),
+                    },
+                ],
+            });
+            let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
+                .iter()
+                .map(|m| {
+                    let vb = gpu
+                        .device
+                        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("vertices"),
+                            contents: bytemuck::cast_slice(&m.vertices),
+                            usage: wgpu::BufferUsages::VERTEX,
+                        });
+                    let ib = gpu
+                        .device
+                        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("indices"),
+                            contents: bytemuck::cast_slice(&m.indices),
+                            usage: wgpu::BufferUsages::INDEX,
+                        });
+                    (vb, ib, m.indices.len() as u32)
+                })
+                .collect();
+            let draw_groups: Vec<wgpu::BindGroup> = prepared
+                .iter()
+                .map(|(_, _, bytes, _, _)| {
+                    let buf = gpu
+                        .device
+                        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("draw"),
+                            contents: bytes,
+                            usage: wgpu::BufferUsages::UNIFORM,
+                        });
+                    gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("draw"),
+                        layout: &self.draw_layout,
+                        entries: &[wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: buf.as_entire_binding(),
+                        }],
+                    })
+                })
+                .collect();
+            let mut encoder = gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("weft"),
+                });
+            {
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("weft forward"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &color_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &depth_view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            store: wgpu::StoreOp::Store,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_bind_group(0, &frame_group, &[]);
+                for (i, (pipeline, material, _, object, instances)) in prepared.iter().enumerate() {
+                    let (vb, ib, count) = &mesh_bufs[*object];
+                    pass.set_pipeline(pipeline);
+                    pass.set_bind_group(1, material, &[]);
+                    pass.set_bind_group(2, &draw_groups[i], &[]);
+                    pass.set_vertex_buffer(0, vb.slice(..));
+                    pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+                    // Shells: one instanced draw; the vertex stage takes the layer from the instance.
+                    pass.draw_indexed(0..*count, 0, 0..*instances);
+                }
+            }
+            let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("readback"),
+                size: (padded * height) as u64,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            });
+            encoder.copy_texture_to_buffer(
+                wgpu::TexelCopyTextureInfo {
+                    texture: &color,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyBufferInfo {
+                    buffer: &readback,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(padded),
+                        rows_per_image: Some(height),
+                    },
+                },
+                wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+            );
+            gpu.queue.submit([encoder.finish()]);
+            readback
+        })?;
+        let (tx, rx) = std::sync::mpsc::channel();
+        readback.map_async(wgpu::MapMode::Read, .., move |r| {
+            let _ = tx.send(r);
+        });
+        gpu.wait()?;
+        rx.recv()
+            .map_err(|e| Error::Gpu {
+                during: "reading the image back".into(),
+                message: e.to_string(),
+            })?
+            .map_err(|e| Error::Gpu {
+                during: "reading the image back".into(),
+                message: e.to_string(),
+            })?;
+        let data = readback.get_mapped_range(..).map_err(|e| Error::Gpu {
+            during: "reading the image back".into(),
+            message: e.to_string(),
+        })?;
+        let mut rgba = Vec::with_capacity((width * height) as usize);
+        for y in 0..height {
+            let row = &data[(y * padded) as usize..(y * padded + width * 8) as usize];
+            for px in row.chunks_exact(8) {
+                rgba.push(std::array::from_fn(|c| {
+                    half::f16::from_bits(u16::from_le_bytes([px[2 * c], px[2 * c + 1]])).to_f32()
+                }));
+            }
+        }
+        drop(data);
+        readback.unmap();
+        Ok(Image {
+            width,
+            height,
+            rgba,
+        })
+    }
+}
+
+/// ACES filmic tone map (Narkowicz fit) of linear HDR colour to display-linear 0..1; alpha kept.
+pub fn tone_map(img: &Image) -> Image {
+    let aces = |x: f32| ((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14)).clamp(0.0, 1.0);
+    Image {
+        width: img.width,
+        height: img.height,
+        rgba: img
+            .rgba
+            .iter()
+            .map(|p| [aces(p[0]), aces(p[1]), aces(p[2]), p[3].clamp(0.0, 1.0)])
+            .collect(),
+    }
+}
+
+/// Renders `scene` and writes it: beauty tone-mapped as 8-bit sRGB, AOVs as 16-bit linear.
+pub fn write_png(img: &Image, aov: Aov, path: &std::path::Path) -> Result<()> {
+    match aov {
+        Aov::Beauty => tone_map(img).write_png8_srgb(path),
+        _ => img.write_png16(path),
+    }
+}

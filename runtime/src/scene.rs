@@ -1,0 +1,219 @@
+//! What to render: cameras, lights, an environment, objects.
+
+use crate::library::MaterialInstance;
+use crate::mesh::Mesh;
+use glam::{Mat4, Vec3};
+use std::sync::Arc;
+
+/// A camera. Clip space follows wgpu (depth 0..1).
+#[derive(Clone, Copy, Debug)]
+pub enum Camera {
+    Perspective {
+        eye: Vec3,
+        target: Vec3,
+        up: Vec3,
+        fov_y_degrees: f32,
+        near: f32,
+        far: f32,
+    },
+    /// Looks from `eye` at `target`; `half_height` world units from the centre to the top
+    /// edge (and `half_height` x aspect to the right edge, or exactly `half_height` when
+    /// `square` is set).
+    Orthographic {
+        eye: Vec3,
+        target: Vec3,
+        up: Vec3,
+        half_height: f32,
+        square: bool,
+    },
+}
+
+impl Camera {
+    /// The documented test camera: from +Z toward the origin along -Z, +Y up, world x, y
+    /// in [-1, 1] mapped exactly onto the image (x right, y up) whatever its aspect.
+    pub fn ortho_front() -> Camera {
+        Camera::Orthographic {
+            eye: Vec3::new(0.0, 0.0, 5.0),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            half_height: 1.0,
+            square: true,
+        }
+    }
+
+    /// A three-quarter view of the unit sphere.
+    pub fn perspective_default() -> Camera {
+        Camera::Perspective {
+            eye: Vec3::new(0.0, 0.4, 3.2),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fov_y_degrees: 40.0,
+            near: 0.05,
+            far: 50.0,
+        }
+    }
+
+    pub fn eye(&self) -> Vec3 {
+        match *self {
+            Camera::Perspective { eye, .. } | Camera::Orthographic { eye, .. } => eye,
+        }
+    }
+
+    /// Unit vector the camera looks along.
+    pub fn direction(&self) -> Vec3 {
+        match *self {
+            Camera::Perspective { eye, target, .. } | Camera::Orthographic { eye, target, .. } => {
+                (target - eye).normalize_or(-Vec3::Z)
+            }
+        }
+    }
+
+    pub fn is_orthographic(&self) -> bool {
+        matches!(self, Camera::Orthographic { .. })
+    }
+
+    pub fn view_proj(&self, aspect: f32) -> Mat4 {
+        match *self {
+            Camera::Perspective {
+                eye,
+                target,
+                up,
+                fov_y_degrees,
+                near,
+                far,
+            } => {
+                Mat4::perspective_rh(fov_y_degrees.to_radians(), aspect, near, far)
+                    * Mat4::look_at_rh(eye, target, up)
+            }
+            Camera::Orthographic {
+                eye,
+                target,
+                up,
+                half_height,
+                square,
+            } => {
+                let hw = if square {
+                    half_height
+                } else {
+                    half_height * aspect
+                };
+                let dist = (target - eye).length();
+                Mat4::orthographic_rh(-hw, hw, -half_height, half_height, 0.01, dist * 2.0 + 10.0)
+                    * Mat4::look_at_rh(eye, target, up)
+            }
+        }
+    }
+}
+
+/// A directional light: `direction` points from the surface toward the light.
+#[derive(Clone, Copy, Debug)]
+pub struct DirectionalLight {
+    pub direction: Vec3,
+    /// Linear RGB radiance scale (colour x intensity).
+    pub color: Vec3,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct PointLight {
+    pub position: Vec3,
+    pub color: Vec3,
+    /// Distance at which the light fades to zero.
+    pub range: f32,
+}
+
+/// The reflection environment: a procedural sky, prefiltered by roughness.
+#[derive(Clone, Copy, Debug)]
+pub struct Environment {
+    /// 0 turns reflections off.
+    pub intensity: f32,
+}
+
+/// An object: a mesh, its material and its object-to-world transform.
+#[derive(Clone)]
+pub struct Object {
+    pub mesh: Arc<Mesh>,
+    pub material: MaterialInstance,
+    pub transform: Mat4,
+    /// Shells drawn by a shell pass (overrides the pass's instance count when set).
+    pub shells: Option<u32>,
+}
+
+/// What the fragment stage writes (`FrameUniforms.debug_output`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Aov {
+    /// Lit colour (HDR, linear; tone-mapped when written as PNG).
+    #[default]
+    Beauty,
+    /// Final alpha.
+    Alpha,
+    /// Final albedo after the material's modulation, linear.
+    Albedo,
+    /// World normal * 0.5 + 0.5.
+    Normal,
+}
+
+impl Aov {
+    pub fn code(self) -> u32 {
+        match self {
+            Aov::Beauty => 0,
+            Aov::Alpha => 1,
+            Aov::Albedo => 2,
+            Aov::Normal => 3,
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Aov> {
+        Some(match s {
+            "beauty" => Aov::Beauty,
+            "alpha" => Aov::Alpha,
+            "albedo" => Aov::Albedo,
+            "normal" => Aov::Normal,
+            _ => return None,
+        })
+    }
+}
+
+#[derive(Clone)]
+pub struct Scene {
+    pub camera: Camera,
+    pub main_light: DirectionalLight,
+    /// At most 4.
+    pub point_lights: Vec<PointLight>,
+    /// Uniform ambient irradiance, linear RGB.
+    pub ambient: Vec3,
+    pub environment: Environment,
+    pub objects: Vec<Object>,
+    pub aov: Aov,
+    /// Seconds, for animated materials.
+    pub time: f32,
+}
+
+impl Scene {
+    /// A lit default: key light from the upper left front, soft ambient, the sky on.
+    pub fn new(camera: Camera) -> Scene {
+        Scene {
+            camera,
+            main_light: DirectionalLight {
+                direction: Vec3::new(-0.4, 0.6, 0.7).normalize(),
+                color: Vec3::splat(2.5),
+            },
+            point_lights: Vec::new(),
+            ambient: Vec3::splat(0.08),
+            environment: Environment { intensity: 1.0 },
+            objects: Vec::new(),
+            aov: Aov::Beauty,
+            time: 0.0,
+        }
+    }
+
+    pub fn add(&mut self, mesh: Arc<Mesh>, material: MaterialInstance) -> &mut Object {
+        self.objects.push(Object {
+            mesh,
+            material,
+            transform: Mat4::IDENTITY,
+            shells: None,
+        });
+        let last = self.objects.len() - 1;
+        &mut self.objects[last]
+    }
+}

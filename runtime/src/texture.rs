@@ -1,0 +1,351 @@
+//! Textures: PNG decoding, sRGB or linear formats exactly as the material declares,
+//! mipmaps generated (averaged in linear light for sRGB data), 1x1 fallbacks.
+
+use crate::error::{Error, Result};
+use crate::gpu::Gpu;
+use std::path::Path;
+
+/// Colour space of texel data.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorSpace {
+    Srgb,
+    Linear,
+}
+
+impl ColorSpace {
+    pub fn from_manifest(s: &str) -> ColorSpace {
+        if s == "srgb" {
+            ColorSpace::Srgb
+        } else {
+            ColorSpace::Linear
+        }
+    }
+}
+
+/// RGBA8 pixels in memory (straight alpha).
+#[derive(Clone, Debug)]
+pub struct Pixels {
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<u8>,
+}
+
+impl Pixels {
+    pub fn solid(rgba: [u8; 4]) -> Pixels {
+        Pixels {
+            width: 1,
+            height: 1,
+            rgba: rgba.to_vec(),
+        }
+    }
+
+    /// Decodes a PNG (8 or 16 bit; grey, grey+alpha, RGB, RGBA, palette) to RGBA8.
+    pub fn from_png_bytes(bytes: &[u8], name: &str) -> Result<Pixels> {
+        let err = |m: String| Error::Png {
+            path: name.to_string(),
+            message: m,
+        };
+        let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+        let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
+        let (w, h) = (reader.info().width, reader.info().height);
+        if w == 0 || h == 0 || w > 16384 || h > 16384 {
+            return Err(err(format!("{w}x{h} is not a supported size (1..=16384)")));
+        }
+        let size = reader
+            .output_buffer_size()
+            .ok_or_else(|| err("image too large".into()))?;
+        let mut buf = vec![0; size];
+        let info = reader
+            .next_frame(&mut buf)
+            .map_err(|e| err(e.to_string()))?;
+        let data = &buf[..info.buffer_size()];
+        let rgba: Vec<u8> = match info.color_type {
+            png::ColorType::Rgba => data.to_vec(),
+            png::ColorType::Rgb => data
+                .chunks_exact(3)
+                .flat_map(|c| [c[0], c[1], c[2], 255])
+                .collect(),
+            png::ColorType::Grayscale => data.iter().flat_map(|&g| [g, g, g, 255]).collect(),
+            png::ColorType::GrayscaleAlpha => data
+                .chunks_exact(2)
+                .flat_map(|c| [c[0], c[0], c[0], c[1]])
+                .collect(),
+            png::ColorType::Indexed => return Err(err("palette images must be expanded".into())),
+        };
+        if rgba.len() != (w * h * 4) as usize {
+            return Err(err("truncated image data".into()));
+        }
+        Ok(Pixels {
+            width: w,
+            height: h,
+            rgba,
+        })
+    }
+
+    pub fn from_png(path: &Path) -> Result<Pixels> {
+        let bytes = std::fs::read(path).map_err(|e| Error::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })?;
+        Self::from_png_bytes(&bytes, &path.display().to_string())
+    }
+
+    /// The next mip level (box filter; sRGB data is averaged in linear light).
+    fn half(&self, space: ColorSpace) -> Pixels {
+        let (w, h) = ((self.width / 2).max(1), (self.height / 2).max(1));
+        let mut out = vec![0u8; (w * h * 4) as usize];
+        for y in 0..h {
+            for x in 0..w {
+                for c in 0..4 {
+                    let mut sum = 0.0f32;
+                    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                        let sx = (2 * x + dx).min(self.width - 1);
+                        let sy = (2 * y + dy).min(self.height - 1);
+                        let v = self.rgba[((sy * self.width + sx) * 4 + c) as usize] as f32 / 255.0;
+                        sum += if space == ColorSpace::Srgb && c < 3 {
+                            srgb_to_linear(v)
+                        } else {
+                            v
+                        };
+                    }
+                    let avg = sum / 4.0;
+                    let enc = if space == ColorSpace::Srgb && c < 3 {
+                        linear_to_srgb(avg)
+                    } else {
+                        avg
+                    };
+                    out[((y * w + x) * 4 + c) as usize] =
+                        (enc * 255.0 + 0.5).clamp(0.0, 255.0) as u8;
+                }
+            }
+        }
+        Pixels {
+            width: w,
+            height: h,
+            rgba: out,
+        }
+    }
+}
+
+pub fn srgb_to_linear(v: f32) -> f32 {
+    if v <= 0.04045 {
+        v / 12.92
+    } else {
+        ((v + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+pub fn linear_to_srgb(v: f32) -> f32 {
+    let v = v.clamp(0.0, 1.0);
+    if v <= 0.003_130_8 {
+        v * 12.92
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// A sampled 2D texture on the GPU, with its full mip chain.
+#[derive(Clone, Debug)]
+pub struct Texture {
+    pub texture: wgpu::Texture,
+    pub view: wgpu::TextureView,
+    pub space: ColorSpace,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Texture {
+    /// Uploads pixels as sRGB (`Rgba8UnormSrgb`) or linear (`Rgba8Unorm`) data.
+    pub fn from_pixels(
+        gpu: &Gpu,
+        pixels: &Pixels,
+        space: ColorSpace,
+        label: &str,
+    ) -> Result<Texture> {
+        let mut levels = vec![pixels.clone()];
+        while let Some(last) = levels.last() {
+            if last.width == 1 && last.height == 1 {
+                break;
+            }
+            let next = last.half(space);
+            levels.push(next);
+        }
+        let format = match space {
+            ColorSpace::Srgb => wgpu::TextureFormat::Rgba8UnormSrgb,
+            ColorSpace::Linear => wgpu::TextureFormat::Rgba8Unorm,
+        };
+        gpu.scoped("uploading a texture", || {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d {
+                    width: pixels.width,
+                    height: pixels.height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: levels.len() as u32,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            for (i, l) in levels.iter().enumerate() {
+                gpu.queue.write_texture(
+                    wgpu::TexelCopyTextureInfo {
+                        texture: &texture,
+                        mip_level: i as u32,
+                        origin: wgpu::Origin3d::ZERO,
+                        aspect: wgpu::TextureAspect::All,
+                    },
+                    &l.rgba,
+                    wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(4 * l.width),
+                        rows_per_image: Some(l.height),
+                    },
+                    wgpu::Extent3d {
+                        width: l.width,
+                        height: l.height,
+                        depth_or_array_layers: 1,
+                    },
+                );
+            }
+            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+            Texture {
+                texture,
+                view,
+                space,
+                width: pixels.width,
+                height: pixels.height,
+            }
+        })
+    }
+
+    /// Loads a PNG file. `space` must match the slot it is bound to (see `MaterialInstance::set_texture`).
+    pub fn from_png(gpu: &Gpu, path: impl AsRef<Path>, space: ColorSpace) -> Result<Texture> {
+        let p = path.as_ref();
+        let pixels = Pixels::from_png(p)?;
+        Self::from_pixels(gpu, &pixels, space, &p.display().to_string())
+    }
+
+    /// The 1x1 texture an unbound slot samples.
+    pub fn fallback(gpu: &Gpu, kind: &str, space: ColorSpace) -> Result<Texture> {
+        let rgba = match kind {
+            "black" => [0, 0, 0, 255],
+            "grey" => [128, 128, 128, 255],
+            "normal" => [128, 128, 255, 255],
+            _ => [255, 255, 255, 255],
+        };
+        Self::from_pixels(gpu, &Pixels::solid(rgba), space, kind)
+    }
+}
+
+/// A linear RGBA float image (rows top to bottom).
+#[derive(Clone, Debug)]
+pub struct Image {
+    pub width: u32,
+    pub height: u32,
+    pub rgba: Vec<[f32; 4]>,
+}
+
+impl Image {
+    pub fn pixel(&self, x: u32, y: u32) -> [f32; 4] {
+        self.rgba[(y * self.width + x) as usize]
+    }
+
+    /// 16-bit PNG with linear values (no tone map, no sRGB encoding), for AOVs.
+    pub fn write_png16(&self, path: &Path) -> Result<()> {
+        let mut data = Vec::with_capacity(self.rgba.len() * 8);
+        for p in &self.rgba {
+            for c in p {
+                let v = (c.clamp(0.0, 1.0) * 65535.0 + 0.5) as u16;
+                data.extend_from_slice(&v.to_be_bytes());
+            }
+        }
+        write_png(path, self.width, self.height, png::BitDepth::Sixteen, &data)
+    }
+
+    /// 8-bit sRGB PNG of an already display-referred image (values 0..1 linear -> sRGB).
+    pub fn write_png8_srgb(&self, path: &Path) -> Result<()> {
+        let mut data = Vec::with_capacity(self.rgba.len() * 4);
+        for p in &self.rgba {
+            for (i, c) in p.iter().enumerate() {
+                let v = if i < 3 {
+                    linear_to_srgb(*c)
+                } else {
+                    c.clamp(0.0, 1.0)
+                };
+                data.push((v * 255.0 + 0.5) as u8);
+            }
+        }
+        write_png(path, self.width, self.height, png::BitDepth::Eight, &data)
+    }
+
+    /// Reads a PNG written by [`Image::write_png16`] (or any RGBA PNG) back as linear values.
+    pub fn read_png_linear(path: &Path) -> Result<Image> {
+        let err = |m: String| Error::Png {
+            path: path.display().to_string(),
+            message: m,
+        };
+        let file = std::fs::File::open(path).map_err(|e| Error::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })?;
+        let decoder = png::Decoder::new(std::io::BufReader::new(file));
+        let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
+        let size = reader
+            .output_buffer_size()
+            .ok_or_else(|| err("image too large".into()))?;
+        let mut buf = vec![0; size];
+        let info = reader
+            .next_frame(&mut buf)
+            .map_err(|e| err(e.to_string()))?;
+        if info.color_type != png::ColorType::Rgba {
+            return Err(err("expected RGBA".into()));
+        }
+        let rgba = match info.bit_depth {
+            png::BitDepth::Sixteen => buf[..info.buffer_size()]
+                .chunks_exact(8)
+                .map(|c| {
+                    std::array::from_fn(|i| {
+                        u16::from_be_bytes([c[2 * i], c[2 * i + 1]]) as f32 / 65535.0
+                    })
+                })
+                .collect(),
+            png::BitDepth::Eight => buf[..info.buffer_size()]
+                .chunks_exact(4)
+                .map(|c| std::array::from_fn(|i| c[i] as f32 / 255.0))
+                .collect(),
+            d => return Err(err(format!("unsupported bit depth {d:?}"))),
+        };
+        Ok(Image {
+            width: info.width,
+            height: info.height,
+            rgba,
+        })
+    }
+}
+
+fn write_png(path: &Path, w: u32, h: u32, depth: png::BitDepth, data: &[u8]) -> Result<()> {
+    let io = |e: std::io::Error| Error::Io {
+        path: path.to_path_buf(),
+        source: e,
+    };
+    let tmp = path.with_extension("png.tmp");
+    {
+        let file = std::fs::File::create(&tmp).map_err(io)?;
+        let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(depth);
+        let mut writer = enc.write_header().map_err(|e| Error::Png {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        writer.write_image_data(data).map_err(|e| Error::Png {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+    }
+    std::fs::rename(&tmp, path).map_err(io)
+}
