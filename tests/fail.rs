@@ -14,10 +14,7 @@ fn diagnostics(path: &Path) -> Option<String> {
     let result = weft_compiler::load(&mut sources, path).and_then(|fe| {
         weft_compiler::compile_material(
             fe,
-            &Options {
-                targets: vec![weft_compiler::Target::Wgsl],
-                ..Options::default()
-            },
+            &Options { targets: vec![weft_compiler::Target::Wgsl], ..Options::default() },
         )
     });
     match result {
@@ -29,11 +26,7 @@ fn diagnostics(path: &Path) -> Option<String> {
 fn run(path: PathBuf) -> Result<(), Failed> {
     let expected_path = path.with_extension("stderr");
     let Some(actual) = diagnostics(&path) else {
-        return Err(format!(
-            "{} compiled without errors; every file in tests/fail must fail",
-            path.display()
-        )
-        .into());
+        return Err(format!("{} compiled without errors; every file in tests/fail must fail", path.display()).into());
     };
     if std::env::var_os("WEFT_BLESS").is_some() {
         std::fs::write(&expected_path, &actual)
@@ -66,18 +59,11 @@ fn main() {
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
         .collect();
     files.sort();
-    assert!(
-        files.len() >= 25,
-        "tests/fail holds {} cases; at least 25 are required",
-        files.len()
-    );
+    assert!(files.len() >= 25, "tests/fail holds {} cases; at least 25 are required", files.len());
     let trials = files
         .into_iter()
         .map(|p| {
-            let name = p
-                .file_stem()
-                .map(|s| s.to_string_lossy().to_string())
-                .unwrap_or_default();
+            let name = p.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
             Trial::test(name, move || run(p))
         })
         .collect();

@@ -7,12 +7,8 @@ use weft_compiler::Options;
 #[test]
 fn shaders_out_is_regenerated_from_materials() {
     let root = weft_tests::root();
-    let summary = build_dir(
-        &root.join("materials"),
-        &root.join("shaders-out"),
-        &Options::default(),
-    )
-    .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
+    let summary = build_dir(&root.join("materials"), &root.join("shaders-out"), &Options::default())
+        .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
     assert!(summary.materials >= 1);
     assert!(summary.variants >= summary.materials);
     // Every variant has all six targets (GLSL twice per target: one file per stage).
@@ -25,12 +21,7 @@ fn shaders_out_is_regenerated_from_materials() {
         for v in m["variants"].as_array().expect("variants") {
             let files = v["files"].as_object().expect("files");
             for t in ["wgsl", "spirv", "glsl", "glsl-es", "hlsl", "msl"] {
-                assert!(
-                    files.contains_key(t),
-                    "{} {} lacks {t}",
-                    m["name"],
-                    v["key"]
-                );
+                assert!(files.contains_key(t), "{} {} lacks {t}", m["name"], v["key"]);
             }
             for stage in ["vertex", "fragment"] {
                 let p = files["glsl"][stage].as_str().expect("glsl stage path");
@@ -39,9 +30,5 @@ fn shaders_out_is_regenerated_from_materials() {
         }
     }
     // Reviewable size.
-    assert!(
-        summary.bytes < 20 * 1024 * 1024,
-        "shaders-out is {} bytes",
-        summary.bytes
-    );
+    assert!(summary.bytes < 20 * 1024 * 1024, "shaders-out is {} bytes", summary.bytes);
 }

@@ -5,18 +5,16 @@ use std::process::Command;
 
 /// The workspace root (the parent of this crate).
 pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("tests/ has a parent")
-        .to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("tests/ has a parent").to_path_buf()
 }
 
 /// Runs an external tool; `Err` carries its output. A missing tool is an error, not a skip:
 /// `.ci/run` installs spirv-tools and glslang-tools.
 pub fn run_tool(program: &str, args: &[&str]) -> Result<(), String> {
-    let out = Command::new(program).args(args).output().map_err(|e| {
-        format!("cannot run `{program}` ({e}); install spirv-tools and glslang-tools (see .ci/run)")
-    })?;
+    let out = Command::new(program)
+        .args(args)
+        .output()
+        .map_err(|e| format!("cannot run `{program}` ({e}); install spirv-tools and glslang-tools (see .ci/run)"))?;
     if out.status.success() {
         Ok(())
     } else {

@@ -59,44 +59,26 @@ fn wgsl(fe: &Frontend, key: &str) -> String {
 /// lowers to the same empty function.
 #[test]
 fn all_features_off_is_the_plain_standard() {
-    let standard = frontend(
-        "standard.toml",
-        "[material]\nname = \"standard\"\nextends = \"weft:standard\"\n",
-    );
+    let standard = frontend("standard.toml", "[material]\nname = \"standard\"\nextends = \"weft:standard\"\n");
     let sparkle = frontend("sparkle_test.toml", SPARKLE);
     let plain = wgsl(&standard, "");
     let off = wgsl(&sparkle, "sparkle=off,tint=none");
-    assert_eq!(
-        plain, off,
-        "the all-off variant must be the plain Standard module"
-    );
+    assert_eq!(plain, off, "the all-off variant must be the plain Standard module");
 }
 
 #[test]
 fn disabled_branches_and_their_callees_are_not_built() {
     let fe = frontend("sparkle_test.toml", SPARKLE);
     let on = wgsl(&fe, "sparkle=on,tint=none");
-    assert!(
-        on.contains("fn sparkle_weight("),
-        "enabled callee is emitted"
-    );
+    assert!(on.contains("fn sparkle_weight("), "enabled callee is emitted");
     assert!(on.contains("sparkle_map"), "enabled texture is bound");
-    assert!(
-        !on.contains("fn tint_color("),
-        "callee of a disabled branch is not emitted"
-    );
+    assert!(!on.contains("fn tint_color("), "callee of a disabled branch is not emitted");
 
     let warm = wgsl(&fe, "sparkle=off,tint=warm");
     assert!(warm.contains("fn tint_color("));
-    assert!(
-        !warm.contains("sparkle_map"),
-        "texture of a disabled feature is not bound"
-    );
+    assert!(!warm.contains("sparkle_map"), "texture of a disabled feature is not bound");
     // Inside tint_color the `feature.tint == warm` test folded away: no branch remains.
-    let body = warm
-        .split("fn tint_color(")
-        .nth(1)
-        .expect("tint_color body");
+    let body = warm.split("fn tint_color(").nth(1).expect("tint_color body");
     let body = &body[..body.find("\n}\n").expect("end of function")];
     assert!(!body.contains("if "), "static condition was folded: {body}");
     assert!(body.contains("0.9f"));
@@ -110,19 +92,8 @@ fn dynamic_features_branch_on_the_uniform_block() {
     );
     let fe = frontend("sparkle_test.toml", &text);
     // 64 Standard variants x 2 for sparkle: tint is not part of the key.
-    assert_eq!(
-        variants::enumerate(&fe.material, 1000)
-            .expect("space")
-            .len(),
-        128
-    );
+    assert_eq!(variants::enumerate(&fe.material, 1000).expect("space").len(), 128);
     let code = wgsl(&fe, "sparkle=off");
-    assert!(
-        code.contains("feature_tint: u32"),
-        "the block carries the dynamic feature"
-    );
-    assert!(
-        code.contains("fn tint_color("),
-        "dynamic code is built once"
-    );
+    assert!(code.contains("feature_tint: u32"), "the block carries the dynamic feature");
+    assert!(code.contains("fn tint_color("), "dynamic code is built once");
 }

@@ -13,10 +13,7 @@ fn outputs() -> &'static Path {
     static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = tempfile::tempdir().expect("temp dir");
-        let options = Options {
-            all_variants: true,
-            ..Options::default()
-        };
+        let options = Options { all_variants: true, ..Options::default() };
         build_dir(&root().join("materials"), &dir.path().join("out"), &options)
             .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
         dir
@@ -26,11 +23,7 @@ fn outputs() -> &'static Path {
 
 fn check_all(suffix: &str, min: usize, check: impl Fn(&PathBuf) -> Result<(), String>) {
     let files = files_with_suffix(&outputs().join("out"), suffix);
-    assert!(
-        files.len() >= min,
-        "expected at least {min} `{suffix}` files, found {}",
-        files.len()
-    );
+    assert!(files.len() >= min, "expected at least {min} `{suffix}` files, found {}", files.len());
     let failures: Vec<String> = files.iter().filter_map(|f| check(f).err()).collect();
     assert!(
         failures.is_empty(),
@@ -43,12 +36,7 @@ fn check_all(suffix: &str, min: usize, check: impl Fn(&PathBuf) -> Result<(), St
 
 #[test]
 fn spirv_passes_spirv_val() {
-    check_all(".spv", 64, |f| {
-        run_tool(
-            "spirv-val",
-            &["--target-env", "vulkan1.0", &f.to_string_lossy()],
-        )
-    });
+    check_all(".spv", 64, |f| run_tool("spirv-val", &["--target-env", "vulkan1.0", &f.to_string_lossy()]));
 }
 
 #[test]
@@ -56,21 +44,12 @@ fn glsl_450_passes_glslang() {
     let is_core = |f: &PathBuf| !f.to_string_lossy().contains(".es.");
     // OpenGL semantics: the vertex stage carries naga's `naga_vs_first_instance` uniform,
     // which GL needs for instance_index and Vulkan-style GLSL forbids.
-    check_all(".vert", 64, |f| {
-        if is_core(f) {
-            run_tool("glslangValidator", &[&f.to_string_lossy()])
-        } else {
-            Ok(())
-        }
-    });
+    check_all(".vert", 64, |f| if is_core(f) { run_tool("glslangValidator", &[&f.to_string_lossy()]) } else { Ok(()) });
     // Fragment stages also compile to OpenGL SPIR-V (-G), which requires every binding.
     let out = std::env::temp_dir().join(format!("weft-glsl-{}.spv", std::process::id()));
     check_all(".frag", 64, |f| {
         if is_core(f) {
-            run_tool(
-                "glslangValidator",
-                &["-G", &f.to_string_lossy(), "-o", &out.to_string_lossy()],
-            )
+            run_tool("glslangValidator", &["-G", &f.to_string_lossy(), "-o", &out.to_string_lossy()])
         } else {
             Ok(())
         }
@@ -79,12 +58,8 @@ fn glsl_450_passes_glslang() {
 
 #[test]
 fn glsl_es_300_passes_glslang() {
-    check_all(".es.vert", 64, |f| {
-        run_tool("glslangValidator", &[&f.to_string_lossy()])
-    });
-    check_all(".es.frag", 64, |f| {
-        run_tool("glslangValidator", &[&f.to_string_lossy()])
-    });
+    check_all(".es.vert", 64, |f| run_tool("glslangValidator", &[&f.to_string_lossy()]));
+    check_all(".es.frag", 64, |f| run_tool("glslangValidator", &[&f.to_string_lossy()]));
 }
 
 #[test]
@@ -93,31 +68,11 @@ fn hlsl_passes_glslang_hlsl_front_end() {
     check_all(".hlsl", 64, |f| {
         run_tool(
             "glslangValidator",
-            &[
-                "-D",
-                "-V",
-                "-S",
-                "vert",
-                "-e",
-                "vs_main",
-                &f.to_string_lossy(),
-                "-o",
-                &out.to_string_lossy(),
-            ],
+            &["-D", "-V", "-S", "vert", "-e", "vs_main", &f.to_string_lossy(), "-o", &out.to_string_lossy()],
         )?;
         run_tool(
             "glslangValidator",
-            &[
-                "-D",
-                "-V",
-                "-S",
-                "frag",
-                "-e",
-                "fs_main",
-                &f.to_string_lossy(),
-                "-o",
-                &out.to_string_lossy(),
-            ],
+            &["-D", "-V", "-S", "frag", "-e", "fs_main", &f.to_string_lossy(), "-o", &out.to_string_lossy()],
         )
     });
 }
@@ -126,14 +81,11 @@ fn hlsl_passes_glslang_hlsl_front_end() {
 fn wgsl_reparses_and_validates_with_naga() {
     check_all(".wgsl", 64, |f| {
         let text = std::fs::read_to_string(f).map_err(|e| e.to_string())?;
-        let module = naga::front::wgsl::parse_str(&text)
+        let module =
+            naga::front::wgsl::parse_str(&text).map_err(|e| format!("{}: {}", f.display(), e.emit_to_string(&text)))?;
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default())
+            .validate(&module)
             .map_err(|e| format!("{}: {}", f.display(), e.emit_to_string(&text)))?;
-        naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::default(),
-        )
-        .validate(&module)
-        .map_err(|e| format!("{}: {}", f.display(), e.emit_to_string(&text)))?;
         Ok(())
     });
 }
@@ -143,9 +95,7 @@ fn msl_has_both_entry_points() {
     // No Metal toolchain here: check the writer produced both stages.
     check_all(".metal", 64, |f| {
         let text = std::fs::read_to_string(f).map_err(|e| e.to_string())?;
-        if text.contains("vertex vs_mainOutput vs_main(")
-            && text.contains("fragment fs_mainOutput fs_main(")
-        {
+        if text.contains("vertex vs_mainOutput vs_main(") && text.contains("fragment fs_mainOutput fs_main(") {
             Ok(())
         } else {
             Err(format!("{}: missing an entry point", f.display()))

@@ -42,11 +42,7 @@ impl BuildFailure {
     }
     /// Exit code: 2 when any diagnostic is an internal error, else 1.
     pub fn exit_code(&self) -> i32 {
-        if self
-            .diagnostics
-            .iter()
-            .any(|d| d.severity == crate::diag::Severity::Internal)
-        {
+        if self.diagnostics.iter().any(|d| d.severity == crate::diag::Severity::Internal) {
             2
         } else {
             1
@@ -62,12 +58,8 @@ impl std::fmt::Debug for BuildFailure {
 
 /// The material files of a directory, sorted by name.
 pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
-    let rd = std::fs::read_dir(dir).map_err(|e| {
-        Diagnostic::error(format!(
-            "cannot read material directory `{}`: {e}",
-            dir.display()
-        ))
-    })?;
+    let rd = std::fs::read_dir(dir)
+        .map_err(|e| Diagnostic::error(format!("cannot read material directory `{}`: {e}", dir.display())))?;
     let mut files: Vec<PathBuf> = rd
         .filter_map(|e| e.ok())
         .map(|e| e.path())
@@ -75,20 +67,13 @@ pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
         .collect();
     files.sort();
     if files.is_empty() {
-        return Err(Diagnostic::error(format!(
-            "no `*.toml` material files in `{}`",
-            dir.display()
-        )));
+        return Err(Diagnostic::error(format!("no `*.toml` material files in `{}`", dir.display())));
     }
     Ok(files)
 }
 
 /// Compiles `files` and writes `out` atomically: on any error nothing in `out` changes.
-pub fn build_files(
-    files: &[PathBuf],
-    out: &Path,
-    options: &Options,
-) -> Result<BuildSummary, BuildFailure> {
+pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
     let start = Instant::now();
     let mut sources = SourceMap::new();
     let mut diags = Vec::new();
@@ -112,10 +97,8 @@ pub fn build_files(
     }
     let inputs: Vec<PathBuf> = files.to_vec();
     use rayon::prelude::*;
-    let results: Vec<Result<CompiledMaterial, Vec<Diagnostic>>> = frontends
-        .into_par_iter()
-        .map(|fe| compile_material(fe, options))
-        .collect();
+    let results: Vec<Result<CompiledMaterial, Vec<Diagnostic>>> =
+        frontends.into_par_iter().map(|fe| compile_material(fe, options)).collect();
     let mut compiled = Vec::new();
     for r in results {
         match r {
@@ -124,16 +107,10 @@ pub fn build_files(
         }
     }
     if diags.iter().any(Diagnostic::is_error) {
-        return Err(BuildFailure {
-            diagnostics: diags,
-            sources,
-        });
+        return Err(BuildFailure { diagnostics: diags, sources });
     }
     let mut summary =
-        write_outputs(&compiled, out, &options.targets).map_err(|d| BuildFailure {
-            diagnostics: vec![d],
-            sources,
-        })?;
+        write_outputs(&compiled, out, &options.targets).map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
@@ -141,47 +118,28 @@ pub fn build_files(
 
 /// Compiles every material in `dir` into `out`.
 pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
-    let files = material_files(dir).map_err(|d| BuildFailure {
-        diagnostics: vec![d],
-        sources: SourceMap::new(),
-    })?;
+    let files = material_files(dir).map_err(|d| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() })?;
     build_files(&files, out, options)
 }
 
 /// Writes every output and the manifest into a fresh temporary directory beside `out`,
 /// then swaps it into place.
-fn write_outputs(
-    compiled: &[CompiledMaterial],
-    out: &Path,
-    targets: &[Target],
-) -> Result<BuildSummary, Diagnostic> {
-    let io = |what: &str, p: &Path, e: std::io::Error| {
-        Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()))
-    };
-    let parent = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
+fn write_outputs(compiled: &[CompiledMaterial], out: &Path, targets: &[Target]) -> Result<BuildSummary, Diagnostic> {
+    let io =
+        |what: &str, p: &Path, e: std::io::Error| Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()));
+    let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(parent).map_err(|e| io("create", parent, e))?;
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "out".into());
+    let name = out.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "out".into());
     let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
     let result = (|| {
-        let mut summary = BuildSummary {
-            materials: compiled.len(),
-            ..Default::default()
-        };
+        let mut summary = BuildSummary { materials: compiled.len(), ..Default::default() };
         let mut per_material = Vec::new();
         for cm in compiled {
             let m = &cm.frontend.material;
-            std::fs::create_dir_all(tmp.join(&m.name))
-                .map_err(|e| io("create", &tmp.join(&m.name), e))?;
-            let mut by_hash: std::collections::HashMap<&str, usize> =
-                std::collections::HashMap::new();
+            std::fs::create_dir_all(tmp.join(&m.name)).map_err(|e| io("create", &tmp.join(&m.name), e))?;
+            let mut by_hash: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
             let mut files: Vec<Vec<reflect::FileEntry>> = Vec::new();
             for (vi, v) in cm.variants.iter().enumerate() {
                 summary.variants += 1;
@@ -212,9 +170,8 @@ fn write_outputs(
             per_material.push((cm, files));
         }
         let manifest = reflect::manifest(&per_material, targets);
-        let text = serde_json::to_string_pretty(&manifest)
-            .map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?
-            + "\n";
+        let text =
+            serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n";
         let mpath = tmp.join("manifest.json");
         std::fs::write(&mpath, &text).map_err(|e| io("write", &mpath, e))?;
         summary.files += 1;
@@ -271,11 +228,7 @@ impl Default for Build {
 
 impl Build {
     pub fn new() -> Self {
-        Build {
-            materials: PathBuf::from("materials"),
-            out_dir: None,
-            options: Options::default(),
-        }
+        Build { materials: PathBuf::from("materials"), out_dir: None, options: Options::default() }
     }
 
     /// Directory of `*.toml` materials (default `materials`).
@@ -307,17 +260,14 @@ impl Build {
 
     /// The directory `run` writes to.
     pub fn output_dir(&self) -> Option<PathBuf> {
-        self.out_dir
-            .clone()
-            .or_else(|| std::env::var_os("OUT_DIR").map(|d| PathBuf::from(d).join("weft")))
+        self.out_dir.clone().or_else(|| std::env::var_os("OUT_DIR").map(|d| PathBuf::from(d).join("weft")))
     }
 
     /// Compiles and writes. Inside a cargo build script (`OUT_DIR` set) it prints
     /// `cargo::rerun-if-changed` for each input and one `cargo::error` line per line of diagnostics;
     /// this is the only place weft prints, because printing is how build scripts talk.
     pub fn run(&self) -> Result<BuildSummary, BuildFailure> {
-        let in_build_script = std::env::var_os("OUT_DIR").is_some()
-            && std::env::var_os("CARGO_MANIFEST_DIR").is_some();
+        let in_build_script = std::env::var_os("OUT_DIR").is_some() && std::env::var_os("CARGO_MANIFEST_DIR").is_some();
         let Some(out) = self.output_dir() else {
             return Err(BuildFailure {
                 diagnostics: vec![Diagnostic::error(

@@ -44,11 +44,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options {
-            targets: Target::ALL.to_vec(),
-            all_variants: false,
-            max_variants: variants::DEFAULT_VARIANT_BUDGET,
-        }
+        Options { targets: Target::ALL.to_vec(), all_variants: false, max_variants: variants::DEFAULT_VARIANT_BUDGET }
     }
 }
 
@@ -79,11 +75,7 @@ pub fn load(sources: &mut SourceMap, path: &Path) -> Result<Frontend, Vec<Diagno
 }
 
 /// Loads and checks a material from text (`name` is what diagnostics print).
-pub fn load_str(
-    sources: &mut SourceMap,
-    name: &str,
-    text: &str,
-) -> Result<Frontend, Vec<Diagnostic>> {
+pub fn load_str(sources: &mut SourceMap, name: &str, text: &str) -> Result<Frontend, Vec<Diagnostic>> {
     if text.len() > material::MAX_FILE_BYTES {
         return Err(vec![Diagnostic::error(format!(
             "`{name}` is {} bytes; material files are limited to {} bytes",
@@ -92,8 +84,7 @@ pub fn load_str(
         ))]);
     }
     let file = sources.add(name, text);
-    let material =
-        material::Loader::new(sources).load_file(file, Path::new(name), &mut Vec::new())?;
+    let material = material::Loader::new(sources).load_file(file, Path::new(name), &mut Vec::new())?;
     frontend(sources, material)
 }
 
@@ -101,26 +92,18 @@ fn frontend(sources: &mut SourceMap, material: Material) -> Result<Frontend, Vec
     let prelude = sources.add("weft:prelude", check::PRELUDE);
     let base = sources.base(prelude);
     let checked = check::check(&material, base)?;
-    Ok(Frontend {
-        material,
-        program: checked.program,
-    })
+    Ok(Frontend { material, program: checked.program })
 }
 
 /// Lowers, validates and emits one variant for `targets`. Panics anywhere inside are
 /// caught and reported as internal errors naming material, variant and target.
-pub fn compile_variant(
-    fe: &Frontend,
-    key: &VariantKey,
-    targets: &[Target],
-) -> Result<CompiledVariant, Diagnostic> {
+pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> Result<CompiledVariant, Diagnostic> {
     let m = &fe.material;
     let (module, usage) = guarded(m, key, "lowering", || lower::lower(m, &fe.program, key))?;
     let vm = emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?;
     let mut outputs = Vec::new();
     // WGSL always: it identifies the module for deduplication.
-    let wgsl =
-        emit::emit(&vm, Target::Wgsl).map_err(|e| backend_diagnostic(m, key, Target::Wgsl, e))?;
+    let wgsl = emit::emit(&vm, Target::Wgsl).map_err(|e| backend_diagnostic(m, key, Target::Wgsl, e))?;
     let module_hash = reflect::sha256_hex(&wgsl[0].bytes);
     for &t in targets {
         if t == Target::Wgsl {
@@ -129,20 +112,12 @@ pub fn compile_variant(
             outputs.extend(emit::emit(&vm, t).map_err(|e| backend_diagnostic(m, key, t, e))?);
         }
     }
-    Ok(CompiledVariant {
-        key: key.clone(),
-        outputs,
-        usage,
-        module_hash,
-    })
+    Ok(CompiledVariant { key: key.clone(), outputs, usage, module_hash })
 }
 
 fn same_problem(a: &Diagnostic, b: &Diagnostic) -> bool {
     a.notes == b.notes
-        && a.labels
-            .iter()
-            .map(|l| l.span)
-            .eq(b.labels.iter().map(|l| l.span))
+        && a.labels.iter().map(|l| l.span).eq(b.labels.iter().map(|l| l.span))
         && a.severity == b.severity
 }
 
@@ -172,25 +147,18 @@ fn guarded<T>(
 fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) -> Diagnostic {
     let m = &fe.material;
     match e {
-        emit::EmitError::Invalid {
-            message,
-            spans,
-            function,
-        } => {
+        emit::EmitError::Invalid { message, spans, function } => {
             // Entry points wrap the DSL stage functions.
             let dsl_name = match function.as_deref() {
                 Some(lower::VS_ENTRY) => Some(check::VERTEX_MAIN),
                 Some(lower::FS_ENTRY) => Some(check::FRAGMENT_MAIN),
                 other => other,
             };
-            let hook = dsl_name
-                .and_then(|f| fe.program.function(f))
-                .map(|i| &fe.program.functions[i]);
+            let hook = dsl_name.and_then(|f| fe.program.function(f)).map(|i| &fe.program.functions[i]);
             let place = match (hook, function.as_deref()) {
-                (Some(f), _) => format!(
-                    " in `{}` ([code] {} of material `{}`)",
-                    f.name, f.origin.hook, f.origin.material
-                ),
+                (Some(f), _) => {
+                    format!(" in `{}` ([code] {} of material `{}`)", f.name, f.origin.hook, f.origin.material)
+                }
                 (None, Some(f)) => format!(" in `{f}`"),
                 (None, None) => String::new(),
             };
@@ -203,11 +171,7 @@ fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) ->
             for (span, label) in spans {
                 let s = Span::from_naga(span);
                 if !s.is_none() {
-                    d = if labelled {
-                        d.also(s, label)
-                    } else {
-                        d.at(s, label)
-                    };
+                    d = if labelled { d.also(s, label) } else { d.at(s, label) };
                     labelled = true;
                 }
             }
@@ -226,12 +190,7 @@ fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) ->
     }
 }
 
-fn backend_diagnostic(
-    m: &Material,
-    key: &VariantKey,
-    target: Target,
-    e: emit::EmitError,
-) -> Diagnostic {
+fn backend_diagnostic(m: &Material, key: &VariantKey, target: Target, e: emit::EmitError) -> Diagnostic {
     Diagnostic::internal(format!(
         "internal compiler error: material `{}`, variant `{}`, target {}: {e}",
         m.name,
@@ -241,16 +200,11 @@ fn backend_diagnostic(
 }
 
 /// Compiles the selected variants of a checked material, in parallel.
-pub fn compile_material(
-    fe: Frontend,
-    options: &Options,
-) -> Result<CompiledMaterial, Vec<Diagnostic>> {
+pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMaterial, Vec<Diagnostic>> {
     use rayon::prelude::*;
     let keys = variants::selected(&fe.material, options.all_variants, options.max_variants)?;
-    let results: Vec<Result<CompiledVariant, Diagnostic>> = keys
-        .par_iter()
-        .map(|k| compile_variant(&fe, k, &options.targets))
-        .collect();
+    let results: Vec<Result<CompiledVariant, Diagnostic>> =
+        keys.par_iter().map(|k| compile_variant(&fe, k, &options.targets)).collect();
     let mut variants = Vec::new();
     let mut diags: Vec<Diagnostic> = Vec::new();
     // The same problem in many variants is reported once, with a count.
@@ -269,15 +223,11 @@ pub fn compile_material(
     }
     for (d, n) in diags.iter_mut().zip(repeats) {
         if n > 0 {
-            d.notes
-                .push(format!("the same error occurs in {n} more variant(s)"));
+            d.notes.push(format!("the same error occurs in {n} more variant(s)"));
         }
     }
     if diags.is_empty() {
-        Ok(CompiledMaterial {
-            frontend: fe,
-            variants,
-        })
+        Ok(CompiledMaterial { frontend: fe, variants })
     } else {
         Err(diags)
     }

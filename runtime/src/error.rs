@@ -12,59 +12,27 @@ pub enum Error {
     #[error("cannot create the GPU device: {0}")]
     Device(String),
     #[error("cannot read `{path}`: {source}")]
-    Io {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    Io { path: PathBuf, source: std::io::Error },
     #[error("invalid manifest `{path}`: {message}")]
     Manifest { path: String, message: String },
     #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} (rebuild the shaders with a matching weft)")]
-    FormatVersion {
-        path: String,
-        found: i64,
-        expected: u32,
-    },
+    FormatVersion { path: String, found: i64, expected: u32 },
     #[error("unknown material `{name}`; the library has: {known}")]
     UnknownMaterial { name: String, known: String },
     #[error("material `{material}` has no parameter `{name}`{hint}")]
-    UnknownParam {
-        material: String,
-        name: String,
-        hint: String,
-    },
+    UnknownParam { material: String, name: String, hint: String },
     #[error("parameter `{name}` is {expected}, but the value given is {given}")]
-    WrongType {
-        name: String,
-        expected: String,
-        given: String,
-    },
+    WrongType { name: String, expected: String, given: String },
     #[error("parameter `{name}` = {value} is outside its range [{min}, {max}]")]
-    OutOfRange {
-        name: String,
-        value: f64,
-        min: f64,
-        max: f64,
-    },
+    OutOfRange { name: String, value: f64, min: f64, max: f64 },
     #[error("material `{material}` has no feature `{name}`{hint}")]
-    UnknownFeature {
-        material: String,
-        name: String,
-        hint: String,
-    },
+    UnknownFeature { material: String, name: String, hint: String },
     #[error("feature `{feature}` has no value `{value}`; values: {values}")]
-    UnknownFeatureValue {
-        feature: String,
-        value: String,
-        values: String,
-    },
+    UnknownFeatureValue { feature: String, value: String, values: String },
     #[error("variant `{key}` of material `{material}` was not built; build it with `weft build --all-variants` or add it to the material's [variants] build patterns")]
     VariantNotBuilt { material: String, key: String },
     #[error("material `{material}` has no texture `{name}`{hint}")]
-    UnknownTexture {
-        material: String,
-        name: String,
-        hint: String,
-    },
+    UnknownTexture { material: String, name: String, hint: String },
     #[error("`{path}` is not a usable PNG: {message}")]
     Png { path: String, message: String },
     #[error("mesh `{path}`: {message}")]
@@ -88,8 +56,7 @@ pub(crate) fn hint<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> 
             best = Some((d, k));
         }
     }
-    best.map(|(_, k)| format!(" (did you mean `{k}`?)"))
-        .unwrap_or_default()
+    best.map(|(_, k)| format!(" (did you mean `{k}`?)")).unwrap_or_default()
 }
 
 fn distance(a: &str, b: &str) -> usize {
@@ -99,9 +66,7 @@ fn distance(a: &str, b: &str) -> usize {
     for i in 1..=a.len() {
         let mut cur = vec![i; b.len() + 1];
         for j in 1..=b.len() {
-            cur[j] = (prev[j] + 1)
-                .min(cur[j - 1] + 1)
-                .min(prev[j - 1] + usize::from(a[i - 1] != b[j - 1]));
+            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + usize::from(a[i - 1] != b[j - 1]));
         }
         prev = cur;
     }

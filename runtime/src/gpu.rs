@@ -35,10 +35,7 @@ impl Gpu {
             Ok(a) => a,
             Err(_) => {
                 options.force_fallback_adapter = true;
-                instance
-                    .request_adapter(&options)
-                    .await
-                    .map_err(|e| Error::NoAdapter(e.to_string()))?
+                instance.request_adapter(&options).await.map_err(|e| Error::NoAdapter(e.to_string()))?
             }
         };
         let adapter_info = adapter.get_info();
@@ -60,20 +57,12 @@ impl Gpu {
                 v.push(e.to_string());
             }
         }));
-        Ok(Gpu {
-            device,
-            queue,
-            adapter_info,
-            uncaptured,
-        })
+        Ok(Gpu { device, queue, adapter_info, uncaptured })
     }
 
     /// A description of the adapter, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".
     pub fn describe(&self) -> String {
-        format!(
-            "{} ({:?})",
-            self.adapter_info.name, self.adapter_info.backend
-        )
+        format!("{} ({:?})", self.adapter_info.name, self.adapter_info.backend)
     }
 
     /// Runs `f` inside validation, out-of-memory and internal error scopes; any error
@@ -85,14 +74,7 @@ impl Gpu {
         let value = f();
         let errors = pollster::block_on(async {
             let mut errors = Vec::new();
-            for e in [
-                validation.pop().await,
-                oom.pop().await,
-                internal.pop().await,
-            ]
-            .into_iter()
-            .flatten()
-            {
+            for e in [validation.pop().await, oom.pop().await, internal.pop().await].into_iter().flatten() {
                 errors.push(e.to_string());
             }
             errors
@@ -104,10 +86,7 @@ impl Gpu {
         if all.is_empty() {
             Ok(value)
         } else {
-            Err(Error::Gpu {
-                during: during.to_string(),
-                message: all.join("; "),
-            })
+            Err(Error::Gpu { during: during.to_string(), message: all.join("; ") })
         }
     }
 
@@ -116,9 +95,6 @@ impl Gpu {
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map(|_| ())
-            .map_err(|e| Error::Gpu {
-                during: "waiting for the GPU".into(),
-                message: e.to_string(),
-            })
+            .map_err(|e| Error::Gpu { during: "waiting for the GPU".into(), message: e.to_string() })
     }
 }

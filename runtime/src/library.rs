@@ -2,9 +2,7 @@
 //! instances: parameters packed by the manifest's offsets, features, textures.
 
 use crate::error::{hint, Error, Result};
-use crate::manifest::{
-    FeatureInfo, Manifest, MaterialInfo, ParamInfo, VariantInfo, FORMAT_VERSION,
-};
+use crate::manifest::{FeatureInfo, Manifest, MaterialInfo, ParamInfo, VariantInfo, FORMAT_VERSION};
 use crate::texture::{ColorSpace, Texture};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -27,30 +25,14 @@ pub struct Library {
 }
 
 fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
-    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| Error::Manifest {
-        path: path.to_string(),
-        message: e.to_string(),
-    })?;
+    let value: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| Error::Manifest { path: path.to_string(), message: e.to_string() })?;
     match value.get("format_version").and_then(|v| v.as_i64()) {
         Some(v) if v == FORMAT_VERSION as i64 => {}
-        Some(found) => {
-            return Err(Error::FormatVersion {
-                path: path.to_string(),
-                found,
-                expected: FORMAT_VERSION,
-            })
-        }
-        None => {
-            return Err(Error::Manifest {
-                path: path.to_string(),
-                message: "no `format_version`".into(),
-            })
-        }
+        Some(found) => return Err(Error::FormatVersion { path: path.to_string(), found, expected: FORMAT_VERSION }),
+        None => return Err(Error::Manifest { path: path.to_string(), message: "no `format_version`".into() }),
     }
-    serde_json::from_value(value).map_err(|e| Error::Manifest {
-        path: path.to_string(),
-        message: e.to_string(),
-    })
+    serde_json::from_value(value).map_err(|e| Error::Manifest { path: path.to_string(), message: e.to_string() })
 }
 
 impl Library {
@@ -58,10 +40,7 @@ impl Library {
     pub fn open(dir: impl AsRef<Path>) -> Result<Library> {
         let dir = dir.as_ref();
         let path = dir.join("manifest.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| Error::Io {
-            path: path.clone(),
-            source: e,
-        })?;
+        let text = std::fs::read_to_string(&path).map_err(|e| Error::Io { path: path.clone(), source: e })?;
         let manifest = parse_manifest(&text, &path.display().to_string())?;
         Ok(Self::new(manifest, Source::Dir(dir.to_path_buf())))
     }
@@ -75,12 +54,7 @@ impl Library {
 
     fn new(manifest: Manifest, source: Source) -> Library {
         let materials = manifest.materials.iter().cloned().map(Arc::new).collect();
-        Library {
-            manifest,
-            source,
-            materials,
-            cache: Mutex::new(Default::default()),
-        }
+        Library { manifest, source, materials, cache: Mutex::new(Default::default()) }
     }
 
     pub fn material_names(&self) -> Vec<&str> {
@@ -91,10 +65,7 @@ impl Library {
         self.materials
             .iter()
             .find(|m| m.name == name)
-            .ok_or_else(|| Error::UnknownMaterial {
-                name: name.to_string(),
-                known: self.material_names().join(", "),
-            })
+            .ok_or_else(|| Error::UnknownMaterial { name: name.to_string(), known: self.material_names().join(", ") })
     }
 
     /// A new instance of `name` with every parameter, feature and texture at its default.
@@ -107,19 +78,13 @@ impl Library {
         match &self.source {
             Source::Dir(d) => {
                 let p = d.join(rel);
-                std::fs::read(&p).map_err(|e| Error::MissingShader {
-                    path: p.display().to_string(),
-                    message: e.to_string(),
-                })
+                std::fs::read(&p)
+                    .map_err(|e| Error::MissingShader { path: p.display().to_string(), message: e.to_string() })
             }
-            Source::Embedded(map) => {
-                map.get(rel)
-                    .map(|b| b.to_vec())
-                    .ok_or_else(|| Error::MissingShader {
-                        path: rel.to_string(),
-                        message: "not embedded".into(),
-                    })
-            }
+            Source::Embedded(map) => map
+                .get(rel)
+                .map(|b| b.to_vec())
+                .ok_or_else(|| Error::MissingShader { path: rel.to_string(), message: "not embedded".into() }),
         }
     }
 
@@ -170,11 +135,7 @@ impl Value {
     pub fn parse(ty: &str, text: &str) -> std::result::Result<Value, String> {
         let nums = || -> std::result::Result<Vec<f32>, String> {
             text.split(',')
-                .map(|s| {
-                    s.trim()
-                        .parse::<f32>()
-                        .map_err(|_| format!("`{text}` is not a number list"))
-                })
+                .map(|s| s.trim().parse::<f32>().map_err(|_| format!("`{text}` is not a number list")))
                 .collect()
         };
         let n = |k: usize| -> std::result::Result<Vec<f32>, String> {
@@ -182,10 +143,7 @@ impl Value {
             if v.len() == k {
                 Ok(v)
             } else {
-                Err(format!(
-                    "expected {k} comma-separated numbers, got {}",
-                    v.len()
-                ))
+                Err(format!("expected {k} comma-separated numbers, got {}", v.len()))
             }
         };
         Ok(match ty {
@@ -210,16 +168,8 @@ impl Value {
                     k => return Err(format!("a colour is 3 or 4 numbers, got {k}")),
                 }
             }
-            "i32" => Value::I32(
-                text.trim()
-                    .parse()
-                    .map_err(|_| format!("`{text}` is not an i32"))?,
-            ),
-            "u32" => Value::U32(
-                text.trim()
-                    .parse()
-                    .map_err(|_| format!("`{text}` is not a u32"))?,
-            ),
+            "i32" => Value::I32(text.trim().parse().map_err(|_| format!("`{text}` is not an i32"))?),
+            "u32" => Value::U32(text.trim().parse().map_err(|_| format!("`{text}` is not a u32"))?),
             "bool" => Value::Bool(match text.trim() {
                 "true" | "on" | "1" => true,
                 "false" | "off" | "0" => false,
@@ -279,17 +229,10 @@ pub struct MaterialInstance {
 impl MaterialInstance {
     fn new(info: Arc<MaterialInfo>) -> Result<MaterialInstance> {
         let size = info.uniform_block.as_ref().map_or(0, |b| b.size as usize);
-        let features = info
-            .features
-            .iter()
-            .map(|f| f.values.iter().position(|v| *v == f.default).unwrap_or(0))
-            .collect();
-        let mut m = MaterialInstance {
-            textures: vec![None; info.textures.len()],
-            info,
-            block: vec![0; size],
-            features,
-        };
+        let features =
+            info.features.iter().map(|f| f.values.iter().position(|v| *v == f.default).unwrap_or(0)).collect();
+        let mut m =
+            MaterialInstance { textures: vec![None; info.textures.len()], info, block: vec![0; size], features };
         for p in m.info.params.clone() {
             let v = default_value(&p).map_err(Error::Invalid)?;
             m.write(&p, v)?;
@@ -305,15 +248,11 @@ impl MaterialInstance {
     }
 
     fn param(&self, name: &str) -> Result<&ParamInfo> {
-        self.info
-            .params
-            .iter()
-            .find(|p| p.name == name)
-            .ok_or_else(|| Error::UnknownParam {
-                material: self.info.name.clone(),
-                name: name.to_string(),
-                hint: hint(name, self.info.params.iter().map(|p| p.name.as_str())),
-            })
+        self.info.params.iter().find(|p| p.name == name).ok_or_else(|| Error::UnknownParam {
+            material: self.info.name.clone(),
+            name: name.to_string(),
+            hint: hint(name, self.info.params.iter().map(|p| p.name.as_str())),
+        })
     }
 
     /// Sets a parameter; `Err` on an unknown name, a wrong type or a value out of range.
@@ -324,12 +263,7 @@ impl MaterialInstance {
         if let Some([lo, hi]) = p.range {
             for c in value.components() {
                 if c < lo || c > hi || c.is_nan() {
-                    return Err(Error::OutOfRange {
-                        name: name.into(),
-                        value: c,
-                        min: lo,
-                        max: hi,
-                    });
+                    return Err(Error::OutOfRange { name: name.into(), value: c, min: lo, max: hi });
                 }
             }
         }
@@ -350,17 +284,8 @@ impl MaterialInstance {
     /// Reads a parameter back from the uniform block.
     pub fn get(&self, name: &str) -> Result<Value> {
         let p = self.param(name)?;
-        let off = p
-            .offset
-            .ok_or_else(|| Error::Invalid(format!("parameter `{name}` has no offset")))?
-            as usize;
-        let f = |i: usize| {
-            f32::from_le_bytes(
-                self.block[off + 4 * i..off + 4 * i + 4]
-                    .try_into()
-                    .unwrap_or([0; 4]),
-            )
-        };
+        let off = p.offset.ok_or_else(|| Error::Invalid(format!("parameter `{name}` has no offset")))? as usize;
+        let f = |i: usize| f32::from_le_bytes(self.block[off + 4 * i..off + 4 * i + 4].try_into().unwrap_or([0; 4]));
         let u = u32::from_le_bytes(self.block[off..off + 4].try_into().unwrap_or([0; 4]));
         Ok(match p.ty.as_str() {
             "f32" => Value::F32(f(0)),
@@ -374,10 +299,7 @@ impl MaterialInstance {
     }
 
     fn write(&mut self, p: &ParamInfo, v: Value) -> Result<()> {
-        let off = p
-            .offset
-            .ok_or_else(|| Error::Invalid(format!("parameter `{}` has no offset", p.name)))?
-            as usize;
+        let off = p.offset.ok_or_else(|| Error::Invalid(format!("parameter `{}` has no offset", p.name)))? as usize;
         let bytes: Vec<u8> = match v {
             Value::F32(x) => x.to_le_bytes().to_vec(),
             Value::Vec2(a) => bytemuck::cast_slice(&a).to_vec(),
@@ -389,10 +311,7 @@ impl MaterialInstance {
         };
         let end = off + bytes.len();
         if end > self.block.len() {
-            return Err(Error::Invalid(format!(
-                "parameter `{}` lies outside the uniform block",
-                p.name
-            )));
+            return Err(Error::Invalid(format!("parameter `{}` lies outside the uniform block", p.name)));
         }
         self.block[off..end].copy_from_slice(&bytes);
         Ok(())
@@ -402,10 +321,7 @@ impl MaterialInstance {
         if let Some(off) = f.uniform_offset {
             let off = off as usize;
             if off + 4 > self.block.len() {
-                return Err(Error::Invalid(format!(
-                    "feature `{}` lies outside the uniform block",
-                    f.name
-                )));
+                return Err(Error::Invalid(format!("feature `{}` lies outside the uniform block", f.name)));
             }
             self.block[off..off + 4].copy_from_slice(&(value as u32).to_le_bytes());
         }
@@ -418,15 +334,11 @@ impl MaterialInstance {
     }
 
     fn feature_index(&self, name: &str) -> Result<usize> {
-        self.info
-            .features
-            .iter()
-            .position(|f| f.name == name)
-            .ok_or_else(|| Error::UnknownFeature {
-                material: self.info.name.clone(),
-                name: name.to_string(),
-                hint: hint(name, self.info.features.iter().map(|f| f.name.as_str())),
-            })
+        self.info.features.iter().position(|f| f.name == name).ok_or_else(|| Error::UnknownFeature {
+            material: self.info.name.clone(),
+            name: name.to_string(),
+            hint: hint(name, self.info.features.iter().map(|f| f.name.as_str())),
+        })
     }
 
     /// Selects a feature value (toggles also take on/off/true/false). A static feature picks
@@ -439,15 +351,11 @@ impl MaterialInstance {
             (true, "false") => "off",
             _ => value,
         };
-        let vi =
-            f.values
-                .iter()
-                .position(|x| x == v)
-                .ok_or_else(|| Error::UnknownFeatureValue {
-                    feature: name.into(),
-                    value: value.into(),
-                    values: f.values.join(", "),
-                })?;
+        let vi = f.values.iter().position(|x| x == v).ok_or_else(|| Error::UnknownFeatureValue {
+            feature: name.into(),
+            value: value.into(),
+            values: f.values.join(", "),
+        })?;
         let old = self.features[fi];
         self.features[fi] = vi;
         if f.mode == "static" {
@@ -490,25 +398,17 @@ impl MaterialInstance {
             .variants
             .iter()
             .find(|v| v.key == key)
-            .ok_or(Error::VariantNotBuilt {
-                material: self.info.name.clone(),
-                key,
-            })
+            .ok_or(Error::VariantNotBuilt { material: self.info.name.clone(), key })
     }
 
     /// Binds a texture. It must be in the colour space the slot declares. Binding a
     /// feature-linked texture switches that feature on.
     pub fn set_texture(&mut self, name: &str, texture: Texture) -> Result<()> {
-        let ti = self
-            .info
-            .textures
-            .iter()
-            .position(|t| t.name == name)
-            .ok_or_else(|| Error::UnknownTexture {
-                material: self.info.name.clone(),
-                name: name.to_string(),
-                hint: hint(name, self.info.textures.iter().map(|t| t.name.as_str())),
-            })?;
+        let ti = self.info.textures.iter().position(|t| t.name == name).ok_or_else(|| Error::UnknownTexture {
+            material: self.info.name.clone(),
+            name: name.to_string(),
+            hint: hint(name, self.info.textures.iter().map(|t| t.name.as_str())),
+        })?;
         let declared = ColorSpace::from_manifest(&self.info.textures[ti].color);
         if texture.space != declared {
             return Err(Error::Invalid(format!(
@@ -525,16 +425,9 @@ impl MaterialInstance {
 
     /// The colour space a texture slot declares.
     pub fn texture_space(&self, name: &str) -> Result<ColorSpace> {
-        self.info
-            .textures
-            .iter()
-            .find(|t| t.name == name)
-            .map(|t| ColorSpace::from_manifest(&t.color))
-            .ok_or_else(|| Error::UnknownTexture {
-                material: self.info.name.clone(),
-                name: name.into(),
-                hint: String::new(),
-            })
+        self.info.textures.iter().find(|t| t.name == name).map(|t| ColorSpace::from_manifest(&t.color)).ok_or_else(
+            || Error::UnknownTexture { material: self.info.name.clone(), name: name.into(), hint: String::new() },
+        )
     }
 
     pub(crate) fn bound_texture(&self, i: usize) -> Option<&Texture> {
@@ -545,29 +438,16 @@ impl MaterialInstance {
 fn default_value(p: &ParamInfo) -> std::result::Result<Value, String> {
     let d = &p.default;
     let arr = |n: usize| -> std::result::Result<Vec<f32>, String> {
-        let a = d
-            .as_array()
-            .ok_or(format!("default of `{}` is not an array", p.name))?;
+        let a = d.as_array().ok_or(format!("default of `{}` is not an array", p.name))?;
         if a.len() != n {
-            return Err(format!(
-                "default of `{}` has {} components",
-                p.name,
-                a.len()
-            ));
+            return Err(format!("default of `{}` has {} components", p.name, a.len()));
         }
         a.iter()
-            .map(|x| {
-                x.as_f64()
-                    .map(|v| v as f32)
-                    .ok_or(format!("default of `{}` is not numeric", p.name))
-            })
+            .map(|x| x.as_f64().map(|v| v as f32).ok_or(format!("default of `{}` is not numeric", p.name)))
             .collect()
     };
     Ok(match p.ty.as_str() {
-        "f32" => Value::F32(
-            d.as_f64()
-                .ok_or(format!("default of `{}` is not a number", p.name))? as f32,
-        ),
+        "f32" => Value::F32(d.as_f64().ok_or(format!("default of `{}` is not a number", p.name))? as f32),
         "vec2" => {
             let v = arr(2)?;
             Value::Vec2([v[0], v[1]])
@@ -590,11 +470,7 @@ fn default_value(p: &ParamInfo) -> std::result::Result<Value, String> {
 /// Accepts the value if it has the parameter's type (a colour also takes RGB; integers
 /// take any integer value that fits).
 fn coerce(p: &ParamInfo, v: Value) -> Result<Value> {
-    let wrong = || Error::WrongType {
-        name: p.name.clone(),
-        expected: p.ty.clone(),
-        given: v.describe(),
-    };
+    let wrong = || Error::WrongType { name: p.name.clone(), expected: p.ty.clone(), given: v.describe() };
     Ok(match (p.ty.as_str(), v) {
         ("f32", Value::F32(_))
         | ("vec2", Value::Vec2(_))

@@ -35,10 +35,7 @@ pub struct StructInfo {
 
 impl StructInfo {
     pub fn offset(&self, name: &str) -> Option<u32> {
-        self.fields
-            .iter()
-            .find(|f| f.name == name)
-            .map(|f| f.offset)
+        self.fields.iter().find(|f| f.name == name).map(|f| f.offset)
     }
 }
 

@@ -41,13 +41,7 @@ pub struct Mesh {
 }
 
 fn v(p: Vec3, n: Vec3, t: Vec4, uv: Vec2) -> Vertex {
-    Vertex {
-        position: p.into(),
-        normal: n.into(),
-        tangent: t.into(),
-        uv0: uv.into(),
-        uv1: uv.into(),
-    }
+    Vertex { position: p.into(), normal: n.into(), tangent: t.into(), uv0: uv.into(), uv1: uv.into() }
 }
 
 impl Mesh {
@@ -62,14 +56,9 @@ impl Mesh {
             for s in 0..=segments {
                 let u = s as f32 / segments as f32;
                 let phi = u * 2.0 * PI;
-                let n = Vec3::new(
-                    theta.sin() * phi.cos(),
-                    theta.cos(),
-                    -theta.sin() * phi.sin(),
-                );
+                let n = Vec3::new(theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin());
                 let t = Vec3::new(-phi.sin(), 0.0, -phi.cos());
-                m.vertices
-                    .push(v(n, n, t.extend(1.0), Vec2::new(u, vcoord)));
+                m.vertices.push(v(n, n, t.extend(1.0), Vec2::new(u, vcoord)));
             }
         }
         let row = segments + 1;
@@ -95,11 +84,7 @@ impl Mesh {
             let z = 0.12 * sag * (4.0 * x).sin() + 0.05 * (2.0 * x + 3.0 * y).cos();
             let dzdx = 0.12 * sag * 4.0 * (4.0 * x).cos() - 0.1 * (2.0 * x + 3.0 * y).sin();
             let dzdy = -0.06 * (4.0 * x).sin() - 0.15 * (2.0 * x + 3.0 * y).sin();
-            (
-                Vec3::new(x, y, z),
-                Vec3::new(1.0, 0.0, dzdx),
-                Vec3::new(0.0, 1.0, dzdy),
-            )
+            (Vec3::new(x, y, z), Vec3::new(1.0, 0.0, dzdx), Vec3::new(0.0, 1.0, dzdy))
         })
     }
 
@@ -113,11 +98,7 @@ impl Mesh {
                 let (p, du, dv) = f(2.0 * u - 1.0, 2.0 * vv - 1.0);
                 let normal = du.cross(dv).normalize();
                 let t = (du - normal * du.dot(normal)).normalize();
-                let w = if normal.cross(t).dot(dv) >= 0.0 {
-                    1.0
-                } else {
-                    -1.0
-                };
+                let w = if normal.cross(t).dot(dv) >= 0.0 { 1.0 } else { -1.0 };
                 m.vertices.push(v(p, normal, t.extend(w), Vec2::new(u, vv)));
             }
         }
@@ -125,8 +106,7 @@ impl Mesh {
         for j in 0..n {
             for i in 0..n {
                 let a = j * row + i;
-                m.indices
-                    .extend_from_slice(&[a, a + 1, a + row + 1, a, a + row + 1, a + row]);
+                m.indices.extend_from_slice(&[a, a + 1, a + row + 1, a, a + row + 1, a + row]);
             }
         }
         m
@@ -150,8 +130,7 @@ impl Mesh {
                 let p = n + t * (2.0 * u - 1.0) + b * (2.0 * vv - 1.0);
                 m.vertices.push(v(p, n, t.extend(1.0), Vec2::new(u, vv)));
             }
-            m.indices
-                .extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
+            m.indices.extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
         }
         m
     }
@@ -159,18 +138,11 @@ impl Mesh {
     /// Loads every mesh of a glTF 2.0 file (`.gltf` or `.glb`) with node transforms applied:
     /// positions, normals, uv0, uv1 and tangents (MikkTSpace when the file has none).
     pub fn from_gltf(path: &Path) -> Result<Mesh> {
-        let err = |m: String| Error::Mesh {
-            path: path.display().to_string(),
-            message: m,
-        };
+        let err = |m: String| Error::Mesh { path: path.display().to_string(), message: m };
         let (doc, buffers, _) = gltf::import(path).map_err(|e| err(e.to_string()))?;
         let mut out = Mesh::default();
-        let scene = doc
-            .default_scene()
-            .or_else(|| doc.scenes().next())
-            .ok_or_else(|| err("no scene".into()))?;
-        let mut stack: Vec<(gltf::Node, Mat4)> =
-            scene.nodes().map(|n| (n, Mat4::IDENTITY)).collect();
+        let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or_else(|| err("no scene".into()))?;
+        let mut stack: Vec<(gltf::Node, Mat4)> = scene.nodes().map(|n| (n, Mat4::IDENTITY)).collect();
         while let Some((node, parent)) = stack.pop() {
             let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
             if let Some(mesh) = node.mesh() {
@@ -205,8 +177,7 @@ impl Mesh {
         }
         for tri in part.indices.chunks_exact(3) {
             if flip {
-                self.indices
-                    .extend_from_slice(&[base + tri[0], base + tri[2], base + tri[1]]);
+                self.indices.extend_from_slice(&[base + tri[0], base + tri[2], base + tri[1]]);
             } else {
                 self.indices.extend(tri.iter().map(|i| base + i));
             }
@@ -228,15 +199,9 @@ impl Mesh {
     }
 }
 
-fn primitive(
-    prim: &gltf::Primitive,
-    buffers: &[gltf::buffer::Data],
-) -> std::result::Result<Mesh, String> {
+fn primitive(prim: &gltf::Primitive, buffers: &[gltf::buffer::Data]) -> std::result::Result<Mesh, String> {
     let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
-    let positions: Vec<[f32; 3]> = reader
-        .read_positions()
-        .ok_or("a primitive has no positions")?
-        .collect();
+    let positions: Vec<[f32; 3]> = reader.read_positions().ok_or("a primitive has no positions")?.collect();
     let n = positions.len();
     let indices: Vec<u32> = match reader.read_indices() {
         Some(i) => i.into_u32().collect(),
@@ -245,14 +210,9 @@ fn primitive(
     if indices.len() % 3 != 0 || indices.iter().any(|&i| i as usize >= n) {
         return Err("invalid indices".into());
     }
-    let uv0: Vec<[f32; 2]> = reader
-        .read_tex_coords(0)
-        .map(|t| t.into_f32().collect())
-        .unwrap_or_else(|| vec![[0.0; 2]; n]);
-    let uv1: Vec<[f32; 2]> = reader
-        .read_tex_coords(1)
-        .map(|t| t.into_f32().collect())
-        .unwrap_or_else(|| uv0.clone());
+    let uv0: Vec<[f32; 2]> =
+        reader.read_tex_coords(0).map(|t| t.into_f32().collect()).unwrap_or_else(|| vec![[0.0; 2]; n]);
+    let uv1: Vec<[f32; 2]> = reader.read_tex_coords(1).map(|t| t.into_f32().collect()).unwrap_or_else(|| uv0.clone());
     let normals: Vec<[f32; 3]> = match reader.read_normals() {
         Some(ns) => ns.collect(),
         None => flat_normals(&positions, &indices),
@@ -286,19 +246,13 @@ fn primitive(
 fn flat_normals(p: &[[f32; 3]], idx: &[u32]) -> Vec<[f32; 3]> {
     let mut acc = vec![Vec3::ZERO; p.len()];
     for t in idx.chunks_exact(3) {
-        let (a, b, c) = (
-            Vec3::from(p[t[0] as usize]),
-            Vec3::from(p[t[1] as usize]),
-            Vec3::from(p[t[2] as usize]),
-        );
+        let (a, b, c) = (Vec3::from(p[t[0] as usize]), Vec3::from(p[t[1] as usize]), Vec3::from(p[t[2] as usize]));
         let n = (b - a).cross(c - a);
         for &i in t {
             acc[i as usize] += n;
         }
     }
-    acc.into_iter()
-        .map(|n| n.normalize_or(Vec3::Z).into())
-        .collect()
+    acc.into_iter().map(|n| n.normalize_or(Vec3::Z).into()).collect()
 }
 
 /// Generates MikkTSpace tangents. The result is unindexed (one vertex per corner), as
@@ -307,7 +261,7 @@ fn mikktspace_tangents(mesh: &Mesh) -> std::result::Result<Mesh, String> {
     struct Geo {
         verts: Vec<Vertex>,
     }
-    impl mikktspace::Geometry for Geo {
+    impl bevy_mikktspace::Geometry for Geo {
         fn num_faces(&self) -> usize {
             self.verts.len() / 3
         }
@@ -323,25 +277,16 @@ fn mikktspace_tangents(mesh: &Mesh) -> std::result::Result<Mesh, String> {
         fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
             self.verts[face * 3 + vert].uv0
         }
-        fn set_tangent_encoded(&mut self, tangent: [f32; 4], face: usize, vert: usize) {
-            self.verts[face * 3 + vert].tangent = tangent;
+        fn set_tangent(&mut self, tangent: Option<bevy_mikktspace::TangentSpace>, face: usize, vert: usize) {
+            if let Some(t) = tangent {
+                self.verts[face * 3 + vert].tangent = t.tangent_encoded();
+            }
         }
     }
-    let mut geo = Geo {
-        verts: mesh
-            .indices
-            .iter()
-            .map(|&i| mesh.vertices[i as usize])
-            .collect(),
-    };
-    if !mikktspace::generate_tangents(&mut geo) {
-        return Err("MikkTSpace could not generate tangents (degenerate UVs?)".into());
-    }
+    let mut geo = Geo { verts: mesh.indices.iter().map(|&i| mesh.vertices[i as usize]).collect() };
+    bevy_mikktspace::generate_tangents(&mut geo).map_err(|e| format!("MikkTSpace: {e}"))?;
     let n = geo.verts.len() as u32;
-    Ok(Mesh {
-        vertices: geo.verts,
-        indices: (0..n).collect(),
-    })
+    Ok(Mesh { vertices: geo.verts, indices: (0..n).collect() })
 }
 
 #[cfg(test)]

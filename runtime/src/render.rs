@@ -37,6 +37,17 @@ pub struct Renderer<'g> {
     environment: Texture,
     environment_mips: u32,
     fallbacks: HashMap<(String, bool), Texture>,
+    /// What the last `render` issued.
+    pub stats: DrawStats,
+}
+
+/// Counts of the last frame's GPU commands.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawStats {
+    /// `draw_indexed` calls.
+    pub draw_calls: u32,
+    /// Instances over all draws (shells count one per layer).
+    pub instances: u32,
 }
 
 fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
@@ -58,11 +69,7 @@ fn texture_entry(binding: u32, cube: bool) -> wgpu::BindGroupLayoutEntry {
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
         ty: wgpu::BindingType::Texture {
             sample_type: wgpu::TextureSampleType::Float { filterable: true },
-            view_dimension: if cube {
-                wgpu::TextureViewDimension::Cube
-            } else {
-                wgpu::TextureViewDimension::D2
-            },
+            view_dimension: if cube { wgpu::TextureViewDimension::Cube } else { wgpu::TextureViewDimension::D2 },
             multisampled: false,
         },
         count: None,
@@ -91,11 +98,7 @@ fn blend_factor(s: &str) -> Result<wgpu::BlendFactor> {
         "one-minus-src-color" => F::OneMinusSrc,
         "dst-color" => F::Dst,
         "one-minus-dst-color" => F::OneMinusDst,
-        other => {
-            return Err(Error::Invalid(format!(
-                "unknown blend factor `{other}` in the manifest"
-            )))
-        }
+        other => return Err(Error::Invalid(format!("unknown blend factor `{other}` in the manifest"))),
     })
 }
 
@@ -109,27 +112,16 @@ fn blend_state(pass: &PassInfo) -> Result<Option<wgpu::BlendState>> {
         "reverse-subtract" => wgpu::BlendOperation::ReverseSubtract,
         "min" => wgpu::BlendOperation::Min,
         "max" => wgpu::BlendOperation::Max,
-        other => {
-            return Err(Error::Invalid(format!(
-                "unknown blend op `{other}` in the manifest"
-            )))
-        }
+        other => return Err(Error::Invalid(format!("unknown blend op `{other}` in the manifest"))),
     };
     let (src, dst) = (blend_factor(&b.src)?, blend_factor(&b.dst)?);
-    let (src, dst) = if matches!(
-        operation,
-        wgpu::BlendOperation::Min | wgpu::BlendOperation::Max
-    ) {
+    let (src, dst) = if matches!(operation, wgpu::BlendOperation::Min | wgpu::BlendOperation::Max) {
         (wgpu::BlendFactor::One, wgpu::BlendFactor::One)
     } else {
         (src, dst)
     };
     Ok(Some(wgpu::BlendState {
-        color: wgpu::BlendComponent {
-            src_factor: src,
-            dst_factor: dst,
-            operation,
-        },
+        color: wgpu::BlendComponent { src_factor: src, dst_factor: dst, operation },
         // Coverage accumulates as "over", so the image's alpha is the scene's opacity.
         alpha: wgpu::BlendComponent {
             src_factor: wgpu::BlendFactor::One,
@@ -141,25 +133,17 @@ fn blend_state(pass: &PassInfo) -> Result<Option<wgpu::BlendState>> {
 
 /// Writes `bytes` at `offset`, growing nothing: fields outside `buf` are an error.
 fn put(buf: &mut [u8], offset: Option<u32>, bytes: &[u8], what: &str) -> Result<()> {
-    let off = offset
-        .ok_or_else(|| Error::Invalid(format!("the manifest lacks the field `{what}`")))?
-        as usize;
+    let off = offset.ok_or_else(|| Error::Invalid(format!("the manifest lacks the field `{what}`")))? as usize;
     let end = off + bytes.len();
     if end > buf.len() {
-        return Err(Error::Invalid(format!(
-            "field `{what}` lies outside its struct"
-        )));
+        return Err(Error::Invalid(format!("field `{what}` lies outside its struct")));
     }
     buf[off..end].copy_from_slice(bytes);
     Ok(())
 }
 
 fn struct_info<'a>(lib: &'a Library, name: &str) -> Result<&'a StructInfo> {
-    lib.manifest
-        .engine
-        .structs
-        .get(name)
-        .ok_or_else(|| Error::Invalid(format!("the manifest lacks struct `{name}`")))
+    lib.manifest.engine.structs.get(name).ok_or_else(|| Error::Invalid(format!("the manifest lacks struct `{name}`")))
 }
 
 /// The procedural sky: zenith blue, warm horizon, grey ground, a sun toward +Y+Z.
@@ -169,11 +153,7 @@ pub fn sky(d: Vec3) -> Vec3 {
     let zenith = Vec3::new(0.25, 0.45, 0.9);
     let horizon = Vec3::new(1.0, 0.92, 0.8);
     let ground = Vec3::new(0.22, 0.2, 0.18);
-    let sky = if up >= 0.0 {
-        horizon.lerp(zenith, up.powf(0.5))
-    } else {
-        horizon.lerp(ground, (-up).powf(0.35))
-    };
+    let sky = if up >= 0.0 { horizon.lerp(zenith, up.powf(0.5)) } else { horizon.lerp(ground, (-up).powf(0.35)) };
     let sun_dir = Vec3::new(-0.3, 0.7, 0.65).normalize();
     let sun = d.dot(sun_dir).max(0.0).powf(600.0) * 40.0;
     sky + Vec3::splat(sun)
@@ -183,11 +163,7 @@ pub fn sky(d: Vec3) -> Vec3 {
 fn equirect_dir(u: f32, v: f32) -> Vec3 {
     let phi = (u - 0.5) * 2.0 * std::f32::consts::PI;
     let theta = v * std::f32::consts::PI;
-    Vec3::new(
-        theta.sin() * phi.sin(),
-        theta.cos(),
-        -theta.sin() * phi.cos(),
-    )
+    Vec3::new(theta.sin() * phi.sin(), theta.cos(), -theta.sin() * phi.cos())
 }
 
 /// The sky prefiltered with a GGX lobe per mip, Unity's mapping: mip = r' * 6 where
@@ -199,11 +175,7 @@ fn environment_levels(width: u32) -> Vec<(u32, u32, Vec<[f32; 4]>)> {
     loop {
         let r_prime = (level as f32 / 6.0).min(1.0);
         // Solve r' = r (1.7 - 0.7 r) for r.
-        let r = if r_prime <= 0.0 {
-            0.0
-        } else {
-            (1.7 - (1.7f32 * 1.7 - 2.8 * r_prime).max(0.0).sqrt()) / 1.4
-        };
+        let r = if r_prime <= 0.0 { 0.0 } else { (1.7 - (1.7f32 * 1.7 - 2.8 * r_prime).max(0.0).sqrt()) / 1.4 };
         let alpha = (r * r).max(1e-4);
         let samples: u32 = if level == 0 { 1 } else { 96 };
         let mut px = Vec::with_capacity((w * h) as usize);
@@ -256,49 +228,38 @@ fn prefilter(n: Vec3, alpha: f32, samples: u32) -> Vec3 {
 
 impl<'g> Renderer<'g> {
     pub fn new(gpu: &'g Gpu) -> Result<Renderer<'g>> {
-        let (frame_layout, draw_layout, sampler, env_sampler) =
-            gpu.scoped("creating the renderer", || {
-                let frame_layout =
-                    gpu.device
-                        .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                            label: Some("weft frame"),
-                            entries: &[uniform_entry(0), texture_entry(1, false), sampler_entry(2)],
-                        });
-                let draw_layout =
-                    gpu.device
-                        .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                            label: Some("weft draw"),
-                            entries: &[uniform_entry(0)],
-                        });
-                let linear = |mode| wgpu::SamplerDescriptor {
-                    label: Some("weft sampler"),
-                    address_mode_u: mode,
-                    address_mode_v: mode,
-                    address_mode_w: mode,
-                    mag_filter: wgpu::FilterMode::Linear,
-                    min_filter: wgpu::FilterMode::Linear,
-                    mipmap_filter: wgpu::MipmapFilterMode::Linear,
-                    ..Default::default()
-                };
-                let sampler = gpu
-                    .device
-                    .create_sampler(&linear(wgpu::AddressMode::Repeat));
-                let env_sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
-                    address_mode_v: wgpu::AddressMode::ClampToEdge,
-                    ..linear(wgpu::AddressMode::Repeat)
-                });
-                (frame_layout, draw_layout, sampler, env_sampler)
-            })?;
+        let (frame_layout, draw_layout, sampler, env_sampler) = gpu.scoped("creating the renderer", || {
+            let frame_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("weft frame"),
+                entries: &[uniform_entry(0), texture_entry(1, false), sampler_entry(2)],
+            });
+            let draw_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("weft draw"),
+                entries: &[uniform_entry(0)],
+            });
+            let linear = |mode| wgpu::SamplerDescriptor {
+                label: Some("weft sampler"),
+                address_mode_u: mode,
+                address_mode_v: mode,
+                address_mode_w: mode,
+                mag_filter: wgpu::FilterMode::Linear,
+                min_filter: wgpu::FilterMode::Linear,
+                mipmap_filter: wgpu::MipmapFilterMode::Linear,
+                ..Default::default()
+            };
+            let sampler = gpu.device.create_sampler(&linear(wgpu::AddressMode::Repeat));
+            let env_sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+                address_mode_v: wgpu::AddressMode::ClampToEdge,
+                ..linear(wgpu::AddressMode::Repeat)
+            });
+            (frame_layout, draw_layout, sampler, env_sampler)
+        })?;
         let levels = environment_levels(256);
         let environment_mips = levels.len() as u32;
         let environment = gpu.scoped("uploading the environment", || {
             let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("weft environment"),
-                size: wgpu::Extent3d {
-                    width: levels[0].0,
-                    height: levels[0].1,
-                    depth_or_array_layers: 1,
-                },
+                size: wgpu::Extent3d { width: levels[0].0, height: levels[0].1, depth_or_array_layers: 1 },
                 mip_level_count: environment_mips,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
@@ -307,10 +268,7 @@ impl<'g> Renderer<'g> {
                 view_formats: &[],
             });
             for (i, (w, h, px)) in levels.iter().enumerate() {
-                let data: Vec<u16> = px
-                    .iter()
-                    .flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits()))
-                    .collect();
+                let data: Vec<u16> = px.iter().flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits())).collect();
                 gpu.queue.write_texture(
                     wgpu::TexelCopyTextureInfo {
                         texture: &texture,
@@ -319,26 +277,12 @@ impl<'g> Renderer<'g> {
                         aspect: wgpu::TextureAspect::All,
                     },
                     bytemuck::cast_slice(&data),
-                    wgpu::TexelCopyBufferLayout {
-                        offset: 0,
-                        bytes_per_row: Some(8 * w),
-                        rows_per_image: Some(*h),
-                    },
-                    wgpu::Extent3d {
-                        width: *w,
-                        height: *h,
-                        depth_or_array_layers: 1,
-                    },
+                    wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(8 * w), rows_per_image: Some(*h) },
+                    wgpu::Extent3d { width: *w, height: *h, depth_or_array_layers: 1 },
                 );
             }
             let view = texture.create_view(&Default::default());
-            Texture {
-                texture,
-                view,
-                space: ColorSpace::Linear,
-                width: levels[0].0,
-                height: levels[0].1,
-            }
+            Texture { texture, view, space: ColorSpace::Linear, width: levels[0].0, height: levels[0].1 }
         })?;
         Ok(Renderer {
             gpu,
@@ -349,6 +293,7 @@ impl<'g> Renderer<'g> {
             environment,
             environment_mips,
             fallbacks: HashMap::new(),
+            stats: DrawStats::default(),
         })
     }
 
@@ -362,15 +307,8 @@ impl<'g> Renderer<'g> {
         Ok(t)
     }
 
-    fn material_layout(
-        &self,
-        lib: &Library,
-        m: &MaterialInstance,
-    ) -> Result<Arc<wgpu::BindGroupLayout>> {
-        let mut cache = lib
-            .cache
-            .lock()
-            .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+    fn material_layout(&self, lib: &Library, m: &MaterialInstance) -> Result<Arc<wgpu::BindGroupLayout>> {
+        let mut cache = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
         if let Some(l) = cache.layouts.get(&m.info.name) {
             return Ok(l.clone());
         }
@@ -383,12 +321,10 @@ impl<'g> Renderer<'g> {
             entries.push(sampler_entry(t.sampler_binding));
         }
         let layout = self.gpu.scoped("creating a material layout", || {
-            self.gpu
-                .device
-                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                    label: Some(&m.info.name),
-                    entries: &entries,
-                })
+            self.gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(&m.info.name),
+                entries: &entries,
+            })
         })?;
         let layout = Arc::new(layout);
         cache.layouts.insert(m.info.name.clone(), layout.clone());
@@ -403,18 +339,9 @@ impl<'g> Renderer<'g> {
         pass_index: usize,
     ) -> Result<Arc<wgpu::RenderPipeline>> {
         let variant = m.variant()?;
-        let key = (
-            m.info.name.clone(),
-            variant.key.clone(),
-            pass_index,
-            COLOR_FORMAT,
-        );
-        if let Some(p) = lib
-            .cache
-            .lock()
-            .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?
-            .pipelines
-            .get(&key)
+        let key = (m.info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT);
+        if let Some(p) =
+            lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?.pipelines.get(&key)
         {
             return Ok(p.clone());
         }
@@ -438,17 +365,13 @@ impl<'g> Renderer<'g> {
                 Some(m) => m,
                 None => {
                     let bytes = lib.read_file(&path)?;
-                    let text = String::from_utf8(bytes).map_err(|_| Error::MissingShader {
-                        path: path.clone(),
-                        message: "not UTF-8".into(),
-                    })?;
+                    let text = String::from_utf8(bytes)
+                        .map_err(|_| Error::MissingShader { path: path.clone(), message: "not UTF-8".into() })?;
                     let module = self.gpu.scoped(&format!("compiling {path}"), || {
-                        self.gpu
-                            .device
-                            .create_shader_module(wgpu::ShaderModuleDescriptor {
-                                label: Some(&path),
-                                source: wgpu::ShaderSource::Wgsl(text.into()),
-                            })
+                        self.gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                            label: Some(&path),
+                            source: wgpu::ShaderSource::Wgsl(text.into()),
+                        })
                     })?;
                     let module = Arc::new(module);
                     lib.cache
@@ -471,65 +394,51 @@ impl<'g> Renderer<'g> {
             _ => None,
         };
         let ep = &lib.manifest.engine.entry_points;
-        let pipeline = self.gpu.scoped(
-            &format!("creating the pipeline of {} / {}", m.info.name, variant.key),
-            || {
-                let layout =
-                    self.gpu
-                        .device
-                        .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                            label: None,
-                            bind_group_layouts: &[
-                                Some(&self.frame_layout),
-                                Some(&material_layout),
-                                Some(&self.draw_layout),
-                            ],
-                            immediate_size: 0,
-                        });
-                self.gpu
-                    .device
-                    .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                        label: Some(&variant.key),
-                        layout: Some(&layout),
-                        vertex: wgpu::VertexState {
-                            module: &module,
-                            entry_point: Some(&ep.vertex),
-                            compilation_options: Default::default(),
-                            buffers: &[Some(Vertex::layout())],
-                        },
-                        primitive: wgpu::PrimitiveState {
-                            cull_mode: cull,
-                            front_face: wgpu::FrontFace::Ccw,
-                            ..Default::default()
-                        },
-                        depth_stencil: Some(wgpu::DepthStencilState {
-                            format: DEPTH_FORMAT,
-                            depth_write_enabled: Some(pass.depth_write),
-                            depth_compare: Some(wgpu::CompareFunction::LessEqual),
-                            stencil: Default::default(),
-                            bias: Default::default(),
-                        }),
-                        multisample: Default::default(),
-                        fragment: Some(wgpu::FragmentState {
-                            module: &module,
-                            entry_point: Some(&ep.fragment),
-                            compilation_options: Default::default(),
-                            targets: &[Some(wgpu::ColorTargetState {
-                                format: COLOR_FORMAT,
-                                blend,
-                                write_mask: wgpu::ColorWrites::ALL,
-                            })],
-                        }),
-                        multiview_mask: None,
-                        cache: None,
-                    })
-            },
-        )?;
+        let pipeline =
+            self.gpu.scoped(&format!("creating the pipeline of {} / {}", m.info.name, variant.key), || {
+                let layout = self.gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: None,
+                    bind_group_layouts: &[Some(&self.frame_layout), Some(&material_layout), Some(&self.draw_layout)],
+                    immediate_size: 0,
+                });
+                self.gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(&variant.key),
+                    layout: Some(&layout),
+                    vertex: wgpu::VertexState {
+                        module: &module,
+                        entry_point: Some(&ep.vertex),
+                        compilation_options: Default::default(),
+                        buffers: &[Some(Vertex::layout())],
+                    },
+                    primitive: wgpu::PrimitiveState {
+                        cull_mode: cull,
+                        front_face: wgpu::FrontFace::Ccw,
+                        ..Default::default()
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: DEPTH_FORMAT,
+                        depth_write_enabled: Some(pass.depth_write),
+                        depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                        stencil: Default::default(),
+                        bias: Default::default(),
+                    }),
+                    multisample: Default::default(),
+                    fragment: Some(wgpu::FragmentState {
+                        module: &module,
+                        entry_point: Some(&ep.fragment),
+                        compilation_options: Default::default(),
+                        targets: &[Some(wgpu::ColorTargetState {
+                            format: COLOR_FORMAT,
+                            blend,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+            })?;
         let pipeline = Arc::new(pipeline);
-        let mut cache = lib
-            .cache
-            .lock()
-            .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+        let mut cache = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
         cache.created += 1;
         cache.pipelines.insert(key, pipeline.clone());
         Ok(pipeline)
@@ -547,19 +456,9 @@ impl<'g> Renderer<'g> {
             bytemuck::cast_slice(&scene.camera.view_proj(aspect).to_cols_array()),
             "view_proj",
         )?;
-        put(
-            &mut b,
-            info.offset("camera_position"),
-            &v3(scene.camera.eye()),
-            "camera_position",
-        )?;
+        put(&mut b, info.offset("camera_position"), &v3(scene.camera.eye()), "camera_position")?;
         put(&mut b, info.offset("time"), &f(scene.time), "time")?;
-        put(
-            &mut b,
-            info.offset("camera_direction"),
-            &v3(scene.camera.direction()),
-            "camera_direction",
-        )?;
+        put(&mut b, info.offset("camera_direction"), &v3(scene.camera.direction()), "camera_direction")?;
         put(
             &mut b,
             info.offset("orthographic"),
@@ -572,46 +471,15 @@ impl<'g> Renderer<'g> {
             &v3(scene.main_light.direction.normalize_or(Vec3::Y)),
             "main_light_direction",
         )?;
-        put(
-            &mut b,
-            info.offset("main_light_color"),
-            &v3(scene.main_light.color),
-            "main_light_color",
-        )?;
+        put(&mut b, info.offset("main_light_color"), &v3(scene.main_light.color), "main_light_color")?;
         let lights = scene.point_lights.len().min(4);
-        put(
-            &mut b,
-            info.offset("point_light_count"),
-            &(lights as u32).to_le_bytes(),
-            "point_light_count",
-        )?;
-        put(
-            &mut b,
-            info.offset("environment_intensity"),
-            &f(scene.environment.intensity),
-            "environment_intensity",
-        )?;
-        put(
-            &mut b,
-            info.offset("ambient"),
-            &v3(scene.ambient),
-            "ambient",
-        )?;
-        put(
-            &mut b,
-            info.offset("environment_mips"),
-            &f(self.environment_mips as f32),
-            "environment_mips",
-        )?;
-        put(
-            &mut b,
-            info.offset("debug_output"),
-            &scene.aov.code().to_le_bytes(),
-            "debug_output",
-        )?;
-        let base = info
-            .offset("point_lights")
-            .ok_or_else(|| Error::Invalid("the manifest lacks `point_lights`".into()))?;
+        put(&mut b, info.offset("point_light_count"), &(lights as u32).to_le_bytes(), "point_light_count")?;
+        put(&mut b, info.offset("environment_intensity"), &f(scene.environment.intensity), "environment_intensity")?;
+        put(&mut b, info.offset("ambient"), &v3(scene.ambient), "ambient")?;
+        put(&mut b, info.offset("environment_mips"), &f(self.environment_mips as f32), "environment_mips")?;
+        put(&mut b, info.offset("debug_output"), &scene.aov.code().to_le_bytes(), "debug_output")?;
+        let base =
+            info.offset("point_lights").ok_or_else(|| Error::Invalid("the manifest lacks `point_lights`".into()))?;
         for (i, l) in scene.point_lights.iter().take(4).enumerate() {
             let at = |name: &str| light.offset(name).map(|o| base + i as u32 * light.size + o);
             put(&mut b, at("position"), &v3(l.position), "position")?;
@@ -624,33 +492,14 @@ impl<'g> Renderer<'g> {
     fn draw_bytes(&self, lib: &Library, model: Mat4, shells: u32) -> Result<Vec<u8>> {
         let info = struct_info(lib, "DrawUniforms")?;
         let mut b = vec![0u8; info.size as usize];
-        put(
-            &mut b,
-            info.offset("model"),
-            bytemuck::cast_slice(&model.to_cols_array()),
-            "model",
-        )?;
+        put(&mut b, info.offset("model"), bytemuck::cast_slice(&model.to_cols_array()), "model")?;
         let normal = model.inverse().transpose();
-        put(
-            &mut b,
-            info.offset("normal_matrix"),
-            bytemuck::cast_slice(&normal.to_cols_array()),
-            "normal_matrix",
-        )?;
-        put(
-            &mut b,
-            info.offset("shell_count"),
-            &shells.to_le_bytes(),
-            "shell_count",
-        )?;
+        put(&mut b, info.offset("normal_matrix"), bytemuck::cast_slice(&normal.to_cols_array()), "normal_matrix")?;
+        put(&mut b, info.offset("shell_count"), &shells.to_le_bytes(), "shell_count")?;
         Ok(b)
     }
 
-    fn material_bind_group(
-        &mut self,
-        lib: &Library,
-        m: &MaterialInstance,
-    ) -> Result<wgpu::BindGroup> {
+    fn material_bind_group(&mut self, lib: &Library, m: &MaterialInstance) -> Result<wgpu::BindGroup> {
         let layout = self.material_layout(lib, m)?;
         let mut views = Vec::new();
         for (i, t) in m.info.textures.iter().enumerate() {
@@ -664,29 +513,22 @@ impl<'g> Renderer<'g> {
         let sampler = &self.sampler;
         gpu.scoped("binding a material", || {
             let block = m.info.uniform_block.as_ref().map(|_| {
-                gpu.device
-                    .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some("material block"),
-                        contents: m.block_bytes(),
-                        usage: wgpu::BufferUsages::UNIFORM,
-                    })
+                gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some("material block"),
+                    contents: m.block_bytes(),
+                    usage: wgpu::BufferUsages::UNIFORM,
+                })
             });
             let mut entries = Vec::new();
             if let Some(b) = &block {
-                entries.push(wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: b.as_entire_binding(),
-                });
+                entries.push(wgpu::BindGroupEntry { binding: 0, resource: b.as_entire_binding() });
             }
             for (tb, sb, tex) in &views {
                 entries.push(wgpu::BindGroupEntry {
                     binding: *tb,
                     resource: wgpu::BindingResource::TextureView(&tex.view),
                 });
-                entries.push(wgpu::BindGroupEntry {
-                    binding: *sb,
-                    resource: wgpu::BindingResource::Sampler(sampler),
-                });
+                entries.push(wgpu::BindGroupEntry { binding: *sb, resource: wgpu::BindingResource::Sampler(sampler) });
             }
             gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some(&m.info.name),
@@ -698,17 +540,9 @@ impl<'g> Renderer<'g> {
 
     /// Renders `scene` at `width` x `height`: the linear HDR image (for beauty) or the AOV
     /// the scene selects, background alpha 0.
-    pub fn render(
-        &mut self,
-        lib: &Library,
-        scene: &Scene,
-        width: u32,
-        height: u32,
-    ) -> Result<Image> {
+    pub fn render(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<Image> {
         if width == 0 || height == 0 || width > 8192 || height > 8192 {
-            return Err(Error::Invalid(format!(
-                "image size {width}x{height} is outside 1..=8192"
-            )));
+            return Err(Error::Invalid(format!("image size {width}x{height} is outside 1..=8192")));
         }
         let aspect = width as f32 / height as f32;
         let eye = scene.camera.eye();
@@ -726,11 +560,7 @@ impl<'g> Renderer<'g> {
             let variant = o.material.variant()?;
             let center = o.transform.transform_point3(o.mesh.center());
             for (pi, p) in variant.passes.iter().enumerate() {
-                let shells = if p.shells {
-                    o.shells.unwrap_or(p.instances).max(1)
-                } else {
-                    0
-                };
+                let shells = if p.shells { o.shells.unwrap_or(p.instances).max(1) } else { 0 };
                 draws.push(Draw {
                     queue: p.queue,
                     distance: (center - eye).length(),
@@ -746,10 +576,7 @@ impl<'g> Renderer<'g> {
             a.queue
                 .cmp(&b.queue)
                 .then_with(|| {
-                    let d = a
-                        .distance
-                        .partial_cmp(&b.distance)
-                        .unwrap_or(std::cmp::Ordering::Equal);
+                    let d = a.distance.partial_cmp(&b.distance).unwrap_or(std::cmp::Ordering::Equal);
                     if a.queue > 2500 {
                         d.reverse()
                     } else {
@@ -771,14 +598,11 @@ impl<'g> Renderer<'g> {
         let gpu = self.gpu;
         let meshes: Vec<Arc<Mesh>> = scene.objects.iter().map(|o| o.mesh.clone()).collect();
         let padded = (width * 8).div_ceil(256) * 256;
+        let mut stats = DrawStats::default();
         let readback = gpu.scoped("rendering", || {
             let color = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("weft hdr"),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
                 mip_level_count: 1,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
@@ -788,11 +612,7 @@ impl<'g> Renderer<'g> {
             });
             let depth = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("weft depth"),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
                 mip_level_count: 1,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
@@ -802,76 +622,56 @@ impl<'g> Renderer<'g> {
             });
             let color_view = color.create_view(&Default::default());
             let depth_view = depth.create_view(&Default::default());
-            let frame_buf = gpu
-                .device
-                .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("frame"),
-                    contents: &frame_bytes,
-                    usage: wgpu::BufferUsages::UNIFORM,
-                });
+            let frame_buf = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("frame"),
+                contents: &frame_bytes,
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
             let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("frame"),
                 layout: &self.frame_layout,
                 entries: &[
-                    wgpu::BindGroupEntry {
-                        binding: 0,
-                        resource: frame_buf.as_entire_binding(),
-                    },
+                    wgpu::BindGroupEntry { binding: 0, resource: frame_buf.as_entire_binding() },
                     wgpu::BindGroupEntry {
                         binding: 1,
                         resource: wgpu::BindingResource::TextureView(&self.environment.view),
                     },
-                    wgpu::BindGroupEntry {
-                        binding: 2,
-                        resource: wgpu::BindingResource::Sampler(&self.env_sampler),
-                    },
+                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.env_sampler) },
                 ],
             });
             let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
                 .iter()
                 .map(|m| {
-                    let vb = gpu
-                        .device
-                        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some("vertices"),
-                            contents: bytemuck::cast_slice(&m.vertices),
-                            usage: wgpu::BufferUsages::VERTEX,
-                        });
-                    let ib = gpu
-                        .device
-                        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some("indices"),
-                            contents: bytemuck::cast_slice(&m.indices),
-                            usage: wgpu::BufferUsages::INDEX,
-                        });
+                    let vb = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("vertices"),
+                        contents: bytemuck::cast_slice(&m.vertices),
+                        usage: wgpu::BufferUsages::VERTEX,
+                    });
+                    let ib = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("indices"),
+                        contents: bytemuck::cast_slice(&m.indices),
+                        usage: wgpu::BufferUsages::INDEX,
+                    });
                     (vb, ib, m.indices.len() as u32)
                 })
                 .collect();
             let draw_groups: Vec<wgpu::BindGroup> = prepared
                 .iter()
                 .map(|(_, _, bytes, _, _)| {
-                    let buf = gpu
-                        .device
-                        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some("draw"),
-                            contents: bytes,
-                            usage: wgpu::BufferUsages::UNIFORM,
-                        });
+                    let buf = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("draw"),
+                        contents: bytes,
+                        usage: wgpu::BufferUsages::UNIFORM,
+                    });
                     gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("draw"),
                         layout: &self.draw_layout,
-                        entries: &[wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: buf.as_entire_binding(),
-                        }],
+                        entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
                     })
                 })
                 .collect();
-            let mut encoder = gpu
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                    label: Some("weft"),
-                });
+            let mut encoder =
+                gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("weft") });
             {
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("weft forward"),
@@ -906,6 +706,8 @@ impl<'g> Renderer<'g> {
                     pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
                     // Shells: one instanced draw; the vertex stage takes the layer from the instance.
                     pass.draw_indexed(0..*count, 0, 0..*instances);
+                    stats.draw_calls += 1;
+                    stats.instances += *instances;
                 }
             }
             let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
@@ -929,11 +731,7 @@ impl<'g> Renderer<'g> {
                         rows_per_image: Some(height),
                     },
                 },
-                wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
+                wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
             );
             gpu.queue.submit([encoder.finish()]);
             readback
@@ -944,18 +742,12 @@ impl<'g> Renderer<'g> {
         });
         gpu.wait()?;
         rx.recv()
-            .map_err(|e| Error::Gpu {
-                during: "reading the image back".into(),
-                message: e.to_string(),
-            })?
-            .map_err(|e| Error::Gpu {
-                during: "reading the image back".into(),
-                message: e.to_string(),
-            })?;
-        let data = readback.get_mapped_range(..).map_err(|e| Error::Gpu {
-            during: "reading the image back".into(),
-            message: e.to_string(),
-        })?;
+            .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?
+            .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
+        self.stats = stats;
+        let data = readback
+            .get_mapped_range(..)
+            .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
         let mut rgba = Vec::with_capacity((width * height) as usize);
         for y in 0..height {
             let row = &data[(y * padded) as usize..(y * padded + width * 8) as usize];
@@ -967,11 +759,7 @@ impl<'g> Renderer<'g> {
         }
         drop(data);
         readback.unmap();
-        Ok(Image {
-            width,
-            height,
-            rgba,
-        })
+        Ok(Image { width, height, rgba })
     }
 }
 
@@ -981,11 +769,7 @@ pub fn tone_map(img: &Image) -> Image {
     Image {
         width: img.width,
         height: img.height,
-        rgba: img
-            .rgba
-            .iter()
-            .map(|p| [aces(p[0]), aces(p[1]), aces(p[2]), p[3].clamp(0.0, 1.0)])
-            .collect(),
+        rgba: img.rgba.iter().map(|p| [aces(p[0]), aces(p[1]), aces(p[2]), p[3].clamp(0.0, 1.0)]).collect(),
     }
 }
 

@@ -74,29 +74,11 @@ impl Camera {
 
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         match *self {
-            Camera::Perspective {
-                eye,
-                target,
-                up,
-                fov_y_degrees,
-                near,
-                far,
-            } => {
-                Mat4::perspective_rh(fov_y_degrees.to_radians(), aspect, near, far)
-                    * Mat4::look_at_rh(eye, target, up)
+            Camera::Perspective { eye, target, up, fov_y_degrees, near, far } => {
+                Mat4::perspective_rh(fov_y_degrees.to_radians(), aspect, near, far) * Mat4::look_at_rh(eye, target, up)
             }
-            Camera::Orthographic {
-                eye,
-                target,
-                up,
-                half_height,
-                square,
-            } => {
-                let hw = if square {
-                    half_height
-                } else {
-                    half_height * aspect
-                };
+            Camera::Orthographic { eye, target, up, half_height, square } => {
+                let hw = if square { half_height } else { half_height * aspect };
                 let dist = (target - eye).length();
                 Mat4::orthographic_rh(-hw, hw, -half_height, half_height, 0.01, dist * 2.0 + 10.0)
                     * Mat4::look_at_rh(eye, target, up)
@@ -193,12 +175,9 @@ impl Scene {
     pub fn new(camera: Camera) -> Scene {
         Scene {
             camera,
-            main_light: DirectionalLight {
-                direction: Vec3::new(-0.4, 0.6, 0.7).normalize(),
-                color: Vec3::splat(2.5),
-            },
+            main_light: DirectionalLight { direction: Vec3::new(-0.4, 0.6, 0.7).normalize(), color: Vec3::splat(1.2) },
             point_lights: Vec::new(),
-            ambient: Vec3::splat(0.08),
+            ambient: Vec3::splat(0.05),
             environment: Environment { intensity: 1.0 },
             objects: Vec::new(),
             aov: Aov::Beauty,
@@ -207,12 +186,7 @@ impl Scene {
     }
 
     pub fn add(&mut self, mesh: Arc<Mesh>, material: MaterialInstance) -> &mut Object {
-        self.objects.push(Object {
-            mesh,
-            material,
-            transform: Mat4::IDENTITY,
-            shells: None,
-        });
+        self.objects.push(Object { mesh, material, transform: Mat4::IDENTITY, shells: None });
         let last = self.objects.len() - 1;
         &mut self.objects[last]
     }

@@ -32,19 +32,12 @@ pub struct Pixels {
 
 impl Pixels {
     pub fn solid(rgba: [u8; 4]) -> Pixels {
-        Pixels {
-            width: 1,
-            height: 1,
-            rgba: rgba.to_vec(),
-        }
+        Pixels { width: 1, height: 1, rgba: rgba.to_vec() }
     }
 
     /// Decodes a PNG (8 or 16 bit; grey, grey+alpha, RGB, RGBA, palette) to RGBA8.
     pub fn from_png_bytes(bytes: &[u8], name: &str) -> Result<Pixels> {
-        let err = |m: String| Error::Png {
-            path: name.to_string(),
-            message: m,
-        };
+        let err = |m: String| Error::Png { path: name.to_string(), message: m };
         let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
         decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
         let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
@@ -52,42 +45,25 @@ impl Pixels {
         if w == 0 || h == 0 || w > 16384 || h > 16384 {
             return Err(err(format!("{w}x{h} is not a supported size (1..=16384)")));
         }
-        let size = reader
-            .output_buffer_size()
-            .ok_or_else(|| err("image too large".into()))?;
+        let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
         let mut buf = vec![0; size];
-        let info = reader
-            .next_frame(&mut buf)
-            .map_err(|e| err(e.to_string()))?;
+        let info = reader.next_frame(&mut buf).map_err(|e| err(e.to_string()))?;
         let data = &buf[..info.buffer_size()];
         let rgba: Vec<u8> = match info.color_type {
             png::ColorType::Rgba => data.to_vec(),
-            png::ColorType::Rgb => data
-                .chunks_exact(3)
-                .flat_map(|c| [c[0], c[1], c[2], 255])
-                .collect(),
+            png::ColorType::Rgb => data.chunks_exact(3).flat_map(|c| [c[0], c[1], c[2], 255]).collect(),
             png::ColorType::Grayscale => data.iter().flat_map(|&g| [g, g, g, 255]).collect(),
-            png::ColorType::GrayscaleAlpha => data
-                .chunks_exact(2)
-                .flat_map(|c| [c[0], c[0], c[0], c[1]])
-                .collect(),
+            png::ColorType::GrayscaleAlpha => data.chunks_exact(2).flat_map(|c| [c[0], c[0], c[0], c[1]]).collect(),
             png::ColorType::Indexed => return Err(err("palette images must be expanded".into())),
         };
         if rgba.len() != (w * h * 4) as usize {
             return Err(err("truncated image data".into()));
         }
-        Ok(Pixels {
-            width: w,
-            height: h,
-            rgba,
-        })
+        Ok(Pixels { width: w, height: h, rgba })
     }
 
     pub fn from_png(path: &Path) -> Result<Pixels> {
-        let bytes = std::fs::read(path).map_err(|e| Error::Io {
-            path: path.to_path_buf(),
-            source: e,
-        })?;
+        let bytes = std::fs::read(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
         Self::from_png_bytes(&bytes, &path.display().to_string())
     }
 
@@ -103,28 +79,15 @@ impl Pixels {
                         let sx = (2 * x + dx).min(self.width - 1);
                         let sy = (2 * y + dy).min(self.height - 1);
                         let v = self.rgba[((sy * self.width + sx) * 4 + c) as usize] as f32 / 255.0;
-                        sum += if space == ColorSpace::Srgb && c < 3 {
-                            srgb_to_linear(v)
-                        } else {
-                            v
-                        };
+                        sum += if space == ColorSpace::Srgb && c < 3 { srgb_to_linear(v) } else { v };
                     }
                     let avg = sum / 4.0;
-                    let enc = if space == ColorSpace::Srgb && c < 3 {
-                        linear_to_srgb(avg)
-                    } else {
-                        avg
-                    };
-                    out[((y * w + x) * 4 + c) as usize] =
-                        (enc * 255.0 + 0.5).clamp(0.0, 255.0) as u8;
+                    let enc = if space == ColorSpace::Srgb && c < 3 { linear_to_srgb(avg) } else { avg };
+                    out[((y * w + x) * 4 + c) as usize] = (enc * 255.0 + 0.5).clamp(0.0, 255.0) as u8;
                 }
             }
         }
-        Pixels {
-            width: w,
-            height: h,
-            rgba: out,
-        }
+        Pixels { width: w, height: h, rgba: out }
     }
 }
 
@@ -157,12 +120,7 @@ pub struct Texture {
 
 impl Texture {
     /// Uploads pixels as sRGB (`Rgba8UnormSrgb`) or linear (`Rgba8Unorm`) data.
-    pub fn from_pixels(
-        gpu: &Gpu,
-        pixels: &Pixels,
-        space: ColorSpace,
-        label: &str,
-    ) -> Result<Texture> {
+    pub fn from_pixels(gpu: &Gpu, pixels: &Pixels, space: ColorSpace, label: &str) -> Result<Texture> {
         let mut levels = vec![pixels.clone()];
         while let Some(last) = levels.last() {
             if last.width == 1 && last.height == 1 {
@@ -178,11 +136,7 @@ impl Texture {
         gpu.scoped("uploading a texture", || {
             let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
-                size: wgpu::Extent3d {
-                    width: pixels.width,
-                    height: pixels.height,
-                    depth_or_array_layers: 1,
-                },
+                size: wgpu::Extent3d { width: pixels.width, height: pixels.height, depth_or_array_layers: 1 },
                 mip_level_count: levels.len() as u32,
                 sample_count: 1,
                 dimension: wgpu::TextureDimension::D2,
@@ -204,21 +158,11 @@ impl Texture {
                         bytes_per_row: Some(4 * l.width),
                         rows_per_image: Some(l.height),
                     },
-                    wgpu::Extent3d {
-                        width: l.width,
-                        height: l.height,
-                        depth_or_array_layers: 1,
-                    },
+                    wgpu::Extent3d { width: l.width, height: l.height, depth_or_array_layers: 1 },
                 );
             }
             let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-            Texture {
-                texture,
-                view,
-                space,
-                width: pixels.width,
-                height: pixels.height,
-            }
+            Texture { texture, view, space, width: pixels.width, height: pixels.height }
         })
     }
 
@@ -271,11 +215,7 @@ impl Image {
         let mut data = Vec::with_capacity(self.rgba.len() * 4);
         for p in &self.rgba {
             for (i, c) in p.iter().enumerate() {
-                let v = if i < 3 {
-                    linear_to_srgb(*c)
-                } else {
-                    c.clamp(0.0, 1.0)
-                };
+                let v = if i < 3 { linear_to_srgb(*c) } else { c.clamp(0.0, 1.0) };
                 data.push((v * 255.0 + 0.5) as u8);
             }
         }
@@ -284,34 +224,20 @@ impl Image {
 
     /// Reads a PNG written by [`Image::write_png16`] (or any RGBA PNG) back as linear values.
     pub fn read_png_linear(path: &Path) -> Result<Image> {
-        let err = |m: String| Error::Png {
-            path: path.display().to_string(),
-            message: m,
-        };
-        let file = std::fs::File::open(path).map_err(|e| Error::Io {
-            path: path.to_path_buf(),
-            source: e,
-        })?;
+        let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
+        let file = std::fs::File::open(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
         let decoder = png::Decoder::new(std::io::BufReader::new(file));
         let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
-        let size = reader
-            .output_buffer_size()
-            .ok_or_else(|| err("image too large".into()))?;
+        let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
         let mut buf = vec![0; size];
-        let info = reader
-            .next_frame(&mut buf)
-            .map_err(|e| err(e.to_string()))?;
+        let info = reader.next_frame(&mut buf).map_err(|e| err(e.to_string()))?;
         if info.color_type != png::ColorType::Rgba {
             return Err(err("expected RGBA".into()));
         }
         let rgba = match info.bit_depth {
             png::BitDepth::Sixteen => buf[..info.buffer_size()]
                 .chunks_exact(8)
-                .map(|c| {
-                    std::array::from_fn(|i| {
-                        u16::from_be_bytes([c[2 * i], c[2 * i + 1]]) as f32 / 65535.0
-                    })
-                })
+                .map(|c| std::array::from_fn(|i| u16::from_be_bytes([c[2 * i], c[2 * i + 1]]) as f32 / 65535.0))
                 .collect(),
             png::BitDepth::Eight => buf[..info.buffer_size()]
                 .chunks_exact(4)
@@ -319,33 +245,23 @@ impl Image {
                 .collect(),
             d => return Err(err(format!("unsupported bit depth {d:?}"))),
         };
-        Ok(Image {
-            width: info.width,
-            height: info.height,
-            rgba,
-        })
+        Ok(Image { width: info.width, height: info.height, rgba })
     }
 }
 
 fn write_png(path: &Path, w: u32, h: u32, depth: png::BitDepth, data: &[u8]) -> Result<()> {
-    let io = |e: std::io::Error| Error::Io {
-        path: path.to_path_buf(),
-        source: e,
-    };
+    let io = |e: std::io::Error| Error::Io { path: path.to_path_buf(), source: e };
     let tmp = path.with_extension("png.tmp");
     {
         let file = std::fs::File::create(&tmp).map_err(io)?;
         let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
         enc.set_color(png::ColorType::Rgba);
         enc.set_depth(depth);
-        let mut writer = enc.write_header().map_err(|e| Error::Png {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
-        writer.write_image_data(data).map_err(|e| Error::Png {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let mut writer =
+            enc.write_header().map_err(|e| Error::Png { path: path.display().to_string(), message: e.to_string() })?;
+        writer
+            .write_image_data(data)
+            .map_err(|e| Error::Png { path: path.display().to_string(), message: e.to_string() })?;
     }
     std::fs::rename(&tmp, path).map_err(io)
 }

@@ -45,20 +45,13 @@ fn albedo_aov_equals_the_colour_set() {
     m.set("color", [0.8, 0.3, 0.1, 1.0]).expect("set colour");
     let mut s = scene(m);
     s.aov = Aov::Albedo;
-    let img = Renderer::new(&gpu)
-        .expect("renderer")
-        .render(&lib, &s, SIZE, SIZE)
-        .expect("render");
+    let img = Renderer::new(&gpu).expect("renderer").render(&lib, &s, SIZE, SIZE).expect("render");
     let pts = samples();
     assert!(pts.len() > 100);
     for (x, y, _) in pts {
         let p = img.pixel(x, y);
         for (c, want) in [0.8, 0.3, 0.1].iter().enumerate() {
-            assert!(
-                (p[c] - want).abs() < 0.01,
-                "pixel ({x},{y}) channel {c}: {} vs {want}",
-                p[c]
-            );
+            assert!((p[c] - want).abs() < 0.01, "pixel ({x},{y}) channel {c}: {} vs {want}", p[c]);
         }
     }
     // Background: alpha 0.
@@ -71,19 +64,12 @@ fn normal_aov_is_the_sphere_normal() {
     let lib = common::library();
     let mut s = scene(lib.instance("standard").expect("standard"));
     s.aov = Aov::Normal;
-    let img = Renderer::new(&gpu)
-        .expect("renderer")
-        .render(&lib, &s, SIZE, SIZE)
-        .expect("render");
+    let img = Renderer::new(&gpu).expect("renderer").render(&lib, &s, SIZE, SIZE).expect("render");
     for (x, y, n) in samples() {
         let p = img.pixel(x, y);
         for c in 0..3 {
             let want = n[c] * 0.5 + 0.5;
-            assert!(
-                (p[c] - want).abs() < 0.02,
-                "pixel ({x},{y}) channel {c}: {} vs {want}",
-                p[c]
-            );
+            assert!((p[c] - want).abs() < 0.02, "pixel ({x},{y}) channel {c}: {} vs {want}", p[c]);
         }
     }
 }
@@ -93,15 +79,7 @@ fn pow5(x: f32) -> f32 {
 }
 
 /// BRDF1_Unity_PBS for one directional light, no ambient, no environment (RESEARCH A.4).
-fn brdf1(
-    albedo: Vec3,
-    metallic: f32,
-    smoothness: f32,
-    n: Vec3,
-    v: Vec3,
-    l: Vec3,
-    light: Vec3,
-) -> Vec3 {
+fn brdf1(albedo: Vec3, metallic: f32, smoothness: f32, n: Vec3, v: Vec3, l: Vec3, light: Vec3) -> Vec3 {
     let spec = Vec3::splat(0.04).lerp(albedo, metallic);
     let omr = 0.96 * (1.0 - metallic);
     let diff = albedo * omr;
@@ -113,8 +91,7 @@ fn brdf1(
     let nh = n.dot(h).clamp(0.0, 1.0);
     let lh = l.dot(h).clamp(0.0, 1.0);
     let fd90 = 0.5 + 2.0 * lh * lh * rp;
-    let diffuse =
-        (1.0 + (fd90 - 1.0) * pow5(1.0 - nl)) * (1.0 + (fd90 - 1.0) * pow5(1.0 - nv)) * nl;
+    let diffuse = (1.0 + (fd90 - 1.0) * pow5(1.0 - nl)) * (1.0 + (fd90 - 1.0) * pow5(1.0 - nv)) * nl;
     let lv = nl * (nv * (1.0 - a) + a);
     let ll = nv * (nl * (1.0 - a) + a);
     let vis = 0.5 / (lv + ll + 1e-5);
@@ -131,20 +108,13 @@ fn check_brdf(metallic: f32, smoothness: f32, tolerance: f32) {
     let lib = common::library();
     let albedo = Vec3::new(0.7, 0.5, 0.3);
     let mut m = lib.instance("standard").expect("standard");
-    m.set("color", [albedo.x, albedo.y, albedo.z, 1.0])
-        .expect("colour");
+    m.set("color", [albedo.x, albedo.y, albedo.z, 1.0]).expect("colour");
     m.set("metallic", metallic).expect("metallic");
     m.set("smoothness", smoothness).expect("smoothness");
     let mut s = scene(m);
     let l = Vec3::new(0.3, 0.5, 0.8).normalize();
-    s.main_light = DirectionalLight {
-        direction: l,
-        color: Vec3::splat(1.0),
-    };
-    let img = Renderer::new(&gpu)
-        .expect("renderer")
-        .render(&lib, &s, SIZE, SIZE)
-        .expect("render");
+    s.main_light = DirectionalLight { direction: l, color: Vec3::splat(1.0) };
+    let img = Renderer::new(&gpu).expect("renderer").render(&lib, &s, SIZE, SIZE).expect("render");
     let mut worst = 0.0f32;
     for (x, y, n) in samples() {
         let want = brdf1(albedo, metallic, smoothness, n, Vec3::Z, l, Vec3::ONE);
@@ -152,12 +122,7 @@ fn check_brdf(metallic: f32, smoothness: f32, tolerance: f32) {
         for c in 0..3 {
             let err = (p[c] - want[c]).abs() / want[c].max(1.0);
             worst = worst.max(err);
-            assert!(
-                err < tolerance,
-                "pixel ({x},{y}) n={n} channel {c}: got {} want {}",
-                p[c],
-                want[c]
-            );
+            assert!(err < tolerance, "pixel ({x},{y}) n={n} channel {c}: got {} want {}", p[c], want[c]);
         }
     }
     eprintln!("metallic {metallic} smoothness {smoothness}: worst error {worst}");
@@ -193,11 +158,7 @@ fn switching_features_back_and_forth_never_recompiles() {
             s.add(mesh.clone(), m.clone());
             renderer.render(&lib, &s, 16, 16).expect("render");
         }
-        assert_eq!(
-            lib.pipelines_created(),
-            3,
-            "round {round}: one pipeline per distinct variant"
-        );
+        assert_eq!(lib.pipelines_created(), 3, "round {round}: one pipeline per distinct variant");
     }
 }
 
@@ -205,22 +166,10 @@ fn switching_features_back_and_forth_never_recompiles() {
 fn setters_refuse_bad_values() {
     let lib = common::library();
     let mut m = lib.instance("standard").expect("standard");
-    assert!(matches!(
-        m.set("smoothnes", 0.5),
-        Err(Error::UnknownParam { .. })
-    ));
-    assert!(matches!(
-        m.set("smoothness", 1.5),
-        Err(Error::OutOfRange { .. })
-    ));
-    assert!(matches!(
-        m.set("smoothness", [1.0, 2.0]),
-        Err(Error::WrongType { .. })
-    ));
-    assert!(matches!(
-        m.set_feature("alpha_mode", "glass"),
-        Err(Error::UnknownFeatureValue { .. })
-    ));
+    assert!(matches!(m.set("smoothnes", 0.5), Err(Error::UnknownParam { .. })));
+    assert!(matches!(m.set("smoothness", 1.5), Err(Error::OutOfRange { .. })));
+    assert!(matches!(m.set("smoothness", [1.0, 2.0]), Err(Error::WrongType { .. })));
+    assert!(matches!(m.set_feature("alpha_mode", "glass"), Err(Error::UnknownFeatureValue { .. })));
     m.set("smoothness", 0.25).expect("in range");
     assert_eq!(m.get("smoothness").expect("get"), Value::F32(0.25));
     m.set_feature("normal_map", "on").expect("toggle");

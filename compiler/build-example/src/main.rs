@@ -5,10 +5,7 @@ pub const MANIFEST: &str = include_str!(concat!(env!("WEFT_OUT_DIR"), "/manifest
 
 /// The WGSL of a variant, by its path in the manifest.
 pub fn shader(manifest: &serde_json::Value, material: &str, key: &str) -> Option<String> {
-    let m = manifest["materials"]
-        .as_array()?
-        .iter()
-        .find(|m| m["name"] == material)?;
+    let m = manifest["materials"].as_array()?.iter().find(|m| m["name"] == material)?;
     let v = m["variants"].as_array()?.iter().find(|v| v["key"] == key)?;
     let path = v["files"]["wgsl"].as_str()?;
     std::fs::read_to_string(std::path::Path::new(env!("WEFT_OUT_DIR")).join(path)).ok()

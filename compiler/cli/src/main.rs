@@ -1,6 +1,9 @@
 //! `weft`: the command-line front of weft-compiler. A thin layer: parse arguments, call the
 //! library, print its diagnostics. Exit codes: 0 success, 1 user error, 2 internal error.
 
+#[cfg(feature = "render")]
+mod render;
+
 use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -58,37 +61,29 @@ enum Command {
         #[arg(long)]
         stage: Option<String>,
     },
+    /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
+    #[cfg(feature = "render")]
+    Render(render::RenderArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let mut sources = SourceMap::new();
     let result = match cli.command {
-        Command::Build {
-            dir,
-            out,
-            targets,
-            all_variants,
-            max_variants,
-        } => build(dir, out, targets, all_variants, max_variants),
-        Command::Check {
-            files,
-            all_variants,
-        } => check(&mut sources, &files, all_variants),
+        Command::Build { dir, out, targets, all_variants, max_variants } => {
+            build(dir, out, targets, all_variants, max_variants)
+        }
+        Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
         Command::Variants { file } => list_variants(&mut sources, &file),
-        Command::Emit {
-            file,
-            variant,
-            target,
-            stage,
-        } => emit(&mut sources, &file, &variant, &target, stage.as_deref()),
+        Command::Emit { file, variant, target, stage } => {
+            emit(&mut sources, &file, &variant, &target, stage.as_deref())
+        }
+        #[cfg(feature = "render")]
+        Command::Render(args) => render::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(Failure {
-            diags,
-            sources: own,
-        }) => {
+        Err(Failure { diags, sources: own }) => {
             let text = render_all(&diags, own.as_ref().unwrap_or(&sources));
             let _ = std::io::stderr().write_all(text.as_bytes());
             let internal = diags.iter().any(|d| d.severity == Severity::Internal);
@@ -104,18 +99,12 @@ struct Failure {
 
 impl From<Vec<Diagnostic>> for Failure {
     fn from(diags: Vec<Diagnostic>) -> Self {
-        Failure {
-            diags,
-            sources: None,
-        }
+        Failure { diags, sources: None }
     }
 }
 
 fn usage(msg: String) -> Failure {
-    Failure {
-        diags: vec![Diagnostic::error(msg)],
-        sources: None,
-    }
+    Failure { diags: vec![Diagnostic::error(msg)], sources: None }
 }
 
 fn parse_targets(list: Option<Vec<String>>) -> Result<Vec<Target>, Failure> {
@@ -142,20 +131,13 @@ fn build(
     let targets = parse_targets(targets)?;
     let dir = dir.unwrap_or_else(|| PathBuf::from("materials"));
     let out = out.unwrap_or_else(|| PathBuf::from("shaders-out"));
-    let options = Options {
-        targets,
-        all_variants,
-        max_variants,
-    };
+    let options = Options { targets, all_variants, max_variants };
     match weft_compiler::build::build_dir(&dir, &out, &options) {
         Ok(summary) => {
             println!("{summary}");
             Ok(())
         }
-        Err(f) => Err(Failure {
-            diags: f.diagnostics,
-            sources: Some(f.sources),
-        }),
+        Err(f) => Err(Failure { diags: f.diagnostics, sources: Some(f.sources) }),
     }
 }
 
@@ -166,11 +148,7 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
         match weft_compiler::load(sources, f) {
             Err(d) => diags.extend(d),
             Ok(fe) => {
-                let options = Options {
-                    all_variants,
-                    targets: vec![Target::Wgsl],
-                    ..Options::default()
-                };
+                let options = Options { all_variants, targets: vec![Target::Wgsl], ..Options::default() };
                 match weft_compiler::compile_material(fe, &options) {
                     Ok(cm) => count += cm.variants.len(),
                     Err(d) => diags.extend(d),
@@ -181,10 +159,7 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags.into());
     }
-    println!(
-        "weft: {} file(s) ok, {count} variant(s) validated",
-        files.len()
-    );
+    println!("weft: {} file(s) ok, {count} variant(s) validated", files.len());
     Ok(())
 }
 
@@ -197,14 +172,7 @@ fn list_variants(sources: &mut SourceMap, file: &Path) -> Result<(), Failure> {
     for k in &all {
         let mark = if built.contains(k) { "*" } else { " " };
         let text = k.display(m).to_string();
-        out.push_str(&format!(
-            "{mark} {}\n",
-            if text.is_empty() {
-                "default".into()
-            } else {
-                text
-            }
-        ));
+        out.push_str(&format!("{mark} {}\n", if text.is_empty() { "default".into() } else { text }));
     }
     out.push_str(&format!(
         "{} variants ({} in the feature space, {} excluded by constraints); {} built by default (*)\n",
@@ -217,13 +185,7 @@ fn list_variants(sources: &mut SourceMap, file: &Path) -> Result<(), Failure> {
     Ok(())
 }
 
-fn emit(
-    sources: &mut SourceMap,
-    file: &Path,
-    variant: &str,
-    target: &str,
-    stage: Option<&str>,
-) -> Result<(), Failure> {
+fn emit(sources: &mut SourceMap, file: &Path, variant: &str, target: &str, stage: Option<&str>) -> Result<(), Failure> {
     let target = parse_targets(Some(vec![target.to_string()]))?[0];
     let fe = weft_compiler::load(sources, file)?;
     let key = variants::parse_key(&fe.material, variant).map_err(usage)?;
@@ -232,17 +194,10 @@ fn emit(
         None => None,
         Some("vertex") => Some(weft_compiler::emit::Stage::Vertex),
         Some("fragment") => Some(weft_compiler::emit::Stage::Fragment),
-        Some(other) => {
-            return Err(usage(format!(
-                "unknown stage `{other}`; expected vertex or fragment"
-            )))
-        }
+        Some(other) => return Err(usage(format!("unknown stage `{other}`; expected vertex or fragment"))),
     };
-    let picked: Vec<_> = v
-        .outputs
-        .iter()
-        .filter(|o| stage.is_none() || o.stage.is_none() || o.stage == stage)
-        .collect();
+    let picked: Vec<_> =
+        v.outputs.iter().filter(|o| stage.is_none() || o.stage.is_none() || o.stage == stage).collect();
     if picked.len() > 1 && stage.is_none() {
         return Err(usage(format!(
             "target {} has one file per stage; pass --stage vertex or --stage fragment",

@@ -5,11 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn weft(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_weft"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("run weft")
+    Command::new(env!("CARGO_BIN_EXE_weft")).args(args).current_dir(root()).output().expect("run weft")
 }
 
 fn root() -> PathBuf {
@@ -30,10 +26,7 @@ fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
             if p.is_dir() {
                 stack.push(p);
             } else {
-                out.push((
-                    p.strip_prefix(dir).expect("inside").to_path_buf(),
-                    std::fs::read(&p).expect("readable"),
-                ));
+                out.push((p.strip_prefix(dir).expect("inside").to_path_buf(), std::fs::read(&p).expect("readable")));
             }
         }
     }
@@ -54,10 +47,7 @@ fn check_reports_user_errors_with_exit_code_1() {
     assert_eq!(o.status.code(), Some(1));
     let err = text(&o.stderr);
     assert!(err.contains("unknown name `colr`"), "{err}");
-    assert!(
-        err.contains("tests/fail/unknown_name.toml:8:17"),
-        "file:line:col in {err}"
-    );
+    assert!(err.contains("tests/fail/unknown_name.toml:8:17"), "file:line:col in {err}");
     assert!(err.contains("did you mean `color`?"));
 }
 
@@ -73,14 +63,9 @@ fn variants_lists_every_key_and_the_count() {
     let o = weft(&["variants", "materials/standard.toml"]);
     assert!(o.status.success());
     let out = text(&o.stdout);
-    assert_eq!(
-        out.lines().filter(|l| l.contains("alpha_mode=")).count(),
-        64
-    );
+    assert_eq!(out.lines().filter(|l| l.contains("alpha_mode=")).count(), 64);
     assert!(out.contains("64 variants"), "{out}");
-    assert!(
-        out.contains("* alpha_mode=opaque,normal_map=off,metallic_map=off,emission=off,detail=off")
-    );
+    assert!(out.contains("* alpha_mode=opaque,normal_map=off,metallic_map=off,emission=off,detail=off"));
 }
 
 #[test]
@@ -98,19 +83,11 @@ fn emit_prints_one_output() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let out = text(&o.stdout);
     assert!(out.starts_with("#version 450 core"));
-    assert!(
-        out.contains("normal_map") || out.contains("_group_1_binding_5_fs"),
-        "normal map bound"
-    );
+    assert!(out.contains("normal_map") || out.contains("_group_1_binding_5_fs"), "normal map bound");
 
     let o = weft(&["emit", "materials/standard.toml", "--target", "glsl"]);
     assert_eq!(o.status.code(), Some(1), "per-stage target without --stage");
-    let o = weft(&[
-        "emit",
-        "materials/standard.toml",
-        "--variant",
-        "normal_map=maybe",
-    ]);
+    let o = weft(&["emit", "materials/standard.toml", "--variant", "normal_map=maybe"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains("has no value `maybe`"));
 }
@@ -120,69 +97,80 @@ fn a_failed_build_leaves_the_previous_output_byte_identical() {
     let tmp = tempfile::tempdir().expect("temp dir");
     let mats = tmp.path().join("materials");
     std::fs::create_dir_all(&mats).expect("mkdir");
-    std::fs::copy(
-        root().join("materials/standard.toml"),
-        mats.join("standard.toml"),
-    )
-    .expect("copy");
+    std::fs::copy(root().join("materials/standard.toml"), mats.join("standard.toml")).expect("copy");
     let out = tmp.path().join("out");
-    let good = weft(&[
-        "build",
-        &mats.to_string_lossy(),
-        "-o",
-        &out.to_string_lossy(),
-        "--targets",
-        "wgsl,spirv",
-    ]);
+    let good = weft(&["build", &mats.to_string_lossy(), "-o", &out.to_string_lossy(), "--targets", "wgsl,spirv"]);
     assert!(good.status.success(), "{}", text(&good.stderr));
-    assert!(
-        text(&good.stdout).starts_with("weft: 1 materials, 12 variants"),
-        "{}",
-        text(&good.stdout)
-    );
+    assert!(text(&good.stdout).starts_with("weft: 1 materials, 12 variants"), "{}", text(&good.stdout));
     let before = snapshot(&out);
     assert!(before.len() > 12);
 
     // A second material that fails to check: the build stops before writing anything.
-    std::fs::copy(
-        root().join("tests/fail/type_mismatch.toml"),
-        mats.join("broken.toml"),
-    )
-    .expect("copy");
-    let bad = weft(&[
-        "build",
-        &mats.to_string_lossy(),
-        "-o",
-        &out.to_string_lossy(),
-    ]);
+    std::fs::copy(root().join("tests/fail/type_mismatch.toml"), mats.join("broken.toml")).expect("copy");
+    let bad = weft(&["build", &mats.to_string_lossy(), "-o", &out.to_string_lossy()]);
     assert_eq!(bad.status.code(), Some(1));
-    assert_eq!(
-        snapshot(&out),
-        before,
-        "output changed after a failed build"
-    );
-    let leftovers: Vec<_> = std::fs::read_dir(tmp.path())
-        .expect("list")
-        .flatten()
-        .map(|e| e.file_name())
-        .collect();
-    assert_eq!(
-        leftovers.len(),
-        2,
-        "no temporary directories left behind: {leftovers:?}"
-    );
+    assert_eq!(snapshot(&out), before, "output changed after a failed build");
+    let leftovers: Vec<_> = std::fs::read_dir(tmp.path()).expect("list").flatten().map(|e| e.file_name()).collect();
+    assert_eq!(leftovers.len(), 2, "no temporary directories left behind: {leftovers:?}");
 }
 
 #[test]
 fn unknown_target_is_refused() {
-    let o = weft(&[
-        "build",
-        "materials",
-        "-o",
-        "/nonexistent/never",
-        "--targets",
-        "dxil",
-    ]);
+    let o = weft(&["build", "materials", "-o", "/nonexistent/never", "--targets", "dxil"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains("unknown target `dxil`"));
+}
+
+#[test]
+fn render_writes_a_png_and_aovs_as_16_bit() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let out = tmp.path().join("standard.png");
+    let o = weft(&[
+        "render",
+        "materials/standard.toml",
+        "--size",
+        "48",
+        "--set",
+        "smoothness=0.9",
+        "-o",
+        &out.to_string_lossy(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let bytes = std::fs::read(&out).expect("png written");
+    assert_eq!(&bytes[1..4], b"PNG");
+    // An AOV: 16 bits per channel (IHDR bit depth at byte 24).
+    let aov = tmp.path().join("albedo.png");
+    let o = weft(&[
+        "render",
+        "materials/standard.toml",
+        "--size",
+        "32",
+        "--camera",
+        "ortho",
+        "--aov",
+        "albedo",
+        "-o",
+        &aov.to_string_lossy(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(std::fs::read(&aov).expect("aov")[24], 16);
+}
+
+#[test]
+fn render_refuses_bad_arguments_with_exit_code_1() {
+    let out = std::env::temp_dir().join("weft-never.png");
+    for args in [
+        vec!["render", "materials/standard.toml", "--mesh", "teapot", "-o"],
+        vec!["render", "materials/standard.toml", "--set", "smoothness=3", "-o"],
+        vec!["render", "materials/standard.toml", "--feature", "alpha_mode=glass", "-o"],
+        vec!["render", "materials/standard.toml", "--size", "0", "-o"],
+        vec!["render", "no_such_material", "--lib", "shaders-out", "-o"],
+    ] {
+        let mut a = args.clone();
+        let p = out.to_string_lossy().to_string();
+        a.push(&p);
+        let o = weft(&a);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", text(&o.stderr));
+        assert!(!text(&o.stderr).is_empty());
+    }
 }

@@ -129,8 +129,7 @@ struct Call<'c, 'm> {
 
 impl Call<'_, '_> {
     fn fail(&mut self, msg: String) -> Ty {
-        self.cx
-            .err(Diagnostic::error(format!("invalid call to `{}`", self.name)).at(self.span, msg));
+        self.cx.err(Diagnostic::error(format!("invalid call to `{}`", self.name)).at(self.span, msg));
         Ty::Error
     }
 
@@ -140,11 +139,8 @@ impl Call<'_, '_> {
         }
         let name = self.name;
         self.cx.err(
-            Diagnostic::error(format!(
-                "`{name}` takes {n} argument(s), {} given",
-                args.len()
-            ))
-            .at(self.callee, format!("expected {n}")),
+            Diagnostic::error(format!("`{name}` takes {n} argument(s), {} given", args.len()))
+                .at(self.callee, format!("expected {n}")),
         );
         false
     }
@@ -159,12 +155,7 @@ pub(super) fn call(
     span: Span,
     callee: Span,
 ) -> Expr {
-    let mut c = Call {
-        cx,
-        name,
-        span,
-        callee,
-    };
+    let mut c = Call { cx, name, span, callee };
     let any_error = args.iter().any(|a| a.ty.is_error());
     let mut args = args;
     let (builtin, ty) = if let Some(f) = float_unary(name) {
@@ -177,10 +168,7 @@ pub(super) fn call(
             let ty = if t.scalar() == Some(Scalar::F32) && t.width().is_some() {
                 t
             } else {
-                c.fail(format!(
-                    "expected f32 or vecN<f32>, found {}",
-                    c.cx.ty_name(&t)
-                ))
+                c.fail(format!("expected f32 or vecN<f32>, found {}", c.cx.ty_name(&t)))
             };
             (Builtin::Math(f), ty)
         }
@@ -201,17 +189,10 @@ pub(super) fn call(
                     let a = c.cx.concretize(args.remove(0));
                     let t = a.ty.clone();
                     args.push(a);
-                    let ok = t.width().is_some()
-                        && matches!(t.scalar(), Some(Scalar::F32 | Scalar::I32))
+                    let ok = t.width().is_some() && matches!(t.scalar(), Some(Scalar::F32 | Scalar::I32))
                         || (name == "abs" && t.scalar() == Some(Scalar::U32));
-                    let ty = if ok {
-                        t
-                    } else {
-                        c.fail(format!(
-                            "expected a number or vector, found {}",
-                            c.cx.ty_name(&t)
-                        ))
-                    };
+                    let ty =
+                        if ok { t } else { c.fail(format!("expected a number or vector, found {}", c.cx.ty_name(&t))) };
                     (Builtin::Math(f), ty)
                 }
             }
@@ -233,10 +214,7 @@ pub(super) fn call(
                         && t.width().is_some()
                         && (name != "normalize" || matches!(t, Ty::Vector(..)));
                     let ty = match (ok, name) {
-                        (false, _) => c.fail(format!(
-                            "expected a float vector, found {}",
-                            c.cx.ty_name(&t)
-                        )),
+                        (false, _) => c.fail(format!("expected a float vector, found {}", c.cx.ty_name(&t))),
                         (true, "length") => Ty::F32,
                         (true, _) => t,
                     };
@@ -263,19 +241,11 @@ pub(super) fn call(
                     let ty = match (&t, same, name) {
                         (Ty::Vector(_, s), true, "dot") if s.is_numeric() => Ty::Scalar(*s),
                         (Ty::Vector(3, Scalar::F32), true, "cross") => Ty::vec(3),
-                        (
-                            Ty::Vector(_, Scalar::F32) | Ty::Scalar(Scalar::F32),
-                            true,
-                            "distance",
-                        ) => Ty::F32,
+                        (Ty::Vector(_, Scalar::F32) | Ty::Scalar(Scalar::F32), true, "distance") => Ty::F32,
                         (Ty::Vector(_, Scalar::F32), true, "reflect") => t.clone(),
                         _ => c.fail(format!(
                             "expected two {}, found {} and {}",
-                            if name == "cross" {
-                                "vec3<f32>"
-                            } else {
-                                "vectors of the same type"
-                            },
+                            if name == "cross" { "vec3<f32>" } else { "vectors of the same type" },
                             c.cx.ty_name(&args[0].ty),
                             c.cx.ty_name(&args[1].ty)
                         )),
@@ -289,8 +259,7 @@ pub(super) fn call(
                 } else {
                     let eta = c.cx.coerce(args.remove(2), &Ty::F32, "`eta`");
                     args.push(eta);
-                    let ok = matches!(args[0].ty, Ty::Vector(_, Scalar::F32))
-                        && args[0].ty == args[1].ty;
+                    let ok = matches!(args[0].ty, Ty::Vector(_, Scalar::F32)) && args[0].ty == args[1].ty;
                     let ty = if ok {
                         args[0].ty.clone()
                     } else {
@@ -300,11 +269,7 @@ pub(super) fn call(
                 }
             }
             "transpose" | "determinant" => {
-                let f = if name == "transpose" {
-                    M::Transpose
-                } else {
-                    M::Determinant
-                };
+                let f = if name == "transpose" { M::Transpose } else { M::Determinant };
                 if !c.arity(&args, 1) || any_error {
                     (Builtin::Math(f), Ty::Error)
                 } else {
@@ -317,11 +282,7 @@ pub(super) fn call(
                 }
             }
             "any" | "all" => {
-                let f = if name == "any" {
-                    naga::RelationalFunction::Any
-                } else {
-                    naga::RelationalFunction::All
-                };
+                let f = if name == "any" { naga::RelationalFunction::Any } else { naga::RelationalFunction::All };
                 if !c.arity(&args, 1) || any_error {
                     (Builtin::Relational(f), Ty::Error)
                 } else {
@@ -346,8 +307,7 @@ pub(super) fn call(
                     let ty = f.ty.clone();
                     let ok = f.ty == t.ty
                         && f.ty.width().is_some()
-                        && (cond.ty == Ty::BOOL
-                            || cond.ty == Ty::with_width(Scalar::Bool, f.ty.width().unwrap_or(1)));
+                        && (cond.ty == Ty::BOOL || cond.ty == Ty::with_width(Scalar::Bool, f.ty.width().unwrap_or(1)));
                     args = vec![f, t, cond];
                     let ty = if ok {
                         ty
@@ -368,10 +328,9 @@ pub(super) fn call(
                     (b, Ty::Error)
                 } else {
                     let coord = match (&args[0].kind, &args[0].ty) {
-                        (
-                            ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment),
-                            Ty::Texture2d,
-                        ) => Some(Ty::vec(2)),
+                        (ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment), Ty::Texture2d) => {
+                            Some(Ty::vec(2))
+                        }
                         (ExprKind::Texture(_), Ty::TextureCube) => Some(Ty::vec(3)),
                         _ => None,
                     };
@@ -379,10 +338,8 @@ pub(super) fn call(
                         None => {
                             let sp = args[0].span;
                             c.cx.err(
-                                Diagnostic::error(format!(
-                                    "the first argument of `{name}` must be a texture"
-                                ))
-                                .at(sp, "not a declared texture"),
+                                Diagnostic::error(format!("the first argument of `{name}` must be a texture"))
+                                    .at(sp, "not a declared texture"),
                             );
                             (b, Ty::Error)
                         }
@@ -390,11 +347,7 @@ pub(super) fn call(
                             let uv = args.remove(1);
                             args.insert(1, c.cx.coerce(uv, &ct, "the texture coordinate"));
                             for i in 2..args.len() {
-                                let want = if b == Builtin::SampleGrad {
-                                    ct.clone()
-                                } else {
-                                    Ty::F32
-                                };
+                                let want = if b == Builtin::SampleGrad { ct.clone() } else { Ty::F32 };
                                 let a = args.remove(i);
                                 args.insert(i, c.cx.coerce(a, &want, "this argument"));
                             }
@@ -406,17 +359,11 @@ pub(super) fn call(
             "texture_size" => {
                 if !c.arity(&args, 1) || any_error {
                     (Builtin::TextureSize, Ty::Error)
-                } else if matches!(
-                    args[0].kind,
-                    ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment)
-                ) {
+                } else if matches!(args[0].kind, ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment)) {
                     (Builtin::TextureSize, Ty::Vector(2, Scalar::U32))
                 } else {
                     let sp = args[0].span;
-                    c.cx.err(
-                        Diagnostic::error("`texture_size` takes a texture")
-                            .at(sp, "not a declared texture"),
-                    );
+                    c.cx.err(Diagnostic::error("`texture_size` takes a texture").at(sp, "not a declared texture"));
                     (Builtin::TextureSize, Ty::Error)
                 }
             }
@@ -432,10 +379,10 @@ pub(super) fn call(
                 };
                 match target {
                     None => {
-                        c.cx.err(Diagnostic::error("`bitcast` needs a target type").at(
-                            callee,
-                            "write `bitcast<u32>(x)`, `bitcast<i32>(x)` or `bitcast<f32>(x)`",
-                        ));
+                        c.cx.err(
+                            Diagnostic::error("`bitcast` needs a target type")
+                                .at(callee, "write `bitcast<u32>(x)`, `bitcast<i32>(x)` or `bitcast<f32>(x)`"),
+                        );
                         (Builtin::Bitcast(Scalar::U32), Ty::Error)
                     }
                     Some(s) => {
@@ -445,9 +392,7 @@ pub(super) fn call(
                             let a = args.remove(0);
                             args.insert(0, c.cx.concretize(a));
                             let ty = match args[0].ty.width() {
-                                Some(w) if args[0].ty.scalar() != Some(Scalar::Bool) => {
-                                    Ty::with_width(s, w)
-                                }
+                                Some(w) if args[0].ty.scalar() != Some(Scalar::Bool) => Ty::with_width(s, w),
                                 _ => c.fail("expected a 32-bit scalar or vector".into()),
                             };
                             (Builtin::Bitcast(s), ty)
@@ -458,11 +403,7 @@ pub(super) fn call(
             _ => (Builtin::Select, c.fail("unknown builtin".into())),
         }
     };
-    Expr {
-        kind: ExprKind::Builtin(builtin, args),
-        ty,
-        span,
-    }
+    Expr { kind: ExprKind::Builtin(builtin, args), ty, span }
 }
 
 fn float_arg(cx: &mut Checker, e: Expr) -> Expr {
@@ -476,11 +417,7 @@ fn float_arg(cx: &mut Checker, e: Expr) -> Expr {
 /// Unifies the arguments of a component-wise builtin: one scalar type, the widest width
 /// (scalars are splatted by lowering). Returns the result type.
 fn unify_componentwise(c: &mut Call, args: &mut [Expr], floats: bool) -> Ty {
-    let concrete = args
-        .iter()
-        .filter(|a| !a.ty.is_abstract())
-        .filter_map(|a| a.ty.scalar())
-        .next();
+    let concrete = args.iter().filter(|a| !a.ty.is_abstract()).filter_map(|a| a.ty.scalar()).next();
     let s = match (concrete, floats) {
         (_, true) => Scalar::F32,
         (Some(s), false) => s,
@@ -496,53 +433,32 @@ fn unify_componentwise(c: &mut Call, args: &mut [Expr], floats: bool) -> Ty {
         if a.ty.is_abstract() {
             let e = std::mem::replace(
                 a,
-                Expr {
-                    kind: ExprKind::Literal(Literal::Bool(false)),
-                    ty: Ty::Error,
-                    span: Span::NONE,
-                },
+                Expr { kind: ExprKind::Literal(Literal::Bool(false)), ty: Ty::Error, span: Span::NONE },
             );
             *a = c.cx.coerce(e, &Ty::Scalar(s), "this argument");
         }
     }
     let width = args.iter().filter_map(|a| a.ty.width()).max().unwrap_or(1);
-    let ok = args.iter().all(|a| {
-        a.ty.scalar() == Some(s) && matches!(a.ty.width(), Some(w) if w == 1 || w == width)
-    }) && s != Scalar::Bool;
+    let ok = args.iter().all(|a| a.ty.scalar() == Some(s) && matches!(a.ty.width(), Some(w) if w == 1 || w == width))
+        && s != Scalar::Bool;
     if !ok {
         let found: Vec<String> = args.iter().map(|a| c.cx.ty_name(&a.ty)).collect();
-        let want = if floats {
-            "f32 or vecN<f32>"
-        } else {
-            "numbers or vectors of one scalar type"
-        };
+        let want = if floats { "f32 or vecN<f32>" } else { "numbers or vectors of one scalar type" };
         return c.fail(format!("expected {want}, found ({})", found.join(", ")));
     }
     Ty::with_width(s, width)
 }
 
 /// Type-checks `T(args)` for a built-in or struct type `T`.
-pub(super) fn construct(
-    cx: &mut Checker,
-    ty: Ty,
-    args: Vec<Expr>,
-    span: Span,
-    callee: Span,
-) -> Expr {
+pub(super) fn construct(cx: &mut Checker, ty: Ty, args: Vec<Expr>, span: Span, callee: Span) -> Expr {
     let mk = |kind, ty| Expr { kind, ty, span };
     if args.iter().any(|a| a.ty.is_error()) {
         return mk(ExprKind::Construct(args), Ty::Error);
     }
     let fail = |cx: &mut Checker, msg: String| {
         let t = cx.ty_name(&ty);
-        cx.err(
-            Diagnostic::error(format!("cannot construct {t} from these arguments")).at(span, msg),
-        );
-        Expr {
-            kind: ExprKind::Construct(Vec::new()),
-            ty: Ty::Error,
-            span,
-        }
+        cx.err(Diagnostic::error(format!("cannot construct {t} from these arguments")).at(span, msg));
+        Expr { kind: ExprKind::Construct(Vec::new()), ty: Ty::Error, span }
     };
     match ty.clone() {
         Ty::Scalar(s) => {
@@ -552,11 +468,7 @@ pub(super) fn construct(
             let a = args.into_iter().next().expect("one argument");
             if a.ty.is_abstract() {
                 if let ExprKind::Literal(_) | ExprKind::Unary(..) = a.kind {
-                    let target = if s == Scalar::Bool {
-                        Ty::BOOL
-                    } else {
-                        Ty::Scalar(s)
-                    };
+                    let target = if s == Scalar::Bool { Ty::BOOL } else { Ty::Scalar(s) };
                     if s != Scalar::Bool {
                         return cx.coerce(a, &target, "the conversion");
                     }
@@ -577,19 +489,11 @@ pub(super) fn construct(
             }
             if args.len() == 1 {
                 let a = args.into_iter().next().expect("one argument");
-                let a = if a.ty.is_abstract() {
-                    cx.coerce(a, &Ty::Scalar(s), "the component")
-                } else {
-                    a
-                };
+                let a = if a.ty.is_abstract() { cx.coerce(a, &Ty::Scalar(s), "the component") } else { a };
                 return match a.ty.clone() {
                     Ty::Scalar(x) if x == s => mk(ExprKind::Construct(vec![a]), ty),
                     Ty::Scalar(_) => {
-                        let conv = Expr {
-                            kind: ExprKind::Convert(Box::new(a)),
-                            ty: Ty::Scalar(s),
-                            span,
-                        };
+                        let conv = Expr { kind: ExprKind::Convert(Box::new(a)), ty: Ty::Scalar(s), span };
                         mk(ExprKind::Construct(vec![conv]), ty)
                     }
                     Ty::Vector(m, x) if m == n && x == s => a,
@@ -603,11 +507,7 @@ pub(super) fn construct(
             let mut out = Vec::new();
             let mut total = 0u8;
             for a in args {
-                let a = if a.ty.is_abstract() {
-                    cx.coerce(a, &Ty::Scalar(s), "the component")
-                } else {
-                    a
-                };
+                let a = if a.ty.is_abstract() { cx.coerce(a, &Ty::Scalar(s), "the component") } else { a };
                 match a.ty {
                     Ty::Scalar(x) if x == s => total += 1,
                     Ty::Vector(m, x) if x == s => total += m,
@@ -615,11 +515,8 @@ pub(super) fn construct(
                         let t = cx.ty_name(t);
                         let sp = a.span;
                         cx.err(
-                            Diagnostic::error(format!(
-                                "expected components of {}, found {t}",
-                                s.name()
-                            ))
-                            .at(sp, "wrong component type"),
+                            Diagnostic::error(format!("expected components of {}, found {t}", s.name()))
+                                .at(sp, "wrong component type"),
                         );
                         return mk(ExprKind::Construct(out), Ty::Error);
                     }
@@ -647,20 +544,10 @@ pub(super) fn construct(
             }
             if args.len() != fields.len() {
                 let names: Vec<&str> = fields.iter().map(|(n, _)| n.as_str()).collect();
-                return fail(
-                    cx,
-                    format!(
-                        "expected {} values ({}) or none",
-                        fields.len(),
-                        names.join(", ")
-                    ),
-                );
+                return fail(cx, format!("expected {} values ({}) or none", fields.len(), names.join(", ")));
             }
-            let out = args
-                .into_iter()
-                .zip(&fields)
-                .map(|(a, (n, t))| cx.coerce(a, t, &format!("field `{n}`")))
-                .collect();
+            let out =
+                args.into_iter().zip(&fields).map(|(a, (n, t))| cx.coerce(a, t, &format!("field `{n}`"))).collect();
             mk(ExprKind::Construct(out), ty)
         }
         _ => {

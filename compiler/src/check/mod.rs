@@ -39,19 +39,13 @@ pub fn check(material: &Material, prelude_base: u32) -> Result<Checked, Vec<Diag
     };
     // Parse: the prelude, then every chunk in chain order (parents first).
     let mut items = Vec::new();
-    let prelude_origin = ast::Origin {
-        material: "weft".into(),
-        hook: "prelude".into(),
-    };
+    let prelude_origin = ast::Origin { material: "weft".into(), hook: "prelude".into() };
     match dsl::parse(PRELUDE, prelude_base, &prelude_origin) {
         Ok(i) => items.extend(i),
         Err(d) => cx.diags.push(d),
     }
     for chunk in &material.code {
-        let origin = ast::Origin {
-            material: chunk.material.clone(),
-            hook: chunk.hook.clone(),
-        };
+        let origin = ast::Origin { material: chunk.material.clone(), hook: chunk.hook.clone() };
         match dsl::parse(&chunk.text, chunk.base, &origin) {
             Ok(i) => items.extend(i),
             Err(d) => cx.diags.push(d),
@@ -73,12 +67,7 @@ pub fn check(material: &Material, prelude_base: u32) -> Result<Checked, Vec<Diag
     if cx.diags.iter().any(Diagnostic::is_error) {
         return Err(cx.diags);
     }
-    Ok(Checked {
-        program: Program {
-            structs: cx.structs,
-            functions: cx.fns.into_iter().map(|f| f.func).collect(),
-        },
-    })
+    Ok(Checked { program: Program { structs: cx.structs, functions: cx.fns.into_iter().map(|f| f.func).collect() } })
 }
 
 struct FnEntry {
@@ -124,11 +113,7 @@ impl Checker<'_> {
             Ty::Vector(n, s) => format!("vec{n}<{}>", s.name()),
             Ty::Matrix(c, r) => format!("mat{c}x{r}<f32>"),
             Ty::Array(t, n) => format!("array<{}, {n}>", self.ty_name(t)),
-            Ty::Struct(id) => self
-                .structs
-                .get(*id)
-                .map(|s| s.name.clone())
-                .unwrap_or_default(),
+            Ty::Struct(id) => self.structs.get(*id).map(|s| s.name.clone()).unwrap_or_default(),
             Ty::Texture2d => "texture_2d".into(),
             Ty::TextureCube => "texture_cube".into(),
             Ty::Void => "nothing".into(),
@@ -165,42 +150,30 @@ impl Checker<'_> {
             return;
         }
         if self.builtin_type(name, &[]).is_some() {
-            self.err(
-                Diagnostic::error(format!("`{name}` is a built-in type"))
-                    .at(s.name.span, "choose another name"),
-            );
+            self.err(Diagnostic::error(format!("`{name}` is a built-in type")).at(s.name.span, "choose another name"));
             return;
         }
         let mut fields: Vec<(String, Ty)> = Vec::new();
         for (f, t) in &s.fields {
             if fields.iter().any(|(n, _)| *n == f.name) {
                 self.err(
-                    Diagnostic::error(format!("field `{}` is declared twice", f.name))
-                        .at(f.span, "duplicate field"),
+                    Diagnostic::error(format!("field `{}` is declared twice", f.name)).at(f.span, "duplicate field"),
                 );
                 continue;
             }
             let ty = self.resolve_type(t);
             if matches!(ty, Ty::Texture2d | Ty::TextureCube) {
-                self.err(
-                    Diagnostic::error("a struct cannot hold a texture")
-                        .at(t.span, "not allowed here"),
-                );
+                self.err(Diagnostic::error("a struct cannot hold a texture").at(t.span, "not allowed here"));
             }
             fields.push((f.name.clone(), ty));
         }
         if fields.is_empty() {
             self.err(
-                Diagnostic::error(format!("struct `{name}` has no fields"))
-                    .at(s.name.span, "add at least one field"),
+                Diagnostic::error(format!("struct `{name}` has no fields")).at(s.name.span, "add at least one field"),
             );
         }
         self.struct_spans.insert(name.clone(), s.name.span);
-        self.structs.push(StructDef {
-            name: name.clone(),
-            fields,
-            span: s.span,
-        });
+        self.structs.push(StructDef { name: name.clone(), fields, span: s.span });
     }
 
     fn declare_const(&mut self, c: &ast::ConstDecl) {
@@ -227,10 +200,8 @@ impl Checker<'_> {
             }
             None if e.ty.is_error() => {}
             None => self.err(
-                Diagnostic::error(format!("`{}` is not a constant scalar", c.name.name)).at(
-                    c.value.span,
-                    "expected literals, other constants and arithmetic",
-                ),
+                Diagnostic::error(format!("`{}` is not a constant scalar", c.name.name))
+                    .at(c.value.span, "expected literals, other constants and arithmetic"),
             ),
         }
     }
@@ -238,10 +209,7 @@ impl Checker<'_> {
     fn declare_fn(&mut self, f: &ast::FnDecl) {
         let name = f.name.name.clone();
         if builtins::is_builtin(&name) || self.builtin_type(&name, &[]).is_some() {
-            self.err(
-                Diagnostic::error(format!("`{name}` is a built-in name"))
-                    .at(f.name.span, "choose another name"),
-            );
+            self.err(Diagnostic::error(format!("`{name}` is a built-in name")).at(f.name.span, "choose another name"));
             return;
         }
         let params: Vec<FnParam> = f
@@ -249,11 +217,7 @@ impl Checker<'_> {
             .iter()
             .map(|p| {
                 let ty = self.resolve_type(&p.ty);
-                FnParam {
-                    name: p.name.name.clone(),
-                    ty,
-                    inout: p.inout,
-                }
+                FnParam { name: p.name.name.clone(), ty, inout: p.inout }
             })
             .collect();
         for (i, p) in f.params.iter().enumerate() {
@@ -270,11 +234,7 @@ impl Checker<'_> {
                 );
             }
         }
-        let ret = f
-            .ret
-            .as_ref()
-            .map(|t| self.resolve_type(t))
-            .unwrap_or(Ty::Void);
+        let ret = f.ret.as_ref().map(|t| self.resolve_type(t)).unwrap_or(Ty::Void);
         let func = Function {
             name: name.clone(),
             params,
@@ -299,12 +259,7 @@ impl Checker<'_> {
                 // An override of an inherited hook: same signature.
                 let same = prev.func.ret == func.ret
                     && prev.func.params.len() == func.params.len()
-                    && prev
-                        .func
-                        .params
-                        .iter()
-                        .zip(&func.params)
-                        .all(|(a, b)| a.ty == b.ty && a.inout == b.inout);
+                    && prev.func.params.iter().zip(&func.params).all(|(a, b)| a.ty == b.ty && a.inout == b.inout);
                 if !same {
                     let want = self.signature(&prev.func);
                     let prev_span = prev.decl_span;
@@ -317,21 +272,11 @@ impl Checker<'_> {
                     );
                     return;
                 }
-                self.fns[i] = FnEntry {
-                    func,
-                    decl_span: f.name.span,
-                    calls: Vec::new(),
-                    flow: Flow::default(),
-                };
+                self.fns[i] = FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default() };
                 i
             }
             None => {
-                self.fns.push(FnEntry {
-                    func,
-                    decl_span: f.name.span,
-                    calls: Vec::new(),
-                    flow: Flow::default(),
-                });
+                self.fns.push(FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default() });
                 self.fn_index.insert(name, self.fns.len() - 1);
                 self.fns.len() - 1
             }
@@ -344,23 +289,11 @@ impl Checker<'_> {
         let params: Vec<String> = f
             .params
             .iter()
-            .map(|p| {
-                format!(
-                    "{}: {}{}",
-                    p.name,
-                    if p.inout { "inout " } else { "" },
-                    self.ty_name(&p.ty)
-                )
-            })
+            .map(|p| format!("{}: {}{}", p.name, if p.inout { "inout " } else { "" }, self.ty_name(&p.ty)))
             .collect();
         match &f.ret {
             Ty::Void => format!("fn {}({})", f.name, params.join(", ")),
-            r => format!(
-                "fn {}({}) -> {}",
-                f.name,
-                params.join(", "),
-                self.ty_name(r)
-            ),
+            r => format!("fn {}({}) -> {}", f.name, params.join(", "), self.ty_name(r)),
         }
     }
 
@@ -424,10 +357,7 @@ impl Checker<'_> {
         }
         if let Some(cycle) = found {
             // cycle = [f, g, ..., f]: the last entry is the call that returns to the start.
-            let names: Vec<&str> = cycle
-                .iter()
-                .map(|(f, _)| self.fns[*f].func.name.as_str())
-                .collect();
+            let names: Vec<&str> = cycle.iter().map(|(f, _)| self.fns[*f].func.name.as_str()).collect();
             let closing = cycle.last().map(|(_, s)| *s).unwrap_or(Span::NONE);
             let msg = format!("recursion is not allowed: {}", names.join(" -> "));
             let mut d = Diagnostic::error(msg).at(closing, "this call closes the cycle");
@@ -486,11 +416,7 @@ impl Checker<'_> {
                 [ast::TypeArg::Type(t)] => t.name.name == "f32",
                 _ => false,
             };
-            return Some(if ok {
-                Ok(Ty::Matrix(c, r))
-            } else {
-                Err("matrices hold f32".into())
-            });
+            return Some(if ok { Ok(Ty::Matrix(c, r)) } else { Err("matrices hold f32".into()) });
         }
         match name {
             "array" => Some(match args {
@@ -521,13 +447,11 @@ impl Checker<'_> {
         match self.resolve_type_quiet(t) {
             Ok(ty) => ty,
             Err(msg) => {
-                let known: Vec<String> = [
-                    "f32", "i32", "u32", "bool", "vec2", "vec3", "vec4", "mat3x3", "mat4x4",
-                ]
-                .iter()
-                .map(|s| s.to_string())
-                .chain(self.structs.iter().map(|s| s.name.clone()))
-                .collect();
+                let known: Vec<String> = ["f32", "i32", "u32", "bool", "vec2", "vec3", "vec4", "mat3x3", "mat4x4"]
+                    .iter()
+                    .map(|s| s.to_string())
+                    .chain(self.structs.iter().map(|s| s.name.clone()))
+                    .collect();
                 let d = Diagnostic::error(msg).at(t.span, "not a type");
                 let d = suggest(d, &t.name.name, known.iter().map(String::as_str), "type");
                 self.err(d);
@@ -537,25 +461,16 @@ impl Checker<'_> {
     }
 
     fn check_fn(&mut self, idx: usize, decl: &ast::FnDecl) {
-        let mut scope = Scope {
-            ret: self.fns[idx].func.ret.clone(),
-            fn_name: decl.name.name.clone(),
-            ..Scope::default()
-        };
+        let mut scope =
+            Scope { ret: self.fns[idx].func.ret.clone(), fn_name: decl.name.name.clone(), ..Scope::default() };
         for (i, p) in self.fns[idx].func.params.iter().enumerate() {
             scope.push_arg(&p.name, i as u32, p.ty.clone(), p.inout);
         }
         let body = self.block(&decl.body, &mut scope);
         if scope.ret != Ty::Void && !block_returns(&body) {
             self.err(
-                Diagnostic::error(format!(
-                    "function `{}` does not return a value on every path",
-                    decl.name.name
-                ))
-                .at(
-                    decl.body.span,
-                    format!("expected a `return` of {}", self.ty_name(&scope.ret)),
-                ),
+                Diagnostic::error(format!("function `{}` does not return a value on every path", decl.name.name))
+                    .at(decl.body.span, format!("expected a `return` of {}", self.ty_name(&scope.ret))),
             );
         }
         let entry = &mut self.fns[idx];
@@ -589,10 +504,7 @@ impl Checker<'_> {
                     None => self.concretize(e),
                 };
                 if e.ty == Ty::Void {
-                    self.err(
-                        Diagnostic::error("this call returns nothing")
-                            .at(init.span, "cannot bind it to a name"),
-                    );
+                    self.err(Diagnostic::error("this call returns nothing").at(init.span, "cannot bind it to a name"));
                 }
                 let id = self.bind(scope, name, e.ty.clone(), false);
                 scope.local_uniform[id] = is_uniform(&e, scope);
@@ -603,10 +515,7 @@ impl Checker<'_> {
                     (Some(t), Some(i)) => {
                         let want = self.resolve_type(t);
                         let e = self.expr(i, scope);
-                        (
-                            want.clone(),
-                            Some(self.coerce(e, &want, "the declared type")),
-                        )
+                        (want.clone(), Some(self.coerce(e, &want, "the declared type")))
                     }
                     (Some(t), None) => (self.resolve_type(t), None),
                     (None, Some(i)) => {
@@ -616,11 +525,8 @@ impl Checker<'_> {
                     }
                     (None, None) => {
                         self.err(
-                            Diagnostic::error(format!(
-                                "`var {}` needs a type or a value",
-                                name.name
-                            ))
-                            .at(name.span, "write `var x: f32;` or `var x = 0.0;`"),
+                            Diagnostic::error(format!("`var {}` needs a type or a value", name.name))
+                                .at(name.span, "write `var x: f32;` or `var x = 0.0;`"),
                         );
                         (Ty::Error, None)
                     }
@@ -628,11 +534,7 @@ impl Checker<'_> {
                 let id = self.bind(scope, name, ty, true);
                 StmtKind::Var(id, init)
             }
-            ast::StmtKind::If {
-                cond,
-                then,
-                otherwise,
-            } => {
+            ast::StmtKind::If { cond, then, otherwise } => {
                 let c = self.expr(cond, scope);
                 let c = self.coerce(c, &Ty::BOOL, "an `if` condition");
                 let uniform = is_uniform(&c, scope);
@@ -650,18 +552,9 @@ impl Checker<'_> {
                 if !uniform {
                     scope.conditions.pop();
                 }
-                StmtKind::If {
-                    cond: c,
-                    then,
-                    otherwise,
-                }
+                StmtKind::If { cond: c, then, otherwise }
             }
-            ast::StmtKind::For {
-                var,
-                from,
-                to,
-                body,
-            } => {
+            ast::StmtKind::For { var, from, to, body } => {
                 let f = self.expr(from, scope);
                 let t = self.expr(to, scope);
                 let (f, t) = self.unify_pair(f, t);
@@ -669,10 +562,9 @@ impl Checker<'_> {
                 let ty = f.ty.clone();
                 let bounds = (const_eval(&f), const_eval(&t));
                 let (lo, hi) = match bounds {
-                    (
-                        Some(a @ (Literal::I32(_) | Literal::U32(_))),
-                        Some(b @ (Literal::I32(_) | Literal::U32(_))),
-                    ) => (a, b),
+                    (Some(a @ (Literal::I32(_) | Literal::U32(_))), Some(b @ (Literal::I32(_) | Literal::U32(_)))) => {
+                        (a, b)
+                    }
                     _ => {
                         if !f.ty.is_error() && !t.ty.is_error() {
                             self.err(
@@ -686,10 +578,10 @@ impl Checker<'_> {
                 };
                 let count = lit_i64(hi) - lit_i64(lo);
                 if count > 4096 {
-                    self.err(Diagnostic::error("`for` loop is too long").at(
-                        from.span.join(to.span),
-                        format!("{count} iterations; the limit is 4096"),
-                    ));
+                    self.err(
+                        Diagnostic::error("`for` loop is too long")
+                            .at(from.span.join(to.span), format!("{count} iterations; the limit is 4096")),
+                    );
                 }
                 scope.enter();
                 let id = self.bind(scope, var, ty, false);
@@ -698,12 +590,7 @@ impl Checker<'_> {
                 let body = self.block(body, scope);
                 scope.loop_depth -= 1;
                 scope.exit();
-                StmtKind::For {
-                    var: id,
-                    from: lo,
-                    to: hi,
-                    body,
-                }
+                StmtKind::For { var: id, from: lo, to: hi, body }
             }
             ast::StmtKind::Return(v) => {
                 // Returning under a per-pixel condition leaves the rest of the function non-uniform.
@@ -716,8 +603,7 @@ impl Checker<'_> {
                     (None, _) => {
                         let w = self.ty_name(&want);
                         self.err(
-                            Diagnostic::error("missing return value")
-                                .at(s.span, format!("expected a value of {w}")),
+                            Diagnostic::error("missing return value").at(s.span, format!("expected a value of {w}")),
                         );
                         StmtKind::Return(None)
                     }
@@ -768,11 +654,8 @@ impl Checker<'_> {
                         if !r.ty.is_error() && r.ty != place.ty {
                             let (a, b) = (self.ty_name(&place.ty), self.ty_name(&r.ty));
                             self.err(
-                                Diagnostic::error(format!(
-                                    "`{}=` would change the type from {a} to {b}",
-                                    o.symbol()
-                                ))
-                                .at(s.span, "here"),
+                                Diagnostic::error(format!("`{}=` would change the type from {a} to {b}", o.symbol()))
+                                    .at(s.span, "here"),
                             );
                         }
                         match r.kind {
@@ -781,11 +664,7 @@ impl Checker<'_> {
                         }
                     }
                 };
-                StmtKind::Assign {
-                    place,
-                    op: *op,
-                    value: v,
-                }
+                StmtKind::Assign { place, op: *op, value: v }
             }
             ast::StmtKind::Expr(e) => {
                 let te = self.expr(e, scope);
@@ -810,12 +689,7 @@ impl Checker<'_> {
                     .also(prev, "first declared here"),
             );
         }
-        scope.push_local(Local {
-            name: name.name.clone(),
-            ty,
-            mutable,
-            span: name.span,
-        })
+        scope.push_local(Local { name: name.name.clone(), ty, mutable, span: name.span })
     }
 
     fn is_place(&self, e: &Expr, scope: &Scope) -> bool {
@@ -832,10 +706,7 @@ impl Checker<'_> {
         let span = e.span;
         let mk = |kind, ty| Expr { kind, ty, span };
         match &e.kind {
-            ast::ExprKind::Float(v) => mk(
-                ExprKind::Literal(Literal::F32(*v as f32)),
-                Ty::AbstractFloat,
-            ),
+            ast::ExprKind::Float(v) => mk(ExprKind::Literal(Literal::F32(*v as f32)), Ty::AbstractFloat),
             ast::ExprKind::Int(v, suffix) => match suffix {
                 ast::IntSuffix::U => mk(ExprKind::Literal(Literal::U32(*v as u32)), Ty::U32),
                 ast::IntSuffix::I => {
@@ -847,20 +718,14 @@ impl Checker<'_> {
                     }
                     mk(ExprKind::Literal(Literal::I32(*v as i32)), Ty::I32)
                 }
-                ast::IntSuffix::None => {
-                    mk(ExprKind::Literal(Literal::U32(*v as u32)), Ty::AbstractInt)
-                }
+                ast::IntSuffix::None => mk(ExprKind::Literal(Literal::U32(*v as u32)), Ty::AbstractInt),
             },
             ast::ExprKind::Bool(b) => mk(ExprKind::Literal(Literal::Bool(*b)), Ty::BOOL),
             ast::ExprKind::Name(n) => self.name(n, span, scope),
             ast::ExprKind::Feature(id) => match self.m.feature(&id.name) {
-                Some(fi) if self.m.features[fi].toggle => mk(
-                    ExprKind::FeatureIs {
-                        feature: fi,
-                        values: 1 << 1,
-                    },
-                    Ty::BOOL,
-                ),
+                Some(fi) if self.m.features[fi].toggle => {
+                    mk(ExprKind::FeatureIs { feature: fi, values: 1 << 1 }, Ty::BOOL)
+                }
                 Some(_) => {
                     self.err(
                         Diagnostic::error(format!("feature `{}` is not a toggle", id.name))
@@ -871,12 +736,7 @@ impl Checker<'_> {
                 None => {
                     let d = Diagnostic::error(format!("unknown feature `{}`", id.name))
                         .at(id.span, "not declared under [features]");
-                    let d = suggest(
-                        d,
-                        &id.name,
-                        self.m.features.iter().map(|f| f.name.as_str()),
-                        "feature",
-                    );
+                    let d = suggest(d, &id.name, self.m.features.iter().map(|f| f.name.as_str()), "feature");
                     self.err(d);
                     mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error)
                 }
@@ -886,11 +746,7 @@ impl Checker<'_> {
                     // Negative integer literals: fold so that -2147483648 fits.
                     if *v <= 1 << 31 {
                         let val = -(*v as i64) as i32;
-                        let ty = if *suffix == ast::IntSuffix::None {
-                            Ty::AbstractInt
-                        } else {
-                            Ty::I32
-                        };
+                        let ty = if *suffix == ast::IntSuffix::None { Ty::AbstractInt } else { Ty::I32 };
                         if *suffix == ast::IntSuffix::U {
                             self.err(
                                 Diagnostic::error("cannot negate an unsigned literal")
@@ -904,8 +760,7 @@ impl Checker<'_> {
                 self.unary(*op, x, span)
             }
             ast::ExprKind::Binary(op, a, b) => {
-                if let (ast::BinOp::Eq | ast::BinOp::Ne, ast::ExprKind::Feature(f)) = (op, &a.kind)
-                {
+                if let (ast::BinOp::Eq | ast::BinOp::Ne, ast::ExprKind::Feature(f)) = (op, &a.kind) {
                     return self.feature_test(f, *op == ast::BinOp::Ne, b, span);
                 }
                 let a = self.expr(a, scope);
@@ -919,17 +774,10 @@ impl Checker<'_> {
             ast::ExprKind::Index(base, index) => {
                 let b = self.expr(base, scope);
                 let i = self.expr(index, scope);
-                let i = if i.ty.is_abstract() {
-                    self.coerce(i, &Ty::I32, "an index")
-                } else {
-                    i
-                };
+                let i = if i.ty.is_abstract() { self.coerce(i, &Ty::I32, "an index") } else { i };
                 if !matches!(i.ty, Ty::Scalar(Scalar::I32 | Scalar::U32) | Ty::Error) {
                     let t = self.ty_name(&i.ty);
-                    self.err(
-                        Diagnostic::error("index must be an integer")
-                            .at(index.span, format!("found {t}")),
-                    );
+                    self.err(Diagnostic::error("index must be an integer").at(index.span, format!("found {t}")));
                 }
                 let elem = match &b.ty {
                     Ty::Array(t, n) => {
@@ -957,11 +805,7 @@ impl Checker<'_> {
                 };
                 mk(ExprKind::Index(Box::new(b), Box::new(i)), elem)
             }
-            ast::ExprKind::Call {
-                callee,
-                generics,
-                args,
-            } => self.call(callee, generics, args, span, scope),
+            ast::ExprKind::Call { callee, generics, args } => self.call(callee, generics, args, span, scope),
             ast::ExprKind::If(c, a, b) => {
                 let c = self.expr(c, scope);
                 let c = self.coerce(c, &Ty::BOOL, "an `if` condition");
@@ -972,8 +816,7 @@ impl Checker<'_> {
                 if a.ty != b.ty && !a.ty.is_error() && !b.ty.is_error() {
                     let (x, y) = (self.ty_name(&a.ty), self.ty_name(&b.ty));
                     self.err(
-                        Diagnostic::error("the branches of `if` have different types")
-                            .at(span, format!("{x} and {y}")),
+                        Diagnostic::error("the branches of `if` have different types").at(span, format!("{x} and {y}")),
                     );
                 }
                 if !matches!(a.ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Error) {
@@ -988,27 +831,12 @@ impl Checker<'_> {
         }
     }
 
-    fn feature_test(
-        &mut self,
-        f: &ast::Ident,
-        negate: bool,
-        value: &ast::Expr,
-        span: Span,
-    ) -> Expr {
-        let err = |ty| Expr {
-            kind: ExprKind::Literal(Literal::Bool(false)),
-            ty,
-            span,
-        };
+    fn feature_test(&mut self, f: &ast::Ident, negate: bool, value: &ast::Expr, span: Span) -> Expr {
+        let err = |ty| Expr { kind: ExprKind::Literal(Literal::Bool(false)), ty, span };
         let Some(fi) = self.m.feature(&f.name) else {
-            let d = Diagnostic::error(format!("unknown feature `{}`", f.name))
-                .at(f.span, "not declared under [features]");
-            self.err(suggest(
-                d,
-                &f.name,
-                self.m.features.iter().map(|f| f.name.as_str()),
-                "feature",
-            ));
+            let d =
+                Diagnostic::error(format!("unknown feature `{}`", f.name)).at(f.span, "not declared under [features]");
+            self.err(suggest(d, &f.name, self.m.features.iter().map(|f| f.name.as_str()), "feature"));
             return err(Ty::Error);
         };
         let feat = &self.m.features[fi];
@@ -1017,10 +845,8 @@ impl Checker<'_> {
             ast::ExprKind::Bool(b) if feat.toggle => (if *b { "on" } else { "off" }).to_string(),
             _ => {
                 self.err(
-                    Diagnostic::error("a feature is compared with one of its values").at(
-                        value.span,
-                        format!("expected one of: {}", feat.values.join(", ")),
-                    ),
+                    Diagnostic::error("a feature is compared with one of its values")
+                        .at(value.span, format!("expected one of: {}", feat.values.join(", "))),
                 );
                 return err(Ty::Error);
             }
@@ -1032,24 +858,9 @@ impl Checker<'_> {
             self.err(d);
             return err(Ty::Error);
         };
-        let all = if feat.values.len() >= 64 {
-            u64::MAX
-        } else {
-            (1u64 << feat.values.len()) - 1
-        };
-        let set = if negate {
-            all & !(1u64 << vi)
-        } else {
-            1u64 << vi
-        };
-        Expr {
-            kind: ExprKind::FeatureIs {
-                feature: fi,
-                values: set,
-            },
-            ty: Ty::BOOL,
-            span,
-        }
+        let all = if feat.values.len() >= 64 { u64::MAX } else { (1u64 << feat.values.len()) - 1 };
+        let set = if negate { all & !(1u64 << vi) } else { 1u64 << vi };
+        Expr { kind: ExprKind::FeatureIs { feature: fi, values: set }, ty: Ty::BOOL, span }
     }
 
     fn name(&mut self, n: &str, span: Span, scope: &mut Scope) -> Expr {
@@ -1106,8 +917,8 @@ impl Checker<'_> {
         known.extend(self.consts.keys().cloned());
         known.extend(self.m.params.iter().map(|p| p.name.clone()));
         known.extend(self.m.textures.iter().map(|t| t.name.clone()));
-        let d = Diagnostic::error(format!("unknown name `{n}`"))
-            .at(span, "not a local, parameter, texture or constant");
+        let d =
+            Diagnostic::error(format!("unknown name `{n}`")).at(span, "not a local, parameter, texture or constant");
         let d = match crate::diag::did_you_mean(n, known.iter().map(String::as_str)) {
             Some(k) => d.note(format!("help: did you mean `{k}`?")),
             None => d,
@@ -1127,13 +938,9 @@ impl Checker<'_> {
                         mk(ExprKind::Field(Box::new(b), i as u32), ty)
                     }
                     None => {
-                        let d = Diagnostic::error(format!(
-                            "`{}` has no field `{}`",
-                            def.name, field.name
-                        ))
-                        .at(field.span, "unknown field");
-                        let names: Vec<String> =
-                            def.fields.iter().map(|(n, _)| n.clone()).collect();
+                        let d = Diagnostic::error(format!("`{}` has no field `{}`", def.name, field.name))
+                            .at(field.span, "unknown field");
+                        let names: Vec<String> = def.fields.iter().map(|(n, _)| n.clone()).collect();
                         let d = suggest(d, &field.name, names.iter().map(String::as_str), "field");
                         self.err(d);
                         mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error)
@@ -1158,25 +965,14 @@ impl Checker<'_> {
                     xyzw && rgba
                 };
                 match comps {
-                    Some(c)
-                        if !c.is_empty()
-                            && c.len() <= 4
-                            && c.iter().all(|&i| i < n)
-                            && !sets_mixed =>
-                    {
+                    Some(c) if !c.is_empty() && c.len() <= 4 && c.iter().all(|&i| i < n) && !sets_mixed => {
                         let ty = Ty::with_width(s, c.len() as u8);
                         mk(ExprKind::Swizzle(Box::new(b), c), ty)
                     }
                     _ => {
                         self.err(
-                            Diagnostic::error(format!(
-                                "invalid swizzle `.{}` on vec{n}",
-                                field.name
-                            ))
-                            .at(
-                                field.span,
-                                format!("expected up to 4 of {}", &"xyzw"[..n as usize]),
-                            ),
+                            Diagnostic::error(format!("invalid swizzle `.{}` on vec{n}", field.name))
+                                .at(field.span, format!("expected up to 4 of {}", &"xyzw"[..n as usize])),
                         );
                         mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error)
                     }
@@ -1185,9 +981,7 @@ impl Checker<'_> {
             Ty::Error => mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error),
             other => {
                 let t = self.ty_name(&other);
-                self.err(
-                    Diagnostic::error(format!("{t} has no fields")).at(field.span, "no field here"),
-                );
+                self.err(Diagnostic::error(format!("{t} has no fields")).at(field.span, "no field here"));
                 mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error)
             }
         }
@@ -1195,13 +989,9 @@ impl Checker<'_> {
 
     pub(crate) fn unary(&mut self, op: ast::UnOp, x: Expr, span: Span) -> Expr {
         let ok = match op {
-            ast::UnOp::Neg => {
-                matches!(x.ty.scalar(), Some(Scalar::F32 | Scalar::I32)) || x.ty.is_abstract()
-            }
+            ast::UnOp::Neg => matches!(x.ty.scalar(), Some(Scalar::F32 | Scalar::I32)) || x.ty.is_abstract(),
             ast::UnOp::Not => x.ty.scalar() == Some(Scalar::Bool) && x.ty.width().is_some(),
-            ast::UnOp::BitNot => {
-                matches!(x.ty.scalar(), Some(Scalar::I32 | Scalar::U32)) && x.ty.width().is_some()
-            }
+            ast::UnOp::BitNot => matches!(x.ty.scalar(), Some(Scalar::I32 | Scalar::U32)) && x.ty.width().is_some(),
         } || matches!(x.ty, Ty::Matrix(..) if op == ast::UnOp::Neg);
         if !ok && !x.ty.is_error() {
             let sym = match op {
@@ -1210,22 +1000,11 @@ impl Checker<'_> {
                 ast::UnOp::BitNot => "~",
             };
             let t = self.ty_name(&x.ty);
-            self.err(
-                Diagnostic::error(format!("cannot apply `{sym}` to {t}"))
-                    .at(span, "wrong operand type"),
-            );
-            return Expr {
-                kind: x.kind,
-                ty: Ty::Error,
-                span,
-            };
+            self.err(Diagnostic::error(format!("cannot apply `{sym}` to {t}")).at(span, "wrong operand type"));
+            return Expr { kind: x.kind, ty: Ty::Error, span };
         }
         let ty = x.ty.clone();
-        Expr {
-            kind: ExprKind::Unary(op, Box::new(x)),
-            ty,
-            span,
-        }
+        Expr { kind: ExprKind::Unary(op, Box::new(x)), ty, span }
     }
 
     /// Gives abstract literals the type of the other side.
@@ -1265,10 +1044,7 @@ impl Checker<'_> {
         if matches!(op, Div | Rem) {
             if let Some(z) = const_eval(&b) {
                 if lit_f64(z) == 0.0 {
-                    self.err(
-                        Diagnostic::error("division by zero")
-                            .at(b.span, "this divisor is the constant 0"),
-                    );
+                    self.err(Diagnostic::error("division by zero").at(b.span, "this divisor is the constant 0"));
                 }
             }
         }
@@ -1282,9 +1058,7 @@ impl Checker<'_> {
             }
             Eq | Ne | Lt | Le | Gt | Ge => match (&a.ty, &b.ty) {
                 (x, y)
-                    if x == y
-                        && x.width().is_some()
-                        && (matches!(op, Eq | Ne) || x.scalar() != Some(Scalar::Bool)) =>
+                    if x == y && x.width().is_some() && (matches!(op, Eq | Ne) || x.scalar() != Some(Scalar::Bool)) =>
                 {
                     Ty::with_width(Scalar::Bool, x.width().unwrap_or(1))
                 }
@@ -1292,9 +1066,7 @@ impl Checker<'_> {
                 _ => fail(self, &a, &b),
             },
             BitAnd | BitOr | BitXor | Shl | Shr => {
-                let ints = |t: &Ty| {
-                    matches!(t.scalar(), Some(Scalar::I32 | Scalar::U32)) && t.width().is_some()
-                };
+                let ints = |t: &Ty| matches!(t.scalar(), Some(Scalar::I32 | Scalar::U32)) && t.width().is_some();
                 if matches!(op, Shl | Shr) {
                     if ints(&a.ty)
                         && (b.ty.scalar() == Some(Scalar::U32) || b.ty.is_abstract())
@@ -1313,24 +1085,13 @@ impl Checker<'_> {
                 }
             }
             Add | Sub | Mul | Div | Rem => match (&a.ty, &b.ty) {
-                (Ty::Matrix(c, r), Ty::Vector(n, Scalar::F32)) if op == Mul && n == c => {
-                    Ty::vec(*r)
-                }
-                (Ty::Vector(n, Scalar::F32), Ty::Matrix(c, r)) if op == Mul && n == r => {
-                    Ty::vec(*c)
-                }
-                (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if op == Mul && c1 == r2 => {
-                    Ty::Matrix(*c2, *r1)
-                }
-                (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2))
-                    if matches!(op, Add | Sub) && c1 == c2 && r1 == r2 =>
-                {
+                (Ty::Matrix(c, r), Ty::Vector(n, Scalar::F32)) if op == Mul && n == c => Ty::vec(*r),
+                (Ty::Vector(n, Scalar::F32), Ty::Matrix(c, r)) if op == Mul && n == r => Ty::vec(*c),
+                (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if op == Mul && c1 == r2 => Ty::Matrix(*c2, *r1),
+                (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if matches!(op, Add | Sub) && c1 == c2 && r1 == r2 => {
                     a.ty.clone()
                 }
-                (Ty::Matrix(..), Ty::Scalar(Scalar::F32))
-                | (Ty::Scalar(Scalar::F32), Ty::Matrix(..))
-                    if op == Mul =>
-                {
+                (Ty::Matrix(..), Ty::Scalar(Scalar::F32)) | (Ty::Scalar(Scalar::F32), Ty::Matrix(..)) if op == Mul => {
                     if matches!(a.ty, Ty::Matrix(..)) {
                         a.ty.clone()
                     } else {
@@ -1353,11 +1114,7 @@ impl Checker<'_> {
                 _ => fail(self, &a, &b),
             },
         };
-        Expr {
-            kind: ExprKind::Binary(op, Box::new(a), Box::new(b)),
-            ty,
-            span,
-        }
+        Expr { kind: ExprKind::Binary(op, Box::new(a), Box::new(b)), ty, span }
     }
 
     /// Converts abstract literals to `target`, or reports a type mismatch.
@@ -1388,14 +1145,11 @@ impl Checker<'_> {
             }
         }
         let (want, found) = (self.ty_name(target), self.ty_name(&e.ty));
-        let mut d = Diagnostic::error(format!("expected {want}, found {found}"))
-            .at(e.span, format!("{context} is {want}"));
+        let mut d =
+            Diagnostic::error(format!("expected {want}, found {found}")).at(e.span, format!("{context} is {want}"));
         if let (Some(ws), Some(fs)) = (target.scalar(), e.ty.scalar()) {
             if ws != fs && target.width() == e.ty.width() {
-                d = d.note(format!(
-                    "help: convert explicitly, e.g. `{}(...)`",
-                    self.ty_name(target)
-                ));
+                d = d.note(format!("help: convert explicitly, e.g. `{}(...)`", self.ty_name(target)));
             }
         }
         self.err(d);
@@ -1423,21 +1177,13 @@ impl Checker<'_> {
         let targs: Vec<Expr> = args.iter().map(|a| self.expr(a, scope)).collect();
         // Type constructors and conversions.
         let ty_args: Vec<ast::TypeArg> = generics.iter().cloned().map(ast::TypeArg::Type).collect();
-        let ctor = if name == "bitcast" {
-            None
-        } else {
-            self.builtin_type(name, &ty_args)
-        };
+        let ctor = if name == "bitcast" { None } else { self.builtin_type(name, &ty_args) };
         if let Some(t) = ctor {
             return match t {
                 Ok(ty) => builtins::construct(self, ty, targs, span, callee.span),
                 Err(msg) => {
                     self.err(Diagnostic::error(msg).at(callee.span, "invalid type"));
-                    Expr {
-                        kind: ExprKind::Construct(targs),
-                        ty: Ty::Error,
-                        span,
-                    }
+                    Expr { kind: ExprKind::Construct(targs), ty: Ty::Error, span }
                 }
             };
         }
@@ -1450,30 +1196,19 @@ impl Checker<'_> {
             if params.len() != targs.len() {
                 let sig = self.signature(&self.fns[fi].func);
                 self.err(
-                    Diagnostic::error(format!(
-                        "`{name}` takes {} argument(s), {} given",
-                        params.len(),
-                        targs.len()
-                    ))
-                    .at(span, format!("expected `{sig}`")),
+                    Diagnostic::error(format!("`{name}` takes {} argument(s), {} given", params.len(), targs.len()))
+                        .at(span, format!("expected `{sig}`")),
                 );
-                return Expr {
-                    kind: ExprKind::Call(fi, targs),
-                    ty: ret,
-                    span,
-                };
+                return Expr { kind: ExprKind::Call(fi, targs), ty: ret, span };
             }
             let mut out = Vec::new();
             for (p, a) in params.iter().zip(targs) {
                 let a = self.coerce(a, &p.ty, &format!("parameter `{}`", p.name));
                 if p.inout && !a.ty.is_error() && !self.is_place(&a, scope) {
                     self.err(
-                        Diagnostic::error(format!(
-                            "`inout` parameter `{}` needs a variable",
-                            p.name
-                        ))
-                        .at(a.span, "not assignable")
-                        .note("declare it with `var` first"),
+                        Diagnostic::error(format!("`inout` parameter `{}` needs a variable", p.name))
+                            .at(a.span, "not assignable")
+                            .note("declare it with `var` first"),
                     );
                 }
                 out.push(a);
@@ -1481,18 +1216,11 @@ impl Checker<'_> {
             scope.calls.push((fi, callee.span));
             let ctx = scope.nonuniform();
             scope.flow.calls.push((fi, callee.span, ctx));
-            return Expr {
-                kind: ExprKind::Call(fi, out),
-                ty: ret,
-                span,
-            };
+            return Expr { kind: ExprKind::Call(fi, out), ty: ret, span };
         }
         if builtins::is_builtin(name) {
             let e = builtins::call(self, name, generics, targs, span, callee.span);
-            if let ExprKind::Builtin(
-                b @ (Builtin::Sample | Builtin::SampleBias | Builtin::Derivative(_)),
-                _,
-            ) = &e.kind
+            if let ExprKind::Builtin(b @ (Builtin::Sample | Builtin::SampleBias | Builtin::Derivative(_)), _) = &e.kind
             {
                 let what = match b {
                     Builtin::Sample => "`sample`",
@@ -1506,23 +1234,12 @@ impl Checker<'_> {
         }
         let mut known: Vec<&str> = self.fn_index.keys().map(String::as_str).collect();
         known.extend(builtins::NAMES.iter().copied());
-        let d = Diagnostic::error(format!("unknown function `{name}`"))
-            .at(callee.span, "not a function, builtin or type");
+        let d =
+            Diagnostic::error(format!("unknown function `{name}`")).at(callee.span, "not a function, builtin or type");
         let d = suggest(d, name, known.iter().copied(), "function");
-        let d = if d.notes.iter().any(|n| n.starts_with("known")) {
-            Diagnostic {
-                notes: Vec::new(),
-                ..d
-            }
-        } else {
-            d
-        };
+        let d = if d.notes.iter().any(|n| n.starts_with("known")) { Diagnostic { notes: Vec::new(), ..d } } else { d };
         self.err(d);
-        Expr {
-            kind: ExprKind::Construct(targs),
-            ty: Ty::Error,
-            span,
-        }
+        Expr { kind: ExprKind::Construct(targs), ty: Ty::Error, span }
     }
 }
 
@@ -1548,17 +1265,12 @@ fn is_uniform(e: &Expr, scope: &Scope) -> bool {
                     | Builtin::Derivative(_)
             ) && args.iter().all(|a| is_uniform(a, scope))
         }
-        ExprKind::Unary(_, x)
-        | ExprKind::Field(x, _)
-        | ExprKind::Swizzle(x, _)
-        | ExprKind::Convert(x) => is_uniform(x, scope),
-        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
-            is_uniform(a, scope) && is_uniform(b, scope)
+        ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
+            is_uniform(x, scope)
         }
+        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => is_uniform(a, scope) && is_uniform(b, scope),
         ExprKind::Construct(args) => args.iter().all(|a| is_uniform(a, scope)),
-        ExprKind::If(c, a, b) => {
-            is_uniform(c, scope) && is_uniform(a, scope) && is_uniform(b, scope)
-        }
+        ExprKind::If(c, a, b) => is_uniform(c, scope) && is_uniform(a, scope) && is_uniform(b, scope),
     }
 }
 
@@ -1570,21 +1282,12 @@ impl Checker<'_> {
     fn check_uniformity(&mut self) {
         let n = self.fns.len();
         // needs[f]: the first implicit-derivative operation f performs, directly or through a call.
-        let mut needs: Vec<Option<(Span, &'static str)>> = self
-            .fns
-            .iter()
-            .map(|f| f.flow.derivatives.first().map(|(s, w, _)| (*s, *w)))
-            .collect();
+        let mut needs: Vec<Option<(Span, &'static str)>> =
+            self.fns.iter().map(|f| f.flow.derivatives.first().map(|(s, w, _)| (*s, *w))).collect();
         let mut fragment: Vec<Option<(Span, &'static str)>> = self
             .fns
             .iter()
-            .map(|f| {
-                f.flow.derivatives.first().map(|(s, w, _)| (*s, *w)).or(f
-                    .flow
-                    .fragment_only
-                    .first()
-                    .copied())
-            })
+            .map(|f| f.flow.derivatives.first().map(|(s, w, _)| (*s, *w)).or(f.flow.fragment_only.first().copied()))
             .collect();
         let mut changed = true;
         let mut rounds = 0;
@@ -1619,18 +1322,10 @@ impl Checker<'_> {
             for &(g, span, ctx) in &f.flow.calls {
                 if let (Some(cond), Some((op, what))) = (ctx, needs[g]) {
                     errors.push(
-                        Diagnostic::error(format!(
-                            "`{}` needs uniform control flow",
-                            self.fns[g].func.name
-                        ))
-                        .at(
-                            span,
-                            format!(
-                                "called here, where control flow is not uniform (it uses {what})"
-                            ),
-                        )
-                        .also(cond, "this condition differs between pixels")
-                        .also(op, "implicit derivatives here"),
+                        Diagnostic::error(format!("`{}` needs uniform control flow", self.fns[g].func.name))
+                            .at(span, format!("called here, where control flow is not uniform (it uses {what})"))
+                            .also(cond, "this condition differs between pixels")
+                            .also(op, "implicit derivatives here"),
                     );
                 }
             }
@@ -1644,12 +1339,11 @@ impl Checker<'_> {
                     continue;
                 }
                 seen[f] = true;
-                let direct = self.fns[f]
+                let direct = self.fns[f].flow.derivatives.first().map(|(s, w, _)| (*s, *w)).or(self.fns[f]
                     .flow
-                    .derivatives
+                    .fragment_only
                     .first()
-                    .map(|(s, w, _)| (*s, *w))
-                    .or(self.fns[f].flow.fragment_only.first().copied());
+                    .copied());
                 if let Some((span, what)) = direct {
                     errors.push(
                         Diagnostic::error(format!("{what} is not allowed in the vertex stage"))
@@ -1682,9 +1376,7 @@ fn retype_literal(e: &Expr, s: Scalar) -> Option<Expr> {
                 (Scalar::I32, Ty::AbstractInt) if v >= i32::MIN as f64 && v <= i32::MAX as f64 => {
                     Literal::I32(v as i32)
                 }
-                (Scalar::U32, Ty::AbstractInt) if v >= 0.0 && v <= u32::MAX as f64 => {
-                    Literal::U32(v as u32)
-                }
+                (Scalar::U32, Ty::AbstractInt) if v >= 0.0 && v <= u32::MAX as f64 => Literal::U32(v as u32),
                 _ => return None,
             };
             ExprKind::Literal(lit)
@@ -1693,27 +1385,14 @@ fn retype_literal(e: &Expr, s: Scalar) -> Option<Expr> {
         ExprKind::Binary(op, a, b)
             if !matches!(
                 op,
-                ast::BinOp::Eq
-                    | ast::BinOp::Ne
-                    | ast::BinOp::Lt
-                    | ast::BinOp::Le
-                    | ast::BinOp::Gt
-                    | ast::BinOp::Ge
+                ast::BinOp::Eq | ast::BinOp::Ne | ast::BinOp::Lt | ast::BinOp::Le | ast::BinOp::Gt | ast::BinOp::Ge
             ) =>
         {
-            ExprKind::Binary(
-                *op,
-                Box::new(retype_literal(a, s)?),
-                Box::new(retype_literal(b, s)?),
-            )
+            ExprKind::Binary(*op, Box::new(retype_literal(a, s)?), Box::new(retype_literal(b, s)?))
         }
         _ => return None,
     };
-    Some(Expr {
-        kind,
-        ty: Ty::Scalar(s),
-        span: e.span,
-    })
+    Some(Expr { kind, ty: Ty::Scalar(s), span: e.span })
 }
 
 pub(crate) fn lit_f64(l: Literal) -> f64 {
@@ -1783,9 +1462,7 @@ pub(crate) fn const_eval(e: &Expr) -> Option<Literal> {
 fn block_returns(stmts: &[Stmt]) -> bool {
     stmts.iter().any(|s| match &s.kind {
         StmtKind::Return(_) | StmtKind::Discard => true,
-        StmtKind::If {
-            then, otherwise, ..
-        } => block_returns(then) && block_returns(otherwise),
+        StmtKind::If { then, otherwise, .. } => block_returns(then) && block_returns(otherwise),
         StmtKind::Block(b) => block_returns(b),
         _ => false,
     })
@@ -1848,10 +1525,7 @@ impl Scope {
     }
     fn declared_here(&self, name: &str) -> Option<Span> {
         let frame = self.frames.last()?;
-        let hit = frame
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, id)| self.locals[*id].span);
+        let hit = frame.iter().find(|(n, _)| n == name).map(|(_, id)| self.locals[*id].span);
         if hit.is_none() && self.frames.len() == 1 && self.args.iter().any(|(n, ..)| n == name) {
             return Some(Span::NONE);
         }
@@ -1863,18 +1537,10 @@ impl Scope {
                 return Some(ScopeRef::Local(*id));
             }
         }
-        self.args
-            .iter()
-            .find(|(n, ..)| n == name)
-            .map(|(_, i, t, _)| ScopeRef::Arg(*i, t.clone()))
+        self.args.iter().find(|(n, ..)| n == name).map(|(_, i, t, _)| ScopeRef::Arg(*i, t.clone()))
     }
     fn visible_names(&self) -> Vec<String> {
-        let mut v: Vec<String> = self
-            .frames
-            .iter()
-            .flatten()
-            .map(|(n, _)| n.clone())
-            .collect();
+        let mut v: Vec<String> = self.frames.iter().flatten().map(|(n, _)| n.clone()).collect();
         v.extend(self.args.iter().map(|(n, ..)| n.clone()));
         v
     }

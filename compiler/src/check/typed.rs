@@ -279,11 +279,7 @@ impl Program {
             Ty::Vector(n, s) => format!("vec{n}<{}>", s.name()),
             Ty::Matrix(c, r) => format!("mat{c}x{r}<f32>"),
             Ty::Array(t, n) => format!("array<{}, {n}>", self.ty_name(t)),
-            Ty::Struct(id) => self
-                .structs
-                .get(*id)
-                .map(|s| s.name.clone())
-                .unwrap_or_default(),
+            Ty::Struct(id) => self.structs.get(*id).map(|s| s.name.clone()).unwrap_or_default(),
             Ty::Texture2d => "texture_2d".into(),
             Ty::TextureCube => "texture_cube".into(),
             Ty::Void => "void".into(),

@@ -75,10 +75,7 @@ pub struct SourceMap {
 
 impl SourceMap {
     pub fn new() -> Self {
-        SourceMap {
-            files: Vec::new(),
-            next_base: 1,
-        }
+        SourceMap { files: Vec::new(), next_base: 1 }
     }
 
     /// Adds a file; returns its id. `name` is what diagnostics print (usually the path).
@@ -88,12 +85,7 @@ impl SourceMap {
         // One byte of gap after each file so an end-of-file span stays inside it.
         self.next_base = base.saturating_add(text.len() as u32).saturating_add(1);
         let line_starts = files::line_starts(&text).collect();
-        self.files.push(SourceFile {
-            name: name.into(),
-            text,
-            base,
-            line_starts,
-        });
+        self.files.push(SourceFile { name: name.into(), text, base, line_starts });
         self.files.len() - 1
     }
 
@@ -121,10 +113,7 @@ impl SourceMap {
         if span.is_none() {
             return None;
         }
-        let idx = self
-            .files
-            .partition_point(|f| f.base <= span.start)
-            .checked_sub(1)?;
+        let idx = self.files.partition_point(|f| f.base <= span.start).checked_sub(1)?;
         let f = &self.files[idx];
         let start = (span.start - f.base) as usize;
         let end = ((span.end.max(span.start) - f.base) as usize).min(f.text.len());
@@ -150,17 +139,11 @@ impl<'a> Files<'a> for SourceMap {
     type Source = &'a str;
 
     fn name(&'a self, id: FileId) -> Result<&'a str, files::Error> {
-        self.files
-            .get(id)
-            .map(|f| f.name.as_str())
-            .ok_or(files::Error::FileMissing)
+        self.files.get(id).map(|f| f.name.as_str()).ok_or(files::Error::FileMissing)
     }
 
     fn source(&'a self, id: FileId) -> Result<&'a str, files::Error> {
-        self.files
-            .get(id)
-            .map(|f| f.text.as_str())
-            .ok_or(files::Error::FileMissing)
+        self.files.get(id).map(|f| f.text.as_str()).ok_or(files::Error::FileMissing)
     }
 
     fn line_index(&'a self, id: FileId, byte_index: usize) -> Result<usize, files::Error> {
@@ -173,15 +156,8 @@ impl<'a> Files<'a> for SourceMap {
         let start = *f
             .line_starts
             .get(line_index)
-            .ok_or(files::Error::LineTooLarge {
-                given: line_index,
-                max: f.line_starts.len() - 1,
-            })?;
-        let end = f
-            .line_starts
-            .get(line_index + 1)
-            .copied()
-            .unwrap_or(f.text.len());
+            .ok_or(files::Error::LineTooLarge { given: line_index, max: f.line_starts.len() - 1 })?;
+        let end = f.line_starts.get(line_index + 1).copied().unwrap_or(f.text.len());
         Ok(start..end)
     }
 }
@@ -214,45 +190,26 @@ pub struct Diagnostic {
 
 impl Diagnostic {
     pub fn error(message: impl Into<String>) -> Self {
-        Diagnostic {
-            severity: Severity::Error,
-            message: message.into(),
-            labels: Vec::new(),
-            notes: Vec::new(),
-        }
+        Diagnostic { severity: Severity::Error, message: message.into(), labels: Vec::new(), notes: Vec::new() }
     }
 
     pub fn internal(message: impl Into<String>) -> Self {
-        Diagnostic {
-            severity: Severity::Internal,
-            ..Diagnostic::error(message)
-        }
+        Diagnostic { severity: Severity::Internal, ..Diagnostic::error(message) }
     }
 
     pub fn warning(message: impl Into<String>) -> Self {
-        Diagnostic {
-            severity: Severity::Warning,
-            ..Diagnostic::error(message)
-        }
+        Diagnostic { severity: Severity::Warning, ..Diagnostic::error(message) }
     }
 
     /// Adds the primary label (the caret).
     pub fn at(mut self, span: Span, message: impl Into<String>) -> Self {
-        self.labels.push(Label {
-            span,
-            message: message.into(),
-            primary: true,
-        });
+        self.labels.push(Label { span, message: message.into(), primary: true });
         self
     }
 
     /// Adds a secondary label.
     pub fn also(mut self, span: Span, message: impl Into<String>) -> Self {
-        self.labels.push(Label {
-            span,
-            message: message.into(),
-            primary: false,
-        });
+        self.labels.push(Label { span, message: message.into(), primary: false });
         self
     }
 
@@ -269,8 +226,7 @@ impl Diagnostic {
     pub fn render(&self, sources: &SourceMap) -> String {
         let diag = self.to_codespan(sources);
         let config = term::Config::default();
-        term::emit_into_string(&config, sources, &diag)
-            .unwrap_or_else(|_| format!("error: {}\n", self.message))
+        term::emit_into_string(&config, sources, &diag).unwrap_or_else(|_| format!("error: {}\n", self.message))
     }
 
     fn to_codespan(&self, sources: &SourceMap) -> cs::Diagnostic<FileId> {
@@ -284,11 +240,8 @@ impl Diagnostic {
         for l in &self.labels {
             match sources.locate(l.span) {
                 Some((file, range)) => {
-                    let label = if l.primary {
-                        cs::Label::primary(file, range)
-                    } else {
-                        cs::Label::secondary(file, range)
-                    };
+                    let label =
+                        if l.primary { cs::Label::primary(file, range) } else { cs::Label::secondary(file, range) };
                     d.labels.push(label.with_message(&l.message));
                 }
                 None if !l.message.is_empty() => notes.push(l.message.clone()),
@@ -330,9 +283,7 @@ fn edit_distance(a: &str, b: &str) -> usize {
     for i in 1..=a.len() {
         for j in 1..=b.len() {
             let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut v = (d[i - 1][j] + 1)
-                .min(d[i][j - 1] + 1)
-                .min(d[i - 1][j - 1] + cost);
+            let mut v = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
             if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
                 v = v.min(d[i - 2][j - 2] + 1);
             }
@@ -371,10 +322,7 @@ mod tests {
     #[test]
     fn suggestions_allow_one_swap_and_small_typos() {
         assert_eq!(did_you_mean("nosie", ["noise", "curve"]), Some("noise"));
-        assert_eq!(
-            did_you_mean("normalise", ["normalize", "length"]),
-            Some("normalize")
-        );
+        assert_eq!(did_you_mean("normalise", ["normalize", "length"]), Some("normalize"));
         assert_eq!(did_you_mean("xyz", ["noise", "curve"]), None);
     }
 

@@ -20,9 +20,7 @@ pub const MAX_CHAIN: usize = 256;
 pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagnostic> {
     check_nesting(text, base)?;
     let mut pairs = Grammar::parse(Rule::program, text).map_err(|e| syntax_error(e, base))?;
-    let program = pairs
-        .next()
-        .ok_or_else(|| Diagnostic::internal("empty parse"))?;
+    let program = pairs.next().ok_or_else(|| Diagnostic::internal("empty parse"))?;
     let p = P { base, origin };
     let mut items = Vec::new();
     for pair in program.into_inner() {
@@ -112,11 +110,7 @@ fn syntax_error(e: pest::error::Error<Rule>, base: u32) -> Diagnostic {
     let span = Span::new(base + start as u32, base + end as u32);
     let expected = match &e.variant {
         ErrorVariant::ParsingError { positives, .. } => {
-            let mut names: Vec<&str> = positives
-                .iter()
-                .map(rule_name)
-                .filter(|n| !n.is_empty())
-                .collect();
+            let mut names: Vec<&str> = positives.iter().map(rule_name).filter(|n| !n.is_empty()).collect();
             names.sort();
             names.dedup();
             match names.len() {
@@ -147,19 +141,13 @@ impl P<'_> {
     }
 
     fn ident(&self, pair: Pair<Rule>) -> Ident {
-        Ident {
-            name: pair.as_str().to_string(),
-            span: self.span(&pair),
-        }
+        Ident { name: pair.as_str().to_string(), span: self.span(&pair) }
     }
 
     fn ty(&self, pair: Pair<Rule>) -> TypeExpr {
         let span = self.span(&pair);
         let mut inner = pair.into_inner();
-        let name = inner.next().map(|p| self.ident(p)).unwrap_or(Ident {
-            name: String::new(),
-            span,
-        });
+        let name = inner.next().map(|p| self.ident(p)).unwrap_or(Ident { name: String::new(), span });
         let args = inner
             .map(|a| match a.as_rule() {
                 Rule::int_lit => {
@@ -184,12 +172,7 @@ impl P<'_> {
                 (n, t)
             })
             .collect();
-        StructDecl {
-            name,
-            fields,
-            span,
-            origin: self.origin.clone(),
-        }
+        StructDecl { name, fields, span, origin: self.origin.clone() }
     }
 
     fn const_decl(&self, pair: Pair<Rule>) -> R<ConstDecl> {
@@ -230,11 +213,7 @@ impl P<'_> {
                     if inout {
                         next = pi.next().expect("grammar: param type");
                     }
-                    params.push(ParamDecl {
-                        name: n,
-                        inout,
-                        ty: self.ty(next),
-                    });
+                    params.push(ParamDecl { name: n, inout, ty: self.ty(next) });
                 }
                 Rule::ty => ret = Some(self.ty(p)),
                 Rule::block => body = Some(self.block(p)?),
@@ -283,11 +262,7 @@ impl P<'_> {
                 if rule == Rule::var_stmt {
                     StmtKind::Var { name, ty, init }
                 } else {
-                    StmtKind::Let {
-                        name,
-                        ty,
-                        init: init.expect("grammar: let value"),
-                    }
+                    StmtKind::Let { name, ty, init: init.expect("grammar: let value") }
                 }
             }
             Rule::if_stmt => {
@@ -298,11 +273,7 @@ impl P<'_> {
                     None => None,
                     Some(p) => self.stmt(p)?.map(Box::new),
                 };
-                StmtKind::If {
-                    cond,
-                    then,
-                    otherwise,
-                }
+                StmtKind::If { cond, then, otherwise }
             }
             Rule::for_stmt => {
                 let mut inner = pair.into_inner();
@@ -310,12 +281,7 @@ impl P<'_> {
                 let from = self.expr(inner.next().expect("grammar: for from"))?;
                 let to = self.expr(inner.next().expect("grammar: for to"))?;
                 let body = self.block(inner.next().expect("grammar: for body"))?;
-                StmtKind::For {
-                    var,
-                    from,
-                    to,
-                    body,
-                }
+                StmtKind::For { var, from, to, body }
             }
             Rule::return_stmt => StmtKind::Return(match pair.into_inner().next() {
                 Some(e) => Some(self.expr(e)?),
@@ -337,18 +303,12 @@ impl P<'_> {
                     "&=" => Some(BinOp::BitAnd),
                     "|=" => Some(BinOp::BitOr),
                     "^=" => Some(BinOp::BitXor),
-                    other => {
-                        return Err(Diagnostic::internal(format!(
-                            "unknown assignment operator `{other}`"
-                        )))
-                    }
+                    other => return Err(Diagnostic::internal(format!("unknown assignment operator `{other}`"))),
                 };
                 let value = self.expr(inner.next().expect("grammar: value"))?;
                 StmtKind::Assign { target, op, value }
             }
-            Rule::expr_stmt => {
-                StmtKind::Expr(self.expr(pair.into_inner().next().expect("grammar: expr"))?)
-            }
+            Rule::expr_stmt => StmtKind::Expr(self.expr(pair.into_inner().next().expect("grammar: expr"))?),
             r => return Err(Diagnostic::internal(format!("stmt: unexpected {r:?}"))),
         };
         Ok(Some(Stmt { kind, span }))
@@ -363,10 +323,7 @@ impl P<'_> {
                 let c = self.expr(inner.next().expect("grammar"))?;
                 let a = self.expr(inner.next().expect("grammar"))?;
                 let b = self.expr(inner.next().expect("grammar"))?;
-                Ok(Expr {
-                    kind: ExprKind::If(Box::new(c), Box::new(a), Box::new(b)),
-                    span,
-                })
+                Ok(Expr { kind: ExprKind::If(Box::new(c), Box::new(a), Box::new(b)), span })
             }
             Rule::bin_expr => self.bin_expr(pair),
             Rule::unary => self.unary(pair),
@@ -395,11 +352,7 @@ impl P<'_> {
         // Precedence climbing over the flat list (all operators left-associative).
         let mut operands = operands.into_iter();
         let first = operands.next().expect("grammar: operand");
-        let rest: Vec<(BinOp, Span, Expr)> = ops
-            .into_iter()
-            .zip(operands)
-            .map(|((o, s), e)| (o, s, e))
-            .collect();
+        let rest: Vec<(BinOp, Span, Expr)> = ops.into_iter().zip(operands).map(|((o, s), e)| (o, s, e)).collect();
         let mut iter = rest.into_iter().peekable();
         Ok(climb(first, 0, &mut iter))
     }
@@ -421,10 +374,7 @@ impl P<'_> {
                 "!" => UnOp::Not,
                 _ => UnOp::BitNot,
             };
-            e = Expr {
-                span: sp.join(e.span).join(span),
-                kind: ExprKind::Unary(op, Box::new(e)),
-            };
+            e = Expr { span: sp.join(e.span).join(span), kind: ExprKind::Unary(op, Box::new(e)) };
         }
         Ok(e)
     }
@@ -434,12 +384,7 @@ impl P<'_> {
         let first = inner.next().expect("grammar: primary");
         let mut e = self.primary(first)?;
         let mut pending_generics: Option<(Ident, Vec<TypeExpr>)> = None;
-        if let ExprKind::Call {
-            callee,
-            generics,
-            args,
-        } = &e.kind
-        {
+        if let ExprKind::Call { callee, generics, args } = &e.kind {
             if args.is_empty() && !generics.is_empty() {
                 pending_generics = Some((callee.clone(), generics.clone()));
             }
@@ -449,23 +394,14 @@ impl P<'_> {
             match p.as_rule() {
                 Rule::member => {
                     let id = self.ident(p.into_inner().next().expect("grammar: member"));
-                    e = Expr {
-                        span: e.span.join(sp),
-                        kind: ExprKind::Member(Box::new(e), id),
-                    };
+                    e = Expr { span: e.span.join(sp), kind: ExprKind::Member(Box::new(e), id) };
                 }
                 Rule::index => {
                     let i = self.expr(p.into_inner().next().expect("grammar: index"))?;
-                    e = Expr {
-                        span: e.span.join(sp),
-                        kind: ExprKind::Index(Box::new(e), Box::new(i)),
-                    };
+                    e = Expr { span: e.span.join(sp), kind: ExprKind::Index(Box::new(e), Box::new(i)) };
                 }
                 Rule::call_args => {
-                    let args = p
-                        .into_inner()
-                        .map(|a| self.expr(a))
-                        .collect::<R<Vec<_>>>()?;
+                    let args = p.into_inner().map(|a| self.expr(a)).collect::<R<Vec<_>>>()?;
                     let (callee, generics) = match (pending_generics.take(), &e.kind) {
                         (Some(g), _) => g,
                         (None, ExprKind::Name(n)) => (Ident { name: n.clone(), span: e.span }, Vec::new()),
@@ -475,14 +411,7 @@ impl P<'_> {
                                 .note("methods are written as functions: `to_world(s, v)`, not `s.to_world(v)`"))
                         }
                     };
-                    e = Expr {
-                        span: e.span.join(sp),
-                        kind: ExprKind::Call {
-                            callee,
-                            generics,
-                            args,
-                        },
-                    };
+                    e = Expr { span: e.span.join(sp), kind: ExprKind::Call { callee, generics, args } };
                 }
                 r => return Err(Diagnostic::internal(format!("postfix: unexpected {r:?}"))),
             }
@@ -497,34 +426,24 @@ impl P<'_> {
                 let t = pair.as_str().trim_end_matches('f');
                 match t.parse::<f64>() {
                     Ok(v) if v.is_finite() && v <= f32::MAX as f64 => ExprKind::Float(v),
-                    _ => {
-                        return Err(Diagnostic::error("float literal out of range")
-                            .at(span, "does not fit in f32"))
-                    }
+                    _ => return Err(Diagnostic::error("float literal out of range").at(span, "does not fit in f32")),
                 }
             }
             Rule::int_lit => match parse_int(pair.as_str()) {
                 Some((v, suffix)) => ExprKind::Int(v, suffix),
                 None => {
-                    return Err(Diagnostic::error("integer literal out of range")
-                        .at(span, "does not fit in 32 bits"))
+                    return Err(Diagnostic::error("integer literal out of range").at(span, "does not fit in 32 bits"))
                 }
             },
             Rule::bool_lit => ExprKind::Bool(pair.as_str() == "true"),
             Rule::ident => ExprKind::Name(pair.as_str().to_string()),
-            Rule::feature_ref => {
-                ExprKind::Feature(self.ident(pair.into_inner().next().expect("grammar: feature")))
-            }
+            Rule::feature_ref => ExprKind::Feature(self.ident(pair.into_inner().next().expect("grammar: feature"))),
             Rule::paren => return self.expr(pair.into_inner().next().expect("grammar: paren")),
             Rule::generic_call => {
                 let mut inner = pair.into_inner();
                 let callee = self.ident(inner.next().expect("grammar: callee"));
                 let generics = inner.map(|t| self.ty(t)).collect();
-                ExprKind::Call {
-                    callee,
-                    generics,
-                    args: Vec::new(),
-                }
+                ExprKind::Call { callee, generics, args: Vec::new() }
             }
             _ => return self.expr(pair),
         };
@@ -532,11 +451,7 @@ impl P<'_> {
     }
 }
 
-fn climb(
-    mut lhs: Expr,
-    min_prec: u8,
-    rest: &mut std::iter::Peekable<std::vec::IntoIter<(BinOp, Span, Expr)>>,
-) -> Expr {
+fn climb(mut lhs: Expr, min_prec: u8, rest: &mut std::iter::Peekable<std::vec::IntoIter<(BinOp, Span, Expr)>>) -> Expr {
     while let Some((op, _, _)) = rest.peek() {
         let prec = op.precedence();
         if prec < min_prec {
@@ -551,10 +466,7 @@ fn climb(
             }
         }
         let span = lhs.span.join(rhs.span);
-        lhs = Expr {
-            kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
-            span,
-        };
+        lhs = Expr { kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), span };
     }
     lhs
 }

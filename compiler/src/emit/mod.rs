@@ -31,14 +31,7 @@ pub enum Target {
 }
 
 impl Target {
-    pub const ALL: [Target; 6] = [
-        Target::Wgsl,
-        Target::SpirV,
-        Target::Glsl,
-        Target::GlslEs,
-        Target::Hlsl,
-        Target::Msl,
-    ];
+    pub const ALL: [Target; 6] = [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -52,9 +45,7 @@ impl Target {
     }
 
     pub fn parse(s: &str) -> Option<Target> {
-        Target::ALL
-            .into_iter()
-            .find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
+        Target::ALL.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
     }
 }
 
@@ -95,16 +86,9 @@ impl ValidatedModule {
 pub enum EmitError {
     /// naga's validator refused the module: message chain, labelled spans, function name.
     #[error("{message}")]
-    Invalid {
-        message: String,
-        spans: Vec<(naga::Span, String)>,
-        function: Option<String>,
-    },
+    Invalid { message: String, spans: Vec<(naga::Span, String)>, function: Option<String> },
     #[error("{target} back end: {message}")]
-    Backend {
-        target: &'static str,
-        message: String,
-    },
+    Backend { target: &'static str, message: String },
     /// naga panicked.
     #[error("naga panicked in {stage}: {message}")]
     Panic { stage: String, message: String },
@@ -131,9 +115,7 @@ fn error_chain(e: &dyn std::error::Error) -> String {
 /// Validates with `ValidationFlags::all()`; a panic inside naga becomes an error.
 pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        Validator::new(ValidationFlags::all(), Capabilities::default())
-            .validate(&module)
-            .map_err(Box::new)
+        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&module).map_err(Box::new)
     }));
     match result {
         Ok(Ok(info)) => Ok(ValidatedModule { module, info }),
@@ -149,10 +131,7 @@ pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
                 function,
             })
         }
-        Err(p) => Err(EmitError::Panic {
-            stage: "validation".into(),
-            message: panic_message(p),
-        }),
+        Err(p) => Err(EmitError::Panic { stage: "validation".into(), message: panic_message(p) }),
     }
 }
 
@@ -188,10 +167,7 @@ fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
         dynamic_storage_buffer_offsets_index: None,
         restrict_indexing: false,
     };
-    let mut opts = Options {
-        shader_model: ShaderModel::V5_1,
-        ..Options::default()
-    };
+    let mut opts = Options { shader_model: ShaderModel::V5_1, ..Options::default() };
     for (_, g) in m.global_variables.iter() {
         let Some(rb) = g.binding else { continue };
         let register = match m.types[g.ty].inner {
@@ -203,8 +179,7 @@ fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
         opts.binding_map.insert(rb, target(rb.group, register));
     }
     for group in 0..3u32 {
-        opts.sampler_buffer_binding_map
-            .insert(SamplerIndexBufferKey { group }, target(group, 64));
+        opts.sampler_buffer_binding_map.insert(SamplerIndexBufferKey { group }, target(group, 64));
     }
     opts
 }
@@ -217,26 +192,16 @@ fn msl_options(m: &naga::Module) -> naga::back::msl::Options {
         let mut t = BindTarget::default();
         match m.types[g.ty].inner {
             naga::TypeInner::Image { .. } => t.texture = Some(texture_unit(rb)),
-            naga::TypeInner::Sampler { .. } => {
-                t.sampler = Some(BindSamplerTarget::Resource(texture_unit(rb)))
-            }
+            naga::TypeInner::Sampler { .. } => t.sampler = Some(BindSamplerTarget::Resource(texture_unit(rb))),
             _ => t.buffer = Some(rb.group as u8),
         }
         resources.insert(rb, t);
     }
-    let mut opts = Options {
-        lang_version: (2, 1),
-        fake_missing_bindings: false,
-        ..Options::default()
-    };
+    let mut opts = Options { lang_version: (2, 1), fake_missing_bindings: false, ..Options::default() };
     for ep in [VS_ENTRY, FS_ENTRY] {
         opts.per_entry_point_map.insert(
             ep.to_string(),
-            EntryPointResources {
-                resources: resources.clone(),
-                immediates_buffer: None,
-                sizes_buffer: Some(30),
-            },
+            EntryPointResources { resources: resources.clone(), immediates_buffer: None, sizes_buffer: Some(30) },
         );
     }
     opts
@@ -247,31 +212,17 @@ pub fn emit(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitErr
     let result = catch_unwind(AssertUnwindSafe(|| emit_inner(vm, target)));
     match result {
         Ok(r) => r,
-        Err(p) => Err(EmitError::Panic {
-            stage: format!("the {} back end", target.name()),
-            message: panic_message(p),
-        }),
+        Err(p) => Err(EmitError::Panic { stage: format!("the {} back end", target.name()), message: panic_message(p) }),
     }
 }
 
 fn backend(target: Target, e: impl std::error::Error) -> EmitError {
-    EmitError::Backend {
-        target: target.name(),
-        message: error_chain(&e),
-    }
+    EmitError::Backend { target: target.name(), message: error_chain(&e) }
 }
 
 fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
     let (m, info) = (&vm.module, &vm.info);
-    let one = |suffix, bytes| {
-        Ok(vec![Output {
-            target,
-            stage: None,
-            suffix,
-            bytes,
-            glsl_names: Vec::new(),
-        }])
-    };
+    let one = |suffix, bytes| Ok(vec![Output { target, stage: None, suffix, bytes, glsl_names: Vec::new() }]);
     match target {
         Target::Wgsl => {
             let s = naga::back::wgsl::write_string(m, info, naga::back::wgsl::WriterFlags::empty())
@@ -290,11 +241,8 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
         }
         Target::Glsl | Target::GlslEs => {
             use naga::back::glsl;
-            let version = if target == Target::Glsl {
-                glsl::Version::Desktop(450)
-            } else {
-                glsl::Version::new_gles(300)
-            };
+            let version =
+                if target == Target::Glsl { glsl::Version::Desktop(450) } else { glsl::Version::new_gles(300) };
             let opts = glsl::Options {
                 version,
                 writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
@@ -303,62 +251,23 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             };
             let mut out = Vec::new();
             for (stage, entry, suffix) in [
-                (
-                    naga::ShaderStage::Vertex,
-                    VS_ENTRY,
-                    if target == Target::Glsl {
-                        "vert"
-                    } else {
-                        "es.vert"
-                    },
-                ),
-                (
-                    naga::ShaderStage::Fragment,
-                    FS_ENTRY,
-                    if target == Target::Glsl {
-                        "frag"
-                    } else {
-                        "es.frag"
-                    },
-                ),
+                (naga::ShaderStage::Vertex, VS_ENTRY, if target == Target::Glsl { "vert" } else { "es.vert" }),
+                (naga::ShaderStage::Fragment, FS_ENTRY, if target == Target::Glsl { "frag" } else { "es.frag" }),
             ] {
-                let pipeline = glsl::PipelineOptions {
-                    shader_stage: stage,
-                    entry_point: entry.to_string(),
-                    multiview: None,
-                };
+                let pipeline =
+                    glsl::PipelineOptions { shader_stage: stage, entry_point: entry.to_string(), multiview: None };
                 let mut s = String::new();
-                let mut w = glsl::Writer::new(
-                    &mut s,
-                    m,
-                    info,
-                    &opts,
-                    &pipeline,
-                    naga::proc::BoundsCheckPolicies::default(),
-                )
-                .map_err(|e| backend(target, e))?;
+                let mut w =
+                    glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
+                        .map_err(|e| backend(target, e))?;
                 let info = w.write().map_err(|e| backend(target, e))?;
-                let global_name = |h: naga::Handle<naga::GlobalVariable>| {
-                    m.global_variables[h].name.clone().unwrap_or_default()
-                };
-                let mut glsl_names: Vec<(String, String)> = info
-                    .uniforms
-                    .iter()
-                    .map(|(h, n)| (global_name(*h), n.clone()))
-                    .collect();
-                glsl_names.extend(
-                    info.texture_mapping
-                        .iter()
-                        .map(|(n, t)| (global_name(t.texture), n.clone())),
-                );
+                let global_name =
+                    |h: naga::Handle<naga::GlobalVariable>| m.global_variables[h].name.clone().unwrap_or_default();
+                let mut glsl_names: Vec<(String, String)> =
+                    info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect();
+                glsl_names.extend(info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())));
                 glsl_names.sort();
-                out.push(Output {
-                    target,
-                    stage: Some(stage),
-                    suffix,
-                    bytes: s.into_bytes(),
-                    glsl_names,
-                });
+                out.push(Output { target, stage: Some(stage), suffix, bytes: s.into_bytes(), glsl_names });
             }
             Ok(out)
         }
@@ -375,8 +284,7 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             use naga::back::msl;
             let opts = msl_options(m);
             let pipeline = msl::PipelineOptions::default();
-            let (s, _) =
-                msl::write_string(m, info, &opts, &pipeline).map_err(|e| backend(target, e))?;
+            let (s, _) = msl::write_string(m, info, &opts, &pipeline).map_err(|e| backend(target, e))?;
             one("metal", s.into_bytes())
         }
     }

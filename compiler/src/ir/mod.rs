@@ -13,10 +13,9 @@
 
 use naga::proc::{Emitter, Layouter};
 use naga::{
-    AddressSpace, BinaryOperator, Binding, Block, Expression, Function, FunctionArgument,
-    FunctionResult, GlobalVariable, Handle, Literal, LocalVariable, MathFunction, Module,
-    ResourceBinding, Scalar, Span, Statement, StructMember, Type, TypeInner, UnaryOperator,
-    VectorSize,
+    AddressSpace, BinaryOperator, Binding, Block, Expression, Function, FunctionArgument, FunctionResult,
+    GlobalVariable, Handle, Literal, LocalVariable, MathFunction, Module, ResourceBinding, Scalar, Span, Statement,
+    StructMember, Type, TypeInner, UnaryOperator, VectorSize,
 };
 
 /// Converts a width 2..=4 to naga's vector size.
@@ -50,10 +49,7 @@ impl Default for ModuleBuilder {
 
 impl ModuleBuilder {
     pub fn new() -> Self {
-        ModuleBuilder {
-            module: Module::default(),
-            layouter: Layouter::default(),
-        }
+        ModuleBuilder { module: Module::default(), layouter: Layouter::default() }
     }
 
     /// The finished module (not yet validated).
@@ -62,9 +58,7 @@ impl ModuleBuilder {
     }
 
     fn intern(&mut self, inner: TypeInner, name: Option<String>) -> Handle<Type> {
-        self.module
-            .types
-            .insert(Type { name, inner }, Span::UNDEFINED)
+        self.module.types.insert(Type { name, inner }, Span::UNDEFINED)
     }
 
     pub fn scalar(&mut self, s: Scalar) -> Handle<Type> {
@@ -72,40 +66,23 @@ impl ModuleBuilder {
     }
 
     pub fn vector(&mut self, n: u8, s: Scalar) -> Handle<Type> {
-        self.intern(
-            TypeInner::Vector {
-                size: vector_size(n),
-                scalar: s,
-            },
-            None,
-        )
+        self.intern(TypeInner::Vector { size: vector_size(n), scalar: s }, None)
     }
 
     pub fn matrix(&mut self, columns: u8, rows: u8) -> Handle<Type> {
         self.intern(
-            TypeInner::Matrix {
-                columns: vector_size(columns),
-                rows: vector_size(rows),
-                scalar: Scalar::F32,
-            },
+            TypeInner::Matrix { columns: vector_size(columns), rows: vector_size(rows), scalar: Scalar::F32 },
             None,
         )
     }
 
     pub fn texture(&mut self, cube: bool) -> Handle<Type> {
-        let dim = if cube {
-            naga::ImageDimension::Cube
-        } else {
-            naga::ImageDimension::D2
-        };
+        let dim = if cube { naga::ImageDimension::Cube } else { naga::ImageDimension::D2 };
         self.intern(
             TypeInner::Image {
                 dim,
                 arrayed: false,
-                class: naga::ImageClass::Sampled {
-                    kind: naga::ScalarKind::Float,
-                    multi: false,
-                },
+                class: naga::ImageClass::Sampled { kind: naga::ScalarKind::Float, multi: false },
             },
             None,
         )
@@ -120,9 +97,7 @@ impl ModuleBuilder {
     }
 
     fn layout(&mut self, ty: Handle<Type>) -> Result<naga::proc::TypeLayout, String> {
-        self.layouter
-            .update(self.module.to_ctx())
-            .map_err(|e| format!("layout: {e}"))?;
+        self.layouter.update(self.module.to_ctx()).map_err(|e| format!("layout: {e}"))?;
         Ok(self.layouter[ty])
     }
 
@@ -136,8 +111,7 @@ impl ModuleBuilder {
     pub fn array(&mut self, base: Handle<Type>, len: u32) -> Result<Handle<Type>, String> {
         let (size, align) = self.size_align(base)?;
         let stride = align.round_up(size);
-        let size =
-            naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or("array of length 0")?);
+        let size = naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or("array of length 0")?);
         Ok(self.intern(TypeInner::Array { base, size, stride }, None))
     }
 
@@ -155,27 +129,13 @@ impl ModuleBuilder {
             let (size, align) = self.size_align(*ty)?;
             offset = align.round_up(offset);
             max_align = max_align.max(align);
-            out.push(StructMember {
-                name: Some(n.clone()),
-                ty: *ty,
-                binding: binding.clone(),
-                offset,
-            });
+            out.push(StructMember { name: Some(n.clone()), ty: *ty, binding: binding.clone(), offset });
             layout.push((n.clone(), offset, size));
             offset += size;
         }
         let span = max_align.round_up(offset);
-        let ty = self.intern(
-            TypeInner::Struct { members: out, span },
-            Some(name.to_string()),
-        );
-        Ok((
-            ty,
-            StructLayout {
-                members: layout,
-                span,
-            },
-        ))
+        let ty = self.intern(TypeInner::Struct { members: out, span }, Some(name.to_string()));
+        Ok((ty, StructLayout { members: layout, span }))
     }
 
     pub fn global(
@@ -238,18 +198,10 @@ impl ModuleBuilder {
 
     /// Starts a function body.
     pub fn function(&mut self, name: &str) -> FnBuilder<'_> {
-        let func = Function {
-            name: Some(name.to_string()),
-            ..Function::default()
-        };
+        let func = Function { name: Some(name.to_string()), ..Function::default() };
         let mut emitter = Emitter::default();
         emitter.start(&func.expressions);
-        FnBuilder {
-            mb: self,
-            func,
-            emitter,
-            blocks: vec![Block::new()],
-        }
+        FnBuilder { mb: self, func, emitter, blocks: vec![Block::new()] }
     }
 }
 
@@ -293,11 +245,7 @@ impl FnBuilder<'_> {
     }
 
     pub fn add_argument(&mut self, name: &str, ty: Handle<Type>, binding: Option<Binding>) -> u32 {
-        self.func.arguments.push(FunctionArgument {
-            name: Some(name.to_string()),
-            ty,
-            binding,
-        });
+        self.func.arguments.push(FunctionArgument { name: Some(name.to_string()), ty, binding });
         self.func.arguments.len() as u32 - 1
     }
 
@@ -314,14 +262,7 @@ impl FnBuilder<'_> {
     }
 
     pub fn local(&mut self, name: &str, ty: Handle<Type>, span: Span) -> Handle<Expression> {
-        let lv = self.func.local_variables.append(
-            LocalVariable {
-                name: Some(name.to_string()),
-                ty,
-                init: None,
-            },
-            span,
-        );
+        let lv = self.func.local_variables.append(LocalVariable { name: Some(name.to_string()), ty, init: None }, span);
         self.expr(Expression::LocalVariable(lv), span)
     }
 
@@ -331,9 +272,7 @@ impl FnBuilder<'_> {
 
     /// Gives an expression a name in the output (from a `let`).
     pub fn name(&mut self, h: Handle<Expression>, name: &str) {
-        if !self.func.expressions[h].needs_pre_emit()
-            && !self.func.named_expressions.contains_key(&h)
-        {
+        if !self.func.expressions[h].needs_pre_emit() && !self.func.named_expressions.contains_key(&h) {
             self.func.named_expressions.insert(h, name.to_string());
         }
     }
@@ -354,49 +293,23 @@ impl FnBuilder<'_> {
         self.stmt(Statement::Store { pointer, value }, span);
     }
 
-    pub fn access_index(
-        &mut self,
-        base: Handle<Expression>,
-        index: u32,
-        span: Span,
-    ) -> Handle<Expression> {
+    pub fn access_index(&mut self, base: Handle<Expression>, index: u32, span: Span) -> Handle<Expression> {
         self.expr(Expression::AccessIndex { base, index }, span)
     }
 
-    pub fn access(
-        &mut self,
-        base: Handle<Expression>,
-        index: Handle<Expression>,
-        span: Span,
-    ) -> Handle<Expression> {
+    pub fn access(&mut self, base: Handle<Expression>, index: Handle<Expression>, span: Span) -> Handle<Expression> {
         self.expr(Expression::Access { base, index }, span)
     }
 
-    pub fn compose(
-        &mut self,
-        ty: Handle<Type>,
-        components: Vec<Handle<Expression>>,
-        span: Span,
-    ) -> Handle<Expression> {
+    pub fn compose(&mut self, ty: Handle<Type>, components: Vec<Handle<Expression>>, span: Span) -> Handle<Expression> {
         self.expr(Expression::Compose { ty, components }, span)
     }
 
     pub fn splat(&mut self, n: u8, value: Handle<Expression>, span: Span) -> Handle<Expression> {
-        self.expr(
-            Expression::Splat {
-                size: vector_size(n),
-                value,
-            },
-            span,
-        )
+        self.expr(Expression::Splat { size: vector_size(n), value }, span)
     }
 
-    pub fn swizzle(
-        &mut self,
-        vector: Handle<Expression>,
-        comps: &[u8],
-        span: Span,
-    ) -> Handle<Expression> {
+    pub fn swizzle(&mut self, vector: Handle<Expression>, comps: &[u8], span: Span) -> Handle<Expression> {
         let mut pattern = [naga::SwizzleComponent::X; 4];
         for (i, c) in comps.iter().enumerate() {
             pattern[i] = match c {
@@ -406,22 +319,10 @@ impl FnBuilder<'_> {
                 _ => naga::SwizzleComponent::W,
             };
         }
-        self.expr(
-            Expression::Swizzle {
-                size: vector_size(comps.len() as u8),
-                vector,
-                pattern,
-            },
-            span,
-        )
+        self.expr(Expression::Swizzle { size: vector_size(comps.len() as u8), vector, pattern }, span)
     }
 
-    pub fn unary(
-        &mut self,
-        op: UnaryOperator,
-        expr: Handle<Expression>,
-        span: Span,
-    ) -> Handle<Expression> {
+    pub fn unary(&mut self, op: UnaryOperator, expr: Handle<Expression>, span: Span) -> Handle<Expression> {
         self.expr(Expression::Unary { op, expr }, span)
     }
 
@@ -442,22 +343,10 @@ impl FnBuilder<'_> {
         reject: Handle<Expression>,
         span: Span,
     ) -> Handle<Expression> {
-        self.expr(
-            Expression::Select {
-                condition,
-                accept,
-                reject,
-            },
-            span,
-        )
+        self.expr(Expression::Select { condition, accept, reject }, span)
     }
 
-    pub fn math(
-        &mut self,
-        fun: MathFunction,
-        args: &[Handle<Expression>],
-        span: Span,
-    ) -> Handle<Expression> {
+    pub fn math(&mut self, fun: MathFunction, args: &[Handle<Expression>], span: Span) -> Handle<Expression> {
         self.expr(
             Expression::Math {
                 fun,
@@ -485,14 +374,7 @@ impl FnBuilder<'_> {
         expr: Handle<Expression>,
         span: Span,
     ) -> Handle<Expression> {
-        self.expr(
-            Expression::Derivative {
-                axis,
-                ctrl: naga::DerivativeControl::None,
-                expr,
-            },
-            span,
-        )
+        self.expr(Expression::Derivative { axis, ctrl: naga::DerivativeControl::None, expr }, span)
     }
 
     /// Numeric conversion (`convert = Some(4)`) or bit reinterpretation (`None`).
@@ -503,14 +385,7 @@ impl FnBuilder<'_> {
         convert: Option<u8>,
         span: Span,
     ) -> Handle<Expression> {
-        self.expr(
-            Expression::As {
-                expr,
-                kind,
-                convert,
-            },
-            span,
-        )
+        self.expr(Expression::As { expr, kind, convert }, span)
     }
 
     pub fn sample(
@@ -538,13 +413,7 @@ impl FnBuilder<'_> {
     }
 
     pub fn image_size(&mut self, image: Handle<Expression>, span: Span) -> Handle<Expression> {
-        self.expr(
-            Expression::ImageQuery {
-                image,
-                query: naga::ImageQuery::Size { level: None },
-            },
-            span,
-        )
+        self.expr(Expression::ImageQuery { image, query: naga::ImageQuery::Size { level: None } }, span)
     }
 
     /// Calls `function`; returns its result expression when it has one.
@@ -556,19 +425,8 @@ impl FnBuilder<'_> {
         span: Span,
     ) -> Option<Handle<Expression>> {
         self.flush();
-        let result = has_result.then(|| {
-            self.func
-                .expressions
-                .append(Expression::CallResult(function), span)
-        });
-        self.blocks.last_mut().expect("open block").push(
-            Statement::Call {
-                function,
-                arguments,
-                result,
-            },
-            span,
-        );
+        let result = has_result.then(|| self.func.expressions.append(Expression::CallResult(function), span));
+        self.blocks.last_mut().expect("open block").push(Statement::Call { function, arguments, result }, span);
         self.restart();
         result
     }
@@ -588,32 +446,12 @@ impl FnBuilder<'_> {
         b
     }
 
-    pub fn push_if(
-        &mut self,
-        condition: Handle<Expression>,
-        accept: Block,
-        reject: Block,
-        span: Span,
-    ) {
-        self.stmt(
-            Statement::If {
-                condition,
-                accept,
-                reject,
-            },
-            span,
-        );
+    pub fn push_if(&mut self, condition: Handle<Expression>, accept: Block, reject: Block, span: Span) {
+        self.stmt(Statement::If { condition, accept, reject }, span);
     }
 
     pub fn push_loop(&mut self, body: Block, continuing: Block, span: Span) {
-        self.stmt(
-            Statement::Loop {
-                body,
-                continuing,
-                break_if: None,
-            },
-            span,
-        );
+        self.stmt(Statement::Loop { body, continuing, break_if: None }, span);
     }
 
     pub fn push_return(&mut self, value: Option<Handle<Expression>>, span: Span) {
@@ -635,10 +473,7 @@ impl FnBuilder<'_> {
     /// Whether the current block already ends in a terminator.
     pub fn terminated(&self) -> bool {
         self.blocks.last().and_then(|b| b.last()).is_some_and(|s| {
-            matches!(
-                s,
-                Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue
-            )
+            matches!(s, Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue)
         })
     }
 

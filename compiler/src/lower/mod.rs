@@ -42,11 +42,8 @@ pub const VERTEX_ATTRIBUTES: &[(&str, u32, &str)] = &[
 /// The member list of the material's uniform block: every param, then one u32 per
 /// dynamic feature (`feature_NAME`, holding the value index).
 pub fn material_block_members(m: &Material) -> Vec<(String, BlockMember)> {
-    let mut out: Vec<(String, BlockMember)> = m
-        .params
-        .iter()
-        .map(|p| (p.name.clone(), BlockMember::Param(p.ty)))
-        .collect();
+    let mut out: Vec<(String, BlockMember)> =
+        m.params.iter().map(|p| (p.name.clone(), BlockMember::Param(p.ty))).collect();
     for f in &m.features {
         if f.mode == FeatureMode::Dynamic {
             out.push((format!("feature_{}", f.name), BlockMember::Feature));
@@ -76,13 +73,9 @@ pub fn material_block(
             BlockMember::Param(ParamType::F32) => mb.scalar(naga::Scalar::F32),
             BlockMember::Param(ParamType::Vec2) => mb.vector(2, naga::Scalar::F32),
             BlockMember::Param(ParamType::Vec3) => mb.vector(3, naga::Scalar::F32),
-            BlockMember::Param(ParamType::Vec4 | ParamType::Color) => {
-                mb.vector(4, naga::Scalar::F32)
-            }
+            BlockMember::Param(ParamType::Vec4 | ParamType::Color) => mb.vector(4, naga::Scalar::F32),
             BlockMember::Param(ParamType::I32) => mb.scalar(naga::Scalar::I32),
-            BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => {
-                mb.scalar(naga::Scalar::U32)
-            }
+            BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => mb.scalar(naga::Scalar::U32),
         };
         fields.push((name, ty, None));
     }
@@ -104,11 +97,7 @@ pub struct Usage {
 }
 
 /// Lowers one variant. Errors here are internal (the checker accepted the program).
-pub fn lower(
-    m: &Material,
-    program: &Program,
-    key: &VariantKey,
-) -> Result<(naga::Module, Usage), Diagnostic> {
+pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga::Module, Usage), Diagnostic> {
     let mut lw = Lowerer {
         m,
         p: program,
@@ -120,12 +109,8 @@ pub fn lower(
         globals: HashMap::new(),
         usage: Usage::default(),
     };
-    let vs = program
-        .function(VERTEX_MAIN)
-        .ok_or_else(|| Diagnostic::internal("no vertex_main"))?;
-    let fs = program
-        .function(FRAGMENT_MAIN)
-        .ok_or_else(|| Diagnostic::internal("no fragment_main"))?;
+    let vs = program.function(VERTEX_MAIN).ok_or_else(|| Diagnostic::internal("no vertex_main"))?;
+    let fs = program.function(FRAGMENT_MAIN).ok_or_else(|| Diagnostic::internal("no fragment_main"))?;
     // Functions in callee-first order, each reachable under this variant.
     let mut order = Vec::new();
     let mut seen = vec![false; program.functions.len()];
@@ -133,21 +118,15 @@ pub fn lower(
         lw.collect(root, &mut seen, &mut order);
     }
     for f in order {
-        lw.lower_function(f)
-            .map_err(|e| internal(m, key, &program.functions[f].name, e))?;
+        lw.lower_function(f).map_err(|e| internal(m, key, &program.functions[f].name, e))?;
     }
-    lw.entry_points(vs, fs)
-        .map_err(|e| internal(m, key, "entry points", e))?;
+    lw.entry_points(vs, fs).map_err(|e| internal(m, key, "entry points", e))?;
     let usage = lw.usage;
     Ok((lw.mb.finish(), usage))
 }
 
 fn internal(m: &Material, key: &VariantKey, func: &str, e: String) -> Diagnostic {
-    Diagnostic::internal(format!(
-        "lowering `{func}` of material `{}`, variant `{}`: {e}",
-        m.name,
-        key.display(m)
-    ))
+    Diagnostic::internal(format!("lowering `{func}` of material `{}`, variant `{}`: {e}", m.name, key.display(m)))
 }
 
 #[derive(Clone, Copy, Hash, PartialEq, Eq)]
@@ -224,19 +203,14 @@ impl<'a> Lowerer<'a> {
     fn calls_in_block(&self, stmts: &[Stmt], out: &mut Vec<usize>) {
         for s in stmts {
             match &s.kind {
-                StmtKind::Let(_, e)
-                | StmtKind::Expr(e)
-                | StmtKind::Return(Some(e))
-                | StmtKind::Var(_, Some(e)) => self.calls_in_expr(e, out),
+                StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
+                    self.calls_in_expr(e, out)
+                }
                 StmtKind::Assign { place, value, .. } => {
                     self.calls_in_expr(place, out);
                     self.calls_in_expr(value, out);
                 }
-                StmtKind::If {
-                    cond,
-                    then,
-                    otherwise,
-                } => match self.fold(cond) {
+                StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
                     Some(true) => self.calls_in_block(then, out),
                     Some(false) => self.calls_in_block(otherwise, out),
                     None => {
@@ -245,9 +219,7 @@ impl<'a> Lowerer<'a> {
                         self.calls_in_block(otherwise, out);
                     }
                 },
-                StmtKind::For { body, .. } | StmtKind::Block(body) => {
-                    self.calls_in_block(body, out)
-                }
+                StmtKind::For { body, .. } | StmtKind::Block(body) => self.calls_in_block(body, out),
                 _ => {}
             }
         }
@@ -273,10 +245,9 @@ impl<'a> Lowerer<'a> {
                     }
                 }
             }
-            ExprKind::Unary(_, x)
-            | ExprKind::Field(x, _)
-            | ExprKind::Swizzle(x, _)
-            | ExprKind::Convert(x) => self.calls_in_expr(x, out),
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
+                self.calls_in_expr(x, out)
+            }
             ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
                 self.calls_in_expr(a, out);
                 self.calls_in_expr(b, out);
@@ -329,9 +300,7 @@ impl<'a> Lowerer<'a> {
                             .iter()
                             .find(|(n, _, _)| *n == other)
                             .map(|(_, l, _)| *l)
-                            .ok_or_else(|| {
-                                format!("VertexInput field `{other}` is not a known attribute")
-                            })?;
+                            .ok_or_else(|| format!("VertexInput field `{other}` is not a known attribute"))?;
                         Binding::Location {
                             location: loc,
                             interpolation: None,
@@ -352,11 +321,7 @@ impl<'a> Lowerer<'a> {
                         } else {
                             naga::Interpolation::Perspective
                         }),
-                        sampling: Some(if flat {
-                            naga::Sampling::Either
-                        } else {
-                            naga::Sampling::Center
-                        }),
+                        sampling: Some(if flat { naga::Sampling::Either } else { naga::Sampling::Center }),
                         blend_src: None,
                         per_primitive: false,
                     };
@@ -385,10 +350,7 @@ impl<'a> Lowerer<'a> {
                     GlobalKey::Frame => ("frame", "FrameUniforms", GROUP_FRAME),
                     _ => ("draw", "DrawUniforms", GROUP_DRAW),
                 };
-                let id = self
-                    .p
-                    .struct_id(sname)
-                    .ok_or(format!("prelude lacks {sname}"))?;
+                let id = self.p.struct_id(sname).ok_or(format!("prelude lacks {sname}"))?;
                 let ty = self.struct_ty(id)?;
                 if k == GlobalKey::Frame {
                     self.usage.frame = true;
@@ -400,20 +362,16 @@ impl<'a> Lowerer<'a> {
             GlobalKey::EnvTexture => {
                 self.usage.environment = true;
                 let ty = self.mb.texture(false);
-                self.mb
-                    .global("environment", handle, Some((GROUP_FRAME, 1)), ty)
+                self.mb.global("environment", handle, Some((GROUP_FRAME, 1)), ty)
             }
             GlobalKey::EnvSampler => {
                 let ty = self.mb.sampler();
-                self.mb
-                    .global("environment_sampler", handle, Some((GROUP_FRAME, 2)), ty)
+                self.mb.global("environment_sampler", handle, Some((GROUP_FRAME, 2)), ty)
             }
             GlobalKey::MaterialBlock => {
                 self.usage.material_block = true;
-                let (ty, _) =
-                    material_block(&mut self.mb, self.m)?.ok_or("material has no uniform block")?;
-                self.mb
-                    .global("material", uniform, Some((GROUP_MATERIAL, 0)), ty)
+                let (ty, _) = material_block(&mut self.mb, self.m)?.ok_or("material has no uniform block")?;
+                self.mb.global("material", uniform, Some((GROUP_MATERIAL, 0)), ty)
             }
             GlobalKey::Texture(i) => {
                 if !self.usage.textures.contains(&i) {
@@ -423,22 +381,12 @@ impl<'a> Lowerer<'a> {
                 let t = &self.m.textures[i];
                 let ty = self.mb.texture(t.dim == TextureDim::Cube);
                 let name = t.name.clone();
-                self.mb.global(
-                    &name,
-                    handle,
-                    Some((GROUP_MATERIAL, texture_binding(i))),
-                    ty,
-                )
+                self.mb.global(&name, handle, Some((GROUP_MATERIAL, texture_binding(i))), ty)
             }
             GlobalKey::Sampler(i) => {
                 let ty = self.mb.sampler();
                 let name = format!("{}_sampler", self.m.textures[i].name);
-                self.mb.global(
-                    &name,
-                    handle,
-                    Some((GROUP_MATERIAL, texture_binding(i) + 1)),
-                    ty,
-                )
+                self.mb.global(&name, handle, Some((GROUP_MATERIAL, texture_binding(i) + 1)), ty)
             }
         };
         self.globals.insert(k, g);
@@ -452,31 +400,15 @@ impl<'a> Lowerer<'a> {
         let mut param_tys = Vec::new();
         for p in &f.params {
             let t = self.ty(&p.ty)?;
-            param_tys.push(if p.inout {
-                self.mb.pointer(t, AddressSpace::Function)
-            } else {
-                t
-            });
+            param_tys.push(if p.inout { self.mb.pointer(t, AddressSpace::Function) } else { t });
         }
-        let ret = if f.ret == Ty::Void {
-            None
-        } else {
-            Some(self.ty(&f.ret)?)
-        };
+        let ret = if f.ret == Ty::Void { None } else { Some(self.ty(&f.ret)?) };
         // Pre-create every type the body needs, so the builder borrow below is exclusive.
         let mut local_tys = Vec::new();
         for l in &f.locals {
-            local_tys.push(if l.ty.is_error() {
-                None
-            } else {
-                Some(self.ty(&l.ty)?)
-            });
+            local_tys.push(if l.ty.is_error() { None } else { Some(self.ty(&l.ty)?) });
         }
-        let mut fx = FnCx {
-            lw: self,
-            locals: vec![None; f.locals.len()],
-            local_tys,
-        };
+        let mut fx = FnCx { lw: self, locals: vec![None; f.locals.len()], local_tys };
         let handle = fx.build(f, &param_tys, ret)?;
         self.fns.insert(fi, handle);
         self.usage.functions.push(f.name.clone());
@@ -484,10 +416,7 @@ impl<'a> Lowerer<'a> {
     }
 
     fn entry_points(&mut self, vs: usize, fs: usize) -> R<()> {
-        let vin = self
-            .p
-            .struct_id("VertexInput")
-            .ok_or("no VertexInput struct")?;
+        let vin = self.p.struct_id("VertexInput").ok_or("no VertexInput struct")?;
         let vout = self.p.struct_id("Varyings").ok_or("no Varyings struct")?;
         let vin_ty = self.struct_ty(vin)?;
         let vout_ty = self.struct_ty(vout)?;
@@ -495,14 +424,7 @@ impl<'a> Lowerer<'a> {
         let vs_fn = *self.fns.get(&vs).ok_or("vertex_main not lowered")?;
         let fs_fn = *self.fns.get(&fs).ok_or("fragment_main not lowered")?;
         let stages = [
-            (
-                VS_ENTRY,
-                naga::ShaderStage::Vertex,
-                vin_ty,
-                vout_ty,
-                None,
-                vs_fn,
-            ),
+            (VS_ENTRY, naga::ShaderStage::Vertex, vin_ty, vout_ty, None, vs_fn),
             (
                 FS_ENTRY,
                 naga::ShaderStage::Fragment,
@@ -591,19 +513,14 @@ impl<'a> FnCx<'_, 'a> {
     fn prepare_block(&mut self, stmts: &[Stmt], pre: &mut Prepared) -> R<()> {
         for s in stmts {
             match &s.kind {
-                StmtKind::Let(_, e)
-                | StmtKind::Expr(e)
-                | StmtKind::Return(Some(e))
-                | StmtKind::Var(_, Some(e)) => self.prepare_expr(e, pre)?,
+                StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
+                    self.prepare_expr(e, pre)?
+                }
                 StmtKind::Assign { place, value, .. } => {
                     self.prepare_expr(place, pre)?;
                     self.prepare_expr(value, pre)?;
                 }
-                StmtKind::If {
-                    cond,
-                    then,
-                    otherwise,
-                } => match self.lw.fold(cond) {
+                StmtKind::If { cond, then, otherwise } => match self.lw.fold(cond) {
                     Some(true) => self.prepare_block(then, pre)?,
                     Some(false) => self.prepare_block(otherwise, pre)?,
                     None => {
@@ -626,9 +543,7 @@ impl<'a> FnCx<'_, 'a> {
     }
 
     fn prepare_expr(&mut self, e: &Expr, pre: &mut Prepared) -> R<()> {
-        if !matches!(e.ty, Ty::Void | Ty::Texture2d | Ty::TextureCube | Ty::Error)
-            && !e.ty.is_abstract()
-        {
+        if !matches!(e.ty, Ty::Void | Ty::Texture2d | Ty::TextureCube | Ty::Error) && !e.ty.is_abstract() {
             let h = self.lw.ty(&e.ty)?;
             pre.types.insert(e.ty.clone(), h);
         }
@@ -639,9 +554,7 @@ impl<'a> FnCx<'_, 'a> {
                 let u = self.lw.ty(&Ty::U32)?;
                 pre.types.insert(Ty::U32, u);
             }
-            ExprKind::FeatureIs { feature, .. }
-                if self.lw.m.features[*feature].mode == FeatureMode::Dynamic =>
-            {
+            ExprKind::FeatureIs { feature, .. } if self.lw.m.features[*feature].mode == FeatureMode::Dynamic => {
                 let g = self.lw.global(GlobalKey::MaterialBlock)?;
                 pre.globals.insert(GlobalKey::MaterialBlock, g);
                 let u = self.lw.ty(&Ty::U32)?;
@@ -660,11 +573,7 @@ impl<'a> FnCx<'_, 'a> {
                 }
             }
             ExprKind::Engine(g) => {
-                let k = if *g == EngineGlobal::Frame {
-                    GlobalKey::Frame
-                } else {
-                    GlobalKey::Draw
-                };
+                let k = if *g == EngineGlobal::Frame { GlobalKey::Frame } else { GlobalKey::Draw };
                 let h = self.lw.global(k)?;
                 pre.globals.insert(k, h);
             }
@@ -680,10 +589,9 @@ impl<'a> FnCx<'_, 'a> {
                     }
                 }
             },
-            ExprKind::Unary(_, x)
-            | ExprKind::Field(x, _)
-            | ExprKind::Swizzle(x, _)
-            | ExprKind::Convert(x) => self.prepare_expr(x, pre)?,
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
+                self.prepare_expr(x, pre)?
+            }
             ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
                 self.prepare_expr(a, pre)?;
                 self.prepare_expr(b, pre)?;
@@ -749,11 +657,7 @@ type H = Handle<naga::Expression>;
 
 impl Body<'_, '_> {
     fn ty(&self, t: &Ty) -> R<Handle<naga::Type>> {
-        self.pre
-            .types
-            .get(t)
-            .copied()
-            .ok_or_else(|| format!("type {t:?} was not prepared"))
+        self.pre.types.get(t).copied().ok_or_else(|| format!("type {t:?} was not prepared"))
     }
 
     fn global(&mut self, k: GlobalKey, span: naga::Span) -> R<H> {
@@ -804,9 +708,7 @@ impl Body<'_, '_> {
                 self.locals[*id] = Some(Slot::Pointer(ptr));
             }
             StmtKind::Assign { place, op, value } => {
-                let ptr = self
-                    .place(place)?
-                    .ok_or("assignment target is not a place")?;
+                let ptr = self.place(place)?.ok_or("assignment target is not a place")?;
                 let v = self.expr(value)?;
                 let v = match op {
                     None => v,
@@ -817,11 +719,7 @@ impl Body<'_, '_> {
                 };
                 self.fb.store(ptr, v, span);
             }
-            StmtKind::If {
-                cond,
-                then,
-                otherwise,
-            } => match self.fold(cond) {
+            StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
                 Some(true) => self.block(then)?,
                 Some(false) => self.block(otherwise)?,
                 None => {
@@ -831,12 +729,7 @@ impl Body<'_, '_> {
                     self.fb.push_if(c, a, b, span);
                 }
             },
-            StmtKind::For {
-                var,
-                from,
-                to,
-                body,
-            } => {
+            StmtKind::For { var, from, to, body } => {
                 let t = lit_ty(*from);
                 let ty = self.ty(&t)?;
                 let name = self.f.locals[*var].name.clone();
@@ -897,9 +790,7 @@ impl Body<'_, '_> {
                 Some(Slot::Pointer(p)) => Some(p),
                 _ => None,
             },
-            ExprKind::Arg(i) if self.f.params[*i as usize].inout => {
-                Some(self.fb.argument(*i, span))
-            }
+            ExprKind::Arg(i) if self.f.params[*i as usize].inout => Some(self.fb.argument(*i, span)),
             ExprKind::Param(i) => {
                 let block = self.global(GlobalKey::MaterialBlock, span)?;
                 Some(self.fb.access_index(block, *i as u32, span))
@@ -938,22 +829,11 @@ impl Body<'_, '_> {
 
     fn call(&mut self, fi: usize, args: &[Expr], e: &Expr) -> R<Option<H>> {
         let span = e.span.to_naga();
-        let callee = *self
-            .fns
-            .get(&fi)
-            .ok_or("callee not lowered before caller")?;
-        let inout: Vec<bool> = self.p.functions[fi]
-            .params
-            .iter()
-            .map(|p| p.inout)
-            .collect();
+        let callee = *self.fns.get(&fi).ok_or("callee not lowered before caller")?;
+        let inout: Vec<bool> = self.p.functions[fi].params.iter().map(|p| p.inout).collect();
         let mut hs = Vec::new();
         for (a, io) in args.iter().zip(inout) {
-            hs.push(if io {
-                self.place(a)?.ok_or("inout argument is not a place")?
-            } else {
-                self.expr(a)?
-            });
+            hs.push(if io { self.place(a)?.ok_or("inout argument is not a place")? } else { self.expr(a)? });
         }
         Ok(self.fb.call(callee, hs, e.ty != Ty::Void, span))
     }
@@ -966,10 +846,7 @@ impl Body<'_, '_> {
             ExprKind::Local(id) => match self.locals[*id] {
                 Some(Slot::Value(h)) => Ok(h),
                 Some(Slot::Pointer(p)) => Ok(self.fb.load(p, span)),
-                None => Err(format!(
-                    "local `{}` used before it was built",
-                    self.f.locals[*id].name
-                )),
+                None => Err(format!("local `{}` used before it was built", self.f.locals[*id].name)),
             },
             ExprKind::Arg(i) => {
                 let a = self.fb.argument(*i, span);
@@ -997,15 +874,12 @@ impl Body<'_, '_> {
                 let member = material_block_members(self.m)
                     .iter()
                     .position(|(n, _)| *n == format!("feature_{}", self.m.features[*feature].name))
-                    .ok_or("dynamic feature missing from the block")?
-                    as u32;
+                    .ok_or("dynamic feature missing from the block")? as u32;
                 let block = self.global(GlobalKey::MaterialBlock, span)?;
                 let ptr = self.fb.access_index(block, member, span);
                 let v = self.fb.load(ptr, span);
                 if values.count_ones() == 1 {
-                    let want = self
-                        .fb
-                        .literal(naga::Literal::U32(values.trailing_zeros()), span);
+                    let want = self.fb.literal(naga::Literal::U32(values.trailing_zeros()), span);
                     Ok(self.fb.binary(B::Equal, v, want, span))
                 } else {
                     let one = self.fb.literal(naga::Literal::U32(1), span);
@@ -1042,11 +916,7 @@ impl Body<'_, '_> {
                     (None, Some(_)) => self.expr(a),
                     _ => {
                         let (l, r) = (self.expr(a)?, self.expr(b)?);
-                        let op = if *op == BinOp::And {
-                            B::LogicalAnd
-                        } else {
-                            B::LogicalOr
-                        };
+                        let op = if *op == BinOp::And { B::LogicalAnd } else { B::LogicalOr };
                         Ok(self.fb.binary(op, l, r, span))
                     }
                 }
@@ -1087,9 +957,9 @@ impl Body<'_, '_> {
                     }
                 }
             }
-            ExprKind::Call(fi, args) => self
-                .call(*fi, args, e)?
-                .ok_or_else(|| "a call without a value used as a value".into()),
+            ExprKind::Call(fi, args) => {
+                self.call(*fi, args, e)?.ok_or_else(|| "a call without a value used as a value".into())
+            }
             ExprKind::Builtin(b, args) => self.builtin(*b, args, e),
             ExprKind::Construct(args) => self.construct(&e.ty, args, span),
             ExprKind::Convert(x) => {
@@ -1120,16 +990,7 @@ impl Body<'_, '_> {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn binary_values(
-        &mut self,
-        op: BinOp,
-        l: H,
-        lt: &Ty,
-        r: H,
-        rt: &Ty,
-        result: &Ty,
-        span: naga::Span,
-    ) -> R<H> {
+    fn binary_values(&mut self, op: BinOp, l: H, lt: &Ty, r: H, rt: &Ty, result: &Ty, span: naga::Span) -> R<H> {
         let nop = match op {
             BinOp::Add => B::Add,
             BinOp::Sub => B::Subtract,
@@ -1196,11 +1057,7 @@ impl Body<'_, '_> {
                 let mut hs = Vec::new();
                 for a in args {
                     let v = self.expr(a)?;
-                    hs.push(if componentwise {
-                        self.widen(v, &a.ty, width, span)
-                    } else {
-                        v
-                    });
+                    hs.push(if componentwise { self.widen(v, &a.ty, width, span) } else { v });
                 }
                 Ok(self.fb.math(f, &hs, span))
             }

@@ -45,11 +45,7 @@ impl ParamType {
     ];
 
     pub fn name(self) -> &'static str {
-        ParamType::ALL
-            .iter()
-            .find(|(_, t)| *t == self)
-            .map(|(n, _)| *n)
-            .unwrap_or("?")
+        ParamType::ALL.iter().find(|(_, t)| *t == self).map(|(n, _)| *n).unwrap_or("?")
     }
 
     /// Number of scalar components.
@@ -219,12 +215,7 @@ pub struct RenderState {
 
 impl Default for RenderState {
     fn default() -> Self {
-        RenderState {
-            queue: 2000,
-            blend: None,
-            depth_write: true,
-            cull: Cull::Back,
-        }
+        RenderState { queue: 2000, blend: None, depth_write: true, cull: Cull::Back }
     }
 }
 
@@ -343,25 +334,20 @@ impl<'s> Loader<'s> {
         let name_span = span_of(self.sources, file, &raw.material.get_ref().name);
         if !is_identifier(&name) {
             diags.push(
-                Diagnostic::error(format!("material name `{name}` is not an identifier")).at(
-                    name_span,
-                    "expected letters, digits and `_`, not starting with a digit",
-                ),
+                Diagnostic::error(format!("material name `{name}` is not an identifier"))
+                    .at(name_span, "expected letters, digits and `_`, not starting with a digit"),
             );
         }
         // Identity is the file (or built-in), not the name: `standard` may extend `weft:standard`.
-        let identity = std::fs::canonicalize(path)
-            .map(|p| p.display().to_string())
-            .unwrap_or_else(|_| path.display().to_string());
+        let identity =
+            std::fs::canonicalize(path).map(|p| p.display().to_string()).unwrap_or_else(|_| path.display().to_string());
         if let Some((_, first)) = stack.iter().find(|(n, _)| *n == identity) {
             let mut d = Diagnostic::error(format!("`extends` cycle through material `{name}`"))
                 .at(name_span, "this material is reached again");
             if !first.is_none() {
                 d = d.also(*first, "extended here");
             }
-            return Err(vec![
-                d.note(format!("the chain returns to `{}`", path.display()))
-            ]);
+            return Err(vec![d.note(format!("the chain returns to `{}`", path.display()))]);
         }
         if stack.len() >= MAX_EXTENDS_DEPTH {
             return Err(vec![Diagnostic::error("`extends` chain too deep")
@@ -439,17 +425,10 @@ impl<'s> Loader<'s> {
         m.file = file;
         m.name_span = name_span;
         // Built-ins appear in the chain as `weft:NAME`.
-        let chain_name = if path.to_string_lossy().starts_with("weft:") {
-            path.display().to_string()
-        } else {
-            name.clone()
-        };
+        let chain_name =
+            if path.to_string_lossy().starts_with("weft:") { path.display().to_string() } else { name.clone() };
         m.chain.insert(0, chain_name);
-        let mut cx = Cx {
-            sources: self.sources,
-            file,
-            diags: &mut diags,
-        };
+        let mut cx = Cx { sources: self.sources, file, diags: &mut diags };
         cx.merge(&mut m, &raw);
         if diags.is_empty() {
             Ok(m)
@@ -460,10 +439,7 @@ impl<'s> Loader<'s> {
 
     fn resolve_extends(&self, name: &str, from: &Path) -> Option<Origin> {
         if let Some(b) = name.strip_prefix("weft:") {
-            return BUILTINS
-                .iter()
-                .find(|(n, _)| *n == b)
-                .map(|(n, t)| Origin::Builtin(n, t));
+            return BUILTINS.iter().find(|(n, _)| *n == b).map(|(n, t)| Origin::Builtin(n, t));
         }
         if !is_identifier(name) {
             return None;
@@ -476,12 +452,8 @@ impl<'s> Loader<'s> {
 
 /// Reads a source file, refusing missing, oversized and non-UTF-8 files with a diagnostic.
 pub fn read_source(path: &Path) -> Result<String, Vec<Diagnostic>> {
-    let bytes = std::fs::read(path).map_err(|e| {
-        vec![Diagnostic::error(format!(
-            "cannot read `{}`: {e}",
-            path.display()
-        ))]
-    })?;
+    let bytes =
+        std::fs::read(path).map_err(|e| vec![Diagnostic::error(format!("cannot read `{}`: {e}", path.display()))])?;
     if bytes.len() > MAX_FILE_BYTES {
         return Err(vec![Diagnostic::error(format!(
             "`{}` is {} bytes; material files are limited to {} bytes",
@@ -615,11 +587,7 @@ impl Cx<'_> {
         self.check_name_clashes(m, raw);
         if let Some(v) = &raw.variants {
             if let Some(build) = &v.get_ref().build {
-                m.filter = build
-                    .get_ref()
-                    .iter()
-                    .map(|s| (s.get_ref().clone(), self.span(s)))
-                    .collect();
+                m.filter = build.get_ref().iter().map(|s| (s.get_ref().clone(), self.span(s))).collect();
             }
         }
         for (key, code) in &raw.code {
@@ -642,11 +610,8 @@ impl Cx<'_> {
             if m.param(key.get_ref()).is_some() {
                 let sp = self.span(key);
                 self.err(
-                    Diagnostic::error(format!(
-                        "`{}` is both a parameter and a texture",
-                        key.get_ref()
-                    ))
-                    .at(sp, "this texture name is already a parameter"),
+                    Diagnostic::error(format!("`{}` is both a parameter and a texture", key.get_ref()))
+                        .at(sp, "this texture name is already a parameter"),
                 );
             }
         }
@@ -670,10 +635,7 @@ impl Cx<'_> {
         } else {
             self.err(
                 Diagnostic::error("code must be a literal string")
-                    .at(
-                        sp,
-                        "a basic string (\"...\") has escapes, so positions in it cannot be mapped",
-                    )
+                    .at(sp, "a basic string (\"...\") has escapes, so positions in it cannot be mapped")
                     .note("help: write code between ''' and '''"),
             );
             return None;
@@ -689,9 +651,7 @@ impl Cx<'_> {
         }
         if m.passes.iter().any(|q| q.name == name) {
             let sp = self.span(&rp.name);
-            self.err(
-                Diagnostic::error(format!("duplicate pass `{name}`")).at(sp, "declared twice"),
-            );
+            self.err(Diagnostic::error(format!("duplicate pass `{name}`")).at(sp, "declared twice"));
             return;
         }
         let instances = match &rp.instances {
@@ -711,12 +671,7 @@ impl Cx<'_> {
             }
         };
         let state = self.state_override(&rp.queue, &rp.blend, &rp.depth_write, &rp.cull);
-        m.passes.push(Pass {
-            name,
-            instances,
-            state,
-            span: self.span(p),
-        });
+        m.passes.push(Pass { name, instances, state, span: self.span(p) });
     }
 
     fn state_override(
@@ -779,37 +734,24 @@ impl Cx<'_> {
             toml::Value::String(s) => {
                 let v = match s.as_str() {
                     "opaque" => Some(None),
-                    "alpha" => Some(Some(Blend {
-                        src: SrcAlpha,
-                        dst: OneMinusSrcAlpha,
-                        op: BlendOp::Add,
-                    })),
-                    "premultiplied" => Some(Some(Blend {
-                        src: One,
-                        dst: OneMinusSrcAlpha,
-                        op: BlendOp::Add,
-                    })),
-                    "additive" => Some(Some(Blend {
-                        src: One,
-                        dst: One,
-                        op: BlendOp::Add,
-                    })),
+                    "alpha" => Some(Some(Blend { src: SrcAlpha, dst: OneMinusSrcAlpha, op: BlendOp::Add })),
+                    "premultiplied" => Some(Some(Blend { src: One, dst: OneMinusSrcAlpha, op: BlendOp::Add })),
+                    "additive" => Some(Some(Blend { src: One, dst: One, op: BlendOp::Add })),
                     _ => None,
                 };
                 if v.is_none() {
-                    self.err(Diagnostic::error(format!("unknown blend mode `{s}`")).at(
-                        sp,
-                        "expected `opaque`, `alpha`, `premultiplied`, `additive` or a table { src, dst, op }",
-                    ));
+                    self.err(
+                        Diagnostic::error(format!("unknown blend mode `{s}`")).at(
+                            sp,
+                            "expected `opaque`, `alpha`, `premultiplied`, `additive` or a table { src, dst, op }",
+                        ),
+                    );
                 }
                 v
             }
             toml::Value::Table(t) => {
                 let factor = |k: &str| -> Result<BlendFactor, String> {
-                    let name = t
-                        .get(k)
-                        .and_then(|v| v.as_str())
-                        .ok_or(format!("missing `{k}`"))?;
+                    let name = t.get(k).and_then(|v| v.as_str()).ok_or(format!("missing `{k}`"))?;
                     Ok(match name {
                         "zero" => Zero,
                         "one" => One,
@@ -832,23 +774,15 @@ impl Cx<'_> {
                     "max" => Ok(BlendOp::Max),
                     other => Err(format!("unknown blend op `{other}`")),
                 };
-                let unknown: Vec<&String> = t
-                    .keys()
-                    .filter(|k| !["src", "dst", "op"].contains(&k.as_str()))
-                    .collect();
+                let unknown: Vec<&String> = t.keys().filter(|k| !["src", "dst", "op"].contains(&k.as_str())).collect();
                 match (factor("src"), factor("dst"), op, unknown.first()) {
                     (Ok(src), Ok(dst), Ok(op), None) => Some(Some(Blend { src, dst, op })),
                     (a, b, c, u) => {
-                        let why = [
-                            a.err(),
-                            b.err(),
-                            c.err(),
-                            u.map(|k| format!("unknown key `{k}`")),
-                        ]
-                        .into_iter()
-                        .flatten()
-                        .collect::<Vec<_>>()
-                        .join("; ");
+                        let why = [a.err(), b.err(), c.err(), u.map(|k| format!("unknown key `{k}`"))]
+                            .into_iter()
+                            .flatten()
+                            .collect::<Vec<_>>()
+                            .join("; ");
                         self.err(Diagnostic::error("invalid blend table").at(sp, why).note(
                             "expected { src = FACTOR, dst = FACTOR, op = \"add\" }, factors like `src-alpha`, `one-minus-src-alpha`",
                         ));
@@ -857,9 +791,7 @@ impl Cx<'_> {
                 }
             }
             _ => {
-                self.err(
-                    Diagnostic::error("invalid blend mode").at(sp, "expected a string or a table"),
-                );
+                self.err(Diagnostic::error("invalid blend mode").at(sp, "expected a string or a table"));
                 None
             }
         }
@@ -872,22 +804,13 @@ impl Cx<'_> {
         let existing = m.param(&name);
         let ty = match (&rp.ty, existing) {
             (Some(t), ex) => {
-                let found = ParamType::ALL
-                    .iter()
-                    .find(|(n, _)| *n == t.get_ref())
-                    .map(|(_, t)| *t);
+                let found = ParamType::ALL.iter().find(|(n, _)| *n == t.get_ref()).map(|(_, t)| *t);
                 let sp = self.span(t);
                 match found {
                     None => {
-                        let d =
-                            Diagnostic::error(format!("unknown parameter type `{}`", t.get_ref()))
-                                .at(sp, "not a parameter type");
-                        let d = suggest(
-                            d,
-                            t.get_ref(),
-                            ParamType::ALL.iter().map(|(n, _)| *n),
-                            "type",
-                        );
+                        let d = Diagnostic::error(format!("unknown parameter type `{}`", t.get_ref()))
+                            .at(sp, "not a parameter type");
+                        let d = suggest(d, t.get_ref(), ParamType::ALL.iter().map(|(n, _)| *n), "type");
                         self.err(d);
                         return;
                     }
@@ -912,10 +835,8 @@ impl Cx<'_> {
             (None, Some(i)) => m.params[i].ty,
             (None, None) => {
                 self.err(
-                    Diagnostic::error(format!("parameter `{name}` has no type")).at(
-                        key_span,
-                        "add `type = \"f32\"` (or vec2, vec3, vec4, color, i32, u32, bool)",
-                    ),
+                    Diagnostic::error(format!("parameter `{name}` has no type"))
+                        .at(key_span, "add `type = \"f32\"` (or vec2, vec3, vec4, color, i32, u32, bool)"),
                 );
                 return;
             }
@@ -945,10 +866,7 @@ impl Cx<'_> {
                                 .at(sp, format!("min {lo} is greater than max {hi}")),
                         );
                     } else if matches!(ty, ParamType::Bool) {
-                        self.err(
-                            Diagnostic::error("a bool parameter has no range")
-                                .at(sp, "remove this"),
-                        );
+                        self.err(Diagnostic::error("a bool parameter has no range").at(sp, "remove this"));
                     } else {
                         param.range = Some([*lo, *hi]);
                     }
@@ -979,11 +897,7 @@ impl Cx<'_> {
         // Defaults must lie in their range, whether the default or the range changed.
         if let Some([lo, hi]) = param.range {
             if let Some(bad) = param.default.iter().find(|v| **v < lo || **v > hi) {
-                let sp = rp
-                    .default
-                    .as_ref()
-                    .map(|d| self.span(d))
-                    .unwrap_or(key_span);
+                let sp = rp.default.as_ref().map(|d| self.span(d)).unwrap_or(key_span);
                 self.err(
                     Diagnostic::error(format!("default of `{name}` is outside its range"))
                         .at(sp, format!("{bad} is not in [{lo}, {hi}]")),
@@ -997,12 +911,7 @@ impl Cx<'_> {
     }
 
     /// A TOML value as the components of `ty`.
-    fn value_of(
-        &mut self,
-        ty: ParamType,
-        v: &Spanned<toml::Value>,
-        name: &str,
-    ) -> Option<Vec<f64>> {
+    fn value_of(&mut self, ty: ParamType, v: &Spanned<toml::Value>, name: &str) -> Option<Vec<f64>> {
         let sp = self.span(v);
         let n = ty.components();
         let out: Option<Vec<f64>> = match (ty, v.get_ref()) {
@@ -1011,9 +920,7 @@ impl Cx<'_> {
             (ParamType::I32 | ParamType::U32, toml::Value::Integer(i)) => Some(vec![*i as f64]),
             (ParamType::I32 | ParamType::U32, _) => None,
             (_, val) if n == 1 => number(val).map(|x| vec![x]),
-            (_, toml::Value::Array(a))
-                if a.len() == n || (ty == ParamType::Color && a.len() == 3) =>
-            {
+            (_, toml::Value::Array(a)) if a.len() == n || (ty == ParamType::Color && a.len() == 3) => {
                 let mut c: Option<Vec<f64>> = a.iter().map(number).collect();
                 if let Some(c) = c.as_mut() {
                     if c.len() == 3 {
@@ -1052,13 +959,8 @@ impl Cx<'_> {
                 return None;
             }
         }
-        if out
-            .iter()
-            .any(|x| !x.is_finite() || x.abs() > f32::MAX as f64)
-        {
-            self.err(
-                Diagnostic::error(format!("value of `{name}` is not a finite f32")).at(sp, "here"),
-            );
+        if out.iter().any(|x| !x.is_finite() || x.abs() > f32::MAX as f64) {
+            self.err(Diagnostic::error(format!("value of `{name}` is not a finite f32")).at(sp, "here"));
             return None;
         }
         Some(out)
@@ -1090,14 +992,9 @@ impl Cx<'_> {
             let sp = self.span(vals);
             if existing.is_some() {
                 self.err(
-                    Diagnostic::error(format!(
-                        "feature `{name}` is inherited; its values cannot change"
-                    ))
-                    .at(
-                        sp,
-                        "remove `values` (a child may change default, mode, label and doc)",
-                    )
-                    .also(feat.span, "inherited declaration"),
+                    Diagnostic::error(format!("feature `{name}` is inherited; its values cannot change"))
+                        .at(sp, "remove `values` (a child may change default, mode, label and doc)")
+                        .also(feat.span, "inherited declaration"),
                 );
                 return;
             }
@@ -1105,10 +1002,7 @@ impl Cx<'_> {
             let bools: Vec<Option<bool>> = list.iter().map(|v| v.get_ref().as_bool()).collect();
             if !list.is_empty() && bools.iter().all(Option::is_some) {
                 if bools != [Some(false), Some(true)] {
-                    self.err(
-                        Diagnostic::error("a toggle feature must be declared as `[false, true]`")
-                            .at(sp, "here"),
-                    );
+                    self.err(Diagnostic::error("a toggle feature must be declared as `[false, true]`").at(sp, "here"));
                     return;
                 }
                 feat.toggle = true;
@@ -1120,63 +1014,44 @@ impl Cx<'_> {
                         Some(s) if is_identifier(s) => {
                             if feat.values.iter().any(|x| x == s) {
                                 self.err(
-                                    Diagnostic::error(format!(
-                                        "duplicate value `{s}` in feature `{name}`"
-                                    ))
-                                    .at(vsp, "listed twice"),
+                                    Diagnostic::error(format!("duplicate value `{s}` in feature `{name}`"))
+                                        .at(vsp, "listed twice"),
                                 );
                             } else {
                                 feat.values.push(s.to_string());
                             }
                         }
                         _ => self.err(
-                            Diagnostic::error(format!("invalid value in feature `{name}`")).at(
-                                vsp,
-                                "expected an identifier string, or `[false, true]` for a toggle",
-                            ),
+                            Diagnostic::error(format!("invalid value in feature `{name}`"))
+                                .at(vsp, "expected an identifier string, or `[false, true]` for a toggle"),
                         ),
                     }
                 }
             }
             if feat.values.len() < 2 {
-                self.err(
-                    Diagnostic::error(format!("feature `{name}` needs at least two values"))
-                        .at(sp, "here"),
-                );
+                self.err(Diagnostic::error(format!("feature `{name}` needs at least two values")).at(sp, "here"));
                 return;
             }
             if feat.values.len() > 64 {
-                self.err(
-                    Diagnostic::error(format!("feature `{name}` has more than 64 values"))
-                        .at(sp, "here"),
-                );
+                self.err(Diagnostic::error(format!("feature `{name}` has more than 64 values")).at(sp, "here"));
                 return;
             }
         } else if existing.is_none() {
-            self.err(
-                Diagnostic::error(format!("feature `{name}` has no values"))
-                    .at(key_span, "add `values = [...]`"),
-            );
+            self.err(Diagnostic::error(format!("feature `{name}` has no values")).at(key_span, "add `values = [...]`"));
             return;
         }
         if let Some(d) = &rf.default {
             let sp = self.span(d);
             let text = match d.get_ref() {
-                toml::Value::Boolean(b) => Some(if *b {
-                    "on".to_string()
-                } else {
-                    "off".to_string()
-                }),
+                toml::Value::Boolean(b) => Some(if *b { "on".to_string() } else { "off".to_string() }),
                 toml::Value::String(s) => Some(s.clone()),
                 _ => None,
             };
             match text.and_then(|t| feat.value_index(&t).map(|i| (t, i))) {
                 Some((_, i)) => feat.default = i,
                 None => {
-                    let d = Diagnostic::error(format!(
-                        "default of feature `{name}` is not one of its values"
-                    ))
-                    .at(sp, "not a declared value");
+                    let d = Diagnostic::error(format!("default of feature `{name}` is not one of its values"))
+                        .at(sp, "not a declared value");
                     let d = suggest(
                         d,
                         &value_display(rf.default.as_ref().map(|s| s.get_ref())),
@@ -1251,18 +1126,9 @@ impl Cx<'_> {
         let r = f.value_index(value.get_ref());
         if r.is_none() {
             let sp = self.span(value);
-            let d = Diagnostic::error(format!(
-                "feature `{}` has no value `{}`",
-                f.name,
-                value.get_ref()
-            ))
-            .at(sp, "not a declared value");
-            self.err(suggest(
-                d,
-                value.get_ref(),
-                f.values.iter().map(String::as_str),
-                "value",
-            ));
+            let d = Diagnostic::error(format!("feature `{}` has no value `{}`", f.name, value.get_ref()))
+                .at(sp, "not a declared value");
+            self.err(suggest(d, value.get_ref(), f.values.iter().map(String::as_str), "value"));
         }
         r
     }
@@ -1270,9 +1136,7 @@ impl Cx<'_> {
     /// Parses `feature=value` (or a toggle's bare `feature`).
     fn condition(&mut self, m: &Material, c: &Spanned<String>) -> Option<Condition> {
         let sp = self.span(c);
-        parse_condition(m, c.get_ref(), sp)
-            .map_err(|d| self.err(d))
-            .ok()
+        parse_condition(m, c.get_ref(), sp).map_err(|d| self.err(d)).ok()
     }
 
     fn texture(&mut self, m: &mut Material, key: &Spanned<String>, t: &Spanned<RawTexture>) {
@@ -1324,10 +1188,8 @@ impl Cx<'_> {
                 }
             }
             None if existing.is_none() => self.err(
-                Diagnostic::error(format!("texture `{name}` does not say its colour space")).at(
-                    key_span,
-                    "add `color = \"srgb\"` for colours or `color = \"linear\"` for data",
-                ),
+                Diagnostic::error(format!("texture `{name}` does not say its colour space"))
+                    .at(key_span, "add `color = \"srgb\"` for colours or `color = \"linear\"` for data"),
             ),
             None => {}
         }
@@ -1386,41 +1248,24 @@ pub fn parse_condition(m: &Material, text: &str, span: Span) -> Result<Condition
         None => (text.trim(), None),
     };
     let Some(fi) = m.feature(fname) else {
-        let d = Diagnostic::error(format!("unknown feature `{fname}`"))
-            .at(span, "no feature of this name");
-        return Err(suggest(
-            d,
-            fname,
-            m.features.iter().map(|f| f.name.as_str()),
-            "feature",
-        ));
+        let d = Diagnostic::error(format!("unknown feature `{fname}`")).at(span, "no feature of this name");
+        return Err(suggest(d, fname, m.features.iter().map(|f| f.name.as_str()), "feature"));
     };
     let f = &m.features[fi];
     let vname = match vname {
         Some(v) => v,
         None if f.toggle => "on",
         None => {
-            return Err(Diagnostic::error(format!("`{fname}` needs a value")).at(
-                span,
-                format!("write `{fname}=VALUE`; values: {}", f.values.join(", ")),
-            ))
+            return Err(Diagnostic::error(format!("`{fname}` needs a value"))
+                .at(span, format!("write `{fname}=VALUE`; values: {}", f.values.join(", "))))
         }
     };
     match f.value_index(vname) {
-        Some(v) => Ok(Condition {
-            feature: fi,
-            value: v,
-            span,
-        }),
+        Some(v) => Ok(Condition { feature: fi, value: v, span }),
         None => {
-            let d = Diagnostic::error(format!("feature `{fname}` has no value `{vname}`"))
-                .at(span, "not a declared value");
-            Err(suggest(
-                d,
-                vname,
-                f.values.iter().map(String::as_str),
-                "value",
-            ))
+            let d =
+                Diagnostic::error(format!("feature `{fname}` has no value `{vname}`")).at(span, "not a declared value");
+            Err(suggest(d, vname, f.values.iter().map(String::as_str), "value"))
         }
     }
 }
@@ -1445,9 +1290,7 @@ mod tests {
         let (k, _) = raw.params.iter().next().unwrap();
         assert_eq!(&text[k.span()], "denier");
         let mut loader = Loader::new(&mut sm);
-        let m = loader
-            .load_file(f, Path::new("a.toml"), &mut Vec::new())
-            .unwrap();
+        let m = loader.load_file(f, Path::new("a.toml"), &mut Vec::new()).unwrap();
         let c = &m.code[0];
         let local = (c.base - sm.base(f)) as usize;
         assert_eq!(&text[local..local + 9], "fn f() {}");

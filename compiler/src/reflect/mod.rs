@@ -6,8 +6,7 @@ use crate::check::typed::Program;
 use crate::emit::{Output, Target};
 use crate::lower::{self, texture_binding, BlockMember, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL};
 use crate::material::{
-    Blend, BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, Material, ParamType,
-    RenderState, TextureDim,
+    Blend, BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, Material, ParamType, RenderState, TextureDim,
 };
 use crate::variants::VariantKey;
 use crate::CompiledMaterial;
@@ -66,18 +65,10 @@ fn engine_json(program: &Program) -> Value {
         .iter()
         .map(|(n, loc, fmt)| json!({"name": n, "location": loc, "format": fmt}))
         .collect();
-    let nested: Vec<String> = program
-        .structs
-        .iter()
-        .filter(|s| s.name == "PointLight")
-        .map(|s| s.name.clone())
-        .collect();
+    let nested: Vec<String> =
+        program.structs.iter().filter(|s| s.name == "PointLight").map(|s| s.name.clone()).collect();
     let mut structs = Map::new();
-    for n in ["FrameUniforms", "DrawUniforms"]
-        .iter()
-        .map(|s| s.to_string())
-        .chain(nested)
-    {
+    for n in ["FrameUniforms", "DrawUniforms"].iter().map(|s| s.to_string()).chain(nested) {
         structs.insert(n.clone(), layout_json(program, &n));
     }
     json!({
@@ -170,10 +161,7 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
     let m = &cm.frontend.material;
     let block = {
         let mut mb = crate::ir::ModuleBuilder::new();
-        lower::material_block(&mut mb, m)
-            .ok()
-            .flatten()
-            .map(|(_, l)| l)
+        lower::material_block(&mut mb, m).ok().flatten().map(|(_, l)| l)
     };
     let members = lower::material_block_members(m);
     let offset_of = |name: &str| -> (Value, Value) {
@@ -257,7 +245,8 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
                         let entry = out.entry(f.target.name().to_string()).or_insert_with(|| json!({"names": {}}));
                         let k = if s == naga::ShaderStage::Vertex { "vertex" } else { "fragment" };
                         entry[k] = json!(f.path);
-                        let names: Map<String, Value> = f.glsl_names.iter().map(|(a, b)| (a.clone(), json!(b))).collect();
+                        let names: Map<String, Value> =
+                            f.glsl_names.iter().map(|(a, b)| (a.clone(), json!(b))).collect();
                         entry["names"][k] = Value::Object(names);
                     }
                 }
@@ -282,23 +271,22 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
         })
         .collect();
     let block_json = block.as_ref().map(|l| {
-        let fields: Vec<Value> =
-            l.members
-                .iter()
-                .zip(&members)
-                .map(|((n, o, s), (_, kind))| {
-                    let ty = match kind {
-                        BlockMember::Param(ParamType::F32) => "f32",
-                        BlockMember::Param(ParamType::Vec2) => "vec2<f32>",
-                        BlockMember::Param(ParamType::Vec3) => "vec3<f32>",
-                        BlockMember::Param(ParamType::Vec4 | ParamType::Color) => "vec4<f32>",
-                        BlockMember::Param(ParamType::I32) => "i32",
-                        BlockMember::Param(ParamType::U32 | ParamType::Bool)
-                        | BlockMember::Feature => "u32",
-                    };
-                    json!({"name": n, "type": ty, "offset": o, "size": s})
-                })
-                .collect();
+        let fields: Vec<Value> = l
+            .members
+            .iter()
+            .zip(&members)
+            .map(|((n, o, s), (_, kind))| {
+                let ty = match kind {
+                    BlockMember::Param(ParamType::F32) => "f32",
+                    BlockMember::Param(ParamType::Vec2) => "vec2<f32>",
+                    BlockMember::Param(ParamType::Vec3) => "vec3<f32>",
+                    BlockMember::Param(ParamType::Vec4 | ParamType::Color) => "vec4<f32>",
+                    BlockMember::Param(ParamType::I32) => "i32",
+                    BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => "u32",
+                };
+                json!({"name": n, "type": ty, "offset": o, "size": s})
+            })
+            .collect();
         json!({"group": GROUP_MATERIAL, "binding": 0, "size": l.span, "fields": fields})
     });
     json!({
@@ -309,14 +297,8 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
 }
 
 /// The whole manifest.
-pub fn manifest(
-    materials: &[(&CompiledMaterial, Vec<Vec<FileEntry>>)],
-    targets: &[Target],
-) -> Value {
-    let engine = materials
-        .first()
-        .map(|(cm, _)| engine_json(&cm.frontend.program))
-        .unwrap_or(Value::Null);
+pub fn manifest(materials: &[(&CompiledMaterial, Vec<Vec<FileEntry>>)], targets: &[Target]) -> Value {
+    let engine = materials.first().map(|(cm, _)| engine_json(&cm.frontend.program)).unwrap_or(Value::Null);
     json!({
         "format_version": FORMAT_VERSION,
         "compiler": format!("weft {}", crate::VERSION),

@@ -62,26 +62,17 @@ impl fmt::Display for KeyDisplay<'_> {
 
 /// Static features of `m`, in declaration order.
 pub fn static_features(m: &Material) -> Vec<usize> {
-    (0..m.features.len())
-        .filter(|&i| m.features[i].mode == FeatureMode::Static)
-        .collect()
+    (0..m.features.len()).filter(|&i| m.features[i].mode == FeatureMode::Static).collect()
 }
 
 /// Number of keys before constraints.
 pub fn space_size(m: &Material) -> u64 {
-    static_features(m).iter().fold(1u64, |acc, &f| {
-        acc.saturating_mul(m.features[f].values.len() as u64)
-    })
+    static_features(m).iter().fold(1u64, |acc, &f| acc.saturating_mul(m.features[f].values.len() as u64))
 }
 
 /// The key with every feature at its default.
 pub fn default_key(m: &Material) -> VariantKey {
-    VariantKey {
-        values: static_features(m)
-            .into_iter()
-            .map(|f| (f, m.features[f].default))
-            .collect(),
-    }
+    VariantKey { values: static_features(m).into_iter().map(|f| (f, m.features[f].default)).collect() }
 }
 
 /// Why `key` is not allowed, if it is not.
@@ -93,10 +84,7 @@ pub fn violation(m: &Material, key: &VariantKey) -> Option<String> {
             if *v == mine && value_of(c.feature) != c.value {
                 return Some(format!(
                     "{}={} requires {}={}",
-                    feat.name,
-                    feat.values[*v],
-                    m.features[c.feature].name,
-                    m.features[c.feature].values[c.value]
+                    feat.name, feat.values[*v], m.features[c.feature].name, m.features[c.feature].values[c.value]
                 ));
             }
         }
@@ -104,10 +92,7 @@ pub fn violation(m: &Material, key: &VariantKey) -> Option<String> {
             if *v == mine && value_of(c.feature) == c.value {
                 return Some(format!(
                     "{}={} excludes {}={}",
-                    feat.name,
-                    feat.values[*v],
-                    m.features[c.feature].name,
-                    m.features[c.feature].values[c.value]
+                    feat.name, feat.values[*v], m.features[c.feature].name, m.features[c.feature].values[c.value]
                 ));
             }
         }
@@ -129,17 +114,13 @@ pub fn enumerate(m: &Material, budget: u64) -> Result<Vec<VariantKey>, Diagnosti
         ))
         .at(m.name_span, "declared here")
         .note(format!("static features: {}", feats.join(" x ")))
-        .note(
-            "help: make some features `mode = \"dynamic\"`, or raise the budget (--max-variants)",
-        ));
+        .note("help: make some features `mode = \"dynamic\"`, or raise the budget (--max-variants)"));
     }
     let feats = static_features(m);
     let mut out = Vec::new();
     let mut idx = vec![0usize; feats.len()];
     loop {
-        let key = VariantKey {
-            values: feats.iter().zip(&idx).map(|(&f, &v)| (f, v)).collect(),
-        };
+        let key = VariantKey { values: feats.iter().zip(&idx).map(|(&f, &v)| (f, v)).collect() };
         if violation(m, &key).is_none() {
             out.push(key);
         }
@@ -171,10 +152,7 @@ pub struct Pattern {
 pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Diagnostic> {
     let text = text.trim();
     if text == "*" {
-        return Ok(Pattern {
-            allowed: Vec::new(),
-            all: true,
-        });
+        return Ok(Pattern { allowed: Vec::new(), all: true });
     }
     let mut allowed = Vec::new();
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
@@ -183,21 +161,14 @@ pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Di
             None => (part, None),
         };
         let Some(fi) = m.feature(name) else {
-            let d = Diagnostic::error(format!("unknown feature `{name}` in variant pattern"))
-                .at(span, "in this pattern");
-            return Err(suggest(
-                d,
-                name,
-                m.features.iter().map(|f| f.name.as_str()),
-                "feature",
-            ));
+            let d =
+                Diagnostic::error(format!("unknown feature `{name}` in variant pattern")).at(span, "in this pattern");
+            return Err(suggest(d, name, m.features.iter().map(|f| f.name.as_str()), "feature"));
         };
         let feat = &m.features[fi];
         if feat.mode == FeatureMode::Dynamic {
-            return Err(Diagnostic::error(format!(
-                "feature `{name}` is dynamic; it is not part of variant keys"
-            ))
-            .at(span, "in this pattern"));
+            return Err(Diagnostic::error(format!("feature `{name}` is dynamic; it is not part of variant keys"))
+                .at(span, "in this pattern"));
         }
         let set = match values {
             None => u64::MAX,
@@ -207,15 +178,9 @@ pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Di
                     match feat.value_index(v) {
                         Some(i) => set |= 1 << i,
                         None => {
-                            let d =
-                                Diagnostic::error(format!("feature `{name}` has no value `{v}`"))
-                                    .at(span, "in this pattern");
-                            return Err(suggest(
-                                d,
-                                v,
-                                feat.values.iter().map(String::as_str),
-                                "value",
-                            ));
+                            let d = Diagnostic::error(format!("feature `{name}` has no value `{v}`"))
+                                .at(span, "in this pattern");
+                            return Err(suggest(d, v, feat.values.iter().map(String::as_str), "value"));
                         }
                     }
                 }
@@ -224,54 +189,36 @@ pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Di
         };
         allowed.push((fi, set));
     }
-    Ok(Pattern {
-        allowed,
-        all: false,
-    })
+    Ok(Pattern { allowed, all: false })
 }
 
 impl Pattern {
     pub fn matches(&self, m: &Material, key: &VariantKey) -> bool {
         self.all
-            || key
-                .values
-                .iter()
-                .all(|(f, v)| match self.allowed.iter().find(|(x, _)| x == f) {
-                    Some((_, set)) => set & (1 << v) != 0,
-                    None => *v == m.features[*f].default,
-                })
+            || key.values.iter().all(|(f, v)| match self.allowed.iter().find(|(x, _)| x == f) {
+                Some((_, set)) => set & (1 << v) != 0,
+                None => *v == m.features[*f].default,
+            })
     }
 }
 
 /// What `weft build` compiles: the material's filter, or every variant.
-pub fn selected(
-    m: &Material,
-    all_variants: bool,
-    budget: u64,
-) -> Result<Vec<VariantKey>, Vec<Diagnostic>> {
+pub fn selected(m: &Material, all_variants: bool, budget: u64) -> Result<Vec<VariantKey>, Vec<Diagnostic>> {
     let keys = enumerate(m, budget).map_err(|d| vec![d])?;
     if all_variants || m.filter.is_empty() {
         return Ok(keys);
     }
     let mut diags = Vec::new();
-    let patterns: Vec<Pattern> = m
-        .filter
-        .iter()
-        .filter_map(|(t, s)| parse_pattern(m, t, *s).map_err(|d| diags.push(d)).ok())
-        .collect();
+    let patterns: Vec<Pattern> =
+        m.filter.iter().filter_map(|(t, s)| parse_pattern(m, t, *s).map_err(|d| diags.push(d)).ok()).collect();
     if !diags.is_empty() {
         return Err(diags);
     }
-    let out: Vec<VariantKey> = keys
-        .into_iter()
-        .filter(|k| patterns.iter().any(|p| p.matches(m, k)))
-        .collect();
+    let out: Vec<VariantKey> = keys.into_iter().filter(|k| patterns.iter().any(|p| p.matches(m, k))).collect();
     if out.is_empty() {
         let span = m.filter.first().map(|(_, s)| *s).unwrap_or(m.name_span);
-        return Err(vec![Diagnostic::error(
-            "the variant filter selects no variant",
-        )
-        .at(span, "matches nothing that the constraints allow")]);
+        return Err(vec![Diagnostic::error("the variant filter selects no variant")
+            .at(span, "matches nothing that the constraints allow")]);
     }
     Ok(out)
 }
@@ -284,35 +231,23 @@ pub fn parse_key(m: &Material, text: &str) -> Result<VariantKey, String> {
         return Ok(key);
     }
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let (name, value) = part
-            .split_once('=')
-            .ok_or(format!("`{part}` is not NAME=VALUE"))?;
+        let (name, value) = part.split_once('=').ok_or(format!("`{part}` is not NAME=VALUE"))?;
         let (name, value) = (name.trim(), value.trim());
         let fi = m.feature(name).ok_or_else(|| {
             let known: Vec<&str> = m.features.iter().map(|f| f.name.as_str()).collect();
             format!("unknown feature `{name}` (features: {})", known.join(", "))
         })?;
         let feat = &m.features[fi];
-        let vi = feat.value_index(value).ok_or_else(|| {
-            format!(
-                "feature `{name}` has no value `{value}` (values: {})",
-                feat.values.join(", ")
-            )
-        })?;
+        let vi = feat
+            .value_index(value)
+            .ok_or_else(|| format!("feature `{name}` has no value `{value}` (values: {})", feat.values.join(", ")))?;
         match key.values.iter_mut().find(|(f, _)| *f == fi) {
             Some(slot) => slot.1 = vi,
-            None => {
-                return Err(format!(
-                    "feature `{name}` is dynamic; it is chosen at run time, not by variant"
-                ))
-            }
+            None => return Err(format!("feature `{name}` is dynamic; it is chosen at run time, not by variant")),
         }
     }
     if let Some(why) = violation(m, &key) {
-        return Err(format!(
-            "variant `{}` is not allowed: {why}",
-            key.display(m)
-        ));
+        return Err(format!("variant `{}` is not allowed: {why}", key.display(m)));
     }
     Ok(key)
 }

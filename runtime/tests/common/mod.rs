@@ -18,12 +18,8 @@ pub fn library_dir() -> &'static Path {
             targets: vec![weft_compiler::Target::Wgsl],
             ..Default::default()
         };
-        weft_compiler::build::build_dir(
-            &root().join("materials"),
-            &dir.path().join("lib"),
-            &options,
-        )
-        .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
+        weft_compiler::build::build_dir(&root().join("materials"), &dir.path().join("lib"), &options)
+            .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
         dir
     })
     .path()

@@ -1,0 +1,161 @@
+//! `weft render`: compile (or look up) a material and render it headless.
+
+use crate::Failure;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use weft_compiler::diag::Diagnostic;
+use weft_runtime::{Aov, Camera, Gpu, Library, Mesh, Renderer, Scene, Texture};
+
+#[derive(clap::Args)]
+pub struct RenderArgs {
+    /// A material .toml (compiled in memory, every variant) or a material name in --lib.
+    pub material: String,
+    /// Library to look names up in (default `shaders-out`).
+    #[arg(long)]
+    pub lib: Option<PathBuf>,
+    /// Parameter value, e.g. `--set smoothness=0.8 --set color=1,0.5,0.2`.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Feature value, e.g. `--feature alpha_mode=fade` (toggles: on/off, true/false).
+    #[arg(long = "feature", value_name = "NAME=VALUE")]
+    pub feature: Vec<String>,
+    /// Texture from a PNG, uploaded in the slot's declared colour space.
+    #[arg(long = "texture", value_name = "NAME=PNG")]
+    pub texture: Vec<String>,
+    /// sphere | plane | cube | cloth | FILE.gltf | FILE.glb
+    #[arg(long, default_value = "sphere")]
+    pub mesh: String,
+    /// perspective | ortho (ortho: from +Z, world x,y in [-1,1] fill the image)
+    #[arg(long, default_value = "perspective")]
+    pub camera: String,
+    /// beauty | alpha | albedo | normal (AOVs are 16-bit linear PNG)
+    #[arg(long, default_value = "beauty")]
+    pub aov: String,
+    /// N or WxH
+    #[arg(long, default_value = "512")]
+    pub size: String,
+    /// Turn the environment (reflections) off.
+    #[arg(long)]
+    pub no_environment: bool,
+    #[arg(short, long)]
+    pub out: PathBuf,
+}
+
+fn user(msg: impl Into<String>) -> Failure {
+    Failure { diags: vec![Diagnostic::error(msg.into())], sources: None }
+}
+
+fn runtime(e: weft_runtime::Error) -> Failure {
+    let d = match e {
+        weft_runtime::Error::Gpu { .. } => Diagnostic::internal(e.to_string()),
+        other => Diagnostic::error(other.to_string()),
+    };
+    Failure { diags: vec![d], sources: None }
+}
+
+fn split(kv: &str, what: &str) -> Result<(String, String), Failure> {
+    kv.split_once('=')
+        .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+        .ok_or_else(|| user(format!("{what} `{kv}` is not NAME=VALUE")))
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
+    let bad = || user(format!("size `{s}` is not N or WxH (1..=8192)"));
+    let (w, h) = match s.split_once('x') {
+        Some((w, h)) => (w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?),
+        None => {
+            let n = s.parse().map_err(|_| bad())?;
+            (n, n)
+        }
+    };
+    if w == 0 || h == 0 || w > 8192 || h > 8192 {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn mesh(spec: &str) -> Result<Mesh, Failure> {
+    Ok(match spec {
+        "sphere" => Mesh::uv_sphere(128, 64),
+        "plane" => Mesh::plane(32),
+        "cube" => Mesh::cube(),
+        "cloth" => Mesh::cloth(96),
+        path if path.ends_with(".gltf") || path.ends_with(".glb") => {
+            Mesh::from_gltf(Path::new(path)).map_err(runtime)?
+        }
+        other => {
+            return Err(user(format!(
+                "unknown mesh `{other}`; expected sphere, plane, cube, cloth or a .gltf/.glb file"
+            )))
+        }
+    })
+}
+
+pub fn run(args: RenderArgs) -> Result<(), Failure> {
+    let (width, height) = parse_size(&args.size)?;
+    let aov = Aov::parse(&args.aov)
+        .ok_or_else(|| user(format!("unknown AOV `{}`; expected beauty, alpha, albedo or normal", args.aov)))?;
+    let camera = match args.camera.as_str() {
+        "perspective" => Camera::perspective_default(),
+        "ortho" => Camera::ortho_front(),
+        other => return Err(user(format!("unknown camera `{other}`; expected perspective or ortho"))),
+    };
+    let mesh = Arc::new(mesh(&args.mesh)?);
+    // A .toml is compiled in memory (every variant, WGSL), anything else is a library name.
+    let _tmp;
+    let (lib, name) = if args.material.ends_with(".toml") {
+        let tmp = tempfile::tempdir().map_err(|e| user(format!("cannot create a temporary directory: {e}")))?;
+        let options = weft_compiler::Options {
+            all_variants: true,
+            targets: vec![weft_compiler::Target::Wgsl],
+            ..Default::default()
+        };
+        let out = tmp.path().join("lib");
+        weft_compiler::build::build_files(&[PathBuf::from(&args.material)], &out, &options)
+            .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
+        let lib = Library::open(&out).map_err(runtime)?;
+        let name =
+            lib.material_names().first().map(|s| s.to_string()).ok_or_else(|| user("the file defines no material"))?;
+        _tmp = tmp;
+        (lib, name)
+    } else {
+        let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
+        (Library::open(&dir).map_err(runtime)?, args.material.clone())
+    };
+    let gpu = Gpu::new().map_err(runtime)?;
+    let mut m = lib.instance(&name).map_err(runtime)?;
+    for f in &args.feature {
+        let (k, v) = split(f, "--feature")?;
+        m.set_feature(&k, &v).map_err(runtime)?;
+    }
+    for t in &args.texture {
+        let (k, v) = split(t, "--texture")?;
+        let space = m.texture_space(&k).map_err(runtime)?;
+        let tex = Texture::from_png(&gpu, &v, space).map_err(runtime)?;
+        m.set_texture(&k, tex).map_err(runtime)?;
+    }
+    for s in &args.set {
+        let (k, v) = split(s, "--set")?;
+        m.set_text(&k, &v).map_err(runtime)?;
+    }
+    let mut scene = Scene::new(camera);
+    if args.no_environment {
+        scene.environment.intensity = 0.0;
+    }
+    scene.aov = aov;
+    scene.add(mesh, m);
+    let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
+    let image = renderer.render(&lib, &scene, width, height).map_err(runtime)?;
+    weft_runtime::render::write_png(&image, aov, &args.out).map_err(runtime)?;
+    println!(
+        "weft: rendered `{name}` ({}) {width}x{height} on {} -> {}",
+        m_key(&scene),
+        gpu.describe(),
+        args.out.display()
+    );
+    Ok(())
+}
+
+fn m_key(scene: &Scene) -> String {
+    scene.objects.first().map(|o| o.material.variant_key()).unwrap_or_default()
+}

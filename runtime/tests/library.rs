@@ -1,0 +1,107 @@
+//! Loading libraries: bad manifests, missing files and variants that were not built are
+//! `Err`s with messages; shells are one instanced draw.
+
+mod common;
+
+use std::sync::Arc;
+use weft_runtime::*;
+
+fn build(dir: &std::path::Path, files: &[std::path::PathBuf], all: bool) {
+    let options =
+        weft_compiler::Options { all_variants: all, targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
+    weft_compiler::build::build_files(files, dir, &options).unwrap_or_else(|f| panic!("{}", f.render()));
+}
+
+#[test]
+fn truncated_or_foreign_manifests_are_errors() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let text = std::fs::read_to_string(common::library_dir().join("lib/manifest.json")).expect("manifest");
+    std::fs::write(tmp.path().join("manifest.json"), &text[..text.len() / 2]).expect("write");
+    match Library::open(tmp.path()) {
+        Err(Error::Manifest { message, .. }) => {
+            assert!(message.contains("EOF") || message.contains("line"), "{message}")
+        }
+        Err(e) => panic!("wrong error: {e}"),
+        Ok(_) => panic!("a truncated manifest must not load"),
+    }
+    std::fs::write(
+        tmp.path().join("manifest.json"),
+        text.replacen("\"format_version\": 1", "\"format_version\": 7", 1),
+    )
+    .expect("write");
+    assert!(matches!(Library::open(tmp.path()), Err(Error::FormatVersion { found: 7, .. })));
+    assert!(matches!(Library::open(tmp.path().join("nowhere")), Err(Error::Io { .. })));
+}
+
+#[test]
+fn a_missing_shader_file_is_an_error() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let lib_dir = tmp.path().join("lib");
+    build(&lib_dir, &[common::root().join("materials/standard.toml")], false);
+    let lib = Library::open(&lib_dir).expect("opens");
+    let m = lib.instance("standard").expect("standard");
+    let wgsl = m.variant().expect("default variant").file("wgsl").expect("wgsl").to_string();
+    std::fs::remove_file(lib_dir.join(&wgsl)).expect("remove");
+    let gpu = common::gpu();
+    let mut s = Scene::new(Camera::ortho_front());
+    s.add(Arc::new(Mesh::uv_sphere(16, 8)), m);
+    let err = Renderer::new(&gpu).expect("renderer").render(&lib, &s, 8, 8).expect_err("must fail");
+    assert!(matches!(err, Error::MissingShader { .. }), "{err}");
+    assert!(err.to_string().contains(&wgsl));
+}
+
+#[test]
+fn selecting_a_variant_that_was_not_built_is_an_error() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let lib_dir = tmp.path().join("lib");
+    build(&lib_dir, &[common::root().join("materials/standard.toml")], false);
+    let lib = Library::open(&lib_dir).expect("opens");
+    let mut m = lib.instance("standard").expect("standard");
+    m.set_feature("alpha_mode", "fade").expect("built by the default filter");
+    let err = m.set_feature("detail", "on").expect_err("fade + detail is not in the default filter");
+    assert!(matches!(err, Error::VariantNotBuilt { .. }), "{err}");
+    assert_eq!(m.feature("detail").expect("detail"), "off", "a refused change leaves the instance as it was");
+}
+
+#[test]
+fn a_png_that_is_not_a_png_is_an_error() {
+    let gpu = common::gpu();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let p = tmp.path().join("fake.png");
+    std::fs::write(&p, b"GIF89a not a png").expect("write");
+    assert!(matches!(Texture::from_png(&gpu, &p, ColorSpace::Srgb), Err(Error::Png { .. })));
+}
+
+#[test]
+fn a_texture_in_the_wrong_colour_space_is_refused_and_a_linked_one_switches_its_feature() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let mut m = lib.instance("standard").expect("standard");
+    let srgb = Texture::from_pixels(&gpu, &Pixels::solid([128, 128, 255, 255]), ColorSpace::Srgb, "n").expect("tex");
+    assert!(m.set_texture("normal_map", srgb).is_err(), "normal maps are linear data");
+    let linear =
+        Texture::from_pixels(&gpu, &Pixels::solid([128, 128, 255, 255]), ColorSpace::Linear, "n").expect("tex");
+    m.set_texture("normal_map", linear).expect("linear normal map");
+    assert_eq!(m.feature("normal_map").expect("feature"), "on");
+}
+
+#[test]
+fn shells_are_one_instanced_draw() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let lib_dir = tmp.path().join("lib");
+    build(&lib_dir, &[std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/shells.toml")], true);
+    let lib = Library::open(&lib_dir).expect("opens");
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(&gpu).expect("renderer");
+    let mut s = Scene::new(Camera::ortho_front());
+    s.aov = Aov::Alpha;
+    let mut m = lib.instance("shells").expect("shells");
+    m.set("shell_length", 0.2).expect("length");
+    s.add(Arc::new(Mesh::uv_sphere(64, 32)), m);
+    let img = renderer.render(&lib, &s, 64, 64).expect("render");
+    assert_eq!(renderer.stats, DrawStats { draw_calls: 2, instances: 17 }, "base pass + one draw of 16 shells");
+    // The outermost shell reaches radius 1.2: a pixel at radius ~1.1 is covered.
+    let x = (32.0 + 1.1 * 32.0) as u32;
+    assert!(img.pixel(x.min(63), 32)[3] > 0.5, "shells extend the silhouette");
+    assert_eq!(img.pixel(63, 0)[3], 0.0, "corner stays background");
+}
