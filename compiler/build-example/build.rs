@@ -3,9 +3,7 @@
 
 fn main() {
     let materials = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../materials");
-    let build = weft_compiler::Build::new()
-        .materials(materials)
-        .targets(&[weft_compiler::Target::Wgsl, weft_compiler::Target::SpirV]);
+    let build = weft_compiler::Build::new().materials(materials).targets(&[weft_compiler::Target::Wgsl]);
     if build.run().is_err() {
         std::process::exit(1);
     }

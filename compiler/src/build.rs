@@ -206,6 +206,9 @@ fn write_outputs(compiled: &[CompiledMaterial], out: &Path, targets: &[Target]) 
 
 /// The `build.rs` front end: compiles a material directory into `OUT_DIR` (or a chosen
 /// directory), tells cargo which inputs to watch, and turns diagnostics into cargo errors.
+/// Beside the outputs it writes `materials.rs` (see [`crate::codegen`]): include it with
+/// `include!(concat!(env!("WEFT_OUT_DIR"), "/materials.rs"))` for one typed `Params` struct
+/// per material and the whole library embedded (`MANIFEST`, `FILES`).
 ///
 /// ```no_run
 /// // build.rs
@@ -284,7 +287,18 @@ impl Build {
                 }
             }
         }
-        let r = build_dir(&self.materials, &out, &self.options);
+        let r = build_dir(&self.materials, &out, &self.options).and_then(|summary| {
+            // Rust bindings beside the outputs: typed parameter structs and the embedded library.
+            let fail = |d: Diagnostic| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() };
+            let text = std::fs::read_to_string(out.join("manifest.json"))
+                .map_err(|e| fail(Diagnostic::error(format!("cannot read the manifest just written: {e}"))))?;
+            let manifest: serde_json::Value =
+                serde_json::from_str(&text).map_err(|e| fail(Diagnostic::internal(format!("manifest: {e}"))))?;
+            let code = crate::codegen::rust_bindings(&manifest, &out).map_err(|e| fail(Diagnostic::internal(e)))?;
+            std::fs::write(out.join("materials.rs"), code)
+                .map_err(|e| fail(Diagnostic::error(format!("cannot write materials.rs: {e}"))))?;
+            Ok(summary)
+        });
         if in_build_script {
             match &r {
                 Ok(_) => println!("cargo::rustc-env=WEFT_OUT_DIR={}", out.display()),

@@ -11,6 +11,7 @@
 
 pub mod build;
 pub mod check;
+pub mod codegen;
 pub mod diag;
 pub mod dsl;
 pub mod emit;

@@ -328,6 +328,36 @@ impl MaterialInstance {
         Ok(())
     }
 
+    /// Sets every parameter at once from a typed struct, e.g. the `Params` that
+    /// `weft_compiler::Build` generates for this material (its layout is asserted against
+    /// the manifest at compile time). Sizes must match and every value must be in range;
+    /// on `Err` the instance is unchanged.
+    pub fn set_params<T: bytemuck::Pod>(&mut self, params: &T) -> Result<()> {
+        let bytes = bytemuck::bytes_of(params);
+        if bytes.len() != self.block.len() {
+            return Err(Error::Invalid(format!(
+                "`{}` has a {}-byte uniform block, the struct given has {} bytes",
+                self.info.name,
+                self.block.len(),
+                bytes.len()
+            )));
+        }
+        let old = std::mem::replace(&mut self.block, bytes.to_vec());
+        for p in &self.info.params {
+            let Some([lo, hi]) = p.range else { continue };
+            let value = self.get(&p.name)?;
+            if let Some(c) = value.components().into_iter().find(|c| *c < lo || *c > hi || c.is_nan()) {
+                self.block = old;
+                return Err(Error::OutOfRange { name: p.name.clone(), value: c, min: lo, max: hi });
+            }
+        }
+        // Dynamic feature values come from the instance, not the struct.
+        for (i, f) in self.info.features.clone().iter().enumerate() {
+            self.write_dynamic(f, self.features[i])?;
+        }
+        Ok(())
+    }
+
     /// The uniform block as the shader reads it.
     pub fn block_bytes(&self) -> &[u8] {
         &self.block
