@@ -763,9 +763,13 @@ impl<'g> Renderer<'g> {
     }
 }
 
-/// ACES filmic tone map (Narkowicz fit) of linear HDR colour to display-linear 0..1; alpha kept.
+/// ACES filmic tone map (Narkowicz's fit, with his 0.6 pre-exposure so that scene grey 0.18
+/// stays near 0.18) of linear HDR colour to display-linear 0..1; alpha kept.
 pub fn tone_map(img: &Image) -> Image {
-    let aces = |x: f32| ((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14)).clamp(0.0, 1.0);
+    let aces = |x: f32| {
+        let x = x * 0.6;
+        ((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14)).clamp(0.0, 1.0)
+    };
     Image {
         width: img.width,
         height: img.height,
