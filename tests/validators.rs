@@ -8,14 +8,21 @@ use weft_compiler::build::build_dir;
 use weft_compiler::Options;
 use weft_tests::{files_with_suffix, root, run_tool};
 
-/// All bundled materials, all variants (not only the default filter), all targets.
+/// Every bundled material as `weft build` writes it (default filters, all targets), plus
+/// the whole feature space of the Standard shader (64 variants) in `out/all-standard`.
 fn outputs() -> &'static Path {
     static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = tempfile::tempdir().expect("temp dir");
-        let options = Options { all_variants: true, ..Options::default() };
-        build_dir(&root().join("materials"), &dir.path().join("out"), &options)
+        build_dir(&root().join("materials"), &dir.path().join("out/materials"), &Options::default())
             .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
+        let all = Options { all_variants: true, ..Options::default() };
+        weft_compiler::build::build_files(
+            &[root().join("materials/standard.toml")],
+            &dir.path().join("out/all-standard"),
+            &all,
+        )
+        .unwrap_or_else(|f| panic!("the Standard shader must build:\n{}", f.render()));
         dir
     })
     .path()

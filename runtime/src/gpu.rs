@@ -11,7 +11,11 @@ pub struct Gpu {
     pub adapter_info: wgpu::AdapterInfo,
     /// Errors raised outside any scope (kept so they are never lost, never a panic).
     uncaptured: Arc<Mutex<Vec<String>>>,
+    /// Unique per device, so GPU objects cached for one device are never used with another.
+    pub(crate) id: u64,
 }
+
+static NEXT_GPU_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 impl Gpu {
     /// Opens the first adapter the Vulkan/Metal/DX12 loader offers, falling back to a
@@ -57,7 +61,8 @@ impl Gpu {
                 v.push(e.to_string());
             }
         }));
-        Ok(Gpu { device, queue, adapter_info, uncaptured })
+        let id = NEXT_GPU_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        Ok(Gpu { device, queue, adapter_info, uncaptured, id })
     }
 
     /// A description of the adapter, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".

@@ -25,6 +25,19 @@ pub struct PipelineCache {
     pipelines: HashMap<(String, String, usize, wgpu::TextureFormat), Arc<wgpu::RenderPipeline>>,
     /// Number of pipelines created.
     pub created: usize,
+    /// The device the cached objects belong to; another device empties the cache.
+    gpu: u64,
+}
+
+impl PipelineCache {
+    fn for_gpu(&mut self, gpu: u64) {
+        if self.gpu != gpu {
+            self.modules.clear();
+            self.layouts.clear();
+            self.pipelines.clear();
+            self.gpu = gpu;
+        }
+    }
 }
 
 /// Renders scenes with one GPU.
@@ -297,6 +310,13 @@ impl<'g> Renderer<'g> {
         })
     }
 
+    /// The library's cache of GPU objects, emptied first if they belong to another device.
+    fn cache<'l>(&self, lib: &'l Library) -> Result<std::sync::MutexGuard<'l, PipelineCache>> {
+        let mut c = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+        c.for_gpu(self.gpu.id);
+        Ok(c)
+    }
+
     fn fallback(&mut self, kind: &str, space: ColorSpace) -> Result<Texture> {
         let key = (kind.to_string(), space == ColorSpace::Srgb);
         if let Some(t) = self.fallbacks.get(&key) {
@@ -308,7 +328,7 @@ impl<'g> Renderer<'g> {
     }
 
     fn material_layout(&self, lib: &Library, m: &MaterialInstance) -> Result<Arc<wgpu::BindGroupLayout>> {
-        let mut cache = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+        let mut cache = self.cache(lib)?;
         if let Some(l) = cache.layouts.get(&m.info.name) {
             return Ok(l.clone());
         }
@@ -340,9 +360,7 @@ impl<'g> Renderer<'g> {
     ) -> Result<Arc<wgpu::RenderPipeline>> {
         let variant = m.variant()?;
         let key = (m.info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT);
-        if let Some(p) =
-            lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?.pipelines.get(&key)
-        {
+        if let Some(p) = self.cache(lib)?.pipelines.get(&key) {
             return Ok(p.clone());
         }
         let material_layout = self.material_layout(lib, m)?;
@@ -438,7 +456,7 @@ impl<'g> Renderer<'g> {
                 })
             })?;
         let pipeline = Arc::new(pipeline);
-        let mut cache = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
+        let mut cache = self.cache(lib)?;
         cache.created += 1;
         cache.pipelines.insert(key, pipeline.clone());
         Ok(pipeline)
@@ -780,7 +798,19 @@ pub fn tone_map(img: &Image) -> Image {
 /// Renders `scene` and writes it: beauty tone-mapped as 8-bit sRGB, AOVs as 16-bit linear.
 pub fn write_png(img: &Image, aov: Aov, path: &std::path::Path) -> Result<()> {
     match aov {
-        Aov::Beauty => tone_map(img).write_png8_srgb(path),
+        // Blending over the transparent background leaves colour premultiplied by
+        // coverage; PNG stores straight alpha.
+        Aov::Beauty => {
+            let mut t = tone_map(img);
+            for p in &mut t.rgba {
+                if p[3] > 0.0 && p[3] < 1.0 {
+                    for c in 0..3 {
+                        p[c] = (p[c] / p[3]).min(1.0);
+                    }
+                }
+            }
+            t.write_png8_srgb(path)
+        }
         _ => img.write_png16(path),
     }
 }

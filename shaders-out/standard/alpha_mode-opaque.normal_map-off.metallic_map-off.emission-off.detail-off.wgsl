@@ -79,6 +79,7 @@ struct Surface {
     uv1_: vec2<f32>,
     detail_uv: vec2<f32>,
     layer: f32,
+    custom: vec4<f32>,
 }
 
 struct MaterialParams {
@@ -208,39 +209,40 @@ fn standard_surface(input_3: Varyings) -> Surface {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    let _e42 = material.main_tiling;
-    let _e47 = material.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    let _e56 = material.detail_uv;
-    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e56 == 1u));
-    let _e63 = material.detail_tiling;
-    let _e68 = material.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    let _e74 = s.uv;
-    let base = textureSample(albedo_map, albedo_map_sampler, _e74);
-    let _e79 = material.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    let _e87 = material.color.w;
-    s.alpha = (_e87 * base.w);
-    let _e93 = material.metallic;
-    s.metallic = _e93;
-    let _e97 = material.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0f);
+    let _e45 = material.main_tiling;
+    let _e50 = material.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    let _e59 = material.detail_uv;
+    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e59 == 1u));
+    let _e66 = material.detail_tiling;
+    let _e71 = material.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    let _e77 = s.uv;
+    let base = textureSample(albedo_map, albedo_map_sampler, _e77);
+    let _e82 = material.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    let _e90 = material.color.w;
+    s.alpha = (_e90 * base.w);
+    let _e96 = material.metallic;
+    s.metallic = _e96;
+    let _e100 = material.smoothness;
+    s.smoothness = _e100;
     n = vec3<f32>(0f, 0f, 1f);
-    let _e105 = s.tangent;
-    let _e107 = n.x;
-    let _e110 = s.bitangent;
-    let _e112 = n.y;
-    let _e116 = s.geometric_normal;
-    let _e118 = n.z;
-    s.normal = normalize((((_e105 * _e107) + (_e110 * _e112)) + (_e116 * _e118)));
-    let _e127 = s.uv;
-    let _e128 = textureSample(occlusion_map, occlusion_map_sampler, _e127);
-    let _e132 = material.occlusion_strength;
-    s.occlusion = mix(1f, _e128.y, _e132);
+    let _e108 = s.tangent;
+    let _e110 = n.x;
+    let _e113 = s.bitangent;
+    let _e115 = n.y;
+    let _e119 = s.geometric_normal;
+    let _e121 = n.z;
+    s.normal = normalize((((_e108 * _e110) + (_e113 * _e115)) + (_e119 * _e121)));
+    let _e130 = s.uv;
+    let _e131 = textureSample(occlusion_map, occlusion_map_sampler, _e130);
+    let _e135 = material.occlusion_strength;
+    s.occlusion = mix(1f, _e131.y, _e135);
     s.emission = vec3(0f);
-    let _e137 = s;
-    return _e137;
+    let _e140 = s;
+    return _e140;
 }
 
 fn surface(s_1: ptr<function, Surface>) {

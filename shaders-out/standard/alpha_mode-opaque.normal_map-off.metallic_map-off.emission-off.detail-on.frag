@@ -74,6 +74,7 @@ struct Surface {
     vec2 uv1_;
     vec2 detail_uv;
     float layer;
+    vec4 custom;
 };
 struct MaterialParams {
     vec4 color;
@@ -138,9 +139,9 @@ vec3 view_vector(vec3 position) {
 }
 
 Surface standard_surface(Varyings input_3) {
-    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     vec3 n = vec3(0.0);
-    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     s.geometric_normal = normalize(input_3.world_normal);
     s.tangent = normalize(input_3.world_tangent.xyz);
     vec3 _e13 = s.geometric_normal;
@@ -152,47 +153,48 @@ Surface standard_surface(Varyings input_3) {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    vec4 _e42 = _group_1_binding_0_fs.main_tiling;
-    vec4 _e47 = _group_1_binding_0_fs.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    uint _e56 = _group_1_binding_0_fs.detail_uv;
-    vec2 detail_src = ((_e56 == 1u) ? input_3.uv1_ : input_3.uv0_);
-    vec4 _e63 = _group_1_binding_0_fs.detail_tiling;
-    vec4 _e68 = _group_1_binding_0_fs.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    vec2 _e74 = s.uv;
-    vec4 base = texture(_group_1_binding_1_fs, vec2(_e74));
-    vec4 _e79 = _group_1_binding_0_fs.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    float _e87 = _group_1_binding_0_fs.color.w;
-    s.alpha = (_e87 * base.w);
-    float _e93 = _group_1_binding_0_fs.metallic;
-    s.metallic = _e93;
-    float _e97 = _group_1_binding_0_fs.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0.0);
+    vec4 _e45 = _group_1_binding_0_fs.main_tiling;
+    vec4 _e50 = _group_1_binding_0_fs.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    uint _e59 = _group_1_binding_0_fs.detail_uv;
+    vec2 detail_src = ((_e59 == 1u) ? input_3.uv1_ : input_3.uv0_);
+    vec4 _e66 = _group_1_binding_0_fs.detail_tiling;
+    vec4 _e71 = _group_1_binding_0_fs.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    vec2 _e77 = s.uv;
+    vec4 base = texture(_group_1_binding_1_fs, vec2(_e77));
+    vec4 _e82 = _group_1_binding_0_fs.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    float _e90 = _group_1_binding_0_fs.color.w;
+    s.alpha = (_e90 * base.w);
+    float _e96 = _group_1_binding_0_fs.metallic;
+    s.metallic = _e96;
+    float _e100 = _group_1_binding_0_fs.smoothness;
+    s.smoothness = _e100;
     n = vec3(0.0, 0.0, 1.0);
-    vec2 _e106 = s.uv;
-    vec4 _e107 = texture(_group_1_binding_11_fs, vec2(_e106));
-    float mask = _e107.w;
-    vec2 _e112 = s.detail_uv;
-    vec4 _e113 = texture(_group_1_binding_13_fs, vec2(_e112));
-    vec3 detail_albedo = _e113.xyz;
-    vec3 _e122 = s.albedo;
-    s.albedo = (_e122 * mix(vec3(1.0), (detail_albedo * 4.594794), vec3(mask)));
-    vec3 _e126 = s.tangent;
-    float _e128 = n.x;
-    vec3 _e131 = s.bitangent;
-    float _e133 = n.y;
-    vec3 _e137 = s.geometric_normal;
-    float _e139 = n.z;
-    s.normal = normalize((((_e126 * _e128) + (_e131 * _e133)) + (_e137 * _e139)));
-    vec2 _e148 = s.uv;
-    vec4 _e149 = texture(_group_1_binding_7_fs, vec2(_e148));
-    float _e153 = _group_1_binding_0_fs.occlusion_strength;
-    s.occlusion = mix(1.0, _e149.y, _e153);
+    vec2 _e109 = s.uv;
+    vec4 _e110 = texture(_group_1_binding_11_fs, vec2(_e109));
+    float mask = _e110.w;
+    vec2 _e115 = s.detail_uv;
+    vec4 _e116 = texture(_group_1_binding_13_fs, vec2(_e115));
+    vec3 detail_albedo = _e116.xyz;
+    vec3 _e125 = s.albedo;
+    s.albedo = (_e125 * mix(vec3(1.0), (detail_albedo * 4.594794), vec3(mask)));
+    vec3 _e129 = s.tangent;
+    float _e131 = n.x;
+    vec3 _e134 = s.bitangent;
+    float _e136 = n.y;
+    vec3 _e140 = s.geometric_normal;
+    float _e142 = n.z;
+    s.normal = normalize((((_e129 * _e131) + (_e134 * _e136)) + (_e140 * _e142)));
+    vec2 _e151 = s.uv;
+    vec4 _e152 = texture(_group_1_binding_7_fs, vec2(_e151));
+    float _e156 = _group_1_binding_0_fs.occlusion_strength;
+    s.occlusion = mix(1.0, _e152.y, _e156);
     s.emission = vec3(0.0);
-    Surface _e158 = s;
-    return _e158;
+    Surface _e161 = s;
+    return _e161;
 }
 
 void surface(inout Surface s_1) {
@@ -374,7 +376,7 @@ vec4 shade(Surface s_8) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     Surface _e2 = standard_surface(input_4);
     s_9 = _e2;
     surface(s_9);

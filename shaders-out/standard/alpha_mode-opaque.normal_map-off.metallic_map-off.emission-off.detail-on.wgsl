@@ -79,6 +79,7 @@ struct Surface {
     uv1_: vec2<f32>,
     detail_uv: vec2<f32>,
     layer: f32,
+    custom: vec4<f32>,
 }
 
 struct MaterialParams {
@@ -216,47 +217,48 @@ fn standard_surface(input_3: Varyings) -> Surface {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    let _e42 = material.main_tiling;
-    let _e47 = material.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    let _e56 = material.detail_uv;
-    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e56 == 1u));
-    let _e63 = material.detail_tiling;
-    let _e68 = material.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    let _e74 = s.uv;
-    let base = textureSample(albedo_map, albedo_map_sampler, _e74);
-    let _e79 = material.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    let _e87 = material.color.w;
-    s.alpha = (_e87 * base.w);
-    let _e93 = material.metallic;
-    s.metallic = _e93;
-    let _e97 = material.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0f);
+    let _e45 = material.main_tiling;
+    let _e50 = material.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    let _e59 = material.detail_uv;
+    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e59 == 1u));
+    let _e66 = material.detail_tiling;
+    let _e71 = material.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    let _e77 = s.uv;
+    let base = textureSample(albedo_map, albedo_map_sampler, _e77);
+    let _e82 = material.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    let _e90 = material.color.w;
+    s.alpha = (_e90 * base.w);
+    let _e96 = material.metallic;
+    s.metallic = _e96;
+    let _e100 = material.smoothness;
+    s.smoothness = _e100;
     n = vec3<f32>(0f, 0f, 1f);
-    let _e106 = s.uv;
-    let _e107 = textureSample(detail_mask, detail_mask_sampler, _e106);
-    let mask = _e107.w;
-    let _e112 = s.detail_uv;
-    let _e113 = textureSample(detail_albedo_map, detail_albedo_map_sampler, _e112);
-    let detail_albedo = _e113.xyz;
-    let _e122 = s.albedo;
-    s.albedo = (_e122 * mix(vec3(1f), (detail_albedo * 4.594794f), vec3(mask)));
-    let _e126 = s.tangent;
-    let _e128 = n.x;
-    let _e131 = s.bitangent;
-    let _e133 = n.y;
-    let _e137 = s.geometric_normal;
-    let _e139 = n.z;
-    s.normal = normalize((((_e126 * _e128) + (_e131 * _e133)) + (_e137 * _e139)));
-    let _e148 = s.uv;
-    let _e149 = textureSample(occlusion_map, occlusion_map_sampler, _e148);
-    let _e153 = material.occlusion_strength;
-    s.occlusion = mix(1f, _e149.y, _e153);
+    let _e109 = s.uv;
+    let _e110 = textureSample(detail_mask, detail_mask_sampler, _e109);
+    let mask = _e110.w;
+    let _e115 = s.detail_uv;
+    let _e116 = textureSample(detail_albedo_map, detail_albedo_map_sampler, _e115);
+    let detail_albedo = _e116.xyz;
+    let _e125 = s.albedo;
+    s.albedo = (_e125 * mix(vec3(1f), (detail_albedo * 4.594794f), vec3(mask)));
+    let _e129 = s.tangent;
+    let _e131 = n.x;
+    let _e134 = s.bitangent;
+    let _e136 = n.y;
+    let _e140 = s.geometric_normal;
+    let _e142 = n.z;
+    s.normal = normalize((((_e129 * _e131) + (_e134 * _e136)) + (_e140 * _e142)));
+    let _e151 = s.uv;
+    let _e152 = textureSample(occlusion_map, occlusion_map_sampler, _e151);
+    let _e156 = material.occlusion_strength;
+    s.occlusion = mix(1f, _e152.y, _e156);
     s.emission = vec3(0f);
-    let _e158 = s;
-    return _e158;
+    let _e161 = s;
+    return _e161;
 }
 
 fn surface(s_1: ptr<function, Surface>) {

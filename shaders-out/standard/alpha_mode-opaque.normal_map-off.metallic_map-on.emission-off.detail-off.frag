@@ -74,6 +74,7 @@ struct Surface {
     vec2 uv1_;
     vec2 detail_uv;
     float layer;
+    vec4 custom;
 };
 struct MaterialParams {
     vec4 color;
@@ -136,9 +137,9 @@ vec3 view_vector(vec3 position) {
 }
 
 Surface standard_surface(Varyings input_3) {
-    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     vec3 n = vec3(0.0);
-    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     s.geometric_normal = normalize(input_3.world_normal);
     s.tangent = normalize(input_3.world_tangent.xyz);
     vec3 _e13 = s.geometric_normal;
@@ -150,44 +151,45 @@ Surface standard_surface(Varyings input_3) {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    vec4 _e42 = _group_1_binding_0_fs.main_tiling;
-    vec4 _e47 = _group_1_binding_0_fs.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    uint _e56 = _group_1_binding_0_fs.detail_uv;
-    vec2 detail_src = ((_e56 == 1u) ? input_3.uv1_ : input_3.uv0_);
-    vec4 _e63 = _group_1_binding_0_fs.detail_tiling;
-    vec4 _e68 = _group_1_binding_0_fs.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    vec2 _e74 = s.uv;
-    vec4 base = texture(_group_1_binding_1_fs, vec2(_e74));
-    vec4 _e79 = _group_1_binding_0_fs.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    float _e87 = _group_1_binding_0_fs.color.w;
-    s.alpha = (_e87 * base.w);
-    float _e93 = _group_1_binding_0_fs.metallic;
-    s.metallic = _e93;
-    float _e97 = _group_1_binding_0_fs.smoothness;
-    s.smoothness = _e97;
-    vec2 _e101 = s.uv;
-    vec4 mg = texture(_group_1_binding_3_fs, vec2(_e101));
+    s.custom = vec4(0.0);
+    vec4 _e45 = _group_1_binding_0_fs.main_tiling;
+    vec4 _e50 = _group_1_binding_0_fs.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    uint _e59 = _group_1_binding_0_fs.detail_uv;
+    vec2 detail_src = ((_e59 == 1u) ? input_3.uv1_ : input_3.uv0_);
+    vec4 _e66 = _group_1_binding_0_fs.detail_tiling;
+    vec4 _e71 = _group_1_binding_0_fs.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    vec2 _e77 = s.uv;
+    vec4 base = texture(_group_1_binding_1_fs, vec2(_e77));
+    vec4 _e82 = _group_1_binding_0_fs.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    float _e90 = _group_1_binding_0_fs.color.w;
+    s.alpha = (_e90 * base.w);
+    float _e96 = _group_1_binding_0_fs.metallic;
+    s.metallic = _e96;
+    float _e100 = _group_1_binding_0_fs.smoothness;
+    s.smoothness = _e100;
+    vec2 _e104 = s.uv;
+    vec4 mg = texture(_group_1_binding_3_fs, vec2(_e104));
     s.metallic = mg.x;
-    float _e109 = _group_1_binding_0_fs.gloss_map_scale;
-    s.smoothness = (mg.w * _e109);
+    float _e112 = _group_1_binding_0_fs.gloss_map_scale;
+    s.smoothness = (mg.w * _e112);
     n = vec3(0.0, 0.0, 1.0);
-    vec3 _e118 = s.tangent;
-    float _e120 = n.x;
-    vec3 _e123 = s.bitangent;
-    float _e125 = n.y;
-    vec3 _e129 = s.geometric_normal;
-    float _e131 = n.z;
-    s.normal = normalize((((_e118 * _e120) + (_e123 * _e125)) + (_e129 * _e131)));
-    vec2 _e140 = s.uv;
-    vec4 _e141 = texture(_group_1_binding_7_fs, vec2(_e140));
-    float _e145 = _group_1_binding_0_fs.occlusion_strength;
-    s.occlusion = mix(1.0, _e141.y, _e145);
+    vec3 _e121 = s.tangent;
+    float _e123 = n.x;
+    vec3 _e126 = s.bitangent;
+    float _e128 = n.y;
+    vec3 _e132 = s.geometric_normal;
+    float _e134 = n.z;
+    s.normal = normalize((((_e121 * _e123) + (_e126 * _e128)) + (_e132 * _e134)));
+    vec2 _e143 = s.uv;
+    vec4 _e144 = texture(_group_1_binding_7_fs, vec2(_e143));
+    float _e148 = _group_1_binding_0_fs.occlusion_strength;
+    s.occlusion = mix(1.0, _e144.y, _e148);
     s.emission = vec3(0.0);
-    Surface _e150 = s;
-    return _e150;
+    Surface _e153 = s;
+    return _e153;
 }
 
 void surface(inout Surface s_1) {
@@ -369,7 +371,7 @@ vec4 shade(Surface s_8) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     Surface _e2 = standard_surface(input_4);
     s_9 = _e2;
     surface(s_9);

@@ -79,6 +79,7 @@ struct Surface {
     uv1_: vec2<f32>,
     detail_uv: vec2<f32>,
     layer: f32,
+    custom: vec4<f32>,
 }
 
 struct MaterialParams {
@@ -212,44 +213,45 @@ fn standard_surface(input_3: Varyings) -> Surface {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    let _e42 = material.main_tiling;
-    let _e47 = material.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    let _e56 = material.detail_uv;
-    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e56 == 1u));
-    let _e63 = material.detail_tiling;
-    let _e68 = material.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    let _e74 = s.uv;
-    let base = textureSample(albedo_map, albedo_map_sampler, _e74);
-    let _e79 = material.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    let _e87 = material.color.w;
-    s.alpha = (_e87 * base.w);
-    let _e93 = material.metallic;
-    s.metallic = _e93;
-    let _e97 = material.smoothness;
-    s.smoothness = _e97;
-    let _e101 = s.uv;
-    let mg = textureSample(metallic_gloss_map, metallic_gloss_map_sampler, _e101);
+    s.custom = vec4(0f);
+    let _e45 = material.main_tiling;
+    let _e50 = material.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    let _e59 = material.detail_uv;
+    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e59 == 1u));
+    let _e66 = material.detail_tiling;
+    let _e71 = material.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    let _e77 = s.uv;
+    let base = textureSample(albedo_map, albedo_map_sampler, _e77);
+    let _e82 = material.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    let _e90 = material.color.w;
+    s.alpha = (_e90 * base.w);
+    let _e96 = material.metallic;
+    s.metallic = _e96;
+    let _e100 = material.smoothness;
+    s.smoothness = _e100;
+    let _e104 = s.uv;
+    let mg = textureSample(metallic_gloss_map, metallic_gloss_map_sampler, _e104);
     s.metallic = mg.x;
-    let _e109 = material.gloss_map_scale;
-    s.smoothness = (mg.w * _e109);
+    let _e112 = material.gloss_map_scale;
+    s.smoothness = (mg.w * _e112);
     n = vec3<f32>(0f, 0f, 1f);
-    let _e118 = s.tangent;
-    let _e120 = n.x;
-    let _e123 = s.bitangent;
-    let _e125 = n.y;
-    let _e129 = s.geometric_normal;
-    let _e131 = n.z;
-    s.normal = normalize((((_e118 * _e120) + (_e123 * _e125)) + (_e129 * _e131)));
-    let _e140 = s.uv;
-    let _e141 = textureSample(occlusion_map, occlusion_map_sampler, _e140);
-    let _e145 = material.occlusion_strength;
-    s.occlusion = mix(1f, _e141.y, _e145);
+    let _e121 = s.tangent;
+    let _e123 = n.x;
+    let _e126 = s.bitangent;
+    let _e128 = n.y;
+    let _e132 = s.geometric_normal;
+    let _e134 = n.z;
+    s.normal = normalize((((_e121 * _e123) + (_e126 * _e128)) + (_e132 * _e134)));
+    let _e143 = s.uv;
+    let _e144 = textureSample(occlusion_map, occlusion_map_sampler, _e143);
+    let _e148 = material.occlusion_strength;
+    s.occlusion = mix(1f, _e144.y, _e148);
     s.emission = vec3(0f);
-    let _e150 = s;
-    return _e150;
+    let _e153 = s;
+    return _e153;
 }
 
 fn surface(s_1: ptr<function, Surface>) {

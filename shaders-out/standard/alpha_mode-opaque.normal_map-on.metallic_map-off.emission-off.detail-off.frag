@@ -74,6 +74,7 @@ struct Surface {
     vec2 uv1_;
     vec2 detail_uv;
     float layer;
+    vec4 custom;
 };
 struct MaterialParams {
     vec4 color;
@@ -146,9 +147,9 @@ vec3 unpack_normal(vec4 packed_, float scale) {
 }
 
 Surface standard_surface(Varyings input_3) {
-    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     vec3 n_1 = vec3(0.0);
-    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     s.geometric_normal = normalize(input_3.world_normal);
     s.tangent = normalize(input_3.world_tangent.xyz);
     vec3 _e13 = s.geometric_normal;
@@ -160,44 +161,45 @@ Surface standard_surface(Varyings input_3) {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    vec4 _e42 = _group_1_binding_0_fs.main_tiling;
-    vec4 _e47 = _group_1_binding_0_fs.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    uint _e56 = _group_1_binding_0_fs.detail_uv;
-    vec2 detail_src = ((_e56 == 1u) ? input_3.uv1_ : input_3.uv0_);
-    vec4 _e63 = _group_1_binding_0_fs.detail_tiling;
-    vec4 _e68 = _group_1_binding_0_fs.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    vec2 _e74 = s.uv;
-    vec4 base = texture(_group_1_binding_1_fs, vec2(_e74));
-    vec4 _e79 = _group_1_binding_0_fs.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    float _e87 = _group_1_binding_0_fs.color.w;
-    s.alpha = (_e87 * base.w);
-    float _e93 = _group_1_binding_0_fs.metallic;
-    s.metallic = _e93;
-    float _e97 = _group_1_binding_0_fs.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0.0);
+    vec4 _e45 = _group_1_binding_0_fs.main_tiling;
+    vec4 _e50 = _group_1_binding_0_fs.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    uint _e59 = _group_1_binding_0_fs.detail_uv;
+    vec2 detail_src = ((_e59 == 1u) ? input_3.uv1_ : input_3.uv0_);
+    vec4 _e66 = _group_1_binding_0_fs.detail_tiling;
+    vec4 _e71 = _group_1_binding_0_fs.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    vec2 _e77 = s.uv;
+    vec4 base = texture(_group_1_binding_1_fs, vec2(_e77));
+    vec4 _e82 = _group_1_binding_0_fs.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    float _e90 = _group_1_binding_0_fs.color.w;
+    s.alpha = (_e90 * base.w);
+    float _e96 = _group_1_binding_0_fs.metallic;
+    s.metallic = _e96;
+    float _e100 = _group_1_binding_0_fs.smoothness;
+    s.smoothness = _e100;
     n_1 = vec3(0.0, 0.0, 1.0);
-    vec2 _e106 = s.uv;
-    vec4 _e107 = texture(_group_1_binding_5_fs, vec2(_e106));
-    float _e110 = _group_1_binding_0_fs.normal_scale;
-    vec3 _e111 = unpack_normal(_e107, _e110);
-    n_1 = _e111;
-    vec3 _e114 = s.tangent;
-    float _e116 = n_1.x;
-    vec3 _e119 = s.bitangent;
-    float _e121 = n_1.y;
-    vec3 _e125 = s.geometric_normal;
-    float _e127 = n_1.z;
-    s.normal = normalize((((_e114 * _e116) + (_e119 * _e121)) + (_e125 * _e127)));
-    vec2 _e136 = s.uv;
-    vec4 _e137 = texture(_group_1_binding_7_fs, vec2(_e136));
-    float _e141 = _group_1_binding_0_fs.occlusion_strength;
-    s.occlusion = mix(1.0, _e137.y, _e141);
+    vec2 _e109 = s.uv;
+    vec4 _e110 = texture(_group_1_binding_5_fs, vec2(_e109));
+    float _e113 = _group_1_binding_0_fs.normal_scale;
+    vec3 _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    vec3 _e117 = s.tangent;
+    float _e119 = n_1.x;
+    vec3 _e122 = s.bitangent;
+    float _e124 = n_1.y;
+    vec3 _e128 = s.geometric_normal;
+    float _e130 = n_1.z;
+    s.normal = normalize((((_e117 * _e119) + (_e122 * _e124)) + (_e128 * _e130)));
+    vec2 _e139 = s.uv;
+    vec4 _e140 = texture(_group_1_binding_7_fs, vec2(_e139));
+    float _e144 = _group_1_binding_0_fs.occlusion_strength;
+    s.occlusion = mix(1.0, _e140.y, _e144);
     s.emission = vec3(0.0);
-    Surface _e146 = s;
-    return _e146;
+    Surface _e149 = s;
+    return _e149;
 }
 
 void surface(inout Surface s_1) {
@@ -379,7 +381,7 @@ vec4 shade(Surface s_8) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     Surface _e2 = standard_surface(input_4);
     s_9 = _e2;
     surface(s_9);

@@ -79,6 +79,7 @@ struct Surface {
     uv1_: vec2<f32>,
     detail_uv: vec2<f32>,
     layer: f32,
+    custom: vec4<f32>,
 }
 
 struct MaterialParams {
@@ -223,44 +224,45 @@ fn standard_surface(input_3: Varyings) -> Surface {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    let _e42 = material.main_tiling;
-    let _e47 = material.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    let _e56 = material.detail_uv;
-    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e56 == 1u));
-    let _e63 = material.detail_tiling;
-    let _e68 = material.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    let _e74 = s.uv;
-    let base = textureSample(albedo_map, albedo_map_sampler, _e74);
-    let _e79 = material.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    let _e87 = material.color.w;
-    s.alpha = (_e87 * base.w);
-    let _e93 = material.metallic;
-    s.metallic = _e93;
-    let _e97 = material.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0f);
+    let _e45 = material.main_tiling;
+    let _e50 = material.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    let _e59 = material.detail_uv;
+    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e59 == 1u));
+    let _e66 = material.detail_tiling;
+    let _e71 = material.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    let _e77 = s.uv;
+    let base = textureSample(albedo_map, albedo_map_sampler, _e77);
+    let _e82 = material.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    let _e90 = material.color.w;
+    s.alpha = (_e90 * base.w);
+    let _e96 = material.metallic;
+    s.metallic = _e96;
+    let _e100 = material.smoothness;
+    s.smoothness = _e100;
     n_1 = vec3<f32>(0f, 0f, 1f);
-    let _e106 = s.uv;
-    let _e107 = textureSample(normal_map, normal_map_sampler, _e106);
-    let _e110 = material.normal_scale;
-    let _e111 = unpack_normal(_e107, _e110);
-    n_1 = _e111;
-    let _e114 = s.tangent;
-    let _e116 = n_1.x;
-    let _e119 = s.bitangent;
-    let _e121 = n_1.y;
-    let _e125 = s.geometric_normal;
-    let _e127 = n_1.z;
-    s.normal = normalize((((_e114 * _e116) + (_e119 * _e121)) + (_e125 * _e127)));
-    let _e136 = s.uv;
-    let _e137 = textureSample(occlusion_map, occlusion_map_sampler, _e136);
-    let _e141 = material.occlusion_strength;
-    s.occlusion = mix(1f, _e137.y, _e141);
+    let _e109 = s.uv;
+    let _e110 = textureSample(normal_map, normal_map_sampler, _e109);
+    let _e113 = material.normal_scale;
+    let _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    let _e117 = s.tangent;
+    let _e119 = n_1.x;
+    let _e122 = s.bitangent;
+    let _e124 = n_1.y;
+    let _e128 = s.geometric_normal;
+    let _e130 = n_1.z;
+    s.normal = normalize((((_e117 * _e119) + (_e122 * _e124)) + (_e128 * _e130)));
+    let _e139 = s.uv;
+    let _e140 = textureSample(occlusion_map, occlusion_map_sampler, _e139);
+    let _e144 = material.occlusion_strength;
+    s.occlusion = mix(1f, _e140.y, _e144);
     s.emission = vec3(0f);
-    let _e146 = s;
-    return _e146;
+    let _e149 = s;
+    return _e149;
 }
 
 fn surface(s_1: ptr<function, Surface>) {

@@ -78,6 +78,7 @@ struct Surface {
     vec2 uv1_;
     vec2 detail_uv;
     float layer;
+    vec4 custom;
 };
 struct MaterialParams {
     vec4 color;
@@ -160,9 +161,9 @@ vec3 blend_normals(vec3 n1_, vec3 n2_) {
 }
 
 Surface standard_surface(Varyings input_3) {
-    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     vec3 n_1 = vec3(0.0);
-    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     s.geometric_normal = normalize(input_3.world_normal);
     s.tangent = normalize(input_3.world_tangent.xyz);
     vec3 _e13 = s.geometric_normal;
@@ -174,60 +175,61 @@ Surface standard_surface(Varyings input_3) {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    vec4 _e42 = _group_1_binding_0_fs.main_tiling;
-    vec4 _e47 = _group_1_binding_0_fs.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    uint _e56 = _group_1_binding_0_fs.detail_uv;
-    vec2 detail_src = ((_e56 == 1u) ? input_3.uv1_ : input_3.uv0_);
-    vec4 _e63 = _group_1_binding_0_fs.detail_tiling;
-    vec4 _e68 = _group_1_binding_0_fs.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    vec2 _e74 = s.uv;
-    vec4 base = texture(_group_1_binding_1_fs, vec2(_e74));
-    vec4 _e79 = _group_1_binding_0_fs.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    float _e87 = _group_1_binding_0_fs.color.w;
-    s.alpha = (_e87 * base.w);
-    float _e93 = _group_1_binding_0_fs.metallic;
-    s.metallic = _e93;
-    float _e97 = _group_1_binding_0_fs.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0.0);
+    vec4 _e45 = _group_1_binding_0_fs.main_tiling;
+    vec4 _e50 = _group_1_binding_0_fs.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    uint _e59 = _group_1_binding_0_fs.detail_uv;
+    vec2 detail_src = ((_e59 == 1u) ? input_3.uv1_ : input_3.uv0_);
+    vec4 _e66 = _group_1_binding_0_fs.detail_tiling;
+    vec4 _e71 = _group_1_binding_0_fs.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    vec2 _e77 = s.uv;
+    vec4 base = texture(_group_1_binding_1_fs, vec2(_e77));
+    vec4 _e82 = _group_1_binding_0_fs.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    float _e90 = _group_1_binding_0_fs.color.w;
+    s.alpha = (_e90 * base.w);
+    float _e96 = _group_1_binding_0_fs.metallic;
+    s.metallic = _e96;
+    float _e100 = _group_1_binding_0_fs.smoothness;
+    s.smoothness = _e100;
     n_1 = vec3(0.0, 0.0, 1.0);
-    vec2 _e106 = s.uv;
-    vec4 _e107 = texture(_group_1_binding_5_fs, vec2(_e106));
-    float _e110 = _group_1_binding_0_fs.normal_scale;
-    vec3 _e111 = unpack_normal(_e107, _e110);
-    n_1 = _e111;
-    vec2 _e115 = s.uv;
-    vec4 _e116 = texture(_group_1_binding_11_fs, vec2(_e115));
-    float mask = _e116.w;
-    vec2 _e121 = s.detail_uv;
-    vec4 _e122 = texture(_group_1_binding_13_fs, vec2(_e121));
-    vec3 detail_albedo = _e122.xyz;
-    vec3 _e131 = s.albedo;
-    s.albedo = (_e131 * mix(vec3(1.0), (detail_albedo * 4.594794), vec3(mask)));
-    vec2 _e136 = s.detail_uv;
-    vec4 _e137 = texture(_group_1_binding_15_fs, vec2(_e136));
-    float _e140 = _group_1_binding_0_fs.detail_normal_scale;
-    vec3 _e141 = unpack_normal(_e137, _e140);
-    vec3 _e142 = n_1;
-    vec3 _e143 = n_1;
-    vec3 _e144 = blend_normals(_e143, _e141);
-    n_1 = mix(_e142, _e144, vec3(mask));
-    vec3 _e149 = s.tangent;
-    float _e151 = n_1.x;
-    vec3 _e154 = s.bitangent;
-    float _e156 = n_1.y;
-    vec3 _e160 = s.geometric_normal;
-    float _e162 = n_1.z;
-    s.normal = normalize((((_e149 * _e151) + (_e154 * _e156)) + (_e160 * _e162)));
-    vec2 _e171 = s.uv;
-    vec4 _e172 = texture(_group_1_binding_7_fs, vec2(_e171));
-    float _e176 = _group_1_binding_0_fs.occlusion_strength;
-    s.occlusion = mix(1.0, _e172.y, _e176);
+    vec2 _e109 = s.uv;
+    vec4 _e110 = texture(_group_1_binding_5_fs, vec2(_e109));
+    float _e113 = _group_1_binding_0_fs.normal_scale;
+    vec3 _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    vec2 _e118 = s.uv;
+    vec4 _e119 = texture(_group_1_binding_11_fs, vec2(_e118));
+    float mask = _e119.w;
+    vec2 _e124 = s.detail_uv;
+    vec4 _e125 = texture(_group_1_binding_13_fs, vec2(_e124));
+    vec3 detail_albedo = _e125.xyz;
+    vec3 _e134 = s.albedo;
+    s.albedo = (_e134 * mix(vec3(1.0), (detail_albedo * 4.594794), vec3(mask)));
+    vec2 _e139 = s.detail_uv;
+    vec4 _e140 = texture(_group_1_binding_15_fs, vec2(_e139));
+    float _e143 = _group_1_binding_0_fs.detail_normal_scale;
+    vec3 _e144 = unpack_normal(_e140, _e143);
+    vec3 _e145 = n_1;
+    vec3 _e146 = n_1;
+    vec3 _e147 = blend_normals(_e146, _e144);
+    n_1 = mix(_e145, _e147, vec3(mask));
+    vec3 _e152 = s.tangent;
+    float _e154 = n_1.x;
+    vec3 _e157 = s.bitangent;
+    float _e159 = n_1.y;
+    vec3 _e163 = s.geometric_normal;
+    float _e165 = n_1.z;
+    s.normal = normalize((((_e152 * _e154) + (_e157 * _e159)) + (_e163 * _e165)));
+    vec2 _e174 = s.uv;
+    vec4 _e175 = texture(_group_1_binding_7_fs, vec2(_e174));
+    float _e179 = _group_1_binding_0_fs.occlusion_strength;
+    s.occlusion = mix(1.0, _e175.y, _e179);
     s.emission = vec3(0.0);
-    Surface _e181 = s;
-    return _e181;
+    Surface _e184 = s;
+    return _e184;
 }
 
 void surface(inout Surface s_1) {
@@ -409,7 +411,7 @@ vec4 shade(Surface s_8) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     Surface _e2 = standard_surface(input_4);
     s_9 = _e2;
     surface(s_9);

@@ -79,6 +79,7 @@ struct Surface {
     uv1_: vec2<f32>,
     detail_uv: vec2<f32>,
     layer: f32,
+    custom: vec4<f32>,
 }
 
 struct MaterialParams {
@@ -239,60 +240,61 @@ fn standard_surface(input_3: Varyings) -> Surface {
     s.uv0_ = input_3.uv0_;
     s.uv1_ = input_3.uv1_;
     s.layer = input_3.layer;
-    let _e42 = material.main_tiling;
-    let _e47 = material.main_tiling;
-    s.uv = ((input_3.uv0_ * _e42.xy) + _e47.zw);
-    let _e56 = material.detail_uv;
-    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e56 == 1u));
-    let _e63 = material.detail_tiling;
-    let _e68 = material.detail_tiling;
-    s.detail_uv = ((detail_src * _e63.xy) + _e68.zw);
-    let _e74 = s.uv;
-    let base = textureSample(albedo_map, albedo_map_sampler, _e74);
-    let _e79 = material.color;
-    s.albedo = (_e79.xyz * base.xyz);
-    let _e87 = material.color.w;
-    s.alpha = (_e87 * base.w);
-    let _e93 = material.metallic;
-    s.metallic = _e93;
-    let _e97 = material.smoothness;
-    s.smoothness = _e97;
+    s.custom = vec4(0f);
+    let _e45 = material.main_tiling;
+    let _e50 = material.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    let _e59 = material.detail_uv;
+    let detail_src = select(input_3.uv0_, input_3.uv1_, (_e59 == 1u));
+    let _e66 = material.detail_tiling;
+    let _e71 = material.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    let _e77 = s.uv;
+    let base = textureSample(albedo_map, albedo_map_sampler, _e77);
+    let _e82 = material.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    let _e90 = material.color.w;
+    s.alpha = (_e90 * base.w);
+    let _e96 = material.metallic;
+    s.metallic = _e96;
+    let _e100 = material.smoothness;
+    s.smoothness = _e100;
     n_1 = vec3<f32>(0f, 0f, 1f);
-    let _e106 = s.uv;
-    let _e107 = textureSample(normal_map, normal_map_sampler, _e106);
-    let _e110 = material.normal_scale;
-    let _e111 = unpack_normal(_e107, _e110);
-    n_1 = _e111;
-    let _e115 = s.uv;
-    let _e116 = textureSample(detail_mask, detail_mask_sampler, _e115);
-    let mask = _e116.w;
-    let _e121 = s.detail_uv;
-    let _e122 = textureSample(detail_albedo_map, detail_albedo_map_sampler, _e121);
-    let detail_albedo = _e122.xyz;
-    let _e131 = s.albedo;
-    s.albedo = (_e131 * mix(vec3(1f), (detail_albedo * 4.594794f), vec3(mask)));
-    let _e136 = s.detail_uv;
-    let _e137 = textureSample(detail_normal_map, detail_normal_map_sampler, _e136);
-    let _e140 = material.detail_normal_scale;
-    let _e141 = unpack_normal(_e137, _e140);
-    let _e142 = n_1;
-    let _e143 = n_1;
-    let _e144 = blend_normals(_e143, _e141);
-    n_1 = mix(_e142, _e144, vec3(mask));
-    let _e149 = s.tangent;
-    let _e151 = n_1.x;
-    let _e154 = s.bitangent;
-    let _e156 = n_1.y;
-    let _e160 = s.geometric_normal;
-    let _e162 = n_1.z;
-    s.normal = normalize((((_e149 * _e151) + (_e154 * _e156)) + (_e160 * _e162)));
-    let _e171 = s.uv;
-    let _e172 = textureSample(occlusion_map, occlusion_map_sampler, _e171);
-    let _e176 = material.occlusion_strength;
-    s.occlusion = mix(1f, _e172.y, _e176);
+    let _e109 = s.uv;
+    let _e110 = textureSample(normal_map, normal_map_sampler, _e109);
+    let _e113 = material.normal_scale;
+    let _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    let _e118 = s.uv;
+    let _e119 = textureSample(detail_mask, detail_mask_sampler, _e118);
+    let mask = _e119.w;
+    let _e124 = s.detail_uv;
+    let _e125 = textureSample(detail_albedo_map, detail_albedo_map_sampler, _e124);
+    let detail_albedo = _e125.xyz;
+    let _e134 = s.albedo;
+    s.albedo = (_e134 * mix(vec3(1f), (detail_albedo * 4.594794f), vec3(mask)));
+    let _e139 = s.detail_uv;
+    let _e140 = textureSample(detail_normal_map, detail_normal_map_sampler, _e139);
+    let _e143 = material.detail_normal_scale;
+    let _e144 = unpack_normal(_e140, _e143);
+    let _e145 = n_1;
+    let _e146 = n_1;
+    let _e147 = blend_normals(_e146, _e144);
+    n_1 = mix(_e145, _e147, vec3(mask));
+    let _e152 = s.tangent;
+    let _e154 = n_1.x;
+    let _e157 = s.bitangent;
+    let _e159 = n_1.y;
+    let _e163 = s.geometric_normal;
+    let _e165 = n_1.z;
+    s.normal = normalize((((_e152 * _e154) + (_e157 * _e159)) + (_e163 * _e165)));
+    let _e174 = s.uv;
+    let _e175 = textureSample(occlusion_map, occlusion_map_sampler, _e174);
+    let _e179 = material.occlusion_strength;
+    s.occlusion = mix(1f, _e175.y, _e179);
     s.emission = vec3(0f);
-    let _e181 = s;
-    return _e181;
+    let _e184 = s;
+    return _e184;
 }
 
 fn surface(s_1: ptr<function, Surface>) {

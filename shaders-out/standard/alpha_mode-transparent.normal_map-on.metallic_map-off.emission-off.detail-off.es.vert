@@ -80,6 +80,7 @@ struct Surface {
     vec2 uv1_;
     vec2 detail_uv;
     float layer;
+    vec4 custom;
 };
 struct MaterialParams {
     vec4 color;

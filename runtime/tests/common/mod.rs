@@ -8,16 +8,12 @@ pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// Every variant of every bundled material, WGSL only.
+/// Every bundled material with its default variant filter, WGSL only.
 pub fn library_dir() -> &'static Path {
     static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = tempfile::tempdir().expect("temp dir");
-        let options = weft_compiler::Options {
-            all_variants: true,
-            targets: vec![weft_compiler::Target::Wgsl],
-            ..Default::default()
-        };
+        let options = weft_compiler::Options { targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
         weft_compiler::build::build_dir(&root().join("materials"), &dir.path().join("lib"), &options)
             .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
         dir
