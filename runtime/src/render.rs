@@ -295,7 +295,7 @@ impl<'g> Renderer<'g> {
                 );
             }
             let view = texture.create_view(&Default::default());
-            Texture { texture, view, space: ColorSpace::Linear, width: levels[0].0, height: levels[0].1 }
+            Texture { texture, view, space: ColorSpace::Linear, width: levels[0].0, height: levels[0].1, gpu: gpu.id }
         })?;
         Ok(Renderer {
             gpu,
@@ -522,7 +522,13 @@ impl<'g> Renderer<'g> {
         let mut views = Vec::new();
         for (i, t) in m.info.textures.iter().enumerate() {
             let tex = match m.bound_texture(i) {
-                Some(t) => t.clone(),
+                Some(bound) if bound.gpu != self.gpu.id => {
+                    return Err(Error::Invalid(format!(
+                        "texture `{}` of `{}` was created on another GPU device than this renderer's",
+                        t.name, m.info.name
+                    )))
+                }
+                Some(bound) => bound.clone(),
                 None => self.fallback(&t.fallback, ColorSpace::from_manifest(&t.color))?,
             };
             views.push((t.binding, t.sampler_binding, tex));

@@ -116,6 +116,8 @@ pub struct Texture {
     pub space: ColorSpace,
     pub width: u32,
     pub height: u32,
+    /// The device that owns it (textures cannot move between devices).
+    pub(crate) gpu: u64,
 }
 
 impl Texture {
@@ -162,7 +164,7 @@ impl Texture {
                 );
             }
             let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-            Texture { texture, view, space, width: pixels.width, height: pixels.height }
+            Texture { texture, view, space, width: pixels.width, height: pixels.height, gpu: gpu.id }
         })
     }
 

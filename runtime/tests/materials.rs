@@ -26,11 +26,14 @@ fn sphere_pixels(rmax: f32) -> Vec<(u32, u32, Vec3)> {
 }
 
 fn render(lib: &Library, m: MaterialInstance, aov: Aov) -> Image {
-    let gpu = common::gpu();
+    render_on(&common::gpu(), lib, m, aov)
+}
+
+fn render_on(gpu: &Gpu, lib: &Library, m: MaterialInstance, aov: Aov) -> Image {
     let mut s = Scene::new(Camera::ortho_front());
     s.aov = aov;
     s.add(Arc::new(Mesh::uv_sphere(192, 96)), m);
-    Renderer::new(&gpu).expect("renderer").render(lib, &s, SIZE, SIZE).expect("render")
+    Renderer::new(gpu).expect("renderer").render(lib, &s, SIZE, SIZE).expect("render")
 }
 
 #[test]
@@ -49,4 +52,136 @@ fn gauze_alpha_is_sin_theta_to_the_denier() {
             assert!((got - want).abs() < 0.02, "denier {denier} at ({x},{y}): alpha {got}, sin^d {want}");
         }
     }
+}
+
+/// HSV (all 0..1) to RGB, as the spec's HSVtoRGB.
+fn hsv(h: f32, s: f32, v: f32) -> Vec3 {
+    let k = Vec3::new(1.0, 2.0 / 3.0, 1.0 / 3.0);
+    let p = ((Vec3::splat(h) + k).fract() * 6.0 - Vec3::splat(3.0)).abs();
+    v * Vec3::ONE.lerp((p - Vec3::ONE).clamp(Vec3::ZERO, Vec3::ONE), s)
+}
+
+fn assert_close(got: [f32; 4], want: Vec3, what: &str) {
+    for c in 0..3 {
+        assert!((got[c] - want[c]).abs() < 0.02, "{what}: channel {c} got {} want {}", got[c], want[c]);
+    }
+}
+
+#[test]
+fn laser_hue_ring_follows_the_seed_formula() {
+    let lib = common::library();
+    for (curve, span, offset, sat, bright) in [
+        ("cos", 1.0f32, 0.0f32, 1.0f32, 1.0f32),
+        ("sin", 1.0, 0.25, 0.8, 0.9),
+        ("cos", 2.5, 0.5, 1.0, 0.7),
+        ("sin", 0.4, 0.9, 0.5, 1.0),
+    ] {
+        let mut m = lib.instance("laser").expect("laser");
+        m.set_feature("curve", curve).expect("curve");
+        m.set("light_span", span).expect("span");
+        m.set("light_offset", offset).expect("offset");
+        m.set("saturation", sat).expect("saturation");
+        m.set("brightness", bright).expect("brightness");
+        let img = render(&lib, m, Aov::Albedo);
+        let mut checked = 0;
+        for (x, y, n) in sphere_pixels(0.95) {
+            let c = n.z.clamp(0.0, 1.0);
+            let xv = if curve == "cos" { 1.0 - c } else { (1.0 - c * c).max(0.0).sqrt() };
+            let h = (xv * span + offset).fract();
+            // Skip pixels where the hue wraps within the pixel (fract is discontinuous there).
+            let next = ((xv + 0.03) * span + offset).fract();
+            if (next - h).abs() > 0.5 || !(0.03..=0.97).contains(&h) {
+                continue;
+            }
+            assert_close(
+                img.pixel(x, y),
+                hsv(h, sat, bright),
+                &format!("{curve} span {span} offset {offset} at ({x},{y})"),
+            );
+            checked += 1;
+        }
+        assert!(checked > 150, "{checked} pixels checked");
+    }
+}
+
+#[test]
+fn laser_custom_ramp_is_followed() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    // A ramp that is linear in linear light: R = u, G = 1 - u, B = 0.5 (stored as sRGB).
+    let w = 256u32;
+    let mut rgba = Vec::new();
+    for i in 0..w {
+        let u = (i as f32 + 0.5) / w as f32;
+        for v in [u, 1.0 - u, 0.5] {
+            rgba.push((linear_to_srgb(v) * 255.0).round() as u8);
+        }
+        rgba.push(255);
+    }
+    let ramp =
+        Texture::from_pixels(&gpu, &Pixels { width: w, height: 1, rgba }, ColorSpace::Srgb, "ramp").expect("ramp");
+    let mut m = lib.instance("laser").expect("laser");
+    m.set_texture("hue_map", ramp).expect("binding the ramp selects control=custom");
+    assert_eq!(m.feature("control").expect("control"), "custom");
+    let img = render_on(&gpu, &lib, m.clone(), Aov::Albedo);
+    let mut checked = 0;
+    for (x, y, n) in sphere_pixels(0.95) {
+        let u = 1.0 - n.z.clamp(0.0, 1.0);
+        if !(0.05..0.95).contains(&u) {
+            continue;
+        }
+        assert_close(img.pixel(x, y), Vec3::new(u, 1.0 - u, 0.5), &format!("ramp at ({x},{y}), u {u}"));
+        checked += 1;
+    }
+    assert!(checked > 100);
+    // A texture belongs to the device that made it: another renderer's device refuses it.
+    let other = common::gpu();
+    let mut s = Scene::new(Camera::ortho_front());
+    s.add(Arc::new(Mesh::uv_sphere(16, 8)), m);
+    assert!(Renderer::new(&other).expect("renderer").render(&lib, &s, 8, 8).is_err());
+}
+
+fn linear_to_srgb(v: f32) -> f32 {
+    weft_runtime::texture::linear_to_srgb(v)
+}
+
+#[test]
+fn laser_aniso_colour_is_constant_across_its_direction() {
+    let lib = common::library();
+    for (dir, along_rows) in [(0.0f32, false), (90.0, true)] {
+        let mut m = lib.instance("laser").expect("laser");
+        m.set_feature("aniso_color", "value").expect("aniso");
+        m.set("color_dir", dir).expect("dir");
+        m.set("light_span", 0.8).expect("span");
+        let img = render(&lib, m, Aov::Albedo);
+        let c = SIZE / 2;
+        // Through the centre, orthogonal to the colour direction: one hue.
+        let line: Vec<[f32; 4]> =
+            (20..SIZE - 20).map(|i| if along_rows { img.pixel(i, c) } else { img.pixel(c, i) }).collect();
+        for p in &line {
+            assert_close(*p, Vec3::new(line[0][0], line[0][1], line[0][2]), &format!("color_dir {dir}: constant line"));
+        }
+        // Along the colour direction the hue changes.
+        let across: Vec<[f32; 4]> =
+            (20..SIZE - 20).map(|i| if along_rows { img.pixel(c, i) } else { img.pixel(i, c) }).collect();
+        let spread =
+            across.iter().map(|p| (p[0] - across[0][0]).abs() + (p[1] - across[0][1]).abs()).fold(0.0, f32::max);
+        assert!(spread > 0.3, "color_dir {dir}: the hue must change along the direction ({spread})");
+    }
+}
+
+#[test]
+fn laser_thin_film_changes_the_specular_colour_only() {
+    let lib = common::library();
+    let mut m = lib.instance("laser").expect("laser");
+    m.set_feature("control", "thin_film").expect("thin film");
+    m.set("color", [0.5, 0.5, 0.5, 1.0]).expect("colour");
+    let albedo = render(&lib, m.clone(), Aov::Albedo);
+    assert_close(albedo.pixel(SIZE / 2, SIZE / 2), Vec3::splat(0.5), "albedo untouched by thin film");
+    // Beauty differs from plain Schlick: thickness changes the reflected colour.
+    let thin = render(&lib, m.clone(), Aov::Beauty);
+    m.set("thickness_max", 700.0).expect("thickness");
+    let thick = render(&lib, m, Aov::Beauty);
+    let diff: f32 = thin.rgba.iter().zip(&thick.rgba).map(|(a, b)| (a[0] - b[0]).abs() + (a[2] - b[2]).abs()).sum();
+    assert!(diff > 1.0, "film thickness must change the image ({diff})");
 }

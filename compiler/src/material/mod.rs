@@ -585,9 +585,24 @@ impl Cx<'_> {
             }
         }
         self.check_name_clashes(m, raw);
-        if let Some(v) = &raw.variants {
-            if let Some(build) = &v.get_ref().build {
+        match raw.variants.as_ref().and_then(|v| v.get_ref().build.as_ref()) {
+            Some(build) => {
                 m.filter = build.get_ref().iter().map(|s| (s.get_ref().clone(), self.span(s))).collect();
+            }
+            None => {
+                // By default a material builds the space of the static features it declares
+                // itself (inherited ones stay at their defaults); one that declares none keeps
+                // its parent's filter.
+                let own: Vec<&str> = raw
+                    .features
+                    .iter()
+                    .filter(|(_, f)| f.get_ref().values.is_some())
+                    .filter(|(k, _)| m.feature(k.get_ref()).is_some_and(|i| m.features[i].mode == FeatureMode::Static))
+                    .map(|(k, _)| k.get_ref().as_str())
+                    .collect();
+                if !own.is_empty() {
+                    m.filter = vec![(own.join(","), self.span(&raw.material))];
+                }
             }
         }
         for (key, code) in &raw.code {
