@@ -185,3 +185,123 @@ fn laser_thin_film_changes_the_specular_colour_only() {
     let diff: f32 = thin.rgba.iter().zip(&thick.rgba).map(|(a, b)| (a[0] - b[0]).abs() + (a[2] - b[2]).abs()).sum();
     assert!(diff > 1.0, "film thickness must change the image ({diff})");
 }
+
+/// Beauty render of fur on the ortho sphere; returns the image (alpha = composited coverage).
+fn fur_image(gpu: &Gpu, lib: &Library, set: &[(&str, Value)], layer: Option<Texture>) -> Image {
+    let mut m = lib.instance("fur").expect("fur");
+    for (k, v) in set {
+        m.set(k, *v).unwrap_or_else(|e| panic!("{k}: {e}"));
+    }
+    if let Some(t) = layer {
+        m.set_texture("layer_map", t).expect("layer map");
+    }
+    let mut s = Scene::new(Camera::Orthographic {
+        eye: Vec3::new(0.0, 0.0, 5.0),
+        target: Vec3::ZERO,
+        up: Vec3::Y,
+        half_height: 1.5,
+        square: true,
+    });
+    s.add(Arc::new(Mesh::uv_sphere(128, 64)), m);
+    Renderer::new(gpu).expect("renderer").render(lib, &s, 150, 150).expect("render")
+}
+
+/// World radius of pixel (x, y) under the 1.5 half-height ortho camera, and its x.
+fn fur_radius(x: u32, y: u32) -> (f32, f32) {
+    let px = ((x as f32 + 0.5) / 150.0 * 2.0 - 1.0) * 1.5;
+    let py = (1.0 - (y as f32 + 0.5) / 150.0 * 2.0) * 1.5;
+    ((px * px + py * py).sqrt(), px)
+}
+
+fn noise_texture(gpu: &Gpu) -> Texture {
+    let mut state = 12345u32;
+    let rgba: Vec<u8> = (0..64 * 64)
+        .flat_map(|_| {
+            state = state.wrapping_mul(1664525).wrapping_add(1013904223);
+            let v = (state >> 24) as u8;
+            [v, v, v, 255]
+        })
+        .collect();
+    Texture::from_pixels(gpu, &Pixels { width: 64, height: 64, rgba }, ColorSpace::Linear, "noise").expect("noise")
+}
+
+#[test]
+fn fur_coverage_outside_the_silhouette_grows_with_length_and_ends_at_it() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let solid = [("cutoff", Value::F32(0.0)), ("cutoff_end", Value::F32(0.0)), ("edge_fade", Value::F32(0.0))];
+    let mut reach = Vec::new();
+    for len in [0.1f32, 0.25, 0.4] {
+        let mut set = solid.to_vec();
+        set.push(("fur_length", Value::F32(len)));
+        set.push(("force_scale", Value::F32(0.0)));
+        let img = fur_image(&gpu, &lib, &set, None);
+        let mut outermost = 0.0f32;
+        for y in 0..150 {
+            for x in 0..150 {
+                let (r, _) = fur_radius(x, y);
+                if img.pixel(x, y)[3] > 0.02 {
+                    outermost = outermost.max(r);
+                }
+            }
+        }
+        let pixel = 3.0 / 150.0;
+        assert!((outermost - (1.0 + len)).abs() < 2.0 * pixel, "fur_length {len}: coverage ends at radius {outermost}");
+        reach.push(outermost);
+    }
+    assert!(reach[0] < reach[1] && reach[1] < reach[2], "coverage grows with fur_length: {reach:?}");
+}
+
+/// Sum of shell coverage outside the base silhouette, and its x centroid, within [r0, r1].
+fn outside_coverage(img: &Image, r0: f32, r1: f32) -> (f32, f32) {
+    let (mut sum, mut sx) = (0.0, 0.0);
+    for y in 0..150 {
+        for x in 0..150 {
+            let (r, px) = fur_radius(x, y);
+            if r > r0 && r < r1 {
+                let a = img.pixel(x, y)[3];
+                sum += a;
+                sx += a * px;
+            }
+        }
+    }
+    (sum, if sum > 0.0 { sx / sum } else { 0.0 })
+}
+
+#[test]
+fn fur_cutoff_thins_the_roots() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let len = 0.3f32;
+    let coverage = |cutoff: f32| {
+        let set = [
+            ("fur_length", Value::F32(len)),
+            ("cutoff", Value::F32(cutoff)),
+            ("cutoff_end", Value::F32(0.9)),
+            ("force_scale", Value::F32(0.0)),
+        ];
+        let img = fur_image(&gpu, &lib, &set, Some(noise_texture(&gpu)));
+        outside_coverage(&img, 1.02, 1.0 + len * 0.3).0
+    };
+    let (thick, thin) = (coverage(0.0), coverage(0.7));
+    assert!(thin < 0.7 * thick, "raising cutoff must thin the roots: {thick} -> {thin}");
+}
+
+#[test]
+fn fur_force_moves_the_coverage_along_its_direction() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let centroid = |dir: [f32; 3]| {
+        let set = [
+            ("fur_length", Value::F32(0.4)),
+            ("cutoff", Value::F32(0.0)),
+            ("cutoff_end", Value::F32(0.0)),
+            ("edge_fade", Value::F32(0.0)),
+            ("force_direction", Value::Vec3(dir)),
+            ("force_scale", Value::F32(1.0)),
+        ];
+        outside_coverage(&fur_image(&gpu, &lib, &set, None), 1.02, 1.5).1
+    };
+    let (right, left) = (centroid([1.0, 0.0, 0.0]), centroid([-1.0, 0.0, 0.0]));
+    assert!(right > 0.05 && left < -0.05, "centroid follows the force: +x {right}, -x {left}");
+}

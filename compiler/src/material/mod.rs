@@ -938,7 +938,7 @@ impl Cx<'_> {
             (_, toml::Value::Array(a)) if a.len() == n || (ty == ParamType::Color && a.len() == 3) => {
                 let mut c: Option<Vec<f64>> = a.iter().map(number).collect();
                 if let Some(c) = c.as_mut() {
-                    if c.len() == 3 {
+                    if ty == ParamType::Color && c.len() == 3 {
                         c.push(1.0);
                     }
                 }
