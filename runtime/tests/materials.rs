@@ -305,3 +305,48 @@ fn fur_force_moves_the_coverage_along_its_direction() {
     let (right, left) = (centroid([1.0, 0.0, 0.0]), centroid([-1.0, 0.0, 0.0]));
     assert!(right > 0.05 && left < -0.05, "centroid follows the force: +x {right}, -x {left}");
 }
+
+/// Second moments (x, y) of the bright highlight of `img` around the image centre.
+fn highlight_spread(img: &Image) -> (f32, f32) {
+    let peak = img.rgba.iter().map(|p| p[0] + p[1] + p[2]).fold(0.0, f32::max);
+    let (mut sx, mut sy, mut w) = (0.0, 0.0, 0.0);
+    for y in 0..img.height {
+        for x in 0..img.width {
+            let p = img.pixel(x, y);
+            let l = p[0] + p[1] + p[2];
+            if l > 0.5 * peak {
+                let dx = x as f32 - img.width as f32 / 2.0;
+                let dy = y as f32 - img.height as f32 / 2.0;
+                sx += l * dx * dx;
+                sy += l * dy * dy;
+                w += l;
+            }
+        }
+    }
+    (sx / w, sy / w)
+}
+
+#[test]
+fn satin_highlight_runs_across_the_warp() {
+    let lib = common::library();
+    let gpu = common::gpu();
+    let spread = |angle: f32| {
+        let mut m = lib.instance("satin").expect("satin");
+        m.set("color", [0.02, 0.02, 0.02, 1.0]).expect("dark base");
+        m.set("warp_weight", 1.0).expect("warp only");
+        m.set("anisotropy", 0.9).expect("anisotropy");
+        m.set("smoothness", 0.7).expect("smoothness");
+        m.set("thread_angle", angle).expect("angle");
+        let mut s = Scene::new(Camera::ortho_front());
+        s.environment.intensity = 0.0;
+        s.ambient = Vec3::ZERO;
+        s.main_light = DirectionalLight { direction: Vec3::Z, color: Vec3::ONE };
+        s.add(Arc::new(Mesh::uv_sphere(192, 96)), m);
+        highlight_spread(&Renderer::new(&gpu).expect("renderer").render(&lib, &s, SIZE, SIZE).expect("render"))
+    };
+    let (h0, v0) = spread(0.0);
+    let (h90, v90) = spread(90.0);
+    // The highlight of a thread runs across it.
+    assert!(v0 > 2.0 * h0, "warp along U: highlight taller than wide ({v0} vs {h0})");
+    assert!(h90 > 2.0 * v90, "warp along V: highlight wider than tall ({h90} vs {v90})");
+}

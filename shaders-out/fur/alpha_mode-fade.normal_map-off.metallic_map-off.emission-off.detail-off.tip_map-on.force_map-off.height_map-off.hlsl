@@ -448,31 +448,40 @@ float3 fresnel(Surface s_3, Brdf b_1, float lh_1)
     return _e3;
 }
 
-float3 lighting(Surface s_4, Brdf b_2, Light l)
+float3 specular(Surface s_4, Brdf b_2, Light l)
+{
+    float specular_term = (float)0;
+
+    const float3 _e5 = safe_normalize((l.direction + s_4.view));
+    float nl_2 = saturate(dot(s_4.normal, l.direction));
+    float nh_1 = saturate(dot(s_4.normal, _e5));
+    float lh_2 = saturate(dot(l.direction, _e5));
+    const float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    const float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any((b_2.specular_color != (0.0).xxx)))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    const float3 _e49 = fresnel(s_4, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+float3 lighting(Surface s_5, Brdf b_3, Light l_1)
 {
     return (0.0).xxx;
 }
 
-float3 direct(Surface s_5, Brdf b_3, Light l_1)
+float3 direct(Surface s_6, Brdf b_4, Light l_2)
 {
-    float specular_term = (float)0;
-
-    const float3 _e5 = safe_normalize((l_1.direction + s_5.view));
-    float nl_2 = saturate(dot(s_5.normal, l_1.direction));
-    float nh_1 = saturate(dot(s_5.normal, _e5));
-    float lh_2 = saturate(dot(l_1.direction, _e5));
-    const float _e24 = disney_diffuse(b_3.nv, nl_2, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = (_e24 * nl_2);
-    const float _e30 = smith_joint_ggx_visibility(nl_2, b_3.nv, b_3.roughness);
-    const float _e33 = ggx_term(nh_1, b_3.roughness);
-    specular_term = max(0.0, (((_e30 * _e33) * 3.1415927) * nl_2));
-    if (!(any((b_3.specular_color != (0.0).xxx)))) {
-        specular_term = 0.0;
-    }
-    const float3 _e51 = fresnel(s_5, b_3, lh_2);
-    float _e58 = specular_term;
-    const float3 _e67 = lighting(s_5, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+    const float3 _e5 = safe_normalize((l_2.direction + s_6.view));
+    float nl_3 = saturate(dot(s_6.normal, l_2.direction));
+    float lh_3 = saturate(dot(l_2.direction, _e5));
+    const float _e20 = disney_diffuse(b_4.nv, nl_3, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = (_e20 * nl_3);
+    const float3 _e31 = specular(s_6, b_4, l_2);
+    const float3 _e36 = lighting(s_6, b_4, l_2);
+    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
 float point_attenuation(float dist, float range)
@@ -506,23 +515,23 @@ float3 fresnel_lerp(float3 f0_1, float3 f90_, float cos_theta_1)
     return lerp(f0_1, f90_, (_e5).xxx);
 }
 
-float3 ambient_fresnel(Surface s_6, Brdf b_4, float grazing)
+float3 ambient_fresnel(Surface s_7, Brdf b_5, float grazing)
 {
-    const float3 _e6 = fresnel_lerp(b_4.specular_color, (grazing).xxx, b_4.nv);
+    const float3 _e6 = fresnel_lerp(b_5.specular_color, (grazing).xxx, b_5.nv);
     return _e6;
 }
 
-float3 indirect(Surface s_7, Brdf b_5)
+float3 indirect(Surface s_8, Brdf b_6)
 {
     float3 _e2 = frame.ambient;
-    float3 gi_diffuse = (_e2 * s_7.occlusion);
-    float3 r_1 = reflect(-(s_7.view), s_7.normal);
-    const float3 _e14 = environment_radiance(r_1, b_5.perceptual_roughness);
-    float3 gi_specular = (_e14 * s_7.occlusion);
-    float surface_reduction = (1.0 / ((b_5.roughness * b_5.roughness) + 1.0));
-    float grazing_1 = saturate((s_7.smoothness + (1.0 - b_5.one_minus_reflectivity)));
-    const float3 _e41 = ambient_fresnel(s_7, b_5, grazing_1);
-    return ((b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
+    float3 gi_diffuse = (_e2 * s_8.occlusion);
+    float3 r_1 = reflect(-(s_8.view), s_8.normal);
+    const float3 _e14 = environment_radiance(r_1, b_6.perceptual_roughness);
+    float3 gi_specular = (_e14 * s_8.occlusion);
+    float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
+    float grazing_1 = saturate((s_8.smoothness + (1.0 - b_6.one_minus_reflectivity)));
+    const float3 _e41 = ambient_fresnel(s_8, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
 }
 
 Light ConstructLight(float3 arg0, float3 arg1) {
@@ -532,16 +541,16 @@ Light ConstructLight(float3 arg0, float3 arg1) {
     return ret;
 }
 
-float4 shade(Surface s_8)
+float4 shade(Surface s_9)
 {
     float3 color = (float3)0;
     int i = (int)0;
     float alpha = (float)0;
 
-    const Brdf _e1 = brdf_terms(s_8);
+    const Brdf _e1 = brdf_terms(s_9);
     float3 _e6 = frame.main_light_direction;
     float3 _e9 = frame.main_light_color;
-    const float3 _e11 = direct(s_8, _e1, ConstructLight(_e6, _e9));
+    const float3 _e11 = direct(s_9, _e1, ConstructLight(_e6, _e9));
     color = _e11;
     i = int(0);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -564,25 +573,25 @@ float4 shade(Surface s_8)
         if ((uint(_e17) < _e21)) {
             int _e25 = i;
             float3 _e28 = frame.point_lights[_e25].position;
-            float3 to_light = (_e28 - s_8.position);
+            float3 to_light = (_e28 - s_9.position);
             float dist_1 = length(to_light);
             int _e35 = i;
             float _e38 = frame.point_lights[_e35].range;
             const float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             float3 _e50 = frame.point_lights[_e47].color;
-            const float3 _e53 = direct(s_8, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
+            const float3 _e53 = direct(s_9, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
             float3 _e54 = color;
             color = (_e54 + _e53);
         }
     }
-    const float3 _e60 = indirect(s_8, _e1);
+    const float3 _e60 = indirect(s_9, _e1);
     float3 _e61 = color;
     color = (_e61 + _e60);
     float3 _e65 = color;
-    color = (_e65 + s_8.emission);
+    color = (_e65 + s_9.emission);
     alpha = 1.0;
-    alpha = s_8.alpha;
+    alpha = s_9.alpha;
     float3 _e71 = color;
     float _e72 = alpha;
     return float4(_e71, _e72);
@@ -590,12 +599,12 @@ float4 shade(Surface s_8)
 
 float4 fragment_main(Varyings input_4)
 {
-    Surface s_9 = (Surface)0;
+    Surface s_10 = (Surface)0;
 
     const Surface _e2 = standard_surface(input_4);
-    s_9 = _e2;
-    surface(s_9);
-    Surface _e3 = s_9;
+    s_10 = _e2;
+    surface(s_10);
+    Surface _e3 = s_10;
     const float4 _e4 = shade(_e3);
     uint _e7 = frame.debug_output;
     if ((_e7 == 1u)) {
@@ -603,12 +612,12 @@ float4 fragment_main(Varyings input_4)
     }
     uint _e16 = frame.debug_output;
     if ((_e16 == 2u)) {
-        float3 _e20 = s_9.albedo;
+        float3 _e20 = s_10.albedo;
         return float4(_e20, 1.0);
     }
     uint _e25 = frame.debug_output;
     if ((_e25 == 3u)) {
-        float3 _e29 = s_9.normal;
+        float3 _e29 = s_10.normal;
         return float4(((_e29 * 0.5) + (0.5).xxx), 1.0);
     }
     return _e4;

@@ -258,46 +258,66 @@ vec3 fresnel(Surface s_3, Brdf b_1, float lh_1) {
     return _e3;
 }
 
-vec3 lighting(Surface s_4, Brdf b_2, Light l) {
-    float nl_2 = clamp(dot(s_4.normal, l.direction), 0.0, 1.0);
-    vec3 _e11 = safe_normalize((l.direction + s_4.view));
-    vec3 t = normalize((s_4.tangent - (s_4.normal * dot(s_4.normal, s_4.tangent))));
-    vec3 bt = cross(s_4.normal, t);
-    float _e32 = _group_1_binding_0_fs.anisotropy;
-    float ax = max((b_2.roughness * (1.0 + _e32)), 0.002);
-    float _e42 = _group_1_binding_0_fs.anisotropy;
-    float ay = max((b_2.roughness * (1.0 - _e42)), 0.002);
-    float th = (dot(t, _e11) / ax);
-    float bh = (dot(bt, _e11) / ay);
-    float nh_1 = clamp(dot(s_4.normal, _e11), 0.0, 1.0);
-    float d2_ = (((th * th) + (bh * bh)) + (nh_1 * nh_1));
-    float d_2 = (1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_));
-    float lambda_v_1 = (nl_2 * length(vec3((ax * dot(t, s_4.view)), (ay * dot(bt, s_4.view)), b_2.nv)));
-    float lambda_l_1 = (b_2.nv * length(vec3((ax * dot(t, l.direction)), (ay * dot(bt, l.direction)), nl_2)));
-    float vis = (0.5 / ((lambda_v_1 + lambda_l_1) + 1e-5));
-    float _e100 = _group_1_binding_0_fs.spec_mag;
-    vec4 _e103 = _group_1_binding_0_fs.scatter_color;
-    return (((((((_e100 * _e103.xyz) * s_4.custom.x) * vis) * d_2) * 3.1415927) * nl_2) * l.color);
-}
-
-vec3 direct(Surface s_5, Brdf b_3, Light l_1) {
+vec3 specular(Surface s_4, Brdf b_2, Light l) {
     float specular_term = 0.0;
-    vec3 _e5 = safe_normalize((l_1.direction + s_5.view));
-    float nl_3 = clamp(dot(s_5.normal, l_1.direction), 0.0, 1.0);
-    float nh_2 = clamp(dot(s_5.normal, _e5), 0.0, 1.0);
-    float lh_2 = clamp(dot(l_1.direction, _e5), 0.0, 1.0);
-    float _e24 = disney_diffuse(b_3.nv, nl_3, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = (_e24 * nl_3);
-    float _e30 = smith_joint_ggx_visibility(nl_3, b_3.nv, b_3.roughness);
-    float _e33 = ggx_term(nh_2, b_3.roughness);
-    specular_term = max(0.0, (((_e30 * _e33) * 3.1415927) * nl_3));
-    if (!(any(notEqual(b_3.specular_color, vec3(0.0))))) {
+    vec3 _e5 = safe_normalize((l.direction + s_4.view));
+    float nl_2 = clamp(dot(s_4.normal, l.direction), 0.0, 1.0);
+    float nh_1 = clamp(dot(s_4.normal, _e5), 0.0, 1.0);
+    float lh_2 = clamp(dot(l.direction, _e5), 0.0, 1.0);
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any(notEqual(b_2.specular_color, vec3(0.0))))) {
         specular_term = 0.0;
     }
-    vec3 _e51 = fresnel(s_5, b_3, lh_2);
-    float _e58 = specular_term;
-    vec3 _e67 = lighting(s_5, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+    float _e43 = specular_term;
+    vec3 _e49 = fresnel(s_4, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+vec3 surface_tangent(Surface s_5, vec2 dir) {
+    vec3 t_1 = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    vec3 _e18 = safe_normalize((t_1 - (s_5.normal * dot(s_5.normal, t_1))));
+    return _e18;
+}
+
+float aniso_ggx_dv(vec3 n_1, vec3 t, vec3 bt, vec3 v_3, vec3 l_1, float ax_in, float ay_in) {
+    float ax = max(ax_in, 0.002);
+    float ay = max(ay_in, 0.002);
+    vec3 _e9 = safe_normalize((l_1 + v_3));
+    float nl_3 = clamp(dot(n_1, l_1), 0.0, 1.0);
+    float nv_2 = abs(dot(n_1, v_3));
+    float th = (dot(t, _e9) / ax);
+    float bh = (dot(bt, _e9) / ay);
+    float nh_2 = clamp(dot(n_1, _e9), 0.0, 1.0);
+    float d2_ = (((th * th) + (bh * bh)) + (nh_2 * nh_2));
+    float d_2 = (1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_));
+    float lambda_v_1 = (nl_3 * length(vec3((ax * dot(t, v_3)), (ay * dot(bt, v_3)), nv_2)));
+    float lambda_l_1 = (nv_2 * length(vec3((ax * dot(t, l_1)), (ay * dot(bt, l_1)), nl_3)));
+    return ((d_2 * 0.5) / ((lambda_v_1 + lambda_l_1) + 1e-5));
+}
+
+vec3 lighting(Surface s_6, Brdf b_3, Light l_2) {
+    float nl_4 = clamp(dot(s_6.normal, l_2.direction), 0.0, 1.0);
+    vec3 _e10 = surface_tangent(s_6, vec2(1.0, 0.0));
+    vec3 bt_1 = cross(s_6.normal, _e10);
+    float _e25 = _group_1_binding_0_fs.anisotropy;
+    float _e33 = _group_1_binding_0_fs.anisotropy;
+    float _e36 = aniso_ggx_dv(s_6.normal, _e10, bt_1, s_6.view, l_2.direction, (b_3.roughness * (1.0 + _e25)), (b_3.roughness * (1.0 - _e33)));
+    float _e39 = _group_1_binding_0_fs.spec_mag;
+    vec4 _e42 = _group_1_binding_0_fs.scatter_color;
+    return ((((((_e39 * _e42.xyz) * s_6.custom.x) * _e36) * 3.1415927) * nl_4) * l_2.color);
+}
+
+vec3 direct(Surface s_7, Brdf b_4, Light l_3) {
+    vec3 _e5 = safe_normalize((l_3.direction + s_7.view));
+    float nl_5 = clamp(dot(s_7.normal, l_3.direction), 0.0, 1.0);
+    float lh_3 = clamp(dot(l_3.direction, _e5), 0.0, 1.0);
+    float _e20 = disney_diffuse(b_4.nv, nl_5, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = (_e20 * nl_5);
+    vec3 _e31 = specular(s_7, b_4, l_3);
+    vec3 _e36 = lighting(s_7, b_4, l_3);
+    return ((((b_4.diffuse_color * l_3.color) * diffuse_term) + _e31) + _e36);
 }
 
 float point_attenuation(float dist, float range) {
@@ -308,15 +328,15 @@ float point_attenuation(float dist, float range) {
 
 vec2 equirect_uv(vec3 d) {
     float u = ((atan(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5);
-    float v_3 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
-    return vec2(u, v_3);
+    float v_4 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
+    return vec2(u, v_4);
 }
 
-vec3 environment_radiance(vec3 dir, float perceptual_roughness_1) {
+vec3 environment_radiance(vec3 dir_1, float perceptual_roughness_1) {
     float r = (perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1)));
     float _e11 = _group_0_binding_0_fs.environment_mips;
     float mip = min((r * 6.0), max((_e11 - 1.0), 0.0));
-    vec2 _e20 = equirect_uv(dir);
+    vec2 _e20 = equirect_uv(dir_1);
     vec4 _e21 = textureLod(_group_0_binding_1_fs, vec2(_e20), mip);
     float _e25 = _group_0_binding_0_fs.environment_intensity;
     return (_e21.xyz * _e25);
@@ -327,31 +347,31 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_6, Brdf b_4, float grazing) {
-    vec3 _e6 = fresnel_lerp(b_4.specular_color, vec3(grazing), b_4.nv);
+vec3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing) {
+    vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-vec3 indirect(Surface s_7, Brdf b_5) {
+vec3 indirect(Surface s_9, Brdf b_6) {
     vec3 _e2 = _group_0_binding_0_fs.ambient;
-    vec3 gi_diffuse = (_e2 * s_7.occlusion);
-    vec3 r_1 = reflect(-(s_7.view), s_7.normal);
-    vec3 _e14 = environment_radiance(r_1, b_5.perceptual_roughness);
-    vec3 gi_specular = (_e14 * s_7.occlusion);
-    float surface_reduction = (1.0 / ((b_5.roughness * b_5.roughness) + 1.0));
-    float grazing_1 = clamp((s_7.smoothness + (1.0 - b_5.one_minus_reflectivity)), 0.0, 1.0);
-    vec3 _e41 = ambient_fresnel(s_7, b_5, grazing_1);
-    return ((b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
+    vec3 gi_diffuse = (_e2 * s_9.occlusion);
+    vec3 r_1 = reflect(-(s_9.view), s_9.normal);
+    vec3 _e14 = environment_radiance(r_1, b_6.perceptual_roughness);
+    vec3 gi_specular = (_e14 * s_9.occlusion);
+    float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
+    float grazing_1 = clamp((s_9.smoothness + (1.0 - b_6.one_minus_reflectivity)), 0.0, 1.0);
+    vec3 _e41 = ambient_fresnel(s_9, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
 }
 
-vec4 shade(Surface s_8) {
+vec4 shade(Surface s_10) {
     vec3 color = vec3(0.0);
     int i = 0;
     float alpha = 0.0;
-    Brdf _e1 = brdf_terms(s_8);
+    Brdf _e1 = brdf_terms(s_10);
     vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
     vec3 _e9 = _group_0_binding_0_fs.main_light_color;
-    vec3 _e11 = direct(s_8, _e1, Light(_e6, _e9));
+    vec3 _e11 = direct(s_10, _e1, Light(_e6, _e9));
     color = _e11;
     i = 0;
     bool loop_init = true;
@@ -371,36 +391,36 @@ vec4 shade(Surface s_8) {
         if ((uint(_e17) < _e21)) {
             int _e25 = i;
             vec3 _e28 = _group_0_binding_0_fs.point_lights[_e25].position;
-            vec3 to_light = (_e28 - s_8.position);
+            vec3 to_light = (_e28 - s_10.position);
             float dist_1 = length(to_light);
             int _e35 = i;
             float _e38 = _group_0_binding_0_fs.point_lights[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             vec3 _e50 = _group_0_binding_0_fs.point_lights[_e47].color;
-            vec3 _e53 = direct(s_8, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
+            vec3 _e53 = direct(s_10, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
             vec3 _e54 = color;
             color = (_e54 + _e53);
         }
     }
-    vec3 _e60 = indirect(s_8, _e1);
+    vec3 _e60 = indirect(s_10, _e1);
     vec3 _e61 = color;
     color = (_e61 + _e60);
     vec3 _e65 = color;
-    color = (_e65 + s_8.emission);
+    color = (_e65 + s_10.emission);
     alpha = 1.0;
-    alpha = s_8.alpha;
+    alpha = s_10.alpha;
     vec3 _e71 = color;
     float _e72 = alpha;
     return vec4(_e71, _e72);
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_9 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
+    Surface s_11 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     Surface _e2 = standard_surface(input_4);
-    s_9 = _e2;
-    surface(s_9);
-    Surface _e3 = s_9;
+    s_11 = _e2;
+    surface(s_11);
+    Surface _e3 = s_11;
     vec4 _e4 = shade(_e3);
     uint _e7 = _group_0_binding_0_fs.debug_output;
     if ((_e7 == 1u)) {
@@ -408,12 +428,12 @@ vec4 fragment_main(Varyings input_4) {
     }
     uint _e16 = _group_0_binding_0_fs.debug_output;
     if ((_e16 == 2u)) {
-        vec3 _e20 = s_9.albedo;
+        vec3 _e20 = s_11.albedo;
         return vec4(_e20, 1.0);
     }
     uint _e25 = _group_0_binding_0_fs.debug_output;
     if ((_e25 == 3u)) {
-        vec3 _e29 = s_9.normal;
+        vec3 _e29 = s_11.normal;
         return vec4(((_e29 * 0.5) + vec3(0.5)), 1.0);
     }
     return _e4;

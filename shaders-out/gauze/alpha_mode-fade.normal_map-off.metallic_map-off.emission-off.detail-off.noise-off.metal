@@ -355,56 +355,91 @@ metal::float3 fresnel(
     return _e3;
 }
 
-metal::float3 lighting(
+metal::float3 specular(
     Surface s_4,
     Brdf b_2,
-    Light l,
+    Light l
+) {
+    float specular_term = {};
+    metal::float3 _e5 = safe_normalize(l.direction + s_4.view);
+    float nl_2 = metal::saturate(metal::dot(s_4.normal, l.direction));
+    float nh_1 = metal::saturate(metal::dot(s_4.normal, _e5));
+    float lh_2 = metal::saturate(metal::dot(l.direction, _e5));
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = metal::max(0.0, ((_e24 * _e27) * 3.1415927) * nl_2);
+    if (!(metal::any(b_2.specular_color != metal::float3(0.0)))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    metal::float3 _e49 = fresnel(s_4, b_2, lh_2);
+    return (_e43 * l.color) * _e49;
+}
+
+metal::float3 surface_tangent(
+    Surface s_5,
+    metal::float2 dir
+) {
+    metal::float3 t_1 = (s_5.tangent * dir.x) + (s_5.bitangent * dir.y);
+    metal::float3 _e18 = safe_normalize(t_1 - (s_5.normal * metal::dot(s_5.normal, t_1)));
+    return _e18;
+}
+
+float aniso_ggx_dv(
+    metal::float3 n_1,
+    metal::float3 t,
+    metal::float3 bt,
+    metal::float3 v_3,
+    metal::float3 l_1,
+    float ax_in,
+    float ay_in
+) {
+    float ax = metal::max(ax_in, 0.002);
+    float ay = metal::max(ay_in, 0.002);
+    metal::float3 _e9 = safe_normalize(l_1 + v_3);
+    float nl_3 = metal::saturate(metal::dot(n_1, l_1));
+    float nv_2 = metal::abs(metal::dot(n_1, v_3));
+    float th = metal::dot(t, _e9) / ax;
+    float bh = metal::dot(bt, _e9) / ay;
+    float nh_2 = metal::saturate(metal::dot(n_1, _e9));
+    float d2_ = ((th * th) + (bh * bh)) + (nh_2 * nh_2);
+    float d_2 = 1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_);
+    float lambda_v_1 = nl_3 * metal::length(metal::float3(ax * metal::dot(t, v_3), ay * metal::dot(bt, v_3), nv_2));
+    float lambda_l_1 = nv_2 * metal::length(metal::float3(ax * metal::dot(t, l_1), ay * metal::dot(bt, l_1), nl_3));
+    return (d_2 * 0.5) / ((lambda_v_1 + lambda_l_1) + 0.00001);
+}
+
+metal::float3 lighting(
+    Surface s_6,
+    Brdf b_3,
+    Light l_2,
     constant MaterialParams& material
 ) {
-    float nl_2 = metal::saturate(metal::dot(s_4.normal, l.direction));
-    metal::float3 _e11 = safe_normalize(l.direction + s_4.view);
-    metal::float3 t = metal::normalize(s_4.tangent - (s_4.normal * metal::dot(s_4.normal, s_4.tangent)));
-    metal::float3 bt = metal::cross(s_4.normal, t);
-    float _e32 = material.anisotropy;
-    float ax = metal::max(b_2.roughness * (1.0 + _e32), 0.002);
-    float _e42 = material.anisotropy;
-    float ay = metal::max(b_2.roughness * (1.0 - _e42), 0.002);
-    float th = metal::dot(t, _e11) / ax;
-    float bh = metal::dot(bt, _e11) / ay;
-    float nh_1 = metal::saturate(metal::dot(s_4.normal, _e11));
-    float d2_ = ((th * th) + (bh * bh)) + (nh_1 * nh_1);
-    float d_2 = 1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_);
-    float lambda_v_1 = nl_2 * metal::length(metal::float3(ax * metal::dot(t, s_4.view), ay * metal::dot(bt, s_4.view), b_2.nv));
-    float lambda_l_1 = b_2.nv * metal::length(metal::float3(ax * metal::dot(t, l.direction), ay * metal::dot(bt, l.direction), nl_2));
-    float vis = 0.5 / ((lambda_v_1 + lambda_l_1) + 0.00001);
-    float _e100 = material.spec_mag;
-    metal::float4 _e103 = material.scatter_color;
-    return ((((((_e100 * _e103.xyz) * s_4.custom.x) * vis) * d_2) * 3.1415927) * nl_2) * l.color;
+    float nl_4 = metal::saturate(metal::dot(s_6.normal, l_2.direction));
+    metal::float3 _e10 = surface_tangent(s_6, metal::float2(1.0, 0.0));
+    metal::float3 bt_1 = metal::cross(s_6.normal, _e10);
+    float _e25 = material.anisotropy;
+    float _e33 = material.anisotropy;
+    float _e36 = aniso_ggx_dv(s_6.normal, _e10, bt_1, s_6.view, l_2.direction, b_3.roughness * (1.0 + _e25), b_3.roughness * (1.0 - _e33));
+    float _e39 = material.spec_mag;
+    metal::float4 _e42 = material.scatter_color;
+    return (((((_e39 * _e42.xyz) * s_6.custom.x) * _e36) * 3.1415927) * nl_4) * l_2.color;
 }
 
 metal::float3 direct(
-    Surface s_5,
-    Brdf b_3,
-    Light l_1,
+    Surface s_7,
+    Brdf b_4,
+    Light l_3,
     constant MaterialParams& material
 ) {
-    float specular_term = {};
-    metal::float3 _e5 = safe_normalize(l_1.direction + s_5.view);
-    float nl_3 = metal::saturate(metal::dot(s_5.normal, l_1.direction));
-    float nh_2 = metal::saturate(metal::dot(s_5.normal, _e5));
-    float lh_2 = metal::saturate(metal::dot(l_1.direction, _e5));
-    float _e24 = disney_diffuse(b_3.nv, nl_3, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = _e24 * nl_3;
-    float _e30 = smith_joint_ggx_visibility(nl_3, b_3.nv, b_3.roughness);
-    float _e33 = ggx_term(nh_2, b_3.roughness);
-    specular_term = metal::max(0.0, ((_e30 * _e33) * 3.1415927) * nl_3);
-    if (!(metal::any(b_3.specular_color != metal::float3(0.0)))) {
-        specular_term = 0.0;
-    }
-    metal::float3 _e51 = fresnel(s_5, b_3, lh_2);
-    float _e58 = specular_term;
-    metal::float3 _e67 = lighting(s_5, b_3, l_1, material);
-    return (((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67;
+    metal::float3 _e5 = safe_normalize(l_3.direction + s_7.view);
+    float nl_5 = metal::saturate(metal::dot(s_7.normal, l_3.direction));
+    float lh_3 = metal::saturate(metal::dot(l_3.direction, _e5));
+    float _e20 = disney_diffuse(b_4.nv, nl_5, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = _e20 * nl_5;
+    metal::float3 _e31 = specular(s_7, b_4, l_3);
+    metal::float3 _e36 = lighting(s_7, b_4, l_3, material);
+    return (((b_4.diffuse_color * l_3.color) * diffuse_term) + _e31) + _e36;
 }
 
 float point_attenuation(
@@ -420,12 +455,12 @@ metal::float2 equirect_uv(
     metal::float3 d
 ) {
     float u = (metal::atan2(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5;
-    float v_3 = metal::acos(metal::clamp(d.y, -(1.0), 1.0)) / 3.1415927;
-    return metal::float2(u, v_3);
+    float v_4 = metal::acos(metal::clamp(d.y, -(1.0), 1.0)) / 3.1415927;
+    return metal::float2(u, v_4);
 }
 
 metal::float3 environment_radiance(
-    metal::float3 dir,
+    metal::float3 dir_1,
     float perceptual_roughness_1,
     constant FrameUniforms& frame,
     metal::texture2d<float, metal::access::sample> environment,
@@ -434,7 +469,7 @@ metal::float3 environment_radiance(
     float r = perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1));
     float _e11 = frame.environment_mips;
     float mip = metal::min(r * 6.0, metal::max(_e11 - 1.0, 0.0));
-    metal::float2 _e20 = equirect_uv(dir);
+    metal::float2 _e20 = equirect_uv(dir_1);
     metal::float4 _e21 = environment.sample(environment_sampler, _e20, metal::level(mip));
     float _e25 = frame.environment_intensity;
     return _e21.xyz * _e25;
@@ -450,34 +485,34 @@ metal::float3 fresnel_lerp(
 }
 
 metal::float3 ambient_fresnel(
-    Surface s_6,
-    Brdf b_4,
+    Surface s_8,
+    Brdf b_5,
     float grazing
 ) {
-    metal::float3 _e6 = fresnel_lerp(b_4.specular_color, metal::float3(grazing), b_4.nv);
+    metal::float3 _e6 = fresnel_lerp(b_5.specular_color, metal::float3(grazing), b_5.nv);
     return _e6;
 }
 
 metal::float3 indirect(
-    Surface s_7,
-    Brdf b_5,
+    Surface s_9,
+    Brdf b_6,
     constant FrameUniforms& frame,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 _e2 = frame.ambient;
-    metal::float3 gi_diffuse = _e2 * s_7.occlusion;
-    metal::float3 r_1 = metal::reflect(-(s_7.view), s_7.normal);
-    metal::float3 _e14 = environment_radiance(r_1, b_5.perceptual_roughness, frame, environment, environment_sampler);
-    metal::float3 gi_specular = _e14 * s_7.occlusion;
-    float surface_reduction = 1.0 / ((b_5.roughness * b_5.roughness) + 1.0);
-    float grazing_1 = metal::saturate(s_7.smoothness + (1.0 - b_5.one_minus_reflectivity));
-    metal::float3 _e41 = ambient_fresnel(s_7, b_5, grazing_1);
-    return (b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41);
+    metal::float3 gi_diffuse = _e2 * s_9.occlusion;
+    metal::float3 r_1 = metal::reflect(-(s_9.view), s_9.normal);
+    metal::float3 _e14 = environment_radiance(r_1, b_6.perceptual_roughness, frame, environment, environment_sampler);
+    metal::float3 gi_specular = _e14 * s_9.occlusion;
+    float surface_reduction = 1.0 / ((b_6.roughness * b_6.roughness) + 1.0);
+    float grazing_1 = metal::saturate(s_9.smoothness + (1.0 - b_6.one_minus_reflectivity));
+    metal::float3 _e41 = ambient_fresnel(s_9, b_6, grazing_1);
+    return (b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41);
 }
 
 metal::float4 shade(
-    Surface s_8,
+    Surface s_10,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> environment,
@@ -486,10 +521,10 @@ metal::float4 shade(
     metal::float3 color = {};
     int i = {};
     float alpha = {};
-    Brdf _e1 = brdf_terms(s_8);
+    Brdf _e1 = brdf_terms(s_10);
     metal::float3 _e6 = frame.main_light_direction;
     metal::float3 _e9 = frame.main_light_color;
-    metal::float3 _e11 = direct(s_8, _e1, Light {_e6, _e9}, material);
+    metal::float3 _e11 = direct(s_10, _e1, Light {_e6, _e9}, material);
     color = _e11;
     i = 0;
     uint2 loop_bound = uint2(4294967295u);
@@ -512,25 +547,25 @@ metal::float4 shade(
         if (static_cast<uint>(_e17) < _e21) {
             int _e25 = i;
             metal::float3 _e28 = frame.point_lights.inner[_e25].position;
-            metal::float3 to_light = _e28 - s_8.position;
+            metal::float3 to_light = _e28 - s_10.position;
             float dist_1 = metal::length(to_light);
             int _e35 = i;
             float _e38 = frame.point_lights.inner[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             metal::float3 _e50 = frame.point_lights.inner[_e47].color;
-            metal::float3 _e53 = direct(s_8, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
+            metal::float3 _e53 = direct(s_10, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
             metal::float3 _e54 = color;
             color = _e54 + _e53;
         }
     }
-    metal::float3 _e60 = indirect(s_8, _e1, frame, environment, environment_sampler);
+    metal::float3 _e60 = indirect(s_10, _e1, frame, environment, environment_sampler);
     metal::float3 _e61 = color;
     color = _e61 + _e60;
     metal::float3 _e65 = color;
-    color = _e65 + s_8.emission;
+    color = _e65 + s_10.emission;
     alpha = 1.0;
-    alpha = s_8.alpha;
+    alpha = s_10.alpha;
     metal::float3 _e71 = color;
     float _e72 = alpha;
     return metal::float4(_e71, _e72);
@@ -547,11 +582,11 @@ metal::float4 fragment_main(
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
-    Surface s_9 = {};
+    Surface s_11 = {};
     Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
-    s_9 = _e2;
-    surface(s_9, material);
-    Surface _e3 = s_9;
+    s_11 = _e2;
+    surface(s_11, material);
+    Surface _e3 = s_11;
     metal::float4 _e4 = shade(_e3, frame, material, environment, environment_sampler);
     uint _e7 = frame.debug_output;
     if (_e7 == 1u) {
@@ -559,12 +594,12 @@ metal::float4 fragment_main(
     }
     uint _e16 = frame.debug_output;
     if (_e16 == 2u) {
-        metal::float3 _e20 = s_9.albedo;
+        metal::float3 _e20 = s_11.albedo;
         return metal::float4(_e20, 1.0);
     }
     uint _e25 = frame.debug_output;
     if (_e25 == 3u) {
-        metal::float3 _e29 = s_9.normal;
+        metal::float3 _e29 = s_11.normal;
         return metal::float4((_e29 * 0.5) + metal::float3(0.5), 1.0);
     }
     return _e4;

@@ -243,6 +243,45 @@ vec3 fresnel(Surface s_3, Brdf b_1, float lh_1) {
     return _e3;
 }
 
+vec3 specular(Surface s_4, Brdf b_2, Light l) {
+    float specular_term = 0.0;
+    vec3 _e5 = safe_normalize((l.direction + s_4.view));
+    float nl_2 = clamp(dot(s_4.normal, l.direction), 0.0, 1.0);
+    float nh_1 = clamp(dot(s_4.normal, _e5), 0.0, 1.0);
+    float lh_2 = clamp(dot(l.direction, _e5), 0.0, 1.0);
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any(notEqual(b_2.specular_color, vec3(0.0))))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    vec3 _e49 = fresnel(s_4, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+vec3 surface_tangent(Surface s_5, vec2 dir) {
+    vec3 t_1 = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    vec3 _e18 = safe_normalize((t_1 - (s_5.normal * dot(s_5.normal, t_1))));
+    return _e18;
+}
+
+float aniso_ggx_dv(vec3 n_1, vec3 t, vec3 bt, vec3 v_3, vec3 l_1, float ax_in, float ay_in) {
+    float ax = max(ax_in, 0.002);
+    float ay = max(ay_in, 0.002);
+    vec3 _e9 = safe_normalize((l_1 + v_3));
+    float nl_3 = clamp(dot(n_1, l_1), 0.0, 1.0);
+    float nv_2 = abs(dot(n_1, v_3));
+    float th = (dot(t, _e9) / ax);
+    float bh = (dot(bt, _e9) / ay);
+    float nh_2 = clamp(dot(n_1, _e9), 0.0, 1.0);
+    float d2_ = (((th * th) + (bh * bh)) + (nh_2 * nh_2));
+    float d_2 = (1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_));
+    float lambda_v_1 = (nl_3 * length(vec3((ax * dot(t, v_3)), (ay * dot(bt, v_3)), nv_2)));
+    float lambda_l_1 = (nv_2 * length(vec3((ax * dot(t, l_1)), (ay * dot(bt, l_1)), nl_3)));
+    return ((d_2 * 0.5) / ((lambda_v_1 + lambda_l_1) + 1e-5));
+}
+
 float point_attenuation(float dist, float range) {
     float x_1 = (dist / max(range, 0.0001));
     float w = clamp((1.0 - (((x_1 * x_1) * x_1) * x_1)), 0.0, 1.0);
@@ -251,8 +290,8 @@ float point_attenuation(float dist, float range) {
 
 vec2 equirect_uv(vec3 d) {
     float u = ((atan(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5);
-    float v_3 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
-    return vec2(u, v_3);
+    float v_4 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
+    return vec2(u, v_4);
 }
 
 vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
@@ -260,8 +299,8 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_6, Brdf b_4, float grazing) {
-    vec3 _e6 = fresnel_lerp(b_4.specular_color, vec3(grazing), b_4.nv);
+vec3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing) {
+    vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 

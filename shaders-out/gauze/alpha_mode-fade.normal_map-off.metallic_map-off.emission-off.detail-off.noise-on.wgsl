@@ -327,47 +327,67 @@ fn fresnel(s_3: Surface, b_1: Brdf, lh_1: f32) -> vec3<f32> {
     return _e3;
 }
 
-fn lighting(s_4: Surface, b_2: Brdf, l: Light) -> vec3<f32> {
-    let nl_2 = saturate(dot(s_4.normal, l.direction));
-    let _e11 = safe_normalize((l.direction + s_4.view));
-    let t = normalize((s_4.tangent - (s_4.normal * dot(s_4.normal, s_4.tangent))));
-    let bt = cross(s_4.normal, t);
-    let _e32 = material.anisotropy;
-    let ax = max((b_2.roughness * (1f + _e32)), 0.002f);
-    let _e42 = material.anisotropy;
-    let ay = max((b_2.roughness * (1f - _e42)), 0.002f);
-    let th = (dot(t, _e11) / ax);
-    let bh = (dot(bt, _e11) / ay);
-    let nh_1 = saturate(dot(s_4.normal, _e11));
-    let d2_ = (((th * th) + (bh * bh)) + (nh_1 * nh_1));
-    let d_2 = (1f / ((((3.1415927f * ax) * ay) * d2_) * d2_));
-    let lambda_v_1 = (nl_2 * length(vec3<f32>((ax * dot(t, s_4.view)), (ay * dot(bt, s_4.view)), b_2.nv)));
-    let lambda_l_1 = (b_2.nv * length(vec3<f32>((ax * dot(t, l.direction)), (ay * dot(bt, l.direction)), nl_2)));
-    let vis = (0.5f / ((lambda_v_1 + lambda_l_1) + 0.00001f));
-    let _e100 = material.spec_mag;
-    let _e103 = material.scatter_color;
-    return (((((((_e100 * _e103.xyz) * s_4.custom.x) * vis) * d_2) * 3.1415927f) * nl_2) * l.color);
-}
-
-fn direct(s_5: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {
+fn specular(s_4: Surface, b_2: Brdf, l: Light) -> vec3<f32> {
     var specular_term: f32;
 
-    let _e5 = safe_normalize((l_1.direction + s_5.view));
-    let nl_3 = saturate(dot(s_5.normal, l_1.direction));
-    let nh_2 = saturate(dot(s_5.normal, _e5));
-    let lh_2 = saturate(dot(l_1.direction, _e5));
-    let _e24 = disney_diffuse(b_3.nv, nl_3, lh_2, b_3.perceptual_roughness);
-    let diffuse_term = (_e24 * nl_3);
-    let _e30 = smith_joint_ggx_visibility(nl_3, b_3.nv, b_3.roughness);
-    let _e33 = ggx_term(nh_2, b_3.roughness);
-    specular_term = max(0f, (((_e30 * _e33) * 3.1415927f) * nl_3));
-    if !(any((b_3.specular_color != vec3(0f)))) {
+    let _e5 = safe_normalize((l.direction + s_4.view));
+    let nl_2 = saturate(dot(s_4.normal, l.direction));
+    let nh_1 = saturate(dot(s_4.normal, _e5));
+    let lh_2 = saturate(dot(l.direction, _e5));
+    let _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    let _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0f, (((_e24 * _e27) * 3.1415927f) * nl_2));
+    if !(any((b_2.specular_color != vec3(0f)))) {
         specular_term = 0f;
     }
-    let _e51 = fresnel(s_5, b_3, lh_2);
-    let _e58 = specular_term;
-    let _e67 = lighting(s_5, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+    let _e43 = specular_term;
+    let _e49 = fresnel(s_4, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+fn surface_tangent(s_5: Surface, dir: vec2<f32>) -> vec3<f32> {
+    let t_1 = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    let _e18 = safe_normalize((t_1 - (s_5.normal * dot(s_5.normal, t_1))));
+    return _e18;
+}
+
+fn aniso_ggx_dv(n_1: vec3<f32>, t: vec3<f32>, bt: vec3<f32>, v_3: vec3<f32>, l_1: vec3<f32>, ax_in: f32, ay_in: f32) -> f32 {
+    let ax = max(ax_in, 0.002f);
+    let ay = max(ay_in, 0.002f);
+    let _e9 = safe_normalize((l_1 + v_3));
+    let nl_3 = saturate(dot(n_1, l_1));
+    let nv_2 = abs(dot(n_1, v_3));
+    let th = (dot(t, _e9) / ax);
+    let bh = (dot(bt, _e9) / ay);
+    let nh_2 = saturate(dot(n_1, _e9));
+    let d2_ = (((th * th) + (bh * bh)) + (nh_2 * nh_2));
+    let d_2 = (1f / ((((3.1415927f * ax) * ay) * d2_) * d2_));
+    let lambda_v_1 = (nl_3 * length(vec3<f32>((ax * dot(t, v_3)), (ay * dot(bt, v_3)), nv_2)));
+    let lambda_l_1 = (nv_2 * length(vec3<f32>((ax * dot(t, l_1)), (ay * dot(bt, l_1)), nl_3)));
+    return ((d_2 * 0.5f) / ((lambda_v_1 + lambda_l_1) + 0.00001f));
+}
+
+fn lighting(s_6: Surface, b_3: Brdf, l_2: Light) -> vec3<f32> {
+    let nl_4 = saturate(dot(s_6.normal, l_2.direction));
+    let _e10 = surface_tangent(s_6, vec2<f32>(1f, 0f));
+    let bt_1 = cross(s_6.normal, _e10);
+    let _e25 = material.anisotropy;
+    let _e33 = material.anisotropy;
+    let _e36 = aniso_ggx_dv(s_6.normal, _e10, bt_1, s_6.view, l_2.direction, (b_3.roughness * (1f + _e25)), (b_3.roughness * (1f - _e33)));
+    let _e39 = material.spec_mag;
+    let _e42 = material.scatter_color;
+    return ((((((_e39 * _e42.xyz) * s_6.custom.x) * _e36) * 3.1415927f) * nl_4) * l_2.color);
+}
+
+fn direct(s_7: Surface, b_4: Brdf, l_3: Light) -> vec3<f32> {
+    let _e5 = safe_normalize((l_3.direction + s_7.view));
+    let nl_5 = saturate(dot(s_7.normal, l_3.direction));
+    let lh_3 = saturate(dot(l_3.direction, _e5));
+    let _e20 = disney_diffuse(b_4.nv, nl_5, lh_3, b_4.perceptual_roughness);
+    let diffuse_term = (_e20 * nl_5);
+    let _e31 = specular(s_7, b_4, l_3);
+    let _e36 = lighting(s_7, b_4, l_3);
+    return ((((b_4.diffuse_color * l_3.color) * diffuse_term) + _e31) + _e36);
 }
 
 fn point_attenuation(dist: f32, range: f32) -> f32 {
@@ -378,15 +398,15 @@ fn point_attenuation(dist: f32, range: f32) -> f32 {
 
 fn equirect_uv(d: vec3<f32>) -> vec2<f32> {
     let u = ((atan2(d.x, -(d.z)) / (2f * 3.1415927f)) + 0.5f);
-    let v_3 = (acos(clamp(d.y, -(1f), 1f)) / 3.1415927f);
-    return vec2<f32>(u, v_3);
+    let v_4 = (acos(clamp(d.y, -(1f), 1f)) / 3.1415927f);
+    return vec2<f32>(u, v_4);
 }
 
-fn environment_radiance(dir: vec3<f32>, perceptual_roughness_1: f32) -> vec3<f32> {
+fn environment_radiance(dir_1: vec3<f32>, perceptual_roughness_1: f32) -> vec3<f32> {
     let r = (perceptual_roughness_1 * (1.7f - (0.7f * perceptual_roughness_1)));
     let _e11 = frame.environment_mips;
     let mip = min((r * 6f), max((_e11 - 1f), 0f));
-    let _e20 = equirect_uv(dir);
+    let _e20 = equirect_uv(dir_1);
     let _e21 = textureSampleLevel(environment, environment_sampler, _e20, mip);
     let _e25 = frame.environment_intensity;
     return (_e21.xyz * _e25);
@@ -397,32 +417,32 @@ fn fresnel_lerp(f0_1: vec3<f32>, f90_: vec3<f32>, cos_theta_1: f32) -> vec3<f32>
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-fn ambient_fresnel(s_6: Surface, b_4: Brdf, grazing: f32) -> vec3<f32> {
-    let _e6 = fresnel_lerp(b_4.specular_color, vec3(grazing), b_4.nv);
+fn ambient_fresnel(s_8: Surface, b_5: Brdf, grazing: f32) -> vec3<f32> {
+    let _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-fn indirect(s_7: Surface, b_5: Brdf) -> vec3<f32> {
+fn indirect(s_9: Surface, b_6: Brdf) -> vec3<f32> {
     let _e2 = frame.ambient;
-    let gi_diffuse = (_e2 * s_7.occlusion);
-    let r_1 = reflect(-(s_7.view), s_7.normal);
-    let _e14 = environment_radiance(r_1, b_5.perceptual_roughness);
-    let gi_specular = (_e14 * s_7.occlusion);
-    let surface_reduction = (1f / ((b_5.roughness * b_5.roughness) + 1f));
-    let grazing_1 = saturate((s_7.smoothness + (1f - b_5.one_minus_reflectivity)));
-    let _e41 = ambient_fresnel(s_7, b_5, grazing_1);
-    return ((b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
+    let gi_diffuse = (_e2 * s_9.occlusion);
+    let r_1 = reflect(-(s_9.view), s_9.normal);
+    let _e14 = environment_radiance(r_1, b_6.perceptual_roughness);
+    let gi_specular = (_e14 * s_9.occlusion);
+    let surface_reduction = (1f / ((b_6.roughness * b_6.roughness) + 1f));
+    let grazing_1 = saturate((s_9.smoothness + (1f - b_6.one_minus_reflectivity)));
+    let _e41 = ambient_fresnel(s_9, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
 }
 
-fn shade(s_8: Surface) -> vec4<f32> {
+fn shade(s_10: Surface) -> vec4<f32> {
     var color: vec3<f32>;
     var i: i32;
     var alpha: f32;
 
-    let _e1 = brdf_terms(s_8);
+    let _e1 = brdf_terms(s_10);
     let _e6 = frame.main_light_direction;
     let _e9 = frame.main_light_color;
-    let _e11 = direct(s_8, _e1, Light(_e6, _e9));
+    let _e11 = direct(s_10, _e1, Light(_e6, _e9));
     color = _e11;
     i = 0i;
     loop {
@@ -436,14 +456,14 @@ fn shade(s_8: Surface) -> vec4<f32> {
         if (u32(_e17) < _e21) {
             let _e25 = i;
             let _e28 = frame.point_lights[_e25].position;
-            let to_light = (_e28 - s_8.position);
+            let to_light = (_e28 - s_10.position);
             let dist_1 = length(to_light);
             let _e35 = i;
             let _e38 = frame.point_lights[_e35].range;
             let _e39 = point_attenuation(dist_1, _e38);
             let _e47 = i;
             let _e50 = frame.point_lights[_e47].color;
-            let _e53 = direct(s_8, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
+            let _e53 = direct(s_10, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
             let _e54 = color;
             color = (_e54 + _e53);
         }
@@ -452,25 +472,25 @@ fn shade(s_8: Surface) -> vec4<f32> {
             i = (_e56 + 1i);
         }
     }
-    let _e60 = indirect(s_8, _e1);
+    let _e60 = indirect(s_10, _e1);
     let _e61 = color;
     color = (_e61 + _e60);
     let _e65 = color;
-    color = (_e65 + s_8.emission);
+    color = (_e65 + s_10.emission);
     alpha = 1f;
-    alpha = s_8.alpha;
+    alpha = s_10.alpha;
     let _e71 = color;
     let _e72 = alpha;
     return vec4<f32>(_e71, _e72);
 }
 
 fn fragment_main(input_4: Varyings) -> vec4<f32> {
-    var s_9: Surface;
+    var s_11: Surface;
 
     let _e2 = standard_surface(input_4);
-    s_9 = _e2;
-    surface((&s_9));
-    let _e3 = s_9;
+    s_11 = _e2;
+    surface((&s_11));
+    let _e3 = s_11;
     let _e4 = shade(_e3);
     let _e7 = frame.debug_output;
     if (_e7 == 1u) {
@@ -478,12 +498,12 @@ fn fragment_main(input_4: Varyings) -> vec4<f32> {
     }
     let _e16 = frame.debug_output;
     if (_e16 == 2u) {
-        let _e20 = s_9.albedo;
+        let _e20 = s_11.albedo;
         return vec4<f32>(_e20, 1f);
     }
     let _e25 = frame.debug_output;
     if (_e25 == 3u) {
-        let _e29 = s_9.normal;
+        let _e29 = s_11.normal;
         return vec4<f32>(((_e29 * 0.5f) + vec3(0.5f)), 1f);
     }
     return _e4;

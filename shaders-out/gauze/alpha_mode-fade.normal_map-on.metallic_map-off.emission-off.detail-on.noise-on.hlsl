@@ -451,49 +451,72 @@ float3 fresnel(Surface s_3, Brdf b_1, float lh_1)
     return _e3;
 }
 
-float3 lighting(Surface s_4, Brdf b_2, Light l)
-{
-    float nl_2 = saturate(dot(s_4.normal, l.direction));
-    const float3 _e11 = safe_normalize((l.direction + s_4.view));
-    float3 t = normalize((s_4.tangent - (s_4.normal * dot(s_4.normal, s_4.tangent))));
-    float3 bt = cross(s_4.normal, t);
-    float _e32 = material.anisotropy;
-    float ax = max((b_2.roughness * (1.0 + _e32)), 0.002);
-    float _e42 = material.anisotropy;
-    float ay = max((b_2.roughness * (1.0 - _e42)), 0.002);
-    float th = (dot(t, _e11) / ax);
-    float bh = (dot(bt, _e11) / ay);
-    float nh_1 = saturate(dot(s_4.normal, _e11));
-    float d2_ = (((th * th) + (bh * bh)) + (nh_1 * nh_1));
-    float d_2 = (1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_));
-    float lambda_v_1 = (nl_2 * length(float3((ax * dot(t, s_4.view)), (ay * dot(bt, s_4.view)), b_2.nv)));
-    float lambda_l_1 = (b_2.nv * length(float3((ax * dot(t, l.direction)), (ay * dot(bt, l.direction)), nl_2)));
-    float vis = (0.5 / ((lambda_v_1 + lambda_l_1) + 1e-5));
-    float _e100 = material.spec_mag;
-    float4 _e103 = material.scatter_color;
-    return (((((((_e100 * _e103.xyz) * s_4.custom.x) * vis) * d_2) * 3.1415927) * nl_2) * l.color);
-}
-
-float3 direct(Surface s_5, Brdf b_3, Light l_1)
+float3 specular(Surface s_4, Brdf b_2, Light l)
 {
     float specular_term = (float)0;
 
-    const float3 _e5 = safe_normalize((l_1.direction + s_5.view));
-    float nl_3 = saturate(dot(s_5.normal, l_1.direction));
-    float nh_2 = saturate(dot(s_5.normal, _e5));
-    float lh_2 = saturate(dot(l_1.direction, _e5));
-    const float _e24 = disney_diffuse(b_3.nv, nl_3, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = (_e24 * nl_3);
-    const float _e30 = smith_joint_ggx_visibility(nl_3, b_3.nv, b_3.roughness);
-    const float _e33 = ggx_term(nh_2, b_3.roughness);
-    specular_term = max(0.0, (((_e30 * _e33) * 3.1415927) * nl_3));
-    if (!(any((b_3.specular_color != (0.0).xxx)))) {
+    const float3 _e5 = safe_normalize((l.direction + s_4.view));
+    float nl_2 = saturate(dot(s_4.normal, l.direction));
+    float nh_1 = saturate(dot(s_4.normal, _e5));
+    float lh_2 = saturate(dot(l.direction, _e5));
+    const float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    const float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any((b_2.specular_color != (0.0).xxx)))) {
         specular_term = 0.0;
     }
-    const float3 _e51 = fresnel(s_5, b_3, lh_2);
-    float _e58 = specular_term;
-    const float3 _e67 = lighting(s_5, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+    float _e43 = specular_term;
+    const float3 _e49 = fresnel(s_4, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+float3 surface_tangent(Surface s_5, float2 dir)
+{
+    float3 t_1 = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    const float3 _e18 = safe_normalize((t_1 - (s_5.normal * dot(s_5.normal, t_1))));
+    return _e18;
+}
+
+float aniso_ggx_dv(float3 n_2, float3 t, float3 bt, float3 v_3, float3 l_1, float ax_in, float ay_in)
+{
+    float ax = max(ax_in, 0.002);
+    float ay = max(ay_in, 0.002);
+    const float3 _e9 = safe_normalize((l_1 + v_3));
+    float nl_3 = saturate(dot(n_2, l_1));
+    float nv_2 = abs(dot(n_2, v_3));
+    float th = (dot(t, _e9) / ax);
+    float bh = (dot(bt, _e9) / ay);
+    float nh_2 = saturate(dot(n_2, _e9));
+    float d2_ = (((th * th) + (bh * bh)) + (nh_2 * nh_2));
+    float d_2 = (1.0 / ((((3.1415927 * ax) * ay) * d2_) * d2_));
+    float lambda_v_1 = (nl_3 * length(float3((ax * dot(t, v_3)), (ay * dot(bt, v_3)), nv_2)));
+    float lambda_l_1 = (nv_2 * length(float3((ax * dot(t, l_1)), (ay * dot(bt, l_1)), nl_3)));
+    return ((d_2 * 0.5) / ((lambda_v_1 + lambda_l_1) + 1e-5));
+}
+
+float3 lighting(Surface s_6, Brdf b_3, Light l_2)
+{
+    float nl_4 = saturate(dot(s_6.normal, l_2.direction));
+    const float3 _e10 = surface_tangent(s_6, float2(1.0, 0.0));
+    float3 bt_1 = cross(s_6.normal, _e10);
+    float _e25 = material.anisotropy;
+    float _e33 = material.anisotropy;
+    const float _e36 = aniso_ggx_dv(s_6.normal, _e10, bt_1, s_6.view, l_2.direction, (b_3.roughness * (1.0 + _e25)), (b_3.roughness * (1.0 - _e33)));
+    float _e39 = material.spec_mag;
+    float4 _e42 = material.scatter_color;
+    return ((((((_e39 * _e42.xyz) * s_6.custom.x) * _e36) * 3.1415927) * nl_4) * l_2.color);
+}
+
+float3 direct(Surface s_7, Brdf b_4, Light l_3)
+{
+    const float3 _e5 = safe_normalize((l_3.direction + s_7.view));
+    float nl_5 = saturate(dot(s_7.normal, l_3.direction));
+    float lh_3 = saturate(dot(l_3.direction, _e5));
+    const float _e20 = disney_diffuse(b_4.nv, nl_5, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = (_e20 * nl_5);
+    const float3 _e31 = specular(s_7, b_4, l_3);
+    const float3 _e36 = lighting(s_7, b_4, l_3);
+    return ((((b_4.diffuse_color * l_3.color) * diffuse_term) + _e31) + _e36);
 }
 
 float point_attenuation(float dist, float range)
@@ -506,16 +529,16 @@ float point_attenuation(float dist, float range)
 float2 equirect_uv(float3 d)
 {
     float u = ((atan2(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5);
-    float v_3 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
-    return float2(u, v_3);
+    float v_4 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
+    return float2(u, v_4);
 }
 
-float3 environment_radiance(float3 dir, float perceptual_roughness_1)
+float3 environment_radiance(float3 dir_1, float perceptual_roughness_1)
 {
     float r = (perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1)));
     float _e11 = frame.environment_mips;
     float mip = min((r * 6.0), max((_e11 - 1.0), 0.0));
-    const float2 _e20 = equirect_uv(dir);
+    const float2 _e20 = equirect_uv(dir_1);
     float4 _e21 = environment.SampleLevel(environment_sampler, _e20, mip);
     float _e25 = frame.environment_intensity;
     return (_e21.xyz * _e25);
@@ -527,23 +550,23 @@ float3 fresnel_lerp(float3 f0_1, float3 f90_, float cos_theta_1)
     return lerp(f0_1, f90_, (_e5).xxx);
 }
 
-float3 ambient_fresnel(Surface s_6, Brdf b_4, float grazing)
+float3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing)
 {
-    const float3 _e6 = fresnel_lerp(b_4.specular_color, (grazing).xxx, b_4.nv);
+    const float3 _e6 = fresnel_lerp(b_5.specular_color, (grazing).xxx, b_5.nv);
     return _e6;
 }
 
-float3 indirect(Surface s_7, Brdf b_5)
+float3 indirect(Surface s_9, Brdf b_6)
 {
     float3 _e2 = frame.ambient;
-    float3 gi_diffuse = (_e2 * s_7.occlusion);
-    float3 r_1 = reflect(-(s_7.view), s_7.normal);
-    const float3 _e14 = environment_radiance(r_1, b_5.perceptual_roughness);
-    float3 gi_specular = (_e14 * s_7.occlusion);
-    float surface_reduction = (1.0 / ((b_5.roughness * b_5.roughness) + 1.0));
-    float grazing_1 = saturate((s_7.smoothness + (1.0 - b_5.one_minus_reflectivity)));
-    const float3 _e41 = ambient_fresnel(s_7, b_5, grazing_1);
-    return ((b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
+    float3 gi_diffuse = (_e2 * s_9.occlusion);
+    float3 r_1 = reflect(-(s_9.view), s_9.normal);
+    const float3 _e14 = environment_radiance(r_1, b_6.perceptual_roughness);
+    float3 gi_specular = (_e14 * s_9.occlusion);
+    float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
+    float grazing_1 = saturate((s_9.smoothness + (1.0 - b_6.one_minus_reflectivity)));
+    const float3 _e41 = ambient_fresnel(s_9, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
 }
 
 Light ConstructLight(float3 arg0, float3 arg1) {
@@ -553,16 +576,16 @@ Light ConstructLight(float3 arg0, float3 arg1) {
     return ret;
 }
 
-float4 shade(Surface s_8)
+float4 shade(Surface s_10)
 {
     float3 color = (float3)0;
     int i = (int)0;
     float alpha = (float)0;
 
-    const Brdf _e1 = brdf_terms(s_8);
+    const Brdf _e1 = brdf_terms(s_10);
     float3 _e6 = frame.main_light_direction;
     float3 _e9 = frame.main_light_color;
-    const float3 _e11 = direct(s_8, _e1, ConstructLight(_e6, _e9));
+    const float3 _e11 = direct(s_10, _e1, ConstructLight(_e6, _e9));
     color = _e11;
     i = int(0);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -585,25 +608,25 @@ float4 shade(Surface s_8)
         if ((uint(_e17) < _e21)) {
             int _e25 = i;
             float3 _e28 = frame.point_lights[_e25].position;
-            float3 to_light = (_e28 - s_8.position);
+            float3 to_light = (_e28 - s_10.position);
             float dist_1 = length(to_light);
             int _e35 = i;
             float _e38 = frame.point_lights[_e35].range;
             const float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             float3 _e50 = frame.point_lights[_e47].color;
-            const float3 _e53 = direct(s_8, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
+            const float3 _e53 = direct(s_10, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
             float3 _e54 = color;
             color = (_e54 + _e53);
         }
     }
-    const float3 _e60 = indirect(s_8, _e1);
+    const float3 _e60 = indirect(s_10, _e1);
     float3 _e61 = color;
     color = (_e61 + _e60);
     float3 _e65 = color;
-    color = (_e65 + s_8.emission);
+    color = (_e65 + s_10.emission);
     alpha = 1.0;
-    alpha = s_8.alpha;
+    alpha = s_10.alpha;
     float3 _e71 = color;
     float _e72 = alpha;
     return float4(_e71, _e72);
@@ -611,12 +634,12 @@ float4 shade(Surface s_8)
 
 float4 fragment_main(Varyings input_4)
 {
-    Surface s_9 = (Surface)0;
+    Surface s_11 = (Surface)0;
 
     const Surface _e2 = standard_surface(input_4);
-    s_9 = _e2;
-    surface(s_9);
-    Surface _e3 = s_9;
+    s_11 = _e2;
+    surface(s_11);
+    Surface _e3 = s_11;
     const float4 _e4 = shade(_e3);
     uint _e7 = frame.debug_output;
     if ((_e7 == 1u)) {
@@ -624,12 +647,12 @@ float4 fragment_main(Varyings input_4)
     }
     uint _e16 = frame.debug_output;
     if ((_e16 == 2u)) {
-        float3 _e20 = s_9.albedo;
+        float3 _e20 = s_11.albedo;
         return float4(_e20, 1.0);
     }
     uint _e25 = frame.debug_output;
     if ((_e25 == 3u)) {
-        float3 _e29 = s_9.normal;
+        float3 _e29 = s_11.normal;
         return float4(((_e29 * 0.5) + (0.5).xxx), 1.0);
     }
     return _e4;

@@ -297,28 +297,36 @@ vec3 fresnel(Surface s_5, Brdf b_1, float lh_1) {
     return _e3;
 }
 
-vec3 lighting(Surface s_6, Brdf b_2, Light l) {
+vec3 specular(Surface s_6, Brdf b_2, Light l) {
+    float specular_term = 0.0;
+    vec3 _e5 = safe_normalize((l.direction + s_6.view));
+    float nl_2 = clamp(dot(s_6.normal, l.direction), 0.0, 1.0);
+    float nh_1 = clamp(dot(s_6.normal, _e5), 0.0, 1.0);
+    float lh_2 = clamp(dot(l.direction, _e5), 0.0, 1.0);
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any(notEqual(b_2.specular_color, vec3(0.0))))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    vec3 _e49 = fresnel(s_6, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+vec3 lighting(Surface s_7, Brdf b_3, Light l_1) {
     return vec3(0.0);
 }
 
-vec3 direct(Surface s_7, Brdf b_3, Light l_1) {
-    float specular_term = 0.0;
-    vec3 _e5 = safe_normalize((l_1.direction + s_7.view));
-    float nl_2 = clamp(dot(s_7.normal, l_1.direction), 0.0, 1.0);
-    float nh_1 = clamp(dot(s_7.normal, _e5), 0.0, 1.0);
-    float lh_2 = clamp(dot(l_1.direction, _e5), 0.0, 1.0);
-    float _e24 = disney_diffuse(b_3.nv, nl_2, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = (_e24 * nl_2);
-    float _e30 = smith_joint_ggx_visibility(nl_2, b_3.nv, b_3.roughness);
-    float _e33 = ggx_term(nh_1, b_3.roughness);
-    specular_term = max(0.0, (((_e30 * _e33) * 3.1415927) * nl_2));
-    if (!(any(notEqual(b_3.specular_color, vec3(0.0))))) {
-        specular_term = 0.0;
-    }
-    vec3 _e51 = fresnel(s_7, b_3, lh_2);
-    float _e58 = specular_term;
-    vec3 _e67 = lighting(s_7, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+vec3 direct(Surface s_8, Brdf b_4, Light l_2) {
+    vec3 _e5 = safe_normalize((l_2.direction + s_8.view));
+    float nl_3 = clamp(dot(s_8.normal, l_2.direction), 0.0, 1.0);
+    float lh_3 = clamp(dot(l_2.direction, _e5), 0.0, 1.0);
+    float _e20 = disney_diffuse(b_4.nv, nl_3, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = (_e20 * nl_3);
+    vec3 _e31 = specular(s_8, b_4, l_2);
+    vec3 _e36 = lighting(s_8, b_4, l_2);
+    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
 float point_attenuation(float dist, float range) {
@@ -348,31 +356,31 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_2) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_8, Brdf b_4, float grazing) {
-    vec3 _e6 = fresnel_lerp(b_4.specular_color, vec3(grazing), b_4.nv);
+vec3 ambient_fresnel(Surface s_9, Brdf b_5, float grazing) {
+    vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-vec3 indirect(Surface s_9, Brdf b_5) {
+vec3 indirect(Surface s_10, Brdf b_6) {
     vec3 _e2 = _group_0_binding_0_fs.ambient;
-    vec3 gi_diffuse = (_e2 * s_9.occlusion);
-    vec3 r_1 = reflect(-(s_9.view), s_9.normal);
-    vec3 _e14 = environment_radiance(r_1, b_5.perceptual_roughness);
-    vec3 gi_specular = (_e14 * s_9.occlusion);
-    float surface_reduction = (1.0 / ((b_5.roughness * b_5.roughness) + 1.0));
-    float grazing_1 = clamp((s_9.smoothness + (1.0 - b_5.one_minus_reflectivity)), 0.0, 1.0);
-    vec3 _e41 = ambient_fresnel(s_9, b_5, grazing_1);
-    return ((b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
+    vec3 gi_diffuse = (_e2 * s_10.occlusion);
+    vec3 r_1 = reflect(-(s_10.view), s_10.normal);
+    vec3 _e14 = environment_radiance(r_1, b_6.perceptual_roughness);
+    vec3 gi_specular = (_e14 * s_10.occlusion);
+    float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
+    float grazing_1 = clamp((s_10.smoothness + (1.0 - b_6.one_minus_reflectivity)), 0.0, 1.0);
+    vec3 _e41 = ambient_fresnel(s_10, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
 }
 
-vec4 shade(Surface s_10) {
+vec4 shade(Surface s_11) {
     vec3 color = vec3(0.0);
     int i = 0;
     float alpha = 0.0;
-    Brdf _e1 = brdf_terms(s_10);
+    Brdf _e1 = brdf_terms(s_11);
     vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
     vec3 _e9 = _group_0_binding_0_fs.main_light_color;
-    vec3 _e11 = direct(s_10, _e1, Light(_e6, _e9));
+    vec3 _e11 = direct(s_11, _e1, Light(_e6, _e9));
     color = _e11;
     i = 0;
     bool loop_init = true;
@@ -392,23 +400,23 @@ vec4 shade(Surface s_10) {
         if ((uint(_e17) < _e21)) {
             int _e25 = i;
             vec3 _e28 = _group_0_binding_0_fs.point_lights[_e25].position;
-            vec3 to_light = (_e28 - s_10.position);
+            vec3 to_light = (_e28 - s_11.position);
             float dist_1 = length(to_light);
             int _e35 = i;
             float _e38 = _group_0_binding_0_fs.point_lights[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             vec3 _e50 = _group_0_binding_0_fs.point_lights[_e47].color;
-            vec3 _e53 = direct(s_10, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
+            vec3 _e53 = direct(s_11, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
             vec3 _e54 = color;
             color = (_e54 + _e53);
         }
     }
-    vec3 _e60 = indirect(s_10, _e1);
+    vec3 _e60 = indirect(s_11, _e1);
     vec3 _e61 = color;
     color = (_e61 + _e60);
     vec3 _e65 = color;
-    color = (_e65 + s_10.emission);
+    color = (_e65 + s_11.emission);
     alpha = 1.0;
     vec3 _e69 = color;
     float _e70 = alpha;
@@ -416,11 +424,11 @@ vec4 shade(Surface s_10) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_11 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
+    Surface s_12 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     Surface _e2 = standard_surface(input_4);
-    s_11 = _e2;
-    surface(s_11);
-    Surface _e3 = s_11;
+    s_12 = _e2;
+    surface(s_12);
+    Surface _e3 = s_12;
     vec4 _e4 = shade(_e3);
     uint _e7 = _group_0_binding_0_fs.debug_output;
     if ((_e7 == 1u)) {
@@ -428,12 +436,12 @@ vec4 fragment_main(Varyings input_4) {
     }
     uint _e16 = _group_0_binding_0_fs.debug_output;
     if ((_e16 == 2u)) {
-        vec3 _e20 = s_11.albedo;
+        vec3 _e20 = s_12.albedo;
         return vec4(_e20, 1.0);
     }
     uint _e25 = _group_0_binding_0_fs.debug_output;
     if ((_e25 == 3u)) {
-        vec3 _e29 = s_11.normal;
+        vec3 _e29 = s_12.normal;
         return vec4(((_e29 * 0.5) + vec3(0.5)), 1.0);
     }
     return _e4;

@@ -276,28 +276,36 @@ vec3 fresnel(Surface s_5, Brdf b_1, float lh_1) {
     return _e3;
 }
 
-vec3 lighting(Surface s_6, Brdf b_2, Light l) {
+vec3 specular(Surface s_6, Brdf b_2, Light l) {
+    float specular_term = 0.0;
+    vec3 _e5 = safe_normalize((l.direction + s_6.view));
+    float nl_2 = clamp(dot(s_6.normal, l.direction), 0.0, 1.0);
+    float nh_1 = clamp(dot(s_6.normal, _e5), 0.0, 1.0);
+    float lh_2 = clamp(dot(l.direction, _e5), 0.0, 1.0);
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any(notEqual(b_2.specular_color, vec3(0.0))))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    vec3 _e49 = fresnel(s_6, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+vec3 lighting(Surface s_7, Brdf b_3, Light l_1) {
     return vec3(0.0);
 }
 
-vec3 direct(Surface s_7, Brdf b_3, Light l_1) {
-    float specular_term = 0.0;
-    vec3 _e5 = safe_normalize((l_1.direction + s_7.view));
-    float nl_2 = clamp(dot(s_7.normal, l_1.direction), 0.0, 1.0);
-    float nh_1 = clamp(dot(s_7.normal, _e5), 0.0, 1.0);
-    float lh_2 = clamp(dot(l_1.direction, _e5), 0.0, 1.0);
-    float _e24 = disney_diffuse(b_3.nv, nl_2, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = (_e24 * nl_2);
-    float _e30 = smith_joint_ggx_visibility(nl_2, b_3.nv, b_3.roughness);
-    float _e33 = ggx_term(nh_1, b_3.roughness);
-    specular_term = max(0.0, (((_e30 * _e33) * 3.1415927) * nl_2));
-    if (!(any(notEqual(b_3.specular_color, vec3(0.0))))) {
-        specular_term = 0.0;
-    }
-    vec3 _e51 = fresnel(s_7, b_3, lh_2);
-    float _e58 = specular_term;
-    vec3 _e67 = lighting(s_7, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+vec3 direct(Surface s_8, Brdf b_4, Light l_2) {
+    vec3 _e5 = safe_normalize((l_2.direction + s_8.view));
+    float nl_3 = clamp(dot(s_8.normal, l_2.direction), 0.0, 1.0);
+    float lh_3 = clamp(dot(l_2.direction, _e5), 0.0, 1.0);
+    float _e20 = disney_diffuse(b_4.nv, nl_3, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = (_e20 * nl_3);
+    vec3 _e31 = specular(s_8, b_4, l_2);
+    vec3 _e36 = lighting(s_8, b_4, l_2);
+    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
 float point_attenuation(float dist, float range) {
@@ -317,8 +325,8 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_2) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_8, Brdf b_4, float grazing) {
-    vec3 _e6 = fresnel_lerp(b_4.specular_color, vec3(grazing), b_4.nv);
+vec3 ambient_fresnel(Surface s_9, Brdf b_5, float grazing) {
+    vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 

@@ -379,29 +379,37 @@ fn fresnel(s_5: Surface, b_1: Brdf, lh_1: f32) -> vec3<f32> {
     return _e3;
 }
 
-fn lighting(s_6: Surface, b_2: Brdf, l: Light) -> vec3<f32> {
+fn specular(s_6: Surface, b_2: Brdf, l: Light) -> vec3<f32> {
+    var specular_term: f32;
+
+    let _e5 = safe_normalize((l.direction + s_6.view));
+    let nl_2 = saturate(dot(s_6.normal, l.direction));
+    let nh_1 = saturate(dot(s_6.normal, _e5));
+    let lh_2 = saturate(dot(l.direction, _e5));
+    let _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    let _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0f, (((_e24 * _e27) * 3.1415927f) * nl_2));
+    if !(any((b_2.specular_color != vec3(0f)))) {
+        specular_term = 0f;
+    }
+    let _e43 = specular_term;
+    let _e49 = fresnel(s_6, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+fn lighting(s_7: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {
     return vec3(0f);
 }
 
-fn direct(s_7: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {
-    var specular_term: f32;
-
-    let _e5 = safe_normalize((l_1.direction + s_7.view));
-    let nl_2 = saturate(dot(s_7.normal, l_1.direction));
-    let nh_1 = saturate(dot(s_7.normal, _e5));
-    let lh_2 = saturate(dot(l_1.direction, _e5));
-    let _e24 = disney_diffuse(b_3.nv, nl_2, lh_2, b_3.perceptual_roughness);
-    let diffuse_term = (_e24 * nl_2);
-    let _e30 = smith_joint_ggx_visibility(nl_2, b_3.nv, b_3.roughness);
-    let _e33 = ggx_term(nh_1, b_3.roughness);
-    specular_term = max(0f, (((_e30 * _e33) * 3.1415927f) * nl_2));
-    if !(any((b_3.specular_color != vec3(0f)))) {
-        specular_term = 0f;
-    }
-    let _e51 = fresnel(s_7, b_3, lh_2);
-    let _e58 = specular_term;
-    let _e67 = lighting(s_7, b_3, l_1);
-    return ((((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67);
+fn direct(s_8: Surface, b_4: Brdf, l_2: Light) -> vec3<f32> {
+    let _e5 = safe_normalize((l_2.direction + s_8.view));
+    let nl_3 = saturate(dot(s_8.normal, l_2.direction));
+    let lh_3 = saturate(dot(l_2.direction, _e5));
+    let _e20 = disney_diffuse(b_4.nv, nl_3, lh_3, b_4.perceptual_roughness);
+    let diffuse_term = (_e20 * nl_3);
+    let _e31 = specular(s_8, b_4, l_2);
+    let _e36 = lighting(s_8, b_4, l_2);
+    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
 fn point_attenuation(dist: f32, range: f32) -> f32 {
@@ -431,32 +439,32 @@ fn fresnel_lerp(f0_1: vec3<f32>, f90_: vec3<f32>, cos_theta_2: f32) -> vec3<f32>
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-fn ambient_fresnel(s_8: Surface, b_4: Brdf, grazing: f32) -> vec3<f32> {
-    let _e6 = fresnel_lerp(b_4.specular_color, vec3(grazing), b_4.nv);
+fn ambient_fresnel(s_9: Surface, b_5: Brdf, grazing: f32) -> vec3<f32> {
+    let _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-fn indirect(s_9: Surface, b_5: Brdf) -> vec3<f32> {
+fn indirect(s_10: Surface, b_6: Brdf) -> vec3<f32> {
     let _e2 = frame.ambient;
-    let gi_diffuse = (_e2 * s_9.occlusion);
-    let r_1 = reflect(-(s_9.view), s_9.normal);
-    let _e14 = environment_radiance(r_1, b_5.perceptual_roughness);
-    let gi_specular = (_e14 * s_9.occlusion);
-    let surface_reduction = (1f / ((b_5.roughness * b_5.roughness) + 1f));
-    let grazing_1 = saturate((s_9.smoothness + (1f - b_5.one_minus_reflectivity)));
-    let _e41 = ambient_fresnel(s_9, b_5, grazing_1);
-    return ((b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
+    let gi_diffuse = (_e2 * s_10.occlusion);
+    let r_1 = reflect(-(s_10.view), s_10.normal);
+    let _e14 = environment_radiance(r_1, b_6.perceptual_roughness);
+    let gi_specular = (_e14 * s_10.occlusion);
+    let surface_reduction = (1f / ((b_6.roughness * b_6.roughness) + 1f));
+    let grazing_1 = saturate((s_10.smoothness + (1f - b_6.one_minus_reflectivity)));
+    let _e41 = ambient_fresnel(s_10, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41));
 }
 
-fn shade(s_10: Surface) -> vec4<f32> {
+fn shade(s_11: Surface) -> vec4<f32> {
     var color: vec3<f32>;
     var i: i32;
     var alpha: f32;
 
-    let _e1 = brdf_terms(s_10);
+    let _e1 = brdf_terms(s_11);
     let _e6 = frame.main_light_direction;
     let _e9 = frame.main_light_color;
-    let _e11 = direct(s_10, _e1, Light(_e6, _e9));
+    let _e11 = direct(s_11, _e1, Light(_e6, _e9));
     color = _e11;
     i = 0i;
     loop {
@@ -470,14 +478,14 @@ fn shade(s_10: Surface) -> vec4<f32> {
         if (u32(_e17) < _e21) {
             let _e25 = i;
             let _e28 = frame.point_lights[_e25].position;
-            let to_light = (_e28 - s_10.position);
+            let to_light = (_e28 - s_11.position);
             let dist_1 = length(to_light);
             let _e35 = i;
             let _e38 = frame.point_lights[_e35].range;
             let _e39 = point_attenuation(dist_1, _e38);
             let _e47 = i;
             let _e50 = frame.point_lights[_e47].color;
-            let _e53 = direct(s_10, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
+            let _e53 = direct(s_11, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
             let _e54 = color;
             color = (_e54 + _e53);
         }
@@ -486,11 +494,11 @@ fn shade(s_10: Surface) -> vec4<f32> {
             i = (_e56 + 1i);
         }
     }
-    let _e60 = indirect(s_10, _e1);
+    let _e60 = indirect(s_11, _e1);
     let _e61 = color;
     color = (_e61 + _e60);
     let _e65 = color;
-    color = (_e65 + s_10.emission);
+    color = (_e65 + s_11.emission);
     alpha = 1f;
     let _e69 = color;
     let _e70 = alpha;
@@ -498,12 +506,12 @@ fn shade(s_10: Surface) -> vec4<f32> {
 }
 
 fn fragment_main(input_4: Varyings) -> vec4<f32> {
-    var s_11: Surface;
+    var s_12: Surface;
 
     let _e2 = standard_surface(input_4);
-    s_11 = _e2;
-    surface((&s_11));
-    let _e3 = s_11;
+    s_12 = _e2;
+    surface((&s_12));
+    let _e3 = s_12;
     let _e4 = shade(_e3);
     let _e7 = frame.debug_output;
     if (_e7 == 1u) {
@@ -511,12 +519,12 @@ fn fragment_main(input_4: Varyings) -> vec4<f32> {
     }
     let _e16 = frame.debug_output;
     if (_e16 == 2u) {
-        let _e20 = s_11.albedo;
+        let _e20 = s_12.albedo;
         return vec4<f32>(_e20, 1f);
     }
     let _e25 = frame.debug_output;
     if (_e25 == 3u) {
-        let _e29 = s_11.normal;
+        let _e29 = s_12.normal;
         return vec4<f32>(((_e29 * 0.5f) + vec3(0.5f)), 1f);
     }
     return _e4;

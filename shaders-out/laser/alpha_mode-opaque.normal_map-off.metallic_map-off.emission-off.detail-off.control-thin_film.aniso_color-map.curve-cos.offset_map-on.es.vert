@@ -329,7 +329,7 @@ vec3 iridescence_fresnel(float film, float thickness, float cos1_, vec3 base_f0_
     return max(_e132, vec3(0.0));
 }
 
-vec3 lighting(Surface s_7, Brdf b_2, Light l) {
+vec3 lighting(Surface s_8, Brdf b_3, Light l_1) {
     return vec3(0.0);
 }
 

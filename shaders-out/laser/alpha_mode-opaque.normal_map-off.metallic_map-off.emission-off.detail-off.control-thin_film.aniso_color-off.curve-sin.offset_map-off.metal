@@ -483,37 +483,50 @@ metal::float3 fresnel(
     return metal::mix(_e3, _e12, metal::float3(_e15));
 }
 
-metal::float3 lighting(
+metal::float3 specular(
     Surface s_7,
     Brdf b_2,
-    Light l
+    Light l,
+    constant MaterialParams& material
+) {
+    float specular_term = {};
+    metal::float3 _e5 = safe_normalize(l.direction + s_7.view);
+    float nl_2 = metal::saturate(metal::dot(s_7.normal, l.direction));
+    float nh_1 = metal::saturate(metal::dot(s_7.normal, _e5));
+    float lh_2 = metal::saturate(metal::dot(l.direction, _e5));
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = metal::max(0.0, ((_e24 * _e27) * 3.1415927) * nl_2);
+    if (!(metal::any(b_2.specular_color != metal::float3(0.0)))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    metal::float3 _e49 = fresnel(s_7, b_2, lh_2, material);
+    return (_e43 * l.color) * _e49;
+}
+
+metal::float3 lighting(
+    Surface s_8,
+    Brdf b_3,
+    Light l_1
 ) {
     return metal::float3(0.0);
 }
 
 metal::float3 direct(
-    Surface s_8,
-    Brdf b_3,
-    Light l_1,
+    Surface s_9,
+    Brdf b_4,
+    Light l_2,
     constant MaterialParams& material
 ) {
-    float specular_term = {};
-    metal::float3 _e5 = safe_normalize(l_1.direction + s_8.view);
-    float nl_2 = metal::saturate(metal::dot(s_8.normal, l_1.direction));
-    float nh_1 = metal::saturate(metal::dot(s_8.normal, _e5));
-    float lh_2 = metal::saturate(metal::dot(l_1.direction, _e5));
-    float _e24 = disney_diffuse(b_3.nv, nl_2, lh_2, b_3.perceptual_roughness);
-    float diffuse_term = _e24 * nl_2;
-    float _e30 = smith_joint_ggx_visibility(nl_2, b_3.nv, b_3.roughness);
-    float _e33 = ggx_term(nh_1, b_3.roughness);
-    specular_term = metal::max(0.0, ((_e30 * _e33) * 3.1415927) * nl_2);
-    if (!(metal::any(b_3.specular_color != metal::float3(0.0)))) {
-        specular_term = 0.0;
-    }
-    metal::float3 _e51 = fresnel(s_8, b_3, lh_2, material);
-    float _e58 = specular_term;
-    metal::float3 _e67 = lighting(s_8, b_3, l_1);
-    return (((b_3.diffuse_color * l_1.color) * diffuse_term) + ((_e58 * l_1.color) * _e51)) + _e67;
+    metal::float3 _e5 = safe_normalize(l_2.direction + s_9.view);
+    float nl_3 = metal::saturate(metal::dot(s_9.normal, l_2.direction));
+    float lh_3 = metal::saturate(metal::dot(l_2.direction, _e5));
+    float _e20 = disney_diffuse(b_4.nv, nl_3, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = _e20 * nl_3;
+    metal::float3 _e31 = specular(s_9, b_4, l_2, material);
+    metal::float3 _e36 = lighting(s_9, b_4, l_2);
+    return (((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36;
 }
 
 float point_attenuation(
@@ -559,40 +572,40 @@ metal::float3 fresnel_lerp(
 }
 
 metal::float3 ambient_fresnel(
-    Surface s_9,
-    Brdf b_4,
+    Surface s_10,
+    Brdf b_5,
     float grazing,
     constant MaterialParams& material
 ) {
-    metal::float3 _e6 = fresnel_lerp(b_4.specular_color, metal::float3(grazing), b_4.nv);
+    metal::float3 _e6 = fresnel_lerp(b_5.specular_color, metal::float3(grazing), b_5.nv);
     float _e9 = material.film_ior;
-    float _e11 = film_thickness(s_9, material);
-    metal::float3 _e16 = iridescence_fresnel(_e9, _e11, b_4.nv, b_4.specular_color);
+    float _e11 = film_thickness(s_10, material);
+    metal::float3 _e16 = iridescence_fresnel(_e9, _e11, b_5.nv, b_5.specular_color);
     float _e19 = material.iridescence;
     return metal::mix(_e6, _e16, metal::float3(_e19));
 }
 
 metal::float3 indirect(
-    Surface s_10,
-    Brdf b_5,
+    Surface s_11,
+    Brdf b_6,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 _e2 = frame.ambient;
-    metal::float3 gi_diffuse = _e2 * s_10.occlusion;
-    metal::float3 r_1 = metal::reflect(-(s_10.view), s_10.normal);
-    metal::float3 _e14 = environment_radiance(r_1, b_5.perceptual_roughness, frame, environment, environment_sampler);
-    metal::float3 gi_specular = _e14 * s_10.occlusion;
-    float surface_reduction = 1.0 / ((b_5.roughness * b_5.roughness) + 1.0);
-    float grazing_1 = metal::saturate(s_10.smoothness + (1.0 - b_5.one_minus_reflectivity));
-    metal::float3 _e41 = ambient_fresnel(s_10, b_5, grazing_1, material);
-    return (b_5.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41);
+    metal::float3 gi_diffuse = _e2 * s_11.occlusion;
+    metal::float3 r_1 = metal::reflect(-(s_11.view), s_11.normal);
+    metal::float3 _e14 = environment_radiance(r_1, b_6.perceptual_roughness, frame, environment, environment_sampler);
+    metal::float3 gi_specular = _e14 * s_11.occlusion;
+    float surface_reduction = 1.0 / ((b_6.roughness * b_6.roughness) + 1.0);
+    float grazing_1 = metal::saturate(s_11.smoothness + (1.0 - b_6.one_minus_reflectivity));
+    metal::float3 _e41 = ambient_fresnel(s_11, b_6, grazing_1, material);
+    return (b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e41);
 }
 
 metal::float4 shade(
-    Surface s_11,
+    Surface s_12,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> environment,
@@ -601,10 +614,10 @@ metal::float4 shade(
     metal::float3 color = {};
     int i = {};
     float alpha = {};
-    Brdf _e1 = brdf_terms(s_11);
+    Brdf _e1 = brdf_terms(s_12);
     metal::float3 _e6 = frame.main_light_direction;
     metal::float3 _e9 = frame.main_light_color;
-    metal::float3 _e11 = direct(s_11, _e1, Light {_e6, _e9}, material);
+    metal::float3 _e11 = direct(s_12, _e1, Light {_e6, _e9}, material);
     color = _e11;
     i = 0;
     uint2 loop_bound_1 = uint2(4294967295u);
@@ -627,23 +640,23 @@ metal::float4 shade(
         if (static_cast<uint>(_e17) < _e21) {
             int _e25 = i;
             metal::float3 _e28 = frame.point_lights.inner[_e25].position;
-            metal::float3 to_light = _e28 - s_11.position;
+            metal::float3 to_light = _e28 - s_12.position;
             float dist_1 = metal::length(to_light);
             int _e35 = i;
             float _e38 = frame.point_lights.inner[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             metal::float3 _e50 = frame.point_lights.inner[_e47].color;
-            metal::float3 _e53 = direct(s_11, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
+            metal::float3 _e53 = direct(s_12, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
             metal::float3 _e54 = color;
             color = _e54 + _e53;
         }
     }
-    metal::float3 _e60 = indirect(s_11, _e1, frame, material, environment, environment_sampler);
+    metal::float3 _e60 = indirect(s_12, _e1, frame, material, environment, environment_sampler);
     metal::float3 _e61 = color;
     color = _e61 + _e60;
     metal::float3 _e65 = color;
-    color = _e65 + s_11.emission;
+    color = _e65 + s_12.emission;
     alpha = 1.0;
     metal::float3 _e69 = color;
     float _e70 = alpha;
@@ -661,11 +674,11 @@ metal::float4 fragment_main(
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
-    Surface s_12 = {};
+    Surface s_13 = {};
     Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
-    s_12 = _e2;
-    surface(s_12);
-    Surface _e3 = s_12;
+    s_13 = _e2;
+    surface(s_13);
+    Surface _e3 = s_13;
     metal::float4 _e4 = shade(_e3, frame, material, environment, environment_sampler);
     uint _e7 = frame.debug_output;
     if (_e7 == 1u) {
@@ -673,12 +686,12 @@ metal::float4 fragment_main(
     }
     uint _e16 = frame.debug_output;
     if (_e16 == 2u) {
-        metal::float3 _e20 = s_12.albedo;
+        metal::float3 _e20 = s_13.albedo;
         return metal::float4(_e20, 1.0);
     }
     uint _e25 = frame.debug_output;
     if (_e25 == 3u) {
-        metal::float3 _e29 = s_12.normal;
+        metal::float3 _e29 = s_13.normal;
         return metal::float4((_e29 * 0.5) + metal::float3(0.5), 1.0);
     }
     return _e4;
