@@ -350,3 +350,64 @@ fn satin_highlight_runs_across_the_warp() {
     assert!(v0 > 2.0 * h0, "warp along U: highlight taller than wide ({v0} vs {h0})");
     assert!(h90 > 2.0 * v90, "warp along V: highlight wider than tall ({h90} vs {v90})");
 }
+
+fn glitter_plane(gpu: &Gpu, lib: &Library, model: &str, shift_px: u32, mask: Option<Texture>, intensity: f32) -> Image {
+    let mut m = lib.instance("glitter").expect("glitter");
+    m.set_feature("model", model).expect("model");
+    m.set("color", [0.02, 0.02, 0.02, 1.0]).expect("dark base");
+    m.set("flake_density", 60.0).expect("density");
+    m.set("flake_intensity", intensity).expect("intensity");
+    if let Some(t) = mask {
+        m.set_texture("glitter_mask", t).expect("mask");
+    }
+    // 128 px over 2 world units: shifting the camera by k px moves it k / 64 units.
+    let dx = shift_px as f32 / 64.0;
+    let mut s = Scene::new(Camera::Orthographic {
+        eye: Vec3::new(dx, 0.0, 5.0),
+        target: Vec3::new(dx, 0.0, 0.0),
+        up: Vec3::Y,
+        half_height: 1.0,
+        square: true,
+    });
+    s.environment.intensity = 0.0;
+    s.main_light = DirectionalLight { direction: Vec3::new(0.2, 0.3, 1.0).normalize(), color: Vec3::ONE };
+    s.add(Arc::new(Mesh::plane(4)), m);
+    Renderer::new(gpu).expect("renderer").render(lib, &s, 128, 128).expect("render")
+}
+
+#[test]
+fn glitter_sparkles_stay_on_the_surface_when_the_camera_moves() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    for model in ["flakes", "glinty"] {
+        let a = glitter_plane(&gpu, &lib, model, 0, None, 4.0);
+        let b = glitter_plane(&gpu, &lib, model, 8, None, 4.0);
+        let peak = a.rgba.iter().map(|p| p[0]).fold(0.0, f32::max);
+        let base = glitter_plane(&gpu, &lib, model, 0, None, 0.0);
+        let base_peak = base.rgba.iter().map(|p| p[0]).fold(0.0, f32::max);
+        assert!(peak > 2.0 * base_peak, "{model}: glints must stand out ({peak} vs base {base_peak})");
+        let mut worst = 0.0f32;
+        for y in 8..120 {
+            for x in 8..112 {
+                // The surface moved 8 px left on screen: b[x] shows what a[x + 8] showed.
+                worst = worst.max((a.pixel(x + 8, y)[0] - b.pixel(x, y)[0]).abs());
+            }
+        }
+        assert!(
+            worst < 0.02 * peak.max(1.0),
+            "{model}: sparkles must move with the surface (worst {worst}, peak {peak})"
+        );
+    }
+}
+
+#[test]
+fn glitter_mask_removes_the_glints() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let black = Texture::from_pixels(&gpu, &Pixels::solid([0, 0, 0, 255]), ColorSpace::Linear, "mask").expect("mask");
+    let masked = glitter_plane(&gpu, &lib, "flakes", 0, Some(black), 4.0);
+    let base = glitter_plane(&gpu, &lib, "flakes", 0, None, 0.0);
+    for (a, b) in masked.rgba.iter().zip(&base.rgba) {
+        assert!((a[0] - b[0]).abs() < 0.01, "masked glitter must equal its base");
+    }
+}
