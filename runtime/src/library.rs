@@ -399,6 +399,43 @@ impl MaterialInstance {
         Ok(())
     }
 
+    /// Sets several features at once and checks the resulting variant once, so a change
+    /// that passes through variants that were not built (e.g. normal_map and detail together)
+    /// still works. On `Err` nothing changes.
+    pub fn set_features(&mut self, values: &[(&str, &str)]) -> Result<()> {
+        let saved = (self.features.clone(), self.block.clone());
+        let info = self.info.clone();
+        for (name, value) in values {
+            let fi = self.feature_index(name)?;
+            let f = &info.features[fi];
+            let v = match (f.toggle, *value) {
+                (true, "true") => "on",
+                (true, "false") => "off",
+                _ => value,
+            };
+            let vi = match f.values.iter().position(|x| x == v) {
+                Some(vi) => vi,
+                None => {
+                    (self.features, self.block) = saved;
+                    return Err(Error::UnknownFeatureValue {
+                        feature: name.to_string(),
+                        value: value.to_string(),
+                        values: f.values.join(", "),
+                    });
+                }
+            };
+            self.features[fi] = vi;
+            if f.mode != "static" {
+                self.write_dynamic(f, vi)?;
+            }
+        }
+        if let Err(e) = self.variant() {
+            (self.features, self.block) = saved;
+            return Err(e);
+        }
+        Ok(())
+    }
+
     pub fn feature(&self, name: &str) -> Result<&str> {
         let fi = self.feature_index(name)?;
         Ok(&self.info.features[fi].values[self.features[fi]])

@@ -105,3 +105,15 @@ fn shells_are_one_instanced_draw() {
     assert!(img.pixel(x.min(63), 32)[3] > 0.5, "shells extend the silhouette");
     assert_eq!(img.pixel(63, 0)[3], 0.0, "corner stays background");
 }
+
+#[test]
+fn several_features_change_together_through_unbuilt_variants() {
+    let lib = common::library();
+    let mut m = lib.instance("gauze").expect("gauze");
+    // normal_map=on alone (with detail off) is not built; together with detail it is.
+    assert!(m.set_feature("normal_map", "on").is_err());
+    m.set_features(&[("normal_map", "on"), ("detail", "on")]).expect("built together");
+    assert_eq!(m.variant_key(), "alpha_mode=fade,normal_map=on,metallic_map=off,emission=off,detail=on,noise=off");
+    assert!(m.set_features(&[("alpha_mode", "opaque")]).is_err());
+    assert_eq!(m.feature("alpha_mode").expect("unchanged"), "fade");
+}
