@@ -1,6 +1,7 @@
 //! `weft`: the command-line front of weft-compiler. A thin layer: parse arguments, call the
 //! library, print its diagnostics. Exit codes: 0 success, 1 user error, 2 internal error.
 
+mod bench;
 #[cfg(feature = "render")]
 mod render;
 
@@ -61,6 +62,8 @@ enum Command {
         #[arg(long)]
         stage: Option<String>,
     },
+    /// Time the compiler against baselines measured in the same run (see BENCHMARKS.md).
+    Bench(bench::BenchArgs),
     /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
@@ -78,6 +81,7 @@ fn main() -> ExitCode {
         Command::Emit { file, variant, target, stage } => {
             emit(&mut sources, &file, &variant, &target, stage.as_deref())
         }
+        Command::Bench(args) => bench::run(args),
         #[cfg(feature = "render")]
         Command::Render(args) => render::run(args),
     };
