@@ -90,9 +90,7 @@ pub fn load_str(sources: &mut SourceMap, name: &str, text: &str) -> Result<Front
 }
 
 fn frontend(sources: &mut SourceMap, material: Material) -> Result<Frontend, Vec<Diagnostic>> {
-    let prelude = sources.add("weft:prelude", check::PRELUDE);
-    let base = sources.base(prelude);
-    let checked = check::check(&material, base)?;
+    let checked = check::check(&material, sources)?;
     Ok(Frontend { material, program: checked.program })
 }
 

@@ -50,13 +50,14 @@ struct Stages {
 
 fn stages(files: &[PathBuf], iterations: u32) -> Result<Stages, Failure> {
     let mut s = Stages::default();
-    for f in files {
-        let (t, fe) = best(iterations, || {
-            let mut sources = SourceMap::new();
-            weft_compiler::load(&mut sources, f)
-        });
+    // Parse + check of every material in one compilation (shared files are parsed once).
+    let (t, frontends) = best(iterations, || {
+        let mut sources = SourceMap::new();
+        files.iter().map(|f| weft_compiler::load(&mut sources, f)).collect::<Vec<_>>()
+    });
+    s.front = t;
+    for fe in frontends {
         let fe = fe.map_err(|d| Failure { diags: d, sources: None })?;
-        s.front += t;
         let keys = variants::selected(&fe.material, false, variants::DEFAULT_VARIANT_BUDGET)
             .map_err(|d| Failure { diags: d, sources: None })?;
         for key in keys {

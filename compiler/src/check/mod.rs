@@ -25,8 +25,11 @@ pub struct Checked {
     pub program: Program,
 }
 
-/// Checks the code of `material`. `prelude_base` is the global offset of [`PRELUDE`].
-pub fn check(material: &Material, prelude_base: u32) -> Result<Checked, Vec<Diagnostic>> {
+/// Checks the code of `material`, whose files are in `sources` (the prelude is added there
+/// once; chunks already parsed for another material are reused).
+pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Result<Checked, Vec<Diagnostic>> {
+    let prelude_file = sources.find("weft:prelude").unwrap_or_else(|| sources.add("weft:prelude", PRELUDE));
+    let prelude_base = sources.base(prelude_file);
     let mut cx = Checker {
         m: material,
         diags: Vec::new(),
@@ -40,16 +43,23 @@ pub fn check(material: &Material, prelude_base: u32) -> Result<Checked, Vec<Diag
     // Parse: the prelude, then every chunk in chain order (parents first).
     let mut items = Vec::new();
     let prelude_origin = ast::Origin { material: "weft".into(), hook: "prelude".into() };
-    match dsl::parse(PRELUDE, prelude_base, &prelude_origin) {
-        Ok(i) => items.extend(i),
-        Err(d) => cx.diags.push(d),
-    }
+    let mut parse = |text: &str, base: u32, origin: &ast::Origin, diags: &mut Vec<Diagnostic>| {
+        if let Some(cached) = sources.parsed.get(&base) {
+            items.extend(cached.iter().cloned());
+            return;
+        }
+        match dsl::parse(text, base, origin) {
+            Ok(i) => {
+                sources.parsed.insert(base, i.clone());
+                items.extend(i);
+            }
+            Err(d) => diags.push(d),
+        }
+    };
+    parse(PRELUDE, prelude_base, &prelude_origin, &mut cx.diags);
     for chunk in &material.code {
         let origin = ast::Origin { material: chunk.material.clone(), hook: chunk.hook.clone() };
-        match dsl::parse(&chunk.text, chunk.base, &origin) {
-            Ok(i) => items.extend(i),
-            Err(d) => cx.diags.push(d),
-        }
+        parse(&chunk.text, chunk.base, &origin, &mut cx.diags);
     }
     let parse_failed = !cx.diags.is_empty();
     cx.declare(&items);

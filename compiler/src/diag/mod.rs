@@ -71,11 +71,14 @@ struct SourceFile {
 pub struct SourceMap {
     files: Vec<SourceFile>,
     next_base: u32,
+    /// Parsed code chunks by their base offset: a file shared by several materials (the
+    /// built-in library, a common parent) is parsed once per compilation.
+    pub(crate) parsed: std::collections::HashMap<u32, Vec<crate::dsl::ast::Item>>,
 }
 
 impl SourceMap {
     pub fn new() -> Self {
-        SourceMap { files: Vec::new(), next_base: 1 }
+        SourceMap { files: Vec::new(), next_base: 1, parsed: Default::default() }
     }
 
     /// Adds a file; returns its id. `name` is what diagnostics print (usually the path).
@@ -87,6 +90,11 @@ impl SourceMap {
         let line_starts = files::line_starts(&text).collect();
         self.files.push(SourceFile { name: name.into(), text, base, line_starts });
         self.files.len() - 1
+    }
+
+    /// The file added under `name`, if any (files are loaded once per compilation).
+    pub fn find(&self, name: &str) -> Option<FileId> {
+        self.files.iter().position(|f| f.name == name)
     }
 
     pub fn name(&self, id: FileId) -> &str {

@@ -316,8 +316,13 @@ impl<'s> Loader<'s> {
 
     /// Reads and resolves the material at `path`.
     pub fn load_path(&mut self, path: &Path) -> Result<Material, Vec<Diagnostic>> {
-        let text = read_source(path)?;
-        let file = self.sources.add(path.display().to_string(), text);
+        let file = match self.sources.find(&path.display().to_string()) {
+            Some(f) => f,
+            None => {
+                let text = read_source(path)?;
+                self.sources.add(path.display().to_string(), text)
+            }
+        };
         self.load_file(file, path, &mut Vec::new())
     }
 
@@ -380,16 +385,22 @@ impl<'s> Loader<'s> {
                             last.1 = ext_span;
                         }
                         let parent = match origin {
-                            Origin::File(p) => match read_source(&p) {
-                                Ok(text) => {
-                                    let f = self.sources.add(p.display().to_string(), text);
-                                    self.load_file(f, &p, stack)
-                                }
-                                Err(e) => Err(e),
+                            // A parent shared by several materials is read once.
+                            Origin::File(p) => match self.sources.find(&p.display().to_string()) {
+                                Some(f) => self.load_file(f, &p, stack),
+                                None => match read_source(&p) {
+                                    Ok(text) => {
+                                        let f = self.sources.add(p.display().to_string(), text);
+                                        self.load_file(f, &p, stack)
+                                    }
+                                    Err(e) => Err(e),
+                                },
                             },
                             Origin::Builtin(n, text) => {
-                                let f = self.sources.add(format!("weft:{n}"), text);
-                                self.load_file(f, Path::new(&format!("weft:{n}")), stack)
+                                let name = format!("weft:{n}");
+                                let f =
+                                    self.sources.find(&name).unwrap_or_else(|| self.sources.add(name.clone(), text));
+                                self.load_file(f, Path::new(&name), stack)
                             }
                         };
                         match parent {
