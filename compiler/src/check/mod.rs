@@ -118,19 +118,7 @@ impl Checker<'_> {
     }
 
     pub(crate) fn ty_name(&self, ty: &Ty) -> String {
-        match ty {
-            Ty::Scalar(s) => s.name().into(),
-            Ty::Vector(n, s) => format!("vec{n}<{}>", s.name()),
-            Ty::Matrix(c, r) => format!("mat{c}x{r}<f32>"),
-            Ty::Array(t, n) => format!("array<{}, {n}>", self.ty_name(t)),
-            Ty::Struct(id) => self.structs.get(*id).map(|s| s.name.clone()).unwrap_or_default(),
-            Ty::Texture2d => "texture_2d".into(),
-            Ty::TextureCube => "texture_cube".into(),
-            Ty::Void => "nothing".into(),
-            Ty::AbstractInt => "integer literal".into(),
-            Ty::AbstractFloat => "float literal".into(),
-            Ty::Error => "{error}".into(),
-        }
+        typed::type_name(&self.structs, ty)
     }
 
     fn declare(&mut self, items: &[ast::Item]) {

@@ -98,17 +98,7 @@ pub struct Usage {
 
 /// Lowers one variant. Errors here are internal (the checker accepted the program).
 pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga::Module, Usage), Diagnostic> {
-    let mut lw = Lowerer {
-        m,
-        p: program,
-        key,
-        mb: ModuleBuilder::new(),
-        types: HashMap::new(),
-        structs: HashMap::new(),
-        fns: HashMap::new(),
-        globals: HashMap::new(),
-        usage: Usage::default(),
-    };
+    let mut lw = Lowerer::new(m, program, key);
     let vs = program.function(VERTEX_MAIN).ok_or_else(|| Diagnostic::internal("no vertex_main"))?;
     let fs = program.function(FRAGMENT_MAIN).ok_or_else(|| Diagnostic::internal("no fragment_main"))?;
     // Functions in callee-first order, each reachable under this variant.
@@ -181,6 +171,20 @@ fn fold(e: &Expr, m: &Material, key: &VariantKey) -> Option<bool> {
 }
 
 impl<'a> Lowerer<'a> {
+    fn new(m: &'a Material, p: &'a Program, key: &'a VariantKey) -> Self {
+        Lowerer {
+            m,
+            p,
+            key,
+            mb: ModuleBuilder::new(),
+            types: HashMap::new(),
+            structs: HashMap::new(),
+            fns: HashMap::new(),
+            globals: HashMap::new(),
+            usage: Usage::default(),
+        }
+    }
+
     fn fold(&self, e: &Expr) -> Option<bool> {
         fold(e, self.m, self.key)
     }
@@ -1167,17 +1171,7 @@ pub fn struct_layout(program: &Program, name: &str) -> Option<StructLayout> {
         name_span: Span::NONE,
     };
     let key = VariantKey { values: Vec::new() };
-    let mut lw = Lowerer {
-        m: &m,
-        p: program,
-        key: &key,
-        mb: ModuleBuilder::new(),
-        types: HashMap::new(),
-        structs: HashMap::new(),
-        fns: HashMap::new(),
-        globals: HashMap::new(),
-        usage: Usage::default(),
-    };
+    let mut lw = Lowerer::new(&m, program, &key);
     let h = lw.struct_ty(id).ok()?;
     lw.mb.struct_layout(h)
 }
