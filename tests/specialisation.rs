@@ -97,3 +97,18 @@ fn dynamic_features_branch_on_the_uniform_block() {
     assert!(code.contains("feature_tint: u32"), "the block carries the dynamic feature");
     assert!(code.contains("fn tint_color("), "dynamic code is built once");
 }
+
+/// The cost report sees specialisation: each enabled feature adds exactly its texture sample.
+#[test]
+fn each_enabled_map_adds_exactly_one_sample() {
+    let fe = frontend("sparkle_test.toml", SPARKLE);
+    let samples = |key: &str| {
+        let key = variants::parse_key(&fe.material, key).expect("valid key");
+        let v = compile_variant(&fe, &key, &[Target::SpirV]).expect("compiles");
+        weft_compiler::stats::spirv_stats(&v.outputs[0].bytes).expect("SPIR-V").samples
+    };
+    let off = samples("sparkle=off,tint=none");
+    assert_eq!(samples("sparkle=on,tint=none"), off + 1);
+    assert_eq!(samples("sparkle=off,tint=warm"), off, "tint samples nothing");
+    assert_eq!(samples("sparkle=on,normal_map=on"), off + 2);
+}

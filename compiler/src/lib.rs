@@ -19,6 +19,7 @@ pub mod ir;
 pub mod lower;
 pub mod material;
 pub mod reflect;
+pub mod stats;
 pub mod variants;
 
 pub use build::{Build, BuildSummary};

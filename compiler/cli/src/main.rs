@@ -4,6 +4,7 @@
 mod bench;
 #[cfg(feature = "render")]
 mod render;
+mod stats;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -62,6 +63,8 @@ enum Command {
         #[arg(long)]
         stage: Option<String>,
     },
+    /// Per-variant shader cost (SPIR-V instructions, samples, ALU, branches; also after spirv-opt -O).
+    Stats(stats::StatsArgs),
     /// Time the compiler against baselines measured in the same run (see BENCHMARKS.md).
     Bench(bench::BenchArgs),
     /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
@@ -82,6 +85,7 @@ fn main() -> ExitCode {
             emit(&mut sources, &file, &variant, &target, stage.as_deref())
         }
         Command::Bench(args) => bench::run(args),
+        Command::Stats(args) => stats::run(args),
         #[cfg(feature = "render")]
         Command::Render(args) => render::run(args),
     };
