@@ -4,7 +4,7 @@
 use crate::diag::{render_all, Diagnostic, SourceMap};
 use crate::emit::Target;
 use crate::reflect;
-use crate::{compile_material, load, CompiledMaterial, Options};
+use crate::{compile_material, fingerprint, load, CompiledMaterial, Frontend, Options};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -16,6 +16,10 @@ pub struct BuildSummary {
     pub files: usize,
     pub bytes: u64,
     pub seconds: f64,
+    /// Materials copied unchanged from the previous build ([`Options::incremental`]).
+    pub reused: usize,
+    /// Variants compiled by this build (the rest were reused).
+    pub compiled_variants: usize,
     /// Every input read (material files), for `cargo:rerun-if-changed`.
     pub inputs: Vec<PathBuf>,
 }
@@ -24,8 +28,8 @@ impl std::fmt::Display for BuildSummary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "weft: {} materials, {} variants, {} files, {} bytes in {:.2} s",
-            self.materials, self.variants, self.files, self.bytes, self.seconds
+            "weft: {} materials ({} unchanged), {} variants ({} compiled), {} files, {} bytes in {:.2} s",
+            self.materials, self.reused, self.variants, self.compiled_variants, self.files, self.bytes, self.seconds
         )
     }
 }
@@ -73,6 +77,8 @@ pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
 }
 
 /// Compiles `files` and writes `out` atomically: on any error nothing in `out` changes.
+/// With [`Options::incremental`], a material whose fingerprint and files are unchanged in
+/// `out` is copied from there instead of compiled.
 pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
     let start = Instant::now();
     let mut sources = SourceMap::new();
@@ -96,13 +102,27 @@ pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<B
         }
     }
     let inputs: Vec<PathBuf> = files.to_vec();
+    let previous = if options.incremental { previous_build(out) } else { Default::default() };
+    let jobs: Vec<(Frontend, String, Option<Reused>)> = frontends
+        .into_iter()
+        .map(|fe| {
+            let hash = fingerprint(&fe, &sources, options);
+            let reused = previous.get(&fe.material.name).and_then(|entry| reuse(out, entry, &hash));
+            (fe, hash, reused)
+        })
+        .collect();
     use rayon::prelude::*;
-    let results: Vec<Result<CompiledMaterial, Vec<Diagnostic>>> =
-        frontends.into_par_iter().map(|fe| compile_material(fe, options)).collect();
-    let mut compiled = Vec::new();
+    let results: Vec<Result<Built, Vec<Diagnostic>>> = jobs
+        .into_par_iter()
+        .map(|(fe, hash, reused)| match reused {
+            Some(r) => Ok(Built::Reused(fe, r)),
+            None => compile_material(fe, options).map(|cm| Built::Compiled(cm, hash)),
+        })
+        .collect();
+    let mut built = Vec::new();
     for r in results {
         match r {
-            Ok(c) => compiled.push(c),
+            Ok(c) => built.push(c),
             Err(d) => diags.extend(d),
         }
     }
@@ -110,10 +130,79 @@ pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<B
         return Err(BuildFailure { diagnostics: diags, sources });
     }
     let mut summary =
-        write_outputs(&compiled, out, &options.targets).map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
+        write_outputs(&built, out, &options.targets).map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
+}
+
+/// A material taken from the previous build: its manifest entry and its files' bytes.
+struct Reused {
+    entry: serde_json::Value,
+    files: Vec<(String, Vec<u8>)>,
+}
+
+enum Built {
+    Compiled(CompiledMaterial, String),
+    Reused(Frontend, Reused),
+}
+
+impl Built {
+    fn frontend(&self) -> &Frontend {
+        match self {
+            Built::Compiled(cm, _) => &cm.frontend,
+            Built::Reused(fe, _) => fe,
+        }
+    }
+}
+
+/// The material entries of `out/manifest.json`, by name; empty when there is none or it is
+/// not a manifest of this format.
+fn previous_build(out: &Path) -> std::collections::HashMap<String, serde_json::Value> {
+    let mut map = std::collections::HashMap::new();
+    let Ok(text) = std::fs::read_to_string(out.join("manifest.json")) else {
+        return map;
+    };
+    let Ok(serde_json::Value::Object(mut manifest)) = serde_json::from_str::<serde_json::Value>(&text) else {
+        return map;
+    };
+    if manifest.get("format_version") != Some(&serde_json::json!(reflect::FORMAT_VERSION)) {
+        return map;
+    }
+    if let Some(serde_json::Value::Array(materials)) = manifest.remove("materials") {
+        for m in materials {
+            if let Some(name) = m["name"].as_str() {
+                map.insert(name.to_string(), m);
+            }
+        }
+    }
+    map
+}
+
+/// The previous outputs of a material if its fingerprint is `hash` and every file it lists
+/// is present with the SHA-256 recorded for it.
+fn reuse(out: &Path, entry: &serde_json::Value, hash: &str) -> Option<Reused> {
+    if entry["source_hash"].as_str() != Some(hash) {
+        return None;
+    }
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    for v in entry["variants"].as_array()? {
+        for (rel, sha) in v["hashes"].as_object()? {
+            if files.iter().any(|(p, _)| p == rel) {
+                continue;
+            }
+            // Only plain relative paths inside `out`.
+            if Path::new(rel).components().any(|c| !matches!(c, std::path::Component::Normal(_))) {
+                return None;
+            }
+            let bytes = std::fs::read(out.join(rel)).ok()?;
+            if sha.as_str() != Some(reflect::sha256_hex(&bytes).as_str()) {
+                return None;
+            }
+            files.push((rel.clone(), bytes));
+        }
+    }
+    Some(Reused { entry: entry.clone(), files })
 }
 
 /// Compiles every material in `dir` into `out`.
@@ -122,9 +211,35 @@ pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSumma
     build_files(&files, out, options)
 }
 
+/// When every material was reused and the manifest would not change, `out` is already what
+/// this build would write: nothing is written (a no-op rebuild).
+fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSummary> {
+    let mut summary = BuildSummary { materials: built.len(), ..Default::default() };
+    let mut entries = Vec::new();
+    for b in built {
+        let Built::Reused(_, r) = b else { return None };
+        summary.reused += 1;
+        summary.variants += r.entry["variants"].as_array().map_or(0, Vec::len);
+        summary.files += r.files.len();
+        summary.bytes += r.files.iter().map(|(_, b)| b.len() as u64).sum::<u64>();
+        entries.push(r.entry.clone());
+    }
+    let manifest = reflect::manifest(&built.first()?.frontend().program, entries, targets);
+    let text = serde_json::to_string_pretty(&manifest).ok()? + "\n";
+    let old = std::fs::read(out.join("manifest.json")).ok()?;
+    (old == text.as_bytes()).then(|| {
+        summary.files += 1;
+        summary.bytes += old.len() as u64;
+        summary
+    })
+}
+
 /// Writes every output and the manifest into a fresh temporary directory beside `out`,
 /// then swaps it into place.
-fn write_outputs(compiled: &[CompiledMaterial], out: &Path, targets: &[Target]) -> Result<BuildSummary, Diagnostic> {
+fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<BuildSummary, Diagnostic> {
+    if let Some(summary) = up_to_date(built, out, targets) {
+        return Ok(summary);
+    }
     let io =
         |what: &str, p: &Path, e: std::io::Error| Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()));
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
@@ -134,15 +249,38 @@ fn write_outputs(compiled: &[CompiledMaterial], out: &Path, targets: &[Target]) 
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
     let result = (|| {
-        let mut summary = BuildSummary { materials: compiled.len(), ..Default::default() };
-        let mut per_material = Vec::new();
-        for cm in compiled {
+        let mut summary = BuildSummary { materials: built.len(), ..Default::default() };
+        let mut entries = Vec::new();
+        let write = |rel: &str, bytes: &[u8], summary: &mut BuildSummary| {
+            let path = tmp.join(rel);
+            if let Some(dir) = path.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
+            }
+            std::fs::write(&path, bytes).map_err(|e| io("write", &path, e))?;
+            summary.files += 1;
+            summary.bytes += bytes.len() as u64;
+            Ok::<(), Diagnostic>(())
+        };
+        for b in built {
+            let (cm, hash) = match b {
+                Built::Reused(_, r) => {
+                    summary.reused += 1;
+                    summary.variants += r.entry["variants"].as_array().map_or(0, Vec::len);
+                    for (rel, bytes) in &r.files {
+                        write(rel, bytes, &mut summary)?;
+                    }
+                    entries.push(r.entry.clone());
+                    continue;
+                }
+                Built::Compiled(cm, hash) => (cm, hash),
+            };
             let m = &cm.frontend.material;
             std::fs::create_dir_all(tmp.join(&m.name)).map_err(|e| io("create", &tmp.join(&m.name), e))?;
             let mut by_hash: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
             let mut files: Vec<Vec<reflect::FileEntry>> = Vec::new();
             for (vi, v) in cm.variants.iter().enumerate() {
                 summary.variants += 1;
+                summary.compiled_variants += 1;
                 // Identical modules share files: point at the first variant that had it.
                 if let Some(&first) = by_hash.get(v.module_hash.as_str()) {
                     let shared = files[first].clone();
@@ -153,10 +291,7 @@ fn write_outputs(compiled: &[CompiledMaterial], out: &Path, targets: &[Target]) 
                 let mut fs = Vec::new();
                 for o in &v.outputs {
                     let rel = reflect::output_path(m, &v.key, o);
-                    let path = tmp.join(&rel);
-                    std::fs::write(&path, &o.bytes).map_err(|e| io("write", &path, e))?;
-                    summary.files += 1;
-                    summary.bytes += o.bytes.len() as u64;
+                    write(&rel, &o.bytes, &mut summary)?;
                     fs.push(reflect::FileEntry {
                         target: o.target,
                         stage: o.stage,
@@ -167,15 +302,15 @@ fn write_outputs(compiled: &[CompiledMaterial], out: &Path, targets: &[Target]) 
                 }
                 files.push(fs);
             }
-            per_material.push((cm, files));
+            entries.push(reflect::material_json(cm, &files, hash));
         }
-        let manifest = reflect::manifest(&per_material, targets);
+        let Some(first) = built.first() else {
+            return Err(Diagnostic::error("no materials to build"));
+        };
+        let manifest = reflect::manifest(&first.frontend().program, entries, targets);
         let text =
             serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n";
-        let mpath = tmp.join("manifest.json");
-        std::fs::write(&mpath, &text).map_err(|e| io("write", &mpath, e))?;
-        summary.files += 1;
-        summary.bytes += text.len() as u64;
+        write("manifest.json", text.as_bytes(), &mut summary)?;
         Ok(summary)
     })();
     let summary = match result {
@@ -295,8 +430,12 @@ impl Build {
             let manifest: serde_json::Value =
                 serde_json::from_str(&text).map_err(|e| fail(Diagnostic::internal(format!("manifest: {e}"))))?;
             let code = crate::codegen::rust_bindings(&manifest, &out).map_err(|e| fail(Diagnostic::internal(e)))?;
-            std::fs::write(out.join("materials.rs"), code)
-                .map_err(|e| fail(Diagnostic::error(format!("cannot write materials.rs: {e}"))))?;
+            // Unchanged bindings are not rewritten (no-op rebuilds touch nothing).
+            let path = out.join("materials.rs");
+            if std::fs::read(&path).ok().as_deref() != Some(code.as_bytes()) {
+                std::fs::write(&path, code)
+                    .map_err(|e| fail(Diagnostic::error(format!("cannot write materials.rs: {e}"))))?;
+            }
             Ok(summary)
         });
         if in_build_script {

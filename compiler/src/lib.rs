@@ -42,11 +42,17 @@ pub struct Options {
     pub all_variants: bool,
     /// Refuse materials whose static feature space is larger than this.
     pub max_variants: u64,
+    /// Reuse the outputs of a material whose [`fingerprint`] matches the one recorded in the
+    /// output directory's manifest (after checking every file's SHA-256) instead of
+    /// compiling it again.
+    pub incremental: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { targets: Target::ALL.to_vec(), all_variants: false, max_variants: variants::DEFAULT_VARIANT_BUDGET }
+        Options { targets: Target::ALL.to_vec(), all_variants: false, max_variants: variants::DEFAULT_VARIANT_BUDGET,
+            incremental: true,
+        }
     }
 }
 
@@ -68,6 +74,31 @@ pub struct CompiledVariant {
 pub struct CompiledMaterial {
     pub frontend: Frontend,
     pub variants: Vec<CompiledVariant>,
+}
+
+/// Fingerprint of this compiler's own sources (see `build.rs`).
+pub const COMPILER_FINGERPRINT: &str = env!("WEFT_COMPILER_FINGERPRINT");
+
+/// SHA-256 over everything a material's outputs depend on: the compiler, the options that
+/// change outputs, the material file's name and the text of every file in its `extends` chain (the built-in
+/// prelude and Standard library are part of the compiler's fingerprint). Equal fingerprints
+/// mean byte-identical outputs.
+pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> String {
+    use sha2::{Digest, Sha256};
+    let mut h = Sha256::new();
+    let mut field = |bytes: &[u8]| {
+        h.update((bytes.len() as u64).to_le_bytes());
+        h.update(bytes);
+    };
+    field(COMPILER_FINGERPRINT.as_bytes());
+    let targets: Vec<&str> = options.targets.iter().map(|t| t.name()).collect();
+    field(targets.join(",").as_bytes());
+    field(&[u8::from(options.all_variants)]);
+    field(fe.material.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default().as_bytes());
+    for &f in &fe.material.files {
+        field(sources.text(f).as_bytes());
+    }
+    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// Loads and checks the material at `path` (and its `extends` chain).

@@ -40,6 +40,9 @@ enum Command {
         /// Refuse materials with more static variants than this.
         #[arg(long, default_value_t = variants::DEFAULT_VARIANT_BUDGET)]
         max_variants: u64,
+        /// Compile everything, even materials whose outputs in OUT are up to date.
+        #[arg(long)]
+        force: bool,
     },
     /// Check materials and print diagnostics; write nothing.
     Check {
@@ -76,8 +79,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let mut sources = SourceMap::new();
     let result = match cli.command {
-        Command::Build { dir, out, targets, all_variants, max_variants } => {
-            build(dir, out, targets, all_variants, max_variants)
+        Command::Build { dir, out, targets, all_variants, max_variants, force } => {
+            build(dir, out, targets, Options { all_variants, max_variants, incremental: !force, ..Options::default() })
         }
         Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
         Command::Variants { file } => list_variants(&mut sources, &file),
@@ -133,13 +136,11 @@ fn build(
     dir: Option<PathBuf>,
     out: Option<PathBuf>,
     targets: Option<Vec<String>>,
-    all_variants: bool,
-    max_variants: u64,
+    options: Options,
 ) -> Result<(), Failure> {
-    let targets = parse_targets(targets)?;
+    let options = Options { targets: parse_targets(targets)?, ..options };
     let dir = dir.unwrap_or_else(|| PathBuf::from("materials"));
     let out = out.unwrap_or_else(|| PathBuf::from("shaders-out"));
-    let options = Options { targets, all_variants, max_variants };
     match weft_compiler::build::build_dir(&dir, &out, &options) {
         Ok(summary) => {
             println!("{summary}");

@@ -101,7 +101,7 @@ fn a_failed_build_leaves_the_previous_output_byte_identical() {
     let out = tmp.path().join("out");
     let good = weft(&["build", &mats.to_string_lossy(), "-o", &out.to_string_lossy(), "--targets", "wgsl,spirv"]);
     assert!(good.status.success(), "{}", text(&good.stderr));
-    assert!(text(&good.stdout).starts_with("weft: 1 materials, 12 variants"), "{}", text(&good.stdout));
+    assert!(text(&good.stdout).starts_with("weft: 1 materials (0 unchanged), 12 variants"), "{}", text(&good.stdout));
     let before = snapshot(&out);
     assert!(before.len() > 12);
 
@@ -112,6 +112,48 @@ fn a_failed_build_leaves_the_previous_output_byte_identical() {
     assert_eq!(snapshot(&out), before, "output changed after a failed build");
     let leftovers: Vec<_> = std::fs::read_dir(tmp.path()).expect("list").flatten().map(|e| e.file_name()).collect();
     assert_eq!(leftovers.len(), 2, "no temporary directories left behind: {leftovers:?}");
+}
+
+#[test]
+fn an_incremental_build_recompiles_only_the_touched_material_and_matches_a_full_build() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mats = tmp.path().join("materials");
+    std::fs::create_dir_all(&mats).expect("mkdir");
+    for m in ["standard", "gauze", "satin"] {
+        std::fs::copy(root().join(format!("materials/{m}.toml")), mats.join(format!("{m}.toml"))).expect("copy");
+    }
+    let out = tmp.path().join("out");
+    let (m, o) = (mats.to_string_lossy().to_string(), out.to_string_lossy().to_string());
+    let first = weft(&["build", &m, "-o", &o]);
+    assert!(first.status.success(), "{}", text(&first.stderr));
+    assert!(text(&first.stdout).contains("3 materials (0 unchanged)"), "{}", text(&first.stdout));
+
+    // Nothing changed: nothing compiles, and the output is byte-identical.
+    let before = snapshot(&out);
+    let again = weft(&["build", &m, "-o", &o]);
+    assert!(text(&again.stdout).contains("3 materials (3 unchanged)"), "{}", text(&again.stdout));
+    assert!(text(&again.stdout).contains("(0 compiled)"), "{}", text(&again.stdout));
+    assert_eq!(snapshot(&out), before);
+
+    // One material edited: only its variants compile.
+    let gauze = mats.join("gauze.toml");
+    let edited = std::fs::read_to_string(&gauze).expect("read").replace("default = 40.0", "default = 41.0");
+    std::fs::write(&gauze, edited).expect("write");
+    let touched = weft(&["build", &m, "-o", &o]);
+    assert!(text(&touched.stdout).contains("3 materials (2 unchanged)"), "{}", text(&touched.stdout));
+    assert!(text(&touched.stdout).contains("(4 compiled)"), "gauze has 4 variants: {}", text(&touched.stdout));
+
+    // A damaged output file is noticed (its hash no longer matches) and rebuilt.
+    let victim = out.join("satin").read_dir().expect("satin dir").flatten().next().expect("a file").path();
+    std::fs::write(&victim, b"damaged").expect("write");
+    let repaired = weft(&["build", &m, "-o", &o]);
+    assert!(text(&repaired.stdout).contains("3 materials (2 unchanged)"), "{}", text(&repaired.stdout));
+
+    // And the result equals a full build from scratch.
+    let full = tmp.path().join("full");
+    let f = weft(&["build", &m, "-o", &full.to_string_lossy(), "--force"]);
+    assert!(f.status.success(), "{}", text(&f.stderr));
+    assert_eq!(snapshot(&out), snapshot(&full));
 }
 
 #[test]

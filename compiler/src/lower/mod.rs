@@ -1161,6 +1161,7 @@ pub fn struct_layout(program: &Program, name: &str) -> Option<StructLayout> {
         path: Default::default(),
         file: 0,
         chain: Vec::new(),
+        files: Vec::new(),
         params: Vec::new(),
         textures: Vec::new(),
         features: Vec::new(),

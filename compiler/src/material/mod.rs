@@ -275,6 +275,8 @@ pub struct Material {
     pub file: FileId,
     /// This material, then its parents, nearest first.
     pub chain: Vec<String>,
+    /// The files of `chain`, in the same order.
+    pub files: Vec<FileId>,
     pub params: Vec<Param>,
     pub textures: Vec<Texture>,
     pub features: Vec<Feature>,
@@ -422,6 +424,7 @@ impl<'s> Loader<'s> {
             path: PathBuf::new(),
             file,
             chain: Vec::new(),
+            files: Vec::new(),
             params: Vec::new(),
             textures: Vec::new(),
             features: Vec::new(),
@@ -439,6 +442,7 @@ impl<'s> Loader<'s> {
         let chain_name =
             if path.to_string_lossy().starts_with("weft:") { path.display().to_string() } else { name.clone() };
         m.chain.insert(0, chain_name);
+        m.files.insert(0, file);
         let mut cx = Cx { sources: self.sources, file, diags: &mut diags };
         cx.merge(&mut m, &raw);
         if diags.is_empty() {

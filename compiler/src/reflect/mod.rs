@@ -157,7 +157,9 @@ fn cull(c: Cull) -> &'static str {
 
 /// Manifest entry of one material. `files` maps each variant (by index) to its outputs'
 /// paths and hashes.
-pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
+/// One material's manifest entry. `source_hash` is its [`crate::fingerprint`], which lets
+/// an incremental build reuse the entry and its files.
+pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>], source_hash: &str) -> Value {
     let m = &cm.frontend.material;
     let block = {
         let mut mb = crate::ir::ModuleBuilder::new();
@@ -292,19 +294,19 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
     json!({
         "name": m.name, "doc": m.doc, "extends": m.chain[1..], "source": m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
         "uniform_block": block_json, "params": params, "textures": textures, "features": features,
-        "variants": variants,
+        "variants": variants, "source_hash": source_hash,
     })
 }
 
-/// The whole manifest.
-pub fn manifest(materials: &[(&CompiledMaterial, Vec<Vec<FileEntry>>)], targets: &[Target]) -> Value {
-    let engine = materials.first().map(|(cm, _)| engine_json(&cm.frontend.program)).unwrap_or(Value::Null);
+/// The whole manifest, from the engine interface (any checked program: it comes from the
+/// prelude) and one [`material_json`] entry per material.
+pub fn manifest(engine: &Program, materials: Vec<Value>, targets: &[Target]) -> Value {
     json!({
         "format_version": FORMAT_VERSION,
         "compiler": format!("weft {}", crate::VERSION),
         "naga": "30.0",
         "targets": targets.iter().map(|t| t.name()).collect::<Vec<_>>(),
-        "engine": engine,
-        "materials": materials.iter().map(|(cm, f)| material_json(cm, f)).collect::<Vec<_>>(),
+        "engine": engine_json(engine),
+        "materials": materials,
     })
 }
