@@ -7,8 +7,12 @@ use weft_compiler::Options;
 #[test]
 fn shaders_out_is_regenerated_from_materials() {
     let root = weft_tests::root();
-    let summary = build_dir(&root.join("materials"), &root.join("shaders-out"), &Options { incremental: false, ..Options::default() })
-        .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
+    let summary = build_dir(
+        &root.join("materials"),
+        &root.join("shaders-out"),
+        &Options { incremental: false, ..Options::default() },
+    )
+    .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
     assert!(summary.materials >= 1);
     assert!(summary.variants >= summary.materials);
     // Every variant has all six targets (GLSL twice per target: one file per stage).

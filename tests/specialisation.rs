@@ -112,3 +112,33 @@ fn each_enabled_map_adds_exactly_one_sample() {
     assert_eq!(samples("sparkle=off,tint=warm"), off, "tint samples nothing");
     assert_eq!(samples("sparkle=on,normal_map=on"), off + 2);
 }
+
+/// The uber-shader of `weft stats --uber`: one module branching at run time over what the
+/// static variants specialise, render-state features excepted.
+#[test]
+fn the_uber_shader_covers_every_static_variant_with_run_time_branches() {
+    let fe = frontend("sparkle_test.toml", SPARKLE);
+    let keys: Vec<_> = ["sparkle=off,tint=none", "sparkle=on,tint=warm", "sparkle=on,tint=cool,alpha_mode=fade"]
+        .iter()
+        .map(|k| variants::parse_key(&fe.material, k).expect("valid key"))
+        .collect();
+    let stats = |v: &weft_compiler::CompiledVariant| {
+        let spv = v.outputs.iter().find(|o| o.target == Target::SpirV).expect("SPIR-V output");
+        weft_compiler::stats::spirv_stats(&spv.bytes).expect("SPIR-V")
+    };
+    let most_samples = keys
+        .iter()
+        .map(|k| stats(&compile_variant(&fe, k, &[Target::SpirV]).expect("compiles")).samples)
+        .max()
+        .expect("keys");
+    let uber = weft_compiler::compile_uber_shader(fe, &keys, &[Target::Wgsl, Target::SpirV]).expect("uber compiles");
+    let code = String::from_utf8(uber.outputs[0].bytes.clone()).expect("utf-8");
+    assert!(
+        code.contains("feature_sparkle: u32") && code.contains("feature_tint: u32"),
+        "varying features are dynamic"
+    );
+    assert!(!code.contains("feature_alpha_mode"), "alpha_mode sets blend state: it stays static");
+    assert!(!code.contains("feature_normal_map"), "features that do not vary stay static");
+    assert!(code.contains("fn sparkle_weight(") && code.contains("fn tint_color("));
+    assert!(stats(&uber).samples >= most_samples, "the uber-shader samples every map any variant samples");
+}

@@ -50,7 +50,10 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { targets: Target::ALL.to_vec(), all_variants: false, max_variants: variants::DEFAULT_VARIANT_BUDGET,
+        Options {
+            targets: Target::ALL.to_vec(),
+            all_variants: false,
+            max_variants: variants::DEFAULT_VARIANT_BUDGET,
             incremental: true,
         }
     }
@@ -144,6 +147,27 @@ pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> R
         }
     }
     Ok(CompiledVariant { key: key.clone(), outputs, usage, module_hash })
+}
+
+/// The dynamic "uber-shader" form of `fe` over `keys` (normally its selected static
+/// variants): every static feature that varies across `keys` and sets no render state becomes
+/// dynamic, so one module covers all of them and branches at run time on the uniform block.
+/// Features that set render state (blend, depth, cull) stay static at their default.
+/// Used to measure what static specialisation saves (`weft stats --uber`).
+pub fn compile_uber_shader(
+    mut fe: Frontend,
+    keys: &[VariantKey],
+    targets: &[Target],
+) -> Result<CompiledVariant, Diagnostic> {
+    let m = &mut fe.material;
+    for fi in variants::static_features(m) {
+        let varies = keys.windows(2).any(|w| w[0].value(fi) != w[1].value(fi));
+        if varies && m.features[fi].state.is_empty() {
+            m.features[fi].mode = material::FeatureMode::Dynamic;
+        }
+    }
+    let key = variants::default_key(&fe.material);
+    compile_variant(&fe, &key, targets)
 }
 
 fn same_problem(a: &Diagnostic, b: &Diagnostic) -> bool {

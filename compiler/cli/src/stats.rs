@@ -14,6 +14,10 @@ pub struct StatsArgs {
     /// Every allowed variant, not only the default filter.
     #[arg(long)]
     pub all_variants: bool,
+    /// Instead of the per-variant table: each material's static variants against one dynamic
+    /// uber-shader built from the same source (every varying feature branched at run time).
+    #[arg(long)]
+    pub uber: bool,
 }
 
 fn optimized(bytes: &[u8], dir: &Path) -> Option<SpirvStats> {
@@ -42,6 +46,52 @@ fn cell(s: Option<SpirvStats>) -> String {
     }
 }
 
+/// Mean of the static variants' counts.
+fn mean(list: &[SpirvStats]) -> [f64; 4] {
+    let n = list.len().max(1) as f64;
+    let sum = |f: fn(&SpirvStats) -> usize| list.iter().map(f).sum::<usize>() as f64 / n;
+    [sum(|s| s.instructions), sum(|s| s.samples), sum(|s| s.alu), sum(|s| s.branches)]
+}
+
+fn uber_table(files: &[PathBuf], all_variants: bool, dir: &Path) -> Result<(), Failure> {
+    let user = |d: Vec<Diagnostic>| Failure { diags: d, sources: None };
+    println!("Static variants (mean, after spirv-opt -O) against one dynamic uber-shader (after -O).");
+    println!();
+    println!("| material | static variants | instr | samples | ALU | branches | uber instr | samples | ALU | branches | uber / static instr | ALU |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for f in files {
+        let mut sources = SourceMap::new();
+        let fe = weft_compiler::load(&mut sources, f).map_err(user)?;
+        let keys = variants::selected(&fe.material, all_variants, u64::MAX).map_err(user)?;
+        let mut statics = Vec::new();
+        for key in &keys {
+            let v = weft_compiler::compile_variant(&fe, key, &[Target::SpirV]).map_err(|d| user(vec![d]))?;
+            statics.extend(optimized(&v.outputs[0].bytes, dir));
+        }
+        let name = fe.material.name.clone();
+        let uber = weft_compiler::compile_uber_shader(fe, &keys, &[Target::SpirV]).map_err(|d| user(vec![d]))?;
+        let (Some(u), false) = (optimized(&uber.outputs[0].bytes, dir), statics.len() < keys.len()) else {
+            return Err(user(vec![Diagnostic::error("spirv-opt failed (is SPIRV-Tools installed?)")]));
+        };
+        let s = mean(&statics);
+        println!(
+            "| {name} | {} | {:.0} | {:.1} | {:.0} | {:.1} | {} | {} | {} | {} | {:.2} | {:.2} |",
+            keys.len(),
+            s[0],
+            s[1],
+            s[2],
+            s[3],
+            u.instructions,
+            u.samples,
+            u.alu,
+            u.branches,
+            u.instructions as f64 / s[0],
+            u.alu as f64 / s[2],
+        );
+    }
+    Ok(())
+}
+
 pub fn run(args: StatsArgs) -> Result<(), Failure> {
     let files = if args.files.is_empty() {
         weft_compiler::build::material_files(Path::new("materials"))
@@ -51,6 +101,9 @@ pub fn run(args: StatsArgs) -> Result<(), Failure> {
     };
     let tmp =
         tempfile::tempdir().map_err(|e| Failure { diags: vec![Diagnostic::error(e.to_string())], sources: None })?;
+    if args.uber {
+        return uber_table(&files, args.all_variants, tmp.path());
+    }
     let mut sources = SourceMap::new();
     println!(
         "| material | variant | instr | samples | ALU | branches | instr -O | samples -O | ALU -O | branches -O |"
