@@ -107,7 +107,7 @@ pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<B
         .into_iter()
         .map(|fe| {
             let hash = fingerprint(&fe, &sources, options);
-            let reused = previous.get(&fe.material.name).and_then(|entry| reuse(out, entry, &hash));
+            let reused = previous.get(&fe.material.name).and_then(|(entry, old)| reuse(out, entry, old, &hash));
             (fe, hash, reused)
         })
         .collect();
@@ -139,6 +139,7 @@ pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<B
 /// A material taken from the previous build: its manifest entry and its files' bytes.
 struct Reused {
     entry: serde_json::Value,
+    hash: String,
     files: Vec<(String, Vec<u8>)>,
 }
 
@@ -156,14 +157,22 @@ impl Built {
     }
 }
 
-/// The material entries of `out/manifest.json`, by name; empty when there is none or it is
-/// not a manifest of this format.
-fn previous_build(out: &Path) -> std::collections::HashMap<String, serde_json::Value> {
+/// Beside the manifest: each material's [`fingerprint`], for incremental builds. It is not
+/// part of the manifest, so that committed outputs do not change when only the compiler's
+/// sources do (ignore it in version control).
+pub const FINGERPRINTS_FILE: &str = ".weft-fingerprints.json";
+
+/// The material entries of `out/manifest.json` with their fingerprints, by name; empty when
+/// either file is missing or not of this format.
+fn previous_build(out: &Path) -> std::collections::HashMap<String, (serde_json::Value, String)> {
     let mut map = std::collections::HashMap::new();
-    let Ok(text) = std::fs::read_to_string(out.join("manifest.json")) else {
-        return map;
+    let read = |name: &str| -> Option<serde_json::Map<String, serde_json::Value>> {
+        match serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()? {
+            serde_json::Value::Object(o) => Some(o),
+            _ => None,
+        }
     };
-    let Ok(serde_json::Value::Object(mut manifest)) = serde_json::from_str::<serde_json::Value>(&text) else {
+    let (Some(mut manifest), Some(fingerprints)) = (read("manifest.json"), read(FINGERPRINTS_FILE)) else {
         return map;
     };
     if manifest.get("format_version") != Some(&serde_json::json!(reflect::FORMAT_VERSION)) {
@@ -171,18 +180,33 @@ fn previous_build(out: &Path) -> std::collections::HashMap<String, serde_json::V
     }
     if let Some(serde_json::Value::Array(materials)) = manifest.remove("materials") {
         for m in materials {
-            if let Some(name) = m["name"].as_str() {
-                map.insert(name.to_string(), m);
+            let Some(name) = m["name"].as_str().map(str::to_string) else { continue };
+            if let Some(hash) = fingerprints.get(&name).and_then(|h| h.as_str()) {
+                map.insert(name, (m, hash.to_string()));
             }
         }
     }
     map
 }
 
+fn fingerprints_text(built: &[Built]) -> String {
+    let map: serde_json::Map<String, serde_json::Value> = built
+        .iter()
+        .map(|b| {
+            let hash = match b {
+                Built::Compiled(_, h) => h,
+                Built::Reused(_, r) => &r.hash,
+            };
+            (b.frontend().material.name.clone(), serde_json::json!(hash))
+        })
+        .collect();
+    serde_json::to_string_pretty(&map).unwrap_or_default() + "\n"
+}
+
 /// The previous outputs of a material if its fingerprint is `hash` and every file it lists
 /// is present with the SHA-256 recorded for it.
-fn reuse(out: &Path, entry: &serde_json::Value, hash: &str) -> Option<Reused> {
-    if entry["source_hash"].as_str() != Some(hash) {
+fn reuse(out: &Path, entry: &serde_json::Value, old: &str, hash: &str) -> Option<Reused> {
+    if old != hash {
         return None;
     }
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
@@ -202,7 +226,7 @@ fn reuse(out: &Path, entry: &serde_json::Value, hash: &str) -> Option<Reused> {
             files.push((rel.clone(), bytes));
         }
     }
-    Some(Reused { entry: entry.clone(), files })
+    Some(Reused { entry: entry.clone(), hash: hash.to_string(), files })
 }
 
 /// Compiles every material in `dir` into `out`.
@@ -227,9 +251,10 @@ fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSu
     let manifest = reflect::manifest(&built.first()?.frontend().program, entries, targets);
     let text = serde_json::to_string_pretty(&manifest).ok()? + "\n";
     let old = std::fs::read(out.join("manifest.json")).ok()?;
-    (old == text.as_bytes()).then(|| {
-        summary.files += 1;
-        summary.bytes += old.len() as u64;
+    let fingerprints = std::fs::read(out.join(FINGERPRINTS_FILE)).ok()?;
+    (old == text.as_bytes() && fingerprints == fingerprints_text(built).as_bytes()).then(|| {
+        summary.files += 2;
+        summary.bytes += (old.len() + fingerprints.len()) as u64;
         summary
     })
 }
@@ -262,7 +287,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
             Ok::<(), Diagnostic>(())
         };
         for b in built {
-            let (cm, hash) = match b {
+            let cm = match b {
                 Built::Reused(_, r) => {
                     summary.reused += 1;
                     summary.variants += r.entry["variants"].as_array().map_or(0, Vec::len);
@@ -272,7 +297,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
                     entries.push(r.entry.clone());
                     continue;
                 }
-                Built::Compiled(cm, hash) => (cm, hash),
+                Built::Compiled(cm, _) => cm,
             };
             let m = &cm.frontend.material;
             std::fs::create_dir_all(tmp.join(&m.name)).map_err(|e| io("create", &tmp.join(&m.name), e))?;
@@ -302,7 +327,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
                 }
                 files.push(fs);
             }
-            entries.push(reflect::material_json(cm, &files, hash));
+            entries.push(reflect::material_json(cm, &files));
         }
         let Some(first) = built.first() else {
             return Err(Diagnostic::error("no materials to build"));
@@ -311,6 +336,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
         let text =
             serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n";
         write("manifest.json", text.as_bytes(), &mut summary)?;
+        write(FINGERPRINTS_FILE, fingerprints_text(built).as_bytes(), &mut summary)?;
         Ok(summary)
     })();
     let summary = match result {

@@ -52,6 +52,22 @@ pub struct Renderer<'g> {
     fallbacks: HashMap<(String, bool), Texture>,
     /// What the last `render` issued.
     pub stats: DrawStats,
+    /// How shell passes are drawn (default [`ShellDraws::Instanced`]).
+    pub shell_draws: ShellDraws,
+    /// CPU time the last `render` spent recording and finishing its command buffer (the
+    /// pass's binds and draws, and the copy back), in seconds: the cost instancing saves.
+    pub record_seconds: f64,
+}
+
+/// How a shell pass (fur) issues its layers. Both give the same image: the vertex stage
+/// takes the layer from the instance index, which counts from `first_instance`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ShellDraws {
+    /// One instanced draw of every layer.
+    #[default]
+    Instanced,
+    /// One draw per layer (what an engine without instancing would do; for comparison).
+    Separate,
 }
 
 /// Counts of the last frame's GPU commands.
@@ -307,6 +323,8 @@ impl<'g> Renderer<'g> {
             environment_mips,
             fallbacks: HashMap::new(),
             stats: DrawStats::default(),
+            shell_draws: ShellDraws::default(),
+            record_seconds: 0.0,
         })
     }
 
@@ -623,6 +641,7 @@ impl<'g> Renderer<'g> {
         let meshes: Vec<Arc<Mesh>> = scene.objects.iter().map(|o| o.mesh.clone()).collect();
         let padded = (width * 8).div_ceil(256) * 256;
         let mut stats = DrawStats::default();
+        let mut record_seconds = 0.0;
         let readback = gpu.scoped("rendering", || {
             let color = gpu.device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("weft hdr"),
@@ -694,6 +713,7 @@ impl<'g> Renderer<'g> {
                     })
                 })
                 .collect();
+            let recording = std::time::Instant::now();
             let mut encoder =
                 gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("weft") });
             {
@@ -729,8 +749,18 @@ impl<'g> Renderer<'g> {
                     pass.set_vertex_buffer(0, vb.slice(..));
                     pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
                     // Shells: one instanced draw; the vertex stage takes the layer from the instance.
-                    pass.draw_indexed(0..*count, 0, 0..*instances);
-                    stats.draw_calls += 1;
+                    match self.shell_draws {
+                        ShellDraws::Instanced => {
+                            pass.draw_indexed(0..*count, 0, 0..*instances);
+                            stats.draw_calls += 1;
+                        }
+                        ShellDraws::Separate => {
+                            for layer in 0..*instances {
+                                pass.draw_indexed(0..*count, 0, layer..layer + 1);
+                                stats.draw_calls += 1;
+                            }
+                        }
+                    }
                     stats.instances += *instances;
                 }
             }
@@ -757,7 +787,9 @@ impl<'g> Renderer<'g> {
                 },
                 wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
             );
-            gpu.queue.submit([encoder.finish()]);
+            let commands = encoder.finish();
+            record_seconds = recording.elapsed().as_secs_f64();
+            gpu.queue.submit([commands]);
             readback
         })?;
         let (tx, rx) = std::sync::mpsc::channel();
@@ -769,6 +801,7 @@ impl<'g> Renderer<'g> {
             .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?
             .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
         self.stats = stats;
+        self.record_seconds = record_seconds;
         let data = readback
             .get_mapped_range(..)
             .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;

@@ -104,6 +104,21 @@ fn shells_are_one_instanced_draw() {
     let x = (32.0 + 1.1 * 32.0) as u32;
     assert!(img.pixel(x.min(63), 32)[3] > 0.5, "shells extend the silhouette");
     assert_eq!(img.pixel(63, 0)[3], 0.0, "corner stays background");
+
+    // One draw per layer (the benchmark's comparison) gives the same picture.
+    renderer.shell_draws = ShellDraws::Separate;
+    s.aov = Aov::Beauty;
+    let separate = renderer.render(&lib, &s, 64, 64).expect("render");
+    assert_eq!(renderer.stats, DrawStats { draw_calls: 17, instances: 17 }, "base pass + 16 draws");
+    renderer.shell_draws = ShellDraws::Instanced;
+    let instanced = renderer.render(&lib, &s, 64, 64).expect("render");
+    let worst = instanced
+        .rgba
+        .iter()
+        .zip(&separate.rgba)
+        .flat_map(|(a, b)| (0..4).map(move |c| (a[c] - b[c]).abs()))
+        .fold(0.0f32, f32::max);
+    assert!(worst < 1e-3, "separate draws differ from the instanced draw by {worst}");
 }
 
 #[test]

@@ -14,6 +14,15 @@ pub struct BenchArgs {
     /// Repetitions of each measurement; the minimum is reported.
     #[arg(long, default_value_t = 5)]
     pub iterations: u32,
+    /// Instead of the compile side: render each material's default variant on the sphere
+    /// and time it (lavapipe without a GPU), plus fur shells instanced against separate draws.
+    #[cfg(feature = "render")]
+    #[arg(long)]
+    pub render: bool,
+    /// Image size for --render.
+    #[cfg(feature = "render")]
+    #[arg(long, default_value_t = 1024)]
+    pub size: u32,
 }
 
 fn fail(msg: String) -> Failure {
@@ -94,10 +103,50 @@ fn whole_build(files: &[PathBuf], threads: usize, iterations: u32) -> Result<Dur
     let pool = rayon_pool(threads)?;
     let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
     let out = tmp.path().join("out");
-    let (t, r) =
-        best(iterations, || pool.install(|| weft_compiler::build::build_files(files, &out, &Options::default())));
+    let cold = Options { incremental: false, ..Options::default() };
+    let (t, r) = best(iterations, || pool.install(|| weft_compiler::build::build_files(files, &out, &cold)));
     r.map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
     Ok(t)
+}
+
+/// Incremental `weft build` on a copy of the set: nothing changed (a no-op), and one
+/// material edited (only its variants compile). Returns (no-op, touched, touched material,
+/// its variants compiled).
+fn incremental_builds(files: &[PathBuf], iterations: u32) -> Result<(Duration, Duration, String, usize), Failure> {
+    let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
+    let dir = tmp.path().join("materials");
+    std::fs::create_dir_all(&dir).map_err(|e| fail(e.to_string()))?;
+    let mut copies = Vec::new();
+    for f in files {
+        let to = dir.join(f.file_name().ok_or_else(|| fail(format!("{} has no file name", f.display())))?);
+        std::fs::copy(f, &to).map_err(|e| fail(format!("copy {}: {e}", f.display())))?;
+        copies.push(to);
+    }
+    let out = tmp.path().join("out");
+    let build = || {
+        weft_compiler::build::build_files(&copies, &out, &Options::default())
+            .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })
+    };
+    build()?;
+    let (noop, r) = best(iterations, build);
+    r?;
+    // Edit one material: gauze when present, else the last.
+    let victim = copies
+        .iter()
+        .find(|p| p.ends_with("gauze.toml"))
+        .or(copies.last())
+        .cloned()
+        .ok_or_else(|| fail("no materials".into()))?;
+    let original = std::fs::read_to_string(&victim).map_err(|e| fail(e.to_string()))?;
+    let mut edit = 0u32;
+    let (touched, r) = best(iterations, || {
+        edit += 1;
+        std::fs::write(&victim, format!("{original}\n# edit {edit}\n")).map_err(|e| fail(e.to_string()))?;
+        build()
+    });
+    let summary = r?;
+    let name = victim.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
+    Ok((noop, touched, name, summary.compiled_variants))
 }
 
 fn rayon_pool(threads: usize) -> Result<rayon::ThreadPool, Failure> {
@@ -107,12 +156,17 @@ fn rayon_pool(threads: usize) -> Result<rayon::ThreadPool, Failure> {
 pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let dir = args.dir.unwrap_or_else(|| PathBuf::from("materials"));
     let files = weft_compiler::build::material_files(&dir).map_err(|d| Failure { diags: vec![d], sources: None })?;
+    #[cfg(feature = "render")]
+    if args.render {
+        return crate::render_bench::run(&files, args.size, args.iterations);
+    }
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let n = args.iterations;
     println!("weft bench: {} materials in {}, best of {n}, {cores} cores", files.len(), dir.display());
 
     let one = whole_build(&files, 1, n)?;
     let all = whole_build(&files, cores, n)?;
+    let (noop, touched, victim, recompiled) = incremental_builds(&files, n)?;
     let s = stages(&files, n)?;
     let backends: Duration = s.backends.iter().sum();
     let compile = s.front + s.lower + s.validate + backends;
@@ -158,6 +212,12 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     row("variants x targets", format!("{} x {}", s.variants, Target::ALL.len()), "");
     row("whole set, cold, 1 thread", format!("{:.1} ms", ms(one)), "< 1000 ms");
     row(&format!("whole set, cold, {cores} threads"), format!("{:.1} ms", ms(all)), "< 1000 ms");
+    row("incremental: nothing changed (no-op rebuild)", format!("{:.1} ms", ms(noop)), "");
+    row(
+        &format!("incremental: `{victim}` edited ({recompiled} variants recompiled)"),
+        format!("{:.1} ms", ms(touched)),
+        "only its variants",
+    );
     row("parse + check (all materials)", format!("{:.2} ms", ms(s.front)), "");
     row("lowering (all variants)", format!("{:.2} ms", ms(s.lower)), "");
     row("validation (all variants)", format!("{:.2} ms", ms(s.validate)), "");

@@ -4,6 +4,8 @@
 mod bench;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
+mod render_bench;
 mod stats;
 
 use clap::{Parser, Subcommand};

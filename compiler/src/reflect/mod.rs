@@ -157,9 +157,8 @@ fn cull(c: Cull) -> &'static str {
 
 /// Manifest entry of one material. `files` maps each variant (by index) to its outputs'
 /// paths and hashes.
-/// One material's manifest entry. `source_hash` is its [`crate::fingerprint`], which lets
-/// an incremental build reuse the entry and its files.
-pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>], source_hash: &str) -> Value {
+/// One material's manifest entry.
+pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
     let m = &cm.frontend.material;
     let block = {
         let mut mb = crate::ir::ModuleBuilder::new();
@@ -294,7 +293,7 @@ pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>], source_has
     json!({
         "name": m.name, "doc": m.doc, "extends": m.chain[1..], "source": m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
         "uniform_block": block_json, "params": params, "textures": textures, "features": features,
-        "variants": variants, "source_hash": source_hash,
+        "variants": variants,
     })
 }
 
