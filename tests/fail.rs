@@ -23,8 +23,7 @@ fn diagnostics(path: &Path) -> Option<String> {
     }
 }
 
-fn run(path: PathBuf) -> Result<(), Failed> {
-    let expected_path = path.with_extension("stderr");
+fn run(path: PathBuf, expected_path: PathBuf) -> Result<(), Failed> {
     let Some(actual) = diagnostics(&path) else {
         return Err(format!("{} compiled without errors; every file in tests/fail must fail", path.display()).into());
     };
@@ -49,23 +48,58 @@ fn run(path: PathBuf) -> Result<(), Failed> {
     Ok(())
 }
 
+const HEADER: &str = "[material]\nname = \"generated\"\nextends = \"weft:standard\"\n";
+
+/// Cases too big to commit, written to `tests/generated/` (ignored by git) on each run;
+/// their expected output is `fail/NAME.stderr` like the others.
+fn generated() -> Vec<(&'static str, String)> {
+    vec![
+        // 10 MB: refused by size before it is parsed.
+        (
+            "huge_file",
+            format!("{HEADER}{}", "# padding padding padding padding padding padding padding\n".repeat(180_000)),
+        ),
+        // 100 000 nested TOML arrays, one per line.
+        (
+            "deep_toml_arrays",
+            format!(
+                "{HEADER}\n[params.x]\ntype = \"f32\"\ndefault = {}{}\n",
+                "[\n".repeat(100_000),
+                "]".repeat(100_000)
+            ),
+        ),
+        // A 150 000-operand sum, one operand per line, inside the 1 MB limit.
+        (
+            "huge_operand_chain",
+            format!(
+                "{HEADER}\n[code]\nsurface = '''\nfn surface(s: inout Surface) {{\n    s.alpha = {}1.0;\n}}\n'''\n",
+                "1.0 +\n".repeat(150_000)
+            ),
+        ),
+    ]
+}
+
 fn main() {
     let args = Arguments::from_args();
     // Relative paths, so the diagnostics (and the .stderr files) do not depend on the checkout.
     let dir = Path::new("fail");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+    let mut files: Vec<(String, PathBuf, PathBuf)> = std::fs::read_dir(dir)
         .expect("tests/fail exists")
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    files.sort();
-    assert!(files.len() >= 25, "tests/fail holds {} cases; at least 25 are required", files.len());
-    let trials = files
-        .into_iter()
         .map(|p| {
             let name = p.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
-            Trial::test(name, move || run(p))
+            (name, p.clone(), p.with_extension("stderr"))
         })
         .collect();
+    std::fs::create_dir_all("generated").expect("tests/generated is writable");
+    for (name, text) in generated() {
+        let path = Path::new("generated").join(format!("{name}.toml"));
+        std::fs::write(&path, text).expect("tests/generated is writable");
+        files.push((name.to_string(), path, dir.join(format!("{name}.stderr"))));
+    }
+    files.sort();
+    assert!(files.len() >= 60, "tests/fail holds {} cases; at least 60 are required", files.len());
+    let trials = files.into_iter().map(|(name, p, expected)| Trial::test(name, move || run(p, expected))).collect();
     libtest_mimic::run(&args, trials).exit();
 }

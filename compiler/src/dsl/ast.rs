@@ -183,6 +183,35 @@ pub struct Expr {
     pub span: Span,
 }
 
+impl Expr {
+    /// Height of the expression tree (a literal is 1), computed without recursion so that
+    /// it is safe on any tree.
+    pub fn depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack = vec![(self, 1usize)];
+        while let Some((e, d)) = stack.pop() {
+            deepest = deepest.max(d);
+            match &e.kind {
+                ExprKind::Unary(_, a) | ExprKind::Member(a, _) => stack.push((a, d + 1)),
+                ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+                    stack.push((a, d + 1));
+                    stack.push((b, d + 1));
+                }
+                ExprKind::If(c, a, b) => {
+                    stack.extend([(&**c, d + 1), (&**a, d + 1), (&**b, d + 1)]);
+                }
+                ExprKind::Call { args, .. } => stack.extend(args.iter().map(|a| (a, d + 1))),
+                ExprKind::Float(_)
+                | ExprKind::Int(..)
+                | ExprKind::Bool(_)
+                | ExprKind::Name(_)
+                | ExprKind::Feature(_) => {}
+            }
+        }
+        deepest
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub enum StmtKind {
     Let {

@@ -15,6 +15,14 @@ struct Grammar;
 pub const MAX_NESTING: usize = 64;
 /// Most operands in one chain of binary operators.
 pub const MAX_CHAIN: usize = 256;
+/// Most prefix operators (`-`, `!`, `~`) on one operand.
+pub const MAX_PREFIX: usize = 16;
+/// Most member accesses, indexings and calls after one primary (`a.b[0].c`).
+pub const MAX_POSTFIX: usize = 64;
+/// Deepest expression tree, after brackets, chains, prefixes and postfixes combine.
+pub const MAX_EXPR_DEPTH: usize = 512;
+/// Most `if`s in one code entry (an `else if` chain nests as deep as it is long).
+pub const MAX_IFS: usize = 256;
 
 /// Parses one `[code]` chunk. `base` is the global offset of byte 0 of `text`.
 pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagnostic> {
@@ -35,19 +43,41 @@ pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagno
     Ok(items)
 }
 
+/// Checks what the recursive parser and later passes must not see: bracket nesting beyond
+/// [`MAX_NESTING`], more than [`MAX_IFS`] `if`s (an `else if` chain nests), non-ASCII or
+/// control characters outside comments, and an unterminated block comment.
 fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
+    let at = |i: usize, len: usize| Span::new(base + i as u32, base + (i + len) as u32);
     let mut depth = 0usize;
-    let mut chain_if = 0usize;
+    let mut ifs = 0usize;
     let bytes = text.as_bytes();
-    for (i, c) in text.char_indices() {
+    let mut block_comment: Option<usize> = None;
+    let mut line_comment = false;
+    let mut chars = text.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        let next = chars.peek().map(|&(_, n)| n);
+        if line_comment {
+            line_comment = c != '\n';
+            continue;
+        }
+        if block_comment.is_some() {
+            if c == '*' && next == Some('/') {
+                chars.next();
+                block_comment = None;
+            }
+            continue;
+        }
         match c {
+            '/' if next == Some('/') => line_comment = true,
+            '/' if next == Some('*') => {
+                chars.next();
+                block_comment = Some(i);
+            }
             '(' | '[' | '{' => {
                 depth += 1;
                 if depth > MAX_NESTING {
-                    return Err(Diagnostic::error("code is nested too deeply").at(
-                        Span::new(base + i as u32, base + i as u32 + 1),
-                        format!("more than {MAX_NESTING} levels of brackets"),
-                    ));
+                    return Err(Diagnostic::error("code is nested too deeply")
+                        .at(at(i, 1), format!("more than {MAX_NESTING} levels of brackets")));
                 }
             }
             ')' | ']' | '}' => depth = depth.saturating_sub(1),
@@ -55,14 +85,28 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
                 && (i == 0 || !is_ident_byte(bytes[i - 1]))
                 && !bytes.get(i + 2).is_some_and(|b| is_ident_byte(*b)) =>
             {
-                chain_if += 1;
-                if chain_if > 4 * MAX_NESTING * MAX_NESTING {
+                ifs += 1;
+                if ifs > MAX_IFS {
                     return Err(Diagnostic::error("too many `if`s in one code entry")
-                        .at(Span::new(base + i as u32, base + i as u32 + 2), "here"));
+                        .at(at(i, 2), format!("more than {MAX_IFS}"))
+                        .note("help: a long `else if` chain is a lookup: index a `const` array instead"));
                 }
+            }
+            '\t' | '\n' | '\r' => {}
+            c if c.is_control() => {
+                return Err(Diagnostic::error(format!("control character U+{:04X} in shading code", c as u32))
+                    .at(at(i, c.len_utf8()), "not allowed here"));
+            }
+            c if !c.is_ascii() => {
+                return Err(Diagnostic::error(format!("non-ASCII character `{c}` in shading code"))
+                    .at(at(i, c.len_utf8()), "names and operators are ASCII")
+                    .note("non-ASCII text is allowed in comments"));
             }
             _ => {}
         }
+    }
+    if let Some(i) = block_comment {
+        return Err(Diagnostic::error("unterminated block comment").at(at(i, 2), "this `/*` has no closing `*/`"));
     }
     Ok(())
 }
@@ -316,7 +360,15 @@ impl P<'_> {
 
     fn expr(&self, pair: Pair<Rule>) -> R<Expr> {
         match pair.as_rule() {
-            Rule::expr => self.expr(pair.into_inner().next().expect("grammar: expr")),
+            Rule::expr => {
+                let e = self.expr(pair.into_inner().next().expect("grammar: expr"))?;
+                if e.depth() > MAX_EXPR_DEPTH {
+                    return Err(Diagnostic::error("expression is nested too deeply")
+                        .at(e.span, format!("more than {MAX_EXPR_DEPTH} levels of operators"))
+                        .note("help: split it with `let`"));
+                }
+                Ok(e)
+            }
             Rule::if_expr => {
                 let span = self.span(&pair);
                 let mut inner = pair.into_inner();
@@ -367,7 +419,11 @@ impl P<'_> {
                 _ => operand = Some(self.postfix(p)?),
             }
         }
-        let mut e = operand.expect("grammar: unary operand");
+        if ops.len() > MAX_PREFIX {
+            return Err(Diagnostic::error("too many prefix operators")
+                .at(ops[0].1.join(ops[ops.len() - 1].1), format!("more than {MAX_PREFIX} on one operand")));
+        }
+        let mut e = operand.ok_or_else(|| Diagnostic::internal("grammar: unary without operand"))?;
         for (op, sp) in ops.into_iter().rev() {
             let op = match op.as_str() {
                 "-" => UnOp::Neg,
@@ -389,8 +445,14 @@ impl P<'_> {
                 pending_generics = Some((callee.clone(), generics.clone()));
             }
         }
-        for p in inner {
+        for (n, p) in inner.enumerate() {
             let sp = self.span(&p);
+            if n >= MAX_POSTFIX {
+                return Err(Diagnostic::error("expression is too long").at(
+                    e.span.join(sp),
+                    format!("more than {MAX_POSTFIX} member accesses, indexings and calls in a row"),
+                ));
+            }
             match p.as_rule() {
                 Rule::member => {
                     let id = self.ident(p.into_inner().next().expect("grammar: member"));

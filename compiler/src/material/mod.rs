@@ -467,14 +467,20 @@ impl<'s> Loader<'s> {
 
 /// Reads a source file, refusing missing, oversized and non-UTF-8 files with a diagnostic.
 pub fn read_source(path: &Path) -> Result<String, Vec<Diagnostic>> {
-    let bytes =
-        std::fs::read(path).map_err(|e| vec![Diagnostic::error(format!("cannot read `{}`: {e}", path.display()))])?;
+    use std::io::Read;
+    let cannot = |e: std::io::Error| vec![Diagnostic::error(format!("cannot read `{}`: {e}", path.display()))];
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    // Never read more than the limit (a device such as /dev/zero never ends).
+    if !file.metadata().map_err(cannot)?.is_file() {
+        return Err(vec![Diagnostic::error(format!("`{}` is not a regular file", path.display()))]);
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
     if bytes.len() > MAX_FILE_BYTES {
+        let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(bytes.len() as u64);
         return Err(vec![Diagnostic::error(format!(
-            "`{}` is {} bytes; material files are limited to {} bytes",
+            "`{}` is {size} bytes; material files are limited to {MAX_FILE_BYTES} bytes",
             path.display(),
-            bytes.len(),
-            MAX_FILE_BYTES
         ))]);
     }
     String::from_utf8(bytes).map_err(|e| {
