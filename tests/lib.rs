@@ -47,3 +47,58 @@ pub fn files_with_suffix(dir: &Path, suffix: &str) -> Vec<PathBuf> {
     out.sort();
     out
 }
+
+/// What the whole pipeline made of one material text (see [`run_pipeline`]).
+#[derive(Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Compiled every selected variant to every target: the SPIR-V of each variant.
+    Compiled { spirv: Vec<Vec<u8>> },
+    /// Refused with user diagnostics (which rendered without trouble).
+    Rejected,
+}
+
+/// Loads `text` as a material, compiles the first `max_compiled` variants its filter
+/// selects (in canonical order) to all six targets, and checks each WGSL output again with
+/// naga's WGSL front end and validator. `Err` is a finding for the fuzzers and property
+/// tests: an internal error (a panic caught inside the compiler) or output naga rejects.
+pub fn run_pipeline(text: &str, max_compiled: usize) -> Result<Outcome, String> {
+    use weft_compiler::diag::{render_all, Diagnostic, Severity, SourceMap};
+    let mut sources = SourceMap::new();
+    let compiled = weft_compiler::load_str(&mut sources, "input.toml", text).and_then(|fe| {
+        let keys =
+            weft_compiler::variants::selected(&fe.material, false, weft_compiler::variants::DEFAULT_VARIANT_BUDGET)?;
+        keys.iter()
+            .take(max_compiled)
+            .map(|k| weft_compiler::compile_variant(&fe, k, &weft_compiler::Target::ALL))
+            .collect::<Result<Vec<_>, Diagnostic>>()
+            .map_err(|d| vec![d])
+    });
+    let variants = match compiled {
+        Ok(v) => v,
+        Err(diags) => {
+            let rendered = render_all(&diags, &sources);
+            if diags.iter().any(|d| d.severity == Severity::Internal) {
+                return Err(format!("internal error:\n{rendered}"));
+            }
+            return Ok(Outcome::Rejected);
+        }
+    };
+    let mut spirv = Vec::new();
+    for v in &variants {
+        for o in &v.outputs {
+            match o.target {
+                weft_compiler::Target::SpirV => spirv.push(o.bytes.clone()),
+                weft_compiler::Target::Wgsl => {
+                    let wgsl = std::str::from_utf8(&o.bytes).map_err(|e| format!("WGSL is not UTF-8: {e}"))?;
+                    let module = naga::front::wgsl::parse_str(wgsl)
+                        .map_err(|e| format!("emitted WGSL does not parse: {}\n{wgsl}", e.emit_to_string(wgsl)))?;
+                    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+                        .validate(&module)
+                        .map_err(|e| format!("emitted WGSL does not validate: {e:?}\n{wgsl}"))?;
+                }
+                _ => {}
+            }
+        }
+    }
+    Ok(Outcome::Compiled { spirv })
+}

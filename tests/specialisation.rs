@@ -142,3 +142,21 @@ fn the_uber_shader_covers_every_static_variant_with_run_time_branches() {
     assert!(code.contains("fn sparkle_weight(") && code.contains("fn tint_color("));
     assert!(stats(&uber).samples >= most_samples, "the uber-shader samples every map any variant samples");
 }
+
+/// Many long feature names: the variant file names stay under the 255-byte limit of common
+/// file systems, and stay distinct.
+#[test]
+fn long_variant_keys_get_short_distinct_file_names() {
+    let mut text = String::from("[material]\nname = \"long_keys\"\nextends = \"weft:standard\"\n");
+    for i in 0..6 {
+        text.push_str(&format!("\n[features.a_rather_long_feature_name_number_{i}]\nvalues = [\"first_long_value\", \"second_long_value\"]\n"));
+    }
+    let fe = frontend("long_keys.toml", &text);
+    let keys = variants::enumerate(&fe.material, 4096).expect("space");
+    let stems: std::collections::BTreeSet<String> = keys.iter().map(|k| k.file_stem(&fe.material)).collect();
+    assert_eq!(stems.len(), keys.len(), "file stems are distinct");
+    for s in &stems {
+        assert!(s.len() <= variants::MAX_STEM_BYTES, "{} bytes: {s}", s.len());
+    }
+    assert!(stems.iter().any(|s| s.contains('~')), "long stems are shortened with a hash");
+}

@@ -350,7 +350,10 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
     let old = parent.join(format!(".{name}.old-{}", std::process::id()));
     let had_old = out.exists();
     if had_old {
-        std::fs::rename(out, &old).map_err(|e| io("replace", out, e))?;
+        if let Err(e) = std::fs::rename(out, &old) {
+            let _ = std::fs::remove_dir_all(&tmp);
+            return Err(io("replace", out, e));
+        }
     }
     if let Err(e) = std::fs::rename(&tmp, out) {
         if had_old {

@@ -132,3 +132,67 @@ fn several_features_change_together_through_unbuilt_variants() {
     assert!(m.set_features(&[("alpha_mode", "opaque")]).is_err());
     assert_eq!(m.feature("alpha_mode").expect("unchanged"), "fade");
 }
+
+/// Every number in a manifest replaced, one at a time, by a hostile value (huge, negative,
+/// fractional), and every string by an empty one: opening the library, making an instance,
+/// setting every param and reading the block never panics; it works or returns an `Err`.
+#[test]
+fn hostile_manifest_values_are_errors_not_panics() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let lib_dir = tmp.path().join("lib");
+    build(&lib_dir, &[common::root().join("materials/gauze.toml")], false);
+    let text = std::fs::read_to_string(lib_dir.join("manifest.json")).expect("manifest");
+    let original: serde_json::Value = serde_json::from_str(&text).expect("json");
+
+    fn leaves(v: &serde_json::Value, path: &mut Vec<String>, out: &mut Vec<Vec<String>>) {
+        match v {
+            serde_json::Value::Object(m) => m.iter().for_each(|(k, c)| {
+                path.push(k.clone());
+                leaves(c, path, out);
+                path.pop();
+            }),
+            serde_json::Value::Array(a) => a.iter().enumerate().for_each(|(i, c)| {
+                path.push(i.to_string());
+                leaves(c, path, out);
+                path.pop();
+            }),
+            serde_json::Value::Number(_) | serde_json::Value::String(_) => out.push(path.clone()),
+            _ => {}
+        }
+    }
+    let mut paths = Vec::new();
+    leaves(&original["materials"][0], &mut vec![], &mut paths);
+    assert!(paths.len() > 100, "{} leaves", paths.len());
+    let hostile =
+        [serde_json::json!(4294967295u64), serde_json::json!(-1), serde_json::json!(0.5), serde_json::json!("")];
+    let mut tried = 0;
+    for path in &paths {
+        for h in &hostile {
+            let mut m = original.clone();
+            let mut slot = &mut m["materials"][0];
+            for k in path {
+                slot = match k.parse::<usize>() {
+                    Ok(i) if slot.is_array() => &mut slot[i],
+                    _ => &mut slot[k.as_str()],
+                };
+            }
+            *slot = h.clone();
+            let manifest = serde_json::to_string(&m).expect("json");
+            let outcome = std::panic::catch_unwind(|| {
+                let Ok(lib) = Library::embedded(&manifest, &[]) else { return };
+                let Ok(mut inst) = lib.instance("gauze") else { return };
+                let names: Vec<String> = inst.info.params.iter().map(|p| p.name.clone()).collect();
+                for n in names {
+                    let _ = inst.set_text(&n, "0.5");
+                    let _ = inst.get(&n);
+                }
+                let _ = inst.block_bytes().len();
+                let _ = inst.set_feature("noise", "on");
+                let _ = inst.variant();
+            });
+            assert!(outcome.is_ok(), "the runtime panicked with {h} at materials/0/{}", path.join("/"));
+            tried += 1;
+        }
+    }
+    assert!(tried > 400);
+}

@@ -27,7 +27,7 @@ pub const MAX_IFS: usize = 256;
 /// Parses one `[code]` chunk. `base` is the global offset of byte 0 of `text`.
 pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagnostic> {
     check_nesting(text, base)?;
-    let mut pairs = Grammar::parse(Rule::program, text).map_err(|e| syntax_error(e, base))?;
+    let mut pairs = Grammar::parse(Rule::program, text).map_err(|e| syntax_error(e, base, text.len()))?;
     let program = pairs.next().ok_or_else(|| Diagnostic::internal("empty parse"))?;
     let p = P { base, origin };
     let mut items = Vec::new();
@@ -145,12 +145,14 @@ fn rule_name(r: &Rule) -> &'static str {
     }
 }
 
-fn syntax_error(e: pest::error::Error<Rule>, base: u32) -> Diagnostic {
+fn syntax_error(e: pest::error::Error<Rule>, base: u32, len: usize) -> Diagnostic {
     use pest::error::{ErrorVariant, InputLocation};
+    // One character wide, but never past the end of the text (an error at its very end).
     let (start, end) = match e.location {
         InputLocation::Pos(p) => (p, p + 1),
         InputLocation::Span((a, b)) => (a, b.max(a + 1)),
     };
+    let (start, end) = (start.min(len), end.min(len));
     let span = Span::new(base + start as u32, base + end as u32);
     let expected = match &e.variant {
         ErrorVariant::ParsingError { positives, .. } => {
@@ -572,4 +574,32 @@ fn parse_int(s: &str) -> Option<(u64, IntSuffix)> {
         body.parse::<u64>().ok()?
     };
     (v <= u32::MAX as u64).then_some((v, suffix))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by the `dsl_parser` fuzz target: an error at the very end of the text had a
+    /// label one byte past it.
+    #[test]
+    fn an_error_at_the_end_of_the_text_stays_inside_it() {
+        let text = include_str!("../../../tests/fuzz-regressions/dsl_parser-error-at-end-of-text.weft");
+        let origin = Origin { material: "m".into(), hook: "surface".into() };
+        let d = parse(text, 10, &origin).expect_err("unclosed block");
+        for l in &d.labels {
+            assert!(l.span.start >= 10 && l.span.end as usize <= 10 + text.len(), "{d:?}");
+        }
+    }
+
+    #[test]
+    fn prescan_refuses_what_the_parser_must_not_see() {
+        let origin = Origin { material: "m".into(), hook: "surface".into() };
+        let msg = |t: &str| parse(t, 1, &origin).expect_err("refused").message;
+        assert!(msg("fn f() { let x = 1.0; } /* open").contains("unterminated block comment"));
+        assert!(msg("fn f() { let é = 1.0; }").contains("non-ASCII"));
+        assert!(msg("fn f() { let x = 1.0;\u{1} }").contains("control character"));
+        // Non-ASCII text and brackets inside comments are fine.
+        assert!(parse("// 纱布 (((((\n/* ((( 光 */ fn f() { }", 1, &origin).is_ok());
+    }
 }

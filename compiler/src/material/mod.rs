@@ -342,7 +342,7 @@ impl<'s> Loader<'s> {
         if !is_identifier(&name) {
             diags.push(
                 Diagnostic::error(format!("material name `{name}` is not an identifier"))
-                    .at(name_span, "expected letters, digits and `_`, not starting with a digit"),
+                    .at(name_span, "expected ASCII letters, digits and `_` (at most 64), not starting with a digit"),
             );
         }
         // Identity is the file (or built-in), not the name: `standard` may extend `weft:standard`.

@@ -26,18 +26,31 @@ impl VariantKey {
         KeyDisplay { key: self, m }
     }
 
-    /// File-name stem: `control-custom.aniso_color-map`, or `default`.
+    /// File-name stem: `control-custom.aniso_color-map`, or `default`. A stem longer than
+    /// [`MAX_STEM_BYTES`] keeps its first part and ends in `~` and 16 hex digits of the full
+    /// stem's SHA-256, so that every output file name stays under the 255-byte limit of
+    /// common file systems.
     pub fn file_stem(&self, m: &Material) -> String {
         if self.values.is_empty() {
             return "default".into();
         }
-        self.values
+        let stem = self
+            .values
             .iter()
             .map(|(f, v)| format!("{}-{}", m.features[*f].name, m.features[*f].values[*v]))
             .collect::<Vec<_>>()
-            .join(".")
+            .join(".");
+        if stem.len() <= MAX_STEM_BYTES {
+            return stem;
+        }
+        let hash = crate::reflect::sha256_hex(stem.as_bytes());
+        // Identifiers are ASCII: any byte index is a character boundary.
+        format!("{}~{}", &stem[..MAX_STEM_BYTES - 17], &hash[..16])
     }
 }
+
+/// Longest variant file-name stem (the suffix, at most `.es.frag`, is added to it).
+pub const MAX_STEM_BYTES: usize = 200;
 
 pub struct KeyDisplay<'a> {
     key: &'a VariantKey,
