@@ -9,7 +9,7 @@ pub mod typed;
 use crate::diag::{suggest, Diagnostic, Span};
 use crate::dsl::{self, ast};
 use crate::material::{Material, ParamType, TextureDim};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 use typed::*;
 
 /// DSL source of the engine interface: the structs of the `frame` and `draw` uniforms.
@@ -30,42 +30,46 @@ pub struct Checked {
 pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Result<Checked, Vec<Diagnostic>> {
     let prelude_file = sources.find("weft:prelude").unwrap_or_else(|| sources.add("weft:prelude", PRELUDE));
     let prelude_base = sources.base(prelude_file);
-    let mut cx = Checker {
-        m: material,
-        diags: Vec::new(),
-        structs: Vec::new(),
-        struct_spans: HashMap::new(),
-        consts: HashMap::new(),
-        fns: Vec::new(),
-        fn_index: HashMap::new(),
-        pending: Vec::new(),
-    };
-    // Parse: the prelude, then every chunk in chain order (parents first).
-    let mut items = Vec::new();
+    // Parse: the prelude, then every chunk in chain order (parents first). A chunk parsed
+    // for another material of this compilation is shared, not parsed or copied again.
+    let mut parse_diags = Vec::new();
+    let mut chunks: Vec<std::sync::Arc<Vec<ast::Item>>> = Vec::new();
     let prelude_origin = ast::Origin { material: "weft".into(), hook: "prelude".into() };
-    let mut parse = |text: &str, base: u32, origin: &ast::Origin, diags: &mut Vec<Diagnostic>| {
+    let mut parse = |text: &str, base: u32, origin: &ast::Origin| {
         if let Some(cached) = sources.parsed.get(&base) {
-            items.extend(cached.iter().cloned());
+            chunks.push(cached.clone());
             return;
         }
         match dsl::parse(text, base, origin) {
             Ok(i) => {
-                sources.parsed.insert(base, i.clone());
-                items.extend(i);
+                let shared = std::sync::Arc::new(i);
+                sources.parsed.insert(base, shared.clone());
+                chunks.push(shared);
             }
-            Err(d) => diags.push(d),
+            Err(d) => parse_diags.push(d),
         }
     };
-    parse(PRELUDE, prelude_base, &prelude_origin, &mut cx.diags);
+    parse(PRELUDE, prelude_base, &prelude_origin);
     for chunk in &material.code {
         let origin = ast::Origin { material: chunk.material.clone(), hook: chunk.hook.clone() };
-        parse(&chunk.text, chunk.base, &origin, &mut cx.diags);
+        parse(&chunk.text, chunk.base, &origin);
     }
+    let items: Vec<&ast::Item> = chunks.iter().flat_map(|c| c.iter()).collect();
+    let mut cx = Checker {
+        m: material,
+        diags: parse_diags,
+        structs: Vec::new(),
+        struct_spans: HashMap::default(),
+        consts: HashMap::default(),
+        fns: Vec::new(),
+        fn_index: HashMap::default(),
+        pending: Vec::new(),
+    };
     let parse_failed = !cx.diags.is_empty();
     cx.declare(&items);
     let bodies = std::mem::take(&mut cx.pending);
     for (idx, decl) in bodies {
-        cx.check_fn(idx, &decl);
+        cx.check_fn(idx, decl);
     }
     cx.check_recursion();
     cx.check_uniformity();
@@ -109,10 +113,10 @@ struct Checker<'m> {
     fns: Vec<FnEntry>,
     fn_index: HashMap<String, usize>,
     /// Bodies waiting to be checked once every signature is known.
-    pending: Vec<(usize, ast::FnDecl)>,
+    pending: Vec<(usize, &'m ast::FnDecl)>,
 }
 
-impl Checker<'_> {
+impl<'m> Checker<'m> {
     fn err(&mut self, d: Diagnostic) {
         self.diags.push(d);
     }
@@ -121,16 +125,16 @@ impl Checker<'_> {
         typed::type_name(&self.structs, ty)
     }
 
-    fn declare(&mut self, items: &[ast::Item]) {
+    fn declare(&mut self, items: &[&'m ast::Item]) {
         // Structs and consts in order; then function signatures.
-        for item in items {
+        for item in items.iter().copied() {
             match item {
                 ast::Item::Struct(s) => self.declare_struct(s),
                 ast::Item::Const(c) => self.declare_const(c),
                 ast::Item::Fn(_) => {}
             }
         }
-        for item in items {
+        for item in items.iter().copied() {
             if let ast::Item::Fn(f) = item {
                 self.declare_fn(f);
             }
@@ -204,7 +208,7 @@ impl Checker<'_> {
         }
     }
 
-    fn declare_fn(&mut self, f: &ast::FnDecl) {
+    fn declare_fn(&mut self, f: &'m ast::FnDecl) {
         let name = f.name.name.clone();
         if builtins::is_builtin(&name) || self.builtin_type(&name, &[]).is_some() {
             self.err(Diagnostic::error(format!("`{name}` is a built-in name")).at(f.name.span, "choose another name"));
@@ -280,7 +284,7 @@ impl Checker<'_> {
             }
         };
         self.pending.retain(|(i, _)| *i != idx);
-        self.pending.push((idx, f.clone()));
+        self.pending.push((idx, f));
     }
 
     fn signature(&self, f: &Function) -> String {

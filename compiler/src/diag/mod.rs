@@ -73,7 +73,7 @@ pub struct SourceMap {
     next_base: u32,
     /// Parsed code chunks by their base offset: a file shared by several materials (the
     /// built-in library, a common parent) is parsed once per compilation.
-    pub(crate) parsed: std::collections::HashMap<u32, Vec<crate::dsl::ast::Item>>,
+    pub(crate) parsed: std::collections::HashMap<u32, std::sync::Arc<Vec<crate::dsl::ast::Item>>>,
 }
 
 impl SourceMap {

@@ -117,7 +117,7 @@ fn is_ident_byte(b: u8) -> bool {
 
 fn rule_name(r: &Rule) -> &'static str {
     match r {
-        Rule::ident => "an identifier",
+        Rule::ident | Rule::name => "an identifier",
         Rule::expr | Rule::bin_expr | Rule::unary | Rule::postfix => "an expression",
         Rule::ty => "a type",
         Rule::block => "`{`",
@@ -501,14 +501,19 @@ impl P<'_> {
             },
             Rule::bool_lit => ExprKind::Bool(pair.as_str() == "true"),
             Rule::ident => ExprKind::Name(pair.as_str().to_string()),
+            Rule::name => {
+                let mut inner = pair.into_inner();
+                let id = inner.next().ok_or_else(|| Diagnostic::internal("grammar: name without identifier"))?;
+                let generics: Vec<TypeExpr> = inner.map(|t| self.ty(t)).collect();
+                if generics.is_empty() {
+                    // The rule's own span may include whitespace before a `<` that was not there.
+                    return Ok(Expr { span: self.span(&id), kind: ExprKind::Name(id.as_str().to_string()) });
+                } else {
+                    ExprKind::Call { callee: self.ident(id), generics, args: Vec::new() }
+                }
+            }
             Rule::feature_ref => ExprKind::Feature(self.ident(pair.into_inner().next().expect("grammar: feature"))),
             Rule::paren => return self.expr(pair.into_inner().next().expect("grammar: paren")),
-            Rule::generic_call => {
-                let mut inner = pair.into_inner();
-                let callee = self.ident(inner.next().expect("grammar: callee"));
-                let generics = inner.map(|t| self.ty(t)).collect();
-                ExprKind::Call { callee, generics, args: Vec::new() }
-            }
             _ => return self.expr(pair),
         };
         Ok(Expr { kind, span })

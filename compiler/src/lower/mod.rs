@@ -12,7 +12,9 @@ use crate::ir::{FnBuilder, ModuleBuilder, StructLayout};
 use crate::material::{FeatureMode, Material, ParamType, TextureDim};
 use crate::variants::VariantKey;
 use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
-use std::collections::HashMap;
+// Lowering hashes types and keys many times per expression: FxHash, not SipHash (no
+// untrusted-key concerns here; naga makes the same choice).
+use rustc_hash::FxHashMap as HashMap;
 
 /// Bind group of the engine's per-frame resources.
 pub const GROUP_FRAME: u32 = 0;
@@ -177,10 +179,10 @@ impl<'a> Lowerer<'a> {
             p,
             key,
             mb: ModuleBuilder::new(),
-            types: HashMap::new(),
-            structs: HashMap::new(),
-            fns: HashMap::new(),
-            globals: HashMap::new(),
+            types: HashMap::default(),
+            structs: HashMap::default(),
+            fns: HashMap::default(),
+            globals: HashMap::default(),
             usage: Usage::default(),
         }
     }
