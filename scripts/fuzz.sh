@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Runs every fuzz target (fuzz/fuzz_targets) for SECONDS each (default 60), from a seed corpus
+# Runs every fuzz target (tests/fuzz/fuzz_targets) for SECONDS each (default 60), from a seed corpus
 # made of materials/, tests/fail/ and the built-in Standard (and, for the DSL parser and
-# code_pipeline, their [code] chunks). Findings land in fuzz/artifacts/TARGET/; logs in fuzz/logs/.
+# code_pipeline, their [code] chunks). Findings land in tests/fuzz/artifacts/TARGET/; logs in tests/fuzz/logs/.
 #
 #   cargo install cargo-fuzz      # once
 #   scripts/fuzz.sh 60
@@ -13,10 +13,10 @@ set -euo pipefail
 secs=${1:-60}
 cd "$(dirname "$0")/.."
 export RUSTC_BOOTSTRAP=1
-mkdir -p fuzz/corpus/dsl_parser fuzz/corpus/material_loader fuzz/corpus/pipeline fuzz/corpus/code_pipeline fuzz/logs
+mkdir -p tests/fuzz/corpus/dsl_parser tests/fuzz/corpus/material_loader tests/fuzz/corpus/pipeline tests/fuzz/corpus/code_pipeline tests/fuzz/logs
 for t in material_loader pipeline; do
-    cp materials/*.toml tests/fail/*.toml fuzz/corpus/$t/
-    cp compiler/stdlib/standard.toml fuzz/corpus/$t/weft-standard.toml
+    cp materials/*.toml tests/fail/*.toml tests/fuzz/corpus/$t/
+    cp compiler/stdlib/standard.toml tests/fuzz/corpus/$t/weft-standard.toml
 done
 python3 - <<'PY'
 import glob, os, re
@@ -25,16 +25,16 @@ for path in glob.glob("materials/*.toml") + glob.glob("tests/fail/*.toml") + ["c
     for i, chunk in enumerate(re.findall(r"'''\n(.*?)'''", text, re.S)):
         name = os.path.basename(path).replace(".toml", f"-{i}.weft")
         for target in ("dsl_parser", "code_pipeline"):
-            open(os.path.join("fuzz/corpus", target, name), "w", encoding="utf-8").write(chunk)
+            open(os.path.join("tests/fuzz/corpus", target, name), "w", encoding="utf-8").write(chunk)
 PY
 for t in dsl_parser material_loader pipeline code_pipeline; do
     echo "== $t: $secs s"
-    cargo fuzz run --sanitizer none "$t" "fuzz/corpus/$t" -- \
+    cargo fuzz run --fuzz-dir tests/fuzz --sanitizer none "$t" "tests/fuzz/corpus/$t" -- \
         -max_total_time="$secs" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
-        -dict=fuzz/weft.dict -print_final_stats=1 2>&1 | tee "fuzz/logs/$t.log" | grep -E "^#[0-9]+ +(DONE|pulse)|stat::|ERROR|panicked|SUMMARY" || true
+        -dict=tests/fuzz/weft.dict -print_final_stats=1 2>&1 | tee "tests/fuzz/logs/$t.log" | grep -E "^#[0-9]+ +(DONE|pulse)|stat::|ERROR|panicked|SUMMARY" || true
 done
 for t in dsl_parser material_loader pipeline code_pipeline; do
-    runs=$(grep -o "stat::number_of_executed_units: [0-9]*" "fuzz/logs/$t.log" | grep -o "[0-9]*$" || echo "?")
-    found=$(ls "fuzz/artifacts/$t" 2>/dev/null | wc -l)
+    runs=$(grep -o "stat::number_of_executed_units: [0-9]*" "tests/fuzz/logs/$t.log" | grep -o "[0-9]*$" || echo "?")
+    found=$(ls "tests/fuzz/artifacts/$t" 2>/dev/null | wc -l)
     echo "$t: $runs executions, $found findings"
 done

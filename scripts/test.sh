@@ -9,7 +9,7 @@ cargo clippy --workspace --all-targets --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 # The fuzz crate is its own workspace (cargo-fuzz); lint it so it never rots. Running the
 # fuzzers is scripts/fuzz.sh (needs cargo-fuzz), not part of the test command.
-cargo clippy --manifest-path fuzz/Cargo.toml --bins --quiet -- -D warnings
+cargo clippy --manifest-path tests/fuzz/Cargo.toml --bins --quiet -- -D warnings
 # Mesa warns when XDG_RUNTIME_DIR is unset; give lavapipe a private one.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 cargo test --workspace

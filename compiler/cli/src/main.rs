@@ -7,6 +7,8 @@ mod render;
 #[cfg(feature = "render")]
 mod render_bench;
 mod stats;
+#[cfg(feature = "viewer")]
+mod view;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -75,6 +77,9 @@ enum Command {
     /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
     #[cfg(feature = "render")]
     Render(render::RenderArgs),
+    /// Open a live editor for a material: panel generated from its manifest, hot reload.
+    #[cfg(feature = "viewer")]
+    View(view::ViewArgs),
 }
 
 fn main() -> ExitCode {
@@ -93,6 +98,8 @@ fn main() -> ExitCode {
         Command::Stats(args) => stats::run(args),
         #[cfg(feature = "render")]
         Command::Render(args) => render::run(args),
+        #[cfg(feature = "viewer")]
+        Command::View(args) => view::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
