@@ -30,6 +30,12 @@ pub struct ViewArgs {
     /// sphere | plane | cube | cloth | FILE.gltf | FILE.glb
     #[arg(long, default_value = "sphere")]
     pub mesh: String,
+    /// Start with this parameter value, e.g. `--set smoothness=0.8` (kept across reloads).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Start with this feature value, e.g. `--feature curve=sin` (kept across reloads).
+    #[arg(long = "feature", value_name = "NAME=VALUE")]
+    pub feature: Vec<String>,
     /// Size of the rendered view in pixels (square).
     #[arg(long, default_value_t = 512)]
     pub size: u32,
@@ -120,7 +126,23 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         None => user(failure.text),
     })?;
     let mesh = load_mesh(&args.mesh).map_err(user)?;
-    let instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
+    let mut instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
+    let mut touched = HashSet::new();
+    let split = |kv: &str, what: &str| {
+        kv.split_once('=')
+            .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+            .ok_or_else(|| user(format!("{what} `{kv}` is not NAME=VALUE")))
+    };
+    for f in &args.feature {
+        let (k, v) = split(f, "--feature")?;
+        instance.set_feature(&k, &v).map_err(|e| user(e.to_string()))?;
+        touched.insert(k);
+    }
+    for p in &args.set {
+        let (k, v) = split(p, "--set")?;
+        instance.set_text(&k, &v).map_err(|e| user(e.to_string()))?;
+        touched.insert(k);
+    }
     // One GPU for the whole process; the renderer borrows it for as long as the window lives.
     let gpu: &'static Gpu = Box::leak(Box::new(Gpu::new().map_err(|e| user(e.to_string()))?));
     let renderer = Renderer::new(gpu).map_err(|e| user(e.to_string()))?;
@@ -159,6 +181,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
                 args.size,
                 plan,
                 state_outcome,
+                touched,
             )?;
             Ok(Box::new(viewer) as Box<dyn eframe::App>)
         }),
@@ -272,6 +295,7 @@ impl Viewer {
         size: u32,
         plan: Option<Plan>,
         outcome: Arc<Mutex<Option<Result<String, String>>>>,
+        touched: HashSet<String>,
     ) -> Result<Viewer, Box<dyn std::error::Error + Send + Sync>> {
         let (reload_tx, reload_rx) = channel();
         let (change_tx, changes) = channel();
@@ -310,7 +334,7 @@ impl Viewer {
             texture: None,
             last_image: None,
             dirty: true,
-            touched: HashSet::new(),
+            touched,
             texture_files: BTreeMap::new(),
             error: None,
             status: String::new(),
@@ -701,19 +725,7 @@ impl Viewer {
     fn save_material(&self) -> Result<String, String> {
         let name = self.valid_save_name()?;
         let parent = self.path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
-        let mut text = format!(
-            "# Saved by `weft view` from {parent}.toml.\n[material]\nname = \"{name}\"\nextends = \"{parent}\"\n"
-        );
-        for p in &self.instance.info.params {
-            if let Ok(v) = self.instance.get(&p.name) {
-                text.push_str(&format!("\n[params.{}]\ndefault = {}\n", p.name, toml_value(&v)));
-            }
-        }
-        for f in &self.instance.info.features {
-            if let Ok(v) = self.instance.feature(&f.name) {
-                text.push_str(&format!("\n[features.{}]\ndefault = \"{v}\"\n", f.name));
-            }
-        }
+        let text = child_material(&parent, &name, &self.instance);
         let path = self.save_dir().join(format!("{name}.toml"));
         write_atomically(&path, text.as_bytes())?;
         Ok(format!("saved {}", path.display()))
@@ -801,6 +813,24 @@ impl Viewer {
             });
         }
     }
+}
+
+/// The text of a material named `name` that extends the sibling file `parent`.toml with
+/// every current value of `instance` as its default.
+fn child_material(parent: &str, name: &str, instance: &MaterialInstance) -> String {
+    let mut text =
+        format!("# Saved by `weft view` from {parent}.toml.\n[material]\nname = \"{name}\"\nextends = \"{parent}\"\n");
+    for p in &instance.info.params {
+        if let Ok(v) = instance.get(&p.name) {
+            text.push_str(&format!("\n[params.{}]\ndefault = {}\n", p.name, toml_value(&v)));
+        }
+    }
+    for f in &instance.info.features {
+        if let Ok(v) = instance.feature(&f.name) {
+            text.push_str(&format!("\n[features.{}]\ndefault = \"{v}\"\n", f.name));
+        }
+    }
+    text
 }
 
 fn vector<const N: usize>(ui: &mut egui::Ui, v: &mut [f32; N], label: &str) -> egui::Response {
@@ -912,5 +942,38 @@ impl eframe::App for Viewer {
             ctx.request_repaint();
         }
         self.drive_plan(&ctx);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// "Save as material" writes a child that loads, and whose defaults are the values the
+    /// user set.
+    #[test]
+    fn a_saved_material_loads_with_the_current_values_as_defaults() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let tmp = tempfile::tempdir().expect("temp dir");
+        for m in ["standard", "satin"] {
+            std::fs::copy(root.join(format!("materials/{m}.toml")), tmp.path().join(format!("{m}.toml")))
+                .expect("copy");
+        }
+        let Ok(loaded) = compile(&tmp.path().join("satin.toml")) else { panic!("satin compiles") };
+        let mut inst = loaded.lib.instance(&loaded.name).expect("instance");
+        inst.set("smoothness", 0.25f32).expect("set");
+        inst.set("color", [0.5f32, 0.25, 0.125, 1.0]).expect("set");
+        inst.set_feature("sheen", "on").expect("feature");
+        let text = child_material("satin", "satin_custom", &inst);
+        std::fs::write(tmp.path().join("satin_custom.toml"), &text).expect("write");
+        let child = match compile(&tmp.path().join("satin_custom.toml")) {
+            Ok(c) => c,
+            Err(f) => panic!("the saved material does not compile:\n{}\n{text}", f.text),
+        };
+        let fresh = child.lib.instance("satin_custom").expect("instance");
+        assert_eq!(fresh.get("smoothness").expect("get"), Value::F32(0.25));
+        assert_eq!(fresh.get("color").expect("get"), Value::Vec4([0.5, 0.25, 0.125, 1.0]));
+        assert_eq!(fresh.feature("sheen").expect("feature"), "on");
+        assert_eq!(fresh.block_bytes(), inst.block_bytes(), "every value carried");
     }
 }
