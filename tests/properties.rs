@@ -120,9 +120,10 @@ fn stmt(sample: bool, depth: u32) -> BoxedStrategy<String> {
 }
 
 fn range_and_default() -> impl Strategy<Value = (f64, f64, f64)> {
-    (-100i32..100, 1i32..200, 0u32..=100).prop_map(|(lo, width, t)| {
-        let (lo, hi) = (lo as f64 / 10.0, (lo + width) as f64 / 10.0);
-        (lo, hi, lo + (hi - lo) * t as f64 / 100.0)
+    // Each value is one correctly rounded rational, so `lo <= default <= hi` holds in f64.
+    (-100i32..100, 1i32..200, 0i32..=100).prop_map(|(lo, width, t)| {
+        let (l, h) = (lo as f64 / 10.0, (lo + width) as f64 / 10.0);
+        (l, h, (lo * 100 + width * t) as f64 / 1000.0)
     })
 }
 
@@ -243,5 +244,6 @@ fn random_valid_materials_compile_and_validate_everywhere() {
         })
         .unwrap_or_else(|e| panic!("{e}"));
     let modules = modules.get();
+    eprintln!("{cases} random materials: {modules} variants, each validated by naga twice and by spirv-val");
     assert!(modules >= cases as usize, "{modules} SPIR-V modules checked for {cases} materials");
 }
