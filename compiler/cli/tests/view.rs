@@ -205,3 +205,24 @@ fn saving_the_material_file_reloads_it_and_a_compile_error_keeps_the_last_good_o
     assert!(n > 10_000.0, "the sphere is on screen ({n} pixels)");
     assert!(r / n > g / n + 60.0, "the reloaded albedo is red: mean R {:.0}, G {:.0}", r / n, g / n);
 }
+
+#[test]
+fn without_a_display_or_with_a_broken_material_it_is_a_user_error() {
+    let o = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["view", "materials/satin.toml"])
+        .current_dir(root())
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("run weft");
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("needs a display"));
+    let o = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["view", "tests/fail/type_mismatch.toml"])
+        .current_dir(root())
+        .output()
+        .expect("run weft");
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("tests/fail/type_mismatch.toml:8:16"), "{err}");
+}
