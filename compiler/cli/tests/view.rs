@@ -59,6 +59,10 @@ fn crop(img: &Rgba, (x, y, w, h): (usize, usize, usize, usize)) -> Rgba {
     Rgba { width: w, height: h, data }
 }
 
+/// `xvfb-run -a` picks a free display by probing, which races when two start at once:
+/// the window tests take turns.
+static DISPLAY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Starts `weft view ARGS` under xvfb-run; returns the child and a line reader of stdout.
 fn view(args: &[&str]) -> (std::process::Child, std::sync::mpsc::Receiver<String>) {
     let mut child = Command::new("xvfb-run")
@@ -117,6 +121,7 @@ fn finish(mut child: std::process::Child, rx: &std::sync::mpsc::Receiver<String>
 
 #[test]
 fn the_window_shows_what_weft_render_renders() {
+    let _turn = DISPLAY_LOCK.lock().unwrap_or_else(|e| e.into_inner());
     let tmp = tempfile::tempdir().expect("temp dir");
     let shot = tmp.path().join("window.png");
     let reference = tmp.path().join("render.png");
@@ -165,6 +170,7 @@ fn the_window_shows_what_weft_render_renders() {
 
 #[test]
 fn saving_the_material_file_reloads_it_and_a_compile_error_keeps_the_last_good_one() {
+    let _turn = DISPLAY_LOCK.lock().unwrap_or_else(|e| e.into_inner());
     let tmp = tempfile::tempdir().expect("temp dir");
     for m in ["standard", "satin"] {
         std::fs::copy(root().join(format!("materials/{m}.toml")), tmp.path().join(format!("{m}.toml"))).expect("copy");
