@@ -2,10 +2,11 @@
 //! static or dynamic features; textures, one tied to a feature; a `surface` hook generated
 //! from a typed grammar of the DSL) must compile: every variant validates in naga, its WGSL
 //! parses and validates again, and every SPIR-V module passes spirv-val.
-//! Cases: `PROPTEST_CASES` (default 48 here).
+//! Cases: `PROPTEST_CASES` (default 48 here); the same cases every run unless
+//! `PROPTEST_RANDOM=1`.
 
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use weft_tests::{run_pipeline, run_tool, Outcome};
 
 /// f32 literal text, never a bare integer.
@@ -210,7 +211,13 @@ fn surface(s: inout Surface) {{
 #[test]
 fn random_valid_materials_compile_and_validate_everywhere() {
     let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(48);
-    let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
+    let config = Config { cases, failure_persistence: None, ..Config::default() };
+    // The same materials on every run, so CI is repeatable; PROPTEST_RANDOM=1 explores new ones.
+    let mut runner = if std::env::var_os("PROPTEST_RANDOM").is_some() {
+        TestRunner::new(config)
+    } else {
+        TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
+    };
     let tmp = tempfile::tempdir().expect("temp dir");
     let spv = tmp.path().join("m.spv");
     let spv_path = spv.to_string_lossy().to_string();
