@@ -137,6 +137,23 @@ impl Mesh {
 
     /// Loads every mesh of a glTF 2.0 file (`.gltf` or `.glb`) with node transforms applied:
     /// positions, normals, uv0, uv1 and tangents (MikkTSpace when the file has none).
+    /// The mesh a command line or a UI names: `sphere` (the unit sphere, 128 x 64), `plane`,
+    /// `cube`, `cloth`, or a `.gltf` / `.glb` file.
+    pub fn from_spec(spec: &str) -> Result<Mesh> {
+        Ok(match spec {
+            "sphere" => Mesh::uv_sphere(128, 64),
+            "plane" => Mesh::plane(32),
+            "cube" => Mesh::cube(),
+            "cloth" => Mesh::cloth(96),
+            path if path.ends_with(".gltf") || path.ends_with(".glb") => Mesh::from_gltf(Path::new(path))?,
+            other => {
+                return Err(Error::Invalid(format!(
+                    "unknown mesh `{other}`; expected sphere, plane, cube, cloth or a .gltf/.glb file"
+                )))
+            }
+        })
+    }
+
     pub fn from_gltf(path: &Path) -> Result<Mesh> {
         let err = |m: String| Error::Mesh { path: path.display().to_string(), message: m };
         let (doc, buffers, _) = gltf::import(path).map_err(|e| err(e.to_string()))?;

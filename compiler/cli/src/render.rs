@@ -1,7 +1,7 @@
 //! `weft render`: compile (or look up) a material and render it headless.
 
 use crate::Failure;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use weft_compiler::diag::Diagnostic;
 use weft_runtime::{Aov, Camera, Gpu, Library, Mesh, Renderer, Scene, Texture};
@@ -74,23 +74,6 @@ fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
     Ok((w, h))
 }
 
-fn mesh(spec: &str) -> Result<Mesh, Failure> {
-    Ok(match spec {
-        "sphere" => Mesh::uv_sphere(128, 64),
-        "plane" => Mesh::plane(32),
-        "cube" => Mesh::cube(),
-        "cloth" => Mesh::cloth(96),
-        path if path.ends_with(".gltf") || path.ends_with(".glb") => {
-            Mesh::from_gltf(Path::new(path)).map_err(runtime)?
-        }
-        other => {
-            return Err(user(format!(
-                "unknown mesh `{other}`; expected sphere, plane, cube, cloth or a .gltf/.glb file"
-            )))
-        }
-    })
-}
-
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
     let aov = Aov::parse(&args.aov)
@@ -100,7 +83,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         "ortho" => Camera::ortho_front(),
         other => return Err(user(format!("unknown camera `{other}`; expected perspective or ortho"))),
     };
-    let mesh = Arc::new(mesh(&args.mesh)?);
+    let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
     // A .toml is compiled in memory (every variant, WGSL), anything else is a library name.
     let _tmp;
     let (lib, name) = if args.material.ends_with(".toml") {

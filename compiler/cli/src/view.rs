@@ -103,18 +103,7 @@ fn compile(path: &Path) -> Result<Loaded, CompileFailure> {
 }
 
 fn load_mesh(spec: &str) -> Result<Mesh, String> {
-    Ok(match spec {
-        "sphere" => Mesh::uv_sphere(128, 64),
-        "plane" => Mesh::plane(32),
-        "cube" => Mesh::cube(),
-        "cloth" => Mesh::cloth(96),
-        path if path.ends_with(".gltf") || path.ends_with(".glb") => {
-            Mesh::from_gltf(Path::new(path)).map_err(|e| e.to_string())?
-        }
-        other => {
-            return Err(format!("unknown mesh `{other}`; expected sphere, plane, cube, cloth or a .gltf/.glb file"))
-        }
-    })
+    Mesh::from_spec(spec).map_err(|e| e.to_string())
 }
 
 pub fn run(args: ViewArgs) -> Result<(), Failure> {
@@ -508,13 +497,8 @@ impl Viewer {
                 let tip = format!("{}{}({} feature)", f.doc, if f.doc.is_empty() { "" } else { "\n" }, f.mode);
                 response.on_hover_text(tip);
                 if chosen != current {
-                    match self.instance.set_feature(&f.name, &chosen) {
-                        Ok(()) => {
-                            self.touched.insert(f.name.clone());
-                            self.dirty = true;
-                        }
-                        Err(e) => self.status = e.to_string(),
-                    }
+                    let r = self.instance.set_feature(&f.name, &chosen);
+                    self.user_change(&f.name, r);
                 }
             }
         });
@@ -591,13 +575,19 @@ impl Viewer {
             response.on_hover_text(tip);
         }
         if next != value {
-            match self.instance.set(&p.name, next) {
-                Ok(()) => {
-                    self.touched.insert(p.name.clone());
-                    self.dirty = true;
-                }
-                Err(e) => self.status = e.to_string(),
+            let r = self.instance.set(&p.name, next);
+            self.user_change(&p.name, r);
+        }
+    }
+
+    /// After the user set `name`: remember it (kept across reloads) and re-render, or say why not.
+    fn user_change(&mut self, name: &str, result: weft_runtime::Result<()>) {
+        match result {
+            Ok(()) => {
+                self.touched.insert(name.to_string());
+                self.dirty = true;
             }
+            Err(e) => self.status = e.to_string(),
         }
     }
 
