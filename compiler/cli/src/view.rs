@@ -477,7 +477,7 @@ impl Viewer {
         egui::CollapsingHeader::new("Features").default_open(true).show(ui, |ui| {
             for f in &features {
                 let current = self.instance.feature(&f.name).map(str::to_string).unwrap_or_default();
-                let label = if f.label.is_empty() { f.name.clone() } else { f.label.clone() };
+                let label = shown_name(&f.label, &f.name);
                 let mut chosen = current.clone();
                 let response = if f.toggle {
                     let mut on = current == "on";
@@ -527,7 +527,7 @@ impl Viewer {
 
     fn param_control(&mut self, ui: &mut egui::Ui, p: &weft_runtime::manifest::ParamInfo) {
         let Ok(value) = self.instance.get(&p.name) else { return };
-        let label = if p.label.is_empty() { p.name.clone() } else { p.label.clone() };
+        let label = shown_name(&p.label, &p.name);
         let mut tip = p.doc.clone();
         if let Some(u) = &p.unit {
             tip.push_str(&format!("{}unit: {u}", if tip.is_empty() { "" } else { "\n" }));
@@ -598,7 +598,7 @@ impl Viewer {
         }
         egui::CollapsingHeader::new("Textures").default_open(false).show(ui, |ui| {
             for t in &textures {
-                let label = if t.label.is_empty() { t.name.clone() } else { t.label.clone() };
+                let label = shown_name(&t.label, &t.name);
                 ui.label(format!("{label} ({}, {}; fallback {})", t.dimension, t.color, t.fallback))
                     .on_hover_text(&t.doc);
                 let file = self.texture_files.entry(t.name.clone()).or_default();
@@ -821,6 +821,11 @@ fn child_material(parent: &str, name: &str, instance: &MaterialInstance) -> Stri
         }
     }
     text
+}
+
+/// What the panel calls an item: its label, or its name when it has none.
+fn shown_name(label: &str, name: &str) -> String {
+    if label.is_empty() { name } else { label }.to_string()
 }
 
 fn vector<const N: usize>(ui: &mut egui::Ui, v: &mut [f32; N], label: &str) -> egui::Response {
