@@ -286,30 +286,14 @@ impl<'g> Renderer<'g> {
         let levels = environment_levels(256);
         let environment_mips = levels.len() as u32;
         let environment = gpu.scoped("uploading the environment", || {
-            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("weft environment"),
-                size: wgpu::Extent3d { width: levels[0].0, height: levels[0].1, depth_or_array_layers: 1 },
-                mip_level_count: environment_mips,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Rgba16Float,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
-            for (i, (w, h, px)) in levels.iter().enumerate() {
-                let data: Vec<u16> = px.iter().flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits())).collect();
-                gpu.queue.write_texture(
-                    wgpu::TexelCopyTextureInfo {
-                        texture: &texture,
-                        mip_level: i as u32,
-                        origin: wgpu::Origin3d::ZERO,
-                        aspect: wgpu::TextureAspect::All,
-                    },
-                    bytemuck::cast_slice(&data),
-                    wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(8 * w), rows_per_image: Some(*h) },
-                    wgpu::Extent3d { width: *w, height: *h, depth_or_array_layers: 1 },
-                );
-            }
+            let data: Vec<Vec<u16>> = levels
+                .iter()
+                .map(|(_, _, px)| px.iter().flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits())).collect())
+                .collect();
+            let mips: Vec<(u32, u32, &[u8])> =
+                levels.iter().zip(&data).map(|((w, h, _), d)| (*w, *h, bytemuck::cast_slice(d))).collect();
+            let texture =
+                crate::texture::upload_mips(gpu, "weft environment", wgpu::TextureFormat::Rgba16Float, 8, &mips);
             let view = texture.create_view(&Default::default());
             Texture { texture, view, space: ColorSpace::Linear, width: levels[0].0, height: levels[0].1, gpu: gpu.id }
         })?;
@@ -643,26 +627,22 @@ impl<'g> Renderer<'g> {
         let mut stats = DrawStats::default();
         let mut record_seconds = 0.0;
         let readback = gpu.scoped("rendering", || {
-            let color = gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("weft hdr"),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: COLOR_FORMAT,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            });
-            let depth = gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("weft depth"),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: DEPTH_FORMAT,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                view_formats: &[],
-            });
+            let color = crate::texture::render_target(
+                gpu,
+                "weft hdr",
+                width,
+                height,
+                COLOR_FORMAT,
+                wgpu::TextureUsages::COPY_SRC,
+            );
+            let depth = crate::texture::render_target(
+                gpu,
+                "weft depth",
+                width,
+                height,
+                DEPTH_FORMAT,
+                wgpu::TextureUsages::empty(),
+            );
             let color_view = color.create_view(&Default::default());
             let depth_view = depth.create_view(&Default::default());
             let frame_buf = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {

@@ -120,6 +120,63 @@ pub struct Texture {
     pub(crate) gpu: u64,
 }
 
+/// A 2D texture of `format` with every mip level of `levels` (width, height, tightly packed
+/// bytes, `texel_bytes` per texel) uploaded; call inside a GPU error scope.
+pub(crate) fn upload_mips(
+    gpu: &Gpu,
+    label: &str,
+    format: wgpu::TextureFormat,
+    texel_bytes: u32,
+    levels: &[(u32, u32, &[u8])],
+) -> wgpu::Texture {
+    let (w0, h0) = levels.first().map(|l| (l.0, l.1)).unwrap_or((1, 1));
+    let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: w0, height: h0, depth_or_array_layers: 1 },
+        mip_level_count: levels.len().max(1) as u32,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    for (i, (w, h, bytes)) in levels.iter().enumerate() {
+        gpu.queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &texture,
+                mip_level: i as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            bytes,
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(texel_bytes * w), rows_per_image: Some(*h) },
+            wgpu::Extent3d { width: *w, height: *h, depth_or_array_layers: 1 },
+        );
+    }
+    texture
+}
+
+/// A single-level 2D render target.
+pub(crate) fn render_target(
+    gpu: &Gpu,
+    label: &str,
+    width: u32,
+    height: u32,
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
+    gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: usage | wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    })
+}
+
 impl Texture {
     /// Uploads pixels as sRGB (`Rgba8UnormSrgb`) or linear (`Rgba8Unorm`) data.
     pub fn from_pixels(gpu: &Gpu, pixels: &Pixels, space: ColorSpace, label: &str) -> Result<Texture> {
@@ -136,33 +193,8 @@ impl Texture {
             ColorSpace::Linear => wgpu::TextureFormat::Rgba8Unorm,
         };
         gpu.scoped("uploading a texture", || {
-            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size: wgpu::Extent3d { width: pixels.width, height: pixels.height, depth_or_array_layers: 1 },
-                mip_level_count: levels.len() as u32,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            });
-            for (i, l) in levels.iter().enumerate() {
-                gpu.queue.write_texture(
-                    wgpu::TexelCopyTextureInfo {
-                        texture: &texture,
-                        mip_level: i as u32,
-                        origin: wgpu::Origin3d::ZERO,
-                        aspect: wgpu::TextureAspect::All,
-                    },
-                    &l.rgba,
-                    wgpu::TexelCopyBufferLayout {
-                        offset: 0,
-                        bytes_per_row: Some(4 * l.width),
-                        rows_per_image: Some(l.height),
-                    },
-                    wgpu::Extent3d { width: l.width, height: l.height, depth_or_array_layers: 1 },
-                );
-            }
+            let mips: Vec<(u32, u32, &[u8])> = levels.iter().map(|l| (l.width, l.height, &l.rgba[..])).collect();
+            let texture = upload_mips(gpu, label, format, 4, &mips);
             let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
             Texture { texture, view, space, width: pixels.width, height: pixels.height, gpu: gpu.id }
         })
