@@ -160,3 +160,20 @@ fn long_variant_keys_get_short_distinct_file_names() {
     }
     assert!(stems.iter().any(|s| s.contains('~')), "long stems are shortened with a hash");
 }
+
+/// `&&` / `||` with a static side: the dropped operand's callees and textures are not
+/// built either (they once were: reachability and preparation walked both operands).
+#[test]
+fn a_statically_dropped_logic_operand_builds_nothing() {
+    let text = SPARKLE.replace(
+        "    if feature.sparkle {\n        s.emission += vec3<f32>(sparkle_weight(s.uv));\n    }",
+        "    let glint = feature.sparkle && sparkle_weight(s.uv) > 0.5;\n    if glint {\n        s.alpha = 0.5;\n    }",
+    );
+    assert_ne!(text, SPARKLE, "the replacement applied");
+    let fe = frontend("sparkle_test.toml", &text);
+    let off = wgsl(&fe, "sparkle=off,tint=none");
+    assert!(!off.contains("fn sparkle_weight("), "callee of the dropped operand is not emitted");
+    assert!(!off.contains("sparkle_map"), "texture of the dropped operand is not bound");
+    let on = wgsl(&fe, "sparkle=on,tint=none");
+    assert!(on.contains("fn sparkle_weight(") && on.contains("sparkle_map"));
+}

@@ -172,6 +172,21 @@ fn fold(e: &Expr, m: &Material, key: &VariantKey) -> Option<bool> {
     }
 }
 
+/// The operands of `a && b` / `a || b` (the expression `e`) that lowering builds: none when
+/// the whole folds, only the other side when one side is static, else both. Reachability
+/// and preparation use it so that a statically dropped operand's callees and textures are
+/// never created.
+fn live_logic_operands<'e>(e: &Expr, a: &'e Expr, b: &'e Expr, m: &Material, key: &VariantKey) -> Vec<&'e Expr> {
+    if fold(e, m, key).is_some() {
+        return Vec::new();
+    }
+    match (fold(a, m, key), fold(b, m, key)) {
+        (Some(_), None) => vec![b],
+        (None, Some(_)) => vec![a],
+        _ => vec![a, b],
+    }
+}
+
 impl<'a> Lowerer<'a> {
     fn new(m: &'a Material, p: &'a Program, key: &'a VariantKey) -> Self {
         Lowerer {
@@ -242,13 +257,9 @@ impl<'a> Lowerer<'a> {
                 Some(false) => self.calls_in_expr(b, out),
                 None => [c, a, b].iter().for_each(|x| self.calls_in_expr(x, out)),
             },
-            ExprKind::Binary(op @ (BinOp::And | BinOp::Or), a, b) if self.fold(e).is_none() => {
-                // A constant side is dropped by lowering; only the other side is built.
-                let _ = op;
-                for x in [a, b] {
-                    if self.fold(x).is_none() {
-                        self.calls_in_expr(x, out);
-                    }
+            ExprKind::Binary(BinOp::And | BinOp::Or, a, b) => {
+                for x in live_logic_operands(e, a, b, self.m, self.key) {
+                    self.calls_in_expr(x, out);
                 }
             }
             ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
@@ -597,6 +608,11 @@ impl<'a> FnCx<'_, 'a> {
             },
             ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
                 self.prepare_expr(x, pre)?
+            }
+            ExprKind::Binary(BinOp::And | BinOp::Or, a, b) => {
+                for x in live_logic_operands(e, a, b, self.lw.m, self.lw.key) {
+                    self.prepare_expr(x, pre)?;
+                }
             }
             ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
                 self.prepare_expr(a, pre)?;
