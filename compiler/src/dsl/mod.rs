@@ -21,6 +21,10 @@ pub const MAX_PREFIX: usize = 16;
 pub const MAX_POSTFIX: usize = 64;
 /// Deepest expression tree, after brackets, chains, prefixes and postfixes combine.
 pub const MAX_EXPR_DEPTH: usize = 512;
+/// Deepest statement nesting in the generated code, where each `else if` nests inside the
+/// `else` before it and a `for` becomes `loop { if .. { break; } .. }`. WGSL front ends stop
+/// at 127 (naga, Tint) and other targets' compilers limit flow-control nesting further.
+pub const MAX_STMT_DEPTH: usize = 64;
 /// Most `if`s in one code entry (an `else if` chain nests as deep as it is long).
 pub const MAX_IFS: usize = 256;
 
@@ -109,6 +113,46 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
         return Err(Diagnostic::error("unterminated block comment").at(at(i, 2), "this `/*` has no closing `*/`"));
     }
     Ok(())
+}
+
+/// Nesting depth of `b` in the generated code (see [`MAX_STMT_DEPTH`]) and the span of the
+/// deepest statement. Recursion is bounded by the bracket and `if` limits checked before.
+fn block_depth(b: &Block) -> (usize, Span) {
+    let mut deepest = (1, b.span);
+    for s in &b.stmts {
+        let (d, sp) = stmt_depth(s);
+        if d + 1 > deepest.0 {
+            deepest = (d + 1, sp);
+        }
+    }
+    deepest
+}
+
+/// Levels a statement adds below the block that holds it.
+fn stmt_depth(s: &Stmt) -> (usize, Span) {
+    match &s.kind {
+        StmtKind::If { then, otherwise, .. } => {
+            let (t, tsp) = block_depth(then);
+            let (o, osp) = match otherwise.as_deref() {
+                Some(next) => {
+                    let (d, sp) = stmt_depth(next);
+                    (d + 1, sp)
+                }
+                None => (0, s.span),
+            };
+            if t >= o {
+                (t, tsp)
+            } else {
+                (o, osp)
+            }
+        }
+        StmtKind::For { body, .. } => {
+            let (d, sp) = block_depth(body);
+            (d + 1, sp)
+        }
+        StmtKind::Block(b) => block_depth(b),
+        _ => (0, s.span),
+    }
 }
 
 fn is_ident_byte(b: u8) -> bool {
@@ -266,14 +310,15 @@ impl P<'_> {
                 r => return Err(Diagnostic::internal(format!("fn: unexpected {r:?}"))),
             }
         }
-        Ok(FnDecl {
-            name: name.expect("grammar: fn name"),
-            params,
-            ret,
-            body: body.expect("grammar: fn body"),
-            span,
-            origin: self.origin.clone(),
-        })
+        let body = body.ok_or_else(|| Diagnostic::internal("grammar: fn without body"))?;
+        let (depth, deepest) = block_depth(&body);
+        if depth > MAX_STMT_DEPTH {
+            return Err(Diagnostic::error("statements are nested too deeply")
+                .at(deepest, format!("more than {MAX_STMT_DEPTH} levels in the generated code"))
+                .note("every `else if` nests one level deeper in the generated code, and a `for` two")
+                .note("help: a long `else if` chain is a lookup: index a `const` array instead"));
+        }
+        Ok(FnDecl { name: name.expect("grammar: fn name"), params, ret, body, span, origin: self.origin.clone() })
     }
 
     fn block(&self, pair: Pair<Rule>) -> R<Block> {
@@ -595,6 +640,21 @@ mod tests {
         for l in &d.labels {
             assert!(l.span.start >= 10 && l.span.end as usize <= 10 + text.len(), "{d:?}");
         }
+    }
+
+    /// Found by the `code_pipeline` fuzz target: a 200-long `else if` chain passed every
+    /// source limit but nested past naga's WGSL limit (127) in the emitted code.
+    #[test]
+    fn an_else_if_chain_deeper_than_the_targets_allow_is_refused() {
+        let text =
+            include_str!("../../../tests/fuzz-regressions/code_pipeline-else-if-chain-nests-past-wgsl-limit.weft");
+        let origin = Origin { material: "m".into(), hook: "surface".into() };
+        let d = parse(text, 1, &origin).expect_err("too deep");
+        assert_eq!(d.message, "statements are nested too deeply");
+        // Sixty links are fine.
+        let chain: String = (0..60).map(|i| format!(" else if s.alpha > 0.{i} {{ s.alpha = 0.2; }}")).collect();
+        let ok = format!("fn surface(s: inout Surface) {{ if s.alpha > 0.5 {{ s.alpha = 0.1; }}{chain} }}");
+        assert!(parse(&ok, 1, &origin).is_ok());
     }
 
     #[test]
