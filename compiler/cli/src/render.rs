@@ -1,7 +1,7 @@
 //! `weft render`: compile (or look up) a material and render it headless.
 
 use crate::Failure;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use weft_compiler::diag::Diagnostic;
 use weft_runtime::{Aov, Camera, Gpu, Library, Mesh, Renderer, Scene, Texture};
@@ -53,7 +53,7 @@ fn runtime(e: weft_runtime::Error) -> Failure {
     Failure { diags: vec![d], sources: None }
 }
 
-fn split(kv: &str, what: &str) -> Result<(String, String), Failure> {
+pub(crate) fn split(kv: &str, what: &str) -> Result<(String, String), Failure> {
     kv.split_once('=')
         .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
         .ok_or_else(|| user(format!("{what} `{kv}` is not NAME=VALUE")))
@@ -74,6 +74,57 @@ fn parse_size(s: &str) -> Result<(u32, u32), Failure> {
     Ok((w, h))
 }
 
+/// A compiled material: every variant as WGSL in a temporary library.
+pub(crate) struct Loaded {
+    pub(crate) lib: Library,
+    pub(crate) name: String,
+    /// The temporary library, when compiled in memory (removed on drop).
+    _dir: Option<tempfile::TempDir>,
+}
+
+/// Why a compile failed: the rendered text, and the diagnostics when there are some.
+pub(crate) struct CompileFailure {
+    pub(crate) text: String,
+    build: Option<Box<weft_compiler::build::BuildFailure>>,
+}
+
+impl From<String> for CompileFailure {
+    fn from(text: String) -> Self {
+        CompileFailure { text, build: None }
+    }
+}
+
+/// Compiles `path` (every variant, so that any feature can be switched), or returns the
+/// rendered diagnostics.
+pub(crate) fn compile(path: &Path) -> Result<Loaded, CompileFailure> {
+    let dir = tempfile::tempdir().map_err(|e| format!("cannot create a temporary directory: {e}"))?;
+    let options = weft_compiler::Options {
+        all_variants: true,
+        targets: vec![weft_compiler::Target::Wgsl],
+        incremental: false,
+        ..Default::default()
+    };
+    let out = dir.path().join("lib");
+    weft_compiler::build::build_files(&[path.to_path_buf()], &out, &options)
+        .map_err(|f| CompileFailure { text: f.render(), build: Some(Box::new(f)) })?;
+    let lib = Library::open(&out).map_err(|e| e.to_string())?;
+    let name = lib
+        .material_names()
+        .first()
+        .map(|s| s.to_string())
+        .ok_or_else(|| "the file defines no material".to_string())?;
+    Ok(Loaded { lib, name, _dir: Some(dir) })
+}
+
+impl From<CompileFailure> for Failure {
+    fn from(f: CompileFailure) -> Self {
+        match f.build {
+            Some(b) => Failure { diags: b.diagnostics, sources: Some(b.sources) },
+            None => user(f.text),
+        }
+    }
+}
+
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
     let aov = Aov::parse(&args.aov)
@@ -85,28 +136,15 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     };
     let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
     // A .toml is compiled in memory (every variant, WGSL), anything else is a library name.
-    let _tmp;
-    let (lib, name) = if args.material.ends_with(".toml") {
-        let tmp = tempfile::tempdir().map_err(|e| user(format!("cannot create a temporary directory: {e}")))?;
-        let options = weft_compiler::Options {
-            all_variants: true,
-            targets: vec![weft_compiler::Target::Wgsl],
-            ..Default::default()
-        };
-        let out = tmp.path().join("lib");
-        weft_compiler::build::build_files(&[PathBuf::from(&args.material)], &out, &options)
-            .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
-        let lib = Library::open(&out).map_err(runtime)?;
-        let name =
-            lib.material_names().first().map(|s| s.to_string()).ok_or_else(|| user("the file defines no material"))?;
-        _tmp = tmp;
-        (lib, name)
+    let loaded = if args.material.ends_with(".toml") {
+        compile(Path::new(&args.material))?
     } else {
         let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
-        (Library::open(&dir).map_err(runtime)?, args.material.clone())
+        Loaded { lib: Library::open(&dir).map_err(runtime)?, name: args.material.clone(), _dir: None }
     };
+    let (lib, name) = (&loaded.lib, &loaded.name);
     let gpu = Gpu::new().map_err(runtime)?;
-    let mut m = lib.instance(&name).map_err(runtime)?;
+    let mut m = lib.instance(name).map_err(runtime)?;
     for f in &args.feature {
         let (k, v) = split(f, "--feature")?;
         m.set_feature(&k, &v).map_err(runtime)?;
@@ -128,7 +166,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     scene.aov = aov;
     scene.add(mesh, m);
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
-    let image = renderer.render(&lib, &scene, width, height).map_err(runtime)?;
+    let image = renderer.render(lib, &scene, width, height).map_err(runtime)?;
     weft_runtime::render::write_png(&image, aov, &args.out).map_err(runtime)?;
     println!(
         "weft: rendered `{name}` ({}) {width}x{height} on {} -> {}",

@@ -11,6 +11,7 @@
 //! have happened and N frames have shown the current material, prints where the viewport
 //! lies in it, and exits (for tests and docs).
 
+use crate::render::{compile, split, Loaded};
 use crate::Failure;
 use eframe::egui;
 use std::collections::{BTreeMap, HashSet};
@@ -19,9 +20,7 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use weft_compiler::diag::Diagnostic;
-use weft_runtime::{
-    tone_map, Camera, ColorSpace, Gpu, Image, Library, MaterialInstance, Mesh, Renderer, Scene, Texture, Value,
-};
+use weft_runtime::{tone_map, Camera, ColorSpace, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value};
 
 #[derive(clap::Args)]
 pub struct ViewArgs {
@@ -61,47 +60,6 @@ fn user(msg: impl Into<String>) -> Failure {
     Failure { diags: vec![Diagnostic::error(msg.into())], sources: None }
 }
 
-/// A compiled material: every variant as WGSL in a temporary library.
-struct Loaded {
-    lib: Library,
-    name: String,
-    _dir: tempfile::TempDir,
-}
-
-/// Why a compile failed: the rendered text, and the diagnostics when there are some.
-struct CompileFailure {
-    text: String,
-    build: Option<Box<weft_compiler::build::BuildFailure>>,
-}
-
-impl From<String> for CompileFailure {
-    fn from(text: String) -> Self {
-        CompileFailure { text, build: None }
-    }
-}
-
-/// Compiles `path` (every variant, so that any feature can be switched), or returns the
-/// rendered diagnostics.
-fn compile(path: &Path) -> Result<Loaded, CompileFailure> {
-    let dir = tempfile::tempdir().map_err(|e| format!("cannot create a temporary directory: {e}"))?;
-    let options = weft_compiler::Options {
-        all_variants: true,
-        targets: vec![weft_compiler::Target::Wgsl],
-        incremental: false,
-        ..Default::default()
-    };
-    let out = dir.path().join("lib");
-    weft_compiler::build::build_files(&[path.to_path_buf()], &out, &options)
-        .map_err(|f| CompileFailure { text: f.render(), build: Some(Box::new(f)) })?;
-    let lib = Library::open(&out).map_err(|e| e.to_string())?;
-    let name = lib
-        .material_names()
-        .first()
-        .map(|s| s.to_string())
-        .ok_or_else(|| "the file defines no material".to_string())?;
-    Ok(Loaded { lib, name, _dir: dir })
-}
-
 fn load_mesh(spec: &str) -> Result<Mesh, String> {
     Mesh::from_spec(spec).map_err(|e| e.to_string())
 }
@@ -110,18 +68,10 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     if args.size == 0 || args.size > 4096 {
         return Err(user(format!("--size {} is outside 1..=4096", args.size)));
     }
-    let loaded = compile(&args.material).map_err(|failure| match failure.build {
-        Some(f) => Failure { diags: f.diagnostics, sources: Some(f.sources) },
-        None => user(failure.text),
-    })?;
+    let loaded = compile(&args.material)?;
     let mesh = load_mesh(&args.mesh).map_err(user)?;
     let mut instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
     let mut touched = HashSet::new();
-    let split = |kv: &str, what: &str| {
-        kv.split_once('=')
-            .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
-            .ok_or_else(|| user(format!("{what} `{kv}` is not NAME=VALUE")))
-    };
     for f in &args.feature {
         let (k, v) = split(f, "--feature")?;
         instance.set_feature(&k, &v).map_err(|e| user(e.to_string()))?;
