@@ -143,6 +143,18 @@ struct Reused {
     files: Vec<(String, Vec<u8>)>,
 }
 
+impl Reused {
+    fn variant_count(&self) -> usize {
+        self.entry["variants"].as_array().map_or(0, Vec::len)
+    }
+}
+
+/// The manifest file's text; the engine interface comes from any material's program.
+fn manifest_text(any: &Built, entries: Vec<serde_json::Value>, targets: &[Target]) -> Result<String, Diagnostic> {
+    let manifest = reflect::manifest(&any.frontend().program, entries, targets);
+    Ok(serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n")
+}
+
 enum Built {
     Compiled(CompiledMaterial, String),
     Reused(Frontend, Reused),
@@ -243,13 +255,12 @@ fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSu
     for b in built {
         let Built::Reused(_, r) = b else { return None };
         summary.reused += 1;
-        summary.variants += r.entry["variants"].as_array().map_or(0, Vec::len);
+        summary.variants += r.variant_count();
         summary.files += r.files.len();
         summary.bytes += r.files.iter().map(|(_, b)| b.len() as u64).sum::<u64>();
         entries.push(r.entry.clone());
     }
-    let manifest = reflect::manifest(&built.first()?.frontend().program, entries, targets);
-    let text = serde_json::to_string_pretty(&manifest).ok()? + "\n";
+    let text = manifest_text(built.first()?, entries, targets).ok()?;
     let old = std::fs::read(out.join("manifest.json")).ok()?;
     let fingerprints = std::fs::read(out.join(FINGERPRINTS_FILE)).ok()?;
     (old == text.as_bytes() && fingerprints == fingerprints_text(built).as_bytes()).then(|| {
@@ -290,7 +301,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
             let cm = match b {
                 Built::Reused(_, r) => {
                     summary.reused += 1;
-                    summary.variants += r.entry["variants"].as_array().map_or(0, Vec::len);
+                    summary.variants += r.variant_count();
                     for (rel, bytes) in &r.files {
                         write(rel, bytes, &mut summary)?;
                     }
@@ -332,9 +343,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
         let Some(first) = built.first() else {
             return Err(Diagnostic::error("no materials to build"));
         };
-        let manifest = reflect::manifest(&first.frontend().program, entries, targets);
-        let text =
-            serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n";
+        let text = manifest_text(first, entries, targets)?;
         write("manifest.json", text.as_bytes(), &mut summary)?;
         write(FINGERPRINTS_FILE, fingerprints_text(built).as_bytes(), &mut summary)?;
         Ok(summary)
