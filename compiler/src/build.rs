@@ -4,7 +4,7 @@
 use crate::diag::{render_all, Diagnostic, SourceMap};
 use crate::emit::Target;
 use crate::reflect;
-use crate::{compile_material, fingerprint, load, CompiledMaterial, Frontend, Options};
+use crate::{compile_material, fingerprint, load, out_dir, CompiledMaterial, Frontend, Options};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -22,10 +22,16 @@ pub struct BuildSummary {
     pub compiled_variants: usize,
     /// Every input read (material files), for `cargo:rerun-if-changed`.
     pub inputs: Vec<PathBuf>,
+    /// What this build did with the leftovers of an earlier build that was killed (a tree
+    /// restored or removed), one line each; see [`crate::out_dir`].
+    pub recovered: Vec<String>,
 }
 
 impl std::fmt::Display for BuildSummary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for note in &self.recovered {
+            writeln!(f, "weft: {note}")?;
+        }
         write!(
             f,
             "weft: {} materials ({} unchanged), {} variants ({} compiled), {} files, {} bytes in {:.2} s",
@@ -60,16 +66,35 @@ impl std::fmt::Debug for BuildFailure {
     }
 }
 
-/// The material files of a directory, sorted by name.
+/// The material files of a directory, sorted by name. Every `*.toml` entry must be a
+/// regular file (or a link to one): a directory, FIFO, device, dangling or looping link
+/// named like a material is an error, never silently skipped.
 pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
     let rd = std::fs::read_dir(dir)
         .map_err(|e| Diagnostic::error(format!("cannot read material directory `{}`: {e}", dir.display())))?;
-    let mut files: Vec<PathBuf> = rd
-        .filter_map(|e| e.ok())
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml") && p.is_file())
-        .collect();
+    let mut files = Vec::new();
+    let mut refused = Vec::new();
+    for entry in rd {
+        let entry =
+            entry.map_err(|e| Diagnostic::error(format!("cannot read material directory `{}`: {e}", dir.display())))?;
+        let p = entry.path();
+        if p.extension().is_none_or(|x| x != "toml") {
+            continue;
+        }
+        match crate::material::file_kind(&p) {
+            None => files.push(p),
+            Some(kind) => refused.push(format!("`{}` is {kind}", p.display())),
+        }
+    }
     files.sort();
+    refused.sort();
+    if let Some(first) = refused.first() {
+        let mut d = Diagnostic::error(format!("{first}, not a material file"));
+        for more in &refused[1..] {
+            d = d.note(format!("also: {more}"));
+        }
+        return Err(d.note("every `*.toml` in a material directory is compiled; rename or remove these"));
+    }
     if files.is_empty() {
         return Err(Diagnostic::error(format!("no `*.toml` material files in `{}`", dir.display())));
     }
@@ -80,7 +105,17 @@ pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
 /// With [`Options::incremental`], a material whose fingerprint and files are unchanged in
 /// `out` is copied from there instead of compiled.
 pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
+    build_sources(&out_dir::Sources { dirs: Vec::new(), files: files.to_vec() }, out, options)
+}
+
+/// [`build_files`] over `sources.files`, refusing an `out` that is, contains or lies inside
+/// one of `sources.dirs`.
+fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
     let start = Instant::now();
+    let files = &input.files;
+    let fail = |d: Diagnostic| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() };
+    out_dir::check_output(out, input).map_err(fail)?;
+    let (guard, recovered) = out_dir::prepare(out).map_err(fail)?;
     let mut sources = SourceMap::new();
     let mut diags = Vec::new();
     let mut frontends = Vec::new();
@@ -129,8 +164,8 @@ pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<B
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
-    let mut summary =
-        write_outputs(&built, out, &options.targets).map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
+    let mut summary = write_outputs(&built, out, &options.targets, recovered, &guard)
+        .map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
@@ -244,7 +279,7 @@ fn reuse(out: &Path, entry: &serde_json::Value, old: &str, hash: &str) -> Option
 /// Compiles every material in `dir` into `out`.
 pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
     let files = material_files(dir).map_err(|d| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() })?;
-    build_files(&files, out, options)
+    build_sources(&out_dir::Sources { dirs: vec![dir.to_path_buf()], files }, out, options)
 }
 
 /// When every material was reused and the manifest would not change, `out` is already what
@@ -271,17 +306,20 @@ fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSu
 }
 
 /// Writes every output and the manifest into a fresh temporary directory beside `out`,
-/// then swaps it into place.
-fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<BuildSummary, Diagnostic> {
+/// then swaps it into place (see [`crate::out_dir`] for the guarantees).
+fn write_outputs(
+    built: &[Built],
+    out: &Path,
+    targets: &[Target],
+    recovered: Vec<String>,
+    guard: &out_dir::Guard,
+) -> Result<BuildSummary, Diagnostic> {
     if let Some(summary) = up_to_date(built, out, targets) {
-        return Ok(summary);
+        return Ok(BuildSummary { recovered, ..summary });
     }
     let io =
         |what: &str, p: &Path, e: std::io::Error| Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()));
-    let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(|e| io("create", parent, e))?;
-    let name = out.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_else(|| "out".into());
-    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
+    let tmp = guard.tmp();
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
     let result = (|| {
@@ -293,6 +331,7 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
                 std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
             }
             std::fs::write(&path, bytes).map_err(|e| io("write", &path, e))?;
+            out_dir::fault_point();
             summary.files += 1;
             summary.bytes += bytes.len() as u64;
             Ok::<(), Diagnostic>(())
@@ -355,26 +394,11 @@ fn write_outputs(built: &[Built], out: &Path, targets: &[Target]) -> Result<Buil
             return Err(d);
         }
     };
-    // Swap: the old output stays intact until the new one is complete.
-    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-    let had_old = out.exists();
-    if had_old {
-        if let Err(e) = std::fs::rename(out, &old) {
-            let _ = std::fs::remove_dir_all(&tmp);
-            return Err(io("replace", out, e));
-        }
-    }
-    if let Err(e) = std::fs::rename(&tmp, out) {
-        if had_old {
-            let _ = std::fs::rename(&old, out);
-        }
+    if let Err(d) = out_dir::swap_in(out, guard) {
         let _ = std::fs::remove_dir_all(&tmp);
-        return Err(io("replace", out, e));
+        return Err(d);
     }
-    if had_old {
-        let _ = std::fs::remove_dir_all(&old);
-    }
-    Ok(summary)
+    Ok(BuildSummary { recovered, ..summary })
 }
 
 /// The `build.rs` front end: compiles a material directory into `OUT_DIR` (or a chosen
@@ -471,8 +495,7 @@ impl Build {
             // Unchanged bindings are not rewritten (no-op rebuilds touch nothing).
             let path = out.join("materials.rs");
             if std::fs::read(&path).ok().as_deref() != Some(code.as_bytes()) {
-                std::fs::write(&path, code)
-                    .map_err(|e| fail(Diagnostic::error(format!("cannot write materials.rs: {e}"))))?;
+                out_dir::write_atomic(&path, code.as_bytes()).map_err(fail)?;
             }
             Ok(summary)
         });

@@ -18,6 +18,7 @@ pub mod emit;
 pub mod ir;
 pub mod lower;
 pub mod material;
+pub mod out_dir;
 pub mod reflect;
 pub mod stats;
 pub mod variants;

@@ -18,7 +18,7 @@ pub struct SpirvStats {
 
 /// Reads little-endian SPIR-V bytes; `None` if it is not a SPIR-V module.
 pub fn spirv_stats(bytes: &[u8]) -> Option<SpirvStats> {
-    if bytes.len() < 20 || bytes.len() % 4 != 0 {
+    if bytes.len() < 20 || !bytes.len().is_multiple_of(4) {
         return None;
     }
     let words: Vec<u32> = bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();

@@ -13,6 +13,14 @@ pub enum Error {
     Device(String),
     #[error("cannot read `{path}`: {source}")]
     Io { path: PathBuf, source: std::io::Error },
+    #[error("cannot write `{path}`: {message}")]
+    Write { path: PathBuf, message: String },
+    #[error("shader file `{path}` is damaged: its SHA-256 is {found}, the manifest records {expected}; rebuild the library with `weft build`")]
+    Damaged { path: String, expected: String, found: String },
+    #[error(
+        "the GPU refuses `{path}` from the library: {message} (a damaged library, or one written for another runtime)"
+    )]
+    BadShader { path: String, message: String },
     #[error("invalid manifest `{path}`: {message}")]
     Manifest { path: String, message: String },
     #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} (rebuild the shaders with a matching weft)")]
@@ -25,6 +33,8 @@ pub enum Error {
     WrongType { name: String, expected: String, given: String },
     #[error("parameter `{name}` = {value} is outside its range [{min}, {max}]")]
     OutOfRange { name: String, value: f64, min: f64, max: f64 },
+    #[error("parameter `{name}` = {value} is not a finite number")]
+    NotFinite { name: String, value: f64 },
     #[error("material `{material}` has no feature `{name}`{hint}")]
     UnknownFeature { material: String, name: String, hint: String },
     #[error("feature `{feature}` has no value `{value}`; values: {values}")]
@@ -43,6 +53,9 @@ pub enum Error {
     Gpu { during: String, message: String },
     #[error("{0}")]
     Invalid(String),
+    /// A size or count past a limit known in advance (the device's, or the runtime's own).
+    #[error("{0}")]
+    Limit(String),
 }
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -18,6 +18,7 @@
 //! `Mesh::uv_sphere` is the unit sphere at the origin; the background has alpha 0.
 
 pub mod error;
+pub mod files;
 pub mod gpu;
 pub mod library;
 pub mod manifest;

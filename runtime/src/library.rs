@@ -40,7 +40,9 @@ impl Library {
     pub fn open(dir: impl AsRef<Path>) -> Result<Library> {
         let dir = dir.as_ref();
         let path = dir.join("manifest.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| Error::Io { path: path.clone(), source: e })?;
+        let bytes = crate::files::read_bounded(&path, crate::files::MAX_LIBRARY_FILE_BYTES)?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| Error::Manifest { path: path.display().to_string(), message: "not UTF-8 text".into() })?;
         let manifest = parse_manifest(&text, &path.display().to_string())?;
         Ok(Self::new(manifest, Source::Dir(dir.to_path_buf())))
     }
@@ -73,19 +75,47 @@ impl Library {
         MaterialInstance::new(self.material(name)?.clone())
     }
 
-    /// The bytes of a file the manifest names.
+    /// The bytes of a file the manifest names. Only plain relative paths inside the
+    /// library are read.
     pub fn read_file(&self, rel: &str) -> Result<Vec<u8>> {
+        use std::path::Component;
+        let rel_path = Path::new(rel);
+        if rel.is_empty() || rel_path.components().any(|c| !matches!(c, Component::Normal(_))) {
+            return Err(Error::Manifest {
+                path: "manifest.json".into(),
+                message: format!("file path `{rel}` is not a plain relative path inside the library"),
+            });
+        }
         match &self.source {
             Source::Dir(d) => {
                 let p = d.join(rel);
-                std::fs::read(&p)
-                    .map_err(|e| Error::MissingShader { path: p.display().to_string(), message: e.to_string() })
+                crate::files::read_bounded(&p, crate::files::MAX_LIBRARY_FILE_BYTES).map_err(|e| match e {
+                    Error::Io { source, .. } => {
+                        Error::MissingShader { path: p.display().to_string(), message: source.to_string() }
+                    }
+                    other => other,
+                })
             }
             Source::Embedded(map) => map
                 .get(rel)
                 .map(|b| b.to_vec())
                 .ok_or_else(|| Error::MissingShader { path: rel.to_string(), message: "not embedded".into() }),
         }
+    }
+
+    /// The bytes of one of `variant`'s files, checked against the SHA-256 the manifest
+    /// records for it: a damaged or replaced file is an [`Error::Damaged`] naming it.
+    pub fn read_variant_file(&self, variant: &crate::manifest::VariantInfo, rel: &str) -> Result<Vec<u8>> {
+        let bytes = self.read_file(rel)?;
+        let expected = variant.hashes.get(rel).ok_or_else(|| Error::Manifest {
+            path: "manifest.json".into(),
+            message: format!("variant `{}` records no SHA-256 for `{rel}`", variant.key),
+        })?;
+        let found = crate::files::sha256_hex(&bytes);
+        if !found.eq_ignore_ascii_case(expected) {
+            return Err(Error::Damaged { path: rel.to_string(), expected: expected.clone(), found });
+        }
+        Ok(bytes)
     }
 
     /// How many render pipelines this library has created so far.
@@ -260,9 +290,13 @@ impl MaterialInstance {
         let value = value.into();
         let p = self.param(name)?.clone();
         let value = coerce(&p, value)?;
+        // NaN and infinities are refused for every type, with or without a range.
+        if let Some(c) = value.components().into_iter().find(|c| !c.is_finite()) {
+            return Err(Error::NotFinite { name: name.into(), value: c });
+        }
         if let Some([lo, hi]) = p.range {
             for c in value.components() {
-                if c < lo || c > hi || c.is_nan() {
+                if c < lo || c > hi {
                     return Err(Error::OutOfRange { name: name.into(), value: c, min: lo, max: hi });
                 }
             }
@@ -344,9 +378,13 @@ impl MaterialInstance {
         }
         let old = std::mem::replace(&mut self.block, bytes.to_vec());
         for p in &self.info.params {
-            let Some([lo, hi]) = p.range else { continue };
             let value = self.get(&p.name)?;
-            if let Some(c) = value.components().into_iter().find(|c| *c < lo || *c > hi || c.is_nan()) {
+            if let Some(c) = value.components().into_iter().find(|c| !c.is_finite()) {
+                self.block = old;
+                return Err(Error::NotFinite { name: p.name.clone(), value: c });
+            }
+            let Some([lo, hi]) = p.range else { continue };
+            if let Some(c) = value.components().into_iter().find(|c| *c < lo || *c > hi) {
                 self.block = old;
                 return Err(Error::OutOfRange { name: p.name.clone(), value: c, min: lo, max: hi });
             }

@@ -149,6 +149,9 @@ pub struct VariantInfo {
     pub values: BTreeMap<String, String>,
     pub module_hash: String,
     pub files: serde_json::Value,
+    /// SHA-256 (hex) of every file of this variant, by path.
+    #[serde(default)]
+    pub hashes: BTreeMap<String, String>,
     pub passes: Vec<PassInfo>,
 }
 

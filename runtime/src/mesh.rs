@@ -156,22 +156,43 @@ impl Mesh {
 
     pub fn from_gltf(path: &Path) -> Result<Mesh> {
         let err = |m: String| Error::Mesh { path: path.display().to_string(), message: m };
-        let (doc, buffers, _) = gltf::import(path).map_err(|e| err(e.to_string()))?;
+        let bytes = crate::files::read_bounded(path, crate::files::MAX_GLTF_BYTES)?;
+        let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| err(e.to_string()))?;
+        let buffers = gltf_buffers(&gltf, path).map_err(err)?;
+        let doc = &gltf.document;
         let mut out = Mesh::default();
         let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or_else(|| err("no scene".into()))?;
-        let mut stack: Vec<(gltf::Node, Mat4)> = scene.nodes().map(|n| (n, Mat4::IDENTITY)).collect();
-        while let Some((node, parent)) = stack.pop() {
+        // The node hierarchy must be a tree: each node reached once (a node that is its own
+        // descendant would otherwise be walked forever).
+        let mut seen = vec![false; doc.nodes().len()];
+        let mut stack: Vec<(gltf::Node, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
+        while let Some((node, parent, depth)) = stack.pop() {
+            let i = node.index();
+            if seen.get(i).copied().unwrap_or(true) {
+                return Err(err(format!(
+                    "node {i} is reached twice (it is its own descendant, or has two parents); \
+                     glTF node hierarchies are trees"
+                )));
+            }
+            seen[i] = true;
+            if depth > MAX_NODE_DEPTH {
+                return Err(err(format!("the node hierarchy is deeper than {MAX_NODE_DEPTH} levels")));
+            }
             let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
             if let Some(mesh) = node.mesh() {
                 for prim in mesh.primitives() {
                     if prim.mode() != gltf::mesh::Mode::Triangles {
                         continue;
                     }
-                    let part = primitive(&prim, &buffers).map_err(err)?;
+                    let where_ = format!("mesh {} primitive {}", mesh.index(), prim.index());
+                    let part = primitive(&prim, &buffers, &where_).map_err(err)?;
+                    if out.vertices.len() + part.vertices.len() > MAX_VERTICES {
+                        return Err(err(format!("more than {MAX_VERTICES} vertices in all")));
+                    }
                     out.append(&part, world);
                 }
             }
-            stack.extend(node.children().map(|c| (c, world)));
+            stack.extend(node.children().map(|c| (c, world, depth + 1)));
         }
         if out.indices.is_empty() {
             return Err(err("no triangle meshes".into()));
@@ -216,16 +237,153 @@ impl Mesh {
     }
 }
 
-fn primitive(prim: &gltf::Primitive, buffers: &[gltf::buffer::Data]) -> std::result::Result<Mesh, String> {
+/// The largest node depth and vertex count the runtime loads from a glTF file.
+pub const MAX_NODE_DEPTH: usize = 256;
+pub const MAX_VERTICES: usize = 16 << 20;
+
+/// Every buffer of `gltf`, read with the runtime's bounds: the GLB blob, `data:` URIs, or
+/// files beside `path` (regular files only, each at most [`crate::files::MAX_GLTF_BYTES`]).
+fn gltf_buffers(gltf: &gltf::Gltf, path: &Path) -> std::result::Result<Vec<gltf::buffer::Data>, String> {
+    let base = path.parent().unwrap_or(Path::new("."));
+    let mut blob = gltf.blob.clone();
+    let mut out = Vec::new();
+    for b in gltf.document.buffers() {
+        let i = b.index();
+        if b.length() == 0 {
+            return Err(format!("buffer {i} is empty (byteLength 0)"));
+        }
+        let mut data = match b.source() {
+            gltf::buffer::Source::Bin => {
+                blob.take().ok_or(format!("buffer {i} refers to a GLB chunk the file lacks"))?
+            }
+            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
+                gltf::buffer::Data::from_source(b.source(), None).map_err(|e| format!("buffer {i}: {e}"))?.0
+            }
+            gltf::buffer::Source::Uri(uri) => {
+                let rel = uri.strip_prefix("file://").or_else(|| uri.strip_prefix("file:")).unwrap_or(uri);
+                if rel.contains(':') && !uri.starts_with("file:") {
+                    return Err(format!("buffer {i}: unsupported URI `{uri}` (expected a relative file or data: URI)"));
+                }
+                let rel =
+                    percent_decode(rel).ok_or(format!("buffer {i}: URI `{uri}` is not valid percent-encoded UTF-8"))?;
+                let file = base.join(rel);
+                crate::files::read_bounded(&file, crate::files::MAX_GLTF_BYTES)
+                    .map_err(|e| format!("buffer {i} (`{}`): {e}", file.display()))?
+            }
+        };
+        if data.len() < b.length() {
+            return Err(format!("buffer {i} holds {} bytes, but its byteLength is {}", data.len(), b.length()));
+        }
+        while data.len() % 4 != 0 {
+            data.push(0);
+        }
+        out.push(gltf::buffer::Data(data));
+    }
+    Ok(out)
+}
+
+fn percent_decode(s: &str) -> Option<String> {
+    let b = s.as_bytes();
+    let mut out = Vec::with_capacity(b.len());
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] == b'%' {
+            let hex = std::str::from_utf8(b.get(i + 1..i + 3)?).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(b[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
+/// Checks that an accessor lies inside its buffer view and buffer and holds one of the
+/// `allowed` component layouts, before anything reads it. `what` names it in errors.
+fn check_accessor(
+    acc: &gltf::Accessor,
+    what: &str,
+    buffers: &[gltf::buffer::Data],
+    allowed: &[(gltf::accessor::DataType, gltf::accessor::Dimensions)],
+) -> std::result::Result<(), String> {
+    let name = format!("accessor {} ({what})", acc.index());
+    if acc.sparse().is_some() {
+        return Err(format!("{name} is sparse; weft reads plain accessors only"));
+    }
+    if !allowed.contains(&(acc.data_type(), acc.dimensions())) {
+        let want: Vec<String> = allowed.iter().map(|(t, d)| format!("{d:?} of {t:?}")).collect();
+        return Err(format!(
+            "{name} holds {:?} of {:?}; expected {}",
+            acc.dimensions(),
+            acc.data_type(),
+            want.join(" or ")
+        ));
+    }
+    if acc.count() == 0 {
+        return Err(format!("{name} has no elements"));
+    }
+    let view = acc.view().ok_or(format!("{name} has no buffer view"))?;
+    let size = acc.size();
+    let stride = view.stride().unwrap_or(size).max(size);
+    let need = (acc.count() - 1)
+        .checked_mul(stride)
+        .and_then(|n| n.checked_add(acc.offset())?.checked_add(size))
+        .ok_or(format!("{name} is too large"))?;
+    if need > view.length() {
+        return Err(format!("{name} needs {need} bytes of buffer view {}, which has {}", view.index(), view.length()));
+    }
+    let buffer =
+        buffers.get(view.buffer().index()).ok_or(format!("{name}: buffer view {} has no buffer", view.index()))?;
+    if view.offset().checked_add(view.length()).is_none_or(|end| end > buffer.0.len()) {
+        return Err(format!(
+            "{name}: buffer view {} (bytes {}..{}) runs past the end of buffer {} ({} bytes)",
+            view.index(),
+            view.offset(),
+            view.offset().saturating_add(view.length()),
+            view.buffer().index(),
+            buffer.0.len()
+        ));
+    }
+    Ok(())
+}
+
+fn primitive(
+    prim: &gltf::Primitive,
+    buffers: &[gltf::buffer::Data],
+    where_: &str,
+) -> std::result::Result<Mesh, String> {
+    use gltf::accessor::{DataType as T, Dimensions as D};
+    use gltf::Semantic;
+    for (semantic, acc) in prim.attributes() {
+        let allowed: &[(T, D)] = match semantic {
+            Semantic::Positions | Semantic::Normals => &[(T::F32, D::Vec3)],
+            Semantic::Tangents => &[(T::F32, D::Vec4)],
+            Semantic::TexCoords(0 | 1) => &[(T::F32, D::Vec2), (T::U8, D::Vec2), (T::U16, D::Vec2)],
+            _ => continue,
+        };
+        check_accessor(&acc, &format!("{semantic:?} of {where_}"), buffers, allowed)?;
+    }
+    if let Some(acc) = prim.indices() {
+        check_accessor(
+            &acc,
+            &format!("indices of {where_}"),
+            buffers,
+            &[(T::U8, D::Scalar), (T::U16, D::Scalar), (T::U32, D::Scalar)],
+        )?;
+    }
     let reader = prim.reader(|b| buffers.get(b.index()).map(|d| &d.0[..]));
-    let positions: Vec<[f32; 3]> = reader.read_positions().ok_or("a primitive has no positions")?.collect();
+    let positions: Vec<[f32; 3]> = reader.read_positions().ok_or(format!("{where_} has no positions"))?.collect();
     let n = positions.len();
     let indices: Vec<u32> = match reader.read_indices() {
         Some(i) => i.into_u32().collect(),
         None => (0..n as u32).collect(),
     };
-    if indices.len() % 3 != 0 || indices.iter().any(|&i| i as usize >= n) {
-        return Err("invalid indices".into());
+    if !indices.len().is_multiple_of(3) {
+        return Err(format!("{where_}: {} indices is not a whole number of triangles", indices.len()));
+    }
+    if let Some(bad) = indices.iter().find(|&&i| i as usize >= n) {
+        return Err(format!("{where_}: index {bad} is past the last of its {n} vertices"));
     }
     let uv0: Vec<[f32; 2]> =
         reader.read_tex_coords(0).map(|t| t.into_f32().collect()).unwrap_or_else(|| vec![[0.0; 2]; n]);
@@ -235,7 +393,12 @@ fn primitive(prim: &gltf::Primitive, buffers: &[gltf::buffer::Data]) -> std::res
         None => flat_normals(&positions, &indices),
     };
     if uv0.len() != n || uv1.len() != n || normals.len() != n {
-        return Err("attribute counts differ".into());
+        return Err(format!(
+            "{where_}: attribute counts differ (positions {n}, normals {}, uv0 {}, uv1 {})",
+            normals.len(),
+            uv0.len(),
+            uv1.len()
+        ));
     }
     let mut mesh = Mesh {
         vertices: (0..n)

@@ -384,15 +384,22 @@ impl<'g> Renderer<'g> {
             match cached {
                 Some(m) => m,
                 None => {
-                    let bytes = lib.read_file(&path)?;
+                    let bytes = lib.read_variant_file(variant, &path)?;
                     let text = String::from_utf8(bytes)
                         .map_err(|_| Error::MissingShader { path: path.clone(), message: "not UTF-8".into() })?;
-                    let module = self.gpu.scoped(&format!("compiling {path}"), || {
-                        self.gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                            label: Some(&path),
-                            source: wgpu::ShaderSource::Wgsl(text.into()),
+                    // A library's shader that does not compile is the library's fault, not a bug.
+                    let module = self
+                        .gpu
+                        .scoped(&format!("compiling {path}"), || {
+                            self.gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                                label: Some(&path),
+                                source: wgpu::ShaderSource::Wgsl(text.into()),
+                            })
                         })
-                    })?;
+                        .map_err(|e| match e {
+                            Error::Gpu { message, .. } => Error::BadShader { path: path.clone(), message },
+                            other => other,
+                        })?;
                     let module = Arc::new(module);
                     lib.cache
                         .lock()
@@ -414,8 +421,9 @@ impl<'g> Renderer<'g> {
             _ => None,
         };
         let ep = &lib.manifest.engine.entry_points;
-        let pipeline =
-            self.gpu.scoped(&format!("creating the pipeline of {} / {}", m.info.name, variant.key), || {
+        let pipeline = self
+            .gpu
+            .scoped(&format!("creating the pipeline of {} / {}", m.info.name, variant.key), || {
                 let layout = self.gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: None,
                     bind_group_layouts: &[Some(&self.frame_layout), Some(&material_layout), Some(&self.draw_layout)],
@@ -456,6 +464,12 @@ impl<'g> Renderer<'g> {
                     multiview_mask: None,
                     cache: None,
                 })
+            })
+            .map_err(|e| match e {
+                Error::Gpu { message, .. } => {
+                    Error::BadShader { path: format!("{} / {} (pipeline)", m.info.name, variant.key), message }
+                }
+                other => other,
             })?;
         let pipeline = Arc::new(pipeline);
         let mut cache = self.cache(lib)?;
@@ -566,10 +580,35 @@ impl<'g> Renderer<'g> {
 
     /// Renders `scene` at `width` x `height`: the linear HDR image (for beauty) or the AOV
     /// the scene selects, background alpha 0.
-    pub fn render(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<Image> {
-        if width == 0 || height == 0 || width > 8192 || height > 8192 {
-            return Err(Error::Invalid(format!("image size {width}x{height} is outside 1..=8192")));
+    /// Whether this device can render a `width` x `height` image: within 1..=8192, the
+    /// device's largest 2D texture and its largest buffer (the read-back holds 8 bytes per
+    /// pixel, rows padded to 256 bytes). A size past a limit is an [`Error::Limit`] naming it.
+    pub fn check_size(&self, width: u32, height: u32) -> Result<()> {
+        let limits = self.gpu.device.limits();
+        let side = 8192.min(limits.max_texture_dimension_2d);
+        if width == 0 || height == 0 || width > side || height > side {
+            return Err(Error::Limit(format!(
+                "image size {width}x{height} is outside 1..={side} (the largest texture this device renders to)"
+            )));
         }
+        let bytes = u64::from((width * 8).div_ceil(256) * 256) * u64::from(height);
+        if bytes > limits.max_buffer_size {
+            // The largest square image that fits.
+            let mut n = ((limits.max_buffer_size / 8) as f64).sqrt() as u32;
+            while n > 1 && u64::from((n * 8).div_ceil(256) * 256) * u64::from(n) > limits.max_buffer_size {
+                n -= 1;
+            }
+            return Err(Error::Limit(format!(
+                "image size {width}x{height} needs a {bytes}-byte read-back buffer; this device allows at most {} \
+                 bytes (the largest square image is {n}x{n})",
+                limits.max_buffer_size
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn render(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<Image> {
+        self.check_size(width, height)?;
         let aspect = width as f32 / height as f32;
         let eye = scene.camera.eye();
         // Draw list: (queue, distance, object, pass index, pipeline, instances).

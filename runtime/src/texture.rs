@@ -22,6 +22,9 @@ impl ColorSpace {
     }
 }
 
+/// The largest texture side the runtime loads (texels): wgpu's default 2D limit.
+pub const MAX_TEXTURE_SIDE: u32 = 8192;
+
 /// RGBA8 pixels in memory (straight alpha).
 #[derive(Clone, Debug)]
 pub struct Pixels {
@@ -38,12 +41,17 @@ impl Pixels {
     /// Decodes a PNG (8 or 16 bit; grey, grey+alpha, RGB, RGBA, palette) to RGBA8.
     pub fn from_png_bytes(bytes: &[u8], name: &str) -> Result<Pixels> {
         let err = |m: String| Error::Png { path: name.to_string(), message: m };
-        let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        // The decoder may allocate no more than the largest image we accept needs.
+        let limits = png::Limits { bytes: (MAX_TEXTURE_SIDE * MAX_TEXTURE_SIDE * 8) as usize };
+        let mut decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
         decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
         let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
         let (w, h) = (reader.info().width, reader.info().height);
-        if w == 0 || h == 0 || w > 16384 || h > 16384 {
-            return Err(err(format!("{w}x{h} is not a supported size (1..=16384)")));
+        // Checked from the header, before anything the size of the image is allocated.
+        if w == 0 || h == 0 || w > MAX_TEXTURE_SIDE || h > MAX_TEXTURE_SIDE {
+            return Err(err(format!(
+                "{w}x{h} is not a supported size: textures are 1..={MAX_TEXTURE_SIDE} texels on each side"
+            )));
         }
         let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
         let mut buf = vec![0; size];
@@ -63,7 +71,7 @@ impl Pixels {
     }
 
     pub fn from_png(path: &Path) -> Result<Pixels> {
-        let bytes = std::fs::read(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
+        let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
         Self::from_png_bytes(&bytes, &path.display().to_string())
     }
 
@@ -259,8 +267,9 @@ impl Image {
     /// Reads a PNG written by [`Image::write_png16`] (or any RGBA PNG) back as linear values.
     pub fn read_png_linear(path: &Path) -> Result<Image> {
         let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
-        let file = std::fs::File::open(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
-        let decoder = png::Decoder::new(std::io::BufReader::new(file));
+        let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
+        let limits = png::Limits { bytes: (MAX_TEXTURE_SIDE * MAX_TEXTURE_SIDE * 8) as usize };
+        let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
         let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
         let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
         let mut buf = vec![0; size];
@@ -284,18 +293,26 @@ impl Image {
 }
 
 fn write_png(path: &Path, w: u32, h: u32, depth: png::BitDepth, data: &[u8]) -> Result<()> {
-    let io = |e: std::io::Error| Error::Io { path: path.to_path_buf(), source: e };
-    let tmp = path.with_extension("png.tmp");
-    {
+    crate::files::check_writable(path)?;
+    let io = |e: std::io::Error| Error::Write { path: path.to_path_buf(), message: e.to_string() };
+    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    let encoded = (|| {
+        let png_err = |e: png::EncodingError| Error::Write { path: path.to_path_buf(), message: e.to_string() };
         let file = std::fs::File::create(&tmp).map_err(io)?;
         let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
         enc.set_color(png::ColorType::Rgba);
         enc.set_depth(depth);
-        let mut writer =
-            enc.write_header().map_err(|e| Error::Png { path: path.display().to_string(), message: e.to_string() })?;
-        writer
-            .write_image_data(data)
-            .map_err(|e| Error::Png { path: path.display().to_string(), message: e.to_string() })?;
+        let mut writer = enc.write_header().map_err(png_err)?;
+        writer.write_image_data(data).map_err(png_err)?;
+        writer.finish().map_err(png_err)
+    })();
+    if let Err(e) = encoded {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
     }
-    std::fs::rename(&tmp, path).map_err(io)
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io(e)
+    })
 }

@@ -57,7 +57,15 @@ enum Command {
         all_variants: bool,
     },
     /// List every canonical variant key of a material, and the count.
-    Variants { file: PathBuf },
+    Variants {
+        file: PathBuf,
+        /// Refuse materials with more static variants than this.
+        #[arg(long, default_value_t = variants::DEFAULT_VARIANT_BUDGET)]
+        max_variants: u64,
+        /// List at most this many keys (the counts still cover every variant).
+        #[arg(long)]
+        limit: Option<usize>,
+    },
     /// Print one output of one variant to stdout.
     Emit {
         file: PathBuf,
@@ -83,14 +91,21 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // Usage errors are user errors (exit 1); 2 is kept for bugs in weft.
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 1 } else { 0 });
+        }
+    };
     let mut sources = SourceMap::new();
     let result = match cli.command {
         Command::Build { dir, out, targets, all_variants, max_variants, force } => {
             build(dir, out, targets, Options { all_variants, max_variants, incremental: !force, ..Options::default() })
         }
         Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
-        Command::Variants { file } => list_variants(&mut sources, &file),
+        Command::Variants { file, max_variants, limit } => list_variants(&mut sources, &file, max_variants, limit),
         Command::Emit { file, variant, target, stage } => {
             emit(&mut sources, &file, &variant, &target, stage.as_deref())
         }
@@ -181,13 +196,14 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
     Ok(())
 }
 
-fn list_variants(sources: &mut SourceMap, file: &Path) -> Result<(), Failure> {
+fn list_variants(sources: &mut SourceMap, file: &Path, budget: u64, limit: Option<usize>) -> Result<(), Failure> {
     let fe = weft_compiler::load(sources, file)?;
     let m = &fe.material;
-    let all = variants::enumerate(m, u64::MAX).map_err(|d| vec![d])?;
-    let built = variants::selected(m, false, u64::MAX)?;
+    let all = variants::enumerate(m, budget).map_err(|d| vec![d])?;
+    let built = variants::selected(m, false, budget)?;
     let mut out = String::new();
-    for k in &all {
+    let shown = limit.unwrap_or(usize::MAX).min(all.len());
+    for k in &all[..shown] {
         let mark = if built.contains(k) { "*" } else { " " };
         let text = k.display(m).to_string();
         out.push_str(&format!("{mark} {}\n", if text.is_empty() { "default".into() } else { text }));
@@ -199,6 +215,9 @@ fn list_variants(sources: &mut SourceMap, file: &Path) -> Result<(), Failure> {
         variants::space_size(m) - all.len() as u64,
         built.len()
     ));
+    if shown < all.len() {
+        out.push_str(&format!("(listed the first {shown}; --limit)\n"));
+    }
     print!("{out}");
     Ok(())
 }

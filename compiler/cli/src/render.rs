@@ -134,6 +134,12 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         "ortho" => Camera::ortho_front(),
         other => return Err(user(format!("unknown camera `{other}`; expected perspective or ortho"))),
     };
+    // Refused before any work: an output that is not a regular file, a size the device
+    // cannot render.
+    weft_runtime::files::check_writable(&args.out).map_err(runtime)?;
+    let gpu = Gpu::new().map_err(runtime)?;
+    let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
+    renderer.check_size(width, height).map_err(runtime)?;
     let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
     // A .toml is compiled in memory (every variant, WGSL), anything else is a library name.
     let loaded = if args.material.ends_with(".toml") {
@@ -143,7 +149,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         Loaded { lib: Library::open(&dir).map_err(runtime)?, name: args.material.clone(), _dir: None }
     };
     let (lib, name) = (&loaded.lib, &loaded.name);
-    let gpu = Gpu::new().map_err(runtime)?;
     let mut m = lib.instance(name).map_err(runtime)?;
     for f in &args.feature {
         let (k, v) = split(f, "--feature")?;
@@ -165,7 +170,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     }
     scene.aov = aov;
     scene.add(mesh, m);
-    let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
     let image = renderer.render(lib, &scene, width, height).map_err(runtime)?;
     weft_runtime::render::write_png(&image, aov, &args.out).map_err(runtime)?;
     println!(

@@ -18,6 +18,14 @@ pub struct StatsArgs {
     /// uber-shader built from the same source (every varying feature branched at run time).
     #[arg(long)]
     pub uber: bool,
+    /// Refuse materials with more static variants than this.
+    #[arg(long, default_value_t = variants::DEFAULT_VARIANT_BUDGET)]
+    pub max_variants: u64,
+}
+
+/// Diagnostics rendered against the sources they point into.
+fn located<T>(sources: &mut SourceMap, r: Result<T, Vec<Diagnostic>>) -> Result<T, Failure> {
+    r.map_err(|diags| Failure { diags, sources: Some(std::mem::take(sources)) })
 }
 
 fn optimized(bytes: &[u8], dir: &Path) -> Option<SpirvStats> {
@@ -53,7 +61,7 @@ fn mean(list: &[SpirvStats]) -> [f64; 4] {
     [sum(|s| s.instructions), sum(|s| s.samples), sum(|s| s.alu), sum(|s| s.branches)]
 }
 
-fn uber_table(files: &[PathBuf], all_variants: bool, dir: &Path) -> Result<(), Failure> {
+fn uber_table(files: &[PathBuf], all_variants: bool, budget: u64, dir: &Path) -> Result<(), Failure> {
     let user = |d: Vec<Diagnostic>| Failure { diags: d, sources: None };
     println!("Static variants (mean, after spirv-opt -O) against one dynamic uber-shader (after -O).");
     println!();
@@ -61,15 +69,19 @@ fn uber_table(files: &[PathBuf], all_variants: bool, dir: &Path) -> Result<(), F
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for f in files {
         let mut sources = SourceMap::new();
-        let fe = weft_compiler::load(&mut sources, f).map_err(user)?;
-        let keys = variants::selected(&fe.material, all_variants, u64::MAX).map_err(user)?;
+        let fe = weft_compiler::load(&mut sources, f);
+        let fe = located(&mut sources, fe)?;
+        let keys = variants::selected(&fe.material, all_variants, budget);
+        let keys = located(&mut sources, keys)?;
         let mut statics = Vec::new();
         for key in &keys {
-            let v = weft_compiler::compile_variant(&fe, key, &[Target::SpirV]).map_err(|d| user(vec![d]))?;
+            let v = weft_compiler::compile_variant(&fe, key, &[Target::SpirV]).map_err(|d| vec![d]);
+            let v = located(&mut sources, v)?;
             statics.extend(optimized(&v.outputs[0].bytes, dir));
         }
         let name = fe.material.name.clone();
-        let uber = weft_compiler::compile_uber_shader(fe, &keys, &[Target::SpirV]).map_err(|d| user(vec![d]))?;
+        let uber = weft_compiler::compile_uber_shader(fe, &keys, &[Target::SpirV]).map_err(|d| vec![d]);
+        let uber = located(&mut sources, uber)?;
         let (Some(u), false) = (optimized(&uber.outputs[0].bytes, dir), statics.len() < keys.len()) else {
             return Err(user(vec![Diagnostic::error("spirv-opt failed (is SPIRV-Tools installed?)")]));
         };
@@ -102,7 +114,7 @@ pub fn run(args: StatsArgs) -> Result<(), Failure> {
     let tmp =
         tempfile::tempdir().map_err(|e| Failure { diags: vec![Diagnostic::error(e.to_string())], sources: None })?;
     if args.uber {
-        return uber_table(&files, args.all_variants, tmp.path());
+        return uber_table(&files, args.all_variants, args.max_variants, tmp.path());
     }
     let mut sources = SourceMap::new();
     println!(
@@ -110,12 +122,13 @@ pub fn run(args: StatsArgs) -> Result<(), Failure> {
     );
     println!("|---|---|---|---|---|---|---|---|---|---|");
     for f in &files {
-        let fe = weft_compiler::load(&mut sources, f).map_err(|d| Failure { diags: d, sources: None })?;
-        let keys = variants::selected(&fe.material, args.all_variants, u64::MAX)
-            .map_err(|d| Failure { diags: d, sources: None })?;
+        let fe = weft_compiler::load(&mut sources, f);
+        let fe = located(&mut sources, fe)?;
+        let keys = variants::selected(&fe.material, args.all_variants, args.max_variants);
+        let keys = located(&mut sources, keys)?;
         for key in keys {
-            let v = weft_compiler::compile_variant(&fe, &key, &[Target::SpirV])
-                .map_err(|d| Failure { diags: vec![d], sources: None })?;
+            let v = weft_compiler::compile_variant(&fe, &key, &[Target::SpirV]).map_err(|d| vec![d]);
+            let v = located(&mut sources, v)?;
             let bytes = &v.outputs[0].bytes;
             println!(
                 "| {} | {} | {} | {} |",

@@ -4,6 +4,7 @@
 //! functions by name; the signature must match.
 
 mod builtins;
+mod consts;
 pub mod typed;
 
 use crate::diag::{suggest, Diagnostic, Span};
@@ -141,6 +142,40 @@ impl<'m> Checker<'m> {
         }
     }
 
+    /// A `VertexInput` field must be one the engine provides: a vertex attribute of the
+    /// engine interface with its type, or the `instance` / `vertex_index` built-in (u32).
+    fn check_vertex_input_field(&mut self, f: &ast::Ident, t: &ast::TypeExpr, ty: &Ty) {
+        if ty.is_error() {
+            return;
+        }
+        let attribute = crate::lower::VERTEX_ATTRIBUTES.iter().find(|(n, _, _)| *n == f.name);
+        let want = match (f.name.as_str(), attribute) {
+            ("instance" | "vertex_index", _) => Ty::Scalar(Scalar::U32),
+            (_, Some((_, _, format))) => {
+                let n = format.strip_prefix("float32x").and_then(|n| n.parse().ok()).unwrap_or(4);
+                Ty::Vector(n, Scalar::F32)
+            }
+            (other, None) => {
+                let known: Vec<&str> = crate::lower::VERTEX_ATTRIBUTES
+                    .iter()
+                    .map(|(n, _, _)| *n)
+                    .chain(["instance", "vertex_index"])
+                    .collect();
+                let d = Diagnostic::error(format!("the engine provides no vertex input `{other}`"))
+                    .at(f.span, "not a vertex attribute or built-in")
+                    .note(format!("`VertexInput` fields: {}", known.join(", ")));
+                self.err(suggest(d, other, known.iter().copied(), "field"));
+                return;
+            }
+        };
+        if *ty != want {
+            self.err(
+                Diagnostic::error(format!("vertex input `{}` has the wrong type", f.name))
+                    .at(t.span, format!("the engine provides `{}` as `{}`", f.name, self.ty_name(&want))),
+            );
+        }
+    }
+
     fn declare_struct(&mut self, s: &ast::StructDecl) {
         let name = &s.name.name;
         if let Some(prev) = self.struct_spans.get(name).copied() {
@@ -166,6 +201,9 @@ impl<'m> Checker<'m> {
             let ty = self.resolve_type(t);
             if matches!(ty, Ty::Texture2d | Ty::TextureCube) {
                 self.err(Diagnostic::error("a struct cannot hold a texture").at(t.span, "not allowed here"));
+            }
+            if name == "VertexInput" {
+                self.check_vertex_input_field(f, t, &ty);
             }
             fields.push((f.name.clone(), ty));
         }
@@ -423,8 +461,12 @@ impl<'m> Checker<'m> {
         match name {
             "array" => Some(match args {
                 [ast::TypeArg::Type(t), ast::TypeArg::Int(n, _)] if *n >= 1 && *n <= 1024 => {
-                    let inner = self.resolve_type_quiet(t);
-                    inner.map(|i| Ty::Array(Box::new(i), *n as u32))
+                    match self.resolve_type_quiet(t) {
+                        Ok(Ty::Array(..)) => Err("arrays of arrays are not supported: GLSL ES 3.00 (WebGL2), one of \
+                                                  weft's targets, cannot declare them; use one array of N*M elements"
+                            .into()),
+                        inner => inner.map(|i| Ty::Array(Box::new(i), *n as u32)),
+                    }
                 }
                 _ => Err("expected `array<T, N>` with 1 <= N <= 1024".into()),
             }),
@@ -704,7 +746,21 @@ impl<'m> Checker<'m> {
         }
     }
 
+    /// Checks an expression; an expression of constants whose value WGSL would refuse at
+    /// shader creation (NaN, infinite, overflowing) is an error here (see [`consts`]).
     pub(crate) fn expr(&mut self, e: &ast::Expr, scope: &mut Scope) -> Expr {
+        let r = self.expr_node(e, scope);
+        if let Some(why) = consts::problem(&r) {
+            self.err(
+                Diagnostic::error(format!("this constant expression {why}"))
+                    .at(r.span, "evaluated at compile time")
+                    .note("WGSL evaluates expressions of constants when a shader is created and refuses NaN, infinities and overflow"),
+            );
+        }
+        r
+    }
+
+    fn expr_node(&mut self, e: &ast::Expr, scope: &mut Scope) -> Expr {
         let span = e.span;
         let mk = |kind, ty| Expr { kind, ty, span };
         match &e.kind {

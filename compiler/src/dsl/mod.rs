@@ -27,6 +27,11 @@ pub const MAX_EXPR_DEPTH: usize = 512;
 pub const MAX_STMT_DEPTH: usize = 64;
 /// Most `if`s in one code entry (an `else if` chain nests as deep as it is long).
 pub const MAX_IFS: usize = 256;
+/// The longest name in shading code (bytes). glslang refuses names past 1024 characters,
+/// and the back ends add prefixes and suffixes to some.
+pub const MAX_NAME_LEN: usize = 128;
+/// Type arguments nested in one another (`array<vec3<f32>, 4>` is 2).
+pub const MAX_TYPE_NESTING: usize = 8;
 
 /// Parses one `[code]` chunk. `base` is the global offset of byte 0 of `text`.
 pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagnostic> {
@@ -54,12 +59,30 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
     let at = |i: usize, len: usize| Span::new(base + i as u32, base + (i + len) as u32);
     let mut depth = 0usize;
     let mut ifs = 0usize;
+    let mut angles = 0usize;
+    let mut name_start: Option<usize> = None;
     let bytes = text.as_bytes();
     let mut block_comment: Option<usize> = None;
     let mut line_comment = false;
     let mut chars = text.char_indices().peekable();
     while let Some((i, c)) = chars.next() {
         let next = chars.peek().map(|&(_, n)| n);
+        // Names: measured outside comments (a digit cannot start one).
+        let in_comment = line_comment || block_comment.is_some();
+        if !in_comment && c.is_ascii() && is_ident_byte(c as u8) {
+            if name_start.is_none() && !c.is_ascii_digit() && (i == 0 || !is_ident_byte(bytes[i - 1])) {
+                name_start = Some(i);
+            }
+            if let Some(start) = name_start {
+                if i + 1 - start > MAX_NAME_LEN {
+                    return Err(Diagnostic::error("name too long")
+                        .at(at(start, MAX_NAME_LEN), format!("more than {MAX_NAME_LEN} characters"))
+                        .note("GLSL compilers refuse long names, and the back ends lengthen some"));
+                }
+            }
+        } else {
+            name_start = None;
+        }
         if line_comment {
             line_comment = c != '\n';
             continue;
@@ -85,6 +108,14 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
                 }
             }
             ')' | ']' | '}' => depth = depth.saturating_sub(1),
+            '<' if type_name_before(bytes, i) => {
+                angles += 1;
+                if angles > MAX_TYPE_NESTING {
+                    return Err(Diagnostic::error("type nested too deeply")
+                        .at(at(i, 1), format!("more than {MAX_TYPE_NESTING} levels of type arguments")));
+                }
+            }
+            '>' => angles = angles.saturating_sub(1),
             'i' if bytes.get(i + 1) == Some(&b'f')
                 && (i == 0 || !is_ident_byte(bytes[i - 1]))
                 && !bytes.get(i + 2).is_some_and(|b| is_ident_byte(*b)) =>
@@ -153,6 +184,20 @@ fn stmt_depth(s: &Stmt) -> (usize, Span) {
         StmtKind::Block(b) => block_depth(b),
         _ => (0, s.span),
     }
+}
+
+/// Whether the word before `bytes[i]` (spaces skipped) names a type that takes arguments.
+fn type_name_before(bytes: &[u8], i: usize) -> bool {
+    let mut end = i;
+    while end > 0 && bytes[end - 1].is_ascii_whitespace() {
+        end -= 1;
+    }
+    let mut start = end;
+    while start > 0 && is_ident_byte(bytes[start - 1]) {
+        start -= 1;
+    }
+    let word = &bytes[start..end];
+    word == b"array" || word.starts_with(b"vec") || word.starts_with(b"mat") || word.starts_with(b"texture")
 }
 
 fn is_ident_byte(b: u8) -> bool {

@@ -477,6 +477,11 @@ impl FnBuilder<'_> {
         })
     }
 
+    /// Whether the current block ends in `discard` (`Kill`).
+    pub fn ends_in_kill(&self) -> bool {
+        self.blocks.last().and_then(|b| b.last()).is_some_and(|s| matches!(s, Statement::Kill))
+    }
+
     /// Closes the body and returns the function, ensuring it ends in a return.
     pub fn finish(mut self) -> Function {
         self.flush();

@@ -518,8 +518,10 @@ impl<'a> FnCx<'_, 'a> {
             local_tys: &self.local_tys,
         };
         b.block(&f.body)?;
-        if let (Some(r), false) = (ret, b.fb.terminated()) {
-            // Every path returns (checked); this only closes naga's view of the block.
+        // Every path returns or discards (checked). A body that falls off the end, or ends
+        // in `discard`, still gets a return: GLSL and HLSL compilers refuse a value function
+        // whose text does not end in one (`discard` does not end a function for them).
+        if let (Some(r), false) = (ret, b.fb.terminated() && !b.fb.ends_in_kill()) {
             let z = b.fb.zero(r, naga::Span::UNDEFINED);
             b.fb.push_return(Some(z), naga::Span::UNDEFINED);
         }

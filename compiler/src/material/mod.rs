@@ -320,10 +320,7 @@ impl<'s> Loader<'s> {
     pub fn load_path(&mut self, path: &Path) -> Result<Material, Vec<Diagnostic>> {
         let file = match self.sources.find(&path.display().to_string()) {
             Some(f) => f,
-            None => {
-                let text = read_source(path)?;
-                self.sources.add(path.display().to_string(), text)
-            }
+            None => read_source_into(self.sources, path)?,
         };
         self.load_file(file, path, &mut Vec::new())
     }
@@ -390,11 +387,8 @@ impl<'s> Loader<'s> {
                             // A parent shared by several materials is read once.
                             Origin::File(p) => match self.sources.find(&p.display().to_string()) {
                                 Some(f) => self.load_file(f, &p, stack),
-                                None => match read_source(&p) {
-                                    Ok(text) => {
-                                        let f = self.sources.add(p.display().to_string(), text);
-                                        self.load_file(f, &p, stack)
-                                    }
+                                None => match read_source_into(self.sources, &p) {
+                                    Ok(f) => self.load_file(f, &p, stack),
                                     Err(e) => Err(e),
                                 },
                             },
@@ -465,31 +459,89 @@ impl<'s> Loader<'s> {
     }
 }
 
-/// Reads a source file, refusing missing, oversized and non-UTF-8 files with a diagnostic.
-pub fn read_source(path: &Path) -> Result<String, Vec<Diagnostic>> {
+/// Why `path` cannot be read as a source file (`"a directory"`, `"a FIFO"`, `"a dangling
+/// symbolic link"`, ...), or `None` for a regular file or a link to one. Looks without
+/// opening, so a FIFO never blocks.
+pub fn file_kind(path: &Path) -> Option<&'static str> {
+    use std::io::ErrorKind;
+    let link = std::fs::symlink_metadata(path).ok()?.file_type().is_symlink();
+    let meta = match std::fs::metadata(path) {
+        Ok(m) => m,
+        Err(e) if link && e.kind() == ErrorKind::NotFound => return Some("a dangling symbolic link"),
+        Err(e) if link && e.raw_os_error() == Some(40) => return Some("a symbolic link loop"),
+        Err(_) if link => return Some("a symbolic link that cannot be followed"),
+        Err(_) => return None,
+    };
+    let t = meta.file_type();
+    if t.is_file() {
+        return None;
+    }
+    if t.is_dir() {
+        return Some("a directory");
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return Some("a FIFO");
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return Some("a device");
+        }
+        if t.is_socket() {
+            return Some("a socket");
+        }
+    }
+    Some("not a regular file")
+}
+
+/// Reads a material file into `sources`, refusing missing, non-regular, oversized and
+/// non-UTF-8 files with a diagnostic. The last two point into the file (`FILE:1:1` for
+/// the size, the line and column of the first bad byte for UTF-8).
+pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, Vec<Diagnostic>> {
     use std::io::Read;
-    let cannot = |e: std::io::Error| vec![Diagnostic::error(format!("cannot read `{}`: {e}", path.display()))];
+    let name = path.display().to_string();
+    let cannot = |e: std::io::Error| vec![Diagnostic::error(format!("cannot read `{name}`: {e}"))];
+    // Looked at before opening: opening a FIFO would wait for a writer forever.
+    if let Some(kind) = file_kind(path) {
+        return Err(vec![Diagnostic::error(format!("`{name}` is {kind}, not a material file"))]);
+    }
     let file = std::fs::File::open(path).map_err(cannot)?;
-    // Never read more than the limit (a device such as /dev/zero never ends).
+    // Never read more than the limit (a file may grow, a device never ends).
     if !file.metadata().map_err(cannot)?.is_file() {
-        return Err(vec![Diagnostic::error(format!("`{}` is not a regular file", path.display()))]);
+        return Err(vec![Diagnostic::error(format!("`{name}` is not a regular file"))]);
     }
     let mut bytes = Vec::new();
     file.take(MAX_FILE_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
     if bytes.len() > MAX_FILE_BYTES {
         let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(bytes.len() as u64);
+        // Only the first line is kept, for the location.
+        let first = String::from_utf8_lossy(&bytes[..bytes.len().min(200)]);
+        let first = first.lines().next().unwrap_or("").to_string();
+        let len = first.len();
+        let f = sources.add(name.clone(), first);
         return Err(vec![Diagnostic::error(format!(
-            "`{}` is {size} bytes; material files are limited to {MAX_FILE_BYTES} bytes",
-            path.display(),
-        ))]);
+            "material file is {size} bytes; the limit is {MAX_FILE_BYTES} bytes"
+        ))
+        .at(sources.span(f, 0..len.min(1)), "refused before parsing")]);
     }
-    String::from_utf8(bytes).map_err(|e| {
-        vec![Diagnostic::error(format!(
-            "`{}` is not UTF-8 text (invalid byte at offset {})",
-            path.display(),
-            e.utf8_error().valid_up_to()
-        ))]
-    })
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(sources.add(name, text)),
+        Err(e) => {
+            let valid = e.utf8_error().valid_up_to();
+            let bad = e.as_bytes()[valid];
+            // The text up to the bad byte, control characters shown as U+FFFD (line and
+            // column stay those of the file); nothing after it is printed.
+            let prefix = String::from_utf8_lossy(&e.as_bytes()[..valid]);
+            let mut text: String =
+                prefix.chars().map(|c| if c.is_control() && !"\n\r\t".contains(c) { '\u{FFFD}' } else { c }).collect();
+            let at = text.len();
+            text.push('\u{FFFD}');
+            let f = sources.add(name, text);
+            Err(vec![Diagnostic::error("material file is not UTF-8 text")
+                .at(sources.span(f, at..at + '\u{FFFD}'.len_utf8()), format!("invalid byte 0x{bad:02X}"))])
+        }
+    }
 }
 
 /// TOML text -> the raw schema, with TOML and schema errors as diagnostics.
