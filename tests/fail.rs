@@ -79,6 +79,31 @@ fn generated() -> Vec<(&'static str, String)> {
     ]
 }
 
+/// File-system cases that git cannot hold, made in `tests/generated/` on each run: a
+/// material path that is a FIFO (reading it would block forever), a directory, a dangling
+/// and a looping symbolic link, and a link to `/dev/zero` (it never ends).
+#[cfg(unix)]
+fn special_files() -> Vec<(&'static str, PathBuf)> {
+    let dir = Path::new("generated");
+    let mut out = Vec::new();
+    let mut make = |name: &'static str, f: &dyn Fn(&Path) -> std::io::Result<()>| {
+        let path = dir.join(format!("{name}.toml"));
+        let _ = std::fs::remove_file(&path);
+        let _ = std::fs::remove_dir(&path);
+        f(&path).unwrap_or_else(|e| panic!("cannot make {}: {e}", path.display()));
+        out.push((name, path));
+    };
+    make("special_fifo", &|p| {
+        let ok = std::process::Command::new("mkfifo").arg(p).status()?.success();
+        ok.then_some(()).ok_or_else(|| std::io::Error::other("mkfifo failed"))
+    });
+    make("special_directory", &|p| std::fs::create_dir(p));
+    make("special_dangling_link", &|p| std::os::unix::fs::symlink("no-such-file.toml", p));
+    make("special_link_loop", &|p| std::os::unix::fs::symlink(p.file_name().unwrap_or_default(), p));
+    make("special_dev_zero", &|p| std::os::unix::fs::symlink("/dev/zero", p));
+    out
+}
+
 fn main() {
     let args = Arguments::from_args();
     // Relative paths, so the diagnostics (and the .stderr files) do not depend on the checkout.
@@ -96,6 +121,10 @@ fn main() {
     for (name, text) in generated() {
         let path = Path::new("generated").join(format!("{name}.toml"));
         std::fs::write(&path, text).expect("tests/generated is writable");
+        files.push((name.to_string(), path, dir.join(format!("{name}.stderr"))));
+    }
+    #[cfg(unix)]
+    for (name, path) in special_files() {
         files.push((name.to_string(), path, dir.join(format!("{name}.stderr"))));
     }
     files.sort();

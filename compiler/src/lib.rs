@@ -139,6 +139,20 @@ pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> R
     let mut outputs = Vec::new();
     // WGSL always: it identifies the module for deduplication.
     let wgsl = emit::emit(&vm, Target::Wgsl).map_err(|e| backend_diagnostic(m, key, Target::Wgsl, e))?;
+    // A WGSL compiler evaluates constant expressions and enforces WGSL's own rules while
+    // parsing; the text must pass naga's front end, or the build fails (never a success
+    // with an output a browser refuses). The checker rejects such inputs first, with spans.
+    if targets.contains(&Target::Wgsl) {
+        let text = String::from_utf8_lossy(&wgsl[0].bytes);
+        if let Err(e) = naga::front::wgsl::parse_str(&text) {
+            return Err(Diagnostic::internal(format!(
+                "internal compiler error: material `{}`, variant `{}`: the WGSL weft wrote does not parse: {}",
+                m.name,
+                key.display(m),
+                e.message()
+            )));
+        }
+    }
     let module_hash = reflect::sha256_hex(&wgsl[0].bytes);
     for &t in targets {
         if t == Target::Wgsl {

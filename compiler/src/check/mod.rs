@@ -162,8 +162,7 @@ impl<'m> Checker<'m> {
                     .chain(["instance", "vertex_index"])
                     .collect();
                 let d = Diagnostic::error(format!("the engine provides no vertex input `{other}`"))
-                    .at(f.span, "not a vertex attribute or built-in")
-                    .note(format!("`VertexInput` fields: {}", known.join(", ")));
+                    .at(f.span, "not a vertex attribute or built-in");
                 self.err(suggest(d, other, known.iter().copied(), "field"));
                 return;
             }
