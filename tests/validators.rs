@@ -1,6 +1,7 @@
 //! Every output of every variant of every bundled material, checked by an independent
 //! validator: spirv-val for SPIR-V, glslangValidator for GLSL (450 and ES 300) and for
 //! HLSL (its HLSL front end), naga's WGSL front end for WGSL. MSL has no validator here.
+//! Also the materials of `tests/edge/`: valid inputs at the checker's limits.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -16,6 +17,9 @@ fn outputs() -> &'static Path {
         let dir = tempfile::tempdir().expect("temp dir");
         build_dir(&root().join("materials"), &dir.path().join("out/materials"), &Options::default())
             .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
+        // Valid inputs at the edges (discard paths, names and types at the limits).
+        build_dir(&root().join("tests/edge"), &dir.path().join("out/edge"), &Options::default())
+            .unwrap_or_else(|f| panic!("tests/edge must build:\n{}", f.render()));
         let all = Options { all_variants: true, ..Options::default() };
         weft_compiler::build::build_files(
             &[root().join("materials/standard.toml")],

@@ -262,7 +262,20 @@ impl FnBuilder<'_> {
     }
 
     pub fn local(&mut self, name: &str, ty: Handle<Type>, span: Span) -> Handle<Expression> {
-        let lv = self.func.local_variables.append(LocalVariable { name: Some(name.to_string()), ty, init: None }, span);
+        // An array gets an explicit constant zero initialiser: without one naga's HLSL writer
+        // zero-fills it with the cast `(T[N])0`, which HLSL compilers other than DXC refuse.
+        let init = match self.mb.module.types[ty].inner {
+            naga::TypeInner::Array { base, size: naga::ArraySize::Constant(n), .. } => {
+                self.flush();
+                let element = self.func.expressions.append(Expression::ZeroValue(base), span);
+                let components = vec![element; n.get() as usize];
+                let h = self.func.expressions.append(Expression::Compose { ty, components }, span);
+                self.restart();
+                Some(h)
+            }
+            _ => None,
+        };
+        let lv = self.func.local_variables.append(LocalVariable { name: Some(name.to_string()), ty, init }, span);
         self.expr(Expression::LocalVariable(lv), span)
     }
 
@@ -281,7 +294,15 @@ impl FnBuilder<'_> {
         self.expr(Expression::Literal(l), span)
     }
 
+    /// The zero value of `ty`. An array is built from zero elements: naga writes an array's
+    /// `ZeroValue` as the HLSL cast `(T[N])0`, which HLSL compilers other than DXC (glslang's
+    /// HLSL front end) refuse.
     pub fn zero(&mut self, ty: Handle<Type>, span: Span) -> Handle<Expression> {
+        if let naga::TypeInner::Array { base, size: naga::ArraySize::Constant(n), .. } = self.mb.module.types[ty].inner
+        {
+            let element = self.zero(base, span);
+            return self.expr(Expression::Compose { ty, components: vec![element; n.get() as usize] }, span);
+        }
         self.expr(Expression::ZeroValue(ty), span)
     }
 
