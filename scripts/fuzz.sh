@@ -5,6 +5,7 @@
 #
 #   cargo install cargo-fuzz      # once
 #   scripts/fuzz.sh 60
+#   WEFT_FUZZ_TOOLS=1 scripts/fuzz.sh 60   # also spirv-val and glslangValidator on every output
 #
 # cargo-fuzz passes nightly-only flags; RUSTC_BOOTSTRAP=1 lets the stable toolchain accept
 # them. No sanitizer: weft has no unsafe code, and libFuzzer's own checks (panics, stack
@@ -15,12 +16,12 @@ cd "$(dirname "$0")/.."
 export RUSTC_BOOTSTRAP=1
 mkdir -p tests/fuzz/corpus/dsl_parser tests/fuzz/corpus/material_loader tests/fuzz/corpus/pipeline tests/fuzz/corpus/code_pipeline tests/fuzz/logs
 for t in material_loader pipeline; do
-    cp materials/*.toml tests/fail/*.toml tests/fuzz/corpus/$t/
+    cp materials/*.toml tests/fail/*.toml tests/edge/*.toml tests/fuzz/corpus/$t/
     cp compiler/stdlib/standard.toml tests/fuzz/corpus/$t/weft-standard.toml
 done
 python3 - <<'PY'
 import glob, os, re
-for path in glob.glob("materials/*.toml") + glob.glob("tests/fail/*.toml") + ["compiler/stdlib/standard.toml"]:
+for path in glob.glob("materials/*.toml") + glob.glob("tests/fail/*.toml") + glob.glob("tests/edge/*.toml") + ["compiler/stdlib/standard.toml"]:
     text = open(path, encoding="utf-8", errors="replace").read()
     for i, chunk in enumerate(re.findall(r"'''\n(.*?)'''", text, re.S)):
         name = os.path.basename(path).replace(".toml", f"-{i}.weft")

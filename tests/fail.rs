@@ -68,6 +68,14 @@ fn generated() -> Vec<(&'static str, String)> {
                 "]".repeat(100_000)
             ),
         ),
+        // 20 000 structs, each holding the one before: every type walk recursed that deep.
+        (
+            "deep_struct_nesting",
+            format!(
+                "{HEADER}\n[code]\nsurface = '''\nstruct S0 {{ x: f32, }}\n{}fn surface(s: inout Surface) {{\n    var v: S19999;\n}}\n'''\n",
+                (1..20_000).map(|i| format!("struct S{i} {{ x: S{}, }}\n", i - 1)).collect::<String>()
+            ),
+        ),
         // A 150 000-operand sum, one operand per line, inside the 1 MB limit.
         (
             "huge_operand_chain",
@@ -128,7 +136,7 @@ fn main() {
         files.push((name.to_string(), path, dir.join(format!("{name}.stderr"))));
     }
     files.sort();
-    assert!(files.len() >= 60, "tests/fail holds {} cases; at least 60 are required", files.len());
+    assert!(files.len() >= 90, "tests/fail holds {} cases; at least 90 are required", files.len());
     let trials = files.into_iter().map(|(name, p, expected)| Trial::test(name, move || run(p, expected))).collect();
     libtest_mimic::run(&args, trials).exit();
 }

@@ -49,10 +49,10 @@ pub fn files_with_suffix(dir: &Path, suffix: &str) -> Vec<PathBuf> {
 }
 
 /// What the whole pipeline made of one material text (see [`run_pipeline`]).
-#[derive(Debug, PartialEq, Eq)]
+#[derive(Debug)]
 pub enum Outcome {
-    /// Compiled every selected variant to every target: the SPIR-V of each variant.
-    Compiled { spirv: Vec<Vec<u8>> },
+    /// Compiled every selected variant to every target: the outputs of each variant.
+    Compiled { variants: Vec<Vec<weft_compiler::emit::Output>> },
     /// Refused with user diagnostics (which rendered without trouble).
     Rejected,
 }
@@ -83,11 +83,9 @@ pub fn run_pipeline(text: &str, max_compiled: usize) -> Result<Outcome, String> 
             return Ok(Outcome::Rejected);
         }
     };
-    let mut spirv = Vec::new();
     for v in &variants {
         for o in &v.outputs {
             match o.target {
-                weft_compiler::Target::SpirV => spirv.push(o.bytes.clone()),
                 weft_compiler::Target::Wgsl => {
                     let wgsl = std::str::from_utf8(&o.bytes).map_err(|e| format!("WGSL is not UTF-8: {e}"))?;
                     let module = naga::front::wgsl::parse_str(wgsl)
@@ -100,5 +98,69 @@ pub fn run_pipeline(text: &str, max_compiled: usize) -> Result<Outcome, String> 
             }
         }
     }
-    Ok(Outcome::Compiled { spirv })
+    Ok(Outcome::Compiled { variants: variants.into_iter().map(|v| v.outputs).collect() })
+}
+
+/// Checks one variant's outputs with each target's own compiler where one is installed:
+/// spirv-val for SPIR-V, glslangValidator for GLSL 450 (OpenGL SPIR-V for fragments, which
+/// requires every binding), GLSL ES 300 and HLSL (its HLSL front end, both entry points).
+/// `dir` holds the temporary files. `Err` names the tool and carries its output.
+pub fn validate_with_tools(outputs: &[weft_compiler::emit::Output], dir: &Path) -> Result<(), String> {
+    use weft_compiler::emit::Stage;
+    use weft_compiler::Target;
+    let spv_out = dir.join("out.spv");
+    let spv_out = spv_out.to_string_lossy();
+    for o in outputs {
+        let stage = match o.stage {
+            Some(Stage::Vertex) => "vert",
+            Some(_) => "frag",
+            None => "",
+        };
+        let (name, check): (String, Vec<Vec<String>>) = match o.target {
+            Target::SpirV => {
+                ("m.spv".into(), vec![vec!["spirv-val".into(), "--target-env".into(), "vulkan1.0".into()]])
+            }
+            Target::Glsl if stage == "frag" => {
+                ("m.frag".into(), vec![vec!["glslangValidator".into(), "-G".into(), "-o".into(), spv_out.to_string()]])
+            }
+            Target::Glsl => (format!("m.{stage}"), vec![vec!["glslangValidator".into()]]),
+            Target::GlslEs => (format!("m.es.{stage}"), vec![vec!["glslangValidator".into()]]),
+            Target::Hlsl => (
+                "m.hlsl".into(),
+                ["vert:vs_main", "frag:fs_main"]
+                    .iter()
+                    .map(|se| {
+                        let (s, e) = se.split_once(':').unwrap_or_default();
+                        ["glslangValidator", "-D", "-V", "-S", s, "-e", e, "-o", &spv_out].map(String::from).to_vec()
+                    })
+                    .collect(),
+            ),
+            _ => continue,
+        };
+        let path = dir.join(&name);
+        std::fs::write(&path, &o.bytes).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        for cmd in check {
+            let mut args: Vec<&str> = cmd[1..].iter().map(String::as_str).collect();
+            let file = path.to_string_lossy();
+            args.push(&file);
+            run_tool(&cmd[0], &args).map_err(|e| format!("{e}\n--- {name}:\n{}", String::from_utf8_lossy(&o.bytes)))?;
+        }
+    }
+    Ok(())
+}
+
+/// [`run_pipeline`] for the fuzz targets: with `WEFT_FUZZ_TOOLS=1` in the environment, the
+/// outputs of every compiled variant also go through [`validate_with_tools`].
+pub fn fuzz_pipeline(text: &str, max_compiled: usize) -> Result<Outcome, String> {
+    let outcome = run_pipeline(text, max_compiled)?;
+    if std::env::var_os("WEFT_FUZZ_TOOLS").is_some() {
+        if let Outcome::Compiled { variants } = &outcome {
+            let dir = std::env::temp_dir().join(format!("weft-fuzz-tools-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+            for outputs in variants {
+                validate_with_tools(outputs, &dir)?;
+            }
+        }
+    }
+    Ok(outcome)
 }

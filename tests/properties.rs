@@ -1,13 +1,18 @@
 //! Property tests: random valid materials (params with random types, defaults and ranges;
 //! static or dynamic features; textures, one tied to a feature; a `surface` hook generated
 //! from a typed grammar of the DSL) must compile: every variant validates in naga, its WGSL
-//! parses and validates again, and every SPIR-V module passes spirv-val.
+//! parses and validates again, every SPIR-V module passes spirv-val, and the first variant of
+//! each material passes glslangValidator as GLSL 450, GLSL ES 300 and HLSL. The generated
+//! code also covers what targets refuse that naga accepts: helper functions that end in
+//! `discard`, names up to the length limit, local arrays, and constant expressions of
+//! builtins (valid ones must compile; NaN or infinite ones must be refused with a located
+//! diagnostic, never an internal error or a build that succeeds).
 //! Cases: `PROPTEST_CASES` (default 48 here); the same cases every run unless
 //! `PROPTEST_RANDOM=1`.
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
-use weft_tests::{run_pipeline, run_tool, Outcome};
+use weft_tests::{run_pipeline, run_tool, validate_with_tools, Outcome};
 
 /// f32 literal text, never a bare integer.
 fn lit() -> impl Strategy<Value = String> {
@@ -42,11 +47,43 @@ fn float_expr(sample: bool) -> BoxedStrategy<String> {
             v.clone().prop_map(|a| format!("dot({a}, {a})")),
             v.clone().prop_map(|a| format!("length({a})")),
             v.prop_map(|a| format!("{a}.y")),
+            valid_constant(),
             // If-expressions evaluate in non-uniform control flow: no samples inside.
             (float_leaf_no_sample(), float_leaf_no_sample(), float_leaf_no_sample(), float_leaf_no_sample())
                 .prop_map(|(c, d, a, b)| format!("(if {c} > {d} {{ {a} }} else {{ {b} }})")),
         ]
     })
+    .boxed()
+}
+
+/// A constant expression of builtins whose value is finite (WGSL evaluates it when the
+/// shader is created and must accept it).
+fn valid_constant() -> BoxedStrategy<String> {
+    let pos = (1i32..1000).prop_map(|n| format!("{:.2}", n as f64 / 100.0));
+    let small = (-500i32..500).prop_map(|n| format!("{:.2}", n as f64 / 100.0));
+    prop_oneof![
+        pos.clone().prop_map(|a| format!("sqrt({a})")),
+        pos.clone().prop_map(|a| format!("log({a})")),
+        pos.clone().prop_map(|a| format!("inverse_sqrt({a})")),
+        small.clone().prop_map(|a| format!("exp({a})")),
+        (pos, small.clone()).prop_map(|(a, b)| format!("pow({a}, {b})")),
+        small.prop_map(|a| format!("atan({a})")),
+    ]
+    .boxed()
+}
+
+/// A constant expression WGSL refuses (NaN or infinite): the checker must reject it.
+fn invalid_constant() -> BoxedStrategy<String> {
+    let pos = (1i32..1000).prop_map(|n| format!("{:.2}", n as f64 / 100.0));
+    prop_oneof![
+        pos.clone().prop_map(|a| format!("sqrt(-{a})")),
+        pos.clone().prop_map(|a| format!("log(-{a})")),
+        Just("log(0.0)".to_string()),
+        (100i32..1000).prop_map(|a| format!("exp({a}.0)")),
+        pos.clone().prop_map(|a| format!("acos(1.5 + {a})")),
+        (2i32..9).prop_map(|a| format!("(3e38 * {a}.0)")),
+        pos.prop_map(|a| format!("pow(2.0, 200.0 + {a})")),
+    ]
     .boxed()
 }
 
@@ -132,16 +169,50 @@ fn unit() -> impl Strategy<Value = f64> {
     (0u32..=100).prop_map(|n| n as f64 / 100.0)
 }
 
+/// Helper functions placed before `surface`, and a statement that calls them: a value
+/// function ending in `discard` on some path, a name of up to 128 characters, and a local
+/// array filled and read back.
+fn helpers() -> impl Strategy<Value = (String, String)> {
+    (1usize..=127, 0usize..3, 1u32..5, lit()).prop_map(|(len, discard_kind, n, threshold)| {
+        let name = format!("h{}", "x".repeat(len - 1));
+        let body = match discard_kind {
+            0 => format!("if a > {threshold} {{ discard; }}\n    return a;"),
+            1 => format!("if a > {threshold} {{ return a; }} else {{ discard; }}"),
+            _ => "discard;\n    return a;".to_string(),
+        };
+        let defs = format!(
+            "fn {name}(a: f32) -> f32 {{\n    {body}\n}}\n\nfn table_sum(a: f32) -> f32 {{\n    var t: array<vec2<f32>, {n}>;\n    for i in 0..{n} {{ t[i] = vec2<f32>(a, f32(i)); }}\n    var sum = 0.0;\n    for i in 0..{n} {{ sum += t[i].x + t[i].y; }}\n    return sum;\n}}\n"
+        );
+        let call = format!(
+            "if s.alpha < 0.001 {{ s.alpha = {name}(s.alpha); }}\n    s.metallic = clamp(table_sum(s.metallic) * 0.1, 0.0, 1.0);"
+        );
+        (defs, call)
+    })
+}
+
 /// A whole material file.
 fn material() -> impl Strategy<Value = String> {
+    (material_with(Just(String::new()).boxed()), helpers()).prop_map(|(text, (defs, call))| {
+        text.replacen(
+            "fn surface(s: inout Surface) {\n",
+            &format!("{defs}\nfn surface(s: inout Surface) {{\n    {call}\n"),
+            1,
+        )
+    })
+}
+
+/// A material whose `surface` ends with `extra` (a statement).
+fn material_with(extra: BoxedStrategy<String>) -> impl Strategy<Value = String> {
     (
         (range_and_default(), range_and_default()),
         (unit(), unit(), unit(), unit()),
         (unit(), unit(), unit(), 0u32..64),
         (any::<bool>(), any::<bool>(), 0usize..3),
         prop::collection::vec(stmt(true, 2), 1..6),
+        extra,
     )
-        .prop_map(|((f0, f1), (r, g, b, a), (x, y, z, u), (dyn0, dyn1, def1), body)| {
+        .prop_map(|((f0, f1), (r, g, b, a), (x, y, z, u), (dyn0, dyn1, def1), mut body, extra)| {
+            body.push(extra);
             let mode = |d: bool| if d { "dynamic" } else { "static" };
             format!(
                 r#"[material]
@@ -224,15 +295,24 @@ fn random_valid_materials_compile_and_validate_everywhere() {
     let modules = std::cell::Cell::new(0usize);
     runner
         .run(&material(), |text| {
+            prop_assert!(text.contains("fn table_sum") && text.contains("discard"), "the helpers are in:\n{text}");
             match run_pipeline(&text, 64) {
-                Ok(Outcome::Compiled { spirv }) => {
-                    prop_assert!(!spirv.is_empty(), "no variant built");
-                    for bytes in spirv {
-                        std::fs::write(&spv, &bytes).expect("write");
-                        if let Err(e) = run_tool("spirv-val", &["--target-env", "vulkan1.0", &spv_path]) {
-                            return Err(TestCaseError::fail(format!("spirv-val: {e}\n{text}")));
+                Ok(Outcome::Compiled { variants }) => {
+                    prop_assert!(!variants.is_empty(), "no variant built");
+                    for (i, outputs) in variants.iter().enumerate() {
+                        if i == 0 {
+                            // Every target's own compiler on the first variant (the slow part).
+                            if let Err(e) = validate_with_tools(outputs, tmp.path()) {
+                                return Err(TestCaseError::fail(format!("{e}\n{text}")));
+                            }
                         }
-                        modules.set(modules.get() + 1);
+                        for o in outputs.iter().filter(|o| o.target == weft_compiler::Target::SpirV) {
+                            std::fs::write(&spv, &o.bytes).expect("write");
+                            if let Err(e) = run_tool("spirv-val", &["--target-env", "vulkan1.0", &spv_path]) {
+                                return Err(TestCaseError::fail(format!("spirv-val: {e}\n{text}")));
+                            }
+                            modules.set(modules.get() + 1);
+                        }
                     }
                 }
                 Ok(Outcome::Rejected) => {
@@ -251,6 +331,46 @@ fn random_valid_materials_compile_and_validate_everywhere() {
         })
         .unwrap_or_else(|e| panic!("{e}"));
     let modules = modules.get();
-    eprintln!("{cases} random materials: {modules} variants, each validated by naga twice and by spirv-val");
+    eprintln!(
+        "{cases} random materials: {modules} variants, each validated by naga twice and by spirv-val; \
+         the first of each by glslangValidator (GLSL 450, ES 300, HLSL)"
+    );
     assert!(modules >= cases as usize, "{modules} SPIR-V modules checked for {cases} materials");
+}
+
+/// Constant expressions WGSL refuses: every material holding one is rejected, with a
+/// located diagnostic saying so; never an internal error, never a successful build.
+#[test]
+fn constants_wgsl_refuses_are_rejected_with_a_location() {
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(48) / 2;
+    let config = Config { cases, failure_persistence: None, ..Config::default() };
+    let mut runner = if std::env::var_os("PROPTEST_RANDOM").is_some() {
+        TestRunner::new(config)
+    } else {
+        TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
+    };
+    let bad = invalid_constant().prop_map(|c| format!("s.alpha = clamp(s.alpha + {c}, 0.0, 1.0);")).boxed();
+    runner
+        .run(&material_with(bad), |text| {
+            let mut sources = weft_compiler::diag::SourceMap::new();
+            let options = weft_compiler::Options { targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
+            match weft_compiler::load_str(&mut sources, "input.toml", &text)
+                .and_then(|fe| weft_compiler::compile_material(fe, &options))
+            {
+                Ok(_) => Err(TestCaseError::fail(format!("accepted a constant WGSL refuses:\n{text}"))),
+                Err(d) => {
+                    let rendered = weft_compiler::diag::render_all(&d, &sources);
+                    prop_assert!(
+                        d.iter().all(|d| d.severity != weft_compiler::diag::Severity::Internal),
+                        "internal error:\n{rendered}"
+                    );
+                    prop_assert!(
+                        rendered.contains("this constant expression") && rendered.contains("input.toml:"),
+                        "not the located constant diagnostic:\n{rendered}\n{text}"
+                    );
+                    Ok(())
+                }
+            }
+        })
+        .unwrap_or_else(|e| panic!("{e}"));
 }

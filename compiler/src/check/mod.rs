@@ -61,6 +61,7 @@ pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Resul
         diags: parse_diags,
         structs: Vec::new(),
         struct_spans: HashMap::default(),
+        struct_depths: Vec::new(),
         consts: HashMap::default(),
         fns: Vec::new(),
         fn_index: HashMap::default(),
@@ -84,6 +85,10 @@ pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Resul
     }
     Ok(Checked { program: Program { structs: cx.structs, functions: cx.fns.into_iter().map(|f| f.func).collect() } })
 }
+
+/// Struct-in-struct (and array) levels allowed: the type walks of the checker, lowering and
+/// naga's back ends recurse once per level, on threads with small stacks.
+pub const MAX_STRUCT_NESTING: usize = 16;
 
 struct FnEntry {
     func: Function,
@@ -110,6 +115,9 @@ struct Checker<'m> {
     diags: Vec<Diagnostic>,
     structs: Vec<StructDef>,
     struct_spans: HashMap<String, Span>,
+    /// How deeply each struct nests (a struct of scalars is 1), by struct id: every walk
+    /// over types recurses that deep, so it is limited ([`MAX_STRUCT_NESTING`]).
+    struct_depths: Vec<usize>,
     consts: HashMap<String, (Literal, Span)>,
     fns: Vec<FnEntry>,
     fn_index: HashMap<String, usize>,
@@ -175,6 +183,15 @@ impl<'m> Checker<'m> {
         }
     }
 
+    /// Levels of structs and arrays in `ty` (0 for a scalar or vector).
+    fn type_depth(&self, ty: &Ty) -> usize {
+        match ty {
+            Ty::Struct(id) => self.struct_depths.get(*id).copied().unwrap_or(0),
+            Ty::Array(inner, _) => 1 + self.type_depth(inner),
+            _ => 0,
+        }
+    }
+
     fn declare_struct(&mut self, s: &ast::StructDecl) {
         let name = &s.name.name;
         if let Some(prev) = self.struct_spans.get(name).copied() {
@@ -211,7 +228,17 @@ impl<'m> Checker<'m> {
                 Diagnostic::error(format!("struct `{name}` has no fields")).at(s.name.span, "add at least one field"),
             );
         }
+        let deepest_field = fields.iter().map(|(_, t)| self.type_depth(t)).max().unwrap_or(0);
+        let depth = 1 + deepest_field;
+        // Reported where the limit is crossed, not again by every struct that holds this one.
+        if depth > MAX_STRUCT_NESTING && deepest_field <= MAX_STRUCT_NESTING {
+            self.err(
+                Diagnostic::error(format!("struct `{name}` nests too deeply"))
+                    .at(s.name.span, format!("more than {MAX_STRUCT_NESTING} levels of structs and arrays")),
+            );
+        }
         self.struct_spans.insert(name.clone(), s.name.span);
+        self.struct_depths.push(depth);
         self.structs.push(StructDef { name: name.clone(), fields, span: s.span });
     }
 

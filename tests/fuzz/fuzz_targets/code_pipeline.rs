@@ -1,7 +1,7 @@
 //! Structure-aware form of `pipeline`: the input is the shading code of a fixed, valid
 //! material (params, textures, a toggle and a three-valued feature, extending the Standard),
 //! so nearly every input reaches the checker, and the ones that check reach lowering,
-//! validation and all six back ends. Same assertions as `pipeline`.
+//! validation and all six back ends. Same assertions as `pipeline` (and `WEFT_FUZZ_TOOLS=1`).
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -48,7 +48,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let text = format!("{HEADER}{code}\n'''\n");
-    if let Err(finding) = weft_tests::run_pipeline(&text, 8) {
+    if let Err(finding) = weft_tests::fuzz_pipeline(&text, 8) {
         panic!("{finding}");
     }
 });
