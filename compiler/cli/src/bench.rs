@@ -185,6 +185,12 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         }
     });
     let base_a_per = base_a / s.wgsl.len().max(1) as u32;
+    // What every build spends re-parsing its WGSL (naga's front end, as a browser would).
+    let (recheck, _) = best(n, || {
+        for text in &s.wgsl {
+            let _ = naga::front::wgsl::parse_str(text);
+        }
+    });
 
     // Baseline B: glslangValidator compiling each GLSL fragment shader to SPIR-V.
     let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
@@ -224,6 +230,16 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     for (i, t) in Target::ALL.iter().enumerate() {
         row(&format!("back end {}", t.name()), format!("{:.2} ms", ms(s.backends[i])), "");
     }
+    row(
+        "WGSL re-check in every build (naga parse, all variants) / whole set, 1 thread",
+        format!(
+            "{:.2} ms / {:.1} ms = {:.1}%",
+            ms(recheck),
+            ms(one),
+            100.0 * recheck.as_secs_f64() / one.as_secs_f64()
+        ),
+        "",
+    );
     row("total compile / back ends only", format!("{:.2}", compile.as_secs_f64() / backends.as_secs_f64()), "<= 2.0");
     row(
         "front half per variant / naga WGSL parse+validate per variant (A)",
