@@ -6,7 +6,9 @@
 //!
 //! Values are computed in f64 per component; a float result must be finite and within
 //! f32, an integer one within its type. Expressions this module cannot evaluate (anything
-//! reading a variable, a parameter or a texture, matrices, structs) are left alone.
+//! reading a variable, a parameter or a texture, matrices, structs) are left alone, and so
+//! are constant trees deeper than [`MAX_DEPTH`] (the evaluation recurses on a stack that the
+//! checker's own walk already uses); the build's WGSL re-check still refuses those.
 
 use super::typed::{Builtin, Expr, ExprKind, Literal, Scalar, Ty};
 use crate::dsl::ast::{BinOp, UnOp};
@@ -26,9 +28,12 @@ pub(crate) fn problem(e: &Expr) -> Option<String> {
         return None;
     }
     let kind = kind_of(&e.ty)?;
-    let values = node(e)?;
+    let values = node(e, MAX_DEPTH)?;
     out_of_range(kind, &values)
 }
+
+/// How deep below an expression its constant operands are evaluated.
+pub(crate) const MAX_DEPTH: u32 = 48;
 
 #[derive(Clone, Copy, PartialEq)]
 enum Kind {
@@ -70,9 +75,10 @@ fn out_of_range(kind: Kind, values: &[f64]) -> Option<String> {
     None
 }
 
-/// The components of a constant expression whose every part is representable.
-fn eval(e: &Expr) -> Option<Vec<f64>> {
-    let values = node(e)?;
+/// The components of a constant expression whose every part is representable, looking at
+/// most `budget` levels down.
+fn eval(e: &Expr, budget: u32) -> Option<Vec<f64>> {
+    let values = node(e, budget.checked_sub(1)?)?;
     match kind_of(&e.ty) {
         Some(kind) if out_of_range(kind, &values).is_some() => None,
         _ => Some(values),
@@ -80,7 +86,8 @@ fn eval(e: &Expr) -> Option<Vec<f64>> {
 }
 
 /// The components of `e`, computed from its operands' [`eval`]uated values.
-fn node(e: &Expr) -> Option<Vec<f64>> {
+fn node(e: &Expr, budget: u32) -> Option<Vec<f64>> {
+    let eval = |x: &Expr| eval(x, budget);
     Some(match &e.kind {
         ExprKind::Literal(l) => vec![match *l {
             Literal::F32(v) => v as f64,
@@ -128,7 +135,7 @@ fn node(e: &Expr) -> Option<Vec<f64>> {
             comps.iter().map(|&c| v.get(c as usize).copied()).collect::<Option<Vec<f64>>>()?
         }
         ExprKind::Builtin(Builtin::Math(fun), args) => {
-            let vals: Vec<Vec<f64>> = args.iter().map(eval).collect::<Option<_>>()?;
+            let vals: Vec<Vec<f64>> = args.iter().map(|a| eval(a)).collect::<Option<_>>()?;
             math(*fun, &vals)?
         }
         _ => return None,

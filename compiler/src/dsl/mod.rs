@@ -13,14 +13,18 @@ struct Grammar;
 
 /// Deepest bracket nesting accepted (guards the recursive parser and later passes).
 pub const MAX_NESTING: usize = 64;
-/// Most operands in one chain of binary operators.
-pub const MAX_CHAIN: usize = 256;
+/// Most operands in one chain of binary operators (a chain nests as deep as it is long).
+pub const MAX_CHAIN: usize = 128;
 /// Most prefix operators (`-`, `!`, `~`) on one operand.
 pub const MAX_PREFIX: usize = 16;
 /// Most member accesses, indexings and calls after one primary (`a.b[0].c`).
 pub const MAX_POSTFIX: usize = 64;
-/// Deepest expression tree, after brackets, chains, prefixes and postfixes combine.
-pub const MAX_EXPR_DEPTH: usize = 512;
+/// Deepest expression tree, after brackets, chains, prefixes and postfixes combine. Every
+/// later walk (checking, constant evaluation, lowering) recurses once per level, and must
+/// fit the smallest stack weft runs on: a 2 MiB rayon or test thread in an unoptimised
+/// build (about 8 KiB per level in the checker). The text back ends never see deep
+/// expressions: lowering names every 24th level ([`crate::ir::BAKE_DEPTH`]).
+pub const MAX_EXPR_DEPTH: usize = 128;
 /// Deepest statement nesting in the generated code, where each `else if` nests inside the
 /// `else` before it and a `for` becomes `loop { if .. { break; } .. }`. WGSL front ends stop
 /// at 127 (naga, Tint) and other targets' compilers limit flow-control nesting further.

@@ -201,7 +201,7 @@ impl ModuleBuilder {
         let func = Function { name: Some(name.to_string()), ..Function::default() };
         let mut emitter = Emitter::default();
         emitter.start(&func.expressions);
-        FnBuilder { mb: self, func, emitter, blocks: vec![Block::new()] }
+        FnBuilder { mb: self, func, emitter, blocks: vec![Block::new()], depths: Vec::new() }
     }
 }
 
@@ -212,6 +212,48 @@ pub struct FnBuilder<'m> {
     emitter: Emitter,
     /// Open blocks; the last receives statements.
     blocks: Vec<Block>,
+    /// Nesting depth of each expression as the text back ends will write it, by handle
+    /// index (see [`BAKE_DEPTH`]).
+    depths: Vec<u16>,
+}
+
+/// Expressions nested this deep are given a name, so every back end writes them as a
+/// `let` (a local) and the text stays shallow. Two limits meet here: WGSL front ends stop
+/// at a fixed nesting (naga's at 200 levels of expressions and statements together), and
+/// naga's text writers recurse once per level with large frames (its GLSL writer about
+/// 40 KiB each, measured: 48 levels overflowed a 2 MiB rayon worker stack).
+pub const BAKE_DEPTH: u16 = 24;
+
+/// The operands of `e` whose nesting adds to its own in the written text.
+fn operands(e: &Expression) -> Vec<Handle<Expression>> {
+    use naga::SampleLevel;
+    match e {
+        Expression::Compose { components, .. } => components.clone(),
+        Expression::Access { base, index } => vec![*base, *index],
+        Expression::AccessIndex { base, .. } => vec![*base],
+        Expression::Splat { value, .. } => vec![*value],
+        Expression::Swizzle { vector, .. } => vec![*vector],
+        Expression::Load { pointer } => vec![*pointer],
+        Expression::Unary { expr, .. } => vec![*expr],
+        Expression::Binary { left, right, .. } => vec![*left, *right],
+        Expression::Select { condition, accept, reject } => vec![*condition, *accept, *reject],
+        Expression::Derivative { expr, .. } => vec![*expr],
+        Expression::Relational { argument, .. } => vec![*argument],
+        Expression::Math { arg, arg1, arg2, arg3, .. } => {
+            [Some(*arg), *arg1, *arg2, *arg3].into_iter().flatten().collect()
+        }
+        Expression::As { expr, .. } => vec![*expr],
+        Expression::ImageSample { coordinate, level, .. } => {
+            let mut v = vec![*coordinate];
+            match level {
+                SampleLevel::Exact(h) | SampleLevel::Bias(h) => v.push(*h),
+                SampleLevel::Gradient { x, y } => v.extend([*x, *y]),
+                _ => {}
+            }
+            v
+        }
+        _ => Vec::new(),
+    }
 }
 
 impl FnBuilder<'_> {
@@ -225,16 +267,33 @@ impl FnBuilder<'_> {
         self.emitter.start(&self.func.expressions);
     }
 
-    /// Appends an expression, emitted or pre-emitted as naga requires.
+    /// Appends an expression, emitted or pre-emitted as naga requires. One nested
+    /// [`BAKE_DEPTH`] deep is named, so the back ends write it as a local.
     fn expr(&mut self, e: Expression, span: Span) -> Handle<Expression> {
-        if e.needs_pre_emit() {
+        let depth =
+            1 + operands(&e).iter().map(|h| self.depths.get(h.index()).copied().unwrap_or(0)).max().unwrap_or(0);
+        let h = if e.needs_pre_emit() {
             self.flush();
             let h = self.func.expressions.append(e, span);
             self.restart();
             h
         } else {
             self.func.expressions.append(e, span)
-        }
+        };
+        // Values only: a pointer (a local or an access into one) cannot be a `let` in GLSL.
+        let value = !matches!(
+            self.func.expressions[h],
+            Expression::Access { .. } | Expression::AccessIndex { .. } | Expression::LocalVariable(_)
+        );
+        let depth = if depth >= BAKE_DEPTH && value && !self.func.named_expressions.contains_key(&h) {
+            self.func.named_expressions.insert(h, "deep".to_string());
+            0
+        } else {
+            depth
+        };
+        self.depths.resize(h.index() + 1, 0);
+        self.depths[h.index()] = depth;
+        h
     }
 
     /// Pushes a statement after emitting everything it may use.
@@ -287,6 +346,10 @@ impl FnBuilder<'_> {
     pub fn name(&mut self, h: Handle<Expression>, name: &str) {
         if !self.func.expressions[h].needs_pre_emit() && !self.func.named_expressions.contains_key(&h) {
             self.func.named_expressions.insert(h, name.to_string());
+            // Written as its name from here on.
+            if let Some(d) = self.depths.get_mut(h.index()) {
+                *d = 0;
+            }
         }
     }
 
