@@ -85,16 +85,13 @@ pub fn run_pipeline(text: &str, max_compiled: usize) -> Result<Outcome, String> 
     };
     for v in &variants {
         for o in &v.outputs {
-            match o.target {
-                weft_compiler::Target::Wgsl => {
-                    let wgsl = std::str::from_utf8(&o.bytes).map_err(|e| format!("WGSL is not UTF-8: {e}"))?;
-                    let module = naga::front::wgsl::parse_str(wgsl)
-                        .map_err(|e| format!("emitted WGSL does not parse: {}\n{wgsl}", e.emit_to_string(wgsl)))?;
-                    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-                        .validate(&module)
-                        .map_err(|e| format!("emitted WGSL does not validate: {e:?}\n{wgsl}"))?;
-                }
-                _ => {}
+            if o.target == weft_compiler::Target::Wgsl {
+                let wgsl = std::str::from_utf8(&o.bytes).map_err(|e| format!("WGSL is not UTF-8: {e}"))?;
+                let module = naga::front::wgsl::parse_str(wgsl)
+                    .map_err(|e| format!("emitted WGSL does not parse: {}\n{wgsl}", e.emit_to_string(wgsl)))?;
+                naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+                    .validate(&module)
+                    .map_err(|e| format!("emitted WGSL does not validate: {e:?}\n{wgsl}"))?;
             }
         }
     }

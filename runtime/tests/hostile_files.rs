@@ -87,7 +87,8 @@ fn the_valid_triangle_loads() {
 fn malformed_gltf_files_are_errors_naming_the_part() {
     let tmp = tempfile::tempdir().expect("temp dir");
     let d = tmp.path();
-    let cases: Vec<(&str, Box<dyn FnOnce(&mut serde_json::Value)>, &str)> = vec![
+    type Edit = Box<dyn FnOnce(&mut serde_json::Value)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
         ("cycle.gltf", Box::new(|j| j["nodes"][0]["children"] = serde_json::json!([0])), "node 0 is reached twice"),
         (
             "two_nodes_cycle.gltf",
@@ -237,6 +238,15 @@ fn a_damaged_shader_file_is_reported_with_its_name() {
     match lib.read_variant_file(variant, &rel) {
         Err(e @ Error::Damaged { .. }) => assert!(e.to_string().contains(&rel), "{e}"),
         other => panic!("expected Damaged, got {:?}", other.map(|b| b.len())),
+    }
+    // Drawing it reports the same, through the renderer.
+    let gpu = common::gpu();
+    let mut scene = weft_runtime::Scene::new(weft_runtime::Camera::perspective_default());
+    scene.add(std::sync::Arc::new(Mesh::cube()), m);
+    let mut renderer = weft_runtime::Renderer::new(&gpu).expect("renderer");
+    match renderer.render(&lib, &scene, 16, 16) {
+        Err(Error::Damaged { .. }) => {}
+        other => panic!("expected Damaged from render, got {:?}", other.map(|i| i.width)),
     }
     // Paths leaving the library are refused before any read.
     for bad in ["../manifest.json", "/etc/passwd", ""] {

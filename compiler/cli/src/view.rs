@@ -802,6 +802,8 @@ fn toml_value(v: &Value) -> String {
 }
 
 fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    // Never replace a link, device or FIFO with a regular file.
+    weft_runtime::files::check_writable(path).map_err(|e| e.to_string())?;
     let tmp = path.with_extension(format!("tmp-{}", std::process::id()));
     std::fs::write(&tmp, bytes).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, path).map_err(|e| {

@@ -135,7 +135,7 @@ fn node(e: &Expr, budget: u32) -> Option<Vec<f64>> {
             comps.iter().map(|&c| v.get(c as usize).copied()).collect::<Option<Vec<f64>>>()?
         }
         ExprKind::Builtin(Builtin::Math(fun), args) => {
-            let vals: Vec<Vec<f64>> = args.iter().map(|a| eval(a)).collect::<Option<_>>()?;
+            let vals: Vec<Vec<f64>> = args.iter().map(&eval).collect::<Option<_>>()?;
             math(*fun, &vals)?
         }
         _ => return None,
