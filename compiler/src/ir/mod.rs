@@ -224,35 +224,48 @@ pub struct FnBuilder<'m> {
 /// 40 KiB each, measured: 48 levels overflowed a 2 MiB rayon worker stack).
 pub const BAKE_DEPTH: u16 = 24;
 
-/// The operands of `e` whose nesting adds to its own in the written text.
-fn operands(e: &Expression) -> Vec<Handle<Expression>> {
+/// Calls `f` on each operand of `e` whose nesting adds to its own in the written text.
+fn for_each_operand(e: &Expression, mut f: impl FnMut(Handle<Expression>)) {
     use naga::SampleLevel;
     match e {
-        Expression::Compose { components, .. } => components.clone(),
-        Expression::Access { base, index } => vec![*base, *index],
-        Expression::AccessIndex { base, .. } => vec![*base],
-        Expression::Splat { value, .. } => vec![*value],
-        Expression::Swizzle { vector, .. } => vec![*vector],
-        Expression::Load { pointer } => vec![*pointer],
-        Expression::Unary { expr, .. } => vec![*expr],
-        Expression::Binary { left, right, .. } => vec![*left, *right],
-        Expression::Select { condition, accept, reject } => vec![*condition, *accept, *reject],
-        Expression::Derivative { expr, .. } => vec![*expr],
-        Expression::Relational { argument, .. } => vec![*argument],
-        Expression::Math { arg, arg1, arg2, arg3, .. } => {
-            [Some(*arg), *arg1, *arg2, *arg3].into_iter().flatten().collect()
+        Expression::Compose { components, .. } => components.iter().copied().for_each(f),
+        Expression::Access { base, index } => {
+            f(*base);
+            f(*index);
         }
-        Expression::As { expr, .. } => vec![*expr],
+        Expression::Binary { left, right, .. } => {
+            f(*left);
+            f(*right);
+        }
+        Expression::AccessIndex { base: x, .. }
+        | Expression::Splat { value: x, .. }
+        | Expression::Swizzle { vector: x, .. }
+        | Expression::Load { pointer: x }
+        | Expression::Unary { expr: x, .. }
+        | Expression::Derivative { expr: x, .. }
+        | Expression::Relational { argument: x, .. }
+        | Expression::As { expr: x, .. } => f(*x),
+        Expression::Select { condition, accept, reject } => {
+            f(*condition);
+            f(*accept);
+            f(*reject);
+        }
+        Expression::Math { arg, arg1, arg2, arg3, .. } => {
+            f(*arg);
+            [*arg1, *arg2, *arg3].into_iter().flatten().for_each(f);
+        }
         Expression::ImageSample { coordinate, level, .. } => {
-            let mut v = vec![*coordinate];
+            f(*coordinate);
             match level {
-                SampleLevel::Exact(h) | SampleLevel::Bias(h) => v.push(*h),
-                SampleLevel::Gradient { x, y } => v.extend([*x, *y]),
+                SampleLevel::Exact(h) | SampleLevel::Bias(h) => f(*h),
+                SampleLevel::Gradient { x, y } => {
+                    f(*x);
+                    f(*y);
+                }
                 _ => {}
             }
-            v
         }
-        _ => Vec::new(),
+        _ => {}
     }
 }
 
@@ -270,8 +283,9 @@ impl FnBuilder<'_> {
     /// Appends an expression, emitted or pre-emitted as naga requires. One nested
     /// [`BAKE_DEPTH`] deep is named, so the back ends write it as a local.
     fn expr(&mut self, e: Expression, span: Span) -> Handle<Expression> {
-        let depth =
-            1 + operands(&e).iter().map(|h| self.depths.get(h.index()).copied().unwrap_or(0)).max().unwrap_or(0);
+        let mut deepest = 0;
+        for_each_operand(&e, |h| deepest = deepest.max(self.depths.get(h.index()).copied().unwrap_or(0)));
+        let depth = 1 + deepest;
         let h = if e.needs_pre_emit() {
             self.flush();
             let h = self.func.expressions.append(e, span);
