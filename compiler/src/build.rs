@@ -150,7 +150,7 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
     let results: Vec<Result<Built, Vec<Diagnostic>>> = jobs
         .into_par_iter()
         .map(|(fe, hash, reused)| match reused {
-            Some(r) => Ok(Built::Reused(fe, r)),
+            Some(r) => Ok(Built::Reused(fe, Box::new(r))),
             None => compile_material(fe, options).map(|cm| Built::Compiled(cm, hash)),
         })
         .collect();
@@ -173,26 +173,30 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
 
 /// A material taken from the previous build: its manifest entry and its files' bytes.
 struct Reused {
-    entry: serde_json::Value,
+    entry: weft_interface::Material,
     hash: String,
     files: Vec<(String, Vec<u8>)>,
 }
 
 impl Reused {
     fn variant_count(&self) -> usize {
-        self.entry["variants"].as_array().map_or(0, Vec::len)
+        self.entry.variants.len()
     }
 }
 
 /// The manifest file's text; the engine interface comes from any material's program.
-fn manifest_text(any: &Built, entries: Vec<serde_json::Value>, targets: &[Target]) -> Result<String, Diagnostic> {
+fn manifest_text(
+    any: &Built,
+    entries: Vec<weft_interface::Material>,
+    targets: &[Target],
+) -> Result<String, Diagnostic> {
     let manifest = reflect::manifest(&any.frontend().program, entries, targets);
     Ok(serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n")
 }
 
 enum Built {
     Compiled(CompiledMaterial, String),
-    Reused(Frontend, Reused),
+    Reused(Frontend, Box<Reused>),
 }
 
 impl Built {
@@ -211,26 +215,22 @@ pub const FINGERPRINTS_FILE: &str = ".weft-fingerprints.json";
 
 /// The material entries of `out/manifest.json` with their fingerprints, by name; empty when
 /// either file is missing or not of this format.
-fn previous_build(out: &Path) -> std::collections::HashMap<String, (serde_json::Value, String)> {
+fn previous_build(out: &Path) -> std::collections::HashMap<String, (weft_interface::Material, String)> {
     let mut map = std::collections::HashMap::new();
-    let read = |name: &str| -> Option<serde_json::Map<String, serde_json::Value>> {
-        match serde_json::from_str(&std::fs::read_to_string(out.join(name)).ok()?).ok()? {
-            serde_json::Value::Object(o) => Some(o),
-            _ => None,
-        }
-    };
-    let (Some(mut manifest), Some(fingerprints)) = (read("manifest.json"), read(FINGERPRINTS_FILE)) else {
+    let read = |name: &str| std::fs::read_to_string(out.join(name)).ok();
+    let (Some(manifest), Some(fingerprints)) = (read("manifest.json"), read(FINGERPRINTS_FILE)) else {
         return map;
     };
-    if manifest.get("format_version") != Some(&serde_json::json!(reflect::FORMAT_VERSION)) {
+    let Ok(manifest) = serde_json::from_str::<weft_interface::Manifest>(&manifest) else { return map };
+    let Ok(fingerprints) = serde_json::from_str::<std::collections::BTreeMap<String, String>>(&fingerprints) else {
+        return map;
+    };
+    if manifest.format_version != reflect::FORMAT_VERSION {
         return map;
     }
-    if let Some(serde_json::Value::Array(materials)) = manifest.remove("materials") {
-        for m in materials {
-            let Some(name) = m["name"].as_str().map(str::to_string) else { continue };
-            if let Some(hash) = fingerprints.get(&name).and_then(|h| h.as_str()) {
-                map.insert(name, (m, hash.to_string()));
-            }
+    for m in manifest.materials {
+        if let Some(hash) = fingerprints.get(&m.name) {
+            map.insert(m.name.clone(), (m, hash.clone()));
         }
     }
     map
@@ -252,13 +252,13 @@ fn fingerprints_text(built: &[Built]) -> String {
 
 /// The previous outputs of a material if its fingerprint is `hash` and every file it lists
 /// is present with the SHA-256 recorded for it.
-fn reuse(out: &Path, entry: &serde_json::Value, old: &str, hash: &str) -> Option<Reused> {
+fn reuse(out: &Path, entry: &weft_interface::Material, old: &str, hash: &str) -> Option<Reused> {
     if old != hash {
         return None;
     }
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
-    for v in entry["variants"].as_array()? {
-        for (rel, sha) in v["hashes"].as_object()? {
+    for v in &entry.variants {
+        for (rel, sha) in &v.hashes {
             if files.iter().any(|(p, _)| p == rel) {
                 continue;
             }
@@ -267,7 +267,7 @@ fn reuse(out: &Path, entry: &serde_json::Value, old: &str, hash: &str) -> Option
                 return None;
             }
             let bytes = std::fs::read(out.join(rel)).ok()?;
-            if sha.as_str() != Some(reflect::sha256_hex(&bytes).as_str()) {
+            if *sha != reflect::sha256_hex(&bytes) {
                 return None;
             }
             files.push((rel.clone(), bytes));
@@ -377,7 +377,7 @@ fn write_outputs(
                 }
                 files.push(fs);
             }
-            entries.push(reflect::material_json(cm, &files));
+            entries.push(reflect::material_entry(cm, &files));
         }
         let Some(first) = built.first() else {
             return Err(Diagnostic::error("no materials to build"));
@@ -489,7 +489,7 @@ impl Build {
             let fail = |d: Diagnostic| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() };
             let text = std::fs::read_to_string(out.join("manifest.json"))
                 .map_err(|e| fail(Diagnostic::error(format!("cannot read the manifest just written: {e}"))))?;
-            let manifest: serde_json::Value =
+            let manifest: weft_interface::Manifest =
                 serde_json::from_str(&text).map_err(|e| fail(Diagnostic::internal(format!("manifest: {e}"))))?;
             let code = crate::codegen::rust_bindings(&manifest, &out).map_err(|e| fail(Diagnostic::internal(e)))?;
             // Unchanged bindings are not rewritten (no-op rebuilds touch nothing).

@@ -2,7 +2,9 @@
 //! instances: parameters packed by the manifest's offsets, features, textures.
 
 use crate::error::{hint, Error, Result};
-use crate::manifest::{FeatureInfo, Manifest, MaterialInfo, ParamInfo, VariantInfo, FORMAT_VERSION};
+use crate::manifest::{
+    FeatureInfo, FeatureMode, Manifest, MaterialInfo, ParamDefault, ParamInfo, ParamType, VariantInfo, FORMAT_VERSION,
+};
 use crate::texture::{ColorSpace, Texture};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -162,7 +164,7 @@ impl Value {
     }
 
     /// Parses text the CLI gets (`2.0`, `0.5,0.5,1`, `true`) as a value of `ty`.
-    pub fn parse(ty: &str, text: &str) -> std::result::Result<Value, String> {
+    pub fn parse(ty: ParamType, text: &str) -> std::result::Result<Value, String> {
         let nums = || -> std::result::Result<Vec<f32>, String> {
             text.split(',')
                 .map(|s| s.trim().parse::<f32>().map_err(|_| format!("`{text}` is not a number list")))
@@ -177,20 +179,20 @@ impl Value {
             }
         };
         Ok(match ty {
-            "f32" => Value::F32(n(1)?[0]),
-            "vec2" => {
+            ParamType::F32 => Value::F32(n(1)?[0]),
+            ParamType::Vec2 => {
                 let v = n(2)?;
                 Value::Vec2([v[0], v[1]])
             }
-            "vec3" => {
+            ParamType::Vec3 => {
                 let v = n(3)?;
                 Value::Vec3([v[0], v[1], v[2]])
             }
-            "vec4" => {
+            ParamType::Vec4 => {
                 let v = n(4)?;
                 Value::Vec4([v[0], v[1], v[2], v[3]])
             }
-            "color" => {
+            ParamType::Color => {
                 let v = nums()?;
                 match v.len() {
                     3 => Value::Vec4([v[0], v[1], v[2], 1.0]),
@@ -198,14 +200,13 @@ impl Value {
                     k => return Err(format!("a colour is 3 or 4 numbers, got {k}")),
                 }
             }
-            "i32" => Value::I32(text.trim().parse().map_err(|_| format!("`{text}` is not an i32"))?),
-            "u32" => Value::U32(text.trim().parse().map_err(|_| format!("`{text}` is not a u32"))?),
-            "bool" => Value::Bool(match text.trim() {
+            ParamType::I32 => Value::I32(text.trim().parse().map_err(|_| format!("`{text}` is not an i32"))?),
+            ParamType::U32 => Value::U32(text.trim().parse().map_err(|_| format!("`{text}` is not a u32"))?),
+            ParamType::Bool => Value::Bool(match text.trim() {
                 "true" | "on" | "1" => true,
                 "false" | "off" | "0" => false,
                 _ => return Err(format!("`{text}` is not a bool (true/false/on/off)")),
             }),
-            other => return Err(format!("unknown parameter type `{other}`")),
         })
     }
 }
@@ -306,10 +307,10 @@ impl MaterialInstance {
 
     /// Sets a parameter from text (`--set NAME=VALUE`).
     pub fn set_text(&mut self, name: &str, text: &str) -> Result<()> {
-        let ty = self.param(name)?.ty.clone();
-        let v = Value::parse(&ty, text).map_err(|m| Error::WrongType {
+        let ty = self.param(name)?.ty;
+        let v = Value::parse(ty, text).map_err(|m| Error::WrongType {
             name: name.into(),
-            expected: ty.clone(),
+            expected: ty.to_string(),
             given: m,
         })?;
         self.set(name, v)
@@ -321,14 +322,14 @@ impl MaterialInstance {
         let off = p.offset.ok_or_else(|| Error::Invalid(format!("parameter `{name}` has no offset")))? as usize;
         let f = |i: usize| f32::from_le_bytes(self.block[off + 4 * i..off + 4 * i + 4].try_into().unwrap_or([0; 4]));
         let u = u32::from_le_bytes(self.block[off..off + 4].try_into().unwrap_or([0; 4]));
-        Ok(match p.ty.as_str() {
-            "f32" => Value::F32(f(0)),
-            "vec2" => Value::Vec2([f(0), f(1)]),
-            "vec3" => Value::Vec3([f(0), f(1), f(2)]),
-            "vec4" | "color" => Value::Vec4([f(0), f(1), f(2), f(3)]),
-            "i32" => Value::I32(u as i32),
-            "u32" => Value::U32(u),
-            _ => Value::Bool(u != 0),
+        Ok(match p.ty {
+            ParamType::F32 => Value::F32(f(0)),
+            ParamType::Vec2 => Value::Vec2([f(0), f(1)]),
+            ParamType::Vec3 => Value::Vec3([f(0), f(1), f(2)]),
+            ParamType::Vec4 | ParamType::Color => Value::Vec4([f(0), f(1), f(2), f(3)]),
+            ParamType::I32 => Value::I32(u as i32),
+            ParamType::U32 => Value::U32(u),
+            ParamType::Bool => Value::Bool(u != 0),
         })
     }
 
@@ -426,7 +427,7 @@ impl MaterialInstance {
         })?;
         let old = self.features[fi];
         self.features[fi] = vi;
-        if f.mode == "static" {
+        if f.mode == FeatureMode::Static {
             if let Err(e) = self.variant() {
                 self.features[fi] = old;
                 return Err(e);
@@ -463,7 +464,7 @@ impl MaterialInstance {
                 }
             };
             self.features[fi] = vi;
-            if f.mode != "static" {
+            if f.mode != FeatureMode::Static {
                 self.write_dynamic(f, vi)?;
             }
         }
@@ -486,7 +487,7 @@ impl MaterialInstance {
             .features
             .iter()
             .zip(&self.features)
-            .filter(|(f, _)| f.mode == "static")
+            .filter(|(f, _)| f.mode == FeatureMode::Static)
             .map(|(f, v)| format!("{}={}", f.name, f.values[*v]))
             .collect();
         if parts.is_empty() {
@@ -514,7 +515,7 @@ impl MaterialInstance {
             name: name.to_string(),
             hint: hint(name, self.info.textures.iter().map(|t| t.name.as_str())),
         })?;
-        let declared = ColorSpace::from_manifest(&self.info.textures[ti].color);
+        let declared = self.info.textures[ti].color;
         if texture.space != declared {
             return Err(Error::Invalid(format!(
                 "texture `{name}` is declared {}, but the texture given was uploaded as {:?}",
@@ -530,9 +531,11 @@ impl MaterialInstance {
 
     /// The colour space a texture slot declares.
     pub fn texture_space(&self, name: &str) -> Result<ColorSpace> {
-        self.info.textures.iter().find(|t| t.name == name).map(|t| ColorSpace::from_manifest(&t.color)).ok_or_else(
-            || Error::UnknownTexture { material: self.info.name.clone(), name: name.into(), hint: String::new() },
-        )
+        self.info.textures.iter().find(|t| t.name == name).map(|t| t.color).ok_or_else(|| Error::UnknownTexture {
+            material: self.info.name.clone(),
+            name: name.into(),
+            hint: String::new(),
+        })
     }
 
     pub(crate) fn bound_texture(&self, i: usize) -> Option<&Texture> {
@@ -541,50 +544,49 @@ impl MaterialInstance {
 }
 
 fn default_value(p: &ParamInfo) -> std::result::Result<Value, String> {
-    let d = &p.default;
+    let bad = || format!("default of `{}` does not fit its type {}", p.name, p.ty);
     let arr = |n: usize| -> std::result::Result<Vec<f32>, String> {
-        let a = d.as_array().ok_or(format!("default of `{}` is not an array", p.name))?;
-        if a.len() != n {
-            return Err(format!("default of `{}` has {} components", p.name, a.len()));
+        match &p.default {
+            ParamDefault::Vector(a) if a.len() == n => Ok(a.iter().map(|x| *x as f32).collect()),
+            _ => Err(bad()),
         }
-        a.iter()
-            .map(|x| x.as_f64().map(|v| v as f32).ok_or(format!("default of `{}` is not numeric", p.name)))
-            .collect()
     };
-    Ok(match p.ty.as_str() {
-        "f32" => Value::F32(d.as_f64().ok_or(format!("default of `{}` is not a number", p.name))? as f32),
-        "vec2" => {
+    Ok(match (p.ty, &p.default) {
+        (ParamType::F32, ParamDefault::Float(f)) => Value::F32(*f as f32),
+        (ParamType::F32, ParamDefault::Int(i)) => Value::F32(*i as f32),
+        (ParamType::Vec2, _) => {
             let v = arr(2)?;
             Value::Vec2([v[0], v[1]])
         }
-        "vec3" => {
+        (ParamType::Vec3, _) => {
             let v = arr(3)?;
             Value::Vec3([v[0], v[1], v[2]])
         }
-        "vec4" | "color" => {
+        (ParamType::Vec4 | ParamType::Color, _) => {
             let v = arr(4)?;
             Value::Vec4([v[0], v[1], v[2], v[3]])
         }
-        "i32" => Value::I32(d.as_i64().ok_or("not an integer")? as i32),
-        "u32" => Value::U32(d.as_u64().ok_or("not an unsigned integer")? as u32),
-        "bool" => Value::Bool(d.as_bool().ok_or("not a bool")?),
-        other => return Err(format!("unknown parameter type `{other}`")),
+        (ParamType::I32, ParamDefault::Int(i)) => Value::I32(i32::try_from(*i).map_err(|_| bad())?),
+        (ParamType::U32, ParamDefault::Int(i)) => Value::U32(u32::try_from(*i).map_err(|_| bad())?),
+        (ParamType::Bool, ParamDefault::Bool(b)) => Value::Bool(*b),
+        _ => return Err(bad()),
     })
 }
 
 /// Accepts the value if it has the parameter's type (a colour also takes RGB; integers
 /// take any integer value that fits).
 fn coerce(p: &ParamInfo, v: Value) -> Result<Value> {
-    let wrong = || Error::WrongType { name: p.name.clone(), expected: p.ty.clone(), given: v.describe() };
-    Ok(match (p.ty.as_str(), v) {
-        ("f32", Value::F32(_))
-        | ("vec2", Value::Vec2(_))
-        | ("vec3", Value::Vec3(_))
-        | ("vec4" | "color", Value::Vec4(_)) => v,
-        ("color", Value::Vec3(c)) => Value::Vec4([c[0], c[1], c[2], 1.0]),
-        ("i32", Value::I32(_)) | ("u32", Value::U32(_)) | ("bool", Value::Bool(_)) => v,
-        ("u32", Value::I32(i)) if i >= 0 => Value::U32(i as u32),
-        ("i32", Value::U32(u)) if u <= i32::MAX as u32 => Value::I32(u as i32),
+    use ParamType as T;
+    let wrong = || Error::WrongType { name: p.name.clone(), expected: p.ty.to_string(), given: v.describe() };
+    Ok(match (p.ty, v) {
+        (T::F32, Value::F32(_))
+        | (T::Vec2, Value::Vec2(_))
+        | (T::Vec3, Value::Vec3(_))
+        | (T::Vec4 | T::Color, Value::Vec4(_)) => v,
+        (T::Color, Value::Vec3(c)) => Value::Vec4([c[0], c[1], c[2], 1.0]),
+        (T::I32, Value::I32(_)) | (T::U32, Value::U32(_)) | (T::Bool, Value::Bool(_)) => v,
+        (T::U32, Value::I32(i)) if i >= 0 => Value::U32(i as u32),
+        (T::I32, Value::U32(u)) if u <= i32::MAX as u32 => Value::I32(u as i32),
         _ => return Err(wrong()),
     })
 }

@@ -5,7 +5,10 @@
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::library::{Library, MaterialInstance};
-use crate::manifest::{PassInfo, StructInfo};
+use crate::manifest::{
+    BlendFactor, BlendOp, Cull, Fallback, PassInfo, StructInfo, TextureDimension, GROUP_DRAW, GROUP_FRAME,
+    GROUP_MATERIAL,
+};
 use crate::mesh::{Mesh, Vertex};
 use crate::scene::{Aov, Scene};
 use crate::texture::{ColorSpace, Image, Texture};
@@ -49,7 +52,7 @@ pub struct Renderer<'g> {
     env_sampler: wgpu::Sampler,
     environment: Texture,
     environment_mips: u32,
-    fallbacks: HashMap<(String, bool), Texture>,
+    fallbacks: HashMap<(Fallback, bool), Texture>,
     /// What the last `render` issued.
     pub stats: DrawStats,
     /// How shell passes are drawn (default [`ShellDraws::Instanced`]).
@@ -114,36 +117,43 @@ fn sampler_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
     }
 }
 
-fn blend_factor(s: &str) -> Result<wgpu::BlendFactor> {
+/// The frame, material and draw layouts placed at their group numbers (the interface's).
+fn group_order([frame, material, draw]: [&wgpu::BindGroupLayout; 3]) -> [Option<&wgpu::BindGroupLayout>; 3] {
+    let mut out = [None; 3];
+    for (group, layout) in [(GROUP_FRAME, frame), (GROUP_MATERIAL, material), (GROUP_DRAW, draw)] {
+        out[group as usize] = Some(layout);
+    }
+    out
+}
+
+fn blend_factor(f: BlendFactor) -> wgpu::BlendFactor {
     use wgpu::BlendFactor as F;
-    Ok(match s {
-        "zero" => F::Zero,
-        "one" => F::One,
-        "src-alpha" => F::SrcAlpha,
-        "one-minus-src-alpha" => F::OneMinusSrcAlpha,
-        "dst-alpha" => F::DstAlpha,
-        "one-minus-dst-alpha" => F::OneMinusDstAlpha,
-        "src-color" => F::Src,
-        "one-minus-src-color" => F::OneMinusSrc,
-        "dst-color" => F::Dst,
-        "one-minus-dst-color" => F::OneMinusDst,
-        other => return Err(Error::Invalid(format!("unknown blend factor `{other}` in the manifest"))),
-    })
+    match f {
+        BlendFactor::Zero => F::Zero,
+        BlendFactor::One => F::One,
+        BlendFactor::SrcAlpha => F::SrcAlpha,
+        BlendFactor::OneMinusSrcAlpha => F::OneMinusSrcAlpha,
+        BlendFactor::DstAlpha => F::DstAlpha,
+        BlendFactor::OneMinusDstAlpha => F::OneMinusDstAlpha,
+        BlendFactor::SrcColor => F::Src,
+        BlendFactor::OneMinusSrcColor => F::OneMinusSrc,
+        BlendFactor::DstColor => F::Dst,
+        BlendFactor::OneMinusDstColor => F::OneMinusDst,
+    }
 }
 
 fn blend_state(pass: &PassInfo) -> Result<Option<wgpu::BlendState>> {
     let Some(b) = &pass.blend else {
         return Ok(None);
     };
-    let operation = match b.op.as_str() {
-        "add" => wgpu::BlendOperation::Add,
-        "subtract" => wgpu::BlendOperation::Subtract,
-        "reverse-subtract" => wgpu::BlendOperation::ReverseSubtract,
-        "min" => wgpu::BlendOperation::Min,
-        "max" => wgpu::BlendOperation::Max,
-        other => return Err(Error::Invalid(format!("unknown blend op `{other}` in the manifest"))),
+    let operation = match b.op {
+        BlendOp::Add => wgpu::BlendOperation::Add,
+        BlendOp::Subtract => wgpu::BlendOperation::Subtract,
+        BlendOp::ReverseSubtract => wgpu::BlendOperation::ReverseSubtract,
+        BlendOp::Min => wgpu::BlendOperation::Min,
+        BlendOp::Max => wgpu::BlendOperation::Max,
     };
-    let (src, dst) = (blend_factor(&b.src)?, blend_factor(&b.dst)?);
+    let (src, dst) = (blend_factor(b.src), blend_factor(b.dst));
     let (src, dst) = if matches!(operation, wgpu::BlendOperation::Min | wgpu::BlendOperation::Max) {
         (wgpu::BlendFactor::One, wgpu::BlendFactor::One)
     } else {
@@ -172,7 +182,12 @@ fn put(buf: &mut [u8], offset: Option<u32>, bytes: &[u8], what: &str) -> Result<
 }
 
 fn struct_info<'a>(lib: &'a Library, name: &str) -> Result<&'a StructInfo> {
-    lib.manifest.engine.structs.get(name).ok_or_else(|| Error::Invalid(format!("the manifest lacks struct `{name}`")))
+    lib.manifest
+        .engine
+        .structs
+        .get(name)
+        .and_then(Option::as_ref)
+        .ok_or_else(|| Error::Invalid(format!("the manifest lacks struct `{name}`")))
 }
 
 /// The procedural sky: zenith blue, warm horizon, grey ground, a sun toward +Y+Z.
@@ -319,8 +334,8 @@ impl<'g> Renderer<'g> {
         Ok(c)
     }
 
-    fn fallback(&mut self, kind: &str, space: ColorSpace) -> Result<Texture> {
-        let key = (kind.to_string(), space == ColorSpace::Srgb);
+    fn fallback(&mut self, kind: Fallback, space: ColorSpace) -> Result<Texture> {
+        let key = (kind, space == ColorSpace::Srgb);
         if let Some(t) = self.fallbacks.get(&key) {
             return Ok(t.clone());
         }
@@ -339,7 +354,7 @@ impl<'g> Renderer<'g> {
             entries.push(uniform_entry(0));
         }
         for t in &m.info.textures {
-            entries.push(texture_entry(t.binding, t.dimension == "cube"));
+            entries.push(texture_entry(t.binding, t.dimension == TextureDimension::Cube));
             entries.push(sampler_entry(t.sampler_binding));
         }
         let layout = self.gpu.scoped("creating a material layout", || {
@@ -367,7 +382,9 @@ impl<'g> Renderer<'g> {
         }
         let material_layout = self.material_layout(lib, m)?;
         let path = variant
-            .file("wgsl")
+            .files
+            .wgsl
+            .as_deref()
             .ok_or_else(|| Error::MissingShader {
                 path: variant.key.clone(),
                 message: "the library has no WGSL for this variant".into(),
@@ -415,10 +432,10 @@ impl<'g> Renderer<'g> {
             .get(pass_index)
             .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
         let blend = blend_state(pass)?;
-        let cull = match pass.cull.as_str() {
-            "back" => Some(wgpu::Face::Back),
-            "front" => Some(wgpu::Face::Front),
-            _ => None,
+        let cull = match pass.cull {
+            Cull::Back => Some(wgpu::Face::Back),
+            Cull::Front => Some(wgpu::Face::Front),
+            Cull::None => None,
         };
         let ep = &lib.manifest.engine.entry_points;
         let pipeline = self
@@ -426,7 +443,7 @@ impl<'g> Renderer<'g> {
             .scoped(&format!("creating the pipeline of {} / {}", m.info.name, variant.key), || {
                 let layout = self.gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: None,
-                    bind_group_layouts: &[Some(&self.frame_layout), Some(&material_layout), Some(&self.draw_layout)],
+                    bind_group_layouts: &group_order([&self.frame_layout, &material_layout, &self.draw_layout]),
                     immediate_size: 0,
                 });
                 self.gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -545,7 +562,7 @@ impl<'g> Renderer<'g> {
                     )))
                 }
                 Some(bound) => bound.clone(),
-                None => self.fallback(&t.fallback, ColorSpace::from_manifest(&t.color))?,
+                None => self.fallback(t.fallback, t.color)?,
             };
             views.push((t.binding, t.sampler_binding, tex));
         }
@@ -759,12 +776,12 @@ impl<'g> Renderer<'g> {
                     occlusion_query_set: None,
                     multiview_mask: None,
                 });
-                pass.set_bind_group(0, &frame_group, &[]);
+                pass.set_bind_group(GROUP_FRAME, &frame_group, &[]);
                 for (i, (pipeline, material, _, object, instances)) in prepared.iter().enumerate() {
                     let (vb, ib, count) = &mesh_bufs[*object];
                     pass.set_pipeline(pipeline);
-                    pass.set_bind_group(1, material, &[]);
-                    pass.set_bind_group(2, &draw_groups[i], &[]);
+                    pass.set_bind_group(GROUP_MATERIAL, material, &[]);
+                    pass.set_bind_group(GROUP_DRAW, &draw_groups[i], &[]);
                     pass.set_vertex_buffer(0, vb.slice(..));
                     pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
                     // Shells: one instanced draw; the vertex stage takes the layer from the instance.

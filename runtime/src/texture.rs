@@ -5,22 +5,8 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use std::path::Path;
 
-/// Colour space of texel data.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ColorSpace {
-    Srgb,
-    Linear,
-}
-
-impl ColorSpace {
-    pub fn from_manifest(s: &str) -> ColorSpace {
-        if s == "srgb" {
-            ColorSpace::Srgb
-        } else {
-            ColorSpace::Linear
-        }
-    }
-}
+/// Colour space of texel data (the manifest's type).
+pub use weft_interface::ColorSpace;
 
 /// The largest texture side the runtime loads (texels): wgpu's default 2D limit.
 pub const MAX_TEXTURE_SIDE: u32 = 8192;
@@ -216,14 +202,15 @@ impl Texture {
     }
 
     /// The 1x1 texture an unbound slot samples.
-    pub fn fallback(gpu: &Gpu, kind: &str, space: ColorSpace) -> Result<Texture> {
+    pub fn fallback(gpu: &Gpu, kind: weft_interface::Fallback, space: ColorSpace) -> Result<Texture> {
+        use weft_interface::Fallback as F;
         let rgba = match kind {
-            "black" => [0, 0, 0, 255],
-            "grey" => [128, 128, 128, 255],
-            "normal" => [128, 128, 255, 255],
-            _ => [255, 255, 255, 255],
+            F::Black => [0, 0, 0, 255],
+            F::Grey => [128, 128, 128, 255],
+            F::Normal => [128, 128, 255, 255],
+            F::White => [255, 255, 255, 255],
         };
-        Self::from_pixels(gpu, &Pixels::solid(rgba), space, kind)
+        Self::from_pixels(gpu, &Pixels::solid(rgba), space, kind.name())
     }
 }
 

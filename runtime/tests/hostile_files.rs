@@ -229,7 +229,7 @@ fn a_damaged_shader_file_is_reported_with_its_name() {
     let lib = weft_runtime::Library::open(&lib_dir).expect("opens");
     let m = lib.instance("standard").expect("instance");
     let variant = m.variant().expect("variant");
-    let rel = variant.file("wgsl").expect("wgsl").to_string();
+    let rel = variant.files.wgsl.clone().expect("wgsl");
     assert!(lib.read_variant_file(variant, &rel).is_ok());
     let path = lib_dir.join(&rel);
     let mut bytes = std::fs::read(&path).expect("read");

@@ -40,7 +40,7 @@ fn a_missing_shader_file_is_an_error() {
     build(&lib_dir, &[common::root().join("materials/standard.toml")], false);
     let lib = Library::open(&lib_dir).expect("opens");
     let m = lib.instance("standard").expect("standard");
-    let wgsl = m.variant().expect("default variant").file("wgsl").expect("wgsl").to_string();
+    let wgsl = m.variant().expect("default variant").files.wgsl.clone().expect("wgsl");
     std::fs::remove_file(lib_dir.join(&wgsl)).expect("remove");
     let gpu = common::gpu();
     let mut s = Scene::new(Camera::ortho_front());

@@ -20,7 +20,7 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use weft_compiler::diag::Diagnostic;
-use weft_runtime::{tone_map, Camera, ColorSpace, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value};
+use weft_runtime::{tone_map, Camera, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value};
 
 #[derive(clap::Args)]
 pub struct ViewArgs {
@@ -493,7 +493,7 @@ impl Viewer {
                     Some((lo, hi)) => ui.add(egui::Slider::new(v, lo..=hi).text(&label)),
                     None => ui.add(egui::DragValue::new(v).speed(0.01).prefix(format!("{label} "))),
                 },
-                Value::Vec4(v) if p.ty == "color" => {
+                Value::Vec4(v) if p.ty == weft_runtime::manifest::ParamType::Color => {
                     let mut c = egui::Rgba::from_rgba_unmultiplied(v[0], v[1], v[2], v[3]);
                     let r = egui::widgets::color_picker::color_edit_button_rgba(
                         ui,
@@ -559,7 +559,7 @@ impl Viewer {
                 });
                 if load {
                     let file = file.clone();
-                    let space = ColorSpace::from_manifest(&t.color);
+                    let space = t.color;
                     match Texture::from_png(self.gpu, &file, space)
                         .and_then(|tex| self.instance.set_texture(&t.name, tex))
                     {

@@ -159,10 +159,7 @@ impl<'m> Checker<'m> {
         let attribute = crate::lower::VERTEX_ATTRIBUTES.iter().find(|(n, _, _)| *n == f.name);
         let want = match (f.name.as_str(), attribute) {
             ("instance" | "vertex_index", _) => Ty::Scalar(Scalar::U32),
-            (_, Some((_, _, format))) => {
-                let n = format.strip_prefix("float32x").and_then(|n| n.parse().ok()).unwrap_or(4);
-                Ty::Vector(n, Scalar::F32)
-            }
+            (_, Some((_, _, format))) => Ty::Vector(format.components() as _, Scalar::F32),
             (other, None) => {
                 let known: Vec<&str> = crate::lower::VERTEX_ATTRIBUTES
                     .iter()

@@ -16,30 +16,11 @@ use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
 // untrusted-key concerns here; naga makes the same choice).
 use rustc_hash::FxHashMap as HashMap;
 
-/// Bind group of the engine's per-frame resources.
-pub const GROUP_FRAME: u32 = 0;
-/// Bind group of the material: its uniform block (binding 0) and texture/sampler pairs.
-pub const GROUP_MATERIAL: u32 = 1;
-/// Bind group of the per-draw uniform.
-pub const GROUP_DRAW: u32 = 2;
-
-/// Entry point names in every output.
-pub const VS_ENTRY: &str = "vs_main";
-pub const FS_ENTRY: &str = "fs_main";
-
-/// Binding of texture `i` of a material (its sampler is the next binding).
-pub fn texture_binding(i: usize) -> u32 {
-    1 + 2 * i as u32
-}
-
-/// Vertex attributes by `VertexInput` field name: (field, location, format).
-pub const VERTEX_ATTRIBUTES: &[(&str, u32, &str)] = &[
-    ("position", 0, "float32x3"),
-    ("normal", 1, "float32x3"),
-    ("tangent", 2, "float32x4"),
-    ("uv0", 3, "float32x2"),
-    ("uv1", 4, "float32x2"),
-];
+// The engine ABI (group numbers, entry points, the texture binding rule, vertex
+// attributes) is the interface crate's: one definition for the compiler and every engine.
+pub use weft_interface::{
+    texture_binding, FS_ENTRY, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL, VERTEX_ATTRIBUTES, VS_ENTRY,
+};
 
 /// The member list of the material's uniform block: every param, then one u32 per
 /// dynamic feature (`feature_NAME`, holding the value index).

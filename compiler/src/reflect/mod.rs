@@ -10,10 +10,10 @@ use crate::material::{
 };
 use crate::variants::VariantKey;
 use crate::CompiledMaterial;
-use serde_json::{json, Map, Value};
 use sha2::{Digest, Sha256};
+use weft_interface as wi;
 
-pub const FORMAT_VERSION: u32 = 1;
+pub use weft_interface::FORMAT_VERSION;
 
 /// One written file.
 #[derive(Clone, Debug)]
@@ -39,12 +39,10 @@ pub fn output_path(m: &Material, key: &VariantKey, out: &Output) -> String {
     format!("{}/{}.{}", m.name, key.file_stem(m), out.suffix)
 }
 
-fn layout_json(program: &Program, name: &str) -> Value {
-    let Some(l) = lower::struct_layout(program, name) else {
-        return Value::Null;
-    };
+fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
+    let l = lower::struct_layout(program, name)?;
     let id = program.struct_id(name);
-    let fields: Vec<Value> = l
+    let fields = l
         .members
         .iter()
         .enumerate()
@@ -53,73 +51,101 @@ fn layout_json(program: &Program, name: &str) -> Value {
                 .and_then(|id| program.structs[id].fields.get(i))
                 .map(|(_, t)| program.ty_name(t))
                 .unwrap_or_default();
-            json!({"name": n, "type": ty, "offset": off, "size": size})
+            wi::Field { name: n.clone(), offset: *off, size: *size, ty }
         })
         .collect();
-    json!({"size": l.span, "fields": fields})
+    Some(wi::StructLayout { fields, size: l.span })
 }
 
 /// The engine interface shared by all materials.
-fn engine_json(program: &Program) -> Value {
-    let attrs: Vec<Value> = lower::VERTEX_ATTRIBUTES
+fn engine(program: &Program) -> wi::Engine {
+    let vertex_attributes = lower::VERTEX_ATTRIBUTES
         .iter()
-        .map(|(n, loc, fmt)| json!({"name": n, "location": loc, "format": fmt}))
+        .map(|(n, loc, fmt)| wi::VertexAttribute { format: *fmt, location: *loc, name: n.to_string() })
         .collect();
     let nested: Vec<String> =
         program.structs.iter().filter(|s| s.name == "PointLight").map(|s| s.name.clone()).collect();
-    let mut structs = Map::new();
-    for n in ["FrameUniforms", "DrawUniforms"].iter().map(|s| s.to_string()).chain(nested) {
-        structs.insert(n.clone(), layout_json(program, &n));
-    }
-    json!({
-        "entry_points": {"vertex": lower::VS_ENTRY, "fragment": lower::FS_ENTRY},
-        "vertex_attributes": attrs,
-        "instance_index": "VertexInput.instance (shell layer = (instance + 1) / DrawUniforms.shell_count)",
-        "bindings": [
-            {"name": "frame", "group": GROUP_FRAME, "binding": 0, "kind": "uniform", "struct": "FrameUniforms"},
-            {"name": "environment", "group": GROUP_FRAME, "binding": 1, "kind": "texture_2d", "color": "linear",
-             "doc": "equirectangular HDR reflection map, mips prefiltered by roughness"},
-            {"name": "environment_sampler", "group": GROUP_FRAME, "binding": 2, "kind": "sampler"},
-            {"name": "draw", "group": GROUP_DRAW, "binding": 0, "kind": "uniform", "struct": "DrawUniforms"},
+    let structs = ["FrameUniforms", "DrawUniforms"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(nested)
+        .map(|n| {
+            let l = layout(program, &n);
+            (n, l)
+        })
+        .collect();
+    let binding = |name: &str, group, binding, kind| wi::EngineBinding {
+        binding,
+        color: None,
+        doc: None,
+        group,
+        kind,
+        name: name.into(),
+        struct_name: None,
+    };
+    use wi::BindingKind::*;
+    wi::Engine {
+        bindings: vec![
+            wi::EngineBinding {
+                struct_name: Some("FrameUniforms".into()),
+                ..binding("frame", GROUP_FRAME, 0, Uniform)
+            },
+            wi::EngineBinding {
+                color: Some(wi::ColorSpace::Linear),
+                doc: Some("equirectangular HDR reflection map, mips prefiltered by roughness".into()),
+                ..binding("environment", GROUP_FRAME, 1, Texture2d)
+            },
+            binding("environment_sampler", GROUP_FRAME, 2, Sampler),
+            wi::EngineBinding { struct_name: Some("DrawUniforms".into()), ..binding("draw", GROUP_DRAW, 0, Uniform) },
         ],
-        "structs": structs,
-    })
+        entry_points: wi::EntryPoints { fragment: lower::FS_ENTRY.into(), vertex: lower::VS_ENTRY.into() },
+        instance_index: "VertexInput.instance (shell layer = (instance + 1) / DrawUniforms.shell_count)".into(),
+        structs,
+        vertex_attributes,
+    }
 }
 
-fn param_type(t: ParamType) -> &'static str {
-    t.name()
+fn param_type(t: ParamType) -> wi::ParamType {
+    match t {
+        ParamType::F32 => wi::ParamType::F32,
+        ParamType::Vec2 => wi::ParamType::Vec2,
+        ParamType::Vec3 => wi::ParamType::Vec3,
+        ParamType::Vec4 => wi::ParamType::Vec4,
+        ParamType::Color => wi::ParamType::Color,
+        ParamType::I32 => wi::ParamType::I32,
+        ParamType::U32 => wi::ParamType::U32,
+        ParamType::Bool => wi::ParamType::Bool,
+    }
 }
 
-fn factor(f: BlendFactor) -> &'static str {
+fn factor(f: BlendFactor) -> wi::BlendFactor {
     use BlendFactor::*;
     match f {
-        Zero => "zero",
-        One => "one",
-        SrcAlpha => "src-alpha",
-        OneMinusSrcAlpha => "one-minus-src-alpha",
-        DstAlpha => "dst-alpha",
-        OneMinusDstAlpha => "one-minus-dst-alpha",
-        SrcColor => "src-color",
-        OneMinusSrcColor => "one-minus-src-color",
-        DstColor => "dst-color",
-        OneMinusDstColor => "one-minus-dst-color",
+        Zero => wi::BlendFactor::Zero,
+        One => wi::BlendFactor::One,
+        SrcAlpha => wi::BlendFactor::SrcAlpha,
+        OneMinusSrcAlpha => wi::BlendFactor::OneMinusSrcAlpha,
+        DstAlpha => wi::BlendFactor::DstAlpha,
+        OneMinusDstAlpha => wi::BlendFactor::OneMinusDstAlpha,
+        SrcColor => wi::BlendFactor::SrcColor,
+        OneMinusSrcColor => wi::BlendFactor::OneMinusSrcColor,
+        DstColor => wi::BlendFactor::DstColor,
+        OneMinusDstColor => wi::BlendFactor::OneMinusDstColor,
     }
 }
 
-fn blend_json(b: Option<Blend>) -> Value {
-    match b {
-        None => Value::Null,
-        Some(b) => {
-            let op = match b.op {
-                BlendOp::Add => "add",
-                BlendOp::Subtract => "subtract",
-                BlendOp::ReverseSubtract => "reverse-subtract",
-                BlendOp::Min => "min",
-                BlendOp::Max => "max",
-            };
-            json!({"src": factor(b.src), "dst": factor(b.dst), "op": op})
-        }
-    }
+fn blend(b: Option<Blend>) -> Option<wi::Blend> {
+    b.map(|b| wi::Blend {
+        dst: factor(b.dst),
+        op: match b.op {
+            BlendOp::Add => wi::BlendOp::Add,
+            BlendOp::Subtract => wi::BlendOp::Subtract,
+            BlendOp::ReverseSubtract => wi::BlendOp::ReverseSubtract,
+            BlendOp::Min => wi::BlendOp::Min,
+            BlendOp::Max => wi::BlendOp::Max,
+        },
+        src: factor(b.src),
+    })
 }
 
 /// The passes of one variant with their final render state.
@@ -147,165 +173,249 @@ pub fn variant_passes(m: &Material, key: &VariantKey) -> Vec<(String, u32, Rende
         .collect()
 }
 
-fn cull(c: Cull) -> &'static str {
+fn cull(c: Cull) -> wi::Cull {
     match c {
-        Cull::Back => "back",
-        Cull::Front => "front",
-        Cull::None => "none",
+        Cull::Back => wi::Cull::Back,
+        Cull::Front => wi::Cull::Front,
+        Cull::None => wi::Cull::None,
     }
 }
 
-/// Manifest entry of one material. `files` maps each variant (by index) to its outputs'
+/// One material's manifest entry. `files` maps each variant (by index) to its outputs'
 /// paths and hashes.
-/// One material's manifest entry.
-pub fn material_json(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> Value {
+pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Material {
     let m = &cm.frontend.material;
     let block = {
         let mut mb = crate::ir::ModuleBuilder::new();
         lower::material_block(&mut mb, m).ok().flatten().map(|(_, l)| l)
     };
     let members = lower::material_block_members(m);
-    let offset_of = |name: &str| -> (Value, Value) {
+    let offset_of = |name: &str| -> (Option<u32>, Option<u32>) {
         block
             .as_ref()
             .and_then(|l| l.members.iter().find(|(n, ..)| n == name))
-            .map(|(_, o, s)| (json!(o), json!(s)))
-            .unwrap_or((Value::Null, Value::Null))
+            .map(|(_, o, s)| (Some(*o), Some(*s)))
+            .unwrap_or((None, None))
     };
-    let params: Vec<Value> = m
+    let params = m
         .params
         .iter()
         .map(|prm| {
             let (offset, size) = offset_of(&prm.name);
-            let default: Value = match prm.ty {
-                ParamType::Bool => json!(prm.default[0] != 0.0),
-                ParamType::I32 | ParamType::U32 => json!(prm.default[0] as i64),
-                ParamType::F32 => json!(prm.default[0]),
-                _ => json!(prm.default),
+            let default = match prm.ty {
+                ParamType::Bool => wi::ParamDefault::Bool(prm.default[0] != 0.0),
+                ParamType::I32 | ParamType::U32 => wi::ParamDefault::Int(prm.default[0] as i64),
+                ParamType::F32 => wi::ParamDefault::Float(prm.default[0]),
+                _ => wi::ParamDefault::Vector(prm.default.clone()),
             };
-            json!({
-                "name": prm.name, "type": param_type(prm.ty), "default": default,
-                "range": prm.range, "label": prm.label, "doc": prm.doc, "group": prm.group, "unit": prm.unit,
-                "offset": offset, "size": size,
-            })
+            wi::Param {
+                default,
+                doc: prm.doc.clone(),
+                group: prm.group.clone(),
+                label: prm.label.clone(),
+                name: prm.name.clone(),
+                offset,
+                range: prm.range,
+                size,
+                ty: param_type(prm.ty),
+                unit: prm.unit.clone(),
+            }
         })
         .collect();
-    let textures: Vec<Value> = m
+    let textures = m
         .textures
         .iter()
         .enumerate()
-        .map(|(i, t)| {
-            let feature = t.feature.map(|(f, v)| json!({"name": m.features[f].name, "value": m.features[f].values[v]}));
-            json!({
-                "name": t.name,
-                "dimension": match t.dim { TextureDim::D2 => "2d", TextureDim::Cube => "cube" },
-                "color": match t.color { ColorSpace::Srgb => "srgb", ColorSpace::Linear => "linear" },
-                "fallback": match t.fallback { Fallback::White => "white", Fallback::Black => "black", Fallback::Grey => "grey", Fallback::Normal => "normal" },
-                "group": GROUP_MATERIAL, "binding": texture_binding(i), "sampler_binding": texture_binding(i) + 1,
-                "unit": crate::emit::texture_unit(naga::ResourceBinding { group: GROUP_MATERIAL, binding: texture_binding(i) }),
-                "feature": feature, "label": t.label, "doc": t.doc, "ui_group": t.group,
-            })
+        .map(|(i, t)| wi::Texture {
+            binding: texture_binding(i),
+            color: match t.color {
+                ColorSpace::Srgb => wi::ColorSpace::Srgb,
+                ColorSpace::Linear => wi::ColorSpace::Linear,
+            },
+            dimension: match t.dim {
+                TextureDim::D2 => wi::TextureDimension::D2,
+                TextureDim::Cube => wi::TextureDimension::Cube,
+            },
+            doc: t.doc.clone(),
+            fallback: match t.fallback {
+                Fallback::White => wi::Fallback::White,
+                Fallback::Black => wi::Fallback::Black,
+                Fallback::Grey => wi::Fallback::Grey,
+                Fallback::Normal => wi::Fallback::Normal,
+            },
+            feature: t.feature.map(|(f, v)| wi::FeatureValue {
+                name: m.features[f].name.clone(),
+                value: m.features[f].values[v].clone(),
+            }),
+            group: GROUP_MATERIAL,
+            label: t.label.clone(),
+            name: t.name.clone(),
+            sampler_binding: texture_binding(i) + 1,
+            ui_group: t.group.clone(),
+            unit: u32::from(crate::emit::texture_unit(naga::ResourceBinding {
+                group: GROUP_MATERIAL,
+                binding: texture_binding(i),
+            })),
         })
         .collect();
-    let features: Vec<Value> = m
+    let features = m
         .features
         .iter()
         .map(|f| {
-            let rel = |list: &Vec<(usize, crate::material::Condition)>| -> Vec<Value> {
+            let rel = |list: &Vec<(usize, crate::material::Condition)>| -> Vec<wi::Relation> {
                 list.iter()
-                    .map(|(v, c)| json!({"when": f.values[*v], "feature": m.features[c.feature].name, "value": m.features[c.feature].values[c.value]}))
+                    .map(|(v, c)| wi::Relation {
+                        feature: m.features[c.feature].name.clone(),
+                        value: m.features[c.feature].values[c.value].clone(),
+                        when: f.values[*v].clone(),
+                    })
                     .collect()
             };
-            let uniform = (f.mode == FeatureMode::Dynamic).then(|| offset_of(&format!("feature_{}", f.name)).0);
-            json!({
-                "name": f.name, "values": f.values, "default": f.values[f.default],
-                "mode": match f.mode { FeatureMode::Static => "static", FeatureMode::Dynamic => "dynamic" },
-                "toggle": f.toggle, "label": f.label, "doc": f.doc, "group": f.group,
-                "requires": rel(&f.requires), "excludes": rel(&f.excludes), "uniform_offset": uniform,
-            })
+            wi::Feature {
+                default: f.values[f.default].clone(),
+                doc: f.doc.clone(),
+                excludes: rel(&f.excludes),
+                group: f.group.clone(),
+                label: f.label.clone(),
+                mode: match f.mode {
+                    FeatureMode::Static => wi::FeatureMode::Static,
+                    FeatureMode::Dynamic => wi::FeatureMode::Dynamic,
+                },
+                name: f.name.clone(),
+                requires: rel(&f.requires),
+                toggle: f.toggle,
+                uniform_offset: if f.mode == FeatureMode::Dynamic {
+                    offset_of(&format!("feature_{}", f.name)).0
+                } else {
+                    None
+                },
+                values: f.values.clone(),
+            }
         })
         .collect();
-    let variants: Vec<Value> = cm
+    let variants = cm
         .variants
         .iter()
         .zip(files)
         .map(|(v, fs)| {
-            let mut values = Map::new();
-            for (fi, vi) in &v.key.values {
-                values.insert(m.features[*fi].name.clone(), json!(m.features[*fi].values[*vi]));
-            }
-            let mut out = Map::new();
-            let mut hashes = Map::new();
+            let values = v
+                .key
+                .values
+                .iter()
+                .map(|(fi, vi)| (m.features[*fi].name.clone(), m.features[*fi].values[*vi].clone()))
+                .collect();
+            let mut out = wi::VariantFiles::default();
+            let mut hashes = std::collections::BTreeMap::new();
             for f in fs {
-                hashes.insert(f.path.clone(), json!(f.hash));
-                match f.stage {
-                    None => {
-                        out.insert(f.target.name().into(), json!(f.path));
-                    }
-                    Some(s) => {
-                        let entry = out.entry(f.target.name().to_string()).or_insert_with(|| json!({"names": {}}));
-                        let k = if s == naga::ShaderStage::Vertex { "vertex" } else { "fragment" };
-                        entry[k] = json!(f.path);
-                        let names: Map<String, Value> =
-                            f.glsl_names.iter().map(|(a, b)| (a.clone(), json!(b))).collect();
-                        entry["names"][k] = Value::Object(names);
+                hashes.insert(f.path.clone(), f.hash.clone());
+                let single = |slot: &mut Option<String>| *slot = Some(f.path.clone());
+                match (f.target, f.stage) {
+                    (Target::Wgsl, _) => single(&mut out.wgsl),
+                    (Target::SpirV, _) => single(&mut out.spirv),
+                    (Target::Hlsl, _) => single(&mut out.hlsl),
+                    (Target::Msl, _) => single(&mut out.msl),
+                    (Target::Glsl | Target::GlslEs, stage) => {
+                        let slot = if f.target == Target::Glsl { &mut out.glsl } else { &mut out.glsl_es };
+                        let entry = slot.get_or_insert_with(Default::default);
+                        let names = f.glsl_names.iter().cloned().collect();
+                        if stage == Some(naga::ShaderStage::Vertex) {
+                            entry.vertex = f.path.clone();
+                            entry.names.vertex = names;
+                        } else {
+                            entry.fragment = f.path.clone();
+                            entry.names.fragment = names;
+                        }
                     }
                 }
             }
-            let passes: Vec<Value> = variant_passes(m, &v.key)
+            let passes = variant_passes(m, &v.key)
                 .into_iter()
-                .map(|(name, instances, s)| {
-                    json!({
-                        "name": name, "instances": instances, "shells": instances > 1, "queue": s.queue,
-                        "blend": blend_json(s.blend), "depth_write": s.depth_write, "cull": cull(s.cull),
-                    })
+                .map(|(name, instances, s)| wi::Pass {
+                    blend: blend(s.blend),
+                    cull: cull(s.cull),
+                    depth_write: s.depth_write,
+                    instances,
+                    name,
+                    queue: s.queue,
+                    shells: instances > 1,
                 })
                 .collect();
-            let used_textures: Vec<&str> = v.usage.textures.iter().map(|&i| m.textures[i].name.as_str()).collect();
-            json!({
-                "key": v.key.display(m).to_string(), "values": values, "module_hash": v.module_hash,
-                "files": out, "hashes": hashes, "passes": passes,
-                "uses": {"frame": v.usage.frame, "draw": v.usage.draw, "environment": v.usage.environment,
-                         "material_block": v.usage.material_block, "textures": used_textures},
-                "functions": v.usage.functions,
-            })
+            wi::Variant {
+                files: out,
+                functions: v.usage.functions.clone(),
+                hashes,
+                key: v.key.display(m).to_string(),
+                module_hash: v.module_hash.clone(),
+                passes,
+                uses: wi::Uses {
+                    draw: v.usage.draw,
+                    environment: v.usage.environment,
+                    frame: v.usage.frame,
+                    material_block: v.usage.material_block,
+                    textures: v.usage.textures.iter().map(|&i| m.textures[i].name.clone()).collect(),
+                },
+                values,
+            }
         })
         .collect();
-    let block_json = block.as_ref().map(|l| {
-        let fields: Vec<Value> = l
+    let uniform_block = block.as_ref().map(|l| wi::UniformBlock {
+        binding: 0,
+        fields: l
             .members
             .iter()
             .zip(&members)
-            .map(|((n, o, s), (_, kind))| {
-                let ty = match kind {
+            .map(|((n, o, s), (_, kind))| wi::Field {
+                name: n.clone(),
+                offset: *o,
+                size: *s,
+                ty: match kind {
                     BlockMember::Param(ParamType::F32) => "f32",
                     BlockMember::Param(ParamType::Vec2) => "vec2<f32>",
                     BlockMember::Param(ParamType::Vec3) => "vec3<f32>",
                     BlockMember::Param(ParamType::Vec4 | ParamType::Color) => "vec4<f32>",
                     BlockMember::Param(ParamType::I32) => "i32",
                     BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => "u32",
-                };
-                json!({"name": n, "type": ty, "offset": o, "size": s})
+                }
+                .into(),
             })
-            .collect();
-        json!({"group": GROUP_MATERIAL, "binding": 0, "size": l.span, "fields": fields})
+            .collect(),
+        group: GROUP_MATERIAL,
+        size: l.span,
     });
-    json!({
-        "name": m.name, "doc": m.doc, "extends": m.chain[1..], "source": m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
-        "uniform_block": block_json, "params": params, "textures": textures, "features": features,
-        "variants": variants,
-    })
+    wi::Material {
+        doc: m.doc.clone(),
+        extends: m.chain[1..].to_vec(),
+        features,
+        name: m.name.clone(),
+        params,
+        source: m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
+        textures,
+        uniform_block,
+        variants,
+    }
+}
+
+/// The interface crate's name for a target.
+pub fn interface_target(t: Target) -> wi::Target {
+    match t {
+        Target::Wgsl => wi::Target::Wgsl,
+        Target::SpirV => wi::Target::SpirV,
+        Target::Glsl => wi::Target::Glsl,
+        Target::GlslEs => wi::Target::GlslEs,
+        Target::Hlsl => wi::Target::Hlsl,
+        Target::Msl => wi::Target::Msl,
+    }
 }
 
 /// The whole manifest, from the engine interface (any checked program: it comes from the
-/// prelude) and one [`material_json`] entry per material.
-pub fn manifest(engine: &Program, materials: Vec<Value>, targets: &[Target]) -> Value {
-    json!({
-        "format_version": FORMAT_VERSION,
-        "compiler": format!("weft {}", crate::VERSION),
-        "naga": "30.0",
-        "targets": targets.iter().map(|t| t.name()).collect::<Vec<_>>(),
-        "engine": engine_json(engine),
-        "materials": materials,
-    })
+/// prelude) and one [`material_entry`] per material.
+pub fn manifest(program: &Program, materials: Vec<wi::Material>, targets: &[Target]) -> wi::Manifest {
+    wi::Manifest {
+        compiler: format!("weft {}", crate::VERSION),
+        engine: engine(program),
+        format_version: FORMAT_VERSION,
+        materials,
+        naga: "30.0".into(),
+        targets: targets.iter().map(|&t| interface_target(t)).collect(),
+    }
 }

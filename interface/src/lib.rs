@@ -1,0 +1,718 @@
+//! weft-interface: the typed contract between weft's compiler and the engines that use its
+//! outputs, as Filament's filabridge sits between matc and the engine. Serde types only (no
+//! naga, no wgpu): the compiler fills [`Manifest`] and writes it as `manifest.json`; the
+//! runtime (and any Rust engine) reads it back with the same types, so a renamed field or
+//! value fails to compile instead of drifting. The format is documented in
+//! `docs/manifest.md`; [`FORMAT_VERSION`] changes whenever a field changes meaning.
+//!
+//! The engine ABI lives here too: bind group numbers ([`GROUP_FRAME`], [`GROUP_MATERIAL`],
+//! [`GROUP_DRAW`]), the texture/sampler binding rule ([`texture_binding`]), entry points
+//! and vertex attributes ([`VERTEX_ATTRIBUTES`]).
+//!
+//! Field order follows the JSON text (keys sorted), so the manifest written from these
+//! types is byte-identical to the one written before they existed.
+
+#![warn(missing_docs)]
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// The manifest format these types describe.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// Bind group of the per-frame resources (camera, lights, environment).
+pub const GROUP_FRAME: u32 = 0;
+/// Bind group of the material: its uniform block at binding 0, then its textures.
+pub const GROUP_MATERIAL: u32 = 1;
+/// Bind group of the per-draw uniforms (model matrix, shell count).
+pub const GROUP_DRAW: u32 = 2;
+/// Vertex entry point of every module.
+pub const VS_ENTRY: &str = "vs_main";
+/// Fragment entry point of every module.
+pub const FS_ENTRY: &str = "fs_main";
+
+/// Binding of texture `i` of a material in [`GROUP_MATERIAL`]; its sampler is the next one.
+pub fn texture_binding(i: usize) -> u32 {
+    1 + 2 * i as u32
+}
+
+/// GL texture unit of texture `i` of a material (unit 0 is the environment map).
+pub fn texture_unit(i: usize) -> u32 {
+    1 + i as u32
+}
+
+/// Vertex attributes the engine provides, by `VertexInput` field name: (field, shader
+/// location, format). Positions and normals in object space, tangents with the bitangent
+/// sign in w, two uv sets.
+pub const VERTEX_ATTRIBUTES: &[(&str, u32, VertexFormat)] = &[
+    ("position", 0, VertexFormat::Float32x3),
+    ("normal", 1, VertexFormat::Float32x3),
+    ("tangent", 2, VertexFormat::Float32x4),
+    ("uv0", 3, VertexFormat::Float32x2),
+    ("uv1", 4, VertexFormat::Float32x2),
+];
+
+/// A compilation target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Target {
+    /// WGSL (WebGPU).
+    #[serde(rename = "wgsl")]
+    Wgsl,
+    /// SPIR-V 1.0 for Vulkan.
+    #[serde(rename = "spirv")]
+    SpirV,
+    /// GLSL 450 core, one file per stage.
+    #[serde(rename = "glsl")]
+    Glsl,
+    /// GLSL ES 3.00 (WebGL2), one file per stage.
+    #[serde(rename = "glsl-es")]
+    GlslEs,
+    /// HLSL shader model 5.1 (both entry points in one file).
+    #[serde(rename = "hlsl")]
+    Hlsl,
+    /// Metal Shading Language 2.0.
+    #[serde(rename = "msl")]
+    Msl,
+}
+
+/// The whole `manifest.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// `weft VERSION`.
+    pub compiler: String,
+    /// What every material shares: bindings, structs, entry points, vertex attributes.
+    pub engine: Engine,
+    /// [`FORMAT_VERSION`] of the writer.
+    pub format_version: u32,
+    /// One entry per material, in file-name order.
+    pub materials: Vec<Material>,
+    /// The naga version that wrote the shaders.
+    pub naga: String,
+    /// The targets every variant was compiled to.
+    pub targets: Vec<Target>,
+}
+
+/// The engine interface shared by all materials.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Engine {
+    /// The bindings outside the material's group.
+    pub bindings: Vec<EngineBinding>,
+    /// Entry point names.
+    pub entry_points: EntryPoints,
+    /// How shell passes read the instance index.
+    pub instance_index: String,
+    /// std140 layouts of the engine's uniform structs, by name (`null` when a program
+    /// lacks one).
+    pub structs: BTreeMap<String, Option<StructLayout>>,
+    /// The vertex buffer layout (one interleaved buffer).
+    pub vertex_attributes: Vec<VertexAttribute>,
+}
+
+/// One binding the engine provides.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EngineBinding {
+    /// Binding number in its group.
+    pub binding: u32,
+    /// Colour space of a texture binding.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub color: Option<ColorSpace>,
+    /// What it holds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub doc: Option<String>,
+    /// Bind group.
+    pub group: u32,
+    /// Resource kind.
+    pub kind: BindingKind,
+    /// Name.
+    pub name: String,
+    /// For a uniform: the struct it holds (see [`Engine::structs`]).
+    #[serde(default, rename = "struct", skip_serializing_if = "Option::is_none")]
+    pub struct_name: Option<String>,
+}
+
+/// A resource kind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum BindingKind {
+    /// A uniform buffer.
+    #[serde(rename = "uniform")]
+    Uniform,
+    /// A 2D texture.
+    #[serde(rename = "texture_2d")]
+    Texture2d,
+    /// A filtering sampler.
+    #[serde(rename = "sampler")]
+    Sampler,
+}
+
+/// Entry point names.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EntryPoints {
+    /// Fragment stage.
+    pub fragment: String,
+    /// Vertex stage.
+    pub vertex: String,
+}
+
+/// A std140 struct layout.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StructLayout {
+    /// Members in declaration order.
+    pub fields: Vec<Field>,
+    /// Size in bytes (a multiple of 16).
+    pub size: u32,
+}
+
+impl StructLayout {
+    /// Byte offset of the member `name`.
+    pub fn offset(&self, name: &str) -> Option<u32> {
+        self.fields.iter().find(|f| f.name == name).map(|f| f.offset)
+    }
+}
+
+/// One member of a struct or uniform block.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Field {
+    /// Member name.
+    pub name: String,
+    /// Byte offset.
+    pub offset: u32,
+    /// Size in bytes.
+    pub size: u32,
+    /// WGSL type, e.g. `vec4<f32>`.
+    #[serde(rename = "type")]
+    pub ty: String,
+}
+
+/// A vertex attribute format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum VertexFormat {
+    /// Two f32.
+    #[serde(rename = "float32x2")]
+    Float32x2,
+    /// Three f32.
+    #[serde(rename = "float32x3")]
+    Float32x3,
+    /// Four f32.
+    #[serde(rename = "float32x4")]
+    Float32x4,
+}
+
+impl VertexFormat {
+    /// Number of f32 components.
+    pub fn components(self) -> u32 {
+        match self {
+            VertexFormat::Float32x2 => 2,
+            VertexFormat::Float32x3 => 3,
+            VertexFormat::Float32x4 => 4,
+        }
+    }
+}
+
+/// One vertex attribute.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VertexAttribute {
+    /// Its format.
+    pub format: VertexFormat,
+    /// Shader location.
+    pub location: u32,
+    /// `VertexInput` field name.
+    pub name: String,
+}
+
+/// One material.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Material {
+    /// What it is.
+    #[serde(default)]
+    pub doc: String,
+    /// Its `extends` chain, nearest first (`weft:NAME` for built-ins).
+    #[serde(default)]
+    pub extends: Vec<String>,
+    /// Static and dynamic features.
+    pub features: Vec<Feature>,
+    /// Its name (also the folder of its files).
+    pub name: String,
+    /// Parameters, in uniform-block order.
+    pub params: Vec<Param>,
+    /// The material file's name.
+    #[serde(default)]
+    pub source: String,
+    /// Textures, in binding order.
+    pub textures: Vec<Texture>,
+    /// The material's uniform block (`null` when it has no parameters).
+    pub uniform_block: Option<UniformBlock>,
+    /// The variants built.
+    pub variants: Vec<Variant>,
+}
+
+/// The material's uniform block.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct UniformBlock {
+    /// Binding in its group (0).
+    pub binding: u32,
+    /// Members: every param, then one u32 per dynamic feature (`feature_NAME`).
+    pub fields: Vec<Field>,
+    /// Bind group ([`GROUP_MATERIAL`]).
+    pub group: u32,
+    /// Size in bytes.
+    pub size: u32,
+}
+
+/// A parameter type.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ParamType {
+    /// One f32.
+    F32,
+    /// Two f32.
+    Vec2,
+    /// Three f32.
+    Vec3,
+    /// Four f32.
+    Vec4,
+    /// Linear RGBA, four f32.
+    Color,
+    /// One i32.
+    I32,
+    /// One u32.
+    U32,
+    /// A u32 holding 0 or 1.
+    Bool,
+}
+
+impl ParamType {
+    /// Number of scalar components.
+    pub fn components(self) -> usize {
+        match self {
+            ParamType::Vec2 => 2,
+            ParamType::Vec3 => 3,
+            ParamType::Vec4 | ParamType::Color => 4,
+            _ => 1,
+        }
+    }
+
+    /// The name the material file uses (`f32`, `color`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            ParamType::F32 => "f32",
+            ParamType::Vec2 => "vec2",
+            ParamType::Vec3 => "vec3",
+            ParamType::Vec4 => "vec4",
+            ParamType::Color => "color",
+            ParamType::I32 => "i32",
+            ParamType::U32 => "u32",
+            ParamType::Bool => "bool",
+        }
+    }
+}
+
+/// A parameter's default value as the manifest writes it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum ParamDefault {
+    /// A bool parameter.
+    Bool(bool),
+    /// An i32 or u32 parameter.
+    Int(i64),
+    /// An f32 parameter.
+    Float(f64),
+    /// A vector or colour, one number per component.
+    Vector(Vec<f64>),
+}
+
+/// One parameter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Param {
+    /// Default value.
+    pub default: ParamDefault,
+    /// What it does.
+    #[serde(default)]
+    pub doc: String,
+    /// UI group.
+    #[serde(default)]
+    pub group: String,
+    /// UI label.
+    #[serde(default)]
+    pub label: String,
+    /// Name.
+    pub name: String,
+    /// Byte offset in the uniform block.
+    pub offset: Option<u32>,
+    /// Inclusive range, per component.
+    pub range: Option<[f64; 2]>,
+    /// Size in bytes in the uniform block.
+    pub size: Option<u32>,
+    /// Type.
+    #[serde(rename = "type")]
+    pub ty: ParamType,
+    /// Unit of the value (`degrees`, `nm`, ...).
+    pub unit: Option<String>,
+}
+
+/// Colour space of texel data.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ColorSpace {
+    /// sRGB-encoded: decode on sampling (an `*-srgb` texture format).
+    Srgb,
+    /// Linear data (normals, masks, HDR).
+    Linear,
+}
+
+/// What an unbound texture slot samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Fallback {
+    /// (1, 1, 1, 1).
+    White,
+    /// (0, 0, 0, 1).
+    Black,
+    /// (0.5, 0.5, 0.5, 1).
+    Grey,
+    /// A flat tangent-space normal (0.5, 0.5, 1, 1).
+    Normal,
+}
+
+/// A texture dimension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TextureDimension {
+    /// 2D.
+    #[serde(rename = "2d")]
+    D2,
+    /// Cube.
+    #[serde(rename = "cube")]
+    Cube,
+}
+
+/// `feature = value`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FeatureValue {
+    /// Feature name.
+    pub name: String,
+    /// One of its values.
+    pub value: String,
+}
+
+/// One texture slot.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Texture {
+    /// Binding in [`GROUP_MATERIAL`] ([`texture_binding`]).
+    pub binding: u32,
+    /// Colour space: pick the texture format from it.
+    pub color: ColorSpace,
+    /// Dimension.
+    pub dimension: TextureDimension,
+    /// What it holds.
+    #[serde(default)]
+    pub doc: String,
+    /// What an unbound slot samples.
+    pub fallback: Fallback,
+    /// Binding the texture selects this feature value (Unity-style).
+    pub feature: Option<FeatureValue>,
+    /// Bind group.
+    pub group: u32,
+    /// UI label.
+    #[serde(default)]
+    pub label: String,
+    /// Name.
+    pub name: String,
+    /// Binding of its sampler.
+    pub sampler_binding: u32,
+    /// UI group.
+    #[serde(default)]
+    pub ui_group: String,
+    /// GL texture unit ([`texture_unit`]).
+    pub unit: u32,
+}
+
+/// Whether a feature is compiled into variants or branched on at run time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FeatureMode {
+    /// One variant per value.
+    Static,
+    /// A u32 in the uniform block holds the value index.
+    Dynamic,
+}
+
+/// A constraint between feature values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Relation {
+    /// The other feature.
+    pub feature: String,
+    /// Its value.
+    pub value: String,
+    /// When this feature has this value.
+    pub when: String,
+}
+
+/// One feature.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Feature {
+    /// Default value.
+    pub default: String,
+    /// What it does.
+    #[serde(default)]
+    pub doc: String,
+    /// Value combinations that must not occur.
+    #[serde(default)]
+    pub excludes: Vec<Relation>,
+    /// UI group.
+    #[serde(default)]
+    pub group: String,
+    /// UI label.
+    #[serde(default)]
+    pub label: String,
+    /// Static or dynamic.
+    pub mode: FeatureMode,
+    /// Name.
+    pub name: String,
+    /// Value combinations that must hold.
+    #[serde(default)]
+    pub requires: Vec<Relation>,
+    /// Declared `[false, true]`: values `off`/`on`.
+    #[serde(default)]
+    pub toggle: bool,
+    /// Byte offset of its u32 in the uniform block (dynamic features).
+    pub uniform_offset: Option<u32>,
+    /// Its values.
+    pub values: Vec<String>,
+}
+
+/// One variant: a combination of static feature values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Variant {
+    /// Its files, by target.
+    pub files: VariantFiles,
+    /// The DSL functions emitted, callees first.
+    #[serde(default)]
+    pub functions: Vec<String>,
+    /// SHA-256 (hex) of every file, by path.
+    #[serde(default)]
+    pub hashes: BTreeMap<String, String>,
+    /// Canonical key: `control=custom,curve=sin` (`default` with no static features).
+    pub key: String,
+    /// SHA-256 of the WGSL text; variants with the same hash share files.
+    pub module_hash: String,
+    /// Passes in draw order, render state final.
+    pub passes: Vec<Pass>,
+    /// The resources the module binds.
+    pub uses: Uses,
+    /// The key as an object.
+    #[serde(default)]
+    pub values: BTreeMap<String, String>,
+}
+
+/// A variant's files, relative to the manifest.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VariantFiles {
+    /// GLSL 450.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub glsl: Option<StageFiles>,
+    /// GLSL ES 3.00.
+    #[serde(default, rename = "glsl-es", skip_serializing_if = "Option::is_none")]
+    pub glsl_es: Option<StageFiles>,
+    /// HLSL.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hlsl: Option<String>,
+    /// MSL.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub msl: Option<String>,
+    /// SPIR-V.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spirv: Option<String>,
+    /// WGSL.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wgsl: Option<String>,
+}
+
+impl VariantFiles {
+    /// The file of a single-file target (`None` for GLSL, which has one per stage).
+    pub fn single(&self, target: Target) -> Option<&str> {
+        match target {
+            Target::Wgsl => self.wgsl.as_deref(),
+            Target::SpirV => self.spirv.as_deref(),
+            Target::Hlsl => self.hlsl.as_deref(),
+            Target::Msl => self.msl.as_deref(),
+            Target::Glsl | Target::GlslEs => None,
+        }
+    }
+}
+
+/// The two stage files of a GLSL target and the names naga gave each resource.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StageFiles {
+    /// Fragment stage file.
+    pub fragment: String,
+    /// Resource name -> GLSL name, per stage (uniform blocks and combined samplers, for
+    /// GL without explicit bindings).
+    pub names: StageNames,
+    /// Vertex stage file.
+    pub vertex: String,
+}
+
+/// GLSL names per stage.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StageNames {
+    /// Fragment stage.
+    #[serde(default)]
+    pub fragment: BTreeMap<String, String>,
+    /// Vertex stage.
+    #[serde(default)]
+    pub vertex: BTreeMap<String, String>,
+}
+
+/// A blend factor.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BlendFactor {
+    /// 0.
+    Zero,
+    /// 1.
+    One,
+    /// Source alpha.
+    SrcAlpha,
+    /// 1 - source alpha.
+    OneMinusSrcAlpha,
+    /// Destination alpha.
+    DstAlpha,
+    /// 1 - destination alpha.
+    OneMinusDstAlpha,
+    /// Source colour.
+    SrcColor,
+    /// 1 - source colour.
+    OneMinusSrcColor,
+    /// Destination colour.
+    DstColor,
+    /// 1 - destination colour.
+    OneMinusDstColor,
+}
+
+/// A blend operation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BlendOp {
+    /// src + dst.
+    Add,
+    /// src - dst.
+    Subtract,
+    /// dst - src.
+    ReverseSubtract,
+    /// min(src, dst).
+    Min,
+    /// max(src, dst).
+    Max,
+}
+
+/// Colour blending of a pass (alpha uses the same factors).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Blend {
+    /// Destination factor.
+    pub dst: BlendFactor,
+    /// Operation.
+    pub op: BlendOp,
+    /// Source factor.
+    pub src: BlendFactor,
+}
+
+/// Which faces are culled (counter-clockwise front faces, as in WebGPU and Vulkan).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Cull {
+    /// Back faces.
+    Back,
+    /// Front faces.
+    Front,
+    /// None.
+    None,
+}
+
+/// One pass of a variant.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pass {
+    /// `null`: opaque (no blending).
+    pub blend: Option<Blend>,
+    /// Face culling.
+    pub cull: Cull,
+    /// Whether it writes depth.
+    pub depth_write: bool,
+    /// Instances drawn (shell layers).
+    pub instances: u32,
+    /// Name.
+    pub name: String,
+    /// Render queue (Unity's: 2000 geometry, 3000 transparent).
+    pub queue: i32,
+    /// Whether it is a shell pass (instanced layers).
+    pub shells: bool,
+}
+
+/// The resources a variant's module binds.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Uses {
+    /// The draw uniforms.
+    pub draw: bool,
+    /// The environment map.
+    pub environment: bool,
+    /// The frame uniforms.
+    pub frame: bool,
+    /// The material's uniform block.
+    pub material_block: bool,
+    /// The material's textures, by name.
+    pub textures: Vec<String>,
+}
+
+/// The manifest's spelling of each value of these enums, also their `Display`.
+macro_rules! names {
+    ($($ty:ident { $($v:ident => $n:literal),* $(,)? })*) => {$(
+        impl $ty {
+            /// The manifest's spelling.
+            pub fn name(self) -> &'static str {
+                match self { $($ty::$v => $n),* }
+            }
+        }
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+    )*};
+}
+
+names! {
+    Target { Wgsl => "wgsl", SpirV => "spirv", Glsl => "glsl", GlslEs => "glsl-es", Hlsl => "hlsl", Msl => "msl" }
+    ColorSpace { Srgb => "srgb", Linear => "linear" }
+    Fallback { White => "white", Black => "black", Grey => "grey", Normal => "normal" }
+    TextureDimension { D2 => "2d", Cube => "cube" }
+    FeatureMode { Static => "static", Dynamic => "dynamic" }
+    Cull { Back => "back", Front => "front", None => "none" }
+}
+
+impl std::fmt::Display for ParamType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn enums_use_the_manifest_spelling() {
+        let text = serde_json::to_string(&(
+            Target::GlslEs,
+            BlendFactor::OneMinusSrcAlpha,
+            BlendOp::ReverseSubtract,
+            TextureDimension::D2,
+            ParamType::Color,
+            Cull::None,
+        ))
+        .expect("serialises");
+        assert_eq!(text, r#"["glsl-es","one-minus-src-alpha","reverse-subtract","2d","color","none"]"#);
+        assert!(serde_json::from_str::<BlendFactor>("\"src_alpha\"").is_err());
+        // Display is the manifest's spelling.
+        for t in [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl] {
+            assert_eq!(serde_json::to_string(&t).expect("serialises"), format!("\"{t}\""));
+        }
+    }
+}
