@@ -11,6 +11,10 @@
 //!
 //! Field order follows the JSON text (keys sorted), so the manifest written from these
 //! types is byte-identical to the one written before they existed.
+//!
+//! With the `schema` feature every type also derives `schemars::JsonSchema`, and
+//! `json_schema()` gives the JSON Schema of the manifest (checked in as
+//! `docs/manifest.schema.json`).
 
 #![warn(missing_docs)]
 
@@ -54,6 +58,7 @@ pub const VERTEX_ATTRIBUTES: &[(&str, u32, VertexFormat)] = &[
 
 /// A compilation target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub enum Target {
     /// WGSL (WebGPU).
     #[serde(rename = "wgsl")]
@@ -77,6 +82,7 @@ pub enum Target {
 
 /// The whole `manifest.json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Manifest {
     /// `weft VERSION`.
     pub compiler: String,
@@ -94,6 +100,7 @@ pub struct Manifest {
 
 /// The engine interface shared by all materials.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Engine {
     /// The bindings outside the material's group.
     pub bindings: Vec<EngineBinding>,
@@ -110,6 +117,7 @@ pub struct Engine {
 
 /// One binding the engine provides.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct EngineBinding {
     /// Binding number in its group.
     pub binding: u32,
@@ -132,6 +140,7 @@ pub struct EngineBinding {
 
 /// A resource kind.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub enum BindingKind {
     /// A uniform buffer.
     #[serde(rename = "uniform")]
@@ -146,6 +155,7 @@ pub enum BindingKind {
 
 /// Entry point names.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct EntryPoints {
     /// Fragment stage.
     pub fragment: String,
@@ -155,6 +165,7 @@ pub struct EntryPoints {
 
 /// A std140 struct layout.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StructLayout {
     /// Members in declaration order.
     pub fields: Vec<Field>,
@@ -171,6 +182,7 @@ impl StructLayout {
 
 /// One member of a struct or uniform block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Field {
     /// Member name.
     pub name: String,
@@ -185,6 +197,7 @@ pub struct Field {
 
 /// A vertex attribute format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub enum VertexFormat {
     /// Two f32.
     #[serde(rename = "float32x2")]
@@ -210,6 +223,7 @@ impl VertexFormat {
 
 /// One vertex attribute.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct VertexAttribute {
     /// Its format.
     pub format: VertexFormat,
@@ -221,6 +235,7 @@ pub struct VertexAttribute {
 
 /// One material.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Material {
     /// What it is.
     #[serde(default)]
@@ -247,6 +262,7 @@ pub struct Material {
 
 /// The material's uniform block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct UniformBlock {
     /// Binding in its group (0).
     pub binding: u32,
@@ -260,6 +276,7 @@ pub struct UniformBlock {
 
 /// A parameter type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum ParamType {
     /// One f32.
@@ -308,6 +325,7 @@ impl ParamType {
 
 /// A parameter's default value as the manifest writes it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(untagged)]
 pub enum ParamDefault {
     /// A bool parameter.
@@ -322,6 +340,7 @@ pub enum ParamDefault {
 
 /// One parameter.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Param {
     /// Default value.
     pub default: ParamDefault,
@@ -351,6 +370,7 @@ pub struct Param {
 
 /// Colour space of texel data.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum ColorSpace {
     /// sRGB-encoded: decode on sampling (an `*-srgb` texture format).
@@ -361,6 +381,7 @@ pub enum ColorSpace {
 
 /// What an unbound texture slot samples.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Fallback {
     /// (1, 1, 1, 1).
@@ -375,6 +396,7 @@ pub enum Fallback {
 
 /// A texture dimension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub enum TextureDimension {
     /// 2D.
     #[serde(rename = "2d")]
@@ -386,6 +408,7 @@ pub enum TextureDimension {
 
 /// `feature = value`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct FeatureValue {
     /// Feature name.
     pub name: String,
@@ -395,6 +418,7 @@ pub struct FeatureValue {
 
 /// One texture slot.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Texture {
     /// Binding in [`GROUP_MATERIAL`] ([`texture_binding`]).
     pub binding: u32,
@@ -427,6 +451,7 @@ pub struct Texture {
 
 /// Whether a feature is compiled into variants or branched on at run time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum FeatureMode {
     /// One variant per value.
@@ -437,6 +462,7 @@ pub enum FeatureMode {
 
 /// A constraint between feature values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Relation {
     /// The other feature.
     pub feature: String,
@@ -448,6 +474,7 @@ pub struct Relation {
 
 /// One feature.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Feature {
     /// Default value.
     pub default: String,
@@ -481,6 +508,7 @@ pub struct Feature {
 
 /// One variant: a combination of static feature values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Variant {
     /// Its files, by target.
     pub files: VariantFiles,
@@ -505,6 +533,7 @@ pub struct Variant {
 
 /// A variant's files, relative to the manifest.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct VariantFiles {
     /// GLSL 450.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -541,6 +570,7 @@ impl VariantFiles {
 
 /// The two stage files of a GLSL target and the names naga gave each resource.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StageFiles {
     /// Fragment stage file.
     pub fragment: String,
@@ -553,6 +583,7 @@ pub struct StageFiles {
 
 /// GLSL names per stage.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StageNames {
     /// Fragment stage.
     #[serde(default)]
@@ -564,6 +595,7 @@ pub struct StageNames {
 
 /// A blend factor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "kebab-case")]
 pub enum BlendFactor {
     /// 0.
@@ -590,6 +622,7 @@ pub enum BlendFactor {
 
 /// A blend operation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "kebab-case")]
 pub enum BlendOp {
     /// src + dst.
@@ -606,6 +639,7 @@ pub enum BlendOp {
 
 /// Colour blending of a pass (alpha uses the same factors).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Blend {
     /// Destination factor.
     pub dst: BlendFactor,
@@ -617,6 +651,7 @@ pub struct Blend {
 
 /// Which faces are culled (counter-clockwise front faces, as in WebGPU and Vulkan).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Cull {
     /// Back faces.
@@ -629,6 +664,7 @@ pub enum Cull {
 
 /// One pass of a variant.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Pass {
     /// `null`: opaque (no blending).
     pub blend: Option<Blend>,
@@ -648,6 +684,7 @@ pub struct Pass {
 
 /// The resources a variant's module binds.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Uses {
     /// The draw uniforms.
     pub draw: bool,
@@ -659,6 +696,12 @@ pub struct Uses {
     pub material_block: bool,
     /// The material's textures, by name.
     pub textures: Vec<String>,
+}
+
+/// The JSON Schema (draft 2020-12) of `manifest.json`, generated from these types.
+#[cfg(feature = "schema")]
+pub fn json_schema() -> schemars::Schema {
+    schemars::schema_for!(Manifest)
 }
 
 /// The manifest's spelling of each value of these enums, also their `Display`.
