@@ -113,3 +113,61 @@ fn msl_has_both_entry_points() {
         }
     });
 }
+
+/// The manifest's `conventions` are true of the files: the GL targets flip clip-space y
+/// and no other does, and every resource naga declares beyond the listed bindings (a GL
+/// uniform, an HLSL register) is one the manifest names for that target, and is present.
+#[test]
+fn the_manifest_conventions_match_the_outputs() {
+    let dir = root().join("shaders-out");
+    let text = std::fs::read_to_string(dir.join("manifest.json")).expect("golden manifest");
+    let manifest: weft_interface::Manifest = serde_json::from_str(&text).expect("a typed manifest");
+    for t in &manifest.targets {
+        assert!(manifest.conventions.contains_key(t.name()), "no conventions for {t}");
+    }
+    let flip = "gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w)";
+    for (target, suffixes) in [
+        ("glsl", vec![".vert", ".frag"]),
+        ("glsl-es", vec![".es.vert", ".es.frag"]),
+        ("hlsl", vec![".hlsl"]),
+        ("msl", vec![".metal"]),
+        ("wgsl", vec![".wgsl"]),
+    ] {
+        let c = &manifest.conventions[target];
+        let listed: Vec<&str> = c.injected.iter().map(|r| r.name.as_str()).collect();
+        let mut seen = std::collections::BTreeSet::new();
+        for suffix in suffixes {
+            let files: Vec<_> = files_with_suffix(&dir, suffix)
+                .into_iter()
+                .filter(|f| target != "glsl" || !f.to_string_lossy().contains(".es."))
+                .collect();
+            assert!(!files.is_empty(), "no {suffix} files");
+            for f in files {
+                let src = std::fs::read_to_string(&f).expect("text");
+                let vertex_stage = !suffix.ends_with("frag");
+                if vertex_stage {
+                    assert_eq!(src.contains(flip), c.clip_y_flipped, "{}: clip_y_flipped", f.display());
+                }
+                for line in src.lines() {
+                    let declares = line.starts_with("uniform ") || line.contains(": register(");
+                    if !declares {
+                        continue;
+                    }
+                    for word in line.split(|c: char| !c.is_ascii_alphanumeric() && c != '_') {
+                        if word.starts_with("naga") {
+                            assert!(
+                                listed.contains(&word),
+                                "{}: `{word}` is not in the manifest's conventions",
+                                f.display()
+                            );
+                            seen.insert(word.to_string());
+                        }
+                    }
+                }
+            }
+        }
+        for name in listed {
+            assert!(seen.contains(name), "{target}: the manifest names `{name}`, which no file declares");
+        }
+    }
+}

@@ -86,6 +86,12 @@ pub enum Target {
 pub struct Manifest {
     /// `weft VERSION`.
     pub compiler: String,
+    /// What an engine must do to draw each target's output the way weft-runtime draws the
+    /// WGSL: clip space, front face, and every resource naga adds beyond the bindings
+    /// listed here. One entry per target in [`Manifest::targets`] (absent in manifests
+    /// written before it existed).
+    #[serde(default)]
+    pub conventions: BTreeMap<String, TargetConventions>,
     /// What every material shares: bindings, structs, entry points, vertex attributes.
     pub engine: Engine,
     /// [`FORMAT_VERSION`] of the writer.
@@ -96,6 +102,64 @@ pub struct Manifest {
     pub naga: String,
     /// The targets every variant was compiled to.
     pub targets: Vec<Target>,
+}
+
+/// How a target's output expects to be drawn.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct TargetConventions {
+    /// How resources are addressed in this target's text.
+    pub binding_model: String,
+    /// The depth range of clip space after the vertex stage.
+    pub clip_depth: DepthRange,
+    /// Whether the vertex stage negates clip-space y before writing it (naga's GL coordinate
+    /// adjustment): the rasterised image is mirrored vertically against the other targets.
+    pub clip_y_flipped: bool,
+    /// The winding an engine must declare as front facing so that each pass's `cull` culls
+    /// the faces weft-runtime culls (counter-clockwise front faces in WebGPU terms).
+    pub front_face: Winding,
+    /// Resources naga adds that the material and engine bindings do not list.
+    pub injected: Vec<InjectedResource>,
+    /// Anything else an engine must do (clip-space y direction, viewport).
+    #[serde(default)]
+    pub notes: String,
+}
+
+/// A clip-space depth range.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub enum DepthRange {
+    /// z/w in [0, 1] (WebGPU, Vulkan, D3D, Metal).
+    #[serde(rename = "0..1")]
+    ZeroToOne,
+    /// z/w in [-1, 1] (OpenGL, WebGL).
+    #[serde(rename = "-1..1")]
+    MinusOneToOne,
+}
+
+/// A triangle winding in window space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum Winding {
+    /// Counter-clockwise.
+    Ccw,
+    /// Clockwise.
+    Cw,
+}
+
+/// A resource the back end adds to the shader.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct InjectedResource {
+    /// What the engine must put there.
+    pub meaning: String,
+    /// Its name in the shader text.
+    pub name: String,
+    /// Where it is bound (`register(s0, space0)`, a GL uniform, ...).
+    pub slot: String,
+    /// The stage that declares it (`vertex`, `fragment` or `both`).
+    pub stage: String,
 }
 
 /// The engine interface shared by all materials.

@@ -207,6 +207,108 @@ fn msl_options(m: &naga::Module) -> naga::back::msl::Options {
     opts
 }
 
+/// What an engine must know to draw `target`'s output as weft-runtime draws the WGSL,
+/// following from the writer options below (tested against the written text in
+/// `tests/validators.rs`).
+pub fn conventions(target: Target) -> weft_interface::TargetConventions {
+    use weft_interface::{DepthRange, InjectedResource, TargetConventions, Winding};
+    let injected = |name: &str, slot: &str, stage: &str, meaning: &str| InjectedResource {
+        meaning: meaning.into(),
+        name: name.into(),
+        slot: slot.into(),
+        stage: stage.into(),
+    };
+    match target {
+        Target::Glsl | Target::GlslEs => TargetConventions {
+            binding_model:
+                "uniform blocks at binding = group (0 frame, 1 material, 2 draw) where the GLSL version has \
+                            layout(binding), else by the names in each variant's `names`; combined samplers on texture \
+                            units: 0 the environment, 1 + i material texture i"
+                    .into(),
+            clip_depth: DepthRange::MinusOneToOne,
+            clip_y_flipped: true,
+            // The y flip mirrors the image, and with it the winding of every triangle.
+            front_face: Winding::Cw,
+            injected: vec![injected(
+                "naga_vs_first_instance",
+                "uniform uint (no binding)",
+                "vertex",
+                "the first instance of the draw (0 for an ordinary draw): GL's gl_InstanceID does not include it, \
+                 and the shell passes read the instance index",
+            )],
+            notes: "the vertex stage ends with gl_Position.yz = (-y, 2z - w): GL clip space, with y negated, so \
+                    declare clockwise front faces for the manifest's cull modes"
+                .into(),
+        },
+        Target::Hlsl => TargetConventions {
+            binding_model: "naga's DX12 binding model (wgpu's): cbuffers at register(b0, spaceG) for group G, \
+                            texture binding B at register(tB, spaceG); samplers are not bound directly but taken \
+                            from a sampler heap through a per-group index buffer (see `injected`); sampler binding \
+                            B of group G is entry B / 2 of that group's index buffer"
+                .into(),
+            clip_depth: DepthRange::ZeroToOne,
+            clip_y_flipped: false,
+            front_face: Winding::Ccw,
+            injected: vec![
+                injected(
+                    "nagaSamplerHeap",
+                    "SamplerState[2048] at register(s0, space0)",
+                    "both",
+                    "the sampler heap: every sampler the draw uses, at the indices the index buffers name",
+                ),
+                injected(
+                    "nagaComparisonSamplerHeap",
+                    "SamplerComparisonState[2048] at register(s0, space1)",
+                    "both",
+                    "the comparison sampler heap (declared, unused by weft's materials)",
+                ),
+                injected(
+                    "nagaGroup0SamplerIndexArray",
+                    "StructuredBuffer<uint> at register(t64, space0)",
+                    "both",
+                    "heap indices of group 0's samplers (entry 1: the environment sampler)",
+                ),
+                injected(
+                    "nagaGroup1SamplerIndexArray",
+                    "StructuredBuffer<uint> at register(t64, space1)",
+                    "both",
+                    "heap indices of the material's samplers (entry 1 + i: the sampler of texture i)",
+                ),
+            ],
+            notes: "clip space as WebGPU's (+y up, depth 0..1), which is D3D's".into(),
+        },
+        Target::Msl => TargetConventions {
+            binding_model: "[[buffer(G)]] for the uniform block of group G; [[texture(U)]] and [[sampler(U)]] on \
+                            unit U: 0 the environment, 1 + i material texture i"
+                .into(),
+            clip_depth: DepthRange::ZeroToOne,
+            clip_y_flipped: false,
+            front_face: Winding::Ccw,
+            injected: Vec::new(),
+            notes: "clip space as WebGPU's (+y up, depth 0..1), which is Metal's".into(),
+        },
+        Target::Wgsl => TargetConventions {
+            binding_model: "@group(G) @binding(B) exactly as listed".into(),
+            clip_depth: DepthRange::ZeroToOne,
+            clip_y_flipped: false,
+            front_face: Winding::Ccw,
+            injected: Vec::new(),
+            notes: String::new(),
+        },
+        Target::SpirV => TargetConventions {
+            binding_model: "DescriptorSet G, Binding B exactly as the listed group and binding".into(),
+            clip_depth: DepthRange::ZeroToOne,
+            clip_y_flipped: false,
+            front_face: Winding::Ccw,
+            injected: Vec::new(),
+            notes: "clip space is WebGPU's (+y up); Vulkan's is +y down, so draw with a negative viewport height \
+                    (VK_KHR_maintenance1, core in Vulkan 1.1), as wgpu does, or the image is upside down and the \
+                    winding reversed"
+                .into(),
+        },
+    }
+}
+
 /// Runs one back end on a validated module.
 pub fn emit(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
     let result = catch_unwind(AssertUnwindSafe(|| emit_inner(vm, target)));

@@ -412,6 +412,7 @@ pub fn interface_target(t: Target) -> wi::Target {
 pub fn manifest(program: &Program, materials: Vec<wi::Material>, targets: &[Target]) -> wi::Manifest {
     wi::Manifest {
         compiler: format!("weft {}", crate::VERSION),
+        conventions: targets.iter().map(|&t| (t.name().to_string(), crate::emit::conventions(t))).collect(),
         engine: engine(program),
         format_version: FORMAT_VERSION,
         materials,
