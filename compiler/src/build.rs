@@ -164,7 +164,7 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
-    let mut summary = write_outputs(&built, out, &options.targets, recovered, &guard)
+    let mut summary = write_outputs(&built, out, options, recovered, &guard)
         .map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
@@ -185,12 +185,8 @@ impl Reused {
 }
 
 /// The manifest file's text; the engine interface comes from any material's program.
-fn manifest_text(
-    any: &Built,
-    entries: Vec<weft_interface::Material>,
-    targets: &[Target],
-) -> Result<String, Diagnostic> {
-    let manifest = reflect::manifest(&any.frontend().program, entries, targets);
+fn manifest_text(any: &Built, entries: Vec<weft_interface::Material>, options: &Options) -> Result<String, Diagnostic> {
+    let manifest = reflect::manifest(&any.frontend().program, entries, options);
     Ok(serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n")
 }
 
@@ -284,7 +280,7 @@ pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSumma
 
 /// When every material was reused and the manifest would not change, `out` is already what
 /// this build would write: nothing is written (a no-op rebuild).
-fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSummary> {
+fn up_to_date(built: &[Built], out: &Path, options: &Options) -> Option<BuildSummary> {
     let mut summary = BuildSummary { materials: built.len(), ..Default::default() };
     let mut entries = Vec::new();
     for b in built {
@@ -295,7 +291,7 @@ fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSu
         summary.bytes += r.files.iter().map(|(_, b)| b.len() as u64).sum::<u64>();
         entries.push(r.entry.clone());
     }
-    let text = manifest_text(built.first()?, entries, targets).ok()?;
+    let text = manifest_text(built.first()?, entries, options).ok()?;
     let old = std::fs::read(out.join("manifest.json")).ok()?;
     let fingerprints = std::fs::read(out.join(FINGERPRINTS_FILE)).ok()?;
     (old == text.as_bytes() && fingerprints == fingerprints_text(built).as_bytes()).then(|| {
@@ -310,11 +306,11 @@ fn up_to_date(built: &[Built], out: &Path, targets: &[Target]) -> Option<BuildSu
 fn write_outputs(
     built: &[Built],
     out: &Path,
-    targets: &[Target],
+    options: &Options,
     recovered: Vec<String>,
     guard: &out_dir::Guard,
 ) -> Result<BuildSummary, Diagnostic> {
-    if let Some(summary) = up_to_date(built, out, targets) {
+    if let Some(summary) = up_to_date(built, out, options) {
         return Ok(BuildSummary { recovered, ..summary });
     }
     let io =
@@ -382,7 +378,7 @@ fn write_outputs(
         let Some(first) = built.first() else {
             return Err(Diagnostic::error("no materials to build"));
         };
-        let text = manifest_text(first, entries, targets)?;
+        let text = manifest_text(first, entries, options)?;
         write("manifest.json", text.as_bytes(), &mut summary)?;
         write(FINGERPRINTS_FILE, fingerprints_text(built).as_bytes(), &mut summary)?;
         Ok(summary)

@@ -84,6 +84,10 @@ pub enum Target {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Manifest {
+    /// The build options that produced the library (absent in manifests written before
+    /// they were recorded).
+    #[serde(default)]
+    pub build: Option<BuildOptions>,
     /// `weft VERSION`.
     pub compiler: String,
     /// What an engine must do to draw each target's output the way weft-runtime draws the
@@ -102,6 +106,16 @@ pub struct Manifest {
     pub naga: String,
     /// The targets every variant was compiled to.
     pub targets: Vec<Target>,
+}
+
+/// The options of the build that wrote a library (its targets are [`Manifest::targets`]).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct BuildOptions {
+    /// Every allowed variant was built, not only each material's `[variants] build` filter.
+    pub all_variants: bool,
+    /// The variant budget: a material with more static variants was refused.
+    pub max_variants: u64,
 }
 
 /// How a target's output expects to be drawn.

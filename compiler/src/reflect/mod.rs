@@ -409,8 +409,10 @@ pub fn interface_target(t: Target) -> wi::Target {
 
 /// The whole manifest, from the engine interface (any checked program: it comes from the
 /// prelude) and one [`material_entry`] per material.
-pub fn manifest(program: &Program, materials: Vec<wi::Material>, targets: &[Target]) -> wi::Manifest {
+pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate::Options) -> wi::Manifest {
+    let targets = &options.targets;
     wi::Manifest {
+        build: Some(wi::BuildOptions { all_variants: options.all_variants, max_variants: options.max_variants }),
         compiler: format!("weft {}", crate::VERSION),
         conventions: targets.iter().map(|&t| (t.name().to_string(), crate::emit::conventions(t))).collect(),
         engine: engine(program),
