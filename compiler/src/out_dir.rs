@@ -355,9 +355,20 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Diagnostic> {
     })
 }
 
-/// Test hook: with `WEFT_TEST_KILL_AT=N` in the environment, the process aborts at the N-th
-/// point where a build changes the file system (a file written, a rename, a removal), as a
-/// kill at that instant would stop it. Used by the kill tests; a no-op otherwise.
+/// Ends the process the way `kill -9` would: no destructor, no unwinding, no core dump.
+fn kill_self() -> ! {
+    #[cfg(target_os = "linux")]
+    // SAFETY: sending a signal to our own process id has no memory-safety preconditions.
+    unsafe {
+        libc::kill(libc::getpid(), libc::SIGKILL);
+    }
+    std::process::abort()
+}
+
+/// Test hook: with `WEFT_TEST_KILL_AT=N` in the environment, the process is killed
+/// (SIGKILL) at the N-th point where a build changes the file system (a file written, a
+/// rename, a removal), as a kill at that instant would stop it. Used by the kill tests; a
+/// no-op otherwise.
 #[doc(hidden)]
 pub fn fault_point() {
     use std::sync::atomic::{AtomicU64, Ordering};
@@ -367,7 +378,7 @@ pub fn fault_point() {
     let at = AT.get_or_init(|| std::env::var("WEFT_TEST_KILL_AT").ok().and_then(|v| v.parse().ok()));
     if let Some(at) = *at {
         if COUNT.fetch_add(1, Ordering::SeqCst) + 1 == at {
-            std::process::abort();
+            kill_self();
         }
     }
 }

@@ -162,7 +162,7 @@ fn the_next_build_restores_or_removes_what_a_killed_build_left() {
 }
 
 /// `weft build` killed at every point where it changes the file system (the test hook
-/// `WEFT_TEST_KILL_AT=N` aborts at the N-th), and at timed points with SIGKILL: `out` is
+/// `WEFT_TEST_KILL_AT=N` sends it SIGKILL at the N-th), and at timed points with SIGKILL: `out` is
 /// always the complete old or the complete new output, the sources never change, and the
 /// next build leaves exactly the new output and nothing else.
 #[test]
@@ -214,7 +214,8 @@ fn a_build_killed_at_any_point_leaves_the_old_or_the_new_output() {
             points = n - 1;
             break;
         }
-        assert_eq!(o.status.code(), None, "kill point {n}: exited instead of aborting: {}", text(&o.stderr));
+        use std::os::unix::process::ExitStatusExt;
+        assert_eq!(o.status.signal(), Some(9), "kill point {n}: not killed: {:?} {}", o.status, text(&o.stderr));
         check(&format!("killed at point {n}"));
     }
     assert!(points >= 10, "the build passed only {points} fault points");
