@@ -17,6 +17,10 @@ fn outputs() -> &'static Path {
         let dir = tempfile::tempdir().expect("temp dir");
         build_dir(&root().join("materials"), &dir.path().join("out/materials"), &Options::default())
             .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
+        // HLSL with direct sampler registers (SPIRV-Cross), for the bundled materials.
+        let direct = Options { targets: vec![weft_compiler::Target::HlslDirect], ..Options::default() };
+        build_dir(&root().join("materials"), &dir.path().join("direct"), &direct)
+            .unwrap_or_else(|f| panic!("hlsl-direct must build:\n{}", f.render()));
         // Valid inputs at the edges (discard paths, names and types at the limits).
         build_dir(&root().join("tests/edge"), &dir.path().join("out/edge"), &Options::default())
             .unwrap_or_else(|f| panic!("tests/edge must build:\n{}", f.render()));
@@ -170,4 +174,39 @@ fn the_manifest_conventions_match_the_outputs() {
             assert!(seen.contains(name), "{target}: the manifest names `{name}`, which no file declares");
         }
     }
+}
+
+/// `hlsl-direct`: every stage file passes glslangValidator's HLSL front end, has no naga
+/// sampler heap, and declares each material sampler directly at the register the manifest
+/// gives (`register(sB, spaceG)` with B its `sampler_binding`, G its group).
+#[test]
+fn hlsl_direct_binds_samplers_directly_and_compiles() {
+    let dir = outputs().join("direct");
+    let manifest: weft_interface::Manifest =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).expect("manifest")).expect("typed");
+    let out = std::env::temp_dir().join(format!("weft-hlsl-direct-{}.spv", std::process::id()));
+    let mut checked = 0;
+    for m in &manifest.materials {
+        for v in &m.variants {
+            let files = v.files.hlsl_direct.as_ref().expect("hlsl-direct files");
+            for (rel, stage) in [(&files.vertex, "vert"), (&files.fragment, "frag")] {
+                let path = dir.join(rel);
+                let text = std::fs::read_to_string(&path).expect("readable");
+                assert!(!text.contains("nagaSamplerHeap"), "{rel}: uses naga's sampler heap");
+                for t in v.uses.textures.iter().filter_map(|n| m.textures.iter().find(|t| &t.name == n)) {
+                    if stage == "frag" {
+                        let decl = format!("{}_sampler : register(s{}, space{})", t.name, t.sampler_binding, t.group);
+                        assert!(text.contains(&decl), "{rel}: no `{decl}`");
+                    }
+                }
+                run_tool(
+                    "glslangValidator",
+                    &["-D", "-V", "-S", stage, "-e", "main", &path.to_string_lossy(), "-o", &out.to_string_lossy()],
+                )
+                .unwrap_or_else(|e| panic!("{e}"));
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 128, "only {checked} hlsl-direct files checked");
 }

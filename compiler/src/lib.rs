@@ -261,6 +261,9 @@ fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) ->
 }
 
 fn backend_diagnostic(m: &Material, key: &VariantKey, target: Target, e: emit::EmitError) -> Diagnostic {
+    if let emit::EmitError::Tool { message } = e {
+        return Diagnostic::error(message);
+    }
     Diagnostic::internal(format!(
         "internal compiler error: material `{}`, variant `{}`, target {}: {e}",
         m.name,

@@ -75,9 +75,13 @@ pub enum Target {
     /// HLSL shader model 5.1 (both entry points in one file).
     #[serde(rename = "hlsl")]
     Hlsl,
-    /// Metal Shading Language 2.0.
+    /// Metal Shading Language 2.1.
     #[serde(rename = "msl")]
     Msl,
+    /// HLSL shader model 5.1 with direct sampler registers, one file per stage
+    /// (cross-compiled from the SPIR-V by SPIRV-Cross; built on request only).
+    #[serde(rename = "hlsl-direct")]
+    HlslDirect,
 }
 
 /// The whole `manifest.json`.
@@ -622,6 +626,9 @@ pub struct VariantFiles {
     /// HLSL.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hlsl: Option<String>,
+    /// HLSL with direct sampler registers, one file per stage (`names` is empty).
+    #[serde(default, rename = "hlsl-direct", skip_serializing_if = "Option::is_none")]
+    pub hlsl_direct: Option<StageFiles>,
     /// MSL.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub msl: Option<String>,
@@ -641,7 +648,7 @@ impl VariantFiles {
             Target::SpirV => self.spirv.as_deref(),
             Target::Hlsl => self.hlsl.as_deref(),
             Target::Msl => self.msl.as_deref(),
-            Target::Glsl | Target::GlslEs => None,
+            Target::Glsl | Target::GlslEs | Target::HlslDirect => None,
         }
     }
 }
@@ -800,7 +807,10 @@ macro_rules! names {
 }
 
 names! {
-    Target { Wgsl => "wgsl", SpirV => "spirv", Glsl => "glsl", GlslEs => "glsl-es", Hlsl => "hlsl", Msl => "msl" }
+    Target {
+        Wgsl => "wgsl", SpirV => "spirv", Glsl => "glsl", GlslEs => "glsl-es", Hlsl => "hlsl", Msl => "msl",
+        HlslDirect => "hlsl-direct",
+    }
     ColorSpace { Srgb => "srgb", Linear => "linear" }
     Fallback { White => "white", Black => "black", Grey => "grey", Normal => "normal" }
     TextureDimension { D2 => "2d", Cube => "cube" }
@@ -832,7 +842,9 @@ mod tests {
         assert_eq!(text, r#"["glsl-es","one-minus-src-alpha","reverse-subtract","2d","color","none"]"#);
         assert!(serde_json::from_str::<BlendFactor>("\"src_alpha\"").is_err());
         // Display is the manifest's spelling.
-        for t in [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl] {
+        for t in
+            [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl, Target::HlslDirect]
+        {
             assert_eq!(serde_json::to_string(&t).expect("serialises"), format!("\"{t}\""));
         }
     }

@@ -35,7 +35,8 @@ enum Command {
         dir: Option<PathBuf>,
         #[arg(short, long)]
         out: Option<PathBuf>,
-        /// Comma-separated: wgsl,spirv,glsl,glsl-es,hlsl,msl (default all).
+        /// Comma-separated: wgsl,spirv,glsl,glsl-es,hlsl,msl (the default: all of these), and
+        /// hlsl-direct (HLSL with direct sampler registers, via SPIRV-Cross; on request only).
         #[arg(long, value_delimiter = ',')]
         targets: Option<Vec<String>>,
         /// Compile every allowed variant, not only each material's `[variants] build` filter.
@@ -149,7 +150,9 @@ fn parse_targets(list: Option<Vec<String>>) -> Result<Vec<Target>, Failure> {
             .iter()
             .map(|n| {
                 Target::parse(n.trim()).ok_or_else(|| {
-                    usage(format!("unknown target `{n}`; expected one of: wgsl, spirv, glsl, glsl-es, hlsl, msl"))
+                    usage(format!(
+                        "unknown target `{n}`; expected one of: wgsl, spirv, glsl, glsl-es, hlsl, msl, hlsl-direct"
+                    ))
                 })
             })
             .collect(),

@@ -406,3 +406,24 @@ fn render_limits_and_damaged_libraries_are_user_errors() {
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("is damaged") && err.contains("tiny/") && err.contains(".wgsl"), "{err}");
 }
+
+/// `hlsl-direct` needs SPIRV-Cross; without it on PATH the build is a user error that says
+/// how to install it, and writes nothing.
+#[test]
+fn hlsl_direct_without_spirv_cross_is_a_user_error() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mats = tmp.path().join("materials");
+    std::fs::create_dir_all(&mats).expect("mkdir");
+    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    let empty = tmp.path().join("no-tools");
+    std::fs::create_dir_all(&empty).expect("mkdir");
+    let out = tmp.path().join("out");
+    let o = weft_cmd(&["build", &s(&mats), "-o", &s(&out), "--targets", "hlsl-direct"])
+        .env("PATH", &empty)
+        .output()
+        .expect("run weft");
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("needs SPIRV-Cross") && err.contains("apt-get install spirv-cross"), "{err}");
+    assert!(!out.exists());
+}

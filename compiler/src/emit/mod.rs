@@ -28,10 +28,18 @@ pub enum Target {
     Hlsl,
     /// Metal Shading Language 2.1.
     Msl,
+    /// HLSL shader model 5.1 with direct `register(sB, spaceG)` samplers, one file per stage,
+    /// cross-compiled from weft's SPIR-V by SPIRV-Cross (the `spirv-cross` program must be
+    /// installed). Not in [`Target::ALL`]: ask for it with `--targets hlsl-direct`.
+    HlslDirect,
 }
 
 impl Target {
+    /// The targets a build writes by default (every one that needs no external program).
     pub const ALL: [Target; 6] = [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl];
+    /// Every target, including those that need an external program.
+    pub const EVERY: [Target; 7] =
+        [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl, Target::HlslDirect];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -41,11 +49,12 @@ impl Target {
             Target::GlslEs => "glsl-es",
             Target::Hlsl => "hlsl",
             Target::Msl => "msl",
+            Target::HlslDirect => "hlsl-direct",
         }
     }
 
     pub fn parse(s: &str) -> Option<Target> {
-        Target::ALL.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
+        Target::EVERY.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
     }
 }
 
@@ -89,6 +98,9 @@ pub enum EmitError {
     Invalid { message: String, spans: Vec<(naga::Span, String)>, function: Option<String> },
     #[error("{target} back end: {message}")]
     Backend { target: &'static str, message: String },
+    /// A target's external program is missing or failed to run (a user-environment error).
+    #[error("{message}")]
+    Tool { message: String },
     /// naga panicked.
     #[error("naga panicked in {stage}: {message}")]
     Panic { stage: String, message: String },
@@ -287,6 +299,20 @@ pub fn conventions(target: Target) -> weft_interface::TargetConventions {
             injected: Vec::new(),
             notes: "clip space as WebGPU's (+y up, depth 0..1), which is Metal's".into(),
         },
+        Target::HlslDirect => TargetConventions {
+            binding_model:
+                "the listed bindings as direct registers: uniform block of group G at register(b0, spaceG), \
+                            texture binding B at register(tB, spaceG), sampler binding B at register(sB, spaceG) \
+                            (an ordinary D3D12 root signature, or D3D11 with the spaces flattened)"
+                    .into(),
+            clip_depth: DepthRange::ZeroToOne,
+            clip_y_flipped: false,
+            front_face: Winding::Ccw,
+            injected: Vec::new(),
+            notes: "cross-compiled from the SPIR-V by SPIRV-Cross: one file per stage, entry point `main`, names of \
+                    resources as SPIRV-Cross writes them; clip space as WebGPU's (+y up, depth 0..1)"
+                .into(),
+        },
         Target::Wgsl => TargetConventions {
             binding_model: "@group(G) @binding(B) exactly as listed".into(),
             clip_depth: DepthRange::ZeroToOne,
@@ -307,6 +333,35 @@ pub fn conventions(target: Target) -> weft_interface::TargetConventions {
                 .into(),
         },
     }
+}
+
+/// HLSL of one stage of `spirv` by SPIRV-Cross (shader model 5.1, so register spaces are
+/// kept). The SPIR-V goes through a private temporary file; the HLSL comes back on stdout.
+fn spirv_cross_hlsl(spirv: &[u8], entry: &str, stage: &str) -> Result<Vec<u8>, EmitError> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    let tool = |message: String| EmitError::Tool { message };
+    let path =
+        std::env::temp_dir().join(format!("weft-{}-{}.spv", std::process::id(), NEXT.fetch_add(1, Ordering::Relaxed)));
+    std::fs::write(&path, spirv).map_err(|e| tool(format!("cannot write {}: {e}", path.display())))?;
+    let run = std::process::Command::new("spirv-cross")
+        .arg(&path)
+        .args(["--hlsl", "--shader-model", "51", "--entry", entry, "--stage", stage])
+        .output();
+    let _ = std::fs::remove_file(&path);
+    let out = run.map_err(|e| {
+        tool(format!(
+            "target hlsl-direct needs SPIRV-Cross: cannot run `spirv-cross` ({e}); install it (Debian/Ubuntu: \
+             `apt-get install spirv-cross`) or leave hlsl-direct out of --targets"
+        ))
+    })?;
+    if !out.status.success() {
+        return Err(EmitError::Backend {
+            target: "hlsl-direct",
+            message: format!("spirv-cross failed: {}", String::from_utf8_lossy(&out.stderr).trim()),
+        });
+    }
+    Ok(out.stdout)
 }
 
 /// Runs one back end on a validated module.
@@ -381,6 +436,26 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             let mut w = hlsl::Writer::new(&mut s, &opts, &pipeline);
             w.write(m, info, None).map_err(|e| backend(target, e))?;
             one("hlsl", s.into_bytes())
+        }
+        Target::HlslDirect => {
+            use naga::back::spv;
+            // SPIR-V with debug names, so the HLSL keeps the resources' names.
+            let opts = spv::Options {
+                lang_version: (1, 0),
+                flags: spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH | spv::WriterFlags::DEBUG,
+                ..spv::Options::default()
+            };
+            let words = spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?;
+            let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+            let mut out = Vec::new();
+            for (stage, entry, flag, suffix) in [
+                (naga::ShaderStage::Vertex, VS_ENTRY, "vert", "vs.hlsl"),
+                (naga::ShaderStage::Fragment, FS_ENTRY, "frag", "ps.hlsl"),
+            ] {
+                let text = spirv_cross_hlsl(&bytes, entry, flag)?;
+                out.push(Output { target, stage: Some(stage), suffix, bytes: text, glsl_names: Vec::new() });
+            }
+            Ok(out)
         }
         Target::Msl => {
             use naga::back::msl;

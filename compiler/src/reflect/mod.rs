@@ -314,8 +314,12 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                     (Target::SpirV, _) => single(&mut out.spirv),
                     (Target::Hlsl, _) => single(&mut out.hlsl),
                     (Target::Msl, _) => single(&mut out.msl),
-                    (Target::Glsl | Target::GlslEs, stage) => {
-                        let slot = if f.target == Target::Glsl { &mut out.glsl } else { &mut out.glsl_es };
+                    (Target::Glsl | Target::GlslEs | Target::HlslDirect, stage) => {
+                        let slot = match f.target {
+                            Target::Glsl => &mut out.glsl,
+                            Target::GlslEs => &mut out.glsl_es,
+                            _ => &mut out.hlsl_direct,
+                        };
                         let entry = slot.get_or_insert_with(Default::default);
                         let names = f.glsl_names.iter().cloned().collect();
                         if stage == Some(naga::ShaderStage::Vertex) {
@@ -404,6 +408,7 @@ pub fn interface_target(t: Target) -> wi::Target {
         Target::GlslEs => wi::Target::GlslEs,
         Target::Hlsl => wi::Target::Hlsl,
         Target::Msl => wi::Target::Msl,
+        Target::HlslDirect => wi::Target::HlslDirect,
     }
 }
 
