@@ -4,27 +4,12 @@
 //! be an `Err` that names the problem, quickly, without allocating the world.
 
 mod common;
+mod data_uri;
 
+use data_uri::base64;
 use std::path::Path;
 use std::time::{Duration, Instant};
 use weft_runtime::{Error, Mesh, Pixels};
-
-fn base64(bytes: &[u8]) -> String {
-    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::new();
-    for c in bytes.chunks(3) {
-        let n =
-            (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
-        for i in 0..4 {
-            if i <= c.len() {
-                out.push(T[(n >> (18 - 6 * i) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
-}
 
 /// One triangle: three f32 positions, then three u16 indices (padded to 4 bytes).
 fn triangle_bytes() -> Vec<u8> {

@@ -72,6 +72,14 @@ extends = "weft:standard"
 build = ["emission"]
 "#;
 
+/// `DIR/materials/tiny.toml`; returns the materials folder.
+fn tiny_materials(dir: &Path) -> PathBuf {
+    let mats = dir.join("materials");
+    std::fs::create_dir_all(&mats).expect("mkdir");
+    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    mats
+}
+
 fn mkfifo(p: &Path) {
     assert!(Command::new("mkfifo").arg(p).status().expect("mkfifo").success());
 }
@@ -79,9 +87,7 @@ fn mkfifo(p: &Path) {
 #[test]
 fn build_refuses_outputs_that_are_or_hold_sources_or_user_files() {
     let tmp = tempfile::tempdir().expect("temp dir");
-    let mats = tmp.path().join("materials");
-    std::fs::create_dir_all(&mats).expect("mkdir");
-    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    let mats = tiny_materials(tmp.path());
     let notes = tmp.path().join("notes.txt");
     std::fs::write(&notes, "my notes").expect("write");
     let user_dir = tmp.path().join("photos");
@@ -135,9 +141,7 @@ fn build_refuses_outputs_that_are_or_hold_sources_or_user_files() {
 #[test]
 fn the_next_build_restores_or_removes_what_a_killed_build_left() {
     let tmp = tempfile::tempdir().expect("temp dir");
-    let mats = tmp.path().join("materials");
-    std::fs::create_dir_all(&mats).expect("mkdir");
-    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    let mats = tiny_materials(tmp.path());
     let out = tmp.path().join("out");
     let args = ["build", &s(&mats), "-o", &s(&out), "--targets", "wgsl"].map(String::from);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -250,9 +254,7 @@ fn a_build_killed_at_any_point_leaves_the_old_or_the_new_output() {
 #[test]
 fn material_paths_that_are_not_regular_files_are_errors_not_skips() {
     let tmp = tempfile::tempdir().expect("temp dir");
-    let mats = tmp.path().join("materials");
-    std::fs::create_dir_all(&mats).expect("mkdir");
-    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    let mats = tiny_materials(tmp.path());
     std::os::unix::fs::symlink("missing.toml", mats.join("dangling.toml")).expect("symlink");
     std::os::unix::fs::symlink("loop.toml", mats.join("loop.toml")).expect("symlink");
     std::os::unix::fs::symlink("/dev/zero", mats.join("zero.toml")).expect("symlink");
@@ -390,9 +392,7 @@ fn render_limits_and_damaged_libraries_are_user_errors() {
     }
     // A library whose shader file was damaged after the build.
     let lib = tmp.path().join("lib");
-    let mats = tmp.path().join("materials");
-    std::fs::create_dir_all(&mats).expect("mkdir");
-    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    let mats = tiny_materials(tmp.path());
     assert!(weft(&["build", &s(&mats), "-o", &s(&lib), "--targets", "wgsl"]).status.success());
     let mut damaged = 0;
     for (rel, bytes) in snapshot(&lib).into_iter().filter(|(p, _)| p.extension().is_some_and(|x| x == "wgsl")) {
@@ -412,9 +412,7 @@ fn render_limits_and_damaged_libraries_are_user_errors() {
 #[test]
 fn hlsl_direct_without_spirv_cross_is_a_user_error() {
     let tmp = tempfile::tempdir().expect("temp dir");
-    let mats = tmp.path().join("materials");
-    std::fs::create_dir_all(&mats).expect("mkdir");
-    std::fs::write(mats.join("tiny.toml"), TINY).expect("write");
+    let mats = tiny_materials(tmp.path());
     let empty = tmp.path().join("no-tools");
     std::fs::create_dir_all(&empty).expect("mkdir");
     let out = tmp.path().join("out");
