@@ -72,6 +72,11 @@ extends = "weft:standard"
 build = ["emission"]
 "#;
 
+/// The names of the entries of `dir`.
+fn entries(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir).expect("list").flatten().map(|e| e.file_name().to_string_lossy().into()).collect()
+}
+
 /// `DIR/materials/tiny.toml`; returns the materials folder.
 fn tiny_materials(dir: &Path) -> PathBuf {
     let mats = dir.join("materials");
@@ -113,11 +118,7 @@ fn build_refuses_outputs_that_are_or_hold_sources_or_user_files() {
     }
     assert_eq!(snapshot(&mats), before_mats, "a source changed");
     assert_eq!(snapshot(tmp.path()), before_tmp, "something under the temp dir changed");
-    let names: Vec<String> = std::fs::read_dir(tmp.path())
-        .expect("list")
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into())
-        .collect();
+    let names = entries(tmp.path());
     assert!(!names.iter().any(|n| n.starts_with('.')), "hidden leftovers: {names:?}");
 
     // The same material given as a file: the output may not be or contain it.
@@ -157,11 +158,7 @@ fn the_next_build_restores_or_removes_what_a_killed_build_left() {
     assert!(said.contains("restored") && said.contains(".out.old-4000001"), "{said}");
     assert!(said.contains("removed") && said.contains(".out.tmp-4000002"), "{said}");
     assert_eq!(snapshot(&out), good);
-    let names: Vec<String> = std::fs::read_dir(tmp.path())
-        .expect("list")
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into())
-        .collect();
+    let names = entries(tmp.path());
     assert_eq!(names.len(), 2, "only materials/ and out/ remain: {names:?}");
 }
 
@@ -242,11 +239,7 @@ fn a_build_killed_at_any_point_leaves_the_old_or_the_new_output() {
     let o = run(&out, None);
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(snapshot(&out), new);
-    let names: Vec<String> = std::fs::read_dir(tmp.path())
-        .expect("list")
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into())
-        .collect();
+    let names = entries(tmp.path());
     assert_eq!(names.len(), 2, "only materials/ and out/ remain: {names:?}");
     eprintln!("{points} fault points, each killed once; 8 timed kills");
 }
@@ -366,11 +359,7 @@ fn render_refuses_outputs_that_are_not_regular_files() {
     assert_eq!(std::fs::read_to_string(&target).expect("target"), "keep me");
     use std::os::unix::fs::FileTypeExt;
     assert!(std::fs::symlink_metadata(&fifo).expect("fifo").file_type().is_fifo());
-    let names: Vec<String> = std::fs::read_dir(tmp.path())
-        .expect("list")
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into())
-        .collect();
+    let names = entries(tmp.path());
     assert_eq!(names.len(), 4, "nothing written beside them: {names:?}");
 }
 

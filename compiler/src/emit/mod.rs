@@ -151,7 +151,8 @@ pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
 /// the environment is 0, material texture i is 1 + i, the same in every variant.
 pub fn texture_unit(rb: ResourceBinding) -> u8 {
     match rb.group {
-        crate::lower::GROUP_MATERIAL => (1 + rb.binding.saturating_sub(1) / 2) as u8,
+        // Material texture i sits at binding 1 + 2i, its sampler at 2 + 2i (the interface's rule).
+        crate::lower::GROUP_MATERIAL => weft_interface::texture_unit(rb.binding.saturating_sub(1) as usize / 2) as u8,
         _ => 0,
     }
 }

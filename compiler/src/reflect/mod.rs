@@ -252,10 +252,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             name: t.name.clone(),
             sampler_binding: texture_binding(i) + 1,
             ui_group: t.group.clone(),
-            unit: u32::from(crate::emit::texture_unit(naga::ResourceBinding {
-                group: GROUP_MATERIAL,
-                binding: texture_binding(i),
-            })),
+            unit: wi::texture_unit(i),
         })
         .collect();
     let features = m
