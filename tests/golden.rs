@@ -15,23 +15,37 @@ fn shaders_out_is_regenerated_from_materials() {
     .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
     assert!(summary.materials >= 1);
     assert!(summary.variants >= summary.materials);
-    // Every variant has all six targets (GLSL twice per target: one file per stage).
-    let manifest: serde_json::Value = serde_json::from_str(
+    // Every variant has all six targets (GLSL twice per target: one file per stage), every
+    // file it names exists under its content-addressed name, and every file written is named
+    // by some variant.
+    let manifest: weft_interface::Manifest = serde_json::from_str(
         &std::fs::read_to_string(root.join("shaders-out/manifest.json")).expect("manifest written"),
     )
-    .expect("manifest is JSON");
-    assert_eq!(manifest["format_version"], 1);
-    for m in manifest["materials"].as_array().expect("materials") {
-        for v in m["variants"].as_array().expect("variants") {
-            let files = v["files"].as_object().expect("files");
-            for t in ["wgsl", "spirv", "glsl", "glsl-es", "hlsl", "msl"] {
-                assert!(files.contains_key(t), "{} {} lacks {t}", m["name"], v["key"]);
+    .expect("a typed manifest");
+    assert_eq!(manifest.format_version, 2);
+    assert_eq!(manifest.targets.len(), 6);
+    let mut named = std::collections::BTreeSet::new();
+    for m in &manifest.materials {
+        for v in &m.variants {
+            for &t in &manifest.targets {
+                let present = v.files.single(t).is_some() || v.files.stages(t).is_some();
+                assert!(present, "{} {} lacks {t}", m.name, v.key);
             }
-            for stage in ["vertex", "fragment"] {
-                let p = files["glsl"][stage].as_str().expect("glsl stage path");
-                assert!(root.join("shaders-out").join(p).is_file(), "{p} missing");
+            for index in v.files.all() {
+                let rel = m.path(index).expect("in the file table");
+                let bytes = std::fs::read(root.join("shaders-out").join(&rel)).unwrap_or_else(|e| panic!("{rel}: {e}"));
+                let hash = weft_compiler::reflect::sha256_hex(&bytes);
+                assert!(hash.starts_with(weft_interface::file_hash(&rel).expect("content-addressed")), "{rel}");
+                named.insert(rel);
             }
         }
+        let on_disk: std::collections::BTreeSet<String> = std::fs::read_dir(root.join("shaders-out").join(&m.name))
+            .expect("material folder")
+            .map(|e| format!("{}/{}", m.name, e.expect("entry").file_name().to_string_lossy()))
+            .collect();
+        let mine: std::collections::BTreeSet<String> =
+            named.iter().filter(|p| p.starts_with(&format!("{}/", m.name))).cloned().collect();
+        assert_eq!(on_disk, mine, "{}: files no variant names, or named files missing", m.name);
     }
     // Reviewable size.
     assert!(summary.bytes < 20 * 1024 * 1024, "shaders-out is {} bytes", summary.bytes);

@@ -67,7 +67,7 @@ fn broken_manifests_do_not_validate() {
         (
             "an unknown blend factor",
             Box::new(|m| {
-                m["materials"][1]["variants"][0]["passes"][0]["blend"] =
+                m["materials"][1]["passes"][0][0]["blend"] =
                     serde_json::json!({"src": "src_alpha", "dst": "one", "op": "add"})
             }),
         ),
@@ -82,6 +82,14 @@ fn broken_manifests_do_not_validate() {
         (
             "a texture colour space that does not exist",
             Box::new(|m| m["materials"][0]["textures"][0]["color"] = serde_json::json!("rgb")),
+        ),
+        (
+            "a file index that is not a number",
+            Box::new(|m| m["materials"][0]["variants"][0]["files"]["wgsl"] = serde_json::json!("0.wgsl")),
+        ),
+        (
+            "a GL stage pair with three files",
+            Box::new(|m| m["materials"][0]["variants"][0]["files"]["glsl"] = serde_json::json!([0, 1, 2])),
         ),
         (
             "a variant without files",

@@ -73,7 +73,9 @@ fn glsl_450_passes_glslang() {
 
 #[test]
 fn glsl_es_300_passes_glslang() {
-    check_all(".es.vert", 64, |f| run_tool("glslangValidator", &[&f.to_string_lossy()]));
+    // Files are content-addressed: variants that differ only in fragment features share one
+    // vertex stage, so there are fewer distinct vertex files than variants.
+    check_all(".es.vert", 24, |f| run_tool("glslangValidator", &[&f.to_string_lossy()]));
     check_all(".es.frag", 64, |f| run_tool("glslangValidator", &[&f.to_string_lossy()]));
 }
 
@@ -176,6 +178,40 @@ fn the_manifest_conventions_match_the_outputs() {
     }
 }
 
+/// The GL names of each variant (one table for GLSL and GLSL ES) are exactly the uniform
+/// blocks and samplers each stage file declares, in both GL targets.
+#[test]
+fn the_gl_names_are_what_each_gl_file_declares() {
+    let dir = root().join("shaders-out");
+    let text = std::fs::read_to_string(dir.join("manifest.json")).expect("golden manifest");
+    let manifest: weft_interface::Manifest = serde_json::from_str(&text).expect("a typed manifest");
+    let mut checked = 0;
+    for m in &manifest.materials {
+        for v in &m.variants {
+            let names = m.names_of(v).expect("GL names");
+            for files in [v.files.glsl.expect("glsl"), v.files.glsl_es.expect("glsl-es")] {
+                for (index, listed) in files.iter().zip([&names.vertex, &names.fragment]) {
+                    let rel = m.path(*index).expect("in the file table");
+                    let src = std::fs::read_to_string(dir.join(&rel)).expect("readable");
+                    // `uniform highp sampler2D NAME;` and `layout(std140) uniform NAME { ... };`
+                    let declared: std::collections::BTreeSet<&str> = src
+                        .lines()
+                        .filter_map(|l| l.split_once("uniform ").map(|(_, rest)| rest))
+                        .filter_map(|rest| {
+                            let name = rest.split([';', '{']).next()?.split_whitespace().last()?;
+                            (!name.starts_with("naga_")).then_some(name)
+                        })
+                        .collect();
+                    let listed: std::collections::BTreeSet<&str> = listed.values().map(String::as_str).collect();
+                    assert_eq!(declared, listed, "{}: {rel}", v.key);
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 4 * 72, "{checked}");
+}
+
 /// `hlsl-direct`: every stage file passes glslangValidator's HLSL front end, has no naga
 /// sampler heap, and declares each material sampler directly at the register the manifest
 /// gives (`register(sB, spaceG)` with B its `sampler_binding`, G its group).
@@ -189,11 +225,12 @@ fn hlsl_direct_binds_samplers_directly_and_compiles() {
     for m in &manifest.materials {
         for v in &m.variants {
             let files = v.files.hlsl_direct.as_ref().expect("hlsl-direct files");
-            for (rel, stage) in [(&files.vertex, "vert"), (&files.fragment, "frag")] {
-                let path = dir.join(rel);
+            for (index, stage) in [(files[0], "vert"), (files[1], "frag")] {
+                let rel = m.path(index).expect("in the file table");
+                let path = dir.join(&rel);
                 let text = std::fs::read_to_string(&path).expect("readable");
                 assert!(!text.contains("nagaSamplerHeap"), "{rel}: uses naga's sampler heap");
-                for t in v.uses.textures.iter().filter_map(|n| m.textures.iter().find(|t| &t.name == n)) {
+                for t in m.uses_of(v).textures.iter().filter_map(|n| m.textures.iter().find(|t| &t.name == n)) {
                     if stage == "frag" {
                         let decl = format!("{}_sampler : register(s{}, space{})", t.name, t.sampler_binding, t.group);
                         assert!(text.contains(&decl), "{rel}: no `{decl}`");

@@ -187,7 +187,8 @@ impl Reused {
 /// The manifest file's text; the engine interface comes from any material's program.
 fn manifest_text(any: &Built, entries: Vec<weft_interface::Material>, options: &Options) -> Result<String, Diagnostic> {
     let manifest = reflect::manifest(&any.frontend().program, entries, options);
-    Ok(serde_json::to_string_pretty(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))? + "\n")
+    let value = serde_json::to_value(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
+    Ok(reflect::json::to_text(&value))
 }
 
 enum Built {
@@ -247,27 +248,23 @@ fn fingerprints_text(built: &[Built]) -> String {
 }
 
 /// The previous outputs of a material if its fingerprint is `hash` and every file it lists
-/// is present with the SHA-256 recorded for it.
+/// is present with the SHA-256 its name records.
 fn reuse(out: &Path, entry: &weft_interface::Material, old: &str, hash: &str) -> Option<Reused> {
     if old != hash {
         return None;
     }
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
-    for v in &entry.variants {
-        for (rel, sha) in &v.hashes {
-            if files.iter().any(|(p, _)| p == rel) {
-                continue;
-            }
-            // Only plain relative paths inside `out`.
-            if Path::new(rel).components().any(|c| !matches!(c, std::path::Component::Normal(_))) {
-                return None;
-            }
-            let bytes = std::fs::read(out.join(rel)).ok()?;
-            if *sha != reflect::sha256_hex(&bytes) {
-                return None;
-            }
-            files.push((rel.clone(), bytes));
+    for index in 0..entry.files.len() as u32 {
+        let rel = entry.path(index)?;
+        // Only plain relative paths inside `out`, named by their content.
+        if Path::new(&rel).components().any(|c| !matches!(c, std::path::Component::Normal(_))) {
+            return None;
         }
+        let bytes = std::fs::read(out.join(&rel)).ok()?;
+        if !reflect::sha256_hex(&bytes).starts_with(weft_interface::file_hash(&rel)?) {
+            return None;
+        }
+        files.push((rel, bytes));
     }
     Some(Reused { entry: entry.clone(), hash: hash.to_string(), files })
 }
@@ -347,27 +344,22 @@ fn write_outputs(
             };
             let m = &cm.frontend.material;
             std::fs::create_dir_all(tmp.join(&m.name)).map_err(|e| io("create", &tmp.join(&m.name), e))?;
-            let mut by_hash: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+            // Content-addressed: identical text (shared between variants) is written once.
+            let mut written: std::collections::HashSet<String> = std::collections::HashSet::new();
             let mut files: Vec<Vec<reflect::FileEntry>> = Vec::new();
-            for (vi, v) in cm.variants.iter().enumerate() {
+            for v in &cm.variants {
                 summary.variants += 1;
                 summary.compiled_variants += 1;
-                // Identical modules share files: point at the first variant that had it.
-                if let Some(&first) = by_hash.get(v.module_hash.as_str()) {
-                    let shared = files[first].clone();
-                    files.push(shared);
-                    continue;
-                }
-                by_hash.insert(&v.module_hash, vi);
                 let mut fs = Vec::new();
                 for o in &v.outputs {
-                    let rel = reflect::output_path(m, &v.key, o);
-                    write(&rel, &o.bytes, &mut summary)?;
+                    let name = reflect::output_name(o);
+                    if written.insert(name.clone()) {
+                        write(&format!("{}/{name}", m.name), &o.bytes, &mut summary)?;
+                    }
                     fs.push(reflect::FileEntry {
                         target: o.target,
                         stage: o.stage,
-                        hash: reflect::sha256_hex(&o.bytes),
-                        path: rel,
+                        name,
                         glsl_names: o.glsl_names.clone(),
                     });
                 }

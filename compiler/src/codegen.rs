@@ -67,10 +67,8 @@ pub fn rust_bindings(manifest: &Manifest, out_dir: &Path) -> Result<String, Stri
     let _ = writeln!(out, "/// Every file the manifest names: (path relative to the manifest, bytes).");
     let _ = writeln!(out, "pub const FILES: &[(&str, &[u8])] = &[");
     for m in &manifest.materials {
-        for v in &m.variants {
-            for path in v.hashes.keys() {
-                let _ = writeln!(out, "    ({path:?}, include_bytes!({:?})),", format!("{dir}/{path}"));
-            }
+        for path in (0..m.files.len() as u32).filter_map(|i| m.path(i)) {
+            let _ = writeln!(out, "    ({path:?}, include_bytes!({:?})),", format!("{dir}/{path}"));
         }
     }
     let _ = writeln!(out, "];\n");

@@ -22,7 +22,22 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// The manifest format these types describe.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
+
+/// Hex digits of SHA-256 in a shader file's name: files are content-addressed,
+/// `MATERIAL/HASH.EXT`, where HASH is the first 16 hex digits (64 bits, as cargo names its
+/// build outputs) of the SHA-256 of the file's bytes. Identical text is one file, however
+/// many variants use it.
+pub const FILE_HASH_DIGITS: usize = 16;
+
+/// The SHA-256 prefix a content-addressed path promises (see [`FILE_HASH_DIGITS`]): the
+/// lowercase hex digits its file name starts with, or `None` if the name has none.
+pub fn file_hash(path: &str) -> Option<&str> {
+    let name = path.rsplit('/').next()?;
+    let hash = name.get(..FILE_HASH_DIGITS)?;
+    let ext = &name[FILE_HASH_DIGITS..];
+    (hash.bytes().all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b)) && ext.starts_with('.')).then_some(hash)
+}
 
 /// Bind group of the per-frame resources (camera, lights, environment).
 pub const GROUP_FRAME: u32 = 0;
@@ -327,10 +342,19 @@ pub struct Material {
     pub extends: Vec<String>,
     /// Static and dynamic features.
     pub features: Vec<Feature>,
+    /// Every shader file of its variants, once each: file names in the material's folder
+    /// (its `name`), content-addressed (see [`file_hash`]). [`VariantFiles`] holds indices
+    /// into it; [`Material::path`] gives the path relative to the manifest.
+    pub files: Vec<String>,
+    /// The distinct GL resource-name tables; [`Variant::gl_names`] is an index into it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub gl_names: Vec<StageNames>,
     /// Its name (also the folder of its files).
     pub name: String,
     /// Parameters, in uniform-block order.
     pub params: Vec<Param>,
+    /// The distinct pass lists of its variants; [`Variant::passes`] is an index into it.
+    pub passes: Vec<Vec<Pass>>,
     /// The material file's name.
     #[serde(default)]
     pub source: String,
@@ -338,6 +362,8 @@ pub struct Material {
     pub textures: Vec<Texture>,
     /// The material's uniform block (`null` when it has no parameters).
     pub uniform_block: Option<UniformBlock>,
+    /// The distinct resource sets of its variants; [`Variant::uses`] is an index into it.
+    pub uses: Vec<Uses>,
     /// The variants built.
     pub variants: Vec<Variant>,
 }
@@ -588,86 +614,120 @@ pub struct Feature {
     pub values: Vec<String>,
 }
 
-/// One variant: a combination of static feature values.
+/// One variant: a combination of static feature values. Everything a variant shares with
+/// others (files, GL names, passes) is an index into its [`Material`]'s tables.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Variant {
-    /// Its files, by target.
+    /// Its files, by target: indices into [`Material::files`].
     pub files: VariantFiles,
-    /// The DSL functions emitted, callees first.
-    #[serde(default)]
-    pub functions: Vec<String>,
-    /// SHA-256 (hex) of every file, by path.
-    #[serde(default)]
-    pub hashes: BTreeMap<String, String>,
+    /// The names naga gave each resource in its GLSL and GLSL ES stages (uniform blocks and
+    /// combined samplers, for GL without explicit bindings): an index into
+    /// [`Material::gl_names`]; absent without GL targets.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gl_names: Option<u32>,
     /// Canonical key: `control=custom,curve=sin` (`default` with no static features).
     pub key: String,
-    /// SHA-256 of the WGSL text; variants with the same hash share files.
-    pub module_hash: String,
-    /// Passes in draw order, render state final.
-    pub passes: Vec<Pass>,
-    /// The resources the module binds.
-    pub uses: Uses,
-    /// The key as an object.
-    #[serde(default)]
-    pub values: BTreeMap<String, String>,
+    /// Its passes in draw order, render state final: an index into [`Material::passes`].
+    pub passes: u32,
+    /// The resources the module binds: an index into [`Material::uses`].
+    pub uses: u32,
 }
 
-/// A variant's files, relative to the manifest.
+/// A variant's files, by target: indices into [`Material::files`]; a per-stage target
+/// (GLSL, GLSL ES, HLSL-direct) has a `[vertex, fragment]` pair.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct VariantFiles {
-    /// GLSL 450.
+    /// GLSL 450: `[vertex, fragment]`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub glsl: Option<StageFiles>,
-    /// GLSL ES 3.00.
+    pub glsl: Option<[u32; 2]>,
+    /// GLSL ES 3.00: `[vertex, fragment]`.
     #[serde(default, rename = "glsl-es", skip_serializing_if = "Option::is_none")]
-    pub glsl_es: Option<StageFiles>,
+    pub glsl_es: Option<[u32; 2]>,
     /// HLSL.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub hlsl: Option<String>,
-    /// HLSL with direct sampler registers, one file per stage (`names` is empty).
+    pub hlsl: Option<u32>,
+    /// HLSL with direct sampler registers: `[vertex, fragment]`.
     #[serde(default, rename = "hlsl-direct", skip_serializing_if = "Option::is_none")]
-    pub hlsl_direct: Option<StageFiles>,
+    pub hlsl_direct: Option<[u32; 2]>,
     /// MSL.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub msl: Option<String>,
+    pub msl: Option<u32>,
     /// SPIR-V.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub spirv: Option<String>,
+    pub spirv: Option<u32>,
     /// WGSL.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub wgsl: Option<String>,
+    pub wgsl: Option<u32>,
 }
 
 impl VariantFiles {
-    /// The file of a single-file target (`None` for GLSL, which has one per stage).
-    pub fn single(&self, target: Target) -> Option<&str> {
+    /// The file index of a single-file target (`None` for the per-stage targets).
+    pub fn single(&self, target: Target) -> Option<u32> {
         match target {
-            Target::Wgsl => self.wgsl.as_deref(),
-            Target::SpirV => self.spirv.as_deref(),
-            Target::Hlsl => self.hlsl.as_deref(),
-            Target::Msl => self.msl.as_deref(),
+            Target::Wgsl => self.wgsl,
+            Target::SpirV => self.spirv,
+            Target::Hlsl => self.hlsl,
+            Target::Msl => self.msl,
             Target::Glsl | Target::GlslEs | Target::HlslDirect => None,
         }
     }
+
+    /// The `[vertex, fragment]` files of a per-stage target (`None` for the single-file
+    /// targets).
+    pub fn stages(&self, target: Target) -> Option<[u32; 2]> {
+        match target {
+            Target::Glsl => self.glsl,
+            Target::GlslEs => self.glsl_es,
+            Target::HlslDirect => self.hlsl_direct,
+            Target::Wgsl | Target::SpirV | Target::Hlsl | Target::Msl => None,
+        }
+    }
+
+    /// Every file index, in target order (vertex before fragment).
+    pub fn all(&self) -> Vec<u32> {
+        let mut v = Vec::new();
+        v.extend(self.wgsl);
+        v.extend(self.spirv);
+        v.extend(self.glsl.iter().flatten());
+        v.extend(self.glsl_es.iter().flatten());
+        v.extend(self.hlsl);
+        v.extend(self.msl);
+        v.extend(self.hlsl_direct.iter().flatten());
+        v
+    }
 }
 
-/// The two stage files of a GLSL target and the names naga gave each resource.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
-pub struct StageFiles {
-    /// Fragment stage file.
-    pub fragment: String,
-    /// Resource name -> GLSL name, per stage (uniform blocks and combined samplers, for
-    /// GL without explicit bindings).
-    pub names: StageNames,
-    /// Vertex stage file.
-    pub vertex: String,
+impl Material {
+    /// The path, relative to the manifest, of file `index` of [`Material::files`].
+    pub fn path(&self, index: u32) -> Option<String> {
+        self.files.get(index as usize).map(|f| format!("{}/{f}", self.name))
+    }
+
+    /// The resources `variant` binds (none if its index is out of range).
+    pub fn uses_of(&self, variant: &Variant) -> Uses {
+        self.uses.get(variant.uses as usize).cloned().unwrap_or_default()
+    }
+
+    /// The passes of `variant`.
+    pub fn passes_of(&self, variant: &Variant) -> &[Pass] {
+        self.passes.get(variant.passes as usize).map(Vec::as_slice).unwrap_or(&[])
+    }
+
+    /// The GL names of `variant`'s GLSL and GLSL ES files (`None` without GL targets).
+    pub fn names_of(&self, variant: &Variant) -> Option<&StageNames> {
+        variant.gl_names.and_then(|i| self.gl_names.get(i as usize))
+    }
+
+    /// The variant with canonical key `key`.
+    pub fn variant(&self, key: &str) -> Option<&Variant> {
+        self.variants.iter().find(|v| v.key == key)
+    }
 }
 
 /// GLSL names per stage.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StageNames {
     /// Fragment stage.
@@ -827,6 +887,20 @@ impl std::fmt::Display for ParamType {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn content_addressed_names_give_their_hash() {
+        let hash = "0123456789abcdef";
+        assert_eq!(file_hash(&format!("gauze/{hash}.es.vert")), Some(hash));
+        assert_eq!(file_hash(&format!("{hash}.wgsl")), Some(hash));
+        // Too short, upper case, not hex, or no extension: no promise.
+        assert_eq!(file_hash("gauze/0123.wgsl"), None);
+        assert_eq!(file_hash(&format!("gauze/{}.wgsl", hash.to_uppercase())), None);
+        assert_eq!(file_hash(&format!("gauze/{}x.wgsl", &hash[1..])), None);
+        assert_eq!(file_hash(&format!("gauze/{hash}")), None);
+        assert_eq!(file_hash(&format!("gauze/{hash}0.wgsl")), None);
+        assert_eq!(file_hash("gauze/é.wgsl"), None);
+    }
 
     #[test]
     fn enums_use_the_manifest_spelling() {

@@ -15,7 +15,7 @@ pub enum Error {
     Io { path: PathBuf, source: std::io::Error },
     #[error("cannot write `{path}`: {message}")]
     Write { path: PathBuf, message: String },
-    #[error("shader file `{path}` is damaged: its SHA-256 is {found}, the manifest records {expected}; rebuild the library with `weft build`")]
+    #[error("shader file `{path}` is damaged: its SHA-256 is {found}, its name records {expected}; rebuild the library with `weft build`")]
     Damaged { path: String, expected: String, found: String },
     #[error(
         "the GPU refuses `{path}` from the library: {message} (a damaged library, or one written for another runtime)"
@@ -23,7 +23,7 @@ pub enum Error {
     BadShader { path: String, message: String },
     #[error("invalid manifest `{path}`: {message}")]
     Manifest { path: String, message: String },
-    #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} (rebuild the shaders with a matching weft)")]
+    #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} only (rebuild the library with this weft: `weft build`)")]
     FormatVersion { path: String, found: i64, expected: u32 },
     #[error("unknown material `{name}`; the library has: {known}")]
     UnknownMaterial { name: String, known: String },

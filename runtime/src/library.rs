@@ -105,19 +105,24 @@ impl Library {
         }
     }
 
-    /// The bytes of one of `variant`'s files, checked against the SHA-256 the manifest
-    /// records for it: a damaged or replaced file is an [`Error::Damaged`] naming it.
-    pub fn read_variant_file(&self, variant: &crate::manifest::VariantInfo, rel: &str) -> Result<Vec<u8>> {
-        let bytes = self.read_file(rel)?;
-        let expected = variant.hashes.get(rel).ok_or_else(|| Error::Manifest {
+    /// The bytes of file `index` of `material`'s file table, checked against the SHA-256
+    /// its content-addressed name records: a damaged or replaced file is an
+    /// [`Error::Damaged`] naming it. Returns the path with the bytes.
+    pub fn read_material_file(&self, material: &MaterialInfo, index: u32) -> Result<(String, Vec<u8>)> {
+        let rel = material.path(index).ok_or_else(|| Error::Manifest {
             path: "manifest.json".into(),
-            message: format!("variant `{}` records no SHA-256 for `{rel}`", variant.key),
+            message: format!("material `{}` has no file {index}", material.name),
         })?;
+        let expected = weft_interface::file_hash(&rel).ok_or_else(|| Error::Manifest {
+            path: "manifest.json".into(),
+            message: format!("file `{rel}` is not named by its SHA-256"),
+        })?;
+        let bytes = self.read_file(&rel)?;
         let found = crate::files::sha256_hex(&bytes);
-        if !found.eq_ignore_ascii_case(expected) {
-            return Err(Error::Damaged { path: rel.to_string(), expected: expected.clone(), found });
+        if !found.starts_with(expected) {
+            return Err(Error::Damaged { path: rel.clone(), expected: expected.to_string(), found });
         }
-        Ok(bytes)
+        Ok((rel, bytes))
     }
 
     /// How many render pipelines this library has created so far.

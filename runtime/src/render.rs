@@ -381,15 +381,11 @@ impl<'g> Renderer<'g> {
             return Ok(p.clone());
         }
         let material_layout = self.material_layout(lib, m)?;
-        let path = variant
-            .files
-            .wgsl
-            .as_deref()
-            .ok_or_else(|| Error::MissingShader {
-                path: variant.key.clone(),
-                message: "the library has no WGSL for this variant".into(),
-            })?
-            .to_string();
+        let index = variant.files.wgsl.ok_or_else(|| Error::MissingShader {
+            path: variant.key.clone(),
+            message: "the library has no WGSL for this variant".into(),
+        })?;
+        let path = m.info.path(index).unwrap_or_default();
         let module = {
             let cached = lib
                 .cache
@@ -401,7 +397,7 @@ impl<'g> Renderer<'g> {
             match cached {
                 Some(m) => m,
                 None => {
-                    let bytes = lib.read_variant_file(variant, &path)?;
+                    let (path, bytes) = lib.read_material_file(&m.info, index)?;
                     let text = String::from_utf8(bytes)
                         .map_err(|_| Error::MissingShader { path: path.clone(), message: "not UTF-8".into() })?;
                     // A library's shader that does not compile is the library's fault, not a bug.
@@ -427,8 +423,9 @@ impl<'g> Renderer<'g> {
                 }
             }
         };
-        let pass = variant
-            .passes
+        let pass = m
+            .info
+            .passes_of(variant)
             .get(pass_index)
             .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
         let blend = blend_state(pass)?;
@@ -641,7 +638,7 @@ impl<'g> Renderer<'g> {
         for (oi, o) in scene.objects.iter().enumerate() {
             let variant = o.material.variant()?;
             let center = o.transform.transform_point3(o.mesh.center());
-            for (pi, p) in variant.passes.iter().enumerate() {
+            for (pi, p) in o.material.info.passes_of(variant).iter().enumerate() {
                 let shells = if p.shells { o.shells.unwrap_or(p.instances).max(1) } else { 0 };
                 draws.push(Draw {
                     queue: p.queue,

@@ -214,15 +214,16 @@ fn a_damaged_shader_file_is_reported_with_its_name() {
     let lib = weft_runtime::Library::open(&lib_dir).expect("opens");
     let m = lib.instance("standard").expect("instance");
     let variant = m.variant().expect("variant");
-    let rel = variant.files.wgsl.clone().expect("wgsl");
-    assert!(lib.read_variant_file(variant, &rel).is_ok());
+    let index = variant.files.wgsl.expect("wgsl");
+    let rel = m.info.path(index).expect("in the file table");
+    assert!(lib.read_material_file(&m.info, index).is_ok());
     let path = lib_dir.join(&rel);
     let mut bytes = std::fs::read(&path).expect("read");
     bytes[10] ^= 1;
     std::fs::write(&path, bytes).expect("damage");
-    match lib.read_variant_file(variant, &rel) {
+    match lib.read_material_file(&m.info, index) {
         Err(e @ Error::Damaged { .. }) => assert!(e.to_string().contains(&rel), "{e}"),
-        other => panic!("expected Damaged, got {:?}", other.map(|b| b.len())),
+        other => panic!("expected Damaged, got {:?}", other.map(|(_, b)| b.len())),
     }
     // Drawing it reports the same, through the renderer.
     let gpu = common::gpu();

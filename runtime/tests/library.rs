@@ -26,10 +26,19 @@ fn truncated_or_foreign_manifests_are_errors() {
     }
     std::fs::write(
         tmp.path().join("manifest.json"),
-        text.replacen("\"format_version\": 1", "\"format_version\": 7", 1),
+        text.replacen("\"format_version\": 2", "\"format_version\": 7", 1),
     )
     .expect("write");
     assert!(matches!(Library::open(tmp.path()), Err(Error::FormatVersion { found: 7, .. })));
+    // A format-1 library (before content-addressed files) is refused with what to do.
+    std::fs::write(
+        tmp.path().join("manifest.json"),
+        text.replacen("\"format_version\": 2", "\"format_version\": 1", 1),
+    )
+    .expect("write");
+    let err = Library::open(tmp.path()).err().expect("format 1 is refused");
+    assert!(matches!(err, Error::FormatVersion { found: 1, expected: 2, .. }), "{err}");
+    assert!(err.to_string().contains("weft build"), "{err}");
     assert!(matches!(Library::open(tmp.path().join("nowhere")), Err(Error::Io { .. })));
 }
 
@@ -40,7 +49,8 @@ fn a_missing_shader_file_is_an_error() {
     build(&lib_dir, &[common::root().join("materials/standard.toml")], false);
     let lib = Library::open(&lib_dir).expect("opens");
     let m = lib.instance("standard").expect("standard");
-    let wgsl = m.variant().expect("default variant").files.wgsl.clone().expect("wgsl");
+    let index = m.variant().expect("default variant").files.wgsl.expect("wgsl");
+    let wgsl = m.info.path(index).expect("in the file table");
     std::fs::remove_file(lib_dir.join(&wgsl)).expect("remove");
     let gpu = common::gpu();
     let mut s = Scene::new(Camera::ortho_front());

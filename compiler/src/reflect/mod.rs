@@ -15,16 +15,16 @@ use weft_interface as wi;
 
 pub use weft_interface::FORMAT_VERSION;
 
+pub mod json;
+
 /// One written file.
 #[derive(Clone, Debug)]
 pub struct FileEntry {
     pub target: Target,
     /// For per-stage targets (GLSL).
     pub stage: Option<naga::ShaderStage>,
-    /// Relative to the output directory.
-    pub path: String,
-    /// SHA-256 of the bytes.
-    pub hash: String,
+    /// Its name in the material's folder, content-addressed ([`output_name`]).
+    pub name: String,
     /// GLSL resource names (see [`Output::glsl_names`]).
     pub glsl_names: Vec<(String, String)>,
 }
@@ -34,9 +34,21 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     d.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// Where one variant's outputs live, relative to the output directory.
-pub fn output_path(m: &Material, key: &VariantKey, out: &Output) -> String {
-    format!("{}/{}.{}", m.name, key.file_stem(m), out.suffix)
+/// The name of an output in its material's folder: content-addressed, `HASH.SUFFIX` with
+/// the first [`wi::FILE_HASH_DIGITS`] hex digits of the SHA-256 of its bytes, so identical
+/// text is one file.
+pub fn output_name(out: &Output) -> String {
+    let hash = sha256_hex(&out.bytes);
+    format!("{}.{}", &hash[..wi::FILE_HASH_DIGITS], out.suffix)
+}
+
+/// The index of `item` in `table`, appended if new.
+fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
+    let i = table.iter().position(|t| *t == item).unwrap_or_else(|| {
+        table.push(item);
+        table.len() - 1
+    });
+    i as u32
 }
 
 fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
@@ -182,7 +194,8 @@ fn cull(c: Cull) -> wi::Cull {
 }
 
 /// One material's manifest entry. `files` maps each variant (by index) to its outputs'
-/// paths and hashes.
+/// names; the entry's tables (files, GL names, pass lists, resource sets) hold each
+/// distinct one once.
 pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Material {
     let m = &cm.frontend.material;
     let block = {
@@ -290,42 +303,38 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             }
         })
         .collect();
+    let mut file_table: Vec<String> = Vec::new();
+    let mut file_index: std::collections::HashMap<String, u32> = std::collections::HashMap::new();
+    let mut gl_names: Vec<wi::StageNames> = Vec::new();
+    let mut pass_lists: Vec<Vec<wi::Pass>> = Vec::new();
+    let mut uses: Vec<wi::Uses> = Vec::new();
     let variants = cm
         .variants
         .iter()
         .zip(files)
         .map(|(v, fs)| {
-            let values = v
-                .key
-                .values
-                .iter()
-                .map(|(fi, vi)| (m.features[*fi].name.clone(), m.features[*fi].values[*vi].clone()))
-                .collect();
             let mut out = wi::VariantFiles::default();
-            let mut hashes = std::collections::BTreeMap::new();
+            // The GL names, from the first GL target (naga names GLSL and GLSL ES alike;
+            // tests/validators.rs checks every listed name against both).
+            let mut names: Option<wi::StageNames> = None;
             for f in fs {
-                hashes.insert(f.path.clone(), f.hash.clone());
-                let single = |slot: &mut Option<String>| *slot = Some(f.path.clone());
-                match (f.target, f.stage) {
-                    (Target::Wgsl, _) => single(&mut out.wgsl),
-                    (Target::SpirV, _) => single(&mut out.spirv),
-                    (Target::Hlsl, _) => single(&mut out.hlsl),
-                    (Target::Msl, _) => single(&mut out.msl),
-                    (Target::Glsl | Target::GlslEs | Target::HlslDirect, stage) => {
-                        let slot = match f.target {
-                            Target::Glsl => &mut out.glsl,
-                            Target::GlslEs => &mut out.glsl_es,
-                            _ => &mut out.hlsl_direct,
-                        };
-                        let entry = slot.get_or_insert_with(Default::default);
-                        let names = f.glsl_names.iter().cloned().collect();
-                        if stage == Some(naga::ShaderStage::Vertex) {
-                            entry.vertex = f.path.clone();
-                            entry.names.vertex = names;
-                        } else {
-                            entry.fragment = f.path.clone();
-                            entry.names.fragment = names;
-                        }
+                let index = *file_index.entry(f.name.clone()).or_insert_with(|| {
+                    file_table.push(f.name.clone());
+                    (file_table.len() - 1) as u32
+                });
+                let stage = usize::from(f.stage != Some(naga::ShaderStage::Vertex));
+                let pair = |slot: &mut Option<[u32; 2]>| slot.get_or_insert([0, 0])[stage] = index;
+                match f.target {
+                    Target::Wgsl => out.wgsl = Some(index),
+                    Target::SpirV => out.spirv = Some(index),
+                    Target::Hlsl => out.hlsl = Some(index),
+                    Target::Msl => out.msl = Some(index),
+                    Target::HlslDirect => pair(&mut out.hlsl_direct),
+                    Target::Glsl | Target::GlslEs => {
+                        pair(if f.target == Target::Glsl { &mut out.glsl } else { &mut out.glsl_es });
+                        let table = names.get_or_insert_with(Default::default);
+                        let map = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
+                        map.extend(f.glsl_names.iter().cloned());
                     }
                 }
             }
@@ -343,19 +352,19 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 .collect();
             wi::Variant {
                 files: out,
-                functions: v.usage.functions.clone(),
-                hashes,
+                gl_names: names.map(|n| intern(&mut gl_names, n)),
                 key: v.key.display(m).to_string(),
-                module_hash: v.module_hash.clone(),
-                passes,
-                uses: wi::Uses {
-                    draw: v.usage.draw,
-                    environment: v.usage.environment,
-                    frame: v.usage.frame,
-                    material_block: v.usage.material_block,
-                    textures: v.usage.textures.iter().map(|&i| m.textures[i].name.clone()).collect(),
-                },
-                values,
+                passes: intern(&mut pass_lists, passes),
+                uses: intern(
+                    &mut uses,
+                    wi::Uses {
+                        draw: v.usage.draw,
+                        environment: v.usage.environment,
+                        frame: v.usage.frame,
+                        material_block: v.usage.material_block,
+                        textures: v.usage.textures.iter().map(|&i| m.textures[i].name.clone()).collect(),
+                    },
+                ),
             }
         })
         .collect();
@@ -387,11 +396,15 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
         doc: m.doc.clone(),
         extends: m.chain[1..].to_vec(),
         features,
+        files: file_table,
+        gl_names,
         name: m.name.clone(),
         params,
+        passes: pass_lists,
         source: m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
         textures,
         uniform_block,
+        uses,
         variants,
     }
 }
