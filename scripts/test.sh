@@ -13,6 +13,10 @@ cargo clippy --manifest-path tests/fuzz/Cargo.toml --bins --quiet -- -D warnings
 # Mesa warns when XDG_RUNTIME_DIR is unset; give lavapipe a private one.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 cargo test --workspace
+# weft.js and the three.js adapter in headless Chromium (WebGPU and WebGL2 on SwiftShader),
+# compared with `weft render` on lavapipe: web/test/run.mjs.
+cargo build --quiet --bin weft
+node web/test/run.mjs
 git diff --exit-code --stat -- shaders-out
 if [ -n "$(git status --porcelain -- shaders-out)" ]; then
     echo "shaders-out/ has files that are not committed:" >&2

@@ -68,7 +68,7 @@ fn broken_manifests_do_not_validate() {
             "an unknown blend factor",
             Box::new(|m| {
                 m["materials"][1]["passes"][0][0]["blend"] =
-                    serde_json::json!({"src": "src_alpha", "dst": "one", "op": "add"})
+                    serde_json::json!({"color": {"src": "src_alpha", "dst": "one", "op": "add"}, "alpha": {"src": "one", "dst": "one", "op": "add"}})
             }),
         ),
         (

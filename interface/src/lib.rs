@@ -782,10 +782,23 @@ pub enum BlendOp {
     Max,
 }
 
-/// Colour blending of a pass (alpha uses the same factors).
+/// Blending of a pass, per component as in WebGPU's `GPUBlendState`: result =
+/// `op(src_factor * source, dst_factor * destination)`. With `min`/`max` both factors are
+/// `one` (the factors do not apply).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Blend {
+    /// Alpha: weft accumulates coverage as "over" (`one`, `one-minus-src-alpha`, `add`), so
+    /// the image's alpha is the scene's opacity.
+    pub alpha: BlendComponent,
+    /// Colour (RGB).
+    pub color: BlendComponent,
+}
+
+/// One component of [`Blend`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct BlendComponent {
     /// Destination factor.
     pub dst: BlendFactor,
     /// Operation.

@@ -142,32 +142,23 @@ fn blend_factor(f: BlendFactor) -> wgpu::BlendFactor {
     }
 }
 
+/// The pass's blend state, exactly as the manifest gives it.
 fn blend_state(pass: &PassInfo) -> Result<Option<wgpu::BlendState>> {
     let Some(b) = &pass.blend else {
         return Ok(None);
     };
-    let operation = match b.op {
-        BlendOp::Add => wgpu::BlendOperation::Add,
-        BlendOp::Subtract => wgpu::BlendOperation::Subtract,
-        BlendOp::ReverseSubtract => wgpu::BlendOperation::ReverseSubtract,
-        BlendOp::Min => wgpu::BlendOperation::Min,
-        BlendOp::Max => wgpu::BlendOperation::Max,
-    };
-    let (src, dst) = (blend_factor(b.src), blend_factor(b.dst));
-    let (src, dst) = if matches!(operation, wgpu::BlendOperation::Min | wgpu::BlendOperation::Max) {
-        (wgpu::BlendFactor::One, wgpu::BlendFactor::One)
-    } else {
-        (src, dst)
-    };
-    Ok(Some(wgpu::BlendState {
-        color: wgpu::BlendComponent { src_factor: src, dst_factor: dst, operation },
-        // Coverage accumulates as "over", so the image's alpha is the scene's opacity.
-        alpha: wgpu::BlendComponent {
-            src_factor: wgpu::BlendFactor::One,
-            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-            operation: wgpu::BlendOperation::Add,
+    let component = |c: &weft_interface::BlendComponent| wgpu::BlendComponent {
+        src_factor: blend_factor(c.src),
+        dst_factor: blend_factor(c.dst),
+        operation: match c.op {
+            BlendOp::Add => wgpu::BlendOperation::Add,
+            BlendOp::Subtract => wgpu::BlendOperation::Subtract,
+            BlendOp::ReverseSubtract => wgpu::BlendOperation::ReverseSubtract,
+            BlendOp::Min => wgpu::BlendOperation::Min,
+            BlendOp::Max => wgpu::BlendOperation::Max,
         },
-    }))
+    };
+    Ok(Some(wgpu::BlendState { color: component(&b.color), alpha: component(&b.alpha) }))
 }
 
 /// Writes `bytes` at `offset`, growing nothing: fields outside `buf` are an error.

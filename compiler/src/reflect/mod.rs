@@ -146,17 +146,29 @@ fn factor(f: BlendFactor) -> wi::BlendFactor {
     }
 }
 
+/// The blend state an engine sets: colour as the material declares (factors `one` for
+/// `min`/`max`, where they do not apply), alpha accumulated as "over".
 fn blend(b: Option<Blend>) -> Option<wi::Blend> {
-    b.map(|b| wi::Blend {
-        dst: factor(b.dst),
-        op: match b.op {
+    b.map(|b| {
+        let op = match b.op {
             BlendOp::Add => wi::BlendOp::Add,
             BlendOp::Subtract => wi::BlendOp::Subtract,
             BlendOp::ReverseSubtract => wi::BlendOp::ReverseSubtract,
             BlendOp::Min => wi::BlendOp::Min,
             BlendOp::Max => wi::BlendOp::Max,
-        },
-        src: factor(b.src),
+        };
+        let (src, dst) = match op {
+            wi::BlendOp::Min | wi::BlendOp::Max => (wi::BlendFactor::One, wi::BlendFactor::One),
+            _ => (factor(b.src), factor(b.dst)),
+        };
+        wi::Blend {
+            alpha: wi::BlendComponent {
+                dst: wi::BlendFactor::OneMinusSrcAlpha,
+                op: wi::BlendOp::Add,
+                src: wi::BlendFactor::One,
+            },
+            color: wi::BlendComponent { dst, op, src },
+        }
     })
 }
 

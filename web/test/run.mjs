@@ -1,0 +1,227 @@
+#!/usr/bin/env node
+// Browser tests of weft.js and the three.js adapter, in a real headless Chromium (WebGPU on
+// Dawn/SwiftShader, WebGL2 on ANGLE/SwiftShader). No driver package: this script serves the
+// repository on 127.0.0.1, starts the system chromium on a test page, and the page posts
+// its results back. It also renders each material with `weft render` (lavapipe) and compares
+// those pictures with the browser's.
+//
+//   node web/test/run.mjs            (WEFT_BIN=path/to/weft, CHROMIUM=path/to/chromium)
+//
+// Exit status 0 when every check passed, 1 otherwise (and when the browser is missing).
+
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import os from 'node:os';
+import zlib from 'node:zlib';
+import { spawn, spawnSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const weft = process.env.WEFT_BIN ?? path.join(root, 'target/debug/weft');
+const chromium = process.env.CHROMIUM ?? 'chromium';
+const SIZE = 96;
+const TIMEOUT_S = Number(process.env.WEFT_BROWSER_TIMEOUT ?? 300);
+
+/** Image agreement: mean absolute difference per channel (0..255), and the share of pixels
+ * whose largest channel difference exceeds EDGE (a few codes at silhouette edges). */
+const TOLERANCE = { mean: 0.5, edge: 24, edgeShare: 0.005 };
+
+const failures = [];
+const passed = [];
+function record(name, ok, detail = '') {
+  (ok ? passed : failures).push({ name, detail });
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ` — ${detail}` : ''}`);
+}
+
+// ---------------------------------------------------------------------------------------
+// Reference pictures from weft render (lavapipe)
+
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'weft-browser-'));
+const manifest = JSON.parse(fs.readFileSync(path.join(root, 'shaders-out/manifest.json'), 'utf8'));
+const materials = manifest.materials.map((m) => m.name);
+const references = {};
+for (const name of materials) {
+  const out = path.join(tmp, `${name}.png`);
+  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '-o', out], { encoding: 'utf8' });
+  if (r.status !== 0) {
+    record(`weft render ${name}`, false, `${r.error ?? ''}${r.stderr}`);
+    continue;
+  }
+  references[name] = decodePng(fs.readFileSync(out));
+}
+
+/** A minimal PNG reader for what weft writes: 8-bit RGBA, not interlaced. */
+function decodePng(buf) {
+  let pos = 8;
+  let width = 0, height = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const type = buf.toString('ascii', pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      if (data[8] !== 8 || data[9] !== 6 || data[12] !== 0) throw new Error('expected an 8-bit RGBA PNG without interlacing');
+    } else if (type === 'IDAT') idat.push(data);
+    pos += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * 4;
+  const out = new Uint8Array(width * height * 4);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x++) {
+      const a = x >= 4 ? out[y * stride + x - 4] : 0;
+      const b = y > 0 ? out[(y - 1) * stride + x] : 0;
+      const c = x >= 4 && y > 0 ? out[(y - 1) * stride + x - 4] : 0;
+      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const pred = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][filter];
+      out[y * stride + x] = (line[x] + pred) & 255;
+    }
+  }
+  return { width, height, rgba: out };
+}
+
+/** Compares premultiplied colour (what shows over black) and alpha: the straight colour of
+ * a nearly transparent pixel is not visible, and its 8-bit value is mostly rounding. */
+function compare(a, b) {
+  let sum = 0, edges = 0, max = 0;
+  const n = a.length / 4;
+  const value = (img, i, c) => (c === 3 ? img[4 * i + 3] : (img[4 * i + c] * img[4 * i + 3]) / 255);
+  for (let i = 0; i < n; i++) {
+    let worst = 0;
+    for (let c = 0; c < 4; c++) {
+      const d = Math.abs(value(a, i, c) - value(b, i, c));
+      sum += d;
+      worst = Math.max(worst, d);
+    }
+    if (worst > TOLERANCE.edge) edges++;
+    max = Math.max(max, worst);
+  }
+  const mean = sum / (n * 4), edgeShare = edges / n;
+  return { ok: mean <= TOLERANCE.mean && edgeShare <= TOLERANCE.edgeShare, text: `premultiplied RGBA: mean |d| ${mean.toFixed(3)}, ${(edgeShare * 100).toFixed(2)}% pixels > ${TOLERANCE.edge}, max ${max.toFixed(0)}` };
+}
+
+function coverage(rgba) {
+  let covered = 0;
+  for (let i = 3; i < rgba.length; i += 4) if (rgba[i] > 0) covered++;
+  return covered / (rgba.length / 4);
+}
+
+// ---------------------------------------------------------------------------------------
+// The server: the repository read-only, broken libraries for the error tests, results in
+
+const images = {};
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.json': 'application/json', '.wgsl': 'text/plain', '.png': 'image/png' };
+
+/** Libraries that are wrong on purpose, each a manifest (and files) derived from shaders-out. */
+function brokenLibrary(kind, rest) {
+  const m = structuredClone(manifest);
+  if (kind === 'format1') m.format_version = 1;
+  if (kind === 'missing' || kind === 'damaged') {
+    // Every file points at one this server invents (same extension).
+    for (const mat of m.materials) mat.files = mat.files.map((f) => (kind === 'missing' ? '0000000000000000' : 'ffffffffffffffff') + f.slice(16));
+  }
+  if (kind === 'notjson' && rest === 'manifest.json') return { type: 'application/json', body: '{"format_version": 2, ' };
+  if (rest === 'manifest.json') return { type: 'application/json', body: JSON.stringify(m) };
+  if (kind === 'damaged' && rest.includes('/ffffffffffffffff.')) return { type: 'text/plain', body: '// not what the name promises\n' };
+  const file = path.join(root, 'shaders-out', rest);
+  if (kind !== 'missing' && fs.existsSync(file)) return { type: 'text/plain', body: fs.readFileSync(file) };
+  return null;
+}
+
+let finish;
+const done = new Promise((resolve) => (finish = resolve));
+const server = http.createServer((req, res) => {
+  const url = new URL(req.url, 'http://127.0.0.1');
+  if (req.method === 'POST') {
+    const chunks = [];
+    req.on('data', (c) => chunks.push(c));
+    req.on('end', () => {
+      const body = JSON.parse(Buffer.concat(chunks).toString('utf8') || '{}');
+      if (url.pathname === '/result') record(body.name, body.ok, body.detail);
+      else if (url.pathname === '/image') images[`${body.renderer}/${body.material}`] = Uint8Array.from(Buffer.from(body.rgba, 'base64'));
+      else if (url.pathname === '/log') console.log(`  [page] ${body.text}`);
+      else if (url.pathname === '/done') finish(body);
+      res.end('{}');
+    });
+    return;
+  }
+  let rel = decodeURIComponent(url.pathname);
+  const bad = rel.match(/^\/bad\/([a-z0-9]+)\/(.*)$/);
+  if (bad) {
+    const r = brokenLibrary(bad[1], bad[2]);
+    if (!r) {
+      res.statusCode = 404;
+      return res.end('not found');
+    }
+    res.setHeader('content-type', r.type);
+    return res.end(r.body);
+  }
+  if (rel === '/refs.json') {
+    res.setHeader('content-type', 'application/json');
+    return res.end(JSON.stringify({ size: SIZE, materials }));
+  }
+  const file = path.normalize(path.join(root, rel));
+  if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+    res.statusCode = 404;
+    return res.end('not found');
+  }
+  res.setHeader('content-type', TYPES[path.extname(file)] ?? 'application/octet-stream');
+  res.end(fs.readFileSync(file));
+});
+
+await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+const port = server.address().port;
+const page = process.env.WEFT_BROWSER_PAGE ?? '/web/test/browser.html';
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'weft-chromium-'));
+const args = [
+  '--headless=new', '--no-sandbox', '--enable-unsafe-webgpu', '--enable-unsafe-swiftshader',
+  '--no-first-run', '--no-default-browser-check', '--disable-background-networking', '--disable-extensions',
+  `--user-data-dir=${profile}`, `http://127.0.0.1:${port}${page}`,
+];
+const started = Date.now();
+const browser = spawn(chromium, args, { stdio: ['ignore', 'ignore', 'pipe'] });
+let browserLog = '';
+browser.stderr.on('data', (d) => (browserLog += d.toString()));
+const exited = new Promise((resolve) => browser.on('exit', (code, signal) => resolve({ code, signal })));
+browser.on('error', (e) => finish({ error: `cannot start \`${chromium}\`: ${e.message} (apt-get install chromium)` }));
+const timer = new Promise((resolve) => setTimeout(() => resolve({ error: `no result after ${TIMEOUT_S} s` }), TIMEOUT_S * 1000));
+const outcome = await Promise.race([done, timer, exited.then((e) => ({ error: `chromium exited (${e.code ?? e.signal}) before the page finished` }))]);
+browser.kill('SIGKILL');
+await exited;
+server.close();
+if (outcome.error) {
+  record('the browser page ran to the end', false, outcome.error);
+  const tail = browserLog.split('\n').filter((l) => !/dbus|Fontconfig|UPower/.test(l)).slice(-15).join('\n');
+  if (tail) console.log(tail);
+}
+
+// ---------------------------------------------------------------------------------------
+// Pictures: weft.js on WebGPU, weft.js on WebGL2, weft render on lavapipe
+
+for (const name of materials) {
+  const ref = references[name];
+  const gpu = images[`webgpu/${name}`], gl = images[`webgl2/${name}`];
+  if (!ref || !gpu || !gl) {
+    record(`${name}: pictures from all three renderers`, false, `missing: ${[!ref && 'weft render', !gpu && 'WebGPU', !gl && 'WebGL2'].filter(Boolean).join(', ')}`);
+    continue;
+  }
+  const cov = coverage(ref.rgba);
+  // A sheer material (gauze: alpha = sin(theta)^denier) covers little of the sphere.
+  record(`${name}: weft render draws the material`, cov > 0.15, `coverage ${(cov * 100).toFixed(1)}%`);
+  const a = compare(gpu, ref.rgba);
+  record(`${name}: weft.js WebGPU agrees with weft render`, a.ok, a.text);
+  const b = compare(gl, ref.rgba);
+  record(`${name}: weft.js WebGL2 agrees with weft render`, b.ok, b.text);
+  const c = compare(gl, gpu);
+  record(`${name}: weft.js WebGL2 agrees with WebGPU`, c.ok, c.text);
+}
+
+fs.rmSync(tmp, { recursive: true, force: true });
+fs.rmSync(profile, { recursive: true, force: true, maxRetries: 5 });
+console.log(`\nbrowser tests: ${passed.length} passed, ${failures.length} failed in ${((Date.now() - started) / 1000).toFixed(1)} s (chromium ${page})`);
+process.exit(failures.length ? 1 : 0);

@@ -1,0 +1,164 @@
+// The in-browser half of web/test/run.mjs: every check posts its result to the runner.
+import * as weft from '../weft.js';
+
+const post = (route, body) => fetch(route, { method: 'POST', body: JSON.stringify(body) });
+const results = [];
+async function check(name, fn) {
+  try {
+    const detail = await fn();
+    results.push(post('/result', { name, ok: true, detail: detail ?? '' }));
+  } catch (e) {
+    results.push(post('/result', { name, ok: false, detail: String(e?.stack ?? e).slice(0, 2000) }));
+  }
+}
+const log = (text) => post('/log', { text });
+window.addEventListener('error', (e) => log(`uncaught: ${e.message}`));
+window.addEventListener('unhandledrejection', (e) => log(`unhandled rejection: ${e.reason}`));
+
+/** Rejects unless `fn` throws a WeftError of `kind` whose message contains every `parts`. */
+async function expectError(kind, parts, fn) {
+  let err = null;
+  try {
+    await fn();
+  } catch (e) {
+    err = e;
+  }
+  if (!err) throw new Error(`expected a ${kind} error, nothing was thrown`);
+  if (!(err instanceof weft.WeftError) || err.kind !== kind) throw new Error(`expected a ${kind} WeftError, got ${err?.kind ?? err?.name}: ${err.message}`);
+  for (const p of parts) if (!err.message.includes(p)) throw new Error(`message lacks \`${p}\`: ${err.message}`);
+  return err.message;
+}
+
+/** An instance of `m` with the static feature values of variant `v`. */
+function instanceFor(lib, m, v) {
+  const inst = lib.instance(m.name);
+  if (v.key !== 'default') inst.setFeatures(v.key.split(',').map((part) => part.split('=')));
+  if (inst.variantKey() !== v.key) throw new Error(`selected ${inst.variantKey()}, wanted ${v.key}`);
+  return inst;
+}
+
+const toBase64 = (bytes) => {
+  let s = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(s);
+};
+
+async function main() {
+  const lib = await weft.Library.open('/shaders-out/');
+  const { size } = await (await fetch('/refs.json')).json();
+  const gpu = await weft.WebGPURenderer.create(null);
+  const gl = await weft.WebGL2Renderer.create(null);
+  const variants = lib.manifest.materials.flatMap((m) => m.variants.map((v) => [m, v]));
+
+  // Every variant: WGSL compiles without errors and each pass's pipeline builds with an
+  // explicit layout made from the manifest.
+  await check(`WebGPU: all ${variants.length} variants compile and their pipelines build`, async () => {
+    let pipelines = 0;
+    for (const [m, v] of variants) {
+      const inst = instanceFor(lib, m, v);
+      for (let p = 0; p < inst.passes().length; p++) {
+        await gpu.pipeline(lib, inst, p);
+        pipelines++;
+      }
+    }
+    return `${gpu.modules.size} modules, ${pipelines} pipelines`;
+  });
+
+  // Every variant: GLSL ES compiles and links, every listed name resolves, and the std140
+  // offsets GL reports agree with the manifest's layouts.
+  await check(`WebGL2: all ${variants.length} variants link, names resolve, std140 offsets agree`, async () => {
+    let members = 0;
+    for (const [m, v] of variants) {
+      const inst = instanceFor(lib, m, v);
+      const program = await gl.program(lib, inst);
+      for (const block of program.blocks) {
+        const layout = block.resource === 'material' ? m.uniform_block : lib.struct(block.resource === 'frame' ? 'FrameUniforms' : 'DrawUniforms');
+        if (block.size < layout.size) throw new Error(`${program.label}: block ${block.glName} is ${block.size} bytes, the manifest says ${layout.size}`);
+        const offsets = gl.blockOffsets(program, block);
+        let matched = 0;
+        const missing = [];
+        for (const f of layout.fields) {
+          // Members by name after the block's instance name (naga appends `_` to a name that
+          // ends in a digit: `flake_f0_`); an array of structs by its first element's first
+          // member (`point_lights[0].position`).
+          const found = Object.entries(offsets)
+            .map(([n, o]) => [n.split('.').slice(1).join('.'), o])
+            .filter(([n]) => n === f.name || n === `${f.name}_` || n.startsWith(`${f.name}[0].`))
+            .map(([, o]) => o);
+          const glOffset = found.length ? Math.min(...found) : undefined;
+          if (glOffset === undefined) {
+            if (!f.name.startsWith('_pad')) missing.push(f.name);
+            continue;
+          }
+          if (glOffset !== f.offset) throw new Error(`${program.label}: ${block.glName}.${f.name} is at ${glOffset} in GL, ${f.offset} in the manifest`);
+          matched++;
+        }
+        const wanted = layout.fields.filter((f) => !f.name.startsWith('_pad')).length;
+        if (matched < wanted) throw new Error(`${program.label}: only ${matched} of ${wanted} members of ${block.glName} found in GL (missing: ${missing.join(', ')}; GL has ${Object.keys(offsets).filter((n) => n.includes('.')).join(', ')})`);
+        members += matched;
+      }
+    }
+    return `${gl.programs.size} programs, ${members} member offsets checked`;
+  });
+
+  // Pictures: each material's default variant, the scene `weft render --camera ortho
+  // --no-environment` draws. The runner compares them with weft render's.
+  for (const m of lib.manifest.materials) {
+    for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
+      await check(`${kind}: draws ${m.name}`, async () => {
+        const sc = weft.scene(weft.Camera.orthoFront());
+        sc.environmentIntensity = 0;
+        sc.objects.push({ mesh: sphere, material: lib.instance(m.name) });
+        const hdr = await renderer.renderHDR(lib, sc, size, size);
+        const rgba = weft.toSrgb8(weft.toneMap(hdr));
+        await post('/image', { renderer: kind, material: m.name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+      });
+    }
+  }
+
+  // Bad input: a clear Error, never a blank canvas.
+  await check('an unknown format version is refused', () => expectError('FormatVersion', ['format_version 1', 'weft build'], () => weft.Library.open('/bad/format1/')));
+  await check('a manifest that is not JSON is refused', () => expectError('Manifest', ['invalid manifest'], () => weft.Library.open('/bad/notjson/')));
+  await check('a missing library is an error', () => expectError('Io', ['HTTP 404'], () => weft.Library.open('/nowhere/')));
+  await check('a missing shader file is an error when drawn', async () => {
+    const bad = await weft.Library.open('/bad/missing/');
+    const inst = bad.instance('standard');
+    const sc = weft.scene(weft.Camera.orthoFront());
+    sc.objects.push({ mesh: sphere, material: inst });
+    return expectError('MissingShader', ['standard/', 'HTTP 404'], () => gpu.renderHDR(bad, sc, 8, 8));
+  });
+  await check('a damaged shader file is an error naming it', async () => {
+    const bad = await weft.Library.open('/bad/damaged/');
+    const m = bad.material('standard');
+    return expectError('Damaged', ['standard/ffffffffffffffff.wgsl', 'SHA-256'], () => bad.text(m, 0));
+  });
+  const inst = lib.instance('standard');
+  await check('an unknown parameter names the closest one', () => expectError('UnknownParam', ['smoothnes', 'did you mean `smoothness`'], () => inst.set('smoothnes', 0.5)));
+  await check('an out-of-range value is refused', () => expectError('OutOfRange', ['smoothness', '[0, 1]'], () => inst.set('smoothness', 1.5)));
+  await check('a value of the wrong type is refused', () => expectError('WrongType', ['smoothness', 'f32'], () => inst.set('smoothness', [1, 2])));
+  await check('NaN is refused', () => expectError('NotFinite', ['smoothness'], () => inst.set('smoothness', NaN)));
+  await check('an unknown material names the closest one', () => expectError('UnknownMaterial', ['did you mean `satin`'], () => lib.instance('satn')));
+  await check('an unknown feature value lists the values', () => expectError('UnknownFeatureValue', ['alpha_mode', 'opaque'], () => inst.setFeature('alpha_mode', 'glass')));
+  await check('a texture in the wrong colour space is refused', () => expectError('Invalid', ['srgb', 'linear'], () => inst.setTexture('albedo_map', weft.Texture.solid([1, 2, 3, 255], 'linear'))));
+  await check('values round-trip through the uniform block', () => {
+    inst.set('smoothness', 0.25);
+    inst.set('color', [0.5, 0.25, 1]);
+    const c = inst.get('color');
+    if (inst.get('smoothness') !== 0.25 || c.join() !== '0.5,0.25,1,1') throw new Error(`read back ${inst.get('smoothness')}, ${c}`);
+  });
+  await check('a variant that was not built is an error when drawn, not a blank picture', async () => {
+    const m = lib.material('laser');
+    const unbuilt = lib.instance('laser');
+    const f = m.features.find((x) => x.mode === 'static' && m.variants.every((v) => !v.key.includes(`${x.name}=${x.values.at(-1)}`)));
+    if (!f) return 'every static value is built (nothing to check)';
+    return expectError('VariantNotBuilt', ['laser', 'weft build --all-variants'], () => unbuilt.setFeature(f.name, f.values.at(-1)));
+  });
+}
+
+const sphere = weft.Mesh.uvSphere(128, 64);
+main()
+  .catch((e) => post('/result', { name: 'the suite runs', ok: false, detail: String(e?.stack ?? e) }))
+  .finally(async () => {
+    await Promise.all(results);
+    await post('/done', {});
+  });

@@ -1,0 +1,1385 @@
+// weft.js: the web twin of weft-runtime. A dependency-free ES module (serve it as-is, no
+// bundler) that opens a library written by `weft build` (manifest format 2), checks every
+// value it is given exactly as the Rust runtime does, and draws materials with WebGPU from
+// the WGSL or, where `navigator.gpu` is absent, with WebGL2 from the GLSL ES 3.00 files.
+//
+// The contract it follows is docs/manifest.md (schema: docs/manifest.schema.json):
+// - uniform blocks are written byte for byte at the offsets the manifest gives;
+// - bind groups 0 (frame), 1 (material), 2 (draw); texture i at binding 1 + 2i, its sampler
+//   at 2 + 2i; GL: blocks and samplers by the names in the variant's `gl_names`, texture
+//   units from the manifest, `naga_vs_first_instance` set to 0;
+// - passes in queue order (opaque front to back, transparent back to front), with the
+//   blend, cull and depth write each pass lists; shell passes as one instanced draw;
+// - every shader file is checked against the SHA-256 in its content-addressed name.
+//
+// Colours: parameters of type `color` are linear RGBA; textures are uploaded in the colour
+// space their slot declares (`srgb` slots decode on sampling). The renderers draw linear HDR
+// radiance into an RGBA16F target and show it tone-mapped (ACES, Narkowicz's fit with 0.6
+// pre-exposure, as `weft render`) and sRGB-encoded.
+
+/** The manifest format this module reads. */
+export const FORMAT_VERSION = 2;
+/** Bind groups of the engine ABI. */
+export const GROUP_FRAME = 0, GROUP_MATERIAL = 1, GROUP_DRAW = 2;
+/** Hex digits of SHA-256 in a content-addressed file name. */
+export const FILE_HASH_DIGITS = 16;
+
+/** Every error weft.js throws: `kind` names the class (the Rust runtime's `Error` variant). */
+export class WeftError extends Error {
+  constructor(kind, message) {
+    super(message);
+    this.name = 'WeftError';
+    this.kind = kind;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Names and hints
+
+function distance(a, b) {
+  const A = [...a], B = [...b];
+  let prev = Array.from({ length: B.length + 1 }, (_, i) => i);
+  for (let i = 1; i <= A.length; i++) {
+    const cur = [i];
+    for (let j = 1; j <= B.length; j++) {
+      cur[j] = Math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (A[i - 1] !== B[j - 1] ? 1 : 0));
+    }
+    prev = cur;
+  }
+  return prev[B.length];
+}
+
+/** " (did you mean `x`?)" when a close name exists (the Rust runtime's rule). */
+export function hint(name, known) {
+  let best = null;
+  for (const k of known) {
+    const d = distance(name, k);
+    if (d <= Math.max(Math.floor(name.length / 3), 1) && (best === null || d < best[0])) best = [d, k];
+  }
+  return best ? ` (did you mean \`${best[1]}\`?)` : '';
+}
+
+// ---------------------------------------------------------------------------------------
+// The library
+
+async function sha256Hex(bytes) {
+  const digest = new Uint8Array(await crypto.subtle.digest('SHA-256', bytes));
+  return [...digest].map((b) => b.toString(16).padStart(2, '0')).join('');
+}
+
+/** The hash a content-addressed path promises, or null. */
+export function fileHash(path) {
+  const name = path.split('/').pop();
+  const hash = name.slice(0, FILE_HASH_DIGITS);
+  return /^[0-9a-f]+$/.test(hash) && hash.length === FILE_HASH_DIGITS && name[FILE_HASH_DIGITS] === '.' ? hash : null;
+}
+
+/** The materials of one manifest and the shader files they name. */
+export class Library {
+  /**
+   * Opens a library: `url` is its folder (`shaders-out/`) or its `manifest.json`.
+   * Rejects with a WeftError for a missing file, text that is not JSON, or another format.
+   */
+  static async open(url, { fetch: fetchFn = globalThis.fetch.bind(globalThis) } = {}) {
+    const base = new URL(String(url).endsWith('.json') ? String(url) : String(url).replace(/\/?$/, '/manifest.json'), globalThis.location?.href);
+    let response;
+    try {
+      response = await fetchFn(base);
+    } catch (e) {
+      throw new WeftError('Io', `cannot read \`${base}\`: ${e.message}`);
+    }
+    if (!response.ok) throw new WeftError('Io', `cannot read \`${base}\`: HTTP ${response.status}`);
+    const text = await response.text();
+    let manifest;
+    try {
+      manifest = JSON.parse(text);
+    } catch (e) {
+      throw new WeftError('Manifest', `invalid manifest \`${base}\`: ${e.message}`);
+    }
+    if (typeof manifest !== 'object' || manifest === null || !('format_version' in manifest)) {
+      throw new WeftError('Manifest', `invalid manifest \`${base}\`: no \`format_version\``);
+    }
+    if (manifest.format_version !== FORMAT_VERSION) {
+      throw new WeftError(
+        'FormatVersion',
+        `manifest \`${base}\` has format_version ${manifest.format_version}; weft.js reads version ${FORMAT_VERSION} only (rebuild the library with this weft: \`weft build\`)`,
+      );
+    }
+    for (const key of ['materials', 'engine', 'targets']) {
+      if (!(key in manifest)) throw new WeftError('Manifest', `invalid manifest \`${base}\`: no \`${key}\``);
+    }
+    return new Library(manifest, base, fetchFn);
+  }
+
+  constructor(manifest, manifestUrl, fetchFn) {
+    this.manifest = manifest;
+    this.url = manifestUrl;
+    this.fetch = fetchFn;
+    this.cache = new Map();
+  }
+
+  get materialNames() {
+    return this.manifest.materials.map((m) => m.name);
+  }
+
+  /** The manifest entry of material `name`. */
+  material(name) {
+    const m = this.manifest.materials.find((x) => x.name === name);
+    if (!m) {
+      throw new WeftError('UnknownMaterial', `unknown material \`${name}\`; the library has: ${this.materialNames.join(', ')}${hint(name, this.materialNames)}`);
+    }
+    return m;
+  }
+
+  /** A new instance of `name` with every parameter, feature and texture at its default. */
+  instance(name) {
+    return new MaterialInstance(this, this.material(name));
+  }
+
+  /** The layout of an engine struct (`FrameUniforms`, `DrawUniforms`, `PointLight`). */
+  struct(name) {
+    const s = this.manifest.engine.structs[name];
+    if (!s) throw new WeftError('Manifest', `the manifest has no engine struct \`${name}\``);
+    return s;
+  }
+
+  /** Path (relative to the manifest) of file `index` of material `m`. */
+  path(m, index) {
+    const f = m.files[index];
+    if (typeof f !== 'string') throw new WeftError('Manifest', `material \`${m.name}\` has no file ${index}`);
+    return `${m.name}/${f}`;
+  }
+
+  /** The text of file `index` of material `m`, checked against the hash in its name. */
+  async text(m, index) {
+    const rel = this.path(m, index);
+    if (this.cache.has(rel)) return this.cache.get(rel);
+    const promise = (async () => {
+      const expected = fileHash(rel);
+      if (!expected) throw new WeftError('Manifest', `file \`${rel}\` is not named by its SHA-256`);
+      if (rel.split('/').some((c) => c === '..' || c === '' || c === '.')) {
+        throw new WeftError('Manifest', `file path \`${rel}\` is not a plain relative path inside the library`);
+      }
+      const url = new URL(rel, this.url);
+      let r;
+      try {
+        r = await this.fetch(url);
+      } catch (e) {
+        throw new WeftError('MissingShader', `cannot read \`${rel}\`: ${e.message}`);
+      }
+      if (!r.ok) throw new WeftError('MissingShader', `cannot read \`${rel}\`: HTTP ${r.status}`);
+      const bytes = new Uint8Array(await r.arrayBuffer());
+      const found = await sha256Hex(bytes);
+      if (!found.startsWith(expected)) {
+        throw new WeftError('Damaged', `shader file \`${rel}\` is damaged: its SHA-256 is ${found}, its name records ${expected}; rebuild the library with \`weft build\``);
+      }
+      return new TextDecoder().decode(bytes);
+    })();
+    this.cache.set(rel, promise);
+    promise.catch(() => this.cache.delete(rel));
+    return promise;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Material instances: parameter values, features, textures
+
+const COMPONENTS = { f32: 1, vec2: 2, vec3: 3, vec4: 4, color: 4, i32: 1, u32: 1, bool: 1 };
+
+function describe(v) {
+  if (typeof v === 'boolean') return `a bool (${v})`;
+  if (typeof v === 'number') return Number.isInteger(v) ? `an integer (${v})` : `a number (${v})`;
+  if (Array.isArray(v)) return `an array of ${v.length}`;
+  if (v === null || v === undefined) return String(v);
+  return `a ${typeof v}`;
+}
+
+/** A material with its own values: the uniform block bytes, feature values and textures. */
+export class MaterialInstance {
+  constructor(lib, info) {
+    this.lib = lib;
+    this.info = info;
+    this.block = new ArrayBuffer(info.uniform_block ? info.uniform_block.size : 0);
+    this.view = new DataView(this.block);
+    this.features = info.features.map((f) => Math.max(0, f.values.indexOf(f.default)));
+    this.textures = info.textures.map(() => null);
+    this.version = 0;
+    for (const p of info.params) this.#write(p, this.#coerce(p, p.default));
+    info.features.forEach((f, i) => this.#writeDynamic(f, this.features[i]));
+  }
+
+  get name() {
+    return this.info.name;
+  }
+
+  #param(name) {
+    const p = this.info.params.find((x) => x.name === name);
+    if (!p) {
+      throw new WeftError('UnknownParam', `material \`${this.info.name}\` has no parameter \`${name}\`${hint(name, this.info.params.map((x) => x.name))}`);
+    }
+    return p;
+  }
+
+  #coerce(p, v) {
+    const wrong = () => new WeftError('WrongType', `parameter \`${p.name}\` is ${p.type}, but the value given is ${describe(v)}`);
+    const n = COMPONENTS[p.type];
+    switch (p.type) {
+      case 'f32':
+        if (typeof v !== 'number') throw wrong();
+        return [v];
+      case 'vec2':
+      case 'vec3':
+      case 'vec4':
+      case 'color': {
+        if (!Array.isArray(v) || !v.every((x) => typeof x === 'number')) throw wrong();
+        if (p.type === 'color' && v.length === 3) return [...v, 1];
+        if (v.length !== n) throw wrong();
+        return v.slice();
+      }
+      case 'i32':
+        if (typeof v !== 'number' || !Number.isInteger(v) || v < -2147483648 || v > 2147483647) throw wrong();
+        return [v];
+      case 'u32':
+        if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 4294967295) throw wrong();
+        return [v];
+      case 'bool':
+        if (typeof v !== 'boolean') throw wrong();
+        return [v ? 1 : 0];
+      default:
+        throw new WeftError('Manifest', `parameter \`${p.name}\` has unknown type \`${p.type}\``);
+    }
+  }
+
+  #write(p, comps) {
+    if (p.offset === null || p.offset === undefined) return;
+    if (p.offset + 4 * comps.length > this.block.byteLength) {
+      throw new WeftError('Invalid', `parameter \`${p.name}\` lies outside the uniform block`);
+    }
+    comps.forEach((c, i) => {
+      const at = p.offset + 4 * i;
+      if (p.type === 'i32') this.view.setInt32(at, c, true);
+      else if (p.type === 'u32' || p.type === 'bool') this.view.setUint32(at, c, true);
+      else this.view.setFloat32(at, c, true);
+    });
+    this.version++;
+  }
+
+  #writeDynamic(f, value) {
+    if (f.uniform_offset === null || f.uniform_offset === undefined) return;
+    if (f.uniform_offset + 4 > this.block.byteLength) throw new WeftError('Invalid', `feature \`${f.name}\` lies outside the uniform block`);
+    this.view.setUint32(f.uniform_offset, value, true);
+    this.version++;
+  }
+
+  /**
+   * Sets a parameter: a number (f32, i32, u32), an array (vec2..vec4, color: linear RGBA,
+   * or RGB with alpha 1), or a boolean. Checked like the Rust runtime: the name (with a
+   * did-you-mean), the type, finiteness and the declared range.
+   */
+  set(name, value) {
+    const p = this.#param(name);
+    const comps = this.#coerce(p, value);
+    const bad = comps.find((c) => !Number.isFinite(c));
+    if (bad !== undefined) throw new WeftError('NotFinite', `parameter \`${name}\` = ${bad} is not a finite number`);
+    if (p.range) {
+      const [lo, hi] = p.range;
+      for (const c of comps) {
+        if (c < lo || c > hi) throw new WeftError('OutOfRange', `parameter \`${name}\` = ${c} is outside its range [${lo}, ${hi}]`);
+      }
+    }
+    this.#write(p, comps);
+  }
+
+  /** Reads a parameter back from the uniform block. */
+  get(name) {
+    const p = this.#param(name);
+    const n = COMPONENTS[p.type];
+    const at = (i) => p.offset + 4 * i;
+    if (p.type === 'i32') return this.view.getInt32(at(0), true);
+    if (p.type === 'u32') return this.view.getUint32(at(0), true);
+    if (p.type === 'bool') return this.view.getUint32(at(0), true) !== 0;
+    const v = Array.from({ length: n }, (_, i) => this.view.getFloat32(at(i), true));
+    return n === 1 ? v[0] : v;
+  }
+
+  #feature(name) {
+    const i = this.info.features.findIndex((f) => f.name === name);
+    if (i < 0) {
+      throw new WeftError('UnknownFeature', `material \`${this.info.name}\` has no feature \`${name}\`${hint(name, this.info.features.map((f) => f.name))}`);
+    }
+    return i;
+  }
+
+  /** Sets a feature (`on`/`off` or `true`/`false` for toggles). A static feature must select a built variant. */
+  setFeature(name, value) {
+    const fi = this.#feature(name);
+    const f = this.info.features[fi];
+    let v = String(value);
+    if (f.toggle && (value === true || v === 'true')) v = 'on';
+    if (f.toggle && (value === false || v === 'false')) v = 'off';
+    const vi = f.values.indexOf(v);
+    if (vi < 0) throw new WeftError('UnknownFeatureValue', `feature \`${name}\` has no value \`${value}\`; values: ${f.values.join(', ')}`);
+    const old = this.features[fi];
+    this.features[fi] = vi;
+    if (f.mode === 'static') {
+      try {
+        this.variant();
+      } catch (e) {
+        this.features[fi] = old;
+        throw e;
+      }
+      this.version++;
+    } else {
+      this.#writeDynamic(f, vi);
+    }
+  }
+
+  /**
+   * Sets several features at once (`{name: value}` or `[[name, value]]`); the variant is
+   * checked only at the end, so a combination may pass through unbuilt ones. On error the
+   * instance is unchanged.
+   */
+  setFeatures(values) {
+    const saved = [this.features.slice(), this.block.slice(0)];
+    try {
+      for (const [name, value] of Array.isArray(values) ? values : Object.entries(values)) {
+        const fi = this.#feature(name);
+        const f = this.info.features[fi];
+        let v = String(value);
+        if (f.toggle && (value === true || v === 'true')) v = 'on';
+        if (f.toggle && (value === false || v === 'false')) v = 'off';
+        const vi = f.values.indexOf(v);
+        if (vi < 0) throw new WeftError('UnknownFeatureValue', `feature \`${name}\` has no value \`${value}\`; values: ${f.values.join(', ')}`);
+        this.features[fi] = vi;
+        if (f.mode !== 'static') this.#writeDynamic(f, vi);
+      }
+      this.variant();
+      this.version++;
+    } catch (e) {
+      this.features = saved[0];
+      new Uint8Array(this.block).set(new Uint8Array(saved[1]));
+      throw e;
+    }
+  }
+
+  /** The value of a feature. */
+  feature(name) {
+    const fi = this.#feature(name);
+    return this.info.features[fi].values[this.features[fi]];
+  }
+
+  /** The canonical key of the current static feature values. */
+  variantKey() {
+    const parts = this.info.features
+      .map((f, i) => [f, i])
+      .filter(([f]) => f.mode === 'static')
+      .map(([f, i]) => `${f.name}=${f.values[this.features[i]]}`);
+    return parts.length ? parts.join(',') : 'default';
+  }
+
+  /** The built variant for the current features. */
+  variant() {
+    const key = this.variantKey();
+    const v = this.info.variants.find((x) => x.key === key);
+    if (!v) {
+      throw new WeftError('VariantNotBuilt', `variant \`${key}\` of material \`${this.info.name}\` was not built; build it with \`weft build --all-variants\` or add it to the material's [variants] build patterns`);
+    }
+    return v;
+  }
+
+  /**
+   * Binds a texture made with `Texture.fromPixels`/`Texture.fromImage`. It must be in the
+   * colour space the slot declares. Binding a feature-linked texture switches that feature on.
+   */
+  setTexture(name, texture) {
+    const ti = this.info.textures.findIndex((t) => t.name === name);
+    if (ti < 0) {
+      throw new WeftError('UnknownTexture', `material \`${this.info.name}\` has no texture \`${name}\`${hint(name, this.info.textures.map((t) => t.name))}`);
+    }
+    if (!(texture instanceof Texture)) throw new WeftError('Invalid', `texture \`${name}\` must be a weft Texture, not ${describe(texture)}`);
+    const slot = this.info.textures[ti];
+    if (texture.colorSpace !== slot.color) {
+      throw new WeftError('Invalid', `texture slot \`${name}\` is ${slot.color}, but the texture was made as ${texture.colorSpace}`);
+    }
+    if (slot.feature) {
+      const fi = this.#feature(slot.feature.name);
+      const vi = this.info.features[fi].values.indexOf(slot.feature.value);
+      const old = this.features[fi];
+      this.features[fi] = vi;
+      if (this.info.features[fi].mode === 'static') {
+        try {
+          this.variant();
+        } catch (e) {
+          this.features[fi] = old;
+          throw e;
+        }
+      } else this.#writeDynamic(this.info.features[fi], vi);
+    }
+    this.textures[ti] = texture;
+    this.version++;
+  }
+
+  /** The passes of the current variant, in draw order within the material. */
+  passes() {
+    return this.info.passes[this.variant().passes] ?? [];
+  }
+
+  /** The resources the current variant binds. */
+  uses() {
+    return this.info.uses[this.variant().uses];
+  }
+}
+
+/** RGBA8 pixels with the colour space they are in (`srgb` or `linear`). */
+export class Texture {
+  constructor(width, height, data, colorSpace) {
+    if (colorSpace !== 'srgb' && colorSpace !== 'linear') throw new WeftError('Invalid', `colour space must be \`srgb\` or \`linear\`, not \`${colorSpace}\``);
+    if (!(width > 0 && height > 0) || data.length !== width * height * 4) {
+      throw new WeftError('Invalid', `a ${width}x${height} RGBA8 texture needs ${width * height * 4} bytes, got ${data.length}`);
+    }
+    Object.assign(this, { width, height, data, colorSpace });
+  }
+
+  static fromPixels(width, height, data, colorSpace) {
+    return new Texture(width, height, data instanceof Uint8Array ? data : new Uint8Array(data), colorSpace);
+  }
+
+  /** From an image, canvas or ImageBitmap, read without colour conversion. */
+  static async fromImage(source, colorSpace) {
+    const bitmap = await createImageBitmap(source, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const ctx = canvas.getContext('2d', { colorSpace: 'srgb' });
+    ctx.drawImage(bitmap, 0, 0);
+    const pixels = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    return new Texture(bitmap.width, bitmap.height, new Uint8Array(pixels.buffer), colorSpace);
+  }
+
+  static solid(rgba, colorSpace) {
+    return new Texture(1, 1, new Uint8Array(rgba), colorSpace);
+  }
+}
+
+const FALLBACK = { white: [255, 255, 255, 255], black: [0, 0, 0, 255], grey: [128, 128, 128, 255], normal: [128, 128, 255, 255] };
+
+// ---------------------------------------------------------------------------------------
+// Math (column-major 4x4, WebGPU clip space: depth 0..1), the same as glam's *_rh.
+
+export const mat4 = {
+  identity: () => new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]),
+  mul(a, b) {
+    const o = new Float32Array(16);
+    for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) {
+      let s = 0;
+      for (let k = 0; k < 4; k++) s += a[k * 4 + r] * b[c * 4 + k];
+      o[c * 4 + r] = s;
+    }
+    return o;
+  },
+  perspective(fovY, aspect, near, far) {
+    const f = 1 / Math.tan(fovY / 2), r = far / (near - far);
+    return new Float32Array([f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, r, -1, 0, 0, r * near, 0]);
+  },
+  orthographic(l, r, b, t, n, f) {
+    const w = 1 / (r - l), h = 1 / (t - b), d = 1 / (n - f);
+    return new Float32Array([2 * w, 0, 0, 0, 0, 2 * h, 0, 0, 0, 0, d, 0, -(l + r) * w, -(t + b) * h, d * n, 1]);
+  },
+  lookAt(eye, target, up) {
+    const f = vec3.normalize(vec3.sub(target, eye));
+    const s = vec3.normalize(vec3.cross(f, up));
+    const u = vec3.cross(s, f);
+    return new Float32Array([s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0, -vec3.dot(s, eye), -vec3.dot(u, eye), vec3.dot(f, eye), 1]);
+  },
+  invert(m) {
+    const inv = new Float32Array(16);
+    const [a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23, a30, a31, a32, a33] = m;
+    const b00 = a00 * a11 - a01 * a10, b01 = a00 * a12 - a02 * a10, b02 = a00 * a13 - a03 * a10;
+    const b03 = a01 * a12 - a02 * a11, b04 = a01 * a13 - a03 * a11, b05 = a02 * a13 - a03 * a12;
+    const b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30, b08 = a20 * a33 - a23 * a30;
+    const b09 = a21 * a32 - a22 * a31, b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
+    const det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+    if (!det) return mat4.identity();
+    const d = 1 / det;
+    inv.set([
+      (a11 * b11 - a12 * b10 + a13 * b09) * d, (a02 * b10 - a01 * b11 - a03 * b09) * d, (a31 * b05 - a32 * b04 + a33 * b03) * d, (a22 * b04 - a21 * b05 - a23 * b03) * d,
+      (a12 * b08 - a10 * b11 - a13 * b07) * d, (a00 * b11 - a02 * b08 + a03 * b07) * d, (a32 * b02 - a30 * b05 - a33 * b01) * d, (a20 * b05 - a22 * b02 + a23 * b01) * d,
+      (a10 * b10 - a11 * b08 + a13 * b06) * d, (a01 * b08 - a00 * b10 - a03 * b06) * d, (a30 * b04 - a31 * b02 + a33 * b00) * d, (a21 * b02 - a20 * b04 - a23 * b00) * d,
+      (a11 * b07 - a10 * b09 - a12 * b06) * d, (a00 * b09 - a01 * b07 + a02 * b06) * d, (a31 * b01 - a30 * b03 - a32 * b00) * d, (a20 * b03 - a21 * b01 + a22 * b00) * d,
+    ]);
+    return inv;
+  },
+  transpose(m) {
+    const o = new Float32Array(16);
+    for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) o[c * 4 + r] = m[r * 4 + c];
+    return o;
+  },
+};
+
+export const vec3 = {
+  sub: (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]],
+  dot: (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
+  cross: (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]],
+  normalize(a) {
+    const l = Math.hypot(a[0], a[1], a[2]);
+    return l > 0 ? [a[0] / l, a[1] / l, a[2] / l] : [0, 0, -1];
+  },
+};
+
+/** Cameras, as weft-runtime's `Camera`. */
+export const Camera = {
+  perspective: ({ eye = [0, 0.4, 3.2], target = [0, 0, 0], up = [0, 1, 0], fovY = 40, near = 0.05, far = 50 } = {}) => ({ kind: 'perspective', eye, target, up, fovY, near, far }),
+  /** From +Z; world x, y in [-1, 1] fill a square image. */
+  orthoFront: () => ({ kind: 'orthographic', eye: [0, 0, 5], target: [0, 0, 0], up: [0, 1, 0], halfHeight: 1, square: true }),
+};
+
+function viewProj(camera, aspect) {
+  if (camera.viewProj) return camera.viewProj;
+  const view = mat4.lookAt(camera.eye, camera.target, camera.up);
+  if (camera.kind === 'orthographic') {
+    const hh = camera.halfHeight, hw = camera.square ? hh : hh * aspect;
+    const dist = Math.hypot(...vec3.sub(camera.target, camera.eye));
+    return mat4.mul(mat4.orthographic(-hw, hw, -hh, hh, 0.01, dist * 2 + 10), view);
+  }
+  return mat4.mul(mat4.perspective((camera.fovY * Math.PI) / 180, aspect, camera.near, camera.far), view);
+}
+
+/** A scene as weft-runtime's `Scene::new`: key light from the upper left front, soft ambient. */
+export function scene(camera = Camera.perspective()) {
+  return {
+    camera,
+    mainLight: { direction: vec3.normalize([-0.4, 0.6, 0.7]), color: [1.2, 1.2, 1.2] },
+    pointLights: [],
+    ambient: [0.05, 0.05, 0.05],
+    environmentIntensity: 1,
+    objects: [],
+    aov: 0,
+    time: 0,
+  };
+}
+
+// ---------------------------------------------------------------------------------------
+// Meshes: interleaved position, normal, tangent (w = handedness), uv0, uv1 (56 bytes), in
+// the order of the manifest's `vertex_attributes`.
+
+/** Bytes per vertex. */
+export const VERTEX_STRIDE = 56;
+
+export class Mesh {
+  constructor(vertices, indices) {
+    this.vertices = vertices; // Float32Array, 14 floats per vertex
+    this.indices = indices; // Uint32Array
+    let min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < vertices.length; i += 14) for (let c = 0; c < 3; c++) {
+      min[c] = Math.min(min[c], vertices[i + c]);
+      max[c] = Math.max(max[c], vertices[i + c]);
+    }
+    this.center = min.map((m, c) => (m + max[c]) / 2);
+  }
+
+  /** The unit sphere of weft-runtime's `Mesh::uv_sphere`, vertex for vertex. */
+  static uvSphere(segments = 128, rings = 64) {
+    segments = Math.max(segments, 3);
+    rings = Math.max(rings, 2);
+    const v = [];
+    const PI = Math.fround(Math.PI);
+    for (let r = 0; r <= rings; r++) {
+      const vc = Math.fround(r / rings);
+      const theta = Math.fround(Math.fround(1 - vc) * PI);
+      for (let s = 0; s <= segments; s++) {
+        const u = Math.fround(s / segments);
+        const phi = Math.fround(Math.fround(u * 2) * PI);
+        const n = [Math.sin(theta) * Math.cos(phi), Math.cos(theta), -Math.sin(theta) * Math.sin(phi)];
+        v.push(...n, ...n, -Math.sin(phi), 0, -Math.cos(phi), 1, u, vc, u, vc);
+      }
+    }
+    const idx = [];
+    const row = segments + 1;
+    for (let r = 0; r < rings; r++) for (let s = 0; s < segments; s++) {
+      const a = r * row + s, b = a + 1, c = a + row, d = a + row + 1;
+      idx.push(a, b, d, a, d, c);
+    }
+    return new Mesh(new Float32Array(v), new Uint32Array(idx));
+  }
+
+  /** A square in the XY plane, [-1, 1]^2, facing +Z, n x n quads (`Mesh::plane`). */
+  static plane(n = 32) {
+    return Mesh.grid(n, (x, y) => [[x, y, 0], [1, 0, 0], [0, 1, 0]]);
+  }
+
+  /** The draped square of `Mesh::cloth`: folds in z, deepening toward the hem. */
+  static cloth(n = 96) {
+    return Mesh.grid(n, (x, y) => {
+      const sag = 0.5 * (1 - y);
+      const z = 0.12 * sag * Math.sin(4 * x) + 0.05 * Math.cos(2 * x + 3 * y);
+      const dzdx = 0.12 * sag * 4 * Math.cos(4 * x) - 0.1 * Math.sin(2 * x + 3 * y);
+      const dzdy = -0.06 * Math.sin(4 * x) - 0.15 * Math.sin(2 * x + 3 * y);
+      return [[x, y, z], [1, 0, dzdx], [0, 1, dzdy]];
+    });
+  }
+
+  /** A grid over [-1, 1]^2 from position and its u / v derivatives at (x, y). */
+  static grid(n, f) {
+    n = Math.max(n, 1);
+    const v = [], idx = [];
+    for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) {
+      const u = i / n, w = j / n;
+      const [p, du, dv] = f(2 * u - 1, 2 * w - 1);
+      const normal = vec3.normalize(vec3.cross(du, dv));
+      const d = vec3.dot(du, normal);
+      const t = vec3.normalize([du[0] - normal[0] * d, du[1] - normal[1] * d, du[2] - normal[2] * d]);
+      const hand = vec3.dot(vec3.cross(normal, t), dv) >= 0 ? 1 : -1;
+      v.push(...p, ...normal, ...t, hand, u, w, u, w);
+    }
+    const row = n + 1;
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) {
+      const a = j * row + i;
+      idx.push(a, a + 1, a + row + 1, a, a + row + 1, a + row);
+    }
+    return new Mesh(new Float32Array(v), new Uint32Array(idx));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Uniform bytes, from the manifest's engine struct layouts
+
+function putField(view, layout, name, values, kind = 'f32', base = 0) {
+  const f = layout.fields.find((x) => x.name === name);
+  if (!f) throw new WeftError('Manifest', `the manifest lacks \`${name}\``);
+  values.forEach((v, i) => {
+    const at = base + f.offset + 4 * i;
+    if (kind === 'u32') view.setUint32(at, v, true);
+    else view.setFloat32(at, v, true);
+  });
+}
+
+function frameBytes(lib, sc, aspect, environmentMips, viewProjFix = null) {
+  const info = lib.struct('FrameUniforms');
+  const light = lib.struct('PointLight');
+  const buf = new ArrayBuffer(info.size);
+  const view = new DataView(buf);
+  let vp = viewProj(sc.camera, aspect);
+  if (viewProjFix) vp = mat4.mul(viewProjFix, vp);
+  putField(view, info, 'view_proj', [...vp]);
+  const eye = sc.camera.eye;
+  putField(view, info, 'camera_position', eye);
+  putField(view, info, 'time', [sc.time ?? 0]);
+  putField(view, info, 'camera_direction', sc.camera.direction ?? vec3.normalize(vec3.sub(sc.camera.target, eye)));
+  putField(view, info, 'orthographic', [sc.camera.kind === 'orthographic' ? 1 : 0], 'u32');
+  putField(view, info, 'main_light_direction', vec3.normalize(sc.mainLight.direction));
+  putField(view, info, 'main_light_color', sc.mainLight.color);
+  const lights = (sc.pointLights ?? []).slice(0, 4);
+  putField(view, info, 'point_light_count', [lights.length], 'u32');
+  putField(view, info, 'environment_intensity', [sc.environmentIntensity ?? 1]);
+  putField(view, info, 'ambient', sc.ambient);
+  putField(view, info, 'environment_mips', [environmentMips]);
+  putField(view, info, 'debug_output', [sc.aov ?? 0], 'u32');
+  const base = info.fields.find((f) => f.name === 'point_lights').offset;
+  lights.forEach((l, i) => {
+    putField(view, light, 'position', l.position, 'f32', base + i * light.size);
+    putField(view, light, 'range', [l.range], 'f32', base + i * light.size);
+    putField(view, light, 'color', l.color, 'f32', base + i * light.size);
+  });
+  return buf;
+}
+
+function drawBytes(lib, model, shells) {
+  const info = lib.struct('DrawUniforms');
+  const buf = new ArrayBuffer(info.size);
+  const view = new DataView(buf);
+  putField(view, info, 'model', [...model]);
+  putField(view, info, 'normal_matrix', [...mat4.transpose(mat4.invert(model))]);
+  putField(view, info, 'shell_count', [shells], 'u32');
+  return buf;
+}
+
+/** The draws of a scene in weft-runtime's order: queue, then opaque front to back and transparent back to front. */
+function drawList(sc) {
+  const draws = [];
+  const eye = sc.camera.eye;
+  sc.objects.forEach((o, oi) => {
+    const passes = o.material.passes();
+    const model = o.transform ?? mat4.identity();
+    const c = o.mesh.center;
+    const wc = [0, 1, 2].map((r) => model[r] * c[0] + model[4 + r] * c[1] + model[8 + r] * c[2] + model[12 + r]);
+    const distance = Math.hypot(...vec3.sub(wc, eye));
+    passes.forEach((p, pi) => {
+      const shells = p.shells ? Math.max(o.shells ?? p.instances, 1) : 0;
+      draws.push({ queue: p.queue, distance, object: oi, pass: pi, passInfo: p, instances: Math.max(shells, 1), shells, model });
+    });
+  });
+  draws.sort((a, b) => a.queue - b.queue || (a.queue > 2500 ? b.distance - a.distance : a.distance - b.distance) || a.object - b.object || a.pass - b.pass);
+  return draws;
+}
+
+/** Linear HDR -> display: the ACES fit `weft render` uses, then straight alpha. */
+export function toneMap(rgba) {
+  const aces = (x) => {
+    x *= 0.6;
+    return Math.min(Math.max((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0), 1);
+  };
+  const out = new Float32Array(rgba.length);
+  for (let i = 0; i < rgba.length; i += 4) {
+    const a = Math.min(Math.max(rgba[i + 3], 0), 1);
+    for (let c = 0; c < 3; c++) {
+      let v = aces(rgba[i + c]);
+      if (a > 0 && a < 1) v = Math.min(v / a, 1);
+      out[i + c] = v;
+    }
+    out[i + 3] = a;
+  }
+  return out;
+}
+
+/** Display-linear 0..1 -> 8-bit sRGB, as weft-runtime writes its PNGs. */
+export function toSrgb8(rgba) {
+  const enc = (v) => (v <= 0.0031308 ? v * 12.92 : 1.055 * Math.pow(v, 1 / 2.4) - 0.055);
+  const out = new Uint8ClampedArray(rgba.length);
+  for (let i = 0; i < rgba.length; i += 4) {
+    for (let c = 0; c < 3; c++) out[i + c] = Math.round(Math.min(Math.max(enc(rgba[i + c]), 0), 1) * 255);
+    out[i + 3] = Math.round(Math.min(Math.max(rgba[i + 3], 0), 1) * 255);
+  }
+  return out;
+}
+
+function halfToFloat(h) {
+  const s = h & 0x8000 ? -1 : 1, e = (h >> 10) & 0x1f, f = h & 0x3ff;
+  if (e === 0) return s * Math.pow(2, -14) * (f / 1024);
+  if (e === 31) return f ? NaN : s * Infinity;
+  return s * Math.pow(2, e - 15) * (1 + f / 1024);
+}
+
+const PRESENT_WGSL = `
+@group(0) @binding(0) var hdr: texture_2d<f32>;
+struct Out { @builtin(position) pos: vec4<f32>, @location(0) uv: vec2<f32> }
+@vertex fn vs(@builtin(vertex_index) i: u32) -> Out {
+  let p = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+  return Out(vec4<f32>(p * 2.0 - 1.0, 0.0, 1.0), vec2<f32>(p.x, 1.0 - p.y));
+}
+fn aces(x0: vec3<f32>) -> vec3<f32> { let x = x0 * 0.6; return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), vec3(0.0), vec3(1.0)); }
+fn srgb(v: vec3<f32>) -> vec3<f32> { return select(1.055 * pow(v, vec3(1.0 / 2.4)) - 0.055, v * 12.92, v <= vec3(0.0031308)); }
+@fragment fn fs(o: Out) -> @location(0) vec4<f32> {
+  let size = vec2<f32>(textureDimensions(hdr));
+  let c = textureLoad(hdr, vec2<i32>(o.uv * size), 0);
+  let bg = vec3(0.18);
+  return vec4(srgb(aces(c.rgb) + bg * (1.0 - clamp(c.a, 0.0, 1.0))), 1.0);
+}`;
+
+// ---------------------------------------------------------------------------------------
+// WebGPU
+
+/** Draws weft materials with WebGPU from the library's WGSL. */
+export class WebGPURenderer {
+  /** `canvas` may be null for off-screen use (`renderHDR`). */
+  static async create(canvas = null, { device = null } = {}) {
+    if (!device) {
+      if (!globalThis.navigator?.gpu) throw new WeftError('Gpu', 'WebGPU is not available in this browser (no navigator.gpu)');
+      const adapter = await navigator.gpu.requestAdapter();
+      if (!adapter) throw new WeftError('Gpu', 'WebGPU has no adapter');
+      device = await adapter.requestDevice();
+    }
+    return new WebGPURenderer(device, canvas);
+  }
+
+  constructor(device, canvas) {
+    this.kind = 'webgpu';
+    this.device = device;
+    this.canvas = canvas;
+    this.modules = new Map();
+    this.pipelines = new Map();
+    this.textures = new WeakMap();
+    this.fallbacks = new Map();
+    this.materialLayouts = new Map();
+    const U = GPUShaderStage, VF = U.VERTEX | U.FRAGMENT;
+    this.frameLayout = device.createBindGroupLayout({
+      label: 'weft frame',
+      entries: [
+        { binding: 0, visibility: VF, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: VF, texture: { sampleType: 'float', viewDimension: '2d' } },
+        { binding: 2, visibility: VF, sampler: { type: 'filtering' } },
+      ],
+    });
+    this.drawLayout = device.createBindGroupLayout({ label: 'weft draw', entries: [{ binding: 0, visibility: VF, buffer: { type: 'uniform' } }] });
+    this.sampler = device.createSampler({ addressModeU: 'repeat', addressModeV: 'repeat', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' });
+    this.envSampler = device.createSampler({ addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' });
+    this.setEnvironment(null);
+    if (canvas) {
+      this.context = canvas.getContext('webgpu');
+      this.format = navigator.gpu.getPreferredCanvasFormat();
+      this.context.configure({ device, format: this.format, alphaMode: 'opaque' });
+      const module = device.createShaderModule({ code: PRESENT_WGSL });
+      this.present = device.createRenderPipeline({ layout: 'auto', vertex: { module, entryPoint: 'vs' }, fragment: { module, entryPoint: 'fs', targets: [{ format: this.format }] } });
+    }
+  }
+
+  /** An equirectangular linear HDR environment: `{width, height, levels: [Float32Array RGBA per mip]}`, or null for black. */
+  setEnvironment(env) {
+    const levels = env?.levels ?? [new Float32Array([0, 0, 0, 1])];
+    const width = env?.width ?? 1, height = env?.height ?? 1;
+    const tex = this.device.createTexture({ size: [width, height], format: 'rgba16float', mipLevelCount: levels.length, usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+    levels.forEach((data, mip) => {
+      const w = Math.max(width >> mip, 1), h = Math.max(height >> mip, 1);
+      const half = new Uint16Array(data.length);
+      for (let i = 0; i < data.length; i++) half[i] = floatToHalf(data[i]);
+      this.device.queue.writeTexture({ texture: tex, mipLevel: mip }, half, { bytesPerRow: w * 8 }, [w, h]);
+    });
+    this.environment = tex;
+    this.environmentMips = levels.length;
+  }
+
+  #texture(t) {
+    let g = this.textures.get(t);
+    if (g) return g;
+    const mips = Math.floor(Math.log2(Math.max(t.width, t.height))) + 1;
+    g = this.device.createTexture({ size: [t.width, t.height], format: t.colorSpace === 'srgb' ? 'rgba8unorm-srgb' : 'rgba8unorm', mipLevelCount: mips, usage: GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_DST });
+    let [w, h, data] = [t.width, t.height, t.data];
+    for (let mip = 0; mip < mips; mip++) {
+      this.device.queue.writeTexture({ texture: g, mipLevel: mip }, data, { bytesPerRow: w * 4 }, [w, h]);
+      [w, h, data] = downsample(w, h, data, t.colorSpace);
+    }
+    this.textures.set(t, g);
+    return g;
+  }
+
+  #fallback(kind, space) {
+    const key = `${kind}/${space}`;
+    if (!this.fallbacks.has(key)) this.fallbacks.set(key, Texture.solid(FALLBACK[kind], space));
+    return this.#texture(this.fallbacks.get(key));
+  }
+
+  #materialLayout(info) {
+    if (this.materialLayouts.has(info)) return this.materialLayouts.get(info);
+    const VF = GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT;
+    const entries = [];
+    if (info.uniform_block) entries.push({ binding: info.uniform_block.binding, visibility: VF, buffer: { type: 'uniform' } });
+    for (const t of info.textures) {
+      entries.push({ binding: t.binding, visibility: VF, texture: { sampleType: 'float', viewDimension: t.dimension === 'cube' ? 'cube' : '2d' } });
+      entries.push({ binding: t.sampler_binding, visibility: VF, sampler: { type: 'filtering' } });
+    }
+    const layout = this.device.createBindGroupLayout({ label: `weft material ${info.name}`, entries });
+    this.materialLayouts.set(info, layout);
+    return layout;
+  }
+
+  /**
+   * The render pipeline of (material, current variant, pass), made with an explicit layout
+   * from the manifest. Rejects with a WeftError carrying the compiler's messages if the WGSL
+   * does not compile or the pipeline does not build.
+   */
+  async pipeline(lib, m, passIndex, format = 'rgba16float') {
+    const variant = m.variant();
+    if (variant.files.wgsl === undefined) throw new WeftError('MissingShader', `${variant.key}: the library has no WGSL for this variant`);
+    const path = new URL(lib.path(m.info, variant.files.wgsl), lib.url).href;
+    const pass = m.passes()[passIndex];
+    if (!pass) throw new WeftError('Invalid', `variant has no pass ${passIndex}`);
+    // The module (by its content-addressed URL) and the pass state make the pipeline.
+    const key = `${path}|${JSON.stringify(pass)}|${format}`;
+    if (this.pipelines.has(key)) return this.pipelines.get(key);
+    let module = this.modules.get(path);
+    if (!module) {
+      const code = await lib.text(m.info, variant.files.wgsl);
+      module = this.device.createShaderModule({ label: path, code });
+      const info = await module.getCompilationInfo();
+      const errors = info.messages.filter((x) => x.type === 'error');
+      if (errors.length) throw new WeftError('BadShader', `the GPU refuses \`${path}\` from the library: ${errors.map((e) => `${e.lineNum}:${e.linePos} ${e.message}`).join('; ')}`);
+      this.modules.set(path, module);
+    }
+    const ep = lib.manifest.engine.entry_points;
+    const stride = VERTEX_STRIDE;
+    const attributes = lib.manifest.engine.vertex_attributes.map((a, i, all) => ({
+      shaderLocation: a.location,
+      format: a.format,
+      offset: all.slice(0, i).reduce((s, b) => s + 4 * Number(b.format.slice(-1)), 0),
+    }));
+    const component = (c) => ({ srcFactor: c.src, dstFactor: c.dst, operation: c.op });
+    const blend = pass.blend ? { color: component(pass.blend.color), alpha: component(pass.blend.alpha) } : undefined;
+    const layout = this.device.createPipelineLayout({ bindGroupLayouts: [this.frameLayout, this.#materialLayout(m.info), this.drawLayout] });
+    this.device.pushErrorScope('validation');
+    const pipeline = this.device.createRenderPipeline({
+      label: `${m.info.name} / ${variant.key} / ${pass.name}`,
+      layout,
+      vertex: { module, entryPoint: ep.vertex, buffers: [{ arrayStride: stride, attributes }] },
+      fragment: { module, entryPoint: ep.fragment, targets: [{ format, blend }] },
+      primitive: { topology: 'triangle-list', cullMode: pass.cull, frontFace: 'ccw' },
+      depthStencil: { format: 'depth32float', depthWriteEnabled: pass.depth_write, depthCompare: 'less-equal' },
+    });
+    const error = await this.device.popErrorScope();
+    if (error) throw new WeftError('BadShader', `${m.info.name} / ${variant.key} (pipeline): ${error.message}`);
+    this.pipelines.set(key, pipeline);
+    return pipeline;
+  }
+
+  #materialGroup(m) {
+    const info = m.info;
+    const entries = [];
+    if (info.uniform_block) {
+      const buf = this.device.createBuffer({ size: Math.max(16, Math.ceil(m.block.byteLength / 16) * 16), usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+      this.device.queue.writeBuffer(buf, 0, m.block);
+      entries.push({ binding: info.uniform_block.binding, resource: { buffer: buf } });
+    }
+    info.textures.forEach((t, i) => {
+      const tex = m.textures[i] ? this.#texture(m.textures[i]) : this.#fallback(t.fallback, t.color);
+      entries.push({ binding: t.binding, resource: tex.createView() });
+      entries.push({ binding: t.sampler_binding, resource: this.sampler });
+    });
+    return this.device.createBindGroup({ layout: this.#materialLayout(info), entries });
+  }
+
+  #uniform(bytes) {
+    const buf = this.device.createBuffer({ size: Math.ceil(bytes.byteLength / 16) * 16, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.device.queue.writeBuffer(buf, 0, bytes);
+    return buf;
+  }
+
+  #mesh(mesh) {
+    if (!mesh._gpu) {
+      const vb = this.device.createBuffer({ size: mesh.vertices.byteLength, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
+      this.device.queue.writeBuffer(vb, 0, mesh.vertices);
+      const ib = this.device.createBuffer({ size: mesh.indices.byteLength, usage: GPUBufferUsage.INDEX | GPUBufferUsage.COPY_DST });
+      this.device.queue.writeBuffer(ib, 0, mesh.indices);
+      mesh._gpu = { vb, ib };
+    }
+    return mesh._gpu;
+  }
+
+  /** Draws `sc` into a new RGBA16F texture of `width` x `height`; returns it. */
+  async #draw(lib, sc, width, height) {
+    const d = this.device;
+    const draws = drawList(sc);
+    const prepared = [];
+    for (const dr of draws) {
+      const o = sc.objects[dr.object];
+      prepared.push({ dr, o, pipeline: await this.pipeline(lib, o.material, dr.pass) });
+    }
+    const color = d.createTexture({ size: [width, height], format: 'rgba16float', usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC | GPUTextureUsage.TEXTURE_BINDING });
+    const depth = d.createTexture({ size: [width, height], format: 'depth32float', usage: GPUTextureUsage.RENDER_ATTACHMENT });
+    const frame = d.createBindGroup({
+      layout: this.frameLayout,
+      entries: [
+        { binding: 0, resource: { buffer: this.#uniform(frameBytes(lib, sc, width / height, this.environmentMips)) } },
+        { binding: 1, resource: this.environment.createView() },
+        { binding: 2, resource: this.envSampler },
+      ],
+    });
+    d.pushErrorScope('validation');
+    const enc = d.createCommandEncoder();
+    const pass = enc.beginRenderPass({
+      colorAttachments: [{ view: color.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }],
+      depthStencilAttachment: { view: depth.createView(), depthLoadOp: 'clear', depthStoreOp: 'store', depthClearValue: 1 },
+    });
+    pass.setBindGroup(GROUP_FRAME, frame);
+    for (const { dr, o, pipeline } of prepared) {
+      const { vb, ib } = this.#mesh(o.mesh);
+      pass.setPipeline(pipeline);
+      pass.setBindGroup(GROUP_MATERIAL, this.#materialGroup(o.material));
+      pass.setBindGroup(GROUP_DRAW, d.createBindGroup({ layout: this.drawLayout, entries: [{ binding: 0, resource: { buffer: this.#uniform(drawBytes(lib, dr.model, dr.shells)) } }] }));
+      pass.setVertexBuffer(0, vb);
+      pass.setIndexBuffer(ib, 'uint32');
+      pass.drawIndexed(o.mesh.indices.length, dr.instances);
+    }
+    pass.end();
+    d.queue.submit([enc.finish()]);
+    const error = await d.popErrorScope();
+    if (error) throw new WeftError('Gpu', `rendering: ${error.message}`);
+    return color;
+  }
+
+  /** Renders `sc` and reads back linear HDR RGBA (rows top to bottom) as a Float32Array. */
+  async renderHDR(lib, sc, width, height) {
+    const color = await this.#draw(lib, sc, width, height);
+    const bpr = Math.ceil((width * 8) / 256) * 256;
+    const readback = this.device.createBuffer({ size: bpr * height, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+    const enc = this.device.createCommandEncoder();
+    enc.copyTextureToBuffer({ texture: color }, { buffer: readback, bytesPerRow: bpr }, [width, height]);
+    this.device.queue.submit([enc.finish()]);
+    await readback.mapAsync(GPUMapMode.READ);
+    const halves = new Uint16Array(readback.getMappedRange());
+    const out = new Float32Array(width * height * 4);
+    for (let y = 0; y < height; y++) for (let x = 0; x < width * 4; x++) out[y * width * 4 + x] = halfToFloat(halves[(y * bpr) / 2 + x]);
+    readback.unmap();
+    color.destroy();
+    return out;
+  }
+
+  /** Renders `sc` to the canvas (tone-mapped, over a grey background). */
+  async render(lib, sc) {
+    if (!this.canvas) throw new WeftError('Invalid', 'this renderer has no canvas');
+    const { width, height } = this.canvas;
+    const color = await this.#draw(lib, sc, width, height);
+    const enc = this.device.createCommandEncoder();
+    const pass = enc.beginRenderPass({ colorAttachments: [{ view: this.context.getCurrentTexture().createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }] });
+    pass.setPipeline(this.present);
+    pass.setBindGroup(0, this.device.createBindGroup({ layout: this.present.getBindGroupLayout(0), entries: [{ binding: 0, resource: color.createView() }] }));
+    pass.draw(3);
+    pass.end();
+    this.device.queue.submit([enc.finish()]);
+    await this.device.queue.onSubmittedWorkDone();
+    color.destroy();
+  }
+}
+
+function floatToHalf(v) {
+  const f = new Float32Array([v]);
+  const x = new Uint32Array(f.buffer)[0];
+  const s = (x >> 16) & 0x8000, e = ((x >> 23) & 0xff) - 127 + 15, m = x & 0x7fffff;
+  if (e <= 0) return s | (e < -10 ? 0 : ((m | 0x800000) >> (1 - e + 13)));
+  if (e >= 31) return s | 0x7c00 | ((x & 0x7fffffff) > 0x7f800000 ? 0x200 : 0);
+  return s | (e << 10) | (m >> 13);
+}
+
+/** One mip level down (2x2 box filter; in linear light for sRGB data). */
+function downsample(w, h, data, space) {
+  const nw = Math.max(w >> 1, 1), nh = Math.max(h >> 1, 1);
+  const out = new Uint8Array(nw * nh * 4);
+  const toLin = (v) => { v /= 255; return v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4); };
+  const toSrgb = (v) => Math.round(255 * (v <= 0.0031308 ? v * 12.92 : 1.055 * Math.pow(v, 1 / 2.4) - 0.055));
+  for (let y = 0; y < nh; y++) for (let x = 0; x < nw; x++) for (let c = 0; c < 4; c++) {
+    let s = 0;
+    for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]]) {
+      const v = data[((Math.min(2 * y + dy, h - 1)) * w + Math.min(2 * x + dx, w - 1)) * 4 + c];
+      s += space === 'srgb' && c < 3 ? toLin(v) : v;
+    }
+    s /= 4;
+    out[(y * nw + x) * 4 + c] = space === 'srgb' && c < 3 ? toSrgb(s) : Math.round(s);
+  }
+  return [nw, nh, out];
+}
+
+// ---------------------------------------------------------------------------------------
+// WebGL2
+
+const GL_BLEND = {
+  zero: 0, one: 1, 'src-color': 0x0300, 'one-minus-src-color': 0x0301, 'src-alpha': 0x0302, 'one-minus-src-alpha': 0x0303,
+  'dst-alpha': 0x0304, 'one-minus-dst-alpha': 0x0305, 'dst-color': 0x0306, 'one-minus-dst-color': 0x0307,
+};
+const GL_OP = { add: 0x8006, subtract: 0x800a, 'reverse-subtract': 0x800b, min: 0x8007, max: 0x8008 };
+/** Uniform-buffer binding points: one per engine group. */
+const GL_BLOCK_POINT = { frame: GROUP_FRAME, material: GROUP_MATERIAL, draw: GROUP_DRAW };
+
+const PRESENT_VS = `#version 300 es
+out vec2 uv;
+void main() { vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)); uv = p; gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }`;
+const PRESENT_FS = `#version 300 es
+precision highp float;
+uniform highp sampler2D hdr;
+in vec2 uv; out vec4 color;
+vec3 aces(vec3 x) { x *= 0.6; return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0); }
+vec3 srgb(vec3 v) { return mix(1.055 * pow(v, vec3(1.0 / 2.4)) - 0.055, v * 12.92, vec3(lessThanEqual(v, vec3(0.0031308)))); }
+void main() {
+  // The HDR target holds the image top row first (naga's GL clip-space flip): read it flipped.
+  vec4 c = texture(hdr, vec2(uv.x, 1.0 - uv.y));
+  color = vec4(srgb(aces(c.rgb) + vec3(0.18) * (1.0 - clamp(c.a, 0.0, 1.0))), 1.0);
+}`;
+
+/**
+ * Draws weft materials with WebGL2 from the library's GLSL ES 3.00 files, following the
+ * manifest's `glsl-es` conventions: naga's vertex stage flips clip-space y, so the passes
+ * declare clockwise front faces and the image lands in the framebuffer top row first (the
+ * same row order as WebGPU's); the canvas is drawn from it flipped back.
+ */
+export class WebGL2Renderer {
+  static async create(canvas = null, { gl = null } = {}) {
+    const c = canvas ?? new OffscreenCanvas(1, 1);
+    gl = gl ?? c.getContext('webgl2', { antialias: false, premultipliedAlpha: false });
+    if (!gl) throw new WeftError('Gpu', 'WebGL2 is not available in this browser');
+    if (!gl.getExtension('EXT_color_buffer_float')) throw new WeftError('Gpu', 'WebGL2 lacks EXT_color_buffer_float (HDR render targets)');
+    return new WebGL2Renderer(gl, canvas);
+  }
+
+  constructor(gl, canvas) {
+    this.kind = 'webgl2';
+    this.gl = gl;
+    this.canvas = canvas;
+    this.programs = new Map();
+    this.textures = new WeakMap();
+    this.fallbacks = new Map();
+    this.setEnvironment(null);
+    this.present = this.#link(PRESENT_VS, PRESENT_FS, 'present');
+  }
+
+  setEnvironment(env) {
+    const gl = this.gl;
+    const levels = env?.levels ?? [new Float32Array([0, 0, 0, 1])];
+    const width = env?.width ?? 1, height = env?.height ?? 1;
+    const tex = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    levels.forEach((data, mip) => gl.texImage2D(gl.TEXTURE_2D, mip, gl.RGBA16F, Math.max(width >> mip, 1), Math.max(height >> mip, 1), 0, gl.RGBA, gl.FLOAT, data));
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAX_LEVEL, levels.length - 1);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    this.environment = tex;
+    this.environmentMips = levels.length;
+  }
+
+  #compile(type, source, label) {
+    const gl = this.gl;
+    const s = gl.createShader(type);
+    gl.shaderSource(s, source);
+    gl.compileShader(s);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) {
+      const log = gl.getShaderInfoLog(s);
+      gl.deleteShader(s);
+      throw new WeftError('BadShader', `the GPU refuses \`${label}\` from the library: ${log}`);
+    }
+    return s;
+  }
+
+  #link(vs, fs, label) {
+    const gl = this.gl;
+    const p = gl.createProgram();
+    gl.attachShader(p, this.#compile(gl.VERTEX_SHADER, vs, `${label} (vertex)`));
+    gl.attachShader(p, this.#compile(gl.FRAGMENT_SHADER, fs, `${label} (fragment)`));
+    gl.linkProgram(p);
+    if (!gl.getProgramParameter(p, gl.LINK_STATUS)) throw new WeftError('BadShader', `${label}: the GLSL ES stages do not link: ${gl.getProgramInfoLog(p)}`);
+    return p;
+  }
+
+  /**
+   * The linked program of a material's current variant, with its uniform blocks bound to
+   * the group's binding point and its samplers to the manifest's texture units. Rejects
+   * with a WeftError if a stage does not compile, the pair does not link, or a name the
+   * manifest lists does not resolve.
+   */
+  async program(lib, m) {
+    const variant = m.variant();
+    const files = variant.files['glsl-es'];
+    if (!files) throw new WeftError('MissingShader', `${variant.key}: the library has no GLSL ES for this variant`);
+    const key = files.map((i) => new URL(lib.path(m.info, i), lib.url).href).join('|');
+    if (this.programs.has(key)) return this.programs.get(key);
+    const [vs, fs] = await Promise.all(files.map((i) => lib.text(m.info, i)));
+    const label = `${lib.path(m.info, files[0])} + ${lib.path(m.info, files[1])}`;
+    const gl = this.gl;
+    const p = this.#link(vs, fs, label);
+    const names = m.info.gl_names[variant.gl_names];
+    const units = { environment: 0 };
+    for (const t of m.info.textures) units[t.name] = t.unit;
+    const blocks = [];
+    const samplers = [];
+    for (const stage of ['vertex', 'fragment']) {
+      for (const [resource, glName] of Object.entries(names[stage])) {
+        if (resource in GL_BLOCK_POINT) {
+          const index = gl.getUniformBlockIndex(p, glName);
+          if (index === gl.INVALID_INDEX) throw new WeftError('BadShader', `${label}: uniform block \`${glName}\` (${resource}) is not in the program`);
+          gl.uniformBlockBinding(p, index, GL_BLOCK_POINT[resource]);
+          blocks.push({ resource, glName, index, size: gl.getActiveUniformBlockParameter(p, index, gl.UNIFORM_BLOCK_DATA_SIZE) });
+        } else {
+          const loc = gl.getUniformLocation(p, glName);
+          if (loc === null) throw new WeftError('BadShader', `${label}: sampler \`${glName}\` (${resource}) is not in the program`);
+          if (!(resource in units)) throw new WeftError('Manifest', `${label}: \`${resource}\` is neither the environment nor a texture of the material`);
+          samplers.push({ resource, glName, loc, unit: units[resource] });
+        }
+      }
+    }
+    gl.useProgram(p);
+    for (const s of samplers) gl.uniform1i(s.loc, s.unit);
+    const firstInstance = gl.getUniformLocation(p, 'naga_vs_first_instance');
+    if (firstInstance !== null) gl.uniform1ui(firstInstance, 0);
+    const program = { program: p, blocks, samplers, label };
+    this.programs.set(key, program);
+    return program;
+  }
+
+  /** std140 offsets of a linked program's block members, by member name (for checks). */
+  blockOffsets(program, block) {
+    const gl = this.gl;
+    const indices = gl.getActiveUniformBlockParameter(program.program, block.index, gl.UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES);
+    const offsets = gl.getActiveUniforms(program.program, indices, gl.UNIFORM_OFFSET);
+    const out = {};
+    [...indices].forEach((ui, k) => {
+      const name = gl.getActiveUniform(program.program, ui).name;
+      out[name.split('.').pop().replace(/\[0\]$/, '')] = offsets[k];
+      out[name] = offsets[k];
+    });
+    return out;
+  }
+
+  #texture(t) {
+    let g = this.textures.get(t);
+    if (g) return g;
+    const gl = this.gl;
+    g = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, g);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.texImage2D(gl.TEXTURE_2D, 0, t.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8, t.width, t.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, t.data);
+    let [w, h, data, mip] = [t.width, t.height, t.data, 0];
+    while (w > 1 || h > 1) {
+      [w, h, data] = downsample(w, h, data, t.colorSpace);
+      gl.texImage2D(gl.TEXTURE_2D, ++mip, t.colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    }
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.REPEAT);
+    this.textures.set(t, g);
+    return g;
+  }
+
+  #fallback(kind, space) {
+    const key = `${kind}/${space}`;
+    if (!this.fallbacks.has(key)) this.fallbacks.set(key, Texture.solid(FALLBACK[kind], space));
+    return this.#texture(this.fallbacks.get(key));
+  }
+
+  #ubo(point, bytes, minSize) {
+    const gl = this.gl;
+    const size = Math.max(Math.ceil(bytes.byteLength / 16) * 16, minSize);
+    const data = new Uint8Array(size);
+    data.set(new Uint8Array(bytes));
+    const buf = gl.createBuffer();
+    gl.bindBuffer(gl.UNIFORM_BUFFER, buf);
+    gl.bufferData(gl.UNIFORM_BUFFER, data, gl.STREAM_DRAW);
+    gl.bindBufferBase(gl.UNIFORM_BUFFER, point, buf);
+    return buf;
+  }
+
+  #mesh(mesh) {
+    const gl = this.gl;
+    if (!mesh._gl) {
+      const vao = gl.createVertexArray();
+      gl.bindVertexArray(vao);
+      const vb = gl.createBuffer();
+      gl.bindBuffer(gl.ARRAY_BUFFER, vb);
+      gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
+      let offset = 0;
+      for (const [loc, n] of [[0, 3], [1, 3], [2, 4], [3, 2], [4, 2]]) {
+        gl.enableVertexAttribArray(loc);
+        gl.vertexAttribPointer(loc, n, gl.FLOAT, false, VERTEX_STRIDE, offset);
+        offset += 4 * n;
+      }
+      const ib = gl.createBuffer();
+      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ib);
+      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
+      gl.bindVertexArray(null);
+      mesh._gl = { vao };
+    }
+    return mesh._gl;
+  }
+
+  /** Draws `sc` into the bound framebuffer of `width` x `height`. */
+  async #draw(lib, sc, width, height) {
+    const gl = this.gl;
+    const draws = drawList(sc);
+    const prepared = [];
+    for (const dr of draws) prepared.push({ dr, o: sc.objects[dr.object], program: await this.program(lib, sc.objects[dr.object].material) });
+    gl.viewport(0, 0, width, height);
+    gl.clearColor(0, 0, 0, 0);
+    gl.clearDepth(1);
+    gl.depthMask(true);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LEQUAL);
+    const frameBytesBuf = frameBytes(lib, sc, width / height, this.environmentMips);
+    const temp = [];
+    for (const { dr, o, program } of prepared) {
+      const m = o.material;
+      const pass = dr.passInfo;
+      gl.useProgram(program.program);
+      const minSize = (r) => Math.max(0, ...program.blocks.filter((b) => b.resource === r).map((b) => b.size));
+      temp.push(this.#ubo(GL_BLOCK_POINT.frame, frameBytesBuf, minSize('frame')));
+      temp.push(this.#ubo(GL_BLOCK_POINT.draw, drawBytes(lib, dr.model, dr.shells), minSize('draw')));
+      if (m.info.uniform_block) temp.push(this.#ubo(GL_BLOCK_POINT.material, m.block, minSize('material')));
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, this.environment);
+      m.info.textures.forEach((t, i) => {
+        gl.activeTexture(gl.TEXTURE0 + t.unit);
+        gl.bindTexture(gl.TEXTURE_2D, m.textures[i] ? this.#texture(m.textures[i]) : this.#fallback(t.fallback, t.color));
+      });
+      if (pass.blend) {
+        gl.enable(gl.BLEND);
+        const { color: c, alpha: a } = pass.blend;
+        gl.blendFuncSeparate(GL_BLEND[c.src], GL_BLEND[c.dst], GL_BLEND[a.src], GL_BLEND[a.dst]);
+        gl.blendEquationSeparate(GL_OP[c.op], GL_OP[a.op]);
+      } else gl.disable(gl.BLEND);
+      // The manifest's glsl-es conventions: clockwise front faces with its cull modes.
+      gl.frontFace(lib.manifest.conventions['glsl-es']?.front_face === 'ccw' ? gl.CCW : gl.CW);
+      if (pass.cull === 'none') gl.disable(gl.CULL_FACE);
+      else {
+        gl.enable(gl.CULL_FACE);
+        gl.cullFace(pass.cull === 'front' ? gl.FRONT : gl.BACK);
+      }
+      gl.depthMask(pass.depth_write);
+      gl.bindVertexArray(this.#mesh(o.mesh).vao);
+      gl.drawElementsInstanced(gl.TRIANGLES, o.mesh.indices.length, gl.UNSIGNED_INT, 0, dr.instances);
+    }
+    gl.bindVertexArray(null);
+    gl.depthMask(true);
+    const err = gl.getError();
+    for (const b of temp) gl.deleteBuffer(b);
+    if (err !== gl.NO_ERROR) throw new WeftError('Gpu', `rendering: GL error 0x${err.toString(16)}`);
+  }
+
+  #target(width, height) {
+    const gl = this.gl;
+    const fb = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    const color = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, color);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA16F, width, height);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, color, 0);
+    const depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT32F, width, height);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new WeftError('Gpu', 'the RGBA16F render target is not complete');
+    return { fb, color, depth };
+  }
+
+  #release(t) {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.deleteFramebuffer(t.fb);
+    gl.deleteTexture(t.color);
+    gl.deleteRenderbuffer(t.depth);
+  }
+
+  /** Renders `sc` and reads back linear HDR RGBA (rows top to bottom) as a Float32Array. */
+  async renderHDR(lib, sc, width, height) {
+    const gl = this.gl;
+    const t = this.#target(width, height);
+    try {
+      await this.#draw(lib, sc, width, height);
+      const out = new Float32Array(width * height * 4);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
+      return out;
+    } finally {
+      this.#release(t);
+    }
+  }
+
+  /** Renders `sc` to the canvas (tone-mapped, over a grey background). */
+  async render(lib, sc) {
+    if (!this.canvas) throw new WeftError('Invalid', 'this renderer has no canvas');
+    const gl = this.gl;
+    const { width, height } = this.canvas;
+    const t = this.#target(width, height);
+    try {
+      await this.#draw(lib, sc, width, height);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.viewport(0, 0, width, height);
+      gl.disable(gl.DEPTH_TEST);
+      gl.disable(gl.BLEND);
+      gl.disable(gl.CULL_FACE);
+      gl.useProgram(this.present);
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, t.color);
+      gl.uniform1i(gl.getUniformLocation(this.present, 'hdr'), 0);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    } finally {
+      this.#release(t);
+    }
+  }
+}
+
+/** A renderer for `canvas`: WebGPU where `navigator.gpu` works, else WebGL2. */
+export async function createRenderer(canvas, { prefer = 'webgpu' } = {}) {
+  if (prefer === 'webgpu' && globalThis.navigator?.gpu) {
+    try {
+      return await WebGPURenderer.create(canvas);
+    } catch {
+      // fall through to WebGL2
+    }
+  }
+  return WebGL2Renderer.create(canvas);
+}
