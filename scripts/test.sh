@@ -16,6 +16,7 @@ cargo test --workspace
 # weft.js and the three.js adapter in headless Chromium (WebGPU and WebGL2 on SwiftShader),
 # compared with `weft render` on lavapipe: web/test/run.mjs.
 cargo build --quiet --bin weft
+[ -d web/node_modules/three ] || npm ci --prefix web --no-audit --no-fund --silent
 node web/test/run.mjs
 git diff --exit-code --stat -- shaders-out
 if [ -n "$(git status --porcelain -- shaders-out)" ]; then

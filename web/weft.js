@@ -651,7 +651,8 @@ function putField(view, layout, name, values, kind = 'f32', base = 0) {
   });
 }
 
-function frameBytes(lib, sc, aspect, environmentMips, viewProjFix = null) {
+/** FrameUniforms bytes at the manifest's offsets for a scene (see `scene()`); `sc.camera.viewProj` overrides the camera's matrices. */
+export function frameBytes(lib, sc, aspect, environmentMips, viewProjFix = null) {
   const info = lib.struct('FrameUniforms');
   const light = lib.struct('PointLight');
   const buf = new ArrayBuffer(info.size);
@@ -681,7 +682,8 @@ function frameBytes(lib, sc, aspect, environmentMips, viewProjFix = null) {
   return buf;
 }
 
-function drawBytes(lib, model, shells) {
+/** DrawUniforms bytes: `model` (column-major object to world), its inverse transpose, the shell count. */
+export function drawBytes(lib, model, shells) {
   const info = lib.struct('DrawUniforms');
   const buf = new ArrayBuffer(info.size);
   const view = new DataView(buf);

@@ -87,6 +87,35 @@ function decodePng(buf) {
 
 /** Compares premultiplied colour (what shows over black) and alpha: the straight colour of
  * a nearly transparent pixel is not visible, and its 8-bit value is mostly rounding. */
+/** An 8-bit RGBA PNG (for WEFT_BROWSER_DUMP=DIR: every picture the page posts). */
+function encodePng(width, height, rgba) {
+  const crcTable = Array.from({ length: 256 }, (_, n) => {
+    let c = n;
+    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    return c >>> 0;
+  });
+  const crc = (buf) => {
+    let c = 0xffffffff;
+    for (const b of buf) c = crcTable[(c ^ b) & 255] ^ (c >>> 8);
+    return (c ^ 0xffffffff) >>> 0;
+  };
+  const chunk = (type, data) => {
+    const out = Buffer.alloc(12 + data.length);
+    out.writeUInt32BE(data.length, 0);
+    out.write(type, 4, 'ascii');
+    data.copy(out, 8);
+    out.writeUInt32BE(crc(out.subarray(4, 8 + data.length)), 8 + data.length);
+    return out;
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(width, 0);
+  ihdr.writeUInt32BE(height, 4);
+  ihdr.set([8, 6, 0, 0, 0], 8);
+  const raw = Buffer.alloc(height * (width * 4 + 1));
+  for (let y = 0; y < height; y++) Buffer.from(rgba.buffer, rgba.byteOffset + y * width * 4, width * 4).copy(raw, y * (width * 4 + 1) + 1);
+  return Buffer.concat([Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', ihdr), chunk('IDAT', zlib.deflateSync(raw)), chunk('IEND', Buffer.alloc(0))]);
+}
+
 function compare(a, b) {
   let sum = 0, edges = 0, max = 0;
   const n = a.length / 4;
@@ -143,7 +172,15 @@ const server = http.createServer((req, res) => {
     req.on('end', () => {
       const body = JSON.parse(Buffer.concat(chunks).toString('utf8') || '{}');
       if (url.pathname === '/result') record(body.name, body.ok, body.detail);
-      else if (url.pathname === '/image') images[`${body.renderer}/${body.material}`] = Uint8Array.from(Buffer.from(body.rgba, 'base64'));
+      else if (url.pathname === '/image') {
+        const rgba = Uint8Array.from(Buffer.from(body.rgba, 'base64'));
+        images[`${body.renderer}/${body.material}`] = rgba;
+        if (process.env.WEFT_BROWSER_DUMP) {
+          const side = body.width ?? Math.round(Math.sqrt(rgba.length / 4));
+          fs.mkdirSync(process.env.WEFT_BROWSER_DUMP, { recursive: true });
+          fs.writeFileSync(path.join(process.env.WEFT_BROWSER_DUMP, `${body.renderer}-${body.material}.png`), encodePng(side, rgba.length / 4 / side, rgba));
+        }
+      }
       else if (url.pathname === '/log') console.log(`  [page] ${body.text}`);
       else if (url.pathname === '/done') finish(body);
       res.end('{}');

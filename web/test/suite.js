@@ -155,8 +155,78 @@ async function main() {
   });
 }
 
+/** The three.js demo in an iframe: each material drawn (not blank), a slider changes it. */
+async function demoChecks() {
+  const frame = (src) => new Promise((resolve, reject) => {
+    const f = document.createElement('iframe');
+    f.width = f.height = 560;
+    f.src = src;
+    f.onload = async () => {
+      // The demo's module sets window.weftDemo once its imports resolved.
+      for (let i = 0; i < 200 && !f.contentWindow.weftDemo; i++) await new Promise((r) => setTimeout(r, 25));
+      if (f.contentWindow.weftDemo) resolve(f);
+      else reject(new Error(`${src}: the demo did not start: ${f.contentDocument?.getElementById('error')?.textContent ?? ''}`));
+    };
+    f.onerror = reject;
+    document.body.append(f);
+  });
+  const f = await frame('/web/demo/index.html?material=standard');
+  const demo = f.contentWindow.weftDemo;
+  await demo.ready;
+  const background = Math.round(255 * (1.055 * Math.pow(0.18, 1 / 2.4) - 0.055));
+  const covered = (px) => {
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (Math.abs(px[i] - background) + Math.abs(px[i + 1] - background) + Math.abs(px[i + 2] - background) > 12) n++;
+    return n / (px.length / 4);
+  };
+  const lib = demo.instance.lib;
+  for (const name of lib.materialNames) {
+    await check(`three.js demo: draws ${name}`, async () => {
+      await demo.selectMaterial(name);
+      if (demo.error) throw new Error(demo.error);
+      const px = demo.pixels();
+      // GL rows run bottom to top: flip for the picture.
+      const w = 512, flipped = new Uint8Array(px.length);
+      for (let y = 0; y < w; y++) flipped.set(px.subarray((w - 1 - y) * w * 4, (w - y) * w * 4), y * w * 4);
+      await post('/image', { renderer: 'three', material: name, width: w, rgba: toBase64(flipped) });
+      const c = covered(px);
+      // The sphere fills about a third of the frame; sheer gauze shows mostly at its rim.
+      if (c < (name === 'gauze' ? 0.03 : 0.15)) throw new Error(`only ${(c * 100).toFixed(1)}% of the canvas differs from the background`);
+      return `${(c * 100).toFixed(1)}% of the canvas drawn`;
+    });
+  }
+  await check('three.js demo: moving a slider changes the picture', async () => {
+    await demo.selectMaterial('satin');
+    const before = demo.pixels();
+    const slider = [...demo.controls.querySelectorAll('input[type=range]')].find((x) => x.name === 'smoothness') ?? demo.controls.querySelector('input[type=range]');
+    const to = Number(slider.value) > (Number(slider.min) + Number(slider.max)) / 2 ? slider.min : slider.max;
+    slider.value = to;
+    slider.dispatchEvent(new Event('input'));
+    for (let i = 0; i < 50; i++) {
+      await new Promise((r) => setTimeout(r, 40));
+      const after = demo.pixels();
+      let d = 0;
+      for (let k = 0; k < after.length; k++) d += Math.abs(after[k] - before[k]);
+      if (d / after.length > 0.2) return `${slider.name} -> ${to}: mean |d| ${(d / after.length).toFixed(2)}`;
+    }
+    throw new Error(`moving ${slider.name} to ${to} left the picture unchanged`);
+  });
+  await check('three.js demo: a bad library shows its error', async () => {
+    const bad = await frame('/web/demo/index.html?lib=/bad/format1/');
+    const d = bad.contentWindow.weftDemo;
+    try {
+      await d.ready;
+    } catch {
+      // shown below
+    }
+    if (!d.error.includes('format_version 1')) throw new Error(`the page shows: ${JSON.stringify(d.error)}`);
+    return d.error;
+  });
+}
+
 const sphere = weft.Mesh.uvSphere(128, 64);
 main()
+  .then(demoChecks)
   .catch((e) => post('/result', { name: 'the suite runs', ok: false, detail: String(e?.stack ?? e) }))
   .finally(async () => {
     await Promise.all(results);
