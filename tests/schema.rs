@@ -66,10 +66,9 @@ fn broken_manifests_do_not_validate() {
     let edits: Vec<(&str, Edit)> = vec![
         (
             "an unknown blend factor",
-            Box::new(|m| {
-                m["materials"][1]["passes"][0][0]["blend"] =
-                    serde_json::json!({"color": {"src": "src_alpha", "dst": "one", "op": "add"}, "alpha": {"src": "one", "dst": "one", "op": "add"}})
-            }),
+            Box::new(
+                |m| m["materials"][1]["passes"][0][0]["blend"] = serde_json::json!({"color": {"src": "src_alpha", "dst": "one", "op": "add"}, "alpha": {"src": "one", "dst": "one", "op": "add"}}),
+            ),
         ),
         (
             "a missing format_version",

@@ -178,6 +178,25 @@ fn the_manifest_conventions_match_the_outputs() {
     }
 }
 
+/// An independent HLSL compiler accepts the `hlsl-direct` files: Slang (the `slangpy`
+/// wheel, `.ci/run` installs it) loads and links every stage. (naga's own HLSL, with the DX12
+/// sampler heap, is refused by Slang: `static const` initialisers that are not constant.)
+#[test]
+fn hlsl_direct_is_accepted_by_slang() {
+    let dir = outputs().join("direct");
+    let out = std::process::Command::new("python3")
+        .arg(root().join("tests/slang_check.py"))
+        .arg(&dir)
+        .output()
+        .expect("python3 runs");
+    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "Slang refused hlsl-direct output (or is missing):\n{text}");
+    // The summary line: "ACCEPTED REFUSED SECONDS" (Slang may log warnings before it).
+    let accepted: usize =
+        text.lines().find_map(|l| l.split_whitespace().next().and_then(|n| n.parse().ok())).unwrap_or(0);
+    assert!(accepted >= 128, "only {accepted} files compiled:\n{text}");
+}
+
 /// The GL names of each variant (one table for GLSL and GLSL ES) are exactly the uniform
 /// blocks and samplers each stage file declares, in both GL targets.
 #[test]
