@@ -51,6 +51,21 @@ for (const name of materials) {
   references[name] = decodePng(fs.readFileSync(out));
 }
 
+// A checker texture (sRGB), for the texture path: standard's albedo map.
+const checkerPath = path.join(tmp, 'checker.png');
+{
+  const n = 64, px = new Uint8Array(n * n * 4);
+  for (let y = 0; y < n; y++) for (let x = 0; x < n; x++) {
+    const on = ((x >> 3) + (y >> 3)) % 2 === 0;
+    px.set(on ? [230, 180, 40, 255] : [30, 60, 200, 255], (y * n + x) * 4);
+  }
+  fs.writeFileSync(checkerPath, encodePng(n, n, px));
+  const out = path.join(tmp, 'standard+checker.png');
+  const r = spawnSync(weft, ['render', 'standard', '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--texture', `albedo_map=${checkerPath}`, '-o', out], { encoding: 'utf8' });
+  if (r.status !== 0) record('weft render standard with a texture', false, `${r.error ?? ''}${r.stderr}`);
+  else references['standard+checker'] = decodePng(fs.readFileSync(out));
+}
+
 /** A minimal PNG reader for what weft writes: 8-bit RGBA, not interlaced. */
 function decodePng(buf) {
   let pos = 8;
@@ -198,6 +213,10 @@ const server = http.createServer((req, res) => {
     res.setHeader('content-type', r.type);
     return res.end(r.body);
   }
+  if (rel === '/refs/checker.png') {
+    res.setHeader('content-type', 'image/png');
+    return res.end(fs.readFileSync(checkerPath));
+  }
   if (rel === '/refs.json') {
     res.setHeader('content-type', 'application/json');
     return res.end(JSON.stringify({ size: SIZE, materials }));
@@ -240,12 +259,19 @@ if (outcome.error) {
 // ---------------------------------------------------------------------------------------
 // Pictures: weft.js on WebGPU, weft.js on WebGL2, weft render on lavapipe
 
-for (const name of materials) {
+for (const name of [...materials, 'standard+checker']) {
   const ref = references[name];
-  const gpu = images[`webgpu/${name}`], gl = images[`webgl2/${name}`];
+  const gpu = images[`webgpu/${name}`], gl = images[`webgl2/${name}`], three = images[`three-ortho/${name}`];
   if (!ref || !gpu || !gl) {
     record(`${name}: pictures from all three renderers`, false, `missing: ${[!ref && 'weft render', !gpu && 'WebGPU', !gl && 'WebGL2'].filter(Boolean).join(', ')}`);
     continue;
+  }
+  if (materials.includes(name)) {
+    if (!three) record(`${name}: a picture from the three.js adapter`, false, 'missing');
+    else {
+      const t = compare(three, ref.rgba);
+      record(`${name}: the three.js adapter agrees with weft render`, t.ok, t.text);
+    }
   }
   const cov = coverage(ref.rgba);
   // A sheer material (gauze: alpha = sin(theta)^denier) covers little of the sphere.

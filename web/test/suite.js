@@ -116,6 +116,23 @@ async function main() {
     }
   }
 
+  // Textures: standard with an sRGB checker albedo map (mipmapped), the same PNG weft render gets.
+  const checker = await weft.Texture.fromImage(await (await fetch('/refs/checker.png')).blob(), 'srgb');
+  for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
+    await check(`${kind}: draws standard with a texture`, async () => {
+      const sc = weft.scene(weft.Camera.orthoFront());
+      sc.environmentIntensity = 0;
+      const inst = lib.instance('standard');
+      inst.setTexture('albedo_map', checker);
+      sc.objects.push({ mesh: sphere, material: inst });
+      const rgba = weft.toSrgb8(weft.toneMap(await renderer.renderHDR(lib, sc, size, size)));
+      await post('/image', { renderer: kind, material: 'standard+checker', rgba: toBase64(new Uint8Array(rgba.buffer)) });
+    });
+  }
+
+  // The three.js adapter on the same scene: an orthographic camera from +Z, the same light.
+  await threeChecks(lib, size);
+
   // Bad input: a clear Error, never a blank canvas.
   await check('an unknown format version is refused', () => expectError('FormatVersion', ['format_version 1', 'weft build'], () => weft.Library.open('/bad/format1/')));
   await check('a manifest that is not JSON is refused', () => expectError('Manifest', ['invalid manifest'], () => weft.Library.open('/bad/notjson/')));
@@ -153,6 +170,44 @@ async function main() {
     if (!f) return 'every static value is built (nothing to check)';
     return expectError('VariantNotBuilt', ['laser', 'weft build --all-variants'], () => unbuilt.setFeature(f.name, f.values.at(-1)));
   });
+}
+
+/** WeftMesh in a three.js scene equal to `weft render --camera ortho --no-environment`. */
+async function threeChecks(lib, size) {
+  const THREE = await import('three');
+  const { WeftMesh, createWeftTarget, geometryFromWeftMesh } = await import('../weft-three.js');
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = size;
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 20);
+  camera.position.set(0, 0, 5);
+  camera.lookAt(0, 0, 0);
+  const geometry = geometryFromWeftMesh(sphere);
+  const target = createWeftTarget(size, size);
+  for (const name of lib.materialNames) {
+    await check(`three.js adapter: draws ${name}`, async () => {
+      const scene = new THREE.Scene();
+      const sun = new THREE.DirectionalLight(0xffffff, 1.2);
+      sun.position.set(-0.4, 0.6, 0.7);
+      scene.add(sun, sun.target, new THREE.AmbientLight(0xffffff, 0.05));
+      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry);
+      scene.add(mesh);
+      mesh.prepare(renderer, scene, camera);
+      renderer.setRenderTarget(target);
+      renderer.setClearColor(0x000000, 0);
+      renderer.clear();
+      renderer.render(scene, camera);
+      const half = new Uint16Array(size * size * 4);
+      renderer.readRenderTargetPixels(target, 0, 0, size, size, half);
+      renderer.setRenderTarget(null);
+      mesh.dispose();
+      // three.js keeps GL's orientation: rows bottom to top. Flip to the others' order.
+      const hdr = new Float32Array(size * size * 4);
+      for (let y = 0; y < size; y++) for (let x = 0; x < size * 4; x++) hdr[y * size * 4 + x] = THREE.DataUtils.fromHalfFloat(half[(size - 1 - y) * size * 4 + x]);
+      const rgba = weft.toSrgb8(weft.toneMap(hdr));
+      await post('/image', { renderer: 'three-ortho', material: name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+    });
+  }
 }
 
 /** The three.js demo in an iframe: each material drawn (not blank), a slider changes it. */
