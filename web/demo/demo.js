@@ -131,7 +131,6 @@ function buildPanel(info, inst) {
       const inputs = Array.from({ length: n }, (_, i) => {
         const input = document.createElement('input');
         Object.assign(input, { type: 'number', step: 0.05, value: inst.get(p.name)[i], name: `${p.name}.${i}` });
-        input.style.width = `${Math.floor(150 / n)}px`;
         input.onchange = () => apply(() => inst.set(p.name, inputs.map((x) => Number(x.value))));
         wrap.append(input);
         return input;
