@@ -23,7 +23,7 @@
 // show it with `WeftToneMap` (ACES as `weft render`, then sRGB).
 
 import * as THREE from 'three';
-import { WeftError, frameBytes, drawBytes, Texture } from './weft.js';
+import { WeftError, frameBytes, drawBytes, Texture, skyEnvironment } from './weft.js';
 
 const POINT = { frame: 0, material: 1, draw: 2 };
 const FALLBACK = { white: [255, 255, 255, 255], black: [0, 0, 0, 255], grey: [128, 128, 128, 255], normal: [128, 128, 255, 255] };
@@ -53,13 +53,28 @@ export function threeTexture(t) {
   return tex;
 }
 
-let blackEnvironment = null;
-function environmentTexture() {
-  if (!blackEnvironment) {
-    blackEnvironment = new THREE.DataTexture(new Float32Array([0, 0, 0, 1]), 1, 1, THREE.RGBAFormat, THREE.FloatType);
-    blackEnvironment.needsUpdate = true;
-  }
-  return blackEnvironment;
+let defaultSky = null;
+/** weft.js's default environment (weft-runtime's sky, prefiltered), computed once. */
+export function defaultEnvironment() {
+  return (defaultSky ??= skyEnvironment(256));
+}
+
+/** A three.js texture of an equirectangular environment (`skyEnvironment()`'s form): half float, its own mips. */
+export function environmentTexture(env) {
+  if (env._three) return env._three;
+  const half = (data) => Uint16Array.from(data, (v) => THREE.DataUtils.toHalfFloat(v));
+  const tex = new THREE.DataTexture(half(env.levels[0]), env.width, env.height, THREE.RGBAFormat, THREE.HalfFloatType);
+  tex.mipmaps = env.levels.map((data, i) => ({ data: half(data), width: Math.max(env.width >> i, 1), height: Math.max(env.height >> i, 1) }));
+  tex.generateMipmaps = false;
+  tex.wrapS = THREE.RepeatWrapping;
+  tex.wrapT = THREE.ClampToEdgeWrapping;
+  tex.magFilter = THREE.LinearFilter;
+  tex.minFilter = THREE.LinearMipmapLinearFilter;
+  tex.colorSpace = THREE.NoColorSpace;
+  tex.flipY = false;
+  tex.needsUpdate = true;
+  env._three = tex;
+  return tex;
 }
 
 /**
@@ -106,21 +121,27 @@ export function geometryFromWeftMesh(mesh) {
 /** A three.js object drawing one weft material instance on a geometry. */
 export class WeftMesh extends THREE.Group {
   /** Loads the variant's GLSL ES files and builds one child mesh per pass. */
-  static async create(lib, instance, geometry) {
-    const m = new WeftMesh(lib, instance, geometry);
+  /**
+   * `options.environment`: an equirectangular environment as `skyEnvironment()` makes
+   * (default: that sky, as weft-runtime's); `options.environmentIntensity` (default 1, 0
+   * turns reflections off, as `weft render --no-environment`).
+   */
+  static async create(lib, instance, geometry, options = {}) {
+    const m = new WeftMesh(lib, instance, geometry, options);
     await m.update();
     return m;
   }
 
-  constructor(lib, instance, geometry) {
+  constructor(lib, instance, geometry, { environment = defaultEnvironment(), environmentIntensity = 1 } = {}) {
     super();
+    this.environment = environment;
     this.lib = lib;
     this.instance = instance;
     this.source = geometry;
     this.geometryForWeft = weftGeometry(lib, geometry);
     this.built = null;
     this.buffers = new Map();
-    this.frame = { ambient: [0, 0, 0], environmentIntensity: 0, time: 0, aov: 0 };
+    this.frame = { ambient: [0, 0, 0], environmentIntensity, time: 0, aov: 0 };
   }
 
   /** Rebuilds the passes when a static feature or texture changed (call after `setFeature`). */
@@ -140,7 +161,7 @@ export class WeftMesh extends THREE.Group {
     for (const stage of ['vertex', 'fragment']) {
       for (const [resource, glName] of Object.entries(names[stage])) {
         if (resource in POINT) blocks.push([glName, POINT[resource]]);
-        else if (resource === 'environment') uniforms[glName] = { value: environmentTexture() };
+        else if (resource === 'environment') uniforms[glName] = { value: environmentTexture(this.environment) };
         else {
           const ti = info.textures.findIndex((t) => t.name === resource);
           if (ti < 0) throw new WeftError('Manifest', `\`${resource}\` is neither the environment nor a texture of ${info.name}`);
@@ -242,7 +263,7 @@ export class WeftMesh extends THREE.Group {
       ...this.frame,
       camera: { viewProj: new Float32Array(vp.elements), eye: eye.toArray(), direction: dir.toArray(), kind: camera.isOrthographicCamera ? 'orthographic' : 'perspective' },
     };
-    this.#ubo(gl, 'frame', frameBytes(this.lib, sc, 1, 1), POINT.frame);
+    this.#ubo(gl, 'frame', frameBytes(this.lib, sc, 1, this.environment.levels.length), POINT.frame);
     const shells = pass.shells ? Math.max(pass.instances, 1) : 0;
     this.#ubo(gl, `draw${mesh.id}`, drawBytes(this.lib, new Float32Array(mesh.matrixWorld.elements), shells), POINT.draw);
     if (this.instance.info.uniform_block) this.#ubo(gl, 'material', this.instance.block, POINT.material);

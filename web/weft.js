@@ -639,6 +639,88 @@ export class Mesh {
 }
 
 // ---------------------------------------------------------------------------------------
+// The environment: weft-runtime's procedural sky, prefiltered the same way
+
+/** Linear radiance of weft-runtime's procedural sky in direction `d` (world space, +Y up). */
+export function sky(d) {
+  d = vec3.normalize(d);
+  const up = d[1];
+  const zenith = [0.25, 0.45, 0.9], horizon = [1, 0.92, 0.8], ground = [0.22, 0.2, 0.18];
+  const t = up >= 0 ? Math.pow(up, 0.5) : Math.pow(-up, 0.35);
+  const to = up >= 0 ? zenith : ground;
+  const sun = Math.pow(Math.max(vec3.dot(d, vec3.normalize([-0.3, 0.7, 0.65])), 0), 600) * 40;
+  return [0, 1, 2].map((c) => horizon[c] + (to[c] - horizon[c]) * t + sun);
+}
+
+function equirectDir(u, v) {
+  const phi = (u - 0.5) * 2 * Math.PI, theta = v * Math.PI;
+  return [Math.sin(theta) * Math.sin(phi), Math.cos(theta), -Math.sin(theta) * Math.cos(phi)];
+}
+
+function reverseBits(i) {
+  let r = 0;
+  for (let b = 0; b < 32; b++) r = r * 2 + ((i >>> b) & 1);
+  return r;
+}
+
+function prefilter(n, alpha, samples) {
+  if (samples <= 1) return sky(n);
+  const up = Math.abs(n[1]) < 0.99 ? [0, 1, 0] : [1, 0, 0];
+  const t = vec3.normalize(vec3.cross(up, n)), b = vec3.cross(n, t);
+  const sum = [0, 0, 0];
+  let weight = 0;
+  for (let i = 0; i < samples; i++) {
+    // Hammersley point, GGX importance sample of the half vector; N = V = R.
+    const u1 = (i + 0.5) / samples, u2 = reverseBits(i) / 4294967296;
+    const phi = 2 * Math.PI * u2;
+    const cosT = Math.sqrt((1 - u1) / (1 + (alpha * alpha - 1) * u1)), sinT = Math.sqrt(Math.max(1 - cosT * cosT, 0));
+    const h = [0, 1, 2].map((c) => t[c] * sinT * Math.cos(phi) + b[c] * sinT * Math.sin(phi) + n[c] * cosT);
+    const nh = vec3.dot(n, h);
+    const l = [0, 1, 2].map((c) => 2 * nh * h[c] - n[c]);
+    const nl = vec3.dot(n, l);
+    if (nl > 0) {
+      const s = sky(l);
+      for (let c = 0; c < 3; c++) sum[c] += s[c] * nl;
+      weight += nl;
+    }
+  }
+  return weight > 0 ? sum.map((x) => x / weight) : sky(n);
+}
+
+/**
+ * weft-runtime's environment: the sky as an equirectangular linear HDR map of `width` x
+ * `width / 2`, mip i prefiltered with a GGX lobe for Unity's mapping (mip = r' * 6,
+ * r' = r (1.7 - 0.7 r)). `{width, height, levels: [Float32Array RGBA per mip]}`.
+ */
+export function skyEnvironment(width = 256) {
+  const levels = [];
+  let w = width, h = Math.max(width >> 1, 1), level = 0;
+  for (;;) {
+    const rp = Math.min(level / 6, 1);
+    const r = rp <= 0 ? 0 : (1.7 - Math.sqrt(Math.max(1.7 * 1.7 - 2.8 * rp, 0))) / 1.4;
+    const alpha = Math.max(r * r, 1e-4);
+    const samples = level === 0 ? 1 : 96;
+    const px = new Float32Array(w * h * 4);
+    for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) {
+      const c = prefilter(equirectDir((x + 0.5) / w, (y + 0.5) / h), alpha, samples);
+      px.set([c[0], c[1], c[2], 1], (y * w + x) * 4);
+    }
+    levels.push(px);
+    if (w === 1 && h === 1) break;
+    w = Math.max(w >> 1, 1);
+    h = Math.max(h >> 1, 1);
+    level++;
+  }
+  return { width, height: Math.max(width >> 1, 1), levels };
+}
+
+let defaultSky = null;
+/** The sky every renderer starts with (computed once). */
+function defaultEnvironment() {
+  return (defaultSky ??= skyEnvironment(256));
+}
+
+// ---------------------------------------------------------------------------------------
 // Uniform bytes, from the manifest's engine struct layouts
 
 function putField(view, layout, name, values, kind = 'f32', base = 0) {
@@ -802,7 +884,7 @@ export class WebGPURenderer {
     this.drawLayout = device.createBindGroupLayout({ label: 'weft draw', entries: [{ binding: 0, visibility: VF, buffer: { type: 'uniform' } }] });
     this.sampler = device.createSampler({ addressModeU: 'repeat', addressModeV: 'repeat', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' });
     this.envSampler = device.createSampler({ addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' });
-    this.setEnvironment(null);
+    this.setEnvironment(defaultEnvironment());
     if (canvas) {
       this.context = canvas.getContext('webgpu');
       this.format = navigator.gpu.getPreferredCanvasFormat();
@@ -812,7 +894,7 @@ export class WebGPURenderer {
     }
   }
 
-  /** An equirectangular linear HDR environment: `{width, height, levels: [Float32Array RGBA per mip]}`, or null for black. */
+  /** An equirectangular linear HDR environment: `{width, height, levels: [Float32Array RGBA per mip]}` (see `skyEnvironment`, the default), or null for black. */
   setEnvironment(env) {
     const levels = env?.levels ?? [new Float32Array([0, 0, 0, 1])];
     const width = env?.width ?? 1, height = env?.height ?? 1;
@@ -1093,7 +1175,7 @@ export class WebGL2Renderer {
     this.programs = new Map();
     this.textures = new WeakMap();
     this.fallbacks = new Map();
-    this.setEnvironment(null);
+    this.setEnvironment(defaultEnvironment());
     this.present = this.#link(PRESENT_VS, PRESENT_FS, 'present');
   }
 

@@ -66,6 +66,15 @@ const checkerPath = path.join(tmp, 'checker.png');
   else references['standard+checker'] = decodePng(fs.readFileSync(out));
 }
 
+// With the environment (the procedural sky): a few materials whose look depends on it.
+const SKY = ['standard', 'satin', 'laser'];
+for (const name of SKY) {
+  const out = path.join(tmp, `${name}+sky.png`);
+  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--size', String(SIZE), '-o', out], { encoding: 'utf8' });
+  if (r.status !== 0) record(`weft render ${name} with the sky`, false, `${r.error ?? ''}${r.stderr}`);
+  else references[`${name}+sky`] = decodePng(fs.readFileSync(out));
+}
+
 /** A minimal PNG reader for what weft writes: 8-bit RGBA, not interlaced. */
 function decodePng(buf) {
   let pos = 8;
@@ -259,14 +268,14 @@ if (outcome.error) {
 // ---------------------------------------------------------------------------------------
 // Pictures: weft.js on WebGPU, weft.js on WebGL2, weft render on lavapipe
 
-for (const name of [...materials, 'standard+checker']) {
+for (const name of [...materials, 'standard+checker', ...SKY.map((n) => `${n}+sky`)]) {
   const ref = references[name];
   const gpu = images[`webgpu/${name}`], gl = images[`webgl2/${name}`], three = images[`three-ortho/${name}`];
   if (!ref || !gpu || !gl) {
     record(`${name}: pictures from all three renderers`, false, `missing: ${[!ref && 'weft render', !gpu && 'WebGPU', !gl && 'WebGL2'].filter(Boolean).join(', ')}`);
     continue;
   }
-  if (materials.includes(name)) {
+  if (name !== 'standard+checker') {
     if (!three) record(`${name}: a picture from the three.js adapter`, false, 'missing');
     else {
       const t = compare(three, ref.rgba);

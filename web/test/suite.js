@@ -116,6 +116,18 @@ async function main() {
     }
   }
 
+  // With the environment: weft.js's sky equals weft-runtime's, reflections and all.
+  for (const name of ['standard', 'satin', 'laser']) {
+    for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
+      await check(`${kind}: draws ${name} with the sky`, async () => {
+        const sc = weft.scene(weft.Camera.orthoFront());
+        sc.objects.push({ mesh: sphere, material: lib.instance(name) });
+        const rgba = weft.toSrgb8(weft.toneMap(await renderer.renderHDR(lib, sc, size, size)));
+        await post('/image', { renderer: kind, material: `${name}+sky`, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+      });
+    }
+  }
+
   // Textures: standard with an sRGB checker albedo map (mipmapped), the same PNG weft render gets.
   const checker = await weft.Texture.fromImage(await (await fetch('/refs/checker.png')).blob(), 'srgb');
   for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
@@ -184,13 +196,14 @@ async function threeChecks(lib, size) {
   camera.lookAt(0, 0, 0);
   const geometry = geometryFromWeftMesh(sphere);
   const target = createWeftTarget(size, size);
-  for (const name of lib.materialNames) {
-    await check(`three.js adapter: draws ${name}`, async () => {
+  const cases = [...lib.materialNames.map((n) => [n, false]), ...['standard', 'satin', 'laser'].map((n) => [n, true])];
+  for (const [name, withSky] of cases) {
+    await check(`three.js adapter: draws ${name}${withSky ? ' with the sky' : ''}`, async () => {
       const scene = new THREE.Scene();
       const sun = new THREE.DirectionalLight(0xffffff, 1.2);
       sun.position.set(-0.4, 0.6, 0.7);
       scene.add(sun, sun.target, new THREE.AmbientLight(0xffffff, 0.05));
-      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry);
+      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry, { environmentIntensity: withSky ? 1 : 0 });
       scene.add(mesh);
       mesh.prepare(renderer, scene, camera);
       renderer.setRenderTarget(target);
@@ -205,7 +218,7 @@ async function threeChecks(lib, size) {
       const hdr = new Float32Array(size * size * 4);
       for (let y = 0; y < size; y++) for (let x = 0; x < size * 4; x++) hdr[y * size * 4 + x] = THREE.DataUtils.fromHalfFloat(half[(size - 1 - y) * size * 4 + x]);
       const rgba = weft.toSrgb8(weft.toneMap(hdr));
-      await post('/image', { renderer: 'three-ortho', material: name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+      await post('/image', { renderer: 'three-ortho', material: withSky ? `${name}+sky` : name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
     });
   }
 }
