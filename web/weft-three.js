@@ -23,10 +23,9 @@
 // show it with `WeftToneMap` (ACES as `weft render`, then sRGB).
 
 import * as THREE from 'three';
-import { WeftError, frameBytes, drawBytes, Texture, skyEnvironment } from './weft.js';
+import { WeftError, frameBytes, drawBytes, fallbackTexture, skyEnvironment } from './weft.js';
 
 const POINT = { frame: 0, material: 1, draw: 2 };
-const FALLBACK = { white: [255, 255, 255, 255], black: [0, 0, 0, 255], grey: [128, 128, 128, 255], normal: [128, 128, 255, 255] };
 
 const THREE_BLEND = {
   zero: THREE.ZeroFactor, one: THREE.OneFactor, 'src-color': THREE.SrcColorFactor, 'one-minus-src-color': THREE.OneMinusSrcColorFactor,
@@ -165,7 +164,7 @@ export class WeftMesh extends THREE.Group {
         else {
           const ti = info.textures.findIndex((t) => t.name === resource);
           if (ti < 0) throw new WeftError('Manifest', `\`${resource}\` is neither the environment nor a texture of ${info.name}`);
-          const t = inst.textures[ti] ?? (info.textures[ti]._fallback ??= Texture.solid(FALLBACK[info.textures[ti].fallback], info.textures[ti].color));
+          const t = inst.textures[ti] ?? fallbackTexture(info.textures[ti].fallback, info.textures[ti].color);
           uniforms[glName] = { value: threeTexture(t) };
         }
       }

@@ -460,6 +460,17 @@ export class Texture {
 }
 
 const FALLBACK = { white: [255, 255, 255, 255], black: [0, 0, 0, 255], grey: [128, 128, 128, 255], normal: [128, 128, 255, 255] };
+const fallbacks = new Map();
+
+/** The 1x1 texture an unbound slot samples (`fallback` of the manifest, in the slot's colour space), shared. */
+export function fallbackTexture(kind, colorSpace) {
+  const key = `${kind}/${colorSpace}`;
+  if (!fallbacks.has(key)) {
+    if (!FALLBACK[kind]) throw new WeftError('Manifest', `unknown texture fallback \`${kind}\``);
+    fallbacks.set(key, Texture.solid(FALLBACK[kind], colorSpace));
+  }
+  return fallbacks.get(key);
+}
 
 // ---------------------------------------------------------------------------------------
 // Math (column-major 4x4, WebGPU clip space: depth 0..1), the same as glam's *_rh.
@@ -870,7 +881,6 @@ export class WebGPURenderer {
     this.modules = new Map();
     this.pipelines = new Map();
     this.textures = new WeakMap();
-    this.fallbacks = new Map();
     this.materialLayouts = new Map();
     const U = GPUShaderStage, VF = U.VERTEX | U.FRAGMENT;
     this.frameLayout = device.createBindGroupLayout({
@@ -921,12 +931,6 @@ export class WebGPURenderer {
     }
     this.textures.set(t, g);
     return g;
-  }
-
-  #fallback(kind, space) {
-    const key = `${kind}/${space}`;
-    if (!this.fallbacks.has(key)) this.fallbacks.set(key, Texture.solid(FALLBACK[kind], space));
-    return this.#texture(this.fallbacks.get(key));
   }
 
   #materialLayout(info) {
@@ -1000,7 +1004,7 @@ export class WebGPURenderer {
       entries.push({ binding: info.uniform_block.binding, resource: { buffer: buf } });
     }
     info.textures.forEach((t, i) => {
-      const tex = m.textures[i] ? this.#texture(m.textures[i]) : this.#fallback(t.fallback, t.color);
+      const tex = m.textures[i] ? this.#texture(m.textures[i]) : this.#texture(fallbackTexture(t.fallback, t.color));
       entries.push({ binding: t.binding, resource: tex.createView() });
       entries.push({ binding: t.sampler_binding, resource: this.sampler });
     });
@@ -1174,7 +1178,6 @@ export class WebGL2Renderer {
     this.canvas = canvas;
     this.programs = new Map();
     this.textures = new WeakMap();
-    this.fallbacks = new Map();
     this.setEnvironment(defaultEnvironment());
     this.present = this.#link(PRESENT_VS, PRESENT_FS, 'present');
   }
@@ -1298,12 +1301,6 @@ export class WebGL2Renderer {
     return g;
   }
 
-  #fallback(kind, space) {
-    const key = `${kind}/${space}`;
-    if (!this.fallbacks.has(key)) this.fallbacks.set(key, Texture.solid(FALLBACK[kind], space));
-    return this.#texture(this.fallbacks.get(key));
-  }
-
   #ubo(point, bytes, minSize) {
     const gl = this.gl;
     const size = Math.max(Math.ceil(bytes.byteLength / 16) * 16, minSize);
@@ -1366,7 +1363,7 @@ export class WebGL2Renderer {
       gl.bindTexture(gl.TEXTURE_2D, this.environment);
       m.info.textures.forEach((t, i) => {
         gl.activeTexture(gl.TEXTURE0 + t.unit);
-        gl.bindTexture(gl.TEXTURE_2D, m.textures[i] ? this.#texture(m.textures[i]) : this.#fallback(t.fallback, t.color));
+        gl.bindTexture(gl.TEXTURE_2D, m.textures[i] ? this.#texture(m.textures[i]) : this.#texture(fallbackTexture(t.fallback, t.color)));
       });
       if (pass.blend) {
         gl.enable(gl.BLEND);
