@@ -345,16 +345,30 @@ fn write_outputs(
             let m = &cm.frontend.material;
             std::fs::create_dir_all(tmp.join(&m.name)).map_err(|e| io("create", &tmp.join(&m.name), e))?;
             // Content-addressed: identical text (shared between variants) is written once.
-            let mut written: std::collections::HashSet<String> = std::collections::HashSet::new();
+            // name -> the full SHA-256 of what was written under it.
+            let mut written: std::collections::HashMap<String, String> = std::collections::HashMap::new();
             let mut files: Vec<Vec<reflect::FileEntry>> = Vec::new();
             for v in &cm.variants {
                 summary.variants += 1;
                 summary.compiled_variants += 1;
                 let mut fs = Vec::new();
                 for o in &v.outputs {
-                    let name = reflect::output_name(o);
-                    if written.insert(name.clone()) {
-                        write(&format!("{}/{name}", m.name), &o.bytes, &mut summary)?;
+                    let sha = reflect::sha256_hex(&o.bytes);
+                    let name = reflect::output_name(o, &sha);
+                    match written.get(&name) {
+                        None => {
+                            write(&format!("{}/{name}", m.name), &o.bytes, &mut summary)?;
+                            written.insert(name.clone(), sha);
+                        }
+                        // Two different texts whose SHA-256 share the first 64 bits: refuse
+                        // rather than let one variant point at the other's file.
+                        Some(first) if *first != sha => {
+                            return Err(Diagnostic::internal(format!(
+                                "two outputs of `{}` share the content-addressed name `{name}` ({first} and {sha})",
+                                m.name
+                            )));
+                        }
+                        Some(_) => {}
                     }
                     fs.push(reflect::FileEntry {
                         target: o.target,

@@ -35,11 +35,10 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 }
 
 /// The name of an output in its material's folder: content-addressed, `HASH.SUFFIX` with
-/// the first [`wi::FILE_HASH_DIGITS`] hex digits of the SHA-256 of its bytes, so identical
-/// text is one file.
-pub fn output_name(out: &Output) -> String {
-    let hash = sha256_hex(&out.bytes);
-    format!("{}.{}", &hash[..wi::FILE_HASH_DIGITS], out.suffix)
+/// the first [`wi::FILE_HASH_DIGITS`] hex digits of `sha256`, the hex SHA-256 of its bytes,
+/// so identical text is one file.
+pub fn output_name(out: &Output, sha256: &str) -> String {
+    format!("{}.{}", &sha256[..wi::FILE_HASH_DIGITS.min(sha256.len())], out.suffix)
 }
 
 /// The index of `item` in `table`, appended if new.
