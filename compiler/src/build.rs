@@ -25,11 +25,13 @@ pub struct BuildSummary {
     /// What this build did with the leftovers of an earlier build that was killed (a tree
     /// restored or removed), one line each; see [`crate::out_dir`].
     pub recovered: Vec<String>,
+    /// With [`Options::selection`]: listed variants that no longer exist, one line each.
+    pub skipped: Vec<String>,
 }
 
 impl std::fmt::Display for BuildSummary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for note in &self.recovered {
+        for note in self.recovered.iter().chain(&self.skipped) {
             writeln!(f, "weft: {note}")?;
         }
         write!(
@@ -101,6 +103,41 @@ pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
     Ok(files)
 }
 
+/// Largest usage list read (64 MiB: about half a million variants).
+pub const MAX_USAGE_BYTES: u64 = 64 << 20;
+
+/// Reads a usage list (`docs/usage.md`, written by weft-runtime's `Library::write_usage`)
+/// as the variants to build. A special file, a file that is not a usage list of this
+/// version, or a key that is not a key is an error naming the file.
+pub fn read_usage(path: &Path) -> Result<crate::variants::Selection, Diagnostic> {
+    use std::io::Read;
+    let shown = path.display();
+    if let Some(kind) = crate::material::file_kind(path) {
+        return Err(Diagnostic::error(format!("usage list `{shown}` is {kind}, not a file")));
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_USAGE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| Diagnostic::error(format!("cannot read usage list `{shown}`: {e}")))?;
+    if bytes.len() as u64 > MAX_USAGE_BYTES {
+        return Err(Diagnostic::error(format!("usage list `{shown}` is larger than {MAX_USAGE_BYTES} bytes")));
+    }
+    let usage: weft_interface::Usage = serde_json::from_slice(&bytes).map_err(|e| {
+        Diagnostic::error(format!("`{shown}` is not a usage list: {e}"))
+            .note("a usage list is JSON: {\"format\": \"weft-usage\", \"version\": 1, \"variants\": [{\"material\", \"key\", \"passes\"}]} (docs/usage.md)")
+    })?;
+    if usage.format != weft_interface::USAGE_FORMAT || usage.version != weft_interface::USAGE_VERSION {
+        return Err(Diagnostic::error(format!(
+            "`{shown}` is `{}` version {}; this weft reads `{}` version {}",
+            usage.format,
+            usage.version,
+            weft_interface::USAGE_FORMAT,
+            weft_interface::USAGE_VERSION
+        )));
+    }
+    Ok(crate::variants::Selection::from_usage(&usage))
+}
+
 /// Compiles `files` and writes `out` atomically: on any error nothing in `out` changes.
 /// With [`Options::incremental`], a material whose fingerprint and files are unchanged in
 /// `out` is copied from there instead of compiled.
@@ -136,6 +173,22 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
             );
         }
     }
+    // A selection may only name materials that are built.
+    if let Some(sel) = &options.selection {
+        for name in sel.keys.keys() {
+            if !names.contains_key(name) {
+                let d = Diagnostic::error(format!(
+                    "the variant list names material `{name}`, which is not among the materials built"
+                ));
+                let d = crate::diag::suggest(d, name, names.keys().map(String::as_str), "material");
+                diags.push(d.note(format!("materials: {}", {
+                    let mut all: Vec<&str> = names.keys().map(String::as_str).collect();
+                    all.sort_unstable();
+                    all.join(", ")
+                })));
+            }
+        }
+    }
     let inputs: Vec<PathBuf> = files.to_vec();
     let previous = if options.incremental { previous_build(out) } else { Default::default() };
     let jobs: Vec<(Frontend, String, Option<Reused>)> = frontends
@@ -164,8 +217,17 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
+    let skipped: Vec<String> = built
+        .iter()
+        .filter_map(|b| match b {
+            Built::Compiled(cm, _) => Some(cm.skipped.clone()),
+            Built::Reused(..) => None,
+        })
+        .flatten()
+        .collect();
     let mut summary = write_outputs(&built, out, options, recovered, &guard)
         .map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
+    summary.skipped = skipped;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
@@ -457,6 +519,12 @@ impl Build {
 
     pub fn max_variants(mut self, n: u64) -> Self {
         self.options.max_variants = n;
+        self
+    }
+
+    /// Build exactly these variants (for example [`read_usage`] of a recorded session).
+    pub fn selection(mut self, selection: crate::variants::Selection) -> Self {
+        self.options.selection = Some(selection);
         self
     }
 

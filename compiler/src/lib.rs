@@ -47,6 +47,9 @@ pub struct Options {
     /// output directory's manifest (after checking every file's SHA-256) instead of
     /// compiling it again.
     pub incremental: bool,
+    /// Build exactly these variants (a usage list, a compile on demand) instead of each
+    /// material's `[variants] build` filter; see [`variants::Selection`].
+    pub selection: Option<variants::Selection>,
 }
 
 impl Default for Options {
@@ -56,6 +59,7 @@ impl Default for Options {
             all_variants: false,
             max_variants: variants::DEFAULT_VARIANT_BUDGET,
             incremental: true,
+            selection: None,
         }
     }
 }
@@ -78,6 +82,8 @@ pub struct CompiledVariant {
 pub struct CompiledMaterial {
     pub frontend: Frontend,
     pub variants: Vec<CompiledVariant>,
+    /// With [`Options::selection`]: the listed variants the material no longer has, one line each.
+    pub skipped: Vec<String>,
 }
 
 /// Fingerprint of this compiler's own sources (see `build.rs`).
@@ -98,6 +104,10 @@ pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> Str
     let targets: Vec<&str> = options.targets.iter().map(|t| t.name()).collect();
     field(targets.join(",").as_bytes());
     field(&[u8::from(options.all_variants)]);
+    if let Some(sel) = &options.selection {
+        let keys = sel.keys.get(&fe.material.name).map(|k| k.join("\n")).unwrap_or_default();
+        field(format!("selection\n{keys}").as_bytes());
+    }
     field(fe.material.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default().as_bytes());
     for &f in &fe.material.files {
         field(sources.text(f).as_bytes());
@@ -275,7 +285,13 @@ fn backend_diagnostic(m: &Material, key: &VariantKey, target: Target, e: emit::E
 /// Compiles the selected variants of a checked material, in parallel.
 pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMaterial, Vec<Diagnostic>> {
     use rayon::prelude::*;
-    let keys = variants::selected(&fe.material, options.all_variants, options.max_variants)?;
+    let (keys, skipped) = match &options.selection {
+        Some(sel) => {
+            let texts = sel.keys.get(&fe.material.name).map(Vec::as_slice).unwrap_or(&[]);
+            variants::resolve(&fe.material, texts).map_err(|d| vec![d])?
+        }
+        None => (variants::selected(&fe.material, options.all_variants, options.max_variants)?, Vec::new()),
+    };
     let results: Vec<Result<CompiledVariant, Diagnostic>> =
         keys.par_iter().map(|k| compile_variant(&fe, k, &options.targets)).collect();
     let mut variants = Vec::new();
@@ -300,7 +316,7 @@ pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMater
         }
     }
     if diags.is_empty() {
-        Ok(CompiledMaterial { frontend: fe, variants })
+        Ok(CompiledMaterial { frontend: fe, variants, skipped })
     } else {
         Err(diags)
     }

@@ -135,6 +135,42 @@ pub struct BuildOptions {
     pub all_variants: bool,
     /// The variant budget: a material with more static variants was refused.
     pub max_variants: u64,
+    /// Built from an explicit variant list (`weft build --variants-from`, a compile on
+    /// demand) instead of the materials' filters (absent when false).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub selected: bool,
+}
+
+/// What an application drew: each (material, variant) it created pipelines for, with those
+/// passes. weft-runtime records it (`Library::usage`); `weft build --variants-from FILE`
+/// builds exactly these variants. The file format is documented in `docs/usage.md`.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct Usage {
+    /// Always [`USAGE_FORMAT`].
+    pub format: String,
+    /// [`USAGE_VERSION`] of the writer.
+    pub version: u32,
+    /// Sorted by material, then key.
+    pub variants: Vec<UsedVariant>,
+}
+
+/// The `format` of a usage list.
+pub const USAGE_FORMAT: &str = "weft-usage";
+/// The version of the usage-list format.
+pub const USAGE_VERSION: u32 = 1;
+
+/// One used variant.
+#[derive(Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct UsedVariant {
+    /// The material's name.
+    pub material: String,
+    /// The variant's canonical key.
+    pub key: String,
+    /// The passes drawn (names, in draw order).
+    #[serde(default)]
+    pub passes: Vec<String>,
 }
 
 /// How a target's output expects to be drawn.

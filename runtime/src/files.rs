@@ -84,6 +84,23 @@ pub fn check_writable(path: &Path) -> Result<()> {
     })
 }
 
+/// Writes `bytes` to `path` through a temporary file beside it and a rename, so `path` is
+/// either its old content or all of the new; refuses what [`check_writable`] refuses.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    check_writable(path)?;
+    let io = |e: std::io::Error| Error::Write { path: path.to_path_buf(), message: e.to_string() };
+    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    if let Err(e) = std::fs::write(&tmp, bytes) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(io(e));
+    }
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io(e)
+    })
+}
+
 /// SHA-256 of `bytes`, lower-case hex (what manifests record for each file).
 pub fn sha256_hex(bytes: &[u8]) -> String {
     use sha2::Digest;

@@ -125,6 +125,39 @@ impl Library {
         Ok((rel, bytes))
     }
 
+    /// What has been drawn from this library so far: each (material, variant) a pipeline was
+    /// requested for, with the passes, sorted. `weft build --variants-from` builds exactly
+    /// these (docs/usage.md).
+    pub fn usage(&self) -> weft_interface::Usage {
+        let used = self.cache.lock().map(|c| c.used.clone()).unwrap_or_default();
+        let mut variants: Vec<weft_interface::UsedVariant> = Vec::new();
+        for (material, key, pass) in used {
+            let pass_name = self
+                .materials
+                .iter()
+                .find(|m| m.name == material)
+                .and_then(|m| m.variant(&key).and_then(|v| m.passes_of(v).get(pass)).map(|p| p.name.clone()))
+                .unwrap_or_else(|| pass.to_string());
+            match variants.last_mut() {
+                Some(last) if last.material == material && last.key == key => last.passes.push(pass_name),
+                _ => variants.push(weft_interface::UsedVariant { material, key, passes: vec![pass_name] }),
+            }
+        }
+        weft_interface::Usage {
+            format: weft_interface::USAGE_FORMAT.into(),
+            version: weft_interface::USAGE_VERSION,
+            variants,
+        }
+    }
+
+    /// Writes [`Library::usage`] as JSON to `path` (atomically).
+    pub fn write_usage(&self, path: impl AsRef<Path>) -> Result<()> {
+        let path = path.as_ref();
+        let text = serde_json::to_string_pretty(&self.usage())
+            .map_err(|e| Error::Write { path: path.to_path_buf(), message: e.to_string() })?;
+        crate::files::write_atomic(path, (text + "\n").as_bytes())
+    }
+
     /// How many render pipelines this library has created so far.
     pub fn pipelines_created(&self) -> usize {
         self.cache.lock().map(|c| c.created).unwrap_or(0)

@@ -28,6 +28,8 @@ pub struct PipelineCache {
     pipelines: HashMap<(String, String, usize, wgpu::TextureFormat), Arc<wgpu::RenderPipeline>>,
     /// Number of pipelines created.
     pub created: usize,
+    /// Every (material, variant key, pass index) drawn, kept across devices (the usage list).
+    pub(crate) used: std::collections::BTreeSet<(String, String, usize)>,
     /// The device the cached objects belong to; another device empties the cache.
     gpu: u64,
 }
@@ -368,8 +370,12 @@ impl<'g> Renderer<'g> {
     ) -> Result<Arc<wgpu::RenderPipeline>> {
         let variant = m.variant()?;
         let key = (m.info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT);
-        if let Some(p) = self.cache(lib)?.pipelines.get(&key) {
-            return Ok(p.clone());
+        {
+            let mut cache = self.cache(lib)?;
+            cache.used.insert((key.0.clone(), key.1.clone(), pass_index));
+            if let Some(p) = cache.pipelines.get(&key) {
+                return Ok(p.clone());
+            }
         }
         let material_layout = self.material_layout(lib, m)?;
         let index = variant.files.wgsl.ok_or_else(|| Error::MissingShader {

@@ -281,25 +281,15 @@ impl Image {
 
 fn write_png(path: &Path, w: u32, h: u32, depth: png::BitDepth, data: &[u8]) -> Result<()> {
     crate::files::check_writable(path)?;
-    let io = |e: std::io::Error| Error::Write { path: path.to_path_buf(), message: e.to_string() };
-    let name = path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    let encoded = (|| {
-        let png_err = |e: png::EncodingError| Error::Write { path: path.to_path_buf(), message: e.to_string() };
-        let file = std::fs::File::create(&tmp).map_err(io)?;
-        let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+    let png_err = |e: png::EncodingError| Error::Write { path: path.to_path_buf(), message: e.to_string() };
+    let mut encoded = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut encoded, w, h);
         enc.set_color(png::ColorType::Rgba);
         enc.set_depth(depth);
         let mut writer = enc.write_header().map_err(png_err)?;
         writer.write_image_data(data).map_err(png_err)?;
-        writer.finish().map_err(png_err)
-    })();
-    if let Err(e) = encoded {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(e);
+        writer.finish().map_err(png_err)?;
     }
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        io(e)
-    })
+    crate::files::write_atomic(path, &encoded)
 }

@@ -1,5 +1,7 @@
 //! Loading libraries: bad manifests, missing files and variants that were not built are
-//! `Err`s with messages; shells are one instanced draw.
+//! `Err`s with messages; shells are one instanced draw. Usage-driven builds: the runtime
+//! records what it drew, `weft build --variants-from` (here: `read_usage` +
+//! `Options::selection`) builds exactly that, and the rebuilt library draws the same scene.
 
 mod common;
 
@@ -205,4 +207,102 @@ fn hostile_manifest_values_are_errors_not_panics() {
         }
     }
     assert!(tried > 400);
+}
+
+// Usage lists.
+
+fn wgsl(selection: Option<weft_compiler::variants::Selection>, all: bool) -> weft_compiler::Options {
+    weft_compiler::Options {
+        targets: vec![weft_compiler::Target::Wgsl],
+        all_variants: all,
+        selection,
+        incremental: false,
+        ..Default::default()
+    }
+}
+
+/// Draws laser in three feature combinations and fur once; returns the pictures.
+fn session(lib: &Library, gpu: &Gpu) -> Vec<Image> {
+    let mut renderer = Renderer::new(gpu).expect("renderer");
+    let sphere = Arc::new(Mesh::uv_sphere(24, 12));
+    let mut pictures = Vec::new();
+    for features in [&[][..], &[("control", "custom"), ("curve", "sin")][..], &[("control", "thin_film")][..]] {
+        let mut m = lib.instance("laser").expect("laser");
+        m.set_features(features).expect("a built variant");
+        let mut scene = Scene::new(Camera::ortho_front());
+        scene.add(sphere.clone(), m);
+        pictures.push(renderer.render(lib, &scene, 16, 16).expect("renders"));
+    }
+    let mut scene = Scene::new(Camera::ortho_front());
+    scene.add(sphere, lib.instance("fur").expect("fur"));
+    pictures.push(renderer.render(lib, &scene, 16, 16).expect("renders"));
+    pictures
+}
+
+#[test]
+fn a_recorded_session_rebuilds_exactly_what_it_drew() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let materials = ["laser", "fur", "standard"].map(|m| common::root().join(format!("materials/{m}.toml")));
+    weft_compiler::build::build_files(&materials, &tmp.path().join("all"), &wgsl(None, true))
+        .unwrap_or_else(|f| panic!("{}", f.render()));
+    let gpu = common::gpu();
+    let full = Library::open(tmp.path().join("all")).expect("opens");
+    let before = session(&full, &gpu);
+
+    let usage = full.usage();
+    let listed: Vec<(&str, &str, usize)> =
+        usage.variants.iter().map(|v| (v.material.as_str(), v.key.as_str(), v.passes.len())).collect();
+    assert_eq!(listed.len(), 4, "{listed:?}");
+    assert!(listed.iter().filter(|v| v.0 == "laser").count() == 3 && listed.iter().any(|v| v.0 == "fur"));
+    // Fur draws its base and its shells: two passes, by name.
+    let fur = usage.variants.iter().find(|v| v.material == "fur").expect("fur used");
+    assert_eq!(fur.passes.len(), 2, "{fur:?}");
+    assert!(usage.variants.windows(2).all(|w| w[0] < w[1]), "sorted, no repeats");
+
+    let file = tmp.path().join("usage.json");
+    full.write_usage(&file).expect("written");
+    let selection = weft_compiler::build::read_usage(&file).expect("reads back");
+    weft_compiler::build::build_files(&materials, &tmp.path().join("used"), &wgsl(Some(selection), false))
+        .unwrap_or_else(|f| panic!("{}", f.render()));
+    let used = Library::open(tmp.path().join("used")).expect("opens");
+    assert!(used.manifest.build.as_ref().is_some_and(|b| b.selected));
+    for m in &used.manifest.materials {
+        let mut keys: Vec<&str> = m.variants.iter().map(|v| v.key.as_str()).collect();
+        keys.sort_unstable();
+        let mut wanted: Vec<&str> =
+            usage.variants.iter().filter(|v| v.material == m.name).map(|v| v.key.as_str()).collect();
+        wanted.sort_unstable();
+        assert_eq!(keys, wanted, "{}: exactly the variants drawn", m.name);
+    }
+    assert!(used.material("standard").expect("listed").variants.is_empty(), "standard was not drawn");
+    // The rebuilt library draws the same session, pixel for pixel.
+    let after = session(&used, &gpu);
+    for (a, b) in before.iter().zip(&after) {
+        assert_eq!(a.rgba, b.rgba);
+    }
+    assert_eq!(used.usage(), usage, "the same session records the same list");
+}
+
+#[test]
+fn keys_that_no_longer_exist_are_skipped_and_named() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let laser = common::root().join("materials/laser.toml");
+    let file = tmp.path().join("usage.json");
+    std::fs::write(
+        &file,
+        r#"{"format": "weft-usage", "version": 1, "variants": [
+            {"material": "laser", "key": "control=custom", "passes": ["forward"]},
+            {"material": "laser", "key": "control=velvet", "passes": ["forward"]},
+            {"material": "laser", "key": "glow=on"}
+        ]}"#,
+    )
+    .expect("write");
+    let selection = weft_compiler::build::read_usage(&file).expect("reads");
+    let summary = weft_compiler::build::build_files(&[laser], &tmp.path().join("out"), &wgsl(Some(selection), false))
+        .unwrap_or_else(|f| panic!("{}", f.render()));
+    assert_eq!(summary.variants, 1);
+    assert_eq!(summary.skipped.len(), 2, "{:?}", summary.skipped);
+    assert!(summary.skipped[0].contains("control=velvet") && summary.skipped[0].contains("no longer exists"));
+    assert!(summary.skipped[1].contains("unknown feature `glow`"), "{:?}", summary.skipped);
+    assert!(summary.to_string().contains("no longer exists"), "printed by the CLI");
 }

@@ -48,6 +48,10 @@ enum Command {
         /// Compile everything, even materials whose outputs in OUT are up to date.
         #[arg(long)]
         force: bool,
+        /// Build exactly the variants of a usage list recorded by weft-runtime
+        /// (`Library::write_usage`, docs/usage.md); says which no longer exist.
+        #[arg(long, value_name = "USAGE.json", conflicts_with = "all_variants")]
+        variants_from: Option<PathBuf>,
     },
     /// Check materials and print diagnostics; write nothing.
     Check {
@@ -102,8 +106,16 @@ fn main() -> ExitCode {
     };
     let mut sources = SourceMap::new();
     let result = match cli.command {
-        Command::Build { dir, out, targets, all_variants, max_variants, force } => {
-            build(dir, out, targets, Options { all_variants, max_variants, incremental: !force, ..Options::default() })
+        Command::Build { dir, out, targets, all_variants, max_variants, force, variants_from } => {
+            match variants_from.as_deref().map(weft_compiler::build::read_usage).transpose() {
+                Ok(selection) => build(
+                    dir,
+                    out,
+                    targets,
+                    Options { all_variants, max_variants, incremental: !force, selection, ..Options::default() },
+                ),
+                Err(d) => Err(Failure::from(vec![d])),
+            }
         }
         Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
         Command::Variants { file, max_variants, limit } => list_variants(&mut sources, &file, max_variants, limit),

@@ -8,7 +8,7 @@ use weft_runtime::{Aov, Camera, Gpu, Library, Mesh, Renderer, Scene, Texture};
 
 #[derive(clap::Args)]
 pub struct RenderArgs {
-    /// A material .toml (compiled in memory, every variant) or a material name in --lib.
+    /// A material .toml (compiled in memory: the variant drawn) or a material name in --lib.
     pub material: String,
     /// Library to look names up in (default `shaders-out`).
     #[arg(long)]
@@ -94,19 +94,64 @@ impl From<String> for CompileFailure {
     }
 }
 
-/// Compiles `path` (every variant, so that any feature can be switched), or returns the
-/// rendered diagnostics.
-pub(crate) fn compile(path: &Path) -> Result<Loaded, CompileFailure> {
+/// Compiles `path` for one picture: only the variant that `features` (NAME=VALUE, toggles
+/// also true/false) and feature-linked `textures` select, so the time to the first pixel does
+/// not grow with the material's variant space. Unknown names are left to the runtime, which
+/// reports them with did-you-mean hints.
+pub(crate) fn compile_one(
+    path: &Path,
+    features: &[(String, String)],
+    textures: &[String],
+) -> Result<Loaded, CompileFailure> {
+    let mut sources = weft_compiler::diag::SourceMap::new();
+    let fe = weft_compiler::load(&mut sources, path).map_err(|diagnostics| CompileFailure {
+        text: String::new(),
+        build: Some(Box::new(weft_compiler::build::BuildFailure { diagnostics, sources })),
+    })?;
+    let m = &fe.material;
+    let mut chosen: std::collections::BTreeMap<usize, usize> = Default::default();
+    for (k, v) in features {
+        let Some(fi) = m.feature(k) else { continue };
+        let f = &m.features[fi];
+        let v = match (f.toggle, v.as_str()) {
+            (true, "true") => "on",
+            (true, "false") => "off",
+            _ => v.as_str(),
+        };
+        if let (weft_compiler::material::FeatureMode::Static, Some(vi)) = (f.mode, f.value_index(v)) {
+            chosen.insert(fi, vi);
+        }
+    }
+    for t in textures {
+        if let Some((fi, vi)) = m.textures.iter().find(|x| &x.name == t).and_then(|x| x.feature) {
+            if m.features[fi].mode == weft_compiler::material::FeatureMode::Static {
+                chosen.insert(fi, vi);
+            }
+        }
+    }
+    let key: Vec<String> =
+        chosen.iter().map(|(&fi, &vi)| format!("{}={}", m.features[fi].name, m.features[fi].values[vi])).collect();
+    let selection = weft_compiler::variants::Selection::one(&m.name, &key.join(","));
+    build_library(path, Some(selection))
+}
+
+/// Compiles `path` into a temporary WGSL library: the `selection`, or every variant.
+fn build_library(path: &Path, selection: Option<weft_compiler::variants::Selection>) -> Result<Loaded, CompileFailure> {
     let dir = tempfile::tempdir().map_err(|e| format!("cannot create a temporary directory: {e}"))?;
     let options = weft_compiler::Options {
-        all_variants: true,
+        all_variants: selection.is_none(),
         targets: vec![weft_compiler::Target::Wgsl],
         incremental: false,
+        selection,
         ..Default::default()
     };
     let out = dir.path().join("lib");
-    weft_compiler::build::build_files(&[path.to_path_buf()], &out, &options)
+    let summary = weft_compiler::build::build_files(&[path.to_path_buf()], &out, &options)
         .map_err(|f| CompileFailure { text: f.render(), build: Some(Box::new(f)) })?;
+    // The one variant asked for is not allowed (its constraints): say why.
+    if let Some(why) = summary.skipped.first() {
+        return Err(why.clone().into());
+    }
     let lib = Library::open(&out).map_err(|e| e.to_string())?;
     let name = lib
         .material_names()
@@ -114,6 +159,13 @@ pub(crate) fn compile(path: &Path) -> Result<Loaded, CompileFailure> {
         .map(|s| s.to_string())
         .ok_or_else(|| "the file defines no material".to_string())?;
     Ok(Loaded { lib, name, _dir: Some(dir) })
+}
+
+impl Loaded {
+    /// The key of the (only) variant of a library compiled on demand.
+    pub(crate) fn lib_key(&self) -> String {
+        self.lib.material(&self.name).ok().and_then(|m| m.variants.first().map(|v| v.key.clone())).unwrap_or_default()
+    }
 }
 
 impl From<CompileFailure> for Failure {
@@ -141,19 +193,30 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
     renderer.check_size(width, height).map_err(runtime)?;
     let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
-    // A .toml is compiled in memory (every variant, WGSL), anything else is a library name.
+    // A .toml is compiled in memory (the one variant drawn, WGSL), anything else is a
+    // library name.
     let loaded = if args.material.ends_with(".toml") {
-        compile(Path::new(&args.material))?
+        let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+        let textures: Vec<String> =
+            args.texture.iter().map(|t| split(t, "--texture").map(|(k, _)| k)).collect::<Result<_, _>>()?;
+        compile_one(Path::new(&args.material), &features, &textures)?
     } else {
         let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
         Loaded { lib: Library::open(&dir).map_err(runtime)?, name: args.material.clone(), _dir: None }
     };
     let (lib, name) = (&loaded.lib, &loaded.name);
     let mut m = lib.instance(name).map_err(runtime)?;
-    for f in &args.feature {
-        let (k, v) = split(f, "--feature")?;
-        m.set_feature(&k, &v).map_err(runtime)?;
+    // All features at once, with those that the textures switch on: a library compiled on
+    // demand holds only the final variant, not the ones on the way to it.
+    let mut features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+    for t in &args.texture {
+        let (k, _) = split(t, "--texture")?;
+        if let Some(link) = m.info.textures.iter().find(|x| x.name == k).and_then(|x| x.feature.clone()) {
+            features.push((link.name, link.value));
+        }
     }
+    let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    m.set_features(&pairs).map_err(runtime)?;
     for t in &args.texture {
         let (k, v) = split(t, "--texture")?;
         let space = m.texture_space(&k).map_err(runtime)?;

@@ -11,7 +11,7 @@
 //! have happened and N frames have shown the current material, prints where the viewport
 //! lies in it, and exits (for tests and docs).
 
-use crate::render::{compile, split, Loaded};
+use crate::render::{compile_one, split, Loaded};
 use crate::Failure;
 use eframe::egui;
 use std::collections::{BTreeMap, HashSet};
@@ -68,15 +68,15 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     if args.size == 0 || args.size > 4096 {
         return Err(user(format!("--size {} is outside 1..=4096", args.size)));
     }
-    let loaded = compile(&args.material)?;
+    // Only the variant shown is compiled; picking another compiles it in the background.
+    let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+    let loaded = compile_one(&args.material, &features, &[])?;
     let mesh = load_mesh(&args.mesh).map_err(user)?;
     let mut instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
     let mut touched = HashSet::new();
-    for f in &args.feature {
-        let (k, v) = split(f, "--feature")?;
-        instance.set_feature(&k, &v).map_err(|e| user(e.to_string()))?;
-        touched.insert(k);
-    }
+    let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    instance.set_features(&pairs).map_err(|e| user(e.to_string()))?;
+    touched.extend(features.iter().map(|(k, _)| k.clone()));
     for p in &args.set {
         let (k, v) = split(p, "--set")?;
         instance.set_text(&k, &v).map_err(|e| user(e.to_string()))?;
@@ -143,6 +143,15 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     }
 }
 
+/// What a background compile was for.
+#[derive(Clone, Debug)]
+enum Compile {
+    /// The material's files changed: the shown variant again.
+    Reload,
+    /// Another variant: the static feature values it was asked for.
+    Variant(Vec<(String, String)>),
+}
+
 /// A `--screenshot` request.
 struct Plan {
     path: PathBuf,
@@ -207,8 +216,12 @@ struct Viewer {
     error: Option<String>,
     status: String,
     save_name: String,
-    reload_tx: Sender<Result<Loaded, String>>,
-    reload_rx: Receiver<Result<Loaded, String>>,
+    reload_tx: Sender<(Compile, Result<Loaded, String>)>,
+    reload_rx: Receiver<(Compile, Result<Loaded, String>)>,
+    /// Variants compiled so far (one library each), by key: switching back is immediate.
+    variants: BTreeMap<String, Loaded>,
+    /// Static feature values asked for while their variant compiles (the old one stays shown).
+    pending: Option<Vec<(String, String)>>,
     changes: Receiver<()>,
     _watcher: Option<notify::RecommendedWatcher>,
     reload_due: Option<Instant>,
@@ -280,6 +293,8 @@ impl Viewer {
             save_name,
             reload_tx,
             reload_rx,
+            variants: BTreeMap::new(),
+            pending: None,
             changes,
             _watcher: watcher,
             reload_due: None,
@@ -354,22 +369,18 @@ impl Viewer {
         if let Some(due) = self.reload_due {
             if Instant::now() >= due && !self.compiling {
                 self.reload_due = None;
-                self.compiling = true;
-                self.status = "compiling…".into();
-                let (tx, path, ctx) = (self.reload_tx.clone(), self.path.clone(), self.ctx.clone());
-                std::thread::spawn(move || {
-                    let _ = tx.send(compile(&path).map_err(|f| f.text));
-                    ctx.request_repaint();
-                });
+                self.spawn_compile(Compile::Reload, self.static_features(&[]));
             } else {
                 self.ctx.request_repaint_after(Duration::from_millis(50));
             }
         }
-        while let Ok(result) = self.reload_rx.try_recv() {
+        while let Ok((what, result)) = self.reload_rx.try_recv() {
             self.compiling = false;
-            match result {
-                Ok(loaded) => match self.carry_over(&loaded) {
+            match (what, result) {
+                (Compile::Reload, Ok(loaded)) => match self.carry_over(&loaded, &[]) {
                     Ok(instance) => {
+                        // The sources changed: variants compiled before are stale.
+                        self.variants.clear();
                         self.loaded = loaded;
                         self.instance = instance;
                         self.error = None;
@@ -380,18 +391,105 @@ impl Viewer {
                     }
                     Err(e) => self.error = Some(e),
                 },
-                Err(text) => {
+                (Compile::Variant(wanted), Ok(loaded)) => {
+                    self.pending = None;
+                    let key = self.key_of(&wanted);
+                    match self.carry_over(&loaded, &wanted) {
+                        Ok(instance) => {
+                            let old = std::mem::replace(&mut self.loaded, loaded);
+                            self.variants.insert(old.lib_key(), old);
+                            self.instance = instance;
+                            self.error = None;
+                            self.status = format!("compiled {key}");
+                            println!("weft view: compiled variant {key}");
+                            self.dirty = true;
+                        }
+                        Err(e) => self.status = e,
+                    }
+                }
+                (Compile::Reload, Err(text)) => {
                     self.status = "compile error: showing the last good material".into();
                     println!("weft view: compile error in {}", self.path.display());
+                    self.error = Some(text);
+                }
+                (Compile::Variant(_), Err(text)) => {
+                    self.pending = None;
+                    self.status = "that variant does not compile: showing the last one".into();
                     self.error = Some(text);
                 }
             }
         }
     }
 
-    /// A fresh instance of the reloaded material with what the user changed carried over
-    /// (where the param, feature or texture still exists with the same type).
-    fn carry_over(&self, loaded: &Loaded) -> Result<MaterialInstance, String> {
+    /// The static feature values shown, with `overrides` applied.
+    fn static_features(&self, overrides: &[(String, String)]) -> Vec<(String, String)> {
+        let mut out: Vec<(String, String)> = self
+            .instance
+            .info
+            .features
+            .iter()
+            .filter(|f| f.mode == weft_runtime::manifest::FeatureMode::Static)
+            .filter_map(|f| self.instance.feature(&f.name).ok().map(|v| (f.name.clone(), v.to_string())))
+            .collect();
+        for (k, v) in overrides {
+            match out.iter_mut().find(|(n, _)| n == k) {
+                Some(slot) => slot.1 = v.clone(),
+                None => out.push((k.clone(), v.clone())),
+            }
+        }
+        out
+    }
+
+    fn key_of(&self, features: &[(String, String)]) -> String {
+        features.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(",")
+    }
+
+    /// Shows the variant with these static feature values changed: at once when it was
+    /// compiled before, else after a background compile (the current one stays on screen).
+    fn request_variant(&mut self, overrides: Vec<(String, String)>) {
+        for (k, _) in &overrides {
+            self.touched.insert(k.clone());
+        }
+        let wanted = self.static_features(&overrides);
+        let key = self.key_of(&wanted);
+        if let Some(loaded) = self.variants.remove(&key) {
+            match self.carry_over(&loaded, &wanted) {
+                Ok(instance) => {
+                    let old = std::mem::replace(&mut self.loaded, loaded);
+                    self.variants.insert(old.lib_key(), old);
+                    self.instance = instance;
+                    self.dirty = true;
+                }
+                Err(e) => self.status = e,
+            }
+            return;
+        }
+        if self.compiling {
+            self.status = "busy compiling; pick it again in a moment".into();
+            return;
+        }
+        self.pending = Some(wanted.clone());
+        self.spawn_compile(Compile::Variant(wanted.clone()), wanted);
+        self.status = format!("compiling {key}…");
+    }
+
+    fn spawn_compile(&mut self, what: Compile, features: Vec<(String, String)>) {
+        self.compiling = true;
+        if matches!(what, Compile::Reload) {
+            self.status = "compiling…".into();
+        }
+        let (tx, path, ctx) = (self.reload_tx.clone(), self.path.clone(), self.ctx.clone());
+        std::thread::spawn(move || {
+            let _ = tx.send((what, compile_one(&path, &features, &[]).map_err(|f| f.text)));
+            ctx.request_repaint();
+        });
+    }
+
+    /// A fresh instance of a (re)compiled material with what the user changed carried over
+    /// (where the param, feature or texture still exists with the same type) and the
+    /// static feature values `wanted`, all features set at once (the library may hold only
+    /// that one variant).
+    fn carry_over(&self, loaded: &Loaded, wanted: &[(String, String)]) -> Result<MaterialInstance, String> {
         let mut next = loaded.lib.instance(&loaded.name).map_err(|e| e.to_string())?;
         for p in &self.instance.info.params {
             if !self.touched.contains(&p.name) {
@@ -402,13 +500,22 @@ impl Viewer {
                 let _ = next.set(&p.name, v);
             }
         }
-        for f in &self.instance.info.features {
-            if self.touched.contains(&f.name) {
-                if let Ok(v) = self.instance.feature(&f.name) {
-                    let _ = next.set_feature(&f.name, v);
-                }
+        let mut features: Vec<(String, String)> = self
+            .instance
+            .info
+            .features
+            .iter()
+            .filter(|f| self.touched.contains(&f.name) && next.info.features.iter().any(|g| g.name == f.name))
+            .filter_map(|f| self.instance.feature(&f.name).ok().map(|v| (f.name.clone(), v.to_string())))
+            .collect();
+        for (k, v) in wanted {
+            match features.iter_mut().find(|(n, _)| n == k) {
+                Some(slot) => slot.1 = v.clone(),
+                None => features.push((k.clone(), v.clone())),
             }
         }
+        let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+        next.set_features(&pairs).map_err(|e| e.to_string())?;
         for (name, file) in &self.texture_files {
             if let Ok(space) = next.texture_space(name) {
                 if let Ok(t) = Texture::from_png(self.gpu, file, space) {
@@ -447,8 +554,13 @@ impl Viewer {
                 let tip = format!("{}{}({} feature)", f.doc, if f.doc.is_empty() { "" } else { "\n" }, f.mode);
                 response.on_hover_text(tip);
                 if chosen != current {
-                    let r = self.instance.set_feature(&f.name, &chosen);
-                    self.user_change(&f.name, r);
+                    match self.instance.set_feature(&f.name, &chosen) {
+                        // Not compiled yet: compile it, keep showing this one.
+                        Err(weft_runtime::Error::VariantNotBuilt { .. }) => {
+                            self.request_variant(vec![(f.name.clone(), chosen)])
+                        }
+                        r => self.user_change(&f.name, r),
+                    }
                 }
             }
         });
@@ -566,6 +678,12 @@ impl Viewer {
                         Ok(()) => {
                             self.status = format!("loaded {file} into {}", t.name);
                             self.dirty = true;
+                        }
+                        // The texture switches on a variant not compiled yet.
+                        Err(weft_runtime::Error::VariantNotBuilt { .. }) if t.feature.is_some() => {
+                            if let Some(link) = &t.feature {
+                                self.request_variant(vec![(link.name.clone(), link.value.clone())]);
+                            }
                         }
                         Err(e) => {
                             self.status = e.to_string();
@@ -906,14 +1024,15 @@ mod tests {
             std::fs::copy(root.join(format!("materials/{m}.toml")), tmp.path().join(format!("{m}.toml")))
                 .expect("copy");
         }
-        let Ok(loaded) = compile(&tmp.path().join("satin.toml")) else { panic!("satin compiles") };
+        let sheen = [("sheen".to_string(), "on".to_string())];
+        let Ok(loaded) = compile_one(&tmp.path().join("satin.toml"), &sheen, &[]) else { panic!("satin compiles") };
         let mut inst = loaded.lib.instance(&loaded.name).expect("instance");
         inst.set("smoothness", 0.25f32).expect("set");
         inst.set("color", [0.5f32, 0.25, 0.125, 1.0]).expect("set");
         inst.set_feature("sheen", "on").expect("feature");
         let text = child_material("satin", "satin_custom", &inst);
         std::fs::write(tmp.path().join("satin_custom.toml"), &text).expect("write");
-        let child = match compile(&tmp.path().join("satin_custom.toml")) {
+        let child = match compile_one(&tmp.path().join("satin_custom.toml"), &[], &[]) {
             Ok(c) => c,
             Err(f) => panic!("the saved material does not compile:\n{}\n{text}", f.text),
         };

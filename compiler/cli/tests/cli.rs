@@ -252,3 +252,66 @@ fn render_refuses_bad_arguments_with_exit_code_1() {
         assert!(!text(&o.stderr).is_empty());
     }
 }
+
+/// `weft build --variants-from`: bad usage lists are user errors (exit 1) that write nothing;
+/// a good one builds exactly its variants and names those that no longer exist.
+#[test]
+fn variants_from_a_usage_list() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let out = tmp.path().join("out");
+    let o = out.to_string_lossy().to_string();
+    let list = |name: &str, text: &str| {
+        let p = tmp.path().join(name);
+        std::fs::write(&p, text).expect("write");
+        p.to_string_lossy().to_string()
+    };
+    let usage = |variants: &str| format!(r#"{{"format": "weft-usage", "version": 1, "variants": [{variants}]}}"#);
+    let cases = [
+        (list("not-json.json", "{\"format\": \"weft-usage\", "), "is not a usage list"),
+        (list("other.json", r#"{"format": "weft-usage", "version": 9, "variants": []}"#), "version 9"),
+        (list("unknown.json", &usage(r#"{"material": "lazer", "key": "default"}"#)), "did you mean `laser`"),
+        (list("malformed.json", &usage(r#"{"material": "laser", "key": "control custom"}"#)), "is not a variant key"),
+    ];
+    for (file, expected) in &cases {
+        let r = weft(&["build", "materials", "-o", &o, "--variants-from", file]);
+        assert_eq!(r.status.code(), Some(1), "{file}: {}", text(&r.stderr));
+        assert!(text(&r.stderr).contains(expected), "{file}: {}", text(&r.stderr));
+        assert!(!out.exists(), "{file}: a failed build wrote {}", out.display());
+    }
+    #[cfg(unix)]
+    {
+        let fifo = tmp.path().join("fifo.json");
+        assert!(Command::new("mkfifo").arg(&fifo).status().expect("mkfifo").success());
+        let r = weft(&["build", "materials", "-o", &o, "--variants-from", &fifo.to_string_lossy()]);
+        assert_eq!(r.status.code(), Some(1));
+        assert!(text(&r.stderr).contains("is a FIFO"), "{}", text(&r.stderr));
+    }
+    let good = list(
+        "good.json",
+        &usage(
+            r#"{"material": "laser", "key": "control=custom,curve=sin"}, {"material": "laser", "key": "curve=tan"}, {"material": "satin", "key": "default"}"#,
+        ),
+    );
+    let r = weft(&["build", "materials", "-o", &o, "--variants-from", &good]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let stdout = text(&r.stdout);
+    assert!(stdout.contains("2 variants") && stdout.contains("`curve=tan` no longer exists"), "{stdout}");
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).expect("manifest")).expect("JSON");
+    let keys = |name: &str| -> Vec<String> {
+        manifest["materials"]
+            .as_array()
+            .expect("materials")
+            .iter()
+            .filter(|m| m["name"] == name)
+            .flat_map(|m| {
+                m["variants"].as_array().expect("variants").iter().map(|v| v["key"].as_str().unwrap_or("").to_string())
+            })
+            .collect()
+    };
+    assert_eq!(keys("laser").len(), 1);
+    assert!(keys("laser")[0].contains("control=custom") && keys("laser")[0].contains("curve=sin"));
+    assert_eq!(keys("satin").len(), 1);
+    assert!(keys("standard").is_empty());
+    assert_eq!(manifest["build"]["selected"], true);
+}

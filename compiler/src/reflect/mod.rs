@@ -438,7 +438,11 @@ pub fn interface_target(t: Target) -> wi::Target {
 pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate::Options) -> wi::Manifest {
     let targets = &options.targets;
     wi::Manifest {
-        build: Some(wi::BuildOptions { all_variants: options.all_variants, max_variants: options.max_variants }),
+        build: Some(wi::BuildOptions {
+            all_variants: options.all_variants,
+            max_variants: options.max_variants,
+            selected: options.selection.is_some(),
+        }),
         compiler: format!("weft {}", crate::VERSION),
         conventions: targets.iter().map(|&t| (t.name().to_string(), crate::emit::conventions(t))).collect(),
         engine: engine(program),

@@ -236,6 +236,65 @@ pub fn selected(m: &Material, all_variants: bool, budget: u64) -> Result<Vec<Var
     Ok(out)
 }
 
+/// Exactly which variants to build, by material name: keys in canonical or partial form
+/// (`curve=sin,control=custom`; unnamed static features take their defaults). Set as
+/// [`crate::Options::selection`] by `weft build --variants-from USAGE.json` and by one-variant
+/// compiles on demand; a material without an entry gets no variant.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Selection {
+    pub keys: std::collections::BTreeMap<String, Vec<String>>,
+}
+
+impl Selection {
+    /// The variants a usage record lists (see `weft_interface::Usage`).
+    pub fn from_usage(usage: &weft_interface::Usage) -> Selection {
+        let mut keys: std::collections::BTreeMap<String, Vec<String>> = Default::default();
+        for v in &usage.variants {
+            keys.entry(v.material.clone()).or_default().push(v.key.clone());
+        }
+        Selection { keys }
+    }
+
+    /// One variant of one material.
+    pub fn one(material: &str, key: &str) -> Selection {
+        Selection { keys: [(material.to_string(), vec![key.to_string()])].into_iter().collect() }
+    }
+}
+
+/// The keys `texts` name for `m`, sorted and without repeats, and one line for each text
+/// that names a variant the material no longer has (an unknown feature or value, a dynamic
+/// feature, a combination its constraints forbid). A text that is not a key at all is an
+/// error.
+pub fn resolve(m: &Material, texts: &[String]) -> Result<(Vec<VariantKey>, Vec<String>), Diagnostic> {
+    let mut keys = Vec::new();
+    let mut gone = Vec::new();
+    for text in texts {
+        let t = text.trim();
+        let malformed = !t.is_empty()
+            && t != "default"
+            && t.split(',').map(str::trim).any(|part| match part.split_once('=') {
+                Some((n, v)) => !is_word(n.trim()) || !is_word(v.trim()),
+                None => true,
+            });
+        if malformed {
+            return Err(Diagnostic::error(format!("`{text}` is not a variant key of `{}`", m.name)).note(
+                "a key is `default` or `feature=value` pairs separated by commas, e.g. `curve=sin,control=custom`",
+            ));
+        }
+        match parse_key(m, t) {
+            Ok(k) => keys.push(k),
+            Err(why) => gone.push(format!("{}: variant `{t}` no longer exists ({why}); skipped", m.name)),
+        }
+    }
+    keys.sort();
+    keys.dedup();
+    Ok((keys, gone))
+}
+
+fn is_word(s: &str) -> bool {
+    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
 /// Parses a full or partial key (`curve=sin,control=custom`); unnamed features take their default.
 pub fn parse_key(m: &Material, text: &str) -> Result<VariantKey, String> {
     let mut key = default_key(m);
