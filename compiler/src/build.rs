@@ -522,6 +522,12 @@ impl Build {
         self
     }
 
+    /// Run spirv-opt's performance or size recipe on the SPIR-V (needs SPIRV-Tools installed).
+    pub fn optimize(mut self, level: crate::emit::Optimize) -> Self {
+        self.options.optimize = Some(level);
+        self
+    }
+
     /// Build exactly these variants (for example [`read_usage`] of a recorded session).
     pub fn selection(mut self, selection: crate::variants::Selection) -> Self {
         self.options.selection = Some(selection);

@@ -50,6 +50,8 @@ pub struct Options {
     /// Build exactly these variants (a usage list, a compile on demand) instead of each
     /// material's `[variants] build` filter; see [`variants::Selection`].
     pub selection: Option<variants::Selection>,
+    /// Run spirv-opt's performance or size recipe on the SPIR-V output (then spirv-val).
+    pub optimize: Option<emit::Optimize>,
 }
 
 impl Default for Options {
@@ -60,6 +62,7 @@ impl Default for Options {
             max_variants: variants::DEFAULT_VARIANT_BUDGET,
             incremental: true,
             selection: None,
+            optimize: None,
         }
     }
 }
@@ -104,6 +107,9 @@ pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> Str
     let targets: Vec<&str> = options.targets.iter().map(|t| t.name()).collect();
     field(targets.join(",").as_bytes());
     field(&[u8::from(options.all_variants)]);
+    if let Some(level) = options.optimize {
+        field(format!("optimize={}", level.name()).as_bytes());
+    }
     if let Some(sel) = &options.selection {
         let keys = sel.keys.get(&fe.material.name).map(|k| k.join("\n")).unwrap_or_default();
         field(format!("selection\n{keys}").as_bytes());
@@ -282,6 +288,16 @@ fn backend_diagnostic(m: &Material, key: &VariantKey, target: Target, e: emit::E
     ))
 }
 
+/// `v` with its SPIR-V optimised as [`Options::optimize`] asks.
+fn optimized(fe: &Frontend, mut v: CompiledVariant, options: &Options) -> Result<CompiledVariant, Diagnostic> {
+    let Some(level) = options.optimize else { return Ok(v) };
+    for o in v.outputs.iter_mut().filter(|o| o.target == Target::SpirV) {
+        o.bytes = emit::spirv_opt::optimize(&o.bytes, level)
+            .map_err(|e| backend_diagnostic(&fe.material, &v.key, Target::SpirV, e))?;
+    }
+    Ok(v)
+}
+
 /// Compiles the selected variants of a checked material, in parallel.
 pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMaterial, Vec<Diagnostic>> {
     use rayon::prelude::*;
@@ -292,8 +308,10 @@ pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMater
         }
         None => (variants::selected(&fe.material, options.all_variants, options.max_variants)?, Vec::new()),
     };
-    let results: Vec<Result<CompiledVariant, Diagnostic>> =
-        keys.par_iter().map(|k| compile_variant(&fe, k, &options.targets)).collect();
+    let results: Vec<Result<CompiledVariant, Diagnostic>> = keys
+        .par_iter()
+        .map(|k| compile_variant(&fe, k, &options.targets).and_then(|v| optimized(&fe, v, options)))
+        .collect();
     let mut variants = Vec::new();
     let mut diags: Vec<Diagnostic> = Vec::new();
     // The same problem in many variants is reported once, with a count.

@@ -139,6 +139,20 @@ pub struct BuildOptions {
     /// demand) instead of the materials' filters (absent when false).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub selected: bool,
+    /// The spirv-opt recipe the SPIR-V went through (absent: as naga wrote it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimize: Option<SpirvOptimize>,
+}
+
+/// A spirv-opt recipe (`weft build --optimize`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum SpirvOptimize {
+    /// `-O`.
+    Performance,
+    /// `-Os`.
+    Size,
 }
 
 /// What an application drew: each (material, variant) it created pipelines for, with those

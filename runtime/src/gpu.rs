@@ -18,6 +18,23 @@ pub struct Gpu {
 static NEXT_GPU_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 impl Gpu {
+    /// A buffer holding `contents` (padded to 4 bytes), written through the queue. Unlike
+    /// wgpu's `create_buffer_init`, which panics when the buffer comes back invalid (a lost
+    /// device, a validation error), a failure here surfaces in the caller's error scope.
+    pub fn buffer(&self, label: &str, contents: &[u8], usage: wgpu::BufferUsages) -> wgpu::Buffer {
+        let size = (contents.len().max(4) as u64).div_ceil(4) * 4;
+        let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: usage | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let mut padded = contents.to_vec();
+        padded.resize(size as usize, 0);
+        self.queue.write_buffer(&buffer, 0, &padded);
+        buffer
+    }
+
     /// Opens the first adapter the Vulkan/Metal/DX12 loader offers, falling back to a
     /// software adapter (lavapipe). No adapter at all is an `Err` naming what to install.
     pub fn new() -> Result<Gpu> {
@@ -46,7 +63,9 @@ impl Gpu {
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("weft"),
-                required_features: wgpu::Features::empty(),
+                // SPIR-V straight to the driver where the back end can (Vulkan), for
+                // `ShaderSource::SpirV`: what an engine that is not wgpu would do.
+                required_features: adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS,
                 required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
                 experimental_features: wgpu::ExperimentalFeatures::disabled(),
                 memory_hints: wgpu::MemoryHints::Performance,

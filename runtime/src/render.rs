@@ -15,7 +15,6 @@ use crate::texture::{ColorSpace, Image, Texture};
 use glam::{Mat4, Vec3};
 use std::collections::HashMap;
 use std::sync::Arc;
-use wgpu::util::DeviceExt;
 
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -25,7 +24,7 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 pub struct PipelineCache {
     modules: HashMap<String, Arc<wgpu::ShaderModule>>,
     layouts: HashMap<String, Arc<wgpu::BindGroupLayout>>,
-    pipelines: HashMap<(String, String, usize, wgpu::TextureFormat), Arc<wgpu::RenderPipeline>>,
+    pipelines: HashMap<(String, String, usize, wgpu::TextureFormat, ShaderSource), Arc<wgpu::RenderPipeline>>,
     /// Number of pipelines created.
     pub created: usize,
     /// Every (material, variant key, pass index) drawn, kept across devices (the usage list).
@@ -62,6 +61,20 @@ pub struct Renderer<'g> {
     /// CPU time the last `render` spent recording and finishing its command buffer (the
     /// pass's binds and draws, and the copy back), in seconds: the cost instancing saves.
     pub record_seconds: f64,
+    /// Which of the library's files the pipelines are made from (default WGSL).
+    pub shader_source: ShaderSource,
+}
+
+/// The library target a [`Renderer`] draws from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ShaderSource {
+    /// The WGSL files.
+    #[default]
+    Wgsl,
+    /// The SPIR-V files, handed to the driver as they are where the device allows it
+    /// (Vulkan: `PASSTHROUGH_SHADERS`), else through wgpu's SPIR-V front end; for example
+    /// to check what `weft build --optimize` shipped.
+    SpirV,
 }
 
 /// How a shell pass (fur) issues its layers. Both give the same image: the vertex stage
@@ -317,6 +330,7 @@ impl<'g> Renderer<'g> {
             stats: DrawStats::default(),
             shell_draws: ShellDraws::default(),
             record_seconds: 0.0,
+            shader_source: ShaderSource::Wgsl,
         })
     }
 
@@ -369,7 +383,7 @@ impl<'g> Renderer<'g> {
         pass_index: usize,
     ) -> Result<Arc<wgpu::RenderPipeline>> {
         let variant = m.variant()?;
-        let key = (m.info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT);
+        let key = (m.info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
         {
             let mut cache = self.cache(lib)?;
             cache.used.insert((key.0.clone(), key.1.clone(), pass_index));
@@ -378,9 +392,13 @@ impl<'g> Renderer<'g> {
             }
         }
         let material_layout = self.material_layout(lib, m)?;
-        let index = variant.files.wgsl.ok_or_else(|| Error::MissingShader {
+        let file = match self.shader_source {
+            ShaderSource::Wgsl => variant.files.wgsl,
+            ShaderSource::SpirV => variant.files.spirv,
+        };
+        let index = file.ok_or_else(|| Error::MissingShader {
             path: variant.key.clone(),
-            message: "the library has no WGSL for this variant".into(),
+            message: format!("the library has no {:?} for this variant", self.shader_source),
         })?;
         let path = m.info.path(index).unwrap_or_default();
         let module = {
@@ -395,16 +413,50 @@ impl<'g> Renderer<'g> {
                 Some(m) => m,
                 None => {
                     let (path, bytes) = lib.read_material_file(&m.info, index)?;
-                    let text = String::from_utf8(bytes)
-                        .map_err(|_| Error::MissingShader { path: path.clone(), message: "not UTF-8".into() })?;
+                    let source = match self.shader_source {
+                        ShaderSource::Wgsl => wgpu::ShaderSource::Wgsl(
+                            String::from_utf8(bytes)
+                                .map_err(|_| Error::MissingShader { path: path.clone(), message: "not UTF-8".into() })?
+                                .into(),
+                        ),
+                        ShaderSource::SpirV => {
+                            if bytes.len() % 4 != 0 {
+                                return Err(Error::BadShader {
+                                    path,
+                                    message: "not SPIR-V (length not a multiple of 4)".into(),
+                                });
+                            }
+                            let words: Vec<u32> =
+                                bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+                            wgpu::ShaderSource::SpirV(words.into())
+                        }
+                    };
                     // A library's shader that does not compile is the library's fault, not a bug.
+                    let passthrough = self.gpu.device.features().contains(wgpu::Features::PASSTHROUGH_SHADERS);
+                    let ep = &lib.manifest.engine.entry_points;
                     let module = self
                         .gpu
-                        .scoped(&format!("compiling {path}"), || {
-                            self.gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                                label: Some(&path),
-                                source: wgpu::ShaderSource::Wgsl(text.into()),
-                            })
+                        .scoped(&format!("compiling {path}"), || match source {
+                            wgpu::ShaderSource::SpirV(words) if passthrough => {
+                                let entry = |name: &str| wgpu::PassthroughShaderEntryPoint {
+                                    name: name.to_string().into(),
+                                    workgroup_size: (1, 1, 1),
+                                };
+                                let desc = wgpu::ShaderModuleDescriptorPassthrough {
+                                    label: Some(&path),
+                                    entry_points: vec![entry(&ep.vertex), entry(&ep.fragment)].into(),
+                                    spirv: Some(words),
+                                    ..Default::default()
+                                };
+                                // SAFETY: the driver gets the module as-is. It is the file the
+                                // manifest names, checked against its SHA-256 above, and weft's
+                                // build validated it with naga and spirv-val.
+                                unsafe { self.gpu.device.create_shader_module_passthrough(desc) }
+                            }
+                            source => self
+                                .gpu
+                                .device
+                                .create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(&path), source }),
                         })
                         .map_err(|e| match e {
                             Error::Gpu { message, .. } => Error::BadShader { path: path.clone(), message },
@@ -563,13 +615,11 @@ impl<'g> Renderer<'g> {
         let gpu = self.gpu;
         let sampler = &self.sampler;
         gpu.scoped("binding a material", || {
-            let block = m.info.uniform_block.as_ref().map(|_| {
-                gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some("material block"),
-                    contents: m.block_bytes(),
-                    usage: wgpu::BufferUsages::UNIFORM,
-                })
-            });
+            let block = m
+                .info
+                .uniform_block
+                .as_ref()
+                .map(|_| gpu.buffer("material block", m.block_bytes(), wgpu::BufferUsages::UNIFORM));
             let mut entries = Vec::new();
             if let Some(b) = &block {
                 entries.push(wgpu::BindGroupEntry { binding: 0, resource: b.as_entire_binding() });
@@ -695,11 +745,7 @@ impl<'g> Renderer<'g> {
             );
             let color_view = color.create_view(&Default::default());
             let depth_view = depth.create_view(&Default::default());
-            let frame_buf = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some("frame"),
-                contents: &frame_bytes,
-                usage: wgpu::BufferUsages::UNIFORM,
-            });
+            let frame_buf = gpu.buffer("frame", &frame_bytes, wgpu::BufferUsages::UNIFORM);
             let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                 label: Some("frame"),
                 layout: &self.frame_layout,
@@ -715,27 +761,15 @@ impl<'g> Renderer<'g> {
             let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
                 .iter()
                 .map(|m| {
-                    let vb = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some("vertices"),
-                        contents: bytemuck::cast_slice(&m.vertices),
-                        usage: wgpu::BufferUsages::VERTEX,
-                    });
-                    let ib = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some("indices"),
-                        contents: bytemuck::cast_slice(&m.indices),
-                        usage: wgpu::BufferUsages::INDEX,
-                    });
+                    let vb = gpu.buffer("vertices", bytemuck::cast_slice(&m.vertices), wgpu::BufferUsages::VERTEX);
+                    let ib = gpu.buffer("indices", bytemuck::cast_slice(&m.indices), wgpu::BufferUsages::INDEX);
                     (vb, ib, m.indices.len() as u32)
                 })
                 .collect();
             let draw_groups: Vec<wgpu::BindGroup> = prepared
                 .iter()
                 .map(|(_, _, bytes, _, _)| {
-                    let buf = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                        label: Some("draw"),
-                        contents: bytes,
-                        usage: wgpu::BufferUsages::UNIFORM,
-                    });
+                    let buf = gpu.buffer("draw", bytes, wgpu::BufferUsages::UNIFORM);
                     gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("draw"),
                         layout: &self.draw_layout,

@@ -306,3 +306,55 @@ fn keys_that_no_longer_exist_are_skipped_and_named() {
     assert!(summary.skipped[1].contains("unknown feature `glow`"), "{:?}", summary.skipped);
     assert!(summary.to_string().contains("no longer exists"), "printed by the CLI");
 }
+
+// SPIR-V optimised by `weft build --optimize` draws what the unoptimised module draws.
+
+fn spirv_library(dir: &std::path::Path, optimize: Option<weft_compiler::emit::Optimize>) -> Library {
+    let options = weft_compiler::Options {
+        targets: vec![weft_compiler::Target::Wgsl, weft_compiler::Target::SpirV],
+        optimize,
+        incremental: false,
+        ..Default::default()
+    };
+    weft_compiler::build::build_dir(&common::root().join("materials"), dir, &options)
+        .unwrap_or_else(|f| panic!("{}", f.render()));
+    Library::open(dir).expect("opens")
+}
+
+#[test]
+fn optimised_spirv_renders_like_the_unoptimised_module() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let plain = spirv_library(&tmp.path().join("plain"), None);
+    let perf = spirv_library(&tmp.path().join("perf"), Some(weft_compiler::emit::Optimize::Performance));
+    let size = spirv_library(&tmp.path().join("size"), Some(weft_compiler::emit::Optimize::Size));
+    assert!(perf
+        .manifest
+        .build
+        .as_ref()
+        .is_some_and(|b| b.optimize == Some(weft_interface::SpirvOptimize::Performance)));
+    let gpu = common::gpu();
+    let sphere = Arc::new(Mesh::uv_sphere(48, 24));
+    let draw = |lib: &Library, name: &str, source: ShaderSource| {
+        let mut renderer = Renderer::new(&gpu).expect("renderer");
+        renderer.shader_source = source;
+        let mut scene = Scene::new(Camera::ortho_front());
+        scene.add(sphere.clone(), lib.instance(name).expect("instance"));
+        renderer.render(lib, &scene, 48, 48).unwrap_or_else(|e| panic!("{name} {source:?}: {e}"))
+    };
+    let diff = |a: &Image, b: &Image| {
+        let d: Vec<f32> =
+            a.rgba.iter().zip(&b.rgba).flat_map(|(p, q)| (0..4).map(move |c| (p[c] - q[c]).abs())).collect();
+        (d.iter().sum::<f32>() / d.len() as f32, d.iter().cloned().fold(0.0, f32::max))
+    };
+    for name in plain.material_names() {
+        let wgsl = draw(&plain, name, ShaderSource::Wgsl);
+        let spirv = draw(&plain, name, ShaderSource::SpirV);
+        let (mean, max) = diff(&wgsl, &spirv);
+        assert!(mean < 1e-4 && max < 1e-2, "{name}: naga's SPIR-V against its WGSL: mean {mean}, max {max}");
+        for (lib, what) in [(&perf, "-O"), (&size, "-Os")] {
+            let (mean, max) = diff(&spirv, &draw(lib, name, ShaderSource::SpirV));
+            // spirv-opt may reassociate and fold float arithmetic: a few ulps, not a look.
+            assert!(mean < 1e-3 && max < 5e-2, "{name} {what}: mean {mean}, max {max}");
+        }
+    }
+}

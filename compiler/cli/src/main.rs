@@ -52,6 +52,9 @@ enum Command {
         /// (`Library::write_usage`, docs/usage.md); says which no longer exist.
         #[arg(long, value_name = "USAGE.json", conflicts_with = "all_variants")]
         variants_from: Option<PathBuf>,
+        /// Run spirv-opt on the SPIR-V: `performance` (-O) or `size` (-Os); needs SPIRV-Tools.
+        #[arg(long, value_name = "performance|size")]
+        optimize: Option<String>,
     },
     /// Check materials and print diagnostics; write nothing.
     Check {
@@ -106,15 +109,28 @@ fn main() -> ExitCode {
     };
     let mut sources = SourceMap::new();
     let result = match cli.command {
-        Command::Build { dir, out, targets, all_variants, max_variants, force, variants_from } => {
-            match variants_from.as_deref().map(weft_compiler::build::read_usage).transpose() {
-                Ok(selection) => build(
+        Command::Build { dir, out, targets, all_variants, max_variants, force, variants_from, optimize } => {
+            let optimize = match optimize.as_deref().map(|o| (o, weft_compiler::emit::Optimize::parse(o))) {
+                None => Ok(None),
+                Some((_, Some(level))) => Ok(Some(level)),
+                Some((o, None)) => Err(usage(format!("unknown --optimize `{o}`; expected performance or size"))),
+            };
+            match (variants_from.as_deref().map(weft_compiler::build::read_usage).transpose(), optimize) {
+                (Ok(selection), Ok(optimize)) => build(
                     dir,
                     out,
                     targets,
-                    Options { all_variants, max_variants, incremental: !force, selection, ..Options::default() },
+                    Options {
+                        all_variants,
+                        max_variants,
+                        incremental: !force,
+                        selection,
+                        optimize,
+                        ..Options::default()
+                    },
                 ),
-                Err(d) => Err(Failure::from(vec![d])),
+                (Err(d), _) => Err(Failure::from(vec![d])),
+                (_, Err(f)) => Err(f),
             }
         }
         Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),

@@ -28,23 +28,13 @@ fn located<T>(sources: &mut SourceMap, r: Result<T, Vec<Diagnostic>>) -> Result<
     r.map_err(|diags| Failure { diags, sources: Some(std::mem::take(sources)) })
 }
 
-fn optimized(bytes: &[u8], dir: &Path) -> Option<SpirvStats> {
-    let input = dir.join("in.spv");
-    let output = dir.join("out.spv");
-    std::fs::write(&input, bytes).ok()?;
-    let ok = std::process::Command::new("spirv-opt")
-        .arg("-O")
-        .arg(&input)
-        .arg("-o")
-        .arg(&output)
-        .output()
-        .ok()?
-        .status
-        .success();
-    if !ok {
-        return None;
-    }
-    spirv_stats(&std::fs::read(&output).ok()?)
+/// Counts after spirv-opt -O (through the `spirv-tools` crate on the installed SPIRV-Tools,
+/// as `weft build --optimize performance` runs it).
+fn optimized(bytes: &[u8]) -> Result<SpirvStats, Failure> {
+    let fail = |message: String| Failure { diags: vec![Diagnostic::error(message)], sources: None };
+    let out = weft_compiler::emit::spirv_opt::optimize(bytes, weft_compiler::emit::Optimize::Performance)
+        .map_err(|e| fail(e.to_string()))?;
+    spirv_stats(&out).ok_or_else(|| fail("spirv-opt wrote a module weft cannot read".into()))
 }
 
 fn cell(s: Option<SpirvStats>) -> String {
@@ -61,8 +51,7 @@ fn mean(list: &[SpirvStats]) -> [f64; 4] {
     [sum(|s| s.instructions), sum(|s| s.samples), sum(|s| s.alu), sum(|s| s.branches)]
 }
 
-fn uber_table(files: &[PathBuf], all_variants: bool, budget: u64, dir: &Path) -> Result<(), Failure> {
-    let user = |d: Vec<Diagnostic>| Failure { diags: d, sources: None };
+fn uber_table(files: &[PathBuf], all_variants: bool, budget: u64) -> Result<(), Failure> {
     println!("Static variants (mean, after spirv-opt -O) against one dynamic uber-shader (after -O).");
     println!();
     println!("| material | static variants | instr | samples | ALU | branches | uber instr | samples | ALU | branches | uber / static instr | ALU |");
@@ -77,14 +66,12 @@ fn uber_table(files: &[PathBuf], all_variants: bool, budget: u64, dir: &Path) ->
         for key in &keys {
             let v = weft_compiler::compile_variant(&fe, key, &[Target::SpirV]).map_err(|d| vec![d]);
             let v = located(&mut sources, v)?;
-            statics.extend(optimized(&v.outputs[0].bytes, dir));
+            statics.push(optimized(&v.outputs[0].bytes)?);
         }
         let name = fe.material.name.clone();
         let uber = weft_compiler::compile_uber_shader(fe, &keys, &[Target::SpirV]).map_err(|d| vec![d]);
         let uber = located(&mut sources, uber)?;
-        let (Some(u), false) = (optimized(&uber.outputs[0].bytes, dir), statics.len() < keys.len()) else {
-            return Err(user(vec![Diagnostic::error("spirv-opt failed (is SPIRV-Tools installed?)")]));
-        };
+        let u = optimized(&uber.outputs[0].bytes)?;
         let s = mean(&statics);
         println!(
             "| {name} | {} | {:.0} | {:.1} | {:.0} | {:.1} | {} | {} | {} | {} | {:.2} | {:.2} |",
@@ -111,10 +98,8 @@ pub fn run(args: StatsArgs) -> Result<(), Failure> {
     } else {
         args.files
     };
-    let tmp =
-        tempfile::tempdir().map_err(|e| Failure { diags: vec![Diagnostic::error(e.to_string())], sources: None })?;
     if args.uber {
-        return uber_table(&files, args.all_variants, args.max_variants, tmp.path());
+        return uber_table(&files, args.all_variants, args.max_variants);
     }
     let mut sources = SourceMap::new();
     println!(
@@ -135,7 +120,7 @@ pub fn run(args: StatsArgs) -> Result<(), Failure> {
                 fe.material.name,
                 key.display(&fe.material),
                 cell(spirv_stats(bytes)),
-                cell(optimized(bytes, tmp.path()))
+                cell(Some(optimized(bytes)?))
             );
         }
     }

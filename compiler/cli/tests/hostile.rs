@@ -414,3 +414,38 @@ fn hlsl_direct_without_spirv_cross_is_a_user_error() {
     assert!(err.contains("needs SPIRV-Cross") && err.contains("apt-get install spirv-cross"), "{err}");
     assert!(!out.exists());
 }
+
+#[test]
+fn optimize_without_spirv_tools_is_a_user_error() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mats = tiny_materials(tmp.path());
+    let empty = tmp.path().join("no-tools");
+    std::fs::create_dir_all(&empty).expect("mkdir");
+    let out = tmp.path().join("out");
+    let o = weft_cmd(&["build", &s(&mats), "-o", &s(&out), "--optimize", "performance"])
+        .env("PATH", &empty)
+        .output()
+        .expect("run weft");
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("SPIRV-Tools") && err.contains("apt-get install spirv-tools"), "{err}");
+    assert!(!out.exists());
+    // With the tools: the SPIR-V is smaller and the manifest says how it was made.
+    let plain = tmp.path().join("plain");
+    assert!(weft_cmd(&["build", &s(&mats), "-o", &s(&plain)]).status().expect("runs").success());
+    assert!(weft_cmd(&["build", &s(&mats), "-o", &s(&out), "--optimize", "size"]).status().expect("runs").success());
+    let spv_bytes = |dir: &Path| -> u64 {
+        let mut n = 0;
+        for e in std::fs::read_dir(dir).expect("lib").flatten().filter(|e| e.path().is_dir()) {
+            for f in std::fs::read_dir(e.path()).expect("material").flatten() {
+                if f.path().extension().is_some_and(|x| x == "spv") {
+                    n += f.metadata().expect("meta").len();
+                }
+            }
+        }
+        n
+    };
+    assert!(spv_bytes(&out) < spv_bytes(&plain), "{} >= {}", spv_bytes(&out), spv_bytes(&plain));
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).expect("manifest");
+    assert!(manifest.contains("\"optimize\": \"size\""), "{manifest}");
+}

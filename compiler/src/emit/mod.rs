@@ -10,9 +10,11 @@
 //!
 //! [`texture_unit`] is 0 for the environment map and 1 + i for material texture i.
 
+pub mod spirv_opt;
 use crate::lower::{FS_ENTRY, VS_ENTRY};
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 use naga::ResourceBinding;
+pub use spirv_opt::Optimize;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Output languages.

@@ -442,6 +442,10 @@ pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate
             all_variants: options.all_variants,
             max_variants: options.max_variants,
             selected: options.selection.is_some(),
+            optimize: options.optimize.map(|o| match o {
+                crate::emit::Optimize::Performance => wi::SpirvOptimize::Performance,
+                crate::emit::Optimize::Size => wi::SpirvOptimize::Size,
+            }),
         }),
         compiler: format!("weft {}", crate::VERSION),
         conventions: targets.iter().map(|&t| (t.name().to_string(), crate::emit::conventions(t))).collect(),
