@@ -4,7 +4,7 @@
 use crate::diag::{render_all, Diagnostic, SourceMap};
 use crate::emit::Target;
 use crate::reflect;
-use crate::{compile_material, fingerprint, load, out_dir, CompiledMaterial, Frontend, Options};
+use crate::{fingerprint, load, out_dir, CompiledMaterial, Frontend, Options};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -199,45 +199,22 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
             (fe, hash, reused)
         })
         .collect();
-    use rayon::prelude::*;
-    let results: Vec<Result<Built, Vec<Diagnostic>>> = jobs
-        .into_par_iter()
-        .map(|(fe, hash, reused)| match reused {
-            Some(r) => Ok(Built::Reused(fe, Box::new(r))),
-            None => compile_material(fe, options).map(|cm| Built::Compiled(cm, hash)),
-        })
-        .collect();
-    let mut built = Vec::new();
-    for r in results {
-        match r {
-            Ok(c) => built.push(c),
-            Err(d) => diags.extend(d),
-        }
-    }
+    let written = write_outputs(jobs, out, options, recovered, &guard, &mut diags);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
-    let skipped: Vec<String> = built
-        .iter()
-        .filter_map(|b| match b {
-            Built::Compiled(cm, _) => Some(cm.skipped.clone()),
-            Built::Reused(..) => None,
-        })
-        .flatten()
-        .collect();
-    let mut summary = write_outputs(&built, out, options, recovered, &guard)
-        .map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
-    summary.skipped = skipped;
+    let mut summary = written.map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
 }
 
-/// A material taken from the previous build: its manifest entry and its files' bytes.
+/// A material taken from the previous build: its manifest entry and its files (path
+/// relative to the output, size), checked against their names.
 struct Reused {
     entry: weft_interface::Material,
     hash: String,
-    files: Vec<(String, Vec<u8>)>,
+    files: Vec<(String, u64)>,
 }
 
 impl Reused {
@@ -247,8 +224,12 @@ impl Reused {
 }
 
 /// The manifest file's text; the engine interface comes from any material's program.
-fn manifest_text(any: &Built, entries: Vec<weft_interface::Material>, options: &Options) -> Result<String, Diagnostic> {
-    let manifest = reflect::manifest(&any.frontend().program, entries, options);
+fn manifest_text(
+    any: &Frontend,
+    entries: Vec<weft_interface::Material>,
+    options: &Options,
+) -> Result<String, Diagnostic> {
+    let manifest = reflect::manifest(&any.program, entries, options);
     let value = serde_json::to_value(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
     Ok(reflect::json::to_text(&value))
 }
@@ -256,15 +237,6 @@ fn manifest_text(any: &Built, entries: Vec<weft_interface::Material>, options: &
 enum Built {
     Compiled(CompiledMaterial, String),
     Reused(Frontend, Box<Reused>),
-}
-
-impl Built {
-    fn frontend(&self) -> &Frontend {
-        match self {
-            Built::Compiled(cm, _) => &cm.frontend,
-            Built::Reused(fe, _) => fe,
-        }
-    }
 }
 
 /// Beside the manifest: each material's [`fingerprint`], for incremental builds. It is not
@@ -295,18 +267,20 @@ fn previous_build(out: &Path) -> std::collections::HashMap<String, (weft_interfa
     map
 }
 
-fn fingerprints_text(built: &[Built]) -> String {
-    let map: serde_json::Map<String, serde_json::Value> = built
-        .iter()
-        .map(|b| {
-            let hash = match b {
-                Built::Compiled(_, h) => h,
-                Built::Reused(_, r) => &r.hash,
-            };
-            (b.frontend().material.name.clone(), serde_json::json!(hash))
-        })
-        .collect();
+/// `.weft-fingerprints.json`: (material name, fingerprint) pairs.
+fn fingerprints_text<'a>(pairs: impl Iterator<Item = (&'a str, &'a str)>) -> String {
+    let map: serde_json::Map<String, serde_json::Value> =
+        pairs.map(|(name, hash)| (name.to_string(), serde_json::json!(hash))).collect();
     serde_json::to_string_pretty(&map).unwrap_or_default() + "\n"
+}
+
+impl Built {
+    fn fingerprint(&self) -> (&str, &str) {
+        match self {
+            Built::Compiled(cm, h) => (&cm.frontend.material.name, h),
+            Built::Reused(fe, r) => (&fe.material.name, &r.hash),
+        }
+    }
 }
 
 /// The previous outputs of a material if its fingerprint is `hash` and every file it lists
@@ -315,7 +289,7 @@ fn reuse(out: &Path, entry: &weft_interface::Material, old: &str, hash: &str) ->
     if old != hash {
         return None;
     }
-    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut files: Vec<(String, u64)> = Vec::new();
     for index in 0..entry.files.len() as u32 {
         let rel = entry.path(index)?;
         // Only plain relative paths inside `out`, named by their content.
@@ -326,7 +300,7 @@ fn reuse(out: &Path, entry: &weft_interface::Material, old: &str, hash: &str) ->
         if !reflect::sha256_hex(&bytes).starts_with(weft_interface::file_hash(&rel)?) {
             return None;
         }
-        files.push((rel, bytes));
+        files.push((rel, bytes.len() as u64));
     }
     Some(Reused { entry: entry.clone(), hash: hash.to_string(), files })
 }
@@ -339,130 +313,176 @@ pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSumma
 
 /// When every material was reused and the manifest would not change, `out` is already what
 /// this build would write: nothing is written (a no-op rebuild).
-fn up_to_date(built: &[Built], out: &Path, options: &Options) -> Option<BuildSummary> {
-    let mut summary = BuildSummary { materials: built.len(), ..Default::default() };
+fn up_to_date(jobs: &[(Frontend, String, Option<Reused>)], out: &Path, options: &Options) -> Option<BuildSummary> {
+    let mut summary = BuildSummary { materials: jobs.len(), ..Default::default() };
     let mut entries = Vec::new();
-    for b in built {
-        let Built::Reused(_, r) = b else { return None };
+    for (_, _, r) in jobs {
+        let r = r.as_ref()?;
         summary.reused += 1;
         summary.variants += r.variant_count();
         summary.files += r.files.len();
-        summary.bytes += r.files.iter().map(|(_, b)| b.len() as u64).sum::<u64>();
+        summary.bytes += r.files.iter().map(|(_, n)| n).sum::<u64>();
         entries.push(r.entry.clone());
     }
-    let text = manifest_text(built.first()?, entries, options).ok()?;
+    let text = manifest_text(&jobs.first()?.0, entries, options).ok()?;
     let old = std::fs::read(out.join("manifest.json")).ok()?;
     let fingerprints = std::fs::read(out.join(FINGERPRINTS_FILE)).ok()?;
-    (old == text.as_bytes() && fingerprints == fingerprints_text(built).as_bytes()).then(|| {
+    let expected = fingerprints_text(jobs.iter().map(|(fe, h, _)| (fe.material.name.as_str(), h.as_str())));
+    (old == text.as_bytes() && fingerprints == expected.as_bytes()).then(|| {
         summary.files += 2;
         summary.bytes += (old.len() + fingerprints.len()) as u64;
         summary
     })
 }
 
-/// Writes every output and the manifest into a fresh temporary directory beside `out`,
-/// then swaps it into place (see [`crate::out_dir`] for the guarantees).
+/// Compiles what is not reused and writes every output and the manifest into a fresh
+/// temporary directory beside `out`, then swaps it into place (see [`crate::out_dir`] for
+/// the guarantees). Materials go one after another, each in chunks of variants whose files
+/// are written as soon as they are compiled ([`crate::compile_material_streaming`]), so
+/// memory does not grow with the variant space. Compile errors go to `diags` (every
+/// material is still compiled, to report them all) and leave `out` untouched.
 fn write_outputs(
-    built: &[Built],
+    jobs: Vec<(Frontend, String, Option<Reused>)>,
     out: &Path,
     options: &Options,
     recovered: Vec<String>,
     guard: &out_dir::Guard,
+    diags: &mut Vec<Diagnostic>,
 ) -> Result<BuildSummary, Diagnostic> {
-    if let Some(summary) = up_to_date(built, out, options) {
-        return Ok(BuildSummary { recovered, ..summary });
+    use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+    // A no-op rebuild: every material reused and the manifest unchanged.
+    if !diags.iter().any(Diagnostic::is_error) {
+        if let Some(summary) = up_to_date(&jobs, out, options) {
+            return Ok(BuildSummary { recovered, ..summary });
+        }
     }
     let io =
         |what: &str, p: &Path, e: std::io::Error| Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()));
     let tmp = guard.tmp();
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
+    let files_written = AtomicUsize::new(0);
+    let bytes_written = AtomicU64::new(0);
+    let write = |rel: &str, bytes: &[u8]| {
+        let path = tmp.join(rel);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
+        }
+        std::fs::write(&path, bytes).map_err(|e| io("write", &path, e))?;
+        out_dir::fault_point();
+        files_written.fetch_add(1, Ordering::Relaxed);
+        bytes_written.fetch_add(bytes.len() as u64, Ordering::Relaxed);
+        Ok::<(), Diagnostic>(())
+    };
     let result = (|| {
-        let mut summary = BuildSummary { materials: built.len(), ..Default::default() };
+        let mut summary = BuildSummary { materials: jobs.len(), ..Default::default() };
         let mut entries = Vec::new();
-        let write = |rel: &str, bytes: &[u8], summary: &mut BuildSummary| {
-            let path = tmp.join(rel);
-            if let Some(dir) = path.parent() {
-                std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
-            }
-            std::fs::write(&path, bytes).map_err(|e| io("write", &path, e))?;
-            out_dir::fault_point();
-            summary.files += 1;
-            summary.bytes += bytes.len() as u64;
-            Ok::<(), Diagnostic>(())
-        };
-        for b in built {
-            let cm = match b {
-                Built::Reused(_, r) => {
-                    summary.reused += 1;
-                    summary.variants += r.variant_count();
-                    for (rel, bytes) in &r.files {
-                        write(rel, bytes, &mut summary)?;
+        let mut built: Vec<Built> = Vec::new();
+        for (fe, hash, reused) in jobs {
+            if let Some(r) = reused {
+                summary.reused += 1;
+                summary.variants += r.variant_count();
+                for (rel, size) in &r.files {
+                    // Content-addressed files never change: link them, copy where that fails.
+                    let (from, to) = (out.join(rel), tmp.join(rel));
+                    if let Some(dir) = to.parent() {
+                        std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
                     }
-                    entries.push(r.entry.clone());
-                    continue;
+                    if std::fs::hard_link(&from, &to).is_err() {
+                        std::fs::copy(&from, &to).map_err(|e| io("copy", &from, e))?;
+                    }
+                    out_dir::fault_point();
+                    files_written.fetch_add(1, Ordering::Relaxed);
+                    bytes_written.fetch_add(*size, Ordering::Relaxed);
                 }
-                Built::Compiled(cm, _) => cm,
-            };
-            let m = &cm.frontend.material;
-            std::fs::create_dir_all(tmp.join(&m.name)).map_err(|e| io("create", &tmp.join(&m.name), e))?;
-            // Content-addressed: identical text (shared between variants) is written once.
-            // name -> the full SHA-256 of what was written under it.
-            let mut written: std::collections::HashMap<String, String> = std::collections::HashMap::new();
-            let mut files: Vec<Vec<reflect::FileEntry>> = Vec::new();
-            for v in &cm.variants {
-                summary.variants += 1;
-                summary.compiled_variants += 1;
+                entries.push(r.entry.clone());
+                built.push(Built::Reused(fe, Box::new(r)));
+                continue;
+            }
+            let name = fe.material.name.clone();
+            // name -> the full SHA-256 of what was written under it; per variant its files.
+            let written: std::sync::Mutex<std::collections::HashMap<String, String>> = Default::default();
+            let per_variant: std::sync::Mutex<
+                std::collections::HashMap<crate::variants::VariantKey, Vec<reflect::FileEntry>>,
+            > = Default::default();
+            let sink = |v: &crate::CompiledVariant| -> Result<(), Diagnostic> {
                 let mut fs = Vec::new();
                 for o in &v.outputs {
                     let sha = reflect::sha256_hex(&o.bytes);
-                    let name = reflect::output_name(o, &sha);
-                    match written.get(&name) {
-                        None => {
-                            write(&format!("{}/{name}", m.name), &o.bytes, &mut summary)?;
-                            written.insert(name.clone(), sha);
+                    let file = reflect::output_name(o, &sha);
+                    let first = {
+                        let mut w = written.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?;
+                        match w.get(&file) {
+                            None => {
+                                w.insert(file.clone(), sha);
+                                true
+                            }
+                            // Two different texts whose SHA-256 share the first 64 bits:
+                            // refuse rather than let one variant point at the other's file.
+                            Some(prev) if *prev != sha => {
+                                return Err(Diagnostic::internal(format!(
+                                    "two outputs of `{name}` share the content-addressed name `{file}` ({prev} and {sha})"
+                                )));
+                            }
+                            Some(_) => false,
                         }
-                        // Two different texts whose SHA-256 share the first 64 bits: refuse
-                        // rather than let one variant point at the other's file.
-                        Some(first) if *first != sha => {
-                            return Err(Diagnostic::internal(format!(
-                                "two outputs of `{}` share the content-addressed name `{name}` ({first} and {sha})",
-                                m.name
-                            )));
-                        }
-                        Some(_) => {}
+                    };
+                    if first {
+                        write(&format!("{name}/{file}"), &o.bytes)?;
                     }
                     fs.push(reflect::FileEntry {
                         target: o.target,
                         stage: o.stage,
-                        name,
+                        name: file,
                         glsl_names: o.glsl_names.clone(),
                     });
                 }
-                files.push(fs);
+                per_variant.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?.insert(v.key.clone(), fs);
+                Ok(())
+            };
+            std::fs::create_dir_all(tmp.join(&name)).map_err(|e| io("create", &tmp.join(&name), e))?;
+            match crate::compile_material_streaming(fe, options, &sink, false) {
+                Ok(cm) => {
+                    let mut per_variant =
+                        per_variant.into_inner().map_err(|_| Diagnostic::internal("build state poisoned"))?;
+                    let files: Vec<Vec<reflect::FileEntry>> =
+                        cm.variants.iter().map(|v| per_variant.remove(&v.key).unwrap_or_default()).collect();
+                    summary.variants += cm.variants.len();
+                    summary.compiled_variants += cm.variants.len();
+                    summary.skipped.extend(cm.skipped.iter().cloned());
+                    entries.push(reflect::material_entry(&cm, &files));
+                    built.push(Built::Compiled(cm, hash));
+                }
+                Err(d) => diags.extend(d),
             }
-            entries.push(reflect::material_entry(cm, &files));
+        }
+        if diags.iter().any(Diagnostic::is_error) {
+            return Ok(summary);
         }
         let Some(first) = built.first() else {
             return Err(Diagnostic::error("no materials to build"));
         };
+        let first = match first {
+            Built::Compiled(cm, _) => &cm.frontend,
+            Built::Reused(fe, _) => fe,
+        };
         let text = manifest_text(first, entries, options)?;
-        write("manifest.json", text.as_bytes(), &mut summary)?;
-        write(FINGERPRINTS_FILE, fingerprints_text(built).as_bytes(), &mut summary)?;
+        write("manifest.json", text.as_bytes())?;
+        write(FINGERPRINTS_FILE, fingerprints_text(built.iter().map(Built::fingerprint)).as_bytes())?;
+        summary.files = files_written.load(Ordering::Relaxed);
+        summary.bytes = bytes_written.load(Ordering::Relaxed);
         Ok(summary)
     })();
-    let summary = match result {
-        Ok(s) => s,
-        Err(d) => {
-            let _ = std::fs::remove_dir_all(&tmp);
-            return Err(d);
-        }
-    };
+    let failed = result.is_err() || diags.iter().any(Diagnostic::is_error);
+    if failed {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return result;
+    }
     if let Err(d) = out_dir::swap_in(out, guard) {
         let _ = std::fs::remove_dir_all(&tmp);
         return Err(d);
     }
-    Ok(BuildSummary { recovered, ..summary })
+    result.map(|summary| BuildSummary { recovered, ..summary })
 }
 
 /// The `build.rs` front end: compiles a material directory into `OUT_DIR` (or a chosen

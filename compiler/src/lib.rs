@@ -300,6 +300,23 @@ fn optimized(fe: &Frontend, mut v: CompiledVariant, options: &Options) -> Result
 
 /// Compiles the selected variants of a checked material, in parallel.
 pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMaterial, Vec<Diagnostic>> {
+    compile_material_streaming(fe, options, &|_| Ok(()), true)
+}
+
+/// Variants compiled at a time by [`compile_material_streaming`]: enough to keep every core
+/// busy, few enough that their outputs are a few MB.
+pub const STREAM_CHUNK: usize = 64;
+
+/// [`compile_material`] that hands each variant to `sink` as soon as it is compiled (a build
+/// writes its files there) and, unless `keep_outputs`, then drops its outputs: memory holds
+/// one chunk of [`STREAM_CHUNK`] variants' outputs, not the whole variant space. Every
+/// variant is still compiled when some fail, so every problem is reported.
+pub fn compile_material_streaming(
+    fe: Frontend,
+    options: &Options,
+    sink: &(dyn Fn(&CompiledVariant) -> Result<(), Diagnostic> + Sync),
+    keep_outputs: bool,
+) -> Result<CompiledMaterial, Vec<Diagnostic>> {
     use rayon::prelude::*;
     let (keys, skipped) = match &options.selection {
         Some(sel) => {
@@ -308,24 +325,33 @@ pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMater
         }
         None => (variants::selected(&fe.material, options.all_variants, options.max_variants)?, Vec::new()),
     };
-    let results: Vec<Result<CompiledVariant, Diagnostic>> = keys
-        .par_iter()
-        .map(|k| compile_variant(&fe, k, &options.targets).and_then(|v| optimized(&fe, v, options)))
-        .collect();
     let mut variants = Vec::new();
     let mut diags: Vec<Diagnostic> = Vec::new();
     // The same problem in many variants is reported once, with a count.
     let mut repeats: Vec<usize> = Vec::new();
-    for r in results {
-        match r {
-            Ok(v) => variants.push(v),
-            Err(d) => match diags.iter().position(|x| same_problem(x, &d)) {
-                Some(i) => repeats[i] += 1,
-                None => {
-                    diags.push(d);
-                    repeats.push(0);
+    for chunk in keys.chunks(STREAM_CHUNK) {
+        let results: Vec<Result<CompiledVariant, Diagnostic>> = chunk
+            .par_iter()
+            .map(|k| {
+                let mut v = compile_variant(&fe, k, &options.targets).and_then(|v| optimized(&fe, v, options))?;
+                sink(&v)?;
+                if !keep_outputs {
+                    v.outputs = Vec::new();
                 }
-            },
+                Ok(v)
+            })
+            .collect();
+        for r in results {
+            match r {
+                Ok(v) => variants.push(v),
+                Err(d) => match diags.iter().position(|x| same_problem(x, &d)) {
+                    Some(i) => repeats[i] += 1,
+                    None => {
+                        diags.push(d);
+                        repeats.push(0);
+                    }
+                },
+            }
         }
     }
     for (d, n) in diags.iter_mut().zip(repeats) {
