@@ -199,7 +199,17 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
             (fe, hash, reused)
         })
         .collect();
-    let written = write_outputs(jobs, out, options, recovered, &guard, &mut diags);
+    // Shards of one build share an id: every material's fingerprint without the shard.
+    let shard_build = options.shard.map(|_| {
+        let whole = Options { shard: None, ..options.clone() };
+        let mut ids: Vec<String> = jobs
+            .iter()
+            .map(|(fe, _, _)| format!("{}={}", fe.material.name, fingerprint(fe, &sources, &whole)))
+            .collect();
+        ids.sort();
+        reflect::sha256_hex(ids.join("\n").as_bytes())
+    });
+    let written = write_outputs(jobs, out, options, (recovered, shard_build), &guard, &mut diags);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
@@ -228,8 +238,12 @@ fn manifest_text(
     any: &Frontend,
     entries: Vec<weft_interface::Material>,
     options: &Options,
+    shard_build: Option<&str>,
 ) -> Result<String, Diagnostic> {
-    let manifest = reflect::manifest(&any.program, entries, options);
+    let mut manifest = reflect::manifest(&any.program, entries, options);
+    if let (Some(build), Some(shard), Some(b)) = (shard_build, options.shard, manifest.build.as_mut()) {
+        b.shard = Some(weft_interface::Shard { build: build.to_string(), count: shard.count, index: shard.index });
+    }
     let value = serde_json::to_value(&manifest).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
     Ok(reflect::json::to_text(&value))
 }
@@ -313,7 +327,12 @@ pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSumma
 
 /// When every material was reused and the manifest would not change, `out` is already what
 /// this build would write: nothing is written (a no-op rebuild).
-fn up_to_date(jobs: &[(Frontend, String, Option<Reused>)], out: &Path, options: &Options) -> Option<BuildSummary> {
+fn up_to_date(
+    jobs: &[(Frontend, String, Option<Reused>)],
+    out: &Path,
+    options: &Options,
+    shard_build: Option<&str>,
+) -> Option<BuildSummary> {
     let mut summary = BuildSummary { materials: jobs.len(), ..Default::default() };
     let mut entries = Vec::new();
     for (_, _, r) in jobs {
@@ -324,7 +343,7 @@ fn up_to_date(jobs: &[(Frontend, String, Option<Reused>)], out: &Path, options: 
         summary.bytes += r.files.iter().map(|(_, n)| n).sum::<u64>();
         entries.push(r.entry.clone());
     }
-    let text = manifest_text(&jobs.first()?.0, entries, options).ok()?;
+    let text = manifest_text(&jobs.first()?.0, entries, options, shard_build).ok()?;
     let old = std::fs::read(out.join("manifest.json")).ok()?;
     let fingerprints = std::fs::read(out.join(FINGERPRINTS_FILE)).ok()?;
     let expected = fingerprints_text(jobs.iter().map(|(fe, h, _)| (fe.material.name.as_str(), h.as_str())));
@@ -345,14 +364,14 @@ fn write_outputs(
     jobs: Vec<(Frontend, String, Option<Reused>)>,
     out: &Path,
     options: &Options,
-    recovered: Vec<String>,
+    (recovered, shard_build): (Vec<String>, Option<String>),
     guard: &out_dir::Guard,
     diags: &mut Vec<Diagnostic>,
 ) -> Result<BuildSummary, Diagnostic> {
     use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
     // A no-op rebuild: every material reused and the manifest unchanged.
     if !diags.iter().any(Diagnostic::is_error) {
-        if let Some(summary) = up_to_date(&jobs, out, options) {
+        if let Some(summary) = up_to_date(&jobs, out, options, shard_build.as_deref()) {
             return Ok(BuildSummary { recovered, ..summary });
         }
     }
@@ -466,7 +485,7 @@ fn write_outputs(
             Built::Compiled(cm, _) => &cm.frontend,
             Built::Reused(fe, _) => fe,
         };
-        let text = manifest_text(first, entries, options)?;
+        let text = manifest_text(first, entries, options, shard_build.as_deref())?;
         write("manifest.json", text.as_bytes())?;
         write(FINGERPRINTS_FILE, fingerprints_text(built.iter().map(Built::fingerprint)).as_bytes())?;
         summary.files = files_written.load(Ordering::Relaxed);

@@ -18,6 +18,7 @@ pub mod emit;
 pub mod ir;
 pub mod lower;
 pub mod material;
+pub mod merge;
 pub mod out_dir;
 pub mod reflect;
 pub mod stats;
@@ -52,6 +53,9 @@ pub struct Options {
     pub selection: Option<variants::Selection>,
     /// Run spirv-opt's performance or size recipe on the SPIR-V output (then spirv-val).
     pub optimize: Option<emit::Optimize>,
+    /// Build only this part of the variants (`weft build --shard I/N`; `weft merge` joins
+    /// the parts).
+    pub shard: Option<variants::Shard>,
 }
 
 impl Default for Options {
@@ -63,6 +67,7 @@ impl Default for Options {
             incremental: true,
             selection: None,
             optimize: None,
+            shard: None,
         }
     }
 }
@@ -109,6 +114,9 @@ pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> Str
     field(&[u8::from(options.all_variants)]);
     if let Some(level) = options.optimize {
         field(format!("optimize={}", level.name()).as_bytes());
+    }
+    if let Some(shard) = options.shard {
+        field(format!("shard={}/{}", shard.index, shard.count).as_bytes());
     }
     if let Some(sel) = &options.selection {
         let keys = sel.keys.get(&fe.material.name).map(|k| k.join("\n")).unwrap_or_default();
@@ -324,6 +332,12 @@ pub fn compile_material_streaming(
             variants::resolve(&fe.material, texts).map_err(|d| vec![d])?
         }
         None => (variants::selected(&fe.material, options.all_variants, options.max_variants)?, Vec::new()),
+    };
+    let keys: Vec<VariantKey> = match options.shard {
+        Some(shard) => {
+            keys.into_iter().enumerate().filter(|(i, _)| shard.has(&fe.material.name, *i)).map(|(_, k)| k).collect()
+        }
+        None => keys,
     };
     let mut variants = Vec::new();
     let mut diags: Vec<Diagnostic> = Vec::new();

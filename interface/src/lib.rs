@@ -142,6 +142,23 @@ pub struct BuildOptions {
     /// The spirv-opt recipe the SPIR-V went through (absent: as naga wrote it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimize: Option<SpirvOptimize>,
+    /// Set in a shard of a build split over machines (`weft build --shard I/N`); `weft merge`
+    /// joins the N shards into the library one machine would have built (absent otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
+}
+
+/// Which part of a split build a library holds.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct Shard {
+    /// SHA-256 (hex) over every material's fingerprint without the shard: the sources, the
+    /// compiler and the options. Shards of one build share it.
+    pub build: String,
+    /// N, the number of shards.
+    pub count: u32,
+    /// I, 1..=N.
+    pub index: u32,
 }
 
 /// A spirv-opt recipe (`weft build --optimize`).

@@ -55,6 +55,19 @@ enum Command {
         /// Run spirv-opt on the SPIR-V: `performance` (-O) or `size` (-Os); needs SPIRV-Tools.
         #[arg(long, value_name = "performance|size")]
         optimize: Option<String>,
+        /// Build only the I-th of N deterministic parts of the variants (for build farms);
+        /// `weft merge` joins the N outputs.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
+    },
+    /// Join the outputs of `weft build --shard I/N` (all N of one build) into one library,
+    /// byte-identical to a one-machine build.
+    Merge {
+        /// Where to write the library.
+        out: PathBuf,
+        /// The shard outputs.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
     },
     /// Check materials and print diagnostics; write nothing.
     Check {
@@ -109,29 +122,39 @@ fn main() -> ExitCode {
     };
     let mut sources = SourceMap::new();
     let result = match cli.command {
-        Command::Build { dir, out, targets, all_variants, max_variants, force, variants_from, optimize } => {
-            let optimize = match optimize.as_deref().map(|o| (o, weft_compiler::emit::Optimize::parse(o))) {
-                None => Ok(None),
-                Some((_, Some(level))) => Ok(Some(level)),
-                Some((o, None)) => Err(usage(format!("unknown --optimize `{o}`; expected performance or size"))),
-            };
-            match (variants_from.as_deref().map(weft_compiler::build::read_usage).transpose(), optimize) {
-                (Ok(selection), Ok(optimize)) => build(
-                    dir,
-                    out,
-                    targets,
-                    Options {
-                        all_variants,
-                        max_variants,
-                        incremental: !force,
-                        selection,
-                        optimize,
-                        ..Options::default()
-                    },
-                ),
-                (Err(d), _) => Err(Failure::from(vec![d])),
-                (_, Err(f)) => Err(f),
+        Command::Merge { out, shards } => match weft_compiler::merge::merge(&out, &shards) {
+            Ok(summary) => {
+                println!("{summary}");
+                Ok(())
             }
+            Err(d) => Err(Failure::from(vec![d])),
+        },
+        Command::Build { dir, out, targets, all_variants, max_variants, force, variants_from, optimize, shard } => {
+            (|| {
+                let shard = shard.as_deref().map(variants::Shard::parse).transpose().map_err(usage)?;
+                let optimize = match optimize.as_deref() {
+                    None => None,
+                    Some(o) => Some(
+                        weft_compiler::emit::Optimize::parse(o)
+                            .ok_or_else(|| usage(format!("unknown --optimize `{o}`; expected performance or size")))?,
+                    ),
+                };
+                let selection = variants_from
+                    .as_deref()
+                    .map(weft_compiler::build::read_usage)
+                    .transpose()
+                    .map_err(|d| Failure::from(vec![d]))?;
+                let options = Options {
+                    all_variants,
+                    max_variants,
+                    incremental: !force,
+                    selection,
+                    optimize,
+                    shard,
+                    ..Options::default()
+                };
+                build(dir, out, targets, options)
+            })()
         }
         Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
         Command::Variants { file, max_variants, limit } => list_variants(&mut sources, &file, max_variants, limit),

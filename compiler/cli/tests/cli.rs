@@ -315,3 +315,82 @@ fn variants_from_a_usage_list() {
     assert!(keys("standard").is_empty());
     assert_eq!(manifest["build"]["selected"], true);
 }
+
+/// `weft build --shard I/N` on N "machines", then `weft merge`: the same library as one
+/// build, byte for byte (manifest and every shader file), for the default set and for the
+/// Standard shader's whole space. Wrong specs and wrong sets of shards are errors.
+#[test]
+fn shards_merge_into_the_one_machine_build() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let p = |name: &str| tmp.path().join(name).to_string_lossy().to_string();
+    let without_cache = |dir: &str| -> Vec<(PathBuf, Vec<u8>)> {
+        snapshot(Path::new(dir)).into_iter().filter(|(f, _)| !f.ends_with(".weft-fingerprints.json")).collect()
+    };
+    let std_dir = tmp.path().join("std");
+    std::fs::create_dir_all(&std_dir).expect("mkdir");
+    std::fs::copy(root().join("materials/standard.toml"), std_dir.join("standard.toml")).expect("copy");
+    let std_dir = std_dir.to_string_lossy().to_string();
+    for (name, dir, extra, n) in
+        [("default", "materials", &[][..], 3), ("standard-all", std_dir.as_str(), &["--all-variants"][..], 4)]
+    {
+        let single = p(&format!("{name}-single"));
+        let mut args = vec!["build", dir, "-o", &single];
+        args.extend(extra);
+        let r = weft(&args);
+        assert!(r.status.success(), "{}", text(&r.stderr));
+        let shards: Vec<String> = (1..=n).map(|i| p(&format!("{name}-shard{i}"))).collect();
+        for (i, out) in shards.iter().enumerate() {
+            let spec = format!("{}/{n}", i + 1);
+            let mut args = vec!["build", dir, "-o", out, "--shard", &spec];
+            args.extend(extra);
+            let r = weft(&args);
+            assert!(r.status.success(), "{}", text(&r.stderr));
+        }
+        let merged = p(&format!("{name}-merged"));
+        // Shards in any order.
+        let mut args = vec!["merge", merged.as_str()];
+        args.extend(shards.iter().rev().map(String::as_str));
+        let r = weft(&args);
+        assert!(r.status.success(), "{}", text(&r.stderr));
+        let (a, b) = (without_cache(&single), without_cache(&merged));
+        assert!(a.len() > 10 && a.len() == b.len(), "{} files against {}", a.len(), b.len());
+        for ((pa, ba), (pb, bb)) in a.iter().zip(&b) {
+            assert_eq!(pa.strip_prefix(&single).ok(), pb.strip_prefix(&merged).ok());
+            assert!(ba == bb, "{} differs from the one-machine build", pb.display());
+        }
+        // A shard says which part of which build it is.
+        let part: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(Path::new(&shards[0]).join("manifest.json")).expect("manifest"),
+        )
+        .expect("JSON");
+        assert_eq!(part["build"]["shard"]["count"], n);
+    }
+    // Bad specs.
+    for spec in ["3/2", "0/0", "1/0", "a/b", "2"] {
+        let r = weft(&["build", "materials", "-o", &p("bad"), "--shard", spec]);
+        assert_eq!(r.status.code(), Some(1), "{spec}");
+        assert!(text(&r.stderr).contains("is not I/N"), "{spec}: {}", text(&r.stderr));
+    }
+    // Wrong sets of shards: nothing is written.
+    let s = |i: usize| p(&format!("default-shard{i}"));
+    let other = p("other-shard1");
+    let r = weft(&["build", "materials", "-o", &other, "--shard", "1/3", "--all-variants"]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let out = p("never");
+    for (shards, expected) in [
+        (vec![s(1), s(2)], "missing"),
+        (vec![s(1), s(1), s(2), s(3)], "are both shard 1/3"),
+        (vec![other.clone(), s(2), s(3)], "shards of different builds"),
+        (vec![p("default-single"), s(2), s(3)], "is not a shard"),
+    ] {
+        let mut args = vec!["merge", out.as_str()];
+        args.extend(shards.iter().map(String::as_str));
+        let r = weft(&args);
+        assert_eq!(r.status.code(), Some(1), "{shards:?}");
+        assert!(text(&r.stderr).contains(expected), "{shards:?}: {}", text(&r.stderr));
+        assert!(!Path::new(&out).exists());
+    }
+    let r = weft(&["merge", &s(1), &s(1), &s(2), &s(3)]);
+    assert_eq!(r.status.code(), Some(1));
+    assert!(text(&r.stderr).contains("shard"), "{}", text(&r.stderr));
+}

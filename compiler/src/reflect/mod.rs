@@ -446,6 +446,8 @@ pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate
                 crate::emit::Optimize::Performance => wi::SpirvOptimize::Performance,
                 crate::emit::Optimize::Size => wi::SpirvOptimize::Size,
             }),
+            // Set by the build, which knows every material's fingerprint.
+            shard: None,
         }),
         compiler: format!("weft {}", crate::VERSION),
         conventions: targets.iter().map(|&t| (t.name().to_string(), crate::emit::conventions(t))).collect(),

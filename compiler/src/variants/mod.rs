@@ -236,6 +236,34 @@ pub fn selected(m: &Material, all_variants: bool, budget: u64) -> Result<Vec<Var
     Ok(out)
 }
 
+/// The I-th of N parts of a build (`weft build --shard I/N`), I in 1..=N.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Shard {
+    pub index: u32,
+    pub count: u32,
+}
+
+impl Shard {
+    /// Parses `I/N` with 1 <= I <= N.
+    pub fn parse(text: &str) -> Result<Shard, String> {
+        let bad = || format!("shard `{text}` is not I/N with 1 <= I <= N (for example `2/4`)");
+        let (i, n) = text.split_once('/').ok_or_else(bad)?;
+        let (index, count): (u32, u32) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        if count == 0 || index == 0 || index > count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// Whether the `i`-th variant (canonical order) of material `name` is in this shard:
+    /// round robin, starting at a place that depends on the name, so that every shard gets
+    /// its share of every material.
+    pub fn has(&self, name: &str, i: usize) -> bool {
+        let start = name.bytes().fold(0u64, |h, b| h.wrapping_mul(31).wrapping_add(u64::from(b)));
+        (start.wrapping_add(i as u64) % u64::from(self.count)) as u32 == self.index - 1
+    }
+}
+
 /// Exactly which variants to build, by material name: keys in canonical or partial form
 /// (`curve=sin,control=custom`; unnamed static features take their defaults). Set as
 /// [`crate::Options::selection`] by `weft build --variants-from USAGE.json` and by one-variant

@@ -1,0 +1,275 @@
+//! `weft merge OUT SHARD...`: joins the shards of a build split over machines
+//! (`weft build --shard I/N`) into the library one machine would have built, byte for byte
+//! (manifest and shader files; the incremental-build cache `.weft-fingerprints.json` is not
+//! written, so the next build into OUT compiles everything once).
+//!
+//! The shards must be all N parts of one build: the same sources, compiler and options (their
+//! manifests carry the same `build.shard.build` id), each index once. The merged manifest is
+//! rebuilt the way a build writes it: variants in canonical order, each material's tables
+//! (files, GL names, pass lists, resource sets) interned in that order. Every file is checked
+//! against its content-addressed name as it is copied; the output is written atomically.
+
+use crate::build::BuildSummary;
+use crate::diag::Diagnostic;
+use crate::{out_dir, reflect};
+use std::path::{Path, PathBuf};
+use weft_interface as wi;
+
+fn error(message: impl Into<String>) -> Diagnostic {
+    Diagnostic::error(message.into())
+}
+
+/// One shard's library, read and checked.
+struct ShardLib {
+    dir: PathBuf,
+    manifest: wi::Manifest,
+    shard: wi::Shard,
+}
+
+fn read_shard(dir: &Path) -> Result<ShardLib, Diagnostic> {
+    let path = dir.join("manifest.json");
+    let shown = path.display();
+    if let Some(kind) = crate::material::file_kind(&path) {
+        return Err(error(format!("`{shown}` is {kind}, not a library manifest")));
+    }
+    let text = std::fs::read_to_string(&path).map_err(|e| error(format!("cannot read `{shown}`: {e}")))?;
+    let manifest: wi::Manifest =
+        serde_json::from_str(&text).map_err(|e| error(format!("`{shown}` is not a weft manifest: {e}")))?;
+    if manifest.format_version != wi::FORMAT_VERSION {
+        return Err(error(format!(
+            "`{shown}` has format_version {}; this weft merges version {}",
+            manifest.format_version,
+            wi::FORMAT_VERSION
+        )));
+    }
+    let shard = manifest.build.as_ref().and_then(|b| b.shard.clone()).ok_or_else(|| {
+        error(format!(
+            "`{}` is not a shard (no `build.shard`): build shards with `weft build --shard I/N`",
+            dir.display()
+        ))
+    })?;
+    Ok(ShardLib { dir: dir.to_path_buf(), manifest, shard })
+}
+
+/// A variant with its shared parts resolved to values, from one shard.
+struct Resolved {
+    order: Vec<usize>,
+    key: String,
+    /// (target, stage) -> (file name, source shard directory), in emit order.
+    files: Vec<(wi::Target, Option<u8>, String, usize)>,
+    gl_names: Option<wi::StageNames>,
+    passes: Vec<wi::Pass>,
+    uses: wi::Uses,
+}
+
+/// The value indices of `key` in the material's static features, for canonical order.
+fn order_of(m: &wi::Material, key: &str) -> Result<Vec<usize>, Diagnostic> {
+    let statics: Vec<&wi::Feature> = m.features.iter().filter(|f| f.mode == wi::FeatureMode::Static).collect();
+    if key == "default" {
+        return Ok(Vec::new());
+    }
+    let parts: Vec<&str> = key.split(',').collect();
+    if parts.len() != statics.len() {
+        return Err(error(format!("material `{}`: variant key `{key}` is not canonical", m.name)));
+    }
+    parts
+        .iter()
+        .zip(&statics)
+        .map(|(part, f)| {
+            let value = part.strip_prefix(&format!("{}=", f.name));
+            value
+                .and_then(|v| f.values.iter().position(|x| x == v))
+                .ok_or_else(|| error(format!("material `{}`: variant key `{key}` does not match its features", m.name)))
+        })
+        .collect()
+}
+
+fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
+    let i = table.iter().position(|t| *t == item).unwrap_or_else(|| {
+        table.push(item);
+        table.len() - 1
+    });
+    i as u32
+}
+
+/// Joins `shards` into `out`.
+pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic> {
+    let start = std::time::Instant::now();
+    if shards.is_empty() {
+        return Err(error("no shards to merge"));
+    }
+    let libs: Vec<ShardLib> = shards.iter().map(|d| read_shard(d)).collect::<Result<_, _>>()?;
+    // All N parts of one build, each once.
+    let first = &libs[0];
+    let count = first.shard.count;
+    let mut seen = vec![None::<&Path>; count as usize];
+    for lib in &libs {
+        let same_build = lib.shard.build == first.shard.build && lib.shard.count == count;
+        if !same_build {
+            return Err(error(format!(
+                "`{}` and `{}` are shards of different builds (other sources, compiler or options, or another N)",
+                first.dir.display(),
+                lib.dir.display()
+            )));
+        }
+        let slot = &mut seen[(lib.shard.index - 1) as usize];
+        if let Some(other) = slot {
+            return Err(error(format!(
+                "`{}` and `{}` are both shard {}/{count}",
+                other.display(),
+                lib.dir.display(),
+                lib.shard.index
+            )));
+        }
+        *slot = Some(&lib.dir);
+    }
+    let missing: Vec<String> =
+        seen.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(i, _)| format!("{}/{count}", i + 1)).collect();
+    if !missing.is_empty() {
+        return Err(error(format!("shard(s) {} missing: a merge needs all {count} parts", missing.join(", "))));
+    }
+    // The merged output may not be one of the shards, inside one, or hold one.
+    let abs = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+    let out_abs = out
+        .parent()
+        .map(|p| {
+            abs(if p.as_os_str().is_empty() { Path::new(".") } else { p }).join(out.file_name().unwrap_or_default())
+        })
+        .unwrap_or_else(|| abs(out));
+    for shard in shards {
+        let s = abs(shard);
+        if out_abs == s || out_abs.starts_with(&s) || s.starts_with(&out_abs) {
+            return Err(error(format!(
+                "output directory `{}` is, lies inside or contains shard `{}`; merge into a directory of its own",
+                out.display(),
+                shard.display()
+            )));
+        }
+    }
+    out_dir::check_output(out, &out_dir::Sources { dirs: shards.to_vec(), files: Vec::new() })?;
+
+    // The library a single machine would have written.
+    let mut merged = first.manifest.clone();
+    if let Some(b) = merged.build.as_mut() {
+        b.shard = None;
+    }
+    let mut copies: Vec<(PathBuf, String)> = Vec::new(); // (source file, path in out)
+    for (mi, m) in first.manifest.materials.iter().enumerate() {
+        let mut resolved: Vec<Resolved> = Vec::new();
+        for (si, lib) in libs.iter().enumerate() {
+            let Some(sm) = lib.manifest.materials.get(mi).filter(|x| x.name == m.name) else {
+                return Err(error(format!("`{}` has no material `{}` in its place", lib.dir.display(), m.name)));
+            };
+            for v in &sm.variants {
+                let name = |i: u32| {
+                    sm.files.get(i as usize).cloned().ok_or_else(|| {
+                        error(format!("`{}`: material `{}` has no file {i}", lib.dir.display(), sm.name))
+                    })
+                };
+                let mut files = Vec::new();
+                for &t in &lib.manifest.targets {
+                    if let Some(i) = v.files.single(t) {
+                        files.push((t, None, name(i)?, si));
+                    } else if let Some([vs, fs]) = v.files.stages(t) {
+                        files.push((t, Some(0), name(vs)?, si));
+                        files.push((t, Some(1), name(fs)?, si));
+                    }
+                }
+                resolved.push(Resolved {
+                    order: order_of(m, &v.key)?,
+                    key: v.key.clone(),
+                    files,
+                    gl_names: sm.names_of(v).cloned(),
+                    passes: sm.passes_of(v).to_vec(),
+                    uses: sm.uses_of(v),
+                });
+            }
+        }
+        resolved.sort_by(|a, b| a.order.cmp(&b.order));
+        if let Some(w) = resolved.windows(2).find(|w| w[0].key == w[1].key) {
+            return Err(error(format!("material `{}`: variant `{}` is in two shards", m.name, w[0].key)));
+        }
+        let target = &mut merged.materials[mi];
+        target.files.clear();
+        target.gl_names.clear();
+        target.passes.clear();
+        target.uses.clear();
+        target.variants.clear();
+        let mut index_of: std::collections::HashMap<String, u32> = std::collections::HashMap::new();
+        for r in resolved {
+            let mut vf = wi::VariantFiles::default();
+            for (t, stage, file, si) in &r.files {
+                let index = match index_of.get(file) {
+                    Some(&i) => i,
+                    None => {
+                        target.files.push(file.clone());
+                        copies.push((libs[*si].dir.join(&m.name).join(file), format!("{}/{file}", m.name)));
+                        let i = (target.files.len() - 1) as u32;
+                        index_of.insert(file.clone(), i);
+                        i
+                    }
+                };
+                let pair =
+                    |slot: &mut Option<[u32; 2]>| slot.get_or_insert([0, 0])[usize::from(stage.unwrap_or(0))] = index;
+                match t {
+                    wi::Target::Wgsl => vf.wgsl = Some(index),
+                    wi::Target::SpirV => vf.spirv = Some(index),
+                    wi::Target::Hlsl => vf.hlsl = Some(index),
+                    wi::Target::Msl => vf.msl = Some(index),
+                    wi::Target::Glsl => pair(&mut vf.glsl),
+                    wi::Target::GlslEs => pair(&mut vf.glsl_es),
+                    wi::Target::HlslDirect => pair(&mut vf.hlsl_direct),
+                }
+            }
+            let gl_names = r.gl_names.map(|n| intern(&mut target.gl_names, n));
+            let passes = intern(&mut target.passes, r.passes);
+            let uses = intern(&mut target.uses, r.uses);
+            target.variants.push(wi::Variant { files: vf, gl_names, key: r.key, passes, uses });
+        }
+    }
+
+    // Write it: files checked against their names, then the manifest, then one swap.
+    let (guard, recovered) = out_dir::prepare(out)?;
+    let tmp = guard.tmp();
+    let _ = std::fs::remove_dir_all(&tmp);
+    let io = |what: &str, p: &Path, e: std::io::Error| error(format!("cannot {what} `{}`: {e}", p.display()));
+    let result = (|| {
+        std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
+        let mut summary = BuildSummary { materials: merged.materials.len(), recovered, ..Default::default() };
+        for (from, rel) in &copies {
+            let bytes = std::fs::read(from).map_err(|e| io("read", from, e))?;
+            let expected = wi::file_hash(rel).unwrap_or_default();
+            if expected.is_empty() || !reflect::sha256_hex(&bytes).starts_with(expected) {
+                return Err(error(format!("`{}` is damaged: its SHA-256 does not match its name", from.display())));
+            }
+            let to = tmp.join(rel);
+            if let Some(dir) = to.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
+            }
+            std::fs::write(&to, &bytes).map_err(|e| io("write", &to, e))?;
+            out_dir::fault_point();
+            summary.files += 1;
+            summary.bytes += bytes.len() as u64;
+        }
+        let value = serde_json::to_value(&merged).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
+        let text = reflect::json::to_text(&value);
+        let manifest = tmp.join("manifest.json");
+        std::fs::write(&manifest, text.as_bytes()).map_err(|e| io("write", &manifest, e))?;
+        summary.files += 1;
+        summary.bytes += text.len() as u64;
+        summary.variants = merged.materials.iter().map(|m| m.variants.len()).sum();
+        Ok(summary)
+    })();
+    let summary = match result {
+        Ok(s) => s,
+        Err(d) => {
+            let _ = std::fs::remove_dir_all(&tmp);
+            return Err(d);
+        }
+    };
+    if let Err(d) = out_dir::swap_in(out, &guard) {
+        let _ = std::fs::remove_dir_all(&tmp);
+        return Err(d);
+    }
+    Ok(BuildSummary { seconds: start.elapsed().as_secs_f64(), ..summary })
+}
