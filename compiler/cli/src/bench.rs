@@ -14,6 +14,11 @@ pub struct BenchArgs {
     /// Repetitions of each measurement; the minimum is reported.
     #[arg(long, default_value_t = 5)]
     pub iterations: u32,
+    /// Instead: the full variant space (`--all-variants`), the whole build against naga's
+    /// back ends alone on the same variants (the floor of a compile that writes every file),
+    /// both on one thread, once each.
+    #[arg(long)]
+    pub full_space: bool,
     /// Instead of the compile side: render each material's default variant on the sphere
     /// and time it (lavapipe without a GPU), plus fur shells instanced against separate draws.
     #[cfg(feature = "render")]
@@ -149,6 +154,51 @@ fn incremental_builds(files: &[PathBuf], iterations: u32) -> Result<(Duration, D
     Ok((noop, touched, name, summary.compiled_variants))
 }
 
+/// `weft bench --full-space`: every variant of every material, one thread. The floor is
+/// naga's back ends on the modules the build validated, with nothing else: no front end,
+/// no lowering, no WGSL re-check, no hashing, no files.
+fn full_space(files: &[PathBuf]) -> Result<(), Failure> {
+    let pool = rayon_pool(1)?;
+    let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
+    let all = Options { incremental: false, all_variants: true, ..Options::default() };
+    let t = Instant::now();
+    let summary = pool
+        .install(|| weft_compiler::build::build_files(files, &tmp.path().join("out"), &all))
+        .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
+    let build = t.elapsed();
+    let mut sources = SourceMap::new();
+    let mut floor = [Duration::ZERO; 6];
+    let mut bytes = 0u64;
+    let mut variants = 0usize;
+    for f in files {
+        let fe = weft_compiler::load(&mut sources, f).map_err(|d| Failure { diags: d, sources: None })?;
+        let keys = variants::selected(&fe.material, true, variants::DEFAULT_VARIANT_BUDGET)
+            .map_err(|d| Failure { diags: d, sources: None })?;
+        for key in keys {
+            variants += 1;
+            let (module, _) =
+                lower::lower(&fe.material, &fe.program, &key).map_err(|d| Failure { diags: vec![d], sources: None })?;
+            let vm = emit::validate(module).map_err(|e| fail(e.to_string()))?;
+            for (i, target) in Target::ALL.iter().enumerate() {
+                let t = Instant::now();
+                let out = emit::emit(&vm, *target).map_err(|e| fail(e.to_string()))?;
+                floor[i] += t.elapsed();
+                bytes += out.iter().map(|o| o.bytes.len() as u64).sum::<u64>();
+            }
+        }
+    }
+    let floor_sum: Duration = floor.iter().sum();
+    println!("weft bench --full-space: {variants} variants x {} targets, 1 thread", Target::ALL.len());
+    println!("\n| measure | value |\n|---|---|");
+    println!("| `weft build --all-variants` (front end, lowering, validation, 6 back ends, WGSL re-check, hashing, {} files, {} bytes) | {:.2} s |", summary.files, summary.bytes, build.as_secs_f64());
+    for (i, t) in Target::ALL.iter().enumerate() {
+        println!("| naga back end {} alone | {:.2} s |", t.name(), floor[i].as_secs_f64());
+    }
+    println!("| naga back ends alone, all six ({} bytes of output) | {:.2} s |", bytes, floor_sum.as_secs_f64());
+    println!("| build / back ends alone | {:.2} |", build.as_secs_f64() / floor_sum.as_secs_f64().max(1e-9));
+    Ok(())
+}
+
 fn rayon_pool(threads: usize) -> Result<rayon::ThreadPool, Failure> {
     rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| fail(e.to_string()))
 }
@@ -159,6 +209,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     #[cfg(feature = "render")]
     if args.render {
         return crate::render_bench::run(&files, args.size, args.iterations);
+    }
+    if args.full_space {
+        return full_space(&files);
     }
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let n = args.iterations;
