@@ -21,6 +21,9 @@ pub enum Error {
         "the GPU refuses `{path}` from the library: {message} (a damaged library, or one written for another runtime)"
     )]
     BadShader { path: String, message: String },
+    /// A library opened from material sources (feature `compile`) failed to compile them.
+    #[error("compiling the material sources failed:\n{0}")]
+    Compile(String),
     #[error("invalid manifest `{path}`: {message}")]
     Manifest { path: String, message: String },
     #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} only (rebuild the library with this weft: `weft build`)")]

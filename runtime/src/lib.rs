@@ -27,6 +27,8 @@ pub mod render;
 pub mod scene;
 pub mod texture;
 
+#[cfg(feature = "compile")]
+mod on_demand;
 pub use error::{Error, Result};
 pub use gpu::Gpu;
 pub use library::{Library, MaterialInstance, Value};

@@ -24,6 +24,9 @@ pub struct Library {
     source: Source,
     materials: Vec<Arc<MaterialInfo>>,
     pub(crate) cache: Mutex<crate::render::PipelineCache>,
+    /// Set by [`Library::from_sources`]: compiles a variant at first use.
+    #[cfg(feature = "compile")]
+    on_demand: Option<Arc<crate::on_demand::OnDemand>>,
 }
 
 fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
@@ -58,7 +61,26 @@ impl Library {
 
     fn new(manifest: Manifest, source: Source) -> Library {
         let materials = manifest.materials.iter().cloned().map(Arc::new).collect();
-        Library { manifest, source, materials, cache: Mutex::new(Default::default()) }
+        Library {
+            manifest,
+            source,
+            materials,
+            cache: Mutex::new(Default::default()),
+            #[cfg(feature = "compile")]
+            on_demand: None,
+        }
+    }
+
+    /// A library compiled from material files (feature `compile`): each material's default
+    /// filter first; a variant an instance selects later is compiled then, instead of being
+    /// [`Error::VariantNotBuilt`]. A compile error is [`Error::Compile`] with the diagnostics.
+    #[cfg(feature = "compile")]
+    pub fn from_sources(files: &[impl AsRef<Path>]) -> Result<Library> {
+        let files: Vec<std::path::PathBuf> = files.iter().map(|f| f.as_ref().to_path_buf()).collect();
+        let (on_demand, dir) = crate::on_demand::OnDemand::build(&files)?;
+        let mut lib = Library::open(&dir)?;
+        lib.on_demand = Some(Arc::new(on_demand));
+        Ok(lib)
     }
 
     pub fn material_names(&self) -> Vec<&str> {
@@ -74,7 +96,13 @@ impl Library {
 
     /// A new instance of `name` with every parameter, feature and texture at its default.
     pub fn instance(&self, name: &str) -> Result<MaterialInstance> {
-        MaterialInstance::new(self.material(name)?.clone())
+        #[allow(unused_mut)]
+        let mut m = MaterialInstance::new(self.material(name)?.clone())?;
+        #[cfg(feature = "compile")]
+        {
+            m.on_demand = self.on_demand.clone();
+        }
+        Ok(m)
     }
 
     /// The bytes of a file the manifest names. Only plain relative paths inside the
@@ -293,6 +321,8 @@ pub struct MaterialInstance {
     /// Value index per feature, in declaration order.
     features: Vec<usize>,
     textures: Vec<Option<Texture>>,
+    #[cfg(feature = "compile")]
+    on_demand: Option<Arc<crate::on_demand::OnDemand>>,
 }
 
 impl MaterialInstance {
@@ -300,8 +330,14 @@ impl MaterialInstance {
         let size = info.uniform_block.as_ref().map_or(0, |b| b.size as usize);
         let features =
             info.features.iter().map(|f| f.values.iter().position(|v| *v == f.default).unwrap_or(0)).collect();
-        let mut m =
-            MaterialInstance { textures: vec![None; info.textures.len()], info, block: vec![0; size], features };
+        let mut m = MaterialInstance {
+            textures: vec![None; info.textures.len()],
+            info,
+            block: vec![0; size],
+            features,
+            #[cfg(feature = "compile")]
+            on_demand: None,
+        };
         for p in m.info.params.clone() {
             let v = default_value(&p).map_err(Error::Invalid)?;
             m.write(&p, v)?;
@@ -466,7 +502,7 @@ impl MaterialInstance {
         let old = self.features[fi];
         self.features[fi] = vi;
         if f.mode == FeatureMode::Static {
-            if let Err(e) = self.variant() {
+            if let Err(e) = self.ensure_built() {
                 self.features[fi] = old;
                 return Err(e);
             }
@@ -506,7 +542,7 @@ impl MaterialInstance {
                 self.write_dynamic(f, vi)?;
             }
         }
-        if let Err(e) = self.variant() {
+        if let Err(e) = self.ensure_built() {
             (self.features, self.block) = saved;
             return Err(e);
         }
@@ -532,6 +568,22 @@ impl MaterialInstance {
             "default".into()
         } else {
             parts.join(",")
+        }
+    }
+
+    /// Checks that the current features select a built variant; a library opened with
+    /// [`Library::from_sources`] compiles it now when it was not.
+    fn ensure_built(&mut self) -> Result<()> {
+        match self.variant() {
+            #[cfg(feature = "compile")]
+            Err(Error::VariantNotBuilt { .. }) if self.on_demand.is_some() => {
+                let key = self.variant_key();
+                if let Some(od) = self.on_demand.clone() {
+                    self.info = Arc::new(od.compile(&self.info.name, &key)?);
+                }
+                self.variant().map(|_| ())
+            }
+            r => r.map(|_| ()),
         }
     }
 

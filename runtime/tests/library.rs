@@ -358,3 +358,45 @@ fn optimised_spirv_renders_like_the_unoptimised_module() {
         }
     }
 }
+
+/// Feature `compile`: a library opened from material files compiles a variant the first
+/// time an instance selects it, and draws it exactly as a library built ahead of time does.
+/// (scripts/test.sh runs it: `cargo test -p weft-runtime --features compile`.)
+#[cfg(feature = "compile")]
+#[test]
+fn a_library_from_sources_compiles_a_missing_variant_at_first_use() {
+    let laser = common::root().join("materials/laser.toml");
+    let lib = Library::from_sources(&[&laser]).unwrap_or_else(|e| panic!("{e}"));
+    let built = lib.material("laser").expect("laser").variants.len();
+    let mut m = lib.instance("laser").expect("instance");
+    // Not in laser's default filter: compiled now, not an Err.
+    m.set_features(&[("alpha_mode", "transparent"), ("control", "thin_film")]).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.info.variants.len(), built + 1);
+    let key = m.variant_key();
+    // Drawn exactly as from a library built with every variant.
+    let tmp = tempfile::tempdir().expect("tmp");
+    build(&tmp.path().join("all"), &[laser.clone()], true);
+    let all = Library::open(tmp.path().join("all")).expect("opens");
+    let mut reference = all.instance("laser").expect("instance");
+    reference.set_features(&[("alpha_mode", "transparent"), ("control", "thin_film")]).expect("built");
+    assert_eq!(reference.variant_key(), key);
+    let gpu = common::gpu();
+    let draw = |lib: &Library, m: MaterialInstance| {
+        let mut scene = Scene::new(Camera::ortho_front());
+        scene.add(Arc::new(Mesh::uv_sphere(24, 12)), m);
+        Renderer::new(&gpu).expect("renderer").render(lib, &scene, 24, 24).expect("renders")
+    };
+    assert_eq!(draw(&lib, m.clone()).rgba, draw(&all, reference).rgba);
+    // A second instance finds it built; a value that does not exist is still an Err.
+    let mut again = lib.instance("laser").expect("instance");
+    again.set_features(&[("alpha_mode", "transparent"), ("control", "thin_film")]).expect("compiled before");
+    assert!(matches!(again.set_feature("control", "velvet"), Err(Error::UnknownFeatureValue { .. })));
+    // A broken source is a compile error with the diagnostics, not a panic.
+    let bad = tmp.path().join("bad.toml");
+    std::fs::write(&bad, "[material]\nname = \"bad\"\nextends = \"weft:nothing\"\n").expect("write");
+    match Library::from_sources(&[&bad]) {
+        Err(e @ Error::Compile(_)) => assert!(e.to_string().contains("nothing"), "{e}"),
+        Err(e) => panic!("expected a compile error, got {e}"),
+        Ok(_) => panic!("a broken material must not open"),
+    }
+}
