@@ -375,7 +375,7 @@ fn a_library_from_sources_compiles_a_missing_variant_at_first_use() {
     let key = m.variant_key();
     // Drawn exactly as from a library built with every variant.
     let tmp = tempfile::tempdir().expect("tmp");
-    build(&tmp.path().join("all"), &[laser.clone()], true);
+    build(&tmp.path().join("all"), std::slice::from_ref(&laser), true);
     let all = Library::open(tmp.path().join("all")).expect("opens");
     let mut reference = all.instance("laser").expect("instance");
     reference.set_features(&[("alpha_mode", "transparent"), ("control", "thin_film")]).expect("built");
