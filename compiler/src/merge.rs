@@ -11,7 +11,8 @@
 
 use crate::build::BuildSummary;
 use crate::diag::Diagnostic;
-use crate::{out_dir, reflect};
+use crate::out_dir;
+use crate::reflect::{self, intern};
 use std::path::{Path, PathBuf};
 use weft_interface as wi;
 
@@ -82,14 +83,6 @@ fn order_of(m: &wi::Material, key: &str) -> Result<Vec<usize>, Diagnostic> {
                 .ok_or_else(|| error(format!("material `{}`: variant key `{key}` does not match its features", m.name)))
         })
         .collect()
-}
-
-fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
-    let i = table.iter().position(|t| *t == item).unwrap_or_else(|| {
-        table.push(item);
-        table.len() - 1
-    });
-    i as u32
 }
 
 /// Joins `shards` into `out`.

@@ -394,15 +394,11 @@ impl Viewer {
                 (Compile::Variant(wanted), Ok(loaded)) => {
                     self.pending = None;
                     let key = self.key_of(&wanted);
-                    match self.carry_over(&loaded, &wanted) {
-                        Ok(instance) => {
-                            let old = std::mem::replace(&mut self.loaded, loaded);
-                            self.variants.insert(old.lib_key(), old);
-                            self.instance = instance;
+                    match self.switch_to(loaded, &wanted) {
+                        Ok(()) => {
                             self.error = None;
                             self.status = format!("compiled {key}");
                             println!("weft view: compiled variant {key}");
-                            self.dirty = true;
                         }
                         Err(e) => self.status = e,
                     }
@@ -453,14 +449,8 @@ impl Viewer {
         let wanted = self.static_features(&overrides);
         let key = self.key_of(&wanted);
         if let Some(loaded) = self.variants.remove(&key) {
-            match self.carry_over(&loaded, &wanted) {
-                Ok(instance) => {
-                    let old = std::mem::replace(&mut self.loaded, loaded);
-                    self.variants.insert(old.lib_key(), old);
-                    self.instance = instance;
-                    self.dirty = true;
-                }
-                Err(e) => self.status = e,
+            if let Err(e) = self.switch_to(loaded, &wanted) {
+                self.status = e;
             }
             return;
         }
@@ -471,6 +461,17 @@ impl Viewer {
         self.pending = Some(wanted.clone());
         self.spawn_compile(Compile::Variant(wanted.clone()), wanted);
         self.status = format!("compiling {key}…");
+    }
+
+    /// Shows `loaded` (a one-variant library) with what the user changed carried over; the
+    /// library shown so far is kept for switching back.
+    fn switch_to(&mut self, loaded: Loaded, wanted: &[(String, String)]) -> Result<(), String> {
+        let instance = self.carry_over(&loaded, wanted)?;
+        let old = std::mem::replace(&mut self.loaded, loaded);
+        self.variants.insert(old.lib_key(), old);
+        self.instance = instance;
+        self.dirty = true;
+        Ok(())
     }
 
     fn spawn_compile(&mut self, what: Compile, features: Vec<(String, String)>) {

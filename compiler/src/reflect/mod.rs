@@ -41,8 +41,8 @@ pub fn output_name(out: &Output, sha256: &str) -> String {
     format!("{}.{}", &sha256[..wi::FILE_HASH_DIGITS.min(sha256.len())], out.suffix)
 }
 
-/// The index of `item` in `table`, appended if new.
-fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
+/// The index of `item` in `table`, appended if new (the manifest's shared tables).
+pub(crate) fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
     let i = table.iter().position(|t| *t == item).unwrap_or_else(|| {
         table.push(item);
         table.len() - 1
