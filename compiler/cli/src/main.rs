@@ -60,6 +60,30 @@ enum Command {
         #[arg(long, value_name = "I/N")]
         shard: Option<String>,
     },
+    /// What a compiled library holds (like Filament's matinfo): materials, params with
+    /// offsets and ranges, textures with bindings, features, variants and passes, bytes per
+    /// target, build options; `--print` writes one file of one variant to stdout.
+    Info {
+        /// The library (default `shaders-out`).
+        lib: Option<PathBuf>,
+        /// One material in detail.
+        material: Option<String>,
+        /// JSON instead of text.
+        #[arg(long)]
+        json: bool,
+        /// Print one file: the material (with --variant, --target, --stage).
+        #[arg(long, value_name = "MATERIAL")]
+        print: Option<String>,
+        /// The variant of --print: a key, partial keys allowed (default: the default variant).
+        #[arg(long, default_value = "default")]
+        variant: String,
+        /// The target of --print.
+        #[arg(long, default_value = "wgsl")]
+        target: String,
+        /// vertex | fragment, for the per-stage targets.
+        #[arg(long)]
+        stage: Option<String>,
+    },
     /// Join the outputs of `weft build --shard I/N` (all N of one build) into one library,
     /// byte-identical to a one-machine build.
     Merge {
@@ -122,6 +146,23 @@ fn main() -> ExitCode {
     };
     let mut sources = SourceMap::new();
     let result = match cli.command {
+        Command::Info { lib, material, json, print, variant, target, stage } => (|| {
+            let fail = |d: Diagnostic| Failure::from(vec![d]);
+            let lib = weft_compiler::info::open(&lib.unwrap_or_else(|| PathBuf::from("shaders-out"))).map_err(fail)?;
+            let mut stdout = std::io::stdout();
+            if let Some(m) = print {
+                let bytes = lib.file(&m, &variant, &target, stage.as_deref()).map_err(fail)?;
+                return stdout.write_all(&bytes).map_err(|e| usage(format!("cannot write to stdout: {e}")));
+            }
+            let text = if json {
+                serde_json::to_string_pretty(&lib.to_json(material.as_deref()).map_err(fail)?)
+                    .map_err(|e| usage(e.to_string()))?
+                    + "\n"
+            } else {
+                lib.to_text(material.as_deref()).map_err(fail)?
+            };
+            stdout.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write to stdout: {e}")))
+        })(),
         Command::Merge { out, shards } => match weft_compiler::merge::merge(&out, &shards) {
             Ok(summary) => {
                 println!("{summary}");

@@ -394,3 +394,89 @@ fn shards_merge_into_the_one_machine_build() {
     assert_eq!(r.status.code(), Some(1));
     assert!(text(&r.stderr).contains("shard"), "{}", text(&r.stderr));
 }
+
+/// `weft info`: what a library holds, in text and JSON, agreeing with the manifest; one file
+/// printed byte for byte; clear errors for what is no library.
+#[test]
+fn info_describes_a_library() {
+    let lib = root().join("shaders-out");
+    let l = lib.to_string_lossy().to_string();
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(lib.join("manifest.json")).expect("manifest")).expect("JSON");
+    let r = weft(&["info", &l]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    for m in manifest["materials"].as_array().expect("materials") {
+        let n = m["variants"].as_array().expect("variants").len();
+        assert!(
+            text(&r.stdout).contains(&format!(
+                "material {} ({}.toml): {n} variants",
+                m["name"].as_str().unwrap_or(""),
+                m["name"].as_str().unwrap_or("")
+            )),
+            "{}",
+            text(&r.stdout)
+        );
+    }
+    // One material in detail, as JSON: offsets, bindings and variants are the manifest's.
+    let r = weft(&["info", &l, "laser", "--json"]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let info: serde_json::Value = serde_json::from_slice(&r.stdout).expect("JSON");
+    let laser =
+        manifest["materials"].as_array().expect("materials").iter().find(|m| m["name"] == "laser").expect("laser");
+    let ours = &info["materials"][0];
+    assert_eq!(ours["name"], "laser");
+    for (a, b) in ours["params"].as_array().expect("params").iter().zip(laser["params"].as_array().expect("params")) {
+        assert_eq!((&a["name"], &a["offset"], &a["range"]), (&b["name"], &b["offset"], &b["range"]));
+    }
+    for (a, b) in
+        ours["textures"].as_array().expect("textures").iter().zip(laser["textures"].as_array().expect("textures"))
+    {
+        assert_eq!((&a["name"], &a["binding"], &a["unit"]), (&b["name"], &b["binding"], &b["unit"]));
+    }
+    assert_eq!(
+        ours["variants"].as_array().expect("variants").len(),
+        laser["variants"].as_array().expect("variants").len()
+    );
+    let bytes: u64 = ours["bytes"].as_object().expect("bytes").values().filter_map(|v| v.as_u64()).sum();
+    assert!(bytes > 100_000, "{bytes}");
+    // --print: the default variant's files, byte for byte; a partial key selects a variant.
+    let v0 = &laser["variants"][0];
+    let file = |i: &serde_json::Value| {
+        lib.join("laser").join(laser["files"][i.as_u64().expect("index") as usize].as_str().expect("name"))
+    };
+    let r = weft(&[
+        "info",
+        &l,
+        "--print",
+        "laser",
+        "--variant",
+        v0["key"].as_str().expect("key"),
+        "--target",
+        "glsl-es",
+        "--stage",
+        "fragment",
+    ]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    assert_eq!(r.stdout, std::fs::read(file(&v0["files"]["glsl-es"][1])).expect("file"));
+    let r = weft(&["info", &l, "--print", "laser"]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    assert!(text(&r.stdout).contains("fn fs_main"), "WGSL of the default variant");
+    // Errors, exit 1.
+    let tmp = tempfile::tempdir().expect("tmp");
+    let old = tmp.path().join("old");
+    std::fs::create_dir_all(&old).expect("mkdir");
+    std::fs::write(old.join("manifest.json"), r#"{"format_version": 1, "materials": []}"#).expect("write");
+    for (args, expected) in [
+        (vec!["info", "materials"], "is not a weft library"),
+        (vec!["info", &old.to_string_lossy()], "manifest format 1"),
+        (vec!["info", &l, "lazer"], "did you mean `laser`"),
+        (vec!["info", &l, "--print", "laser", "--variant", "control=velvet"], "has no value `velvet`"),
+        (vec!["info", &l, "--print", "laser", "--variant", "contrl=custom"], "did you mean `control`"),
+        (vec!["info", &l, "--print", "laser", "--target", "dxil"], "no target `dxil`"),
+        (vec!["info", &l, "--print", "laser", "--target", "glsl"], "--stage vertex"),
+    ] {
+        let r = weft(&args);
+        assert_eq!(r.status.code(), Some(1), "{args:?}");
+        assert!(text(&r.stderr).contains(expected), "{args:?}: {}", text(&r.stderr));
+    }
+}
