@@ -142,12 +142,17 @@ pub fn read_usage(path: &Path) -> Result<crate::variants::Selection, Diagnostic>
 /// With [`Options::incremental`], a material whose fingerprint and files are unchanged in
 /// `out` is copied from there instead of compiled.
 pub fn build_files(files: &[PathBuf], out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
-    build_sources(&out_dir::Sources { dirs: Vec::new(), files: files.to_vec() }, out, options)
+    build_sources(&out_dir::Sources { dirs: Vec::new(), files: files.to_vec() }, out, options, &|_, _| {})
 }
 
 /// [`build_files`] over `sources.files`, refusing an `out` that is, contains or lies inside
 /// one of `sources.dirs`.
-fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
+fn build_sources(
+    input: &out_dir::Sources,
+    out: &Path,
+    options: &Options,
+    progress: Progress<'_>,
+) -> Result<BuildSummary, BuildFailure> {
     let start = Instant::now();
     let files = &input.files;
     let fail = |d: Diagnostic| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() };
@@ -209,7 +214,7 @@ fn build_sources(input: &out_dir::Sources, out: &Path, options: &Options) -> Res
         ids.sort();
         reflect::sha256_hex(ids.join("\n").as_bytes())
     });
-    let written = write_outputs(jobs, out, options, (recovered, shard_build), &guard, &mut diags);
+    let written = write_outputs(jobs, out, options, (recovered, shard_build), &guard, &mut diags, progress);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
@@ -321,8 +326,23 @@ fn reuse(out: &Path, entry: &weft_interface::Material, old: &str, hash: &str) ->
 
 /// Compiles every material in `dir` into `out`.
 pub fn build_dir(dir: &Path, out: &Path, options: &Options) -> Result<BuildSummary, BuildFailure> {
+    build_dir_with_progress(dir, out, options, &|_, _| {})
+}
+
+/// A build's progress: (variants compiled, variants to compile), called from worker threads
+/// after each variant. The library never prints; a front end draws it (the CLI: a bar on a
+/// terminal).
+pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
+
+/// [`build_dir`], reporting progress.
+pub fn build_dir_with_progress(
+    dir: &Path,
+    out: &Path,
+    options: &Options,
+    progress: Progress<'_>,
+) -> Result<BuildSummary, BuildFailure> {
     let files = material_files(dir).map_err(|d| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() })?;
-    build_sources(&out_dir::Sources { dirs: vec![dir.to_path_buf()], files }, out, options)
+    build_sources(&out_dir::Sources { dirs: vec![dir.to_path_buf()], files }, out, options, progress)
 }
 
 /// When every material was reused and the manifest would not change, `out` is already what
@@ -367,6 +387,7 @@ fn write_outputs(
     (recovered, shard_build): (Vec<String>, Option<String>),
     guard: &out_dir::Guard,
     diags: &mut Vec<Diagnostic>,
+    progress: Progress<'_>,
 ) -> Result<BuildSummary, Diagnostic> {
     use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
     // A no-op rebuild: every material reused and the manifest unchanged.
@@ -381,6 +402,12 @@ fn write_outputs(
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
     let files_written = AtomicUsize::new(0);
+    let total: usize = jobs
+        .iter()
+        .filter(|(_, _, r)| r.is_none())
+        .map(|(fe, _, _)| crate::variants_to_build(fe, options).map_or(0, |(k, _)| k.len()))
+        .sum();
+    let compiled = AtomicUsize::new(0);
     let bytes_written = AtomicU64::new(0);
     let write = |rel: &str, bytes: &[u8]| {
         let path = tmp.join(rel);
@@ -457,6 +484,7 @@ fn write_outputs(
                     });
                 }
                 per_variant.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?.insert(v.key.clone(), fs);
+                progress(compiled.fetch_add(1, Ordering::Relaxed) + 1, total);
                 Ok(())
             };
             std::fs::create_dir_all(tmp.join(&name)).map_err(|e| io("create", &tmp.join(&name), e))?;

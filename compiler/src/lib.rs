@@ -312,6 +312,25 @@ pub fn compile_material(fe: Frontend, options: &Options) -> Result<CompiledMater
     compile_material_streaming(fe, options, &|_| Ok(()), true)
 }
 
+/// The variants a build compiles for `fe` (its filter, `--all-variants`, a selection, a
+/// shard), in canonical order, and the selection's keys that no longer exist.
+pub fn variants_to_build(fe: &Frontend, options: &Options) -> Result<(Vec<VariantKey>, Vec<String>), Vec<Diagnostic>> {
+    let (keys, skipped) = match &options.selection {
+        Some(sel) => {
+            let texts = sel.keys.get(&fe.material.name).map(Vec::as_slice).unwrap_or(&[]);
+            variants::resolve(&fe.material, texts).map_err(|d| vec![d])?
+        }
+        None => (variants::selected(&fe.material, options.all_variants, options.max_variants)?, Vec::new()),
+    };
+    let keys: Vec<VariantKey> = match options.shard {
+        Some(shard) => {
+            keys.into_iter().enumerate().filter(|(i, _)| shard.has(&fe.material.name, *i)).map(|(_, k)| k).collect()
+        }
+        None => keys,
+    };
+    Ok((keys, skipped))
+}
+
 /// Variants compiled at a time by [`compile_material_streaming`]: enough to keep every core
 /// busy, few enough that their outputs are a few MB.
 pub const STREAM_CHUNK: usize = 64;
@@ -327,19 +346,7 @@ pub fn compile_material_streaming(
     keep_outputs: bool,
 ) -> Result<CompiledMaterial, Vec<Diagnostic>> {
     use rayon::prelude::*;
-    let (keys, skipped) = match &options.selection {
-        Some(sel) => {
-            let texts = sel.keys.get(&fe.material.name).map(Vec::as_slice).unwrap_or(&[]);
-            variants::resolve(&fe.material, texts).map_err(|d| vec![d])?
-        }
-        None => (variants::selected(&fe.material, options.all_variants, options.max_variants)?, Vec::new()),
-    };
-    let keys: Vec<VariantKey> = match options.shard {
-        Some(shard) => {
-            keys.into_iter().enumerate().filter(|(i, _)| shard.has(&fe.material.name, *i)).map(|(_, k)| k).collect()
-        }
-        None => keys,
-    };
+    let (keys, skipped) = variants_to_build(&fe, options)?;
     let mut variants = Vec::new();
     let mut diags: Vec<Diagnostic> = Vec::new();
     // The same problem in many variants is reported once, with a count.

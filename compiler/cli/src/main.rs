@@ -260,7 +260,38 @@ fn build(
     let options = Options { targets: parse_targets(targets)?, ..options };
     let dir = dir.unwrap_or_else(|| PathBuf::from("materials"));
     let out = out.unwrap_or_else(|| PathBuf::from("shaders-out"));
-    match weft_compiler::build::build_dir(&dir, &out, &options) {
+    // A build that runs longer than a second shows a bar on stderr, when stderr is a
+    // terminal; logs and pipes get nothing extra.
+    use std::io::IsTerminal;
+    let bar = indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::hidden());
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("weft: {bar:40} {pos}/{len} variants {elapsed}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    // WEFT_PROGRESS=always: show it anyway, from the start (for tests and for logs that
+    // want it; without a terminal, as a line per tenth).
+    let always = std::env::var_os("WEFT_PROGRESS").is_some_and(|v| v == "always");
+    let tty = std::io::stderr().is_terminal();
+    let delay = if always { std::time::Duration::ZERO } else { std::time::Duration::from_secs(1) };
+    let started = std::time::Instant::now();
+    let shown = std::sync::atomic::AtomicBool::new(false);
+    let last_tenth = std::sync::atomic::AtomicUsize::new(0);
+    let progress = |done: usize, total: usize| {
+        if tty && started.elapsed() >= delay && !shown.swap(true, std::sync::atomic::Ordering::Relaxed) {
+            bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+        }
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+        if always && !tty && total > 0 {
+            let tenth = done * 10 / total;
+            if last_tenth.fetch_max(tenth, std::sync::atomic::Ordering::Relaxed) < tenth {
+                eprintln!("weft: {done}/{total} variants");
+            }
+        }
+    };
+    let result = weft_compiler::build::build_dir_with_progress(&dir, &out, &options, &progress);
+    bar.finish_and_clear();
+    match result {
         Ok(summary) => {
             println!("{summary}");
             Ok(())

@@ -480,3 +480,22 @@ fn info_describes_a_library() {
         assert!(text(&r.stderr).contains(expected), "{args:?}: {}", text(&r.stderr));
     }
 }
+
+/// Progress: nothing on stderr when it is not a terminal (CI logs stay clean); a bar of
+/// variants when asked for (a terminal, or WEFT_PROGRESS=always).
+#[test]
+fn a_build_shows_progress_only_where_it_helps() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let out = tmp.path().join("out").to_string_lossy().to_string();
+    let quiet = weft(&["build", "materials", "-o", &out, "--targets", "wgsl"]);
+    assert!(quiet.status.success());
+    assert!(quiet.stderr.is_empty(), "stderr: {}", text(&quiet.stderr));
+    let shown = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["build", "materials", "-o", &out, "--targets", "wgsl", "--force"])
+        .current_dir(root())
+        .env("WEFT_PROGRESS", "always")
+        .output()
+        .expect("run weft");
+    assert!(shown.status.success());
+    assert!(text(&shown.stderr).contains("/72 variants"), "stderr: {}", text(&shown.stderr));
+}
