@@ -122,15 +122,9 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         return Err(error(format!("shard(s) {} missing: a merge needs all {count} parts", missing.join(", "))));
     }
     // The merged output may not be one of the shards, inside one, or hold one.
-    let abs = |p: &Path| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
-    let out_abs = out
-        .parent()
-        .map(|p| {
-            abs(if p.as_os_str().is_empty() { Path::new(".") } else { p }).join(out.file_name().unwrap_or_default())
-        })
-        .unwrap_or_else(|| abs(out));
+    let out_abs = out_dir::resolve(out);
     for shard in shards {
-        let s = abs(shard);
+        let s = out_dir::resolve(shard);
         if out_abs == s || out_abs.starts_with(&s) || s.starts_with(&out_abs) {
             return Err(error(format!(
                 "output directory `{}` is, lies inside or contains shard `{}`; merge into a directory of its own",
