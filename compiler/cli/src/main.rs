@@ -9,6 +9,7 @@ mod render_bench;
 mod stats;
 #[cfg(feature = "viewer")]
 mod view;
+mod watch;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -59,6 +60,10 @@ enum Command {
         /// `weft merge` joins the N outputs.
         #[arg(long, value_name = "I/N")]
         shard: Option<String>,
+        /// Build, then rebuild on every change to a `.toml` in DIR until Ctrl-C; a failed
+        /// rebuild keeps the last good output.
+        #[arg(long)]
+        watch: bool,
     },
     /// What a compiled library holds (like Filament's matinfo): materials, params with
     /// offsets and ranges, textures with bindings, features, variants and passes, bytes per
@@ -100,6 +105,9 @@ enum Command {
         /// Also lower and validate every variant (not only the default filter).
         #[arg(long)]
         all_variants: bool,
+        /// Check, then again on every change to a `.toml` beside the files, until Ctrl-C.
+        #[arg(long)]
+        watch: bool,
     },
     /// List every canonical variant key of a material, and the count.
     Variants {
@@ -170,34 +178,54 @@ fn main() -> ExitCode {
             }
             Err(d) => Err(Failure::from(vec![d])),
         },
-        Command::Build { dir, out, targets, all_variants, max_variants, force, variants_from, optimize, shard } => {
-            (|| {
-                let shard = shard.as_deref().map(variants::Shard::parse).transpose().map_err(usage)?;
-                let optimize = match optimize.as_deref() {
-                    None => None,
-                    Some(o) => Some(
-                        weft_compiler::emit::Optimize::parse(o)
-                            .ok_or_else(|| usage(format!("unknown --optimize `{o}`; expected performance or size")))?,
-                    ),
-                };
-                let selection = variants_from
-                    .as_deref()
-                    .map(weft_compiler::build::read_usage)
-                    .transpose()
-                    .map_err(|d| Failure::from(vec![d]))?;
-                let options = Options {
-                    all_variants,
-                    max_variants,
-                    incremental: !force,
-                    selection,
-                    optimize,
-                    shard,
-                    ..Options::default()
-                };
-                build(dir, out, targets, options)
-            })()
-        }
-        Command::Check { files, all_variants } => check(&mut sources, &files, all_variants),
+        Command::Build {
+            dir,
+            out,
+            targets,
+            all_variants,
+            max_variants,
+            force,
+            variants_from,
+            optimize,
+            shard,
+            watch,
+        } => (|| {
+            let shard = shard.as_deref().map(variants::Shard::parse).transpose().map_err(usage)?;
+            let optimize = match optimize.as_deref() {
+                None => None,
+                Some(o) => Some(
+                    weft_compiler::emit::Optimize::parse(o)
+                        .ok_or_else(|| usage(format!("unknown --optimize `{o}`; expected performance or size")))?,
+                ),
+            };
+            let selection = variants_from
+                .as_deref()
+                .map(weft_compiler::build::read_usage)
+                .transpose()
+                .map_err(|d| Failure::from(vec![d]))?;
+            let options = Options {
+                all_variants,
+                max_variants,
+                incremental: !force,
+                selection,
+                optimize,
+                shard,
+                ..Options::default()
+            };
+            if watch {
+                let dirs = vec![dir.clone().unwrap_or_else(|| PathBuf::from("materials"))];
+                return watch::watch(&dirs, "build", || {
+                    build(dir.clone(), out.clone(), targets.clone(), options.clone())
+                });
+            }
+            build(dir, out, targets, options)
+        })(),
+        Command::Check { files, all_variants, watch: false } => check(&mut sources, &files, all_variants),
+        Command::Check { files, all_variants, watch: true } => watch::watch(&watch::dirs_of(&files), "check", || {
+            let mut sources = SourceMap::new();
+            check(&mut sources, &files, all_variants)
+                .map_err(|f| Failure { diags: f.diags, sources: Some(f.sources.unwrap_or(sources)) })
+        }),
         Command::Variants { file, max_variants, limit } => list_variants(&mut sources, &file, max_variants, limit),
         Command::Emit { file, variant, target, stage } => {
             emit(&mut sources, &file, &variant, &target, stage.as_deref())

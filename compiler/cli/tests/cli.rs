@@ -499,3 +499,110 @@ fn a_build_shows_progress_only_where_it_helps() {
     assert!(shown.status.success());
     assert!(text(&shown.stderr).contains("/72 variants"), "stderr: {}", text(&shown.stderr));
 }
+
+/// `weft build --watch`: rebuilds when a material changes (incrementally: only it), keeps
+/// the last good output on an error, and ends cleanly on Ctrl-C.
+#[cfg(unix)]
+#[test]
+fn build_watch_rebuilds_on_change_and_stops_on_ctrl_c() {
+    use std::io::BufRead;
+    let tmp = tempfile::tempdir().expect("tmp");
+    let mats = tmp.path().join("materials");
+    std::fs::create_dir_all(&mats).expect("mkdir");
+    for m in ["standard", "satin"] {
+        std::fs::copy(root().join(format!("materials/{m}.toml")), mats.join(format!("{m}.toml"))).expect("copy");
+    }
+    let out = tmp.path().join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["build", &mats.to_string_lossy(), "-o", &out.to_string_lossy(), "--targets", "wgsl", "--watch"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stdout = child.stdout.take().expect("stdout");
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+            let _ = tx.send(line);
+        }
+    });
+    let mut seen = String::new();
+    let mut wait_for = |needle: &str| {
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        while std::time::Instant::now() < deadline {
+            if let Ok(line) = rx.recv_timeout(std::time::Duration::from_millis(200)) {
+                seen.push_str(&line);
+                seen.push('\n');
+                if line.contains(needle) {
+                    return line;
+                }
+            }
+        }
+        panic!("no `{needle}` in:\n{seen}");
+    };
+    wait_for("watching");
+    assert!(out.join("manifest.json").is_file());
+    // An edit: only satin recompiles.
+    let satin = mats.join("satin.toml");
+    let original = std::fs::read_to_string(&satin).expect("read");
+    std::fs::write(&satin, format!("{original}\n# an edit\n")).expect("write");
+    let line = wait_for("materials (");
+    assert!(line.contains("(1 unchanged)"), "{line}");
+    let good = std::fs::read(out.join("manifest.json")).expect("manifest");
+    // A broken edit: the output stays as it was.
+    std::fs::write(&satin, original.replace("[code]", "[code]\nbroken = '''fn ( '''\n")).expect("write");
+    wait_for("build failed; the last good output is unchanged");
+    assert_eq!(std::fs::read(out.join("manifest.json")).expect("manifest"), good);
+    // Fixed again: rebuilt.
+    std::fs::write(&satin, &original).expect("write");
+    wait_for("materials (");
+    // Ctrl-C: a clean exit.
+    let pid = child.id().to_string();
+    assert!(Command::new("kill").args(["-INT", &pid]).status().expect("kill").success());
+    wait_for("stopped");
+    let status = child.wait().expect("wait");
+    assert!(status.success(), "{status:?}");
+}
+
+/// `weft check --watch`: checks again on each change and reports errors without exiting.
+#[cfg(unix)]
+#[test]
+fn check_watch_reports_each_change() {
+    use std::io::BufRead;
+    let tmp = tempfile::tempdir().expect("tmp");
+    let file = tmp.path().join("standard.toml");
+    std::fs::copy(root().join("materials/standard.toml"), &file).expect("copy");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["check", &file.to_string_lossy(), "--watch"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stdout = child.stdout.take().expect("stdout");
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+            let _ = tx.send(line);
+        }
+    });
+    let wait_for = |needle: &str| {
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+        while std::time::Instant::now() < deadline {
+            if let Ok(line) = rx.recv_timeout(std::time::Duration::from_millis(200)) {
+                if line.contains(needle) {
+                    return;
+                }
+            }
+        }
+        panic!("no `{needle}`");
+    };
+    wait_for("1 file(s) ok");
+    wait_for("watching");
+    std::fs::write(&file, "[material]\nname = 3\n").expect("write");
+    wait_for("check failed");
+    std::fs::copy(root().join("materials/standard.toml"), &file).expect("copy");
+    wait_for("1 file(s) ok");
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill").success());
+    wait_for("stopped");
+    assert!(child.wait().expect("wait").success());
+}
