@@ -316,7 +316,7 @@ fn reuse(out: &Path, entry: &weft_interface::Material, old: &str, hash: &str) ->
             return None;
         }
         let bytes = std::fs::read(out.join(&rel)).ok()?;
-        if !reflect::sha256_hex(&bytes).starts_with(weft_interface::file_hash(&rel)?) {
+        if !reflect::matches_its_name(&rel, &bytes) {
             return None;
         }
         files.push((rel, bytes.len() as u64));

@@ -283,8 +283,7 @@ impl Library {
         let rel = m.path(index).ok_or_else(|| error(format!("material `{material}` has no file {index}")))?;
         let path = self.dir.join(&rel);
         let bytes = std::fs::read(&path).map_err(|e| error(format!("cannot read `{}`: {e}", path.display())))?;
-        let expected = wi::file_hash(&rel).unwrap_or_default();
-        if expected.is_empty() || !crate::reflect::sha256_hex(&bytes).starts_with(expected) {
+        if !crate::reflect::matches_its_name(&rel, &bytes) {
             return Err(error(format!("`{}` is damaged: its SHA-256 does not match its name", path.display())));
         }
         Ok(bytes)
@@ -298,30 +297,15 @@ fn spelled<T: serde::Serialize>(value: &T) -> String {
 
 /// `key` in canonical form for `m`: a full key, `default`, or a partial one.
 fn canonical_key(m: &wi::Material, key: &str) -> Result<String, Diagnostic> {
-    let statics: Vec<&wi::Feature> = m.features.iter().filter(|f| f.mode == wi::FeatureMode::Static).collect();
-    let mut values: Vec<String> = statics.iter().map(|f| f.default.clone()).collect();
-    let key = key.trim();
-    if !(key.is_empty() || key == "default") {
-        for part in key.split(',').map(str::trim) {
-            let (name, value) =
-                part.split_once('=').ok_or_else(|| error(format!("`{part}` in `{key}` is not FEATURE=VALUE")))?;
-            let i = statics.iter().position(|f| f.name == name.trim()).ok_or_else(|| {
-                let d = error(format!("material `{}` has no static feature `{}`", m.name, name.trim()));
-                suggest(d, name.trim(), statics.iter().map(|f| f.name.as_str()), "feature")
-            })?;
-            let value = value.trim();
-            if !statics[i].values.iter().any(|v| v == value) {
-                return Err(error(format!(
-                    "feature `{}` has no value `{value}`; values: {}",
-                    statics[i].name,
-                    statics[i].values.join(", ")
-                )));
-            }
-            values[i] = value.to_string();
+    let values = m.key_values(key).map_err(|e| match e {
+        wi::KeyError::NotPair(part) => error(format!("`{part}` in `{key}` is not FEATURE=VALUE")),
+        wi::KeyError::UnknownFeature(name) => {
+            let d = error(format!("material `{}` has no static feature `{name}`", m.name));
+            suggest(d, &name, m.static_features().map(|f| f.name.as_str()), "feature")
         }
-    }
-    if statics.is_empty() {
-        return Ok("default".into());
-    }
-    Ok(statics.iter().zip(&values).map(|(f, v)| format!("{}={v}", f.name)).collect::<Vec<_>>().join(","))
+        wi::KeyError::UnknownValue { feature, value, values } => {
+            error(format!("feature `{feature}` has no value `{value}`; values: {}", values.join(", ")))
+        }
+    })?;
+    Ok(m.key_text(&values))
 }

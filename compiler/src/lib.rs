@@ -84,8 +84,6 @@ pub struct CompiledVariant {
     pub key: VariantKey,
     pub outputs: Vec<emit::Output>,
     pub usage: lower::Usage,
-    /// SHA-256 of the WGSL text, identifying the module's structure.
-    pub module_hash: String,
 }
 
 pub struct CompiledMaterial {
@@ -162,31 +160,25 @@ pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> R
     let (module, usage) = guarded(m, key, "lowering", || lower::lower(m, &fe.program, key))?;
     let vm = emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?;
     let mut outputs = Vec::new();
-    // WGSL always: it identifies the module for deduplication.
-    let wgsl = emit::emit(&vm, Target::Wgsl).map_err(|e| backend_diagnostic(m, key, Target::Wgsl, e))?;
-    // A WGSL compiler evaluates constant expressions and enforces WGSL's own rules while
-    // parsing; the text must pass naga's front end, or the build fails (never a success
-    // with an output a browser refuses). The checker rejects such inputs first, with spans.
-    if targets.contains(&Target::Wgsl) {
-        let text = String::from_utf8_lossy(&wgsl[0].bytes);
-        if let Err(e) = naga::front::wgsl::parse_str(&text) {
-            return Err(Diagnostic::internal(format!(
-                "internal compiler error: material `{}`, variant `{}`: the WGSL weft wrote does not parse: {}",
-                m.name,
-                key.display(m),
-                e.message()
-            )));
-        }
-    }
-    let module_hash = reflect::sha256_hex(&wgsl[0].bytes);
     for &t in targets {
+        let out = emit::emit(&vm, t).map_err(|e| backend_diagnostic(m, key, t, e))?;
+        // A WGSL compiler evaluates constant expressions and enforces WGSL's own rules while
+        // parsing; the text must pass naga's front end, or the build fails (never a success
+        // with an output a browser refuses). The checker rejects such inputs first, with spans.
         if t == Target::Wgsl {
-            outputs.extend(wgsl.iter().cloned());
-        } else {
-            outputs.extend(emit::emit(&vm, t).map_err(|e| backend_diagnostic(m, key, t, e))?);
+            let text = String::from_utf8_lossy(&out[0].bytes);
+            if let Err(e) = naga::front::wgsl::parse_str(&text) {
+                return Err(Diagnostic::internal(format!(
+                    "internal compiler error: material `{}`, variant `{}`: the WGSL weft wrote does not parse: {}",
+                    m.name,
+                    key.display(m),
+                    e.message()
+                )));
+            }
         }
+        outputs.extend(out);
     }
-    Ok(CompiledVariant { key: key.clone(), outputs, usage, module_hash })
+    Ok(CompiledVariant { key: key.clone(), outputs, usage })
 }
 
 /// The dynamic "uber-shader" form of `fe` over `keys` (normally its selected static

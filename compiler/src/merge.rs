@@ -28,21 +28,7 @@ struct ShardLib {
 }
 
 fn read_shard(dir: &Path) -> Result<ShardLib, Diagnostic> {
-    let path = dir.join("manifest.json");
-    let shown = path.display();
-    if let Some(kind) = crate::material::file_kind(&path) {
-        return Err(error(format!("`{shown}` is {kind}, not a library manifest")));
-    }
-    let text = std::fs::read_to_string(&path).map_err(|e| error(format!("cannot read `{shown}`: {e}")))?;
-    let manifest: wi::Manifest =
-        serde_json::from_str(&text).map_err(|e| error(format!("`{shown}` is not a weft manifest: {e}")))?;
-    if manifest.format_version != wi::FORMAT_VERSION {
-        return Err(error(format!(
-            "`{shown}` has format_version {}; this weft merges version {}",
-            manifest.format_version,
-            wi::FORMAT_VERSION
-        )));
-    }
+    let manifest = crate::info::open(dir)?.manifest;
     let shard = manifest.build.as_ref().and_then(|b| b.shard.clone()).ok_or_else(|| {
         error(format!(
             "`{}` is not a shard (no `build.shard`): build shards with `weft build --shard I/N`",
@@ -65,24 +51,8 @@ struct Resolved {
 
 /// The value indices of `key` in the material's static features, for canonical order.
 fn order_of(m: &wi::Material, key: &str) -> Result<Vec<usize>, Diagnostic> {
-    let statics: Vec<&wi::Feature> = m.features.iter().filter(|f| f.mode == wi::FeatureMode::Static).collect();
-    if key == "default" {
-        return Ok(Vec::new());
-    }
-    let parts: Vec<&str> = key.split(',').collect();
-    if parts.len() != statics.len() {
-        return Err(error(format!("material `{}`: variant key `{key}` is not canonical", m.name)));
-    }
-    parts
-        .iter()
-        .zip(&statics)
-        .map(|(part, f)| {
-            let value = part.strip_prefix(&format!("{}=", f.name));
-            value
-                .and_then(|v| f.values.iter().position(|x| x == v))
-                .ok_or_else(|| error(format!("material `{}`: variant key `{key}` does not match its features", m.name)))
-        })
-        .collect()
+    m.key_values(key)
+        .map_err(|e| error(format!("material `{}`: variant key `{key}` does not match its features ({e:?})", m.name)))
 }
 
 /// Joins `shards` into `out`.
@@ -177,42 +147,26 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
             return Err(error(format!("material `{}`: variant `{}` is in two shards", m.name, w[0].key)));
         }
         let target = &mut merged.materials[mi];
-        target.files.clear();
         target.gl_names.clear();
         target.passes.clear();
         target.uses.clear();
         target.variants.clear();
-        let mut index_of: std::collections::HashMap<String, u32> = std::collections::HashMap::new();
+        let mut table = reflect::FileTable::default();
         for r in resolved {
             let mut vf = wi::VariantFiles::default();
             for (t, stage, file, si) in &r.files {
-                let index = match index_of.get(file) {
-                    Some(&i) => i,
-                    None => {
-                        target.files.push(file.clone());
-                        copies.push((libs[*si].dir.join(&m.name).join(file), format!("{}/{file}", m.name)));
-                        let i = (target.files.len() - 1) as u32;
-                        index_of.insert(file.clone(), i);
-                        i
-                    }
-                };
-                let pair =
-                    |slot: &mut Option<[u32; 2]>| slot.get_or_insert([0, 0])[usize::from(stage.unwrap_or(0))] = index;
-                match t {
-                    wi::Target::Wgsl => vf.wgsl = Some(index),
-                    wi::Target::SpirV => vf.spirv = Some(index),
-                    wi::Target::Hlsl => vf.hlsl = Some(index),
-                    wi::Target::Msl => vf.msl = Some(index),
-                    wi::Target::Glsl => pair(&mut vf.glsl),
-                    wi::Target::GlslEs => pair(&mut vf.glsl_es),
-                    wi::Target::HlslDirect => pair(&mut vf.hlsl_direct),
+                let (index, new) = table.index(file);
+                if new {
+                    copies.push((libs[*si].dir.join(&m.name).join(file), format!("{}/{file}", m.name)));
                 }
+                vf.set(*t, usize::from(stage.unwrap_or(0)), index);
             }
             let gl_names = r.gl_names.map(|n| intern(&mut target.gl_names, n));
             let passes = intern(&mut target.passes, r.passes);
             let uses = intern(&mut target.uses, r.uses);
             target.variants.push(wi::Variant { files: vf, gl_names, key: r.key, passes, uses });
         }
+        target.files = table.names;
     }
 
     // Write it: files checked against their names, then the manifest, then one swap.
@@ -225,8 +179,7 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         let mut summary = BuildSummary { materials: merged.materials.len(), recovered, ..Default::default() };
         for (from, rel) in &copies {
             let bytes = std::fs::read(from).map_err(|e| io("read", from, e))?;
-            let expected = wi::file_hash(rel).unwrap_or_default();
-            if expected.is_empty() || !reflect::sha256_hex(&bytes).starts_with(expected) {
+            if !reflect::matches_its_name(rel, &bytes) {
                 return Err(error(format!("`{}` is damaged: its SHA-256 does not match its name", from.display())));
             }
             let to = tmp.join(rel);

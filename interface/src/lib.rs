@@ -752,6 +752,21 @@ impl VariantFiles {
         }
     }
 
+    /// Records file `index` for `target`; `stage` is 0 (vertex) or 1 (fragment) for the
+    /// per-stage targets and ignored for the others.
+    pub fn set(&mut self, target: Target, stage: usize, index: u32) {
+        let pair = |slot: &mut Option<[u32; 2]>| slot.get_or_insert([0, 0])[stage.min(1)] = index;
+        match target {
+            Target::Wgsl => self.wgsl = Some(index),
+            Target::SpirV => self.spirv = Some(index),
+            Target::Hlsl => self.hlsl = Some(index),
+            Target::Msl => self.msl = Some(index),
+            Target::Glsl => pair(&mut self.glsl),
+            Target::GlslEs => pair(&mut self.glsl_es),
+            Target::HlslDirect => pair(&mut self.hlsl_direct),
+        }
+    }
+
     /// Every file index, in target order (vertex before fragment).
     pub fn all(&self) -> Vec<u32> {
         let mut v = Vec::new();
@@ -766,7 +781,67 @@ impl VariantFiles {
     }
 }
 
+/// Why a variant key does not fit a material ([`Material::key_values`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum KeyError {
+    /// A part that is not `feature=value`.
+    NotPair(String),
+    /// No static feature of this name.
+    UnknownFeature(String),
+    /// The feature has no such value.
+    UnknownValue {
+        /// The feature.
+        feature: String,
+        /// The value given.
+        value: String,
+        /// Its values.
+        values: Vec<String>,
+    },
+}
+
 impl Material {
+    /// The static features, in declaration order: the parts of a variant key.
+    pub fn static_features(&self) -> impl Iterator<Item = &Feature> + Clone {
+        self.features.iter().filter(|f| f.mode == FeatureMode::Static)
+    }
+
+    /// The value index of each static feature that `key` names: a canonical key, `default`,
+    /// or a partial one (`control=custom`; unnamed features at their defaults). Comparing
+    /// these orders variants canonically.
+    pub fn key_values(&self, key: &str) -> Result<Vec<usize>, KeyError> {
+        let statics: Vec<&Feature> = self.static_features().collect();
+        let mut values: Vec<usize> =
+            statics.iter().map(|f| f.values.iter().position(|v| *v == f.default).unwrap_or(0)).collect();
+        let key = key.trim();
+        if key.is_empty() || key == "default" {
+            return Ok(values);
+        }
+        for part in key.split(',').map(str::trim) {
+            let (name, value) = part.split_once('=').ok_or_else(|| KeyError::NotPair(part.to_string()))?;
+            let (name, value) = (name.trim(), value.trim());
+            let i = statics.iter().position(|f| f.name == name).ok_or_else(|| KeyError::UnknownFeature(name.into()))?;
+            values[i] = statics[i].values.iter().position(|v| v == value).ok_or_else(|| KeyError::UnknownValue {
+                feature: name.into(),
+                value: value.into(),
+                values: statics[i].values.clone(),
+            })?;
+        }
+        Ok(values)
+    }
+
+    /// The canonical key of static feature value indices (`default` without static features).
+    pub fn key_text(&self, values: &[usize]) -> String {
+        let parts: Vec<String> = self
+            .static_features()
+            .zip(values)
+            .map(|(f, &v)| format!("{}={}", f.name, f.values.get(v).map(String::as_str).unwrap_or("")))
+            .collect();
+        if parts.is_empty() {
+            "default".into()
+        } else {
+            parts.join(",")
+        }
+    }
     /// The path, relative to the manifest, of file `index` of [`Material::files`].
     pub fn path(&self, index: u32) -> Option<String> {
         self.files.get(index as usize).map(|f| format!("{}/{f}", self.name))

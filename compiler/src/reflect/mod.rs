@@ -41,6 +41,32 @@ pub fn output_name(out: &Output, sha256: &str) -> String {
     format!("{}.{}", &sha256[..wi::FILE_HASH_DIGITS.min(sha256.len())], out.suffix)
 }
 
+/// A material's file table: each name once, in first-use order.
+#[derive(Default)]
+pub(crate) struct FileTable {
+    pub(crate) names: Vec<String>,
+    index: std::collections::HashMap<String, u32>,
+}
+
+impl FileTable {
+    /// The index of `name`, and whether it was new.
+    pub(crate) fn index(&mut self, name: &str) -> (u32, bool) {
+        if let Some(&i) = self.index.get(name) {
+            return (i, false);
+        }
+        self.names.push(name.to_string());
+        let i = (self.names.len() - 1) as u32;
+        self.index.insert(name.to_string(), i);
+        (i, true)
+    }
+}
+
+/// Whether `bytes` are what the content-addressed path `rel` promises (its SHA-256 starts
+/// with the hash in its name); false for a name that carries no hash.
+pub fn matches_its_name(rel: &str, bytes: &[u8]) -> bool {
+    wi::file_hash(rel).is_some_and(|hash| sha256_hex(bytes).starts_with(hash))
+}
+
 /// The index of `item` in `table`, appended if new (the manifest's shared tables).
 pub(crate) fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
     let i = table.iter().position(|t| *t == item).unwrap_or_else(|| {
@@ -314,8 +340,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             }
         })
         .collect();
-    let mut file_table: Vec<String> = Vec::new();
-    let mut file_index: std::collections::HashMap<String, u32> = std::collections::HashMap::new();
+    let mut file_table = FileTable::default();
     let mut gl_names: Vec<wi::StageNames> = Vec::new();
     let mut pass_lists: Vec<Vec<wi::Pass>> = Vec::new();
     let mut uses: Vec<wi::Uses> = Vec::new();
@@ -329,24 +354,13 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             // tests/validators.rs checks every listed name against both).
             let mut names: Option<wi::StageNames> = None;
             for f in fs {
-                let index = *file_index.entry(f.name.clone()).or_insert_with(|| {
-                    file_table.push(f.name.clone());
-                    (file_table.len() - 1) as u32
-                });
+                let (index, _) = file_table.index(&f.name);
                 let stage = usize::from(f.stage != Some(naga::ShaderStage::Vertex));
-                let pair = |slot: &mut Option<[u32; 2]>| slot.get_or_insert([0, 0])[stage] = index;
-                match f.target {
-                    Target::Wgsl => out.wgsl = Some(index),
-                    Target::SpirV => out.spirv = Some(index),
-                    Target::Hlsl => out.hlsl = Some(index),
-                    Target::Msl => out.msl = Some(index),
-                    Target::HlslDirect => pair(&mut out.hlsl_direct),
-                    Target::Glsl | Target::GlslEs => {
-                        pair(if f.target == Target::Glsl { &mut out.glsl } else { &mut out.glsl_es });
-                        let table = names.get_or_insert_with(Default::default);
-                        let map = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
-                        map.extend(f.glsl_names.iter().cloned());
-                    }
+                out.set(interface_target(f.target), stage, index);
+                if matches!(f.target, Target::Glsl | Target::GlslEs) {
+                    let table = names.get_or_insert_with(Default::default);
+                    let map = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
+                    map.extend(f.glsl_names.iter().cloned());
                 }
             }
             let passes = variant_passes(m, &v.key)
@@ -407,7 +421,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
         doc: m.doc.clone(),
         extends: m.chain[1..].to_vec(),
         features,
-        files: file_table,
+        files: file_table.names,
         gl_names,
         name: m.name.clone(),
         params,
