@@ -312,26 +312,7 @@ export class MaterialInstance {
 
   /** Sets a feature (`on`/`off` or `true`/`false` for toggles). A static feature must select a built variant. */
   setFeature(name, value) {
-    const fi = this.#feature(name);
-    const f = this.info.features[fi];
-    let v = String(value);
-    if (f.toggle && (value === true || v === 'true')) v = 'on';
-    if (f.toggle && (value === false || v === 'false')) v = 'off';
-    const vi = f.values.indexOf(v);
-    if (vi < 0) throw new WeftError('UnknownFeatureValue', `feature \`${name}\` has no value \`${value}\`; values: ${f.values.join(', ')}`);
-    const old = this.features[fi];
-    this.features[fi] = vi;
-    if (f.mode === 'static') {
-      try {
-        this.variant();
-      } catch (e) {
-        this.features[fi] = old;
-        throw e;
-      }
-      this.version++;
-    } else {
-      this.#writeDynamic(f, vi);
-    }
+    this.setFeatures([[name, value]]);
   }
 
   /**
@@ -401,20 +382,8 @@ export class MaterialInstance {
     if (texture.colorSpace !== slot.color) {
       throw new WeftError('Invalid', `texture slot \`${name}\` is ${slot.color}, but the texture was made as ${texture.colorSpace}`);
     }
-    if (slot.feature) {
-      const fi = this.#feature(slot.feature.name);
-      const vi = this.info.features[fi].values.indexOf(slot.feature.value);
-      const old = this.features[fi];
-      this.features[fi] = vi;
-      if (this.info.features[fi].mode === 'static') {
-        try {
-          this.variant();
-        } catch (e) {
-          this.features[fi] = old;
-          throw e;
-        }
-      } else this.#writeDynamic(this.info.features[fi], vi);
-    }
+    // A feature-linked texture switches its feature on.
+    if (slot.feature) this.setFeatures([[slot.feature.name, slot.feature.value]]);
     this.textures[ti] = texture;
     this.version++;
   }
@@ -573,6 +542,17 @@ export function scene(camera = Camera.perspective()) {
 
 /** Bytes per vertex. */
 export const VERTEX_STRIDE = 56;
+
+/** The manifest's vertex attributes with their byte offsets in a 56-byte vertex (all float32xN). */
+function vertexAttributes(lib) {
+  let offset = 0;
+  return lib.manifest.engine.vertex_attributes.map((a) => {
+    const components = Number(a.format.slice(-1));
+    const out = { shaderLocation: a.location, format: a.format, components, offset };
+    offset += 4 * components;
+    return out;
+  });
+}
 
 export class Mesh {
   constructor(vertices, indices) {
@@ -972,11 +952,7 @@ export class WebGPURenderer {
     }
     const ep = lib.manifest.engine.entry_points;
     const stride = VERTEX_STRIDE;
-    const attributes = lib.manifest.engine.vertex_attributes.map((a, i, all) => ({
-      shaderLocation: a.location,
-      format: a.format,
-      offset: all.slice(0, i).reduce((s, b) => s + 4 * Number(b.format.slice(-1)), 0),
-    }));
+    const attributes = vertexAttributes(lib).map(({ shaderLocation, format, offset }) => ({ shaderLocation, format, offset }));
     const component = (c) => ({ srcFactor: c.src, dstFactor: c.dst, operation: c.op });
     const blend = pass.blend ? { color: component(pass.blend.color), alpha: component(pass.blend.alpha) } : undefined;
     const layout = this.device.createPipelineLayout({ bindGroupLayouts: [this.frameLayout, this.#materialLayout(m.info), this.drawLayout] });
@@ -1313,7 +1289,7 @@ export class WebGL2Renderer {
     return buf;
   }
 
-  #mesh(mesh) {
+  #mesh(lib, mesh) {
     const gl = this.gl;
     if (!mesh._gl) {
       const vao = gl.createVertexArray();
@@ -1321,11 +1297,9 @@ export class WebGL2Renderer {
       const vb = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, vb);
       gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
-      let offset = 0;
-      for (const [loc, n] of [[0, 3], [1, 3], [2, 4], [3, 2], [4, 2]]) {
-        gl.enableVertexAttribArray(loc);
-        gl.vertexAttribPointer(loc, n, gl.FLOAT, false, VERTEX_STRIDE, offset);
-        offset += 4 * n;
+      for (const a of vertexAttributes(lib)) {
+        gl.enableVertexAttribArray(a.shaderLocation);
+        gl.vertexAttribPointer(a.shaderLocation, a.components, gl.FLOAT, false, VERTEX_STRIDE, a.offset);
       }
       const ib = gl.createBuffer();
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ib);
@@ -1379,7 +1353,7 @@ export class WebGL2Renderer {
         gl.cullFace(pass.cull === 'front' ? gl.FRONT : gl.BACK);
       }
       gl.depthMask(pass.depth_write);
-      gl.bindVertexArray(this.#mesh(o.mesh).vao);
+      gl.bindVertexArray(this.#mesh(lib, o.mesh).vao);
       gl.drawElementsInstanced(gl.TRIANGLES, o.mesh.indices.length, gl.UNSIGNED_INT, 0, dr.instances);
     }
     gl.bindVertexArray(null);

@@ -29,7 +29,7 @@ pub struct Library {
     on_demand: Option<Arc<crate::on_demand::OnDemand>>,
 }
 
-fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
+pub(crate) fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
     let value: serde_json::Value =
         serde_json::from_str(text).map_err(|e| Error::Manifest { path: path.to_string(), message: e.to_string() })?;
     match value.get("format_version").and_then(|v| v.as_i64()) {

@@ -25,8 +25,7 @@ fn options(selection: Option<Selection>) -> weft_compiler::Options {
 
 fn read_manifest(path: &std::path::Path) -> Result<crate::manifest::Manifest> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
-    serde_json::from_str(&text)
-        .map_err(|e| Error::Manifest { path: path.display().to_string(), message: e.to_string() })
+    crate::library::parse_manifest(&text, &path.display().to_string())
 }
 
 impl OnDemand {
