@@ -6,8 +6,9 @@ cd "$(dirname "$0")/.."
 
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-# weft-runtime's optional `compile` feature (off by default): lint and test it too.
-cargo clippy -p weft-runtime --features compile --all-targets --quiet -- -D warnings
+# weft-runtime's optional `compile` feature (off by default): lint and test it too, with the
+# workspace's feature set otherwise, so that no dependency is built a second time.
+cargo clippy --workspace --all-targets --features weft-runtime/compile --quiet -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 # The fuzz crate is its own workspace (cargo-fuzz); lint it so it never rots. Running the
 # fuzzers is scripts/fuzz.sh (needs cargo-fuzz), not part of the test command.
@@ -15,7 +16,7 @@ cargo clippy --manifest-path tests/fuzz/Cargo.toml --bins --quiet -- -D warnings
 # Mesa warns when XDG_RUNTIME_DIR is unset; give lavapipe a private one.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 cargo test --workspace
-cargo test -p weft-runtime --features compile --test library from_sources
+cargo test --workspace --features weft-runtime/compile --test library from_sources
 # weft.js and the three.js adapter in headless Chromium (WebGPU and WebGL2 on SwiftShader),
 # compared with `weft render` on lavapipe: web/test/run.mjs.
 cargo build --quiet --bin weft

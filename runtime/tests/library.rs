@@ -361,7 +361,7 @@ fn optimised_spirv_renders_like_the_unoptimised_module() {
 
 /// Feature `compile`: a library opened from material files compiles a variant the first
 /// time an instance selects it, and draws it exactly as a library built ahead of time does.
-/// (scripts/test.sh runs it: `cargo test -p weft-runtime --features compile`.)
+/// (scripts/test.sh runs it: `cargo test --workspace --features weft-runtime/compile`.)
 #[cfg(feature = "compile")]
 #[test]
 fn a_library_from_sources_compiles_a_missing_variant_at_first_use() {
