@@ -1,7 +1,7 @@
 //! Building a directory of materials into an output directory, atomically, and the
 //! `build.rs` front end [`Build`].
 
-use crate::diag::{render_all, Diagnostic, SourceMap};
+use crate::diag::{render_all, Code, Diagnostic, SourceMap};
 use crate::emit::Target;
 use crate::reflect;
 use crate::{fingerprint, load, out_dir, CompiledMaterial, Frontend, Options};
@@ -72,13 +72,15 @@ impl std::fmt::Debug for BuildFailure {
 /// regular file (or a link to one): a directory, FIFO, device, dangling or looping link
 /// named like a material is an error, never silently skipped.
 pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
-    let rd = std::fs::read_dir(dir)
-        .map_err(|e| Diagnostic::error(format!("cannot read material directory `{}`: {e}", dir.display())))?;
+    let rd = std::fs::read_dir(dir).map_err(|e| {
+        Diagnostic::error(Code::FileUnreadable, format!("cannot read material directory `{}`: {e}", dir.display()))
+    })?;
     let mut files = Vec::new();
     let mut refused = Vec::new();
     for entry in rd {
-        let entry =
-            entry.map_err(|e| Diagnostic::error(format!("cannot read material directory `{}`: {e}", dir.display())))?;
+        let entry = entry.map_err(|e| {
+            Diagnostic::error(Code::FileUnreadable, format!("cannot read material directory `{}`: {e}", dir.display()))
+        })?;
         let p = entry.path();
         if p.extension().is_none_or(|x| x != "toml") {
             continue;
@@ -91,14 +93,14 @@ pub fn material_files(dir: &Path) -> Result<Vec<PathBuf>, Diagnostic> {
     files.sort();
     refused.sort();
     if let Some(first) = refused.first() {
-        let mut d = Diagnostic::error(format!("{first}, not a material file"));
+        let mut d = Diagnostic::error(Code::NotAFile, format!("{first}, not a material file"));
         for more in &refused[1..] {
             d = d.note(format!("also: {more}"));
         }
         return Err(d.note("every `*.toml` in a material directory is compiled; rename or remove these"));
     }
     if files.is_empty() {
-        return Err(Diagnostic::error(format!("no `*.toml` material files in `{}`", dir.display())));
+        return Err(Diagnostic::error(Code::NoMaterials, format!("no `*.toml` material files in `{}`", dir.display())));
     }
     Ok(files)
 }
@@ -113,27 +115,33 @@ pub fn read_usage(path: &Path) -> Result<crate::variants::Selection, Diagnostic>
     use std::io::Read;
     let shown = path.display();
     if let Some(kind) = crate::material::file_kind(path) {
-        return Err(Diagnostic::error(format!("usage list `{shown}` is {kind}, not a file")));
+        return Err(Diagnostic::error(Code::NotAFile, format!("usage list `{shown}` is {kind}, not a file")));
     }
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .and_then(|f| f.take(MAX_USAGE_BYTES + 1).read_to_end(&mut bytes))
-        .map_err(|e| Diagnostic::error(format!("cannot read usage list `{shown}`: {e}")))?;
+        .map_err(|e| Diagnostic::error(Code::FileUnreadable, format!("cannot read usage list `{shown}`: {e}")))?;
     if bytes.len() as u64 > MAX_USAGE_BYTES {
-        return Err(Diagnostic::error(format!("usage list `{shown}` is larger than {MAX_USAGE_BYTES} bytes")));
+        return Err(Diagnostic::error(
+            Code::FileTooLarge,
+            format!("usage list `{shown}` is larger than {MAX_USAGE_BYTES} bytes"),
+        ));
     }
     let usage: weft_interface::Usage = serde_json::from_slice(&bytes).map_err(|e| {
-        Diagnostic::error(format!("`{shown}` is not a usage list: {e}"))
+        Diagnostic::error(Code::InvalidUsageList, format!("`{shown}` is not a usage list: {e}"))
             .note("a usage list is JSON: {\"format\": \"weft-usage\", \"version\": 1, \"variants\": [{\"material\", \"key\", \"passes\"}]} (docs/usage.md)")
     })?;
     if usage.format != weft_interface::USAGE_FORMAT || usage.version != weft_interface::USAGE_VERSION {
-        return Err(Diagnostic::error(format!(
-            "`{shown}` is `{}` version {}; this weft reads `{}` version {}",
-            usage.format,
-            usage.version,
-            weft_interface::USAGE_FORMAT,
-            weft_interface::USAGE_VERSION
-        )));
+        return Err(Diagnostic::error(
+            Code::InvalidUsageList,
+            format!(
+                "`{shown}` is `{}` version {}; this weft reads `{}` version {}",
+                usage.format,
+                usage.version,
+                weft_interface::USAGE_FORMAT,
+                weft_interface::USAGE_VERSION
+            ),
+        ));
     }
     Ok(crate::variants::Selection::from_usage(&usage))
 }
@@ -172,9 +180,12 @@ fn build_sources(
     for fe in &frontends {
         if let Some(prev) = names.insert(fe.material.name.clone(), fe.material.name_span) {
             diags.push(
-                Diagnostic::error(format!("two materials are named `{}`", fe.material.name))
-                    .at(fe.material.name_span, "second material with this name")
-                    .also(prev, "first one"),
+                Diagnostic::error(
+                    Code::DuplicateMaterialName,
+                    format!("two materials are named `{}`", fe.material.name),
+                )
+                .at(fe.material.name_span, "second material with this name")
+                .also(prev, "first one"),
             );
         }
     }
@@ -182,9 +193,10 @@ fn build_sources(
     if let Some(sel) = &options.selection {
         for name in sel.keys.keys() {
             if !names.contains_key(name) {
-                let d = Diagnostic::error(format!(
-                    "the variant list names material `{name}`, which is not among the materials built"
-                ));
+                let d = Diagnostic::error(
+                    Code::UnknownMaterial,
+                    format!("the variant list names material `{name}`, which is not among the materials built"),
+                );
                 let d = crate::diag::suggest(d, name, names.keys().map(String::as_str), "material");
                 diags.push(d.note(format!("materials: {}", {
                     let mut all: Vec<&str> = names.keys().map(String::as_str).collect();
@@ -396,8 +408,9 @@ fn write_outputs(
             return Ok(BuildSummary { recovered, ..summary });
         }
     }
-    let io =
-        |what: &str, p: &Path, e: std::io::Error| Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()));
+    let io = |what: &str, p: &Path, e: std::io::Error| {
+        Diagnostic::error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))
+    };
     let tmp = guard.tmp();
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
@@ -507,7 +520,7 @@ fn write_outputs(
             return Ok(summary);
         }
         let Some(first) = built.first() else {
-            return Err(Diagnostic::error("no materials to build"));
+            return Err(Diagnostic::error(Code::NoMaterials, "no materials to build"));
         };
         let first = match first {
             Built::Compiled(cm, _) => &cm.frontend,
@@ -614,6 +627,7 @@ impl Build {
         let Some(out) = self.output_dir() else {
             return Err(BuildFailure {
                 diagnostics: vec![Diagnostic::error(
+                    Code::InvalidOutputDirectory,
                     "no output directory: call `.out_dir(..)` or run inside a build script",
                 )],
                 sources: SourceMap::new(),
@@ -630,8 +644,9 @@ impl Build {
         let r = build_dir(&self.materials, &out, &self.options).and_then(|summary| {
             // Rust bindings beside the outputs: typed parameter structs and the embedded library.
             let fail = |d: Diagnostic| BuildFailure { diagnostics: vec![d], sources: SourceMap::new() };
-            let text = std::fs::read_to_string(out.join("manifest.json"))
-                .map_err(|e| fail(Diagnostic::error(format!("cannot read the manifest just written: {e}"))))?;
+            let text = std::fs::read_to_string(out.join("manifest.json")).map_err(|e| {
+                fail(Diagnostic::error(Code::WriteFailed, format!("cannot read the manifest just written: {e}")))
+            })?;
             let manifest: weft_interface::Manifest =
                 serde_json::from_str(&text).map_err(|e| fail(Diagnostic::internal(format!("manifest: {e}"))))?;
             let code = crate::codegen::rust_bindings(&manifest, &out).map_err(|e| fail(Diagnostic::internal(e)))?;

@@ -3,14 +3,14 @@
 //! variants, passes and render state, bytes per target and the build options; and one file
 //! of one variant, checked against its name. Text for people, JSON for tools.
 
-use crate::diag::{suggest, Diagnostic};
+use crate::diag::{suggest, Code, Diagnostic};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use weft_interface as wi;
 
-fn error(message: impl Into<String>) -> Diagnostic {
-    Diagnostic::error(message.into())
+fn error(code: Code, message: impl Into<String>) -> Diagnostic {
+    Diagnostic::error(code, message.into())
 }
 
 /// A library directory and its manifest.
@@ -25,28 +25,40 @@ pub fn open(dir: &Path) -> Result<Library, Diagnostic> {
     let path = dir.join("manifest.json");
     let shown = dir.display();
     if !dir.is_dir() {
-        return Err(error(format!("`{shown}` is not a directory; give the folder `weft build` wrote")));
+        return Err(error(
+            Code::InvalidLibrary,
+            format!("`{shown}` is not a directory; give the folder `weft build` wrote"),
+        ));
     }
     if let Some(kind) = crate::material::file_kind(&path) {
-        return Err(error(format!("`{}` is {kind}, not a manifest", path.display())));
+        return Err(error(Code::InvalidLibrary, format!("`{}` is {kind}, not a manifest", path.display())));
     }
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| error(format!("`{shown}` is not a weft library: cannot read its manifest.json ({e})")))?;
-    let value: Value =
-        serde_json::from_str(&text).map_err(|e| error(format!("`{}` is not JSON: {e}", path.display())))?;
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        error(Code::InvalidLibrary, format!("`{shown}` is not a weft library: cannot read its manifest.json ({e})"))
+    })?;
+    let value: Value = serde_json::from_str(&text)
+        .map_err(|e| error(Code::InvalidLibrary, format!("`{}` is not JSON: {e}", path.display())))?;
     match value.get("format_version").and_then(Value::as_u64) {
         Some(v) if v == u64::from(wi::FORMAT_VERSION) => {}
         Some(v) => {
-            return Err(error(format!(
-                "`{}` is manifest format {v}; this weft reads format {} (rebuild the library with `weft build`)",
-                path.display(),
-                wi::FORMAT_VERSION
-            )))
+            return Err(error(
+                Code::InvalidLibrary,
+                format!(
+                    "`{}` is manifest format {v}; this weft reads format {} (rebuild the library with `weft build`)",
+                    path.display(),
+                    wi::FORMAT_VERSION
+                ),
+            ))
         }
-        None => return Err(error(format!("`{}` has no `format_version`: not a weft manifest", path.display()))),
+        None => {
+            return Err(error(
+                Code::InvalidLibrary,
+                format!("`{}` has no `format_version`: not a weft manifest", path.display()),
+            ))
+        }
     }
     let manifest: wi::Manifest = serde_json::from_value(value)
-        .map_err(|e| error(format!("`{}` is not a valid manifest: {e}", path.display())))?;
+        .map_err(|e| error(Code::InvalidLibrary, format!("`{}` is not a valid manifest: {e}", path.display())))?;
     Ok(Library { dir: dir.to_path_buf(), manifest })
 }
 
@@ -55,7 +67,7 @@ impl Library {
     pub fn material(&self, name: &str) -> Result<&wi::Material, Diagnostic> {
         self.manifest.materials.iter().find(|m| m.name == name).ok_or_else(|| {
             let names = self.manifest.materials.iter().map(|m| m.name.as_str());
-            let d = error(format!("the library has no material `{name}`"));
+            let d = error(Code::NotInLibrary, format!("the library has no material `{name}`"));
             suggest(d, name, names, "material").note(format!(
                 "materials: {}",
                 self.manifest.materials.iter().map(|m| m.name.as_str()).collect::<Vec<_>>().join(", ")
@@ -255,36 +267,54 @@ impl Library {
         let m = self.material(material)?;
         let canonical = canonical_key(m, key)?;
         let v = m.variant(&canonical).ok_or_else(|| {
-            error(format!("material `{material}` has no built variant `{canonical}`")).note(format!(
-                "built: {}",
-                m.variants.iter().map(|v| v.key.as_str()).take(8).collect::<Vec<_>>().join("; ")
-            ))
+            error(Code::NotInLibrary, format!("material `{material}` has no built variant `{canonical}`")).note(
+                format!("built: {}", m.variants.iter().map(|v| v.key.as_str()).take(8).collect::<Vec<_>>().join("; ")),
+            )
         })?;
         let t = self.manifest.targets.iter().copied().find(|t| t.name() == target).ok_or_else(|| {
             let names: Vec<&str> = self.manifest.targets.iter().map(|t| t.name()).collect();
-            suggest(error(format!("the library has no target `{target}`")), target, names.iter().copied(), "target")
-                .note(format!("targets: {}", names.join(", ")))
+            suggest(
+                error(Code::NotInLibrary, format!("the library has no target `{target}`")),
+                target,
+                names.iter().copied(),
+                "target",
+            )
+            .note(format!("targets: {}", names.join(", ")))
         })?;
         let index = match (v.files.single(t), v.files.stages(t), stage) {
             (Some(i), _, None) => i,
             (Some(_), _, Some(s)) => {
-                return Err(error(format!("target `{target}` has one file for both stages; drop `--stage {s}`")))
+                return Err(error(
+                    Code::NotInLibrary,
+                    format!("target `{target}` has one file for both stages; drop `--stage {s}`"),
+                ))
             }
             (None, Some([vs, _]), Some("vertex")) => vs,
             (None, Some([_, fs]), Some("fragment")) => fs,
             (None, Some(_), other) => {
-                return Err(error(format!(
-                    "target `{target}` has a file per stage: give `--stage vertex` or `--stage fragment`{}",
-                    other.map(|s| format!(", not `{s}`")).unwrap_or_default()
-                )))
+                return Err(error(
+                    Code::NotInLibrary,
+                    format!(
+                        "target `{target}` has a file per stage: give `--stage vertex` or `--stage fragment`{}",
+                        other.map(|s| format!(", not `{s}`")).unwrap_or_default()
+                    ),
+                ))
             }
-            (None, None, _) => return Err(error(format!("variant `{canonical}` has no `{target}` file"))),
+            (None, None, _) => {
+                return Err(error(Code::NotInLibrary, format!("variant `{canonical}` has no `{target}` file")))
+            }
         };
-        let rel = m.path(index).ok_or_else(|| error(format!("material `{material}` has no file {index}")))?;
+        let rel = m
+            .path(index)
+            .ok_or_else(|| error(Code::InvalidLibrary, format!("material `{material}` has no file {index}")))?;
         let path = self.dir.join(&rel);
-        let bytes = std::fs::read(&path).map_err(|e| error(format!("cannot read `{}`: {e}", path.display())))?;
+        let bytes = std::fs::read(&path)
+            .map_err(|e| error(Code::FileUnreadable, format!("cannot read `{}`: {e}", path.display())))?;
         if !crate::reflect::matches_its_name(&rel, &bytes) {
-            return Err(error(format!("`{}` is damaged: its SHA-256 does not match its name", path.display())));
+            return Err(error(
+                Code::InvalidLibrary,
+                format!("`{}` is damaged: its SHA-256 does not match its name", path.display()),
+            ));
         }
         Ok(bytes)
     }
@@ -298,14 +328,15 @@ fn spelled<T: serde::Serialize>(value: &T) -> String {
 /// `key` in canonical form for `m`: a full key, `default`, or a partial one.
 fn canonical_key(m: &wi::Material, key: &str) -> Result<String, Diagnostic> {
     let values = m.key_values(key).map_err(|e| match e {
-        wi::KeyError::NotPair(part) => error(format!("`{part}` in `{key}` is not FEATURE=VALUE")),
+        wi::KeyError::NotPair(part) => error(Code::NotAVariantKey, format!("`{part}` in `{key}` is not FEATURE=VALUE")),
         wi::KeyError::UnknownFeature(name) => {
-            let d = error(format!("material `{}` has no static feature `{name}`", m.name));
+            let d = error(Code::UnknownFeature, format!("material `{}` has no static feature `{name}`", m.name));
             suggest(d, &name, m.static_features().map(|f| f.name.as_str()), "feature")
         }
-        wi::KeyError::UnknownValue { feature, value, values } => {
-            error(format!("feature `{feature}` has no value `{value}`; values: {}", values.join(", ")))
-        }
+        wi::KeyError::UnknownValue { feature, value, values } => error(
+            Code::UnknownFeatureValue,
+            format!("feature `{feature}` has no value `{value}`; values: {}", values.join(", ")),
+        ),
     })?;
     Ok(m.key_text(&values))
 }

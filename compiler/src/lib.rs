@@ -28,7 +28,7 @@ pub mod variants;
 pub use build::{Build, BuildSummary};
 pub use emit::Target;
 
-use diag::{Diagnostic, SourceMap, Span};
+use diag::{Code, Diagnostic, SourceMap, Span};
 use material::Material;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
@@ -137,11 +137,14 @@ pub fn load(sources: &mut SourceMap, path: &Path) -> Result<Frontend, Vec<Diagno
 /// Loads and checks a material from text (`name` is what diagnostics print).
 pub fn load_str(sources: &mut SourceMap, name: &str, text: &str) -> Result<Frontend, Vec<Diagnostic>> {
     if text.len() > material::MAX_FILE_BYTES {
-        return Err(vec![Diagnostic::error(format!(
-            "`{name}` is {} bytes; material files are limited to {} bytes",
-            text.len(),
-            material::MAX_FILE_BYTES
-        ))]);
+        return Err(vec![Diagnostic::error(
+            Code::FileTooLarge,
+            format!(
+                "`{name}` is {} bytes; material files are limited to {} bytes",
+                text.len(),
+                material::MAX_FILE_BYTES
+            ),
+        )]);
     }
     let file = sources.add(name, text);
     let material = material::Loader::new(sources).load_file(file, Path::new(name), &mut Vec::new())?;
@@ -249,11 +252,10 @@ fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) ->
                 (None, Some(f)) => format!(" in `{f}`"),
                 (None, None) => String::new(),
             };
-            let mut d = Diagnostic::error(format!(
-                "naga rejected variant `{}` of material `{}`{place}",
-                key.display(m),
-                m.name
-            ));
+            let mut d = Diagnostic::error(
+                Code::NagaRejected,
+                format!("naga rejected variant `{}` of material `{}`{place}", key.display(m), m.name),
+            );
             let mut labelled = false;
             for (span, label) in spans {
                 let s = Span::from_naga(span);
@@ -279,7 +281,7 @@ fn validation_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::EmitError) ->
 
 fn backend_diagnostic(m: &Material, key: &VariantKey, target: Target, e: emit::EmitError) -> Diagnostic {
     if let emit::EmitError::Tool { message } = e {
-        return Diagnostic::error(message);
+        return Diagnostic::error(Code::TargetToolFailed, message);
     }
     Diagnostic::internal(format!(
         "internal compiler error: material `{}`, variant `{}`, target {}: {e}",

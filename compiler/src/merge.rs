@@ -10,14 +10,14 @@
 //! against its content-addressed name as it is copied; the output is written atomically.
 
 use crate::build::BuildSummary;
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::out_dir;
 use crate::reflect::{self, intern};
 use std::path::{Path, PathBuf};
 use weft_interface as wi;
 
-fn error(message: impl Into<String>) -> Diagnostic {
-    Diagnostic::error(message.into())
+fn error(code: Code, message: impl Into<String>) -> Diagnostic {
+    Diagnostic::error(code, message.into())
 }
 
 /// One shard's library, read and checked.
@@ -30,10 +30,13 @@ struct ShardLib {
 fn read_shard(dir: &Path) -> Result<ShardLib, Diagnostic> {
     let manifest = crate::info::open(dir)?.manifest;
     let shard = manifest.build.as_ref().and_then(|b| b.shard.clone()).ok_or_else(|| {
-        error(format!(
-            "`{}` is not a shard (no `build.shard`): build shards with `weft build --shard I/N`",
-            dir.display()
-        ))
+        error(
+            Code::MergeMismatch,
+            format!(
+                "`{}` is not a shard (no `build.shard`): build shards with `weft build --shard I/N`",
+                dir.display()
+            ),
+        )
     })?;
     Ok(ShardLib { dir: dir.to_path_buf(), manifest, shard })
 }
@@ -51,15 +54,19 @@ struct Resolved {
 
 /// The value indices of `key` in the material's static features, for canonical order.
 fn order_of(m: &wi::Material, key: &str) -> Result<Vec<usize>, Diagnostic> {
-    m.key_values(key)
-        .map_err(|e| error(format!("material `{}`: variant key `{key}` does not match its features ({e:?})", m.name)))
+    m.key_values(key).map_err(|e| {
+        error(
+            Code::MergeMismatch,
+            format!("material `{}`: variant key `{key}` does not match its features ({e:?})", m.name),
+        )
+    })
 }
 
 /// Joins `shards` into `out`.
 pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic> {
     let start = std::time::Instant::now();
     if shards.is_empty() {
-        return Err(error("no shards to merge"));
+        return Err(error(Code::MergeMismatch, "no shards to merge"));
     }
     let libs: Vec<ShardLib> = shards.iter().map(|d| read_shard(d)).collect::<Result<_, _>>()?;
     // All N parts of one build, each once.
@@ -69,38 +76,45 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
     for lib in &libs {
         let same_build = lib.shard.build == first.shard.build && lib.shard.count == count;
         if !same_build {
-            return Err(error(format!(
-                "`{}` and `{}` are shards of different builds (other sources, compiler or options, or another N)",
-                first.dir.display(),
-                lib.dir.display()
-            )));
+            return Err(error(
+                Code::MergeMismatch,
+                format!(
+                    "`{}` and `{}` are shards of different builds (other sources, compiler or options, or another N)",
+                    first.dir.display(),
+                    lib.dir.display()
+                ),
+            ));
         }
         let slot = &mut seen[(lib.shard.index - 1) as usize];
         if let Some(other) = slot {
-            return Err(error(format!(
-                "`{}` and `{}` are both shard {}/{count}",
-                other.display(),
-                lib.dir.display(),
-                lib.shard.index
-            )));
+            return Err(error(
+                Code::MergeMismatch,
+                format!("`{}` and `{}` are both shard {}/{count}", other.display(), lib.dir.display(), lib.shard.index),
+            ));
         }
         *slot = Some(&lib.dir);
     }
     let missing: Vec<String> =
         seen.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(i, _)| format!("{}/{count}", i + 1)).collect();
     if !missing.is_empty() {
-        return Err(error(format!("shard(s) {} missing: a merge needs all {count} parts", missing.join(", "))));
+        return Err(error(
+            Code::MergeMismatch,
+            format!("shard(s) {} missing: a merge needs all {count} parts", missing.join(", ")),
+        ));
     }
     // The merged output may not be one of the shards, inside one, or hold one.
     let out_abs = out_dir::resolve(out);
     for shard in shards {
         let s = out_dir::resolve(shard);
         if out_abs == s || out_abs.starts_with(&s) || s.starts_with(&out_abs) {
-            return Err(error(format!(
-                "output directory `{}` is, lies inside or contains shard `{}`; merge into a directory of its own",
-                out.display(),
-                shard.display()
-            )));
+            return Err(error(
+                Code::MergeMismatch,
+                format!(
+                    "output directory `{}` is, lies inside or contains shard `{}`; merge into a directory of its own",
+                    out.display(),
+                    shard.display()
+                ),
+            ));
         }
     }
     out_dir::check_output(out, &out_dir::Sources { dirs: shards.to_vec(), files: Vec::new() })?;
@@ -115,12 +129,18 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         let mut resolved: Vec<Resolved> = Vec::new();
         for (si, lib) in libs.iter().enumerate() {
             let Some(sm) = lib.manifest.materials.get(mi).filter(|x| x.name == m.name) else {
-                return Err(error(format!("`{}` has no material `{}` in its place", lib.dir.display(), m.name)));
+                return Err(error(
+                    Code::MergeMismatch,
+                    format!("`{}` has no material `{}` in its place", lib.dir.display(), m.name),
+                ));
             };
             for v in &sm.variants {
                 let name = |i: u32| {
                     sm.files.get(i as usize).cloned().ok_or_else(|| {
-                        error(format!("`{}`: material `{}` has no file {i}", lib.dir.display(), sm.name))
+                        error(
+                            Code::MergeMismatch,
+                            format!("`{}`: material `{}` has no file {i}", lib.dir.display(), sm.name),
+                        )
                     })
                 };
                 let mut files = Vec::new();
@@ -144,7 +164,10 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         }
         resolved.sort_by(|a, b| a.order.cmp(&b.order));
         if let Some(w) = resolved.windows(2).find(|w| w[0].key == w[1].key) {
-            return Err(error(format!("material `{}`: variant `{}` is in two shards", m.name, w[0].key)));
+            return Err(error(
+                Code::MergeMismatch,
+                format!("material `{}`: variant `{}` is in two shards", m.name, w[0].key),
+            ));
         }
         let target = &mut merged.materials[mi];
         target.gl_names.clear();
@@ -173,14 +196,19 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
     let (guard, recovered) = out_dir::prepare(out)?;
     let tmp = guard.tmp();
     let _ = std::fs::remove_dir_all(&tmp);
-    let io = |what: &str, p: &Path, e: std::io::Error| error(format!("cannot {what} `{}`: {e}", p.display()));
+    let io = |what: &str, p: &Path, e: std::io::Error| {
+        error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))
+    };
     let result = (|| {
         std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
         let mut summary = BuildSummary { materials: merged.materials.len(), recovered, ..Default::default() };
         for (from, rel) in &copies {
             let bytes = std::fs::read(from).map_err(|e| io("read", from, e))?;
             if !reflect::matches_its_name(rel, &bytes) {
-                return Err(error(format!("`{}` is damaged: its SHA-256 does not match its name", from.display())));
+                return Err(error(
+                    Code::InvalidLibrary,
+                    format!("`{}` is damaged: its SHA-256 does not match its name", from.display()),
+                ));
             }
             let to = tmp.join(rel);
             if let Some(dir) = to.parent() {

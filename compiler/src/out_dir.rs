@@ -18,14 +18,14 @@
 //!   was killed: the next build restores `.OUT.old-*` when `OUT` is missing, removes the rest,
 //!   and reports what it did ([`crate::BuildSummary::recovered`]).
 
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use std::path::{Component, Path, PathBuf};
 
 /// Files a build writes at the top of its output directory besides the material folders.
 pub const OWN_FILES: [&str; 3] = ["manifest.json", crate::build::FINGERPRINTS_FILE, "materials.rs"];
 
 fn io(what: &str, p: &Path, e: std::io::Error) -> Diagnostic {
-    Diagnostic::error(format!("cannot {what} `{}`: {e}", p.display()))
+    Diagnostic::error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))
 }
 
 /// `path` made absolute and free of `.`/`..` and symbolic links as far as it exists; the
@@ -94,18 +94,24 @@ pub fn check_output(out: &Path, sources: &Sources) -> Result<(), Diagnostic> {
             None
         };
         if let Some(why) = why {
-            return Err(Diagnostic::error(format!("output directory `{shown}` {why} `{}`", dir.display()))
-                .note("weft replaces its output directory as a whole; choose a directory outside the sources"));
+            return Err(Diagnostic::error(
+                Code::InvalidOutputDirectory,
+                format!("output directory `{shown}` {why} `{}`", dir.display()),
+            )
+            .note("weft replaces its output directory as a whole; choose a directory outside the sources"));
         }
     }
     for file in &sources.files {
         let f = resolve(file);
         if f == out_abs || f.starts_with(&out_abs) {
-            return Err(Diagnostic::error(format!(
-                "output directory `{shown}` {} the material file `{}`",
-                if f == out_abs { "is" } else { "contains" },
-                file.display()
-            ))
+            return Err(Diagnostic::error(
+                Code::InvalidOutputDirectory,
+                format!(
+                    "output directory `{shown}` {} the material file `{}`",
+                    if f == out_abs { "is" } else { "contains" },
+                    file.display()
+                ),
+            )
             .note("weft replaces its output directory as a whole; choose a directory outside the sources"));
         }
     }
@@ -115,12 +121,18 @@ pub fn check_output(out: &Path, sources: &Sources) -> Result<(), Diagnostic> {
         Err(e) => return Err(io("inspect", out, e)),
     };
     if meta.file_type().is_symlink() {
-        return Err(Diagnostic::error(format!("output directory `{shown}` is a symbolic link"))
-            .note("weft replaces its output directory and would replace the link; give the directory it points to"));
+        return Err(Diagnostic::error(
+            Code::InvalidOutputDirectory,
+            format!("output directory `{shown}` is a symbolic link"),
+        )
+        .note("weft replaces its output directory and would replace the link; give the directory it points to"));
     }
     if !meta.is_dir() {
-        return Err(Diagnostic::error(format!("output path `{shown}` exists and is not a directory"))
-            .note("`weft build` writes a directory of outputs; choose a new or a weft output directory"));
+        return Err(Diagnostic::error(
+            Code::InvalidOutputDirectory,
+            format!("output path `{shown}` exists and is not a directory"),
+        )
+        .note("`weft build` writes a directory of outputs; choose a new or a weft output directory"));
     }
     owned_by_weft(out)
 }
@@ -134,8 +146,11 @@ fn owned_by_weft(out: &Path) -> Result<(), Diagnostic> {
         return Ok(());
     }
     let refuse = |why: String| {
-        Err(Diagnostic::error(format!("`{}` is not a weft output directory: {why}", out.display()))
-            .note("weft only replaces an empty directory or one it wrote; choose another output directory"))
+        Err(Diagnostic::error(
+            Code::InvalidOutputDirectory,
+            format!("`{}` is not a weft output directory: {why}", out.display()),
+        )
+        .note("weft only replaces an empty directory or one it wrote; choose another output directory"))
     };
     let manifest = out.join("manifest.json");
     let materials: Vec<String> = match read_manifest_names(&manifest) {

@@ -4,7 +4,7 @@
 use crate::Failure;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
-use weft_compiler::diag::{Diagnostic, SourceMap};
+use weft_compiler::diag::{Code, Diagnostic, SourceMap};
 use weft_compiler::{emit, lower, variants, Options, Target};
 
 #[derive(clap::Args)]
@@ -31,7 +31,7 @@ pub struct BenchArgs {
 }
 
 fn fail(msg: String) -> Failure {
-    Failure { diags: vec![Diagnostic::error(msg)], sources: None }
+    Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg)], sources: None }
 }
 
 fn ms(d: Duration) -> f64 {

@@ -15,7 +15,7 @@ use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use weft_compiler::diag::{render_all, Diagnostic, Severity, SourceMap};
+use weft_compiler::diag::{render_all, Code, Diagnostic, Severity, SourceMap};
 use weft_compiler::{variants, Options, Target};
 
 #[derive(Parser)]
@@ -27,6 +27,40 @@ use weft_compiler::{variants, Options, Target};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// How diagnostics are printed on stderr: `human` (file:line:col, a caret) or `json`
+    /// (one object per line with code, spans and notes; docs/diagnostics.md).
+    #[arg(long, global = true, value_enum, default_value_t = MessageFormat::Human)]
+    message_format: MessageFormat,
+}
+
+/// The form of diagnostics on stderr.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum MessageFormat {
+    Human,
+    Json,
+}
+
+/// The `--message-format` of this run (set once, before any command runs).
+static MESSAGE_FORMAT: std::sync::OnceLock<MessageFormat> = std::sync::OnceLock::new();
+
+fn message_format() -> MessageFormat {
+    MESSAGE_FORMAT.get().copied().unwrap_or(MessageFormat::Human)
+}
+
+/// Prints `diags` on stderr in this run's message format.
+fn print_diagnostics(diags: &[Diagnostic], sources: &SourceMap) {
+    let text = match message_format() {
+        MessageFormat::Human => render_all(diags, sources),
+        MessageFormat::Json => diags.iter().map(|d| d.to_json_line(sources) + "\n").collect(),
+    };
+    let _ = std::io::stderr().write_all(text.as_bytes());
+}
+
+/// Whether the raw arguments ask for JSON diagnostics (for errors clap finds itself).
+fn args_want_json() -> bool {
+    let args: Vec<String> = std::env::args().collect();
+    args.iter().any(|a| a == "--message-format=json")
+        || args.windows(2).any(|w| w[0] == "--message-format" && w[1] == "json")
 }
 
 #[derive(Subcommand)]
@@ -147,11 +181,25 @@ fn main() -> ExitCode {
     // Usage errors are user errors (exit 1); 2 is kept for bugs in weft.
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
+        // Argument errors are E0901 diagnostics like any other (clap's text as the notes).
+        Err(e) if e.use_stderr() => {
+            // clap's text: "error: MESSAGE", then tips and usage.
+            let text = e.render().to_string();
+            let (first, rest) = text.split_once('\n').unwrap_or((&text, ""));
+            let mut d = Diagnostic::error(Code::CommandLine, first.trim_start_matches("error: ").trim());
+            for note in rest.split("\n\n").map(str::trim).filter(|n| !n.is_empty()) {
+                d = d.note(note);
+            }
+            let _ = MESSAGE_FORMAT.set(if args_want_json() { MessageFormat::Json } else { MessageFormat::Human });
+            print_diagnostics(&[d], &SourceMap::new());
+            return ExitCode::from(1);
+        }
         Err(e) => {
             let _ = e.print();
             return ExitCode::from(if e.use_stderr() { 1 } else { 0 });
         }
     };
+    let _ = MESSAGE_FORMAT.set(cli.message_format);
     let mut sources = SourceMap::new();
     let result = match cli.command {
         Command::Info { lib, material, json, print, variant, target, stage } => (|| {
@@ -240,8 +288,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure { diags, sources: own }) => {
-            let text = render_all(&diags, own.as_ref().unwrap_or(&sources));
-            let _ = std::io::stderr().write_all(text.as_bytes());
+            print_diagnostics(&diags, own.as_ref().unwrap_or(&sources));
             let internal = diags.iter().any(|d| d.severity == Severity::Internal);
             ExitCode::from(if internal { 2 } else { 1 })
         }
@@ -260,7 +307,7 @@ impl From<Vec<Diagnostic>> for Failure {
 }
 
 fn usage(msg: String) -> Failure {
-    Failure { diags: vec![Diagnostic::error(msg)], sources: None }
+    Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg)], sources: None }
 }
 
 fn parse_targets(list: Option<Vec<String>>) -> Result<Vec<Target>, Failure> {
@@ -299,7 +346,10 @@ fn build(
     // WEFT_PROGRESS=always: show it anyway, from the start (for tests and for logs that
     // want it; without a terminal, as a line per tenth).
     let always = std::env::var_os("WEFT_PROGRESS").is_some_and(|v| v == "always");
-    let tty = std::io::stderr().is_terminal();
+    // JSON diagnostics own stderr: one object per line, nothing else.
+    let json = message_format() == MessageFormat::Json;
+    let always = always && !json;
+    let tty = std::io::stderr().is_terminal() && !json;
     let delay = if always { std::time::Duration::ZERO } else { std::time::Duration::from_secs(1) };
     let started = std::time::Instant::now();
     let shown = std::sync::atomic::AtomicBool::new(false);
@@ -379,7 +429,8 @@ fn list_variants(sources: &mut SourceMap, file: &Path, budget: u64, limit: Optio
 fn emit(sources: &mut SourceMap, file: &Path, variant: &str, target: &str, stage: Option<&str>) -> Result<(), Failure> {
     let target = parse_targets(Some(vec![target.to_string()]))?[0];
     let fe = weft_compiler::load(sources, file)?;
-    let key = variants::parse_key(&fe.material, variant).map_err(usage)?;
+    let key = variants::parse_key(&fe.material, variant)
+        .map_err(|m| Failure::from(vec![Diagnostic::error(Code::NotAVariantKey, m)]))?;
     let v = weft_compiler::compile_variant(&fe, &key, &[target]).map_err(|d| vec![d])?;
     let stage = match stage {
         None => None,

@@ -3,7 +3,7 @@
 use crate::Failure;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use weft_compiler::diag::Diagnostic;
+use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{Aov, Camera, Gpu, Library, Mesh, Renderer, Scene, Texture};
 
 #[derive(clap::Args)]
@@ -42,13 +42,13 @@ pub struct RenderArgs {
 }
 
 fn user(msg: impl Into<String>) -> Failure {
-    Failure { diags: vec![Diagnostic::error(msg.into())], sources: None }
+    Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg.into())], sources: None }
 }
 
 fn runtime(e: weft_runtime::Error) -> Failure {
     let d = match e {
         weft_runtime::Error::Gpu { .. } => Diagnostic::internal(e.to_string()),
-        other => Diagnostic::error(other.to_string()),
+        other => Diagnostic::error(Code::RenderFailed, other.to_string()),
     };
     Failure { diags: vec![d], sources: None }
 }

@@ -7,11 +7,11 @@ use crate::Failure;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-use weft_compiler::diag::Diagnostic;
+use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{Camera, Gpu, Library, Mesh, Renderer, Scene, ShellDraws};
 
 fn fail(msg: impl Into<String>) -> Failure {
-    Failure { diags: vec![Diagnostic::error(msg.into())], sources: None }
+    Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg.into())], sources: None }
 }
 
 fn runtime(e: weft_runtime::Error) -> Failure {

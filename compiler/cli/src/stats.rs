@@ -3,7 +3,7 @@
 
 use crate::Failure;
 use std::path::{Path, PathBuf};
-use weft_compiler::diag::{Diagnostic, SourceMap};
+use weft_compiler::diag::{Code, Diagnostic, SourceMap};
 use weft_compiler::stats::{spirv_stats, SpirvStats};
 use weft_compiler::{variants, Target};
 
@@ -31,7 +31,7 @@ fn located<T>(sources: &mut SourceMap, r: Result<T, Vec<Diagnostic>>) -> Result<
 /// Counts after spirv-opt -O (through the `spirv-tools` crate on the installed SPIRV-Tools,
 /// as `weft build --optimize performance` runs it).
 fn optimized(bytes: &[u8]) -> Result<SpirvStats, Failure> {
-    let fail = |message: String| Failure { diags: vec![Diagnostic::error(message)], sources: None };
+    let fail = |message: String| Failure { diags: vec![Diagnostic::error(Code::CommandLine, message)], sources: None };
     let out = weft_compiler::emit::spirv_opt::optimize(bytes, weft_compiler::emit::Optimize::Performance)
         .map_err(|e| fail(e.to_string()))?;
     spirv_stats(&out).ok_or_else(|| fail("spirv-opt wrote a module weft cannot read".into()))

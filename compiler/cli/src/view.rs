@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-use weft_compiler::diag::Diagnostic;
+use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{tone_map, Camera, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value};
 
 #[derive(clap::Args)]
@@ -57,7 +57,7 @@ pub struct ViewArgs {
 pub const BACKGROUND: [u8; 3] = [26, 26, 26];
 
 fn user(msg: impl Into<String>) -> Failure {
-    Failure { diags: vec![Diagnostic::error(msg.into())], sources: None }
+    Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg.into())], sources: None }
 }
 
 fn load_mesh(spec: &str) -> Result<Mesh, String> {
@@ -127,7 +127,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     );
     if let Err(e) = result {
         return Err(Failure {
-            diags: vec![Diagnostic::error(format!("cannot open the viewer window: {e}"))
+            diags: vec![Diagnostic::error(Code::RenderFailed, format!("cannot open the viewer window: {e}"))
                 .note("the viewer needs a display (under CI: xvfb-run) and a Vulkan driver (lavapipe)")],
             sources: None,
         });

@@ -9,10 +9,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{channel, RecvTimeoutError};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
-use weft_compiler::diag::{render_all, Diagnostic, SourceMap};
+use weft_compiler::diag::{Code, Diagnostic, SourceMap};
 
 fn fail(message: String) -> Failure {
-    Failure { diags: vec![Diagnostic::error(message)], sources: None }
+    Failure { diags: vec![Diagnostic::error(Code::CommandLine, message)], sources: None }
 }
 
 /// The directories to watch for `files`: each file's folder, once.
@@ -28,8 +28,7 @@ pub fn dirs_of(files: &[PathBuf]) -> Vec<PathBuf> {
 
 fn report(result: Result<(), Failure>, what: &str) {
     if let Err(f) = result {
-        let text = render_all(&f.diags, f.sources.as_ref().unwrap_or(&SourceMap::new()));
-        eprint!("{text}");
+        crate::print_diagnostics(&f.diags, f.sources.as_ref().unwrap_or(&SourceMap::new()));
         println!("weft: {what} failed; the last good output is unchanged");
     }
 }

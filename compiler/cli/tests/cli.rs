@@ -186,7 +186,7 @@ fn a_build_that_fails_while_writing_leaves_the_previous_output_byte_identical() 
         Command::new("bash").args(["-c", &script, env!("CARGO_BIN_EXE_weft"), &m, &o]).output().expect("run bash");
     let err = text(&failed.stderr);
     assert_eq!(failed.status.code(), Some(1), "{err}");
-    assert!(err.contains("cannot write"), "{err}");
+    assert!(err.contains("cannot write") && err.contains("error[E0704]"), "{err}");
     assert_eq!(snapshot(&out), before, "output changed after a build that failed while writing");
     let leftovers: Vec<_> = std::fs::read_dir(tmp.path()).expect("list").flatten().map(|e| e.file_name()).collect();
     assert_eq!(leftovers.len(), 2, "no temporary directories left behind: {leftovers:?}");
@@ -605,4 +605,117 @@ fn check_watch_reports_each_change() {
     assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().expect("kill").success());
     wait_for("stopped");
     assert!(child.wait().expect("wait").success());
+}
+
+/// `--message-format json`: problems outside material files carry their stable codes too, and
+/// every stderr line is one JSON object (docs/diagnostics.md); the human form shows the code.
+#[test]
+fn diagnostics_outside_material_files_have_stable_codes_in_both_formats() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let t = |name: &str| tmp.path().join(name).to_string_lossy().to_string();
+    std::fs::create_dir(tmp.path().join("empty")).expect("mkdir");
+    std::fs::create_dir(tmp.path().join("twins")).expect("mkdir");
+    for f in ["a.toml", "b.toml"] {
+        let twin = "[material]\nname = \"twin\"\nextends = \"weft:standard\"\n";
+        std::fs::write(tmp.path().join("twins").join(f), twin).expect("write");
+    }
+    let usage = |name: &str, text: &str| {
+        std::fs::write(tmp.path().join(name), text).expect("write");
+        t(name)
+    };
+    let bad_version = usage("v9.json", r#"{"format": "weft-usage", "version": 9, "variants": []}"#);
+    let unknown = usage(
+        "unknown.json",
+        r#"{"format": "weft-usage", "version": 1, "variants": [{"material": "lazer", "key": "default"}]}"#,
+    );
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec!["check".into(), "no/such/material.toml".into()], "E0001"),
+        (vec!["build".into(), t("empty"), "-o".into(), t("out")], "E0701"),
+        (vec!["build".into(), t("twins"), "-o".into(), t("out")], "E0702"),
+        (vec!["build".into(), "materials".into(), "-o".into(), "materials".into()], "E0703"),
+        (vec!["info".into(), t("empty")], "E0705"),
+        (vec!["info".into(), "shaders-out".into(), "--print".into(), "velvet".into()], "E0707"),
+        (vec!["build".into(), "materials".into(), "-o".into(), t("out"), "--targets".into(), "dxil".into()], "E0901"),
+        (vec!["check".into(), "--no-such-flag".into(), "materials/satin.toml".into()], "E0901"),
+        (vec!["emit".into(), "materials/laser.toml".into(), "--variant".into(), "curve sin".into()], "E0604"),
+        (
+            vec!["build".into(), "materials".into(), "-o".into(), t("out"), "--variants-from".into(), bad_version],
+            "E0605",
+        ),
+        (vec!["build".into(), "materials".into(), "-o".into(), t("out"), "--variants-from".into(), unknown], "E0606"),
+        (vec!["merge".into(), t("merged"), "shaders-out".into()], "E0706"),
+        #[cfg(feature = "render")]
+        (
+            vec![
+                "render".into(),
+                "materials/standard.toml".into(),
+                "--set".into(),
+                "no_such_param=1".into(),
+                "-o".into(),
+                t("never.png"),
+            ],
+            "E0902",
+        ),
+    ];
+    for (args, code) in &cases {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let human = weft(&args);
+        assert_eq!(human.status.code(), Some(1), "{args:?}: {}", text(&human.stderr));
+        assert!(text(&human.stderr).contains(&format!("error[{code}]")), "{args:?}: {}", text(&human.stderr));
+        let mut json_args = vec!["--message-format", "json"];
+        json_args.extend(&args);
+        // Mesa writes to stderr without a runtime directory; give it one.
+        let json = Command::new(env!("CARGO_BIN_EXE_weft"))
+            .args(&json_args)
+            .current_dir(root())
+            .env("XDG_RUNTIME_DIR", tmp.path())
+            .output()
+            .expect("run weft");
+        assert_eq!(json.status.code(), Some(1), "{args:?}");
+        let stderr = text(&json.stderr);
+        let lines: Vec<&str> = stderr.lines().collect();
+        assert!(!lines.is_empty(), "{args:?}: no diagnostics");
+        for line in &lines {
+            let d: serde_json::Value = serde_json::from_str(line)
+                .unwrap_or_else(|e| panic!("{args:?}: not one JSON object per line ({e}): {line}"));
+            assert_eq!(d["severity"], "error", "{line}");
+            assert!(d["rendered"]
+                .as_str()
+                .is_some_and(|r| r.contains(&format!("error[{}]", d["code"].as_str().unwrap_or("?")))));
+        }
+        let first: serde_json::Value = serde_json::from_str(lines[0]).expect("JSON");
+        assert_eq!(first["code"], *code, "{args:?}: {stderr}");
+    }
+
+    // A material error in JSON: the place of the caret, 1-based.
+    let o = weft(&["check", "--message-format=json", "tests/fail/unknown_name.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    let d: serde_json::Value = serde_json::from_str(text(&o.stderr).lines().next().expect("a line")).expect("JSON");
+    assert_eq!(d["code"], "E0301");
+    assert_eq!(d["file"], "tests/fail/unknown_name.toml");
+    assert_eq!((d["start"]["line"].as_u64(), d["start"]["column"].as_u64()), (Some(8), Some(17)));
+    assert_eq!(d["help"][0], "did you mean `color`?");
+
+    // hlsl-direct without SPIRV-Cross on PATH: the tool's failure, with its code.
+    let o = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["--message-format", "json", "build", "materials", "-o", &t("out"), "--targets", "hlsl-direct"])
+        .current_dir(root())
+        .env("PATH", tmp.path())
+        .output()
+        .expect("run weft");
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
+    let d: serde_json::Value = serde_json::from_str(text(&o.stderr).lines().next().expect("a line")).expect("JSON");
+    assert_eq!(d["code"], "E0802", "{}", text(&o.stderr));
+    assert!(!tmp.path().join("out").exists(), "failed builds write nothing");
+
+    // A build that fails in JSON mode prints no progress bar, even when asked for one.
+    let o = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["build", "--message-format", "json", &t("twins"), "-o", &t("out")])
+        .current_dir(root())
+        .env("WEFT_PROGRESS", "always")
+        .output()
+        .expect("run weft");
+    for line in text(&o.stderr).lines() {
+        assert!(line.starts_with('{'), "only JSON on stderr: {line}");
+    }
 }

@@ -2,7 +2,7 @@
 
 use super::typed::*;
 use super::Checker;
-use crate::diag::{Diagnostic, Span};
+use crate::diag::{Code, Diagnostic, Span};
 use crate::dsl::ast;
 use naga::MathFunction as M;
 
@@ -129,7 +129,8 @@ struct Call<'c, 'm> {
 
 impl Call<'_, '_> {
     fn fail(&mut self, msg: String) -> Ty {
-        self.cx.err(Diagnostic::error(format!("invalid call to `{}`", self.name)).at(self.span, msg));
+        self.cx
+            .err(Diagnostic::error(Code::InvalidCall, format!("invalid call to `{}`", self.name)).at(self.span, msg));
         Ty::Error
     }
 
@@ -139,8 +140,11 @@ impl Call<'_, '_> {
         }
         let name = self.name;
         self.cx.err(
-            Diagnostic::error(format!("`{name}` takes {n} argument(s), {} given", args.len()))
-                .at(self.callee, format!("expected {n}")),
+            Diagnostic::error(
+                Code::WrongArgumentCount,
+                format!("`{name}` takes {n} argument(s), {} given", args.len()),
+            )
+            .at(self.callee, format!("expected {n}")),
         );
         false
     }
@@ -338,8 +342,11 @@ pub(super) fn call(
                         None => {
                             let sp = args[0].span;
                             c.cx.err(
-                                Diagnostic::error(format!("the first argument of `{name}` must be a texture"))
-                                    .at(sp, "not a declared texture"),
+                                Diagnostic::error(
+                                    Code::InvalidCall,
+                                    format!("the first argument of `{name}` must be a texture"),
+                                )
+                                .at(sp, "not a declared texture"),
                             );
                             (b, Ty::Error)
                         }
@@ -363,7 +370,10 @@ pub(super) fn call(
                     (Builtin::TextureSize, Ty::Vector(2, Scalar::U32))
                 } else {
                     let sp = args[0].span;
-                    c.cx.err(Diagnostic::error("`texture_size` takes a texture").at(sp, "not a declared texture"));
+                    c.cx.err(
+                        Diagnostic::error(Code::InvalidCall, "`texture_size` takes a texture")
+                            .at(sp, "not a declared texture"),
+                    );
                     (Builtin::TextureSize, Ty::Error)
                 }
             }
@@ -380,7 +390,7 @@ pub(super) fn call(
                 match target {
                     None => {
                         c.cx.err(
-                            Diagnostic::error("`bitcast` needs a target type")
+                            Diagnostic::error(Code::InvalidCall, "`bitcast` needs a target type")
                                 .at(callee, "write `bitcast<u32>(x)`, `bitcast<i32>(x)` or `bitcast<f32>(x)`"),
                         );
                         (Builtin::Bitcast(Scalar::U32), Ty::Error)
@@ -457,7 +467,10 @@ pub(super) fn construct(cx: &mut Checker, ty: Ty, args: Vec<Expr>, span: Span, c
     }
     let fail = |cx: &mut Checker, msg: String| {
         let t = cx.ty_name(&ty);
-        cx.err(Diagnostic::error(format!("cannot construct {t} from these arguments")).at(span, msg));
+        cx.err(
+            Diagnostic::error(Code::InvalidConstructor, format!("cannot construct {t} from these arguments"))
+                .at(span, msg),
+        );
         Expr { kind: ExprKind::Construct(Vec::new()), ty: Ty::Error, span }
     };
     match ty.clone() {
@@ -515,8 +528,11 @@ pub(super) fn construct(cx: &mut Checker, ty: Ty, args: Vec<Expr>, span: Span, c
                         let t = cx.ty_name(t);
                         let sp = a.span;
                         cx.err(
-                            Diagnostic::error(format!("expected components of {}, found {t}", s.name()))
-                                .at(sp, "wrong component type"),
+                            Diagnostic::error(
+                                Code::TypeMismatch,
+                                format!("expected components of {}, found {t}", s.name()),
+                            )
+                            .at(sp, "wrong component type"),
                         );
                         return mk(ExprKind::Construct(out), Ty::Error);
                     }
@@ -553,7 +569,7 @@ pub(super) fn construct(cx: &mut Checker, ty: Ty, args: Vec<Expr>, span: Span, c
         _ => {
             let t = cx.ty_name(&ty);
             cx.err(
-                Diagnostic::error(format!("{t} cannot be constructed"))
+                Diagnostic::error(Code::InvalidConstructor, format!("{t} cannot be constructed"))
                     .at(callee, "declare a `var` of this type instead"),
             );
             mk(ExprKind::Construct(args), Ty::Error)

@@ -3,11 +3,11 @@
 //! and reports all errors it finds, not only the first. Child materials override parent
 //! functions by name; the signature must match.
 
-mod builtins;
+pub(crate) mod builtins;
 mod consts;
 pub mod typed;
 
-use crate::diag::{suggest, Diagnostic, Span};
+use crate::diag::{suggest, Code, Diagnostic, Span};
 use crate::dsl::{self, ast};
 use crate::material::{Material, ParamType, TextureDim};
 use rustc_hash::FxHashMap as HashMap;
@@ -29,6 +29,17 @@ pub struct Checked {
 /// Checks the code of `material`, whose files are in `sources` (the prelude is added there
 /// once; chunks already parsed for another material are reused).
 pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Result<Checked, Vec<Diagnostic>> {
+    let (program, diags) = check_partial(material, sources);
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags);
+    }
+    Ok(Checked { program })
+}
+
+/// [`check`] for tools that want what was understood despite errors (an editor's hover and
+/// completion): the program as far as it checked (erroneous parts typed [`Ty::Error`], a
+/// chunk that did not parse left out), and every diagnostic.
+pub fn check_partial(material: &Material, sources: &mut crate::diag::SourceMap) -> (Program, Vec<Diagnostic>) {
     let prelude_file = sources.find("weft:prelude").unwrap_or_else(|| sources.add("weft:prelude", PRELUDE));
     let prelude_base = sources.base(prelude_file);
     // Parse: the prelude, then every chunk in chain order (parents first). A chunk parsed
@@ -80,10 +91,7 @@ pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Resul
         cx.check_entry(VERTEX_MAIN, "VertexInput", "Varyings", material);
         cx.check_entry(FRAGMENT_MAIN, "Varyings", "vec4<f32>", material);
     }
-    if cx.diags.iter().any(Diagnostic::is_error) {
-        return Err(cx.diags);
-    }
-    Ok(Checked { program: Program { structs: cx.structs, functions: cx.fns.into_iter().map(|f| f.func).collect() } })
+    (Program { structs: cx.structs, functions: cx.fns.into_iter().map(|f| f.func).collect() }, cx.diags)
 }
 
 /// Struct-in-struct (and array) levels allowed: the type walks of the checker, lowering and
@@ -166,15 +174,18 @@ impl<'m> Checker<'m> {
                     .map(|(n, _, _)| *n)
                     .chain(["instance", "vertex_index"])
                     .collect();
-                let d = Diagnostic::error(format!("the engine provides no vertex input `{other}`"))
-                    .at(f.span, "not a vertex attribute or built-in");
+                let d = Diagnostic::error(
+                    Code::UnknownVertexInput,
+                    format!("the engine provides no vertex input `{other}`"),
+                )
+                .at(f.span, "not a vertex attribute or built-in");
                 self.err(suggest(d, other, known.iter().copied(), "field"));
                 return;
             }
         };
         if *ty != want {
             self.err(
-                Diagnostic::error(format!("vertex input `{}` has the wrong type", f.name))
+                Diagnostic::error(Code::VertexInputType, format!("vertex input `{}` has the wrong type", f.name))
                     .at(t.span, format!("the engine provides `{}` as `{}`", f.name, self.ty_name(&want))),
             );
         }
@@ -193,27 +204,34 @@ impl<'m> Checker<'m> {
         let name = &s.name.name;
         if let Some(prev) = self.struct_spans.get(name).copied() {
             self.err(
-                Diagnostic::error(format!("struct `{name}` is defined twice"))
+                Diagnostic::error(Code::DefinedTwice, format!("struct `{name}` is defined twice"))
                     .at(s.name.span, "redefined here")
                     .also(prev, "first defined here"),
             );
             return;
         }
         if self.builtin_type(name, &[]).is_some() {
-            self.err(Diagnostic::error(format!("`{name}` is a built-in type")).at(s.name.span, "choose another name"));
+            self.err(
+                Diagnostic::error(Code::ReservedName, format!("`{name}` is a built-in type"))
+                    .at(s.name.span, "choose another name"),
+            );
             return;
         }
         let mut fields: Vec<(String, Ty)> = Vec::new();
         for (f, t) in &s.fields {
             if fields.iter().any(|(n, _)| *n == f.name) {
                 self.err(
-                    Diagnostic::error(format!("field `{}` is declared twice", f.name)).at(f.span, "duplicate field"),
+                    Diagnostic::error(Code::DefinedTwice, format!("field `{}` is declared twice", f.name))
+                        .at(f.span, "duplicate field"),
                 );
                 continue;
             }
             let ty = self.resolve_type(t);
             if matches!(ty, Ty::Texture2d | Ty::TextureCube) {
-                self.err(Diagnostic::error("a struct cannot hold a texture").at(t.span, "not allowed here"));
+                self.err(
+                    Diagnostic::error(Code::InvalidStruct, "a struct cannot hold a texture")
+                        .at(t.span, "not allowed here"),
+                );
             }
             if name == "VertexInput" {
                 self.check_vertex_input_field(f, t, &ty);
@@ -222,7 +240,8 @@ impl<'m> Checker<'m> {
         }
         if fields.is_empty() {
             self.err(
-                Diagnostic::error(format!("struct `{name}` has no fields")).at(s.name.span, "add at least one field"),
+                Diagnostic::error(Code::InvalidStruct, format!("struct `{name}` has no fields"))
+                    .at(s.name.span, "add at least one field"),
             );
         }
         let deepest_field = fields.iter().map(|(_, t)| self.type_depth(t)).max().unwrap_or(0);
@@ -230,7 +249,7 @@ impl<'m> Checker<'m> {
         // Reported where the limit is crossed, not again by every struct that holds this one.
         if depth > MAX_STRUCT_NESTING && deepest_field <= MAX_STRUCT_NESTING {
             self.err(
-                Diagnostic::error(format!("struct `{name}` nests too deeply"))
+                Diagnostic::error(Code::NestedTooDeep, format!("struct `{name}` nests too deeply"))
                     .at(s.name.span, format!("more than {MAX_STRUCT_NESTING} levels of structs and arrays")),
             );
         }
@@ -243,7 +262,7 @@ impl<'m> Checker<'m> {
         if let Some((_, prev)) = self.consts.get(&c.name.name) {
             let prev = *prev;
             self.err(
-                Diagnostic::error(format!("constant `{}` is defined twice", c.name.name))
+                Diagnostic::error(Code::DefinedTwice, format!("constant `{}` is defined twice", c.name.name))
                     .at(c.name.span, "redefined here")
                     .also(prev, "first defined here"),
             );
@@ -263,7 +282,7 @@ impl<'m> Checker<'m> {
             }
             None if e.ty.is_error() => {}
             None => self.err(
-                Diagnostic::error(format!("`{}` is not a constant scalar", c.name.name))
+                Diagnostic::error(Code::NotConstant, format!("`{}` is not a constant scalar", c.name.name))
                     .at(c.value.span, "expected literals, other constants and arithmetic"),
             ),
         }
@@ -272,7 +291,10 @@ impl<'m> Checker<'m> {
     fn declare_fn(&mut self, f: &'m ast::FnDecl) {
         let name = f.name.name.clone();
         if builtins::is_builtin(&name) || self.builtin_type(&name, &[]).is_some() {
-            self.err(Diagnostic::error(format!("`{name}` is a built-in name")).at(f.name.span, "choose another name"));
+            self.err(
+                Diagnostic::error(Code::ReservedName, format!("`{name}` is a built-in name"))
+                    .at(f.name.span, "choose another name"),
+            );
             return;
         }
         let params: Vec<FnParam> = f
@@ -286,13 +308,13 @@ impl<'m> Checker<'m> {
         for (i, p) in f.params.iter().enumerate() {
             if f.params[..i].iter().any(|q| q.name.name == p.name.name) {
                 self.err(
-                    Diagnostic::error(format!("parameter `{}` is declared twice", p.name.name))
+                    Diagnostic::error(Code::DefinedTwice, format!("parameter `{}` is declared twice", p.name.name))
                         .at(p.name.span, "duplicate"),
                 );
             }
             if matches!(params[i].ty, Ty::Texture2d | Ty::TextureCube) {
                 self.err(
-                    Diagnostic::error("textures cannot be passed to functions")
+                    Diagnostic::error(Code::TextureArgument, "textures cannot be passed to functions")
                         .at(p.ty.span, "sample it where it is named"),
                 );
             }
@@ -313,7 +335,7 @@ impl<'m> Checker<'m> {
                 if prev.func.origin.material == f.origin.material {
                     let prev_span = prev.decl_span;
                     self.err(
-                        Diagnostic::error(format!("function `{name}` is defined twice"))
+                        Diagnostic::error(Code::DefinedTwice, format!("function `{name}` is defined twice"))
                             .at(f.name.span, "redefined here")
                             .also(prev_span, "first defined here"),
                     );
@@ -327,9 +349,10 @@ impl<'m> Checker<'m> {
                     let want = self.signature(&prev.func);
                     let prev_span = prev.decl_span;
                     self.err(
-                        Diagnostic::error(format!(
-                            "`{name}` overrides an inherited function with a different signature"
-                        ))
+                        Diagnostic::error(
+                            Code::HookSignature,
+                            format!("`{name}` overrides an inherited function with a different signature"),
+                        )
                         .at(f.name.span, format!("expected `{want}`"))
                         .also(prev_span, "inherited definition"),
                     );
@@ -363,9 +386,14 @@ impl<'m> Checker<'m> {
     fn check_entry(&mut self, name: &str, input: &str, output: &str, m: &Material) {
         match self.fn_index.get(name) {
             None => self.err(
-                Diagnostic::error(format!("material `{}` has no `{name}` function", m.name))
-                    .at(m.name_span, "declared here")
-                    .note("help: `extends = \"weft:standard\"` (or a material that extends it) provides the stage functions"),
+                Diagnostic::error(
+                    Code::MissingStageFunction,
+                    format!("material `{}` has no `{name}` function", m.name),
+                )
+                .at(m.name_span, "declared here")
+                .note(
+                    "help: `extends = \"weft:standard\"` (or a material that extends it) provides the stage functions",
+                ),
             ),
             Some(&i) => {
                 let f = &self.fns[i].func;
@@ -376,7 +404,7 @@ impl<'m> Checker<'m> {
                 if !ok {
                     let span = self.fns[i].decl_span;
                     self.err(
-                        Diagnostic::error(format!("`{name}` has the wrong signature"))
+                        Diagnostic::error(Code::HookSignature, format!("`{name}` has the wrong signature"))
                             .at(span, format!("expected `fn {name}(input: {input}) -> {output}`")),
                     );
                 }
@@ -423,7 +451,7 @@ impl<'m> Checker<'m> {
             let names: Vec<&str> = cycle.iter().map(|(f, _)| self.fns[*f].func.name.as_str()).collect();
             let closing = cycle.last().map(|(_, s)| *s).unwrap_or(Span::NONE);
             let msg = format!("recursion is not allowed: {}", names.join(" -> "));
-            let mut d = Diagnostic::error(msg).at(closing, "this call closes the cycle");
+            let mut d = Diagnostic::error(Code::Recursion, msg).at(closing, "this call closes the cycle");
             d = d.note("shaders cannot recurse; rewrite it as a bounded `for` loop");
             self.err(d);
         }
@@ -519,7 +547,7 @@ impl<'m> Checker<'m> {
                     .map(|s| s.to_string())
                     .chain(self.structs.iter().map(|s| s.name.clone()))
                     .collect();
-                let d = Diagnostic::error(msg).at(t.span, "not a type");
+                let d = Diagnostic::error(Code::UnknownType, msg).at(t.span, "not a type");
                 let d = suggest(d, &t.name.name, known.iter().map(String::as_str), "type");
                 self.err(d);
                 Ty::Error
@@ -536,8 +564,11 @@ impl<'m> Checker<'m> {
         let body = self.block(&decl.body, &mut scope);
         if scope.ret != Ty::Void && !block_returns(&body) {
             self.err(
-                Diagnostic::error(format!("function `{}` does not return a value on every path", decl.name.name))
-                    .at(decl.body.span, format!("expected a `return` of {}", self.ty_name(&scope.ret))),
+                Diagnostic::error(
+                    Code::MissingReturn,
+                    format!("function `{}` does not return a value on every path", decl.name.name),
+                )
+                .at(decl.body.span, format!("expected a `return` of {}", self.ty_name(&scope.ret))),
             );
         }
         let entry = &mut self.fns[idx];
@@ -571,7 +602,10 @@ impl<'m> Checker<'m> {
                     None => self.concretize(e),
                 };
                 if e.ty == Ty::Void {
-                    self.err(Diagnostic::error("this call returns nothing").at(init.span, "cannot bind it to a name"));
+                    self.err(
+                        Diagnostic::error(Code::NoValue, "this call returns nothing")
+                            .at(init.span, "cannot bind it to a name"),
+                    );
                 }
                 let id = self.bind(scope, name, e.ty.clone(), false);
                 scope.local_uniform[id] = is_uniform(&e, scope);
@@ -592,8 +626,11 @@ impl<'m> Checker<'m> {
                     }
                     (None, None) => {
                         self.err(
-                            Diagnostic::error(format!("`var {}` needs a type or a value", name.name))
-                                .at(name.span, "write `var x: f32;` or `var x = 0.0;`"),
+                            Diagnostic::error(
+                                Code::VarNeedsType,
+                                format!("`var {}` needs a type or a value", name.name),
+                            )
+                            .at(name.span, "write `var x: f32;` or `var x = 0.0;`"),
                         );
                         (Ty::Error, None)
                     }
@@ -635,7 +672,7 @@ impl<'m> Checker<'m> {
                     _ => {
                         if !f.ty.is_error() && !t.ty.is_error() {
                             self.err(
-                                Diagnostic::error("`for` bounds must be integer constants")
+                                Diagnostic::error(Code::NotConstant, "`for` bounds must be integer constants")
                                     .at(from.span.join(to.span), "expected e.g. `0..8`")
                                     .note("loops are bounded at compile time so every shader terminates"),
                             );
@@ -646,7 +683,7 @@ impl<'m> Checker<'m> {
                 let count = lit_i64(hi) - lit_i64(lo);
                 if count > 4096 {
                     self.err(
-                        Diagnostic::error("`for` loop is too long")
+                        Diagnostic::error(Code::LoopTooLong, "`for` loop is too long")
                             .at(from.span.join(to.span), format!("{count} iterations; the limit is 4096")),
                     );
                 }
@@ -670,14 +707,18 @@ impl<'m> Checker<'m> {
                     (None, _) => {
                         let w = self.ty_name(&want);
                         self.err(
-                            Diagnostic::error("missing return value").at(s.span, format!("expected a value of {w}")),
+                            Diagnostic::error(Code::MissingReturn, "missing return value")
+                                .at(s.span, format!("expected a value of {w}")),
                         );
                         StmtKind::Return(None)
                     }
                     (Some(e), Ty::Void) => {
                         self.err(
-                            Diagnostic::error(format!("`{}` returns nothing", scope.fn_name))
-                                .at(e.span, "remove this value or declare `-> TYPE`"),
+                            Diagnostic::error(
+                                Code::UnexpectedReturnValue,
+                                format!("`{}` returns nothing", scope.fn_name),
+                            )
+                            .at(e.span, "remove this value or declare `-> TYPE`"),
                         );
                         StmtKind::Return(None)
                     }
@@ -690,7 +731,7 @@ impl<'m> Checker<'m> {
             ast::StmtKind::Break | ast::StmtKind::Continue => {
                 if scope.loop_depth == 0 {
                     self.err(
-                        Diagnostic::error("`break` and `continue` belong inside a `for` loop")
+                        Diagnostic::error(Code::BreakOutsideLoop, "`break` and `continue` belong inside a `for` loop")
                             .at(s.span, "not in a loop"),
                     );
                 }
@@ -708,7 +749,7 @@ impl<'m> Checker<'m> {
                 let place = self.expr(target, scope);
                 if !place.ty.is_error() && !self.is_place(&place, scope) {
                     self.err(
-                        Diagnostic::error("cannot assign to this expression")
+                        Diagnostic::error(Code::InvalidAssignment, "cannot assign to this expression")
                             .at(target.span, "not a `var`, an `inout` parameter or a field of one")
                             .note("`let` bindings, parameters, material params and uniforms are read-only"),
                     );
@@ -721,8 +762,11 @@ impl<'m> Checker<'m> {
                         if !r.ty.is_error() && r.ty != place.ty {
                             let (a, b) = (self.ty_name(&place.ty), self.ty_name(&r.ty));
                             self.err(
-                                Diagnostic::error(format!("`{}=` would change the type from {a} to {b}", o.symbol()))
-                                    .at(s.span, "here"),
+                                Diagnostic::error(
+                                    Code::TypeMismatch,
+                                    format!("`{}=` would change the type from {a} to {b}", o.symbol()),
+                                )
+                                .at(s.span, "here"),
                             );
                         }
                         match r.kind {
@@ -737,7 +781,7 @@ impl<'m> Checker<'m> {
                 let te = self.expr(e, scope);
                 if !matches!(te.kind, ExprKind::Call(..)) && !te.ty.is_error() {
                     self.err(
-                        Diagnostic::error("this expression does nothing")
+                        Diagnostic::error(Code::UselessExpression, "this expression does nothing")
                             .at(e.span, "only calls can stand alone as statements"),
                     );
                 }
@@ -751,7 +795,7 @@ impl<'m> Checker<'m> {
     fn bind(&mut self, scope: &mut Scope, name: &ast::Ident, ty: Ty, mutable: bool) -> LocalId {
         if let Some(prev) = scope.declared_here(&name.name) {
             self.err(
-                Diagnostic::error(format!("`{}` is already declared in this block", name.name))
+                Diagnostic::error(Code::DefinedTwice, format!("`{}` is already declared in this block", name.name))
                     .at(name.span, "redeclared here")
                     .also(prev, "first declared here"),
             );
@@ -775,7 +819,7 @@ impl<'m> Checker<'m> {
         let r = self.expr_node(e, scope);
         if let Some(why) = consts::problem(&r) {
             self.err(
-                Diagnostic::error(format!("this constant expression {why}"))
+                Diagnostic::error(Code::ConstantEvaluation, format!("this constant expression {why}"))
                     .at(r.span, "evaluated at compile time")
                     .note("WGSL evaluates expressions of constants when a shader is created and refuses NaN, infinities and overflow"),
             );
@@ -793,7 +837,7 @@ impl<'m> Checker<'m> {
                 ast::IntSuffix::I => {
                     if *v > i32::MAX as u64 {
                         self.err(
-                            Diagnostic::error("integer literal does not fit in i32")
+                            Diagnostic::error(Code::LiteralOutOfRange, "integer literal does not fit in i32")
                                 .at(span, format!("{v} > {}", i32::MAX)),
                         );
                     }
@@ -809,13 +853,13 @@ impl<'m> Checker<'m> {
                 }
                 Some(_) => {
                     self.err(
-                        Diagnostic::error(format!("feature `{}` is not a toggle", id.name))
+                        Diagnostic::error(Code::InvalidFeatureTest, format!("feature `{}` is not a toggle", id.name))
                             .at(span, "compare it with a value: `feature.NAME == VALUE`"),
                     );
                     mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error)
                 }
                 None => {
-                    let d = Diagnostic::error(format!("unknown feature `{}`", id.name))
+                    let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{}`", id.name))
                         .at(id.span, "not declared under [features]");
                     let d = suggest(d, &id.name, self.m.features.iter().map(|f| f.name.as_str()), "feature");
                     self.err(d);
@@ -830,7 +874,7 @@ impl<'m> Checker<'m> {
                         let ty = if *suffix == ast::IntSuffix::None { Ty::AbstractInt } else { Ty::I32 };
                         if *suffix == ast::IntSuffix::U {
                             self.err(
-                                Diagnostic::error("cannot negate an unsigned literal")
+                                Diagnostic::error(Code::InvalidOperands, "cannot negate an unsigned literal")
                                     .at(span, "u32 has no negative values"),
                             );
                         }
@@ -858,32 +902,34 @@ impl<'m> Checker<'m> {
                 let i = if i.ty.is_abstract() { self.coerce(i, &Ty::I32, "an index") } else { i };
                 if !matches!(i.ty, Ty::Scalar(Scalar::I32 | Scalar::U32) | Ty::Error) {
                     let t = self.ty_name(&i.ty);
-                    self.err(Diagnostic::error("index must be an integer").at(index.span, format!("found {t}")));
+                    self.err(
+                        Diagnostic::error(Code::InvalidIndex, "index must be an integer")
+                            .at(index.span, format!("found {t}")),
+                    );
                 }
-                let elem = match &b.ty {
-                    Ty::Array(t, n) => {
-                        if let Some(v) = const_eval(&i).map(lit_i64) {
-                            if v < 0 || v >= *n as i64 {
-                                self.err(
-                                    Diagnostic::error("index out of bounds")
-                                        .at(index.span, format!("{v} is outside 0..{n}")),
-                                );
-                            }
-                        }
-                        (**t).clone()
-                    }
-                    Ty::Vector(_, s) => Ty::Scalar(*s),
-                    Ty::Matrix(_, r) => Ty::vec(*r),
-                    Ty::Error => Ty::Error,
+                // naga refuses a constant index outside a vector's, matrix's or array's size.
+                let (elem, len) = match &b.ty {
+                    Ty::Array(t, n) => ((**t).clone(), Some(*n as i64)),
+                    Ty::Vector(n, s) => (Ty::Scalar(*s), Some(*n as i64)),
+                    Ty::Matrix(c, r) => (Ty::vec(*r), Some(*c as i64)),
+                    Ty::Error => (Ty::Error, None),
                     other => {
                         let t = self.ty_name(other);
                         self.err(
-                            Diagnostic::error(format!("cannot index into {t}"))
+                            Diagnostic::error(Code::InvalidIndex, format!("cannot index into {t}"))
                                 .at(base.span, "not an array, vector or matrix"),
                         );
-                        Ty::Error
+                        (Ty::Error, None)
                     }
                 };
+                if let (Some(n), Some(v)) = (len, const_eval(&i).map(lit_i64)) {
+                    if v < 0 || v >= n {
+                        self.err(
+                            Diagnostic::error(Code::InvalidIndex, "index out of bounds")
+                                .at(index.span, format!("{v} is outside 0..{n}")),
+                        );
+                    }
+                }
                 mk(ExprKind::Index(Box::new(b), Box::new(i)), elem)
             }
             ast::ExprKind::Call { callee, generics, args } => self.call(callee, generics, args, span, scope),
@@ -897,12 +943,13 @@ impl<'m> Checker<'m> {
                 if a.ty != b.ty && !a.ty.is_error() && !b.ty.is_error() {
                     let (x, y) = (self.ty_name(&a.ty), self.ty_name(&b.ty));
                     self.err(
-                        Diagnostic::error("the branches of `if` have different types").at(span, format!("{x} and {y}")),
+                        Diagnostic::error(Code::TypeMismatch, "the branches of `if` have different types")
+                            .at(span, format!("{x} and {y}")),
                     );
                 }
                 if !matches!(a.ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Error) {
                     self.err(
-                        Diagnostic::error("an `if` expression must give a scalar or vector")
+                        Diagnostic::error(Code::InvalidIfExpression, "an `if` expression must give a scalar or vector")
                             .at(span, "use an `if` statement"),
                     );
                 }
@@ -915,8 +962,8 @@ impl<'m> Checker<'m> {
     fn feature_test(&mut self, f: &ast::Ident, negate: bool, value: &ast::Expr, span: Span) -> Expr {
         let err = |ty| Expr { kind: ExprKind::Literal(Literal::Bool(false)), ty, span };
         let Some(fi) = self.m.feature(&f.name) else {
-            let d =
-                Diagnostic::error(format!("unknown feature `{}`", f.name)).at(f.span, "not declared under [features]");
+            let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{}`", f.name))
+                .at(f.span, "not declared under [features]");
             self.err(suggest(d, &f.name, self.m.features.iter().map(|f| f.name.as_str()), "feature"));
             return err(Ty::Error);
         };
@@ -926,15 +973,16 @@ impl<'m> Checker<'m> {
             ast::ExprKind::Bool(b) if feat.toggle => (if *b { "on" } else { "off" }).to_string(),
             _ => {
                 self.err(
-                    Diagnostic::error("a feature is compared with one of its values")
+                    Diagnostic::error(Code::InvalidFeatureTest, "a feature is compared with one of its values")
                         .at(value.span, format!("expected one of: {}", feat.values.join(", "))),
                 );
                 return err(Ty::Error);
             }
         };
         let Some(vi) = feat.value_index(&vname) else {
-            let d = Diagnostic::error(format!("feature `{}` has no value `{vname}`", f.name))
-                .at(value.span, "not a declared value");
+            let d =
+                Diagnostic::error(Code::UnknownFeatureValue, format!("feature `{}` has no value `{vname}`", f.name))
+                    .at(value.span, "not a declared value");
             let d = suggest(d, &vname, feat.values.iter().map(String::as_str), "value");
             self.err(d);
             return err(Ty::Error);
@@ -998,8 +1046,8 @@ impl<'m> Checker<'m> {
         known.extend(self.consts.keys().cloned());
         known.extend(self.m.params.iter().map(|p| p.name.clone()));
         known.extend(self.m.textures.iter().map(|t| t.name.clone()));
-        let d =
-            Diagnostic::error(format!("unknown name `{n}`")).at(span, "not a local, parameter, texture or constant");
+        let d = Diagnostic::error(Code::UnknownName, format!("unknown name `{n}`"))
+            .at(span, "not a local, parameter, texture or constant");
         let d = match crate::diag::did_you_mean(n, known.iter().map(String::as_str)) {
             Some(k) => d.note(format!("help: did you mean `{k}`?")),
             None => d,
@@ -1019,8 +1067,11 @@ impl<'m> Checker<'m> {
                         mk(ExprKind::Field(Box::new(b), i as u32), ty)
                     }
                     None => {
-                        let d = Diagnostic::error(format!("`{}` has no field `{}`", def.name, field.name))
-                            .at(field.span, "unknown field");
+                        let d = Diagnostic::error(
+                            Code::UnknownField,
+                            format!("`{}` has no field `{}`", def.name, field.name),
+                        )
+                        .at(field.span, "unknown field");
                         let names: Vec<String> = def.fields.iter().map(|(n, _)| n.clone()).collect();
                         let d = suggest(d, &field.name, names.iter().map(String::as_str), "field");
                         self.err(d);
@@ -1052,8 +1103,11 @@ impl<'m> Checker<'m> {
                     }
                     _ => {
                         self.err(
-                            Diagnostic::error(format!("invalid swizzle `.{}` on vec{n}", field.name))
-                                .at(field.span, format!("expected up to 4 of {}", &"xyzw"[..n as usize])),
+                            Diagnostic::error(
+                                Code::InvalidSwizzle,
+                                format!("invalid swizzle `.{}` on vec{n}", field.name),
+                            )
+                            .at(field.span, format!("expected up to 4 of {}", &"xyzw"[..n as usize])),
                         );
                         mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error)
                     }
@@ -1062,7 +1116,9 @@ impl<'m> Checker<'m> {
             Ty::Error => mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error),
             other => {
                 let t = self.ty_name(&other);
-                self.err(Diagnostic::error(format!("{t} has no fields")).at(field.span, "no field here"));
+                self.err(
+                    Diagnostic::error(Code::UnknownField, format!("{t} has no fields")).at(field.span, "no field here"),
+                );
                 mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error)
             }
         }
@@ -1081,7 +1137,10 @@ impl<'m> Checker<'m> {
                 ast::UnOp::BitNot => "~",
             };
             let t = self.ty_name(&x.ty);
-            self.err(Diagnostic::error(format!("cannot apply `{sym}` to {t}")).at(span, "wrong operand type"));
+            self.err(
+                Diagnostic::error(Code::InvalidOperands, format!("cannot apply `{sym}` to {t}"))
+                    .at(span, "wrong operand type"),
+            );
             return Expr { kind: x.kind, ty: Ty::Error, span };
         }
         let ty = x.ty.clone();
@@ -1116,7 +1175,7 @@ impl<'m> Checker<'m> {
             if !a.ty.is_error() && !b.ty.is_error() {
                 let (x, y) = (this.ty_name(&a.ty), this.ty_name(&b.ty));
                 this.err(
-                    Diagnostic::error(format!("cannot apply `{}` to {x} and {y}", op.symbol()))
+                    Diagnostic::error(Code::InvalidOperands, format!("cannot apply `{}` to {x} and {y}", op.symbol()))
                         .at(span, "mismatched operand types"),
                 );
             }
@@ -1125,7 +1184,10 @@ impl<'m> Checker<'m> {
         if matches!(op, Div | Rem) {
             if let Some(z) = const_eval(&b) {
                 if lit_f64(z) == 0.0 {
-                    self.err(Diagnostic::error("division by zero").at(b.span, "this divisor is the constant 0"));
+                    self.err(
+                        Diagnostic::error(Code::ConstantEvaluation, "division by zero")
+                            .at(b.span, "this divisor is the constant 0"),
+                    );
                 }
             }
         }
@@ -1210,7 +1272,7 @@ impl<'m> Checker<'m> {
                 }
                 if e.ty == Ty::AbstractFloat && s.is_integer() {
                     self.err(
-                        Diagnostic::error(format!("expected {}, found a float literal", s.name()))
+                        Diagnostic::error(Code::TypeMismatch, format!("expected {}, found a float literal", s.name()))
                             .at(e.span, format!("{context} is {}", s.name())),
                     );
                     return Expr { ty: Ty::Error, ..e };
@@ -1218,16 +1280,19 @@ impl<'m> Checker<'m> {
                 if e.ty == Ty::AbstractInt {
                     // Only reached on range errors.
                     self.err(
-                        Diagnostic::error(format!("integer literal does not fit in {}", s.name()))
-                            .at(e.span, "out of range"),
+                        Diagnostic::error(
+                            Code::LiteralOutOfRange,
+                            format!("integer literal does not fit in {}", s.name()),
+                        )
+                        .at(e.span, "out of range"),
                     );
                     return Expr { ty: Ty::Error, ..e };
                 }
             }
         }
         let (want, found) = (self.ty_name(target), self.ty_name(&e.ty));
-        let mut d =
-            Diagnostic::error(format!("expected {want}, found {found}")).at(e.span, format!("{context} is {want}"));
+        let mut d = Diagnostic::error(Code::TypeMismatch, format!("expected {want}, found {found}"))
+            .at(e.span, format!("{context} is {want}"));
         if let (Some(ws), Some(fs)) = (target.scalar(), e.ty.scalar()) {
             if ws != fs && target.width() == e.ty.width() {
                 d = d.note(format!("help: convert explicitly, e.g. `{}(...)`", self.ty_name(target)));
@@ -1263,7 +1328,7 @@ impl<'m> Checker<'m> {
             return match t {
                 Ok(ty) => builtins::construct(self, ty, targs, span, callee.span),
                 Err(msg) => {
-                    self.err(Diagnostic::error(msg).at(callee.span, "invalid type"));
+                    self.err(Diagnostic::error(Code::UnknownType, msg).at(callee.span, "invalid type"));
                     Expr { kind: ExprKind::Construct(targs), ty: Ty::Error, span }
                 }
             };
@@ -1277,8 +1342,11 @@ impl<'m> Checker<'m> {
             if params.len() != targs.len() {
                 let sig = self.signature(&self.fns[fi].func);
                 self.err(
-                    Diagnostic::error(format!("`{name}` takes {} argument(s), {} given", params.len(), targs.len()))
-                        .at(span, format!("expected `{sig}`")),
+                    Diagnostic::error(
+                        Code::WrongArgumentCount,
+                        format!("`{name}` takes {} argument(s), {} given", params.len(), targs.len()),
+                    )
+                    .at(span, format!("expected `{sig}`")),
                 );
                 return Expr { kind: ExprKind::Call(fi, targs), ty: ret, span };
             }
@@ -1287,9 +1355,12 @@ impl<'m> Checker<'m> {
                 let a = self.coerce(a, &p.ty, &format!("parameter `{}`", p.name));
                 if p.inout && !a.ty.is_error() && !self.is_place(&a, scope) {
                     self.err(
-                        Diagnostic::error(format!("`inout` parameter `{}` needs a variable", p.name))
-                            .at(a.span, "not assignable")
-                            .note("declare it with `var` first"),
+                        Diagnostic::error(
+                            Code::InvalidCall,
+                            format!("`inout` parameter `{}` needs a variable", p.name),
+                        )
+                        .at(a.span, "not assignable")
+                        .note("declare it with `var` first"),
                     );
                 }
                 out.push(a);
@@ -1315,8 +1386,8 @@ impl<'m> Checker<'m> {
         }
         let mut known: Vec<&str> = self.fn_index.keys().map(String::as_str).collect();
         known.extend(builtins::NAMES.iter().copied());
-        let d =
-            Diagnostic::error(format!("unknown function `{name}`")).at(callee.span, "not a function, builtin or type");
+        let d = Diagnostic::error(Code::UnknownFunction, format!("unknown function `{name}`"))
+            .at(callee.span, "not a function, builtin or type");
         let d = suggest(d, name, known.iter().copied(), "function");
         let d = if d.notes.iter().any(|n| n.starts_with("known")) { Diagnostic { notes: Vec::new(), ..d } } else { d };
         self.err(d);
@@ -1393,7 +1464,7 @@ impl Checker<'_> {
             for &(span, what, ctx) in &f.flow.derivatives {
                 if let Some(cond) = ctx {
                     errors.push(
-                        Diagnostic::error(format!("{what} needs uniform control flow"))
+                        Diagnostic::error(Code::NonUniformControlFlow, format!("{what} needs uniform control flow"))
                             .at(span, "computes implicit derivatives here")
                             .also(cond, "but this condition differs between pixels")
                             .note("help: sample before the branch and pick the result with `if c { a } else { b }`, or use `sample_level` / `sample_grad`"),
@@ -1403,10 +1474,13 @@ impl Checker<'_> {
             for &(g, span, ctx) in &f.flow.calls {
                 if let (Some(cond), Some((op, what))) = (ctx, needs[g]) {
                     errors.push(
-                        Diagnostic::error(format!("`{}` needs uniform control flow", self.fns[g].func.name))
-                            .at(span, format!("called here, where control flow is not uniform (it uses {what})"))
-                            .also(cond, "this condition differs between pixels")
-                            .also(op, "implicit derivatives here"),
+                        Diagnostic::error(
+                            Code::NonUniformControlFlow,
+                            format!("`{}` needs uniform control flow", self.fns[g].func.name),
+                        )
+                        .at(span, format!("called here, where control flow is not uniform (it uses {what})"))
+                        .also(cond, "this condition differs between pixels")
+                        .also(op, "implicit derivatives here"),
                     );
                 }
             }
@@ -1427,7 +1501,7 @@ impl Checker<'_> {
                     .copied());
                 if let Some((span, what)) = direct {
                     errors.push(
-                        Diagnostic::error(format!("{what} is not allowed in the vertex stage"))
+                        Diagnostic::error(Code::NotInVertexStage, format!("{what} is not allowed in the vertex stage"))
                             .at(span, "fragment-only operation")
                             .note(format!("reached from the vertex stage through {}", path.join(" -> ")))
                             .note("help: in the vertex stage sample with `sample_level(texture, uv, 0.0)`"),

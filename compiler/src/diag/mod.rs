@@ -5,6 +5,12 @@
 //! a base offset in a [`SourceMap`], so a span alone says which file it points into. This
 //! lets spans travel through naga's arenas (whose `Span` has no file id) and come back.
 
+mod codes;
+mod json;
+
+pub use codes::Code;
+pub use json::{JsonDiagnostic, JsonLabel, JsonPosition};
+
 use codespan_reporting::diagnostic as cs;
 use codespan_reporting::files::{self, Files};
 use codespan_reporting::term;
@@ -191,22 +197,26 @@ pub struct Label {
 #[derive(Clone, Debug)]
 pub struct Diagnostic {
     pub severity: Severity,
+    /// The stable code tools match on ([`Code`]); the message may be reworded.
+    pub code: Code,
     pub message: String,
     pub labels: Vec<Label>,
+    /// Notes in order; a note that starts with `help: ` suggests a fix.
     pub notes: Vec<String>,
 }
 
 impl Diagnostic {
-    pub fn error(message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Error, message: message.into(), labels: Vec::new(), notes: Vec::new() }
+    pub fn error(code: Code, message: impl Into<String>) -> Self {
+        Diagnostic { severity: Severity::Error, code, message: message.into(), labels: Vec::new(), notes: Vec::new() }
     }
 
+    /// A bug in weft or naga ([`Code::Internal`]).
     pub fn internal(message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Internal, ..Diagnostic::error(message) }
+        Diagnostic { severity: Severity::Internal, ..Diagnostic::error(Code::Internal, message) }
     }
 
-    pub fn warning(message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Warning, ..Diagnostic::error(message) }
+    pub fn warning(code: Code, message: impl Into<String>) -> Self {
+        Diagnostic { severity: Severity::Warning, ..Diagnostic::error(code, message) }
     }
 
     /// Adds the primary label (the caret).
@@ -234,7 +244,8 @@ impl Diagnostic {
     pub fn render(&self, sources: &SourceMap) -> String {
         let diag = self.to_codespan(sources);
         let config = term::Config::default();
-        term::emit_into_string(&config, sources, &diag).unwrap_or_else(|_| format!("error: {}\n", self.message))
+        term::emit_into_string(&config, sources, &diag)
+            .unwrap_or_else(|_| format!("error[{}]: {}\n", self.code.id(), self.message))
     }
 
     fn to_codespan(&self, sources: &SourceMap) -> cs::Diagnostic<FileId> {
@@ -243,7 +254,8 @@ impl Diagnostic {
             Severity::Warning => cs::Diagnostic::warning(),
             Severity::Internal => cs::Diagnostic::bug(),
         }
-        .with_message(&self.message);
+        .with_message(&self.message)
+        .with_code(self.code.id());
         let mut notes = self.notes.clone();
         for l in &self.labels {
             match sources.locate(l.span) {

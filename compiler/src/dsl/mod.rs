@@ -2,7 +2,7 @@
 
 pub mod ast;
 
-use crate::diag::{Diagnostic, Span};
+use crate::diag::{Code, Diagnostic, Span};
 use ast::*;
 use pest::iterators::Pair;
 use pest::Parser as _;
@@ -79,7 +79,7 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
             }
             if let Some(start) = name_start {
                 if i + 1 - start > MAX_NAME_LEN {
-                    return Err(Diagnostic::error("name too long")
+                    return Err(Diagnostic::error(Code::NameTooLong, "name too long")
                         .at(at(start, MAX_NAME_LEN), format!("more than {MAX_NAME_LEN} characters"))
                         .note("GLSL compilers refuse long names, and the back ends lengthen some"));
                 }
@@ -107,7 +107,7 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
             '(' | '[' | '{' => {
                 depth += 1;
                 if depth > MAX_NESTING {
-                    return Err(Diagnostic::error("code is nested too deeply")
+                    return Err(Diagnostic::error(Code::NestedTooDeep, "code is nested too deeply")
                         .at(at(i, 1), format!("more than {MAX_NESTING} levels of brackets")));
                 }
             }
@@ -115,7 +115,7 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
             '<' if type_name_before(bytes, i) => {
                 angles += 1;
                 if angles > MAX_TYPE_NESTING {
-                    return Err(Diagnostic::error("type nested too deeply")
+                    return Err(Diagnostic::error(Code::NestedTooDeep, "type nested too deeply")
                         .at(at(i, 1), format!("more than {MAX_TYPE_NESTING} levels of type arguments")));
                 }
             }
@@ -126,26 +126,33 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
             {
                 ifs += 1;
                 if ifs > MAX_IFS {
-                    return Err(Diagnostic::error("too many `if`s in one code entry")
+                    return Err(Diagnostic::error(Code::TooLong, "too many `if`s in one code entry")
                         .at(at(i, 2), format!("more than {MAX_IFS}"))
                         .note("help: a long `else if` chain is a lookup: index a `const` array instead"));
                 }
             }
             '\t' | '\n' | '\r' => {}
             c if c.is_control() => {
-                return Err(Diagnostic::error(format!("control character U+{:04X} in shading code", c as u32))
-                    .at(at(i, c.len_utf8()), "not allowed here"));
+                return Err(Diagnostic::error(
+                    Code::InvalidCharacter,
+                    format!("control character U+{:04X} in shading code", c as u32),
+                )
+                .at(at(i, c.len_utf8()), "not allowed here"));
             }
             c if !c.is_ascii() => {
-                return Err(Diagnostic::error(format!("non-ASCII character `{c}` in shading code"))
-                    .at(at(i, c.len_utf8()), "names and operators are ASCII")
-                    .note("non-ASCII text is allowed in comments"));
+                return Err(Diagnostic::error(
+                    Code::InvalidCharacter,
+                    format!("non-ASCII character `{c}` in shading code"),
+                )
+                .at(at(i, c.len_utf8()), "names and operators are ASCII")
+                .note("non-ASCII text is allowed in comments"));
             }
             _ => {}
         }
     }
     if let Some(i) = block_comment {
-        return Err(Diagnostic::error("unterminated block comment").at(at(i, 2), "this `/*` has no closing `*/`"));
+        return Err(Diagnostic::error(Code::UnterminatedComment, "unterminated block comment")
+            .at(at(i, 2), "this `/*` has no closing `*/`"));
     }
     Ok(())
 }
@@ -263,7 +270,7 @@ fn syntax_error(e: pest::error::Error<Rule>, base: u32, len: usize) -> Diagnosti
         }
         ErrorVariant::CustomError { message } => message.clone(),
     };
-    Diagnostic::error("syntax error in shading code").at(span, format!("expected {expected}"))
+    Diagnostic::error(Code::SyntaxError, "syntax error in shading code").at(span, format!("expected {expected}"))
 }
 
 struct P<'a> {
@@ -362,7 +369,7 @@ impl P<'_> {
         let body = body.ok_or_else(|| Diagnostic::internal("grammar: fn without body"))?;
         let (depth, deepest) = block_depth(&body);
         if depth > MAX_STMT_DEPTH {
-            return Err(Diagnostic::error("statements are nested too deeply")
+            return Err(Diagnostic::error(Code::NestedTooDeep, "statements are nested too deeply")
                 .at(deepest, format!("more than {MAX_STMT_DEPTH} levels in the generated code"))
                 .note("every `else if` nests one level deeper in the generated code, and a `for` two")
                 .note("help: a long `else if` chain is a lookup: index a `const` array instead"));
@@ -459,7 +466,7 @@ impl P<'_> {
             Rule::expr => {
                 let e = self.expr(pair.into_inner().next().expect("grammar: expr"))?;
                 if e.depth() > MAX_EXPR_DEPTH {
-                    return Err(Diagnostic::error("expression is nested too deeply")
+                    return Err(Diagnostic::error(Code::NestedTooDeep, "expression is nested too deeply")
                         .at(e.span, format!("more than {MAX_EXPR_DEPTH} levels of operators"))
                         .note("help: split it with `let`"));
                 }
@@ -492,7 +499,7 @@ impl P<'_> {
             }
         }
         if operands.len() > MAX_CHAIN {
-            return Err(Diagnostic::error("expression is too long").at(
+            return Err(Diagnostic::error(Code::TooLong, "expression is too long").at(
                 operands[0].span.join(operands[operands.len() - 1].span),
                 format!("more than {MAX_CHAIN} operands in one chain; split it with `let`"),
             ));
@@ -516,7 +523,7 @@ impl P<'_> {
             }
         }
         if ops.len() > MAX_PREFIX {
-            return Err(Diagnostic::error("too many prefix operators")
+            return Err(Diagnostic::error(Code::TooLong, "too many prefix operators")
                 .at(ops[0].1.join(ops[ops.len() - 1].1), format!("more than {MAX_PREFIX} on one operand")));
         }
         let mut e = operand.ok_or_else(|| Diagnostic::internal("grammar: unary without operand"))?;
@@ -544,7 +551,7 @@ impl P<'_> {
         for (n, p) in inner.enumerate() {
             let sp = self.span(&p);
             if n >= MAX_POSTFIX {
-                return Err(Diagnostic::error("expression is too long").at(
+                return Err(Diagnostic::error(Code::TooLong, "expression is too long").at(
                     e.span.join(sp),
                     format!("more than {MAX_POSTFIX} member accesses, indexings and calls in a row"),
                 ));
@@ -564,7 +571,7 @@ impl P<'_> {
                         (Some(g), _) => g,
                         (None, ExprKind::Name(n)) => (Ident { name: n.clone(), span: e.span }, Vec::new()),
                         _ => {
-                            return Err(Diagnostic::error("only named functions can be called")
+                            return Err(Diagnostic::error(Code::NotCallable, "only named functions can be called")
                                 .at(e.span, "this is not a function name")
                                 .note("methods are written as functions: `to_world(s, v)`, not `s.to_world(v)`"))
                         }
@@ -584,13 +591,17 @@ impl P<'_> {
                 let t = pair.as_str().trim_end_matches('f');
                 match t.parse::<f64>() {
                     Ok(v) if v.is_finite() && v <= f32::MAX as f64 => ExprKind::Float(v),
-                    _ => return Err(Diagnostic::error("float literal out of range").at(span, "does not fit in f32")),
+                    _ => {
+                        return Err(Diagnostic::error(Code::LiteralOutOfRange, "float literal out of range")
+                            .at(span, "does not fit in f32"))
+                    }
                 }
             }
             Rule::int_lit => match parse_int(pair.as_str()) {
                 Some((v, suffix)) => ExprKind::Int(v, suffix),
                 None => {
-                    return Err(Diagnostic::error("integer literal out of range").at(span, "does not fit in 32 bits"))
+                    return Err(Diagnostic::error(Code::LiteralOutOfRange, "integer literal out of range")
+                        .at(span, "does not fit in 32 bits"))
                 }
             },
             Rule::bool_lit => ExprKind::Bool(pair.as_str() == "true"),

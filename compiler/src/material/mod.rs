@@ -4,7 +4,7 @@
 
 pub mod schema;
 
-use crate::diag::{suggest, Diagnostic, FileId, SourceMap, Span};
+use crate::diag::{suggest, Code, Diagnostic, FileId, SourceMap, Span};
 use schema::*;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
@@ -338,7 +338,7 @@ impl<'s> Loader<'s> {
         let name_span = span_of(self.sources, file, &raw.material.get_ref().name);
         if !is_identifier(&name) {
             diags.push(
-                Diagnostic::error(format!("material name `{name}` is not an identifier"))
+                Diagnostic::error(Code::InvalidName, format!("material name `{name}` is not an identifier"))
                     .at(name_span, "expected ASCII letters, digits and `_` (at most 64), not starting with a digit"),
             );
         }
@@ -346,7 +346,7 @@ impl<'s> Loader<'s> {
         let identity =
             std::fs::canonicalize(path).map(|p| p.display().to_string()).unwrap_or_else(|_| path.display().to_string());
         if let Some((_, first)) = stack.iter().find(|(n, _)| *n == identity) {
-            let mut d = Diagnostic::error(format!("`extends` cycle through material `{name}`"))
+            let mut d = Diagnostic::error(Code::ExtendsCycle, format!("`extends` cycle through material `{name}`"))
                 .at(name_span, "this material is reached again");
             if !first.is_none() {
                 d = d.also(*first, "extended here");
@@ -354,7 +354,7 @@ impl<'s> Loader<'s> {
             return Err(vec![d.note(format!("the chain returns to `{}`", path.display()))]);
         }
         if stack.len() >= MAX_EXTENDS_DEPTH {
-            return Err(vec![Diagnostic::error("`extends` chain too deep")
+            return Err(vec![Diagnostic::error(Code::ExtendsTooDeep, "`extends` chain too deep")
                 .at(name_span, format!("more than {MAX_EXTENDS_DEPTH} levels"))]);
         }
         stack.push((identity, name_span));
@@ -367,11 +367,10 @@ impl<'s> Loader<'s> {
                 match self.resolve_extends(ext.get_ref(), path) {
                     None => {
                         stack.pop();
-                        return Err(vec![Diagnostic::error(format!(
-                            "material `{}` extends `{}`, which was not found",
-                            name,
-                            ext.get_ref()
-                        ))
+                        return Err(vec![Diagnostic::error(
+                            Code::ExtendsNotFound,
+                            format!("material `{}` extends `{}`, which was not found", name, ext.get_ref()),
+                        )
                         .at(ext_span, "no such material")
                         .note(format!(
                             "looked for `{}.toml` beside this file and for a built-in `weft:NAME` ({})",
@@ -501,15 +500,16 @@ pub fn file_kind(path: &Path) -> Option<&'static str> {
 pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, Vec<Diagnostic>> {
     use std::io::Read;
     let name = path.display().to_string();
-    let cannot = |e: std::io::Error| vec![Diagnostic::error(format!("cannot read `{name}`: {e}"))];
+    let cannot =
+        |e: std::io::Error| vec![Diagnostic::error(Code::FileUnreadable, format!("cannot read `{name}`: {e}"))];
     // Looked at before opening: opening a FIFO would wait for a writer forever.
     if let Some(kind) = file_kind(path) {
-        return Err(vec![Diagnostic::error(format!("`{name}` is {kind}, not a material file"))]);
+        return Err(vec![Diagnostic::error(Code::NotAFile, format!("`{name}` is {kind}, not a material file"))]);
     }
     let file = std::fs::File::open(path).map_err(cannot)?;
     // Never read more than the limit (a file may grow, a device never ends).
     if !file.metadata().map_err(cannot)?.is_file() {
-        return Err(vec![Diagnostic::error(format!("`{name}` is not a regular file"))]);
+        return Err(vec![Diagnostic::error(Code::NotAFile, format!("`{name}` is not a regular file"))]);
     }
     let mut bytes = Vec::new();
     file.take(MAX_FILE_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
@@ -520,9 +520,10 @@ pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, 
         let first = first.lines().next().unwrap_or("").to_string();
         let len = first.len();
         let f = sources.add(name.clone(), first);
-        return Err(vec![Diagnostic::error(format!(
-            "material file is {size} bytes; the limit is {MAX_FILE_BYTES} bytes"
-        ))
+        return Err(vec![Diagnostic::error(
+            Code::FileTooLarge,
+            format!("material file is {size} bytes; the limit is {MAX_FILE_BYTES} bytes"),
+        )
         .at(sources.span(f, 0..len.min(1)), "refused before parsing")]);
     }
     match String::from_utf8(bytes) {
@@ -538,7 +539,7 @@ pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, 
             let at = text.len();
             text.push('\u{FFFD}');
             let f = sources.add(name, text);
-            Err(vec![Diagnostic::error("material file is not UTF-8 text")
+            Err(vec![Diagnostic::error(Code::NotUtf8, "material file is not UTF-8 text")
                 .at(sources.span(f, at..at + '\u{FFFD}'.len_utf8()), format!("invalid byte 0x{bad:02X}"))])
         }
     }
@@ -548,15 +549,15 @@ pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, 
 pub fn parse_raw(sources: &SourceMap, file: FileId) -> Result<RawMaterialFile, Vec<Diagnostic>> {
     let text = sources.text(file);
     if text.len() > MAX_FILE_BYTES {
-        return Err(vec![Diagnostic::error(format!(
-            "material file is {} bytes; the limit is {MAX_FILE_BYTES}",
-            text.len()
-        ))]);
+        return Err(vec![Diagnostic::error(
+            Code::FileTooLarge,
+            format!("material file is {} bytes; the limit is {MAX_FILE_BYTES}", text.len()),
+        )]);
     }
     toml::from_str::<RawMaterialFile>(text).map_err(|e| {
         let msg = e.message().trim().to_string();
-        let (headline, label) = describe_toml_error(&msg);
-        let mut d = Diagnostic::error(headline);
+        let (code, headline, label) = describe_toml_error(&msg);
+        let mut d = Diagnostic::error(code, headline);
         d = match e.span() {
             Some(r) => d.at(sources.span(file, r), label),
             None => d.note(format!("in {}", sources.name(file))),
@@ -565,18 +566,18 @@ pub fn parse_raw(sources: &SourceMap, file: FileId) -> Result<RawMaterialFile, V
     })
 }
 
-fn describe_toml_error(msg: &str) -> (String, String) {
+fn describe_toml_error(msg: &str) -> (Code, &'static str, String) {
     let first = msg.lines().next().unwrap_or(msg).to_string();
     if first.starts_with("unknown field") {
-        ("unknown key in material file".into(), first)
+        (Code::UnknownKey, "unknown key in material file", first)
     } else if first.starts_with("missing field") {
-        ("missing required key".into(), first)
+        (Code::MissingKey, "missing required key", first)
     } else if first.starts_with("invalid type") || first.starts_with("invalid value") {
-        ("wrong type of value".into(), first)
+        (Code::WrongTomlType, "wrong type of value", first)
     } else if first.starts_with("duplicate key") {
-        ("duplicate key".into(), first)
+        (Code::DuplicateKey, "duplicate key", first)
     } else {
-        ("TOML syntax error".into(), first)
+        (Code::TomlSyntax, "TOML syntax error", first)
     }
 }
 
@@ -616,7 +617,7 @@ impl Cx<'_> {
         } else {
             let sp = self.span(key);
             self.err(
-                Diagnostic::error(format!("{what} name `{}` is not an identifier", key.get_ref()))
+                Diagnostic::error(Code::InvalidName, format!("{what} name `{}` is not an identifier", key.get_ref()))
                     .at(sp, "expected ASCII letters, digits and `_` (at most 64), not starting with a digit"),
             );
             false
@@ -698,8 +699,11 @@ impl Cx<'_> {
             if m.param(key.get_ref()).is_some() {
                 let sp = self.span(key);
                 self.err(
-                    Diagnostic::error(format!("`{}` is both a parameter and a texture", key.get_ref()))
-                        .at(sp, "this texture name is already a parameter"),
+                    Diagnostic::error(
+                        Code::ParamTextureClash,
+                        format!("`{}` is both a parameter and a texture", key.get_ref()),
+                    )
+                    .at(sp, "this texture name is already a parameter"),
                 );
             }
         }
@@ -722,7 +726,7 @@ impl Cx<'_> {
             1
         } else {
             self.err(
-                Diagnostic::error("code must be a literal string")
+                Diagnostic::error(Code::CodeNotLiteral, "code must be a literal string")
                     .at(sp, "a basic string (\"...\") has escapes, so positions in it cannot be mapped")
                     .note("help: write code between ''' and '''"),
             );
@@ -739,7 +743,9 @@ impl Cx<'_> {
         }
         if m.passes.iter().any(|q| q.name == name) {
             let sp = self.span(&rp.name);
-            self.err(Diagnostic::error(format!("duplicate pass `{name}`")).at(sp, "declared twice"));
+            self.err(
+                Diagnostic::error(Code::DuplicatePass, format!("duplicate pass `{name}`")).at(sp, "declared twice"),
+            );
             return;
         }
         let instances = match &rp.instances {
@@ -749,7 +755,7 @@ impl Cx<'_> {
                 if !(1..=256).contains(&v) {
                     let sp = self.span(n);
                     self.err(
-                        Diagnostic::error(format!("pass instance count {v} is out of range"))
+                        Diagnostic::error(Code::InvalidRenderState, format!("pass instance count {v} is out of range"))
                             .at(sp, "expected 1..=256"),
                     );
                     1
@@ -783,7 +789,7 @@ impl Cx<'_> {
                 if v.is_none() {
                     let sp = self.span(c);
                     self.err(
-                        Diagnostic::error(format!("unknown cull mode `{}`", c.get_ref()))
+                        Diagnostic::error(Code::InvalidRenderState, format!("unknown cull mode `{}`", c.get_ref()))
                             .at(sp, "expected one of `back`, `front`, `none`"),
                     );
                 }
@@ -807,7 +813,7 @@ impl Cx<'_> {
             _ => None,
         };
         if v.is_none() {
-            self.err(Diagnostic::error("invalid render queue").at(
+            self.err(Diagnostic::error(Code::InvalidRenderState, "invalid render queue").at(
                 sp,
                 "expected `background`, `geometry`, `alpha-test`, `transparent`, `overlay` or an integer 0..=5000",
             ));
@@ -829,7 +835,7 @@ impl Cx<'_> {
                 };
                 if v.is_none() {
                     self.err(
-                        Diagnostic::error(format!("unknown blend mode `{s}`")).at(
+                        Diagnostic::error(Code::InvalidRenderState, format!("unknown blend mode `{s}`")).at(
                             sp,
                             "expected `opaque`, `alpha`, `premultiplied`, `additive` or a table { src, dst, op }",
                         ),
@@ -871,7 +877,7 @@ impl Cx<'_> {
                             .flatten()
                             .collect::<Vec<_>>()
                             .join("; ");
-                        self.err(Diagnostic::error("invalid blend table").at(sp, why).note(
+                        self.err(Diagnostic::error(Code::InvalidRenderState, "invalid blend table").at(sp, why).note(
                             "expected { src = FACTOR, dst = FACTOR, op = \"add\" }, factors like `src-alpha`, `one-minus-src-alpha`",
                         ));
                         None
@@ -879,7 +885,10 @@ impl Cx<'_> {
                 }
             }
             _ => {
-                self.err(Diagnostic::error("invalid blend mode").at(sp, "expected a string or a table"));
+                self.err(
+                    Diagnostic::error(Code::InvalidRenderState, "invalid blend mode")
+                        .at(sp, "expected a string or a table"),
+                );
                 None
             }
         }
@@ -896,8 +905,11 @@ impl Cx<'_> {
                 let sp = self.span(t);
                 match found {
                     None => {
-                        let d = Diagnostic::error(format!("unknown parameter type `{}`", t.get_ref()))
-                            .at(sp, "not a parameter type");
+                        let d = Diagnostic::error(
+                            Code::UnknownParamType,
+                            format!("unknown parameter type `{}`", t.get_ref()),
+                        )
+                        .at(sp, "not a parameter type");
                         let d = suggest(d, t.get_ref(), ParamType::ALL.iter().map(|(n, _)| *n), "type");
                         self.err(d);
                         return;
@@ -906,10 +918,13 @@ impl Cx<'_> {
                         if let Some(i) = ex {
                             if m.params[i].ty != ty {
                                 self.err(
-                                    Diagnostic::error(format!(
-                                        "parameter `{name}` is inherited as {} and cannot change type",
-                                        m.params[i].ty.name()
-                                    ))
+                                    Diagnostic::error(
+                                        Code::ParamTypeChanged,
+                                        format!(
+                                            "parameter `{name}` is inherited as {} and cannot change type",
+                                            m.params[i].ty.name()
+                                        ),
+                                    )
                                     .at(sp, format!("declared here as {}", ty.name()))
                                     .also(m.params[i].span, "inherited declaration"),
                                 );
@@ -923,7 +938,7 @@ impl Cx<'_> {
             (None, Some(i)) => m.params[i].ty,
             (None, None) => {
                 self.err(
-                    Diagnostic::error(format!("parameter `{name}` has no type"))
+                    Diagnostic::error(Code::ParamWithoutType, format!("parameter `{name}` has no type"))
                         .at(key_span, "add `type = \"f32\"` (or vec2, vec3, vec4, color, i32, u32, bool)"),
                 );
                 return;
@@ -950,17 +965,20 @@ impl Cx<'_> {
                 [Some(lo), Some(hi)] => {
                     if lo > hi {
                         self.err(
-                            Diagnostic::error(format!("range of `{name}` is empty"))
+                            Diagnostic::error(Code::InvalidRange, format!("range of `{name}` is empty"))
                                 .at(sp, format!("min {lo} is greater than max {hi}")),
                         );
                     } else if matches!(ty, ParamType::Bool) {
-                        self.err(Diagnostic::error("a bool parameter has no range").at(sp, "remove this"));
+                        self.err(
+                            Diagnostic::error(Code::InvalidRange, "a bool parameter has no range")
+                                .at(sp, "remove this"),
+                        );
                     } else {
                         param.range = Some([*lo, *hi]);
                     }
                 }
                 _ => self.err(
-                    Diagnostic::error(format!("invalid range for `{name}`"))
+                    Diagnostic::error(Code::InvalidRange, format!("invalid range for `{name}`"))
                         .at(sp, "expected [min, max] with two numbers"),
                 ),
             }
@@ -987,7 +1005,7 @@ impl Cx<'_> {
             if let Some(bad) = param.default.iter().find(|v| **v < lo || **v > hi) {
                 let sp = rp.default.as_ref().map(|d| self.span(d)).unwrap_or(key_span);
                 self.err(
-                    Diagnostic::error(format!("default of `{name}` is outside its range"))
+                    Diagnostic::error(Code::DefaultOutOfRange, format!("default of `{name}` is outside its range"))
                         .at(sp, format!("{bad} is not in [{lo}, {hi}]")),
                 );
             }
@@ -1028,7 +1046,7 @@ impl Cx<'_> {
         };
         let Some(out) = out else {
             self.err(
-                Diagnostic::error(format!("wrong type of value for `{name}` ({})", ty.name()))
+                Diagnostic::error(Code::WrongParamValue, format!("wrong type of value for `{name}` ({})", ty.name()))
                     .at(sp, format!("expected {expected}")),
             );
             return None;
@@ -1041,14 +1059,20 @@ impl Cx<'_> {
         if let Some((lo, hi)) = limit {
             if out[0] < lo || out[0] > hi {
                 self.err(
-                    Diagnostic::error(format!("value of `{name}` does not fit in {}", ty.name()))
-                        .at(sp, format!("{} is outside [{lo}, {hi}]", out[0])),
+                    Diagnostic::error(
+                        Code::WrongParamValue,
+                        format!("value of `{name}` does not fit in {}", ty.name()),
+                    )
+                    .at(sp, format!("{} is outside [{lo}, {hi}]", out[0])),
                 );
                 return None;
             }
         }
         if out.iter().any(|x| !x.is_finite() || x.abs() > f32::MAX as f64) {
-            self.err(Diagnostic::error(format!("value of `{name}` is not a finite f32")).at(sp, "here"));
+            self.err(
+                Diagnostic::error(Code::WrongParamValue, format!("value of `{name}` is not a finite f32"))
+                    .at(sp, "here"),
+            );
             return None;
         }
         Some(out)
@@ -1080,9 +1104,12 @@ impl Cx<'_> {
             let sp = self.span(vals);
             if existing.is_some() {
                 self.err(
-                    Diagnostic::error(format!("feature `{name}` is inherited; its values cannot change"))
-                        .at(sp, "remove `values` (a child may change default, mode, label and doc)")
-                        .also(feat.span, "inherited declaration"),
+                    Diagnostic::error(
+                        Code::FeatureValuesInherited,
+                        format!("feature `{name}` is inherited; its values cannot change"),
+                    )
+                    .at(sp, "remove `values` (a child may change default, mode, label and doc)")
+                    .also(feat.span, "inherited declaration"),
                 );
                 return;
             }
@@ -1090,7 +1117,13 @@ impl Cx<'_> {
             let bools: Vec<Option<bool>> = list.iter().map(|v| v.get_ref().as_bool()).collect();
             if !list.is_empty() && bools.iter().all(Option::is_some) {
                 if bools != [Some(false), Some(true)] {
-                    self.err(Diagnostic::error("a toggle feature must be declared as `[false, true]`").at(sp, "here"));
+                    self.err(
+                        Diagnostic::error(
+                            Code::InvalidFeatureValues,
+                            "a toggle feature must be declared as `[false, true]`",
+                        )
+                        .at(sp, "here"),
+                    );
                     return;
                 }
                 feat.toggle = true;
@@ -1102,30 +1135,45 @@ impl Cx<'_> {
                         Some(s) if is_identifier(s) => {
                             if feat.values.iter().any(|x| x == s) {
                                 self.err(
-                                    Diagnostic::error(format!("duplicate value `{s}` in feature `{name}`"))
-                                        .at(vsp, "listed twice"),
+                                    Diagnostic::error(
+                                        Code::InvalidFeatureValues,
+                                        format!("duplicate value `{s}` in feature `{name}`"),
+                                    )
+                                    .at(vsp, "listed twice"),
                                 );
                             } else {
                                 feat.values.push(s.to_string());
                             }
                         }
                         _ => self.err(
-                            Diagnostic::error(format!("invalid value in feature `{name}`"))
+                            Diagnostic::error(Code::InvalidFeatureValues, format!("invalid value in feature `{name}`"))
                                 .at(vsp, "expected an identifier string, or `[false, true]` for a toggle"),
                         ),
                     }
                 }
             }
             if feat.values.len() < 2 {
-                self.err(Diagnostic::error(format!("feature `{name}` needs at least two values")).at(sp, "here"));
+                self.err(
+                    Diagnostic::error(
+                        Code::InvalidFeatureValues,
+                        format!("feature `{name}` needs at least two values"),
+                    )
+                    .at(sp, "here"),
+                );
                 return;
             }
             if feat.values.len() > 64 {
-                self.err(Diagnostic::error(format!("feature `{name}` has more than 64 values")).at(sp, "here"));
+                self.err(
+                    Diagnostic::error(Code::InvalidFeatureValues, format!("feature `{name}` has more than 64 values"))
+                        .at(sp, "here"),
+                );
                 return;
             }
         } else if existing.is_none() {
-            self.err(Diagnostic::error(format!("feature `{name}` has no values")).at(key_span, "add `values = [...]`"));
+            self.err(
+                Diagnostic::error(Code::InvalidFeatureValues, format!("feature `{name}` has no values"))
+                    .at(key_span, "add `values = [...]`"),
+            );
             return;
         }
         if let Some(d) = &rf.default {
@@ -1138,8 +1186,11 @@ impl Cx<'_> {
             match text.and_then(|t| feat.value_index(&t).map(|i| (t, i))) {
                 Some((_, i)) => feat.default = i,
                 None => {
-                    let d = Diagnostic::error(format!("default of feature `{name}` is not one of its values"))
-                        .at(sp, "not a declared value");
+                    let d = Diagnostic::error(
+                        Code::FeatureDefaultUnknown,
+                        format!("default of feature `{name}` is not one of its values"),
+                    )
+                    .at(sp, "not a declared value");
                     let d = suggest(
                         d,
                         &value_display(rf.default.as_ref().map(|s| s.get_ref())),
@@ -1157,7 +1208,7 @@ impl Cx<'_> {
                 other => {
                     let sp = self.span(mode);
                     self.err(
-                        Diagnostic::error(format!("unknown feature mode `{other}`"))
+                        Diagnostic::error(Code::UnknownFeatureMode, format!("unknown feature mode `{other}`"))
                             .at(sp, "expected `static` or `dynamic`"),
                     );
                     feat.mode
@@ -1214,8 +1265,11 @@ impl Cx<'_> {
         let r = f.value_index(value.get_ref());
         if r.is_none() {
             let sp = self.span(value);
-            let d = Diagnostic::error(format!("feature `{}` has no value `{}`", f.name, value.get_ref()))
-                .at(sp, "not a declared value");
+            let d = Diagnostic::error(
+                Code::UnknownFeatureValue,
+                format!("feature `{}` has no value `{}`", f.name, value.get_ref()),
+            )
+            .at(sp, "not a declared value");
             self.err(suggest(d, value.get_ref(), f.values.iter().map(String::as_str), "value"));
         }
         r
@@ -1253,7 +1307,7 @@ impl Cx<'_> {
                 other => {
                     let sp = self.span(d);
                     self.err(
-                        Diagnostic::error(format!("unknown texture dimension `{other}`"))
+                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture dimension `{other}`"))
                             .at(sp, "expected `2d` or `cube`"),
                     );
                     tex.dim
@@ -1268,7 +1322,7 @@ impl Cx<'_> {
                     other => {
                         let sp = self.span(c);
                         self.err(
-                            Diagnostic::error(format!("unknown colour space `{other}`"))
+                            Diagnostic::error(Code::InvalidTexture, format!("unknown colour space `{other}`"))
                                 .at(sp, "expected `srgb` or `linear`"),
                         );
                         tex.color
@@ -1276,8 +1330,11 @@ impl Cx<'_> {
                 }
             }
             None if existing.is_none() => self.err(
-                Diagnostic::error(format!("texture `{name}` does not say its colour space"))
-                    .at(key_span, "add `color = \"srgb\"` for colours or `color = \"linear\"` for data"),
+                Diagnostic::error(
+                    Code::TextureColourSpaceMissing,
+                    format!("texture `{name}` does not say its colour space"),
+                )
+                .at(key_span, "add `color = \"srgb\"` for colours or `color = \"linear\"` for data"),
             ),
             None => {}
         }
@@ -1290,7 +1347,7 @@ impl Cx<'_> {
                 other => {
                     let sp = self.span(f);
                     self.err(
-                        Diagnostic::error(format!("unknown texture fallback `{other}`"))
+                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture fallback `{other}`"))
                             .at(sp, "expected `white`, `black`, `grey` or `normal`"),
                     );
                     tex.fallback
@@ -1336,7 +1393,8 @@ pub fn parse_condition(m: &Material, text: &str, span: Span) -> Result<Condition
         None => (text.trim(), None),
     };
     let Some(fi) = m.feature(fname) else {
-        let d = Diagnostic::error(format!("unknown feature `{fname}`")).at(span, "no feature of this name");
+        let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{fname}`"))
+            .at(span, "no feature of this name");
         return Err(suggest(d, fname, m.features.iter().map(|f| f.name.as_str()), "feature"));
     };
     let f = &m.features[fi];
@@ -1344,15 +1402,15 @@ pub fn parse_condition(m: &Material, text: &str, span: Span) -> Result<Condition
         Some(v) => v,
         None if f.toggle => "on",
         None => {
-            return Err(Diagnostic::error(format!("`{fname}` needs a value"))
+            return Err(Diagnostic::error(Code::FeatureNeedsValue, format!("`{fname}` needs a value"))
                 .at(span, format!("write `{fname}=VALUE`; values: {}", f.values.join(", "))))
         }
     };
     match f.value_index(vname) {
         Some(v) => Ok(Condition { feature: fi, value: v, span }),
         None => {
-            let d =
-                Diagnostic::error(format!("feature `{fname}` has no value `{vname}`")).at(span, "not a declared value");
+            let d = Diagnostic::error(Code::UnknownFeatureValue, format!("feature `{fname}` has no value `{vname}`"))
+                .at(span, "not a declared value");
             Err(suggest(d, vname, f.values.iter().map(String::as_str), "value"))
         }
     }

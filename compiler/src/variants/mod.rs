@@ -1,7 +1,7 @@
 //! The feature space of a material: enumeration, constraints, build filters and canonical
 //! variant keys. Only static features are part of a key; dynamic ones branch at run time.
 
-use crate::diag::{suggest, Diagnostic, Span};
+use crate::diag::{suggest, Code, Diagnostic, Span};
 use crate::material::{FeatureMode, Material};
 use std::fmt;
 
@@ -121,10 +121,10 @@ pub fn enumerate(m: &Material, budget: u64) -> Result<Vec<VariantKey>, Diagnosti
             .iter()
             .map(|&f| format!("{} ({})", m.features[f].name, m.features[f].values.len()))
             .collect();
-        return Err(Diagnostic::error(format!(
-            "material `{}` has {size} static variants; the budget is {budget}",
-            m.name
-        ))
+        return Err(Diagnostic::error(
+            Code::VariantBudget,
+            format!("material `{}` has {size} static variants; the budget is {budget}", m.name),
+        )
         .at(m.name_span, "declared here")
         .note(format!("static features: {}", feats.join(" x ")))
         .note("help: make some features `mode = \"dynamic\"`, or raise the budget (--max-variants)"));
@@ -174,14 +174,17 @@ pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Di
             None => (part, None),
         };
         let Some(fi) = m.feature(name) else {
-            let d =
-                Diagnostic::error(format!("unknown feature `{name}` in variant pattern")).at(span, "in this pattern");
+            let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{name}` in variant pattern"))
+                .at(span, "in this pattern");
             return Err(suggest(d, name, m.features.iter().map(|f| f.name.as_str()), "feature"));
         };
         let feat = &m.features[fi];
         if feat.mode == FeatureMode::Dynamic {
-            return Err(Diagnostic::error(format!("feature `{name}` is dynamic; it is not part of variant keys"))
-                .at(span, "in this pattern"));
+            return Err(Diagnostic::error(
+                Code::DynamicFeatureInPattern,
+                format!("feature `{name}` is dynamic; it is not part of variant keys"),
+            )
+            .at(span, "in this pattern"));
         }
         let set = match values {
             None => u64::MAX,
@@ -191,8 +194,11 @@ pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Di
                     match feat.value_index(v) {
                         Some(i) => set |= 1 << i,
                         None => {
-                            let d = Diagnostic::error(format!("feature `{name}` has no value `{v}`"))
-                                .at(span, "in this pattern");
+                            let d = Diagnostic::error(
+                                Code::UnknownFeatureValue,
+                                format!("feature `{name}` has no value `{v}`"),
+                            )
+                            .at(span, "in this pattern");
                             return Err(suggest(d, v, feat.values.iter().map(String::as_str), "value"));
                         }
                     }
@@ -230,7 +236,7 @@ pub fn selected(m: &Material, all_variants: bool, budget: u64) -> Result<Vec<Var
     let out: Vec<VariantKey> = keys.into_iter().filter(|k| patterns.iter().any(|p| p.matches(m, k))).collect();
     if out.is_empty() {
         let span = m.filter.first().map(|(_, s)| *s).unwrap_or(m.name_span);
-        return Err(vec![Diagnostic::error("the variant filter selects no variant")
+        return Err(vec![Diagnostic::error(Code::FilterSelectsNothing, "the variant filter selects no variant")
             .at(span, "matches nothing that the constraints allow")]);
     }
     Ok(out)
@@ -305,9 +311,11 @@ pub fn resolve(m: &Material, texts: &[String]) -> Result<(Vec<VariantKey>, Vec<S
                 None => true,
             });
         if malformed {
-            return Err(Diagnostic::error(format!("`{text}` is not a variant key of `{}`", m.name)).note(
-                "a key is `default` or `feature=value` pairs separated by commas, e.g. `curve=sin,control=custom`",
-            ));
+            return Err(Diagnostic::error(
+                Code::NotAVariantKey,
+                format!("`{text}` is not a variant key of `{}`", m.name),
+            )
+            .note("a key is `default` or `feature=value` pairs separated by commas, e.g. `curve=sin,control=custom`"));
         }
         match parse_key(m, t) {
             Ok(k) => keys.push(k),
