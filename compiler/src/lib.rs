@@ -15,6 +15,7 @@ pub mod codegen;
 pub mod diag;
 pub mod dsl;
 pub mod emit;
+pub mod ide;
 pub mod info;
 pub mod ir;
 pub mod lower;

@@ -2,6 +2,7 @@
 //! library, print its diagnostics. Exit codes: 0 success, 1 user error, 2 internal error.
 
 mod bench;
+mod lsp;
 #[cfg(feature = "render")]
 mod render;
 #[cfg(feature = "render")]
@@ -143,6 +144,9 @@ enum Command {
         #[arg(long)]
         watch: bool,
     },
+    /// A language server for material files on stdin/stdout (diagnostics, hover, completion,
+    /// go to definition, document symbols), for editors: `cmd = { "weft", "lsp" }`.
+    Lsp,
     /// List every canonical variant key of a material, and the count.
     Variants {
         file: PathBuf,
@@ -278,6 +282,7 @@ fn main() -> ExitCode {
         Command::Emit { file, variant, target, stage } => {
             emit(&mut sources, &file, &variant, &target, stage.as_deref())
         }
+        Command::Lsp => lsp::run(),
         Command::Bench(args) => bench::run(args),
         Command::Stats(args) => stats::run(args),
         #[cfg(feature = "render")]

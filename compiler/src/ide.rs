@@ -1,0 +1,785 @@
+//! Queries for editors, behind the language server `weft lsp`: analyse one material document
+//! (its text as the editor holds it, parents from disk), then ask for diagnostics, hover,
+//! completion, definitions and symbols at byte offsets of that text. Offsets and ranges here
+//! are bytes of one file; positions inside the `'''` shading-code strings are positions in the
+//! `.toml` file, as in every diagnostic.
+
+use crate::check::typed::{Expr, ExprKind, Function, Program, Stmt, StmtKind, Ty};
+use crate::check::{self, builtins};
+use crate::diag::{Diagnostic, FileId, SourceMap, Span};
+use crate::material::{self, FeatureMode, Material, ParamType};
+use crate::{Frontend, Options};
+use std::ops::Range;
+use std::path::Path;
+
+/// One analysis of a material document.
+pub struct Analysis {
+    /// Every file read: the document, its parents, the built-in Standard and prelude.
+    pub sources: SourceMap,
+    /// The document.
+    pub file: FileId,
+    /// Problems in the document and its `extends` chain.
+    pub diagnostics: Vec<Diagnostic>,
+    /// The merged material, when its description loaded.
+    pub material: Option<Material>,
+    /// The checked program, as far as it checked (see [`check::check_partial`]).
+    pub program: Option<Program>,
+}
+
+/// A byte range in one file of [`Analysis::sources`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Place {
+    pub file: FileId,
+    pub range: Range<usize>,
+}
+
+/// What hovering shows: Markdown, and the range of the document it describes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Hover {
+    pub markdown: String,
+    pub range: Range<usize>,
+}
+
+/// What a completion item names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CompletionKind {
+    Local,
+    Param,
+    Texture,
+    Function,
+    Builtin,
+    Type,
+    Feature,
+    FeatureValue,
+    Field,
+    Keyword,
+    /// A key or table of the material schema.
+    Key,
+}
+
+/// One completion item.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Completion {
+    pub label: String,
+    pub kind: CompletionKind,
+    pub detail: String,
+}
+
+/// What an outline entry is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SymbolKind {
+    Material,
+    Param,
+    Texture,
+    Feature,
+    Pass,
+    Function,
+    Struct,
+}
+
+/// One entry of the document outline; ranges are bytes of the document.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Symbol {
+    pub name: String,
+    pub detail: String,
+    pub kind: SymbolKind,
+    pub range: Range<usize>,
+    pub selection: Range<usize>,
+    pub children: Vec<Symbol>,
+}
+
+/// Analyses the material document `text`, whose path is `path` (parents in `extends` are
+/// found beside it and read from disk). With `validate`, a document that checks is also
+/// lowered and validated with naga for its default variants, so that every diagnostic
+/// `weft check` gives appears.
+pub fn analyze(path: &Path, text: &str, validate: bool) -> Analysis {
+    let mut sources = SourceMap::new();
+    let file = sources.add(path.display().to_string(), text);
+    let mut analysis = Analysis { sources, file, diagnostics: Vec::new(), material: None, program: None };
+    if text.len() > material::MAX_FILE_BYTES {
+        analysis.diagnostics = material::parse_raw(&analysis.sources, file).err().unwrap_or_default();
+        return analysis;
+    }
+    let material = match material::Loader::new(&mut analysis.sources).load_file(file, path, &mut Vec::new()) {
+        Ok(m) => m,
+        Err(d) => {
+            analysis.diagnostics = d;
+            return analysis;
+        }
+    };
+    let (program, mut diags) = check::check_partial(&material, &mut analysis.sources);
+    if validate && !diags.iter().any(Diagnostic::is_error) {
+        let fe = Frontend { material: material.clone(), program: program.clone() };
+        if let Err(d) = crate::compile_material(fe, &Options { targets: Vec::new(), ..Options::default() }) {
+            diags.extend(d);
+        }
+    }
+    analysis.diagnostics = diags;
+    analysis.material = Some(material);
+    analysis.program = Some(program);
+    analysis
+}
+
+/// The identifier around byte `offset` of `text` and its range.
+pub fn word_at(text: &str, offset: usize) -> Option<(Range<usize>, &str)> {
+    let is_word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
+    let bytes = text.as_bytes();
+    let offset = offset.min(bytes.len());
+    let mut start = offset;
+    while start > 0 && is_word(bytes[start - 1]) {
+        start -= 1;
+    }
+    let mut end = offset;
+    while end < bytes.len() && is_word(bytes[end]) {
+        end += 1;
+    }
+    (start < end && !bytes[start].is_ascii_digit()).then(|| (start..end, &text[start..end]))
+}
+
+/// Whether byte `offset` of a material file lies inside a `'''` shading-code string.
+pub fn in_code(text: &str, offset: usize) -> bool {
+    text.get(..offset.min(text.len())).is_some_and(|t| t.matches("'''").count() % 2 == 1)
+}
+
+/// Every expression of `stmts`, outermost first.
+fn walk_stmts<'a>(stmts: &'a [Stmt], f: &mut dyn FnMut(&'a Expr)) {
+    for s in stmts {
+        match &s.kind {
+            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Var(_, Some(e)) | StmtKind::Return(Some(e)) => {
+                walk_expr(e, f)
+            }
+            StmtKind::Assign { place, value, .. } => {
+                walk_expr(place, f);
+                walk_expr(value, f);
+            }
+            StmtKind::If { cond, then, otherwise } => {
+                walk_expr(cond, f);
+                walk_stmts(then, f);
+                walk_stmts(otherwise, f);
+            }
+            StmtKind::For { body, .. } | StmtKind::Block(body) => walk_stmts(body, f),
+            StmtKind::Var(_, None)
+            | StmtKind::Return(None)
+            | StmtKind::Break
+            | StmtKind::Continue
+            | StmtKind::Discard => {}
+        }
+    }
+}
+
+fn walk_expr<'a>(e: &'a Expr, f: &mut dyn FnMut(&'a Expr)) {
+    f(e);
+    match &e.kind {
+        ExprKind::Unary(_, a) | ExprKind::Field(a, _) | ExprKind::Swizzle(a, _) | ExprKind::Convert(a) => {
+            walk_expr(a, f)
+        }
+        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+            walk_expr(a, f);
+            walk_expr(b, f);
+        }
+        ExprKind::If(c, a, b) => {
+            walk_expr(c, f);
+            walk_expr(a, f);
+            walk_expr(b, f);
+        }
+        ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
+            for a in args {
+                walk_expr(a, f);
+            }
+        }
+        ExprKind::Literal(_)
+        | ExprKind::Local(_)
+        | ExprKind::Arg(_)
+        | ExprKind::Param(_)
+        | ExprKind::Texture(_)
+        | ExprKind::Engine(_)
+        | ExprKind::FeatureIs { .. } => {}
+    }
+}
+
+fn contains(span: Span, g: u32) -> bool {
+    !span.is_none() && span.start <= g && g <= span.end
+}
+
+fn param_type_name(t: ParamType) -> &'static str {
+    ParamType::ALL.iter().find(|(_, x)| *x == t).map_or("?", |(n, _)| *n)
+}
+
+fn numbers(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
+    if parts.len() == 1 {
+        parts[0].clone()
+    } else {
+        format!("[{}]", parts.join(", "))
+    }
+}
+
+/// `fn name(a: T, inout b: U) -> R`.
+pub fn signature(program: &Program, f: &Function) -> String {
+    let params: Vec<String> = f
+        .params
+        .iter()
+        .map(|p| format!("{}{}: {}", if p.inout { "inout " } else { "" }, p.name, program.ty_name(&p.ty)))
+        .collect();
+    let ret = if f.ret == Ty::Void { String::new() } else { format!(" -> {}", program.ty_name(&f.ret)) };
+    format!("fn {}({}){ret}", f.name, params.join(", "))
+}
+
+/// The documented forms of a builtin, for hover and completion.
+pub fn builtin_signature(name: &str) -> Option<&'static str> {
+    let s = match name {
+        "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "sinh" | "cosh" | "tanh" | "asinh" | "acosh" | "atanh"
+        | "exp" | "exp2" | "log" | "log2" | "sqrt" | "inverse_sqrt" | "floor" | "ceil" | "round" | "fract"
+        | "trunc" | "degrees" | "radians" | "saturate" => "(x: T) -> T, T = f32 or vecN<f32>, per component",
+        "abs" | "sign" => "(x: T) -> T, T a numeric scalar or vector",
+        "min" | "max" => "(a: T, b: T) -> T, T a numeric scalar or vector, per component",
+        "clamp" => "(x: T, lo: T, hi: T) -> T, per component",
+        "mix" => "(a: T, b: T, t: T or f32) -> T: a + (b - a) * t",
+        "smoothstep" => "(edge0: T, edge1: T, x: T) -> T: Hermite step, per component",
+        "step" => "(edge: T, x: T) -> T: 1 where x >= edge, else 0",
+        "pow" | "atan2" => "(a: T, b: T) -> T, T = f32 or vecN<f32>",
+        "fma" => "(a: T, b: T, c: T) -> T: a * b + c",
+        "dot" => "(a: vecN<T>, b: vecN<T>) -> T",
+        "cross" => "(a: vec3<f32>, b: vec3<f32>) -> vec3<f32>",
+        "length" => "(v: T) -> f32",
+        "distance" => "(a: T, b: T) -> f32",
+        "normalize" => "(v: vecN<f32>) -> vecN<f32>",
+        "reflect" => "(i: vecN<f32>, n: vecN<f32>) -> vecN<f32>",
+        "refract" => "(i: vecN<f32>, n: vecN<f32>, eta: f32) -> vecN<f32>",
+        "transpose" => "(m: matCxR<f32>) -> matRxC<f32>",
+        "determinant" => "(m: matNxN<f32>) -> f32",
+        "any" | "all" => "(v: vecN<bool>) -> bool",
+        "select" => "(f: T, t: T, c: bool or vecN<bool>) -> T: t where c, else f",
+        "dpdx" | "dpdy" | "fwidth" => "(x: T) -> T: screen-space derivative (fragment stage, uniform control flow)",
+        "sample" => {
+            "(t: texture, uv: vec2<f32> or vec3<f32> for cube) -> vec4<f32> (fragment stage, uniform control flow)"
+        }
+        "sample_level" => "(t: texture, uv: vec2<f32> or vec3<f32>, lod: f32) -> vec4<f32>",
+        "sample_bias" => "(t: texture, uv: vec2<f32> or vec3<f32>, bias: f32) -> vec4<f32> (fragment stage)",
+        "sample_grad" => "(t: texture, uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32>",
+        "texture_size" => "(t: texture) -> vec2<u32>: level-0 size in texels",
+        "bitcast" => "<T>(x) -> T: the same bits as i32, u32 or f32",
+        _ => return None,
+    };
+    Some(s)
+}
+
+const KEYWORDS: &[&str] = &[
+    "fn", "let", "var", "const", "struct", "if", "else", "for", "in", "return", "break", "continue", "discard", "true",
+    "false", "inout", "feature",
+];
+
+const TYPES: &[&str] = &[
+    "f32",
+    "i32",
+    "u32",
+    "bool",
+    "vec2",
+    "vec3",
+    "vec4",
+    "mat3x3",
+    "mat4x4",
+    "array",
+    "vec2<f32>",
+    "vec3<f32>",
+    "vec4<f32>",
+];
+
+/// Keys of the material schema by table (the header's first part); `""` is the top level.
+const SCHEMA: &[(&str, &[&str])] = &[
+    ("", &["material", "params", "textures", "features", "variants", "code"]),
+    ("material", &["name", "extends", "doc", "queue", "blend", "depth_write", "cull", "passes"]),
+    ("material.passes", &["name", "instances", "queue", "blend", "depth_write", "cull"]),
+    ("params", &["type", "default", "range", "label", "doc", "group", "unit"]),
+    ("textures", &["dimension", "color", "fallback", "feature", "label", "doc", "group"]),
+    ("features", &["values", "default", "mode", "label", "doc", "group", "requires", "excludes", "state"]),
+    ("variants", &["build"]),
+];
+
+impl Analysis {
+    fn global(&self, offset: usize) -> u32 {
+        self.sources.base(self.file) + offset as u32
+    }
+
+    /// The place of a global span, if it has one.
+    pub fn place(&self, span: Span) -> Option<Place> {
+        let (file, range) = self.sources.locate(span)?;
+        Some(Place { file, range })
+    }
+
+    /// The document range of a global span (None when it is in another file).
+    fn local(&self, span: Span) -> Option<Range<usize>> {
+        self.place(span).filter(|p| p.file == self.file).map(|p| p.range)
+    }
+
+    fn text(&self) -> &str {
+        self.sources.text(self.file)
+    }
+
+    /// The function whose body holds global offset `g`, and the smallest expression there.
+    fn expr_at(&self, g: u32) -> Option<(&Function, Option<&Expr>)> {
+        let program = self.program.as_ref()?;
+        let f = program.functions.iter().filter(|f| contains(f.span, g)).min_by_key(|f| f.span.end - f.span.start)?;
+        let mut best: Option<&Expr> = None;
+        walk_stmts(&f.body, &mut |e| {
+            if contains(e.span, g) && best.is_none_or(|b| e.span.end - e.span.start <= b.span.end - b.span.start) {
+                best = Some(e);
+            }
+        });
+        Some((f, best))
+    }
+
+    /// The function named `name` in the program.
+    fn function_named(&self, name: &str) -> Option<&Function> {
+        let p = self.program.as_ref()?;
+        p.function(name).map(|i| &p.functions[i])
+    }
+
+    /// The byte range of `fn NAME` inside a function's span (its selection range).
+    fn fn_name_span(&self, f: &Function) -> Span {
+        let Some(place) = self.place(f.span) else { return f.span };
+        let text = self.sources.text(place.file);
+        let body = &text[place.range.clone()];
+        match body.find(&f.name) {
+            Some(i) => {
+                let start = f.span.start + i as u32;
+                Span::new(start, start + f.name.len() as u32)
+            }
+            None => f.span,
+        }
+    }
+
+    /// Where an inherited definition of hook `name` is written (a parent's code chunk).
+    fn inherited_fn(&self, name: &str, not_in: u32) -> Option<(Span, String, String)> {
+        let m = self.material.as_ref()?;
+        let needle = format!("fn {name}(");
+        for chunk in &m.code {
+            if let Some(i) = chunk.text.find(&needle) {
+                let start = chunk.base + i as u32;
+                if chunk.base <= not_in && not_in <= chunk.base + chunk.text.len() as u32 {
+                    continue;
+                }
+                let line = chunk.text[i..].lines().next().unwrap_or("").trim_end_matches('{').trim().to_string();
+                return Some((Span::new(start + 3, start + 3 + name.len() as u32), line, chunk.material.clone()));
+            }
+        }
+        None
+    }
+
+    /// Hover at byte `offset` of the document.
+    pub fn hover(&self, offset: usize) -> Option<Hover> {
+        let g = self.global(offset);
+        let m = self.material.as_ref()?;
+        let code = |s: &str| format!("```weft\n{s}\n```");
+        if let Some((f, e)) = self.expr_at(g) {
+            let program = self.program.as_ref()?;
+            if let Some(e) = e {
+                let range = self.local(e.span)?;
+                let ty = program.ty_name(&e.ty);
+                let md = match &e.kind {
+                    ExprKind::Param(i) => self.param_doc(*i),
+                    ExprKind::Texture(i) => self.texture_doc(*i),
+                    ExprKind::FeatureIs { feature, .. } => self.feature_doc(*feature),
+                    ExprKind::Local(id) => {
+                        let l = &f.locals[*id];
+                        code(&format!(
+                            "{} {}: {}",
+                            if l.mutable { "var" } else { "let" },
+                            l.name,
+                            program.ty_name(&l.ty)
+                        ))
+                    }
+                    ExprKind::Arg(i) => {
+                        let p = &f.params[*i as usize];
+                        code(&format!("{}{}: {}", if p.inout { "inout " } else { "" }, p.name, program.ty_name(&p.ty)))
+                            + &format!("\n\nparameter of `{}`", f.name)
+                    }
+                    ExprKind::Field(base, idx) => match &base.ty {
+                        Ty::Struct(s) => {
+                            let def = &program.structs[*s];
+                            let (name, fty) = &def.fields[*idx as usize];
+                            code(&format!("{}.{name}: {}", def.name, program.ty_name(fty)))
+                        }
+                        _ => code(&ty),
+                    },
+                    ExprKind::Call(fi, _) => {
+                        let callee = &program.functions[*fi];
+                        code(&signature(program, callee))
+                            + &format!("\n\n[code] {} of `{}`", callee.origin.hook, callee.origin.material)
+                    }
+                    ExprKind::Builtin(_, args) => {
+                        let name = word_at(self.text(), range.start).map(|(_, w)| w).unwrap_or("builtin");
+                        let types: Vec<String> = args.iter().map(|a| program.ty_name(&a.ty)).collect();
+                        let general =
+                            builtin_signature(name).map(|s| format!("\n\nbuiltin `{name}{s}`")).unwrap_or_default();
+                        code(&format!("{name}({}) -> {ty}", types.join(", "))) + &general
+                    }
+                    ExprKind::Engine(g) => {
+                        code(&format!("{}: {ty}", format!("{g:?}").to_lowercase()))
+                            + "\n\nprovided by the engine (docs/manifest.md)"
+                    }
+                    _ => code(&ty),
+                };
+                return Some(Hover { markdown: md, range });
+            }
+            // A local's declaration, the function's own name, or a type name.
+            if let Some(l) = f.locals.iter().find(|l| contains(l.span, g)) {
+                let md =
+                    code(&format!("{} {}: {}", if l.mutable { "var" } else { "let" }, l.name, program.ty_name(&l.ty)));
+                return Some(Hover { markdown: md, range: self.local(l.span)? });
+            }
+            let (range, word) = word_at(self.text(), offset)?;
+            if word == f.name {
+                let mut md = code(&signature(program, f));
+                if let Some((_, line, parent)) = self.inherited_fn(&f.name, f.span.start) {
+                    md += &format!("\n\noverrides `{line}` of `{parent}`");
+                }
+                return Some(Hover { markdown: md, range });
+            }
+            if let Some(s) = program.struct_id(word) {
+                let def = &program.structs[s];
+                let fields: Vec<String> =
+                    def.fields.iter().map(|(n, t)| format!("    {n}: {},", program.ty_name(t))).collect();
+                return Some(Hover {
+                    markdown: code(&format!("struct {} {{\n{}\n}}", def.name, fields.join("\n"))),
+                    range,
+                });
+            }
+            if let Some(sig) = builtin_signature(word) {
+                return Some(Hover { markdown: code(&format!("{word}{sig}")), range });
+            }
+            return None;
+        }
+        // The material description: a param, texture or feature table.
+        if let Some(i) = m.params.iter().position(|p| contains(p.span, g)) {
+            return Some(Hover { markdown: self.param_doc(i), range: self.local(m.params[i].span)? });
+        }
+        if let Some(i) = m.textures.iter().position(|t| contains(t.span, g)) {
+            return Some(Hover { markdown: self.texture_doc(i), range: self.local(m.textures[i].span)? });
+        }
+        if let Some(i) = m.features.iter().position(|f| contains(f.span, g)) {
+            return Some(Hover { markdown: self.feature_doc(i), range: self.local(m.features[i].span)? });
+        }
+        None
+    }
+
+    fn param_doc(&self, i: usize) -> String {
+        let Some(m) = self.material.as_ref() else { return String::new() };
+        let p = &m.params[i];
+        let mut s = format!("```weft\nparam {}: {}\n```\n", p.name, param_type_name(p.ty));
+        s += &format!("\ndefault `{}`", numbers(&p.default));
+        if let Some([lo, hi]) = p.range {
+            s += &format!(", range `[{lo}, {hi}]`");
+        }
+        if let Some(u) = &p.unit {
+            s += &format!(", unit {u}");
+        }
+        for t in [&p.label, &p.doc] {
+            if !t.is_empty() {
+                s += &format!("\n\n{t}");
+            }
+        }
+        s
+    }
+
+    fn texture_doc(&self, i: usize) -> String {
+        let Some(m) = self.material.as_ref() else { return String::new() };
+        let t = &m.textures[i];
+        let mut s = format!(
+            "```weft\ntexture {}: {}\n```\n\n{:?} colour space, fallback {:?}",
+            t.name,
+            if t.dim == material::TextureDim::Cube { "texture_cube" } else { "texture_2d" },
+            t.color,
+            t.fallback
+        )
+        .to_lowercase();
+        if let Some((f, v)) = t.feature {
+            s += &format!("; bound when `{}={}`", m.features[f].name, m.features[f].values[v]);
+        }
+        for x in [&t.label, &t.doc] {
+            if !x.is_empty() {
+                s += &format!("\n\n{x}");
+            }
+        }
+        s
+    }
+
+    fn feature_doc(&self, i: usize) -> String {
+        let Some(m) = self.material.as_ref() else { return String::new() };
+        let f = &m.features[i];
+        let mode = if f.mode == FeatureMode::Static { "static" } else { "dynamic" };
+        let mut s = format!(
+            "```weft\nfeature {}: {}\n```\n\n{mode}; default `{}`",
+            f.name,
+            f.values.join(" | "),
+            f.values[f.default]
+        );
+        for x in [&f.label, &f.doc] {
+            if !x.is_empty() {
+                s += &format!("\n\n{x}");
+            }
+        }
+        s
+    }
+
+    /// Where the thing at byte `offset` of the document is defined: a param's, texture's or
+    /// feature's table, a local's `let`, a function, a struct, an inherited hook, a parent
+    /// material (from `extends`). The place may be in a parent file or a built-in
+    /// (`weft:standard`, `weft:prelude`).
+    pub fn definition(&self, offset: usize) -> Option<Place> {
+        let g = self.global(offset);
+        let m = self.material.as_ref()?;
+        let program = self.program.as_ref();
+        if let Some((f, e)) = self.expr_at(g) {
+            if let (Some(e), Some(program)) = (e, program) {
+                let span = match &e.kind {
+                    ExprKind::Param(i) => Some(m.params[*i].span),
+                    ExprKind::Texture(i) => Some(m.textures[*i].span),
+                    ExprKind::FeatureIs { feature, .. } => Some(m.features[*feature].span),
+                    ExprKind::Local(id) => Some(f.locals[*id].span),
+                    ExprKind::Call(fi, _) => Some(self.fn_name_span(&program.functions[*fi])),
+                    ExprKind::Field(base, _) => match &base.ty {
+                        Ty::Struct(s) => Some(program.structs[*s].span),
+                        _ => None,
+                    },
+                    ExprKind::Engine(_) => program.struct_id(&program.ty_name(&e.ty)).map(|s| program.structs[s].span),
+                    _ => None,
+                };
+                if let Some(p) = span.and_then(|s| self.place(s)) {
+                    return Some(p);
+                }
+            }
+            let (_, word) = word_at(self.text(), offset)?;
+            if word == f.name {
+                return self.inherited_fn(word, f.span.start).and_then(|(s, _, _)| self.place(s));
+            }
+            if let Some(program) = program {
+                if let Some(s) = program.struct_id(word) {
+                    return self.place(program.structs[s].span);
+                }
+                if let Some(callee) = self.function_named(word) {
+                    return self.place(self.fn_name_span(callee));
+                }
+            }
+            return None;
+        }
+        // `extends = "parent"`: the parent's file.
+        let text = self.text();
+        let line_start = text[..offset.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
+        let line = text[line_start..].lines().next().unwrap_or("");
+        if line.trim_start().starts_with("extends") && m.files.len() > 1 {
+            return Some(Place { file: m.files[1], range: 0..0 });
+        }
+        None
+    }
+
+    /// The document outline: the material, then its own params, textures, features, passes,
+    /// functions and structs (inherited ones live in their own files).
+    pub fn symbols(&self) -> Vec<Symbol> {
+        let Some(m) = self.material.as_ref() else { return Vec::new() };
+        let mut children = Vec::new();
+        let mut push = |name: &str, detail: String, kind: SymbolKind, span: Span, selection: Span| {
+            if let (Some(range), Some(selection)) = (self.local(span), self.local(selection)) {
+                children.push(Symbol { name: name.to_string(), detail, kind, range, selection, children: Vec::new() });
+            }
+        };
+        for p in &m.params {
+            push(&p.name, param_type_name(p.ty).to_string(), SymbolKind::Param, p.span, p.span);
+        }
+        for t in &m.textures {
+            push(&t.name, "texture".into(), SymbolKind::Texture, t.span, t.span);
+        }
+        for f in &m.features {
+            push(&f.name, f.values.join(" | "), SymbolKind::Feature, f.span, f.span);
+        }
+        for p in &m.passes {
+            push(&p.name, format!("{} instance(s)", p.instances), SymbolKind::Pass, p.span, p.span);
+        }
+        if let Some(program) = &self.program {
+            for f in &program.functions {
+                push(&f.name, signature(program, f), SymbolKind::Function, f.span, self.fn_name_span(f));
+            }
+            for s in &program.structs {
+                push(&s.name, "struct".into(), SymbolKind::Struct, s.span, s.span);
+            }
+        }
+        children.sort_by_key(|s| s.range.start);
+        let whole = 0..self.text().len();
+        let selection = self.local(m.name_span).unwrap_or(0..0);
+        vec![Symbol {
+            name: m.name.clone(),
+            detail: m.chain.get(1).map(|p| format!("extends {p}")).unwrap_or_default(),
+            kind: SymbolKind::Material,
+            range: whole,
+            selection,
+            children,
+        }]
+    }
+}
+
+/// Completions at byte `offset` of `text` (the document as the editor holds it now), using
+/// `known` (the latest analysis that loaded and checked, perhaps of an older text: while one
+/// types, the current text rarely parses).
+pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completion> {
+    let offset = offset.min(text.len());
+    let before = &text[..offset];
+    let item = |label: &str, kind: CompletionKind, detail: String| Completion { label: label.into(), kind, detail };
+    let Some(m) = known.material.as_ref() else { return Vec::new() };
+    if !in_code(text, offset) {
+        return schema_completions(before);
+    }
+    let program = known.program.as_ref();
+    // The word being typed, and what stands before it.
+    let word_start = before.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
+    let lead = before[..word_start].trim_end_matches(' ');
+    // `feature.` and `feature.F == `.
+    if lead.ends_with("feature.") {
+        return m.features.iter().map(|f| item(&f.name, CompletionKind::Feature, f.values.join(" | "))).collect();
+    }
+    if let Some(rest) = lead.strip_suffix("==").or_else(|| lead.strip_suffix("!=")) {
+        let rest = rest.trim_end();
+        let name_start = rest.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
+        if rest[..name_start].ends_with("feature.") {
+            if let Some(fi) = m.feature(&rest[name_start..]) {
+                let f = &m.features[fi];
+                return f.values.iter().map(|v| item(v, CompletionKind::FeatureValue, f.name.clone())).collect();
+            }
+        }
+    }
+    // The function around the cursor (by its `fn NAME(` text).
+    let enclosing = before
+        .rmatch_indices("fn ")
+        .find_map(|(i, _)| word_at(before, i + 3).map(|(_, w)| w))
+        .and_then(|name| known.function_named(name));
+    // `a.b.` : fields of a struct, components of a vector.
+    if let Some(chain) = lead.strip_suffix('.') {
+        let chain_start =
+            chain.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.')).map_or(0, |i| i + 1);
+        let mut parts = chain[chain_start..].split('.');
+        let root = parts.next().unwrap_or("");
+        let Some(program) = program else { return Vec::new() };
+        let mut ty = enclosing.and_then(|f| {
+            f.locals
+                .iter()
+                .rev()
+                .find(|l| l.name == root)
+                .map(|l| l.ty.clone())
+                .or_else(|| f.params.iter().find(|p| p.name == root).map(|p| p.ty.clone()))
+        });
+        if ty.is_none() {
+            ty = match root {
+                "frame" => program.struct_id("Frame").map(Ty::Struct),
+                "draw" => program.struct_id("Draw").map(Ty::Struct),
+                _ => m.param(root).map(|i| match m.params[i].ty {
+                    ParamType::F32 => Ty::F32,
+                    ParamType::Vec2 => Ty::vec(2),
+                    ParamType::Vec3 => Ty::vec(3),
+                    ParamType::Vec4 | ParamType::Color => Ty::vec(4),
+                    ParamType::I32 => Ty::I32,
+                    ParamType::U32 => Ty::U32,
+                    ParamType::Bool => Ty::BOOL,
+                }),
+            };
+        }
+        for field in parts {
+            ty = match ty {
+                Some(Ty::Struct(s)) => {
+                    program.structs[s].fields.iter().find(|(n, _)| n == field).map(|(_, t)| t.clone())
+                }
+                Some(Ty::Vector(_, s)) if field.len() == 1 => Some(Ty::Scalar(s)),
+                Some(Ty::Vector(_, s)) => Some(Ty::Vector(field.len() as u8, s)),
+                _ => None,
+            };
+        }
+        return match ty {
+            Some(Ty::Struct(s)) => program.structs[s]
+                .fields
+                .iter()
+                .map(|(n, t)| item(n, CompletionKind::Field, program.ty_name(t)))
+                .collect(),
+            Some(Ty::Vector(n, s)) => ["x", "y", "z", "w", "r", "g", "b", "a"]
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| i % 4 < n as usize)
+                .map(|(_, c)| item(c, CompletionKind::Field, s.name().to_string()))
+                .collect(),
+            _ => Vec::new(),
+        };
+    }
+    let mut out = Vec::new();
+    if let (Some(f), Some(program)) = (enclosing, program) {
+        for p in &f.params {
+            out.push(item(&p.name, CompletionKind::Local, program.ty_name(&p.ty)));
+        }
+        for l in &f.locals {
+            if !out.iter().any(|c: &Completion| c.label == l.name) {
+                out.push(item(&l.name, CompletionKind::Local, program.ty_name(&l.ty)));
+            }
+        }
+    }
+    for p in &m.params {
+        out.push(item(&p.name, CompletionKind::Param, format!("param {}", param_type_name(p.ty))));
+    }
+    for t in &m.textures {
+        out.push(item(&t.name, CompletionKind::Texture, "texture".into()));
+    }
+    if let Some(program) = program {
+        for f in &program.functions {
+            out.push(item(&f.name, CompletionKind::Function, signature(program, f)));
+        }
+        for s in &program.structs {
+            out.push(item(&s.name, CompletionKind::Type, "struct".into()));
+        }
+    }
+    for b in builtins::NAMES {
+        out.push(item(b, CompletionKind::Builtin, builtin_signature(b).map(|s| format!("{b}{s}")).unwrap_or_default()));
+    }
+    for t in TYPES {
+        out.push(item(t, CompletionKind::Type, "type".into()));
+    }
+    for k in KEYWORDS {
+        out.push(item(k, CompletionKind::Keyword, "keyword".into()));
+    }
+    for (g, d) in [("frame", "camera and lights"), ("draw", "object transform"), ("environment", "reflection map")] {
+        out.push(item(g, CompletionKind::Local, format!("engine: {d}")));
+    }
+    out
+}
+
+/// Keys of the material schema for the table the cursor is in, when the cursor starts a key.
+fn schema_completions(before: &str) -> Vec<Completion> {
+    let line = before.rsplit('\n').next().unwrap_or("");
+    let header = before
+        .lines()
+        .rev()
+        .skip(1)
+        .find_map(|l| {
+            let l = l.trim();
+            l.strip_prefix('[')
+                .map(|h| h.trim_start_matches('[').trim_end_matches(']').trim_end_matches(']').to_string())
+        })
+        .unwrap_or_default();
+    let table = if line.trim_start().starts_with('[') {
+        ""
+    } else if header == "material.passes" {
+        "material.passes"
+    } else {
+        header.split('.').next().unwrap_or("")
+    };
+    if line.contains('=') || (table == "code" && !line.trim_start().starts_with('[')) {
+        return Vec::new();
+    }
+    SCHEMA
+        .iter()
+        .find(|(t, _)| *t == table)
+        .map(|(_, keys)| {
+            keys.iter()
+                .map(|k| Completion {
+                    label: k.to_string(),
+                    kind: CompletionKind::Key,
+                    detail: if table.is_empty() { "table".into() } else { format!("[{table}] key") },
+                })
+                .collect()
+        })
+        .unwrap_or_default()
+}
