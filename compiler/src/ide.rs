@@ -783,3 +783,33 @@ fn schema_completions(before: &str) -> Vec<Completion> {
         })
         .unwrap_or_default()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn words_and_code_strings_are_found_by_offset() {
+        let text = "a = 1\nsurface = '''\nfn f() { let x_1 = 2; }\n'''\nb = 2\n";
+        let at = text.find("x_1").expect("x_1") + 1;
+        assert_eq!(word_at(text, at), Some((at - 1..at + 2, "x_1")));
+        assert_eq!(word_at(text, text.find("2;").expect("2")), None, "numbers are no names");
+        assert!(in_code(text, at));
+        assert!(!in_code(text, text.find("b =").expect("b")));
+        assert!(!in_code(text, 0));
+    }
+
+    #[test]
+    fn a_broken_document_still_yields_its_material_and_program() {
+        let text = "[material]\nname = \"m\"\nextends = \"weft:standard\"\n\n[params.k]\ntype = \"f32\"\ndefault = 0.5\n\n[code]\nsurface = '''\nfn surface(s: inout Surface) {\n    s.alpha = k + nope;\n}\n'''\n";
+        let a = analyze(Path::new("m.toml"), text, true);
+        assert_eq!(a.diagnostics.len(), 1);
+        assert_eq!(a.diagnostics[0].code, crate::diag::Code::UnknownName);
+        assert!(a.program.is_some() && a.material.is_some());
+        let h = a.hover(text.find("k + nope").expect("k")).expect("a hover on the param");
+        assert!(h.markdown.contains("param k: f32"), "{}", h.markdown);
+        let d = a.definition(text.find("k + nope").expect("k")).expect("a definition");
+        assert_eq!(d.file, a.file);
+        assert!(text[d.range.clone()].contains('k'), "{:?}", &text[d.range]);
+    }
+}

@@ -156,7 +156,14 @@ impl Server {
     fn analyse(&mut self, uri: &str) {
         let Some(doc) = self.docs.get_mut(uri) else { return };
         if doc.current.is_none() {
-            let a = Rc::new(ide::analyze(&doc.path, &doc.text, true));
+            // A bug in the compiler must not take the editor's server down with it.
+            let analysed = std::panic::catch_unwind(|| ide::analyze(&doc.path, &doc.text, true));
+            let a = Rc::new(analysed.unwrap_or_else(|_| {
+                let mut sources = SourceMap::new();
+                let file = sources.add(doc.path.display().to_string(), doc.text.as_str());
+                let d = Diagnostic::internal("internal compiler error while analysing this file; please report it");
+                Analysis { sources, file, diagnostics: vec![d], material: None, program: None }
+            }));
             let parsed = a.program.is_some()
                 && !a.diagnostics.iter().any(|d| {
                     d.severity == Severity::Internal || (Code::SyntaxError..=Code::NotCallable).contains(&d.code)
@@ -177,6 +184,7 @@ impl Server {
             let primary = d.labels.iter().find(|l| l.primary).or(d.labels.first());
             let place = primary.and_then(|l| a.sources.locate(l.span));
             let (file_uri, range) = match place {
+                Some((file, range)) if file == a.file => (uri.to_string(), lsp_range(a.sources.text(file), &range)),
                 Some((file, range)) => (uri_of(&a.sources, file), lsp_range(a.sources.text(file), &range)),
                 None => (uri.to_string(), lt::Range::default()),
             };
@@ -244,7 +252,7 @@ impl Server {
         use lt::request::Request as _;
         let id = req.id.clone();
         let result = match req.method.as_str() {
-            lt::request::HoverRequest::METHOD => self.position_request(req, |a, _, offset| {
+            lt::request::HoverRequest::METHOD => self.position_request(req, |a, _doc_uri, offset| {
                 let h = a.hover(offset)?;
                 serde_json::to_value(lt::Hover {
                     contents: lt::HoverContents::Markup(lt::MarkupContent {
@@ -255,9 +263,10 @@ impl Server {
                 })
                 .ok()
             }),
-            lt::request::GotoDefinition::METHOD => self.position_request(req, |a, _, offset| {
+            lt::request::GotoDefinition::METHOD => self.position_request(req, |a, doc_uri, offset| {
                 let place = a.definition(offset)?;
-                let uri = lt::Uri::from_str(&uri_of(&a.sources, place.file)).ok()?;
+                let target = if place.file == a.file { doc_uri.to_string() } else { uri_of(&a.sources, place.file) };
+                let uri = lt::Uri::from_str(&target).ok()?;
                 let range = lsp_range(a.sources.text(place.file), &place.range);
                 serde_json::to_value(lt::GotoDefinitionResponse::Scalar(lt::Location { uri, range })).ok()
             }),
@@ -308,7 +317,8 @@ impl Server {
         Response::new_ok(id, result.unwrap_or(serde_json::Value::Null))
     }
 
-    /// A request at a position of a document, answered from its current analysis (or the
+    /// A request at a position of a document, answered by `answer(analysis, document URI,
+    /// byte offset)` from its current analysis (or the
     /// last good one when the current text does not load).
     fn position_request(
         &mut self,
@@ -321,7 +331,7 @@ impl Server {
         let doc = self.docs.get(&uri)?;
         let offset = byte_offset(&doc.text, p.position);
         let current = doc.current.as_deref().filter(|a| a.material.is_some());
-        answer(current.or(doc.good.as_deref())?, &doc.text, offset)
+        answer(current.or(doc.good.as_deref())?, &uri, offset)
     }
 }
 

@@ -328,3 +328,53 @@ fn neovim_shows_the_diagnostic_and_a_hover() {
     assert!(got.lines().any(|l| l.starts_with("hover ") && l.contains("param sheen: f32")), "{got}");
     assert!(!got.contains("\nerror ") && !got.starts_with("error "), "{got}");
 }
+
+/// What a careless or hostile client sends: requests it may not make, documents that are no
+/// materials, a 2 MB buffer, a URI that is no file. The server answers each and stays up.
+#[test]
+fn the_server_survives_what_clients_send() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mut c = Client::start(tmp.path());
+    c.request("initialize", json!({"processId": null, "rootUri": null, "capabilities": {}}));
+    c.notify("initialized", json!({}));
+    // A request weft does not handle: an error response, not silence.
+    let id = 99;
+    c.send(json!({"jsonrpc": "2.0", "id": id, "method": "textDocument/formatting", "params": {}}));
+    let r = c.wait("the formatting answer", |v| v["id"] == id);
+    assert_eq!(r["error"]["code"], -32601, "{r}");
+    // Questions about a document never opened, and malformed params: null answers.
+    let r = c.request(
+        "textDocument/hover",
+        json!({"textDocument": {"uri": "file:///nowhere.toml"}, "position": {"line": 0, "character": 0}}),
+    );
+    assert!(r.is_null());
+    let r = c.request("textDocument/definition", json!({"nonsense": true}));
+    assert!(r.is_null());
+    // Documents that are no materials.
+    let docs = [
+        ("file:///tmp/weft-lsp-binary.toml", "\u{1}\u{2}[[[ garbage".to_string(), "E0005"),
+        ("file:///tmp/weft-lsp-huge.toml", format!("[material]\nname = \"h\"\n{}", "# x\n".repeat(600_000)), "E0003"),
+        (
+            "untitled:Untitled-1",
+            "[material]\nname = \"u\"\nextends = \"weft:standard\"\nqueue = \"soon\"\n".into(),
+            "E0108",
+        ),
+    ];
+    for (uri, text, code) in &docs {
+        c.notify(
+            "textDocument/didOpen",
+            json!({"textDocument": {"uri": uri, "languageId": "toml", "version": 1, "text": text}}),
+        );
+        let diags = c.diagnostics_for(uri);
+        assert_eq!(diags.first().map(|d| d["code"].clone()), Some(json!(code)), "{uri}: {diags:?}");
+        let r = c.request(
+            "textDocument/completion",
+            json!({"textDocument": {"uri": uri}, "position": {"line": 1000000, "character": 1000000}}),
+        );
+        assert!(r.is_null() || r.is_array(), "{r}");
+    }
+    let r = c.request("shutdown", Value::Null);
+    assert!(r.is_null());
+    c.notify("exit", Value::Null);
+    assert!(c.child.wait().expect("wait").success());
+}
