@@ -42,9 +42,132 @@ struct Server {
     published: HashMap<String, HashSet<String>>,
 }
 
+/// Largest message body read (a 1 MB material is far below it); a larger one is skipped.
+const MAX_BODY: u64 = 64 << 20;
+
+/// Writes one framed JSON-RPC message to stdout (whole, under stdout's lock, so that the
+/// reader's error replies never interleave with the writer's messages).
+fn write_frame(body: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    write!(out, "Content-Length: {}\r\n\r\n", body.len())?;
+    out.write_all(body)?;
+    out.flush()
+}
+
+/// Answers input that is no JSON-RPC message with a JSON-RPC error (`id` null unless the
+/// message had one), as JSON-RPC 2.0 asks.
+fn reply_error(id: serde_json::Value, code: i32, message: String) {
+    let v = serde_json::json!({"jsonrpc": "2.0", "id": id, "error": {"code": code, "message": message}});
+    let _ = write_frame(v.to_string().as_bytes());
+}
+
+/// The stdio transport: like `Connection::stdio`, but a malformed frame or body (bad JSON, a
+/// missing or huge Content-Length, a message of no known shape) is answered with an error and
+/// skipped instead of ending the session. Returns the connection and the writer thread.
+fn stdio_connection() -> (Connection, std::thread::JoinHandle<()>) {
+    use std::io::{BufRead, Read};
+    let (to_writer, from_server) = crossbeam_channel::unbounded::<Message>();
+    let (to_server, from_reader) = crossbeam_channel::unbounded::<Message>();
+    let writer = std::thread::spawn(move || {
+        for m in from_server {
+            let Ok(body) = serde_json::to_vec(&m) else { continue };
+            // `Message` serialises without the protocol version; add it.
+            let body = match serde_json::from_slice::<serde_json::Value>(&body) {
+                Ok(serde_json::Value::Object(mut o)) => {
+                    o.insert("jsonrpc".into(), "2.0".into());
+                    serde_json::Value::Object(o).to_string().into_bytes()
+                }
+                _ => body,
+            };
+            if write_frame(&body).is_err() {
+                return;
+            }
+        }
+    });
+    std::thread::spawn(move || {
+        let mut input = std::io::BufReader::new(std::io::stdin().lock());
+        loop {
+            let mut length: Option<u64> = None;
+            let mut saw_header = false;
+            loop {
+                let mut line = String::new();
+                match input.read_line(&mut line) {
+                    Ok(0) | Err(_) => return,
+                    Ok(_) => {}
+                }
+                let line = line.trim_end();
+                if line.is_empty() {
+                    if saw_header {
+                        break;
+                    }
+                    continue;
+                }
+                saw_header = true;
+                if let Some((name, value)) = line.split_once(':') {
+                    if name.trim().eq_ignore_ascii_case("content-length") {
+                        length = value.trim().parse().ok();
+                    }
+                }
+            }
+            let Some(length) = length else {
+                reply_error(serde_json::Value::Null, -32700, "a message without a valid Content-Length".into());
+                continue;
+            };
+            if length > MAX_BODY {
+                let skipped = std::io::copy(&mut (&mut input).take(length), &mut std::io::sink());
+                reply_error(
+                    serde_json::Value::Null,
+                    -32600,
+                    format!("a message of {length} bytes; the limit is {MAX_BODY}"),
+                );
+                if skipped.map_or(true, |n| n < length) {
+                    return;
+                }
+                continue;
+            }
+            let mut body = vec![0; length as usize];
+            if input.read_exact(&mut body).is_err() {
+                return;
+            }
+            match serde_json::from_slice::<serde_json::Value>(&body) {
+                Err(e) => reply_error(serde_json::Value::Null, -32700, format!("not JSON: {e}")),
+                // A request or notification names its method; a response has a result or an
+                // error (serde alone would take anything with an `id` for a response).
+                Ok(v)
+                    if !match (v.get("method"), v.get("id")) {
+                        (Some(m), _) => m.is_string(),
+                        (None, Some(_)) => v.get("result").is_some() || v.get("error").is_some(),
+                        (None, None) => false,
+                    } =>
+                {
+                    let id = v.get("id").filter(|i| i.is_number() || i.is_string()).cloned();
+                    reply_error(
+                        id.unwrap_or_default(),
+                        -32600,
+                        "not a JSON-RPC request, notification or response".into(),
+                    );
+                }
+                Ok(v) => match serde_json::from_value::<Message>(v.clone()) {
+                    Ok(m) => {
+                        if to_server.send(m).is_err() {
+                            return;
+                        }
+                    }
+                    Err(e) => {
+                        let id = v.get("id").filter(|i| i.is_number() || i.is_string()).cloned();
+                        reply_error(id.unwrap_or_default(), -32600, format!("not a JSON-RPC message: {e}"));
+                    }
+                },
+            }
+        }
+    });
+    (Connection { sender: to_writer, receiver: from_reader }, writer)
+}
+
 /// Runs the server on stdin/stdout until the client says `exit`.
 pub fn run() -> Result<(), Failure> {
-    let (connection, io_threads) = Connection::stdio();
+    let (connection, writer) = stdio_connection();
     let capabilities = lt::ServerCapabilities {
         text_document_sync: Some(lt::TextDocumentSyncCapability::Kind(lt::TextDocumentSyncKind::FULL)),
         hover_provider: Some(lt::HoverProviderCapability::Simple(true)),
@@ -61,9 +184,9 @@ pub fn run() -> Result<(), Failure> {
     let mut server = Server { connection, docs: HashMap::new(), dirty: HashSet::new(), published: HashMap::new() };
     server.main_loop()?;
     drop(server);
-    // The client may close its end first (after `exit`, or instead of it): the writer thread's
-    // broken pipe then is the end of the session, not an error.
-    let _ = io_threads.join();
+    // Everything sent is written before the process ends; a client that closed its end first
+    // (after `exit`, or instead of it) has ended the session, which is no error.
+    let _ = writer.join();
     Ok(())
 }
 
@@ -318,8 +441,8 @@ impl Server {
     }
 
     /// A request at a position of a document, answered by `answer(analysis, document URI,
-    /// byte offset)` from its current analysis (or the
-    /// last good one when the current text does not load).
+    /// byte offset)` from its current analysis (or the last good one when the current text
+    /// does not load).
     fn position_request(
         &mut self,
         req: Request,

@@ -65,6 +65,11 @@ impl Client {
         self.stdin.flush().expect("flush");
     }
 
+    fn send_raw(&mut self, bytes: &[u8]) {
+        self.stdin.write_all(bytes).expect("write to the server");
+        self.stdin.flush().expect("flush");
+    }
+
     fn notify(&mut self, method: &str, params: Value) {
         self.send(json!({"jsonrpc": "2.0", "method": method, "params": params}));
     }
@@ -329,14 +334,25 @@ fn neovim_shows_the_diagnostic_and_a_hover() {
     assert!(!got.contains("\nerror ") && !got.starts_with("error "), "{got}");
 }
 
-/// What a careless or hostile client sends: requests it may not make, documents that are no
-/// materials, a 2 MB buffer, a URI that is no file. The server answers each and stays up.
+/// What a careless or hostile client sends: malformed frames and JSON, requests it may not
+/// make, positions past the end, documents that are no materials, a 2 MB buffer, a URI that is
+/// no file. The server answers each with a JSON-RPC or LSP error or a diagnostic, and stays up.
 #[test]
 fn the_server_survives_what_clients_send() {
     let tmp = tempfile::tempdir().expect("temp dir");
     let mut c = Client::start(tmp.path());
     c.request("initialize", json!({"processId": null, "rootUri": null, "capabilities": {}}));
     c.notify("initialized", json!({}));
+    // Frames that are no JSON-RPC: parse errors (id null), or invalid requests with their id.
+    c.send_raw(b"Content-Length: 5\r\n\r\n{bad}");
+    let r = c.wait("a parse error", |v| v["error"]["code"] == -32700);
+    assert!(r["id"].is_null(), "{r}");
+    c.send_raw(b"Content-Type: nothing\r\n\r\n");
+    c.wait("an error for a frame without Content-Length", |v| v["error"]["code"] == -32700);
+    let body = r#"{"id":7,"x":true}"#;
+    c.send_raw(format!("Content-Length: {}\r\n\r\n{body}", body.len()).as_bytes());
+    let r = c.wait("an invalid request", |v| v["error"]["code"] == -32600);
+    assert_eq!(r["id"], 7, "{r}");
     // A request weft does not handle: an error response, not silence.
     let id = 99;
     c.send(json!({"jsonrpc": "2.0", "id": id, "method": "textDocument/formatting", "params": {}}));
