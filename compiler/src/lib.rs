@@ -23,6 +23,7 @@ pub mod material;
 pub mod merge;
 pub mod out_dir;
 pub mod reflect;
+pub mod specialize;
 pub mod stats;
 pub mod variants;
 

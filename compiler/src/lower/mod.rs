@@ -1,15 +1,15 @@
-//! Lowering: a checked program and one [`VariantKey`] -> one `naga::Module`.
+//! Lowering: one [`Specialized`] variant of a checked program -> one `naga::Module`.
 //!
-//! Static feature conditions are folded here: the code of a disabled branch is never
-//! built, and functions only such code calls are never emitted. All naga construction
-//! goes through [`crate::ir`].
+//! Static features are already folded ([`crate::specialize`]): lowering builds every branch
+//! it is given, and only the functions the variant reaches. All naga construction goes
+//! through [`crate::ir`].
 
 use crate::check::typed::*;
-use crate::check::{FRAGMENT_MAIN, VERTEX_MAIN};
 use crate::diag::{Diagnostic, Span};
 use crate::dsl::ast::{BinOp, UnOp};
 use crate::ir::{FnBuilder, ModuleBuilder, StructLayout};
 use crate::material::{FeatureMode, Material, ParamType, TextureDim};
+use crate::specialize::{specialize, Specialized};
 use crate::variants::VariantKey;
 use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
 // Lowering hashes types and keys many times per expression: FxHash, not SipHash (no
@@ -81,19 +81,17 @@ pub struct Usage {
 
 /// Lowers one variant. Errors here are internal (the checker accepted the program).
 pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga::Module, Usage), Diagnostic> {
-    let mut lw = Lowerer::new(m, program, key);
-    let vs = program.function(VERTEX_MAIN).ok_or_else(|| Diagnostic::internal("no vertex_main"))?;
-    let fs = program.function(FRAGMENT_MAIN).ok_or_else(|| Diagnostic::internal("no fragment_main"))?;
-    // Functions in callee-first order, each reachable under this variant.
-    let mut order = Vec::new();
-    let mut seen = vec![false; program.functions.len()];
-    for root in [vs, fs] {
-        lw.collect(root, &mut seen, &mut order);
+    let spec = specialize(program, m, key).map_err(|e| internal(m, key, "specialisation", e.to_string()))?;
+    lower_specialized(m, program, &spec).map_err(|(func, e)| internal(m, key, &func, e))
+}
+
+/// Lowers a specialised variant; an error names the function it arose in.
+fn lower_specialized(m: &Material, program: &Program, spec: &Specialized) -> Result<(naga::Module, Usage), (String, String)> {
+    let mut lw = Lowerer::new(m, program, spec);
+    for &f in &spec.order {
+        lw.lower_function(f).map_err(|e| (program.functions[f].name.clone(), e))?;
     }
-    for f in order {
-        lw.lower_function(f).map_err(|e| internal(m, key, &program.functions[f].name, e))?;
-    }
-    lw.entry_points(vs, fs).map_err(|e| internal(m, key, "entry points", e))?;
+    lw.entry_points(spec.vertex, spec.fragment).map_err(|e| ("entry points".to_string(), e))?;
     let usage = lw.usage;
     Ok((lw.mb.finish(), usage))
 }
@@ -116,7 +114,7 @@ enum GlobalKey {
 struct Lowerer<'a> {
     m: &'a Material,
     p: &'a Program,
-    key: &'a VariantKey,
+    spec: &'a Specialized,
     mb: ModuleBuilder,
     types: HashMap<Ty, Handle<naga::Type>>,
     structs: HashMap<StructId, Handle<naga::Type>>,
@@ -127,133 +125,18 @@ struct Lowerer<'a> {
 
 type R<T> = Result<T, String>;
 
-/// Folds a condition over static features and constants; `None` if it depends on run-time values.
-fn fold(e: &Expr, m: &Material, key: &VariantKey) -> Option<bool> {
-    match &e.kind {
-        ExprKind::Literal(Literal::Bool(b)) => Some(*b),
-        ExprKind::FeatureIs { feature, values } => {
-            if m.features[*feature].mode == FeatureMode::Dynamic {
-                return None;
-            }
-            let v = key.value(*feature)?;
-            Some(values & (1 << v) != 0)
-        }
-        ExprKind::Unary(UnOp::Not, x) => fold(x, m, key).map(|b| !b),
-        ExprKind::Binary(BinOp::And, a, b) => match (fold(a, m, key), fold(b, m, key)) {
-            (Some(false), _) | (_, Some(false)) => Some(false),
-            (Some(true), Some(true)) => Some(true),
-            _ => None,
-        },
-        ExprKind::Binary(BinOp::Or, a, b) => match (fold(a, m, key), fold(b, m, key)) {
-            (Some(true), _) | (_, Some(true)) => Some(true),
-            (Some(false), Some(false)) => Some(false),
-            _ => None,
-        },
-        _ => None,
-    }
-}
-
-/// The operands of `a && b` / `a || b` (the expression `e`) that lowering builds: none when
-/// the whole folds, only the other side when one side is static, else both. Reachability
-/// and preparation use it so that a statically dropped operand's callees and textures are
-/// never created.
-fn live_logic_operands<'e>(e: &Expr, a: &'e Expr, b: &'e Expr, m: &Material, key: &VariantKey) -> Vec<&'e Expr> {
-    if fold(e, m, key).is_some() {
-        return Vec::new();
-    }
-    match (fold(a, m, key), fold(b, m, key)) {
-        (Some(_), None) => vec![b],
-        (None, Some(_)) => vec![a],
-        _ => vec![a, b],
-    }
-}
-
 impl<'a> Lowerer<'a> {
-    fn new(m: &'a Material, p: &'a Program, key: &'a VariantKey) -> Self {
+    fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized) -> Self {
         Lowerer {
             m,
             p,
-            key,
+            spec,
             mb: ModuleBuilder::new(),
             types: HashMap::default(),
             structs: HashMap::default(),
             fns: HashMap::default(),
             globals: HashMap::default(),
             usage: Usage::default(),
-        }
-    }
-
-    fn fold(&self, e: &Expr) -> Option<bool> {
-        fold(e, self.m, self.key)
-    }
-
-    // ---- reachability -------------------------------------------------------------
-
-    fn collect(&self, f: usize, seen: &mut [bool], order: &mut Vec<usize>) {
-        if seen[f] {
-            return;
-        }
-        seen[f] = true;
-        let mut calls = Vec::new();
-        self.calls_in_block(&self.p.functions[f].body, &mut calls);
-        for c in calls {
-            self.collect(c, seen, order);
-        }
-        order.push(f);
-    }
-
-    fn calls_in_block(&self, stmts: &[Stmt], out: &mut Vec<usize>) {
-        for s in stmts {
-            match &s.kind {
-                StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
-                    self.calls_in_expr(e, out)
-                }
-                StmtKind::Assign { place, value, .. } => {
-                    self.calls_in_expr(place, out);
-                    self.calls_in_expr(value, out);
-                }
-                StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
-                    Some(true) => self.calls_in_block(then, out),
-                    Some(false) => self.calls_in_block(otherwise, out),
-                    None => {
-                        self.calls_in_expr(cond, out);
-                        self.calls_in_block(then, out);
-                        self.calls_in_block(otherwise, out);
-                    }
-                },
-                StmtKind::For { body, .. } | StmtKind::Block(body) => self.calls_in_block(body, out),
-                _ => {}
-            }
-        }
-    }
-
-    fn calls_in_expr(&self, e: &Expr, out: &mut Vec<usize>) {
-        match &e.kind {
-            ExprKind::Call(f, args) => {
-                args.iter().for_each(|a| self.calls_in_expr(a, out));
-                out.push(*f);
-            }
-            ExprKind::If(c, a, b) => match self.fold(c) {
-                Some(true) => self.calls_in_expr(a, out),
-                Some(false) => self.calls_in_expr(b, out),
-                None => [c, a, b].iter().for_each(|x| self.calls_in_expr(x, out)),
-            },
-            ExprKind::Binary(BinOp::And | BinOp::Or, a, b) => {
-                for x in live_logic_operands(e, a, b, self.m, self.key) {
-                    self.calls_in_expr(x, out);
-                }
-            }
-            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
-                self.calls_in_expr(x, out)
-            }
-            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
-                self.calls_in_expr(a, out);
-                self.calls_in_expr(b, out);
-            }
-            ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
-                args.iter().for_each(|a| self.calls_in_expr(a, out))
-            }
-            _ => {}
         }
     }
 
@@ -394,7 +277,8 @@ impl<'a> Lowerer<'a> {
     // ---- functions ----------------------------------------------------------------
 
     fn lower_function(&mut self, fi: usize) -> R<()> {
-        let f = &self.p.functions[fi];
+        let spec = self.spec;
+        let f = spec.function(fi).ok_or("an unreachable function was lowered")?;
         let mut param_tys = Vec::new();
         for p in &f.params {
             let t = self.ty(&p.ty)?;
@@ -478,7 +362,6 @@ impl<'a> FnCx<'_, 'a> {
         let lw: &mut Lowerer<'a> = self.lw;
         let lw_program = lw.p;
         let m = lw.m;
-        let key = lw.key;
         let fns = lw.fns.clone();
         let mut fb = lw.mb.function(&f.name);
         for (p, t) in f.params.iter().zip(param_tys) {
@@ -490,7 +373,6 @@ impl<'a> FnCx<'_, 'a> {
         let mut b = Body {
             fb,
             m,
-            key,
             pre: &pre,
             fns: &fns,
             f,
@@ -520,15 +402,11 @@ impl<'a> FnCx<'_, 'a> {
                     self.prepare_expr(place, pre)?;
                     self.prepare_expr(value, pre)?;
                 }
-                StmtKind::If { cond, then, otherwise } => match self.lw.fold(cond) {
-                    Some(true) => self.prepare_block(then, pre)?,
-                    Some(false) => self.prepare_block(otherwise, pre)?,
-                    None => {
-                        self.prepare_expr(cond, pre)?;
-                        self.prepare_block(then, pre)?;
-                        self.prepare_block(otherwise, pre)?;
-                    }
-                },
+                StmtKind::If { cond, then, otherwise } => {
+                    self.prepare_expr(cond, pre)?;
+                    self.prepare_block(then, pre)?;
+                    self.prepare_block(otherwise, pre)?;
+                }
                 StmtKind::For { body, from, .. } => {
                     let t = lit_ty(*from);
                     let h = self.lw.ty(&t)?;
@@ -580,22 +458,13 @@ impl<'a> FnCx<'_, 'a> {
             _ => {}
         }
         match &e.kind {
-            ExprKind::If(c, a, b) => match self.lw.fold(c) {
-                Some(true) => self.prepare_expr(a, pre)?,
-                Some(false) => self.prepare_expr(b, pre)?,
-                None => {
-                    for x in [c, a, b] {
-                        self.prepare_expr(x, pre)?;
-                    }
-                }
-            },
-            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
-                self.prepare_expr(x, pre)?
-            }
-            ExprKind::Binary(BinOp::And | BinOp::Or, a, b) => {
-                for x in live_logic_operands(e, a, b, self.lw.m, self.lw.key) {
+            ExprKind::If(c, a, b) => {
+                for x in [c, a, b] {
                     self.prepare_expr(x, pre)?;
                 }
+            }
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
+                self.prepare_expr(x, pre)?
             }
             ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
                 self.prepare_expr(a, pre)?;
@@ -649,7 +518,6 @@ struct Prepared {
 struct Body<'b, 'm> {
     fb: FnBuilder<'m>,
     m: &'b Material,
-    key: &'b VariantKey,
     pre: &'b Prepared,
     fns: &'b HashMap<usize, Handle<naga::Function>>,
     f: &'b Function,
@@ -668,10 +536,6 @@ impl Body<'_, '_> {
     fn global(&mut self, k: GlobalKey, span: naga::Span) -> R<H> {
         let g = *self.pre.globals.get(&k).ok_or("global was not prepared")?;
         Ok(self.fb.global(g, span))
-    }
-
-    fn fold(&self, e: &Expr) -> Option<bool> {
-        fold(e, self.m, self.key)
     }
 
     /// Lowers statements; stops after a terminator (the rest is unreachable).
@@ -724,16 +588,12 @@ impl Body<'_, '_> {
                 };
                 self.fb.store(ptr, v, span);
             }
-            StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
-                Some(true) => self.block(then)?,
-                Some(false) => self.block(otherwise)?,
-                None => {
-                    let c = self.expr(cond)?;
-                    let a = self.nested(then)?;
-                    let b = self.nested(otherwise)?;
-                    self.fb.push_if(c, a, b, span);
-                }
-            },
+            StmtKind::If { cond, then, otherwise } => {
+                let c = self.expr(cond)?;
+                let a = self.nested(then)?;
+                let b = self.nested(otherwise)?;
+                self.fb.push_if(c, a, b, span);
+            }
             StmtKind::For { var, from, to, body } => {
                 let t = lit_ty(*from);
                 let ty = self.ty(&t)?;
@@ -872,10 +732,11 @@ impl Body<'_, '_> {
                 }
             }
             ExprKind::FeatureIs { feature, values } => {
-                if let Some(b) = self.fold(e) {
-                    return Ok(self.fb.literal(naga::Literal::Bool(b), span));
+                // Only dynamic features are left after specialisation: the value index lives
+                // in the material block.
+                if self.m.features[*feature].mode != FeatureMode::Dynamic {
+                    return Err("a static feature test survived specialisation".into());
                 }
-                // A dynamic feature: its value index lives in the material block.
                 let member = material_block_members(self.m)
                     .iter()
                     .position(|(n, _)| *n == format!("feature_{}", self.m.features[*feature].name))
@@ -912,19 +773,9 @@ impl Body<'_, '_> {
                 Ok(self.fb.unary(op, v, span))
             }
             ExprKind::Binary(op @ (BinOp::And | BinOp::Or), a, b) => {
-                if let Some(v) = self.fold(e) {
-                    return Ok(self.fb.literal(naga::Literal::Bool(v), span));
-                }
-                // One side may be static: `true && x` is `x`, `false || x` is `x`.
-                match (self.fold(a), self.fold(b)) {
-                    (Some(_), None) => self.expr(b),
-                    (None, Some(_)) => self.expr(a),
-                    _ => {
-                        let (l, r) = (self.expr(a)?, self.expr(b)?);
-                        let op = if *op == BinOp::And { B::LogicalAnd } else { B::LogicalOr };
-                        Ok(self.fb.binary(op, l, r, span))
-                    }
-                }
+                let (l, r) = (self.expr(a)?, self.expr(b)?);
+                let op = if *op == BinOp::And { B::LogicalAnd } else { B::LogicalOr };
+                Ok(self.fb.binary(op, l, r, span))
             }
             ExprKind::Binary(op, a, b) => {
                 let (l, r) = (self.expr(a)?, self.expr(b)?);
@@ -973,15 +824,11 @@ impl Body<'_, '_> {
                 let width = if s == Scalar::Bool { 1 } else { 4 };
                 Ok(self.fb.cast(v, scalar_kind(s), Some(width), span))
             }
-            ExprKind::If(c, a, b) => match self.fold(c) {
-                Some(true) => self.expr(a),
-                Some(false) => self.expr(b),
-                None => {
-                    let cv = self.expr(c)?;
-                    let (av, bv) = (self.expr(a)?, self.expr(b)?);
-                    Ok(self.fb.select(cv, av, bv, span))
-                }
-            },
+            ExprKind::If(c, a, b) => {
+                let cv = self.expr(c)?;
+                let (av, bv) = (self.expr(a)?, self.expr(b)?);
+                Ok(self.fb.select(cv, av, bv, span))
+            }
         }
     }
 
@@ -1172,8 +1019,8 @@ pub fn struct_layout(program: &Program, name: &str) -> Option<StructLayout> {
         code: Vec::new(),
         name_span: Span::NONE,
     };
-    let key = VariantKey { values: Vec::new() };
-    let mut lw = Lowerer::new(&m, program, &key);
+    let spec = Specialized { functions: Vec::new(), order: Vec::new(), vertex: 0, fragment: 0 };
+    let mut lw = Lowerer::new(&m, program, &spec);
     let h = lw.struct_ty(id).ok()?;
     lw.mb.struct_layout(h)
 }
