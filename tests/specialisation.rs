@@ -177,3 +177,44 @@ fn a_statically_dropped_logic_operand_builds_nothing() {
     let on = wgsl(&fe, "sparkle=on,tint=none");
     assert!(on.contains("fn sparkle_weight(") && on.contains("sparkle_map"));
 }
+
+/// Stage snapshots: the specialised program (`Specialized::dump`) of a few materials and
+/// variants, checked in under `tests/snapshots/specialized/`, so that a change to the checker
+/// or the static-feature fold shows in the stage that changed, before any back end.
+/// `WEFT_BLESS=1 cargo test -p weft-tests --test specialisation` rewrites them after review.
+#[test]
+fn specialised_programs_match_their_snapshots() {
+    let cases: &[(&str, Option<&str>, &str)] = &[
+        ("sparkle_off", None, "sparkle=off,tint=none"),
+        ("sparkle_on_warm", None, "sparkle=on,tint=warm"),
+        ("laser_custom_sin_aniso_map", Some("../materials/laser.toml"), "control=custom,curve=sin,aniso_color=map"),
+        ("fur_default", Some("../materials/fur.toml"), ""),
+        ("gauze_default", Some("../materials/gauze.toml"), ""),
+    ];
+    let dir = std::path::Path::new("snapshots/specialized");
+    let bless = std::env::var_os("WEFT_BLESS").is_some();
+    let mut failures = Vec::new();
+    for (name, file, key) in cases {
+        let mut sources = SourceMap::new();
+        let fe = match file {
+            Some(f) => weft_compiler::load(&mut sources, std::path::Path::new(f)),
+            None => load_str(&mut sources, "sparkle_test.toml", SPARKLE),
+        }
+        .unwrap_or_else(|d| panic!("{name}: {}", render_all(&d, &sources)));
+        let key = variants::parse_key(&fe.material, key).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let spec = weft_compiler::specialize::specialize(&fe.program, &fe.material, &key).expect("stage functions");
+        let text = spec.dump(&fe.program, &fe.material);
+        let path = dir.join(format!("{name}.txt"));
+        if bless {
+            std::fs::create_dir_all(dir).expect("snapshot dir");
+            std::fs::write(&path, &text).expect("write snapshot");
+            continue;
+        }
+        match std::fs::read_to_string(&path) {
+            Ok(expected) if expected == text => {}
+            Ok(_) => failures.push(format!("{} changed; review, then bless with WEFT_BLESS=1", path.display())),
+            Err(_) => failures.push(format!("{} is missing; bless with WEFT_BLESS=1", path.display())),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -5,8 +5,8 @@
 //! feature rules live here and nowhere else; lowering reads only the [`Specialized`] program.
 
 use crate::check::typed::{Expr, ExprKind, Function, Literal, Program, Stmt, StmtKind};
-use crate::dsl::ast::{BinOp, UnOp};
 use crate::check::{FRAGMENT_MAIN, VERTEX_MAIN};
+use crate::dsl::ast::{BinOp, UnOp};
 use crate::material::{FeatureMode, Material};
 use crate::variants::VariantKey;
 
@@ -132,7 +132,9 @@ impl Specializer<'_> {
                     }
                     return;
                 }
-                None => StmtKind::If { cond: self.expr(cond), then: self.block(then), otherwise: self.block(otherwise) },
+                None => {
+                    StmtKind::If { cond: self.expr(cond), then: self.block(then), otherwise: self.block(otherwise) }
+                }
             },
             StmtKind::Let(id, e) => StmtKind::Let(*id, self.expr(e)),
             StmtKind::Var(id, e) => StmtKind::Var(*id, e.as_ref().map(|e| self.expr(e))),
@@ -213,7 +215,11 @@ fn calls_in_block(stmts: &[Stmt], out: &mut Vec<usize>) {
                 calls_in_block(otherwise, out);
             }
             StmtKind::For { body, .. } | StmtKind::Block(body) => calls_in_block(body, out),
-            StmtKind::Var(_, None) | StmtKind::Return(None) | StmtKind::Break | StmtKind::Continue | StmtKind::Discard => {}
+            StmtKind::Var(_, None)
+            | StmtKind::Return(None)
+            | StmtKind::Break
+            | StmtKind::Continue
+            | StmtKind::Discard => {}
         }
     }
 }
@@ -240,5 +246,256 @@ fn calls_in_expr(e: &Expr, out: &mut Vec<usize>) {
         | ExprKind::Texture(_)
         | ExprKind::Engine(_)
         | ExprKind::FeatureIs { .. } => {}
+    }
+}
+
+impl Specialized {
+    /// A text dump of the variant: each reachable function callee-first, in DSL-like syntax
+    /// with every expression's type where it is not obvious. For stage snapshots (a change to
+    /// the checker or the fold shows in the stage that changed) and for reading what a
+    /// variant really computes. Names come from `program` and `m`.
+    pub fn dump(&self, program: &Program, m: &Material) -> String {
+        let mut out = String::new();
+        for &i in &self.order {
+            let Some(f) = self.function(i) else { continue };
+            let params: Vec<String> = f
+                .params
+                .iter()
+                .map(|p| format!("{}{}: {}", if p.inout { "inout " } else { "" }, p.name, program.ty_name(&p.ty)))
+                .collect();
+            let ret = if f.ret == crate::check::typed::Ty::Void {
+                String::new()
+            } else {
+                format!(" -> {}", program.ty_name(&f.ret))
+            };
+            out.push_str(&format!(
+                "// [code] {} of {}\nfn {}({}){ret} {{\n",
+                f.origin.hook,
+                f.origin.material,
+                f.name,
+                params.join(", ")
+            ));
+            let d = Dumper { program, m, f };
+            d.block(&f.body, 1, &mut out);
+            out.push_str("}\n\n");
+        }
+        out
+    }
+}
+
+struct Dumper<'a> {
+    program: &'a Program,
+    m: &'a Material,
+    f: &'a Function,
+}
+
+impl Dumper<'_> {
+    fn block(&self, stmts: &[Stmt], depth: usize, out: &mut String) {
+        let pad = "    ".repeat(depth);
+        for s in stmts {
+            match &s.kind {
+                StmtKind::Let(id, e) => {
+                    let l = &self.f.locals[*id];
+                    out.push_str(&format!(
+                        "{pad}let {}: {} = {};\n",
+                        l.name,
+                        self.program.ty_name(&l.ty),
+                        self.expr(e)
+                    ));
+                }
+                StmtKind::Var(id, e) => {
+                    let l = &self.f.locals[*id];
+                    let init = e.as_ref().map(|e| format!(" = {}", self.expr(e))).unwrap_or_default();
+                    out.push_str(&format!("{pad}var {}: {}{init};\n", l.name, self.program.ty_name(&l.ty)));
+                }
+                StmtKind::Assign { place, op, value } => {
+                    let op = op.map(|o| o.symbol()).unwrap_or("");
+                    out.push_str(&format!("{pad}{} {op}= {};\n", self.expr(place), self.expr(value)));
+                }
+                StmtKind::If { cond, then, otherwise } => {
+                    out.push_str(&format!("{pad}if {} {{\n", self.expr(cond)));
+                    self.block(then, depth + 1, out);
+                    if !otherwise.is_empty() {
+                        out.push_str(&format!("{pad}}} else {{\n"));
+                        self.block(otherwise, depth + 1, out);
+                    }
+                    out.push_str(&format!("{pad}}}\n"));
+                }
+                StmtKind::For { var, from, to, body } => {
+                    let v = &self.f.locals[*var].name;
+                    out.push_str(&format!("{pad}for {v} in {}..{} {{\n", literal(*from), literal(*to)));
+                    self.block(body, depth + 1, out);
+                    out.push_str(&format!("{pad}}}\n"));
+                }
+                StmtKind::Return(e) => {
+                    let v = e.as_ref().map(|e| format!(" {}", self.expr(e))).unwrap_or_default();
+                    out.push_str(&format!("{pad}return{v};\n"));
+                }
+                StmtKind::Break => out.push_str(&format!("{pad}break;\n")),
+                StmtKind::Continue => out.push_str(&format!("{pad}continue;\n")),
+                StmtKind::Discard => out.push_str(&format!("{pad}discard;\n")),
+                StmtKind::Expr(e) => out.push_str(&format!("{pad}{};\n", self.expr(e))),
+                StmtKind::Block(body) => {
+                    out.push_str(&format!("{pad}{{\n"));
+                    self.block(body, depth + 1, out);
+                    out.push_str(&format!("{pad}}}\n"));
+                }
+            }
+        }
+    }
+
+    fn expr(&self, e: &Expr) -> String {
+        let args = |a: &[Expr]| a.iter().map(|x| self.expr(x)).collect::<Vec<_>>().join(", ");
+        match &e.kind {
+            ExprKind::Literal(l) => literal(*l),
+            ExprKind::Local(id) => self.f.locals[*id].name.clone(),
+            ExprKind::Arg(i) => self.f.params[*i as usize].name.clone(),
+            ExprKind::Param(i) => format!("param.{}", self.m.params[*i].name),
+            ExprKind::Texture(i) => format!("texture.{}", self.m.textures[*i].name),
+            ExprKind::Engine(g) => format!("{g:?}").to_lowercase(),
+            ExprKind::FeatureIs { feature, values } => {
+                let f = &self.m.features[*feature];
+                let set: Vec<&str> =
+                    (0..f.values.len()).filter(|v| values & (1 << v) != 0).map(|v| f.values[v].as_str()).collect();
+                format!("(dynamic feature.{} in [{}])", f.name, set.join(", "))
+            }
+            ExprKind::Unary(op, x) => {
+                let s = match op {
+                    UnOp::Neg => "-",
+                    UnOp::Not => "!",
+                    UnOp::BitNot => "~",
+                };
+                format!("{s}{}", self.expr(x))
+            }
+            ExprKind::Binary(op, a, b) => format!("({} {} {})", self.expr(a), op.symbol(), self.expr(b)),
+            ExprKind::Field(x, i) => {
+                let name = match &x.ty {
+                    crate::check::typed::Ty::Struct(s) => self.program.structs[*s].fields[*i as usize].0.clone(),
+                    _ => format!("{i}"),
+                };
+                format!("{}.{name}", self.expr(x))
+            }
+            ExprKind::Swizzle(x, c) => {
+                let s: String = c.iter().map(|i| ['x', 'y', 'z', 'w'][*i as usize % 4]).collect();
+                format!("{}.{s}", self.expr(x))
+            }
+            ExprKind::Index(a, b) => format!("{}[{}]", self.expr(a), self.expr(b)),
+            ExprKind::Call(f, a) => format!("{}({})", self.program.functions[*f].name, args(a)),
+            ExprKind::Builtin(b, a) => format!("{}({})", builtin_name(*b), args(a)),
+            ExprKind::Construct(a) => format!("{}({})", self.program.ty_name(&e.ty), args(a)),
+            ExprKind::Convert(x) => format!("{}({})", self.program.ty_name(&e.ty), self.expr(x)),
+            ExprKind::If(c, a, b) => format!("select({}, {}, {})", self.expr(b), self.expr(a), self.expr(c)),
+        }
+    }
+}
+
+fn literal(l: Literal) -> String {
+    match l {
+        Literal::F32(v) => format!("{v:?}"),
+        Literal::I32(v) => format!("{v}i"),
+        Literal::U32(v) => format!("{v}u"),
+        Literal::Bool(b) => format!("{b}"),
+    }
+}
+
+fn builtin_name(b: crate::check::typed::Builtin) -> String {
+    use crate::check::typed::Builtin;
+    match b {
+        Builtin::Math(m) => format!("{m:?}").to_lowercase(),
+        Builtin::Relational(r) => format!("{r:?}").to_lowercase(),
+        Builtin::Derivative(naga::DerivativeAxis::X) => "dpdx".into(),
+        Builtin::Derivative(naga::DerivativeAxis::Y) => "dpdy".into(),
+        Builtin::Derivative(naga::DerivativeAxis::Width) => "fwidth".into(),
+        Builtin::Select => "select".into(),
+        Builtin::Sample => "sample".into(),
+        Builtin::SampleLevel => "sample_level".into(),
+        Builtin::SampleBias => "sample_bias".into(),
+        Builtin::SampleGrad => "sample_grad".into(),
+        Builtin::TextureSize => "texture_size".into(),
+        Builtin::Bitcast(s) => format!("bitcast<{}>", s.name()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::diag::SourceMap;
+
+    const M: &str = r#"
+[material]
+name = "m"
+extends = "weft:standard"
+
+[features.glow]
+values = [false, true]
+
+[features.pulse]
+values = [false, true]
+mode = "dynamic"
+
+[code]
+surface = '''
+fn glow_only() -> f32 {
+    return 2.0;
+}
+
+fn surface(s: inout Surface) {
+    if feature.glow {
+        s.alpha = glow_only();
+    }
+    if feature.glow && feature.pulse {
+        s.alpha = 0.5;
+    }
+    s.alpha = if feature.glow || s.alpha > 0.5 { 1.0 } else { 0.0 };
+}
+'''
+"#;
+
+    fn specialised(key: &str) -> (crate::Frontend, Specialized) {
+        let mut sources = SourceMap::new();
+        let fe = match crate::load_str(&mut sources, "m.toml", M) {
+            Ok(fe) => fe,
+            Err(d) => panic!("{}", crate::diag::render_all(&d, &sources)),
+        };
+        let key = crate::variants::parse_key(&fe.material, key).expect("a key");
+        let spec = specialize(&fe.program, &fe.material, &key).expect("stage functions");
+        (fe, spec)
+    }
+
+    #[test]
+    fn a_static_if_keeps_only_the_arm_taken_and_its_callees() {
+        let (fe, off) = specialised("glow=off");
+        let glow_only = fe.program.function("glow_only").expect("declared");
+        assert!(off.function(glow_only).is_none(), "only the dead arm calls it");
+        assert!(!off.order.contains(&glow_only));
+        let surface = off.order.iter().rev().find(|&&i| fe.program.functions[i].name == "surface").expect("reached");
+        let body = &off.function(*surface).expect("rewritten").body;
+        // `if glow {..}` is gone; `glow && pulse` folds to false and its `if` is gone; the
+        // `if` expression keeps only its run-time operand.
+        assert_eq!(body.len(), 1, "{body:?}");
+        let text = off.dump(&fe.program, &fe.material);
+        assert!(text.contains("s.alpha = select(0.0, 1.0, (s.alpha > 0.5));"), "{text}");
+
+        let (fe, on) = specialised("glow=on");
+        assert!(on.function(glow_only).is_some());
+        let pos = |i: usize| on.order.iter().position(|&x| x == i).expect("in order");
+        let surface = fe.program.function("surface").expect("surface");
+        assert!(pos(glow_only) < pos(surface), "callees come first: {:?}", on.order);
+        let text = on.dump(&fe.program, &fe.material);
+        assert!(text.contains("s.alpha = glow_only();"), "{text}");
+        assert!(text.contains("if (dynamic feature.pulse in [on]) {"), "the dynamic half stays: {text}");
+        assert!(text.contains("s.alpha = 1.0;"), "`glow || x` folds to true: {text}");
+    }
+
+    #[test]
+    fn lowering_builds_exactly_the_reachable_functions() {
+        let (fe, spec) = specialised("glow=off");
+        let key = crate::variants::parse_key(&fe.material, "glow=off").expect("key");
+        let (module, usage) = crate::lower::lower(&fe.material, &fe.program, &key).expect("lowers");
+        assert_eq!(module.functions.len(), spec.order.len());
+        assert_eq!(module.entry_points.len(), 2);
+        let names: Vec<&str> = spec.order.iter().map(|&i| fe.program.functions[i].name.as_str()).collect();
+        assert_eq!(usage.functions, names);
+        assert!(!names.contains(&"glow_only"));
     }
 }

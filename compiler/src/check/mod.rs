@@ -1700,3 +1700,46 @@ impl Scope {
         v
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::typed::{Scalar, Ty};
+    use crate::diag::{Code, SourceMap};
+
+    fn checked(code: &str) -> (super::Program, Vec<crate::diag::Diagnostic>) {
+        let text = format!(
+            "[material]\nname = \"t\"\nextends = \"weft:standard\"\n\n[params.k]\ntype = \"f32\"\ndefault = 0.5\n\n[code]\nsurface = '''\n{code}\n'''\n"
+        );
+        let mut sources = SourceMap::new();
+        let file = sources.add("t.toml", text);
+        let m = crate::material::Loader::new(&mut sources)
+            .load_file(file, std::path::Path::new("t.toml"), &mut Vec::new())
+            .expect("the description loads");
+        super::check_partial(&m, &mut sources)
+    }
+
+    fn local_ty(p: &super::Program, f: &str, name: &str) -> Ty {
+        let f = &p.functions[p.function(f).expect("function")];
+        f.locals.iter().find(|l| l.name == name).expect("local").ty.clone()
+    }
+
+    #[test]
+    fn literals_take_the_type_their_use_asks_for() {
+        let (p, d) = checked(
+            "fn surface(s: inout Surface) {\n    let a = 1;\n    let b: f32 = 2;\n    let c = 2u + 1;\n    let v = vec3<f32>(1) * k;\n}",
+        );
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(local_ty(&p, "surface", "a"), Ty::I32);
+        assert_eq!(local_ty(&p, "surface", "b"), Ty::F32);
+        assert_eq!(local_ty(&p, "surface", "c"), Ty::U32);
+        assert_eq!(local_ty(&p, "surface", "v"), Ty::Vector(3, Scalar::F32));
+    }
+
+    #[test]
+    fn a_program_with_errors_keeps_what_checked() {
+        let (p, d) = checked("fn helper() -> f32 {\n    return 1.0;\n}\n\nfn surface(s: inout Surface) {\n    let x = helper() + nope;\n}");
+        assert_eq!(d.iter().map(|d| d.code).collect::<Vec<_>>(), [Code::UnknownName]);
+        assert!(p.function("helper").is_some() && p.function("surface").is_some());
+        assert_eq!(local_ty(&p, "surface", "x"), Ty::Error, "the erroneous expression is typed Error");
+    }
+}

@@ -86,7 +86,11 @@ pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga:
 }
 
 /// Lowers a specialised variant; an error names the function it arose in.
-fn lower_specialized(m: &Material, program: &Program, spec: &Specialized) -> Result<(naga::Module, Usage), (String, String)> {
+fn lower_specialized(
+    m: &Material,
+    program: &Program,
+    spec: &Specialized,
+) -> Result<(naga::Module, Usage), (String, String)> {
     let mut lw = Lowerer::new(m, program, spec);
     for &f in &spec.order {
         lw.lower_function(f).map_err(|e| (program.functions[f].name.clone(), e))?;
