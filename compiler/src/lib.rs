@@ -9,6 +9,7 @@
 //!
 //! The library neither prints nor panics on input: every problem is a [`diag::Diagnostic`].
 
+pub mod abi;
 pub mod build;
 pub mod check;
 pub mod codegen;

@@ -11,7 +11,7 @@
 //! [`texture_unit`] is 0 for the environment map and 1 + i for material texture i.
 
 pub mod spirv_opt;
-use crate::lower::{FS_ENTRY, VS_ENTRY};
+use crate::abi::{self, ResourceKind, FS_ENTRY, VS_ENTRY};
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 use naga::ResourceBinding;
 pub use spirv_opt::Optimize;
@@ -149,14 +149,10 @@ pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
     }
 }
 
-/// The texture unit (GLSL) or texture/sampler slot (MSL) of a texture or sampler binding:
-/// the environment is 0, material texture i is 1 + i, the same in every variant.
+/// The texture unit (GLSL) or texture/sampler slot (MSL) of a texture or sampler binding
+/// ([`abi::texture_unit_of`]).
 pub fn texture_unit(rb: ResourceBinding) -> u8 {
-    match rb.group {
-        // Material texture i sits at binding 1 + 2i, its sampler at 2 + 2i (the interface's rule).
-        crate::lower::GROUP_MATERIAL => weft_interface::texture_unit(rb.binding.saturating_sub(1) as usize / 2) as u8,
-        _ => 0,
-    }
+    abi::texture_unit_of(rb) as u8
 }
 
 /// GLSL uniform-block binding points (the bind group index) and texture units.
@@ -185,16 +181,17 @@ fn hlsl_options(m: &naga::Module) -> naga::back::hlsl::Options {
     let mut opts = Options { shader_model: ShaderModel::V5_1, ..Options::default() };
     for (_, g) in m.global_variables.iter() {
         let Some(rb) = g.binding else { continue };
-        let register = match m.types[g.ty].inner {
-            // Samplers: the index into the group's sampler index buffer.
-            naga::TypeInner::Sampler { .. } => rb.binding / 2,
-            naga::TypeInner::Image { .. } => rb.binding,
-            _ => 0,
+        let kind = match m.types[g.ty].inner {
+            naga::TypeInner::Sampler { .. } => ResourceKind::Sampler,
+            naga::TypeInner::Image { .. } => ResourceKind::Texture,
+            _ => ResourceKind::Uniform,
         };
+        let register = abi::hlsl_register(rb, kind);
         opts.binding_map.insert(rb, target(rb.group, register));
     }
     for group in 0..3u32 {
-        opts.sampler_buffer_binding_map.insert(SamplerIndexBufferKey { group }, target(group, 64));
+        opts.sampler_buffer_binding_map
+            .insert(SamplerIndexBufferKey { group }, target(group, abi::HLSL_SAMPLER_INDEX_REGISTER));
     }
     opts
 }

@@ -5,9 +5,9 @@
 //! through [`crate::ir`].
 
 use crate::check::typed::*;
-use crate::diag::{Diagnostic, Span};
+use crate::diag::Diagnostic;
 use crate::dsl::ast::{BinOp, UnOp};
-use crate::ir::{FnBuilder, ModuleBuilder, StructLayout};
+use crate::ir::{FnBuilder, ModuleBuilder};
 use crate::material::{FeatureMode, Material, ParamType, TextureDim};
 use crate::specialize::{specialize, Specialized};
 use crate::variants::VariantKey;
@@ -16,55 +16,11 @@ use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
 // untrusted-key concerns here; naga makes the same choice).
 use rustc_hash::FxHashMap as HashMap;
 
-// The engine ABI (group numbers, entry points, the texture binding rule, vertex
-// attributes) is the interface crate's: one definition for the compiler and every engine.
-pub use weft_interface::{
-    texture_binding, FS_ENTRY, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL, VERTEX_ATTRIBUTES, VS_ENTRY,
+use crate::abi::{
+    declare_material_block, declare_type, io_binding, material_block_members, TextureSlot, ENVIRONMENT_BINDING,
+    ENVIRONMENT_SAMPLER_BINDING, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL, UNIFORM_BINDING,
 };
-
-/// The member list of the material's uniform block: every param, then one u32 per
-/// dynamic feature (`feature_NAME`, holding the value index).
-pub fn material_block_members(m: &Material) -> Vec<(String, BlockMember)> {
-    let mut out: Vec<(String, BlockMember)> =
-        m.params.iter().map(|p| (p.name.clone(), BlockMember::Param(p.ty))).collect();
-    for f in &m.features {
-        if f.mode == FeatureMode::Dynamic {
-            out.push((format!("feature_{}", f.name), BlockMember::Feature));
-        }
-    }
-    out
-}
-
-#[derive(Clone, Copy, Debug)]
-pub enum BlockMember {
-    Param(ParamType),
-    Feature,
-}
-
-/// Builds the material block struct type (same layout in every variant).
-pub fn material_block(
-    mb: &mut ModuleBuilder,
-    m: &Material,
-) -> Result<Option<(Handle<naga::Type>, StructLayout)>, String> {
-    let members = material_block_members(m);
-    if members.is_empty() {
-        return Ok(None);
-    }
-    let mut fields = Vec::new();
-    for (name, kind) in members {
-        let ty = match kind {
-            BlockMember::Param(ParamType::F32) => mb.scalar(naga::Scalar::F32),
-            BlockMember::Param(ParamType::Vec2) => mb.vector(2, naga::Scalar::F32),
-            BlockMember::Param(ParamType::Vec3) => mb.vector(3, naga::Scalar::F32),
-            BlockMember::Param(ParamType::Vec4 | ParamType::Color) => mb.vector(4, naga::Scalar::F32),
-            BlockMember::Param(ParamType::I32) => mb.scalar(naga::Scalar::I32),
-            BlockMember::Param(ParamType::U32 | ParamType::Bool) | BlockMember::Feature => mb.scalar(naga::Scalar::U32),
-        };
-        fields.push((name, ty, None));
-    }
-    let name = "MaterialParams".to_string();
-    mb.struct_type(&name, &fields).map(Some)
-}
+pub use crate::abi::{FS_ENTRY, VS_ENTRY};
 
 /// Which resources a variant's module uses.
 #[derive(Clone, Debug, Default)]
@@ -121,7 +77,6 @@ struct Lowerer<'a> {
     spec: &'a Specialized,
     mb: ModuleBuilder,
     types: HashMap<Ty, Handle<naga::Type>>,
-    structs: HashMap<StructId, Handle<naga::Type>>,
     fns: HashMap<usize, Handle<naga::Function>>,
     globals: HashMap<GlobalKey, Handle<naga::GlobalVariable>>,
     usage: Usage,
@@ -137,7 +92,6 @@ impl<'a> Lowerer<'a> {
             spec,
             mb: ModuleBuilder::new(),
             types: HashMap::default(),
-            structs: HashMap::default(),
             fns: HashMap::default(),
             globals: HashMap::default(),
             usage: Usage::default(),
@@ -150,76 +104,8 @@ impl<'a> Lowerer<'a> {
         if let Some(h) = self.types.get(t) {
             return Ok(*h);
         }
-        let h = match t {
-            Ty::Scalar(s) => self.mb.scalar(naga_scalar(*s)),
-            Ty::Vector(n, s) => self.mb.vector(*n, naga_scalar(*s)),
-            Ty::Matrix(c, r) => self.mb.matrix(*c, *r),
-            Ty::Array(inner, n) => {
-                let base = self.ty(inner)?;
-                self.mb.array(base, *n)?
-            }
-            Ty::Struct(id) => self.struct_ty(*id)?,
-            Ty::Texture2d => self.mb.texture(false),
-            Ty::TextureCube => self.mb.texture(true),
-            other => return Err(format!("type {other:?} has no naga form")),
-        };
+        let h = declare_type(&mut self.mb, self.p, t, &io_binding)?;
         self.types.insert(t.clone(), h);
-        Ok(h)
-    }
-
-    fn struct_ty(&mut self, id: StructId) -> R<Handle<naga::Type>> {
-        if let Some(h) = self.structs.get(&id) {
-            return Ok(*h);
-        }
-        let def = &self.p.structs[id];
-        let mut members = Vec::new();
-        let mut location = 0u32;
-        for (name, fty) in &def.fields {
-            let h = self.ty(fty)?;
-            let binding = match def.name.as_str() {
-                "VertexInput" => Some(match name.as_str() {
-                    "instance" => Binding::BuiltIn(naga::BuiltIn::InstanceIndex),
-                    "vertex_index" => Binding::BuiltIn(naga::BuiltIn::VertexIndex),
-                    other => {
-                        let loc = VERTEX_ATTRIBUTES
-                            .iter()
-                            .find(|(n, _, _)| *n == other)
-                            .map(|(_, l, _)| *l)
-                            .ok_or_else(|| format!("VertexInput field `{other}` is not a known attribute"))?;
-                        Binding::Location {
-                            location: loc,
-                            interpolation: None,
-                            sampling: None,
-                            blend_src: None,
-                            per_primitive: false,
-                        }
-                    }
-                }),
-                "Varyings" => Some(if name == "clip_position" {
-                    Binding::BuiltIn(naga::BuiltIn::Position { invariant: false })
-                } else {
-                    let flat = fty.scalar().is_some_and(|s| s.is_integer());
-                    let b = Binding::Location {
-                        location,
-                        interpolation: Some(if flat {
-                            naga::Interpolation::Flat
-                        } else {
-                            naga::Interpolation::Perspective
-                        }),
-                        sampling: Some(if flat { naga::Sampling::Either } else { naga::Sampling::Center }),
-                        blend_src: None,
-                        per_primitive: false,
-                    };
-                    location += 1;
-                    b
-                }),
-                _ => None,
-            };
-            members.push((name.clone(), h, binding));
-        }
-        let name = def.name.clone();
-        let (h, _) = self.mb.struct_type(&name, &members)?;
-        self.structs.insert(id, h);
         Ok(h)
     }
 
@@ -236,27 +122,27 @@ impl<'a> Lowerer<'a> {
                     _ => ("draw", "DrawUniforms", GROUP_DRAW),
                 };
                 let id = self.p.struct_id(sname).ok_or(format!("prelude lacks {sname}"))?;
-                let ty = self.struct_ty(id)?;
+                let ty = self.ty(&Ty::Struct(id))?;
                 if k == GlobalKey::Frame {
                     self.usage.frame = true;
                 } else {
                     self.usage.draw = true;
                 }
-                self.mb.global(name, uniform, Some((group, 0)), ty)
+                self.mb.global(name, uniform, Some((group, UNIFORM_BINDING)), ty)
             }
             GlobalKey::EnvTexture => {
                 self.usage.environment = true;
                 let ty = self.mb.texture(false);
-                self.mb.global("environment", handle, Some((GROUP_FRAME, 1)), ty)
+                self.mb.global("environment", handle, Some((GROUP_FRAME, ENVIRONMENT_BINDING)), ty)
             }
             GlobalKey::EnvSampler => {
                 let ty = self.mb.sampler();
-                self.mb.global("environment_sampler", handle, Some((GROUP_FRAME, 2)), ty)
+                self.mb.global("environment_sampler", handle, Some((GROUP_FRAME, ENVIRONMENT_SAMPLER_BINDING)), ty)
             }
             GlobalKey::MaterialBlock => {
                 self.usage.material_block = true;
-                let (ty, _) = material_block(&mut self.mb, self.m)?.ok_or("material has no uniform block")?;
-                self.mb.global("material", uniform, Some((GROUP_MATERIAL, 0)), ty)
+                let (ty, _) = declare_material_block(&mut self.mb, self.m)?.ok_or("material has no uniform block")?;
+                self.mb.global("material", uniform, Some((GROUP_MATERIAL, UNIFORM_BINDING)), ty)
             }
             GlobalKey::Texture(i) => {
                 if !self.usage.textures.contains(&i) {
@@ -266,12 +152,12 @@ impl<'a> Lowerer<'a> {
                 let t = &self.m.textures[i];
                 let ty = self.mb.texture(t.dim == TextureDim::Cube);
                 let name = t.name.clone();
-                self.mb.global(&name, handle, Some((GROUP_MATERIAL, texture_binding(i))), ty)
+                self.mb.global(&name, handle, Some((GROUP_MATERIAL, TextureSlot::of(i).binding)), ty)
             }
             GlobalKey::Sampler(i) => {
                 let ty = self.mb.sampler();
                 let name = format!("{}_sampler", self.m.textures[i].name);
-                self.mb.global(&name, handle, Some((GROUP_MATERIAL, texture_binding(i) + 1)), ty)
+                self.mb.global(&name, handle, Some((GROUP_MATERIAL, TextureSlot::of(i).sampler_binding)), ty)
             }
         };
         self.globals.insert(k, g);
@@ -304,8 +190,8 @@ impl<'a> Lowerer<'a> {
     fn entry_points(&mut self, vs: usize, fs: usize) -> R<()> {
         let vin = self.p.struct_id("VertexInput").ok_or("no VertexInput struct")?;
         let vout = self.p.struct_id("Varyings").ok_or("no Varyings struct")?;
-        let vin_ty = self.struct_ty(vin)?;
-        let vout_ty = self.struct_ty(vout)?;
+        let vin_ty = self.ty(&Ty::Struct(vin))?;
+        let vout_ty = self.ty(&Ty::Struct(vout))?;
         let vec4 = self.ty(&Ty::vec(4))?;
         let vs_fn = *self.fns.get(&vs).ok_or("vertex_main not lowered")?;
         let fs_fn = *self.fns.get(&fs).ok_or("fragment_main not lowered")?;
@@ -491,15 +377,6 @@ fn lit_ty(l: Literal) -> Ty {
         Literal::I32(_) => Ty::I32,
         Literal::U32(_) => Ty::U32,
         Literal::Bool(_) => Ty::BOOL,
-    }
-}
-
-fn naga_scalar(s: Scalar) -> naga::Scalar {
-    match s {
-        Scalar::F32 => naga::Scalar::F32,
-        Scalar::I32 => naga::Scalar::I32,
-        Scalar::U32 => naga::Scalar::U32,
-        Scalar::Bool => naga::Scalar::BOOL,
     }
 }
 
@@ -1002,29 +879,4 @@ fn naga_lit(l: Literal) -> naga::Literal {
         Literal::U32(v) => naga::Literal::U32(v),
         Literal::Bool(b) => naga::Literal::Bool(b),
     }
-}
-
-/// Byte layout of a program struct (as the GPU sees it in a uniform buffer).
-pub fn struct_layout(program: &Program, name: &str) -> Option<StructLayout> {
-    let id = program.struct_id(name)?;
-    let m = Material {
-        name: String::new(),
-        doc: String::new(),
-        path: Default::default(),
-        file: 0,
-        chain: Vec::new(),
-        files: Vec::new(),
-        params: Vec::new(),
-        textures: Vec::new(),
-        features: Vec::new(),
-        state: Default::default(),
-        passes: Vec::new(),
-        filter: Vec::new(),
-        code: Vec::new(),
-        name_span: Span::NONE,
-    };
-    let spec = Specialized { functions: Vec::new(), order: Vec::new(), vertex: 0, fragment: 0 };
-    let mut lw = Lowerer::new(&m, program, &spec);
-    let h = lw.struct_ty(id).ok()?;
-    lw.mb.struct_layout(h)
 }

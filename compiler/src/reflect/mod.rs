@@ -2,9 +2,9 @@
 //! to use the outputs without parsing shaders. Its format is documented in
 //! `docs/manifest.md`; [`FORMAT_VERSION`] changes whenever a field changes meaning.
 
+use crate::abi::{self, BlockMember, TextureSlot, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL};
 use crate::check::typed::Program;
 use crate::emit::{Output, Target};
-use crate::lower::{self, texture_binding, BlockMember, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL};
 use crate::material::{
     Blend, BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, Material, ParamType, RenderState, TextureDim,
 };
@@ -77,7 +77,7 @@ pub(crate) fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
 }
 
 fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
-    let l = lower::struct_layout(program, name)?;
+    let l = abi::struct_layout(program, name)?;
     let id = program.struct_id(name);
     let fields = l
         .members
@@ -96,7 +96,7 @@ fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
 
 /// The engine interface shared by all materials.
 fn engine(program: &Program) -> wi::Engine {
-    let vertex_attributes = lower::VERTEX_ATTRIBUTES
+    let vertex_attributes = abi::VERTEX_ATTRIBUTES
         .iter()
         .map(|(n, loc, fmt)| wi::VertexAttribute { format: *fmt, location: *loc, name: n.to_string() })
         .collect();
@@ -135,7 +135,7 @@ fn engine(program: &Program) -> wi::Engine {
             binding("environment_sampler", GROUP_FRAME, 2, Sampler),
             wi::EngineBinding { struct_name: Some("DrawUniforms".into()), ..binding("draw", GROUP_DRAW, 0, Uniform) },
         ],
-        entry_points: wi::EntryPoints { fragment: lower::FS_ENTRY.into(), vertex: lower::VS_ENTRY.into() },
+        entry_points: wi::EntryPoints { fragment: abi::FS_ENTRY.into(), vertex: abi::VS_ENTRY.into() },
         instance_index: "VertexInput.instance (shell layer = (instance + 1) / DrawUniforms.shell_count)".into(),
         structs,
         vertex_attributes,
@@ -235,11 +235,8 @@ fn cull(c: Cull) -> wi::Cull {
 /// distinct one once.
 pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Material {
     let m = &cm.frontend.material;
-    let block = {
-        let mut mb = crate::ir::ModuleBuilder::new();
-        lower::material_block(&mut mb, m).ok().flatten().map(|(_, l)| l)
-    };
-    let members = lower::material_block_members(m);
+    let block = abi::material_block_layout(m);
+    let members = abi::material_block_members(m);
     let offset_of = |name: &str| -> (Option<u32>, Option<u32>) {
         block
             .as_ref()
@@ -277,7 +274,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
         .iter()
         .enumerate()
         .map(|(i, t)| wi::Texture {
-            binding: texture_binding(i),
+            binding: TextureSlot::of(i).binding,
             color: match t.color {
                 ColorSpace::Srgb => wi::ColorSpace::Srgb,
                 ColorSpace::Linear => wi::ColorSpace::Linear,
@@ -300,9 +297,9 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             group: GROUP_MATERIAL,
             label: t.label.clone(),
             name: t.name.clone(),
-            sampler_binding: texture_binding(i) + 1,
+            sampler_binding: TextureSlot::of(i).sampler_binding,
             ui_group: t.group.clone(),
-            unit: wi::texture_unit(i),
+            unit: TextureSlot::of(i).unit,
         })
         .collect();
     let features = m
