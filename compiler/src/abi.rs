@@ -43,13 +43,14 @@ pub struct TextureSlot {
 impl TextureSlot {
     pub fn of(index: usize) -> TextureSlot {
         let binding = texture_binding(index);
+        let sampler_binding = binding + 1;
         TextureSlot {
             index,
             binding,
-            sampler_binding: binding + 1,
+            sampler_binding,
             unit: texture_unit(index),
             hlsl_texture: binding,
-            hlsl_sampler: (binding + 1) / 2,
+            hlsl_sampler: sampler_binding / 2,
         }
     }
 
