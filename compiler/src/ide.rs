@@ -109,7 +109,7 @@ pub fn analyze(path: &Path, text: &str, validate: bool) -> Analysis {
     };
     let (program, mut diags) = check::check_partial(&material, &mut analysis.sources);
     if validate && !diags.iter().any(Diagnostic::is_error) {
-        let fe = Frontend { material: material.clone(), program: program.clone() };
+        let fe = Frontend::new(material.clone(), program.clone());
         if let Err(d) = crate::compile_material(fe, &Options { targets: Vec::new(), ..Options::default() }) {
             diags.extend(d);
         }

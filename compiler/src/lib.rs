@@ -80,6 +80,16 @@ impl Default for Options {
 pub struct Frontend {
     pub material: Material,
     pub program: check::typed::Program,
+    /// Functions specialised for one variant, reused by the others (see
+    /// [`specialize::Cache`]); it belongs to `material` and `program` as they are.
+    pub(crate) specialized: specialize::Cache,
+}
+
+impl Frontend {
+    /// A frontend of a checked program (`program` checked from `material`).
+    pub fn new(material: Material, program: check::typed::Program) -> Frontend {
+        Frontend { material, program, specialized: specialize::Cache::default() }
+    }
 }
 
 /// One compiled variant.
@@ -156,14 +166,14 @@ pub fn load_str(sources: &mut SourceMap, name: &str, text: &str) -> Result<Front
 
 fn frontend(sources: &mut SourceMap, material: Material) -> Result<Frontend, Vec<Diagnostic>> {
     let checked = check::check(&material, sources)?;
-    Ok(Frontend { material, program: checked.program })
+    Ok(Frontend::new(material, checked.program))
 }
 
 /// Lowers, validates and emits one variant for `targets`. Panics anywhere inside are
 /// caught and reported as internal errors naming material, variant and target.
 pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> Result<CompiledVariant, Diagnostic> {
     let m = &fe.material;
-    let (module, usage) = guarded(m, key, "lowering", || lower::lower(m, &fe.program, key))?;
+    let (module, usage) = guarded(m, key, "lowering", || lower::lower_with(m, &fe.program, key, &fe.specialized))?;
     let vm = emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?;
     let mut outputs = Vec::new();
     for &t in targets {
@@ -197,6 +207,8 @@ pub fn compile_uber_shader(
     keys: &[VariantKey],
     targets: &[Target],
 ) -> Result<CompiledVariant, Diagnostic> {
+    // Features change mode below: what was specialised before no longer holds.
+    fe.specialized = specialize::Cache::default();
     let m = &mut fe.material;
     for fi in variants::static_features(m) {
         let varies = keys.windows(2).any(|w| w[0].value(fi) != w[1].value(fi));

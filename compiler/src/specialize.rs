@@ -9,13 +9,16 @@ use crate::check::{FRAGMENT_MAIN, VERTEX_MAIN};
 use crate::dsl::ast::{BinOp, UnOp};
 use crate::material::{FeatureMode, Material};
 use crate::variants::VariantKey;
+use rustc_hash::FxHashMap;
+use std::sync::{Arc, Mutex};
 
-/// One variant of a program.
+/// One variant of a program. Functions with nothing to fold are borrowed from the program,
+/// not copied (most of the Standard's library is plain math).
 #[derive(Clone, Debug)]
-pub struct Specialized {
+pub struct Specialized<'p> {
     /// The reachable functions, rewritten, by their index in the checked program (calls keep
     /// those indices); `None` for functions this variant never calls.
-    pub functions: Vec<Option<Function>>,
+    pub functions: Vec<Option<SpecializedFn<'p>>>,
     /// The reachable functions' indices, callees before their callers.
     pub order: Vec<usize>,
     /// The indices of `vertex_main` and `fragment_main`.
@@ -23,12 +26,46 @@ pub struct Specialized {
     pub fragment: usize,
 }
 
-impl Specialized {
-    /// The rewritten function at `index` (of the checked program), if this variant reaches it.
-    pub fn function(&self, index: usize) -> Option<&Function> {
-        self.functions.get(index).and_then(Option::as_ref)
+/// A function of a [`Specialized`] program.
+#[derive(Clone, Debug)]
+pub enum SpecializedFn<'p> {
+    /// Nothing in it folds: the checked program's function itself.
+    Unchanged(&'p Function),
+    /// Rewritten for the values of the static features it tests (shared, through a
+    /// [`Cache`], by every variant that agrees on those values).
+    Rewritten(Arc<Function>),
+}
+
+impl std::ops::Deref for SpecializedFn<'_> {
+    type Target = Function;
+    fn deref(&self) -> &Function {
+        match self {
+            SpecializedFn::Unchanged(f) => f,
+            SpecializedFn::Rewritten(f) => f,
+        }
     }
 }
+
+impl Specialized<'_> {
+    /// The rewritten function at `index` (of the checked program), if this variant reaches it.
+    pub fn function(&self, index: usize) -> Option<&Function> {
+        self.functions.get(index).and_then(|f| f.as_deref())
+    }
+}
+
+/// Specialised functions of one material's program, shared by its variants: a function is
+/// rewritten once per combination of the static features *it* tests, not once per variant.
+/// Safe to share between threads; one cache belongs to one program and material.
+#[derive(Debug, Default)]
+pub struct Cache {
+    /// Per function: the static features it tests (computed once).
+    tested: Mutex<FxHashMap<usize, Arc<Vec<usize>>>>,
+    /// (function, values of its tested features) -> the rewritten function.
+    rewritten: Mutex<FxHashMap<RewriteKey, Arc<Function>>>,
+}
+
+/// A function's index and the value indices of the static features it tests.
+type RewriteKey = (usize, Vec<u8>);
 
 /// Why a program cannot be specialised: it lacks a stage function (the checker reports that
 /// for every complete material, so this is a bug when it happens).
@@ -64,10 +101,20 @@ pub fn fold(e: &Expr, m: &Material, key: &VariantKey) -> Option<bool> {
 }
 
 /// Specialises `program` (checked from `m`) for the static variant `key`.
-pub fn specialize(program: &Program, m: &Material, key: &VariantKey) -> Result<Specialized, MissingStage> {
+pub fn specialize<'p>(program: &'p Program, m: &Material, key: &VariantKey) -> Result<Specialized<'p>, MissingStage> {
+    specialize_with(program, m, key, &Cache::default())
+}
+
+/// [`specialize`], sharing rewritten functions with the other variants of `cache`.
+pub fn specialize_with<'p>(
+    program: &'p Program,
+    m: &Material,
+    key: &VariantKey,
+    cache: &Cache,
+) -> Result<Specialized<'p>, MissingStage> {
     let vertex = program.function(VERTEX_MAIN).ok_or(MissingStage(VERTEX_MAIN))?;
     let fragment = program.function(FRAGMENT_MAIN).ok_or(MissingStage(FRAGMENT_MAIN))?;
-    let mut s = Specializer { m, key, program, out: vec![None; program.functions.len()], order: Vec::new() };
+    let mut s = Specializer { m, key, program, cache, out: vec![None; program.functions.len()], order: Vec::new() };
     let mut seen = vec![false; program.functions.len()];
     for root in [vertex, fragment] {
         s.reach(root, &mut seen);
@@ -75,34 +122,32 @@ pub fn specialize(program: &Program, m: &Material, key: &VariantKey) -> Result<S
     Ok(Specialized { functions: s.out, order: s.order, vertex, fragment })
 }
 
-struct Specializer<'a> {
+struct Specializer<'a, 'p> {
     m: &'a Material,
     key: &'a VariantKey,
-    program: &'a Program,
-    out: Vec<Option<Function>>,
+    program: &'p Program,
+    cache: &'a Cache,
+    out: Vec<Option<SpecializedFn<'p>>>,
     order: Vec<usize>,
 }
 
-impl Specializer<'_> {
+impl<'p> Specializer<'_, 'p> {
     /// Rewrites function `f`, then the functions it calls (in call order), then lists `f`.
     fn reach(&mut self, f: usize, seen: &mut [bool]) {
         if seen[f] {
             return;
         }
         seen[f] = true;
-        let source = &self.program.functions[f];
-        let body = self.block(&source.body);
+        let source: &'p Function = &self.program.functions[f];
         let mut calls = Vec::new();
-        calls_in_block(&body, &mut calls);
-        self.out[f] = Some(Function {
-            name: source.name.clone(),
-            params: source.params.clone(),
-            ret: source.ret.clone(),
-            locals: source.locals.clone(),
-            body,
-            span: source.span,
-            origin: source.origin.clone(),
-        });
+        if self.block_folds(&source.body) {
+            let rewritten = self.rewritten(f, source);
+            calls_in_block(&rewritten.body, &mut calls);
+            self.out[f] = Some(SpecializedFn::Rewritten(rewritten));
+        } else {
+            calls_in_block(&source.body, &mut calls);
+            self.out[f] = Some(SpecializedFn::Unchanged(source));
+        }
         for c in calls {
             self.reach(c, seen);
         }
@@ -111,6 +156,86 @@ impl Specializer<'_> {
 
     fn fold(&self, e: &Expr) -> Option<bool> {
         fold(e, self.m, self.key)
+    }
+
+    /// Function `f` rewritten for this variant, from the cache when another variant with the
+    /// same values of the features `f` tests made it.
+    fn rewritten(&self, f: usize, source: &Function) -> Arc<Function> {
+        let tested = {
+            let mut t = self.cache.tested.lock().unwrap_or_else(|p| p.into_inner());
+            t.entry(f)
+                .or_insert_with(|| {
+                    let mut features = Vec::new();
+                    tested_in_block(&source.body, self.m, &mut features);
+                    features.sort_unstable();
+                    features.dedup();
+                    Arc::new(features)
+                })
+                .clone()
+        };
+        let values: Vec<u8> = tested.iter().map(|&i| self.key.value(i).map_or(u8::MAX, |v| v as u8)).collect();
+        let id = (f, values);
+        if let Some(hit) = self.cache.rewritten.lock().unwrap_or_else(|p| p.into_inner()).get(&id) {
+            return hit.clone();
+        }
+        let made = Arc::new(Function {
+            name: source.name.clone(),
+            params: source.params.clone(),
+            ret: source.ret.clone(),
+            locals: source.locals.clone(),
+            body: self.block(&source.body),
+            span: source.span,
+            origin: source.origin.clone(),
+        });
+        self.cache.rewritten.lock().unwrap_or_else(|p| p.into_inner()).entry(id).or_insert(made).clone()
+    }
+
+    /// Whether specialising `stmts` changes anything: a static feature test, or a condition
+    /// or `&&`/`||` operand that folds.
+    fn block_folds(&self, stmts: &[Stmt]) -> bool {
+        stmts.iter().any(|s| match &s.kind {
+            StmtKind::If { cond, then, otherwise } => {
+                self.fold(cond).is_some()
+                    || self.expr_folds(cond)
+                    || self.block_folds(then)
+                    || self.block_folds(otherwise)
+            }
+            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Var(_, Some(e)) | StmtKind::Return(Some(e)) => {
+                self.expr_folds(e)
+            }
+            StmtKind::Assign { place, value, .. } => self.expr_folds(place) || self.expr_folds(value),
+            StmtKind::For { body, .. } | StmtKind::Block(body) => self.block_folds(body),
+            StmtKind::Var(_, None)
+            | StmtKind::Return(None)
+            | StmtKind::Break
+            | StmtKind::Continue
+            | StmtKind::Discard => false,
+        })
+    }
+
+    fn expr_folds(&self, e: &Expr) -> bool {
+        match &e.kind {
+            ExprKind::FeatureIs { feature, .. } => self.m.features[*feature].mode == FeatureMode::Static,
+            ExprKind::Binary(BinOp::And | BinOp::Or, a, b) => {
+                self.fold(a).is_some() || self.fold(b).is_some() || self.expr_folds(a) || self.expr_folds(b)
+            }
+            ExprKind::If(c, a, b) => {
+                self.fold(c).is_some() || self.expr_folds(c) || self.expr_folds(a) || self.expr_folds(b)
+            }
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
+                self.expr_folds(x)
+            }
+            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => self.expr_folds(a) || self.expr_folds(b),
+            ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
+                args.iter().any(|a| self.expr_folds(a))
+            }
+            ExprKind::Literal(_)
+            | ExprKind::Local(_)
+            | ExprKind::Arg(_)
+            | ExprKind::Param(_)
+            | ExprKind::Texture(_)
+            | ExprKind::Engine(_) => false,
+        }
     }
 
     fn block(&self, stmts: &[Stmt]) -> Vec<Stmt> {
@@ -198,6 +323,59 @@ impl Specializer<'_> {
     }
 }
 
+/// The static features `stmts` test.
+fn tested_in_block(stmts: &[Stmt], m: &Material, out: &mut Vec<usize>) {
+    for s in stmts {
+        match &s.kind {
+            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
+                tested_in_expr(e, m, out)
+            }
+            StmtKind::Assign { place, value, .. } => {
+                tested_in_expr(place, m, out);
+                tested_in_expr(value, m, out);
+            }
+            StmtKind::If { cond, then, otherwise } => {
+                tested_in_expr(cond, m, out);
+                tested_in_block(then, m, out);
+                tested_in_block(otherwise, m, out);
+            }
+            StmtKind::For { body, .. } | StmtKind::Block(body) => tested_in_block(body, m, out),
+            StmtKind::Var(_, None)
+            | StmtKind::Return(None)
+            | StmtKind::Break
+            | StmtKind::Continue
+            | StmtKind::Discard => {}
+        }
+    }
+}
+
+fn tested_in_expr(e: &Expr, m: &Material, out: &mut Vec<usize>) {
+    match &e.kind {
+        ExprKind::FeatureIs { feature, .. } => {
+            if m.features[*feature].mode == FeatureMode::Static {
+                out.push(*feature);
+            }
+        }
+        ExprKind::If(c, a, b) => [c, a, b].iter().for_each(|x| tested_in_expr(x, m, out)),
+        ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
+            tested_in_expr(x, m, out)
+        }
+        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+            tested_in_expr(a, m, out);
+            tested_in_expr(b, m, out);
+        }
+        ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
+            args.iter().for_each(|a| tested_in_expr(a, m, out))
+        }
+        ExprKind::Literal(_)
+        | ExprKind::Local(_)
+        | ExprKind::Arg(_)
+        | ExprKind::Param(_)
+        | ExprKind::Texture(_)
+        | ExprKind::Engine(_) => {}
+    }
+}
+
 /// The functions `stmts` call, in evaluation order (arguments before the call).
 fn calls_in_block(stmts: &[Stmt], out: &mut Vec<usize>) {
     for s in stmts {
@@ -249,7 +427,7 @@ fn calls_in_expr(e: &Expr, out: &mut Vec<usize>) {
     }
 }
 
-impl Specialized {
+impl Specialized<'_> {
     /// A text dump of the variant: each reachable function callee-first, in DSL-like syntax
     /// with every expression's type where it is not obvious. For stage snapshots (a change to
     /// the checker or the fold shows in the stage that changed) and for reading what a
@@ -451,22 +629,30 @@ fn surface(s: inout Surface) {
 '''
 "#;
 
-    fn specialised(key: &str) -> (crate::Frontend, Specialized) {
+    fn frontend() -> crate::Frontend {
         let mut sources = SourceMap::new();
-        let fe = match crate::load_str(&mut sources, "m.toml", M) {
+        match crate::load_str(&mut sources, "m.toml", M) {
             Ok(fe) => fe,
             Err(d) => panic!("{}", crate::diag::render_all(&d, &sources)),
-        };
+        }
+    }
+
+    fn specialised<'p>(fe: &'p crate::Frontend, key: &str) -> Specialized<'p> {
         let key = crate::variants::parse_key(&fe.material, key).expect("a key");
-        let spec = specialize(&fe.program, &fe.material, &key).expect("stage functions");
-        (fe, spec)
+        specialize(&fe.program, &fe.material, &key).expect("stage functions")
     }
 
     #[test]
     fn a_static_if_keeps_only_the_arm_taken_and_its_callees() {
-        let (fe, off) = specialised("glow=off");
+        let fe = frontend();
+        let off = specialised(&fe, "glow=off");
         let glow_only = fe.program.function("glow_only").expect("declared");
         assert!(off.function(glow_only).is_none(), "only the dead arm calls it");
+        let pow5 = fe.program.function("pow5").expect("the Standard's");
+        assert!(
+            matches!(off.functions[pow5], Some(SpecializedFn::Unchanged(_))),
+            "nothing to fold: borrowed, not copied"
+        );
         assert!(!off.order.contains(&glow_only));
         let surface = off.order.iter().rev().find(|&&i| fe.program.functions[i].name == "surface").expect("reached");
         let body = &off.function(*surface).expect("rewritten").body;
@@ -476,7 +662,7 @@ fn surface(s: inout Surface) {
         let text = off.dump(&fe.program, &fe.material);
         assert!(text.contains("s.alpha = select(0.0, 1.0, (s.alpha > 0.5));"), "{text}");
 
-        let (fe, on) = specialised("glow=on");
+        let on = specialised(&fe, "glow=on");
         assert!(on.function(glow_only).is_some());
         let pos = |i: usize| on.order.iter().position(|&x| x == i).expect("in order");
         let surface = fe.program.function("surface").expect("surface");
@@ -489,7 +675,8 @@ fn surface(s: inout Surface) {
 
     #[test]
     fn lowering_builds_exactly_the_reachable_functions() {
-        let (fe, spec) = specialised("glow=off");
+        let fe = frontend();
+        let spec = specialised(&fe, "glow=off");
         let key = crate::variants::parse_key(&fe.material, "glow=off").expect("key");
         let (module, usage) = crate::lower::lower(&fe.material, &fe.program, &key).expect("lowers");
         assert_eq!(module.functions.len(), spec.order.len());

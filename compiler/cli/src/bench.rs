@@ -55,6 +55,8 @@ fn best<T>(n: u32, mut f: impl FnMut() -> T) -> (Duration, T) {
 struct Stages {
     front: Duration,
     lower: Duration,
+    /// The specialisation stage alone (included in `lower`).
+    specialize: Duration,
     validate: Duration,
     backends: [Duration; 6],
     variants: usize,
@@ -74,11 +76,26 @@ fn stages(files: &[PathBuf], iterations: u32) -> Result<Stages, Failure> {
         let fe = fe.map_err(|d| Failure { diags: d, sources: None })?;
         let keys = variants::selected(&fe.material, false, variants::DEFAULT_VARIANT_BUDGET)
             .map_err(|d| Failure { diags: d, sources: None })?;
-        for key in keys {
+        // Lowering as a build does it: every variant of the material in turn, sharing one
+        // specialisation cache (a fresh one per iteration).
+        let (t, _) = best(iterations, || {
+            let cache = weft_compiler::specialize::Cache::default();
+            keys.iter()
+                .map(|k| {
+                    weft_compiler::specialize::specialize_with(&fe.program, &fe.material, k, &cache)
+                        .map(|s| s.order.len())
+                })
+                .collect::<Vec<_>>()
+        });
+        s.specialize += t;
+        let (t, modules) = best(iterations, || {
+            let cache = weft_compiler::specialize::Cache::default();
+            keys.iter().map(|k| lower::lower_with(&fe.material, &fe.program, k, &cache)).collect::<Result<Vec<_>, _>>()
+        });
+        s.lower += t;
+        let modules = modules.map_err(|d| Failure { diags: vec![d], sources: None })?;
+        for (key, (module, _)) in keys.iter().zip(modules) {
             s.variants += 1;
-            let (t, r) = best(iterations, || lower::lower(&fe.material, &fe.program, &key));
-            let (module, _) = r.map_err(|d| Failure { diags: vec![d], sources: None })?;
-            s.lower += t;
             let (t, vm) = best(iterations, || emit::validate(module.clone()));
             let vm = vm.map_err(|e| fail(e.to_string()))?;
             s.validate += t;
@@ -279,6 +296,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     );
     row("parse + check (all materials)", format!("{:.2} ms", ms(s.front)), "");
     row("lowering (all variants)", format!("{:.2} ms", ms(s.lower)), "");
+    row("of which specialisation (all variants)", format!("{:.2} ms", ms(s.specialize)), "");
     row("validation (all variants)", format!("{:.2} ms", ms(s.validate)), "");
     for (i, t) in Target::ALL.iter().enumerate() {
         row(&format!("back end {}", t.name()), format!("{:.2} ms", ms(s.backends[i])), "");

@@ -9,7 +9,7 @@ use crate::diag::Diagnostic;
 use crate::dsl::ast::{BinOp, UnOp};
 use crate::ir::{FnBuilder, ModuleBuilder};
 use crate::material::{FeatureMode, Material, ParamType, TextureDim};
-use crate::specialize::{specialize, Specialized};
+use crate::specialize::{specialize_with, Specialized};
 use crate::variants::VariantKey;
 use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
 // Lowering hashes types and keys many times per expression: FxHash, not SipHash (no
@@ -37,7 +37,19 @@ pub struct Usage {
 
 /// Lowers one variant. Errors here are internal (the checker accepted the program).
 pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga::Module, Usage), Diagnostic> {
-    let spec = specialize(program, m, key).map_err(|e| internal(m, key, "specialisation", e.to_string()))?;
+    lower_with(m, program, key, &crate::specialize::Cache::default())
+}
+
+/// [`lower`], sharing specialised functions with the other variants of `cache` (one cache per
+/// material and program).
+pub fn lower_with(
+    m: &Material,
+    program: &Program,
+    key: &VariantKey,
+    cache: &crate::specialize::Cache,
+) -> Result<(naga::Module, Usage), Diagnostic> {
+    let spec =
+        specialize_with(program, m, key, cache).map_err(|e| internal(m, key, "specialisation", e.to_string()))?;
     lower_specialized(m, program, &spec).map_err(|(func, e)| internal(m, key, &func, e))
 }
 
@@ -45,7 +57,7 @@ pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga:
 fn lower_specialized(
     m: &Material,
     program: &Program,
-    spec: &Specialized,
+    spec: &Specialized<'_>,
 ) -> Result<(naga::Module, Usage), (String, String)> {
     let mut lw = Lowerer::new(m, program, spec);
     for &f in &spec.order {
@@ -74,7 +86,7 @@ enum GlobalKey {
 struct Lowerer<'a> {
     m: &'a Material,
     p: &'a Program,
-    spec: &'a Specialized,
+    spec: &'a Specialized<'a>,
     mb: ModuleBuilder,
     types: HashMap<Ty, Handle<naga::Type>>,
     fns: HashMap<usize, Handle<naga::Function>>,
@@ -85,7 +97,7 @@ struct Lowerer<'a> {
 type R<T> = Result<T, String>;
 
 impl<'a> Lowerer<'a> {
-    fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized) -> Self {
+    fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized<'a>) -> Self {
         Lowerer {
             m,
             p,
