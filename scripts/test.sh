@@ -9,6 +9,8 @@ cargo clippy --workspace --all-targets --quiet -- -D warnings
 # weft-runtime's optional `compile` feature (off by default): lint and test it too, with the
 # workspace's feature set otherwise, so that no dependency is built a second time.
 cargo clippy --workspace --all-targets --features weft-runtime/compile --quiet -- -D warnings
+# The compiler-only CLI (`cargo install --path cli --no-default-features`: no wgpu) must build.
+cargo check --quiet -p weft --no-default-features
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 # The fuzz crate is its own workspace (cargo-fuzz); lint it so it never rots. Running the
 # fuzzers is scripts/fuzz.sh (needs cargo-fuzz), not part of the test command.

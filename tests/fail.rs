@@ -59,7 +59,7 @@ const DOC_MARKER: &str = "<!-- Everything below is generated";
 const UNTESTABLE: &[(Code, &str)] = &[(Code::Internal, "a bug in weft or naga; tests assert that no input raises it")];
 
 /// Test sources searched for codes that no material file raises.
-const CODE_TESTS: &[&str] = &["../compiler/cli/tests", "../runtime/tests", "."];
+const CODE_TESTS: &[&str] = &["../cli/tests", "../runtime/tests", "."];
 
 /// docs/diagnostics.md below its marker: every code with its fix and an example from
 /// `tests/fail` (the case named first for it in codes.txt), or the test that raises it.

@@ -1,7 +1,7 @@
 //! Regenerates `shaders-out/` from `materials/` exactly as `weft build` does. CI then runs
 //! `git diff --exit-code shaders-out`: a change in any output is a reviewed diff.
 
-use weft_compiler::build::build_dir;
+use weft_compiler::library::build_dir;
 use weft_compiler::Options;
 
 #[test]

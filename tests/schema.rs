@@ -47,11 +47,11 @@ fn every_manifest_weft_writes_validates() {
     // The whole feature space of the Standard shader, one target, and the edge cases.
     let all = Options { all_variants: true, targets: vec![weft_compiler::Target::Wgsl], ..Options::default() };
     let out = tmp.path().join("all");
-    weft_compiler::build::build_files(&[root().join("materials/standard.toml")], &out, &all)
+    weft_compiler::library::build_files(&[root().join("materials/standard.toml")], &out, &all)
         .unwrap_or_else(|f| panic!("{}", f.render()));
     check(&v, &std::fs::read_to_string(out.join("manifest.json")).expect("written"), "--all-variants standard");
     let out = tmp.path().join("edge");
-    weft_compiler::build::build_dir(&root().join("tests/edge"), &out, &Options::default())
+    weft_compiler::library::build_dir(&root().join("tests/edge"), &out, &Options::default())
         .unwrap_or_else(|f| panic!("{}", f.render()));
     check(&v, &std::fs::read_to_string(out.join("manifest.json")).expect("written"), "tests/edge");
 }

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
-use weft_compiler::build::build_dir;
+use weft_compiler::library::build_dir;
 use weft_compiler::Options;
 use weft_tests::{files_with_suffix, root, run_tool};
 
@@ -25,7 +25,7 @@ fn outputs() -> &'static Path {
         build_dir(&root().join("tests/edge"), &dir.path().join("out/edge"), &Options::default())
             .unwrap_or_else(|f| panic!("tests/edge must build:\n{}", f.render()));
         let all = Options { all_variants: true, ..Options::default() };
-        weft_compiler::build::build_files(
+        weft_compiler::library::build_files(
             &[root().join("materials/standard.toml")],
             &dir.path().join("out/all-standard"),
             &all,

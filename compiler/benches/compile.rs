@@ -16,7 +16,7 @@ use weft_compiler::{emit, lower, variants, Options, Target};
 
 fn materials() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../materials");
-    weft_compiler::build::material_files(&dir).expect("bundled materials")
+    weft_compiler::library::material_files(&dir).expect("bundled materials")
 }
 
 fn laser() -> weft_compiler::Frontend {
@@ -71,11 +71,11 @@ fn whole_set(c: &mut Criterion) {
     let out = tmp.path().join("out");
     let cold = Options { incremental: false, ..Options::default() };
     g.bench_function("cold_all_targets", |b| {
-        b.iter(|| weft_compiler::build::build_files(&files, &out, &cold).map(|s| s.files).unwrap_or(0))
+        b.iter(|| weft_compiler::library::build_files(&files, &out, &cold).map(|s| s.files).unwrap_or(0))
     });
-    weft_compiler::build::build_files(&files, &out, &Options::default()).expect("builds");
+    weft_compiler::library::build_files(&files, &out, &Options::default()).expect("builds");
     g.bench_function("incremental_noop", |b| {
-        b.iter(|| weft_compiler::build::build_files(&files, &out, &Options::default()).map(|s| s.reused).unwrap_or(0))
+        b.iter(|| weft_compiler::library::build_files(&files, &out, &Options::default()).map(|s| s.reused).unwrap_or(0))
     });
     g.finish();
 }

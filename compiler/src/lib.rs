@@ -10,7 +10,6 @@
 //! The library neither prints nor panics on input: every problem is a [`diag::Diagnostic`].
 
 pub mod abi;
-pub mod build;
 pub mod check;
 pub mod codegen;
 pub mod diag;
@@ -19,6 +18,7 @@ pub mod emit;
 pub mod ide;
 pub mod info;
 pub mod ir;
+pub mod library;
 pub mod lower;
 pub mod material;
 pub mod merge;
@@ -28,8 +28,8 @@ pub mod specialize;
 pub mod stats;
 pub mod variants;
 
-pub use build::{Build, BuildSummary};
 pub use emit::Target;
+pub use library::{Build, BuildSummary};
 
 use diag::{Code, Diagnostic, SourceMap, Span};
 use material::Material;

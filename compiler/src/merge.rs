@@ -9,8 +9,8 @@
 //! (files, GL names, pass lists, resource sets) interned in that order. Every file is checked
 //! against its content-addressed name as it is copied; the output is written atomically.
 
-use crate::build::BuildSummary;
 use crate::diag::{Code, Diagnostic};
+use crate::library::BuildSummary;
 use crate::out_dir;
 use crate::reflect::{self, intern};
 use std::path::{Path, PathBuf};

@@ -22,7 +22,7 @@ use crate::diag::{Code, Diagnostic};
 use std::path::{Component, Path, PathBuf};
 
 /// Files a build writes at the top of its output directory besides the material folders.
-pub const OWN_FILES: [&str; 3] = ["manifest.json", crate::build::FINGERPRINTS_FILE, "materials.rs"];
+pub const OWN_FILES: [&str; 3] = ["manifest.json", crate::library::FINGERPRINTS_FILE, "materials.rs"];
 
 fn io(what: &str, p: &Path, e: std::io::Error) -> Diagnostic {
     Diagnostic::error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))

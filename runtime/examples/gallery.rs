@@ -58,7 +58,7 @@ fn main() -> Result<()> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let tmp = std::env::temp_dir().join(format!("weft-gallery-{}", std::process::id()));
     let options = weft_compiler::Options { targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
-    if let Err(f) = weft_compiler::build::build_dir(&root.join("materials"), &tmp, &options) {
+    if let Err(f) = weft_compiler::library::build_dir(&root.join("materials"), &tmp, &options) {
         eprintln!("{}", f.render());
         std::process::exit(1);
     }

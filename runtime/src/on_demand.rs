@@ -33,7 +33,7 @@ impl OnDemand {
     pub(crate) fn build(files: &[PathBuf]) -> Result<(OnDemand, PathBuf)> {
         let dir = tempfile::tempdir().map_err(|e| Error::Io { path: std::env::temp_dir(), source: e })?;
         let lib = dir.path().join("lib");
-        weft_compiler::build::build_files(files, &lib, &options(None)).map_err(|f| Error::Compile(f.render()))?;
+        weft_compiler::library::build_files(files, &lib, &options(None)).map_err(|f| Error::Compile(f.render()))?;
         let manifest = read_manifest(&lib.join("manifest.json"))?;
         let keys = manifest
             .materials
@@ -51,7 +51,7 @@ impl OnDemand {
             list.push(key.to_string());
         }
         let lib = self.dir.path().join("lib");
-        let summary = weft_compiler::build::build_files(&self.files, &lib, &options(Some(selection.clone())))
+        let summary = weft_compiler::library::build_files(&self.files, &lib, &options(Some(selection.clone())))
             .map_err(|f| Error::Compile(f.render()))?;
         if let Some(why) = summary.skipped.first() {
             if let Some(list) = selection.keys.get_mut(material) {

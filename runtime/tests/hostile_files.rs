@@ -209,7 +209,7 @@ fn a_damaged_shader_file_is_reported_with_its_name() {
     let tmp = tempfile::tempdir().expect("temp dir");
     let lib_dir = tmp.path().join("lib");
     let options = weft_compiler::Options { targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
-    weft_compiler::build::build_files(&[common::root().join("materials/standard.toml")], &lib_dir, &options)
+    weft_compiler::library::build_files(&[common::root().join("materials/standard.toml")], &lib_dir, &options)
         .unwrap_or_else(|f| panic!("{}", f.render()));
     let lib = weft_runtime::Library::open(&lib_dir).expect("opens");
     let m = lib.instance("standard").expect("instance");

@@ -11,7 +11,7 @@ use weft_runtime::*;
 fn build(dir: &std::path::Path, files: &[std::path::PathBuf], all: bool) {
     let options =
         weft_compiler::Options { all_variants: all, targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
-    weft_compiler::build::build_files(files, dir, &options).unwrap_or_else(|f| panic!("{}", f.render()));
+    weft_compiler::library::build_files(files, dir, &options).unwrap_or_else(|f| panic!("{}", f.render()));
 }
 
 #[test]
@@ -243,7 +243,7 @@ fn session(lib: &Library, gpu: &Gpu) -> Vec<Image> {
 fn a_recorded_session_rebuilds_exactly_what_it_drew() {
     let tmp = tempfile::tempdir().expect("tmp");
     let materials = ["laser", "fur", "standard"].map(|m| common::root().join(format!("materials/{m}.toml")));
-    weft_compiler::build::build_files(&materials, &tmp.path().join("all"), &wgsl(None, true))
+    weft_compiler::library::build_files(&materials, &tmp.path().join("all"), &wgsl(None, true))
         .unwrap_or_else(|f| panic!("{}", f.render()));
     let gpu = common::gpu();
     let full = Library::open(tmp.path().join("all")).expect("opens");
@@ -261,8 +261,8 @@ fn a_recorded_session_rebuilds_exactly_what_it_drew() {
 
     let file = tmp.path().join("usage.json");
     full.write_usage(&file).expect("written");
-    let selection = weft_compiler::build::read_usage(&file).expect("reads back");
-    weft_compiler::build::build_files(&materials, &tmp.path().join("used"), &wgsl(Some(selection), false))
+    let selection = weft_compiler::library::read_usage(&file).expect("reads back");
+    weft_compiler::library::build_files(&materials, &tmp.path().join("used"), &wgsl(Some(selection), false))
         .unwrap_or_else(|f| panic!("{}", f.render()));
     let used = Library::open(tmp.path().join("used")).expect("opens");
     assert!(used.manifest.build.as_ref().is_some_and(|b| b.selected));
@@ -297,8 +297,8 @@ fn keys_that_no_longer_exist_are_skipped_and_named() {
         ]}"#,
     )
     .expect("write");
-    let selection = weft_compiler::build::read_usage(&file).expect("reads");
-    let summary = weft_compiler::build::build_files(&[laser], &tmp.path().join("out"), &wgsl(Some(selection), false))
+    let selection = weft_compiler::library::read_usage(&file).expect("reads");
+    let summary = weft_compiler::library::build_files(&[laser], &tmp.path().join("out"), &wgsl(Some(selection), false))
         .unwrap_or_else(|f| panic!("{}", f.render()));
     assert_eq!(summary.variants, 1);
     assert_eq!(summary.skipped.len(), 2, "{:?}", summary.skipped);
@@ -316,7 +316,7 @@ fn spirv_library(dir: &std::path::Path, optimize: Option<weft_compiler::emit::Op
         incremental: false,
         ..Default::default()
     };
-    weft_compiler::build::build_dir(&common::root().join("materials"), dir, &options)
+    weft_compiler::library::build_dir(&common::root().join("materials"), dir, &options)
         .unwrap_or_else(|f| panic!("{}", f.render()));
     Library::open(dir).expect("opens")
 }

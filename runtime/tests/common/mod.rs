@@ -14,7 +14,7 @@ pub fn library_dir() -> &'static Path {
     DIR.get_or_init(|| {
         let dir = tempfile::tempdir().expect("temp dir");
         let options = weft_compiler::Options { targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
-        weft_compiler::build::build_dir(&root().join("materials"), &dir.path().join("lib"), &options)
+        weft_compiler::library::build_dir(&root().join("materials"), &dir.path().join("lib"), &options)
             .unwrap_or_else(|f| panic!("bundled materials must build:\n{}", f.render()));
         dir
     })

@@ -53,7 +53,7 @@ pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
     let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
     let out = tmp.path().join("lib");
     let options = weft_compiler::Options { targets: vec![weft_compiler::Target::Wgsl], ..Default::default() };
-    weft_compiler::build::build_files(files, &out, &options)
+    weft_compiler::library::build_files(files, &out, &options)
         .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
     let lib = Library::open(&out).map_err(runtime)?;
     let gpu = Gpu::new().map_err(runtime)?;

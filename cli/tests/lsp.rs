@@ -290,7 +290,7 @@ fn a_language_server_an_editor_can_use() {
 
 /// A real editor: Debian's Neovim (0.7's built-in LSP client), headless, attached to `weft lsp`
 /// on a material with an error, reports the diagnostic at the right line with its code, and
-/// shows a hover (compiler/cli/tests/editor/nvim_lsp.lua).
+/// shows a hover (cli/tests/editor/nvim_lsp.lua).
 #[test]
 fn neovim_shows_the_diagnostic_and_a_hover() {
     let nvim = Command::new("nvim").arg("--version").output();

@@ -85,7 +85,7 @@ pub(crate) struct Loaded {
 /// Why a compile failed: the rendered text, and the diagnostics when there are some.
 pub(crate) struct CompileFailure {
     pub(crate) text: String,
-    build: Option<Box<weft_compiler::build::BuildFailure>>,
+    build: Option<Box<weft_compiler::library::BuildFailure>>,
 }
 
 impl From<String> for CompileFailure {
@@ -106,7 +106,7 @@ pub(crate) fn compile_one(
     let mut sources = weft_compiler::diag::SourceMap::new();
     let fe = weft_compiler::load(&mut sources, path).map_err(|diagnostics| CompileFailure {
         text: String::new(),
-        build: Some(Box::new(weft_compiler::build::BuildFailure { diagnostics, sources })),
+        build: Some(Box::new(weft_compiler::library::BuildFailure { diagnostics, sources })),
     })?;
     let m = &fe.material;
     let mut chosen: std::collections::BTreeMap<usize, usize> = Default::default();
@@ -146,7 +146,7 @@ fn build_library(path: &Path, selection: Option<weft_compiler::variants::Selecti
         ..Default::default()
     };
     let out = dir.path().join("lib");
-    let summary = weft_compiler::build::build_files(&[path.to_path_buf()], &out, &options)
+    let summary = weft_compiler::library::build_files(&[path.to_path_buf()], &out, &options)
         .map_err(|f| CompileFailure { text: f.render(), build: Some(Box::new(f)) })?;
     // The one variant asked for is not allowed (its constraints): say why.
     if let Some(why) = summary.skipped.first() {

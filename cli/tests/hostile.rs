@@ -33,7 +33,7 @@ fn weft_within(args: &[&str], limit: Duration) -> Output {
 }
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
 fn text(b: &[u8]) -> String {

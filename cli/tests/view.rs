@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 const BACKGROUND: [u8; 3] = [26, 26, 26];
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
 struct Rgba {

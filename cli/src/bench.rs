@@ -126,7 +126,7 @@ fn whole_build(files: &[PathBuf], threads: usize, iterations: u32) -> Result<Dur
     let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
     let out = tmp.path().join("out");
     let cold = Options { incremental: false, ..Options::default() };
-    let (t, r) = best(iterations, || pool.install(|| weft_compiler::build::build_files(files, &out, &cold)));
+    let (t, r) = best(iterations, || pool.install(|| weft_compiler::library::build_files(files, &out, &cold)));
     r.map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
     Ok(t)
 }
@@ -146,7 +146,7 @@ fn incremental_builds(files: &[PathBuf], iterations: u32) -> Result<(Duration, D
     }
     let out = tmp.path().join("out");
     let build = || {
-        weft_compiler::build::build_files(&copies, &out, &Options::default())
+        weft_compiler::library::build_files(&copies, &out, &Options::default())
             .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })
     };
     build()?;
@@ -180,7 +180,7 @@ fn full_space(files: &[PathBuf]) -> Result<(), Failure> {
     let all = Options { incremental: false, all_variants: true, ..Options::default() };
     let t = Instant::now();
     let summary = pool
-        .install(|| weft_compiler::build::build_files(files, &tmp.path().join("out"), &all))
+        .install(|| weft_compiler::library::build_files(files, &tmp.path().join("out"), &all))
         .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
     let build = t.elapsed();
     let mut sources = SourceMap::new();
@@ -222,7 +222,7 @@ fn rayon_pool(threads: usize) -> Result<rayon::ThreadPool, Failure> {
 
 pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let dir = args.dir.unwrap_or_else(|| PathBuf::from("materials"));
-    let files = weft_compiler::build::material_files(&dir).map_err(|d| Failure { diags: vec![d], sources: None })?;
+    let files = weft_compiler::library::material_files(&dir).map_err(|d| Failure { diags: vec![d], sources: None })?;
     #[cfg(feature = "render")]
     if args.render {
         return crate::render_bench::run(&files, args.size, args.iterations);

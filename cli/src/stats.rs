@@ -93,7 +93,7 @@ fn uber_table(files: &[PathBuf], all_variants: bool, budget: u64) -> Result<(), 
 
 pub fn run(args: StatsArgs) -> Result<(), Failure> {
     let files = if args.files.is_empty() {
-        weft_compiler::build::material_files(Path::new("materials"))
+        weft_compiler::library::material_files(Path::new("materials"))
             .map_err(|d| Failure { diags: vec![d], sources: None })?
     } else {
         args.files

@@ -1019,7 +1019,7 @@ mod tests {
     /// user set.
     #[test]
     fn a_saved_material_loads_with_the_current_values_as_defaults() {
-        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let tmp = tempfile::tempdir().expect("temp dir");
         for m in ["standard", "satin"] {
             std::fs::copy(root.join(format!("materials/{m}.toml")), tmp.path().join(format!("{m}.toml")))

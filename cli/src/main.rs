@@ -252,7 +252,7 @@ fn main() -> ExitCode {
             };
             let selection = variants_from
                 .as_deref()
-                .map(weft_compiler::build::read_usage)
+                .map(weft_compiler::library::read_usage)
                 .transpose()
                 .map_err(|d| Failure::from(vec![d]))?;
             let options = Options {
@@ -372,7 +372,7 @@ fn build(
             }
         }
     };
-    let result = weft_compiler::build::build_dir_with_progress(&dir, &out, &options, &progress);
+    let result = weft_compiler::library::build_dir_with_progress(&dir, &out, &options, &progress);
     bar.finish_and_clear();
     match result {
         Ok(summary) => {
