@@ -5,7 +5,7 @@
 //! The stages, one module each: [`material`] (TOML with spans) -> [`dsl`] (pest parser)
 //! -> [`check`] (types, names) -> [`variants`] (the feature space) -> [`lower`] (naga IR
 //! through [`ir`]) -> [`emit`] (validation and back ends) -> [`reflect`] (manifest).
-//! [`build`] writes a whole directory atomically; [`Build`] is the `build.rs` front.
+//! [`library`] writes a whole directory atomically; [`Build`] is the `build.rs` front.
 //!
 //! The library neither prints nor panics on input: every problem is a [`diag::Diagnostic`].
 
