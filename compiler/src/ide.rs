@@ -799,6 +799,40 @@ mod tests {
         assert!(!in_code(text, 0));
     }
 
+    /// The keys completion offers are the schema's, table by table: a bogus key in each table
+    /// makes serde list the keys it accepts, which must be the completion table's.
+    #[test]
+    fn completion_keys_are_the_schema_keys() {
+        let base = "[material]\nname = \"m\"\n";
+        for (table, keys) in SCHEMA {
+            let text = match *table {
+                "" => format!("{base}zzz = 1\n")
+                    .replace("[material]\nname = \"m\"\nzzz = 1\n", "zzz = 1\n[material]\nname = \"m\"\n"),
+                "material" => format!("{base}zzz = 1\n"),
+                "material.passes" => format!("{base}[[material.passes]]\nname = \"p\"\nzzz = 1\n"),
+                t => format!("{base}[{t}{}]\nzzz = 1\n", if t == "variants" { "" } else { ".x" }),
+            };
+            let mut sources = SourceMap::new();
+            let file = sources.add("m.toml", text.clone());
+            let d = material::parse_raw(&sources, file).err().unwrap_or_default();
+            let label = d.first().and_then(|d| d.labels.first()).map(|l| l.message.clone()).unwrap_or_default();
+            // serde: "expected one of `a`, `b`", or "expected `a`" for a single key.
+            let listed: Vec<&str> = label
+                .split_once("expected one of ")
+                .or_else(|| label.split_once("expected "))
+                .map_or("", |(_, keys)| keys)
+                .split(", ")
+                .map(|k| k.trim_matches('`'))
+                .filter(|k| !k.is_empty())
+                .collect();
+            let mut want: Vec<&str> = keys.to_vec();
+            let mut got = listed.clone();
+            want.sort_unstable();
+            got.sort_unstable();
+            assert_eq!(got, want, "table `{table}`:\n{text}\n{label}");
+        }
+    }
+
     #[test]
     fn a_broken_document_still_yields_its_material_and_program() {
         let text = "[material]\nname = \"m\"\nextends = \"weft:standard\"\n\n[params.k]\ntype = \"f32\"\ndefault = 0.5\n\n[code]\nsurface = '''\nfn surface(s: inout Surface) {\n    s.alpha = k + nope;\n}\n'''\n";
