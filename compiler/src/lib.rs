@@ -15,6 +15,7 @@ pub mod codegen;
 pub mod diag;
 pub mod dsl;
 pub mod emit;
+pub mod hash;
 pub mod ide;
 pub mod info;
 pub mod ir;
@@ -114,12 +115,8 @@ pub const COMPILER_FINGERPRINT: &str = env!("WEFT_COMPILER_FINGERPRINT");
 /// prelude and Standard library are part of the compiler's fingerprint). Equal fingerprints
 /// mean byte-identical outputs.
 pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> String {
-    use sha2::{Digest, Sha256};
-    let mut h = Sha256::new();
-    let mut field = |bytes: &[u8]| {
-        h.update((bytes.len() as u64).to_le_bytes());
-        h.update(bytes);
-    };
+    let mut h = hash::Fields::default();
+    let mut field = |bytes: &[u8]| h.field(bytes);
     field(COMPILER_FINGERPRINT.as_bytes());
     let targets: Vec<&str> = options.targets.iter().map(|t| t.name()).collect();
     field(targets.join(",").as_bytes());
@@ -138,7 +135,7 @@ pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> Str
     for &f in &fe.material.files {
         field(sources.text(f).as_bytes());
     }
-    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+    h.finish()
 }
 
 /// Loads and checks the material at `path` (and its `extends` chain).

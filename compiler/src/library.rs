@@ -224,7 +224,7 @@ fn build_sources(
             .map(|(fe, _, _)| format!("{}={}", fe.material.name, fingerprint(fe, &sources, &whole)))
             .collect();
         ids.sort();
-        reflect::sha256_hex(ids.join("\n").as_bytes())
+        crate::hash::sha256_hex(ids.join("\n").as_bytes())
     });
     let written = write_outputs(jobs, out, options, (recovered, shard_build), &guard, &mut diags, progress);
     if diags.iter().any(Diagnostic::is_error) {
@@ -467,7 +467,7 @@ fn write_outputs(
             let sink = |v: &crate::CompiledVariant| -> Result<(), Diagnostic> {
                 let mut fs = Vec::new();
                 for o in &v.outputs {
-                    let sha = reflect::sha256_hex(&o.bytes);
+                    let sha = crate::hash::sha256_hex(&o.bytes);
                     let file = reflect::output_name(o, &sha);
                     let first = {
                         let mut w = written.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?;

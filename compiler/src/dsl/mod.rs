@@ -47,7 +47,7 @@ pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagno
     for pair in program.into_inner() {
         match pair.as_rule() {
             Rule::fn_decl => items.push(Item::Fn(p.fn_decl(pair)?)),
-            Rule::struct_decl => items.push(Item::Struct(p.struct_decl(pair))),
+            Rule::struct_decl => items.push(Item::Struct(p.struct_decl(pair)?)),
             Rule::const_decl => items.push(Item::Const(p.const_decl(pair)?)),
             Rule::EOI => {}
             r => return Err(Diagnostic::internal(format!("unexpected rule {r:?}"))),
@@ -306,19 +306,19 @@ impl P<'_> {
         TypeExpr { name, args, span }
     }
 
-    fn struct_decl(&self, pair: Pair<Rule>) -> StructDecl {
+    fn struct_decl(&self, pair: Pair<Rule>) -> R<StructDecl> {
         let span = self.span(&pair);
         let mut inner = pair.into_inner();
-        let name = self.ident(inner.next().expect("grammar: struct name"));
+        let name = self.ident(part(inner.next(), "struct name")?);
         let fields = inner
             .map(|f| {
                 let mut fi = f.into_inner();
-                let n = self.ident(fi.next().expect("grammar: field name"));
-                let t = self.ty(fi.next().expect("grammar: field type"));
-                (n, t)
+                let n = self.ident(part(fi.next(), "field name")?);
+                let t = self.ty(part(fi.next(), "field type")?);
+                Ok((n, t))
             })
-            .collect();
-        StructDecl { name, fields, span, origin: self.origin.clone() }
+            .collect::<R<Vec<_>>>()?;
+        Ok(StructDecl { name, fields, span, origin: self.origin.clone() })
     }
 
     fn const_decl(&self, pair: Pair<Rule>) -> R<ConstDecl> {
@@ -334,9 +334,9 @@ impl P<'_> {
             }
         }
         Ok(ConstDecl {
-            name: name.expect("grammar: const name"),
+            name: part(name, "const name")?,
             ty,
-            value: value.expect("grammar: const value"),
+            value: part(value, "const value")?,
             span,
             origin: self.origin.clone(),
         })
@@ -353,11 +353,11 @@ impl P<'_> {
                 Rule::ident => name = Some(self.ident(p)),
                 Rule::param => {
                     let mut pi = p.into_inner();
-                    let n = self.ident(pi.next().expect("grammar: param name"));
-                    let mut next = pi.next().expect("grammar: param type");
+                    let n = self.ident(part(pi.next(), "param name")?);
+                    let mut next = part(pi.next(), "param type")?;
                     let inout = next.as_rule() == Rule::inout;
                     if inout {
-                        next = pi.next().expect("grammar: param type");
+                        next = part(pi.next(), "param type")?;
                     }
                     params.push(ParamDecl { name: n, inout, ty: self.ty(next) });
                 }
@@ -374,7 +374,7 @@ impl P<'_> {
                 .note("every `else if` nests one level deeper in the generated code, and a `for` two")
                 .note("help: a long `else if` chain is a lookup: index a `const` array instead"));
         }
-        Ok(FnDecl { name: name.expect("grammar: fn name"), params, ret, body, span, origin: self.origin.clone() })
+        Ok(FnDecl { name: part(name, "fn name")?, params, ret, body, span, origin: self.origin.clone() })
     }
 
     fn block(&self, pair: Pair<Rule>) -> R<Block> {
@@ -389,47 +389,16 @@ impl P<'_> {
     }
 
     fn stmt(&self, pair: Pair<Rule>) -> R<Option<Stmt>> {
+        // The arms live in functions of their own: `stmt` recurses once per nesting level
+        // (an `else if` chain is a nest), so its frame holds only what every level needs.
         let span = self.span(&pair);
         let rule = pair.as_rule();
         let kind = match rule {
             Rule::empty_stmt => return Ok(None),
             Rule::block => StmtKind::Block(self.block(pair)?),
-            Rule::let_stmt | Rule::const_stmt | Rule::var_stmt => {
-                let mut name = None;
-                let mut ty = None;
-                let mut init = None;
-                for p in pair.into_inner() {
-                    match p.as_rule() {
-                        Rule::ident => name = Some(self.ident(p)),
-                        Rule::ty => ty = Some(self.ty(p)),
-                        _ => init = Some(self.expr(p)?),
-                    }
-                }
-                let name = name.expect("grammar: binding name");
-                if rule == Rule::var_stmt {
-                    StmtKind::Var { name, ty, init }
-                } else {
-                    StmtKind::Let { name, ty, init: init.expect("grammar: let value") }
-                }
-            }
-            Rule::if_stmt => {
-                let mut inner = pair.into_inner();
-                let cond = self.expr(inner.next().expect("grammar: if cond"))?;
-                let then = self.block(inner.next().expect("grammar: if body"))?;
-                let otherwise = match inner.next() {
-                    None => None,
-                    Some(p) => self.stmt(p)?.map(Box::new),
-                };
-                StmtKind::If { cond, then, otherwise }
-            }
-            Rule::for_stmt => {
-                let mut inner = pair.into_inner();
-                let var = self.ident(inner.next().expect("grammar: for var"));
-                let from = self.expr(inner.next().expect("grammar: for from"))?;
-                let to = self.expr(inner.next().expect("grammar: for to"))?;
-                let body = self.block(inner.next().expect("grammar: for body"))?;
-                StmtKind::For { var, from, to, body }
-            }
+            Rule::let_stmt | Rule::const_stmt | Rule::var_stmt => self.binding_stmt(pair, rule)?,
+            Rule::if_stmt => self.if_stmt(pair)?,
+            Rule::for_stmt => self.for_stmt(pair)?,
             Rule::return_stmt => StmtKind::Return(match pair.into_inner().next() {
                 Some(e) => Some(self.expr(e)?),
                 None => None,
@@ -437,34 +406,84 @@ impl P<'_> {
             Rule::break_stmt => StmtKind::Break,
             Rule::continue_stmt => StmtKind::Continue,
             Rule::discard_stmt => StmtKind::Discard,
-            Rule::assign_stmt => {
-                let mut inner = pair.into_inner();
-                let target = self.postfix(inner.next().expect("grammar: target"))?;
-                let op = match inner.next().expect("grammar: op").as_str() {
-                    "=" => None,
-                    "+=" => Some(BinOp::Add),
-                    "-=" => Some(BinOp::Sub),
-                    "*=" => Some(BinOp::Mul),
-                    "/=" => Some(BinOp::Div),
-                    "%=" => Some(BinOp::Rem),
-                    "&=" => Some(BinOp::BitAnd),
-                    "|=" => Some(BinOp::BitOr),
-                    "^=" => Some(BinOp::BitXor),
-                    other => return Err(Diagnostic::internal(format!("unknown assignment operator `{other}`"))),
-                };
-                let value = self.expr(inner.next().expect("grammar: value"))?;
-                StmtKind::Assign { target, op, value }
-            }
-            Rule::expr_stmt => StmtKind::Expr(self.expr(pair.into_inner().next().expect("grammar: expr"))?),
+            Rule::assign_stmt => self.assign_stmt(pair)?,
+            Rule::expr_stmt => self.expr_stmt(pair)?,
             r => return Err(Diagnostic::internal(format!("stmt: unexpected {r:?}"))),
         };
         Ok(Some(Stmt { kind, span }))
     }
 
+    #[inline(never)]
+    fn binding_stmt(&self, pair: Pair<Rule>, rule: Rule) -> R<StmtKind> {
+        let mut name = None;
+        let mut ty = None;
+        let mut init = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::ident => name = Some(self.ident(p)),
+                Rule::ty => ty = Some(self.ty(p)),
+                _ => init = Some(self.expr(p)?),
+            }
+        }
+        let name = part(name, "binding name")?;
+        Ok(if rule == Rule::var_stmt {
+            StmtKind::Var { name, ty, init }
+        } else {
+            StmtKind::Let { name, ty, init: part(init, "let value")? }
+        })
+    }
+
+    #[inline(never)]
+    fn if_stmt(&self, pair: Pair<Rule>) -> R<StmtKind> {
+        let mut inner = pair.into_inner();
+        let cond = self.expr(part(inner.next(), "if cond")?)?;
+        let then = self.block(part(inner.next(), "if body")?)?;
+        let otherwise = match inner.next() {
+            None => None,
+            Some(p) => self.stmt(p)?.map(Box::new),
+        };
+        Ok(StmtKind::If { cond, then, otherwise })
+    }
+
+    #[inline(never)]
+    fn for_stmt(&self, pair: Pair<Rule>) -> R<StmtKind> {
+        let mut inner = pair.into_inner();
+        let var = self.ident(part(inner.next(), "for var")?);
+        let from = self.expr(part(inner.next(), "for from")?)?;
+        let to = self.expr(part(inner.next(), "for to")?)?;
+        let body = self.block(part(inner.next(), "for body")?)?;
+        Ok(StmtKind::For { var, from, to, body })
+    }
+
+    #[inline(never)]
+    fn assign_stmt(&self, pair: Pair<Rule>) -> R<StmtKind> {
+        let mut inner = pair.into_inner();
+        let target = self.postfix(part(inner.next(), "target")?)?;
+        let op = match part(inner.next(), "op")?.as_str() {
+            "=" => None,
+            "+=" => Some(BinOp::Add),
+            "-=" => Some(BinOp::Sub),
+            "*=" => Some(BinOp::Mul),
+            "/=" => Some(BinOp::Div),
+            "%=" => Some(BinOp::Rem),
+            "&=" => Some(BinOp::BitAnd),
+            "|=" => Some(BinOp::BitOr),
+            "^=" => Some(BinOp::BitXor),
+            other => return Err(Diagnostic::internal(format!("unknown assignment operator `{other}`"))),
+        };
+        let value = self.expr(part(inner.next(), "value")?)?;
+        Ok(StmtKind::Assign { target, op, value })
+    }
+
+    #[inline(never)]
+    fn expr_stmt(&self, pair: Pair<Rule>) -> R<StmtKind> {
+        Ok(StmtKind::Expr(self.expr(part(pair.into_inner().next(), "expr")?)?))
+    }
+
     fn expr(&self, pair: Pair<Rule>) -> R<Expr> {
         match pair.as_rule() {
             Rule::expr => {
-                let e = self.expr(pair.into_inner().next().expect("grammar: expr"))?;
+                let e = self.expr(part(pair.into_inner().next(), "expr")?)?;
                 if e.depth() > MAX_EXPR_DEPTH {
                     return Err(Diagnostic::error(Code::NestedTooDeep, "expression is nested too deeply")
                         .at(e.span, format!("more than {MAX_EXPR_DEPTH} levels of operators"))
@@ -475,9 +494,9 @@ impl P<'_> {
             Rule::if_expr => {
                 let span = self.span(&pair);
                 let mut inner = pair.into_inner();
-                let c = self.expr(inner.next().expect("grammar"))?;
-                let a = self.expr(inner.next().expect("grammar"))?;
-                let b = self.expr(inner.next().expect("grammar"))?;
+                let c = self.expr(part(inner.next(), "an operand")?)?;
+                let a = self.expr(part(inner.next(), "an operand")?)?;
+                let b = self.expr(part(inner.next(), "an operand")?)?;
                 Ok(Expr { kind: ExprKind::If(Box::new(c), Box::new(a), Box::new(b)), span })
             }
             Rule::bin_expr => self.bin_expr(pair),
@@ -506,7 +525,7 @@ impl P<'_> {
         }
         // Precedence climbing over the flat list (all operators left-associative).
         let mut operands = operands.into_iter();
-        let first = operands.next().expect("grammar: operand");
+        let first = part(operands.next(), "operand")?;
         let rest: Vec<(BinOp, Span, Expr)> = ops.into_iter().zip(operands).map(|((o, s), e)| (o, s, e)).collect();
         let mut iter = rest.into_iter().peekable();
         Ok(climb(first, 0, &mut iter))
@@ -540,7 +559,7 @@ impl P<'_> {
 
     fn postfix(&self, pair: Pair<Rule>) -> R<Expr> {
         let mut inner = pair.into_inner();
-        let first = inner.next().expect("grammar: primary");
+        let first = part(inner.next(), "primary")?;
         let mut e = self.primary(first)?;
         let mut pending_generics: Option<(Ident, Vec<TypeExpr>)> = None;
         if let ExprKind::Call { callee, generics, args } = &e.kind {
@@ -558,11 +577,11 @@ impl P<'_> {
             }
             match p.as_rule() {
                 Rule::member => {
-                    let id = self.ident(p.into_inner().next().expect("grammar: member"));
+                    let id = self.ident(part(p.into_inner().next(), "member")?);
                     e = Expr { span: e.span.join(sp), kind: ExprKind::Member(Box::new(e), id) };
                 }
                 Rule::index => {
-                    let i = self.expr(p.into_inner().next().expect("grammar: index"))?;
+                    let i = self.expr(part(p.into_inner().next(), "index")?)?;
                     e = Expr { span: e.span.join(sp), kind: ExprKind::Index(Box::new(e), Box::new(i)) };
                 }
                 Rule::call_args => {
@@ -617,11 +636,32 @@ impl P<'_> {
                     ExprKind::Call { callee: self.ident(id), generics, args: Vec::new() }
                 }
             }
-            Rule::feature_ref => ExprKind::Feature(self.ident(pair.into_inner().next().expect("grammar: feature"))),
-            Rule::paren => return self.expr(pair.into_inner().next().expect("grammar: paren")),
+            Rule::feature_ref => ExprKind::Feature(self.ident(part(pair.into_inner().next(), "feature")?)),
+            Rule::paren => return self.expr(part(pair.into_inner().next(), "paren")?),
             _ => return self.expr(pair),
         };
         Ok(Expr { kind, span })
+    }
+}
+
+/// A part of a rule the grammar guarantees. Were the grammar and the parser ever to
+/// disagree, the result is an internal diagnostic (exit code 2), never a panic. The error is
+/// one pointer until `?` turns it into a [`Diagnostic`]: the parser recurses once per
+/// nesting level, and large temporaries in every frame would overflow small stacks.
+fn part<T>(x: Option<T>, what: &'static str) -> Result<T, MissingPart> {
+    x.ok_or(MissingPart(what))
+}
+
+/// What [`part`] did not find.
+struct MissingPart(&'static str);
+
+impl From<MissingPart> for Diagnostic {
+    #[cold]
+    fn from(m: MissingPart) -> Diagnostic {
+        Diagnostic::internal(format!(
+            "internal compiler error: the shading-code parser expected {} (the grammar and the parser disagree)",
+            m.0
+        ))
     }
 }
 
@@ -631,7 +671,7 @@ fn climb(mut lhs: Expr, min_prec: u8, rest: &mut std::iter::Peekable<std::vec::I
         if prec < min_prec {
             break;
         }
-        let (op, _, mut rhs) = rest.next().expect("peeked");
+        let Some((op, _, mut rhs)) = rest.next() else { break };
         while let Some((next, _, _)) = rest.peek() {
             if next.precedence() > prec {
                 rhs = climb(rhs, prec + 1, rest);

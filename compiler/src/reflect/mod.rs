@@ -10,7 +10,6 @@ use crate::material::{
 };
 use crate::variants::VariantKey;
 use crate::CompiledMaterial;
-use sha2::{Digest, Sha256};
 use weft_interface as wi;
 
 pub use weft_interface::FORMAT_VERSION;
@@ -29,10 +28,7 @@ pub struct FileEntry {
     pub glsl_names: Vec<(String, String)>,
 }
 
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    let d = Sha256::digest(bytes);
-    d.iter().map(|b| format!("{b:02x}")).collect()
-}
+pub use crate::hash::sha256_hex;
 
 /// The name of an output in its material's folder: content-addressed, `HASH.SUFFIX` with
 /// the first [`wi::FILE_HASH_DIGITS`] hex digits of `sha256`, the hex SHA-256 of its bytes,

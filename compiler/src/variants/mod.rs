@@ -43,7 +43,7 @@ impl VariantKey {
         if stem.len() <= MAX_STEM_BYTES {
             return stem;
         }
-        let hash = crate::reflect::sha256_hex(stem.as_bytes());
+        let hash = crate::hash::sha256_hex(stem.as_bytes());
         // Identifiers are ASCII: any byte index is a character boundary.
         format!("{}~{}", &stem[..MAX_STEM_BYTES - 17], &hash[..16])
     }
