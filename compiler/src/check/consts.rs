@@ -11,7 +11,7 @@
 //! checker's own walk already uses); the build's WGSL re-check still refuses those.
 
 use super::typed::{Builtin, Expr, ExprKind, Literal, Scalar, Ty};
-use crate::dsl::ast::{BinOp, UnOp};
+use crate::dsl::ast::{self, BinOp, UnOp};
 use naga::MathFunction as M;
 
 /// What is wrong with `e` when its operands are fine constants but its own value is not
@@ -212,6 +212,69 @@ fn math(fun: M, a: &[Vec<f64>]) -> Option<Vec<f64>> {
             }
             _ => None,
         },
+        _ => None,
+    }
+}
+
+pub(crate) fn lit_f64(l: Literal) -> f64 {
+    match l {
+        Literal::F32(v) => v as f64,
+        Literal::I32(v) => v as f64,
+        Literal::U32(v) => v as f64,
+        Literal::Bool(b) => f64::from(u8::from(b)),
+    }
+}
+
+pub(super) fn lit_i64(l: Literal) -> i64 {
+    match l {
+        Literal::I32(v) => v as i64,
+        Literal::U32(v) => v as i64,
+        Literal::F32(v) => v as i64,
+        Literal::Bool(b) => i64::from(b),
+    }
+}
+
+/// Folds a scalar constant expression (literals, unary minus, arithmetic).
+pub(crate) fn const_eval(e: &Expr) -> Option<Literal> {
+    match &e.kind {
+        ExprKind::Literal(l) => Some(match (*l, &e.ty) {
+            (l, Ty::AbstractFloat) => Literal::F32(lit_f64(l) as f32),
+            (Literal::U32(v), Ty::AbstractInt) => Literal::I32(v as i32),
+            (l, _) => l,
+        }),
+        ExprKind::Unary(ast::UnOp::Neg, x) => match const_eval(x)? {
+            Literal::F32(v) => Some(Literal::F32(-v)),
+            Literal::I32(v) => v.checked_neg().map(Literal::I32),
+            _ => None,
+        },
+        ExprKind::Binary(op, a, b) => {
+            let (a, b) = (const_eval(a)?, const_eval(b)?);
+            use ast::BinOp::*;
+            match (a, b) {
+                (Literal::F32(x), Literal::F32(y)) => Some(Literal::F32(match op {
+                    Add => x + y,
+                    Sub => x - y,
+                    Mul => x * y,
+                    Div if y != 0.0 => x / y,
+                    _ => return None,
+                })),
+                (Literal::I32(x), Literal::I32(y)) => Some(Literal::I32(match op {
+                    Add => x.checked_add(y)?,
+                    Sub => x.checked_sub(y)?,
+                    Mul => x.checked_mul(y)?,
+                    Div => x.checked_div(y)?,
+                    _ => return None,
+                })),
+                (Literal::U32(x), Literal::U32(y)) => Some(Literal::U32(match op {
+                    Add => x.checked_add(y)?,
+                    Sub => x.checked_sub(y)?,
+                    Mul => x.checked_mul(y)?,
+                    Div => x.checked_div(y)?,
+                    _ => return None,
+                })),
+                _ => None,
+            }
+        }
         _ => None,
     }
 }
