@@ -1,0 +1,285 @@
+//! Reading material files (refusing what must not be opened or is too large) and following
+//! their `extends` chains.
+
+use super::*;
+
+/// Loads material files and their parents into one [`SourceMap`].
+pub struct Loader<'s> {
+    pub sources: &'s mut SourceMap,
+}
+
+/// Where an `extends` name was found.
+pub(super) enum Origin {
+    File(PathBuf),
+    Builtin(&'static str, &'static str),
+}
+
+impl<'s> Loader<'s> {
+    pub fn new(sources: &'s mut SourceMap) -> Self {
+        Loader { sources }
+    }
+
+    /// Reads and resolves the material at `path`.
+    pub fn load_path(&mut self, path: &Path) -> Result<Material, Vec<Diagnostic>> {
+        let file = match self.sources.find(&path.display().to_string()) {
+            Some(f) => f,
+            None => read_source_into(self.sources, path)?,
+        };
+        self.load_file(file, path, &mut Vec::new())
+    }
+
+    /// Resolves a material whose text is already in the source map.
+    pub fn load_file(
+        &mut self,
+        file: FileId,
+        path: &Path,
+        stack: &mut Vec<(String, Span)>,
+    ) -> Result<Material, Vec<Diagnostic>> {
+        let raw = parse_raw(self.sources, file)?;
+        let mut diags = Vec::new();
+        let name = raw.material.get_ref().name.get_ref().clone();
+        let name_span = span_of(self.sources, file, &raw.material.get_ref().name);
+        if !is_identifier(&name) {
+            diags.push(
+                Diagnostic::error(Code::InvalidName, format!("material name `{name}` is not an identifier"))
+                    .at(name_span, "expected ASCII letters, digits and `_` (at most 64), not starting with a digit"),
+            );
+        }
+        // Identity is the file (or built-in), not the name: `standard` may extend `weft:standard`.
+        let identity =
+            std::fs::canonicalize(path).map(|p| p.display().to_string()).unwrap_or_else(|_| path.display().to_string());
+        if let Some((_, first)) = stack.iter().find(|(n, _)| *n == identity) {
+            let mut d = Diagnostic::error(Code::ExtendsCycle, format!("`extends` cycle through material `{name}`"))
+                .at(name_span, "this material is reached again");
+            if !first.is_none() {
+                d = d.also(*first, "extended here");
+            }
+            return Err(vec![d.note(format!("the chain returns to `{}`", path.display()))]);
+        }
+        if stack.len() >= MAX_EXTENDS_DEPTH {
+            return Err(vec![Diagnostic::error(Code::ExtendsTooDeep, "`extends` chain too deep")
+                .at(name_span, format!("more than {MAX_EXTENDS_DEPTH} levels"))]);
+        }
+        stack.push((identity, name_span));
+
+        // The parent first: our items are merged on top of it.
+        let mut base = match &raw.material.get_ref().extends {
+            None => None,
+            Some(ext) => {
+                let ext_span = span_of(self.sources, file, ext);
+                match self.resolve_extends(ext.get_ref(), path) {
+                    None => {
+                        stack.pop();
+                        return Err(vec![Diagnostic::error(
+                            Code::ExtendsNotFound,
+                            format!("material `{}` extends `{}`, which was not found", name, ext.get_ref()),
+                        )
+                        .at(ext_span, "no such material")
+                        .note(format!(
+                            "looked for `{}.toml` beside this file and for a built-in `weft:NAME` ({})",
+                            ext.get_ref(),
+                            BUILTINS.iter().map(|(n, _)| format!("weft:{n}")).collect::<Vec<_>>().join(", ")
+                        ))]);
+                    }
+                    Some(origin) => {
+                        if let Some(last) = stack.last_mut() {
+                            last.1 = ext_span;
+                        }
+                        let parent = match origin {
+                            // A parent shared by several materials is read once.
+                            Origin::File(p) => match self.sources.find(&p.display().to_string()) {
+                                Some(f) => self.load_file(f, &p, stack),
+                                None => match read_source_into(self.sources, &p) {
+                                    Ok(f) => self.load_file(f, &p, stack),
+                                    Err(e) => Err(e),
+                                },
+                            },
+                            Origin::Builtin(n, text) => {
+                                let name = format!("weft:{n}");
+                                let f =
+                                    self.sources.find(&name).unwrap_or_else(|| self.sources.add(name.clone(), text));
+                                self.load_file(f, Path::new(&name), stack)
+                            }
+                        };
+                        match parent {
+                            Ok(p) => Some(p),
+                            Err(e) => {
+                                stack.pop();
+                                return Err(e);
+                            }
+                        }
+                    }
+                }
+            }
+        };
+        stack.pop();
+
+        let mut m = base.take().unwrap_or_else(|| Material {
+            name: String::new(),
+            doc: String::new(),
+            path: PathBuf::new(),
+            file,
+            chain: Vec::new(),
+            files: Vec::new(),
+            params: Vec::new(),
+            textures: Vec::new(),
+            features: Vec::new(),
+            state: RenderState::default(),
+            passes: Vec::new(),
+            filter: Vec::new(),
+            code: Vec::new(),
+            name_span,
+        });
+        m.name = name.clone();
+        m.path = path.to_path_buf();
+        m.file = file;
+        m.name_span = name_span;
+        // Built-ins appear in the chain as `weft:NAME`.
+        let chain_name =
+            if path.to_string_lossy().starts_with("weft:") { path.display().to_string() } else { name.clone() };
+        m.chain.insert(0, chain_name);
+        m.files.insert(0, file);
+        let mut cx = Cx { sources: self.sources, file, diags: &mut diags };
+        cx.merge(&mut m, &raw);
+        if diags.is_empty() {
+            Ok(m)
+        } else {
+            Err(diags)
+        }
+    }
+
+    fn resolve_extends(&self, name: &str, from: &Path) -> Option<Origin> {
+        if let Some(b) = name.strip_prefix("weft:") {
+            return BUILTINS.iter().find(|(n, _)| *n == b).map(|(n, t)| Origin::Builtin(n, t));
+        }
+        if !is_identifier(name) {
+            return None;
+        }
+        let dir = from.parent()?;
+        let candidate = dir.join(format!("{name}.toml"));
+        candidate.is_file().then_some(Origin::File(candidate))
+    }
+}
+
+/// Why `path` cannot be read as a source file (`"a directory"`, `"a FIFO"`, `"a dangling
+/// symbolic link"`, ...), or `None` for a regular file or a link to one. Looks without
+/// opening, so a FIFO never blocks.
+pub fn file_kind(path: &Path) -> Option<&'static str> {
+    use std::io::ErrorKind;
+    let link = std::fs::symlink_metadata(path).ok()?.file_type().is_symlink();
+    let meta = match std::fs::metadata(path) {
+        Ok(m) => m,
+        Err(e) if link && e.kind() == ErrorKind::NotFound => return Some("a dangling symbolic link"),
+        Err(e) if link && e.raw_os_error() == Some(40) => return Some("a symbolic link loop"),
+        Err(_) if link => return Some("a symbolic link that cannot be followed"),
+        Err(_) => return None,
+    };
+    let t = meta.file_type();
+    if t.is_file() {
+        return None;
+    }
+    if t.is_dir() {
+        return Some("a directory");
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return Some("a FIFO");
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return Some("a device");
+        }
+        if t.is_socket() {
+            return Some("a socket");
+        }
+    }
+    Some("not a regular file")
+}
+
+/// Reads a material file into `sources`, refusing missing, non-regular, oversized and
+/// non-UTF-8 files with a diagnostic. The last two point into the file (`FILE:1:1` for
+/// the size, the line and column of the first bad byte for UTF-8).
+pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, Vec<Diagnostic>> {
+    use std::io::Read;
+    let name = path.display().to_string();
+    let cannot =
+        |e: std::io::Error| vec![Diagnostic::error(Code::FileUnreadable, format!("cannot read `{name}`: {e}"))];
+    // Looked at before opening: opening a FIFO would wait for a writer forever.
+    if let Some(kind) = file_kind(path) {
+        return Err(vec![Diagnostic::error(Code::NotAFile, format!("`{name}` is {kind}, not a material file"))]);
+    }
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    // Never read more than the limit (a file may grow, a device never ends).
+    if !file.metadata().map_err(cannot)?.is_file() {
+        return Err(vec![Diagnostic::error(Code::NotAFile, format!("`{name}` is not a regular file"))]);
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES as u64 + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() > MAX_FILE_BYTES {
+        let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(bytes.len() as u64);
+        // Only the first line is kept, for the location.
+        let first = String::from_utf8_lossy(&bytes[..bytes.len().min(200)]);
+        let first = first.lines().next().unwrap_or("").to_string();
+        let len = first.len();
+        let f = sources.add(name.clone(), first);
+        return Err(vec![Diagnostic::error(
+            Code::FileTooLarge,
+            format!("material file is {size} bytes; the limit is {MAX_FILE_BYTES} bytes"),
+        )
+        .at(sources.span(f, 0..len.min(1)), "refused before parsing")]);
+    }
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(sources.add(name, text)),
+        Err(e) => {
+            let valid = e.utf8_error().valid_up_to();
+            let bad = e.as_bytes()[valid];
+            // The text up to the bad byte, control characters shown as U+FFFD (line and
+            // column stay those of the file); nothing after it is printed.
+            let prefix = String::from_utf8_lossy(&e.as_bytes()[..valid]);
+            let mut text: String =
+                prefix.chars().map(|c| if c.is_control() && !"\n\r\t".contains(c) { '\u{FFFD}' } else { c }).collect();
+            let at = text.len();
+            text.push('\u{FFFD}');
+            let f = sources.add(name, text);
+            Err(vec![Diagnostic::error(Code::NotUtf8, "material file is not UTF-8 text")
+                .at(sources.span(f, at..at + '\u{FFFD}'.len_utf8()), format!("invalid byte 0x{bad:02X}"))])
+        }
+    }
+}
+
+/// TOML text -> the raw schema, with TOML and schema errors as diagnostics.
+pub fn parse_raw(sources: &SourceMap, file: FileId) -> Result<RawMaterialFile, Vec<Diagnostic>> {
+    let text = sources.text(file);
+    if text.len() > MAX_FILE_BYTES {
+        return Err(vec![Diagnostic::error(
+            Code::FileTooLarge,
+            format!("material file is {} bytes; the limit is {MAX_FILE_BYTES}", text.len()),
+        )]);
+    }
+    toml::from_str::<RawMaterialFile>(text).map_err(|e| {
+        let msg = e.message().trim().to_string();
+        let (code, headline, label) = describe_toml_error(&msg);
+        let mut d = Diagnostic::error(code, headline);
+        d = match e.span() {
+            Some(r) => d.at(sources.span(file, r), label),
+            None => d.note(format!("in {}", sources.name(file))),
+        };
+        vec![d]
+    })
+}
+
+pub(super) fn describe_toml_error(msg: &str) -> (Code, &'static str, String) {
+    let first = msg.lines().next().unwrap_or(msg).to_string();
+    if first.starts_with("unknown field") {
+        (Code::UnknownKey, "unknown key in material file", first)
+    } else if first.starts_with("missing field") {
+        (Code::MissingKey, "missing required key", first)
+    } else if first.starts_with("invalid type") || first.starts_with("invalid value") {
+        (Code::WrongTomlType, "wrong type of value", first)
+    } else if first.starts_with("duplicate key") {
+        (Code::DuplicateKey, "duplicate key", first)
+    } else {
+        (Code::TomlSyntax, "TOML syntax error", first)
+    }
+}
