@@ -7,7 +7,7 @@
 //! program. Lowering declares with it, emit binds with it, reflection publishes it.
 
 use crate::check::typed::{Program, Scalar, StructDef, Ty};
-use crate::ir::{ModuleBuilder, StructLayout};
+use crate::ir::{IrError, ModuleBuilder, StructLayout};
 use crate::material::{FeatureMode, Material, ParamType};
 use naga::{Binding, Handle, ResourceBinding};
 
@@ -115,7 +115,7 @@ pub fn material_block_members(m: &Material) -> Vec<(String, BlockMember)> {
 pub fn declare_material_block(
     mb: &mut ModuleBuilder,
     m: &Material,
-) -> Result<Option<(Handle<naga::Type>, StructLayout)>, String> {
+) -> Result<Option<(Handle<naga::Type>, StructLayout)>, IrError> {
     let members = material_block_members(m);
     if members.is_empty() {
         return Ok(None);
@@ -151,7 +151,7 @@ pub fn struct_layout(program: &Program, name: &str) -> Option<StructLayout> {
 
 /// How the fields of a struct are bound when it is an entry point's input or output:
 /// `(struct, field index) -> binding`.
-pub type FieldBinding<'a> = dyn Fn(&StructDef, usize) -> Result<Option<Binding>, String> + 'a;
+pub type FieldBinding<'a> = dyn Fn(&StructDef, usize) -> Result<Option<Binding>, IrError> + 'a;
 
 /// Declares DSL type `ty` in `mb` (WGSL's layout; struct fields bound by `binding`).
 pub fn declare_type(
@@ -159,7 +159,7 @@ pub fn declare_type(
     program: &Program,
     ty: &Ty,
     binding: &FieldBinding,
-) -> Result<Handle<naga::Type>, String> {
+) -> Result<Handle<naga::Type>, IrError> {
     Ok(match ty {
         Ty::Scalar(s) => mb.scalar(naga_scalar(*s)),
         Ty::Vector(n, s) => mb.vector(*n, naga_scalar(*s)),
@@ -179,7 +179,7 @@ pub fn declare_type(
         }
         Ty::Texture2d => mb.texture(false),
         Ty::TextureCube => mb.texture(true),
-        other => return Err(format!("type {other:?} has no naga form")),
+        other => return Err(IrError::NoNagaForm(format!("{other:?}"))),
     })
 }
 
@@ -196,7 +196,7 @@ pub fn naga_scalar(s: Scalar) -> naga::Scalar {
 /// The bindings of the entry points' IO structs: `VertexInput` fields are the engine's vertex
 /// attributes (or the instance and vertex index), `Varyings` fields are locations in order
 /// (`clip_position` is the position; integers are flat), every other struct is unbound.
-pub fn io_binding(def: &StructDef, field: usize) -> Result<Option<Binding>, String> {
+pub fn io_binding(def: &StructDef, field: usize) -> Result<Option<Binding>, IrError> {
     let (name, fty) = &def.fields[field];
     let location = |location: u32, flat: bool| Binding::Location {
         location,
@@ -214,7 +214,7 @@ pub fn io_binding(def: &StructDef, field: usize) -> Result<Option<Binding>, Stri
                     .iter()
                     .find(|(n, _, _)| *n == other)
                     .map(|(_, l, _)| *l)
-                    .ok_or_else(|| format!("VertexInput field `{other}` is not a known attribute"))?;
+                    .ok_or_else(|| IrError::UnknownAttribute(other.to_string()))?;
                 Binding::Location {
                     location: loc,
                     interpolation: None,

@@ -35,6 +35,35 @@ pub struct StructLayout {
     pub span: u32,
 }
 
+/// An internal error while building IR: a broken invariant of the checked and specialised
+/// program, or of this builder. Never the user's fault (the checker reports those); the
+/// caller turns it into an internal diagnostic naming the material, variant and function.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum IrError {
+    /// naga's layouter refused a type.
+    #[error("layout: {0}")]
+    Layout(String),
+    #[error("array of length 0")]
+    ZeroLengthArray,
+    /// A DSL type with no naga form reached lowering (void, an abstract literal, an error).
+    #[error("type {0} has no naga form")]
+    NoNagaForm(String),
+    /// A `VertexInput` field that is no engine vertex attribute (the checker refuses those).
+    #[error("VertexInput field `{0}` is not a known attribute")]
+    UnknownAttribute(String),
+    /// A struct the prelude or Standard must declare is missing.
+    #[error("the program has no `{0}` struct")]
+    MissingStruct(&'static str),
+    /// A type or global the preparation walk should have created.
+    #[error("{0} was not prepared")]
+    NotPrepared(String),
+    #[error("local `{0}` used before it was built")]
+    LocalBeforeBuilt(String),
+    /// Any other broken invariant, named.
+    #[error("{0}")]
+    Invariant(&'static str),
+}
+
 /// Builds one `naga::Module`.
 pub struct ModuleBuilder {
     module: Module,
@@ -96,22 +125,22 @@ impl ModuleBuilder {
         self.intern(TypeInner::Pointer { base, space }, None)
     }
 
-    fn layout(&mut self, ty: Handle<Type>) -> Result<naga::proc::TypeLayout, String> {
-        self.layouter.update(self.module.to_ctx()).map_err(|e| format!("layout: {e}"))?;
+    fn layout(&mut self, ty: Handle<Type>) -> Result<naga::proc::TypeLayout, IrError> {
+        self.layouter.update(self.module.to_ctx()).map_err(|e| IrError::Layout(e.to_string()))?;
         Ok(self.layouter[ty])
     }
 
     /// Size and alignment (WGSL rules).
-    fn size_align(&mut self, ty: Handle<Type>) -> Result<(u32, naga::proc::Alignment), String> {
+    fn size_align(&mut self, ty: Handle<Type>) -> Result<(u32, naga::proc::Alignment), IrError> {
         let l = self.layout(ty)?;
         Ok((l.size, l.alignment))
     }
 
     /// A fixed-size array with WGSL's stride.
-    pub fn array(&mut self, base: Handle<Type>, len: u32) -> Result<Handle<Type>, String> {
+    pub fn array(&mut self, base: Handle<Type>, len: u32) -> Result<Handle<Type>, IrError> {
         let (size, align) = self.size_align(base)?;
         let stride = align.round_up(size);
-        let size = naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or("array of length 0")?);
+        let size = naga::ArraySize::Constant(std::num::NonZeroU32::new(len).ok_or(IrError::ZeroLengthArray)?);
         Ok(self.intern(TypeInner::Array { base, size, stride }, None))
     }
 
@@ -120,7 +149,7 @@ impl ModuleBuilder {
         &mut self,
         name: &str,
         members: &[(String, Handle<Type>, Option<Binding>)],
-    ) -> Result<(Handle<Type>, StructLayout), String> {
+    ) -> Result<(Handle<Type>, StructLayout), IrError> {
         let mut offset = 0u32;
         let mut max_align = naga::proc::Alignment::ONE;
         let mut out = Vec::new();

@@ -7,7 +7,7 @@
 use crate::check::typed::*;
 use crate::diag::Diagnostic;
 use crate::dsl::ast::{BinOp, UnOp};
-use crate::ir::{FnBuilder, ModuleBuilder};
+use crate::ir::{FnBuilder, IrError, ModuleBuilder};
 use crate::material::{FeatureMode, Material, ParamType, TextureDim};
 use crate::specialize::{specialize_with, Specialized};
 use crate::variants::VariantKey;
@@ -50,7 +50,7 @@ pub fn lower_with(
 ) -> Result<(naga::Module, Usage), Diagnostic> {
     let spec =
         specialize_with(program, m, key, cache).map_err(|e| internal(m, key, "specialisation", e.to_string()))?;
-    lower_specialized(m, program, &spec).map_err(|(func, e)| internal(m, key, &func, e))
+    lower_specialized(m, program, &spec).map_err(|(func, e)| internal(m, key, &func, e.to_string()))
 }
 
 /// Lowers a specialised variant; an error names the function it arose in.
@@ -58,7 +58,7 @@ fn lower_specialized(
     m: &Material,
     program: &Program,
     spec: &Specialized<'_>,
-) -> Result<(naga::Module, Usage), (String, String)> {
+) -> Result<(naga::Module, Usage), (String, IrError)> {
     let mut lw = Lowerer::new(m, program, spec);
     for &f in &spec.order {
         lw.lower_function(f).map_err(|e| (program.functions[f].name.clone(), e))?;
@@ -94,7 +94,7 @@ struct Lowerer<'a> {
     usage: Usage,
 }
 
-type R<T> = Result<T, String>;
+type R<T> = Result<T, IrError>;
 
 impl<'a> Lowerer<'a> {
     fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized<'a>) -> Self {
@@ -133,7 +133,7 @@ impl<'a> Lowerer<'a> {
                     GlobalKey::Frame => ("frame", "FrameUniforms", GROUP_FRAME),
                     _ => ("draw", "DrawUniforms", GROUP_DRAW),
                 };
-                let id = self.p.struct_id(sname).ok_or(format!("prelude lacks {sname}"))?;
+                let id = self.p.struct_id(sname).ok_or(IrError::MissingStruct(sname))?;
                 let ty = self.ty(&Ty::Struct(id))?;
                 if k == GlobalKey::Frame {
                     self.usage.frame = true;
@@ -153,7 +153,8 @@ impl<'a> Lowerer<'a> {
             }
             GlobalKey::MaterialBlock => {
                 self.usage.material_block = true;
-                let (ty, _) = declare_material_block(&mut self.mb, self.m)?.ok_or("material has no uniform block")?;
+                let (ty, _) = declare_material_block(&mut self.mb, self.m)?
+                    .ok_or(IrError::Invariant("material has no uniform block"))?;
                 self.mb.global("material", uniform, Some((GROUP_MATERIAL, UNIFORM_BINDING)), ty)
             }
             GlobalKey::Texture(i) => {
@@ -180,7 +181,7 @@ impl<'a> Lowerer<'a> {
 
     fn lower_function(&mut self, fi: usize) -> R<()> {
         let spec = self.spec;
-        let f = spec.function(fi).ok_or("an unreachable function was lowered")?;
+        let f = spec.function(fi).ok_or(IrError::Invariant("an unreachable function was lowered"))?;
         let mut param_tys = Vec::new();
         for p in &f.params {
             let t = self.ty(&p.ty)?;
@@ -200,13 +201,13 @@ impl<'a> Lowerer<'a> {
     }
 
     fn entry_points(&mut self, vs: usize, fs: usize) -> R<()> {
-        let vin = self.p.struct_id("VertexInput").ok_or("no VertexInput struct")?;
-        let vout = self.p.struct_id("Varyings").ok_or("no Varyings struct")?;
+        let vin = self.p.struct_id("VertexInput").ok_or(IrError::MissingStruct("VertexInput"))?;
+        let vout = self.p.struct_id("Varyings").ok_or(IrError::MissingStruct("Varyings"))?;
         let vin_ty = self.ty(&Ty::Struct(vin))?;
         let vout_ty = self.ty(&Ty::Struct(vout))?;
         let vec4 = self.ty(&Ty::vec(4))?;
-        let vs_fn = *self.fns.get(&vs).ok_or("vertex_main not lowered")?;
-        let fs_fn = *self.fns.get(&fs).ok_or("fragment_main not lowered")?;
+        let vs_fn = *self.fns.get(&vs).ok_or(IrError::Invariant("vertex_main not lowered"))?;
+        let fs_fn = *self.fns.get(&fs).ok_or(IrError::Invariant("fragment_main not lowered"))?;
         let stages = [
             (VS_ENTRY, naga::ShaderStage::Vertex, vin_ty, vout_ty, None, vs_fn),
             (
@@ -423,11 +424,11 @@ type H = Handle<naga::Expression>;
 
 impl Body<'_, '_> {
     fn ty(&self, t: &Ty) -> R<Handle<naga::Type>> {
-        self.pre.types.get(t).copied().ok_or_else(|| format!("type {t:?} was not prepared"))
+        self.pre.types.get(t).copied().ok_or_else(|| IrError::NotPrepared(format!("type {t:?}")))
     }
 
     fn global(&mut self, k: GlobalKey, span: naga::Span) -> R<H> {
-        let g = *self.pre.globals.get(&k).ok_or("global was not prepared")?;
+        let g = *self.pre.globals.get(&k).ok_or_else(|| IrError::NotPrepared("a global".into()))?;
         Ok(self.fb.global(g, span))
     }
 
@@ -457,7 +458,7 @@ impl Body<'_, '_> {
                 self.locals[*id] = Some(Slot::Value(h));
             }
             StmtKind::Var(id, init) => {
-                let ty = self.local_tys[*id].ok_or("untyped local")?;
+                let ty = self.local_tys[*id].ok_or(IrError::Invariant("untyped local"))?;
                 let name = self.f.locals[*id].name.clone();
                 let ptr = self.fb.local(&name, ty, span);
                 if let Some(e) = init {
@@ -470,7 +471,7 @@ impl Body<'_, '_> {
                 self.locals[*id] = Some(Slot::Pointer(ptr));
             }
             StmtKind::Assign { place, op, value } => {
-                let ptr = self.place(place)?.ok_or("assignment target is not a place")?;
+                let ptr = self.place(place)?.ok_or(IrError::Invariant("assignment target is not a place"))?;
                 let v = self.expr(value)?;
                 let v = match op {
                     None => v,
@@ -587,11 +588,15 @@ impl Body<'_, '_> {
 
     fn call(&mut self, fi: usize, args: &[Expr], e: &Expr) -> R<Option<H>> {
         let span = e.span.to_naga();
-        let callee = *self.fns.get(&fi).ok_or("callee not lowered before caller")?;
+        let callee = *self.fns.get(&fi).ok_or(IrError::Invariant("callee not lowered before caller"))?;
         let inout: Vec<bool> = self.p.functions[fi].params.iter().map(|p| p.inout).collect();
         let mut hs = Vec::new();
         for (a, io) in args.iter().zip(inout) {
-            hs.push(if io { self.place(a)?.ok_or("inout argument is not a place")? } else { self.expr(a)? });
+            hs.push(if io {
+                self.place(a)?.ok_or(IrError::Invariant("inout argument is not a place"))?
+            } else {
+                self.expr(a)?
+            });
         }
         Ok(self.fb.call(callee, hs, e.ty != Ty::Void, span))
     }
@@ -604,7 +609,7 @@ impl Body<'_, '_> {
             ExprKind::Local(id) => match self.locals[*id] {
                 Some(Slot::Value(h)) => Ok(h),
                 Some(Slot::Pointer(p)) => Ok(self.fb.load(p, span)),
-                None => Err(format!("local `{}` used before it was built", self.f.locals[*id].name)),
+                None => Err(IrError::LocalBeforeBuilt(self.f.locals[*id].name.clone())),
             },
             ExprKind::Arg(i) => {
                 let a = self.fb.argument(*i, span);
@@ -615,7 +620,7 @@ impl Body<'_, '_> {
                 }
             }
             ExprKind::Param(i) => {
-                let ptr = self.place(e)?.ok_or("param place")?;
+                let ptr = self.place(e)?.ok_or(IrError::Invariant("param place"))?;
                 let v = self.fb.load(ptr, span);
                 if self.m.params[*i].ty == ParamType::Bool {
                     let zero = self.fb.literal(naga::Literal::U32(0), span);
@@ -628,12 +633,13 @@ impl Body<'_, '_> {
                 // Only dynamic features are left after specialisation: the value index lives
                 // in the material block.
                 if self.m.features[*feature].mode != FeatureMode::Dynamic {
-                    return Err("a static feature test survived specialisation".into());
+                    return Err(IrError::Invariant("a static feature test survived specialisation"));
                 }
                 let member = material_block_members(self.m)
                     .iter()
                     .position(|(n, _)| *n == format!("feature_{}", self.m.features[*feature].name))
-                    .ok_or("dynamic feature missing from the block")? as u32;
+                    .ok_or(IrError::Invariant("dynamic feature missing from the block"))?
+                    as u32;
                 let block = self.global(GlobalKey::MaterialBlock, span)?;
                 let ptr = self.fb.access_index(block, member, span);
                 let v = self.fb.load(ptr, span);
@@ -650,10 +656,10 @@ impl Body<'_, '_> {
                 }
             }
             ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment) => {
-                Err("a texture is not a value".into())
+                Err(IrError::Invariant("a texture is not a value"))
             }
             ExprKind::Engine(_) => {
-                let p = self.place(e)?.ok_or("engine place")?;
+                let p = self.place(e)?.ok_or(IrError::Invariant("engine place"))?;
                 Ok(self.fb.load(p, span))
             }
             ExprKind::Unary(op, x) => {
@@ -707,13 +713,13 @@ impl Body<'_, '_> {
                 }
             }
             ExprKind::Call(fi, args) => {
-                self.call(*fi, args, e)?.ok_or_else(|| "a call without a value used as a value".into())
+                self.call(*fi, args, e)?.ok_or(IrError::Invariant("a call without a value used as a value"))
             }
             ExprKind::Builtin(b, args) => self.builtin(*b, args, e),
             ExprKind::Construct(args) => self.construct(&e.ty, args, span),
             ExprKind::Convert(x) => {
                 let v = self.expr(x)?;
-                let s = e.ty.scalar().ok_or("conversion to a non-scalar type")?;
+                let s = e.ty.scalar().ok_or(IrError::Invariant("conversion to a non-scalar type"))?;
                 let width = if s == Scalar::Bool { 1 } else { 4 };
                 Ok(self.fb.cast(v, scalar_kind(s), Some(width), span))
             }
