@@ -163,6 +163,8 @@ enum Command {
         /// Full or partial key, e.g. `curve=sin,control=custom` (others take their default).
         #[arg(long, default_value = "")]
         variant: String,
+        /// A target (wgsl, spirv, glsl, glsl-es, hlsl, msl, hlsl-direct), or `specialized`: the
+        /// variant's program after the specialisation stage, as DSL-like text.
         #[arg(long, default_value = "wgsl")]
         target: String,
         /// For per-stage targets (GLSL): vertex or fragment.
@@ -432,10 +434,18 @@ fn list_variants(sources: &mut SourceMap, file: &Path, budget: u64, limit: Optio
 }
 
 fn emit(sources: &mut SourceMap, file: &Path, variant: &str, target: &str, stage: Option<&str>) -> Result<(), Failure> {
-    let target = parse_targets(Some(vec![target.to_string()]))?[0];
+    let specialized = target == "specialized";
+    let target = if specialized { Target::Wgsl } else { parse_targets(Some(vec![target.to_string()]))?[0] };
     let fe = weft_compiler::load(sources, file)?;
     let key = variants::parse_key(&fe.material, variant)
         .map_err(|m| Failure::from(vec![Diagnostic::error(Code::NotAVariantKey, m)]))?;
+    if specialized {
+        // What the variant computes once its static features are folded (what lowering reads).
+        let spec = weft_compiler::specialize::specialize(&fe.program, &fe.material, &key)
+            .map_err(|e| Failure::from(vec![Diagnostic::internal(e.to_string())]))?;
+        let text = spec.dump(&fe.program, &fe.material);
+        return std::io::stdout().write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write to stdout: {e}")));
+    }
     let v = weft_compiler::compile_variant(&fe, &key, &[target]).map_err(|d| vec![d])?;
     let stage = match stage {
         None => None,

@@ -719,3 +719,19 @@ fn diagnostics_outside_material_files_have_stable_codes_in_both_formats() {
         assert!(line.starts_with('{'), "only JSON on stderr: {line}");
     }
 }
+
+/// `weft emit --target specialized`: the variant's program after specialisation, where the
+/// static features are folded (what a variant really computes, before any back end).
+#[test]
+fn emit_prints_the_specialised_program_of_a_variant() {
+    let text_of = |variant: &str| {
+        let o = weft(&["emit", "materials/laser.toml", "--target", "specialized", "--variant", variant]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        text(&o.stdout)
+    };
+    let custom = text_of("control=custom,curve=sin");
+    let ring = text_of("control=hue_ring,curve=cos");
+    assert!(custom.contains("fn fragment_main(") && custom.contains("fn vertex_main("), "{custom}");
+    assert_ne!(custom, ring, "different static features, different programs");
+    assert!(!custom.contains("feature.control") && !custom.contains("feature.curve"), "static tests are folded");
+}
