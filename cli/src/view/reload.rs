@@ -1,0 +1,177 @@
+//! Reloading and variants: file events, background compiles of the shown variant or a newly
+//! picked one, and carrying the user's values over to the new material.
+
+use super::*;
+
+impl Viewer {
+    /// File events, finished background compiles, and new compiles when due.
+    pub(super) fn poll_reload(&mut self) {
+        let mut changed = false;
+        while self.changes.try_recv().is_ok() {
+            changed = true;
+        }
+        if changed {
+            // Editors write in several steps: wait until the file has been quiet briefly.
+            self.reload_due = Some(Instant::now() + Duration::from_millis(150));
+        }
+        if let Some(due) = self.reload_due {
+            if Instant::now() >= due && !self.compiling {
+                self.reload_due = None;
+                self.spawn_compile(Compile::Reload, self.static_features(&[]));
+            } else {
+                self.ctx.request_repaint_after(Duration::from_millis(50));
+            }
+        }
+        while let Ok((what, result)) = self.reload_rx.try_recv() {
+            self.compiling = false;
+            match (what, result) {
+                (Compile::Reload, Ok(loaded)) => match self.carry_over(&loaded, &[]) {
+                    Ok(instance) => {
+                        // The sources changed: variants compiled before are stale.
+                        self.variants.clear();
+                        self.loaded = loaded;
+                        self.instance = instance;
+                        self.error = None;
+                        self.reloads += 1;
+                        self.status = format!("reloaded ({})", self.reloads);
+                        println!("weft view: reloaded {} ({})", self.path.display(), self.reloads);
+                        self.dirty = true;
+                    }
+                    Err(e) => self.error = Some(e),
+                },
+                (Compile::Variant(wanted), Ok(loaded)) => {
+                    self.pending = None;
+                    let key = self.key_of(&wanted);
+                    match self.switch_to(loaded, &wanted) {
+                        Ok(()) => {
+                            self.error = None;
+                            self.status = format!("compiled {key}");
+                            println!("weft view: compiled variant {key}");
+                        }
+                        Err(e) => self.status = e,
+                    }
+                }
+                (Compile::Reload, Err(text)) => {
+                    self.status = "compile error: showing the last good material".into();
+                    println!("weft view: compile error in {}", self.path.display());
+                    self.error = Some(text);
+                }
+                (Compile::Variant(_), Err(text)) => {
+                    self.pending = None;
+                    self.status = "that variant does not compile: showing the last one".into();
+                    self.error = Some(text);
+                }
+            }
+        }
+    }
+
+    /// The static feature values shown, with `overrides` applied.
+    pub(super) fn static_features(&self, overrides: &[(String, String)]) -> Vec<(String, String)> {
+        let mut out: Vec<(String, String)> = self
+            .instance
+            .info
+            .features
+            .iter()
+            .filter(|f| f.mode == weft_runtime::manifest::FeatureMode::Static)
+            .filter_map(|f| self.instance.feature(&f.name).ok().map(|v| (f.name.clone(), v.to_string())))
+            .collect();
+        for (k, v) in overrides {
+            match out.iter_mut().find(|(n, _)| n == k) {
+                Some(slot) => slot.1 = v.clone(),
+                None => out.push((k.clone(), v.clone())),
+            }
+        }
+        out
+    }
+
+    pub(super) fn key_of(&self, features: &[(String, String)]) -> String {
+        features.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(",")
+    }
+
+    /// Shows the variant with these static feature values changed: at once when it was
+    /// compiled before, else after a background compile (the current one stays on screen).
+    pub(super) fn request_variant(&mut self, overrides: Vec<(String, String)>) {
+        for (k, _) in &overrides {
+            self.touched.insert(k.clone());
+        }
+        let wanted = self.static_features(&overrides);
+        let key = self.key_of(&wanted);
+        if let Some(loaded) = self.variants.remove(&key) {
+            if let Err(e) = self.switch_to(loaded, &wanted) {
+                self.status = e;
+            }
+            return;
+        }
+        if self.compiling {
+            self.status = "busy compiling; pick it again in a moment".into();
+            return;
+        }
+        self.pending = Some(wanted.clone());
+        self.spawn_compile(Compile::Variant(wanted.clone()), wanted);
+        self.status = format!("compiling {key}…");
+    }
+
+    /// Shows `loaded` (a one-variant library) with what the user changed carried over; the
+    /// library shown so far is kept for switching back.
+    pub(super) fn switch_to(&mut self, loaded: Loaded, wanted: &[(String, String)]) -> Result<(), String> {
+        let instance = self.carry_over(&loaded, wanted)?;
+        let old = std::mem::replace(&mut self.loaded, loaded);
+        self.variants.insert(old.lib_key(), old);
+        self.instance = instance;
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(super) fn spawn_compile(&mut self, what: Compile, features: Vec<(String, String)>) {
+        self.compiling = true;
+        if matches!(what, Compile::Reload) {
+            self.status = "compiling…".into();
+        }
+        let (tx, path, ctx) = (self.reload_tx.clone(), self.path.clone(), self.ctx.clone());
+        std::thread::spawn(move || {
+            let _ = tx.send((what, compile_one(&path, &features, &[]).map_err(|f| f.text)));
+            ctx.request_repaint();
+        });
+    }
+
+    /// A fresh instance of a (re)compiled material with what the user changed carried over
+    /// (where the param, feature or texture still exists with the same type) and the
+    /// static feature values `wanted`, all features set at once (the library may hold only
+    /// that one variant).
+    pub(super) fn carry_over(&self, loaded: &Loaded, wanted: &[(String, String)]) -> Result<MaterialInstance, String> {
+        let mut next = loaded.lib.instance(&loaded.name).map_err(|e| e.to_string())?;
+        for p in &self.instance.info.params {
+            if !self.touched.contains(&p.name) {
+                continue;
+            }
+            let same_type = next.info.params.iter().any(|q| q.name == p.name && q.ty == p.ty);
+            if let (true, Ok(v)) = (same_type, self.instance.get(&p.name)) {
+                let _ = next.set(&p.name, v);
+            }
+        }
+        let mut features: Vec<(String, String)> = self
+            .instance
+            .info
+            .features
+            .iter()
+            .filter(|f| self.touched.contains(&f.name) && next.info.features.iter().any(|g| g.name == f.name))
+            .filter_map(|f| self.instance.feature(&f.name).ok().map(|v| (f.name.clone(), v.to_string())))
+            .collect();
+        for (k, v) in wanted {
+            match features.iter_mut().find(|(n, _)| n == k) {
+                Some(slot) => slot.1 = v.clone(),
+                None => features.push((k.clone(), v.clone())),
+            }
+        }
+        let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+        next.set_features(&pairs).map_err(|e| e.to_string())?;
+        for (name, file) in &self.texture_files {
+            if let Ok(space) = next.texture_space(name) {
+                if let Ok(t) = Texture::from_png(self.gpu, file, space) {
+                    let _ = next.set_texture(name, t);
+                }
+            }
+        }
+        Ok(next)
+    }
+}

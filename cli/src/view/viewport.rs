@@ -1,0 +1,109 @@
+//! The viewport: the scene from the orbit camera and light, rendering into the egui texture,
+//! and the `--screenshot` plan.
+
+use super::*;
+
+impl Viewer {
+    pub(super) fn scene(&self) -> Scene {
+        let mut scene = Scene::new(self.orbit.camera());
+        if let Some((az, el)) = self.light {
+            let (sa, ca) = az.to_radians().sin_cos();
+            let (se, ce) = el.to_radians().sin_cos();
+            scene.main_light.direction = glam::Vec3::new(ce * sa, se, ce * ca);
+        }
+        if !self.environment {
+            scene.environment.intensity = 0.0;
+        }
+        scene.add(self.mesh.clone(), self.instance.clone());
+        scene
+    }
+
+    /// Renders the material if anything changed, into the egui texture (tone-mapped, sRGB,
+    /// over [`BACKGROUND`]).
+    pub(super) fn refresh(&mut self) {
+        if !self.dirty {
+            return;
+        }
+        self.dirty = false;
+        self.frames_current = 0;
+        let scene = self.scene();
+        match self.renderer.render(&self.loaded.lib, &scene, self.size, self.size) {
+            Ok(hdr) => {
+                let mapped = tone_map(&hdr);
+                let mut rgba = Vec::with_capacity(mapped.rgba.len() * 4);
+                for p in &mapped.rgba {
+                    let a = p[3].clamp(0.0, 1.0);
+                    for (c, bg) in BACKGROUND.iter().enumerate() {
+                        let v = (weft_runtime::texture::linear_to_srgb(p[c]) * 255.0).round().clamp(0.0, 255.0);
+                        rgba.push((v * a + f32::from(*bg) * (1.0 - a)).round() as u8);
+                    }
+                    rgba.push(255);
+                }
+                let image = egui::ColorImage::from_rgba_unmultiplied([self.size as usize, self.size as usize], &rgba);
+                match &mut self.texture {
+                    Some(t) => t.set(image, egui::TextureOptions::NEAREST),
+                    None => {
+                        self.texture =
+                            Some(self.ctx.load_texture("weft-viewport", image, egui::TextureOptions::NEAREST))
+                    }
+                }
+                self.last_image = Some(hdr);
+            }
+            Err(e) => self.status = format!("render failed: {e}"),
+        }
+    }
+
+    /// `--screenshot`: request the capture when ready, write it when it arrives.
+    pub(super) fn drive_plan(&mut self, ctx: &egui::Context) {
+        let Some(plan) = &mut self.plan else { return };
+        ctx.request_repaint();
+        let arrived = plan.image.lock().ok().and_then(|mut i| i.take());
+        if let Some(image) = arrived {
+            let result = write_color_image(&image, &plan.path).map(|()| {
+                let vp = self.viewport_px.unwrap_or(egui::Rect::NOTHING);
+                format!(
+                    "weft view: screenshot {} (window {}x{}, viewport at {},{} {}x{} px)",
+                    plan.path.display(),
+                    image.size[0],
+                    image.size[1],
+                    vp.min.x.round(),
+                    vp.min.y.round(),
+                    vp.width().round(),
+                    vp.height().round()
+                )
+            });
+            if let Ok(mut o) = self.outcome.lock() {
+                *o = Some(result);
+            }
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            self.plan = None;
+            return;
+        }
+        if Instant::now() > plan.deadline {
+            if let Ok(mut o) = self.outcome.lock() {
+                *o = Some(Err(format!(
+                    "timed out: {} of {} reloads, {} frames{}",
+                    self.reloads,
+                    plan.reloads,
+                    self.frames_current,
+                    self.error.as_ref().map(|e| format!("; last compile error:\n{e}")).unwrap_or_default()
+                )));
+            }
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            self.plan = None;
+            return;
+        }
+        let ready = self.reloads >= plan.reloads && self.frames_current >= plan.frames && !self.dirty;
+        if ready && !plan.requested {
+            plan.requested = true;
+            let slot = plan.image.clone();
+            let repaint = ctx.clone();
+            ctx.request_screenshot(move |image| {
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some(image);
+                }
+                repaint.request_repaint();
+            });
+        }
+    }
+}
