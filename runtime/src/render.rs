@@ -668,219 +668,164 @@ impl<'g> Renderer<'g> {
         Ok(())
     }
 
+    /// Renders `scene` at `width` x `height`: the draw list in queue order, each draw's
+    /// pipeline and bind groups, one forward pass, and the HDR image read back (linear RGBA,
+    /// from the f16 target).
     pub fn render(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<Image> {
         self.check_size(width, height)?;
         let aspect = width as f32 / height as f32;
-        let eye = scene.camera.eye();
-        // Draw list: (queue, distance, object, pass index, pipeline, instances).
-        struct Draw {
-            queue: i32,
-            distance: f32,
-            object: usize,
-            pass: usize,
-            instances: u32,
-            shells: u32,
-        }
-        let mut draws = Vec::new();
-        for (oi, o) in scene.objects.iter().enumerate() {
-            let variant = o.material.variant()?;
-            let center = o.transform.transform_point3(o.mesh.center());
-            for (pi, p) in o.material.info.passes_of(variant).iter().enumerate() {
-                let shells = if p.shells { o.shells.unwrap_or(p.instances).max(1) } else { 0 };
-                draws.push(Draw {
-                    queue: p.queue,
-                    distance: (center - eye).length(),
-                    object: oi,
-                    pass: pi,
-                    instances: shells.max(1),
-                    shells,
-                });
-            }
-        }
-        // Opaque (queue <= 2500) front to back; transparent back to front; queue first.
-        draws.sort_by(|a, b| {
-            a.queue
-                .cmp(&b.queue)
-                .then_with(|| {
-                    let d = a.distance.partial_cmp(&b.distance).unwrap_or(std::cmp::Ordering::Equal);
-                    if a.queue > 2500 {
-                        d.reverse()
-                    } else {
-                        d
-                    }
-                })
-                .then(a.object.cmp(&b.object))
-                .then(a.pass.cmp(&b.pass))
-        });
         let mut prepared = Vec::new();
-        for d in &draws {
+        for d in draw_list(scene)? {
             let o = &scene.objects[d.object];
-            let pipeline = self.pipeline(lib, &o.material, d.pass)?;
-            let material = self.material_bind_group(lib, &o.material)?;
-            let draw_bytes = self.draw_bytes(lib, o.transform, d.shells)?;
-            prepared.push((pipeline, material, draw_bytes, d.object, d.instances));
+            prepared.push(PreparedDraw {
+                pipeline: self.pipeline(lib, &o.material, d.pass)?,
+                material: self.material_bind_group(lib, &o.material)?,
+                draw_bytes: self.draw_bytes(lib, o.transform, d.shells)?,
+                object: d.object,
+                instances: d.instances,
+            });
         }
         let frame_bytes = self.frame_bytes(lib, scene, aspect)?;
-        let gpu = self.gpu;
         let meshes: Vec<Arc<Mesh>> = scene.objects.iter().map(|o| o.mesh.clone()).collect();
         let padded = (width * 8).div_ceil(256) * 256;
         let mut stats = DrawStats::default();
         let mut record_seconds = 0.0;
+        let gpu = self.gpu;
         let readback = gpu.scoped("rendering", || {
-            let color = crate::texture::render_target(
-                gpu,
-                "weft hdr",
-                width,
-                height,
-                COLOR_FORMAT,
-                wgpu::TextureUsages::COPY_SRC,
-            );
-            let depth = crate::texture::render_target(
-                gpu,
-                "weft depth",
-                width,
-                height,
-                DEPTH_FORMAT,
-                wgpu::TextureUsages::empty(),
-            );
-            let color_view = color.create_view(&Default::default());
-            let depth_view = depth.create_view(&Default::default());
-            let frame_buf = gpu.buffer("frame", &frame_bytes, wgpu::BufferUsages::UNIFORM);
-            let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("frame"),
-                layout: &self.frame_layout,
-                entries: &[
-                    wgpu::BindGroupEntry { binding: 0, resource: frame_buf.as_entire_binding() },
-                    wgpu::BindGroupEntry {
-                        binding: 1,
-                        resource: wgpu::BindingResource::TextureView(&self.environment.view),
-                    },
-                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.env_sampler) },
-                ],
-            });
-            let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
-                .iter()
-                .map(|m| {
-                    let vb = gpu.buffer("vertices", bytemuck::cast_slice(&m.vertices), wgpu::BufferUsages::VERTEX);
-                    let ib = gpu.buffer("indices", bytemuck::cast_slice(&m.indices), wgpu::BufferUsages::INDEX);
-                    (vb, ib, m.indices.len() as u32)
-                })
-                .collect();
-            let draw_groups: Vec<wgpu::BindGroup> = prepared
-                .iter()
-                .map(|(_, _, bytes, _, _)| {
-                    let buf = gpu.buffer("draw", bytes, wgpu::BufferUsages::UNIFORM);
-                    gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                        label: Some("draw"),
-                        layout: &self.draw_layout,
-                        entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
-                    })
-                })
-                .collect();
-            let recording = std::time::Instant::now();
-            let mut encoder =
-                gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("weft") });
-            {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("weft forward"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &color_view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &depth_view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_bind_group(GROUP_FRAME, &frame_group, &[]);
-                for (i, (pipeline, material, _, object, instances)) in prepared.iter().enumerate() {
-                    let (vb, ib, count) = &mesh_bufs[*object];
-                    pass.set_pipeline(pipeline);
-                    pass.set_bind_group(GROUP_MATERIAL, material, &[]);
-                    pass.set_bind_group(GROUP_DRAW, &draw_groups[i], &[]);
-                    pass.set_vertex_buffer(0, vb.slice(..));
-                    pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
-                    // Shells: one instanced draw; the vertex stage takes the layer from the instance.
-                    match self.shell_draws {
-                        ShellDraws::Instanced => {
-                            pass.draw_indexed(0..*count, 0, 0..*instances);
-                            stats.draw_calls += 1;
-                        }
-                        ShellDraws::Separate => {
-                            for layer in 0..*instances {
-                                pass.draw_indexed(0..*count, 0, layer..layer + 1);
-                                stats.draw_calls += 1;
-                            }
-                        }
-                    }
-                    stats.instances += *instances;
-                }
-            }
-            let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("readback"),
-                size: (padded * height) as u64,
-                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-                mapped_at_creation: false,
-            });
-            encoder.copy_texture_to_buffer(
-                wgpu::TexelCopyTextureInfo {
-                    texture: &color,
-                    mip_level: 0,
-                    origin: wgpu::Origin3d::ZERO,
-                    aspect: wgpu::TextureAspect::All,
-                },
-                wgpu::TexelCopyBufferInfo {
-                    buffer: &readback,
-                    layout: wgpu::TexelCopyBufferLayout {
-                        offset: 0,
-                        bytes_per_row: Some(padded),
-                        rows_per_image: Some(height),
-                    },
-                },
-                wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            );
-            let commands = encoder.finish();
-            record_seconds = recording.elapsed().as_secs_f64();
-            gpu.queue.submit([commands]);
-            readback
+            self.encode(&prepared, &meshes, &frame_bytes, (width, height, padded), &mut stats, &mut record_seconds)
         })?;
-        let (tx, rx) = std::sync::mpsc::channel();
-        readback.map_async(wgpu::MapMode::Read, .., move |r| {
-            let _ = tx.send(r);
-        });
-        gpu.wait()?;
-        rx.recv()
-            .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?
-            .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
+        let image = read_back(gpu, readback, width, height, padded)?;
         self.stats = stats;
         self.record_seconds = record_seconds;
-        let data = readback
-            .get_mapped_range(..)
-            .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
-        let mut rgba = Vec::with_capacity((width * height) as usize);
-        for y in 0..height {
-            let row = &data[(y * padded) as usize..(y * padded + width * 8) as usize];
-            for px in row.chunks_exact(8) {
-                rgba.push(std::array::from_fn(|c| {
-                    half::f16::from_bits(u16::from_le_bytes([px[2 * c], px[2 * c + 1]])).to_f32()
-                }));
+        Ok(image)
+    }
+
+    /// Records the forward pass over `prepared` and the copy into a read-back buffer, and
+    /// submits them; returns that buffer. `size` is (width, height, padded bytes per row).
+    fn encode(
+        &self,
+        prepared: &[PreparedDraw],
+        meshes: &[Arc<Mesh>],
+        frame_bytes: &[u8],
+        size: (u32, u32, u32),
+        stats: &mut DrawStats,
+        record_seconds: &mut f64,
+    ) -> wgpu::Buffer {
+        let (width, height, padded) = size;
+        let gpu = self.gpu;
+        let color =
+            crate::texture::render_target(gpu, "weft hdr", width, height, COLOR_FORMAT, wgpu::TextureUsages::COPY_SRC);
+        let depth =
+            crate::texture::render_target(gpu, "weft depth", width, height, DEPTH_FORMAT, wgpu::TextureUsages::empty());
+        let color_view = color.create_view(&Default::default());
+        let depth_view = depth.create_view(&Default::default());
+        let frame_buf = gpu.buffer("frame", frame_bytes, wgpu::BufferUsages::UNIFORM);
+        let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &self.frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: frame_buf.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&self.environment.view),
+                },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.env_sampler) },
+            ],
+        });
+        let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
+            .iter()
+            .map(|m| {
+                let vb = gpu.buffer("vertices", bytemuck::cast_slice(&m.vertices), wgpu::BufferUsages::VERTEX);
+                let ib = gpu.buffer("indices", bytemuck::cast_slice(&m.indices), wgpu::BufferUsages::INDEX);
+                (vb, ib, m.indices.len() as u32)
+            })
+            .collect();
+        let draw_groups: Vec<wgpu::BindGroup> = prepared
+            .iter()
+            .map(|d| {
+                let buf = gpu.buffer("draw", &d.draw_bytes, wgpu::BufferUsages::UNIFORM);
+                gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("draw"),
+                    layout: &self.draw_layout,
+                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
+                })
+            })
+            .collect();
+        let recording = std::time::Instant::now();
+        let mut encoder = gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("weft") });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("weft forward"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &color_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth_view,
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(GROUP_FRAME, &frame_group, &[]);
+            for (i, d) in prepared.iter().enumerate() {
+                let (vb, ib, count) = &mesh_bufs[d.object];
+                let instances = &d.instances;
+                pass.set_pipeline(&d.pipeline);
+                pass.set_bind_group(GROUP_MATERIAL, &d.material, &[]);
+                pass.set_bind_group(GROUP_DRAW, &draw_groups[i], &[]);
+                pass.set_vertex_buffer(0, vb.slice(..));
+                pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+                // Shells: one instanced draw; the vertex stage takes the layer from the instance.
+                match self.shell_draws {
+                    ShellDraws::Instanced => {
+                        pass.draw_indexed(0..*count, 0, 0..*instances);
+                        stats.draw_calls += 1;
+                    }
+                    ShellDraws::Separate => {
+                        for layer in 0..*instances {
+                            pass.draw_indexed(0..*count, 0, layer..layer + 1);
+                            stats.draw_calls += 1;
+                        }
+                    }
+                }
+                stats.instances += *instances;
             }
         }
-        drop(data);
-        readback.unmap();
-        Ok(Image { width, height, rgba })
+        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: (padded * height) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &color,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        );
+        let commands = encoder.finish();
+        *record_seconds = recording.elapsed().as_secs_f64();
+        gpu.queue.submit([commands]);
+        readback
     }
 }
 
@@ -916,4 +861,89 @@ pub fn write_png(img: &Image, aov: Aov, path: &std::path::Path) -> Result<()> {
         }
         _ => img.write_png16(path),
     }
+}
+
+/// One draw of a frame: one pass of one object.
+struct Draw {
+    queue: i32,
+    /// From the camera to the object's centre (for sorting).
+    distance: f32,
+    object: usize,
+    pass: usize,
+    instances: u32,
+    /// Shell count for the draw uniforms (0 for a pass without shells).
+    shells: u32,
+}
+
+/// A draw with its pipeline, material bind group and draw-uniform bytes.
+struct PreparedDraw {
+    pipeline: Arc<wgpu::RenderPipeline>,
+    material: wgpu::BindGroup,
+    draw_bytes: Vec<u8>,
+    object: usize,
+    instances: u32,
+}
+
+/// Every pass of every object, in drawing order: by queue; opaque (queue <= 2500) front to
+/// back, transparent back to front; then by object and pass.
+fn draw_list(scene: &Scene) -> Result<Vec<Draw>> {
+    let eye = scene.camera.eye();
+    let mut draws = Vec::new();
+    for (oi, o) in scene.objects.iter().enumerate() {
+        let variant = o.material.variant()?;
+        let center = o.transform.transform_point3(o.mesh.center());
+        for (pi, p) in o.material.info.passes_of(variant).iter().enumerate() {
+            let shells = if p.shells { o.shells.unwrap_or(p.instances).max(1) } else { 0 };
+            draws.push(Draw {
+                queue: p.queue,
+                distance: (center - eye).length(),
+                object: oi,
+                pass: pi,
+                instances: shells.max(1),
+                shells,
+            });
+        }
+    }
+    draws.sort_by(|a, b| {
+        a.queue
+            .cmp(&b.queue)
+            .then_with(|| {
+                let d = a.distance.partial_cmp(&b.distance).unwrap_or(std::cmp::Ordering::Equal);
+                if a.queue > 2500 {
+                    d.reverse()
+                } else {
+                    d
+                }
+            })
+            .then(a.object.cmp(&b.object))
+            .then(a.pass.cmp(&b.pass))
+    });
+    Ok(draws)
+}
+
+/// Maps the read-back buffer (rows of `padded` bytes, RGBA f16) into a linear f32 image.
+fn read_back(gpu: &Gpu, readback: wgpu::Buffer, width: u32, height: u32, padded: u32) -> Result<Image> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    readback.map_async(wgpu::MapMode::Read, .., move |r| {
+        let _ = tx.send(r);
+    });
+    gpu.wait()?;
+    rx.recv()
+        .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?
+        .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
+    let data = readback
+        .get_mapped_range(..)
+        .map_err(|e| Error::Gpu { during: "reading the image back".into(), message: e.to_string() })?;
+    let mut rgba = Vec::with_capacity((width * height) as usize);
+    for y in 0..height {
+        let row = &data[(y * padded) as usize..(y * padded + width * 8) as usize];
+        for px in row.chunks_exact(8) {
+            rgba.push(std::array::from_fn(|c| {
+                half::f16::from_bits(u16::from_le_bytes([px[2 * c], px[2 * c + 1]])).to_f32()
+            }));
+        }
+    }
+    drop(data);
+    readback.unmap();
+    Ok(Image { width, height, rgba })
 }
