@@ -4,7 +4,7 @@
 //! are bytes of one file; positions inside the `'''` shading-code strings are positions in the
 //! `.toml` file, as in every diagnostic.
 
-use crate::check::typed::{Expr, ExprKind, Function, Program, Stmt, StmtKind, Ty};
+use crate::check::typed::{Expr, ExprKind, Function, Program, Stmt, StmtPart, Ty};
 use crate::check::{self, builtins};
 use crate::diag::{Diagnostic, FileId, SourceMap, Span};
 use crate::material::{self, FeatureMode, Material, ParamType};
@@ -144,57 +144,16 @@ pub fn in_code(text: &str, offset: usize) -> bool {
 /// Every expression of `stmts`, outermost first.
 fn walk_stmts<'a>(stmts: &'a [Stmt], f: &mut dyn FnMut(&'a Expr)) {
     for s in stmts {
-        match &s.kind {
-            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Var(_, Some(e)) | StmtKind::Return(Some(e)) => {
-                walk_expr(e, f)
-            }
-            StmtKind::Assign { place, value, .. } => {
-                walk_expr(place, f);
-                walk_expr(value, f);
-            }
-            StmtKind::If { cond, then, otherwise } => {
-                walk_expr(cond, f);
-                walk_stmts(then, f);
-                walk_stmts(otherwise, f);
-            }
-            StmtKind::For { body, .. } | StmtKind::Block(body) => walk_stmts(body, f),
-            StmtKind::Var(_, None)
-            | StmtKind::Return(None)
-            | StmtKind::Break
-            | StmtKind::Continue
-            | StmtKind::Discard => {}
-        }
+        s.for_each_part(|p| match p {
+            StmtPart::Expr(e) => walk_expr(e, f),
+            StmtPart::Block(b) => walk_stmts(b, f),
+        });
     }
 }
 
 fn walk_expr<'a>(e: &'a Expr, f: &mut dyn FnMut(&'a Expr)) {
     f(e);
-    match &e.kind {
-        ExprKind::Unary(_, a) | ExprKind::Field(a, _) | ExprKind::Swizzle(a, _) | ExprKind::Convert(a) => {
-            walk_expr(a, f)
-        }
-        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
-            walk_expr(a, f);
-            walk_expr(b, f);
-        }
-        ExprKind::If(c, a, b) => {
-            walk_expr(c, f);
-            walk_expr(a, f);
-            walk_expr(b, f);
-        }
-        ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
-            for a in args {
-                walk_expr(a, f);
-            }
-        }
-        ExprKind::Literal(_)
-        | ExprKind::Local(_)
-        | ExprKind::Arg(_)
-        | ExprKind::Param(_)
-        | ExprKind::Texture(_)
-        | ExprKind::Engine(_)
-        | ExprKind::FeatureIs { .. } => {}
-    }
+    e.for_each_child(|x| walk_expr(x, f));
 }
 
 fn contains(span: Span, g: u32) -> bool {

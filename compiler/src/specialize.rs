@@ -4,7 +4,7 @@
 //! the two stage functions reach under this variant are listed callee-first. The static
 //! feature rules live here and nowhere else; lowering reads only the [`Specialized`] program.
 
-use crate::check::typed::{Expr, ExprKind, Function, Literal, Program, Stmt, StmtKind};
+use crate::check::typed::{Expr, ExprKind, Function, Literal, Program, Stmt, StmtKind, StmtPart};
 use crate::check::{FRAGMENT_MAIN, VERTEX_MAIN};
 use crate::dsl::ast::{BinOp, UnOp};
 use crate::material::{FeatureMode, Material};
@@ -326,104 +326,36 @@ impl<'p> Specializer<'_, 'p> {
 /// The static features `stmts` test.
 fn tested_in_block(stmts: &[Stmt], m: &Material, out: &mut Vec<usize>) {
     for s in stmts {
-        match &s.kind {
-            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
-                tested_in_expr(e, m, out)
-            }
-            StmtKind::Assign { place, value, .. } => {
-                tested_in_expr(place, m, out);
-                tested_in_expr(value, m, out);
-            }
-            StmtKind::If { cond, then, otherwise } => {
-                tested_in_expr(cond, m, out);
-                tested_in_block(then, m, out);
-                tested_in_block(otherwise, m, out);
-            }
-            StmtKind::For { body, .. } | StmtKind::Block(body) => tested_in_block(body, m, out),
-            StmtKind::Var(_, None)
-            | StmtKind::Return(None)
-            | StmtKind::Break
-            | StmtKind::Continue
-            | StmtKind::Discard => {}
-        }
+        s.for_each_part(|p| match p {
+            StmtPart::Expr(e) => tested_in_expr(e, m, out),
+            StmtPart::Block(b) => tested_in_block(b, m, out),
+        });
     }
 }
 
 fn tested_in_expr(e: &Expr, m: &Material, out: &mut Vec<usize>) {
-    match &e.kind {
-        ExprKind::FeatureIs { feature, .. } => {
-            if m.features[*feature].mode == FeatureMode::Static {
-                out.push(*feature);
-            }
+    if let ExprKind::FeatureIs { feature, .. } = &e.kind {
+        if m.features[*feature].mode == FeatureMode::Static {
+            out.push(*feature);
         }
-        ExprKind::If(c, a, b) => [c, a, b].iter().for_each(|x| tested_in_expr(x, m, out)),
-        ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
-            tested_in_expr(x, m, out)
-        }
-        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
-            tested_in_expr(a, m, out);
-            tested_in_expr(b, m, out);
-        }
-        ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
-            args.iter().for_each(|a| tested_in_expr(a, m, out))
-        }
-        ExprKind::Literal(_)
-        | ExprKind::Local(_)
-        | ExprKind::Arg(_)
-        | ExprKind::Param(_)
-        | ExprKind::Texture(_)
-        | ExprKind::Engine(_) => {}
     }
+    e.for_each_child(|x| tested_in_expr(x, m, out));
 }
 
 /// The functions `stmts` call, in evaluation order (arguments before the call).
 fn calls_in_block(stmts: &[Stmt], out: &mut Vec<usize>) {
     for s in stmts {
-        match &s.kind {
-            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
-                calls_in_expr(e, out)
-            }
-            StmtKind::Assign { place, value, .. } => {
-                calls_in_expr(place, out);
-                calls_in_expr(value, out);
-            }
-            StmtKind::If { cond, then, otherwise } => {
-                calls_in_expr(cond, out);
-                calls_in_block(then, out);
-                calls_in_block(otherwise, out);
-            }
-            StmtKind::For { body, .. } | StmtKind::Block(body) => calls_in_block(body, out),
-            StmtKind::Var(_, None)
-            | StmtKind::Return(None)
-            | StmtKind::Break
-            | StmtKind::Continue
-            | StmtKind::Discard => {}
-        }
+        s.for_each_part(|p| match p {
+            StmtPart::Expr(e) => calls_in_expr(e, out),
+            StmtPart::Block(b) => calls_in_block(b, out),
+        });
     }
 }
 
 fn calls_in_expr(e: &Expr, out: &mut Vec<usize>) {
-    match &e.kind {
-        ExprKind::Call(f, args) => {
-            args.iter().for_each(|a| calls_in_expr(a, out));
-            out.push(*f);
-        }
-        ExprKind::If(c, a, b) => [c, a, b].iter().for_each(|x| calls_in_expr(x, out)),
-        ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
-            calls_in_expr(x, out)
-        }
-        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
-            calls_in_expr(a, out);
-            calls_in_expr(b, out);
-        }
-        ExprKind::Builtin(_, args) | ExprKind::Construct(args) => args.iter().for_each(|a| calls_in_expr(a, out)),
-        ExprKind::Literal(_)
-        | ExprKind::Local(_)
-        | ExprKind::Arg(_)
-        | ExprKind::Param(_)
-        | ExprKind::Texture(_)
-        | ExprKind::Engine(_)
-        | ExprKind::FeatureIs { .. } => {}
+    e.for_each_child(|x| calls_in_expr(x, out));
+    if let ExprKind::Call(f, _) = &e.kind {
+        out.push(*f);
     }
 }
 

@@ -237,6 +237,67 @@ pub struct Stmt {
     pub span: Span,
 }
 
+impl Expr {
+    /// Calls `f` on each direct sub-expression, in evaluation order (a call's arguments, an
+    /// `if`'s condition then its arms, an operator's operands left to right).
+    pub fn for_each_child<'a>(&'a self, mut f: impl FnMut(&'a Expr)) {
+        match &self.kind {
+            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => f(x),
+            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+                f(a);
+                f(b);
+            }
+            ExprKind::If(c, a, b) => {
+                f(c);
+                f(a);
+                f(b);
+            }
+            ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => args.iter().for_each(f),
+            ExprKind::Literal(_)
+            | ExprKind::Local(_)
+            | ExprKind::Arg(_)
+            | ExprKind::Param(_)
+            | ExprKind::Texture(_)
+            | ExprKind::Engine(_)
+            | ExprKind::FeatureIs { .. } => {}
+        }
+    }
+}
+
+/// A direct part of a statement: an expression or a nested statement list.
+#[derive(Clone, Copy, Debug)]
+pub enum StmtPart<'a> {
+    Expr(&'a Expr),
+    Block(&'a [Stmt]),
+}
+
+impl Stmt {
+    /// Calls `f` on each direct part, in order (an assignment's place then value, an `if`'s
+    /// condition then its branches).
+    pub fn for_each_part<'a>(&'a self, mut f: impl FnMut(StmtPart<'a>)) {
+        match &self.kind {
+            StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Var(_, Some(e)) | StmtKind::Return(Some(e)) => {
+                f(StmtPart::Expr(e))
+            }
+            StmtKind::Assign { place, value, .. } => {
+                f(StmtPart::Expr(place));
+                f(StmtPart::Expr(value));
+            }
+            StmtKind::If { cond, then, otherwise } => {
+                f(StmtPart::Expr(cond));
+                f(StmtPart::Block(then));
+                f(StmtPart::Block(otherwise));
+            }
+            StmtKind::For { body, .. } | StmtKind::Block(body) => f(StmtPart::Block(body)),
+            StmtKind::Var(_, None)
+            | StmtKind::Return(None)
+            | StmtKind::Break
+            | StmtKind::Continue
+            | StmtKind::Discard => {}
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct FnParam {
     pub name: String,
