@@ -4,7 +4,7 @@
 //! are bytes of one file; positions inside the `'''` shading-code strings are positions in the
 //! `.toml` file, as in every diagnostic.
 
-use crate::check::typed::{Expr, ExprKind, Function, Program, Stmt, StmtPart, Ty};
+use crate::check::typed::{EngineGlobal, Expr, ExprKind, Function, Program, Stmt, StmtPart, Ty};
 use crate::check::{self, builtins};
 use crate::diag::{Diagnostic, FileId, SourceMap, Span};
 use crate::material::{self, FeatureMode, Material, ParamType};
@@ -627,8 +627,10 @@ pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completio
         });
         if ty.is_none() {
             ty = match root {
-                "frame" => program.struct_id("Frame").map(Ty::Struct),
-                "draw" => program.struct_id("Draw").map(Ty::Struct),
+                _ if EngineGlobal::named(root).is_some() => EngineGlobal::named(root)
+                    .and_then(EngineGlobal::struct_name)
+                    .and_then(|s| program.struct_id(s))
+                    .map(Ty::Struct),
                 _ => m.param(root).map(|i| match m.params[i].ty {
                     ParamType::F32 => Ty::F32,
                     ParamType::Vec2 => Ty::vec(2),
@@ -804,5 +806,18 @@ mod tests {
         let d = a.definition(text.find("k + nope").expect("k")).expect("a definition");
         assert_eq!(d.file, a.file);
         assert!(text[d.range.clone()].contains('k'), "{:?}", &text[d.range]);
+    }
+
+    /// After `frame.` and `draw.`: the fields of the engine's uniform structs.
+    #[test]
+    fn engine_globals_complete_their_fields() {
+        let good = "[material]\nname = \"m\"\nextends = \"weft:standard\"\n\n[code]\nsurface = '''\nfn surface(s: inout Surface) {\n    s.alpha = 1.0;\n}\n'''\n";
+        let known = analyze(Path::new("m.toml"), good, false);
+        for (typed, field) in [("frame.", "time"), ("draw.", "model")] {
+            let text = good.replace("s.alpha = 1.0;", &format!("s.alpha = {typed}"));
+            let at = text.find(typed).expect("typed") + typed.len();
+            let labels: Vec<String> = completions(&known, &text, at).into_iter().map(|c| c.label).collect();
+            assert!(labels.iter().any(|l| l == field), "`{typed}`: {labels:?}");
+        }
     }
 }

@@ -477,19 +477,15 @@ impl<'m> Checker<'m> {
             };
             return mk(ExprKind::Texture(ti), ty);
         }
-        match n {
-            "frame" => {
-                if let Some(id) = self.structs.iter().position(|s| s.name == "FrameUniforms") {
-                    return mk(ExprKind::Engine(EngineGlobal::Frame), Ty::Struct(id));
+        if let Some(g) = EngineGlobal::named(n) {
+            match g.struct_name() {
+                Some(sname) => {
+                    if let Some(id) = self.structs.iter().position(|s| s.name == sname) {
+                        return mk(ExprKind::Engine(g), Ty::Struct(id));
+                    }
                 }
+                None => return mk(ExprKind::Engine(g), Ty::Texture2d),
             }
-            "draw" => {
-                if let Some(id) = self.structs.iter().position(|s| s.name == "DrawUniforms") {
-                    return mk(ExprKind::Engine(EngineGlobal::Draw), Ty::Struct(id));
-                }
-            }
-            "environment" => return mk(ExprKind::Engine(EngineGlobal::Environment), Ty::Texture2d),
-            _ => {}
         }
         let mut known: Vec<String> = scope.visible_names();
         known.extend(self.consts.keys().cloned());

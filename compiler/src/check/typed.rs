@@ -138,6 +138,33 @@ pub enum EngineGlobal {
     Environment,
 }
 
+impl EngineGlobal {
+    pub const ALL: [EngineGlobal; 3] = [EngineGlobal::Frame, EngineGlobal::Draw, EngineGlobal::Environment];
+
+    /// The name shading code reads it by.
+    pub fn name(self) -> &'static str {
+        match self {
+            EngineGlobal::Frame => "frame",
+            EngineGlobal::Draw => "draw",
+            EngineGlobal::Environment => "environment",
+        }
+    }
+
+    /// The global called `name`, if one is.
+    pub fn named(name: &str) -> Option<EngineGlobal> {
+        EngineGlobal::ALL.into_iter().find(|g| g.name() == name)
+    }
+
+    /// The prelude struct of a uniform global (`None` for the environment map, a texture).
+    pub fn struct_name(self) -> Option<&'static str> {
+        match self {
+            EngineGlobal::Frame => Some("FrameUniforms"),
+            EngineGlobal::Draw => Some("DrawUniforms"),
+            EngineGlobal::Environment => None,
+        }
+    }
+}
+
 /// Math and texture builtins.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Builtin {
