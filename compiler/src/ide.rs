@@ -7,7 +7,7 @@
 use crate::check::typed::{EngineGlobal, Expr, ExprKind, Function, Program, Stmt, StmtPart, Ty};
 use crate::check::{self, builtins};
 use crate::diag::{Diagnostic, FileId, SourceMap, Span};
-use crate::material::{self, FeatureMode, Material, ParamType};
+use crate::material::{self, FeatureMode, Material};
 use crate::{Frontend, Options};
 use std::ops::Range;
 use std::path::Path;
@@ -158,10 +158,6 @@ fn walk_expr<'a>(e: &'a Expr, f: &mut dyn FnMut(&'a Expr)) {
 
 fn contains(span: Span, g: u32) -> bool {
     !span.is_none() && span.start <= g && g <= span.end
-}
-
-fn param_type_name(t: ParamType) -> &'static str {
-    ParamType::ALL.iter().find(|(_, x)| *x == t).map_or("?", |(n, _)| *n)
 }
 
 fn numbers(v: &[f64]) -> String {
@@ -425,7 +421,7 @@ impl Analysis {
     fn param_doc(&self, i: usize) -> String {
         let Some(m) = self.material.as_ref() else { return String::new() };
         let p = &m.params[i];
-        let mut s = format!("```weft\nparam {}: {}\n```\n", p.name, param_type_name(p.ty));
+        let mut s = format!("```weft\nparam {}: {}\n```\n", p.name, p.ty.name());
         s += &format!("\ndefault `{}`", numbers(&p.default));
         if let Some([lo, hi]) = p.range {
             s += &format!(", range `[{lo}, {hi}]`");
@@ -543,7 +539,7 @@ impl Analysis {
             }
         };
         for p in &m.params {
-            push(&p.name, param_type_name(p.ty).to_string(), SymbolKind::Param, p.span, p.span);
+            push(&p.name, p.ty.name().to_string(), SymbolKind::Param, p.span, p.span);
         }
         for t in &m.textures {
             push(&t.name, "texture".into(), SymbolKind::Texture, t.span, t.span);
@@ -631,15 +627,7 @@ pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completio
                     .and_then(EngineGlobal::struct_name)
                     .and_then(|s| program.struct_id(s))
                     .map(Ty::Struct),
-                _ => m.param(root).map(|i| match m.params[i].ty {
-                    ParamType::F32 => Ty::F32,
-                    ParamType::Vec2 => Ty::vec(2),
-                    ParamType::Vec3 => Ty::vec(3),
-                    ParamType::Vec4 | ParamType::Color => Ty::vec(4),
-                    ParamType::I32 => Ty::I32,
-                    ParamType::U32 => Ty::U32,
-                    ParamType::Bool => Ty::BOOL,
-                }),
+                _ => m.param(root).map(|i| Ty::of_param(m.params[i].ty)),
             };
         }
         for field in parts {
@@ -679,7 +667,7 @@ pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completio
         }
     }
     for p in &m.params {
-        out.push(item(&p.name, CompletionKind::Param, format!("param {}", param_type_name(p.ty))));
+        out.push(item(&p.name, CompletionKind::Param, format!("param {}", p.ty.name())));
     }
     for t in &m.textures {
         out.push(item(&t.name, CompletionKind::Texture, "texture".into()));

@@ -459,16 +459,7 @@ impl<'m> Checker<'m> {
             return mk(ExprKind::Literal(*v), ty);
         }
         if let Some(pi) = self.m.param(n) {
-            let ty = match self.m.params[pi].ty {
-                ParamType::F32 => Ty::F32,
-                ParamType::Vec2 => Ty::vec(2),
-                ParamType::Vec3 => Ty::vec(3),
-                ParamType::Vec4 | ParamType::Color => Ty::vec(4),
-                ParamType::I32 => Ty::I32,
-                ParamType::U32 => Ty::U32,
-                ParamType::Bool => Ty::BOOL,
-            };
-            return mk(ExprKind::Param(pi), ty);
+            return mk(ExprKind::Param(pi), Ty::of_param(self.m.params[pi].ty));
         }
         if let Some(ti) = self.m.texture(n) {
             let ty = match self.m.textures[ti].dim {

@@ -19,7 +19,7 @@ use scope::{Scope, ScopeRef};
 
 use crate::diag::{suggest, Code, Diagnostic, Span};
 use crate::dsl::{self, ast};
-use crate::material::{Material, ParamType, TextureDim};
+use crate::material::{Material, TextureDim};
 use rustc_hash::FxHashMap as HashMap;
 use typed::*;
 

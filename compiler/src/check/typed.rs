@@ -90,6 +90,20 @@ impl Ty {
         matches!(self, Ty::Error)
     }
 
+    /// The type shading code sees for a material parameter (a bool param reads as bool).
+    pub fn of_param(t: crate::material::ParamType) -> Ty {
+        use crate::material::ParamType;
+        match t {
+            ParamType::F32 => Ty::F32,
+            ParamType::Vec2 => Ty::vec(2),
+            ParamType::Vec3 => Ty::vec(3),
+            ParamType::Vec4 | ParamType::Color => Ty::vec(4),
+            ParamType::I32 => Ty::I32,
+            ParamType::U32 => Ty::U32,
+            ParamType::Bool => Ty::BOOL,
+        }
+    }
+
     pub fn with_width(s: Scalar, n: u8) -> Ty {
         if n == 1 {
             Ty::Scalar(s)

@@ -38,11 +38,6 @@ macro_rules! codes {
             pub fn fix(self) -> &'static str {
                 match self { $(Code::$name => $fix),* }
             }
-
-            /// The code printed as `id`, if there is one.
-            pub fn from_id(id: &str) -> Option<Code> {
-                Code::ALL.iter().copied().find(|c| c.id() == id)
-            }
         }
     };
 }

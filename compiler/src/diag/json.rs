@@ -52,18 +52,9 @@ pub struct JsonDiagnostic {
 }
 
 impl SourceMap {
-    /// The line and column of byte `offset` of file `id` (clamped to the file).
     fn position(&self, id: FileId, offset: usize) -> JsonPosition {
-        let text = self.text(id);
-        let mut offset = offset.min(text.len());
-        while !text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
-        JsonPosition {
-            line: text[..line_start].matches('\n').count() + 1,
-            column: text[line_start..offset].chars().count() + 1,
-        }
+        let (line, column) = self.line_col_at(id, offset);
+        JsonPosition { line, column }
     }
 
     fn json_label(&self, span: Span, message: &str, primary: bool) -> Option<JsonLabel> {

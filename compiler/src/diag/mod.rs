@@ -140,10 +140,20 @@ impl SourceMap {
     /// 1-based line and column of a global offset.
     pub fn line_col(&self, span: Span) -> Option<(FileId, usize, usize)> {
         let (id, range) = self.locate(span)?;
+        let (line, col) = self.line_col_at(id, range.start);
+        Some((id, line, col))
+    }
+
+    /// 1-based line and column (in characters) of byte `offset` of file `id`, clamped to
+    /// the file and to a character boundary.
+    pub fn line_col_at(&self, id: FileId, offset: usize) -> (usize, usize) {
         let f = &self.files[id];
-        let line = f.line_starts.partition_point(|&s| s <= range.start) - 1;
-        let col = f.text[f.line_starts[line]..range.start].chars().count() + 1;
-        Some((id, line + 1, col))
+        let mut offset = offset.min(f.text.len());
+        while !f.text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let line = f.line_starts.partition_point(|&s| s <= offset) - 1;
+        (line + 1, f.text[f.line_starts[line]..offset].chars().count() + 1)
     }
 }
 

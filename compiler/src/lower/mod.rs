@@ -129,10 +129,13 @@ impl<'a> Lowerer<'a> {
         let handle = AddressSpace::Handle;
         let g = match k {
             GlobalKey::Frame | GlobalKey::Draw => {
-                let (name, sname, group) = match k {
-                    GlobalKey::Frame => ("frame", "FrameUniforms", GROUP_FRAME),
-                    _ => ("draw", "DrawUniforms", GROUP_DRAW),
+                let (global, group) = if k == GlobalKey::Frame {
+                    (EngineGlobal::Frame, GROUP_FRAME)
+                } else {
+                    (EngineGlobal::Draw, GROUP_DRAW)
                 };
+                let (name, sname) =
+                    (global.name(), global.struct_name().ok_or(IrError::Invariant("a uniform global"))?);
                 let id = self.p.struct_id(sname).ok_or(IrError::MissingStruct(sname))?;
                 let ty = self.ty(&Ty::Struct(id))?;
                 if k == GlobalKey::Frame {
