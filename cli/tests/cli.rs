@@ -16,6 +16,25 @@ fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).to_string()
 }
 
+/// `weft ARGS` running in the background, and its stdout line by line.
+fn spawn_lines(args: &[&str]) -> (std::process::Child, std::sync::mpsc::Receiver<String>) {
+    use std::io::BufRead;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stdout = child.stdout.take().expect("stdout");
+    std::thread::spawn(move || {
+        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
+            let _ = tx.send(line);
+        }
+    });
+    (child, rx)
+}
+
 /// Every file under `dir` with its bytes, sorted by path.
 fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
     let mut out = Vec::new();
@@ -505,7 +524,6 @@ fn a_build_shows_progress_only_where_it_helps() {
 #[cfg(unix)]
 #[test]
 fn build_watch_rebuilds_on_change_and_stops_on_ctrl_c() {
-    use std::io::BufRead;
     let tmp = tempfile::tempdir().expect("tmp");
     let mats = tmp.path().join("materials");
     std::fs::create_dir_all(&mats).expect("mkdir");
@@ -513,19 +531,8 @@ fn build_watch_rebuilds_on_change_and_stops_on_ctrl_c() {
         std::fs::copy(root().join(format!("materials/{m}.toml")), mats.join(format!("{m}.toml"))).expect("copy");
     }
     let out = tmp.path().join("out");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_weft"))
-        .args(["build", &mats.to_string_lossy(), "-o", &out.to_string_lossy(), "--targets", "wgsl", "--watch"])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("spawn");
-    let (tx, rx) = std::sync::mpsc::channel();
-    let stdout = child.stdout.take().expect("stdout");
-    std::thread::spawn(move || {
-        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
-            let _ = tx.send(line);
-        }
-    });
+    let (mut child, rx) =
+        spawn_lines(&["build", &mats.to_string_lossy(), "-o", &out.to_string_lossy(), "--targets", "wgsl", "--watch"]);
     let mut seen = String::new();
     let mut wait_for = |needle: &str| {
         let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
@@ -568,23 +575,10 @@ fn build_watch_rebuilds_on_change_and_stops_on_ctrl_c() {
 #[cfg(unix)]
 #[test]
 fn check_watch_reports_each_change() {
-    use std::io::BufRead;
     let tmp = tempfile::tempdir().expect("tmp");
     let file = tmp.path().join("standard.toml");
     std::fs::copy(root().join("materials/standard.toml"), &file).expect("copy");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_weft"))
-        .args(["check", &file.to_string_lossy(), "--watch"])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("spawn");
-    let (tx, rx) = std::sync::mpsc::channel();
-    let stdout = child.stdout.take().expect("stdout");
-    std::thread::spawn(move || {
-        for line in std::io::BufReader::new(stdout).lines().map_while(Result::ok) {
-            let _ = tx.send(line);
-        }
-    });
+    let (mut child, rx) = spawn_lines(&["check", &file.to_string_lossy(), "--watch"]);
     let wait_for = |needle: &str| {
         let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
         while std::time::Instant::now() < deadline {
