@@ -54,9 +54,6 @@ pub enum IrError {
     /// A struct the prelude or Standard must declare is missing.
     #[error("the program has no `{0}` struct")]
     MissingStruct(&'static str),
-    /// A type or global the preparation walk should have created.
-    #[error("{0} was not prepared")]
-    NotPrepared(String),
     #[error("local `{0}` used before it was built")]
     LocalBeforeBuilt(String),
     /// Any other broken invariant, named.
@@ -224,19 +221,13 @@ impl ModuleBuilder {
     pub fn inner(&self, ty: Handle<Type>) -> &TypeInner {
         &self.module.types[ty].inner
     }
-
-    /// Starts a function body.
-    pub fn function(&mut self, name: &str) -> FnBuilder<'_> {
-        let func = Function { name: Some(name.to_string()), ..Function::default() };
-        let mut emitter = Emitter::default();
-        emitter.start(&func.expressions);
-        FnBuilder { mb: self, func, emitter, blocks: vec![Block::new()], depths: Vec::new() }
-    }
 }
 
-/// Builds one function's expressions and statements, keeping emit ranges right.
-pub struct FnBuilder<'m> {
-    pub mb: &'m mut ModuleBuilder,
+/// Builds one function's expressions and statements, keeping emit ranges right. It holds
+/// no borrow of the [`ModuleBuilder`] (the calls that look at a type take it): a lowering
+/// creates types and globals as it meets them while the body is open, and adds the finished
+/// function with [`ModuleBuilder::add_function`].
+pub struct FnBuilder {
     func: Function,
     emitter: Emitter,
     /// Open blocks; the last receives statements.
@@ -298,7 +289,15 @@ fn for_each_operand(e: &Expression, mut f: impl FnMut(Handle<Expression>)) {
     }
 }
 
-impl FnBuilder<'_> {
+impl FnBuilder {
+    /// Starts the body of the function `name`.
+    pub fn new(name: &str) -> FnBuilder {
+        let func = Function { name: Some(name.to_string()), ..Function::default() };
+        let mut emitter = Emitter::default();
+        emitter.start(&func.expressions);
+        FnBuilder { func, emitter, blocks: vec![Block::new()], depths: Vec::new() }
+    }
+
     fn flush(&mut self) {
         if let Some((stmt, span)) = self.emitter.finish(&self.func.expressions) {
             self.blocks.last_mut().expect("open block").push(stmt, span);
@@ -363,10 +362,11 @@ impl FnBuilder<'_> {
         self.func.arguments[index as usize].ty
     }
 
-    pub fn local(&mut self, name: &str, ty: Handle<Type>, span: Span) -> Handle<Expression> {
+    /// A local variable of `ty` (a type of `mb`, the module the function goes into).
+    pub fn local(&mut self, mb: &ModuleBuilder, name: &str, ty: Handle<Type>, span: Span) -> Handle<Expression> {
         // An array gets an explicit constant zero initialiser: without one naga's HLSL writer
         // zero-fills it with the cast `(T[N])0`, which HLSL compilers other than DXC refuse.
-        let init = match self.mb.module.types[ty].inner {
+        let init = match mb.module.types[ty].inner {
             naga::TypeInner::Array { base, size: naga::ArraySize::Constant(n), .. } => {
                 self.flush();
                 let element = self.func.expressions.append(Expression::ZeroValue(base), span);
@@ -403,10 +403,9 @@ impl FnBuilder<'_> {
     /// The zero value of `ty`. An array is built from zero elements: naga writes an array's
     /// `ZeroValue` as the HLSL cast `(T[N])0`, which HLSL compilers other than DXC (glslang's
     /// HLSL front end) refuse.
-    pub fn zero(&mut self, ty: Handle<Type>, span: Span) -> Handle<Expression> {
-        if let naga::TypeInner::Array { base, size: naga::ArraySize::Constant(n), .. } = self.mb.module.types[ty].inner
-        {
-            let element = self.zero(base, span);
+    pub fn zero(&mut self, mb: &ModuleBuilder, ty: Handle<Type>, span: Span) -> Handle<Expression> {
+        if let naga::TypeInner::Array { base, size: naga::ArraySize::Constant(n), .. } = mb.module.types[ty].inner {
+            let element = self.zero(mb, base, span);
             return self.expr(Expression::Compose { ty, components: vec![element; n.get() as usize] }, span);
         }
         self.expr(Expression::ZeroValue(ty), span)

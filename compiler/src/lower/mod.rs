@@ -191,13 +191,28 @@ impl<'a> Lowerer<'a> {
             param_tys.push(if p.inout { self.mb.pointer(t, AddressSpace::Function) } else { t });
         }
         let ret = if f.ret == Ty::Void { None } else { Some(self.ty(&f.ret)?) };
-        // Pre-create every type the body needs, so the builder borrow below is exclusive.
         let mut local_tys = Vec::new();
         for l in &f.locals {
             local_tys.push(if l.ty.is_error() { None } else { Some(self.ty(&l.ty)?) });
         }
-        let mut fx = FnCx { lw: self, locals: vec![None; f.locals.len()], local_tys };
-        let handle = fx.build(f, &param_tys, ret)?;
+        let mut fb = FnBuilder::new(&f.name);
+        for (p, t) in f.params.iter().zip(&param_tys) {
+            fb.add_argument(&p.name, *t, None);
+        }
+        if let Some(r) = ret {
+            fb.set_result(r, None);
+        }
+        let mut b = Body { lw: self, fb, f, locals: vec![None; f.locals.len()], local_tys };
+        b.block(&f.body)?;
+        // Every path returns or discards (checked). A body that falls off the end, or ends
+        // in `discard`, still gets a return: GLSL and HLSL compilers refuse a value function
+        // whose text does not end in one (`discard` does not end a function for them).
+        if let (Some(r), false) = (ret, b.fb.terminated() && !b.fb.ends_in_kill()) {
+            let z = b.fb.zero(&b.lw.mb, r, naga::Span::UNDEFINED);
+            b.fb.push_return(Some(z), naga::Span::UNDEFINED);
+        }
+        let func = b.fb.finish();
+        let handle = self.mb.add_function(func, f.span.to_naga());
         self.fns.insert(fi, handle);
         self.usage.functions.push(f.name.clone());
         Ok(())
@@ -229,7 +244,7 @@ impl<'a> Lowerer<'a> {
             ),
         ];
         for (name, stage, input, output, out_binding, callee) in stages {
-            let mut fb = self.mb.function(name);
+            let mut fb = FnBuilder::new(name);
             fb.add_argument("input", input, None);
             fb.set_result(output, out_binding);
             let arg = fb.argument(0, naga::Span::UNDEFINED);
@@ -247,144 +262,6 @@ impl<'a> Lowerer<'a> {
 enum Slot {
     Value(Handle<naga::Expression>),
     Pointer(Handle<naga::Expression>),
-}
-
-struct FnCx<'l, 'a> {
-    lw: &'l mut Lowerer<'a>,
-    locals: Vec<Option<Slot>>,
-    local_tys: Vec<Option<Handle<naga::Type>>>,
-}
-
-impl<'a> FnCx<'_, 'a> {
-    fn build(
-        &mut self,
-        f: &'a Function,
-        param_tys: &[Handle<naga::Type>],
-        ret: Option<Handle<naga::Type>>,
-    ) -> R<Handle<naga::Function>> {
-        // Gather all types and globals first: the function builder then holds the module.
-        let mut pre = Prepared::default();
-        self.prepare_block(&f.body, &mut pre)?;
-        let lw: &mut Lowerer<'a> = self.lw;
-        let lw_program = lw.p;
-        let m = lw.m;
-        let fns = lw.fns.clone();
-        let mut fb = lw.mb.function(&f.name);
-        for (p, t) in f.params.iter().zip(param_tys) {
-            fb.add_argument(&p.name, *t, None);
-        }
-        if let Some(r) = ret {
-            fb.set_result(r, None);
-        }
-        let mut b = Body {
-            fb,
-            m,
-            pre: &pre,
-            fns: &fns,
-            f,
-            p: lw_program,
-            locals: &mut self.locals,
-            local_tys: &self.local_tys,
-        };
-        b.block(&f.body)?;
-        // Every path returns or discards (checked). A body that falls off the end, or ends
-        // in `discard`, still gets a return: GLSL and HLSL compilers refuse a value function
-        // whose text does not end in one (`discard` does not end a function for them).
-        if let (Some(r), false) = (ret, b.fb.terminated() && !b.fb.ends_in_kill()) {
-            let z = b.fb.zero(r, naga::Span::UNDEFINED);
-            b.fb.push_return(Some(z), naga::Span::UNDEFINED);
-        }
-        let func = b.fb.finish();
-        Ok(self.lw.mb.add_function(func, f.span.to_naga()))
-    }
-
-    fn prepare_block(&mut self, stmts: &[Stmt], pre: &mut Prepared) -> R<()> {
-        for s in stmts {
-            match &s.kind {
-                StmtKind::Let(_, e) | StmtKind::Expr(e) | StmtKind::Return(Some(e)) | StmtKind::Var(_, Some(e)) => {
-                    self.prepare_expr(e, pre)?
-                }
-                StmtKind::Assign { place, value, .. } => {
-                    self.prepare_expr(place, pre)?;
-                    self.prepare_expr(value, pre)?;
-                }
-                StmtKind::If { cond, then, otherwise } => {
-                    self.prepare_expr(cond, pre)?;
-                    self.prepare_block(then, pre)?;
-                    self.prepare_block(otherwise, pre)?;
-                }
-                StmtKind::For { body, from, .. } => {
-                    let t = lit_ty(*from);
-                    let h = self.lw.ty(&t)?;
-                    pre.types.insert(t, h);
-                    self.prepare_block(body, pre)?
-                }
-                StmtKind::Block(body) => self.prepare_block(body, pre)?,
-                _ => {}
-            }
-        }
-        Ok(())
-    }
-
-    fn prepare_expr(&mut self, e: &Expr, pre: &mut Prepared) -> R<()> {
-        if !matches!(e.ty, Ty::Void | Ty::Texture2d | Ty::TextureCube | Ty::Error) && !e.ty.is_abstract() {
-            let h = self.lw.ty(&e.ty)?;
-            pre.types.insert(e.ty.clone(), h);
-        }
-        match &e.kind {
-            ExprKind::Param(_) => {
-                let g = self.lw.global(GlobalKey::MaterialBlock)?;
-                pre.globals.insert(GlobalKey::MaterialBlock, g);
-                let u = self.lw.ty(&Ty::U32)?;
-                pre.types.insert(Ty::U32, u);
-            }
-            ExprKind::FeatureIs { feature, .. } if self.lw.m.features[*feature].mode == FeatureMode::Dynamic => {
-                let g = self.lw.global(GlobalKey::MaterialBlock)?;
-                pre.globals.insert(GlobalKey::MaterialBlock, g);
-                let u = self.lw.ty(&Ty::U32)?;
-                pre.types.insert(Ty::U32, u);
-            }
-            ExprKind::Texture(i) => {
-                for k in [GlobalKey::Texture(*i), GlobalKey::Sampler(*i)] {
-                    let g = self.lw.global(k)?;
-                    pre.globals.insert(k, g);
-                }
-            }
-            ExprKind::Engine(EngineGlobal::Environment) => {
-                for k in [GlobalKey::EnvTexture, GlobalKey::EnvSampler] {
-                    let g = self.lw.global(k)?;
-                    pre.globals.insert(k, g);
-                }
-            }
-            ExprKind::Engine(g) => {
-                let k = if *g == EngineGlobal::Frame { GlobalKey::Frame } else { GlobalKey::Draw };
-                let h = self.lw.global(k)?;
-                pre.globals.insert(k, h);
-            }
-            _ => {}
-        }
-        match &e.kind {
-            ExprKind::If(c, a, b) => {
-                for x in [c, a, b] {
-                    self.prepare_expr(x, pre)?;
-                }
-            }
-            ExprKind::Unary(_, x) | ExprKind::Field(x, _) | ExprKind::Swizzle(x, _) | ExprKind::Convert(x) => {
-                self.prepare_expr(x, pre)?
-            }
-            ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
-                self.prepare_expr(a, pre)?;
-                self.prepare_expr(b, pre)?;
-            }
-            ExprKind::Call(_, args) | ExprKind::Builtin(_, args) | ExprKind::Construct(args) => {
-                for a in args {
-                    self.prepare_expr(a, pre)?;
-                }
-            }
-            _ => {}
-        }
-        Ok(())
-    }
 }
 
 fn lit_ty(l: Literal) -> Ty {
@@ -405,34 +282,53 @@ fn scalar_kind(s: Scalar) -> naga::ScalarKind {
     }
 }
 
-/// Types and globals a function body needs, created before its builder opens.
-#[derive(Default)]
-struct Prepared {
-    types: HashMap<Ty, Handle<naga::Type>>,
-    globals: HashMap<GlobalKey, Handle<naga::GlobalVariable>>,
-}
-
-struct Body<'b, 'm> {
-    fb: FnBuilder<'m>,
-    m: &'b Material,
-    pre: &'b Prepared,
-    fns: &'b HashMap<usize, Handle<naga::Function>>,
-    f: &'b Function,
-    p: &'b Program,
-    locals: &'b mut Vec<Option<Slot>>,
-    local_tys: &'b [Option<Handle<naga::Type>>],
+/// One function body as it is lowered: the builder, and the module's types and globals,
+/// created as the walk reaches the expressions that need them.
+struct Body<'l, 'a> {
+    lw: &'l mut Lowerer<'a>,
+    fb: FnBuilder,
+    f: &'a Function,
+    locals: Vec<Option<Slot>>,
+    local_tys: Vec<Option<Handle<naga::Type>>>,
 }
 
 type H = Handle<naga::Expression>;
 
 impl Body<'_, '_> {
-    fn ty(&self, t: &Ty) -> R<Handle<naga::Type>> {
-        self.pre.types.get(t).copied().ok_or_else(|| IrError::NotPrepared(format!("type {t:?}")))
+    fn ty(&mut self, t: &Ty) -> R<Handle<naga::Type>> {
+        self.lw.ty(t)
     }
 
     fn global(&mut self, k: GlobalKey, span: naga::Span) -> R<H> {
-        let g = *self.pre.globals.get(&k).ok_or_else(|| IrError::NotPrepared("a global".into()))?;
+        let g = self.lw.global(k)?;
         Ok(self.fb.global(g, span))
+    }
+
+    /// Declares what `e` itself needs, as the walk reaches it (before its operands, so the
+    /// module's types and globals come in source order): its type, and the globals it names.
+    /// The material block brings `u32`, the type its bool and feature tests compare in.
+    fn declare(&mut self, e: &Expr) -> R<()> {
+        if !matches!(e.ty, Ty::Void | Ty::Texture2d | Ty::TextureCube | Ty::Error) && !e.ty.is_abstract() {
+            self.lw.ty(&e.ty)?;
+        }
+        let keys: &[GlobalKey] = match &e.kind {
+            ExprKind::Param(_) => &[GlobalKey::MaterialBlock],
+            ExprKind::FeatureIs { feature, .. } if self.lw.m.features[*feature].mode == FeatureMode::Dynamic => {
+                &[GlobalKey::MaterialBlock]
+            }
+            ExprKind::Texture(i) => &[GlobalKey::Texture(*i), GlobalKey::Sampler(*i)],
+            ExprKind::Engine(EngineGlobal::Environment) => &[GlobalKey::EnvTexture, GlobalKey::EnvSampler],
+            ExprKind::Engine(EngineGlobal::Frame) => &[GlobalKey::Frame],
+            ExprKind::Engine(EngineGlobal::Draw) => &[GlobalKey::Draw],
+            _ => &[],
+        };
+        for &k in keys {
+            self.lw.global(k)?;
+        }
+        if keys == [GlobalKey::MaterialBlock] {
+            self.lw.ty(&Ty::U32)?;
+        }
+        Ok(())
     }
 
     /// Lowers statements; stops after a terminator (the rest is unreachable).
@@ -463,12 +359,12 @@ impl Body<'_, '_> {
             StmtKind::Var(id, init) => {
                 let ty = self.local_tys[*id].ok_or(IrError::Invariant("untyped local"))?;
                 let name = self.f.locals[*id].name.clone();
-                let ptr = self.fb.local(&name, ty, span);
+                let ptr = self.fb.local(&self.lw.mb, &name, ty, span);
                 if let Some(e) = init {
                     let v = self.expr(e)?;
                     self.fb.store(ptr, v, span);
                 } else {
-                    let z = self.fb.zero(ty, span);
+                    let z = self.fb.zero(&self.lw.mb, ty, span);
                     self.fb.store(ptr, z, span);
                 }
                 self.locals[*id] = Some(Slot::Pointer(ptr));
@@ -495,7 +391,7 @@ impl Body<'_, '_> {
                 let t = lit_ty(*from);
                 let ty = self.ty(&t)?;
                 let name = self.f.locals[*var].name.clone();
-                let ptr = self.fb.local(&name, ty, span);
+                let ptr = self.fb.local(&self.lw.mb, &name, ty, span);
                 let start = self.fb.literal(naga_lit(*from), span);
                 self.fb.store(ptr, start, span);
                 self.locals[*var] = Some(Slot::Pointer(ptr));
@@ -546,6 +442,7 @@ impl Body<'_, '_> {
 
     /// A pointer to `e`, if it names storage (var, inout argument, uniform, or a part of one).
     fn place(&mut self, e: &Expr) -> R<Option<H>> {
+        self.declare(e)?;
         let span = e.span.to_naga();
         Ok(match &e.kind {
             ExprKind::Local(id) => match self.locals[*id] {
@@ -570,6 +467,7 @@ impl Body<'_, '_> {
             ExprKind::Index(base, index) => match self.place(base)? {
                 Some(p) => {
                     if let Some(k) = const_index(index) {
+                        self.declare(index)?;
                         Some(self.fb.access_index(p, k, span))
                     } else {
                         let i = self.expr(index)?;
@@ -590,9 +488,10 @@ impl Body<'_, '_> {
     }
 
     fn call(&mut self, fi: usize, args: &[Expr], e: &Expr) -> R<Option<H>> {
+        self.declare(e)?;
         let span = e.span.to_naga();
-        let callee = *self.fns.get(&fi).ok_or(IrError::Invariant("callee not lowered before caller"))?;
-        let inout: Vec<bool> = self.p.functions[fi].params.iter().map(|p| p.inout).collect();
+        let callee = *self.lw.fns.get(&fi).ok_or(IrError::Invariant("callee not lowered before caller"))?;
+        let inout: Vec<bool> = self.lw.p.functions[fi].params.iter().map(|p| p.inout).collect();
         let mut hs = Vec::new();
         for (a, io) in args.iter().zip(inout) {
             hs.push(if io {
@@ -606,6 +505,7 @@ impl Body<'_, '_> {
 
     /// Lowers a value expression.
     fn expr(&mut self, e: &Expr) -> R<H> {
+        self.declare(e)?;
         let span = e.span.to_naga();
         match &e.kind {
             ExprKind::Literal(l) => Ok(self.fb.literal(naga_lit(*l), span)),
@@ -625,7 +525,7 @@ impl Body<'_, '_> {
             ExprKind::Param(i) => {
                 let ptr = self.place(e)?.ok_or(IrError::Invariant("param place"))?;
                 let v = self.fb.load(ptr, span);
-                if self.m.params[*i].ty == ParamType::Bool {
+                if self.lw.m.params[*i].ty == ParamType::Bool {
                     let zero = self.fb.literal(naga::Literal::U32(0), span);
                     Ok(self.fb.binary(B::NotEqual, v, zero, span))
                 } else {
@@ -635,12 +535,12 @@ impl Body<'_, '_> {
             ExprKind::FeatureIs { feature, values } => {
                 // Only dynamic features are left after specialisation: the value index lives
                 // in the material block.
-                if self.m.features[*feature].mode != FeatureMode::Dynamic {
+                if self.lw.m.features[*feature].mode != FeatureMode::Dynamic {
                     return Err(IrError::Invariant("a static feature test survived specialisation"));
                 }
-                let member = material_block_members(self.m)
+                let member = material_block_members(self.lw.m)
                     .iter()
-                    .position(|(n, _)| *n == format!("feature_{}", self.m.features[*feature].name))
+                    .position(|(n, _)| *n == format!("feature_{}", self.lw.m.features[*feature].name))
                     .ok_or(IrError::Invariant("dynamic feature missing from the block"))?
                     as u32;
                 let block = self.global(GlobalKey::MaterialBlock, span)?;
@@ -708,7 +608,10 @@ impl Body<'_, '_> {
                 }
                 let v = self.expr(base)?;
                 match const_index(index) {
-                    Some(k) => Ok(self.fb.access_index(v, k, span)),
+                    Some(k) => {
+                        self.declare(index)?;
+                        Ok(self.fb.access_index(v, k, span))
+                    }
                     None => {
                         let i = self.expr(index)?;
                         Ok(self.fb.access(v, i, span))
@@ -837,6 +740,8 @@ impl Body<'_, '_> {
             | Builtin::SampleBias
             | Builtin::SampleGrad
             | Builtin::TextureSize => {
+                // The texture's and its sampler's globals, then the other operands.
+                self.declare(&args[0])?;
                 let (tk, sk) = match args[0].kind {
                     ExprKind::Texture(i) => (GlobalKey::Texture(i), GlobalKey::Sampler(i)),
                     _ => (GlobalKey::EnvTexture, GlobalKey::EnvSampler),
@@ -869,7 +774,7 @@ impl Body<'_, '_> {
     fn construct(&mut self, ty: &Ty, args: &[Expr], span: naga::Span) -> R<H> {
         let t = self.ty(ty)?;
         if args.is_empty() {
-            return Ok(self.fb.zero(t, span));
+            return Ok(self.fb.zero(&self.lw.mb, t, span));
         }
         if let (Ty::Vector(n, _), [a]) = (ty, args) {
             if a.ty.width() == Some(1) {
