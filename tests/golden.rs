@@ -34,7 +34,7 @@ fn shaders_out_is_regenerated_from_materials() {
             for index in v.files.all() {
                 let rel = m.path(index).expect("in the file table");
                 let bytes = std::fs::read(root.join("shaders-out").join(&rel)).unwrap_or_else(|e| panic!("{rel}: {e}"));
-                let hash = weft_compiler::reflect::sha256_hex(&bytes);
+                let hash = weft_compiler::internals::reflect::sha256_hex(&bytes);
                 assert!(hash.starts_with(weft_interface::file_hash(&rel).expect("content-addressed")), "{rel}");
                 named.insert(rel);
             }

@@ -202,7 +202,8 @@ fn specialised_programs_match_their_snapshots() {
         }
         .unwrap_or_else(|d| panic!("{name}: {}", render_all(&d, &sources)));
         let key = variants::parse_key(&fe.material, key).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let spec = weft_compiler::specialize::specialize(&fe.program, &fe.material, &key).expect("stage functions");
+        let spec =
+            weft_compiler::internals::specialize::specialize(&fe.program, &fe.material, &key).expect("stage functions");
         let text = spec.dump(&fe.program, &fe.material);
         let path = dir.join(format!("{name}.txt"));
         if bless {

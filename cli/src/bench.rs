@@ -5,7 +5,8 @@ use crate::Failure;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use weft_compiler::diag::{Code, Diagnostic, SourceMap};
-use weft_compiler::{emit, lower, variants, Options, Target};
+use weft_compiler::internals::{lower, specialize};
+use weft_compiler::{emit, variants, Options, Target};
 
 #[derive(clap::Args)]
 pub struct BenchArgs {
@@ -79,17 +80,14 @@ fn stages(files: &[PathBuf], iterations: u32) -> Result<Stages, Failure> {
         // Lowering as a build does it: every variant of the material in turn, sharing one
         // specialisation cache (a fresh one per iteration).
         let (t, _) = best(iterations, || {
-            let cache = weft_compiler::specialize::Cache::default();
+            let cache = specialize::Cache::default();
             keys.iter()
-                .map(|k| {
-                    weft_compiler::specialize::specialize_with(&fe.program, &fe.material, k, &cache)
-                        .map(|s| s.order.len())
-                })
+                .map(|k| specialize::specialize_with(&fe.program, &fe.material, k, &cache).map(|s| s.order.len()))
                 .collect::<Vec<_>>()
         });
         s.specialize += t;
         let (t, modules) = best(iterations, || {
-            let cache = weft_compiler::specialize::Cache::default();
+            let cache = specialize::Cache::default();
             keys.iter().map(|k| lower::lower_with(&fe.material, &fe.program, k, &cache)).collect::<Result<Vec<_>, _>>()
         });
         s.lower += t;

@@ -441,9 +441,7 @@ fn emit(sources: &mut SourceMap, file: &Path, variant: &str, target: &str, stage
         .map_err(|m| Failure::from(vec![Diagnostic::error(Code::NotAVariantKey, m)]))?;
     if specialized {
         // What the variant computes once its static features are folded (what lowering reads).
-        let spec = weft_compiler::specialize::specialize(&fe.program, &fe.material, &key)
-            .map_err(|e| Failure::from(vec![Diagnostic::internal(e.to_string())]))?;
-        let text = spec.dump(&fe.program, &fe.material);
+        let text = fe.specialized_text(&key).map_err(|d| Failure::from(vec![d]))?;
         return std::io::stdout().write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write to stdout: {e}")));
     }
     let v = weft_compiler::compile_variant(&fe, &key, &[target]).map_err(|d| vec![d])?;

@@ -12,7 +12,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::{Path, PathBuf};
 use weft_compiler::diag::SourceMap;
-use weft_compiler::{emit, lower, variants, Options, Target};
+use weft_compiler::internals::lower;
+use weft_compiler::{emit, variants, Options, Target};
 
 fn materials() -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../materials");

@@ -29,29 +29,43 @@ pub struct Analysis {
 /// A byte range in one file of [`Analysis::sources`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Place {
+    /// The file (one of [`Analysis::sources`]).
     pub file: FileId,
+    /// Bytes of that file.
     pub range: Range<usize>,
 }
 
 /// What hovering shows: Markdown, and the range of the document it describes.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Hover {
+    /// The text to show, Markdown.
     pub markdown: String,
+    /// The bytes of the document it describes.
     pub range: Range<usize>,
 }
 
 /// What a completion item names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CompletionKind {
+    /// A `let`, `var`, argument or loop variable.
     Local,
+    /// A material parameter (`param.NAME`).
     Param,
+    /// A material texture (`texture.NAME`).
     Texture,
+    /// A function of the program.
     Function,
+    /// A builtin function.
     Builtin,
+    /// A type or struct.
     Type,
+    /// A feature (`feature.NAME`).
     Feature,
+    /// A value of a feature.
     FeatureValue,
+    /// A struct field or an engine uniform's member.
     Field,
+    /// A keyword of the DSL.
     Keyword,
     /// A key or table of the material schema.
     Key,
@@ -60,31 +74,47 @@ pub enum CompletionKind {
 /// One completion item.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Completion {
+    /// What is inserted and shown.
     pub label: String,
+    /// What it names.
     pub kind: CompletionKind,
+    /// One line beside it: a type or signature.
     pub detail: String,
 }
 
 /// What an outline entry is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SymbolKind {
+    /// The material itself.
     Material,
+    /// A parameter.
     Param,
+    /// A texture.
     Texture,
+    /// A feature.
     Feature,
+    /// A pass.
     Pass,
+    /// A DSL function.
     Function,
+    /// A DSL struct.
     Struct,
 }
 
 /// One entry of the document outline; ranges are bytes of the document.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Symbol {
+    /// Its name.
     pub name: String,
+    /// One line beside it: a type or signature.
     pub detail: String,
+    /// What it is.
     pub kind: SymbolKind,
+    /// Bytes of the whole entry.
     pub range: Range<usize>,
+    /// Bytes of its name (what an editor selects).
     pub selection: Range<usize>,
+    /// Entries inside it (the members of a struct, the parameters of a material).
     pub children: Vec<Symbol>,
 }
 
@@ -107,7 +137,8 @@ pub fn analyze(path: &Path, text: &str, validate: bool) -> Analysis {
             return analysis;
         }
     };
-    let (program, mut diags) = check::check_partial(&material, &mut analysis.sources);
+    let (program, mut diags) =
+        check::check_partial(&material, &mut analysis.sources, &mut crate::ParseCache::default());
     if validate && !diags.iter().any(Diagnostic::is_error) {
         let fe = Frontend::new(material.clone(), program.clone());
         if let Err(d) = crate::compile_material(fe, &Options { targets: Vec::new(), ..Options::default() }) {
@@ -182,41 +213,7 @@ pub fn signature(program: &Program, f: &Function) -> String {
 
 /// The documented forms of a builtin, for hover and completion.
 pub fn builtin_signature(name: &str) -> Option<&'static str> {
-    let s = match name {
-        "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "sinh" | "cosh" | "tanh" | "asinh" | "acosh" | "atanh"
-        | "exp" | "exp2" | "log" | "log2" | "sqrt" | "inverse_sqrt" | "floor" | "ceil" | "round" | "fract"
-        | "trunc" | "degrees" | "radians" | "saturate" => "(x: T) -> T, T = f32 or vecN<f32>, per component",
-        "abs" | "sign" => "(x: T) -> T, T a numeric scalar or vector",
-        "min" | "max" => "(a: T, b: T) -> T, T a numeric scalar or vector, per component",
-        "clamp" => "(x: T, lo: T, hi: T) -> T, per component",
-        "mix" => "(a: T, b: T, t: T or f32) -> T: a + (b - a) * t",
-        "smoothstep" => "(edge0: T, edge1: T, x: T) -> T: Hermite step, per component",
-        "step" => "(edge: T, x: T) -> T: 1 where x >= edge, else 0",
-        "pow" | "atan2" => "(a: T, b: T) -> T, T = f32 or vecN<f32>",
-        "fma" => "(a: T, b: T, c: T) -> T: a * b + c",
-        "dot" => "(a: vecN<T>, b: vecN<T>) -> T",
-        "cross" => "(a: vec3<f32>, b: vec3<f32>) -> vec3<f32>",
-        "length" => "(v: T) -> f32",
-        "distance" => "(a: T, b: T) -> f32",
-        "normalize" => "(v: vecN<f32>) -> vecN<f32>",
-        "reflect" => "(i: vecN<f32>, n: vecN<f32>) -> vecN<f32>",
-        "refract" => "(i: vecN<f32>, n: vecN<f32>, eta: f32) -> vecN<f32>",
-        "transpose" => "(m: matCxR<f32>) -> matRxC<f32>",
-        "determinant" => "(m: matNxN<f32>) -> f32",
-        "any" | "all" => "(v: vecN<bool>) -> bool",
-        "select" => "(f: T, t: T, c: bool or vecN<bool>) -> T: t where c, else f",
-        "dpdx" | "dpdy" | "fwidth" => "(x: T) -> T: screen-space derivative (fragment stage, uniform control flow)",
-        "sample" => {
-            "(t: texture, uv: vec2<f32> or vec3<f32> for cube) -> vec4<f32> (fragment stage, uniform control flow)"
-        }
-        "sample_level" => "(t: texture, uv: vec2<f32> or vec3<f32>, lod: f32) -> vec4<f32>",
-        "sample_bias" => "(t: texture, uv: vec2<f32> or vec3<f32>, bias: f32) -> vec4<f32> (fragment stage)",
-        "sample_grad" => "(t: texture, uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32>",
-        "texture_size" => "(t: texture) -> vec2<u32>: level-0 size in texels",
-        "bitcast" => "<T>(x) -> T: the same bits as i32, u32 or f32",
-        _ => return None,
-    };
-    Some(s)
+    builtins::signature(name).map(|s| s.shape)
 }
 
 const KEYWORDS: &[&str] = &[
@@ -443,7 +440,7 @@ impl Analysis {
         let mut s = format!(
             "```weft\ntexture {}: {}\n```\n\n{:?} colour space, fallback {:?}",
             t.name,
-            if t.dim == material::TextureDim::Cube { "texture_cube" } else { "texture_2d" },
+            if t.dim == material::TextureDimension::Cube { "texture_cube" } else { "texture_2d" },
             t.color,
             t.fallback
         )
@@ -680,7 +677,7 @@ pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completio
             out.push(item(&s.name, CompletionKind::Type, "struct".into()));
         }
     }
-    for b in builtins::NAMES {
+    for b in builtins::names() {
         out.push(item(b, CompletionKind::Builtin, builtin_signature(b).map(|s| format!("{b}{s}")).unwrap_or_default()));
     }
     for t in TYPES {

@@ -15,7 +15,9 @@ fn error(code: Code, message: impl Into<String>) -> Diagnostic {
 
 /// A library directory and its manifest.
 pub struct Library {
+    /// The directory holding `manifest.json`.
     pub dir: PathBuf,
+    /// The manifest, read and checked.
     pub manifest: wi::Manifest,
 }
 

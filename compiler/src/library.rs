@@ -3,18 +3,24 @@
 
 use crate::diag::{render_all, Code, Diagnostic, SourceMap};
 use crate::emit::Target;
+use crate::out_dir::FINGERPRINTS_FILE;
 use crate::reflect;
-use crate::{fingerprint, load, out_dir, CompiledMaterial, Frontend, Options};
+use crate::{fingerprint, load_with, out_dir, CompiledMaterial, Frontend, Options};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// What a build wrote.
 #[derive(Clone, Debug, Default)]
 pub struct BuildSummary {
+    /// Materials in the library.
     pub materials: usize,
+    /// Variants in the library.
     pub variants: usize,
+    /// Shader files written (content-addressed: identical text is one file).
     pub files: usize,
+    /// Bytes of those files.
     pub bytes: u64,
+    /// Wall time of the build.
     pub seconds: f64,
     /// Materials copied unchanged from the previous build ([`Options::incremental`]).
     pub reused: usize,
@@ -23,7 +29,7 @@ pub struct BuildSummary {
     /// Every input read (material files), for `cargo:rerun-if-changed`.
     pub inputs: Vec<PathBuf>,
     /// What this build did with the leftovers of an earlier build that was killed (a tree
-    /// restored or removed), one line each; see [`crate::out_dir`].
+    /// restored or removed), one line each; see docs/architecture.md (`out_dir`).
     pub recovered: Vec<String>,
     /// With [`Options::selection`]: listed variants that no longer exist, one line each.
     pub skipped: Vec<String>,
@@ -44,11 +50,14 @@ impl std::fmt::Display for BuildSummary {
 
 /// A failed build: diagnostics and the sources they point into.
 pub struct BuildFailure {
+    /// Every problem found, in the order found.
     pub diagnostics: Vec<Diagnostic>,
+    /// The sources the diagnostics point into (render them against it).
     pub sources: SourceMap,
 }
 
 impl BuildFailure {
+    /// The diagnostics as the command line prints them (plain text, no colour).
     pub fn render(&self) -> String {
         render_all(&self.diagnostics, &self.sources)
     }
@@ -169,8 +178,9 @@ fn build_sources(
     let mut sources = SourceMap::new();
     let mut diags = Vec::new();
     let mut frontends = Vec::new();
+    let mut parsed = crate::ParseCache::default();
     for f in files {
-        match load(&mut sources, f) {
+        match load_with(&mut sources, &mut parsed, f) {
             Ok(fe) => frontends.push(fe),
             Err(d) => diags.extend(d),
         }
@@ -269,11 +279,6 @@ enum Built {
     Compiled(CompiledMaterial, String),
     Reused(Frontend, Box<Reused>),
 }
-
-/// Beside the manifest: each material's [`fingerprint`], for incremental builds. It is not
-/// part of the manifest, so that committed outputs do not change when only the compiler's
-/// sources do (ignore it in version control).
-pub const FINGERPRINTS_FILE: &str = ".weft-fingerprints.json";
 
 /// The material entries of `out/manifest.json` with their fingerprints, by name; empty when
 /// either file is missing or not of this format.
@@ -547,7 +552,7 @@ fn write_outputs(
 
 /// The `build.rs` front end: compiles a material directory into `OUT_DIR` (or a chosen
 /// directory), tells cargo which inputs to watch, and turns diagnostics into cargo errors.
-/// Beside the outputs it writes `materials.rs` (see [`crate::codegen`]): include it with
+/// Beside the outputs it writes `materials.rs` (typed bindings, written by the internal `codegen` stage): include it with
 /// `include!(concat!(env!("WEFT_OUT_DIR"), "/materials.rs"))` for one typed `Params` struct
 /// per material and the whole library embedded (`MANIFEST`, `FILES`).
 ///
@@ -571,6 +576,7 @@ impl Default for Build {
 }
 
 impl Build {
+    /// A build of `materials/` into `shaders-out/` with every default target and the default variant filters.
     pub fn new() -> Self {
         Build { materials: PathBuf::from("materials"), out_dir: None, options: Options::default() }
     }
@@ -587,16 +593,19 @@ impl Build {
         self
     }
 
+    /// Build these targets (default: [`Target::ALL`]).
     pub fn targets(mut self, targets: &[Target]) -> Self {
         self.options.targets = targets.to_vec();
         self
     }
 
+    /// Build every allowed variant instead of each material's `[variants] build` filter.
     pub fn all_variants(mut self, yes: bool) -> Self {
         self.options.all_variants = yes;
         self
     }
 
+    /// Refuse materials whose static variant space is larger than `n`.
     pub fn max_variants(mut self, n: u64) -> Self {
         self.options.max_variants = n;
         self

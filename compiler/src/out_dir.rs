@@ -21,8 +21,13 @@
 use crate::diag::{Code, Diagnostic};
 use std::path::{Component, Path, PathBuf};
 
+/// Beside the manifest: each material's [`crate::fingerprint`], for incremental builds. It is
+/// not part of the manifest, so that committed outputs do not change when only the
+/// compiler's sources do (ignore it in version control).
+pub const FINGERPRINTS_FILE: &str = ".weft-fingerprints.json";
+
 /// Files a build writes at the top of its output directory besides the material folders.
-pub const OWN_FILES: [&str; 3] = ["manifest.json", crate::library::FINGERPRINTS_FILE, "materials.rs"];
+pub const OWN_FILES: [&str; 3] = ["manifest.json", FINGERPRINTS_FILE, "materials.rs"];
 
 fn io(what: &str, p: &Path, e: std::io::Error) -> Diagnostic {
     Diagnostic::error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))

@@ -473,6 +473,18 @@ pub enum ParamType {
 }
 
 impl ParamType {
+    /// Every parameter type with the name the material file uses, in declaration order.
+    pub const ALL: &'static [(&'static str, ParamType)] = &[
+        ("f32", ParamType::F32),
+        ("vec2", ParamType::Vec2),
+        ("vec3", ParamType::Vec3),
+        ("vec4", ParamType::Vec4),
+        ("color", ParamType::Color),
+        ("i32", ParamType::I32),
+        ("u32", ParamType::U32),
+        ("bool", ParamType::Bool),
+    ];
+
     /// Number of scalar components.
     pub fn components(self) -> usize {
         match self {
@@ -483,18 +495,9 @@ impl ParamType {
         }
     }
 
-    /// The name the material file uses (`f32`, `color`, ...).
+    /// The name the material file uses (`f32`, `color`, ...): its entry in [`ParamType::ALL`].
     pub fn name(self) -> &'static str {
-        match self {
-            ParamType::F32 => "f32",
-            ParamType::Vec2 => "vec2",
-            ParamType::Vec3 => "vec3",
-            ParamType::Vec4 => "vec4",
-            ParamType::Color => "color",
-            ParamType::I32 => "i32",
-            ParamType::U32 => "u32",
-            ParamType::Bool => "bool",
-        }
+        ParamType::ALL.iter().find(|(_, t)| *t == self).map_or("?", |(n, _)| *n)
     }
 }
 

@@ -463,8 +463,8 @@ impl<'m> Checker<'m> {
         }
         if let Some(ti) = self.m.texture(n) {
             let ty = match self.m.textures[ti].dim {
-                TextureDim::D2 => Ty::Texture2d,
-                TextureDim::Cube => Ty::TextureCube,
+                TextureDimension::D2 => Ty::Texture2d,
+                TextureDimension::Cube => Ty::TextureCube,
             };
             return mk(ExprKind::Texture(ti), ty);
         }
@@ -821,7 +821,7 @@ impl<'m> Checker<'m> {
             return e;
         }
         let mut known: Vec<&str> = self.fn_index.keys().map(String::as_str).collect();
-        known.extend(builtins::NAMES.iter().copied());
+        known.extend(builtins::SIGNATURES.iter().map(|s| s.name as &str));
         let d = Diagnostic::error(Code::UnknownFunction, format!("unknown function `{name}`"))
             .at(callee.span, "not a function, builtin or type");
         let d = suggest(d, name, known.iter().copied(), "function");

@@ -1,123 +1,193 @@
 //! Builtin functions and type constructors: their signatures, checked once here.
+//!
+//! [`SIGNATURES`] is the one table of builtin functions: each name with the operation it
+//! lowers to, its argument count and the [`Rule`] that types its arguments. Completion,
+//! name resolution and lowering all read it.
 
 use super::typed::*;
 use super::Checker;
 use crate::diag::{Code, Diagnostic, Span};
 use crate::dsl::ast;
+use naga::DerivativeAxis as Axis;
 use naga::MathFunction as M;
+use naga::RelationalFunction as Rel;
 
-/// Every builtin function name the DSL knows.
-pub const NAMES: &[&str] = &[
-    "sin",
-    "cos",
-    "tan",
-    "asin",
-    "acos",
-    "atan",
-    "sinh",
-    "cosh",
-    "tanh",
-    "asinh",
-    "acosh",
-    "atanh",
-    "exp",
-    "exp2",
-    "log",
-    "log2",
-    "sqrt",
-    "inverse_sqrt",
-    "floor",
-    "ceil",
-    "round",
-    "fract",
-    "trunc",
-    "degrees",
-    "radians",
-    "saturate",
-    "abs",
-    "sign",
-    "normalize",
-    "length",
-    "dot",
-    "cross",
-    "distance",
-    "min",
-    "max",
-    "clamp",
-    "mix",
-    "smoothstep",
-    "step",
-    "pow",
-    "atan2",
-    "fma",
-    "reflect",
-    "refract",
-    "transpose",
-    "determinant",
-    "any",
-    "all",
-    "select",
-    "dpdx",
-    "dpdy",
-    "fwidth",
-    "sample",
-    "sample_level",
-    "sample_bias",
-    "sample_grad",
-    "texture_size",
-    "bitcast",
+/// How a builtin's arguments are checked and its result typed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Rule {
+    /// `f32` or `vecN<f32>`, and the same type out.
+    FloatUnary,
+    /// Operands of one scalar type, each a scalar or `vecN` of one N (scalars are splatted
+    /// by lowering); `floats`: `f32` only. The widest operand's type out.
+    Componentwise {
+        /// Only `f32` operands.
+        floats: bool,
+    },
+    /// A signed number or vector (`abs` also unsigned), and the same type out.
+    Signed,
+    /// A float scalar or vector (`normalize`: a vector); `length` gives `f32`, the others
+    /// the same type.
+    FloatVector,
+    /// Two vectors of one type: `dot` (the scalar), `cross` (`vec3<f32>`), `distance`
+    /// (`f32`), `reflect` (the vector).
+    VectorPair,
+    /// `refract(vecN<f32>, vecN<f32>, f32)`.
+    Refract,
+    /// A matrix: `transpose` (its transpose), `determinant` (square; `f32`).
+    Matrix,
+    /// A bool scalar or vector reduced to one bool.
+    BoolReduce,
+    /// `select(false_value, true_value, condition)`.
+    Select,
+    /// A texture, its coordinate (`vec2<f32>`, or `vec3<f32>` for a cube) and the level,
+    /// bias (`f32`) or two gradients (coordinate type); `vec4<f32>` out.
+    Sample,
+    /// A texture; its level-0 size in texels, `vec2<u32>`, out.
+    TextureSize,
+    /// `bitcast<T>(x)` for a 32-bit scalar or vector; T's width out.
+    Bitcast,
+}
+
+/// One builtin function.
+pub(crate) struct Signature {
+    /// Its name in the DSL.
+    pub name: &'static str,
+    /// What lowering emits (`bitcast` takes its scalar from the call's type argument).
+    pub op: Builtin,
+    /// How many arguments it takes.
+    pub arity: usize,
+    /// How its arguments are typed.
+    pub rule: Rule,
+    /// Its signature as an editor shows it after the name (`(x: T) -> T, ...`).
+    pub shape: &'static str,
+}
+
+const fn sig(name: &'static str, op: Builtin, arity: usize, rule: Rule, shape: &'static str) -> Signature {
+    Signature { name, op, arity, rule, shape }
+}
+
+const fn math(name: &'static str, f: M, arity: usize, rule: Rule, shape: &'static str) -> Signature {
+    sig(name, Builtin::Math(f), arity, rule, shape)
+}
+
+const UNARY_SHAPE: &str = "(x: T) -> T, T = f32 or vecN<f32>, per component";
+const DERIVATIVE: &str = "(x: T) -> T: screen-space derivative (fragment stage, uniform control flow)";
+
+const UNARY: Rule = Rule::FloatUnary;
+const NUMBERS: Rule = Rule::Componentwise { floats: false };
+const FLOATS: Rule = Rule::Componentwise { floats: true };
+
+/// Every builtin function of the DSL, in the order completion lists them.
+pub(crate) const SIGNATURES: &[Signature] = &[
+    math("sin", M::Sin, 1, UNARY, UNARY_SHAPE),
+    math("cos", M::Cos, 1, UNARY, UNARY_SHAPE),
+    math("tan", M::Tan, 1, UNARY, UNARY_SHAPE),
+    math("asin", M::Asin, 1, UNARY, UNARY_SHAPE),
+    math("acos", M::Acos, 1, UNARY, UNARY_SHAPE),
+    math("atan", M::Atan, 1, UNARY, UNARY_SHAPE),
+    math("sinh", M::Sinh, 1, UNARY, UNARY_SHAPE),
+    math("cosh", M::Cosh, 1, UNARY, UNARY_SHAPE),
+    math("tanh", M::Tanh, 1, UNARY, UNARY_SHAPE),
+    math("asinh", M::Asinh, 1, UNARY, UNARY_SHAPE),
+    math("acosh", M::Acosh, 1, UNARY, UNARY_SHAPE),
+    math("atanh", M::Atanh, 1, UNARY, UNARY_SHAPE),
+    math("exp", M::Exp, 1, UNARY, UNARY_SHAPE),
+    math("exp2", M::Exp2, 1, UNARY, UNARY_SHAPE),
+    math("log", M::Log, 1, UNARY, UNARY_SHAPE),
+    math("log2", M::Log2, 1, UNARY, UNARY_SHAPE),
+    math("sqrt", M::Sqrt, 1, UNARY, UNARY_SHAPE),
+    math("inverse_sqrt", M::InverseSqrt, 1, UNARY, UNARY_SHAPE),
+    math("floor", M::Floor, 1, UNARY, UNARY_SHAPE),
+    math("ceil", M::Ceil, 1, UNARY, UNARY_SHAPE),
+    math("round", M::Round, 1, UNARY, UNARY_SHAPE),
+    math("fract", M::Fract, 1, UNARY, UNARY_SHAPE),
+    math("trunc", M::Trunc, 1, UNARY, UNARY_SHAPE),
+    math("degrees", M::Degrees, 1, UNARY, UNARY_SHAPE),
+    math("radians", M::Radians, 1, UNARY, UNARY_SHAPE),
+    math("saturate", M::Saturate, 1, UNARY, UNARY_SHAPE),
+    math("abs", M::Abs, 1, Rule::Signed, "(x: T) -> T, T a numeric scalar or vector"),
+    math("sign", M::Sign, 1, Rule::Signed, "(x: T) -> T, T a numeric scalar or vector"),
+    math("normalize", M::Normalize, 1, Rule::FloatVector, "(v: vecN<f32>) -> vecN<f32>"),
+    math("length", M::Length, 1, Rule::FloatVector, "(v: T) -> f32"),
+    math("dot", M::Dot, 2, Rule::VectorPair, "(a: vecN<T>, b: vecN<T>) -> T"),
+    math("cross", M::Cross, 2, Rule::VectorPair, "(a: vec3<f32>, b: vec3<f32>) -> vec3<f32>"),
+    math("distance", M::Distance, 2, Rule::VectorPair, "(a: T, b: T) -> f32"),
+    math("min", M::Min, 2, NUMBERS, "(a: T, b: T) -> T, T a numeric scalar or vector, per component"),
+    math("max", M::Max, 2, NUMBERS, "(a: T, b: T) -> T, T a numeric scalar or vector, per component"),
+    math("clamp", M::Clamp, 3, NUMBERS, "(x: T, lo: T, hi: T) -> T, per component"),
+    math("mix", M::Mix, 3, FLOATS, "(a: T, b: T, t: T or f32) -> T: a + (b - a) * t"),
+    math("smoothstep", M::SmoothStep, 3, FLOATS, "(edge0: T, edge1: T, x: T) -> T: Hermite step, per component"),
+    math("step", M::Step, 2, FLOATS, "(edge: T, x: T) -> T: 1 where x >= edge, else 0"),
+    math("pow", M::Pow, 2, FLOATS, "(a: T, b: T) -> T, T = f32 or vecN<f32>"),
+    math("atan2", M::Atan2, 2, FLOATS, "(a: T, b: T) -> T, T = f32 or vecN<f32>"),
+    math("fma", M::Fma, 3, FLOATS, "(a: T, b: T, c: T) -> T: a * b + c"),
+    math("reflect", M::Reflect, 2, Rule::VectorPair, "(i: vecN<f32>, n: vecN<f32>) -> vecN<f32>"),
+    math("refract", M::Refract, 3, Rule::Refract, "(i: vecN<f32>, n: vecN<f32>, eta: f32) -> vecN<f32>"),
+    math("transpose", M::Transpose, 1, Rule::Matrix, "(m: matCxR<f32>) -> matRxC<f32>"),
+    math("determinant", M::Determinant, 1, Rule::Matrix, "(m: matNxN<f32>) -> f32"),
+    sig("any", Builtin::Relational(Rel::Any), 1, Rule::BoolReduce, "(v: vecN<bool>) -> bool"),
+    sig("all", Builtin::Relational(Rel::All), 1, Rule::BoolReduce, "(v: vecN<bool>) -> bool"),
+    sig("select", Builtin::Select, 3, Rule::Select, "(f: T, t: T, c: bool or vecN<bool>) -> T: t where c, else f"),
+    sig("dpdx", Builtin::Derivative(Axis::X), 1, Rule::FloatVector, DERIVATIVE),
+    sig("dpdy", Builtin::Derivative(Axis::Y), 1, Rule::FloatVector, DERIVATIVE),
+    sig("fwidth", Builtin::Derivative(Axis::Width), 1, Rule::FloatVector, DERIVATIVE),
+    sig(
+        "sample",
+        Builtin::Sample,
+        2,
+        Rule::Sample,
+        "(t: texture, uv: vec2<f32> or vec3<f32> for cube) -> vec4<f32> (fragment stage, uniform control flow)",
+    ),
+    sig(
+        "sample_level",
+        Builtin::SampleLevel,
+        3,
+        Rule::Sample,
+        "(t: texture, uv: vec2<f32> or vec3<f32>, lod: f32) -> vec4<f32>",
+    ),
+    sig(
+        "sample_bias",
+        Builtin::SampleBias,
+        3,
+        Rule::Sample,
+        "(t: texture, uv: vec2<f32> or vec3<f32>, bias: f32) -> vec4<f32> (fragment stage)",
+    ),
+    sig(
+        "sample_grad",
+        Builtin::SampleGrad,
+        4,
+        Rule::Sample,
+        "(t: texture, uv: vec2<f32>, ddx: vec2<f32>, ddy: vec2<f32>) -> vec4<f32>",
+    ),
+    sig(
+        "texture_size",
+        Builtin::TextureSize,
+        1,
+        Rule::TextureSize,
+        "(t: texture) -> vec2<u32>: level-0 size in texels",
+    ),
+    sig("bitcast", Builtin::Bitcast(Scalar::U32), 1, Rule::Bitcast, "<T>(x) -> T: the same bits as i32, u32 or f32"),
 ];
 
+/// The signature of the builtin function `name`.
+pub(crate) fn signature(name: &str) -> Option<&'static Signature> {
+    SIGNATURES.iter().find(|s| s.name == name)
+}
+
+/// Every builtin function name, in [`SIGNATURES`] order.
+pub(crate) fn names() -> impl Iterator<Item = &'static str> {
+    SIGNATURES.iter().map(|s| s.name)
+}
+
+/// Whether `name` is a builtin function.
 pub fn is_builtin(name: &str) -> bool {
-    NAMES.contains(&name)
+    signature(name).is_some()
 }
 
-fn float_unary(name: &str) -> Option<M> {
-    Some(match name {
-        "sin" => M::Sin,
-        "cos" => M::Cos,
-        "tan" => M::Tan,
-        "asin" => M::Asin,
-        "acos" => M::Acos,
-        "atan" => M::Atan,
-        "sinh" => M::Sinh,
-        "cosh" => M::Cosh,
-        "tanh" => M::Tanh,
-        "asinh" => M::Asinh,
-        "acosh" => M::Acosh,
-        "atanh" => M::Atanh,
-        "exp" => M::Exp,
-        "exp2" => M::Exp2,
-        "log" => M::Log,
-        "log2" => M::Log2,
-        "sqrt" => M::Sqrt,
-        "inverse_sqrt" => M::InverseSqrt,
-        "floor" => M::Floor,
-        "ceil" => M::Ceil,
-        "round" => M::Round,
-        "fract" => M::Fract,
-        "trunc" => M::Trunc,
-        "degrees" => M::Degrees,
-        "radians" => M::Radians,
-        "saturate" => M::Saturate,
-        _ => return None,
-    })
-}
-
-/// Component-wise functions of several arguments: (function, arity, floats only).
-fn componentwise(name: &str) -> Option<(M, usize, bool)> {
-    Some(match name {
-        "min" => (M::Min, 2, false),
-        "max" => (M::Max, 2, false),
-        "clamp" => (M::Clamp, 3, false),
-        "mix" => (M::Mix, 3, true),
-        "smoothstep" => (M::SmoothStep, 3, true),
-        "step" => (M::Step, 2, true),
-        "pow" => (M::Pow, 2, true),
-        "atan2" => (M::Atan2, 2, true),
-        "fma" => (M::Fma, 3, true),
-        _ => return None,
-    })
+/// Whether the math function `f` takes component-wise operands whose scalars lowering
+/// splats to the result's width.
+pub(crate) fn is_componentwise(f: M) -> bool {
+    SIGNATURES.iter().any(|s| s.op == Builtin::Math(f) && matches!(s.rule, Rule::Componentwise { .. }))
 }
 
 struct Call<'c, 'm> {
@@ -148,9 +218,14 @@ impl Call<'_, '_> {
         );
         false
     }
+
+    fn not_a_texture(&mut self, arg: &Expr, message: String) -> Ty {
+        self.cx.err(Diagnostic::error(Code::InvalidCall, message).at(arg.span, "not a declared texture"));
+        Ty::Error
+    }
 }
 
-/// Type-checks a builtin call.
+/// Type-checks a builtin call: the table's arity, then its [`Rule`].
 pub(super) fn call(
     cx: &mut Checker,
     name: &str,
@@ -160,260 +235,197 @@ pub(super) fn call(
     callee: Span,
 ) -> Expr {
     let mut c = Call { cx, name, span, callee };
-    let any_error = args.iter().any(|a| a.ty.is_error());
     let mut args = args;
-    let (builtin, ty) = if let Some(f) = float_unary(name) {
-        if !c.arity(&args, 1) || any_error {
-            (Builtin::Math(f), Ty::Error)
-        } else {
-            let a = args.remove(0);
-            args.insert(0, float_arg(c.cx, a));
-            let t = args[0].ty.clone();
-            let ty = if t.scalar() == Some(Scalar::F32) && t.width().is_some() {
-                t
-            } else {
-                c.fail(format!("expected f32 or vecN<f32>, found {}", c.cx.ty_name(&t)))
-            };
-            (Builtin::Math(f), ty)
+    let Some(s) = signature(name) else {
+        return Expr { kind: ExprKind::Builtin(Builtin::Select, args), ty: c.fail("unknown builtin".into()), span };
+    };
+    let mut op = s.op;
+    if s.rule == Rule::Bitcast {
+        match bitcast_target(generics) {
+            Some(scalar) => op = Builtin::Bitcast(scalar),
+            None => {
+                c.cx.err(
+                    Diagnostic::error(Code::InvalidCall, "`bitcast` needs a target type")
+                        .at(callee, "write `bitcast<u32>(x)`, `bitcast<i32>(x)` or `bitcast<f32>(x)`"),
+                );
+                return Expr { kind: ExprKind::Builtin(op, args), ty: Ty::Error, span };
+            }
         }
-    } else if let Some((f, n, floats)) = componentwise(name) {
-        if !c.arity(&args, n) || any_error {
-            (Builtin::Math(f), Ty::Error)
-        } else {
-            let ty = unify_componentwise(&mut c, &mut args, floats);
-            (Builtin::Math(f), ty)
-        }
+    }
+    let any_error = args.iter().any(|a| a.ty.is_error());
+    let ty = if !c.arity(&args, s.arity) || any_error {
+        Ty::Error
     } else {
-        match name {
-            "abs" | "sign" => {
-                let f = if name == "abs" { M::Abs } else { M::Sign };
-                if !c.arity(&args, 1) || any_error {
-                    (Builtin::Math(f), Ty::Error)
-                } else {
-                    let a = c.cx.concretize(args.remove(0));
-                    let t = a.ty.clone();
-                    args.push(a);
-                    let ok = t.width().is_some() && matches!(t.scalar(), Some(Scalar::F32 | Scalar::I32))
-                        || (name == "abs" && t.scalar() == Some(Scalar::U32));
-                    let ty =
-                        if ok { t } else { c.fail(format!("expected a number or vector, found {}", c.cx.ty_name(&t))) };
-                    (Builtin::Math(f), ty)
-                }
-            }
-            "normalize" | "length" | "dpdx" | "dpdy" | "fwidth" => {
-                let b = match name {
-                    "normalize" => Builtin::Math(M::Normalize),
-                    "length" => Builtin::Math(M::Length),
-                    "dpdx" => Builtin::Derivative(naga::DerivativeAxis::X),
-                    "dpdy" => Builtin::Derivative(naga::DerivativeAxis::Y),
-                    _ => Builtin::Derivative(naga::DerivativeAxis::Width),
-                };
-                if !c.arity(&args, 1) || any_error {
-                    (b, Ty::Error)
-                } else {
-                    let a = args.remove(0);
-                    args.insert(0, float_arg(c.cx, a));
-                    let t = args[0].ty.clone();
-                    let ok = t.scalar() == Some(Scalar::F32)
-                        && t.width().is_some()
-                        && (name != "normalize" || matches!(t, Ty::Vector(..)));
-                    let ty = match (ok, name) {
-                        (false, _) => c.fail(format!("expected a float vector, found {}", c.cx.ty_name(&t))),
-                        (true, "length") => Ty::F32,
-                        (true, _) => t,
-                    };
-                    (b, ty)
-                }
-            }
-            "dot" | "cross" | "distance" | "reflect" => {
-                let f = match name {
-                    "dot" => M::Dot,
-                    "cross" => M::Cross,
-                    "distance" => M::Distance,
-                    _ => M::Reflect,
-                };
-                if !c.arity(&args, 2) || any_error {
-                    (Builtin::Math(f), Ty::Error)
-                } else {
-                    let (a, b) = (args.remove(0), args.remove(0));
-                    let (a, b) = c.cx.unify_pair(a, b);
-                    let (a, b) = (float_arg(c.cx, a), float_arg(c.cx, b));
-                    let t = a.ty.clone();
-                    let same = a.ty == b.ty;
-                    args.push(a);
-                    args.push(b);
-                    let ty = match (&t, same, name) {
-                        (Ty::Vector(_, s), true, "dot") if s.is_numeric() => Ty::Scalar(*s),
-                        (Ty::Vector(3, Scalar::F32), true, "cross") => Ty::vec(3),
-                        (Ty::Vector(_, Scalar::F32) | Ty::Scalar(Scalar::F32), true, "distance") => Ty::F32,
-                        (Ty::Vector(_, Scalar::F32), true, "reflect") => t.clone(),
-                        _ => c.fail(format!(
-                            "expected two {}, found {} and {}",
-                            if name == "cross" { "vec3<f32>" } else { "vectors of the same type" },
-                            c.cx.ty_name(&args[0].ty),
-                            c.cx.ty_name(&args[1].ty)
-                        )),
-                    };
-                    (Builtin::Math(f), ty)
-                }
-            }
-            "refract" => {
-                if !c.arity(&args, 3) || any_error {
-                    (Builtin::Math(M::Refract), Ty::Error)
-                } else {
-                    let eta = c.cx.coerce(args.remove(2), &Ty::F32, "`eta`");
-                    args.push(eta);
-                    let ok = matches!(args[0].ty, Ty::Vector(_, Scalar::F32)) && args[0].ty == args[1].ty;
-                    let ty = if ok {
-                        args[0].ty.clone()
-                    } else {
-                        c.fail("expected refract(vecN<f32>, vecN<f32>, f32)".into())
-                    };
-                    (Builtin::Math(M::Refract), ty)
-                }
-            }
-            "transpose" | "determinant" => {
-                let f = if name == "transpose" { M::Transpose } else { M::Determinant };
-                if !c.arity(&args, 1) || any_error {
-                    (Builtin::Math(f), Ty::Error)
-                } else {
-                    let ty = match (&args[0].ty, name) {
-                        (Ty::Matrix(cc, r), "transpose") => Ty::Matrix(*r, *cc),
-                        (Ty::Matrix(cc, r), _) if cc == r => Ty::F32,
-                        _ => c.fail("expected a matrix (square for determinant)".into()),
-                    };
-                    (Builtin::Math(f), ty)
-                }
-            }
-            "any" | "all" => {
-                let f = if name == "any" { naga::RelationalFunction::Any } else { naga::RelationalFunction::All };
-                if !c.arity(&args, 1) || any_error {
-                    (Builtin::Relational(f), Ty::Error)
-                } else {
-                    let ty = match &args[0].ty {
-                        Ty::Vector(_, Scalar::Bool) | Ty::Scalar(Scalar::Bool) => Ty::BOOL,
-                        t => {
-                            let t = c.cx.ty_name(t);
-                            c.fail(format!("expected a bool vector, found {t}"))
-                        }
-                    };
-                    (Builtin::Relational(f), ty)
-                }
-            }
-            "select" => {
-                if !c.arity(&args, 3) || any_error {
-                    (Builtin::Select, Ty::Error)
-                } else {
-                    let cond = args.remove(2);
-                    let (f, t) = (args.remove(0), args.remove(0));
-                    let (f, t) = c.cx.unify_pair(f, t);
-                    let (f, t) = (c.cx.concretize(f), c.cx.concretize(t));
-                    let ty = f.ty.clone();
-                    let ok = f.ty == t.ty
-                        && f.ty.width().is_some()
-                        && (cond.ty == Ty::BOOL || cond.ty == Ty::with_width(Scalar::Bool, f.ty.width().unwrap_or(1)));
-                    args = vec![f, t, cond];
-                    let ty = if ok {
-                        ty
-                    } else {
-                        c.fail("expected select(false_value, true_value, condition) of matching widths".into())
-                    };
-                    (Builtin::Select, ty)
-                }
-            }
-            "sample" | "sample_level" | "sample_bias" | "sample_grad" => {
-                let (b, extra) = match name {
-                    "sample" => (Builtin::Sample, 0),
-                    "sample_level" => (Builtin::SampleLevel, 1),
-                    "sample_bias" => (Builtin::SampleBias, 1),
-                    _ => (Builtin::SampleGrad, 2),
-                };
-                if !c.arity(&args, 2 + extra) || any_error {
-                    (b, Ty::Error)
-                } else {
-                    let coord = match (&args[0].kind, &args[0].ty) {
-                        (ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment), Ty::Texture2d) => {
-                            Some(Ty::vec(2))
-                        }
-                        (ExprKind::Texture(_), Ty::TextureCube) => Some(Ty::vec(3)),
-                        _ => None,
-                    };
-                    match coord {
-                        None => {
-                            let sp = args[0].span;
-                            c.cx.err(
-                                Diagnostic::error(
-                                    Code::InvalidCall,
-                                    format!("the first argument of `{name}` must be a texture"),
-                                )
-                                .at(sp, "not a declared texture"),
-                            );
-                            (b, Ty::Error)
-                        }
-                        Some(ct) => {
-                            let uv = args.remove(1);
-                            args.insert(1, c.cx.coerce(uv, &ct, "the texture coordinate"));
-                            for i in 2..args.len() {
-                                let want = if b == Builtin::SampleGrad { ct.clone() } else { Ty::F32 };
-                                let a = args.remove(i);
-                                args.insert(i, c.cx.coerce(a, &want, "this argument"));
-                            }
-                            (b, Ty::vec(4))
-                        }
-                    }
-                }
-            }
-            "texture_size" => {
-                if !c.arity(&args, 1) || any_error {
-                    (Builtin::TextureSize, Ty::Error)
-                } else if matches!(args[0].kind, ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment)) {
-                    (Builtin::TextureSize, Ty::Vector(2, Scalar::U32))
-                } else {
-                    let sp = args[0].span;
-                    c.cx.err(
-                        Diagnostic::error(Code::InvalidCall, "`texture_size` takes a texture")
-                            .at(sp, "not a declared texture"),
-                    );
-                    (Builtin::TextureSize, Ty::Error)
-                }
-            }
-            "bitcast" => {
-                let target = match generics {
-                    [t] => match t.name.name.as_str() {
-                        "f32" => Some(Scalar::F32),
-                        "i32" => Some(Scalar::I32),
-                        "u32" => Some(Scalar::U32),
-                        _ => None,
-                    },
-                    _ => None,
-                };
-                match target {
-                    None => {
-                        c.cx.err(
-                            Diagnostic::error(Code::InvalidCall, "`bitcast` needs a target type")
-                                .at(callee, "write `bitcast<u32>(x)`, `bitcast<i32>(x)` or `bitcast<f32>(x)`"),
-                        );
-                        (Builtin::Bitcast(Scalar::U32), Ty::Error)
-                    }
-                    Some(s) => {
-                        if !c.arity(&args, 1) || any_error {
-                            (Builtin::Bitcast(s), Ty::Error)
-                        } else {
-                            let a = args.remove(0);
-                            args.insert(0, c.cx.concretize(a));
-                            let ty = match args[0].ty.width() {
-                                Some(w) if args[0].ty.scalar() != Some(Scalar::Bool) => Ty::with_width(s, w),
-                                _ => c.fail("expected a 32-bit scalar or vector".into()),
-                            };
-                            (Builtin::Bitcast(s), ty)
-                        }
-                    }
-                }
-            }
-            _ => (Builtin::Select, c.fail("unknown builtin".into())),
+        match s.rule {
+            Rule::FloatUnary => float_unary(&mut c, &mut args),
+            Rule::Componentwise { floats } => unify_componentwise(&mut c, &mut args, floats),
+            Rule::Signed => signed(&mut c, &mut args),
+            Rule::FloatVector => float_vector(&mut c, &mut args),
+            Rule::VectorPair => vector_pair(&mut c, &mut args),
+            Rule::Refract => refract(&mut c, &mut args),
+            Rule::Matrix => matrix(&mut c, &args),
+            Rule::BoolReduce => bool_reduce(&mut c, &args),
+            Rule::Select => select(&mut c, &mut args),
+            Rule::Sample => sample(&mut c, &mut args, op),
+            Rule::TextureSize => texture_size(&mut c, &args),
+            Rule::Bitcast => bitcast(&mut c, &mut args, op),
         }
     };
-    Expr { kind: ExprKind::Builtin(builtin, args), ty, span }
+    Expr { kind: ExprKind::Builtin(op, args), ty, span }
+}
+
+/// Replaces `args[i]` with `f(args[i])`.
+fn map_arg(args: &mut [Expr], i: usize, f: impl FnOnce(Expr) -> Expr) {
+    let placeholder = Expr { kind: ExprKind::Literal(Literal::Bool(false)), ty: Ty::Error, span: Span::NONE };
+    let e = std::mem::replace(&mut args[i], placeholder);
+    args[i] = f(e);
+}
+
+fn float_unary(c: &mut Call, args: &mut [Expr]) -> Ty {
+    map_arg(args, 0, |a| float_arg(c.cx, a));
+    let t = args[0].ty.clone();
+    if t.scalar() == Some(Scalar::F32) && t.width().is_some() {
+        t
+    } else {
+        c.fail(format!("expected f32 or vecN<f32>, found {}", c.cx.ty_name(&t)))
+    }
+}
+
+fn signed(c: &mut Call, args: &mut [Expr]) -> Ty {
+    map_arg(args, 0, |a| c.cx.concretize(a));
+    let t = args[0].ty.clone();
+    let ok = t.width().is_some() && matches!(t.scalar(), Some(Scalar::F32 | Scalar::I32))
+        || (c.name == "abs" && t.scalar() == Some(Scalar::U32));
+    if ok {
+        t
+    } else {
+        c.fail(format!("expected a number or vector, found {}", c.cx.ty_name(&t)))
+    }
+}
+
+fn float_vector(c: &mut Call, args: &mut [Expr]) -> Ty {
+    map_arg(args, 0, |a| float_arg(c.cx, a));
+    let t = args[0].ty.clone();
+    let ok = t.scalar() == Some(Scalar::F32)
+        && t.width().is_some()
+        && (c.name != "normalize" || matches!(t, Ty::Vector(..)));
+    match (ok, c.name) {
+        (false, _) => c.fail(format!("expected a float vector, found {}", c.cx.ty_name(&t))),
+        (true, "length") => Ty::F32,
+        (true, _) => t,
+    }
+}
+
+fn vector_pair(c: &mut Call, args: &mut Vec<Expr>) -> Ty {
+    let (a, b) = (args.remove(0), args.remove(0));
+    let (a, b) = c.cx.unify_pair(a, b);
+    let (a, b) = (float_arg(c.cx, a), float_arg(c.cx, b));
+    let t = a.ty.clone();
+    let same = a.ty == b.ty;
+    args.push(a);
+    args.push(b);
+    match (&t, same, c.name) {
+        (Ty::Vector(_, s), true, "dot") if s.is_numeric() => Ty::Scalar(*s),
+        (Ty::Vector(3, Scalar::F32), true, "cross") => Ty::vec(3),
+        (Ty::Vector(_, Scalar::F32) | Ty::Scalar(Scalar::F32), true, "distance") => Ty::F32,
+        (Ty::Vector(_, Scalar::F32), true, "reflect") => t.clone(),
+        _ => {
+            let want = if c.name == "cross" { "vec3<f32>" } else { "vectors of the same type" };
+            let (x, y) = (c.cx.ty_name(&args[0].ty), c.cx.ty_name(&args[1].ty));
+            c.fail(format!("expected two {want}, found {x} and {y}"))
+        }
+    }
+}
+
+fn refract(c: &mut Call, args: &mut [Expr]) -> Ty {
+    map_arg(args, 2, |eta| c.cx.coerce(eta, &Ty::F32, "`eta`"));
+    if matches!(args[0].ty, Ty::Vector(_, Scalar::F32)) && args[0].ty == args[1].ty {
+        args[0].ty.clone()
+    } else {
+        c.fail("expected refract(vecN<f32>, vecN<f32>, f32)".into())
+    }
+}
+
+fn matrix(c: &mut Call, args: &[Expr]) -> Ty {
+    match (&args[0].ty, c.name) {
+        (Ty::Matrix(cc, r), "transpose") => Ty::Matrix(*r, *cc),
+        (Ty::Matrix(cc, r), _) if cc == r => Ty::F32,
+        _ => c.fail("expected a matrix (square for determinant)".into()),
+    }
+}
+
+fn bool_reduce(c: &mut Call, args: &[Expr]) -> Ty {
+    match &args[0].ty {
+        Ty::Vector(_, Scalar::Bool) | Ty::Scalar(Scalar::Bool) => Ty::BOOL,
+        t => {
+            let t = c.cx.ty_name(t);
+            c.fail(format!("expected a bool vector, found {t}"))
+        }
+    }
+}
+
+fn select(c: &mut Call, args: &mut Vec<Expr>) -> Ty {
+    let cond = args.remove(2);
+    let (f, t) = (args.remove(0), args.remove(0));
+    let (f, t) = c.cx.unify_pair(f, t);
+    let (f, t) = (c.cx.concretize(f), c.cx.concretize(t));
+    let ty = f.ty.clone();
+    let ok = f.ty == t.ty
+        && f.ty.width().is_some()
+        && (cond.ty == Ty::BOOL || cond.ty == Ty::with_width(Scalar::Bool, f.ty.width().unwrap_or(1)));
+    *args = vec![f, t, cond];
+    if ok {
+        ty
+    } else {
+        c.fail("expected select(false_value, true_value, condition) of matching widths".into())
+    }
+}
+
+fn sample(c: &mut Call, args: &mut [Expr], op: Builtin) -> Ty {
+    let coord = match (&args[0].kind, &args[0].ty) {
+        (ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment), Ty::Texture2d) => Ty::vec(2),
+        (ExprKind::Texture(_), Ty::TextureCube) => Ty::vec(3),
+        _ => {
+            let message = format!("the first argument of `{}` must be a texture", c.name);
+            return c.not_a_texture(&args[0], message);
+        }
+    };
+    map_arg(args, 1, |uv| c.cx.coerce(uv, &coord, "the texture coordinate"));
+    let want = if op == Builtin::SampleGrad { coord.clone() } else { Ty::F32 };
+    for i in 2..args.len() {
+        map_arg(args, i, |a| c.cx.coerce(a, &want, "this argument"));
+    }
+    Ty::vec(4)
+}
+
+fn texture_size(c: &mut Call, args: &[Expr]) -> Ty {
+    if matches!(args[0].kind, ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment)) {
+        Ty::Vector(2, Scalar::U32)
+    } else {
+        c.not_a_texture(&args[0], "`texture_size` takes a texture".into())
+    }
+}
+
+/// The scalar of `bitcast<T>`: `f32`, `i32` or `u32`.
+fn bitcast_target(generics: &[ast::TypeExpr]) -> Option<Scalar> {
+    match generics {
+        [t] => match t.name.name.as_str() {
+            "f32" => Some(Scalar::F32),
+            "i32" => Some(Scalar::I32),
+            "u32" => Some(Scalar::U32),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+fn bitcast(c: &mut Call, args: &mut [Expr], op: Builtin) -> Ty {
+    let Builtin::Bitcast(s) = op else { return c.fail("bitcast without a target type".into()) };
+    map_arg(args, 0, |a| c.cx.concretize(a));
+    match args[0].ty.width() {
+        Some(w) if args[0].ty.scalar() != Some(Scalar::Bool) => Ty::with_width(s, w),
+        _ => c.fail("expected a 32-bit scalar or vector".into()),
+    }
 }
 
 fn float_arg(cx: &mut Checker, e: Expr) -> Expr {
@@ -439,13 +451,9 @@ fn unify_componentwise(c: &mut Call, args: &mut [Expr], floats: bool) -> Ty {
             }
         }
     };
-    for a in args.iter_mut() {
-        if a.ty.is_abstract() {
-            let e = std::mem::replace(
-                a,
-                Expr { kind: ExprKind::Literal(Literal::Bool(false)), ty: Ty::Error, span: Span::NONE },
-            );
-            *a = c.cx.coerce(e, &Ty::Scalar(s), "this argument");
+    for i in 0..args.len() {
+        if args[i].ty.is_abstract() {
+            map_arg(args, i, |e| c.cx.coerce(e, &Ty::Scalar(s), "this argument"));
         }
     }
     let width = args.iter().filter_map(|a| a.ty.width()).max().unwrap_or(1);

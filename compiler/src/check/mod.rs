@@ -19,7 +19,7 @@ use scope::{Scope, ScopeRef};
 
 use crate::diag::{suggest, Code, Diagnostic, Span};
 use crate::dsl::{self, ast};
-use crate::material::{Material, TextureDim};
+use crate::material::{Material, TextureDimension};
 use rustc_hash::FxHashMap as HashMap;
 use typed::*;
 
@@ -37,9 +37,13 @@ pub struct Checked {
 }
 
 /// Checks the code of `material`, whose files are in `sources` (the prelude is added there
-/// once; chunks already parsed for another material are reused).
-pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Result<Checked, Vec<Diagnostic>> {
-    let (program, diags) = check_partial(material, sources);
+/// once). Chunks `cache` parsed before, for another material of `sources`, are reused.
+pub fn check(
+    material: &Material,
+    sources: &mut crate::diag::SourceMap,
+    cache: &mut dsl::ParseCache,
+) -> Result<Checked, Vec<Diagnostic>> {
+    let (program, diags) = check_partial(material, sources, cache);
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags);
     }
@@ -49,27 +53,20 @@ pub fn check(material: &Material, sources: &mut crate::diag::SourceMap) -> Resul
 /// [`check`] for tools that want what was understood despite errors (an editor's hover and
 /// completion): the program as far as it checked (erroneous parts typed [`Ty::Error`], a
 /// chunk that did not parse left out), and every diagnostic.
-pub fn check_partial(material: &Material, sources: &mut crate::diag::SourceMap) -> (Program, Vec<Diagnostic>) {
+pub fn check_partial(
+    material: &Material,
+    sources: &mut crate::diag::SourceMap,
+    cache: &mut dsl::ParseCache,
+) -> (Program, Vec<Diagnostic>) {
     let prelude_file = sources.find("weft:prelude").unwrap_or_else(|| sources.add("weft:prelude", PRELUDE));
     let prelude_base = sources.base(prelude_file);
-    // Parse: the prelude, then every chunk in chain order (parents first). A chunk parsed
-    // for another material of this compilation is shared, not parsed or copied again.
+    // Parse: the prelude, then every chunk in chain order (parents first).
     let mut parse_diags = Vec::new();
     let mut chunks: Vec<std::sync::Arc<Vec<ast::Item>>> = Vec::new();
     let prelude_origin = ast::Origin { material: "weft".into(), hook: "prelude".into() };
-    let mut parse = |text: &str, base: u32, origin: &ast::Origin| {
-        if let Some(cached) = sources.parsed.get(&base) {
-            chunks.push(cached.clone());
-            return;
-        }
-        match dsl::parse(text, base, origin) {
-            Ok(i) => {
-                let shared = std::sync::Arc::new(i);
-                sources.parsed.insert(base, shared.clone());
-                chunks.push(shared);
-            }
-            Err(d) => parse_diags.push(d),
-        }
+    let mut parse = |text: &str, base: u32, origin: &ast::Origin| match cache.parse(text, base, origin) {
+        Ok(items) => chunks.push(items),
+        Err(d) => parse_diags.push(d),
     };
     parse(PRELUDE, prelude_base, &prelude_origin);
     for chunk in &material.code {
@@ -167,7 +164,7 @@ mod tests {
         let m = crate::material::Loader::new(&mut sources)
             .load_file(file, std::path::Path::new("t.toml"), &mut Vec::new())
             .expect("the description loads");
-        super::check_partial(&m, &mut sources)
+        super::check_partial(&m, &mut sources, &mut crate::ParseCache::default())
     }
 
     fn local_ty(p: &super::Program, f: &str, name: &str) -> Ty {

@@ -9,7 +9,9 @@ use serde::{Deserialize, Serialize};
 /// (characters) from the start of the line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct JsonPosition {
+    /// 1-based line.
     pub line: usize,
+    /// 1-based column, in characters.
     pub column: usize,
 }
 
@@ -17,12 +19,19 @@ pub struct JsonPosition {
 /// `end` exclusive.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct JsonLabel {
+    /// Whether this is the diagnostic's caret.
     pub primary: bool,
+    /// What the label says at this place.
     pub message: String,
+    /// The file's name as diagnostics print it (usually its path).
     pub file: String,
+    /// First byte, inclusive.
     pub byte_start: usize,
+    /// End byte, exclusive.
     pub byte_end: usize,
+    /// Where it starts.
     pub start: JsonPosition,
+    /// Where it ends (exclusive).
     pub end: JsonPosition,
 }
 
@@ -35,11 +44,17 @@ pub struct JsonDiagnostic {
     pub code: String,
     /// `error`, `warning` or `internal` (a bug in weft or naga).
     pub severity: String,
+    /// One line saying what is wrong.
     pub message: String,
+    /// The primary label's file.
     pub file: Option<String>,
+    /// The primary label's first byte.
     pub byte_start: Option<usize>,
+    /// The primary label's end byte (exclusive).
     pub byte_end: Option<usize>,
+    /// The primary label's start.
     pub start: Option<JsonPosition>,
+    /// The primary label's end (exclusive).
     pub end: Option<JsonPosition>,
     /// Every label with a place, the primary one first.
     pub labels: Vec<JsonLabel>,

@@ -19,17 +19,22 @@ use std::ops::Range;
 /// A byte range in the global source space of a [`SourceMap`]. `start == end == 0` is "no span".
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Span {
+    /// First byte, inclusive.
     pub start: u32,
+    /// End byte, exclusive.
     pub end: u32,
 }
 
 impl Span {
+    /// No position ("no span").
     pub const NONE: Span = Span { start: 0, end: 0 };
 
+    /// The bytes `start..end` of the global space.
     pub fn new(start: u32, end: u32) -> Self {
         Span { start, end }
     }
 
+    /// Whether this is [`Span::NONE`].
     pub fn is_none(&self) -> bool {
         self.start == 0 && self.end == 0
     }
@@ -45,6 +50,7 @@ impl Span {
         Span::new(self.start.min(other.start), self.end.max(other.end))
     }
 
+    /// The same range as naga's span (for IR built from this source).
     pub fn to_naga(self) -> naga::Span {
         if self.is_none() {
             naga::Span::UNDEFINED
@@ -53,6 +59,7 @@ impl Span {
         }
     }
 
+    /// A naga span back in the global space (`UNDEFINED` becomes [`Span::NONE`]).
     pub fn from_naga(span: naga::Span) -> Span {
         match span.to_range() {
             Some(r) => Span::new(r.start as u32, r.end as u32),
@@ -77,14 +84,12 @@ struct SourceFile {
 pub struct SourceMap {
     files: Vec<SourceFile>,
     next_base: u32,
-    /// Parsed code chunks by their base offset: a file shared by several materials (the
-    /// built-in library, a common parent) is parsed once per compilation.
-    pub(crate) parsed: std::collections::HashMap<u32, std::sync::Arc<Vec<crate::dsl::ast::Item>>>,
 }
 
 impl SourceMap {
+    /// An empty map; the first file starts at offset 1.
     pub fn new() -> Self {
-        SourceMap { files: Vec::new(), next_base: 1, parsed: Default::default() }
+        SourceMap { files: Vec::new(), next_base: 1 }
     }
 
     /// Adds a file; returns its id. `name` is what diagnostics print (usually the path).
@@ -103,10 +108,12 @@ impl SourceMap {
         self.files.iter().position(|f| f.name == name)
     }
 
+    /// The name diagnostics print for `id` (usually its path).
     pub fn name(&self, id: FileId) -> &str {
         &self.files[id].name
     }
 
+    /// The full text of `id`.
     pub fn text(&self, id: FileId) -> &str {
         &self.files[id].text
     }
@@ -189,7 +196,9 @@ impl<'a> Files<'a> for SourceMap {
 /// How bad a diagnostic is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Severity {
+    /// A problem in the input: the operation fails (exit code 1).
     Error,
+    /// Suspicious input that still compiles.
     Warning,
     /// A bug in weft or naga, not in the input (exit code 2).
     Internal,
@@ -198,24 +207,31 @@ pub enum Severity {
 /// A labelled span in a diagnostic.
 #[derive(Clone, Debug)]
 pub struct Label {
+    /// Where, in the global space of the [`SourceMap`].
     pub span: Span,
+    /// What is wrong or expected at this place.
     pub message: String,
+    /// The caret of the diagnostic (one per diagnostic), rather than a secondary place.
     pub primary: bool,
 }
 
 /// One problem, with where it is and what was expected.
 #[derive(Clone, Debug)]
 pub struct Diagnostic {
+    /// Error, warning or internal.
     pub severity: Severity,
     /// The stable code tools match on ([`Code`]); the message may be reworded.
     pub code: Code,
+    /// One line saying what is wrong.
     pub message: String,
+    /// The places it concerns, primary first.
     pub labels: Vec<Label>,
     /// Notes in order; a note that starts with `help: ` suggests a fix.
     pub notes: Vec<String>,
 }
 
 impl Diagnostic {
+    /// An error with its stable code; add places with [`Diagnostic::at`] and [`Diagnostic::also`].
     pub fn error(code: Code, message: impl Into<String>) -> Self {
         Diagnostic { severity: Severity::Error, code, message: message.into(), labels: Vec::new(), notes: Vec::new() }
     }
@@ -225,6 +241,7 @@ impl Diagnostic {
         Diagnostic { severity: Severity::Internal, ..Diagnostic::error(Code::Internal, message) }
     }
 
+    /// A warning with its stable code.
     pub fn warning(code: Code, message: impl Into<String>) -> Self {
         Diagnostic { severity: Severity::Warning, ..Diagnostic::error(code, message) }
     }
@@ -241,11 +258,13 @@ impl Diagnostic {
         self
     }
 
+    /// Adds a note (start it with `help: ` to suggest a fix).
     pub fn note(mut self, note: impl Into<String>) -> Self {
         self.notes.push(note.into());
         self
     }
 
+    /// Whether it fails the operation (errors and internal errors).
     pub fn is_error(&self) -> bool {
         !matches!(self.severity, Severity::Warning)
     }

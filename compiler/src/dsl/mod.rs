@@ -23,7 +23,7 @@ pub const MAX_POSTFIX: usize = 64;
 /// later walk (checking, constant evaluation, lowering) recurses once per level, and must
 /// fit the smallest stack weft runs on: a 2 MiB rayon or test thread in an unoptimised
 /// build (about 8 KiB per level in the checker). The text back ends never see deep
-/// expressions: lowering names every 24th level ([`crate::ir::BAKE_DEPTH`]).
+/// expressions: lowering names every 24th level (`ir::BAKE_DEPTH`).
 pub const MAX_EXPR_DEPTH: usize = 128;
 /// Deepest statement nesting in the generated code, where each `else if` nests inside the
 /// `else` before it and a `for` becomes `loop { if .. { break; } .. }`. WGSL front ends stop
@@ -54,6 +54,41 @@ pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagno
         }
     }
     Ok(items)
+}
+
+/// Parsed `[code]` chunks by their base offset: a chunk shared by several materials of one
+/// compilation (the prelude, the built-in Standard library, a common parent) is parsed once
+/// and its items shared, not copied. A cache belongs to the [`SourceMap`] that placed the
+/// chunks (bases are offsets into it); an entry whose text differs from the chunk asked for
+/// (another source map's chunk at the same base) is parsed again, never reused.
+///
+/// [`SourceMap`]: crate::diag::SourceMap
+#[derive(Default)]
+pub struct ParseCache {
+    chunks: rustc_hash::FxHashMap<u32, (u64, std::sync::Arc<Vec<Item>>)>,
+}
+
+impl ParseCache {
+    /// [`parse`], or the items of the same chunk parsed before.
+    pub fn parse(&mut self, text: &str, base: u32, origin: &Origin) -> Result<std::sync::Arc<Vec<Item>>, Diagnostic> {
+        let digest = text_digest(text);
+        if let Some((d, items)) = self.chunks.get(&base) {
+            if *d == digest {
+                return Ok(items.clone());
+            }
+        }
+        let items = std::sync::Arc::new(parse(text, base, origin)?);
+        self.chunks.insert(base, (digest, items.clone()));
+        Ok(items)
+    }
+}
+
+/// The text's length and a 64-bit hash of it: what tells two chunks at one base apart.
+fn text_digest(text: &str) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = rustc_hash::FxHasher::default();
+    text.hash(&mut h);
+    h.finish() ^ (text.len() as u64).rotate_left(32)
 }
 
 /// Checks what the recursive parser and later passes must not see: bracket nesting beyond

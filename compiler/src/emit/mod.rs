@@ -20,7 +20,9 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 /// Output languages.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Target {
+    /// WGSL, for WebGPU (both entry points in one file).
     Wgsl,
+    /// SPIR-V 1.0 for Vulkan (both entry points in one module).
     SpirV,
     /// GLSL 450 core, one file per stage.
     Glsl,
@@ -43,6 +45,7 @@ impl Target {
     pub const EVERY: [Target; 7] =
         [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl, Target::HlslDirect];
 
+    /// The name the command line and the manifest use (`wgsl`, `spirv`, `glsl-es`, ...).
     pub fn name(self) -> &'static str {
         match self {
             Target::Wgsl => "wgsl",
@@ -55,6 +58,7 @@ impl Target {
         }
     }
 
+    /// The target named `s` (its [`Target::name`], or `spv` for SPIR-V).
     pub fn parse(s: &str) -> Option<Target> {
         Target::EVERY.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
     }
@@ -66,11 +70,13 @@ pub use naga::ShaderStage as Stage;
 /// One emitted file: a suffix for the variant's file stem, and its bytes.
 #[derive(Clone, Debug)]
 pub struct Output {
+    /// The target this file is for.
     pub target: Target,
     /// Stage for per-stage targets (GLSL); `None` when both stages share the file.
     pub stage: Option<naga::ShaderStage>,
     /// `wgsl`, `spv`, `vert`, `es.frag`, `hlsl`, `metal`
     pub suffix: &'static str,
+    /// The file's contents (text for every target but SPIR-V).
     pub bytes: Vec<u8>,
     /// GLSL only: resource name (as in the manifest) -> the name naga gave it in this
     /// file (uniform blocks and combined samplers), for engines that bind by name.
@@ -84,9 +90,11 @@ pub struct ValidatedModule {
 }
 
 impl ValidatedModule {
+    /// The validated module.
     pub fn module(&self) -> &naga::Module {
         &self.module
     }
+    /// naga's analysis of it, which the back ends take.
     pub fn info(&self) -> &ModuleInfo {
         &self.info
     }
@@ -95,17 +103,38 @@ impl ValidatedModule {
 /// Why validation or a back end failed.
 #[derive(Debug, thiserror::Error)]
 pub enum EmitError {
-    /// naga's validator refused the module: message chain, labelled spans, function name.
+    /// naga's validator refused the module.
     #[error("{message}")]
-    Invalid { message: String, spans: Vec<(naga::Span, String)>, function: Option<String> },
+    Invalid {
+        /// The validator's message chain, one line.
+        message: String,
+        /// Labelled IR spans (DSL source spans where lowering gave them).
+        spans: Vec<(naga::Span, String)>,
+        /// The function the problem is in, if any.
+        function: Option<String>,
+    },
+    /// A naga back end refused a validated module (a bug in weft or naga).
     #[error("{target} back end: {message}")]
-    Backend { target: &'static str, message: String },
+    Backend {
+        /// The target's name.
+        target: &'static str,
+        /// naga's message.
+        message: String,
+    },
     /// A target's external program is missing or failed to run (a user-environment error).
     #[error("{message}")]
-    Tool { message: String },
+    Tool {
+        /// What failed and how to fix it (the Debian package to install).
+        message: String,
+    },
     /// naga panicked.
     #[error("naga panicked in {stage}: {message}")]
-    Panic { stage: String, message: String },
+    Panic {
+        /// Validation or the back end that panicked.
+        stage: String,
+        /// The panic's message.
+        message: String,
+    },
 }
 
 fn panic_message(p: Box<dyn std::any::Any + Send>) -> String {
@@ -150,7 +179,7 @@ pub fn validate(module: naga::Module) -> Result<ValidatedModule, EmitError> {
 }
 
 /// The texture unit (GLSL) or texture/sampler slot (MSL) of a texture or sampler binding
-/// ([`abi::texture_unit_of`]).
+/// (`abi::texture_unit_of`).
 pub fn texture_unit(rb: ResourceBinding) -> u8 {
     abi::texture_unit_of(rb) as u8
 }

@@ -17,6 +17,7 @@ pub enum Optimize {
 }
 
 impl Optimize {
+    /// The recipe named `s` (`performance` or `size`).
     pub fn parse(s: &str) -> Option<Optimize> {
         match s {
             "performance" => Some(Optimize::Performance),
@@ -25,6 +26,7 @@ impl Optimize {
         }
     }
 
+    /// The name the command line and the manifest use.
     pub fn name(self) -> &'static str {
         match self {
             Optimize::Performance => "performance",

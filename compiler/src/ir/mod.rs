@@ -216,11 +216,6 @@ impl ModuleBuilder {
         }
         Some(StructLayout { members: out, span })
     }
-
-    /// Inner type of a handle (for lowering decisions).
-    pub fn inner(&self, ty: Handle<Type>) -> &TypeInner {
-        &self.module.types[ty].inner
-    }
 }
 
 /// Builds one function's expressions and statements, keeping emit ranges right. It holds
@@ -356,10 +351,6 @@ impl FnBuilder {
 
     pub fn argument(&mut self, index: u32, span: Span) -> Handle<Expression> {
         self.expr(Expression::FunctionArgument(index), span)
-    }
-
-    pub fn argument_type(&self, index: u32) -> Handle<Type> {
-        self.func.arguments[index as usize].ty
     }
 
     /// A local variable of `ty` (a type of `mb`, the module the function goes into).

@@ -8,7 +8,7 @@ use crate::check::typed::*;
 use crate::diag::Diagnostic;
 use crate::dsl::ast::{BinOp, UnOp};
 use crate::ir::{FnBuilder, IrError, ModuleBuilder};
-use crate::material::{FeatureMode, Material, ParamType, TextureDim};
+use crate::material::{FeatureMode, Material, ParamType, TextureDimension};
 use crate::specialize::{specialize_with, Specialized};
 use crate::variants::VariantKey;
 use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
@@ -166,7 +166,7 @@ impl<'a> Lowerer<'a> {
                     self.usage.textures.sort_unstable();
                 }
                 let t = &self.m.textures[i];
-                let ty = self.mb.texture(t.dim == TextureDim::Cube);
+                let ty = self.mb.texture(t.dim == TextureDimension::Cube);
                 let name = t.name.clone();
                 self.mb.global(&name, handle, Some((GROUP_MATERIAL, TextureSlot::of(i).binding)), ty)
             }
@@ -699,18 +699,7 @@ impl Body<'_, '_> {
         match b {
             Builtin::Math(f) => {
                 let width = e.ty.width().unwrap_or(1);
-                let componentwise = matches!(
-                    f,
-                    naga::MathFunction::Min
-                        | naga::MathFunction::Max
-                        | naga::MathFunction::Clamp
-                        | naga::MathFunction::Mix
-                        | naga::MathFunction::SmoothStep
-                        | naga::MathFunction::Step
-                        | naga::MathFunction::Pow
-                        | naga::MathFunction::Atan2
-                        | naga::MathFunction::Fma
-                );
+                let componentwise = crate::check::builtins::is_componentwise(f);
                 let mut hs = Vec::new();
                 for a in args {
                     let v = self.expr(a)?;

@@ -5,6 +5,7 @@ use super::*;
 
 /// Loads material files and their parents into one [`SourceMap`].
 pub struct Loader<'s> {
+    /// Where loaded files are placed; diagnostics point into it.
     pub sources: &'s mut SourceMap,
 }
 
@@ -15,6 +16,7 @@ pub(super) enum Origin {
 }
 
 impl<'s> Loader<'s> {
+    /// A loader that adds the files it reads to `sources`.
     pub fn new(sources: &'s mut SourceMap) -> Self {
         Loader { sources }
     }

@@ -8,6 +8,7 @@ pub(super) fn span_of<T>(sources: &SourceMap, file: FileId, s: &Spanned<T>) -> S
     sources.span(file, s.span())
 }
 
+/// Whether `s` is a name the DSL accepts: ASCII letters, digits and `_`, not starting with a digit.
 pub fn is_identifier(s: &str) -> bool {
     let mut c = s.chars();
     matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic() || ch == '_')
@@ -374,7 +375,7 @@ impl Cx<'_> {
             None => Param {
                 name: name.clone(),
                 ty,
-                default: ty.default_value(),
+                default: super::default_value(ty),
                 range: None,
                 label: name.clone(),
                 doc: String::new(),
@@ -715,7 +716,7 @@ impl Cx<'_> {
             Some(i) => m.textures[i].clone(),
             None => Texture {
                 name: name.clone(),
-                dim: TextureDim::D2,
+                dim: TextureDimension::D2,
                 color: ColorSpace::Linear,
                 fallback: Fallback::White,
                 feature: None,
@@ -727,8 +728,8 @@ impl Cx<'_> {
         };
         if let Some(d) = &rt.dimension {
             tex.dim = match d.get_ref().as_str() {
-                "2d" => TextureDim::D2,
-                "cube" => TextureDim::Cube,
+                "2d" => TextureDimension::D2,
+                "cube" => TextureDimension::Cube,
                 other => {
                     let sp = self.span(d);
                     self.err(

@@ -4,7 +4,7 @@
 
 mod load;
 mod merge;
-pub mod schema;
+pub(crate) mod schema;
 
 pub use load::{file_kind, parse_raw, read_source_into, Loader};
 pub use merge::{is_identifier, parse_condition};
@@ -23,133 +23,95 @@ pub const MAX_EXTENDS_DEPTH: usize = 16;
 /// The materials that ship inside the compiler, referenced as `extends = "weft:NAME"`.
 pub const BUILTINS: &[(&str, &str)] = &[("standard", include_str!("../../stdlib/standard.toml"))];
 
-/// The type of a material parameter. All live in the material's uniform block.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ParamType {
-    F32,
-    Vec2,
-    Vec3,
-    Vec4,
-    /// Linear RGBA colour, stored as a vec4.
-    Color,
-    I32,
-    U32,
-    /// Stored as a u32 (0 or 1) in the uniform block.
-    Bool,
-}
+// The model's enums are the contract's own (weft-interface), so the compiler and every
+// engine read one definition: parameter types, colour spaces, fallbacks, texture
+// dimensions, feature modes, blend factors and operations, cull modes.
+pub use weft_interface::{BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, ParamType, TextureDimension};
 
-impl ParamType {
-    pub const ALL: &'static [(&'static str, ParamType)] = &[
-        ("f32", ParamType::F32),
-        ("vec2", ParamType::Vec2),
-        ("vec3", ParamType::Vec3),
-        ("vec4", ParamType::Vec4),
-        ("color", ParamType::Color),
-        ("i32", ParamType::I32),
-        ("u32", ParamType::U32),
-        ("bool", ParamType::Bool),
-    ];
-
-    pub fn name(self) -> &'static str {
-        ParamType::ALL.iter().find(|(_, t)| *t == self).map(|(n, _)| *n).unwrap_or("?")
-    }
-
-    /// Number of scalar components.
-    pub fn components(self) -> usize {
-        match self {
-            ParamType::Vec2 => 2,
-            ParamType::Vec3 => 3,
-            ParamType::Vec4 | ParamType::Color => 4,
-            _ => 1,
-        }
-    }
-
-    fn default_value(self) -> Vec<f64> {
-        match self {
-            ParamType::Color => vec![1.0; 4],
-            t => vec![0.0; t.components()],
-        }
+/// The value a parameter of type `t` has when its material gives none: white for a colour,
+/// zero otherwise; one number per component.
+pub(crate) fn default_value(t: ParamType) -> Vec<f64> {
+    match t {
+        ParamType::Color => vec![1.0; 4],
+        t => vec![0.0; t.components()],
     }
 }
 
 #[derive(Clone, Debug)]
+/// A material parameter: one member of the material's uniform block (std140, group 1, binding 0).
 pub struct Param {
+    /// Its name (`param.NAME` in the DSL).
     pub name: String,
+    /// Its type.
     pub ty: ParamType,
     /// One number per component (bool: 0 or 1).
     pub default: Vec<f64>,
     /// Inclusive, per component.
     pub range: Option<[f64; 2]>,
+    /// What a user interface shows (defaults to the name).
     pub label: String,
+    /// Its description.
     pub doc: String,
+    /// The panel group a user interface puts it in.
     pub group: String,
+    /// The unit shown beside the value (`mm`, `deg`), if any.
     pub unit: Option<String>,
+    /// Where the material file declares it.
     pub span: Span,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ColorSpace {
-    /// Colour data: the runtime uses an sRGB format, so samples come back linear.
-    Srgb,
-    /// Data (normals, masks, offsets): never sRGB-decoded.
-    Linear,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Fallback {
-    White,
-    Black,
-    Grey,
-    /// (0.5, 0.5, 1.0, 1.0): a flat tangent-space normal.
-    Normal,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TextureDim {
-    D2,
-    Cube,
 }
 
 #[derive(Clone, Debug)]
+/// A material texture: a texture and its sampler in group 1 ([`crate::Target`]-specific slots in the manifest).
 pub struct Texture {
+    /// Its name (`texture.NAME` in the DSL).
     pub name: String,
-    pub dim: TextureDim,
+    /// 2D or cube.
+    pub dim: TextureDimension,
+    /// How its texels are encoded (sRGB colour or linear data).
     pub color: ColorSpace,
+    /// What it samples when nothing is bound.
     pub fallback: Fallback,
     /// Binding this texture selects `feature = value`.
     pub feature: Option<(usize, usize)>,
+    /// What a user interface shows (defaults to the name).
     pub label: String,
+    /// Its description.
     pub doc: String,
+    /// The panel group a user interface puts it in.
     pub group: String,
+    /// Where the material file declares it.
     pub span: Span,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FeatureMode {
-    /// One variant per value; code under a disabled value is never built.
-    Static,
-    /// One code path that branches at run time on a u32 in the uniform block.
-    Dynamic,
 }
 
 /// `feature = value`, by index.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Condition {
+    /// Index into [`Material::features`].
     pub feature: usize,
+    /// Index into that feature's [`Feature::values`].
     pub value: usize,
+    /// Where the condition is written.
     pub span: Span,
 }
 
 #[derive(Clone, Debug)]
+/// A feature: a named choice among values, static (one variant per value) or dynamic.
 pub struct Feature {
+    /// Its name (`feature.NAME` in the DSL).
     pub name: String,
+    /// Its values, in declaration order (`off`, `on` for a toggle).
     pub values: Vec<String>,
+    /// Index of the default value.
     pub default: usize,
+    /// Compiled into variants, or branched on at run time.
     pub mode: FeatureMode,
     /// Declared as `[false, true]`: values are `off`/`on` and `feature.NAME` is a bool.
     pub toggle: bool,
+    /// What a user interface shows (defaults to the name).
     pub label: String,
+    /// Its description.
     pub doc: String,
+    /// The panel group a user interface puts it in.
     pub group: String,
     /// (value, condition): when this feature has `value`, `condition` must hold.
     pub requires: Vec<(usize, Condition)>,
@@ -157,10 +119,12 @@ pub struct Feature {
     pub excludes: Vec<(usize, Condition)>,
     /// Render state applied by variants that have this value.
     pub state: Vec<(usize, StateOverride)>,
+    /// Where the material file declares it.
     pub span: Span,
 }
 
 impl Feature {
+    /// Index of the value named `value` (`true`/`false` also name a toggle's `on`/`off`).
     pub fn value_index(&self, value: &str) -> Option<usize> {
         let v = match (self.toggle, value) {
             (true, "true") => "on",
@@ -171,42 +135,15 @@ impl Feature {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BlendFactor {
-    Zero,
-    One,
-    SrcAlpha,
-    OneMinusSrcAlpha,
-    DstAlpha,
-    OneMinusDstAlpha,
-    SrcColor,
-    OneMinusSrcColor,
-    DstColor,
-    OneMinusDstColor,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BlendOp {
-    Add,
-    Subtract,
-    ReverseSubtract,
-    Min,
-    Max,
-}
-
 /// Colour blending. `None` in [`RenderState::blend`] means opaque.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Blend {
+    /// Factor of the fragment's colour.
     pub src: BlendFactor,
+    /// Factor of the colour already in the target.
     pub dst: BlendFactor,
+    /// How the two are combined.
     pub op: BlendOp,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Cull {
-    Back,
-    Front,
-    None,
 }
 
 /// Fixed-function state of a pass.
@@ -214,8 +151,11 @@ pub enum Cull {
 pub struct RenderState {
     /// Unity-style queue: 2000 geometry, 2450 alpha test, 3000 transparent.
     pub queue: i32,
+    /// Colour blending; `None` is opaque.
     pub blend: Option<Blend>,
+    /// Whether the pass writes depth.
     pub depth_write: bool,
+    /// Which faces are culled (counter-clockwise front faces in the WebGPU convention).
     pub cull: Cull,
 }
 
@@ -228,13 +168,18 @@ impl Default for RenderState {
 /// Render state fields that a feature value or a pass sets; unset fields are inherited.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct StateOverride {
+    /// Sets [`RenderState::queue`].
     pub queue: Option<i32>,
+    /// Sets [`RenderState::blend`] (`Some(None)`: opaque).
     pub blend: Option<Option<Blend>>,
+    /// Sets [`RenderState::depth_write`].
     pub depth_write: Option<bool>,
+    /// Sets [`RenderState::cull`].
     pub cull: Option<Cull>,
 }
 
 impl StateOverride {
+    /// Writes the fields this override sets into `state`.
     pub fn apply(&self, state: &mut RenderState) {
         if let Some(q) = self.queue {
             state.queue = q;
@@ -252,12 +197,16 @@ impl StateOverride {
 }
 
 #[derive(Clone, Debug)]
+/// One pass of a multi-pass material, drawn in declaration order.
 pub struct Pass {
+    /// Its name (in the manifest).
     pub name: String,
     /// Instances per draw. A pass with more than one is a shell pass: the vertex stage
     /// reads its layer in (0, 1] from the instance index.
     pub instances: u32,
+    /// Render state this pass sets over the material's.
     pub state: StateOverride,
+    /// Where the material file declares it.
     pub span: Span,
 }
 
@@ -268,39 +217,55 @@ pub struct CodeChunk {
     pub material: String,
     /// The key under `[code]`, reported as the hook in diagnostics.
     pub hook: String,
+    /// The DSL source.
     pub text: String,
+    /// Global offset of byte 0 of `text` in the [`SourceMap`].
     pub base: u32,
 }
 
 /// A material with its `extends` chain merged: parents' items first, in declaration order.
 #[derive(Clone, Debug)]
 pub struct Material {
+    /// Its name: a DSL identifier, unique in a library (it names the output folder).
     pub name: String,
+    /// Its description.
     pub doc: String,
+    /// The file it was loaded from (`weft:NAME` for a built-in).
     pub path: PathBuf,
+    /// That file in the [`SourceMap`].
     pub file: FileId,
     /// This material, then its parents, nearest first.
     pub chain: Vec<String>,
     /// The files of `chain`, in the same order.
     pub files: Vec<FileId>,
+    /// Parameters, parents' first.
     pub params: Vec<Param>,
+    /// Textures, parents' first; texture i binds at 1 + 2i.
     pub textures: Vec<Texture>,
+    /// Features, parents' first.
     pub features: Vec<Feature>,
+    /// Render state of its passes before features and passes override it.
     pub state: RenderState,
+    /// Passes in draw order; empty means one `forward` pass.
     pub passes: Vec<Pass>,
     /// `[variants] build` patterns (text, span); empty means "every variant".
     pub filter: Vec<(String, Span)>,
+    /// Every `[code]` chunk of the chain, parents' first.
     pub code: Vec<CodeChunk>,
+    /// Where its `name` is written.
     pub name_span: Span,
 }
 
 impl Material {
+    /// Index of the feature named `name`.
     pub fn feature(&self, name: &str) -> Option<usize> {
         self.features.iter().position(|f| f.name == name)
     }
+    /// Index of the parameter named `name`.
     pub fn param(&self, name: &str) -> Option<usize> {
         self.params.iter().position(|p| p.name == name)
     }
+    /// Index of the texture named `name`.
     pub fn texture(&self, name: &str) -> Option<usize> {
         self.textures.iter().position(|t| t.name == name)
     }

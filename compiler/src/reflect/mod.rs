@@ -5,9 +5,7 @@
 use crate::abi::{self, BlockMember, TextureSlot, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL};
 use crate::check::typed::Program;
 use crate::emit::{Output, Target};
-use crate::material::{
-    Blend, BlendFactor, BlendOp, ColorSpace, Cull, Fallback, FeatureMode, Material, ParamType, RenderState, TextureDim,
-};
+use crate::material::{Blend, FeatureMode, Material, ParamType, RenderState};
 use crate::variants::VariantKey;
 use crate::CompiledMaterial;
 use weft_interface as wi;
@@ -138,49 +136,14 @@ fn engine(program: &Program) -> wi::Engine {
     }
 }
 
-fn param_type(t: ParamType) -> wi::ParamType {
-    match t {
-        ParamType::F32 => wi::ParamType::F32,
-        ParamType::Vec2 => wi::ParamType::Vec2,
-        ParamType::Vec3 => wi::ParamType::Vec3,
-        ParamType::Vec4 => wi::ParamType::Vec4,
-        ParamType::Color => wi::ParamType::Color,
-        ParamType::I32 => wi::ParamType::I32,
-        ParamType::U32 => wi::ParamType::U32,
-        ParamType::Bool => wi::ParamType::Bool,
-    }
-}
-
-fn factor(f: BlendFactor) -> wi::BlendFactor {
-    use BlendFactor::*;
-    match f {
-        Zero => wi::BlendFactor::Zero,
-        One => wi::BlendFactor::One,
-        SrcAlpha => wi::BlendFactor::SrcAlpha,
-        OneMinusSrcAlpha => wi::BlendFactor::OneMinusSrcAlpha,
-        DstAlpha => wi::BlendFactor::DstAlpha,
-        OneMinusDstAlpha => wi::BlendFactor::OneMinusDstAlpha,
-        SrcColor => wi::BlendFactor::SrcColor,
-        OneMinusSrcColor => wi::BlendFactor::OneMinusSrcColor,
-        DstColor => wi::BlendFactor::DstColor,
-        OneMinusDstColor => wi::BlendFactor::OneMinusDstColor,
-    }
-}
-
 /// The blend state an engine sets: colour as the material declares (factors `one` for
 /// `min`/`max`, where they do not apply), alpha accumulated as "over".
 fn blend(b: Option<Blend>) -> Option<wi::Blend> {
     b.map(|b| {
-        let op = match b.op {
-            BlendOp::Add => wi::BlendOp::Add,
-            BlendOp::Subtract => wi::BlendOp::Subtract,
-            BlendOp::ReverseSubtract => wi::BlendOp::ReverseSubtract,
-            BlendOp::Min => wi::BlendOp::Min,
-            BlendOp::Max => wi::BlendOp::Max,
-        };
+        let op = b.op;
         let (src, dst) = match op {
             wi::BlendOp::Min | wi::BlendOp::Max => (wi::BlendFactor::One, wi::BlendFactor::One),
-            _ => (factor(b.src), factor(b.dst)),
+            _ => (b.src, b.dst),
         };
         wi::Blend {
             alpha: wi::BlendComponent {
@@ -218,14 +181,6 @@ pub fn variant_passes(m: &Material, key: &VariantKey) -> Vec<(String, u32, Rende
         .collect()
 }
 
-fn cull(c: Cull) -> wi::Cull {
-    match c {
-        Cull::Back => wi::Cull::Back,
-        Cull::Front => wi::Cull::Front,
-        Cull::None => wi::Cull::None,
-    }
-}
-
 /// One material's manifest entry. `files` maps each variant (by index) to its outputs'
 /// names; the entry's tables (files, GL names, pass lists, resource sets) hold each
 /// distinct one once.
@@ -260,7 +215,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 offset,
                 range: prm.range,
                 size,
-                ty: param_type(prm.ty),
+                ty: prm.ty,
                 unit: prm.unit.clone(),
             }
         })
@@ -271,21 +226,10 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
         .enumerate()
         .map(|(i, t)| wi::Texture {
             binding: TextureSlot::of(i).binding,
-            color: match t.color {
-                ColorSpace::Srgb => wi::ColorSpace::Srgb,
-                ColorSpace::Linear => wi::ColorSpace::Linear,
-            },
-            dimension: match t.dim {
-                TextureDim::D2 => wi::TextureDimension::D2,
-                TextureDim::Cube => wi::TextureDimension::Cube,
-            },
+            color: t.color,
+            dimension: t.dim,
             doc: t.doc.clone(),
-            fallback: match t.fallback {
-                Fallback::White => wi::Fallback::White,
-                Fallback::Black => wi::Fallback::Black,
-                Fallback::Grey => wi::Fallback::Grey,
-                Fallback::Normal => wi::Fallback::Normal,
-            },
+            fallback: t.fallback,
             feature: t.feature.map(|(f, v)| wi::FeatureValue {
                 name: m.features[f].name.clone(),
                 value: m.features[f].values[v].clone(),
@@ -317,10 +261,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 excludes: rel(&f.excludes),
                 group: f.group.clone(),
                 label: f.label.clone(),
-                mode: match f.mode {
-                    FeatureMode::Static => wi::FeatureMode::Static,
-                    FeatureMode::Dynamic => wi::FeatureMode::Dynamic,
-                },
+                mode: f.mode,
                 name: f.name.clone(),
                 requires: rel(&f.requires),
                 toggle: f.toggle,
@@ -360,7 +301,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 .into_iter()
                 .map(|(name, instances, s)| wi::Pass {
                     blend: blend(s.blend),
-                    cull: cull(s.cull),
+                    cull: s.cull,
                     depth_write: s.depth_write,
                     instances,
                     name,

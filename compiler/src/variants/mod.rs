@@ -52,6 +52,7 @@ impl VariantKey {
 /// Longest variant file-name stem (the suffix, at most `.es.frag`, is added to it).
 pub const MAX_STEM_BYTES: usize = 200;
 
+/// A [`VariantKey`] printed as its text form (`feature=value,...`), by [`VariantKey::display`].
 pub struct KeyDisplay<'a> {
     key: &'a VariantKey,
     m: &'a Material,
@@ -158,6 +159,7 @@ pub fn enumerate(m: &Material, budget: u64) -> Result<Vec<VariantKey>, Diagnosti
 pub struct Pattern {
     /// (feature, allowed value bit set); features not listed take only their default.
     pub allowed: Vec<(usize, u64)>,
+    /// A lone `*`: every variant matches.
     pub all: bool,
 }
 
@@ -212,6 +214,7 @@ pub fn parse_pattern(m: &Material, text: &str, span: Span) -> Result<Pattern, Di
 }
 
 impl Pattern {
+    /// Whether `key` of material `m` matches this pattern.
     pub fn matches(&self, m: &Material, key: &VariantKey) -> bool {
         self.all
             || key.values.iter().all(|(f, v)| match self.allowed.iter().find(|(x, _)| x == f) {
@@ -245,7 +248,9 @@ pub fn selected(m: &Material, all_variants: bool, budget: u64) -> Result<Vec<Var
 /// The I-th of N parts of a build (`weft build --shard I/N`), I in 1..=N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Shard {
+    /// Which part, 1-based (1..=count).
     pub index: u32,
+    /// How many parts the variant space is cut into.
     pub count: u32,
 }
 
@@ -276,6 +281,7 @@ impl Shard {
 /// compiles on demand; a material without an entry gets no variant.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Selection {
+    /// Material name -> variant keys in text form (`feature=value,...`).
     pub keys: std::collections::BTreeMap<String, Vec<String>>,
 }
 
