@@ -16,7 +16,9 @@ mod reload;
 mod save;
 mod viewport;
 
+use reload::Reloads;
 use save::write_color_image;
+use viewport::Frame;
 
 use crate::render::{compile_one, split, Loaded};
 use crate::Failure;
@@ -213,9 +215,9 @@ struct Viewer {
     /// default light of `Scene::new`.
     light: Option<(f32, f32)>,
     environment: bool,
-    texture: Option<egui::TextureHandle>,
-    /// The last frame rendered (linear HDR), for the screenshot button.
-    last_image: Option<Image>,
+    /// What the viewport shows.
+    frame: Frame,
+    /// The next frame must be rendered (a value, the camera or the variant changed).
     dirty: bool,
     /// Params, features and textures the user changed: kept across reloads.
     touched: HashSet<String>,
@@ -223,21 +225,10 @@ struct Viewer {
     error: Option<String>,
     status: String,
     save_name: String,
-    reload_tx: Sender<(Compile, Result<Loaded, String>)>,
-    reload_rx: Receiver<(Compile, Result<Loaded, String>)>,
-    /// Variants compiled so far (one library each), by key: switching back is immediate.
-    variants: BTreeMap<String, Loaded>,
-    /// Static feature values asked for while their variant compiles (the old one stays shown).
-    pending: Option<Vec<(String, String)>>,
-    changes: Receiver<()>,
-    _watcher: Option<notify::RecommendedWatcher>,
-    reload_due: Option<Instant>,
-    compiling: bool,
-    reloads: u32,
-    frames_current: u32,
+    /// Hot reload and background variant compiles.
+    reload: Reloads,
     plan: Option<Plan>,
     outcome: Arc<Mutex<Option<Result<String, String>>>>,
-    viewport_px: Option<egui::Rect>,
 }
 
 /// What the viewer opens with.
@@ -263,25 +254,7 @@ struct Start {
 impl Viewer {
     fn new(ctx: egui::Context, start: Start) -> Result<Viewer, Box<dyn std::error::Error + Send + Sync>> {
         let Start { path, loaded, instance, gpu, renderer, mesh, mesh_spec, size, plan, outcome, touched } = start;
-        let (reload_tx, reload_rx) = channel();
-        let (change_tx, changes) = channel();
-        // Watch the material's folder: the file itself and siblings it extends.
-        let watcher = {
-            use notify::Watcher;
-            let repaint = ctx.clone();
-            let mut w = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
-                if let Ok(e) = event {
-                    let relevant = e.kind.is_modify() || e.kind.is_create();
-                    if relevant && e.paths.iter().any(|p| p.extension().is_some_and(|x| x == "toml")) {
-                        let _ = change_tx.send(());
-                        repaint.request_repaint();
-                    }
-                }
-            })?;
-            let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-            w.watch(dir, notify::RecursiveMode::NonRecursive)?;
-            Some(w)
-        };
+        let reload = Reloads::watch(&ctx, &path)?;
         let save_name = format!("{}_preset", loaded.name);
         println!("weft view: watching {} for changes", path.display());
         Ok(Viewer {
@@ -297,27 +270,16 @@ impl Viewer {
             orbit: Orbit::default(),
             light: None,
             environment: true,
-            texture: None,
-            last_image: None,
+            frame: Frame::default(),
             dirty: true,
             touched,
             texture_files: BTreeMap::new(),
             error: None,
             status: String::new(),
             save_name,
-            reload_tx,
-            reload_rx,
-            variants: BTreeMap::new(),
-            pending: None,
-            changes,
-            _watcher: watcher,
-            reload_due: None,
-            compiling: false,
-            reloads: 0,
-            frames_current: 0,
+            reload,
             plan,
             outcome,
-            viewport_px: None,
         })
     }
 }
@@ -352,11 +314,11 @@ impl eframe::App for Viewer {
             });
         });
         egui::CentralPanel::default().show(ui, |ui| {
-            if let Some(t) = &self.texture {
+            if let Some(t) = &self.frame.texture {
                 let size = egui::vec2(self.size as f32, self.size as f32) / ctx.pixels_per_point();
                 let response = ui.add(egui::Image::new((t.id(), size)).sense(egui::Sense::drag()));
                 let ppp = ctx.pixels_per_point();
-                self.viewport_px = Some(egui::Rect::from_min_max(
+                self.frame.viewport_px = Some(egui::Rect::from_min_max(
                     (response.rect.min.to_vec2() * ppp).to_pos2(),
                     (response.rect.max.to_vec2() * ppp).to_pos2(),
                 ));
@@ -376,7 +338,7 @@ impl eframe::App for Viewer {
             }
         });
         if !self.dirty {
-            self.frames_current += 1;
+            self.frame.current += 1;
         } else {
             ctx.request_repaint();
         }

@@ -3,44 +3,105 @@
 
 use super::*;
 
+/// A finished background compile: what was compiled, and the library or the error.
+type Compiled = (Compile, Result<Loaded, String>);
+
+/// Hot reload and background variant compiles: the folder watcher and what the viewer is
+/// waiting for.
+pub(super) struct Reloads {
+    /// Finished background compiles are sent here ...
+    pub(super) tx: Sender<Compiled>,
+    /// ... and picked up by the UI thread.
+    pub(super) rx: Receiver<Compiled>,
+    /// Variants compiled so far (one library each), by key: switching back is immediate.
+    pub(super) variants: BTreeMap<String, Loaded>,
+    /// Static feature values asked for while their variant compiles (the old one stays shown).
+    pub(super) pending: Option<Vec<(String, String)>>,
+    /// One event per change to a `.toml` file of the material's folder.
+    pub(super) changes: Receiver<()>,
+    _watcher: Option<notify::RecommendedWatcher>,
+    /// When the next reload runs (changes are debounced by 150 ms).
+    pub(super) due: Option<Instant>,
+    /// A background compile is running.
+    pub(super) compiling: bool,
+    /// Reloads completed so far (the `--screenshot` plan waits for a number of them).
+    pub(super) count: u32,
+}
+
+impl Reloads {
+    /// Watches the folder of `path` (the material file itself and the siblings it extends);
+    /// each change repaints `ctx`.
+    pub(super) fn watch(ctx: &egui::Context, path: &Path) -> Result<Reloads, Box<dyn std::error::Error + Send + Sync>> {
+        let (tx, rx) = channel();
+        let (change_tx, changes) = channel();
+        let watcher = {
+            use notify::Watcher;
+            let repaint = ctx.clone();
+            let mut w = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+                if let Ok(e) = event {
+                    let relevant = e.kind.is_modify() || e.kind.is_create();
+                    if relevant && e.paths.iter().any(|p| p.extension().is_some_and(|x| x == "toml")) {
+                        let _ = change_tx.send(());
+                        repaint.request_repaint();
+                    }
+                }
+            })?;
+            let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+            w.watch(dir, notify::RecursiveMode::NonRecursive)?;
+            Some(w)
+        };
+        Ok(Reloads {
+            tx,
+            rx,
+            variants: BTreeMap::new(),
+            pending: None,
+            changes,
+            _watcher: watcher,
+            due: None,
+            compiling: false,
+            count: 0,
+        })
+    }
+}
+
 impl Viewer {
     /// File events, finished background compiles, and new compiles when due.
     pub(super) fn poll_reload(&mut self) {
         let mut changed = false;
-        while self.changes.try_recv().is_ok() {
+        while self.reload.changes.try_recv().is_ok() {
             changed = true;
         }
         if changed {
             // Editors write in several steps: wait until the file has been quiet briefly.
-            self.reload_due = Some(Instant::now() + Duration::from_millis(150));
+            self.reload.due = Some(Instant::now() + Duration::from_millis(150));
         }
-        if let Some(due) = self.reload_due {
-            if Instant::now() >= due && !self.compiling {
-                self.reload_due = None;
+        if let Some(due) = self.reload.due {
+            if Instant::now() >= due && !self.reload.compiling {
+                self.reload.due = None;
                 self.spawn_compile(Compile::Reload, self.static_features(&[]));
             } else {
                 self.ctx.request_repaint_after(Duration::from_millis(50));
             }
         }
-        while let Ok((what, result)) = self.reload_rx.try_recv() {
-            self.compiling = false;
+        while let Ok((what, result)) = self.reload.rx.try_recv() {
+            self.reload.compiling = false;
             match (what, result) {
                 (Compile::Reload, Ok(loaded)) => match self.carry_over(&loaded, &[]) {
                     Ok(instance) => {
                         // The sources changed: variants compiled before are stale.
-                        self.variants.clear();
+                        self.reload.variants.clear();
                         self.loaded = loaded;
                         self.instance = instance;
                         self.error = None;
-                        self.reloads += 1;
-                        self.status = format!("reloaded ({})", self.reloads);
-                        println!("weft view: reloaded {} ({})", self.path.display(), self.reloads);
+                        self.reload.count += 1;
+                        self.status = format!("reloaded ({})", self.reload.count);
+                        println!("weft view: reloaded {} ({})", self.path.display(), self.reload.count);
                         self.dirty = true;
                     }
                     Err(e) => self.error = Some(e),
                 },
                 (Compile::Variant(wanted), Ok(loaded)) => {
-                    self.pending = None;
+                    self.reload.pending = None;
                     let key = self.key_of(&wanted);
                     match self.switch_to(loaded, &wanted) {
                         Ok(()) => {
@@ -57,7 +118,7 @@ impl Viewer {
                     self.error = Some(text);
                 }
                 (Compile::Variant(_), Err(text)) => {
-                    self.pending = None;
+                    self.reload.pending = None;
                     self.status = "that variant does not compile: showing the last one".into();
                     self.error = Some(text);
                 }
@@ -96,17 +157,17 @@ impl Viewer {
         }
         let wanted = self.static_features(&overrides);
         let key = self.key_of(&wanted);
-        if let Some(loaded) = self.variants.remove(&key) {
+        if let Some(loaded) = self.reload.variants.remove(&key) {
             if let Err(e) = self.switch_to(loaded, &wanted) {
                 self.status = e;
             }
             return;
         }
-        if self.compiling {
+        if self.reload.compiling {
             self.status = "busy compiling; pick it again in a moment".into();
             return;
         }
-        self.pending = Some(wanted.clone());
+        self.reload.pending = Some(wanted.clone());
         self.spawn_compile(Compile::Variant(wanted.clone()), wanted);
         self.status = format!("compiling {key}…");
     }
@@ -116,18 +177,18 @@ impl Viewer {
     pub(super) fn switch_to(&mut self, loaded: Loaded, wanted: &[(String, String)]) -> Result<(), String> {
         let instance = self.carry_over(&loaded, wanted)?;
         let old = std::mem::replace(&mut self.loaded, loaded);
-        self.variants.insert(old.lib_key(), old);
+        self.reload.variants.insert(old.lib_key(), old);
         self.instance = instance;
         self.dirty = true;
         Ok(())
     }
 
     pub(super) fn spawn_compile(&mut self, what: Compile, features: Vec<(String, String)>) {
-        self.compiling = true;
+        self.reload.compiling = true;
         if matches!(what, Compile::Reload) {
             self.status = "compiling…".into();
         }
-        let (tx, path, ctx) = (self.reload_tx.clone(), self.path.clone(), self.ctx.clone());
+        let (tx, path, ctx) = (self.reload.tx.clone(), self.path.clone(), self.ctx.clone());
         std::thread::spawn(move || {
             let _ = tx.send((what, compile_one(&path, &features, &[]).map_err(|f| f.text)));
             ctx.request_repaint();

@@ -74,7 +74,7 @@ impl Viewer {
 
     pub(super) fn save_screenshot(&self) -> Result<String, String> {
         let name = self.valid_save_name()?;
-        let image = self.last_image.as_ref().ok_or("nothing rendered yet")?;
+        let image = self.frame.last_image.as_ref().ok_or("nothing rendered yet")?;
         let path = self.save_dir().join(format!("{name}.png"));
         weft_runtime::render::write_png(image, weft_runtime::Aov::Beauty, &path).map_err(|e| e.to_string())?;
         Ok(format!("saved {}", path.display()))

@@ -3,6 +3,19 @@
 
 use super::*;
 
+/// What the viewport shows.
+#[derive(Default)]
+pub(super) struct Frame {
+    /// The tone-mapped picture, as an egui texture.
+    pub(super) texture: Option<egui::TextureHandle>,
+    /// The last frame rendered (linear HDR), for the screenshot button.
+    pub(super) last_image: Option<Image>,
+    /// Frames rendered since the material last changed (the `--screenshot` plan waits for some).
+    pub(super) current: u32,
+    /// Where the picture lies in the window, in physical pixels (for the screenshot plan).
+    pub(super) viewport_px: Option<egui::Rect>,
+}
+
 impl Viewer {
     pub(super) fn scene(&self) -> Scene {
         let mut scene = Scene::new(self.orbit.camera());
@@ -25,7 +38,7 @@ impl Viewer {
             return;
         }
         self.dirty = false;
-        self.frames_current = 0;
+        self.frame.current = 0;
         let scene = self.scene();
         match self.renderer.render(&self.loaded.lib, &scene, self.size, self.size) {
             Ok(hdr) => {
@@ -40,14 +53,14 @@ impl Viewer {
                     rgba.push(255);
                 }
                 let image = egui::ColorImage::from_rgba_unmultiplied([self.size as usize, self.size as usize], &rgba);
-                match &mut self.texture {
+                match &mut self.frame.texture {
                     Some(t) => t.set(image, egui::TextureOptions::NEAREST),
                     None => {
-                        self.texture =
+                        self.frame.texture =
                             Some(self.ctx.load_texture("weft-viewport", image, egui::TextureOptions::NEAREST))
                     }
                 }
-                self.last_image = Some(hdr);
+                self.frame.last_image = Some(hdr);
             }
             Err(e) => self.status = format!("render failed: {e}"),
         }
@@ -60,7 +73,7 @@ impl Viewer {
         let arrived = plan.image.lock().ok().and_then(|mut i| i.take());
         if let Some(image) = arrived {
             let result = write_color_image(&image, &plan.path).map(|()| {
-                let vp = self.viewport_px.unwrap_or(egui::Rect::NOTHING);
+                let vp = self.frame.viewport_px.unwrap_or(egui::Rect::NOTHING);
                 format!(
                     "weft view: screenshot {} (window {}x{}, viewport at {},{} {}x{} px)",
                     plan.path.display(),
@@ -83,9 +96,9 @@ impl Viewer {
             if let Ok(mut o) = self.outcome.lock() {
                 *o = Some(Err(format!(
                     "timed out: {} of {} reloads, {} frames{}",
-                    self.reloads,
+                    self.reload.count,
                     plan.reloads,
-                    self.frames_current,
+                    self.frame.current,
                     self.error.as_ref().map(|e| format!("; last compile error:\n{e}")).unwrap_or_default()
                 )));
             }
@@ -93,7 +106,7 @@ impl Viewer {
             self.plan = None;
             return;
         }
-        let ready = self.reloads >= plan.reloads && self.frames_current >= plan.frames && !self.dirty;
+        let ready = self.reload.count >= plan.reloads && self.frame.current >= plan.frames && !self.dirty;
         if ready && !plan.requested {
             plan.requested = true;
             let slot = plan.image.clone();

@@ -41,142 +41,11 @@ impl<'m> Checker<'m> {
 
     pub(super) fn stmt(&mut self, s: &ast::Stmt, scope: &mut Scope) -> Option<Stmt> {
         let kind = match &s.kind {
-            ast::StmtKind::Let { name, ty, init } => {
-                let mut e = self.expr(init, scope);
-                e = match ty {
-                    Some(t) => {
-                        let want = self.resolve_type(t);
-                        self.coerce(e, &want, "the declared type")
-                    }
-                    None => self.concretize(e),
-                };
-                if e.ty == Ty::Void {
-                    self.err(
-                        Diagnostic::error(Code::NoValue, "this call returns nothing")
-                            .at(init.span, "cannot bind it to a name"),
-                    );
-                }
-                let id = self.bind(scope, name, e.ty.clone(), false);
-                scope.local_uniform[id] = is_uniform(&e, scope);
-                StmtKind::Let(id, e)
-            }
-            ast::StmtKind::Var { name, ty, init } => {
-                let (ty, init) = match (ty, init) {
-                    (Some(t), Some(i)) => {
-                        let want = self.resolve_type(t);
-                        let e = self.expr(i, scope);
-                        (want.clone(), Some(self.coerce(e, &want, "the declared type")))
-                    }
-                    (Some(t), None) => (self.resolve_type(t), None),
-                    (None, Some(i)) => {
-                        let e = self.expr(i, scope);
-                        let e = self.concretize(e);
-                        (e.ty.clone(), Some(e))
-                    }
-                    (None, None) => {
-                        self.err(
-                            Diagnostic::error(
-                                Code::VarNeedsType,
-                                format!("`var {}` needs a type or a value", name.name),
-                            )
-                            .at(name.span, "write `var x: f32;` or `var x = 0.0;`"),
-                        );
-                        (Ty::Error, None)
-                    }
-                };
-                let id = self.bind(scope, name, ty, true);
-                StmtKind::Var(id, init)
-            }
-            ast::StmtKind::If { cond, then, otherwise } => {
-                let c = self.expr(cond, scope);
-                let c = self.coerce(c, &Ty::BOOL, "an `if` condition");
-                let uniform = is_uniform(&c, scope);
-                if !uniform {
-                    scope.conditions.push(cond.span);
-                }
-                let then = self.block(then, scope);
-                let otherwise = match otherwise {
-                    None => Vec::new(),
-                    Some(o) => match &o.kind {
-                        ast::StmtKind::Block(b) => self.block(b, scope),
-                        _ => self.stmt(o, scope).into_iter().collect(),
-                    },
-                };
-                if !uniform {
-                    scope.conditions.pop();
-                }
-                StmtKind::If { cond: c, then, otherwise }
-            }
-            ast::StmtKind::For { var, from, to, body } => {
-                let f = self.expr(from, scope);
-                let t = self.expr(to, scope);
-                let (f, t) = self.unify_pair(f, t);
-                let (f, t) = (self.concretize(f), self.concretize(t));
-                let ty = f.ty.clone();
-                let bounds = (const_eval(&f), const_eval(&t));
-                let (lo, hi) = match bounds {
-                    (Some(a @ (Literal::I32(_) | Literal::U32(_))), Some(b @ (Literal::I32(_) | Literal::U32(_)))) => {
-                        (a, b)
-                    }
-                    _ => {
-                        if !f.ty.is_error() && !t.ty.is_error() {
-                            self.err(
-                                Diagnostic::error(Code::NotConstant, "`for` bounds must be integer constants")
-                                    .at(from.span.join(to.span), "expected e.g. `0..8`")
-                                    .note("loops are bounded at compile time so every shader terminates"),
-                            );
-                        }
-                        (Literal::I32(0), Literal::I32(0))
-                    }
-                };
-                let count = lit_i64(hi) - lit_i64(lo);
-                if count > 4096 {
-                    self.err(
-                        Diagnostic::error(Code::LoopTooLong, "`for` loop is too long")
-                            .at(from.span.join(to.span), format!("{count} iterations; the limit is 4096")),
-                    );
-                }
-                scope.enter();
-                let id = self.bind(scope, var, ty, false);
-                scope.local_uniform[id] = true;
-                scope.loop_depth += 1;
-                let body = self.block(body, scope);
-                scope.loop_depth -= 1;
-                scope.exit();
-                StmtKind::For { var: id, from: lo, to: hi, body }
-            }
-            ast::StmtKind::Return(v) => {
-                // Returning under a per-pixel condition leaves the rest of the function non-uniform.
-                if let Some(c) = scope.conditions.last().copied() {
-                    scope.tail_nonuniform.get_or_insert(c);
-                }
-                let want = scope.ret.clone();
-                match (v, &want) {
-                    (None, Ty::Void) => StmtKind::Return(None),
-                    (None, _) => {
-                        let w = self.ty_name(&want);
-                        self.err(
-                            Diagnostic::error(Code::MissingReturn, "missing return value")
-                                .at(s.span, format!("expected a value of {w}")),
-                        );
-                        StmtKind::Return(None)
-                    }
-                    (Some(e), Ty::Void) => {
-                        self.err(
-                            Diagnostic::error(
-                                Code::UnexpectedReturnValue,
-                                format!("`{}` returns nothing", scope.fn_name),
-                            )
-                            .at(e.span, "remove this value or declare `-> TYPE`"),
-                        );
-                        StmtKind::Return(None)
-                    }
-                    (Some(e), _) => {
-                        let te = self.expr(e, scope);
-                        StmtKind::Return(Some(self.coerce(te, &want, "the return type")))
-                    }
-                }
-            }
+            ast::StmtKind::Let { name, ty, init } => self.let_stmt(name, ty, init, scope),
+            ast::StmtKind::Var { name, ty, init } => self.var_stmt(name, ty, init, scope),
+            ast::StmtKind::If { cond, then, otherwise } => self.if_stmt(cond, then, otherwise, scope),
+            ast::StmtKind::For { var, from, to, body } => self.for_stmt(var, from, to, body, scope),
+            ast::StmtKind::Return(v) => self.return_stmt(s, v, scope),
             ast::StmtKind::Break | ast::StmtKind::Continue => {
                 if scope.loop_depth == 0 {
                     self.err(
@@ -194,38 +63,7 @@ impl<'m> Checker<'m> {
                 scope.flow.fragment_only.push((s.span, "`discard`"));
                 StmtKind::Discard
             }
-            ast::StmtKind::Assign { target, op, value } => {
-                let place = self.expr(target, scope);
-                if !place.ty.is_error() && !self.is_place(&place, scope) {
-                    self.err(
-                        Diagnostic::error(Code::InvalidAssignment, "cannot assign to this expression")
-                            .at(target.span, "not a `var`, an `inout` parameter or a field of one")
-                            .note("`let` bindings, parameters, material params and uniforms are read-only"),
-                    );
-                }
-                let v = self.expr(value, scope);
-                let v = match op {
-                    None => self.coerce(v, &place.ty, "the assigned variable"),
-                    Some(o) => {
-                        let r = self.binary(*o, place.clone(), v, s.span);
-                        if !r.ty.is_error() && r.ty != place.ty {
-                            let (a, b) = (self.ty_name(&place.ty), self.ty_name(&r.ty));
-                            self.err(
-                                Diagnostic::error(
-                                    Code::TypeMismatch,
-                                    format!("`{}=` would change the type from {a} to {b}", o.symbol()),
-                                )
-                                .at(s.span, "here"),
-                            );
-                        }
-                        match r.kind {
-                            ExprKind::Binary(_, _, rhs) => *rhs,
-                            _ => r,
-                        }
-                    }
-                };
-                StmtKind::Assign { place, op: *op, value: v }
-            }
+            ast::StmtKind::Assign { target, op, value } => self.assign_stmt(s, target, op, value, scope),
             ast::StmtKind::Expr(e) => {
                 let te = self.expr(e, scope);
                 if !matches!(te.kind, ExprKind::Call(..)) && !te.ty.is_error() {
@@ -239,6 +77,209 @@ impl<'m> Checker<'m> {
             ast::StmtKind::Block(b) => StmtKind::Block(self.block(b, scope)),
         };
         Some(Stmt { kind, span: s.span })
+    }
+
+    /// `let NAME[: T] = init;`: an immutable local of the (coerced or concretised) init's type.
+    fn let_stmt(
+        &mut self,
+        name: &ast::Ident,
+        ty: &Option<ast::TypeExpr>,
+        init: &ast::Expr,
+        scope: &mut Scope,
+    ) -> StmtKind {
+        let mut e = self.expr(init, scope);
+        e = match ty {
+            Some(t) => {
+                let want = self.resolve_type(t);
+                self.coerce(e, &want, "the declared type")
+            }
+            None => self.concretize(e),
+        };
+        if e.ty == Ty::Void {
+            self.err(
+                Diagnostic::error(Code::NoValue, "this call returns nothing").at(init.span, "cannot bind it to a name"),
+            );
+        }
+        let id = self.bind(scope, name, e.ty.clone(), false);
+        scope.local_uniform[id] = is_uniform(&e, scope);
+        StmtKind::Let(id, e)
+    }
+
+    /// `var NAME[: T] [= init];`: a mutable local; a type or an init is required.
+    fn var_stmt(
+        &mut self,
+        name: &ast::Ident,
+        ty: &Option<ast::TypeExpr>,
+        init: &Option<ast::Expr>,
+        scope: &mut Scope,
+    ) -> StmtKind {
+        let (ty, init) = match (ty, init) {
+            (Some(t), Some(i)) => {
+                let want = self.resolve_type(t);
+                let e = self.expr(i, scope);
+                (want.clone(), Some(self.coerce(e, &want, "the declared type")))
+            }
+            (Some(t), None) => (self.resolve_type(t), None),
+            (None, Some(i)) => {
+                let e = self.expr(i, scope);
+                let e = self.concretize(e);
+                (e.ty.clone(), Some(e))
+            }
+            (None, None) => {
+                self.err(
+                    Diagnostic::error(Code::VarNeedsType, format!("`var {}` needs a type or a value", name.name))
+                        .at(name.span, "write `var x: f32;` or `var x = 0.0;`"),
+                );
+                (Ty::Error, None)
+            }
+        };
+        let id = self.bind(scope, name, ty, true);
+        StmtKind::Var(id, init)
+    }
+
+    /// `if cond { .. } else ..`; a per-pixel condition makes the arms non-uniform control flow.
+    fn if_stmt(
+        &mut self,
+        cond: &ast::Expr,
+        then: &ast::Block,
+        otherwise: &Option<Box<ast::Stmt>>,
+        scope: &mut Scope,
+    ) -> StmtKind {
+        let c = self.expr(cond, scope);
+        let c = self.coerce(c, &Ty::BOOL, "an `if` condition");
+        let uniform = is_uniform(&c, scope);
+        if !uniform {
+            scope.conditions.push(cond.span);
+        }
+        let then = self.block(then, scope);
+        let otherwise = match otherwise {
+            None => Vec::new(),
+            Some(o) => match &o.kind {
+                ast::StmtKind::Block(b) => self.block(b, scope),
+                _ => self.stmt(o, scope).into_iter().collect(),
+            },
+        };
+        if !uniform {
+            scope.conditions.pop();
+        }
+        StmtKind::If { cond: c, then, otherwise }
+    }
+
+    /// `for i in A..B { .. }` with integer constant bounds and at most 4096 iterations.
+    fn for_stmt(
+        &mut self,
+        var: &ast::Ident,
+        from: &ast::Expr,
+        to: &ast::Expr,
+        body: &ast::Block,
+        scope: &mut Scope,
+    ) -> StmtKind {
+        let f = self.expr(from, scope);
+        let t = self.expr(to, scope);
+        let (f, t) = self.unify_pair(f, t);
+        let (f, t) = (self.concretize(f), self.concretize(t));
+        let ty = f.ty.clone();
+        let bounds = (const_eval(&f), const_eval(&t));
+        let (lo, hi) = match bounds {
+            (Some(a @ (Literal::I32(_) | Literal::U32(_))), Some(b @ (Literal::I32(_) | Literal::U32(_)))) => (a, b),
+            _ => {
+                if !f.ty.is_error() && !t.ty.is_error() {
+                    self.err(
+                        Diagnostic::error(Code::NotConstant, "`for` bounds must be integer constants")
+                            .at(from.span.join(to.span), "expected e.g. `0..8`")
+                            .note("loops are bounded at compile time so every shader terminates"),
+                    );
+                }
+                (Literal::I32(0), Literal::I32(0))
+            }
+        };
+        let count = lit_i64(hi) - lit_i64(lo);
+        if count > 4096 {
+            self.err(
+                Diagnostic::error(Code::LoopTooLong, "`for` loop is too long")
+                    .at(from.span.join(to.span), format!("{count} iterations; the limit is 4096")),
+            );
+        }
+        scope.enter();
+        let id = self.bind(scope, var, ty, false);
+        scope.local_uniform[id] = true;
+        scope.loop_depth += 1;
+        let body = self.block(body, scope);
+        scope.loop_depth -= 1;
+        scope.exit();
+        StmtKind::For { var: id, from: lo, to: hi, body }
+    }
+
+    /// `return [value];` against the function's return type.
+    fn return_stmt(&mut self, s: &ast::Stmt, v: &Option<ast::Expr>, scope: &mut Scope) -> StmtKind {
+        // Returning under a per-pixel condition leaves the rest of the function non-uniform.
+        if let Some(c) = scope.conditions.last().copied() {
+            scope.tail_nonuniform.get_or_insert(c);
+        }
+        let want = scope.ret.clone();
+        match (v, &want) {
+            (None, Ty::Void) => StmtKind::Return(None),
+            (None, _) => {
+                let w = self.ty_name(&want);
+                self.err(
+                    Diagnostic::error(Code::MissingReturn, "missing return value")
+                        .at(s.span, format!("expected a value of {w}")),
+                );
+                StmtKind::Return(None)
+            }
+            (Some(e), Ty::Void) => {
+                self.err(
+                    Diagnostic::error(Code::UnexpectedReturnValue, format!("`{}` returns nothing", scope.fn_name))
+                        .at(e.span, "remove this value or declare `-> TYPE`"),
+                );
+                StmtKind::Return(None)
+            }
+            (Some(e), _) => {
+                let te = self.expr(e, scope);
+                StmtKind::Return(Some(self.coerce(te, &want, "the return type")))
+            }
+        }
+    }
+
+    /// `place = value;` or `place OP= value;` into a `var`, an `inout` parameter or a part of one.
+    fn assign_stmt(
+        &mut self,
+        s: &ast::Stmt,
+        target: &ast::Expr,
+        op: &Option<ast::BinOp>,
+        value: &ast::Expr,
+        scope: &mut Scope,
+    ) -> StmtKind {
+        let place = self.expr(target, scope);
+        if !place.ty.is_error() && !self.is_place(&place, scope) {
+            self.err(
+                Diagnostic::error(Code::InvalidAssignment, "cannot assign to this expression")
+                    .at(target.span, "not a `var`, an `inout` parameter or a field of one")
+                    .note("`let` bindings, parameters, material params and uniforms are read-only"),
+            );
+        }
+        let v = self.expr(value, scope);
+        let v = match op {
+            None => self.coerce(v, &place.ty, "the assigned variable"),
+            Some(o) => {
+                let r = self.binary(*o, place.clone(), v, s.span);
+                if !r.ty.is_error() && r.ty != place.ty {
+                    let (a, b) = (self.ty_name(&place.ty), self.ty_name(&r.ty));
+                    self.err(
+                        Diagnostic::error(
+                            Code::TypeMismatch,
+                            format!("`{}=` would change the type from {a} to {b}", o.symbol()),
+                        )
+                        .at(s.span, "here"),
+                    );
+                }
+                match r.kind {
+                    ExprKind::Binary(_, _, rhs) => *rhs,
+                    _ => r,
+                }
+            }
+        };
+        StmtKind::Assign { place, op: *op, value: v }
     }
 
     pub(super) fn bind(&mut self, scope: &mut Scope, name: &ast::Ident, ty: Ty, mutable: bool) -> LocalId {
