@@ -69,8 +69,8 @@ fn stages(files: &[PathBuf], iterations: u32) -> Result<Stages, Failure> {
     let mut s = Stages::default();
     // Parse + check of every material in one compilation (shared files are parsed once).
     let (t, frontends) = best(iterations, || {
-        let mut sources = SourceMap::new();
-        files.iter().map(|f| weft_compiler::load(&mut sources, f)).collect::<Vec<_>>()
+        let (mut sources, mut parsed) = (SourceMap::new(), weft_compiler::ParseCache::default());
+        files.iter().map(|f| weft_compiler::load_with(&mut sources, &mut parsed, f)).collect::<Vec<_>>()
     });
     s.front = t;
     for fe in frontends {
@@ -181,12 +181,13 @@ fn full_space(files: &[PathBuf]) -> Result<(), Failure> {
         .install(|| weft_compiler::library::build_files(files, &tmp.path().join("out"), &all))
         .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
     let build = t.elapsed();
-    let mut sources = SourceMap::new();
+    let (mut sources, mut parsed) = (SourceMap::new(), weft_compiler::ParseCache::default());
     let mut floor = [Duration::ZERO; 6];
     let mut bytes = 0u64;
     let mut variants = 0usize;
     for f in files {
-        let fe = weft_compiler::load(&mut sources, f).map_err(|d| Failure { diags: d, sources: None })?;
+        let fe =
+            weft_compiler::load_with(&mut sources, &mut parsed, f).map_err(|d| Failure { diags: d, sources: None })?;
         let keys = variants::selected(&fe.material, true, variants::DEFAULT_VARIANT_BUDGET)
             .map_err(|d| Failure { diags: d, sources: None })?;
         for key in keys {

@@ -388,8 +388,9 @@ fn build(
 fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Result<(), Failure> {
     let mut diags = Vec::new();
     let mut count = 0usize;
+    let mut parsed = weft_compiler::ParseCache::default();
     for f in files {
-        match weft_compiler::load(sources, f) {
+        match weft_compiler::load_with(sources, &mut parsed, f) {
             Err(d) => diags.extend(d),
             Ok(fe) => {
                 let options = Options { all_variants, targets: vec![Target::Wgsl], ..Options::default() };

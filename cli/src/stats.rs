@@ -106,8 +106,9 @@ pub fn run(args: StatsArgs) -> Result<(), Failure> {
         "| material | variant | instr | samples | ALU | branches | instr -O | samples -O | ALU -O | branches -O |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|");
+    let mut parsed = weft_compiler::ParseCache::default();
     for f in &files {
-        let fe = weft_compiler::load(&mut sources, f);
+        let fe = weft_compiler::load_with(&mut sources, &mut parsed, f);
         let fe = located(&mut sources, fe)?;
         let keys = variants::selected(&fe.material, args.all_variants, args.max_variants);
         let keys = located(&mut sources, keys)?;

@@ -29,8 +29,12 @@ fn parse_check(c: &mut Criterion) {
     let files = materials();
     c.bench_function("parse_check/all_materials", |b| {
         b.iter(|| {
-            let mut sources = SourceMap::new();
-            files.iter().map(|f| weft_compiler::load(&mut sources, f).is_ok()).filter(|ok| *ok).count()
+            let (mut sources, mut parsed) = (SourceMap::new(), weft_compiler::ParseCache::default());
+            files
+                .iter()
+                .map(|f| weft_compiler::load_with(&mut sources, &mut parsed, f).is_ok())
+                .filter(|ok| *ok)
+                .count()
         })
     });
 }
