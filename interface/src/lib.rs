@@ -72,7 +72,7 @@ pub const VERTEX_ATTRIBUTES: &[(&str, u32, VertexFormat)] = &[
 ];
 
 /// A compilation target.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub enum Target {
     /// WGSL (WebGPU).
@@ -97,6 +97,19 @@ pub enum Target {
     /// (cross-compiled from the SPIR-V by SPIRV-Cross; built on request only).
     #[serde(rename = "hlsl-direct")]
     HlslDirect,
+}
+
+impl Target {
+    /// The targets a build writes by default (every one that needs no external program).
+    pub const ALL: [Target; 6] = [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl];
+    /// Every target, including those that need an external program.
+    pub const EVERY: [Target; 7] =
+        [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl, Target::HlslDirect];
+
+    /// The target named `s` (its [`Target::name`], or `spv` for SPIR-V).
+    pub fn parse(s: &str) -> Option<Target> {
+        Target::EVERY.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
+    }
 }
 
 /// The whole `manifest.json`.

@@ -17,52 +17,9 @@ use naga::ResourceBinding;
 pub use spirv_opt::Optimize;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// Output languages.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Target {
-    /// WGSL, for WebGPU (both entry points in one file).
-    Wgsl,
-    /// SPIR-V 1.0 for Vulkan (both entry points in one module).
-    SpirV,
-    /// GLSL 450 core, one file per stage.
-    Glsl,
-    /// GLSL ES 300, one file per stage.
-    GlslEs,
-    /// HLSL shader model 5.1.
-    Hlsl,
-    /// Metal Shading Language 2.1.
-    Msl,
-    /// HLSL shader model 5.1 with direct `register(sB, spaceG)` samplers, one file per stage,
-    /// cross-compiled from weft's SPIR-V by SPIRV-Cross (the `spirv-cross` program must be
-    /// installed). Not in [`Target::ALL`]: ask for it with `--targets hlsl-direct`.
-    HlslDirect,
-}
-
-impl Target {
-    /// The targets a build writes by default (every one that needs no external program).
-    pub const ALL: [Target; 6] = [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl];
-    /// Every target, including those that need an external program.
-    pub const EVERY: [Target; 7] =
-        [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl, Target::HlslDirect];
-
-    /// The name the command line and the manifest use (`wgsl`, `spirv`, `glsl-es`, ...).
-    pub fn name(self) -> &'static str {
-        match self {
-            Target::Wgsl => "wgsl",
-            Target::SpirV => "spirv",
-            Target::Glsl => "glsl",
-            Target::GlslEs => "glsl-es",
-            Target::Hlsl => "hlsl",
-            Target::Msl => "msl",
-            Target::HlslDirect => "hlsl-direct",
-        }
-    }
-
-    /// The target named `s` (its [`Target::name`], or `spv` for SPIR-V).
-    pub fn parse(s: &str) -> Option<Target> {
-        Target::EVERY.into_iter().find(|t| t.name() == s || (s == "spv" && *t == Target::SpirV))
-    }
-}
+/// Output languages: the contract's own enum (weft-interface), so the compiler, the
+/// manifest and every engine name targets with one definition.
+pub use weft_interface::Target;
 
 /// Shader stages, re-exported so users need not depend on naga.
 pub use naga::ShaderStage as Stage;

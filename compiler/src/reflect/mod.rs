@@ -290,7 +290,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             for f in fs {
                 let (index, _) = file_table.index(&f.name);
                 let stage = usize::from(f.stage != Some(naga::ShaderStage::Vertex));
-                out.set(interface_target(f.target), stage, index);
+                out.set(f.target, stage, index);
                 if matches!(f.target, Target::Glsl | Target::GlslEs) {
                     let table = names.get_or_insert_with(Default::default);
                     let map = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
@@ -368,19 +368,6 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
     }
 }
 
-/// The interface crate's name for a target.
-pub fn interface_target(t: Target) -> wi::Target {
-    match t {
-        Target::Wgsl => wi::Target::Wgsl,
-        Target::SpirV => wi::Target::SpirV,
-        Target::Glsl => wi::Target::Glsl,
-        Target::GlslEs => wi::Target::GlslEs,
-        Target::Hlsl => wi::Target::Hlsl,
-        Target::Msl => wi::Target::Msl,
-        Target::HlslDirect => wi::Target::HlslDirect,
-    }
-}
-
 /// The whole manifest, from the engine interface (any checked program: it comes from the
 /// prelude) and one [`material_entry`] per material.
 pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate::Options) -> wi::Manifest {
@@ -403,6 +390,6 @@ pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate
         format_version: FORMAT_VERSION,
         materials,
         naga: "30.0".into(),
-        targets: targets.iter().map(|&t| interface_target(t)).collect(),
+        targets: targets.to_vec(),
     }
 }
