@@ -28,7 +28,9 @@ pub struct RenderArgs {
     /// perspective | ortho (ortho: from +Z, world x,y in [-1,1] fill the image)
     #[arg(long, default_value = "perspective")]
     pub camera: String,
-    /// beauty | alpha | albedo | normal (AOVs are 16-bit linear PNG)
+    /// beauty | alpha | albedo | normal, or all (with `-o NAME.exr`: every AOV as a layer).
+    /// In a PNG, beauty is tone-mapped 8-bit sRGB and AOVs 16-bit linear; in an OpenEXR
+    /// file everything is linear half float, beauty before tone mapping.
     #[arg(long, default_value = "beauty")]
     pub aov: String,
     /// N or WxH
@@ -37,6 +39,7 @@ pub struct RenderArgs {
     /// Turn the environment (reflections) off.
     #[arg(long)]
     pub no_environment: bool,
+    /// The image to write: `.png`, or `.exr` for linear output.
     #[arg(short, long)]
     pub out: PathBuf,
 }
@@ -179,8 +182,15 @@ impl From<CompileFailure> for Failure {
 
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
-    let aov = Aov::parse(&args.aov)
-        .ok_or_else(|| user(format!("unknown AOV `{}`; expected beauty, alpha, albedo or normal", args.aov)))?;
+    // An `.exr` is linear (beauty before tone mapping); `--aov all` writes every AOV into one.
+    let exr = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("exr"));
+    let aovs: Vec<Aov> = match args.aov.as_str() {
+        "all" if exr => Aov::ALL.to_vec(),
+        "all" => return Err(user("`--aov all` writes every AOV as a layer of one OpenEXR file: use `-o NAME.exr`")),
+        name => vec![Aov::parse(name).ok_or_else(|| {
+            user(format!("unknown AOV `{name}`; expected beauty, alpha, albedo, normal or all (with -o NAME.exr)"))
+        })?],
+    };
     let camera = match args.camera.as_str() {
         "perspective" => Camera::perspective_default(),
         "ortho" => Camera::ortho_front(),
@@ -231,10 +241,19 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     if args.no_environment {
         scene.environment.intensity = 0.0;
     }
-    scene.aov = aov;
     scene.add(mesh, m);
-    let image = renderer.render(lib, &scene, width, height).map_err(runtime)?;
-    weft_runtime::render::write_png(&image, aov, &args.out).map_err(runtime)?;
+    let mut images = Vec::new();
+    for &aov in &aovs {
+        scene.aov = aov;
+        images.push((aov, renderer.render(lib, &scene, width, height).map_err(runtime)?));
+    }
+    if exr {
+        let layers: Vec<(&str, &weft_runtime::Image)> = images.iter().map(|(a, img)| (a.name(), img)).collect();
+        weft_runtime::texture::write_exr(&args.out, &layers).map_err(runtime)?;
+    } else {
+        let (aov, image) = &images[0];
+        weft_runtime::render::write_png(image, *aov, &args.out).map_err(runtime)?;
+    }
     println!(
         "weft: rendered `{name}` ({}) {width}x{height} on {} -> {}",
         m_key(&scene),

@@ -253,6 +253,64 @@ fn render_writes_a_png_and_aovs_as_16_bit() {
     assert_eq!(std::fs::read(&aov).expect("aov")[24], 16);
 }
 
+/// `weft render -o NAME.exr` writes linear half floats: an AOV holds its exact value (the
+/// albedo of a colour parameter, coverage in alpha), beauty is the radiance before tone
+/// mapping (the PNG of the same render is its tone map, pixel for pixel), and `--aov all`
+/// writes every AOV as a named layer of one file.
+#[cfg(feature = "render")]
+#[test]
+fn render_writes_linear_openexr() {
+    use weft_runtime::texture::{linear_to_srgb, read_exr};
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let exr = tmp.path().join("all.exr");
+    let png = tmp.path().join("beauty.png");
+    let common = ["materials/standard.toml", "--camera", "ortho", "--size", "32", "--set", "color=0.25,0.5,0.75,1"];
+    let run = |extra: &[&str]| {
+        let mut args = vec!["render"];
+        args.extend_from_slice(&common);
+        args.extend_from_slice(extra);
+        let o = weft(&args);
+        assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+    };
+    run(&["--aov", "all", "-o", &exr.to_string_lossy()]);
+    run(&["-o", &png.to_string_lossy()]);
+    let bytes = std::fs::read(&exr).expect("exr written");
+    assert_eq!(bytes[..4], [0x76, 0x2f, 0x31, 0x01], "OpenEXR magic number");
+    let layers = read_exr(&exr).expect("reads back");
+    let names: Vec<&str> = layers.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["beauty", "alpha", "albedo", "normal"]);
+    let layer = |n: &str| &layers.iter().find(|(name, _)| name == n).expect("layer").1;
+    let (beauty, alpha, albedo) = (layer("beauty"), layer("alpha"), layer("albedo"));
+    assert_eq!((beauty.width, beauty.height), (32, 32));
+    // The sphere covers the centre, not the corner.
+    let centre = albedo.pixel(16, 16);
+    for (got, want) in centre.iter().zip([0.25, 0.5, 0.75, 1.0]) {
+        assert!((got - want).abs() < 2e-3, "albedo at the centre: {centre:?}");
+    }
+    assert_eq!(alpha.pixel(16, 16)[0], 1.0);
+    assert_eq!(alpha.pixel(0, 0), [0.0; 4], "the background is empty");
+    // Beauty is linear radiance: its tone map, as `weft render` writes a PNG, is the PNG.
+    let tone_mapped = weft_runtime::tone_map(beauty);
+    let decoder = png::Decoder::new(std::io::Cursor::new(std::fs::read(&png).expect("png written")));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    reader.next_frame(&mut buf).expect("png pixels");
+    let mut worst = 0f32;
+    for (i, p) in tone_mapped.rgba.iter().enumerate() {
+        for c in 0..3 {
+            let straight = if p[3] > 0.0 && p[3] < 1.0 { (p[c] / p[3]).min(1.0) } else { p[c] };
+            worst = worst.max((linear_to_srgb(straight) * 255.0 - f32::from(buf[i * 4 + c])).abs());
+        }
+    }
+    assert!(worst <= 1.0, "the PNG is the EXR's beauty tone-mapped (largest difference {worst} of 255)");
+    let untouched = beauty.rgba.iter().zip(&tone_mapped.rgba).any(|(a, b)| (a[0] - b[0]).abs() > 0.01);
+    assert!(untouched, "the EXR holds radiance before tone mapping");
+    // `all` needs an EXR.
+    let o = weft(&["render", "materials/standard.toml", "--aov", "all", "-o", &png.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("-o NAME.exr"), "{}", text(&o.stderr));
+}
+
 #[test]
 fn render_refuses_bad_arguments_with_exit_code_1() {
     let out = std::env::temp_dir().join("weft-never.png");

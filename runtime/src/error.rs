@@ -48,6 +48,8 @@ pub enum Error {
     UnknownTexture { material: String, name: String, hint: String },
     #[error("`{path}` is not a usable PNG: {message}")]
     Png { path: String, message: String },
+    #[error("`{path}` is not a usable OpenEXR image: {message}")]
+    Exr { path: String, message: String },
     #[error("mesh `{path}`: {message}")]
     Mesh { path: String, message: String },
     #[error("shader file `{path}` is missing from the library: {message}")]

@@ -135,6 +135,20 @@ pub enum Aov {
 }
 
 impl Aov {
+    /// Every output, beauty first.
+    pub const ALL: [Aov; 4] = [Aov::Beauty, Aov::Alpha, Aov::Albedo, Aov::Normal];
+
+    /// Its name on the command line and as an EXR layer.
+    pub fn name(self) -> &'static str {
+        match self {
+            Aov::Beauty => "beauty",
+            Aov::Alpha => "alpha",
+            Aov::Albedo => "albedo",
+            Aov::Normal => "normal",
+        }
+    }
+
+    /// The value of `FrameUniforms.debug_output` that selects it.
     pub fn code(self) -> u32 {
         match self {
             Aov::Beauty => 0,
@@ -144,14 +158,9 @@ impl Aov {
         }
     }
 
+    /// The output named `s` ([`Aov::name`]).
     pub fn parse(s: &str) -> Option<Aov> {
-        Some(match s {
-            "beauty" => Aov::Beauty,
-            "alpha" => Aov::Alpha,
-            "albedo" => Aov::Albedo,
-            "normal" => Aov::Normal,
-            _ => return None,
-        })
+        Aov::ALL.into_iter().find(|a| a.name() == s)
     }
 }
 

@@ -279,6 +279,106 @@ impl Image {
     }
 }
 
+/// Largest OpenEXR file [`read_exr`] reads.
+pub const MAX_EXR_BYTES: u64 = 512 << 20;
+
+/// Writes `layers` as one OpenEXR file: each a named layer of linear RGBA half floats (the
+/// renderer's target is `Rgba16Float`, so nothing is lost), ZIP-compressed, colour as the
+/// renderer wrote it (premultiplied by coverage, as OpenEXR expects). One layer is written
+/// as a plain RGBA image that every EXR reader opens; several as a multi-part file, one part
+/// named by each layer. The file is replaced atomically.
+pub fn write_exr(path: &Path, layers: &[(&str, &Image)]) -> Result<()> {
+    use exr::meta::attribute::ChannelDescription as Channel;
+    /// Half-float RGBA, and the four channels' descriptions.
+    type Texel = (f16, f16, f16, f16);
+    type RgbaChannels = (Channel, Channel, Channel, Channel);
+    use exr::prelude::{
+        f16, Encoding, ImageAttributes, IntegerBounds, Layer, LayerAttributes, SpecificChannels, Vec2, WritableImage,
+    };
+    crate::files::check_writable(path)?;
+    let err = |m: String| Error::Write { path: path.to_path_buf(), message: m };
+    let (first_name, first) = layers.first().ok_or_else(|| err("no image to write".into()))?;
+    let size = (first.width as usize, first.height as usize);
+    /// One layer; the same closure type for every image, so the layers fit in one list.
+    fn layer<'i>(
+        name: Option<&str>,
+        img: &'i Image,
+    ) -> Layer<SpecificChannels<impl Fn(Vec2<usize>) -> Texel + Sync + 'i, RgbaChannels>> {
+        let w = img.width as usize;
+        let attributes = match name {
+            Some(n) => LayerAttributes::named(n),
+            None => LayerAttributes::default(),
+        };
+        Layer::new(
+            (w, img.height as usize),
+            attributes,
+            Encoding::SMALL_LOSSLESS,
+            SpecificChannels::rgba(move |p: Vec2<usize>| {
+                let [r, g, b, a] = img.rgba[p.y() * w + p.x()];
+                (f16::from_f32(r), f16::from_f32(g), f16::from_f32(b), f16::from_f32(a))
+            }),
+        )
+    }
+    let named = layers.len() > 1;
+    let mut list = vec![layer(named.then_some(*first_name), first)];
+    for (name, img) in &layers[1..] {
+        if (img.width as usize, img.height as usize) != size {
+            return Err(err(format!(
+                "layer `{name}` is {}x{}, `{first_name}` {}x{}",
+                img.width, img.height, size.0, size.1
+            )));
+        }
+        list.push(layer(Some(name), img));
+    }
+    let image = exr::image::Image::from_layers(ImageAttributes::new(IntegerBounds::from_dimensions(size)), list);
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image.write().to_buffered(&mut bytes).map_err(|e| err(e.to_string()))?;
+    crate::files::write_atomic(path, bytes.get_ref())
+}
+
+/// Reads every RGBA layer of an OpenEXR file as linear values: (layer name, image), the
+/// unnamed layer as `""`. Each layer needs `R`, `G` and `B` (a missing `A` reads as 1),
+/// at most [`MAX_TEXTURE_SIDE`] pixels on a side; the file must be a regular file of at most
+/// [`MAX_EXR_BYTES`].
+pub fn read_exr(path: &Path) -> Result<Vec<(String, Image)>> {
+    use exr::prelude::{ReadChannels, ReadLayers, Vec2};
+    let err = |m: String| Error::Exr { path: path.display().to_string(), message: m };
+    let bytes = crate::files::read_bounded(path, MAX_EXR_BYTES)?;
+    // The header first: a layer's size decides what is allocated below.
+    let meta =
+        exr::meta::MetaData::read_from_buffered(std::io::Cursor::new(&bytes), false).map_err(|e| err(e.to_string()))?;
+    for h in &meta.headers {
+        let (w, hgt) = (h.layer_size.width(), h.layer_size.height());
+        if w == 0 || hgt == 0 || w > MAX_TEXTURE_SIDE as usize || hgt > MAX_TEXTURE_SIDE as usize {
+            return Err(err(format!("a layer is {w}x{hgt}; at most {MAX_TEXTURE_SIDE} pixels on a side are read")));
+        }
+    }
+    let image = exr::prelude::read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .rgba_channels(
+            |size, _| Image {
+                width: size.width() as u32,
+                height: size.height() as u32,
+                rgba: vec![[0.0; 4]; size.width() * size.height()],
+            },
+            |img: &mut Image, p: Vec2<usize>, (r, g, b, a): (f32, f32, f32, f32)| {
+                let i = p.y() * img.width as usize + p.x();
+                img.rgba[i] = [r, g, b, a];
+            },
+        )
+        .all_layers()
+        .all_attributes()
+        .from_buffered(std::io::Cursor::new(bytes))
+        .map_err(|e| err(e.to_string()))?;
+    let mut out = Vec::new();
+    for l in image.layer_data {
+        let name = l.attributes.layer_name.map(|n| n.to_string()).unwrap_or_default();
+        out.push((name, l.channel_data.pixels));
+    }
+    Ok(out)
+}
+
 fn write_png(path: &Path, w: u32, h: u32, depth: png::BitDepth, data: &[u8]) -> Result<()> {
     crate::files::check_writable(path)?;
     let png_err = |e: png::EncodingError| Error::Write { path: path.to_path_buf(), message: e.to_string() };
