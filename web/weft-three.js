@@ -123,7 +123,9 @@ export class WeftMesh extends THREE.Group {
   /**
    * `options.environment`: an equirectangular environment as `skyEnvironment()` makes
    * (default: that sky, as weft-runtime's); `options.environmentIntensity` (default 1, 0
-   * turns reflections off, as `weft render --no-environment`).
+   * turns reflections off) and `options.environmentAmbient` (default 1: the environment's
+   * harmonics as diffuse ambient, added to the scene's AmbientLights; both 0 are `weft
+   * render --no-environment`).
    */
   static async create(lib, instance, geometry, options = {}) {
     const m = new WeftMesh(lib, instance, geometry, options);
@@ -131,7 +133,7 @@ export class WeftMesh extends THREE.Group {
     return m;
   }
 
-  constructor(lib, instance, geometry, { environment = defaultEnvironment(), environmentIntensity = 1 } = {}) {
+  constructor(lib, instance, geometry, { environment = defaultEnvironment(), environmentIntensity = 1, environmentAmbient = 1 } = {}) {
     super();
     this.environment = environment;
     this.lib = lib;
@@ -140,7 +142,7 @@ export class WeftMesh extends THREE.Group {
     this.geometryForWeft = weftGeometry(lib, geometry);
     this.built = null;
     this.buffers = new Map();
-    this.frame = { ambient: [0, 0, 0], environmentIntensity, time: 0, aov: 0 };
+    this.frame = { ambient: [0, 0, 0], environmentIntensity, environmentAmbient, time: 0, aov: 0 };
   }
 
   /** Rebuilds the passes when a static feature or texture changed (call after `setFeature`). */
@@ -262,7 +264,7 @@ export class WeftMesh extends THREE.Group {
       ...this.frame,
       camera: { viewProj: new Float32Array(vp.elements), eye: eye.toArray(), direction: dir.toArray(), kind: camera.isOrthographicCamera ? 'orthographic' : 'perspective' },
     };
-    this.#ubo(gl, 'frame', frameBytes(this.lib, sc, 1, this.environment.levels.length), POINT.frame);
+    this.#ubo(gl, 'frame', frameBytes(this.lib, sc, 1, this.environment), POINT.frame);
     const shells = pass.shells ? Math.max(pass.instances, 1) : 0;
     this.#ubo(gl, `draw${mesh.id}`, drawBytes(this.lib, new Float32Array(mesh.matrixWorld.elements), shells), POINT.draw);
     if (this.instance.info.uniform_block) this.#ubo(gl, 'material', this.instance.block, POINT.material);

@@ -522,14 +522,15 @@ function viewProj(camera, aspect) {
   return mat4.mul(mat4.perspective((camera.fovY * Math.PI) / 180, aspect, camera.near, camera.far), view);
 }
 
-/** A scene as weft-runtime's `Scene::new`: key light from the upper left front, soft ambient. */
+/** A scene as weft-runtime's `Scene::new`: key light from the upper left front, the environment for reflections and ambient, no flat ambient. */
 export function scene(camera = Camera.perspective()) {
   return {
     camera,
     mainLight: { direction: vec3.normalize([-0.4, 0.6, 0.7]), color: [1.2, 1.2, 1.2] },
     pointLights: [],
-    ambient: [0.05, 0.05, 0.05],
+    ambient: [0, 0, 0],
     environmentIntensity: 1,
+    environmentAmbient: 1,
     objects: [],
     aov: 0,
     time: 0,
@@ -678,10 +679,72 @@ function prefilter(n, alpha, samples) {
   return weight > 0 ? sum.map((x) => x / weight) : sky(n);
 }
 
+// The constants of the real L2 basis Y00; Y1m (y, z, x); Y2-2 xy, Y2-1 yz, Y21 xz; Y20 (3z^2 - 1); Y22 (x^2 - y^2).
+const SH_K = [0.2820947917738781, 0.4886025119029199, 1.0925484305920792, 0.31539156525252005, 0.5462742152960396];
+
+/** The nine basis functions integrated over the patch of texel (x, y) of a w x h map (weft-runtime's `basis_integrals`). */
+function basisIntegrals(x, y, w, h) {
+  const t0 = (Math.PI * y) / h, t1 = (Math.PI * (y + 1)) / h;
+  const m0 = Math.cos(t0), m1 = Math.cos(t1);
+  const tOne = m0 - m1, tCos2 = (m0 ** 3 - m1 ** 3) / 3;
+  const tSin = (t1 - t0) / 2 - (Math.sin(2 * t1) - Math.sin(2 * t0)) / 4;
+  const tCos = (m0 * m0 - m1 * m1) / 2, tSin2 = tOne - tCos2;
+  const tSinCos = (Math.sin(t1) ** 3 - Math.sin(t0) ** 3) / 3;
+  const tau = 2 * Math.PI;
+  const p0 = (x / w - 0.5) * tau, p1 = ((x + 1) / w - 0.5) * tau;
+  const half = (p1 - p0) / 2, q = (Math.sin(2 * p1) - Math.sin(2 * p0)) / 4;
+  const pOne = p1 - p0, pSin = Math.cos(p0) - Math.cos(p1), pCos = Math.sin(p1) - Math.sin(p0);
+  const pSin2 = half - q, pCos2 = half + q, pSinCos = (Math.sin(p1) ** 2 - Math.sin(p0) ** 2) / 2;
+  const [k0, k1, k2, k20, k22] = SH_K;
+  const area = tOne * pOne;
+  return [
+    k0 * area, k1 * tCos * pOne, k1 * -tSin * pCos, k1 * tSin * pSin,
+    k2 * tSinCos * pSin, k2 * -tSinCos * pCos, k20 * (3 * tSin2 * pCos2 - area), k2 * -tSin2 * pSinCos,
+    k22 * (tSin2 * pSin2 - tCos2 * pOne),
+  ];
+}
+
+/**
+ * The diffuse ambient of an equirectangular radiance map of `width` x `height`
+ * (`radiance(direction) -> [r, g, b]` at each texel centre), as weft-runtime's
+ * `EnvironmentMap::sh`: L2 spherical harmonics of its irradiance over pi, each texel constant
+ * over its patch of the sphere and the basis integrated over the patch exactly, packed as
+ * Unity's seven vectors `SHAr, SHAg, SHAb, SHBr, SHBg, SHBb, SHC` (a Float32Array of 28,
+ * `FrameUniforms.ambient_sh`).
+ */
+export function shAmbient(width, height, radiance) {
+  const sums = Array.from({ length: 9 }, () => [0, 0, 0]);
+  for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) {
+    const l = radiance(equirectDir((x + 0.5) / width, (y + 0.5) / height));
+    const integrals = basisIntegrals(x, y, width, height);
+    for (let i = 0; i < 9; i++) for (let c = 0; c < 3; c++) sums[i][c] += l[c] * integrals[i];
+  }
+  // The clamped cosine's bands (pi, 2 pi / 3, pi / 4), over pi.
+  const band = [1, 2 / 3, 2 / 3, 2 / 3, 0.25, 0.25, 0.25, 0.25, 0.25];
+  const L = sums.map((v, i) => v.map((x) => x * band[i]));
+  const out = new Float32Array(28);
+  for (let c = 0; c < 3; c++) {
+    out.set([L[3][c] * SH_K[1], L[1][c] * SH_K[1], L[2][c] * SH_K[1], L[0][c] * SH_K[0] - L[6][c] * SH_K[3]], c * 4);
+    out.set([L[4][c] * SH_K[2], L[5][c] * SH_K[2], L[6][c] * 3 * SH_K[3], L[7][c] * SH_K[2]], 12 + c * 4);
+    out[24 + c] = L[8][c] * SH_K[4];
+  }
+  return out;
+}
+
+/** Unity's ShadeSH9 of packed harmonics (`shAmbient()`'s form) at unit normal `n`, not clamped. */
+export function shadeSh9(sh, [x, y, z]) {
+  const vb = [x * y, y * z, z * z, z * x], vc = x * x - y * y;
+  return [0, 1, 2].map((c) => {
+    const a = c * 4, b = 12 + c * 4;
+    return sh[a] * x + sh[a + 1] * y + sh[a + 2] * z + sh[a + 3] + sh[b] * vb[0] + sh[b + 1] * vb[1] + sh[b + 2] * vb[2] + sh[b + 3] * vb[3] + sh[24 + c] * vc;
+  });
+}
+
 /**
  * weft-runtime's environment: the sky as an equirectangular linear HDR map of `width` x
  * `width / 2`, mip i prefiltered with a GGX lobe for Unity's mapping (mip = r' * 6,
- * r' = r (1.7 - 0.7 r)). `{width, height, levels: [Float32Array RGBA per mip]}`.
+ * r' = r (1.7 - 0.7 r)), and its diffuse ambient projected from a 512 x 256 grid as the
+ * runtime does. `{width, height, levels: [Float32Array RGBA per mip], sh: Float32Array(28)}`.
  */
 export function skyEnvironment(width = 256) {
   const levels = [];
@@ -702,7 +765,7 @@ export function skyEnvironment(width = 256) {
     h = Math.max(h >> 1, 1);
     level++;
   }
-  return { width, height: Math.max(width >> 1, 1), levels };
+  return { width, height: Math.max(width >> 1, 1), levels, sh: shAmbient(512, 256, sky) };
 }
 
 let defaultSky = null;
@@ -724,8 +787,13 @@ function putField(view, layout, name, values, kind = 'f32', base = 0) {
   });
 }
 
-/** FrameUniforms bytes at the manifest's offsets for a scene (see `scene()`); `sc.camera.viewProj` overrides the camera's matrices. */
-export function frameBytes(lib, sc, aspect, environmentMips, viewProjFix = null) {
+/**
+ * FrameUniforms bytes at the manifest's offsets for a scene (see `scene()`) lit by
+ * `environment` (`skyEnvironment()`'s form; its `sh`, scaled by `sc.environmentAmbient`,
+ * is the diffuse ambient, none where it has no `sh`); `sc.camera.viewProj` overrides the
+ * camera's matrices.
+ */
+export function frameBytes(lib, sc, aspect, environment, viewProjFix = null) {
   const info = lib.struct('FrameUniforms');
   const light = lib.struct('PointLight');
   const buf = new ArrayBuffer(info.size);
@@ -744,7 +812,12 @@ export function frameBytes(lib, sc, aspect, environmentMips, viewProjFix = null)
   putField(view, info, 'point_light_count', [lights.length], 'u32');
   putField(view, info, 'environment_intensity', [sc.environmentIntensity ?? 1]);
   putField(view, info, 'ambient', sc.ambient);
-  putField(view, info, 'environment_mips', [environmentMips]);
+  putField(view, info, 'environment_mips', [environment?.levels?.length ?? 1]);
+  // A library compiled before the harmonics existed has no such field and never reads it.
+  if (info.fields.some((f) => f.name === 'ambient_sh') && environment?.sh) {
+    const k = sc.environmentAmbient ?? 1;
+    putField(view, info, 'ambient_sh', [...environment.sh].map((x) => x * k));
+  }
   putField(view, info, 'debug_output', [sc.aov ?? 0], 'u32');
   const base = info.fields.find((f) => f.name === 'point_lights').offset;
   lights.forEach((l, i) => {
@@ -884,7 +957,7 @@ export class WebGPURenderer {
     }
   }
 
-  /** An equirectangular linear HDR environment: `{width, height, levels: [Float32Array RGBA per mip]}` (see `skyEnvironment`, the default), or null for black. */
+  /** An equirectangular linear HDR environment: `{width, height, levels: [Float32Array RGBA per mip], sh}` (see `skyEnvironment`, the default; without `sh` it gives no ambient), or null for black. */
   setEnvironment(env) {
     const levels = env?.levels ?? [new Float32Array([0, 0, 0, 1])];
     const width = env?.width ?? 1, height = env?.height ?? 1;
@@ -896,7 +969,7 @@ export class WebGPURenderer {
       this.device.queue.writeTexture({ texture: tex, mipLevel: mip }, half, { bytesPerRow: w * 8 }, [w, h]);
     });
     this.environment = tex;
-    this.environmentMips = levels.length;
+    this.environmentData = env;
   }
 
   #texture(t) {
@@ -1018,7 +1091,7 @@ export class WebGPURenderer {
     const frame = d.createBindGroup({
       layout: this.frameLayout,
       entries: [
-        { binding: 0, resource: { buffer: this.#uniform(frameBytes(lib, sc, width / height, this.environmentMips)) } },
+        { binding: 0, resource: { buffer: this.#uniform(frameBytes(lib, sc, width / height, this.environmentData)) } },
         { binding: 1, resource: this.environment.createView() },
         { binding: 2, resource: this.envSampler },
       ],
@@ -1171,7 +1244,7 @@ export class WebGL2Renderer {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.REPEAT);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
     this.environment = tex;
-    this.environmentMips = levels.length;
+    this.environmentData = env;
   }
 
   #compile(type, source, label) {
@@ -1323,7 +1396,7 @@ export class WebGL2Renderer {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
-    const frameBytesBuf = frameBytes(lib, sc, width / height, this.environmentMips);
+    const frameBytesBuf = frameBytes(lib, sc, width / height, this.environmentData);
     const temp = [];
     for (const { dr, o, program } of prepared) {
       const m = o.material;

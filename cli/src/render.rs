@@ -4,7 +4,7 @@ use crate::Failure;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use weft_compiler::diag::{Code, Diagnostic};
-use weft_runtime::{Aov, Camera, Gpu, Library, Mesh, Renderer, Scene, Texture};
+use weft_runtime::{Aov, Camera, Environment, Gpu, Library, Mesh, Renderer, Scene, Texture};
 
 #[derive(clap::Args)]
 pub struct RenderArgs {
@@ -36,9 +36,13 @@ pub struct RenderArgs {
     /// N or WxH
     #[arg(long, default_value = "512")]
     pub size: String,
-    /// Turn the environment (reflections) off.
+    /// Light without the environment: no reflections and no ambient from it.
     #[arg(long)]
     pub no_environment: bool,
+    /// Light with this equirectangular HDR map (`.hdr` or `.exr`, linear radiance, +Y up)
+    /// instead of the procedural sky.
+    #[arg(long, value_name = "FILE")]
+    pub environment: Option<PathBuf>,
     /// The image to write: `.png`, or `.exr` for linear output.
     #[arg(short, long)]
     pub out: PathBuf,
@@ -199,6 +203,8 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     // Refused before any work: an output that is not a regular file, a size the device
     // cannot render.
     weft_runtime::files::check_writable(&args.out).map_err(runtime)?;
+    // Read before the GPU is opened, so a bad map costs nothing.
+    let environment = args.environment.as_ref().map(Environment::from_file).transpose().map_err(runtime)?;
     let gpu = Gpu::new().map_err(runtime)?;
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
     renderer.check_size(width, height).map_err(runtime)?;
@@ -238,8 +244,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         m.set_text(&k, &v).map_err(runtime)?;
     }
     let mut scene = Scene::new(camera);
+    if let Some(env) = environment {
+        scene.environment = env;
+    }
     if args.no_environment {
-        scene.environment.intensity = 0.0;
+        scene.environment = Environment::off();
     }
     scene.add(mesh, m);
     let mut images = Vec::new();

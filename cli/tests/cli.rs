@@ -312,6 +312,45 @@ fn render_writes_linear_openexr() {
 }
 
 #[test]
+fn render_lights_with_an_hdr_environment_file() {
+    use weft_runtime::texture::read_exr;
+    let tmp = tempfile::tempdir().expect("temp dir");
+    // A mirror sphere: the studio's dark walls and bright soft box against the sky's blue.
+    let mirror = ["--camera", "ortho", "--size", "32", "--set", "metallic=1", "--set", "smoothness=1"];
+    let render = |extra: &[&str], out: &Path| {
+        let mut args = vec!["render", "materials/standard.toml"];
+        args.extend_from_slice(&mirror);
+        args.extend_from_slice(extra);
+        let o_str = out.to_string_lossy().to_string();
+        args.extend_from_slice(&["-o", &o_str]);
+        let o = weft(&args);
+        assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+        read_exr(out).expect("exr").remove(0).1
+    };
+    let studio = render(&["--environment", "examples/environments/studio.hdr"], &tmp.path().join("studio.exr"));
+    let sky = render(&[], &tmp.path().join("sky.exr"));
+    // Low on the sphere the mirror shows the floor: the studio's is grey, the sky's ground warm.
+    let (s, k) = (studio.pixel(16, 27), sky.pixel(16, 27));
+    assert!((s[0] - s[2]).abs() < 0.02 && k[0] > k[2] + 0.01, "studio {s:?}, sky {k:?}");
+    assert!(studio.pixel(16, 10)[1] > 3.0 * sky.pixel(16, 10)[1], "the soft box is brighter than the sky");
+    // A file that is no map: exit 1 with its name, and nothing written.
+    let bad = tmp.path().join("notes.hdr");
+    std::fs::write(&bad, "just text").expect("write");
+    let out = tmp.path().join("never.png");
+    let o = weft(&[
+        "render",
+        "materials/standard.toml",
+        "--environment",
+        &bad.to_string_lossy(),
+        "-o",
+        &out.to_string_lossy(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("notes.hdr"), "{}", text(&o.stderr));
+    assert!(!out.exists());
+}
+
+#[test]
 fn render_refuses_bad_arguments_with_exit_code_1() {
     let out = std::env::temp_dir().join("weft-never.png");
     for args in [

@@ -50,6 +50,8 @@ pub enum Error {
     Png { path: String, message: String },
     #[error("`{path}` is not a usable OpenEXR image: {message}")]
     Exr { path: String, message: String },
+    #[error("environment map `{path}`: {message}")]
+    Environment { path: String, message: String },
     #[error("mesh `{path}`: {message}")]
     Mesh { path: String, message: String },
     #[error("shader file `{path}` is missing from the library: {message}")]

@@ -17,6 +17,7 @@
 //! -Z, up is +Y, and maps world x, y in [-1, 1] exactly onto the image (x right, y up);
 //! `Mesh::uv_sphere` is the unit sphere at the origin; the background has alpha 0.
 
+pub mod environment;
 pub mod error;
 pub mod files;
 pub mod gpu;
@@ -29,6 +30,7 @@ pub mod texture;
 
 #[cfg(feature = "compile")]
 mod on_demand;
+pub use environment::{EnvironmentMap, ShAmbient};
 pub use error::{Error, Result};
 pub use gpu::Gpu;
 pub use library::{Library, MaterialInstance, Value};

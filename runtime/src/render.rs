@@ -2,6 +2,7 @@
 //! back, then transparent back to front), shells as one instanced draw, readback to a
 //! linear float [`Image`], and a tone map for beauty output.
 
+use crate::environment::{EnvironmentMap, ShAmbient};
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::library::{Library, MaterialInstance};
@@ -10,7 +11,7 @@ use crate::manifest::{
     GROUP_MATERIAL,
 };
 use crate::mesh::{Mesh, Vertex};
-use crate::scene::{Aov, Scene};
+use crate::scene::{Aov, Environment, Scene};
 use crate::texture::{ColorSpace, Image, Texture};
 use glam::{Mat4, Vec3};
 use std::collections::HashMap;
@@ -18,6 +19,46 @@ use std::sync::Arc;
 
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// An environment's prefiltered mip chain on the GPU, and which map it was made from.
+struct EnvironmentGpu {
+    /// `None`: the procedural sky.
+    source: Option<Arc<EnvironmentMap>>,
+    texture: Texture,
+    mips: u32,
+    /// Its diffuse ambient at multiplier 1.
+    sh: ShAmbient,
+}
+
+impl EnvironmentGpu {
+    fn upload(
+        gpu: &Gpu,
+        source: Option<Arc<EnvironmentMap>>,
+        levels: &[(u32, u32, Vec<[f32; 4]>)],
+        sh: ShAmbient,
+    ) -> Result<Self> {
+        gpu.scoped("uploading the environment", || {
+            let data: Vec<Vec<u16>> = levels
+                .iter()
+                .map(|(_, _, px)| px.iter().flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits())).collect())
+                .collect();
+            let mips: Vec<(u32, u32, &[u8])> =
+                levels.iter().zip(&data).map(|((w, h, _), d)| (*w, *h, bytemuck::cast_slice(d))).collect();
+            let texture =
+                crate::texture::upload_mips(gpu, "weft environment", wgpu::TextureFormat::Rgba16Float, 8, &mips);
+            let view = texture.create_view(&Default::default());
+            let texture = Texture {
+                texture,
+                view,
+                space: ColorSpace::Linear,
+                width: levels[0].0,
+                height: levels[0].1,
+                gpu: gpu.id,
+            };
+            EnvironmentGpu { source, texture, mips: levels.len() as u32, sh }
+        })
+    }
+}
 
 /// GPU objects made from a library: created on first use, reused after.
 #[derive(Default)]
@@ -51,8 +92,8 @@ pub struct Renderer<'g> {
     draw_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     env_sampler: wgpu::Sampler,
-    environment: Texture,
-    environment_mips: u32,
+    /// The environment last drawn with (the procedural sky at first).
+    environment: EnvironmentGpu,
     fallbacks: HashMap<(Fallback, bool), Texture>,
     /// What the last `render` issued.
     pub stats: DrawStats,
@@ -196,85 +237,7 @@ fn struct_info<'a>(lib: &'a Library, name: &str) -> Result<&'a StructInfo> {
         .ok_or_else(|| Error::Invalid(format!("the manifest lacks struct `{name}`")))
 }
 
-/// The procedural sky: zenith blue, warm horizon, grey ground, a sun toward +Y+Z.
-pub fn sky(d: Vec3) -> Vec3 {
-    let d = d.normalize_or(Vec3::Y);
-    let up = d.y;
-    let zenith = Vec3::new(0.25, 0.45, 0.9);
-    let horizon = Vec3::new(1.0, 0.92, 0.8);
-    let ground = Vec3::new(0.22, 0.2, 0.18);
-    let sky = if up >= 0.0 { horizon.lerp(zenith, up.powf(0.5)) } else { horizon.lerp(ground, (-up).powf(0.35)) };
-    let sun_dir = Vec3::new(-0.3, 0.7, 0.65).normalize();
-    let sun = d.dot(sun_dir).max(0.0).powf(600.0) * 40.0;
-    sky + Vec3::splat(sun)
-}
-
-/// Equirectangular direction of texel (u, v) (inverse of the stdlib's `equirect_uv`).
-fn equirect_dir(u: f32, v: f32) -> Vec3 {
-    let phi = (u - 0.5) * 2.0 * std::f32::consts::PI;
-    let theta = v * std::f32::consts::PI;
-    Vec3::new(theta.sin() * phi.sin(), theta.cos(), -theta.sin() * phi.cos())
-}
-
-/// The sky prefiltered with a GGX lobe per mip, Unity's mapping: mip = r' * 6 where
-/// r' = r (1.7 - 0.7 r) for perceptual roughness r.
-fn environment_levels(width: u32) -> Vec<(u32, u32, Vec<[f32; 4]>)> {
-    let mut levels = Vec::new();
-    let (mut w, mut h) = (width, width / 2);
-    let mut level = 0;
-    loop {
-        let r_prime = (level as f32 / 6.0).min(1.0);
-        // Solve r' = r (1.7 - 0.7 r) for r.
-        let r = if r_prime <= 0.0 { 0.0 } else { (1.7 - (1.7f32 * 1.7 - 2.8 * r_prime).max(0.0).sqrt()) / 1.4 };
-        let alpha = (r * r).max(1e-4);
-        let samples: u32 = if level == 0 { 1 } else { 96 };
-        let mut px = Vec::with_capacity((w * h) as usize);
-        for y in 0..h {
-            for x in 0..w {
-                let n = equirect_dir((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
-                px.push(prefilter(n, alpha, samples).extend(1.0).into());
-            }
-        }
-        levels.push((w, h, px));
-        if w == 1 && h == 1 {
-            break;
-        }
-        w = (w / 2).max(1);
-        h = (h / 2).max(1);
-        level += 1;
-    }
-    levels
-}
-
-fn prefilter(n: Vec3, alpha: f32, samples: u32) -> Vec3 {
-    if samples <= 1 {
-        return sky(n);
-    }
-    let up = if n.y.abs() < 0.99 { Vec3::Y } else { Vec3::X };
-    let t = up.cross(n).normalize();
-    let b = n.cross(t);
-    let (mut sum, mut weight) = (Vec3::ZERO, 0.0);
-    for i in 0..samples {
-        // Hammersley point, GGX importance sample of the half vector; N = V = R.
-        let u1 = (i as f32 + 0.5) / samples as f32;
-        let u2 = (i.reverse_bits() as f32) / 4_294_967_296.0;
-        let phi = 2.0 * std::f32::consts::PI * u2;
-        let cos_t = ((1.0 - u1) / (1.0 + (alpha * alpha - 1.0) * u1)).sqrt();
-        let sin_t = (1.0 - cos_t * cos_t).max(0.0).sqrt();
-        let h = t * (sin_t * phi.cos()) + b * (sin_t * phi.sin()) + n * cos_t;
-        let l = 2.0 * n.dot(h) * h - n;
-        let nl = n.dot(l);
-        if nl > 0.0 {
-            sum += sky(l) * nl;
-            weight += nl;
-        }
-    }
-    if weight > 0.0 {
-        sum / weight
-    } else {
-        sky(n)
-    }
-}
+pub use crate::environment::sky;
 
 impl<'g> Renderer<'g> {
     pub fn new(gpu: &'g Gpu) -> Result<Renderer<'g>> {
@@ -304,20 +267,8 @@ impl<'g> Renderer<'g> {
             });
             (frame_layout, draw_layout, sampler, env_sampler)
         })?;
-        let levels = environment_levels(256);
-        let environment_mips = levels.len() as u32;
-        let environment = gpu.scoped("uploading the environment", || {
-            let data: Vec<Vec<u16>> = levels
-                .iter()
-                .map(|(_, _, px)| px.iter().flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits())).collect())
-                .collect();
-            let mips: Vec<(u32, u32, &[u8])> =
-                levels.iter().zip(&data).map(|((w, h, _), d)| (*w, *h, bytemuck::cast_slice(d))).collect();
-            let texture =
-                crate::texture::upload_mips(gpu, "weft environment", wgpu::TextureFormat::Rgba16Float, 8, &mips);
-            let view = texture.create_view(&Default::default());
-            Texture { texture, view, space: ColorSpace::Linear, width: levels[0].0, height: levels[0].1, gpu: gpu.id }
-        })?;
+        let environment =
+            EnvironmentGpu::upload(gpu, None, &crate::environment::sky_prefiltered(), crate::environment::sky_sh()?)?;
         Ok(Renderer {
             gpu,
             frame_layout,
@@ -325,13 +276,30 @@ impl<'g> Renderer<'g> {
             sampler,
             env_sampler,
             environment,
-            environment_mips,
             fallbacks: HashMap::new(),
             stats: DrawStats::default(),
             shell_draws: ShellDraws::default(),
             record_seconds: 0.0,
             shader_source: ShaderSource::Wgsl,
         })
+    }
+
+    /// Makes `env` the bound environment: prefiltered and uploaded once per map (the same
+    /// `Arc` is reused; the procedural sky is kept from `new`).
+    fn use_environment(&mut self, env: &Environment) -> Result<()> {
+        let same = match (&env.map, &self.environment.source) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        if !same {
+            let (levels, sh) = match &env.map {
+                Some(map) => (map.prefiltered(), map.sh()),
+                None => (crate::environment::sky_prefiltered(), crate::environment::sky_sh()?),
+            };
+            self.environment = EnvironmentGpu::upload(self.gpu, env.map.clone(), &levels, sh)?;
+        }
+        Ok(())
     }
 
     /// The library's cache of GPU objects, emptied first if they belong to another device.
@@ -573,8 +541,12 @@ impl<'g> Renderer<'g> {
         put(&mut b, info.offset("point_light_count"), &(lights as u32).to_le_bytes(), "point_light_count")?;
         put(&mut b, info.offset("environment_intensity"), &f(scene.environment.intensity), "environment_intensity")?;
         put(&mut b, info.offset("ambient"), &v3(scene.ambient), "ambient")?;
-        put(&mut b, info.offset("environment_mips"), &f(self.environment_mips as f32), "environment_mips")?;
+        put(&mut b, info.offset("environment_mips"), &f(self.environment.mips as f32), "environment_mips")?;
         put(&mut b, info.offset("debug_output"), &scene.aov.code().to_le_bytes(), "debug_output")?;
+        // A library compiled before the harmonics existed has no such field and never reads it.
+        if let Some(at) = info.offset("ambient_sh") {
+            put(&mut b, Some(at), &self.environment.sh.scaled(scene.environment.ambient).bytes(), "ambient_sh")?;
+        }
         let base =
             info.offset("point_lights").ok_or_else(|| Error::Invalid("the manifest lacks `point_lights`".into()))?;
         for (i, l) in scene.point_lights.iter().take(4).enumerate() {
@@ -685,6 +657,7 @@ impl<'g> Renderer<'g> {
                 instances: d.instances,
             });
         }
+        self.use_environment(&scene.environment)?;
         let frame_bytes = self.frame_bytes(lib, scene, aspect)?;
         let meshes: Vec<Arc<Mesh>> = scene.objects.iter().map(|o| o.mesh.clone()).collect();
         let padded = (width * 8).div_ceil(256) * 256;
@@ -727,7 +700,7 @@ impl<'g> Renderer<'g> {
                 wgpu::BindGroupEntry { binding: 0, resource: frame_buf.as_entire_binding() },
                 wgpu::BindGroupEntry {
                     binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&self.environment.view),
+                    resource: wgpu::BindingResource::TextureView(&self.environment.texture.view),
                 },
                 wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.env_sampler) },
             ],

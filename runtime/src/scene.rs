@@ -1,5 +1,6 @@
 //! What to render: cameras, lights, an environment, objects.
 
+use crate::environment::EnvironmentMap;
 use crate::library::MaterialInstance;
 use crate::mesh::Mesh;
 use glam::{Mat4, Vec3};
@@ -103,11 +104,42 @@ pub struct PointLight {
     pub range: f32,
 }
 
-/// The reflection environment: a procedural sky, prefiltered by roughness.
-#[derive(Clone, Copy, Debug)]
+/// The environment: a distant radiance map (the procedural sky, or an HDR file), which the
+/// renderer prefilters by roughness for reflections and projects onto spherical harmonics
+/// for diffuse ambient (`FrameUniforms.ambient_sh`, Unity's `ShadeSH9`).
+#[derive(Clone, Debug)]
 pub struct Environment {
-    /// 0 turns reflections off.
+    /// Multiplier of reflections; 0 turns them off.
     pub intensity: f32,
+    /// Multiplier of the diffuse ambient taken from the map (Unity's environment lighting
+    /// intensity); 0 leaves only [`Scene::ambient`].
+    pub ambient: f32,
+    /// The map; `None` is the procedural sky ([`crate::environment::sky`]). A renderer
+    /// prefilters a map once and reuses it while the same `Arc` is drawn.
+    pub map: Option<Arc<EnvironmentMap>>,
+}
+
+impl Environment {
+    /// The procedural sky, reflections and ambient at 1.
+    pub fn sky() -> Environment {
+        Environment { intensity: 1.0, ambient: 1.0, map: None }
+    }
+
+    /// No environment light at all: neither reflections nor ambient from a map.
+    pub fn off() -> Environment {
+        Environment { intensity: 0.0, ambient: 0.0, map: None }
+    }
+
+    /// An equirectangular HDR map read from `path` (`.hdr` or `.exr`; see
+    /// [`EnvironmentMap::from_file`]), reflections and ambient at 1.
+    pub fn from_file(path: impl AsRef<std::path::Path>) -> crate::Result<Environment> {
+        Ok(Environment::from_map(EnvironmentMap::from_file(path)?))
+    }
+
+    /// `map`, reflections and ambient at 1.
+    pub fn from_map(map: EnvironmentMap) -> Environment {
+        Environment { intensity: 1.0, ambient: 1.0, map: Some(Arc::new(map)) }
+    }
 }
 
 /// An object: a mesh, its material and its object-to-world transform.
@@ -170,7 +202,8 @@ pub struct Scene {
     pub main_light: DirectionalLight,
     /// At most 4.
     pub point_lights: Vec<PointLight>,
-    /// Uniform ambient irradiance, linear RGB.
+    /// Flat ambient, linear RGB, added to the environment's (Unity's ambient colour; what
+    /// multiplies the diffuse colour, irradiance over pi).
     pub ambient: Vec3,
     pub environment: Environment,
     pub objects: Vec<Object>,
@@ -180,14 +213,15 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A lit default: key light from the upper left front, soft ambient, the sky on.
+    /// A lit default: key light from the upper left front, the sky for reflections and
+    /// ambient (as Unity's default skybox lighting), no flat ambient.
     pub fn new(camera: Camera) -> Scene {
         Scene {
             camera,
             main_light: DirectionalLight { direction: Vec3::new(-0.4, 0.6, 0.7).normalize(), color: Vec3::splat(1.2) },
             point_lights: Vec::new(),
-            ambient: Vec3::splat(0.05),
-            environment: Environment { intensity: 1.0 },
+            ambient: Vec3::ZERO,
+            environment: Environment::sky(),
             objects: Vec::new(),
             aov: Aov::Beauty,
             time: 0.0,

@@ -338,7 +338,7 @@ fn satin_highlight_runs_across_the_warp() {
         m.set("smoothness", 0.7).expect("smoothness");
         m.set("thread_angle", angle).expect("angle");
         let mut s = Scene::new(Camera::ortho_front());
-        s.environment.intensity = 0.0;
+        s.environment = Environment::off();
         s.ambient = Vec3::ZERO;
         s.main_light = DirectionalLight { direction: Vec3::Z, color: Vec3::ONE };
         s.add(Arc::new(Mesh::uv_sphere(192, 96)), m);
@@ -369,7 +369,7 @@ fn glitter_plane(gpu: &Gpu, lib: &Library, model: &str, shift_px: u32, mask: Opt
         half_height: 1.0,
         square: true,
     });
-    s.environment.intensity = 0.0;
+    s.environment = Environment::off();
     s.main_light = DirectionalLight { direction: Vec3::new(0.2, 0.3, 1.0).normalize(), color: Vec3::ONE };
     s.add(Arc::new(Mesh::plane(4)), m);
     Renderer::new(gpu).expect("renderer").render(lib, &s, 128, 128).expect("render")

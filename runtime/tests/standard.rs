@@ -32,7 +32,7 @@ fn samples() -> Vec<(u32, u32, Vec3)> {
 fn scene(m: MaterialInstance) -> Scene {
     let mut s = Scene::new(Camera::ortho_front());
     s.ambient = Vec3::ZERO;
-    s.environment.intensity = 0.0;
+    s.environment = Environment::off();
     s.add(Arc::new(Mesh::uv_sphere(128, 64)), m);
     s
 }

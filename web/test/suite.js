@@ -108,6 +108,7 @@ async function main() {
       await check(`${kind}: draws ${m.name}`, async () => {
         const sc = weft.scene(weft.Camera.orthoFront());
         sc.environmentIntensity = 0;
+        sc.environmentAmbient = 0;
         sc.objects.push({ mesh: sphere, material: lib.instance(m.name) });
         const hdr = await renderer.renderHDR(lib, sc, size, size);
         const rgba = weft.toSrgb8(weft.toneMap(hdr));
@@ -116,7 +117,8 @@ async function main() {
     }
   }
 
-  // With the environment: weft.js's sky equals weft-runtime's, reflections and all.
+  // With the environment: weft.js's sky equals weft-runtime's, reflections and its
+  // harmonics ambient and all.
   for (const name of ['standard', 'satin', 'laser']) {
     for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
       await check(`${kind}: draws ${name} with the sky`, async () => {
@@ -134,6 +136,7 @@ async function main() {
     await check(`${kind}: draws standard with a texture`, async () => {
       const sc = weft.scene(weft.Camera.orthoFront());
       sc.environmentIntensity = 0;
+      sc.environmentAmbient = 0;
       const inst = lib.instance('standard');
       inst.setTexture('albedo_map', checker);
       sc.objects.push({ mesh: sphere, material: inst });
@@ -202,8 +205,9 @@ async function threeChecks(lib, size) {
       const scene = new THREE.Scene();
       const sun = new THREE.DirectionalLight(0xffffff, 1.2);
       sun.position.set(-0.4, 0.6, 0.7);
-      scene.add(sun, sun.target, new THREE.AmbientLight(0xffffff, 0.05));
-      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry, { environmentIntensity: withSky ? 1 : 0 });
+      scene.add(sun, sun.target);
+      const sky = withSky ? 1 : 0;
+      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry, { environmentIntensity: sky, environmentAmbient: sky });
       scene.add(mesh);
       mesh.prepare(renderer, scene, camera);
       renderer.setRenderTarget(target);

@@ -29,7 +29,9 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use weft_compiler::diag::{Code, Diagnostic};
-use weft_runtime::{tone_map, Camera, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value};
+use weft_runtime::{
+    tone_map, Camera, Environment, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value,
+};
 
 #[derive(clap::Args)]
 pub struct ViewArgs {
@@ -44,6 +46,9 @@ pub struct ViewArgs {
     /// Start with this feature value, e.g. `--feature curve=sin` (kept across reloads).
     #[arg(long = "feature", value_name = "NAME=VALUE")]
     pub feature: Vec<String>,
+    /// Light with this equirectangular HDR map (`.hdr` or `.exr`) instead of the procedural sky.
+    #[arg(long, value_name = "FILE")]
+    pub environment: Option<PathBuf>,
     /// Size of the rendered view in pixels (square).
     #[arg(long, default_value_t = 512)]
     pub size: u32,
@@ -81,6 +86,10 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
     let loaded = compile_one(&args.material, &features, &[])?;
     let mesh = load_mesh(&args.mesh).map_err(user)?;
+    let environment = match &args.environment {
+        Some(path) => Environment::from_file(path).map_err(|e| user(e.to_string()))?,
+        None => Environment::sky(),
+    };
     let mut instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
     let mut touched = HashSet::new();
     let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
@@ -125,6 +134,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
                 renderer,
                 mesh,
                 mesh_spec,
+                environment,
                 size: args.size,
                 plan,
                 outcome: state_outcome,
@@ -214,7 +224,9 @@ struct Viewer {
     /// (azimuth, elevation) in degrees once the user moves the light; `None` keeps the
     /// default light of `Scene::new`.
     light: Option<(f32, f32)>,
-    environment: bool,
+    /// What the materials are lit by (`--environment`, or the procedural sky), with the
+    /// panel's reflection and ambient intensities.
+    environment: Environment,
     /// What the viewport shows.
     frame: Frame,
     /// The next frame must be rendered (a value, the camera or the variant changed).
@@ -242,6 +254,7 @@ struct Start {
     renderer: Renderer<'static>,
     mesh: Mesh,
     mesh_spec: String,
+    environment: Environment,
     /// Viewport size in pixels (square).
     size: u32,
     plan: Option<Plan>,
@@ -253,7 +266,8 @@ struct Start {
 
 impl Viewer {
     fn new(ctx: egui::Context, start: Start) -> Result<Viewer, Box<dyn std::error::Error + Send + Sync>> {
-        let Start { path, loaded, instance, gpu, renderer, mesh, mesh_spec, size, plan, outcome, touched } = start;
+        let Start { path, loaded, instance, gpu, renderer, mesh, mesh_spec, environment, size, plan, outcome, touched } =
+            start;
         let reload = Reloads::watch(&ctx, &path)?;
         let save_name = format!("{}_preset", loaded.name);
         println!("weft view: watching {} for changes", path.display());
@@ -269,7 +283,7 @@ impl Viewer {
             size,
             orbit: Orbit::default(),
             light: None,
-            environment: true,
+            environment,
             frame: Frame::default(),
             dirty: true,
             touched,

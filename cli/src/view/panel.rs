@@ -201,7 +201,10 @@ impl Viewer {
                     Err(e) => self.status = e,
                 }
             }
-            self.dirty |= ui.checkbox(&mut self.environment, "environment (reflections)").changed();
+            let env = &mut self.environment;
+            let r = ui.add(egui::Slider::new(&mut env.intensity, 0.0..=2.0).text("environment reflections"));
+            let a = ui.add(egui::Slider::new(&mut env.ambient, 0.0..=2.0).text("environment ambient (SH)"));
+            self.dirty |= r.changed() || a.changed();
             let (mut az, mut el) = self.light.unwrap_or_else(|| {
                 let d = Scene::new(Camera::perspective_default()).main_light.direction;
                 (d.x.atan2(d.z).to_degrees(), d.y.asin().to_degrees())

@@ -24,9 +24,7 @@ impl Viewer {
             let (se, ce) = el.to_radians().sin_cos();
             scene.main_light.direction = glam::Vec3::new(ce * sa, se, ce * ca);
         }
-        if !self.environment {
-            scene.environment.intensity = 0.0;
-        }
+        scene.environment = self.environment.clone();
         scene.add(self.mesh.clone(), self.instance.clone());
         scene
     }
