@@ -613,7 +613,18 @@ fn a_build_shows_progress_only_where_it_helps() {
         .output()
         .expect("run weft");
     assert!(shown.status.success());
-    assert!(text(&shown.stderr).contains("/72 variants"), "stderr: {}", text(&shown.stderr));
+    // The bar counts every variant the build writes (the manifest's count).
+    let manifest: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(tmp.path().join("out/manifest.json")).expect("manifest")).expect("json");
+    let variants: usize = manifest["materials"]
+        .as_array()
+        .expect("materials")
+        .iter()
+        .map(|m| m["variants"].as_array().map_or(0, Vec::len))
+        .sum();
+    assert!(variants > 60, "{variants} variants");
+    let expected = format!("/{variants} variants");
+    assert!(text(&shown.stderr).contains(&expected), "expected {expected}; stderr: {}", text(&shown.stderr));
 }
 
 /// `weft build --watch`: rebuilds when a material changes (incrementally: only it), keeps

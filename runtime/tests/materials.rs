@@ -411,3 +411,92 @@ fn glitter_mask_removes_the_glints() {
         assert!((a[0] - b[0]).abs() < 0.01, "masked glitter must equal its base");
     }
 }
+
+/// The strand highlight on the ortho unit sphere: fur with white hair everywhere, no ambient
+/// occlusion, force `force` (object = world space), lit only by a white light from `light`.
+/// Returns the highlight alone: the render with `strand_highlight` on minus the one without.
+fn strand_highlight(gpu: &Gpu, lib: &Library, light: Vec3, force: Vec3) -> Image {
+    let draw = |on: bool| {
+        let mut m = lib.instance("fur").expect("fur");
+        m.set("color", [1.0, 1.0, 1.0, 1.0]).expect("colour");
+        m.set("ambient_occlusion", 0.0).expect("ao");
+        // Short fur: every shell covers (almost) the pixels of its base point.
+        m.set("fur_length", 0.002).expect("length");
+        m.set("force_direction", force.normalize().to_array()).expect("force");
+        m.set("force_scale", force.length()).expect("force scale");
+        m.set_feature("strand_highlight", if on { "on" } else { "off" }).expect("feature");
+        let mut s = Scene::new(Camera::ortho_front());
+        s.environment = Environment::off();
+        s.main_light = DirectionalLight { direction: light.normalize(), color: Vec3::ONE };
+        s.add(Arc::new(Mesh::uv_sphere(128, 64)), m);
+        Renderer::new(gpu).expect("renderer").render(lib, &s, SIZE, SIZE).expect("render")
+    };
+    let (on, off) = (draw(true), draw(false));
+    let rgba = on.rgba.iter().zip(&off.rgba).map(|(a, b)| std::array::from_fn(|c| a[c] - b[c])).collect();
+    Image { width: SIZE, height: SIZE, rgba }
+}
+
+/// fur.toml's strand highlight at normal `n` (= the shell's normal, the view +Z), with its
+/// defaults, composited over the 20 shells as the fade blend does: each shell's highlight
+/// times its alpha, times the transmittance of the shells drawn over it.
+fn strand_highlight_model(n: Vec3, light: Vec3, force: Vec3) -> f32 {
+    let (l, v) = (light.normalize(), Vec3::Z);
+    let h = (l + v).normalize();
+    let lobe = |t: Vec3, exponent: f32| {
+        let th = t.dot(h);
+        // smoothstep(-1, 0, th)
+        let s = (th + 1.0).clamp(0.0, 1.0);
+        let smooth = s * s * (3.0 - 2.0 * s);
+        smooth * (1.0 - th * th).max(0.0).sqrt().powf(exponent)
+    };
+    let shells = 20;
+    let edge_fade = 0.4;
+    let mut total = 0.0;
+    for i in 0..shells {
+        let layer = (i + 1) as f32 / shells as f32;
+        let t = (n + 2.0 * layer * (force - n * force.length().min(1.0))).normalize();
+        let primary = lobe((t + n * 0.0).normalize(), 80.0);
+        let secondary = lobe((t + n * 0.3).normalize(), 20.0);
+        let wrap = (0.25 + 0.75 * n.dot(l)).clamp(0.0, 1.0);
+        let highlight = (0.5 * primary + 0.5 * secondary) * wrap * layer;
+        let alpha = |k: f32| (1.0 - k * k + v.dot(n) - edge_fade).clamp(0.0, 1.0);
+        let over: f32 = (i + 1..shells).map(|j| 1.0 - alpha((j + 1) as f32 / shells as f32)).product();
+        total += highlight * alpha(layer) * over;
+    }
+    total
+}
+
+#[test]
+fn fur_strand_highlight_follows_kajiya_kay_and_moves_with_the_light() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let force = Vec3::new(0.0, -0.6, 0.0);
+    let mut centroids = Vec::new();
+    for light in [Vec3::new(-0.7, 0.2, 0.7), Vec3::new(0.7, 0.2, 0.7)] {
+        let img = strand_highlight(&gpu, &lib, light, force);
+        let pixels = sphere_pixels(0.9);
+        let model: Vec<f32> = pixels.iter().map(|&(_, _, n)| strand_highlight_model(n, light, force)).collect();
+        let peak = model.iter().cloned().fold(0.0, f32::max);
+        assert!(peak > 0.05, "the model predicts a visible highlight ({peak})");
+        let (mut got_x, mut want_x, mut got_w, mut want_w) = (0.0, 0.0, 0.0, 0.0);
+        for (&(x, y, n), &want) in pixels.iter().zip(&model) {
+            let got = img.pixel(x, y)[1];
+            // Per pixel, to 3% of the peak (the mesh's normals are interpolated; measured: 1%).
+            assert!((got - want).abs() < 0.03 * peak, "light {light}, normal {n}: highlight {got}, model {want}");
+            got_x += got.max(0.0) * n.x;
+            got_w += got.max(0.0);
+            want_x += want * n.x;
+            want_w += want;
+        }
+        let (got_c, want_c) = (got_x / got_w, want_x / want_w);
+        let worst =
+            pixels.iter().zip(&model).map(|(&(x, y, _), &w)| (img.pixel(x, y)[1] - w).abs()).fold(0.0, f32::max);
+        eprintln!(
+            "light {light}: peak {peak:.4}, largest difference {worst:.4}, centre x {got_c:.3} (model {want_c:.3})"
+        );
+        assert!((got_c - want_c).abs() < 0.02, "light {light}: highlight centre x {got_c}, model {want_c}");
+        centroids.push(got_c);
+    }
+    // Light from the left, then from the right: the highlight crosses over with it.
+    assert!(centroids[0] < -0.1 && centroids[1] > 0.1, "highlight centres {centroids:?}");
+}

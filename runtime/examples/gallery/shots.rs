@@ -197,5 +197,10 @@ pub fn shots(gpu: &Gpu, lib: &Library) -> Result<Vec<Shot>> {
     m.set_texture("force_map", swirl)?;
     m.set_texture("height_map", height)?;
     g.shot("fur-force-height-maps", m, false);
+    // The strand highlight (ours; off by default): combed fur, lit from the upper left.
+    let mut m = fur()?;
+    m.set("force_scale", 0.5)?;
+    m.set_feature("strand_highlight", "on")?;
+    g.both("fur-strand-highlight", m);
     Ok(g.shots)
 }
