@@ -236,8 +236,8 @@ impl EnvironmentMap {
     /// leak into the higher bands.
     pub fn sh(&self) -> ShAmbient {
         let (w, h) = (self.width as usize, self.height as usize);
-        let rows: Vec<ThetaIntegrals> = (0..h).map(|y| ThetaIntegrals::band(y, h)).collect();
-        let columns: Vec<PhiIntegrals> = (0..w).map(|x| PhiIntegrals::band(x, w)).collect();
+        let rows: Vec<BandIntegrals> = (0..h).map(|y| BandIntegrals::row(y, h)).collect();
+        let columns: Vec<BandIntegrals> = (0..w).map(|x| BandIntegrals::column(x, w)).collect();
         let mut proj = ShProjection::default();
         for (y, row) in rows.iter().enumerate() {
             for (x, column) in columns.iter().enumerate() {
@@ -248,9 +248,10 @@ impl EnvironmentMap {
     }
 }
 
-/// Integrals of sin^a(theta) cos^b(theta) sin(theta) d theta over one row of the map (theta
-/// from the zenith).
-struct ThetaIntegrals {
+/// The integrals of 1, sin, cos, sin^2, sin cos and cos^2 of one angle over one band of a
+/// map: for a row, of theta with the solid-angle factor sin(theta) d theta (theta from the
+/// zenith); for a column, of phi = (u - 0.5) 2 pi, d phi.
+struct BandIntegrals {
     one: f64,
     sin: f64,
     cos: f64,
@@ -259,15 +260,15 @@ struct ThetaIntegrals {
     cos2: f64,
 }
 
-impl ThetaIntegrals {
+impl BandIntegrals {
     /// Row `y` of `h`: theta in [pi y / h, pi (y + 1) / h].
-    fn band(y: usize, h: usize) -> ThetaIntegrals {
+    fn row(y: usize, h: usize) -> BandIntegrals {
         let pi = std::f64::consts::PI;
         let (t0, t1) = (pi * y as f64 / h as f64, pi * (y + 1) as f64 / h as f64);
         let (m0, m1) = (t0.cos(), t1.cos());
         let one = m0 - m1;
         let cos2 = (m0.powi(3) - m1.powi(3)) / 3.0;
-        ThetaIntegrals {
+        BandIntegrals {
             one,
             // The integral of sin^2 and of sin^2 cos.
             sin: (t1 - t0) / 2.0 - ((2.0 * t1).sin() - (2.0 * t0).sin()) / 4.0,
@@ -277,26 +278,14 @@ impl ThetaIntegrals {
             cos2,
         }
     }
-}
 
-/// Integrals of sin^a(phi) cos^b(phi) d phi over one column (phi = (u - 0.5) 2 pi).
-struct PhiIntegrals {
-    one: f64,
-    sin: f64,
-    cos: f64,
-    sin2: f64,
-    sin_cos: f64,
-    cos2: f64,
-}
-
-impl PhiIntegrals {
     /// Column `x` of `w`.
-    fn band(x: usize, w: usize) -> PhiIntegrals {
+    fn column(x: usize, w: usize) -> BandIntegrals {
         let tau = 2.0 * std::f64::consts::PI;
         let (p0, p1) = ((x as f64 / w as f64 - 0.5) * tau, ((x + 1) as f64 / w as f64 - 0.5) * tau);
         let half = (p1 - p0) / 2.0;
         let quarter_sin2 = ((2.0 * p1).sin() - (2.0 * p0).sin()) / 4.0;
-        PhiIntegrals {
+        BandIntegrals {
             one: p1 - p0,
             sin: p0.cos() - p1.cos(),
             cos: p1.sin() - p0.sin(),
@@ -309,7 +298,7 @@ impl PhiIntegrals {
 
 /// The nine basis functions ([`sh_basis`]) integrated over one texel's patch, with
 /// d = (sin t sin p, cos t, -sin t cos p).
-fn basis_integrals(t: &ThetaIntegrals, p: &PhiIntegrals) -> [f64; 9] {
+fn basis_integrals(t: &BandIntegrals, p: &BandIntegrals) -> [f64; 9] {
     let [k0, k1, k2, k20, k22] = SH_K;
     let x = t.sin * p.sin;
     let y = t.cos * p.one;
@@ -604,7 +593,7 @@ mod tests {
     fn patch_integrals_match_a_fine_sum_of_the_basis() {
         // One texel of an 8 x 4 map, integrated by a 200 x 200 midpoint sum.
         let (x, y, w, h) = (3usize, 1usize, 8usize, 4usize);
-        let exact = basis_integrals(&ThetaIntegrals::band(y, h), &PhiIntegrals::band(x, w));
+        let exact = basis_integrals(&BandIntegrals::row(y, h), &BandIntegrals::column(x, w));
         let mut sum = [0f64; 9];
         let n = 200;
         for j in 0..n {
