@@ -178,6 +178,23 @@ fn a_statically_dropped_logic_operand_builds_nothing() {
     assert!(on.contains("fn sparkle_weight(") && on.contains("sparkle_map"));
 }
 
+/// A taken arm that returns ends its block: the statements after it, and what only they
+/// call, are not built (`if !feature.x { return ...; }` at the top of a function).
+#[test]
+fn code_after_a_folded_return_builds_nothing() {
+    let text = SPARKLE.replace(
+        "fn surface(s: inout Surface) {\n    if feature.sparkle {",
+        "fn surface(s: inout Surface) {\n    if !feature.sparkle {\n        return;\n    }\n    s.alpha = sparkle_weight(s.uv);\n    if feature.sparkle {",
+    );
+    assert_ne!(text, SPARKLE, "the replacement applied");
+    let fe = frontend("sparkle_test.toml", &text);
+    let off = wgsl(&fe, "sparkle=off,tint=warm");
+    assert!(!off.contains("fn sparkle_weight("), "callee after the folded return is not emitted");
+    assert!(!off.contains("sparkle_map") && !off.contains("fn tint_color("), "nothing after the return is built");
+    let on = wgsl(&fe, "sparkle=on,tint=warm");
+    assert!(on.contains("fn sparkle_weight(") && on.contains("fn tint_color("));
+}
+
 /// Stage snapshots: the specialised program (`Specialized::dump`) of a few materials and
 /// variants, checked in under `tests/snapshots/specialized/`, so that a change to the checker
 /// or the static-feature fold shows in the stage that changed, before any back end.

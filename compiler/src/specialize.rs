@@ -240,10 +240,24 @@ impl<'p> Specializer<'_, 'p> {
 
     fn block(&self, stmts: &[Stmt]) -> Vec<Stmt> {
         let mut out = Vec::with_capacity(stmts.len());
-        for s in stmts {
-            self.stmt(s, &mut out);
-        }
+        self.statements(stmts, &mut out);
         out
+    }
+
+    /// Appends the specialised forms of `stmts` to `out`, up to the first that leaves the
+    /// block (`return`, `discard`, `break`, `continue`): what follows one, which a taken arm
+    /// spliced in place can leave behind (`if !feature.x { return a; } ...`), never runs, and
+    /// its callees and textures must not be built.
+    fn statements(&self, stmts: &[Stmt], out: &mut Vec<Stmt>) {
+        for s in stmts {
+            self.stmt(s, out);
+            let leaves = out.last().is_some_and(|last| {
+                matches!(last.kind, StmtKind::Return(_) | StmtKind::Discard | StmtKind::Break | StmtKind::Continue)
+            });
+            if leaves {
+                return;
+            }
+        }
     }
 
     /// Appends the specialised form of `s` to `out`: a statically decided `if` contributes
@@ -252,9 +266,7 @@ impl<'p> Specializer<'_, 'p> {
         let kind = match &s.kind {
             StmtKind::If { cond, then, otherwise } => match self.fold(cond) {
                 Some(taken) => {
-                    for x in if taken { then } else { otherwise } {
-                        self.stmt(x, out);
-                    }
+                    self.statements(if taken { then } else { otherwise }, out);
                     return;
                 }
                 None => {
