@@ -114,7 +114,7 @@ impl EnvironmentMap {
             other => other,
         };
         if bytes.starts_with(&[0x76, 0x2f, 0x31, 0x01]) {
-            let layers = crate::texture::read_exr(path)?;
+            let layers = crate::texture::exr_layers(bytes, path)?;
             let (_, image) = layers.into_iter().next().ok_or_else(|| Error::Environment {
                 path: path.display().to_string(),
                 message: "the file has no RGB layer".into(),
@@ -330,21 +330,38 @@ pub fn sky(d: Vec3) -> Vec3 {
     sky + Vec3::splat(sun)
 }
 
-/// The procedural sky's mip chain, as [`EnvironmentMap::prefiltered`] but with every sample
-/// taken from [`sky`] itself.
-pub(crate) fn sky_prefiltered() -> Vec<(u32, u32, Vec<[f32; 4]>)> {
-    prefiltered_levels(PREFILTERED_WIDTH, |n, alpha, level, _| {
-        if level == 0 {
-            sky(n)
-        } else {
-            ggx_filter(n, alpha, PREFILTER_SAMPLES, |l, _| sky(l))
-        }
-    })
+/// What the renderer uploads for an environment: its prefiltered mip chain and its diffuse
+/// ambient at multiplier 1.
+pub(crate) struct Prepared {
+    pub(crate) levels: Vec<(u32, u32, Vec<[f32; 4]>)>,
+    pub(crate) sh: ShAmbient,
 }
 
-/// The procedural sky's ambient: its radiance on a 512 x 256 grid, projected.
-pub(crate) fn sky_sh() -> Result<ShAmbient> {
-    Ok(EnvironmentMap::sky(SKY_SH_WIDTH)?.sh())
+impl EnvironmentMap {
+    /// [`EnvironmentMap::prefiltered`] and [`EnvironmentMap::sh`].
+    pub(crate) fn prepare(&self) -> Prepared {
+        Prepared { levels: self.prefiltered(), sh: self.sh() }
+    }
+}
+
+/// The procedural sky's: the mip chain as [`EnvironmentMap::prefiltered`] but with every
+/// sample taken from [`sky`] itself, the ambient projected from a 512 x 256 grid of it.
+/// Computed once per process (every renderer starts with it).
+pub(crate) fn sky_prepared() -> &'static Prepared {
+    static SKY: std::sync::OnceLock<Prepared> = std::sync::OnceLock::new();
+    SKY.get_or_init(|| {
+        let levels = prefiltered_levels(PREFILTERED_WIDTH, |n, alpha, level, _| {
+            if level == 0 {
+                sky(n)
+            } else {
+                ggx_filter(n, alpha, PREFILTER_SAMPLES, |l, _| sky(l))
+            }
+        });
+        // Built directly: the sky is finite and positive, so `new`'s checks have nothing to refuse.
+        let (w, h) = (SKY_SH_WIDTH, SKY_SH_WIDTH / 2);
+        let grid_map = EnvironmentMap { width: w, height: h, texels: grid(w, h).map(sky).collect() };
+        Prepared { levels, sh: grid_map.sh() }
+    })
 }
 
 /// Direction of equirectangular coordinates (u, v) (the inverse of `equirect_uv`).

@@ -2,7 +2,7 @@
 //! back, then transparent back to front), shells as one instanced draw, readback to a
 //! linear float [`Image`], and a tone map for beauty output.
 
-use crate::environment::{EnvironmentMap, ShAmbient};
+use crate::environment::{EnvironmentMap, Prepared, ShAmbient};
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::library::{Library, MaterialInstance};
@@ -31,16 +31,19 @@ struct EnvironmentGpu {
 }
 
 impl EnvironmentGpu {
-    fn upload(
-        gpu: &Gpu,
-        source: Option<Arc<EnvironmentMap>>,
-        levels: &[(u32, u32, Vec<[f32; 4]>)],
-        sh: ShAmbient,
-    ) -> Result<Self> {
+    /// Half floats: a value above f16's largest (65504, a sun in a photographed map) is
+    /// clamped to it, not turned into infinity.
+    fn upload(gpu: &Gpu, source: Option<Arc<EnvironmentMap>>, prepared: &Prepared) -> Result<Self> {
+        let Prepared { levels, sh } = prepared;
+        let sh = *sh;
         gpu.scoped("uploading the environment", || {
             let data: Vec<Vec<u16>> = levels
                 .iter()
-                .map(|(_, _, px)| px.iter().flat_map(|p| p.map(|c| half::f16::from_f32(c).to_bits())).collect())
+                .map(|(_, _, px)| {
+                    px.iter()
+                        .flat_map(|p| p.map(|c| half::f16::from_f32(c.min(half::f16::MAX.to_f32())).to_bits()))
+                        .collect()
+                })
                 .collect();
             let mips: Vec<(u32, u32, &[u8])> =
                 levels.iter().zip(&data).map(|((w, h, _), d)| (*w, *h, bytemuck::cast_slice(d))).collect();
@@ -267,8 +270,7 @@ impl<'g> Renderer<'g> {
             });
             (frame_layout, draw_layout, sampler, env_sampler)
         })?;
-        let environment =
-            EnvironmentGpu::upload(gpu, None, &crate::environment::sky_prefiltered(), crate::environment::sky_sh()?)?;
+        let environment = EnvironmentGpu::upload(gpu, None, crate::environment::sky_prepared())?;
         Ok(Renderer {
             gpu,
             frame_layout,
@@ -293,11 +295,10 @@ impl<'g> Renderer<'g> {
             _ => false,
         };
         if !same {
-            let (levels, sh) = match &env.map {
-                Some(map) => (map.prefiltered(), map.sh()),
-                None => (crate::environment::sky_prefiltered(), crate::environment::sky_sh()?),
+            self.environment = match &env.map {
+                Some(map) => EnvironmentGpu::upload(self.gpu, Some(map.clone()), &map.prepare())?,
+                None => EnvironmentGpu::upload(self.gpu, None, crate::environment::sky_prepared())?,
             };
-            self.environment = EnvironmentGpu::upload(self.gpu, env.map.clone(), &levels, sh)?;
         }
         Ok(())
     }

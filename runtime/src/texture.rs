@@ -341,9 +341,13 @@ pub fn write_exr(path: &Path, layers: &[(&str, &Image)]) -> Result<()> {
 /// at most [`MAX_TEXTURE_SIDE`] pixels on a side; the file must be a regular file of at most
 /// [`MAX_EXR_BYTES`].
 pub fn read_exr(path: &Path) -> Result<Vec<(String, Image)>> {
+    exr_layers(crate::files::read_bounded(path, MAX_EXR_BYTES)?, path)
+}
+
+/// [`read_exr`] of a file already read; `path` names it in errors.
+pub(crate) fn exr_layers(bytes: Vec<u8>, path: &Path) -> Result<Vec<(String, Image)>> {
     use exr::prelude::{ReadChannels, ReadLayers, Vec2};
     let err = |m: String| Error::Exr { path: path.display().to_string(), message: m };
-    let bytes = crate::files::read_bounded(path, MAX_EXR_BYTES)?;
     // The header first: a layer's size decides what is allocated below.
     let meta =
         exr::meta::MetaData::read_from_buffered(std::io::Cursor::new(&bytes), false).map_err(|e| err(e.to_string()))?;

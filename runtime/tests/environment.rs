@@ -230,3 +230,24 @@ fn the_gpu_evaluates_the_cpu_harmonics_of_each_environment() {
     let dark = renderer.render(&lib, &diffuse(&lib, off, Vec3::ZERO), SIDE, SIDE).expect("render");
     assert_eq!(dark.pixel(32, 32)[..3], [0.0; 3]);
 }
+
+/// A photographed sun is far above half float's largest value (65504): the texture holds the
+/// largest instead of infinity, so the picture stays finite.
+#[test]
+fn a_map_brighter_than_half_floats_renders_finite() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let (w, h) = (64u32, 32u32);
+    let mut texels = vec![Vec3::splat(0.5); (w * h) as usize];
+    // Straight toward the camera (+Z is u = 0 / 1 on the horizon): the mirror's centre shows it.
+    for x in [0, w - 1] {
+        texels[(16 * w + x) as usize] = Vec3::splat(1.0e6);
+        texels[(15 * w + x) as usize] = Vec3::splat(1.0e6);
+    }
+    let map = EnvironmentMap::new(w, h, texels).expect("map");
+    let img = Renderer::new(&gpu)
+        .expect("renderer")
+        .render(&lib, &mirror(&lib, Environment::from_map(map)), 64, 64)
+        .expect("render");
+    assert!(img.rgba.iter().all(|p| p.iter().all(|c| c.is_finite())), "a pixel is not finite");
+}
