@@ -184,6 +184,45 @@ impl From<CompileFailure> for Failure {
     }
 }
 
+/// Whether `a` and `b` name one existing file (through links, `..` or a hard link).
+fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return x.dev() == y.dev() && x.ino() == y.ino();
+        }
+        false
+    }
+    #[cfg(not(unix))]
+    matches!((std::fs::canonicalize(a), std::fs::canonicalize(b)), (Ok(x), Ok(y)) if x == y)
+}
+
+/// `-o` must not be one of the render's inputs: the material file, a texture, the mesh or
+/// the environment map would be replaced by the picture.
+fn refuse_overwriting_an_input(args: &RenderArgs) -> Result<(), Failure> {
+    let mut inputs: Vec<(String, PathBuf)> = Vec::new();
+    if args.material.ends_with(".toml") {
+        inputs.push(("the material".into(), PathBuf::from(&args.material)));
+    }
+    for t in &args.texture {
+        let (k, v) = split(t, "--texture")?;
+        inputs.push((format!("texture `{k}`"), PathBuf::from(v)));
+    }
+    inputs.push(("the mesh".into(), PathBuf::from(&args.mesh)));
+    if let Some(env) = &args.environment {
+        inputs.push(("the environment map".into(), env.clone()));
+    }
+    match inputs.into_iter().find(|(_, p)| same_file(p, &args.out)) {
+        Some((what, p)) => Err(user(format!(
+            "`-o {}` is {what} (`{}`): the picture would replace it; write it somewhere else",
+            args.out.display(),
+            p.display()
+        ))),
+        None => Ok(()),
+    }
+}
+
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
     // An `.exr` is linear (beauty before tone mapping); `--aov all` writes every AOV into one.
@@ -203,6 +242,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     // Refused before any work: an output that is not a regular file, a size the device
     // cannot render.
     weft_runtime::files::check_writable(&args.out).map_err(runtime)?;
+    refuse_overwriting_an_input(&args)?;
     // Read before the GPU is opened, so a bad map costs nothing.
     let environment = args.environment.as_ref().map(Environment::from_file).transpose().map_err(runtime)?;
     let gpu = Gpu::new().map_err(runtime)?;

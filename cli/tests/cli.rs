@@ -350,6 +350,36 @@ fn render_lights_with_an_hdr_environment_file() {
     assert!(!out.exists());
 }
 
+/// `-o` naming one of the render's inputs (directly, through a link or a hard link) is refused
+/// with exit 1 and the input left as it was.
+#[test]
+fn render_refuses_to_overwrite_its_inputs() {
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let material = tmp.path().join("mine.toml");
+    std::fs::copy(root().join("materials/standard.toml"), &material).expect("copy");
+    let map = tmp.path().join("studio.hdr");
+    std::fs::copy(root().join("examples/environments/studio.hdr"), &map).expect("copy");
+    let hard = tmp.path().join("hard.hdr");
+    std::fs::hard_link(&map, &hard).expect("hard link");
+    let (m, e, h) =
+        (material.to_string_lossy().to_string(), map.to_string_lossy().to_string(), hard.to_string_lossy().to_string());
+    let before = (std::fs::read(&material).expect("read"), std::fs::read(&map).expect("read"));
+    for (args, what) in [
+        (vec!["render", &m, "-o", &m], "the material"),
+        (vec!["render", &m, "--environment", &e, "-o", &e], "the environment map"),
+        (vec!["render", &m, "--environment", &e, "-o", &h], "the environment map"),
+    ] {
+        let o = weft(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert!(text(&o.stderr).contains(what), "{args:?}: {}", text(&o.stderr));
+    }
+    assert_eq!(
+        before,
+        (std::fs::read(&material).expect("read"), std::fs::read(&map).expect("read")),
+        "inputs untouched"
+    );
+}
+
 #[test]
 fn render_refuses_bad_arguments_with_exit_code_1() {
     let out = std::env::temp_dir().join("weft-never.png");
