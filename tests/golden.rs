@@ -18,11 +18,11 @@ fn shaders_out_is_regenerated_from_materials() {
     // Every variant has all six targets (GLSL twice per target: one file per stage), every
     // file it names exists under its content-addressed name, and every file written is named
     // by some variant.
-    let manifest: weft_interface::Manifest = serde_json::from_str(
+    let manifest = weft_interface::read_manifest(
         &std::fs::read_to_string(root.join("shaders-out/manifest.json")).expect("manifest written"),
     )
     .expect("a typed manifest");
-    assert_eq!(manifest.format_version, 2);
+    assert_eq!(manifest.format_version, weft_interface::FORMAT_VERSION);
     assert_eq!(manifest.targets.len(), 6);
     let mut named = std::collections::BTreeSet::new();
     for m in &manifest.materials {

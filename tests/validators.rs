@@ -127,7 +127,7 @@ fn msl_has_both_entry_points() {
 fn the_manifest_conventions_match_the_outputs() {
     let dir = root().join("shaders-out");
     let text = std::fs::read_to_string(dir.join("manifest.json")).expect("golden manifest");
-    let manifest: weft_interface::Manifest = serde_json::from_str(&text).expect("a typed manifest");
+    let manifest: weft_interface::Manifest = weft_interface::read_manifest(&text).expect("a typed manifest");
     for t in &manifest.targets {
         assert!(manifest.conventions.contains_key(t.name()), "no conventions for {t}");
     }
@@ -141,6 +141,8 @@ fn the_manifest_conventions_match_the_outputs() {
     ] {
         let c = &manifest.conventions[target];
         let listed: Vec<&str> = c.injected.iter().map(|r| r.name.as_str()).collect();
+        // The entry points are the ones the files define.
+        let (vs, fs) = (c.entry_points.vertex.as_str(), c.entry_points.fragment.as_str());
         let mut seen = std::collections::BTreeSet::new();
         for suffix in suffixes {
             let files: Vec<_> = files_with_suffix(&dir, suffix)
@@ -153,6 +155,13 @@ fn the_manifest_conventions_match_the_outputs() {
                 let vertex_stage = !suffix.ends_with("frag");
                 if vertex_stage {
                     assert_eq!(src.contains(flip), c.clip_y_flipped, "{}: clip_y_flipped", f.display());
+                }
+                for entry in [vs, fs] {
+                    let defined = src.lines().any(|l| {
+                        let l = l.trim_start();
+                        l.split(['(', ' ']).any(|w| w == entry) && !l.starts_with("//") && l.contains('(')
+                    });
+                    assert!(defined, "{}: no entry point `{entry}`", f.display());
                 }
                 for line in src.lines() {
                     let declares = line.starts_with("uniform ") || line.contains(": register(");
@@ -203,7 +212,7 @@ fn hlsl_direct_is_accepted_by_slang() {
 fn the_gl_names_are_what_each_gl_file_declares() {
     let dir = root().join("shaders-out");
     let text = std::fs::read_to_string(dir.join("manifest.json")).expect("golden manifest");
-    let manifest: weft_interface::Manifest = serde_json::from_str(&text).expect("a typed manifest");
+    let manifest: weft_interface::Manifest = weft_interface::read_manifest(&text).expect("a typed manifest");
     let mut checked = 0;
     for m in &manifest.materials {
         for v in &m.variants {
@@ -212,23 +221,46 @@ fn the_gl_names_are_what_each_gl_file_declares() {
                 for (index, listed) in files.iter().zip([&names.vertex, &names.fragment]) {
                     let rel = m.path(*index).expect("in the file table");
                     let src = std::fs::read_to_string(dir.join(&rel)).expect("readable");
-                    // `uniform highp sampler2D NAME;` and `layout(std140) uniform NAME { ... };`
-                    let declared: std::collections::BTreeSet<&str> = src
-                        .lines()
-                        .filter_map(|l| l.split_once("uniform ").map(|(_, rest)| rest))
-                        .filter_map(|rest| {
-                            let name = rest.split([';', '{']).next()?.split_whitespace().last()?;
-                            (!name.starts_with("naga_")).then_some(name)
-                        })
-                        .collect();
-                    let listed: std::collections::BTreeSet<&str> = listed.values().map(String::as_str).collect();
-                    assert_eq!(declared, listed, "{}: {rel}", v.key);
+                    // `uniform highp sampler2D NAME;` (a sampler) and `layout(std140) uniform
+                    // NAME { ... };` (a block).
+                    let declared = |blocks: bool| -> std::collections::BTreeSet<&str> {
+                        src.lines()
+                            .filter_map(|l| l.split_once("uniform ").map(|(_, rest)| rest))
+                            .filter(|rest| rest.contains('{') == blocks)
+                            .filter_map(|rest| {
+                                let name = rest.split([';', '{']).next()?.split_whitespace().last()?;
+                                (!name.starts_with("naga_")).then_some(name)
+                            })
+                            .collect()
+                    };
+                    assert_eq!(
+                        declared(true),
+                        listed.blocks.values().map(String::as_str).collect(),
+                        "{}: {rel}: blocks",
+                        v.key
+                    );
+                    assert_eq!(
+                        declared(false),
+                        listed.samplers.values().map(String::as_str).collect(),
+                        "{}: {rel}: samplers",
+                        v.key
+                    );
+                    // Blocks are the uniform resources, samplers the textures (one name each).
+                    for resource in listed.blocks.keys() {
+                        assert!(["frame", "draw", "material"].contains(&resource.as_str()), "{resource}");
+                    }
+                    for resource in listed.samplers.keys() {
+                        assert!(
+                            resource == "environment" || m.textures.iter().any(|t| t.name == *resource),
+                            "{resource}"
+                        );
+                    }
                     checked += 1;
                 }
             }
         }
     }
-    assert!(checked >= 4 * 72, "{checked}");
+    assert!(checked >= 4 * 74, "{checked}");
 }
 
 /// `hlsl-direct`: every stage file passes glslangValidator's HLSL front end, has no naga

@@ -24,13 +24,15 @@
 
 import * as THREE from 'three';
 import { WeftError, frameBytes, drawBytes, fallbackTexture, skyEnvironment } from './weft.js';
+import { GROUP_FRAME, GROUP_MATERIAL, GROUP_DRAW } from './weft-abi.js';
 
-const POINT = { frame: 0, material: 1, draw: 2 };
+const POINT = { frame: GROUP_FRAME, material: GROUP_MATERIAL, draw: GROUP_DRAW };
 
+/** The manifest's (WebGPU's) blend factor names to three.js's. */
 const THREE_BLEND = {
-  zero: THREE.ZeroFactor, one: THREE.OneFactor, 'src-color': THREE.SrcColorFactor, 'one-minus-src-color': THREE.OneMinusSrcColorFactor,
+  zero: THREE.ZeroFactor, one: THREE.OneFactor, src: THREE.SrcColorFactor, 'one-minus-src': THREE.OneMinusSrcColorFactor,
   'src-alpha': THREE.SrcAlphaFactor, 'one-minus-src-alpha': THREE.OneMinusSrcAlphaFactor, 'dst-alpha': THREE.DstAlphaFactor,
-  'one-minus-dst-alpha': THREE.OneMinusDstAlphaFactor, 'dst-color': THREE.DstColorFactor, 'one-minus-dst-color': THREE.OneMinusDstColorFactor,
+  'one-minus-dst-alpha': THREE.OneMinusDstAlphaFactor, dst: THREE.DstColorFactor, 'one-minus-dst': THREE.OneMinusDstColorFactor,
 };
 const THREE_OP = { add: THREE.AddEquation, subtract: THREE.SubtractEquation, 'reverse-subtract': THREE.ReverseSubtractEquation, min: THREE.MinEquation, max: THREE.MaxEquation };
 
@@ -78,7 +80,7 @@ export function environmentTexture(env) {
 
 /**
  * The attributes weft's vertex stages read, by the names naga gave them (`_p2vs_locationN`,
- * N the manifest's `vertex_attributes` location), from a three.js geometry: position,
+ * N the manifest's `vertex_layout` location), from a three.js geometry: position,
  * normal, tangent (computed when absent; w = handedness), uv, uv1 (uv when absent).
  */
 export function weftGeometry(lib, source) {
@@ -93,7 +95,7 @@ export function weftGeometry(lib, source) {
   };
   const out = new THREE.InstancedBufferGeometry();
   out.setIndex(g.index);
-  for (const a of lib.manifest.engine.vertex_attributes) {
+  for (const a of lib.manifest.engine.vertex_layout.attributes) {
     const attr = from[a.name];
     if (!attr) throw new WeftError('Invalid', `the geometry has no \`${a.name}\` attribute, which weft's vertex stage reads`);
     out.setAttribute(`_p2vs_location${a.location}`, attr);
@@ -160,9 +162,12 @@ export class WeftMesh extends THREE.Group {
     const uniforms = { naga_vs_first_instance: { value: 0 } };
     const blocks = [];
     for (const stage of ['vertex', 'fragment']) {
-      for (const [resource, glName] of Object.entries(names[stage])) {
-        if (resource in POINT) blocks.push([glName, POINT[resource]]);
-        else if (resource === 'environment') uniforms[glName] = { value: environmentTexture(this.environment) };
+      for (const [resource, glName] of Object.entries(names[stage].blocks)) {
+        if (!(resource in POINT)) throw new WeftError('Manifest', `\`${resource}\` is not a uniform block of the engine ABI`);
+        blocks.push([glName, POINT[resource]]);
+      }
+      for (const [resource, glName] of Object.entries(names[stage].samplers)) {
+        if (resource === 'environment') uniforms[glName] = { value: environmentTexture(this.environment) };
         else {
           const ti = info.textures.findIndex((t) => t.name === resource);
           if (ti < 0) throw new WeftError('Manifest', `\`${resource}\` is neither the environment nor a texture of ${info.name}`);
@@ -184,7 +189,7 @@ export class WeftMesh extends THREE.Group {
         uniforms,
         depthWrite: pass.depth_write,
         depthTest: true,
-        depthFunc: THREE.LessEqualDepth,
+        depthFunc: { 'less-equal': THREE.LessEqualDepth }[pass.depth_compare],
         side: pass.cull === 'back' ? THREE.FrontSide : pass.cull === 'front' ? THREE.BackSide : THREE.DoubleSide,
         transparent: !!pass.blend,
       });
@@ -197,7 +202,7 @@ export class WeftMesh extends THREE.Group {
         });
       }
       const geometry = this.geometryForWeft.clone();
-      geometry.instanceCount = pass.shells ? Math.max(pass.instances, 1) : 1;
+      geometry.instanceCount = Math.max(pass.instances, 1);
       const mesh = new THREE.Mesh(geometry, material);
       mesh.frustumCulled = false;
       mesh.renderOrder = pass.queue * 16 + pi;
@@ -265,7 +270,7 @@ export class WeftMesh extends THREE.Group {
       camera: { viewProj: new Float32Array(vp.elements), eye: eye.toArray(), direction: dir.toArray(), kind: camera.isOrthographicCamera ? 'orthographic' : 'perspective' },
     };
     this.#ubo(gl, 'frame', frameBytes(this.lib, sc, 1, this.environment), POINT.frame);
-    const shells = pass.shells ? Math.max(pass.instances, 1) : 0;
+    const shells = pass.shell_count;
     this.#ubo(gl, `draw${mesh.id}`, drawBytes(this.lib, new Float32Array(mesh.matrixWorld.elements), shells), POINT.draw);
     if (this.instance.info.uniform_block) this.#ubo(gl, 'material', this.instance.block, POINT.material);
     gl.bindBuffer(gl.UNIFORM_BUFFER, null);

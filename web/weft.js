@@ -1,5 +1,5 @@
 // weft.js: the web twin of weft-runtime. A dependency-free ES module (serve it as-is, no
-// bundler) that opens a library written by `weft build` (manifest format 2), checks every
+// bundler) that opens a library written by `weft build` (manifest format 3), checks every
 // value it is given exactly as the Rust runtime does, and draws materials with WebGPU from
 // the WGSL or, where `navigator.gpu` is absent, with WebGL2 from the GLSL ES 3.00 files.
 //
@@ -17,12 +17,11 @@
 // radiance into an RGBA16F target and show it tone-mapped (ACES, Narkowicz's fit with 0.6
 // pre-exposure, as `weft render`) and sRGB-encoded.
 
-/** The manifest format this module reads. */
-export const FORMAT_VERSION = 2;
-/** Bind groups of the engine ABI. */
-export const GROUP_FRAME = 0, GROUP_MATERIAL = 1, GROUP_DRAW = 2;
-/** Hex digits of SHA-256 in a content-addressed file name. */
-export const FILE_HASH_DIGITS = 16;
+import * as abi from './weft-abi.js';
+
+/** The manifest format this module reads, bind groups of the engine ABI, bytes per vertex
+ * and the file-name hash length: the contract's (web/weft-abi.js, generated from Rust). */
+export const { FORMAT_VERSION, GROUP_FRAME, GROUP_MATERIAL, GROUP_DRAW, FILE_HASH_DIGITS, VERTEX_STRIDE } = abi;
 
 /** Every error weft.js throws: `kind` names the class (the Rust runtime's `Error` variant). */
 export class WeftError extends Error {
@@ -36,27 +35,38 @@ export class WeftError extends Error {
 // ---------------------------------------------------------------------------------------
 // Names and hints
 
-function distance(a, b) {
+/** Optimal string alignment distance (insertions, deletions, substitutions and swaps of
+ * neighbours each cost 1): weft_interface::edit_distance. */
+export function editDistance(a, b) {
   const A = [...a], B = [...b];
-  let prev = Array.from({ length: B.length + 1 }, (_, i) => i);
+  const d = Array.from({ length: A.length + 1 }, (_, i) => [i, ...Array(B.length).fill(0)]);
+  for (let j = 0; j <= B.length; j++) d[0][j] = j;
   for (let i = 1; i <= A.length; i++) {
-    const cur = [i];
     for (let j = 1; j <= B.length; j++) {
-      cur[j] = Math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (A[i - 1] !== B[j - 1] ? 1 : 0));
+      let v = Math.min(d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (A[i - 1] !== B[j - 1] ? 1 : 0));
+      if (i > 1 && j > 1 && A[i - 1] === B[j - 2] && A[i - 2] === B[j - 1]) v = Math.min(v, d[i - 2][j - 2] + 1);
+      d[i][j] = v;
     }
-    prev = cur;
   }
-  return prev[B.length];
+  return d[A.length][B.length];
+}
+
+/** The known name closest to `name`, or null: weft_interface::did_you_mean (distance at
+ * most a third of the length, at least 1; ties to the first in code-point order). */
+export function didYouMean(name, known) {
+  const limit = Math.max(Math.floor([...name].length / 3), 1);
+  let best = null;
+  for (const k of known) {
+    const d = editDistance(name, k);
+    if (d <= limit && (best === null || d < best[0] || (d === best[0] && k < best[1]))) best = [d, k];
+  }
+  return best ? best[1] : null;
 }
 
 /** " (did you mean `x`?)" when a close name exists (the Rust runtime's rule). */
 export function hint(name, known) {
-  let best = null;
-  for (const k of known) {
-    const d = distance(name, k);
-    if (d <= Math.max(Math.floor(name.length / 3), 1) && (best === null || d < best[0])) best = [d, k];
-  }
-  return best ? ` (did you mean \`${best[1]}\`?)` : '';
+  const k = didYouMean(name, known);
+  return k === null ? '' : ` (did you mean \`${k}\`?)`;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -538,21 +548,17 @@ export function scene(camera = Camera.perspective()) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Meshes: interleaved position, normal, tangent (w = handedness), uv0, uv1 (56 bytes), in
-// the order of the manifest's `vertex_attributes`.
+// Meshes: interleaved position, normal, tangent (w = handedness), uv0, uv1 (56 bytes), as
+// the manifest's `vertex_layout` gives them.
 
-/** Bytes per vertex. */
-export const VERTEX_STRIDE = 56;
-
-/** The manifest's vertex attributes with their byte offsets in a 56-byte vertex (all float32xN). */
+/** The manifest's vertex attributes with their byte offsets (all float32xN). */
 function vertexAttributes(lib) {
-  let offset = 0;
-  return lib.manifest.engine.vertex_attributes.map((a) => {
-    const components = Number(a.format.slice(-1));
-    const out = { shaderLocation: a.location, format: a.format, components, offset };
-    offset += 4 * components;
-    return out;
-  });
+  return lib.manifest.engine.vertex_layout.attributes.map((a) => ({
+    shaderLocation: a.location,
+    format: a.format,
+    components: Number(a.format.slice(-1)),
+    offset: a.offset,
+  }));
 }
 
 export class Mesh {
@@ -850,11 +856,11 @@ function drawList(sc) {
     const wc = [0, 1, 2].map((r) => model[r] * c[0] + model[4 + r] * c[1] + model[8 + r] * c[2] + model[12 + r]);
     const distance = Math.hypot(...vec3.sub(wc, eye));
     passes.forEach((p, pi) => {
-      const shells = p.shells ? Math.max(o.shells ?? p.instances, 1) : 0;
+      const shells = p.shells ? Math.max(o.shells ?? p.shell_count, 1) : p.shell_count;
       draws.push({ queue: p.queue, distance, object: oi, pass: pi, passInfo: p, instances: Math.max(shells, 1), shells, model });
     });
   });
-  draws.sort((a, b) => a.queue - b.queue || (a.queue > 2500 ? b.distance - a.distance : a.distance - b.distance) || a.object - b.object || a.pass - b.pass);
+  draws.sort((a, b) => a.queue - b.queue || (a.queue > abi.QUEUE_OPAQUE_MAX ? b.distance - a.distance : a.distance - b.distance) || a.object - b.object || a.pass - b.pass);
   return draws;
 }
 
@@ -945,8 +951,8 @@ export class WebGPURenderer {
       ],
     });
     this.drawLayout = device.createBindGroupLayout({ label: 'weft draw', entries: [{ binding: 0, visibility: VF, buffer: { type: 'uniform' } }] });
-    this.sampler = device.createSampler({ addressModeU: 'repeat', addressModeV: 'repeat', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' });
-    this.envSampler = device.createSampler({ addressModeU: 'repeat', addressModeV: 'clamp-to-edge', magFilter: 'linear', minFilter: 'linear', mipmapFilter: 'linear' });
+    this.sampler = device.createSampler(abi.SAMPLER_MATERIAL_TEXTURE);
+    this.envSampler = device.createSampler(abi.SAMPLER_ENVIRONMENT);
     this.setEnvironment(defaultEnvironment());
     if (canvas) {
       this.context = canvas.getContext('webgpu');
@@ -1023,8 +1029,8 @@ export class WebGPURenderer {
       if (errors.length) throw new WeftError('BadShader', `the GPU refuses \`${path}\` from the library: ${errors.map((e) => `${e.lineNum}:${e.linePos} ${e.message}`).join('; ')}`);
       this.modules.set(path, module);
     }
-    const ep = lib.manifest.engine.entry_points;
-    const stride = VERTEX_STRIDE;
+    const ep = lib.manifest.conventions.wgsl.entry_points;
+    const stride = lib.manifest.engine.vertex_layout.stride;
     const attributes = vertexAttributes(lib).map(({ shaderLocation, format, offset }) => ({ shaderLocation, format, offset }));
     const component = (c) => ({ srcFactor: c.src, dstFactor: c.dst, operation: c.op });
     const blend = pass.blend ? { color: component(pass.blend.color), alpha: component(pass.blend.alpha) } : undefined;
@@ -1036,7 +1042,7 @@ export class WebGPURenderer {
       vertex: { module, entryPoint: ep.vertex, buffers: [{ arrayStride: stride, attributes }] },
       fragment: { module, entryPoint: ep.fragment, targets: [{ format, blend }] },
       primitive: { topology: 'triangle-list', cullMode: pass.cull, frontFace: 'ccw' },
-      depthStencil: { format: 'depth32float', depthWriteEnabled: pass.depth_write, depthCompare: 'less-equal' },
+      depthStencil: { format: 'depth32float', depthWriteEnabled: pass.depth_write, depthCompare: pass.depth_compare },
     });
     const error = await this.device.popErrorScope();
     if (error) throw new WeftError('BadShader', `${m.info.name} / ${variant.key} (pipeline): ${error.message}`);
@@ -1183,11 +1189,8 @@ function downsample(w, h, data, space) {
 // ---------------------------------------------------------------------------------------
 // WebGL2
 
-const GL_BLEND = {
-  zero: 0, one: 1, 'src-color': 0x0300, 'one-minus-src-color': 0x0301, 'src-alpha': 0x0302, 'one-minus-src-alpha': 0x0303,
-  'dst-alpha': 0x0304, 'one-minus-dst-alpha': 0x0305, 'dst-color': 0x0306, 'one-minus-dst-color': 0x0307,
-};
-const GL_OP = { add: 0x8006, subtract: 0x800a, 'reverse-subtract': 0x800b, min: 0x8007, max: 0x8008 };
+const GL_BLEND = abi.GL_BLEND_FACTOR;
+const GL_OP = abi.GL_BLEND_EQUATION;
 /** Uniform-buffer binding points: one per engine group. */
 const GL_BLOCK_POINT = { frame: GROUP_FRAME, material: GROUP_MATERIAL, draw: GROUP_DRAW };
 
@@ -1287,23 +1290,24 @@ export class WebGL2Renderer {
     const gl = this.gl;
     const p = this.#link(vs, fs, label);
     const names = m.info.gl_names[variant.gl_names];
-    const units = { environment: 0 };
+    const units = { environment: abi.ENVIRONMENT_UNIT };
     for (const t of m.info.textures) units[t.name] = t.unit;
     const blocks = [];
     const samplers = [];
+    // A driver drops what the program does not read (the contract: a name may not resolve).
     for (const stage of ['vertex', 'fragment']) {
-      for (const [resource, glName] of Object.entries(names[stage])) {
-        if (resource in GL_BLOCK_POINT) {
-          const index = gl.getUniformBlockIndex(p, glName);
-          if (index === gl.INVALID_INDEX) throw new WeftError('BadShader', `${label}: uniform block \`${glName}\` (${resource}) is not in the program`);
-          gl.uniformBlockBinding(p, index, GL_BLOCK_POINT[resource]);
-          blocks.push({ resource, glName, index, size: gl.getActiveUniformBlockParameter(p, index, gl.UNIFORM_BLOCK_DATA_SIZE) });
-        } else {
-          const loc = gl.getUniformLocation(p, glName);
-          if (loc === null) throw new WeftError('BadShader', `${label}: sampler \`${glName}\` (${resource}) is not in the program`);
-          if (!(resource in units)) throw new WeftError('Manifest', `${label}: \`${resource}\` is neither the environment nor a texture of the material`);
-          samplers.push({ resource, glName, loc, unit: units[resource] });
-        }
+      for (const [resource, glName] of Object.entries(names[stage].blocks)) {
+        if (!(resource in GL_BLOCK_POINT)) throw new WeftError('Manifest', `${label}: \`${resource}\` is not a uniform block of the engine ABI`);
+        const index = gl.getUniformBlockIndex(p, glName);
+        if (index === gl.INVALID_INDEX) continue;
+        gl.uniformBlockBinding(p, index, GL_BLOCK_POINT[resource]);
+        blocks.push({ resource, glName, index, size: gl.getActiveUniformBlockParameter(p, index, gl.UNIFORM_BLOCK_DATA_SIZE) });
+      }
+      for (const [resource, glName] of Object.entries(names[stage].samplers)) {
+        if (!(resource in units)) throw new WeftError('Manifest', `${label}: \`${resource}\` is neither the environment nor a texture of the material`);
+        const loc = gl.getUniformLocation(p, glName);
+        if (loc === null) continue;
+        samplers.push({ resource, glName, loc, unit: units[resource] });
       }
     }
     gl.useProgram(p);

@@ -12,15 +12,9 @@ use crate::material::{FeatureMode, Material, ParamType};
 use naga::{Binding, Handle, ResourceBinding};
 
 pub use weft_interface::{
-    texture_binding, texture_unit, FS_ENTRY, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL, VERTEX_ATTRIBUTES, VS_ENTRY,
+    feature_member, texture_binding, texture_unit, ENVIRONMENT_BINDING, ENVIRONMENT_SAMPLER_BINDING, FS_ENTRY,
+    GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL, UNIFORM_BINDING, VERTEX_ATTRIBUTES, VS_ENTRY,
 };
-
-/// Binding of the uniform block of [`GROUP_FRAME`], [`GROUP_MATERIAL`] and [`GROUP_DRAW`].
-pub const UNIFORM_BINDING: u32 = 0;
-/// Binding of the environment map in [`GROUP_FRAME`] (equirectangular, linear, mipmapped).
-pub const ENVIRONMENT_BINDING: u32 = 1;
-/// Binding of the environment map's sampler in [`GROUP_FRAME`].
-pub const ENVIRONMENT_SAMPLER_BINDING: u32 = 2;
 /// HLSL register, in each group's space, of the index buffer naga's sampler heap reads.
 pub const HLSL_SAMPLER_INDEX_REGISTER: u32 = 64;
 
@@ -104,7 +98,7 @@ pub fn material_block_members(m: &Material) -> Vec<(String, BlockMember)> {
         m.params.iter().map(|p| (p.name.clone(), BlockMember::Param(p.ty))).collect();
     for f in &m.features {
         if f.mode == FeatureMode::Dynamic {
-            out.push((format!("feature_{}", f.name), BlockMember::Feature));
+            out.push((feature_member(&f.name), BlockMember::Feature));
         }
     }
     out
@@ -212,8 +206,8 @@ pub fn io_binding(def: &StructDef, field: usize) -> Result<Option<Binding>, IrEr
             other => {
                 let loc = VERTEX_ATTRIBUTES
                     .iter()
-                    .find(|(n, _, _)| *n == other)
-                    .map(|(_, l, _)| *l)
+                    .find(|(n, ..)| *n == other)
+                    .map(|(_, l, ..)| *l)
                     .ok_or_else(|| IrError::UnknownAttribute(other.to_string()))?;
                 Binding::Location {
                     location: loc,

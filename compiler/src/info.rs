@@ -38,29 +38,17 @@ pub fn open(dir: &Path) -> Result<Library, Diagnostic> {
     let text = std::fs::read_to_string(&path).map_err(|e| {
         error(Code::InvalidLibrary, format!("`{shown}` is not a weft library: cannot read its manifest.json ({e})"))
     })?;
-    let value: Value = serde_json::from_str(&text)
-        .map_err(|e| error(Code::InvalidLibrary, format!("`{}` is not JSON: {e}", path.display())))?;
-    match value.get("format_version").and_then(Value::as_u64) {
-        Some(v) if v == u64::from(wi::FORMAT_VERSION) => {}
-        Some(v) => {
-            return Err(error(
-                Code::InvalidLibrary,
-                format!(
-                    "`{}` is manifest format {v}; this weft reads format {} (rebuild the library with `weft build`)",
-                    path.display(),
-                    wi::FORMAT_VERSION
-                ),
-            ))
-        }
-        None => {
-            return Err(error(
-                Code::InvalidLibrary,
-                format!("`{}` has no `format_version`: not a weft manifest", path.display()),
-            ))
-        }
-    }
-    let manifest: wi::Manifest = serde_json::from_value(value)
-        .map_err(|e| error(Code::InvalidLibrary, format!("`{}` is not a valid manifest: {e}", path.display())))?;
+    let manifest = wi::read_manifest(&text).map_err(|e| {
+        let why = match e {
+            wi::ReadError::Version { found } => format!(
+                "is manifest format {found}; this weft reads format {} (rebuild the library with `weft build`)",
+                wi::FORMAT_VERSION
+            ),
+            wi::ReadError::NoVersion => "has no `format_version`: not a weft manifest".into(),
+            wi::ReadError::Invalid(m) => format!("is not a valid manifest: {m}"),
+        };
+        error(Code::InvalidLibrary, format!("`{}` {why}", path.display()))
+    })?;
     Ok(Library { dir: dir.to_path_buf(), manifest })
 }
 

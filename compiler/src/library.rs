@@ -288,7 +288,7 @@ fn previous_build(out: &Path) -> std::collections::HashMap<String, (weft_interfa
     let (Some(manifest), Some(fingerprints)) = (read("manifest.json"), read(FINGERPRINTS_FILE)) else {
         return map;
     };
-    let Ok(manifest) = serde_json::from_str::<weft_interface::Manifest>(&manifest) else { return map };
+    let Ok(manifest) = weft_interface::read_manifest(&manifest) else { return map };
     let Ok(fingerprints) = serde_json::from_str::<std::collections::BTreeMap<String, String>>(&fingerprints) else {
         return map;
     };
@@ -656,8 +656,8 @@ impl Build {
             let text = std::fs::read_to_string(out.join("manifest.json")).map_err(|e| {
                 fail(Diagnostic::error(Code::WriteFailed, format!("cannot read the manifest just written: {e}")))
             })?;
-            let manifest: weft_interface::Manifest =
-                serde_json::from_str(&text).map_err(|e| fail(Diagnostic::internal(format!("manifest: {e}"))))?;
+            let manifest = weft_interface::read_manifest(&text)
+                .map_err(|e| fail(Diagnostic::internal(format!("manifest: {e}"))))?;
             let code = crate::codegen::rust_bindings(&manifest, &out).map_err(|e| fail(Diagnostic::internal(e)))?;
             // Unchanged bindings are not rewritten (no-op rebuilds touch nothing).
             let path = out.join("materials.rs");

@@ -9,8 +9,8 @@
 //! [`GROUP_DRAW`]), the texture/sampler binding rule ([`texture_binding`]), entry points
 //! and vertex attributes ([`VERTEX_ATTRIBUTES`]).
 //!
-//! Field order follows the JSON text (keys sorted), so the manifest written from these
-//! types is byte-identical to the one written before they existed.
+//! Field order follows the JSON text (keys sorted): every struct's fields are declared in
+//! alphabetical order.
 //!
 //! With the `schema` feature every type also derives `schemars::JsonSchema`, and
 //! `json_schema()` gives the JSON Schema of the manifest (checked in as
@@ -21,8 +21,10 @@
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-/// The manifest format these types describe.
-pub const FORMAT_VERSION: u32 = 2;
+/// The manifest format these types describe. Readers refuse any other version (the types
+/// deny unknown fields, and [`read_manifest`] checks the number first so that an old
+/// library gets "rebuild it" rather than a field error).
+pub const FORMAT_VERSION: u32 = 3;
 
 /// Hex digits of SHA-256 in a shader file's name: files are content-addressed,
 /// `MATERIAL/HASH.EXT`, where HASH is the first 16 hex digits (64 bits, as cargo names its
@@ -45,10 +47,44 @@ pub const GROUP_FRAME: u32 = 0;
 pub const GROUP_MATERIAL: u32 = 1;
 /// Bind group of the per-draw uniforms (model matrix, shell count).
 pub const GROUP_DRAW: u32 = 2;
-/// Vertex entry point of every module.
+/// Binding of the uniform block in each of [`GROUP_FRAME`], [`GROUP_MATERIAL`] and
+/// [`GROUP_DRAW`].
+pub const UNIFORM_BINDING: u32 = 0;
+/// Binding of the environment map in [`GROUP_FRAME`] (equirectangular, linear, mipmapped).
+pub const ENVIRONMENT_BINDING: u32 = 1;
+/// Binding of the environment map's sampler in [`GROUP_FRAME`].
+pub const ENVIRONMENT_SAMPLER_BINDING: u32 = 2;
+/// GL texture unit (and MSL texture and sampler slot) of the environment map.
+pub const ENVIRONMENT_UNIT: u32 = 0;
+/// Vertex entry point of every module except GLSL's (`main` there) and HLSL-direct's.
 pub const VS_ENTRY: &str = "vs_main";
-/// Fragment entry point of every module.
+/// Fragment entry point of every module except GLSL's (`main` there) and HLSL-direct's.
 pub const FS_ENTRY: &str = "fs_main";
+/// The draw-order threshold: passes are drawn by ascending queue; among equal queues, those
+/// at or below this value front to back (opaque and cutout: Unity's `Geometry` 2000 and
+/// `AlphaTest` 2450), those above it back to front (transparent: Unity's `Transparent` 3000).
+pub const QUEUE_OPAQUE_MAX: i32 = 2500;
+/// The uniform-block member holding dynamic feature `name`'s value index (a u32).
+pub fn feature_member(name: &str) -> String {
+    format!("feature_{name}")
+}
+
+/// The engine resources, by the one name the manifest uses for each everywhere
+/// ([`Engine::resources`], [`Uses`], [`GlStageNames`]).
+pub mod resource {
+    /// The frame uniforms (`FrameUniforms`), group 0 binding 0.
+    pub const FRAME: &str = "frame";
+    /// The environment map, group 0 binding 1.
+    pub const ENVIRONMENT: &str = "environment";
+    /// The environment map's sampler, group 0 binding 2.
+    pub const ENVIRONMENT_SAMPLER: &str = "environment_sampler";
+    /// The material's uniform block (`MaterialParams`), group 1 binding 0.
+    pub const MATERIAL: &str = "material";
+    /// The draw uniforms (`DrawUniforms`), group 2 binding 0.
+    pub const DRAW: &str = "draw";
+    /// Every engine resource name: no material texture may take one of them.
+    pub const ALL: [&str; 5] = [FRAME, ENVIRONMENT, ENVIRONMENT_SAMPLER, MATERIAL, DRAW];
+}
 
 /// Binding of texture `i` of a material in [`GROUP_MATERIAL`]; its sampler is the next one.
 pub fn texture_binding(i: usize) -> u32 {
@@ -60,16 +96,26 @@ pub fn texture_unit(i: usize) -> u32 {
     1 + i as u32
 }
 
-/// Vertex attributes the engine provides, by `VertexInput` field name: (field, shader
-/// location, format). Positions and normals in object space, tangents with the bitangent
-/// sign in w, two uv sets.
-pub const VERTEX_ATTRIBUTES: &[(&str, u32, VertexFormat)] = &[
-    ("position", 0, VertexFormat::Float32x3),
-    ("normal", 1, VertexFormat::Float32x3),
-    ("tangent", 2, VertexFormat::Float32x4),
-    ("uv0", 3, VertexFormat::Float32x2),
-    ("uv1", 4, VertexFormat::Float32x2),
+/// Vertex attributes the engine provides, in buffer order, by `VertexInput` field name:
+/// (field, shader location, format, byte offset in the interleaved vertex, meaning).
+pub const VERTEX_ATTRIBUTES: &[(&str, u32, VertexFormat, u32, &str)] = &[
+    ("position", 0, VertexFormat::Float32x3, 0, "object space"),
+    ("normal", 1, VertexFormat::Float32x3, 12, "object space, unit length"),
+    (
+        "tangent",
+        2,
+        VertexFormat::Float32x4,
+        24,
+        "object space: xyz unit length along +u (increasing uv0.x), w = +1 or -1 such that \
+         w * cross(normal, tangent.xyz) points along +v (increasing uv0.y, down the image's rows); \
+         MikkTSpace where a mesh has none",
+    ),
+    ("uv0", 3, VertexFormat::Float32x2, 40, "the texture coordinates every material texture is sampled with"),
+    ("uv1", 4, VertexFormat::Float32x2, 48, "a second set (lightmaps, detail); uv0 where a mesh has one set"),
 ];
+
+/// Bytes from one vertex to the next in the one interleaved vertex buffer.
+pub const VERTEX_STRIDE: u32 = 56;
 
 /// A compilation target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -115,22 +161,22 @@ impl Target {
 /// The whole `manifest.json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Manifest {
-    /// The build options that produced the library (absent in manifests written before
-    /// they were recorded).
+    /// The build options that produced the library.
     #[serde(default)]
     pub build: Option<BuildOptions>,
     /// `weft VERSION`.
     pub compiler: String,
     /// What an engine must do to draw each target's output the way weft-runtime draws the
     /// WGSL: clip space, front face, and every resource naga adds beyond the bindings
-    /// listed here. One entry per target in [`Manifest::targets`] (absent in manifests
-    /// written before it existed).
-    #[serde(default)]
+    /// listed here, entry points. One entry per target in [`Manifest::targets`], by its name.
     pub conventions: BTreeMap<String, TargetConventions>,
-    /// What every material shares: bindings, structs, entry points, vertex attributes.
+    /// What every material shares: engine resources, struct layouts and meanings, the
+    /// vertex layout, the colour output.
     pub engine: Engine,
-    /// [`FORMAT_VERSION`] of the writer.
+    /// [`FORMAT_VERSION`] of the writer: readers refuse any other.
+    #[cfg_attr(feature = "schema", schemars(extend("const" = FORMAT_VERSION)))]
     pub format_version: u32,
     /// One entry per material, in file-name order.
     pub materials: Vec<Material>,
@@ -143,6 +189,7 @@ pub struct Manifest {
 /// The options of the build that wrote a library (its targets are [`Manifest::targets`]).
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct BuildOptions {
     /// Every allowed variant was built, not only each material's `[variants] build` filter.
     pub all_variants: bool,
@@ -164,6 +211,7 @@ pub struct BuildOptions {
 /// Which part of a split build a library holds.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Shard {
     /// SHA-256 (hex) over every material's fingerprint without the shard: the sources, the
     /// compiler and the options. Shards of one build share it.
@@ -190,6 +238,7 @@ pub enum SpirvOptimize {
 /// builds exactly these variants. The file format is documented in `docs/usage.md`.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Usage {
     /// Always [`USAGE_FORMAT`].
     pub format: String,
@@ -207,6 +256,7 @@ pub const USAGE_VERSION: u32 = 1;
 /// One used variant.
 #[derive(Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct UsedVariant {
     /// The material's name.
     pub material: String,
@@ -220,22 +270,90 @@ pub struct UsedVariant {
 /// How a target's output expects to be drawn.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct TargetConventions {
-    /// How resources are addressed in this target's text.
+    /// How resources are addressed in this target's text (the numbers are in
+    /// [`Engine::resources`] and each texture's `unit`).
     pub binding_model: String,
     /// The depth range of clip space after the vertex stage.
     pub clip_depth: DepthRange,
     /// Whether the vertex stage negates clip-space y before writing it (naga's GL coordinate
-    /// adjustment): the rasterised image is mirrored vertically against the other targets.
+    /// adjustment). The image in the framebuffer's memory is then the same as every other
+    /// target's (first row = top of the picture), but see [`TargetConventions::upside_down_on_screen`].
     pub clip_y_flipped: bool,
+    /// The entry point names in this target's files.
+    pub entry_points: EntryPoints,
     /// The winding an engine must declare as front facing so that each pass's `cull` culls
     /// the faces weft-runtime culls (counter-clockwise front faces in WebGPU terms).
     pub front_face: Winding,
-    /// Resources naga adds that the material and engine bindings do not list.
+    /// Resources the back end adds that the material and engine resources do not list.
     pub injected: Vec<InjectedResource>,
     /// Anything else an engine must do (clip-space y direction, viewport).
     #[serde(default)]
     pub notes: String,
+    /// Drawn straight into a window's default framebuffer (a WebGL canvas, a GL window, whose
+    /// first row is the bottom), the picture is upside down: render to a texture and flip
+    /// when presenting it, or flip the finished picture. True for the GL targets.
+    pub upside_down_on_screen: bool,
+}
+
+/// What an engine puts into an injected resource.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "kebab-case")]
+pub enum InjectedValue {
+    /// The draw's first instance as a `uint` (0 for an ordinary draw): GL's `gl_InstanceID`
+    /// does not include it, and the shell passes read the instance index.
+    FirstInstance,
+    /// The sampler heap: an array of sampler states holding every sampler the draw uses at
+    /// the indices the sampler index arrays give.
+    SamplerHeap,
+    /// The comparison sampler heap (declared; weft's materials sample no depth textures, so
+    /// any, or none, may be bound).
+    ComparisonSamplerHeap,
+    /// The sampler index array of group [`InjectedResource::group`]: entry B / 2 is the heap
+    /// index of that group's sampler at binding B.
+    SamplerIndexArray,
+}
+
+/// The shader stages that declare a resource.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum Stages {
+    /// The vertex stage only.
+    Vertex,
+    /// The fragment stage only.
+    Fragment,
+    /// Both stages.
+    Both,
+}
+
+/// A resource the back end adds to the shader.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct InjectedResource {
+    /// What the engine must put there.
+    pub doc: String,
+    /// A driver may optimise it away when the program does not read it (a GL uniform
+    /// location of -1): an engine must then skip setting it, not fail.
+    pub droppable: bool,
+    /// For a [`InjectedValue::SamplerIndexArray`]: the bind group whose samplers it indexes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group: Option<u32>,
+    /// Its name in the shader text.
+    pub name: String,
+    /// Where it is bound: a GL uniform has `uniform` (set by name), an HLSL resource its
+    /// register (`register(s0, space0)`).
+    pub slot: String,
+    /// The stages that declare it.
+    pub stage: Stages,
+    /// Its type in the shader text (`uint`, `SamplerState[2048]`, `StructuredBuffer<uint>`).
+    #[serde(rename = "type")]
+    pub ty: String,
+    /// What the engine puts there.
+    pub value: InjectedValue,
 }
 
 /// A clip-space depth range.
@@ -261,55 +379,79 @@ pub enum Winding {
     Cw,
 }
 
-/// A resource the back end adds to the shader.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
-pub struct InjectedResource {
-    /// What the engine must put there.
-    pub meaning: String,
-    /// Its name in the shader text.
-    pub name: String,
-    /// Where it is bound (`register(s0, space0)`, a GL uniform, ...).
-    pub slot: String,
-    /// The stage that declares it (`vertex`, `fragment` or `both`).
-    pub stage: String,
-}
-
 /// The engine interface shared by all materials.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Engine {
-    /// The bindings outside the material's group.
-    pub bindings: Vec<EngineBinding>,
-    /// Entry point names.
-    pub entry_points: EntryPoints,
-    /// How shell passes read the instance index.
-    pub instance_index: String,
+    /// What the fragment stage writes.
+    pub color_output: ColorOutput,
+    /// The resources outside the material's group, each under the one name the manifest
+    /// uses for it everywhere ([`resource`]).
+    pub resources: Vec<EngineResource>,
     /// std140 layouts of the engine's uniform structs, by name (`null` when a program
-    /// lacks one).
+    /// lacks one), with what every field means.
     pub structs: BTreeMap<String, Option<StructLayout>>,
-    /// The vertex buffer layout (one interleaved buffer).
-    pub vertex_attributes: Vec<VertexAttribute>,
+    /// The vertex buffer: one interleaved buffer of every attribute.
+    pub vertex_layout: VertexLayout,
 }
 
-/// One binding the engine provides.
+/// What location 0 of the fragment stage holds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
-pub struct EngineBinding {
-    /// Binding number in its group.
+#[serde(deny_unknown_fields)]
+pub struct ColorOutput {
+    /// Always `linear`: scene-referred linear RGB, not tone mapped and not sRGB encoded.
+    /// Values above 1 occur (highlights, glints): render to a float target (weft-runtime
+    /// uses `rgba16float`) and tone map, or to an sRGB target, which encodes (and clips).
+    pub encoding: ColorEncoding,
+    /// The colour location.
+    pub location: u32,
+}
+
+/// How colour values are encoded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum ColorEncoding {
+    /// Linear light.
+    Linear,
+}
+
+/// One resource the engine provides.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct EngineResource {
+    /// Binding number in its group (WGSL `@binding`, SPIR-V `Binding`).
     pub binding: u32,
-    /// Colour space of a texture binding.
+    /// Colour space of a texture.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub color: Option<ColorSpace>,
     /// What it holds.
+    pub doc: String,
+    /// GL: a uniform block's binding point (`layout(binding)` in GLSL 450; in GLSL ES,
+    /// bind the blocks [`GlStageNames::blocks`] names to it), or a texture's unit (GLSL ES:
+    /// set the sampler uniform [`GlStageNames::samplers`] names to it). A sampler has none:
+    /// GL combines it with its texture.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub doc: Option<String>,
-    /// Bind group.
+    pub gl: Option<u32>,
+    /// Bind group (WGSL `@group`, SPIR-V `DescriptorSet`).
     pub group: u32,
+    /// HLSL (naga's binding model): `register(b0, space0)`, or for a sampler its entry in
+    /// the group's sampler index array (`nagaGroup0SamplerIndexArray[1]`).
+    pub hlsl: String,
+    /// HLSL-direct (SPIRV-Cross): the register, `register(s2, space0)` for a sampler.
+    pub hlsl_direct: String,
     /// Resource kind.
     pub kind: BindingKind,
-    /// Name.
+    /// MSL: `buffer(G)`, `texture(U)` or `sampler(U)`.
+    pub msl: String,
+    /// Its name ([`resource`]).
     pub name: String,
+    /// For a sampler: the state it must have.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sampler: Option<SamplerState>,
     /// For a uniform: the struct it holds (see [`Engine::structs`]).
     #[serde(default, rename = "struct", skip_serializing_if = "Option::is_none")]
     pub struct_name: Option<String>,
@@ -322,7 +464,7 @@ pub enum BindingKind {
     /// A uniform buffer.
     #[serde(rename = "uniform")]
     Uniform,
-    /// A 2D texture.
+    /// A 2D texture (`texture_2d<f32>`, filterable float).
     #[serde(rename = "texture_2d")]
     Texture2d,
     /// A filtering sampler.
@@ -330,9 +472,87 @@ pub enum BindingKind {
     Sampler,
 }
 
-/// Entry point names.
+/// The state of a sampler, as WebGPU's `GPUSamplerDescriptor` names it. The textures it
+/// samples carry their full mip chain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct SamplerState {
+    /// Wrapping across u.
+    pub address_mode_u: AddressMode,
+    /// Wrapping across v.
+    pub address_mode_v: AddressMode,
+    /// Magnification filter.
+    pub mag_filter: FilterMode,
+    /// Anisotropic filtering: 1 is none.
+    pub max_anisotropy: u32,
+    /// Minification filter.
+    pub min_filter: FilterMode,
+    /// Filter between mip levels.
+    pub mipmap_filter: FilterMode,
+}
+
+/// Texture coordinate wrapping (GL: `GL_REPEAT`, `GL_CLAMP_TO_EDGE`, `GL_MIRRORED_REPEAT`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "kebab-case")]
+pub enum AddressMode {
+    /// Tile.
+    Repeat,
+    /// Clamp to the edge texel.
+    ClampToEdge,
+    /// Tile, mirrored every other time.
+    MirrorRepeat,
+}
+
+/// Texel filtering (GL: `GL_NEAREST`, `GL_LINEAR`; as a mip filter `*_MIPMAP_NEAREST` or
+/// `*_MIPMAP_LINEAR`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum FilterMode {
+    /// The nearest texel (or mip level).
+    Nearest,
+    /// Linear interpolation.
+    Linear,
+}
+
+impl SamplerState {
+    /// Trilinear, repeating: every material texture.
+    pub const MATERIAL_TEXTURE: SamplerState = SamplerState {
+        address_mode_u: AddressMode::Repeat,
+        address_mode_v: AddressMode::Repeat,
+        mag_filter: FilterMode::Linear,
+        max_anisotropy: 1,
+        min_filter: FilterMode::Linear,
+        mipmap_filter: FilterMode::Linear,
+    };
+    /// Trilinear, repeating across u (longitude) and clamped across v (the poles): the
+    /// environment map.
+    pub const ENVIRONMENT: SamplerState =
+        SamplerState { address_mode_v: AddressMode::ClampToEdge, ..SamplerState::MATERIAL_TEXTURE };
+}
+
+/// The vertex buffer layout.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct VertexLayout {
+    /// The attributes, in buffer order.
+    pub attributes: Vec<VertexAttribute>,
+    /// Bytes from one vertex to the next ([`VERTEX_STRIDE`]); one vertex per step (no
+    /// per-instance data: shell passes read the instance index).
+    pub stride: u32,
+    /// Texture coordinates: (0, 0) is the first texel of the image's first row (its top
+    /// left as stored, WebGPU's convention); v grows down the rows. GL engines upload images
+    /// without flipping (`UNPACK_FLIP_Y_WEBGL` false, three.js `flipY = false`).
+    pub uv_origin: String,
+}
+
+/// Entry point names of a target's files.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct EntryPoints {
     /// Fragment stage.
     pub fragment: String,
@@ -343,6 +563,7 @@ pub struct EntryPoints {
 /// A std140 struct layout.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct StructLayout {
     /// Members in declaration order.
     pub fields: Vec<Field>,
@@ -360,7 +581,12 @@ impl StructLayout {
 /// One member of a struct or uniform block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Field {
+    /// What it means: unit, space, range, what the engine sets (engine structs; absent for
+    /// padding and in the material block, whose params document themselves).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub doc: String,
     /// Member name.
     pub name: String,
     /// Byte offset.
@@ -401,18 +627,24 @@ impl VertexFormat {
 /// One vertex attribute.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct VertexAttribute {
+    /// What it holds: space and convention.
+    pub doc: String,
     /// Its format.
     pub format: VertexFormat,
     /// Shader location.
     pub location: u32,
     /// `VertexInput` field name.
     pub name: String,
+    /// Byte offset in the vertex.
+    pub offset: u32,
 }
 
 /// One material.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Material {
     /// What it is.
     #[serde(default)]
@@ -451,6 +683,7 @@ pub struct Material {
 /// The material's uniform block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct UniformBlock {
     /// Binding in its group (0).
     pub binding: u32,
@@ -532,6 +765,7 @@ pub enum ParamDefault {
 /// One parameter.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Param {
     /// Default value.
     pub default: ParamDefault,
@@ -600,6 +834,7 @@ pub enum TextureDimension {
 /// `feature = value`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct FeatureValue {
     /// Feature name.
     pub name: String,
@@ -610,6 +845,7 @@ pub struct FeatureValue {
 /// One texture slot.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Texture {
     /// Binding in [`GROUP_MATERIAL`] ([`texture_binding`]).
     pub binding: u32,
@@ -636,7 +872,12 @@ pub struct Texture {
     /// UI group.
     #[serde(default)]
     pub ui_group: String,
-    /// GL texture unit ([`texture_unit`]).
+    /// The state of its sampler.
+    pub sampler: SamplerState,
+    /// GL texture unit ([`texture_unit`]), also its MSL texture and sampler index; HLSL:
+    /// `register(tB, space1)` with B its `binding`, its sampler entry `sampler_binding / 2` of
+    /// the material's sampler index array (HLSL-direct: `register(sS, space1)`, S its
+    /// `sampler_binding`).
     pub unit: u32,
 }
 
@@ -654,6 +895,7 @@ pub enum FeatureMode {
 /// A constraint between feature values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Relation {
     /// The other feature.
     pub feature: String,
@@ -666,6 +908,7 @@ pub struct Relation {
 /// One feature.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Feature {
     /// Default value.
     pub default: String,
@@ -701,6 +944,7 @@ pub struct Feature {
 /// others (files, GL names, passes) is an index into its [`Material`]'s tables.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Variant {
     /// Its files, by target: indices into [`Material::files`].
     pub files: VariantFiles,
@@ -721,6 +965,7 @@ pub struct Variant {
 /// (GLSL, GLSL ES, HLSL-direct) has a `[vertex, fragment]` pair.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct VariantFiles {
     /// GLSL 450: `[vertex, fragment]`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -884,16 +1129,34 @@ impl Material {
     }
 }
 
-/// GLSL names per stage.
+/// The names naga gave each resource in a variant's GLSL and GLSL ES stages (the same in
+/// both), for GL without explicit bindings. A linked program has one uniform block per
+/// stage and resource (the frame's is `FrameUniforms_block_1Vertex` in the vertex stage and
+/// `FrameUniforms_block_0Fragment` in the fragment stage): bind each to the resource's `gl`
+/// binding point.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct StageNames {
     /// Fragment stage.
-    #[serde(default)]
-    pub fragment: BTreeMap<String, String>,
+    pub fragment: GlStageNames,
     /// Vertex stage.
+    pub vertex: GlStageNames,
+}
+
+/// One GL stage's resource names.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct GlStageNames {
+    /// Uniform blocks: resource (`frame`, `material`, `draw`) to block name.
     #[serde(default)]
-    pub vertex: BTreeMap<String, String>,
+    pub blocks: BTreeMap<String, String>,
+    /// Combined samplers: resource (`environment`, a material texture's name) to sampler
+    /// uniform name. A driver drops a sampler the program does not read (its location is
+    /// then -1), which an engine must tolerate.
+    #[serde(default)]
+    pub samplers: BTreeMap<String, String>,
 }
 
 /// A blend factor.
@@ -913,14 +1176,14 @@ pub enum BlendFactor {
     DstAlpha,
     /// 1 - destination alpha.
     OneMinusDstAlpha,
-    /// Source colour.
-    SrcColor,
+    /// Source colour (WebGPU's `src`).
+    Src,
     /// 1 - source colour.
-    OneMinusSrcColor,
+    OneMinusSrc,
     /// Destination colour.
-    DstColor,
+    Dst,
     /// 1 - destination colour.
-    OneMinusDstColor,
+    OneMinusDst,
 }
 
 /// A blend operation.
@@ -945,6 +1208,7 @@ pub enum BlendOp {
 /// `one` (the factors do not apply).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Blend {
     /// Alpha: weft accumulates coverage as "over" (`one`, `one-minus-src-alpha`, `add`), so
     /// the image's alpha is the scene's opacity.
@@ -956,6 +1220,7 @@ pub struct Blend {
 /// One component of [`Blend`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct BlendComponent {
     /// Destination factor.
     pub dst: BlendFactor,
@@ -978,41 +1243,83 @@ pub enum Cull {
     None,
 }
 
-/// One pass of a variant.
+/// One pass of a variant: one draw of the mesh (instanced for shells) with this state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Pass {
     /// `null`: opaque (no blending).
     pub blend: Option<Blend>,
+    /// What the colour output's alpha means for this pass (follows from `blend`).
+    pub color_alpha: ColorAlpha,
     /// Face culling.
     pub cull: Cull,
+    /// Depth test (the depth buffer is cleared to 1, the far plane).
+    pub depth_compare: CompareFunction,
     /// Whether it writes depth.
     pub depth_write: bool,
-    /// Instances drawn (shell layers).
+    /// Instances drawn (shell layers; 1 for a plain pass).
     pub instances: u32,
     /// Name.
     pub name: String,
-    /// Render queue (Unity's: 2000 geometry, 3000 transparent).
+    /// Render queue (Unity's: 2000 geometry, 2450 alpha test, 3000 transparent); the draw
+    /// order is [`QUEUE_OPAQUE_MAX`]'s.
     pub queue: i32,
+    /// The value of `DrawUniforms.shell_count` for this pass's draw: 0 for a plain pass,
+    /// the number of instances drawn for a shell pass (layer i is at (i + 1) / shell_count).
+    /// An engine that draws fewer shells sets both to its count.
+    pub shell_count: u32,
     /// Whether it is a shell pass (instanced layers).
     pub shells: bool,
 }
 
-/// The resources a variant's module binds.
+/// What the fragment stage's alpha means for a pass.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum ColorAlpha {
+    /// No blending: alpha is written (the material's coverage) but nothing is composited.
+    Opaque,
+    /// Colour is not multiplied by alpha (the blend's colour source factor is `src-alpha`).
+    Straight,
+    /// Colour is already multiplied by alpha (or is added: the source factor is `one`).
+    Premultiplied,
+}
+
+/// A depth comparison, as WebGPU's `GPUCompareFunction` (GL `GL_LEQUAL`, D3D
+/// `D3D12_COMPARISON_FUNC_LESS_EQUAL`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "kebab-case")]
+pub enum CompareFunction {
+    /// Passes when the fragment's depth is at most the stored one (coplanar passes of one
+    /// mesh, such as a base pass and its shells, all draw).
+    LessEqual,
+}
+
+/// The resources a variant's module binds, by their names in [`Engine::resources`] and
+/// [`Material::textures`]: a resource it does not bind need not be bound for its draws.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
 pub struct Uses {
     /// The draw uniforms.
     pub draw: bool,
     /// The environment map.
     pub environment: bool,
+    /// The environment map's sampler.
+    pub environment_sampler: bool,
     /// The frame uniforms.
     pub frame: bool,
     /// The material's uniform block.
-    pub material_block: bool,
-    /// The material's textures, by name.
+    pub material: bool,
+    /// The material's textures (each with its sampler), by name.
     pub textures: Vec<String>,
 }
+
+pub mod javascript;
+#[cfg(feature = "schema")]
+pub mod reference;
 
 /// The JSON Schema (draft 2020-12) of `manifest.json`, generated from these types.
 #[cfg(feature = "schema")]
@@ -1020,13 +1327,21 @@ pub fn json_schema() -> schemars::Schema {
     schemars::schema_for!(Manifest)
 }
 
-/// The manifest's spelling of each value of these enums, also their `Display`.
+/// The one text table of each of these enums: the manifest's spelling of every value (which
+/// serde writes; a test checks the two agree), its `Display`, every value in order, and
+/// the parser.
 macro_rules! names {
     ($($ty:ident { $($v:ident => $n:literal),* $(,)? })*) => {$(
         impl $ty {
+            /// Every value, in declaration order.
+            pub const VALUES: &'static [$ty] = &[$($ty::$v),*];
             /// The manifest's spelling.
             pub fn name(self) -> &'static str {
                 match self { $($ty::$v => $n),* }
+            }
+            /// The value spelled `s` ([`Self::name`]).
+            pub fn from_name(s: &str) -> Option<$ty> {
+                Self::VALUES.iter().copied().find(|v| v.name() == s)
             }
         }
         impl std::fmt::Display for $ty {
@@ -1047,12 +1362,198 @@ names! {
     TextureDimension { D2 => "2d", Cube => "cube" }
     FeatureMode { Static => "static", Dynamic => "dynamic" }
     Cull { Back => "back", Front => "front", None => "none" }
+    BlendFactor {
+        Zero => "zero", One => "one", SrcAlpha => "src-alpha", OneMinusSrcAlpha => "one-minus-src-alpha",
+        DstAlpha => "dst-alpha", OneMinusDstAlpha => "one-minus-dst-alpha", Src => "src", OneMinusSrc => "one-minus-src",
+        Dst => "dst", OneMinusDst => "one-minus-dst",
+    }
+    BlendOp { Add => "add", Subtract => "subtract", ReverseSubtract => "reverse-subtract", Min => "min", Max => "max" }
+    DepthRange { ZeroToOne => "0..1", MinusOneToOne => "-1..1" }
+    Winding { Ccw => "ccw", Cw => "cw" }
+    InjectedValue {
+        FirstInstance => "first-instance", SamplerHeap => "sampler-heap",
+        ComparisonSamplerHeap => "comparison-sampler-heap", SamplerIndexArray => "sampler-index-array",
+    }
+    Stages { Vertex => "vertex", Fragment => "fragment", Both => "both" }
+    BindingKind { Uniform => "uniform", Texture2d => "texture_2d", Sampler => "sampler" }
+    AddressMode { Repeat => "repeat", ClampToEdge => "clamp-to-edge", MirrorRepeat => "mirror-repeat" }
+    FilterMode { Nearest => "nearest", Linear => "linear" }
+    ColorEncoding { Linear => "linear" }
+    ColorAlpha { Opaque => "opaque", Straight => "straight", Premultiplied => "premultiplied" }
+    CompareFunction { LessEqual => "less-equal" }
+    VertexFormat { Float32x2 => "float32x2", Float32x3 => "float32x3", Float32x4 => "float32x4" }
+    SpirvOptimize { Performance => "performance", Size => "size" }
+}
+
+impl BlendFactor {
+    /// The GL (and WebGL) constant of this factor.
+    pub fn gl(self) -> &'static str {
+        match self {
+            BlendFactor::Zero => "GL_ZERO",
+            BlendFactor::One => "GL_ONE",
+            BlendFactor::SrcAlpha => "GL_SRC_ALPHA",
+            BlendFactor::OneMinusSrcAlpha => "GL_ONE_MINUS_SRC_ALPHA",
+            BlendFactor::DstAlpha => "GL_DST_ALPHA",
+            BlendFactor::OneMinusDstAlpha => "GL_ONE_MINUS_DST_ALPHA",
+            BlendFactor::Src => "GL_SRC_COLOR",
+            BlendFactor::OneMinusSrc => "GL_ONE_MINUS_SRC_COLOR",
+            BlendFactor::Dst => "GL_DST_COLOR",
+            BlendFactor::OneMinusDst => "GL_ONE_MINUS_DST_COLOR",
+        }
+    }
+
+    /// The D3D12 constant of this factor (D3D11's is `D3D11_BLEND_` with the same suffix).
+    pub fn d3d(self) -> &'static str {
+        match self {
+            BlendFactor::Zero => "D3D12_BLEND_ZERO",
+            BlendFactor::One => "D3D12_BLEND_ONE",
+            BlendFactor::SrcAlpha => "D3D12_BLEND_SRC_ALPHA",
+            BlendFactor::OneMinusSrcAlpha => "D3D12_BLEND_INV_SRC_ALPHA",
+            BlendFactor::DstAlpha => "D3D12_BLEND_DEST_ALPHA",
+            BlendFactor::OneMinusDstAlpha => "D3D12_BLEND_INV_DEST_ALPHA",
+            BlendFactor::Src => "D3D12_BLEND_SRC_COLOR",
+            BlendFactor::OneMinusSrc => "D3D12_BLEND_INV_SRC_COLOR",
+            BlendFactor::Dst => "D3D12_BLEND_DEST_COLOR",
+            BlendFactor::OneMinusDst => "D3D12_BLEND_INV_DEST_COLOR",
+        }
+    }
+}
+
+impl BlendOp {
+    /// The GL (and WebGL) blend equation.
+    pub fn gl(self) -> &'static str {
+        match self {
+            BlendOp::Add => "GL_FUNC_ADD",
+            BlendOp::Subtract => "GL_FUNC_SUBTRACT",
+            BlendOp::ReverseSubtract => "GL_FUNC_REVERSE_SUBTRACT",
+            BlendOp::Min => "GL_MIN",
+            BlendOp::Max => "GL_MAX",
+        }
+    }
+
+    /// The D3D12 blend operation.
+    pub fn d3d(self) -> &'static str {
+        match self {
+            BlendOp::Add => "D3D12_BLEND_OP_ADD",
+            BlendOp::Subtract => "D3D12_BLEND_OP_SUBTRACT",
+            BlendOp::ReverseSubtract => "D3D12_BLEND_OP_REV_SUBTRACT",
+            BlendOp::Min => "D3D12_BLEND_OP_MIN",
+            BlendOp::Max => "D3D12_BLEND_OP_MAX",
+        }
+    }
 }
 
 impl std::fmt::Display for ParamType {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
     }
+}
+
+/// Why `manifest.json` could not be read ([`read_manifest`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ReadError {
+    /// Not JSON, or not a manifest of this format (the serde message, with line and column).
+    Invalid(String),
+    /// No `format_version`: not a weft manifest.
+    NoVersion,
+    /// A format this reader does not read: the library must be rebuilt with this weft.
+    Version {
+        /// The version the file has.
+        found: i64,
+    },
+}
+
+impl std::fmt::Display for ReadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ReadError::Invalid(m) => f.write_str(m),
+            ReadError::NoVersion => f.write_str("no `format_version`: not a weft manifest"),
+            ReadError::Version { found } => write!(
+                f,
+                "format_version {found}; this reader reads version {FORMAT_VERSION} only (rebuild the library \
+                 with this weft: `weft build`)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ReadError {}
+
+/// Reads `manifest.json`'s text: the version first (so an old or newer library gets
+/// [`ReadError::Version`], "rebuild it", not a field error), then the strict types (unknown
+/// fields are refused). Every reader of manifests uses this.
+pub fn read_manifest(text: &str) -> Result<Manifest, ReadError> {
+    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| ReadError::Invalid(e.to_string()))?;
+    match value.get("format_version") {
+        None => return Err(ReadError::NoVersion),
+        Some(v) if v.as_u64() == Some(u64::from(FORMAT_VERSION)) => {}
+        Some(v) => return Err(ReadError::Version { found: v.as_i64().unwrap_or(-1) }),
+    }
+    // From the text, not the value: serde_json's messages then carry line and column.
+    serde_json::from_str(text).map_err(|e| ReadError::Invalid(e.to_string()))
+}
+
+/// Picks the known name closest to `name`: the smallest edit distance (insertions,
+/// deletions, substitutions and swaps of neighbours each count 1), at most a third of
+/// `name`'s length (at least 1); ties go to the alphabetically first. The one "did you mean"
+/// rule of the compiler, the runtime and (through the conformance vectors) weft.js.
+pub fn did_you_mean<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = (name.chars().count() / 3).max(1);
+    known
+        .into_iter()
+        .map(|k| (edit_distance(name, k), k))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, k)| (*d, *k))
+        .map(|(_, k)| k)
+}
+
+/// Optimal string alignment distance: insertions, deletions, substitutions and swaps of
+/// neighbours each cost 1 (`nosie` is one edit from `noise`).
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut v = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                v = v.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = v;
+        }
+    }
+    d[a.len()][b.len()]
+}
+
+/// Where one draw sorts ([`draw_order`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawKey {
+    /// The pass's queue.
+    pub queue: i32,
+    /// Distance from the camera to the object's centre (world units).
+    pub distance: f32,
+    /// The object's index in the scene.
+    pub object: usize,
+    /// The pass's index in its variant's passes.
+    pub pass: usize,
+}
+
+/// The order draws are made in: ascending queue; within a queue at or below
+/// [`QUEUE_OPAQUE_MAX`] nearest first, above it farthest first; then by object and pass.
+pub fn draw_order(a: &DrawKey, b: &DrawKey) -> std::cmp::Ordering {
+    let by_distance = a.distance.partial_cmp(&b.distance).unwrap_or(std::cmp::Ordering::Equal);
+    a.queue
+        .cmp(&b.queue)
+        .then(if a.queue > QUEUE_OPAQUE_MAX { by_distance.reverse() } else { by_distance })
+        .then(a.object.cmp(&b.object))
+        .then(a.pass.cmp(&b.pass))
 }
 
 #[cfg(test)]
@@ -1073,24 +1574,86 @@ mod tests {
         assert_eq!(file_hash("gauze/é.wgsl"), None);
     }
 
+    /// serde's spelling of every value of `T` is its entry in the text table.
+    fn serde_is_the_table<T: Serialize + for<'de> Deserialize<'de> + PartialEq + std::fmt::Debug + Copy>(
+        values: &[T],
+        name: impl Fn(T) -> &'static str,
+    ) {
+        for &v in values {
+            let text = serde_json::to_string(&v).expect("serialises");
+            assert_eq!(text, format!("\"{}\"", name(v)), "{v:?}");
+            assert_eq!(serde_json::from_str::<T>(&text).expect("reads back"), v);
+        }
+    }
+
     #[test]
     fn enums_use_the_manifest_spelling() {
-        let text = serde_json::to_string(&(
-            Target::GlslEs,
-            BlendFactor::OneMinusSrcAlpha,
-            BlendOp::ReverseSubtract,
-            TextureDimension::D2,
-            ParamType::Color,
-            Cull::None,
-        ))
-        .expect("serialises");
-        assert_eq!(text, r#"["glsl-es","one-minus-src-alpha","reverse-subtract","2d","color","none"]"#);
-        assert!(serde_json::from_str::<BlendFactor>("\"src_alpha\"").is_err());
-        // Display is the manifest's spelling.
-        for t in
-            [Target::Wgsl, Target::SpirV, Target::Glsl, Target::GlslEs, Target::Hlsl, Target::Msl, Target::HlslDirect]
-        {
-            assert_eq!(serde_json::to_string(&t).expect("serialises"), format!("\"{t}\""));
+        serde_is_the_table(Target::VALUES, Target::name);
+        serde_is_the_table(ColorSpace::VALUES, ColorSpace::name);
+        serde_is_the_table(Fallback::VALUES, Fallback::name);
+        serde_is_the_table(TextureDimension::VALUES, TextureDimension::name);
+        serde_is_the_table(FeatureMode::VALUES, FeatureMode::name);
+        serde_is_the_table(Cull::VALUES, Cull::name);
+        serde_is_the_table(BlendFactor::VALUES, BlendFactor::name);
+        serde_is_the_table(BlendOp::VALUES, BlendOp::name);
+        serde_is_the_table(DepthRange::VALUES, DepthRange::name);
+        serde_is_the_table(Winding::VALUES, Winding::name);
+        serde_is_the_table(InjectedValue::VALUES, InjectedValue::name);
+        serde_is_the_table(Stages::VALUES, Stages::name);
+        serde_is_the_table(BindingKind::VALUES, BindingKind::name);
+        serde_is_the_table(AddressMode::VALUES, AddressMode::name);
+        serde_is_the_table(FilterMode::VALUES, FilterMode::name);
+        serde_is_the_table(ColorEncoding::VALUES, ColorEncoding::name);
+        serde_is_the_table(ColorAlpha::VALUES, ColorAlpha::name);
+        serde_is_the_table(CompareFunction::VALUES, CompareFunction::name);
+        serde_is_the_table(VertexFormat::VALUES, VertexFormat::name);
+        serde_is_the_table(SpirvOptimize::VALUES, SpirvOptimize::name);
+        let types: Vec<ParamType> = ParamType::ALL.iter().map(|(_, t)| *t).collect();
+        serde_is_the_table(&types, ParamType::name);
+        // WebGPU's names for the colour factors (GPUBlendFactor), not GL's.
+        for (f, webgpu) in [(BlendFactor::Src, "src"), (BlendFactor::OneMinusDst, "one-minus-dst")] {
+            assert_eq!(f.name(), webgpu);
         }
+        assert!(serde_json::from_str::<BlendFactor>("\"src-color\"").is_err());
+        assert!(serde_json::from_str::<BlendFactor>("\"src_alpha\"").is_err());
+        assert_eq!(BlendFactor::from_name("one-minus-src-alpha"), Some(BlendFactor::OneMinusSrcAlpha));
+    }
+
+    #[test]
+    fn the_vertex_layout_is_packed_in_location_order() {
+        let mut offset = 0;
+        for (i, (_, location, format, at, _)) in VERTEX_ATTRIBUTES.iter().enumerate() {
+            assert_eq!(*location as usize, i);
+            assert_eq!(*at, offset);
+            offset += 4 * format.components();
+        }
+        assert_eq!(offset, VERTEX_STRIDE);
+    }
+
+    #[test]
+    fn manifests_of_another_version_are_refused_before_their_fields() {
+        assert_eq!(read_manifest(r#"{"format_version": 2, "materials": "old"}"#), Err(ReadError::Version { found: 2 }));
+        assert_eq!(read_manifest(r#"{"materials": []}"#), Err(ReadError::NoVersion));
+        assert!(read_manifest(r#"{"format_version": 3"#).is_err());
+        let e = read_manifest(r#"{"format_version": 3, "materials": []}"#).expect_err("incomplete");
+        assert!(matches!(e, ReadError::Invalid(ref m) if m.contains("line 1")), "{e}");
+        assert!(ReadError::Version { found: 1 }.to_string().contains("weft build"));
+    }
+
+    #[test]
+    fn suggestions_allow_one_swap_and_small_typos() {
+        assert_eq!(did_you_mean("nosie", ["noise", "normal"]), Some("noise"));
+        assert_eq!(did_you_mean("stain", ["satin", "gauze"]), Some("satin"));
+        assert_eq!(did_you_mean("velvet", ["satin", "gauze"]), None);
+        assert_eq!(did_you_mean("ab", ["ac", "ab_"]), Some("ab_"));
+    }
+
+    #[test]
+    fn transparent_draws_go_back_to_front_after_opaque_front_to_back() {
+        let key = |queue, distance, object| DrawKey { queue, distance, object, pass: 0 };
+        let mut draws = [key(3000, 1.0, 0), key(2000, 5.0, 1), key(3000, 4.0, 2), key(2000, 2.0, 3), key(2500, 9.0, 4)];
+        draws.sort_by(draw_order);
+        let objects: Vec<usize> = draws.iter().map(|d| d.object).collect();
+        assert_eq!(objects, [3, 1, 4, 2, 0]);
     }
 }

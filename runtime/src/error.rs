@@ -28,8 +28,8 @@ pub enum Error {
     Manifest { path: String, message: String },
     #[error("manifest `{path}` has format_version {found}; this runtime reads version {expected} only (rebuild the library with this weft: `weft build`)")]
     FormatVersion { path: String, found: i64, expected: u32 },
-    #[error("unknown material `{name}`; the library has: {known}")]
-    UnknownMaterial { name: String, known: String },
+    #[error("unknown material `{name}`{hint}; the library has: {known}")]
+    UnknownMaterial { name: String, hint: String, known: String },
     #[error("material `{material}` has no parameter `{name}`{hint}")]
     UnknownParam { material: String, name: String, hint: String },
     #[error("parameter `{name}` is {expected}, but the value given is {given}")]
@@ -67,28 +67,8 @@ pub enum Error {
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
-/// A " (did you mean `x`?)" hint when a close name exists.
+/// A " (did you mean `x`?)" hint when a close name exists ([`weft_interface::did_you_mean`],
+/// the rule the compiler's diagnostics use).
 pub(crate) fn hint<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> String {
-    let mut best: Option<(usize, &str)> = None;
-    for k in known {
-        let d = distance(name, k);
-        if d <= (name.len() / 3).max(1) && best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, k));
-        }
-    }
-    best.map(|(_, k)| format!(" (did you mean `{k}`?)")).unwrap_or_default()
-}
-
-fn distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for i in 1..=a.len() {
-        let mut cur = vec![i; b.len() + 1];
-        for j in 1..=b.len() {
-            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + usize::from(a[i - 1] != b[j - 1]));
-        }
-        prev = cur;
-    }
-    prev[b.len()]
+    weft_interface::did_you_mean(name, known).map(|k| format!(" (did you mean `{k}`?)")).unwrap_or_default()
 }

@@ -30,14 +30,13 @@ pub struct Library {
 }
 
 pub(crate) fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
-    let value: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| Error::Manifest { path: path.to_string(), message: e.to_string() })?;
-    match value.get("format_version").and_then(|v| v.as_i64()) {
-        Some(v) if v == FORMAT_VERSION as i64 => {}
-        Some(found) => return Err(Error::FormatVersion { path: path.to_string(), found, expected: FORMAT_VERSION }),
-        None => return Err(Error::Manifest { path: path.to_string(), message: "no `format_version`".into() }),
-    }
-    serde_json::from_value(value).map_err(|e| Error::Manifest { path: path.to_string(), message: e.to_string() })
+    use weft_interface::ReadError;
+    weft_interface::read_manifest(text).map_err(|e| match e {
+        ReadError::Version { found } => {
+            Error::FormatVersion { path: path.to_string(), found, expected: FORMAT_VERSION }
+        }
+        other => Error::Manifest { path: path.to_string(), message: other.to_string() },
+    })
 }
 
 impl Library {
@@ -88,10 +87,11 @@ impl Library {
     }
 
     pub fn material(&self, name: &str) -> Result<&Arc<MaterialInfo>> {
-        self.materials
-            .iter()
-            .find(|m| m.name == name)
-            .ok_or_else(|| Error::UnknownMaterial { name: name.to_string(), known: self.material_names().join(", ") })
+        self.materials.iter().find(|m| m.name == name).ok_or_else(|| Error::UnknownMaterial {
+            name: name.to_string(),
+            hint: hint(name, self.materials.iter().map(|m| m.name.as_str())),
+            known: self.material_names().join(", "),
+        })
     }
 
     /// A new instance of `name` with every parameter, feature and texture at its default.

@@ -7,7 +7,7 @@ use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 use std::f32::consts::PI;
 use std::path::Path;
 
-/// One vertex, in the layout of the manifest's `vertex_attributes`.
+/// One vertex, in the layout of the manifest's `vertex_layout`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Vertex {

@@ -59,10 +59,8 @@ impl OnDemand {
             }
             return Err(Error::Invalid(why.clone()));
         }
-        read_manifest(&lib.join("manifest.json"))?
-            .materials
-            .into_iter()
-            .find(|m| m.name == material)
-            .ok_or_else(|| Error::UnknownMaterial { name: material.to_string(), known: String::new() })
+        read_manifest(&lib.join("manifest.json"))?.materials.into_iter().find(|m| m.name == material).ok_or_else(|| {
+            Error::UnknownMaterial { name: material.to_string(), hint: String::new(), known: String::new() }
+        })
     }
 }

@@ -16,6 +16,7 @@ use crate::texture::{ColorSpace, Image, Texture};
 use glam::{Mat4, Vec3};
 use std::collections::HashMap;
 use std::sync::Arc;
+use weft_interface::SamplerState;
 
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -121,6 +122,27 @@ pub enum ShaderSource {
     SpirV,
 }
 
+impl ShaderSource {
+    /// The manifest's target for these files.
+    pub fn target(self) -> weft_interface::Target {
+        match self {
+            ShaderSource::Wgsl => weft_interface::Target::Wgsl,
+            ShaderSource::SpirV => weft_interface::Target::SpirV,
+        }
+    }
+
+    /// The entry points of this target's files, as the library's conventions name them.
+    fn entry_points(self, lib: &Library) -> Result<weft_interface::EntryPoints> {
+        let target = self.target();
+        lib.manifest.conventions.get(target.name()).map(|c| c.entry_points.clone()).ok_or_else(|| {
+            Error::MissingShader {
+                path: "manifest.json".into(),
+                message: format!("the library has no conventions for {target} (it was built without that target)"),
+            }
+        })
+    }
+}
+
 /// How a shell pass (fur) issues its layers. Both give the same image: the vertex stage
 /// takes the layer from the instance index, which counts from `first_instance`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -185,6 +207,34 @@ fn group_order([frame, material, draw]: [&wgpu::BindGroupLayout; 3]) -> [Option<
     out
 }
 
+/// The sampler the manifest's state describes.
+fn sampler_descriptor(state: &SamplerState) -> wgpu::SamplerDescriptor<'static> {
+    use weft_interface::{AddressMode, FilterMode};
+    let address = |m| match m {
+        AddressMode::Repeat => wgpu::AddressMode::Repeat,
+        AddressMode::ClampToEdge => wgpu::AddressMode::ClampToEdge,
+        AddressMode::MirrorRepeat => wgpu::AddressMode::MirrorRepeat,
+    };
+    let filter = |f| match f {
+        FilterMode::Nearest => wgpu::FilterMode::Nearest,
+        FilterMode::Linear => wgpu::FilterMode::Linear,
+    };
+    wgpu::SamplerDescriptor {
+        label: Some("weft sampler"),
+        address_mode_u: address(state.address_mode_u),
+        address_mode_v: address(state.address_mode_v),
+        address_mode_w: address(state.address_mode_u),
+        mag_filter: filter(state.mag_filter),
+        min_filter: filter(state.min_filter),
+        mipmap_filter: match state.mipmap_filter {
+            FilterMode::Nearest => wgpu::MipmapFilterMode::Nearest,
+            FilterMode::Linear => wgpu::MipmapFilterMode::Linear,
+        },
+        anisotropy_clamp: state.max_anisotropy.clamp(1, u16::MAX as u32) as u16,
+        ..Default::default()
+    }
+}
+
 fn blend_factor(f: BlendFactor) -> wgpu::BlendFactor {
     use wgpu::BlendFactor as F;
     match f {
@@ -194,10 +244,10 @@ fn blend_factor(f: BlendFactor) -> wgpu::BlendFactor {
         BlendFactor::OneMinusSrcAlpha => F::OneMinusSrcAlpha,
         BlendFactor::DstAlpha => F::DstAlpha,
         BlendFactor::OneMinusDstAlpha => F::OneMinusDstAlpha,
-        BlendFactor::SrcColor => F::Src,
-        BlendFactor::OneMinusSrcColor => F::OneMinusSrc,
-        BlendFactor::DstColor => F::Dst,
-        BlendFactor::OneMinusDstColor => F::OneMinusDst,
+        BlendFactor::Src => F::Src,
+        BlendFactor::OneMinusSrc => F::OneMinusSrc,
+        BlendFactor::Dst => F::Dst,
+        BlendFactor::OneMinusDst => F::OneMinusDst,
     }
 }
 
@@ -253,21 +303,8 @@ impl<'g> Renderer<'g> {
                 label: Some("weft draw"),
                 entries: &[uniform_entry(0)],
             });
-            let linear = |mode| wgpu::SamplerDescriptor {
-                label: Some("weft sampler"),
-                address_mode_u: mode,
-                address_mode_v: mode,
-                address_mode_w: mode,
-                mag_filter: wgpu::FilterMode::Linear,
-                min_filter: wgpu::FilterMode::Linear,
-                mipmap_filter: wgpu::MipmapFilterMode::Linear,
-                ..Default::default()
-            };
-            let sampler = gpu.device.create_sampler(&linear(wgpu::AddressMode::Repeat));
-            let env_sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
-                address_mode_v: wgpu::AddressMode::ClampToEdge,
-                ..linear(wgpu::AddressMode::Repeat)
-            });
+            let sampler = gpu.device.create_sampler(&sampler_descriptor(&SamplerState::MATERIAL_TEXTURE));
+            let env_sampler = gpu.device.create_sampler(&sampler_descriptor(&SamplerState::ENVIRONMENT));
             (frame_layout, draw_layout, sampler, env_sampler)
         })?;
         let environment = EnvironmentGpu::upload(gpu, None, crate::environment::sky_prepared())?;
@@ -402,7 +439,7 @@ impl<'g> Renderer<'g> {
                     };
                     // A library's shader that does not compile is the library's fault, not a bug.
                     let passthrough = self.gpu.device.features().contains(wgpu::Features::PASSTHROUGH_SHADERS);
-                    let ep = &lib.manifest.engine.entry_points;
+                    let ep = self.shader_source.entry_points(lib)?;
                     let module = self
                         .gpu
                         .scoped(&format!("compiling {path}"), || match source {
@@ -452,7 +489,7 @@ impl<'g> Renderer<'g> {
             Cull::Front => Some(wgpu::Face::Front),
             Cull::None => None,
         };
-        let ep = &lib.manifest.engine.entry_points;
+        let ep = self.shader_source.entry_points(lib)?;
         let pipeline = self
             .gpu
             .scoped(&format!("creating the pipeline of {} / {}", m.info.name, variant.key), || {
@@ -478,7 +515,9 @@ impl<'g> Renderer<'g> {
                     depth_stencil: Some(wgpu::DepthStencilState {
                         format: DEPTH_FORMAT,
                         depth_write_enabled: Some(pass.depth_write),
-                        depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                        depth_compare: Some(match pass.depth_compare {
+                            weft_interface::CompareFunction::LessEqual => wgpu::CompareFunction::LessEqual,
+                        }),
                         stencil: Default::default(),
                         bias: Default::default(),
                     }),
@@ -858,8 +897,7 @@ struct PreparedDraw {
     instances: u32,
 }
 
-/// Every pass of every object, in drawing order: by queue; opaque (queue <= 2500) front to
-/// back, transparent back to front; then by object and pass.
+/// Every pass of every object, in drawing order ([`weft_interface::draw_order`]).
 fn draw_list(scene: &Scene) -> Result<Vec<Draw>> {
     let eye = scene.camera.eye();
     let mut draws = Vec::new();
@@ -867,7 +905,8 @@ fn draw_list(scene: &Scene) -> Result<Vec<Draw>> {
         let variant = o.material.variant()?;
         let center = o.transform.transform_point3(o.mesh.center());
         for (pi, p) in o.material.info.passes_of(variant).iter().enumerate() {
-            let shells = if p.shells { o.shells.unwrap_or(p.instances).max(1) } else { 0 };
+            // The manifest's shell_count, or the scene's own layer count for a shell pass.
+            let shells = if p.shells { o.shells.unwrap_or(p.shell_count).max(1) } else { p.shell_count };
             draws.push(Draw {
                 queue: p.queue,
                 distance: (center - eye).length(),
@@ -878,20 +917,9 @@ fn draw_list(scene: &Scene) -> Result<Vec<Draw>> {
             });
         }
     }
-    draws.sort_by(|a, b| {
-        a.queue
-            .cmp(&b.queue)
-            .then_with(|| {
-                let d = a.distance.partial_cmp(&b.distance).unwrap_or(std::cmp::Ordering::Equal);
-                if a.queue > 2500 {
-                    d.reverse()
-                } else {
-                    d
-                }
-            })
-            .then(a.object.cmp(&b.object))
-            .then(a.pass.cmp(&b.pass))
-    });
+    let key =
+        |d: &Draw| weft_interface::DrawKey { queue: d.queue, distance: d.distance, object: d.object, pass: d.pass };
+    draws.sort_by(|a, b| weft_interface::draw_order(&key(a), &key(b)));
     Ok(draws)
 }
 

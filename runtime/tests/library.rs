@@ -28,19 +28,30 @@ fn truncated_or_foreign_manifests_are_errors() {
     }
     std::fs::write(
         tmp.path().join("manifest.json"),
-        text.replacen("\"format_version\": 2", "\"format_version\": 7", 1),
+        text.replacen("\"format_version\": 3", "\"format_version\": 7", 1),
     )
     .expect("write");
     assert!(matches!(Library::open(tmp.path()), Err(Error::FormatVersion { found: 7, .. })));
-    // A format-1 library (before content-addressed files) is refused with what to do.
+    // A format-2 library (before the complete contract) is refused with what to do.
     std::fs::write(
         tmp.path().join("manifest.json"),
-        text.replacen("\"format_version\": 2", "\"format_version\": 1", 1),
+        text.replacen("\"format_version\": 3", "\"format_version\": 2", 1),
     )
     .expect("write");
-    let err = Library::open(tmp.path()).err().expect("format 1 is refused");
-    assert!(matches!(err, Error::FormatVersion { found: 1, expected: 2, .. }), "{err}");
+    let err = Library::open(tmp.path()).err().expect("format 2 is refused");
+    assert!(matches!(err, Error::FormatVersion { found: 2, expected: 3, .. }), "{err}");
     assert!(err.to_string().contains("weft build"), "{err}");
+    // The contract is strict: a misspelled field is an error, not silently ignored.
+    std::fs::write(
+        tmp.path().join("manifest.json"),
+        text.replacen("\"compiler\":", "\"compiler\": \"x\", \"compilr\":", 1),
+    )
+    .expect("write");
+    match Library::open(tmp.path()) {
+        Err(Error::Manifest { message, .. }) => assert!(message.contains("unknown field `compilr`"), "{message}"),
+        Err(e) => panic!("wrong error: {e}"),
+        Ok(_) => panic!("a manifest with an unknown field must not load"),
+    }
     assert!(matches!(Library::open(tmp.path().join("nowhere")), Err(Error::Io { .. })));
 }
 

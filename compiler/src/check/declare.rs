@@ -26,14 +26,14 @@ impl<'m> Checker<'m> {
         if ty.is_error() {
             return;
         }
-        let attribute = weft_interface::VERTEX_ATTRIBUTES.iter().find(|(n, _, _)| *n == f.name);
+        let attribute = weft_interface::VERTEX_ATTRIBUTES.iter().find(|(n, ..)| *n == f.name);
         let want = match (f.name.as_str(), attribute) {
             ("instance" | "vertex_index", _) => Ty::Scalar(Scalar::U32),
-            (_, Some((_, _, format))) => Ty::Vector(format.components() as _, Scalar::F32),
+            (_, Some((_, _, format, ..))) => Ty::Vector(format.components() as _, Scalar::F32),
             (other, None) => {
                 let known: Vec<&str> = weft_interface::VERTEX_ATTRIBUTES
                     .iter()
-                    .map(|(n, _, _)| *n)
+                    .map(|(n, ..)| *n)
                     .chain(["instance", "vertex_index"])
                     .collect();
                 let d = Diagnostic::error(

@@ -107,7 +107,7 @@ codes! {
     FeatureNeedsValue = "E0126", "a feature is named without a value",
         fix: "Write `feature=value` (a toggle also accepts its name alone for `on`).";
     InvalidTexture = "E0130", "invalid texture description",
-        fix: "Use dimension `2d` or `cube`, colour space `srgb` or `linear`, fallback `white`, `black`, `grey` or `normal`.";
+        fix: "Use dimension `2d` or `cube`, colour space `srgb` or `linear`, fallback `white`, `black`, `grey` or `normal`, and a name that is not an engine resource's (`frame`, `environment`, `environment_sampler`, `material`, `draw`).";
     TextureColourSpaceMissing = "E0131", "a texture does not say its colour space",
         fix: "Add `color = \"srgb\"` for colour maps or `color = \"linear\"` for data; an engine must know whether to decode sRGB.";
 

@@ -37,7 +37,7 @@ pub struct Output {
     pub bytes: Vec<u8>,
     /// GLSL only: resource name (as in the manifest) -> the name naga gave it in this
     /// file (uniform blocks and combined samplers), for engines that bind by name.
-    pub glsl_names: Vec<(String, String)>,
+    pub glsl_names: weft_interface::GlStageNames,
 }
 
 /// A module that passed naga's validator with every check on. Only [`validate`] makes one.
@@ -209,115 +209,125 @@ fn msl_options(m: &naga::Module) -> naga::back::msl::Options {
 /// following from the writer options below (tested against the written text in
 /// `tests/validators.rs`).
 pub fn conventions(target: Target) -> weft_interface::TargetConventions {
-    use weft_interface::{DepthRange, InjectedResource, TargetConventions, Winding};
-    let injected = |name: &str, slot: &str, stage: &str, meaning: &str| InjectedResource {
-        meaning: meaning.into(),
+    use weft_interface::{
+        DepthRange, EntryPoints, InjectedResource, InjectedValue, Stages, TargetConventions, Winding,
+    };
+    let entry = |vertex: &str, fragment: &str| EntryPoints { fragment: fragment.into(), vertex: vertex.into() };
+    let webgpu_like = |binding_model: &str, notes: &str| TargetConventions {
+        binding_model: binding_model.into(),
+        clip_depth: DepthRange::ZeroToOne,
+        clip_y_flipped: false,
+        entry_points: entry(VS_ENTRY, FS_ENTRY),
+        front_face: Winding::Ccw,
+        injected: Vec::new(),
+        notes: notes.into(),
+        upside_down_on_screen: false,
+    };
+    let heap = |name: &str, ty: &str, slot: &str, value, group, doc: &str| InjectedResource {
+        doc: doc.into(),
+        droppable: false,
+        group,
         name: name.into(),
         slot: slot.into(),
-        stage: stage.into(),
+        stage: Stages::Both,
+        ty: ty.into(),
+        value,
     };
     match target {
         Target::Glsl | Target::GlslEs => TargetConventions {
-            binding_model:
-                "uniform blocks at binding = group (0 frame, 1 material, 2 draw) where the GLSL version has \
-                            layout(binding), else by the names in each variant's `names`; combined samplers on texture \
-                            units: 0 the environment, 1 + i material texture i"
-                    .into(),
+            binding_model: "uniform blocks at the binding point of their resource's `gl` (0 frame, 1 material, 2 \
+                            draw), written as layout(binding) in GLSL 450 and bound by the block names of \
+                            `gl_names` in GLSL ES; combined samplers on texture units: the environment's `gl` (0), \
+                            each material texture's `unit` (1 + i)"
+                .into(),
             clip_depth: DepthRange::MinusOneToOne,
             clip_y_flipped: true,
+            entry_points: entry("main", "main"),
             // The y flip mirrors the image, and with it the winding of every triangle.
             front_face: Winding::Cw,
-            injected: vec![injected(
-                "naga_vs_first_instance",
-                "uniform uint (no binding)",
-                "vertex",
-                "the first instance of the draw (0 for an ordinary draw): GL's gl_InstanceID does not include it, \
-                 and the shell passes read the instance index",
-            )],
+            injected: vec![InjectedResource {
+                doc: "the first instance of the draw (0 for an ordinary draw): GL's gl_InstanceID does not include \
+                      it, and the shell passes read the instance index. Drivers drop it from programs that do not \
+                      read the instance index (most non-shell variants)"
+                    .into(),
+                droppable: true,
+                group: None,
+                name: "naga_vs_first_instance".into(),
+                slot: "uniform".into(),
+                stage: Stages::Vertex,
+                ty: "uint".into(),
+                value: InjectedValue::FirstInstance,
+            }],
             notes: "the vertex stage ends with gl_Position.yz = (-y, 2z - w): GL clip space, with y negated, so \
                     declare clockwise front faces for the manifest's cull modes"
                 .into(),
+            upside_down_on_screen: true,
         },
         Target::Hlsl => TargetConventions {
-            binding_model: "naga's DX12 binding model (wgpu's): cbuffers at register(b0, spaceG) for group G, \
-                            texture binding B at register(tB, spaceG); samplers are not bound directly but taken \
-                            from a sampler heap through a per-group index buffer (see `injected`); sampler binding \
-                            B of group G is entry B / 2 of that group's index buffer"
-                .into(),
-            clip_depth: DepthRange::ZeroToOne,
-            clip_y_flipped: false,
-            front_face: Winding::Ccw,
             injected: vec![
-                injected(
+                heap(
                     "nagaSamplerHeap",
-                    "SamplerState[2048] at register(s0, space0)",
-                    "both",
-                    "the sampler heap: every sampler the draw uses, at the indices the index buffers name",
+                    "SamplerState[2048]",
+                    "register(s0, space0)",
+                    InjectedValue::SamplerHeap,
+                    None,
+                    "every sampler the draw uses, at the indices the index arrays name",
                 ),
-                injected(
+                heap(
                     "nagaComparisonSamplerHeap",
-                    "SamplerComparisonState[2048] at register(s0, space1)",
-                    "both",
-                    "the comparison sampler heap (declared, unused by weft's materials)",
+                    "SamplerComparisonState[2048]",
+                    "register(s0, space1)",
+                    InjectedValue::ComparisonSamplerHeap,
+                    None,
+                    "declared, unused by weft's materials",
                 ),
-                injected(
+                heap(
                     "nagaGroup0SamplerIndexArray",
-                    "StructuredBuffer<uint> at register(t64, space0)",
-                    "both",
+                    "StructuredBuffer<uint>",
+                    "register(t64, space0)",
+                    InjectedValue::SamplerIndexArray,
+                    Some(0),
                     "heap indices of group 0's samplers (entry 1: the environment sampler)",
                 ),
-                injected(
+                heap(
                     "nagaGroup1SamplerIndexArray",
-                    "StructuredBuffer<uint> at register(t64, space1)",
-                    "both",
+                    "StructuredBuffer<uint>",
+                    "register(t64, space1)",
+                    InjectedValue::SamplerIndexArray,
+                    Some(1),
                     "heap indices of the material's samplers (entry 1 + i: the sampler of texture i)",
                 ),
             ],
-            notes: "clip space as WebGPU's (+y up, depth 0..1), which is D3D's".into(),
+            ..webgpu_like(
+                "naga's DX12 binding model (wgpu's): cbuffers at register(b0, spaceG) for group G, texture binding \
+                 B at register(tB, spaceG); samplers are not bound directly but taken from a sampler heap through \
+                 a per-group index array (see `injected`); sampler binding B of group G is entry B / 2 of that \
+                 group's index array",
+                "clip space as WebGPU's (+y up, depth 0..1), which is D3D's",
+            )
         },
-        Target::Msl => TargetConventions {
-            binding_model: "[[buffer(G)]] for the uniform block of group G; [[texture(U)]] and [[sampler(U)]] on \
-                            unit U: 0 the environment, 1 + i material texture i"
-                .into(),
-            clip_depth: DepthRange::ZeroToOne,
-            clip_y_flipped: false,
-            front_face: Winding::Ccw,
-            injected: Vec::new(),
-            notes: "clip space as WebGPU's (+y up, depth 0..1), which is Metal's".into(),
-        },
+        Target::Msl => webgpu_like(
+            "[[buffer(G)]] for the uniform block of group G; [[texture(U)]] and [[sampler(U)]] on unit U: 0 the \
+             environment, 1 + i material texture i",
+            "clip space as WebGPU's (+y up, depth 0..1), which is Metal's",
+        ),
         Target::HlslDirect => TargetConventions {
-            binding_model:
-                "the listed bindings as direct registers: uniform block of group G at register(b0, spaceG), \
-                            texture binding B at register(tB, spaceG), sampler binding B at register(sB, spaceG) \
-                            (an ordinary D3D12 root signature, or D3D11 with the spaces flattened)"
-                    .into(),
-            clip_depth: DepthRange::ZeroToOne,
-            clip_y_flipped: false,
-            front_face: Winding::Ccw,
-            injected: Vec::new(),
-            notes: "cross-compiled from the SPIR-V by SPIRV-Cross: one file per stage, entry point `main`, names of \
-                    resources as SPIRV-Cross writes them; clip space as WebGPU's (+y up, depth 0..1)"
-                .into(),
+            entry_points: entry("main", "main"),
+            ..webgpu_like(
+                "the listed bindings as direct registers: uniform block of group G at register(b0, spaceG), texture \
+                 binding B at register(tB, spaceG), sampler binding B at register(sB, spaceG) (an ordinary D3D12 \
+                 root signature, or D3D11 with the spaces flattened)",
+                "cross-compiled from the SPIR-V by SPIRV-Cross: one file per stage, names of resources as \
+                 SPIRV-Cross writes them; clip space as WebGPU's (+y up, depth 0..1)",
+            )
         },
-        Target::Wgsl => TargetConventions {
-            binding_model: "@group(G) @binding(B) exactly as listed".into(),
-            clip_depth: DepthRange::ZeroToOne,
-            clip_y_flipped: false,
-            front_face: Winding::Ccw,
-            injected: Vec::new(),
-            notes: String::new(),
-        },
-        Target::SpirV => TargetConventions {
-            binding_model: "DescriptorSet G, Binding B exactly as the listed group and binding".into(),
-            clip_depth: DepthRange::ZeroToOne,
-            clip_y_flipped: false,
-            front_face: Winding::Ccw,
-            injected: Vec::new(),
-            notes: "clip space is WebGPU's (+y up); Vulkan's is +y down, so draw with a negative viewport height \
-                    (VK_KHR_maintenance1, core in Vulkan 1.1), as wgpu does, or the image is upside down and the \
-                    winding reversed"
-                .into(),
-        },
+        Target::Wgsl => webgpu_like("@group(G) @binding(B) exactly as listed", ""),
+        Target::SpirV => webgpu_like(
+            "DescriptorSet G, Binding B exactly as the listed group and binding",
+            "clip space is WebGPU's (+y up); Vulkan's is +y down, so draw with a negative viewport height \
+             (VK_KHR_maintenance1, core in Vulkan 1.1), as wgpu does, or the image is upside down and the winding \
+             reversed",
+        ),
     }
 }
 
@@ -365,7 +375,7 @@ fn backend(target: Target, e: impl std::error::Error) -> EmitError {
 
 fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
     let (m, info) = (&vm.module, &vm.info);
-    let one = |suffix, bytes| Ok(vec![Output { target, stage: None, suffix, bytes, glsl_names: Vec::new() }]);
+    let one = |suffix, bytes| Ok(vec![Output { target, stage: None, suffix, bytes, glsl_names: Default::default() }]);
     match target {
         Target::Wgsl => {
             let s = naga::back::wgsl::write_string(m, info, naga::back::wgsl::WriterFlags::empty())
@@ -406,10 +416,10 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 let info = w.write().map_err(|e| backend(target, e))?;
                 let global_name =
                     |h: naga::Handle<naga::GlobalVariable>| m.global_variables[h].name.clone().unwrap_or_default();
-                let mut glsl_names: Vec<(String, String)> =
-                    info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect();
-                glsl_names.extend(info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())));
-                glsl_names.sort();
+                let glsl_names = weft_interface::GlStageNames {
+                    blocks: info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect(),
+                    samplers: info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())).collect(),
+                };
                 out.push(Output { target, stage: Some(stage), suffix, bytes: s.into_bytes(), glsl_names });
             }
             Ok(out)
@@ -439,7 +449,7 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 (naga::ShaderStage::Fragment, FS_ENTRY, "frag", "ps.hlsl"),
             ] {
                 let text = spirv_cross_hlsl(&bytes, entry, flag)?;
-                out.push(Output { target, stage: Some(stage), suffix, bytes: text, glsl_names: Vec::new() });
+                out.push(Output { target, stage: Some(stage), suffix, bytes: text, glsl_names: Default::default() });
             }
             Ok(out)
         }

@@ -540,7 +540,7 @@ impl Body<'_, '_> {
                 }
                 let member = material_block_members(self.lw.m)
                     .iter()
-                    .position(|(n, _)| *n == format!("feature_{}", self.lw.m.features[*feature].name))
+                    .position(|(n, _)| *n == crate::abi::feature_member(&self.lw.m.features[*feature].name))
                     .ok_or(IrError::Invariant("dynamic feature missing from the block"))?
                     as u32;
                 let block = self.global(GlobalKey::MaterialBlock, span)?;

@@ -249,7 +249,7 @@ impl Cx<'_> {
 
     fn blend(&mut self, b: &Spanned<toml::Value>) -> Option<Option<Blend>> {
         let sp = self.span(b);
-        use BlendFactor::*;
+        use BlendFactor::{One, OneMinusSrcAlpha, SrcAlpha};
         match b.get_ref() {
             toml::Value::String(s) => {
                 let v = match s.as_str() {
@@ -272,28 +272,25 @@ impl Cx<'_> {
             toml::Value::Table(t) => {
                 let factor = |k: &str| -> Result<BlendFactor, String> {
                     let name = t.get(k).and_then(|v| v.as_str()).ok_or(format!("missing `{k}`"))?;
-                    Ok(match name {
-                        "zero" => Zero,
-                        "one" => One,
-                        "src-alpha" => SrcAlpha,
-                        "one-minus-src-alpha" => OneMinusSrcAlpha,
-                        "dst-alpha" => DstAlpha,
-                        "one-minus-dst-alpha" => OneMinusDstAlpha,
-                        "src-color" => SrcColor,
-                        "one-minus-src-color" => OneMinusSrcColor,
-                        "dst-color" => DstColor,
-                        "one-minus-dst-color" => OneMinusDstColor,
-                        other => return Err(format!("unknown blend factor `{other}`")),
+                    // The manifest's (WebGPU's) names, and GL's `-color` spellings of the colour
+                    // factors, which material authors coming from Unity and GL write.
+                    let webgpu = match name {
+                        "src-color" => "src",
+                        "one-minus-src-color" => "one-minus-src",
+                        "dst-color" => "dst",
+                        "one-minus-dst-color" => "one-minus-dst",
+                        other => other,
+                    };
+                    BlendFactor::from_name(webgpu).ok_or_else(|| {
+                        let known = BlendFactor::VALUES.iter().map(|f| f.name());
+                        match crate::diag::did_you_mean(name, known) {
+                            Some(k) => format!("unknown blend factor `{name}` (did you mean `{k}`?)"),
+                            None => format!("unknown blend factor `{name}`"),
+                        }
                     })
                 };
-                let op = match t.get("op").and_then(|v| v.as_str()).unwrap_or("add") {
-                    "add" => Ok(BlendOp::Add),
-                    "subtract" => Ok(BlendOp::Subtract),
-                    "reverse-subtract" => Ok(BlendOp::ReverseSubtract),
-                    "min" => Ok(BlendOp::Min),
-                    "max" => Ok(BlendOp::Max),
-                    other => Err(format!("unknown blend op `{other}`")),
-                };
+                let op = t.get("op").and_then(|v| v.as_str()).unwrap_or("add");
+                let op = BlendOp::from_name(op).ok_or_else(|| format!("unknown blend op `{op}`"));
                 let unknown: Vec<&String> = t.keys().filter(|k| !["src", "dst", "op"].contains(&k.as_str())).collect();
                 match (factor("src"), factor("dst"), op, unknown.first()) {
                     (Ok(src), Ok(dst), Ok(op), None) => Some(Some(Blend { src, dst, op })),
@@ -304,7 +301,7 @@ impl Cx<'_> {
                             .collect::<Vec<_>>()
                             .join("; ");
                         self.err(Diagnostic::error(Code::InvalidRenderState, "invalid blend table").at(sp, why).note(
-                            "expected { src = FACTOR, dst = FACTOR, op = \"add\" }, factors like `src-alpha`, `one-minus-src-alpha`",
+                            "expected { src = FACTOR, dst = FACTOR, op = \"add\" }, factors as WebGPU names them: `zero`, `one`, `src`, `one-minus-src`, `src-alpha`, `one-minus-src-alpha`, `dst`, `one-minus-dst`, `dst-alpha`, `one-minus-dst-alpha`",
                         ));
                         None
                     }
@@ -711,6 +708,16 @@ impl Cx<'_> {
         let name = key.get_ref().clone();
         let rt = t.get_ref();
         let key_span = self.span(key);
+        if weft_interface::resource::ALL.contains(&name.as_str()) {
+            // The manifest names engine and material resources in one namespace (the GL name
+            // tables, the resource lists of variants).
+            self.err(
+                Diagnostic::error(Code::InvalidTexture, format!("`{name}` is the name of an engine resource"))
+                    .at(key_span, "choose another texture name")
+                    .note(format!("engine resources: {}", weft_interface::resource::ALL.join(", "))),
+            );
+            return;
+        }
         let existing = m.texture(&name);
         let mut tex = match existing {
             Some(i) => m.textures[i].clone(),

@@ -23,7 +23,7 @@ pub struct FileEntry {
     /// Its name in the material's folder, content-addressed ([`output_name`]).
     pub name: String,
     /// GLSL resource names (see [`Output::glsl_names`]).
-    pub glsl_names: Vec<(String, String)>,
+    pub glsl_names: wi::GlStageNames,
 }
 
 pub use crate::hash::sha256_hex;
@@ -70,9 +70,34 @@ pub(crate) fn intern<T: PartialEq>(table: &mut Vec<T>, item: T) -> u32 {
     i as u32
 }
 
+/// The doc comment (`///` lines) of every field of every struct in the prelude, by (struct,
+/// field): what an engine struct's field means ships with the field in the manifest.
+fn prelude_field_docs() -> std::collections::HashMap<(String, String), String> {
+    let mut docs = std::collections::HashMap::new();
+    let (mut current, mut pending): (Option<String>, Vec<&str>) = (None, Vec::new());
+    for line in crate::check::PRELUDE.lines().map(str::trim) {
+        if let Some(doc) = line.strip_prefix("///") {
+            pending.push(doc.trim());
+            continue;
+        }
+        if let Some(rest) = line.strip_prefix("struct ") {
+            current = rest.split_whitespace().next().map(str::to_string);
+        } else if line.starts_with('}') {
+            current = None;
+        } else if let (Some(s), Some((field, _))) = (&current, line.split_once(':')) {
+            if !pending.is_empty() {
+                docs.insert((s.clone(), field.trim().to_string()), pending.join(" "));
+            }
+        }
+        pending.clear();
+    }
+    docs
+}
+
 fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
     let l = abi::struct_layout(program, name)?;
     let id = program.struct_id(name);
+    let docs = prelude_field_docs();
     let fields = l
         .members
         .iter()
@@ -82,7 +107,8 @@ fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
                 .and_then(|id| program.structs[id].fields.get(i))
                 .map(|(_, t)| program.ty_name(t))
                 .unwrap_or_default();
-            wi::Field { name: n.clone(), offset: *off, size: *size, ty }
+            let doc = docs.get(&(name.to_string(), n.clone())).cloned().unwrap_or_default();
+            wi::Field { doc, name: n.clone(), offset: *off, size: *size, ty }
         })
         .collect();
     Some(wi::StructLayout { fields, size: l.span })
@@ -90,9 +116,16 @@ fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
 
 /// The engine interface shared by all materials.
 fn engine(program: &Program) -> wi::Engine {
-    let vertex_attributes = abi::VERTEX_ATTRIBUTES
+    use wi::resource;
+    let attributes = abi::VERTEX_ATTRIBUTES
         .iter()
-        .map(|(n, loc, fmt)| wi::VertexAttribute { format: *fmt, location: *loc, name: n.to_string() })
+        .map(|(n, location, format, offset, doc)| wi::VertexAttribute {
+            doc: doc.to_string(),
+            format: *format,
+            location: *location,
+            name: n.to_string(),
+            offset: *offset,
+        })
         .collect();
     let nested: Vec<String> =
         program.structs.iter().filter(|s| s.name == "PointLight").map(|s| s.name.clone()).collect();
@@ -105,34 +138,62 @@ fn engine(program: &Program) -> wi::Engine {
             (n, l)
         })
         .collect();
-    let binding = |name: &str, group, binding, kind| wi::EngineBinding {
-        binding,
-        color: None,
-        doc: None,
-        group,
-        kind,
-        name: name.into(),
-        struct_name: None,
-    };
     use wi::BindingKind::*;
+    let uniform = |name: &str, group: u32, struct_name: &str, doc: &str| wi::EngineResource {
+        binding: abi::UNIFORM_BINDING,
+        color: None,
+        doc: doc.into(),
+        gl: Some(group),
+        group,
+        hlsl: format!("register(b0, space{group})"),
+        hlsl_direct: format!("register(b0, space{group})"),
+        kind: Uniform,
+        msl: format!("buffer({group})"),
+        name: name.into(),
+        sampler: None,
+        struct_name: Some(struct_name.into()),
+    };
+    let env_binding = abi::ENVIRONMENT_BINDING;
+    let env_sampler = abi::ENVIRONMENT_SAMPLER_BINDING;
     wi::Engine {
-        bindings: vec![
-            wi::EngineBinding {
-                struct_name: Some("FrameUniforms".into()),
-                ..binding("frame", GROUP_FRAME, 0, Uniform)
-            },
-            wi::EngineBinding {
+        color_output: wi::ColorOutput { encoding: wi::ColorEncoding::Linear, location: 0 },
+        resources: vec![
+            uniform(resource::FRAME, GROUP_FRAME, "FrameUniforms", "camera, lights and ambient of the frame"),
+            wi::EngineResource {
+                binding: env_binding,
                 color: Some(wi::ColorSpace::Linear),
-                doc: Some("equirectangular HDR reflection map, mips prefiltered by roughness".into()),
-                ..binding("environment", GROUP_FRAME, 1, Texture2d)
+                doc: "equirectangular linear HDR reflection map (rgba16float in weft-runtime), its mip chain \
+                      prefiltered by roughness (see `FrameUniforms.environment_mips`); direction d maps to \
+                      u = atan2(d.x, -d.z) / (2 pi) + 0.5, v = acos(d.y) / pi (v = 0 straight up)"
+                    .into(),
+                gl: Some(wi::ENVIRONMENT_UNIT),
+                group: GROUP_FRAME,
+                hlsl: format!("register(t{env_binding}, space{GROUP_FRAME})"),
+                hlsl_direct: format!("register(t{env_binding}, space{GROUP_FRAME})"),
+                kind: Texture2d,
+                msl: format!("texture({})", wi::ENVIRONMENT_UNIT),
+                name: resource::ENVIRONMENT.into(),
+                sampler: None,
+                struct_name: None,
             },
-            binding("environment_sampler", GROUP_FRAME, 2, Sampler),
-            wi::EngineBinding { struct_name: Some("DrawUniforms".into()), ..binding("draw", GROUP_DRAW, 0, Uniform) },
+            wi::EngineResource {
+                binding: env_sampler,
+                color: None,
+                doc: "the environment map's sampler (GL: the state of unit 0)".into(),
+                gl: None,
+                group: GROUP_FRAME,
+                hlsl: format!("nagaGroup{GROUP_FRAME}SamplerIndexArray[{}]", env_sampler / 2),
+                hlsl_direct: format!("register(s{env_sampler}, space{GROUP_FRAME})"),
+                kind: Sampler,
+                msl: format!("sampler({})", wi::ENVIRONMENT_UNIT),
+                name: resource::ENVIRONMENT_SAMPLER.into(),
+                sampler: Some(wi::SamplerState::ENVIRONMENT),
+                struct_name: None,
+            },
+            uniform(resource::DRAW, GROUP_DRAW, "DrawUniforms", "the object's transforms and the pass's shell count"),
         ],
-        entry_points: wi::EntryPoints { fragment: abi::FS_ENTRY.into(), vertex: abi::VS_ENTRY.into() },
-        instance_index: "VertexInput.instance (shell layer = (instance + 1) / DrawUniforms.shell_count)".into(),
         structs,
-        vertex_attributes,
+        vertex_layout: wi::VertexLayout { attributes, stride: wi::VERTEX_STRIDE, uv_origin: "top-left".into() },
     }
 }
 
@@ -154,6 +215,15 @@ fn blend(b: Option<Blend>) -> Option<wi::Blend> {
             color: wi::BlendComponent { dst, op, src },
         }
     })
+}
+
+/// What the colour output's alpha means under `blend`.
+fn color_alpha(blend: Option<&wi::Blend>) -> wi::ColorAlpha {
+    match blend {
+        None => wi::ColorAlpha::Opaque,
+        Some(b) if b.color.src == wi::BlendFactor::SrcAlpha => wi::ColorAlpha::Straight,
+        Some(_) => wi::ColorAlpha::Premultiplied,
+    }
 }
 
 /// The passes of one variant with their final render state.
@@ -237,6 +307,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             group: GROUP_MATERIAL,
             label: t.label.clone(),
             name: t.name.clone(),
+            sampler: wi::SamplerState::MATERIAL_TEXTURE,
             sampler_binding: TextureSlot::of(i).sampler_binding,
             ui_group: t.group.clone(),
             unit: TextureSlot::of(i).unit,
@@ -266,7 +337,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 requires: rel(&f.requires),
                 toggle: f.toggle,
                 uniform_offset: if f.mode == FeatureMode::Dynamic {
-                    offset_of(&format!("feature_{}", f.name)).0
+                    offset_of(&abi::feature_member(&f.name)).0
                 } else {
                     None
                 },
@@ -293,20 +364,28 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 out.set(f.target, stage, index);
                 if matches!(f.target, Target::Glsl | Target::GlslEs) {
                     let table = names.get_or_insert_with(Default::default);
-                    let map = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
-                    map.extend(f.glsl_names.iter().cloned());
+                    let stage_names = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
+                    stage_names.blocks.extend(f.glsl_names.blocks.iter().map(|(k, v)| (k.clone(), v.clone())));
+                    stage_names.samplers.extend(f.glsl_names.samplers.iter().map(|(k, v)| (k.clone(), v.clone())));
                 }
             }
             let passes = variant_passes(m, &v.key)
                 .into_iter()
-                .map(|(name, instances, s)| wi::Pass {
-                    blend: blend(s.blend),
-                    cull: s.cull,
-                    depth_write: s.depth_write,
-                    instances,
-                    name,
-                    queue: s.queue,
-                    shells: instances > 1,
+                .map(|(name, instances, s)| {
+                    let blend = blend(s.blend);
+                    let shells = instances > 1;
+                    wi::Pass {
+                        color_alpha: color_alpha(blend.as_ref()),
+                        blend,
+                        cull: s.cull,
+                        depth_compare: wi::CompareFunction::LessEqual,
+                        depth_write: s.depth_write,
+                        instances,
+                        name,
+                        queue: s.queue,
+                        shell_count: if shells { instances } else { 0 },
+                        shells,
+                    }
                 })
                 .collect();
             wi::Variant {
@@ -319,8 +398,9 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                     wi::Uses {
                         draw: v.usage.draw,
                         environment: v.usage.environment,
+                        environment_sampler: v.usage.environment,
                         frame: v.usage.frame,
-                        material_block: v.usage.material_block,
+                        material: v.usage.material_block,
                         textures: v.usage.textures.iter().map(|&i| m.textures[i].name.clone()).collect(),
                     },
                 ),
@@ -334,6 +414,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             .iter()
             .zip(&members)
             .map(|((n, o, s), (_, kind))| wi::Field {
+                doc: String::new(),
                 name: n.clone(),
                 offset: *o,
                 size: *s,
