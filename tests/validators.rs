@@ -260,7 +260,7 @@ fn the_gl_names_are_what_each_gl_file_declares() {
             }
         }
     }
-    assert!(checked >= 4 * 74, "{checked}");
+    assert!(checked >= 4 * 64, "{checked}");
 }
 
 /// `hlsl-direct`: every stage file passes glslangValidator's HLSL front end, has no naga

@@ -1295,18 +1295,25 @@ export class WebGL2Renderer {
     const blocks = [];
     const samplers = [];
     // A driver drops what the program does not read (the contract: a name may not resolve).
+    const dropped = [];
     for (const stage of ['vertex', 'fragment']) {
       for (const [resource, glName] of Object.entries(names[stage].blocks)) {
         if (!(resource in GL_BLOCK_POINT)) throw new WeftError('Manifest', `${label}: \`${resource}\` is not a uniform block of the engine ABI`);
         const index = gl.getUniformBlockIndex(p, glName);
-        if (index === gl.INVALID_INDEX) continue;
+        if (index === gl.INVALID_INDEX) {
+          dropped.push(glName);
+          continue;
+        }
         gl.uniformBlockBinding(p, index, GL_BLOCK_POINT[resource]);
         blocks.push({ resource, glName, index, size: gl.getActiveUniformBlockParameter(p, index, gl.UNIFORM_BLOCK_DATA_SIZE) });
       }
       for (const [resource, glName] of Object.entries(names[stage].samplers)) {
         if (!(resource in units)) throw new WeftError('Manifest', `${label}: \`${resource}\` is neither the environment nor a texture of the material`);
         const loc = gl.getUniformLocation(p, glName);
-        if (loc === null) continue;
+        if (loc === null) {
+          dropped.push(glName);
+          continue;
+        }
         samplers.push({ resource, glName, loc, unit: units[resource] });
       }
     }
@@ -1314,7 +1321,7 @@ export class WebGL2Renderer {
     for (const s of samplers) gl.uniform1i(s.loc, s.unit);
     const firstInstance = gl.getUniformLocation(p, 'naga_vs_first_instance');
     if (firstInstance !== null) gl.uniform1ui(firstInstance, 0);
-    const program = { program: p, blocks, samplers, label };
+    const program = { program: p, blocks, samplers, dropped, label };
     this.programs.set(key, program);
     return program;
   }

@@ -378,6 +378,7 @@ fn build(
     bar.finish_and_clear();
     match result {
         Ok(summary) => {
+            eprint!("{}", summary.warnings);
             println!("{summary}");
             Ok(())
         }

@@ -867,3 +867,51 @@ fn emit_prints_the_specialised_program_of_a_variant() {
     assert_ne!(custom, ring, "different static features, different programs");
     assert!(!custom.contains("feature.control") && !custom.contains("feature.curve"), "static tests are folded");
 }
+
+/// A static feature value that changes no shader is a warning (E0607) naming the feature,
+/// the variants where it happens and the exclusion to write; the build still succeeds.
+#[test]
+fn a_feature_value_that_changes_nothing_is_a_warning() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let src = tmp.path().join("src");
+    std::fs::create_dir_all(&src).expect("mkdir");
+    std::fs::write(
+        src.join("idle.toml"),
+        r#"[material]
+name = "idle"
+extends = "weft:standard"
+
+[features.sparkle]
+values = [false, true]
+
+[features.tint]
+values = [false, true]
+
+[variants]
+build = ["sparkle,tint"]
+
+[code]
+surface = '''
+fn surface(s: inout Surface) {
+    if feature.tint {
+        s.albedo = s.albedo * vec3<f32>(1.0, 0.5, 0.5);
+    }
+    if feature.sparkle && feature.tint {
+        s.albedo = s.albedo * 2.0;
+    }
+}
+'''
+"#,
+    )
+    .expect("write");
+    let out = tmp.path().join("out");
+    let o = weft(&["build", &src.to_string_lossy(), "-o", &out.to_string_lossy()]);
+    let stderr = text(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("warning[E0607]: `sparkle = on` gives the same shaders as `sparkle = off`"), "{stderr}");
+    assert!(stderr.contains("in the variants default"), "{stderr}");
+    // Where tint is on, sparkle matters: that combination is not listed.
+    assert!(!stderr.contains("tint=on;") && !stderr.contains("variants tint=on"), "{stderr}");
+    assert!(!stderr.contains("`tint = on` gives"), "tint changes the program: {stderr}");
+    assert!(out.join("manifest.json").is_file());
+}

@@ -43,6 +43,7 @@ pub(crate) mod ir;
 pub(crate) mod lower;
 #[allow(missing_docs)]
 pub(crate) mod out_dir;
+pub(crate) mod redundant;
 #[allow(missing_docs)]
 pub(crate) mod reflect;
 #[allow(missing_docs)]

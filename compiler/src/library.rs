@@ -33,6 +33,9 @@ pub struct BuildSummary {
     pub recovered: Vec<String>,
     /// With [`Options::selection`]: listed variants that no longer exist, one line each.
     pub skipped: Vec<String>,
+    /// Warnings of the materials compiled (E0607: static feature values that change
+    /// nothing), rendered as `weft check` renders diagnostics; empty when there are none.
+    pub warnings: String,
 }
 
 impl std::fmt::Display for BuildSummary {
@@ -240,7 +243,11 @@ fn build_sources(
     if diags.iter().any(Diagnostic::is_error) {
         return Err(BuildFailure { diagnostics: diags, sources });
     }
+    let warnings: Vec<Diagnostic> =
+        diags.into_iter().filter(|d| d.severity == crate::diag::Severity::Warning).collect();
+    let warnings = render_all(&warnings, &sources);
     let mut summary = written.map_err(|d| BuildFailure { diagnostics: vec![d], sources })?;
+    summary.warnings = warnings;
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
@@ -515,6 +522,8 @@ fn write_outputs(
                     summary.variants += cm.variants.len();
                     summary.compiled_variants += cm.variants.len();
                     summary.skipped.extend(cm.skipped.iter().cloned());
+                    let keys: Vec<crate::variants::VariantKey> = cm.variants.iter().map(|v| v.key.clone()).collect();
+                    diags.extend(crate::redundant::redundant_feature_values(&cm.frontend.material, &keys, &files));
                     entries.push(reflect::material_entry(&cm, &files));
                     built.push(Built::Compiled(cm, hash));
                 }
@@ -629,7 +638,8 @@ impl Build {
     }
 
     /// Compiles and writes. Inside a cargo build script (`OUT_DIR` set) it prints
-    /// `cargo::rerun-if-changed` for each input and one `cargo::error` line per line of diagnostics;
+    /// `cargo::rerun-if-changed` for each input, one `cargo::error` line per line of diagnostics
+    /// and one `cargo::warning` line per line of warnings;
     /// this is the only place weft prints, because printing is how build scripts talk.
     pub fn run(&self) -> Result<BuildSummary, BuildFailure> {
         let in_build_script = std::env::var_os("OUT_DIR").is_some() && std::env::var_os("CARGO_MANIFEST_DIR").is_some();
@@ -668,7 +678,12 @@ impl Build {
         });
         if in_build_script {
             match &r {
-                Ok(_) => println!("cargo::rustc-env=WEFT_OUT_DIR={}", out.display()),
+                Ok(summary) => {
+                    for line in summary.warnings.lines() {
+                        println!("cargo::warning={line}");
+                    }
+                    println!("cargo::rustc-env=WEFT_OUT_DIR={}", out.display())
+                }
                 Err(f) => {
                     for line in f.render().lines() {
                         println!("cargo::error={line}");

@@ -1042,6 +1042,46 @@ impl VariantFiles {
     }
 }
 
+/// The text form of variant keys, the one implementation of its grammar: `default`, or
+/// `feature=value` pairs joined by `,` (canonical keys name every static feature in
+/// declaration order; partial keys leave features at their defaults). Names and values are
+/// identifiers (ASCII letters, digits, `_`), so the text needs no escaping; spaces around
+/// parts are ignored when parsing.
+pub mod key {
+    use super::KeyError;
+
+    /// The key of a material without static features.
+    pub const DEFAULT: &str = "default";
+
+    /// The text of `(feature, value)` pairs, in the order given.
+    pub fn text<'a>(pairs: impl IntoIterator<Item = (&'a str, &'a str)>) -> String {
+        let parts: Vec<String> = pairs.into_iter().map(|(f, v)| format!("{f}={v}")).collect();
+        if parts.is_empty() {
+            DEFAULT.into()
+        } else {
+            parts.join(",")
+        }
+    }
+
+    /// The `(feature, value)` pairs of a key's text (none for `default` or empty text); a
+    /// part that is not `word=word` is [`KeyError::NotPair`].
+    pub fn parse(text: &str) -> Result<Vec<(&str, &str)>, KeyError> {
+        let text = text.trim();
+        if text.is_empty() || text == DEFAULT {
+            return Ok(Vec::new());
+        }
+        let word = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_');
+        text.split(',')
+            .map(str::trim)
+            .filter(|p| !p.is_empty())
+            .map(|part| match part.split_once('=') {
+                Some((f, v)) if word(f.trim()) && word(v.trim()) => Ok((f.trim(), v.trim())),
+                _ => Err(KeyError::NotPair(part.to_string())),
+            })
+            .collect()
+    }
+}
+
 /// Why a variant key does not fit a material ([`Material::key_values`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum KeyError {
@@ -1073,13 +1113,7 @@ impl Material {
         let statics: Vec<&Feature> = self.static_features().collect();
         let mut values: Vec<usize> =
             statics.iter().map(|f| f.values.iter().position(|v| *v == f.default).unwrap_or(0)).collect();
-        let key = key.trim();
-        if key.is_empty() || key == "default" {
-            return Ok(values);
-        }
-        for part in key.split(',').map(str::trim) {
-            let (name, value) = part.split_once('=').ok_or_else(|| KeyError::NotPair(part.to_string()))?;
-            let (name, value) = (name.trim(), value.trim());
+        for (name, value) in key::parse(key)? {
             let i = statics.iter().position(|f| f.name == name).ok_or_else(|| KeyError::UnknownFeature(name.into()))?;
             values[i] = statics[i].values.iter().position(|v| v == value).ok_or_else(|| KeyError::UnknownValue {
                 feature: name.into(),
@@ -1092,17 +1126,13 @@ impl Material {
 
     /// The canonical key of static feature value indices (`default` without static features).
     pub fn key_text(&self, values: &[usize]) -> String {
-        let parts: Vec<String> = self
-            .static_features()
-            .zip(values)
-            .map(|(f, &v)| format!("{}={}", f.name, f.values.get(v).map(String::as_str).unwrap_or("")))
-            .collect();
-        if parts.is_empty() {
-            "default".into()
-        } else {
-            parts.join(",")
-        }
+        key::text(
+            self.static_features()
+                .zip(values)
+                .map(|(f, &v)| (f.name.as_str(), f.values.get(v).map(String::as_str).unwrap_or(""))),
+        )
     }
+
     /// The path, relative to the manifest, of file `index` of [`Material::files`].
     pub fn path(&self, index: u32) -> Option<String> {
         self.files.get(index as usize).map(|f| format!("{}/{f}", self.name))
@@ -1638,6 +1668,21 @@ mod tests {
         let e = read_manifest(r#"{"format_version": 3, "materials": []}"#).expect_err("incomplete");
         assert!(matches!(e, ReadError::Invalid(ref m) if m.contains("line 1")), "{e}");
         assert!(ReadError::Version { found: 1 }.to_string().contains("weft build"));
+    }
+
+    #[test]
+    fn key_text_round_trips_and_refuses_what_is_not_a_pair() {
+        assert_eq!(key::text([]), "default");
+        assert_eq!(key::text([("control", "custom"), ("curve", "sin")]), "control=custom,curve=sin");
+        assert_eq!(
+            key::parse(" control = custom , curve=sin ").expect("a key"),
+            [("control", "custom"), ("curve", "sin")]
+        );
+        assert_eq!(key::parse("default").expect("a key"), []);
+        assert_eq!(key::parse("").expect("a key"), []);
+        for bad in ["control", "control=", "=custom", "a=b=c", "con trol=x", "control=cus-tom"] {
+            assert!(matches!(key::parse(bad), Err(KeyError::NotPair(_))), "{bad}");
+        }
     }
 
     #[test]

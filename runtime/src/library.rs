@@ -556,19 +556,14 @@ impl MaterialInstance {
 
     /// The canonical key of the current static feature values.
     pub fn variant_key(&self) -> String {
-        let parts: Vec<String> = self
-            .info
-            .features
-            .iter()
-            .zip(&self.features)
-            .filter(|(f, _)| f.mode == FeatureMode::Static)
-            .map(|(f, v)| format!("{}={}", f.name, f.values[*v]))
-            .collect();
-        if parts.is_empty() {
-            "default".into()
-        } else {
-            parts.join(",")
-        }
+        weft_interface::key::text(
+            self.info
+                .features
+                .iter()
+                .zip(&self.features)
+                .filter(|(f, _)| f.mode == FeatureMode::Static)
+                .map(|(f, v)| (f.name.as_str(), f.values[*v].as_str())),
+        )
     }
 
     /// Checks that the current features select a built variant; a library opened with

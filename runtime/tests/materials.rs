@@ -141,6 +141,45 @@ fn laser_custom_ramp_is_followed() {
     assert!(Renderer::new(&other).expect("renderer").render(&lib, &s, 8, 8).is_err());
 }
 
+/// With control = custom, the offset map's layers shift the ramp lookup (ours; the seed's
+/// custom ramp ignores offsets, which left the map bound but doing nothing).
+#[test]
+fn laser_offset_map_shifts_the_custom_ramp() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let w = 256u32;
+    let mut rgba = Vec::new();
+    for i in 0..w {
+        let u = (i as f32 + 0.5) / w as f32;
+        for v in [u, 1.0 - u, 0.5] {
+            rgba.push((linear_to_srgb(v) * 255.0).round() as u8);
+        }
+        rgba.push(255);
+    }
+    let ramp =
+        Texture::from_pixels(&gpu, &Pixels { width: w, height: 1, rgba }, ColorSpace::Srgb, "ramp").expect("ramp");
+    // Both layers shift by 64/255: their average is the ramp at x + 0.251, wrapped.
+    let layers = Pixels { width: 1, height: 1, rgba: vec![64, 64, 0, 255] };
+    let offsets = Texture::from_pixels(&gpu, &layers, ColorSpace::Linear, "offsets").expect("offsets");
+    let mut m = lib.instance("laser").expect("laser");
+    m.set_texture("hue_map", ramp).expect("ramp");
+    m.set_texture("offset_map", offsets).expect("binding the map selects offset_map = on");
+    assert_eq!(m.feature("offset_map").expect("offset_map"), "on");
+    let img = render_on(&gpu, &lib, m, Aov::Albedo);
+    let shift = 64.0 / 255.0;
+    let mut checked = 0;
+    for (x, y, n) in sphere_pixels(0.95) {
+        let u = 1.0 - n.z.clamp(0.0, 1.0) + shift;
+        let u = if u > 1.0 { u - 1.0 } else { u };
+        if !(0.05..0.95).contains(&u) {
+            continue;
+        }
+        assert_close(img.pixel(x, y), Vec3::new(u, 1.0 - u, 0.5), &format!("shifted ramp at ({x},{y}), u {u}"));
+        checked += 1;
+    }
+    assert!(checked > 100, "{checked} pixels checked");
+}
+
 fn linear_to_srgb(v: f32) -> f32 {
     weft_runtime::texture::linear_to_srgb(v)
 }

@@ -71,6 +71,8 @@ async function main() {
     for (const [m, v] of variants) {
       const inst = instanceFor(lib, m, v);
       const program = await gl.program(lib, inst);
+      // weft's shaders read everything they declare: no driver may drop a listed name.
+      if (program.dropped.length) throw new Error(`${program.label}: ${program.dropped.join(', ')} did not resolve`);
       for (const block of program.blocks) {
         const layout = block.resource === 'material' ? m.uniform_block : lib.struct(block.resource === 'frame' ? 'FrameUniforms' : 'DrawUniforms');
         if (block.size < layout.size) throw new Error(`${program.label}: block ${block.glName} is ${block.size} bytes, the manifest says ${layout.size}`);

@@ -216,6 +216,8 @@ codes! {
         fix: "Record the list with weft-runtime's `Library::write_usage` (docs/usage.md).";
     UnknownMaterial = "E0606", "a material is named that the build does not hold",
         fix: "Correct the name or add the material to the build.";
+    RedundantFeatureValue = "E0607", "two values of a static feature give the same shaders (a warning)",
+        fix: "The variants are duplicates: exclude the combination (`excludes` in `[features.NAME]`) or make the value change the program; a texture it binds does nothing there.";
 
     // Builds and output directories.
     NoMaterials = "E0701", "nothing to build",

@@ -331,6 +331,44 @@ pub fn conventions(target: Target) -> weft_interface::TargetConventions {
     }
 }
 
+/// `words` with every debug name (`OpName`, `OpMemberName`) for which `reserved` holds
+/// suffixed `_weft`: SPIRV-Cross writes the names it finds, and its keyword list misses
+/// some of glslang's HLSL keywords (`globallycoherent`, `Texture2D`, ...).
+fn rename_debug_names(words: &[u32], reserved: impl Fn(&str) -> bool) -> Vec<u32> {
+    const OP_NAME: u32 = 5;
+    const OP_MEMBER_NAME: u32 = 6;
+    const HEADER: usize = 5;
+    let mut out = words[..HEADER.min(words.len())].to_vec();
+    let mut at = HEADER;
+    while at < words.len() {
+        let (count, opcode) = ((words[at] >> 16) as usize, words[at] & 0xffff);
+        let end = (at + count.max(1)).min(words.len());
+        let fixed = match opcode {
+            OP_NAME => 2,
+            OP_MEMBER_NAME => 3,
+            _ => 0,
+        };
+        if fixed > 0 && end > at + fixed {
+            let bytes: Vec<u8> = words[at + fixed..end].iter().flat_map(|w| w.to_le_bytes()).collect();
+            let name = bytes.split(|b| *b == 0).next().and_then(|n| std::str::from_utf8(n).ok()).unwrap_or("");
+            if reserved(name) {
+                let mut text = format!("{name}_weft").into_bytes();
+                text.resize((text.len() / 4 + 1) * 4, 0);
+                let literal: Vec<u32> =
+                    text.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+                out.push((((fixed + literal.len()) as u32) << 16) | opcode);
+                out.extend_from_slice(&words[at + 1..at + fixed]);
+                out.extend(literal);
+                at = end;
+                continue;
+            }
+        }
+        out.extend_from_slice(&words[at..end]);
+        at = end;
+    }
+    out
+}
+
 /// HLSL of one stage of `spirv` by SPIRV-Cross (shader model 5.1, so register spaces are
 /// kept). The SPIR-V goes through a private temporary file; the HLSL comes back on stdout.
 fn spirv_cross_hlsl(spirv: &[u8], entry: &str, stage: &str) -> Result<Vec<u8>, EmitError> {
@@ -414,8 +452,10 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                     glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
                         .map_err(|e| backend(target, e))?;
                 let info = w.write().map_err(|e| backend(target, e))?;
-                let global_name =
-                    |h: naga::Handle<naga::GlobalVariable>| m.global_variables[h].name.clone().unwrap_or_default();
+                // The resource's manifest name: the DSL's (the IR may have renamed it).
+                let global_name = |h: naga::Handle<naga::GlobalVariable>| {
+                    crate::ir::dsl_name(m.global_variables[h].name.as_deref().unwrap_or_default()).to_string()
+                };
                 let glsl_names = weft_interface::GlStageNames {
                     blocks: info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect(),
                     samplers: info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())).collect(),
@@ -442,6 +482,7 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 ..spv::Options::default()
             };
             let words = spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?;
+            let words = rename_debug_names(&words, crate::ir::is_hlsl_keyword);
             let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
             let mut out = Vec::new();
             for (stage, entry, flag, suffix) in [

@@ -18,6 +18,251 @@ use naga::{
     StructMember, Type, TypeInner, UnaryOperator, VectorSize,
 };
 
+/// Identifiers that a target's compiler refuses although naga's writer for it leaves them
+/// as they are: glslang's HLSL keywords missing from naga's HLSL reserved list, and the
+/// explicitly sized types of glslang's GLSL (`uint64_t`, `f16vec3`; see
+/// [`is_sized_glsl_type`]), found by compiling every glslang keyword as a DSL name
+/// (`tests/names.rs`). Every other keyword of every target naga renames itself (appending `_`).
+pub const RESERVED_IN_TARGETS: &[&str] =
+    &["layout", "sampler1D", "sampler2D", "sampler3D", "samplerCUBE", "SubpassInput", "SubpassInputMS"];
+
+/// The suffix [`target_name`] gives a reserved name (naga trims a bare `_`).
+const RENAMED_SUFFIX: &str = "_weft";
+
+/// Whether some target's compiler refuses `name` and naga does not rename it.
+pub fn is_reserved_in_targets(name: &str) -> bool {
+    RESERVED_IN_TARGETS.contains(&name) || is_sized_glsl_type(name)
+}
+
+/// glslang's sized GLSL types: `int8_t` ... `uint64_t`, `float16_t` ... `float64_t`,
+/// `i8vec2` ... `u64vec4`, `f16vec2` ... `f64vec4`, `f16mat2` ... `f64mat4x4`.
+fn is_sized_glsl_type(name: &str) -> bool {
+    const BITS: [&str; 4] = ["8", "16", "32", "64"];
+    let scalar = ["int", "uint", "float"]
+        .iter()
+        .any(|t| name.strip_prefix(t).and_then(|r| r.strip_suffix("_t")).is_some_and(|bits| BITS.contains(&bits)));
+    let dim = |s: &str| matches!(s, "2" | "3" | "4");
+    let composite = ["i", "u", "f"].iter().any(|p| {
+        let Some(rest) = name.strip_prefix(p) else { return false };
+        BITS.iter().any(|bits| {
+            let Some(rest) = rest.strip_prefix(bits) else { return false };
+            if let Some(n) = rest.strip_prefix("vec") {
+                return dim(n);
+            }
+            match rest.strip_prefix("mat") {
+                Some(m) if *p == "f" => dim(m) || m.split_once('x').is_some_and(|(a, b)| dim(a) && dim(b)),
+                _ => false,
+            }
+        })
+    });
+    scalar || composite
+}
+
+/// The name the IR (and so every output) gives the DSL name `name`: itself, or for a name
+/// a target refuses, `name_weft`.
+pub fn target_name(name: &str) -> String {
+    if is_reserved_in_targets(name) {
+        format!("{name}{RENAMED_SUFFIX}")
+    } else {
+        name.to_string()
+    }
+}
+
+/// glslang's HLSL keywords and reserved words (its `KeywordMap` and `ReservedSet`), with the
+/// vector and matrix type names it generates (`float3`, `min16int2x4`).
+const GLSLANG_HLSL_KEYWORDS: &[&str] = &[
+    "static",
+    "const",
+    "unorm",
+    "snorm",
+    "extern",
+    "uniform",
+    "volatile",
+    "precise",
+    "shared",
+    "groupshared",
+    "linear",
+    "centroid",
+    "nointerpolation",
+    "noperspective",
+    "sample",
+    "row_major",
+    "column_major",
+    "packoffset",
+    "in",
+    "out",
+    "inout",
+    "layout",
+    "globallycoherent",
+    "inline",
+    "point",
+    "line",
+    "triangle",
+    "lineadj",
+    "triangleadj",
+    "PointStream",
+    "LineStream",
+    "TriangleStream",
+    "InputPatch",
+    "OutputPatch",
+    "Buffer",
+    "vector",
+    "matrix",
+    "void",
+    "string",
+    "bool",
+    "int",
+    "uint",
+    "uint64_t",
+    "dword",
+    "half",
+    "float",
+    "double",
+    "min16float",
+    "min10float",
+    "min16int",
+    "min12int",
+    "min16uint",
+    "sampler",
+    "sampler1D",
+    "sampler2D",
+    "sampler3D",
+    "samplerCUBE",
+    "sampler_state",
+    "SamplerState",
+    "SamplerComparisonState",
+    "texture",
+    "Texture1D",
+    "Texture1DArray",
+    "Texture2D",
+    "Texture2DArray",
+    "Texture3D",
+    "TextureCube",
+    "TextureCubeArray",
+    "Texture2DMS",
+    "Texture2DMSArray",
+    "RWTexture1D",
+    "RWTexture1DArray",
+    "RWTexture2D",
+    "RWTexture2DArray",
+    "RWTexture3D",
+    "RWBuffer",
+    "SubpassInput",
+    "SubpassInputMS",
+    "AppendStructuredBuffer",
+    "ByteAddressBuffer",
+    "ConsumeStructuredBuffer",
+    "RWByteAddressBuffer",
+    "RWStructuredBuffer",
+    "StructuredBuffer",
+    "TextureBuffer",
+    "class",
+    "struct",
+    "cbuffer",
+    "ConstantBuffer",
+    "tbuffer",
+    "typedef",
+    "this",
+    "namespace",
+    "true",
+    "false",
+    "for",
+    "do",
+    "while",
+    "break",
+    "continue",
+    "if",
+    "else",
+    "discard",
+    "return",
+    "switch",
+    "case",
+    "default",
+    "auto",
+    "catch",
+    "char",
+    "const_cast",
+    "enum",
+    "explicit",
+    "friend",
+    "goto",
+    "long",
+    "mutable",
+    "new",
+    "operator",
+    "private",
+    "protected",
+    "public",
+    "reinterpret_cast",
+    "short",
+    "signed",
+    "sizeof",
+    "static_cast",
+    "template",
+    "throw",
+    "try",
+    "typename",
+    "union",
+    "unsigned",
+    "using",
+    "virtual",
+];
+
+#[cfg(test)]
+mod names_tests {
+    use super::*;
+
+    #[test]
+    fn reserved_names_are_renamed_and_restored() {
+        for name in ["layout", "uint64_t", "f16vec3", "f64mat4x3", "i8vec2", "float16_t"] {
+            assert!(is_reserved_in_targets(name), "{name}");
+            assert_eq!(dsl_name(&target_name(name)), name);
+            assert_ne!(target_name(name), name);
+        }
+        for name in ["albedo", "uint64", "f16vec5", "i16mat2", "layout_weft", "vec3"] {
+            assert!(!is_reserved_in_targets(name), "{name}");
+            assert_eq!(target_name(name), name);
+        }
+        assert!(is_hlsl_keyword("min16int2x4") && is_hlsl_keyword("float3") && is_hlsl_keyword("globallycoherent"));
+        assert!(!is_hlsl_keyword("float5") && !is_hlsl_keyword("float3x") && !is_hlsl_keyword("floaty"));
+    }
+}
+
+/// Whether glslang's HLSL front end reserves `name`.
+pub fn is_hlsl_keyword(name: &str) -> bool {
+    const SCALARS: &[&str] = &[
+        "bool",
+        "int",
+        "uint",
+        "float",
+        "double",
+        "half",
+        "min16float",
+        "min10float",
+        "min16int",
+        "min12int",
+        "min16uint",
+    ];
+    let dims = |s: &str| -> bool {
+        let b = s.as_bytes();
+        match b {
+            [n] => (b'1'..=b'4').contains(n),
+            [n, b'x', m] => (b'1'..=b'4').contains(n) && (b'1'..=b'4').contains(m),
+            _ => false,
+        }
+    };
+    GLSLANG_HLSL_KEYWORDS.contains(&name)
+        || SCALARS.iter().any(|s| name.strip_prefix(s).is_some_and(|rest| !rest.is_empty() && dims(rest)))
+}
+
+/// The DSL name of an IR name ([`target_name`] undone).
+pub fn dsl_name(name: &str) -> &str {
+    match name.strip_suffix(RENAMED_SUFFIX) {
+        Some(stem) if is_reserved_in_targets(stem) => stem,
+        _ => name,
+    }
+}
+
 /// Converts a width 2..=4 to naga's vector size.
 pub fn vector_size(n: u8) -> VectorSize {
     match n {
@@ -141,7 +386,8 @@ impl ModuleBuilder {
         Ok(self.intern(TypeInner::Array { base, size, stride }, None))
     }
 
-    /// A struct with WGSL's natural layout. The bindings are for entry-point IO structs.
+    /// A struct with WGSL's natural layout (the layout keeps the DSL's member names; the IR
+    /// gets [`target_name`]s). The bindings are for entry-point IO structs.
     pub fn struct_type(
         &mut self,
         name: &str,
@@ -155,12 +401,12 @@ impl ModuleBuilder {
             let (size, align) = self.size_align(*ty)?;
             offset = align.round_up(offset);
             max_align = max_align.max(align);
-            out.push(StructMember { name: Some(n.clone()), ty: *ty, binding: binding.clone(), offset });
+            out.push(StructMember { name: Some(target_name(n)), ty: *ty, binding: binding.clone(), offset });
             layout.push((n.clone(), offset, size));
             offset += size;
         }
         let span = max_align.round_up(offset);
-        let ty = self.intern(TypeInner::Struct { members: out, span }, Some(name.to_string()));
+        let ty = self.intern(TypeInner::Struct { members: out, span }, Some(target_name(name)));
         Ok((ty, StructLayout { members: layout, span }))
     }
 
@@ -173,7 +419,7 @@ impl ModuleBuilder {
     ) -> Handle<GlobalVariable> {
         self.module.global_variables.append(
             GlobalVariable {
-                name: Some(name.to_string()),
+                name: Some(target_name(name)),
                 space,
                 binding: binding.map(|(group, binding)| ResourceBinding { group, binding }),
                 ty,
@@ -287,7 +533,7 @@ fn for_each_operand(e: &Expression, mut f: impl FnMut(Handle<Expression>)) {
 impl FnBuilder {
     /// Starts the body of the function `name`.
     pub fn new(name: &str) -> FnBuilder {
-        let func = Function { name: Some(name.to_string()), ..Function::default() };
+        let func = Function { name: Some(target_name(name)), ..Function::default() };
         let mut emitter = Emitter::default();
         emitter.start(&func.expressions);
         FnBuilder { func, emitter, blocks: vec![Block::new()], depths: Vec::new() }
@@ -341,7 +587,7 @@ impl FnBuilder {
     }
 
     pub fn add_argument(&mut self, name: &str, ty: Handle<Type>, binding: Option<Binding>) -> u32 {
-        self.func.arguments.push(FunctionArgument { name: Some(name.to_string()), ty, binding });
+        self.func.arguments.push(FunctionArgument { name: Some(target_name(name)), ty, binding });
         self.func.arguments.len() as u32 - 1
     }
 
@@ -368,7 +614,7 @@ impl FnBuilder {
             }
             _ => None,
         };
-        let lv = self.func.local_variables.append(LocalVariable { name: Some(name.to_string()), ty, init }, span);
+        let lv = self.func.local_variables.append(LocalVariable { name: Some(target_name(name)), ty, init }, span);
         self.expr(Expression::LocalVariable(lv), span)
     }
 
@@ -379,7 +625,7 @@ impl FnBuilder {
     /// Gives an expression a name in the output (from a `let`).
     pub fn name(&mut self, h: Handle<Expression>, name: &str) {
         if !self.func.expressions[h].needs_pre_emit() && !self.func.named_expressions.contains_key(&h) {
-            self.func.named_expressions.insert(h, name.to_string());
+            self.func.named_expressions.insert(h, target_name(name));
             // Written as its name from here on.
             if let Some(d) = self.depths.get_mut(h.index()) {
                 *d = 0;

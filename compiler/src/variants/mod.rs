@@ -60,17 +60,11 @@ pub struct KeyDisplay<'a> {
 
 impl fmt::Display for KeyDisplay<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if self.key.values.is_empty() {
-            return f.write_str("default");
-        }
-        for (i, (fi, v)) in self.key.values.iter().enumerate() {
-            if i > 0 {
-                f.write_str(",")?;
-            }
-            let feat = &self.m.features[*fi];
-            write!(f, "{}={}", feat.name, feat.values[*v])?;
-        }
-        Ok(())
+        let pairs = self.key.values.iter().map(|&(fi, v)| {
+            let feat = &self.m.features[fi];
+            (feat.name.as_str(), feat.values[v].as_str())
+        });
+        f.write_str(&weft_interface::key::text(pairs))
     }
 }
 
@@ -310,13 +304,7 @@ pub fn resolve(m: &Material, texts: &[String]) -> Result<(Vec<VariantKey>, Vec<S
     let mut gone = Vec::new();
     for text in texts {
         let t = text.trim();
-        let malformed = !t.is_empty()
-            && t != "default"
-            && t.split(',').map(str::trim).any(|part| match part.split_once('=') {
-                Some((n, v)) => !is_word(n.trim()) || !is_word(v.trim()),
-                None => true,
-            });
-        if malformed {
+        if weft_interface::key::parse(t).is_err() {
             return Err(Diagnostic::error(
                 Code::NotAVariantKey,
                 format!("`{text}` is not a variant key of `{}`", m.name),
@@ -333,20 +321,14 @@ pub fn resolve(m: &Material, texts: &[String]) -> Result<(Vec<VariantKey>, Vec<S
     Ok((keys, gone))
 }
 
-fn is_word(s: &str) -> bool {
-    !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-}
-
 /// Parses a full or partial key (`curve=sin,control=custom`); unnamed features take their default.
 pub fn parse_key(m: &Material, text: &str) -> Result<VariantKey, String> {
     let mut key = default_key(m);
-    let text = text.trim();
-    if text.is_empty() || text == "default" {
-        return Ok(key);
-    }
-    for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let (name, value) = part.split_once('=').ok_or(format!("`{part}` is not NAME=VALUE"))?;
-        let (name, value) = (name.trim(), value.trim());
+    let pairs = weft_interface::key::parse(text).map_err(|e| match e {
+        weft_interface::KeyError::NotPair(part) => format!("`{part}` is not NAME=VALUE"),
+        other => format!("{other:?}"),
+    })?;
+    for (name, value) in pairs {
         let fi = m.feature(name).ok_or_else(|| {
             let known: Vec<&str> = m.features.iter().map(|f| f.name.as_str()).collect();
             format!("unknown feature `{name}` (features: {})", known.join(", "))
