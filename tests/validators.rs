@@ -298,3 +298,35 @@ fn hlsl_direct_binds_samplers_directly_and_compiles() {
     }
     assert!(checked >= 128, "only {checked} hlsl-direct files checked");
 }
+
+/// A real desktop-GL driver: Mesa's OpenGL 4.5 (llvmpipe, headless through EGL without a
+/// surface; `tests/gl_check.py` with PyOpenGL, which `.ci/run` installs) compiles and links
+/// every GLSL 450 program of the golden build; every block and sampler `gl_names` lists
+/// resolves, at the binding point or unit the manifest gives; every std140 member offset GL
+/// reports is the manifest's; and only names the manifest marks droppable are dropped.
+/// glslangValidator accepts what a driver may still refuse (or optimise away).
+#[test]
+fn mesa_desktop_gl_links_every_glsl_450_program_as_the_manifest_says() {
+    let out = std::process::Command::new("python3")
+        .arg(root().join("tests/gl_check.py"))
+        .arg(root().join("shaders-out"))
+        .output()
+        .expect("python3 runs");
+    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "Mesa's GL refused or disagreed (or PyOpenGL/EGL is missing):\n{text}");
+    let counts: Vec<usize> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .last()
+        .unwrap_or("")
+        .split_whitespace()
+        .filter_map(|n| n.parse().ok())
+        .collect();
+    let [programs, blocks, samplers, offsets, _dropped] = counts[..] else { panic!("no summary line:\n{text}") };
+    let manifest = weft_interface::read_manifest(
+        &std::fs::read_to_string(root().join("shaders-out/manifest.json")).expect("golden manifest"),
+    )
+    .expect("a manifest");
+    let variants: usize = manifest.materials.iter().map(|m| m.variants.len()).sum();
+    assert_eq!(programs, variants, "{text}");
+    assert!(blocks >= 3 * variants && samplers >= variants && offsets > 3000, "{text}");
+}
