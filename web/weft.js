@@ -860,8 +860,14 @@ function drawList(sc) {
       draws.push({ queue: p.queue, distance, object: oi, pass: pi, passInfo: p, instances: Math.max(shells, 1), shells, model });
     });
   });
-  draws.sort((a, b) => a.queue - b.queue || (a.queue > abi.QUEUE_OPAQUE_MAX ? b.distance - a.distance : a.distance - b.distance) || a.object - b.object || a.pass - b.pass);
+  draws.sort(drawOrder);
   return draws;
+}
+
+/** weft_interface::draw_order: ascending queue; within a queue at or below
+ * `QUEUE_OPAQUE_MAX` nearest first, above it farthest first; then object, then pass. */
+export function drawOrder(a, b) {
+  return a.queue - b.queue || (a.queue > abi.QUEUE_OPAQUE_MAX ? b.distance - a.distance : a.distance - b.distance) || a.object - b.object || a.pass - b.pass;
 }
 
 /** Linear HDR -> display: the ACES fit `weft render` uses, then straight alpha. */

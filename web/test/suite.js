@@ -45,6 +45,41 @@ const toBase64 = (bytes) => {
 
 async function main() {
   const lib = await weft.Library.open('/shaders-out/');
+
+  // The conformance vectors weft-runtime wrote (runtime/tests/conformance.rs): the same
+  // inputs must give the same bytes, keys, error kinds and hints, draw order and harmonics.
+  const vectors = await (await fetch('/web/test/conformance.json')).json();
+  await check(`conformance: weft.js does what weft-runtime does (${vectors.instances.length} instance vectors)`, () => {
+    const value = (x) => (x === 'NaN' ? NaN : x === 'Infinity' ? Infinity : Array.isArray(x) ? x.map(value) : x);
+    const hex = (buf) => [...new Uint8Array(buf)].map((b) => b.toString(16).padStart(2, '0')).join('');
+    const failures = [];
+    for (const c of vectors.instances) {
+      const inst = lib.instance(c.material);
+      let error = null;
+      for (const s of c.steps) {
+        try {
+          if (s.op === 'set') inst.set(s.name, value(s.value));
+          else if (s.op === 'set_feature') inst.setFeature(s.name, s.value);
+          else inst.setFeatures(s.values);
+        } catch (e) {
+          if (!(e instanceof weft.WeftError)) throw e;
+          error = { kind: e.kind, hint: (e.message.match(/ \(did you mean `[^`]*`\?\)/) ?? [null])[0] };
+        }
+      }
+      const want = c.error;
+      if (JSON.stringify(error) !== JSON.stringify(want && { kind: want.kind, hint: want.hint })) failures.push(`${c.name}: error ${JSON.stringify(error)}, Rust ${JSON.stringify(want)}`);
+      else if (inst.variantKey() !== c.key) failures.push(`${c.name}: key ${inst.variantKey()}, Rust ${c.key}`);
+      else if (hex(inst.block) !== c.block) failures.push(`${c.name}: block bytes differ`);
+    }
+    const draws = vectors.draw_order.draws.map(([queue, distance, object, pass], i) => ({ queue, distance, object, pass, i }));
+    const order = draws.slice().sort(weft.drawOrder).map((d) => d.i);
+    if (JSON.stringify(order) !== JSON.stringify(vectors.draw_order.order)) failures.push(`draw order ${order}, Rust ${vectors.draw_order.order}`);
+    const sh = weft.shAmbient(512, 256, weft.sky);
+    const worst = Math.max(...vectors.sky_sh.flat().map((r, i) => (i % 4 === 3 && i >= 24 ? 0 : Math.abs(sh[i] - r) / Math.max(Math.abs(r), 1e-3))));
+    if (!(worst < 1e-3)) failures.push(`sky harmonics differ by ${worst} (relative)`);
+    if (failures.length) throw new Error(`${failures.length} disagree: ${failures.slice(0, 8).join('; ')}`);
+    return `all agree; sky harmonics within ${worst.toExponential(1)}`;
+  });
   const { size } = await (await fetch('/refs.json')).json();
   const gpu = await weft.WebGPURenderer.create(null);
   const gl = await weft.WebGL2Renderer.create(null);
