@@ -1348,6 +1348,7 @@ pub struct Uses {
 }
 
 pub mod javascript;
+pub mod params;
 #[cfg(feature = "schema")]
 pub mod reference;
 

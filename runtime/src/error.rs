@@ -67,8 +67,23 @@ pub enum Error {
 
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
+impl From<weft_interface::params::ParamError> for Error {
+    fn from(e: weft_interface::params::ParamError) -> Error {
+        use weft_interface::params::ParamError as P;
+        match e {
+            P::UnknownParam { material, name, hint } => Error::UnknownParam { material, name, hint },
+            P::WrongType { name, expected, given } => Error::WrongType { name, expected, given },
+            P::OutOfRange { name, value, min, max } => Error::OutOfRange { name, value, min, max },
+            P::NotFinite { name, value } => Error::NotFinite { name, value },
+            P::UnknownFeature { material, name, hint } => Error::UnknownFeature { material, name, hint },
+            P::UnknownFeatureValue { feature, value, values } => Error::UnknownFeatureValue { feature, value, values },
+            P::Invalid(message) => Error::Invalid(message),
+        }
+    }
+}
+
 /// A " (did you mean `x`?)" hint when a close name exists ([`weft_interface::did_you_mean`],
 /// the rule the compiler's diagnostics use).
 pub(crate) fn hint<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> String {
-    weft_interface::did_you_mean(name, known).map(|k| format!(" (did you mean `{k}`?)")).unwrap_or_default()
+    weft_interface::params::hint(name, known)
 }
