@@ -248,7 +248,7 @@ fn main() -> ExitCode {
             let optimize = match optimize.as_deref() {
                 None => None,
                 Some(o) => Some(
-                    weft_compiler::emit::Optimize::parse(o)
+                    weft_compiler::emit::Optimize::from_name(o)
                         .ok_or_else(|| usage(format!("unknown --optimize `{o}`; expected performance or size")))?,
                 ),
             };

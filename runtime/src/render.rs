@@ -16,7 +16,7 @@ use crate::texture::{ColorSpace, Image, Texture};
 use glam::{Mat4, Vec3};
 use std::collections::HashMap;
 use std::sync::Arc;
-use weft_interface::SamplerState;
+use weft_interface::{SamplerState, ENVIRONMENT_BINDING, ENVIRONMENT_SAMPLER_BINDING, UNIFORM_BINDING};
 
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -297,11 +297,15 @@ impl<'g> Renderer<'g> {
         let (frame_layout, draw_layout, sampler, env_sampler) = gpu.scoped("creating the renderer", || {
             let frame_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("weft frame"),
-                entries: &[uniform_entry(0), texture_entry(1, false), sampler_entry(2)],
+                entries: &[
+                    uniform_entry(UNIFORM_BINDING),
+                    texture_entry(ENVIRONMENT_BINDING, false),
+                    sampler_entry(ENVIRONMENT_SAMPLER_BINDING),
+                ],
             });
             let draw_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("weft draw"),
-                entries: &[uniform_entry(0)],
+                entries: &[uniform_entry(UNIFORM_BINDING)],
             });
             let sampler = gpu.device.create_sampler(&sampler_descriptor(&SamplerState::MATERIAL_TEXTURE));
             let env_sampler = gpu.device.create_sampler(&sampler_descriptor(&SamplerState::ENVIRONMENT));
@@ -364,7 +368,7 @@ impl<'g> Renderer<'g> {
         }
         let mut entries = Vec::new();
         if m.info.uniform_block.is_some() {
-            entries.push(uniform_entry(0));
+            entries.push(uniform_entry(UNIFORM_BINDING));
         }
         for t in &m.info.textures {
             entries.push(texture_entry(t.binding, t.dimension == TextureDimension::Cube));
@@ -634,7 +638,7 @@ impl<'g> Renderer<'g> {
                 .map(|_| gpu.buffer("material block", m.block_bytes(), wgpu::BufferUsages::UNIFORM));
             let mut entries = Vec::new();
             if let Some(b) = &block {
-                entries.push(wgpu::BindGroupEntry { binding: 0, resource: b.as_entire_binding() });
+                entries.push(wgpu::BindGroupEntry { binding: UNIFORM_BINDING, resource: b.as_entire_binding() });
             }
             for (tb, sb, tex) in &views {
                 entries.push(wgpu::BindGroupEntry {
@@ -737,12 +741,15 @@ impl<'g> Renderer<'g> {
             label: Some("frame"),
             layout: &self.frame_layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: frame_buf.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: UNIFORM_BINDING, resource: frame_buf.as_entire_binding() },
                 wgpu::BindGroupEntry {
-                    binding: 1,
+                    binding: ENVIRONMENT_BINDING,
                     resource: wgpu::BindingResource::TextureView(&self.environment.texture.view),
                 },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::Sampler(&self.env_sampler) },
+                wgpu::BindGroupEntry {
+                    binding: ENVIRONMENT_SAMPLER_BINDING,
+                    resource: wgpu::BindingResource::Sampler(&self.env_sampler),
+                },
             ],
         });
         let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
@@ -760,7 +767,7 @@ impl<'g> Renderer<'g> {
                 gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some("draw"),
                     layout: &self.draw_layout,
-                    entries: &[wgpu::BindGroupEntry { binding: 0, resource: buf.as_entire_binding() }],
+                    entries: &[wgpu::BindGroupEntry { binding: UNIFORM_BINDING, resource: buf.as_entire_binding() }],
                 })
             })
             .collect();

@@ -7,33 +7,10 @@ use super::EmitError;
 use spirv_tools::opt::Optimizer;
 use spirv_tools::val::Validator;
 
-/// Which spirv-opt recipe `weft build --optimize` runs on the SPIR-V.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Optimize {
-    /// spirv-opt `-O`: fewer instructions executed.
-    Performance,
-    /// spirv-opt `-Os`: a smaller module.
-    Size,
-}
-
-impl Optimize {
-    /// The recipe named `s` (`performance` or `size`).
-    pub fn parse(s: &str) -> Option<Optimize> {
-        match s {
-            "performance" => Some(Optimize::Performance),
-            "size" => Some(Optimize::Size),
-            _ => None,
-        }
-    }
-
-    /// The name the command line and the manifest use.
-    pub fn name(self) -> &'static str {
-        match self {
-            Optimize::Performance => "performance",
-            Optimize::Size => "size",
-        }
-    }
-}
+/// Which spirv-opt recipe `weft build --optimize` runs on the SPIR-V: the manifest's
+/// `build.optimize` type itself (`performance` is `-O`, `size` is `-Os`; one text table, in
+/// weft-interface).
+pub use weft_interface::SpirvOptimize as Optimize;
 
 const MISSING: &str = "SPIR-V optimisation runs SPIRV-Tools (spirv-opt and spirv-val), which is not installed: apt-get install spirv-tools";
 

@@ -16,6 +16,26 @@ pub fn is_identifier(s: &str) -> bool {
         && s.len() <= 64
 }
 
+/// The value of an enumeration a material file spells `text`: its manifest name (the one
+/// text table, in weft-interface) or one of the material format's `aliases`.
+fn spelled<T: Copy>(values: &[T], name: fn(T) -> &'static str, aliases: &[(&str, T)], text: &str) -> Option<T> {
+    values
+        .iter()
+        .copied()
+        .find(|v| name(*v) == text)
+        .or_else(|| aliases.iter().find(|(a, _)| *a == text).map(|(_, v)| *v))
+}
+
+/// "`a`, `b` or `c`": the manifest names of `values`, for an error's label.
+fn expected<T: Copy>(values: &[T], name: fn(T) -> &'static str) -> String {
+    let names: Vec<String> = values.iter().map(|v| format!("`{}`", name(*v))).collect();
+    match names.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
 /// The merge of one file: where it is, and where its diagnostics go.
 pub(super) struct Cx<'a> {
     pub(super) sources: &'a SourceMap,
@@ -206,17 +226,12 @@ impl Cx<'_> {
             blend: blend.as_ref().and_then(|b| self.blend(b)),
             depth_write: depth_write.as_ref().map(|d| *d.get_ref()),
             cull: cull.as_ref().and_then(|c| {
-                let v = match c.get_ref().as_str() {
-                    "back" => Some(Cull::Back),
-                    "front" => Some(Cull::Front),
-                    "none" | "off" => Some(Cull::None),
-                    _ => None,
-                };
+                let v = spelled(Cull::VALUES, Cull::name, &[("off", Cull::None)], c.get_ref());
                 if v.is_none() {
                     let sp = self.span(c);
                     self.err(
                         Diagnostic::error(Code::InvalidRenderState, format!("unknown cull mode `{}`", c.get_ref()))
-                            .at(sp, "expected one of `back`, `front`, `none`"),
+                            .at(sp, format!("expected {}", expected(Cull::VALUES, Cull::name))),
                     );
                 }
                 v
@@ -625,14 +640,16 @@ impl Cx<'_> {
             }
         }
         if let Some(mode) = &rf.mode {
-            feat.mode = match mode.get_ref().as_str() {
-                "static" => FeatureMode::Static,
-                "dynamic" => FeatureMode::Dynamic,
-                other => {
+            feat.mode = match spelled(FeatureMode::VALUES, FeatureMode::name, &[], mode.get_ref()) {
+                Some(m) => m,
+                None => {
                     let sp = self.span(mode);
                     self.err(
-                        Diagnostic::error(Code::UnknownFeatureMode, format!("unknown feature mode `{other}`"))
-                            .at(sp, "expected `static` or `dynamic`"),
+                        Diagnostic::error(
+                            Code::UnknownFeatureMode,
+                            format!("unknown feature mode `{}`", mode.get_ref()),
+                        )
+                        .at(sp, format!("expected {}", expected(FeatureMode::VALUES, FeatureMode::name))),
                     );
                     feat.mode
                 }
@@ -734,14 +751,13 @@ impl Cx<'_> {
             },
         };
         if let Some(d) = &rt.dimension {
-            tex.dim = match d.get_ref().as_str() {
-                "2d" => TextureDimension::D2,
-                "cube" => TextureDimension::Cube,
-                other => {
+            tex.dim = match spelled(TextureDimension::VALUES, TextureDimension::name, &[], d.get_ref()) {
+                Some(dim) => dim,
+                None => {
                     let sp = self.span(d);
                     self.err(
-                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture dimension `{other}`"))
-                            .at(sp, "expected `2d` or `cube`"),
+                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture dimension `{}`", d.get_ref()))
+                            .at(sp, format!("expected {}", expected(TextureDimension::VALUES, TextureDimension::name))),
                     );
                     tex.dim
                 }
@@ -749,14 +765,13 @@ impl Cx<'_> {
         }
         match &rt.color {
             Some(c) => {
-                tex.color = match c.get_ref().as_str() {
-                    "srgb" => ColorSpace::Srgb,
-                    "linear" => ColorSpace::Linear,
-                    other => {
+                tex.color = match spelled(ColorSpace::VALUES, ColorSpace::name, &[], c.get_ref()) {
+                    Some(space) => space,
+                    None => {
                         let sp = self.span(c);
                         self.err(
-                            Diagnostic::error(Code::InvalidTexture, format!("unknown colour space `{other}`"))
-                                .at(sp, "expected `srgb` or `linear`"),
+                            Diagnostic::error(Code::InvalidTexture, format!("unknown colour space `{}`", c.get_ref()))
+                                .at(sp, format!("expected {}", expected(ColorSpace::VALUES, ColorSpace::name))),
                         );
                         tex.color
                     }
@@ -772,16 +787,14 @@ impl Cx<'_> {
             None => {}
         }
         if let Some(f) = &rt.fallback {
-            tex.fallback = match f.get_ref().as_str() {
-                "white" => Fallback::White,
-                "black" => Fallback::Black,
-                "grey" | "gray" => Fallback::Grey,
-                "normal" | "bump" => Fallback::Normal,
-                other => {
+            let aliases = [("gray", Fallback::Grey), ("bump", Fallback::Normal)];
+            tex.fallback = match spelled(Fallback::VALUES, Fallback::name, &aliases, f.get_ref()) {
+                Some(fallback) => fallback,
+                None => {
                     let sp = self.span(f);
                     self.err(
-                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture fallback `{other}`"))
-                            .at(sp, "expected `white`, `black`, `grey` or `normal`"),
+                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture fallback `{}`", f.get_ref()))
+                            .at(sp, format!("expected {}", expected(Fallback::VALUES, Fallback::name))),
                     );
                     tex.fallback
                 }

@@ -458,10 +458,7 @@ pub fn manifest(program: &Program, materials: Vec<wi::Material>, options: &crate
             all_variants: options.all_variants,
             max_variants: options.max_variants,
             selected: options.selection.is_some(),
-            optimize: options.optimize.map(|o| match o {
-                crate::emit::Optimize::Performance => wi::SpirvOptimize::Performance,
-                crate::emit::Optimize::Size => wi::SpirvOptimize::Size,
-            }),
+            optimize: options.optimize,
             // Set by the build, which knows every material's fingerprint.
             shard: None,
         }),
