@@ -35,6 +35,6 @@ pub use error::{Error, Result};
 pub use gpu::Gpu;
 pub use library::{Library, MaterialInstance, Value};
 pub use mesh::Mesh;
-pub use render::{tone_map, DrawStats, Renderer, ShaderSource, ShellDraws};
+pub use render::{tone_map, DrawBytes, DrawStats, Renderer, ShaderSource, ShellDraws, UniformBytes};
 pub use scene::{Aov, Camera, DirectionalLight, Environment, Object, PointLight, Scene};
 pub use texture::{ColorSpace, Image, Pixels, Texture};

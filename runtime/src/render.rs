@@ -143,6 +143,28 @@ impl ShaderSource {
     }
 }
 
+/// What [`Renderer::uniform_bytes`] gives.
+#[derive(Clone, Debug)]
+pub struct UniformBytes {
+    /// `FrameUniforms` at the manifest's offsets.
+    pub frame: Vec<u8>,
+    /// Every draw, in drawing order.
+    pub draws: Vec<DrawBytes>,
+}
+
+/// One draw's [`UniformBytes`].
+#[derive(Clone, Debug)]
+pub struct DrawBytes {
+    /// Index of the object in the scene.
+    pub object: usize,
+    /// Index of the pass in its variant's passes.
+    pub pass: usize,
+    /// Instances drawn (shell layers; 1 for a plain pass).
+    pub instances: u32,
+    /// `DrawUniforms` at the manifest's offsets.
+    pub bytes: Vec<u8>,
+}
+
 /// How a shell pass (fur) issues its layers. Both give the same image: the vertex stage
 /// takes the layer from the instance index, which counts from `first_instance`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -687,6 +709,26 @@ impl<'g> Renderer<'g> {
     /// Renders `scene` at `width` x `height`: the draw list in queue order, each draw's
     /// pipeline and bind groups, one forward pass, and the HDR image read back (linear RGBA,
     /// from the f16 target).
+    /// The uniform bytes [`Renderer::render`] uploads for `scene` at `width` x `height`:
+    /// `FrameUniforms`, and per draw in drawing order its object, pass, instance count and
+    /// `DrawUniforms` (material blocks are [`MaterialInstance::block_bytes`]). For engines
+    /// checking their own bytes against weft-runtime's, and for the desktop-GL test.
+    pub fn uniform_bytes(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<UniformBytes> {
+        self.check_size(width, height)?;
+        self.use_environment(&scene.environment)?;
+        let mut draws = Vec::new();
+        for d in draw_list(scene)? {
+            let o = &scene.objects[d.object];
+            draws.push(DrawBytes {
+                object: d.object,
+                pass: d.pass,
+                instances: d.instances,
+                bytes: self.draw_bytes(lib, o.transform, d.shells)?,
+            });
+        }
+        Ok(UniformBytes { frame: self.frame_bytes(lib, scene, width as f32 / height as f32)?, draws })
+    }
+
     pub fn render(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<Image> {
         self.check_size(width, height)?;
         let aspect = width as f32 / height as f32;
