@@ -1,5 +1,5 @@
-// weft.js: the web twin of weft-runtime. A dependency-free ES module (serve it as-is, no
-// bundler) that opens a library written by `weft build` (manifest format 3), checks every
+// weft.js: the web twin of weft-runtime. A dependency-free ES module (serve it as-is, with
+// the generated weft-abi.js and weft-sky.js beside it; no bundler) that opens a library written by `weft build` (manifest format 3), checks every
 // value it is given exactly as the Rust runtime does, and draws materials with WebGPU from
 // the WGSL or, where `navigator.gpu` is absent, with WebGL2 from the GLSL ES 3.00 files.
 //
@@ -18,6 +18,7 @@
 // pre-exposure, as `weft render`) and sRGB-encoded.
 
 import * as abi from './weft-abi.js';
+import { SKY_SH } from './weft-sky.js';
 
 /** The manifest format this module reads, bind groups of the engine ABI, bytes per vertex
  * and the file-name hash length: the contract's (web/weft-abi.js, generated from Rust). */
@@ -749,8 +750,8 @@ export function shadeSh9(sh, [x, y, z]) {
 /**
  * weft-runtime's environment: the sky as an equirectangular linear HDR map of `width` x
  * `width / 2`, mip i prefiltered with a GGX lobe for Unity's mapping (mip = r' * 6,
- * r' = r (1.7 - 0.7 r)), and its diffuse ambient projected from a 512 x 256 grid as the
- * runtime does. `{width, height, levels: [Float32Array RGBA per mip], sh: Float32Array(28)}`.
+ * r' = r (1.7 - 0.7 r)), and its diffuse ambient: weft-runtime's, from a 512 x 256 grid
+ * (shipped in web/weft-sky.js). `{width, height, levels: [Float32Array RGBA per mip], sh: Float32Array(28)}`.
  */
 export function skyEnvironment(width = 256) {
   const levels = [];
@@ -771,7 +772,9 @@ export function skyEnvironment(width = 256) {
     h = Math.max(h >> 1, 1);
     level++;
   }
-  return { width, height: Math.max(width >> 1, 1), levels, sh: shAmbient(512, 256, sky) };
+  // The ambient is weft-runtime's, shipped as data (web/weft-sky.js); `shAmbient` computes
+  // the same for other environments, and the browser tests check the two agree.
+  return { width, height: Math.max(width >> 1, 1), levels, sh: new Float32Array(SKY_SH) };
 }
 
 let defaultSky = null;
