@@ -915,3 +915,52 @@ fn surface(s: inout Surface) {
     assert!(!stderr.contains("`tint = on` gives"), "tint changes the program: {stderr}");
     assert!(out.join("manifest.json").is_file());
 }
+
+/// A texture sampled only into a value nothing reads (here: an argument the helper ignores
+/// when `plain` is on) is a warning (E0608) naming the texture and the variants.
+#[test]
+fn a_texture_sampled_into_nothing_is_a_warning() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let src = tmp.path().join("src");
+    std::fs::create_dir_all(&src).expect("mkdir");
+    std::fs::write(
+        src.join("deadtex.toml"),
+        r#"[material]
+name = "deadtex"
+extends = "weft:standard"
+
+[textures.mask]
+color = "linear"
+
+[features.plain]
+values = [false, true]
+
+[variants]
+build = ["plain"]
+
+[code]
+surface = '''
+fn tint_by(c: vec3<f32>, m: f32) -> vec3<f32> {
+    if feature.plain {
+        return c;
+    }
+    return c * m;
+}
+
+fn surface(s: inout Surface) {
+    let m = sample(mask, s.uv).r;
+    s.albedo = tint_by(s.albedo, m);
+}
+'''
+"#,
+    )
+    .expect("write");
+    let out = tmp.path().join("out");
+    let o = weft(&["build", &src.to_string_lossy(), "-o", &out.to_string_lossy()]);
+    let stderr = text(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("warning[E0608]: texture `mask` is sampled only into values nothing reads"), "{stderr}");
+    assert!(stderr.contains("in the variants plain=on (other features"), "{stderr}");
+    // Where the helper reads it (plain = off), nothing is reported.
+    assert!(!stderr.contains("plain=off"), "{stderr}");
+}

@@ -218,6 +218,8 @@ codes! {
         fix: "Correct the name or add the material to the build.";
     RedundantFeatureValue = "E0607", "two values of a static feature give the same shaders (a warning)",
         fix: "The variants are duplicates: exclude the combination (`excludes` in `[features.NAME]`) or make the value change the program; a texture it binds does nothing there.";
+    DeadTextureSample = "E0608", "a texture is sampled into a value nothing reads (a warning)",
+        fix: "Use the value, or sample the texture only where it is read: the variant binds a texture that does nothing, and drivers drop its sampler.";
 
     // Builds and output directories.
     NoMaterials = "E0701", "nothing to build",
