@@ -68,7 +68,10 @@ fn args_want_json() -> bool {
 enum Command {
     /// Compile every material in DIR (default `materials`) into OUT (default `shaders-out`).
     Build {
+        /// The folder of material files (`*.toml`) to build (default `materials`).
         dir: Option<PathBuf>,
+        /// The output folder, replaced as a whole (default `shaders-out`); it must not be the
+        /// material folder or lie inside it.
         #[arg(short, long)]
         out: Option<PathBuf>,
         /// Comma-separated: wgsl,spirv,glsl,glsl-es,hlsl,msl (the default: all of these), and
@@ -135,6 +138,7 @@ enum Command {
     },
     /// Check materials and print diagnostics; write nothing.
     Check {
+        /// Material files (`*.toml`) to check.
         #[arg(required = true)]
         files: Vec<PathBuf>,
         /// Also lower and validate every variant (not only the default filter).
@@ -183,7 +187,40 @@ enum Command {
     View(view::ViewArgs),
 }
 
+/// A Unix tool's process setup: a closed stdout (`weft variants ... | head`) ends the command
+/// quietly with SIGPIPE's status, as `ls | head` does, instead of Rust's panic or an error;
+/// and Mesa gets a private runtime directory when the environment has none (it warns on
+/// every GPU command otherwise).
+fn behave_like_a_unix_tool() {
+    #[cfg(unix)]
+    // SAFETY: at the start of main, before any thread exists; SIG_DFL is always valid.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+    #[cfg(unix)]
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        use std::os::unix::fs::PermissionsExt;
+        // One per user, private (0700), reused by every run: nothing accumulates.
+        // SAFETY: getuid has no preconditions.
+        let dir = std::env::temp_dir().join(format!("weft-runtime-{}", unsafe { libc::getuid() }));
+        let private = std::fs::create_dir_all(&dir)
+            .and_then(|()| std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o700)))
+            .is_ok();
+        if private {
+            // Single-threaded still (see above). Mesa only needs a writable directory.
+            std::env::set_var("XDG_RUNTIME_DIR", &dir);
+        }
+    }
+}
+
 fn main() -> ExitCode {
+    behave_like_a_unix_tool();
+    // Bare `weft`: the help, as help (stdout, exit 0).
+    if std::env::args_os().len() == 1 {
+        use clap::CommandFactory;
+        let _ = Cli::command().print_long_help();
+        return ExitCode::SUCCESS;
+    }
     // Usage errors are user errors (exit 1); 2 is kept for bugs in weft.
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,

@@ -227,6 +227,13 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
     // An `.exr` is linear (beauty before tone mapping); `--aov all` writes every AOV into one.
     let exr = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("exr"));
+    let png = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !exr && !png {
+        return Err(user(format!(
+            "`{}`: weft render writes `.png` (tone-mapped sRGB) or `.exr` (linear); name the file with one of them",
+            args.out.display()
+        )));
+    }
     let aovs: Vec<Aov> = match args.aov.as_str() {
         "all" if exr => Aov::ALL.to_vec(),
         "all" => return Err(user("`--aov all` writes every AOV as a layer of one OpenEXR file: use `-o NAME.exr`")),

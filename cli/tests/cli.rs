@@ -964,3 +964,73 @@ fn surface(s: inout Surface) {
     // Where the helper reads it (plain = off), nothing is reported.
     assert!(!stderr.contains("plain=off"), "{stderr}");
 }
+
+/// A Unix tool: a closed stdout ends a command quietly with SIGPIPE's status (as `ls | head`),
+/// not with a panic or an error message.
+#[cfg(unix)]
+#[test]
+fn a_closed_stdout_ends_a_command_quietly() {
+    use std::io::Read;
+    use std::os::unix::process::ExitStatusExt;
+    for args in [&["variants", "materials/laser.toml"][..], &["info", "shaders-out", "--json"][..]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_weft"))
+            .args(args)
+            .current_dir(root())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("spawn");
+        let mut first = [0u8; 16];
+        child.stdout.take().expect("stdout").read_exact(&mut first).expect("some output");
+        // The pipe is closed here (the reader is dropped), as `head` does.
+        let out = child.wait_with_output().expect("wait");
+        assert_eq!(out.status.signal(), Some(libc_sigpipe()), "{args:?}: {:?}", out.status);
+        assert!(out.stderr.is_empty(), "{args:?}: {}", text(&out.stderr));
+    }
+}
+
+#[cfg(unix)]
+fn libc_sigpipe() -> i32 {
+    13
+}
+
+/// Help is help: bare `weft` prints it on stdout with status 0; every argument of build and
+/// check has a line of help.
+#[test]
+fn help_is_printed_as_help_and_describes_every_argument() {
+    let o = weft(&[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("Usage: weft"), "{}", text(&o.stdout));
+    assert!(o.stderr.is_empty(), "{}", text(&o.stderr));
+    let build = text(&weft(&["build", "--help"]).stdout);
+    for line in ["[DIR]  The folder of material files", "-o, --out <OUT>"] {
+        assert!(build.contains(line), "build --help lacks `{line}`:\n{build}");
+    }
+    assert!(build.contains("The output folder"), "{build}");
+    let check = text(&weft(&["check", "--help"]).stdout);
+    assert!(check.contains("<FILES>...  Material files"), "{check}");
+}
+
+/// Paths that do not exist say so; an image name weft cannot write is refused, not written
+/// as a PNG; a render without XDG_RUNTIME_DIR prints no driver noise.
+#[test]
+fn missing_paths_unknown_image_formats_and_a_quiet_driver() {
+    let o = weft(&["info", "no/such/library"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("`no/such/library` does not exist"), "{}", text(&o.stderr));
+    let tmp = tempfile::tempdir().expect("tmp");
+    let jpg = tmp.path().join("x.jpg");
+    let o = weft(&["render", "standard", "--size", "16", "-o", &jpg.to_string_lossy()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("writes `.png` (tone-mapped sRGB) or `.exr` (linear)"), "{}", text(&o.stderr));
+    assert!(!jpg.exists(), "nothing is written");
+    let png = tmp.path().join("x.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["render", "standard", "--size", "16", "-o", &png.to_string_lossy()])
+        .current_dir(root())
+        .env_remove("XDG_RUNTIME_DIR")
+        .output()
+        .expect("run weft");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(!text(&o.stderr).contains("XDG_RUNTIME_DIR"), "{}", text(&o.stderr));
+}

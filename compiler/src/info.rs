@@ -26,6 +26,12 @@ pub struct Library {
 pub fn open(dir: &Path) -> Result<Library, Diagnostic> {
     let path = dir.join("manifest.json");
     let shown = dir.display();
+    if !dir.exists() {
+        return Err(error(
+            Code::InvalidLibrary,
+            format!("`{shown}` does not exist; give the folder `weft build` wrote (`weft build -o DIR`)"),
+        ));
+    }
     if !dir.is_dir() {
         return Err(error(
             Code::InvalidLibrary,
