@@ -225,6 +225,8 @@ fn refuse_overwriting_an_input(args: &RenderArgs) -> Result<(), Failure> {
 
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
+    // An input named as the output is the worse mistake: say that first.
+    refuse_overwriting_an_input(&args)?;
     // An `.exr` is linear (beauty before tone mapping); `--aov all` writes every AOV into one.
     let exr = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("exr"));
     let png = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
@@ -249,7 +251,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     // Refused before any work: an output that is not a regular file, a size the device
     // cannot render.
     weft_runtime::files::check_writable(&args.out).map_err(runtime)?;
-    refuse_overwriting_an_input(&args)?;
     // Read before the GPU is opened, so a bad map costs nothing.
     let environment = args.environment.as_ref().map(Environment::from_file).transpose().map_err(runtime)?;
     let gpu = Gpu::new().map_err(runtime)?;
