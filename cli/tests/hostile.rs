@@ -297,8 +297,8 @@ fn fifos_given_as_inputs_never_hang() {
 
 #[test]
 fn usage_errors_exit_1_and_help_exits_0() {
+    // Bare `weft` is help, not an error (cli.rs: help_is_printed_as_help_and_describes_every_argument).
     for args in [
-        vec![],
         vec!["frobnicate"],
         vec!["build", "--max-variants", "-1"],
         vec!["render", "materials/standard.toml"],
