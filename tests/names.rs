@@ -189,7 +189,6 @@ fn keywords_of_every_target_compiler_are_usable_names() {
     let mut checked = 0;
     for f in files_with_suffix(&out, ".hlsl") {
         let path = f.to_string_lossy().to_string();
-        let direct = path.ends_with(".vs.hlsl") || path.ends_with(".ps.hlsl");
         let stages: &[(&str, &str)] = if path.ends_with(".vs.hlsl") {
             &[("vert", "main")]
         } else if path.ends_with(".ps.hlsl") {
@@ -197,7 +196,6 @@ fn keywords_of_every_target_compiler_are_usable_names() {
         } else {
             &[("vert", "vs_main"), ("frag", "fs_main")]
         };
-        let _ = direct;
         for (stage, entry) in stages {
             checked += 1;
             if let Err(e) =

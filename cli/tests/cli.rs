@@ -984,14 +984,9 @@ fn a_closed_stdout_ends_a_command_quietly() {
         child.stdout.take().expect("stdout").read_exact(&mut first).expect("some output");
         // The pipe is closed here (the reader is dropped), as `head` does.
         let out = child.wait_with_output().expect("wait");
-        assert_eq!(out.status.signal(), Some(libc_sigpipe()), "{args:?}: {:?}", out.status);
+        assert_eq!(out.status.signal(), Some(libc::SIGPIPE), "{args:?}: {:?}", out.status);
         assert!(out.stderr.is_empty(), "{args:?}: {}", text(&out.stderr));
     }
-}
-
-#[cfg(unix)]
-fn libc_sigpipe() -> i32 {
-    13
 }
 
 /// Help is help: bare `weft` prints it on stdout with status 0; every argument of build and

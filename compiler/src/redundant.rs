@@ -173,13 +173,9 @@ fn collect(body: &[Stmt], read: &BTreeMap<usize, Vec<bool>>, u: &mut Uses, site:
                 }
             }
             StmtKind::Assign { place, value, .. } => {
-                each_expr(std::slice::from_ref(st), &mut |x| {
-                    if let ExprKind::Local(l) = x.kind {
-                        if std::ptr::eq(x, place) {
-                            u.followed_not.push(l);
-                        }
-                    }
-                });
+                if let ExprKind::Local(l) = place.kind {
+                    u.followed_not.push(l);
+                }
                 expr(place, read, u, site);
                 expr(value, read, u, site);
             }

@@ -347,13 +347,14 @@ impl State {
 
     /// The canonical key of the current static feature values.
     pub fn key(&self, m: &Material) -> String {
-        crate::key::text(
-            m.features
-                .iter()
-                .zip(&self.features)
-                .filter(|(f, _)| f.mode == FeatureMode::Static)
-                .map(|(f, v)| (f.name.as_str(), f.values.get(*v).map_or("", String::as_str))),
-        )
+        let statics: Vec<usize> = m
+            .features
+            .iter()
+            .zip(&self.features)
+            .filter(|(f, _)| f.mode == FeatureMode::Static)
+            .map(|(_, v)| *v)
+            .collect();
+        m.key_text(&statics)
     }
 
     fn write(&mut self, p: &Param, v: Value) -> Result<(), ParamError> {

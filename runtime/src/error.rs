@@ -82,8 +82,6 @@ impl From<weft_interface::params::ParamError> for Error {
     }
 }
 
-/// A " (did you mean `x`?)" hint when a close name exists ([`weft_interface::did_you_mean`],
-/// the rule the compiler's diagnostics use).
-pub(crate) fn hint<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> String {
-    weft_interface::params::hint(name, known)
-}
+/// A " (did you mean `x`?)" hint when a close name exists (the rule the compiler's
+/// diagnostics use).
+pub(crate) use weft_interface::params::hint;

@@ -730,21 +730,18 @@ impl<'g> Renderer<'g> {
     }
 
     pub fn render(&mut self, lib: &Library, scene: &Scene, width: u32, height: u32) -> Result<Image> {
-        self.check_size(width, height)?;
-        let aspect = width as f32 / height as f32;
+        let UniformBytes { frame: frame_bytes, draws } = self.uniform_bytes(lib, scene, width, height)?;
         let mut prepared = Vec::new();
-        for d in draw_list(scene)? {
+        for d in draws {
             let o = &scene.objects[d.object];
             prepared.push(PreparedDraw {
                 pipeline: self.pipeline(lib, &o.material, d.pass)?,
                 material: self.material_bind_group(lib, &o.material)?,
-                draw_bytes: self.draw_bytes(lib, o.transform, d.shells)?,
+                draw_bytes: d.bytes,
                 object: d.object,
                 instances: d.instances,
             });
         }
-        self.use_environment(&scene.environment)?;
-        let frame_bytes = self.frame_bytes(lib, scene, aspect)?;
         let meshes: Vec<Arc<Mesh>> = scene.objects.iter().map(|o| o.mesh.clone()).collect();
         let padded = (width * 8).div_ceil(256) * 256;
         let mut stats = DrawStats::default();

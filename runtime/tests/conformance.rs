@@ -222,12 +222,11 @@ fn text(v: &Json) -> String {
     )
 }
 
-#[test]
-fn the_conformance_vectors_are_what_the_runtime_does() {
-    let path = common::root().join("web/test/conformance.json");
-    let fresh = text(&vectors());
+/// Compares a generated file with the checked-in one; `WEFT_BLESS=1` rewrites it instead.
+fn generated(rel: &str, fresh: &str) {
+    let path = common::root().join(rel);
     if std::env::var_os("WEFT_BLESS").is_some() {
-        std::fs::write(&path, &fresh).expect("web/test is writable");
+        std::fs::write(&path, fresh).expect("web/ is writable");
         return;
     }
     let checked_in = std::fs::read_to_string(&path)
@@ -237,6 +236,12 @@ fn the_conformance_vectors_are_what_the_runtime_does() {
         "{} differs from what weft-runtime does now; review, then WEFT_BLESS=1",
         path.display()
     );
+}
+
+#[test]
+fn the_conformance_vectors_are_what_the_runtime_does() {
+    let fresh = text(&vectors());
+    generated("web/test/conformance.json", &fresh);
     let cases = serde_json::from_str::<Json>(&fresh).expect("JSON")["instances"].as_array().map_or(0, Vec::len);
     assert!(cases > 300, "{cases} vectors");
 }
@@ -246,7 +251,6 @@ fn the_conformance_vectors_are_what_the_runtime_does() {
 /// every page load. Checked like the vectors (`WEFT_BLESS=1` rewrites it).
 #[test]
 fn the_shipped_sky_harmonics_are_the_runtimes() {
-    let path = common::root().join("web/weft-sky.js");
     let sh = weft_runtime::EnvironmentMap::sky(512).expect("the sky").sh().coefficients;
     let values: Vec<String> = sh.iter().flatten().map(|v| format!("{v:?}")).collect();
     let fresh = format!(
@@ -257,11 +261,5 @@ fn the_shipped_sky_harmonics_are_the_runtimes() {
          export const SKY_SH = Object.freeze([\n  {},\n]);\n",
         values.chunks(4).map(|c| c.join(", ")).collect::<Vec<_>>().join(",\n  ")
     );
-    if std::env::var_os("WEFT_BLESS").is_some() {
-        std::fs::write(&path, &fresh).expect("web/ is writable");
-        return;
-    }
-    let checked_in = std::fs::read_to_string(&path)
-        .unwrap_or_else(|_| panic!("{} is missing; generate it with WEFT_BLESS=1", path.display()));
-    assert!(checked_in == fresh, "{} differs from weft-runtime's sky; review, then WEFT_BLESS=1", path.display());
+    generated("web/weft-sky.js", &fresh);
 }
