@@ -378,6 +378,7 @@ fn build(
 ) -> Result<(), Failure> {
     let options = Options { targets: parse_targets(targets)?, ..options };
     let dir = dir.unwrap_or_else(|| PathBuf::from("materials"));
+    let defaulted = out.is_none();
     let out = out.unwrap_or_else(|| PathBuf::from("shaders-out"));
     // A build that runs longer than a second shows a bar on stderr, when stderr is a
     // terminal; logs and pipes get nothing extra.
@@ -419,7 +420,33 @@ fn build(
             println!("{summary}");
             Ok(())
         }
-        Err(f) => Err(Failure { diags: f.diagnostics, sources: Some(f.sources) }),
+        Err(mut f) => {
+            // The default output is `shaders-out` in the current directory; from inside
+            // the material folder that is inside the sources: say which `-o` works.
+            for d in &mut f.diagnostics {
+                if defaulted && d.code == weft_compiler::diag::Code::InvalidOutputDirectory {
+                    let beside = beside_sources(&dir);
+                    d.notes.push(format!(
+                        "help: the default output `shaders-out` is in the current directory; write `weft build {} -o {}`",
+                        dir.display(),
+                        beside.display()
+                    ));
+                }
+            }
+            Err(Failure { diags: f.diagnostics, sources: Some(f.sources) })
+        }
+    }
+}
+
+/// `shaders-out` beside the material folder `dir`, written relative to the current directory
+/// where it can be (`../shaders-out` from inside it).
+fn beside_sources(dir: &Path) -> PathBuf {
+    let Ok(dir) = std::fs::canonicalize(dir) else { return PathBuf::from("../shaders-out") };
+    let Some(parent) = dir.parent() else { return PathBuf::from("shaders-out") };
+    let cwd = std::env::current_dir().and_then(std::fs::canonicalize).unwrap_or_default();
+    match cwd.strip_prefix(parent) {
+        Ok(rest) => rest.components().map(|_| std::path::Component::ParentDir).collect::<PathBuf>().join("shaders-out"),
+        Err(_) => parent.join("shaders-out"),
     }
 }
 

@@ -36,6 +36,11 @@ pub struct RenderArgs {
     /// N or WxH
     #[arg(long, default_value = "512")]
     pub size: String,
+    /// Draw the look-development backdrop behind the subject: a matte checker of 8 x 8 grey
+    /// squares 1.8 units behind it, drawn with the Standard (compiled beside a `.toml`; from
+    /// a library, its `standard`), so sheer fabric and sparkle read against something.
+    #[arg(long)]
+    pub backdrop: bool,
     /// Light without the environment: no reflections and no ambient from it.
     #[arg(long)]
     pub no_environment: bool,
@@ -101,14 +106,19 @@ impl From<String> for CompileFailure {
     }
 }
 
+/// The name of the Standard material compiled beside a material for `--backdrop`.
+pub(crate) const BACKDROP_MATERIAL: &str = "weft_backdrop";
+
 /// Compiles `path` for one picture: only the variant that `features` (NAME=VALUE, toggles
 /// also true/false) and feature-linked `textures` select, so the time to the first pixel does
-/// not grow with the material's variant space. Unknown names are left to the runtime, which
+/// not grow with the material's variant space; with `backdrop`, also the default variant of
+/// `weft:standard` as [`BACKDROP_MATERIAL`]. Unknown names are left to the runtime, which
 /// reports them with did-you-mean hints.
 pub(crate) fn compile_one(
     path: &Path,
     features: &[(String, String)],
     textures: &[String],
+    backdrop: bool,
 ) -> Result<Loaded, CompileFailure> {
     let mut sources = weft_compiler::diag::SourceMap::new();
     let fe = weft_compiler::load(&mut sources, path).map_err(|diagnostics| CompileFailure {
@@ -138,33 +148,47 @@ pub(crate) fn compile_one(
     }
     let key: Vec<String> =
         chosen.iter().map(|(&fi, &vi)| format!("{}={}", m.features[fi].name, m.features[fi].values[vi])).collect();
-    let selection = weft_compiler::variants::Selection::one(&m.name, &key.join(","));
-    build_library(path, Some(selection))
+    let mut selection = weft_compiler::variants::Selection::one(&m.name, &key.join(","));
+    let dir = tempfile::tempdir().map_err(|e| format!("cannot create a temporary directory: {e}"))?;
+    let mut files = vec![path.to_path_buf()];
+    if backdrop {
+        if m.name == BACKDROP_MATERIAL {
+            return Err(
+                format!("`--backdrop` compiles weft:standard as `{BACKDROP_MATERIAL}`: rename this material").into()
+            );
+        }
+        let file = dir.path().join("backdrop.toml");
+        let text = format!("[material]\nname = \"{BACKDROP_MATERIAL}\"\nextends = \"weft:standard\"\n");
+        std::fs::write(&file, text).map_err(|e| format!("cannot write {}: {e}", file.display()))?;
+        files.push(file);
+        selection.keys.insert(BACKDROP_MATERIAL.to_string(), vec![String::new()]);
+    }
+    let name = m.name.clone();
+    build_library(dir, &files, selection, name)
 }
 
-/// Compiles `path` into a temporary WGSL library: the `selection`, or every variant.
-fn build_library(path: &Path, selection: Option<weft_compiler::variants::Selection>) -> Result<Loaded, CompileFailure> {
-    let dir = tempfile::tempdir().map_err(|e| format!("cannot create a temporary directory: {e}"))?;
+/// Compiles the `selection` of `files` into a WGSL library in `dir`; the material drawn is
+/// `name`.
+fn build_library(
+    dir: tempfile::TempDir,
+    files: &[std::path::PathBuf],
+    selection: weft_compiler::variants::Selection,
+    name: String,
+) -> Result<Loaded, CompileFailure> {
     let options = weft_compiler::Options {
-        all_variants: selection.is_none(),
         targets: vec![weft_compiler::Target::Wgsl],
         incremental: false,
-        selection,
+        selection: Some(selection),
         ..Default::default()
     };
     let out = dir.path().join("lib");
-    let summary = weft_compiler::library::build_files(&[path.to_path_buf()], &out, &options)
+    let summary = weft_compiler::library::build_files(files, &out, &options)
         .map_err(|f| CompileFailure { text: f.render(), build: Some(Box::new(f)) })?;
     // The one variant asked for is not allowed (its constraints): say why.
     if let Some(why) = summary.skipped.first() {
         return Err(why.clone().into());
     }
     let lib = Library::open(&out).map_err(|e| e.to_string())?;
-    let name = lib
-        .material_names()
-        .first()
-        .map(|s| s.to_string())
-        .ok_or_else(|| "the file defines no material".to_string())?;
     Ok(Loaded { lib, name, _dir: Some(dir) })
 }
 
@@ -263,7 +287,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
         let textures: Vec<String> =
             args.texture.iter().map(|t| split(t, "--texture").map(|(k, _)| k)).collect::<Result<_, _>>()?;
-        compile_one(Path::new(&args.material), &features, &textures)?
+        compile_one(Path::new(&args.material), &features, &textures, args.backdrop)?
     } else {
         let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
         Loaded { lib: Library::open(&dir).map_err(runtime)?, name: args.material.clone(), _dir: None }
@@ -298,6 +322,14 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     if args.no_environment {
         scene.environment = Environment::off();
     }
+    if args.backdrop {
+        let standard = if loaded._dir.is_some() { BACKDROP_MATERIAL } else { "standard" };
+        let backdrop = lib.instance(standard).map_err(|e| {
+            user(format!("--backdrop draws with the library's `standard` material, which it cannot open: {e}"))
+        })?;
+        scene.add_backdrop(&gpu, backdrop).map_err(runtime)?;
+    }
+    let key = m.variant_key();
     scene.add(mesh, m);
     let mut images = Vec::new();
     for &aov in &aovs {
@@ -311,15 +343,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         let (aov, image) = &images[0];
         weft_runtime::render::write_png(image, *aov, &args.out).map_err(runtime)?;
     }
-    println!(
-        "weft: rendered `{name}` ({}) {width}x{height} on {} -> {}",
-        m_key(&scene),
-        gpu.describe(),
-        args.out.display()
-    );
+    println!("weft: rendered `{name}` ({key}) {width}x{height} on {} -> {}", gpu.describe(), args.out.display());
     Ok(())
-}
-
-fn m_key(scene: &Scene) -> String {
-    scene.objects.first().map(|o| o.material.variant_key()).unwrap_or_default()
 }

@@ -156,7 +156,7 @@ fn an_incremental_build_recompiles_only_the_touched_material_and_matches_a_full_
 
     // One material edited: only its variants compile.
     let gauze = mats.join("gauze.toml");
-    let edited = std::fs::read_to_string(&gauze).expect("read").replace("default = 40.0", "default = 41.0");
+    let edited = std::fs::read_to_string(&gauze).expect("read").replace("default = 1.5\n", "default = 1.6\n");
     std::fs::write(&gauze, edited).expect("write");
     let touched = weft(&["build", &m, "-o", &o]);
     assert!(text(&touched.stdout).contains("3 materials (2 unchanged)"), "{}", text(&touched.stdout));
@@ -1028,4 +1028,91 @@ fn missing_paths_unknown_image_formats_and_a_quiet_driver() {
         .expect("run weft");
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert!(!text(&o.stderr).contains("XDG_RUNTIME_DIR"), "{}", text(&o.stderr));
+}
+
+/// The albedo AOV (16-bit linear) of the ortho sphere's centre pixel, rendered with `args`.
+#[cfg(feature = "render")]
+fn centre_albedo(dir: &Path, args: &[&str]) -> Result<[f32; 3], String> {
+    let out = dir.join("albedo.png");
+    let mut all = vec!["render", "materials/standard.toml", "--camera", "ortho", "--aov", "albedo", "--size", "9"];
+    all.extend_from_slice(args);
+    let out_s = out.to_string_lossy().to_string();
+    all.extend(["-o", &out_s]);
+    let o = weft(&all);
+    if !o.status.success() {
+        return Err(text(&o.stderr));
+    }
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).expect("open")));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("png data");
+    // Pixel (4, 4): RGBA, 16 bits per channel.
+    let px = 4 * info.line_size + 4 * 8;
+    let channel = |c: usize| u16::from_be_bytes([buf[px + 2 * c], buf[px + 2 * c + 1]]) as f32 / 65535.0;
+    Ok([channel(0), channel(1), channel(2)])
+}
+
+/// Colours on the command line are linear numbers, or sRGB written `#rrggbb` or
+/// `srgb(r, g, b)`, converted to linear (0x80 is 0.2159); a malformed one is a user error
+/// that says how to write it.
+#[cfg(feature = "render")]
+#[test]
+fn render_takes_srgb_colour_text_and_converts_it_to_linear() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let hex = centre_albedo(tmp.path(), &["--set", "color=#804020"]).expect("hex renders");
+    let function = centre_albedo(tmp.path(), &["--set", "color=srgb(0.50196, 0.25098, 0.12549)"]).expect("srgb()");
+    let linear = centre_albedo(tmp.path(), &["--set", "color=0.2158605,0.0512695,0.0144438"]).expect("numbers");
+    for c in 0..3 {
+        assert!((hex[c] - linear[c]).abs() < 1e-3, "#804020 is linear {linear:?}, got {hex:?}");
+        assert!((function[c] - linear[c]).abs() < 1e-3, "srgb() is linear {linear:?}, got {function:?}");
+    }
+    assert!((hex[0] - 0.2159).abs() < 2e-3, "not the sRGB value 0.502 itself: {hex:?}");
+    let bad = centre_albedo(tmp.path(), &["--set", "color=#80402"]).expect_err("a 5-digit hex colour");
+    assert!(bad.contains("write #rrggbb or #rrggbbaa"), "{bad}");
+}
+
+/// `--backdrop` draws the checker behind the subject (the background is otherwise clear,
+/// alpha 0), from a `.toml` compiled in memory and from a library alike.
+#[cfg(feature = "render")]
+#[test]
+fn render_backdrop_fills_the_background_with_the_checker() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let corner_alpha = |material: &str, backdrop: bool| {
+        let out = tmp.path().join("alpha.png");
+        let out_s = out.to_string_lossy().to_string();
+        let mut args = vec!["render", material, "--aov", "alpha", "--size", "24", "-o", &out_s];
+        if backdrop {
+            args.push("--backdrop");
+        }
+        let o = weft(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).expect("open")));
+        let mut reader = decoder.read_info().expect("png header");
+        let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+        reader.next_frame(&mut buf).expect("png data");
+        u16::from_be_bytes([buf[0], buf[1]])
+    };
+    assert_eq!(corner_alpha("materials/gauze.toml", false), 0, "no backdrop: a clear background");
+    assert_eq!(corner_alpha("materials/gauze.toml", true), 65535, "the backdrop covers the corner");
+    assert_eq!(corner_alpha("standard", true), 65535, "from shaders-out, with its `standard`");
+}
+
+/// `weft build .` inside the material folder: the default output would lie inside the
+/// sources; the error says which `-o` to use, and that command works.
+#[test]
+fn building_from_inside_the_material_folder_names_the_output_to_use() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let mats = tmp.path().join("mine");
+    std::fs::create_dir_all(&mats).expect("mkdir");
+    std::fs::write(mats.join("plain.toml"), "[material]\nname = \"plain\"\nextends = \"weft:standard\"\n")
+        .expect("write");
+    let run =
+        |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_weft")).args(args).current_dir(&mats).output().expect("run");
+    let o = run(&["build", "."]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = text(&o.stderr);
+    assert!(err.contains("write `weft build . -o ../shaders-out`"), "{err}");
+    let o = run(&["build", ".", "-o", "../shaders-out"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(tmp.path().join("shaders-out/manifest.json").is_file());
 }

@@ -195,8 +195,10 @@ fn saving_the_material_file_reloads_it_and_a_compile_error_keeps_the_last_good_o
     std::thread::sleep(Duration::from_millis(500));
     std::fs::write(&satin, original.replace("[code]", "[code]\nbroken = '''fn ( '''\n")).expect("write");
     wait_for(&rx, "compile error", &mut seen, Duration::from_secs(60));
-    // Then a good one that turns the albedo red.
-    std::fs::write(&satin, format!("{original}\n[params.color]\ndefault = [0.9, 0.05, 0.05, 1.0]\n")).expect("write");
+    // Then a good one that turns the albedo (deep red by default) green.
+    let green = original.replace("default = [0.55, 0.04, 0.12, 1.0]", "default = [0.05, 0.9, 0.05, 1.0]");
+    assert_ne!(green, original, "satin.toml's colour default moved; update this test");
+    std::fs::write(&satin, green).expect("write");
     finish(child, &rx, &mut seen);
     assert!(seen.contains("reloaded"), "{seen}");
     let shown = crop(&read_png(&shot), viewport(&seen));
@@ -209,7 +211,7 @@ fn saving_the_material_file_reloads_it_and_a_compile_error_keeps_the_last_good_o
         }
     }
     assert!(n > 10_000.0, "the sphere is on screen ({n} pixels)");
-    assert!(r / n > g / n + 60.0, "the reloaded albedo is red: mean R {:.0}, G {:.0}", r / n, g / n);
+    assert!(g / n > r / n + 60.0, "the reloaded albedo is green: mean R {:.0}, G {:.0}\n{seen}", r / n, g / n);
 }
 
 #[test]

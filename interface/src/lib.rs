@@ -1347,6 +1347,7 @@ pub struct Uses {
     pub textures: Vec<String>,
 }
 
+pub mod color;
 pub mod javascript;
 pub mod params;
 #[cfg(feature = "schema")]

@@ -80,8 +80,13 @@ impl Value {
         }
     }
 
-    /// Parses command-line text (`2.0`, `0.5,0.5,1`, `true`) as a value of `ty`.
+    /// Parses command-line text (`2.0`, `0.5,0.5,1`, `true`) as a value of `ty`. A colour
+    /// is 3 or 4 linear numbers (RGB, RGBA), or sRGB as `#rrggbb[aa]` or `srgb(r, g, b[, a])`
+    /// ([`crate::color`]), converted to linear.
     pub fn parse(ty: ParamType, text: &str) -> Result<Value, String> {
+        if ty == ParamType::Color && crate::color::is_srgb_form(text) {
+            return crate::color::parse_srgb(text).map(Value::Vec4);
+        }
         let nums = || -> Result<Vec<f32>, String> {
             text.split(',')
                 .map(|s| s.trim().parse::<f32>().map_err(|_| format!("`{text}` is not a number list")))
@@ -114,7 +119,11 @@ impl Value {
                 match v.len() {
                     3 => Value::Vec4([v[0], v[1], v[2], 1.0]),
                     4 => Value::Vec4([v[0], v[1], v[2], v[3]]),
-                    k => return Err(format!("a colour is 3 or 4 numbers, got {k}")),
+                    k => {
+                        return Err(format!(
+                            "a colour is 3 or 4 linear numbers, #rrggbb or srgb(r, g, b), got {k} numbers"
+                        ))
+                    }
                 }
             }
             ParamType::I32 => Value::I32(text.trim().parse().map_err(|_| format!("`{text}` is not an i32"))?),

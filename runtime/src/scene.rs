@@ -233,4 +233,28 @@ impl Scene {
         let last = self.objects.len() - 1;
         &mut self.objects[last]
     }
+
+    /// Adds the look-development backdrop behind a subject at the origin: a 5.2-unit square
+    /// 1.8 units behind it (z = -1.8, facing +z), a matte checker of 8 x 8 squares of sRGB
+    /// 0.5 and 0.16 grey, so sheer fabric and sparkle read against something. `standard` is
+    /// an instance of the Standard material (`weft:standard`, any library); its albedo map
+    /// and smoothness (0.1) are set here.
+    pub fn add_backdrop(&mut self, gpu: &crate::Gpu, mut standard: MaterialInstance) -> crate::Result<()> {
+        const SIDE: u32 = 64;
+        let mut rgba = Vec::with_capacity((SIDE * SIDE * 4) as usize);
+        for y in 0..SIDE {
+            for x in 0..SIDE {
+                let light = (x / (SIDE / 8) + y / (SIDE / 8)).is_multiple_of(2);
+                let c = if light { 128 } else { 41 };
+                rgba.extend([c, c, c, 255]);
+            }
+        }
+        let pixels = crate::Pixels { width: SIDE, height: SIDE, rgba };
+        let checker = crate::Texture::from_pixels(gpu, &pixels, crate::ColorSpace::Srgb, "backdrop checker")?;
+        standard.set("smoothness", 0.1)?;
+        standard.set_texture("albedo_map", checker)?;
+        self.add(Arc::new(Mesh::plane(1)), standard).transform =
+            Mat4::from_translation(Vec3::new(0.0, 0.0, -1.8)) * Mat4::from_scale(Vec3::splat(2.6));
+        Ok(())
+    }
 }

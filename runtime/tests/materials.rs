@@ -121,6 +121,9 @@ fn laser_custom_ramp_is_followed() {
     let ramp =
         Texture::from_pixels(&gpu, &Pixels { width: w, height: 1, rgba }, ColorSpace::Srgb, "ramp").expect("ramp");
     let mut m = lib.instance("laser").expect("laser");
+    // The ramp read once across the sphere's view angle, unsaturated by nothing.
+    m.set("light_span", 1.0).expect("span");
+    m.set("saturation", 1.0).expect("saturation");
     m.set_texture("hue_map", ramp).expect("binding the ramp selects control=custom");
     assert_eq!(m.feature("control").expect("control"), "custom");
     let img = render_on(&gpu, &lib, m.clone(), Aov::Albedo);
@@ -162,6 +165,8 @@ fn laser_offset_map_shifts_the_custom_ramp() {
     let layers = Pixels { width: 1, height: 1, rgba: vec![64, 64, 0, 255] };
     let offsets = Texture::from_pixels(&gpu, &layers, ColorSpace::Linear, "offsets").expect("offsets");
     let mut m = lib.instance("laser").expect("laser");
+    m.set("light_span", 1.0).expect("span");
+    m.set("saturation", 1.0).expect("saturation");
     m.set_texture("hue_map", ramp).expect("ramp");
     m.set_texture("offset_map", offsets).expect("binding the map selects offset_map = on");
     assert_eq!(m.feature("offset_map").expect("offset_map"), "on");
@@ -457,6 +462,8 @@ fn glitter_mask_removes_the_glints() {
 fn strand_highlight(gpu: &Gpu, lib: &Library, light: Vec3, force: Vec3) -> Image {
     let draw = |on: bool| {
         let mut m = lib.instance("fur").expect("fur");
+        let white = Texture::from_pixels(gpu, &Pixels::solid([255; 4]), ColorSpace::Linear, "hair").expect("hair");
+        m.set_texture("layer_map", white).expect("layer map");
         m.set("color", [1.0, 1.0, 1.0, 1.0]).expect("colour");
         m.set("ambient_occlusion", 0.0).expect("ao");
         // Short fur: every shell covers (almost) the pixels of its base point.
@@ -538,4 +545,63 @@ fn fur_strand_highlight_follows_kajiya_kay_and_moves_with_the_light() {
     }
     // Light from the left, then from the right: the highlight crosses over with it.
     assert!(centroids[0] < -0.1 && centroids[1] > 0.1, "highlight centres {centroids:?}");
+}
+
+/// fur.toml's `pcg2d`, on the CPU (u32 arithmetic wraps, as WGSL's does).
+fn pcg2d(x: u32, y: u32) -> (u32, u32) {
+    let m = 1_664_525u32;
+    let (mut a, mut b) = (x.wrapping_mul(m).wrapping_add(1_013_904_223), y.wrapping_mul(m).wrapping_add(1_013_904_223));
+    for _ in 0..2 {
+        a = a.wrapping_add(b.wrapping_mul(m));
+        b = b.wrapping_add(a.wrapping_mul(m));
+        a ^= a >> 16;
+        b ^= b >> 16;
+    }
+    (a, b)
+}
+
+/// Fur on the ortho plane seen head-on, magnified (2 pixels per layer-map cell, so neither
+/// mipmaps nor the procedural noise's lack of them matter), the layer map `layer` or none.
+fn fur_plane(gpu: &Gpu, lib: &Library, layer: Option<Texture>) -> Image {
+    let mut m = lib.instance("fur").expect("fur");
+    m.set("layer_tiling", 0.5).expect("tiling");
+    m.set("fur_length", 0.002).expect("length");
+    m.set("edge_fade", 0.0).expect("edge fade");
+    if let Some(t) = layer {
+        m.set_texture("layer_map", t).expect("layer map");
+    }
+    let mut s = Scene::new(Camera::ortho_front());
+    s.environment = Environment::off();
+    s.add(Arc::new(Mesh::plane(4)), m);
+    Renderer::new(gpu).expect("renderer").render(lib, &s, 128, 128).expect("render")
+}
+
+#[test]
+fn fur_without_a_layer_map_grows_the_documented_procedural_noise() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    // The documented procedural map as a texture: 128 x 128 cells of pcg2d white noise (24
+    // high bits), texel (x, y) = cell (x, y), linear filter, repeat.
+    let noise = |swap: bool| {
+        let mut rgba = Vec::new();
+        for y in 0..128u32 {
+            for x in 0..128u32 {
+                let (a, b) = if swap { (y, x) } else { (x, y) };
+                let n = (pcg2d(a, b).0 >> 8) as f32 / 16_777_215.0;
+                rgba.extend([(n * 255.0).round() as u8, 0, 0, 255]);
+            }
+        }
+        Texture::from_pixels(&gpu, &Pixels { width: 128, height: 128, rgba }, ColorSpace::Linear, "noise")
+            .expect("noise")
+    };
+    let procedural = fur_plane(&gpu, &lib, None);
+    let differing = |other: &Image| {
+        let far = procedural.rgba.iter().zip(&other.rgba).filter(|(a, b)| (0..3).any(|c| (a[c] - b[c]).abs() > 0.05));
+        far.count() as f32 / procedural.rgba.len() as f32
+    };
+    let same = differing(&fur_plane(&gpu, &lib, Some(noise(false))));
+    let other = differing(&fur_plane(&gpu, &lib, Some(noise(true))));
+    // Measured: 0% (the 8-bit texels round to the same side of each shell's threshold) and 55%.
+    assert!(same < 0.02, "the procedural map is the documented noise: {:.1}% of pixels differ", same * 100.0);
+    assert!(other > 0.10, "another noise must differ ({:.1}%), or this test proves nothing", other * 100.0);
 }

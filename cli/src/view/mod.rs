@@ -84,7 +84,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     }
     // Only the variant shown is compiled; picking another compiles it in the background.
     let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
-    let loaded = compile_one(&args.material, &features, &[])?;
+    let loaded = compile_one(&args.material, &features, &[], false)?;
     let mesh = load_mesh(&args.mesh).map_err(user)?;
     let environment = match &args.environment {
         Some(path) => Environment::from_file(path).map_err(|e| user(e.to_string()))?,

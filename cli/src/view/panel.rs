@@ -90,8 +90,11 @@ impl Viewer {
                         &mut c,
                         egui::widgets::color_picker::Alpha::OnlyBlend,
                     );
-                    let rgba = c.to_rgba_unmultiplied();
-                    *v = rgba;
+                    // Only an edit writes back: egui's premultiplied round trip moves
+                    // some values by an ulp, which must not count as the user's change.
+                    if r.changed() {
+                        *v = c.to_rgba_unmultiplied();
+                    }
                     ui.label(&label);
                     r
                 }

@@ -190,7 +190,7 @@ impl Viewer {
         }
         let (tx, path, ctx) = (self.reload.tx.clone(), self.path.clone(), self.ctx.clone());
         std::thread::spawn(move || {
-            let _ = tx.send((what, compile_one(&path, &features, &[]).map_err(|f| f.text)));
+            let _ = tx.send((what, compile_one(&path, &features, &[], false).map_err(|f| f.text)));
             ctx.request_repaint();
         });
     }

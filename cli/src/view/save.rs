@@ -157,14 +157,16 @@ mod tests {
                 .expect("copy");
         }
         let sheen = [("sheen".to_string(), "on".to_string())];
-        let Ok(loaded) = compile_one(&tmp.path().join("satin.toml"), &sheen, &[]) else { panic!("satin compiles") };
+        let Ok(loaded) = compile_one(&tmp.path().join("satin.toml"), &sheen, &[], false) else {
+            panic!("satin compiles")
+        };
         let mut inst = loaded.lib.instance(&loaded.name).expect("instance");
         inst.set("smoothness", 0.25f32).expect("set");
         inst.set("color", [0.5f32, 0.25, 0.125, 1.0]).expect("set");
         inst.set_feature("sheen", "on").expect("feature");
         let text = child_material("satin", "satin_custom", &inst);
         std::fs::write(tmp.path().join("satin_custom.toml"), &text).expect("write");
-        let child = match compile_one(&tmp.path().join("satin_custom.toml"), &[], &[]) {
+        let child = match compile_one(&tmp.path().join("satin_custom.toml"), &[], &[], false) {
             Ok(c) => c,
             Err(f) => panic!("the saved material does not compile:\n{}\n{text}", f.text),
         };

@@ -40,7 +40,7 @@ pub const MAX_TYPE_NESTING: usize = 8;
 /// Parses one `[code]` chunk. `base` is the global offset of byte 0 of `text`.
 pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagnostic> {
     check_nesting(text, base)?;
-    let mut pairs = Grammar::parse(Rule::program, text).map_err(|e| syntax_error(e, base, text.len()))?;
+    let mut pairs = Grammar::parse(Rule::program, text).map_err(|e| syntax_error(e, base, text))?;
     let program = pairs.next().ok_or_else(|| Diagnostic::internal("empty parse"))?;
     let p = P { base, origin };
     let mut items = Vec::new();
@@ -280,8 +280,28 @@ fn rule_name(r: &Rule) -> &'static str {
     }
 }
 
-fn syntax_error(e: pest::error::Error<Rule>, base: u32, len: usize) -> Diagnostic {
+/// Where a statement that lacks its `;` ends, when the parser stopped at the first token of
+/// the next line (`at`) after an expression that could have gone on: the end of the last
+/// token before `at` (skipping blanks and a `//` comment), if that token ends an expression,
+/// as the byte range of its last character.
+fn missing_semicolon(text: &str, at: usize) -> Option<(usize, usize)> {
+    let before = text.get(..at)?;
+    let line_start = before.rfind('\n')?;
+    if !before[line_start..].trim().is_empty() {
+        return None; // the parser stopped inside a line, not at its start
+    }
+    let mut end = before[..line_start].trim_end().len();
+    let prev_line = &before[before[..end].rfind('\n').map_or(0, |i| i + 1)..end];
+    if let Some(comment) = prev_line.find("//") {
+        end = end - prev_line.len() + prev_line[..comment].trim_end().len();
+    }
+    let last = before[..end].chars().next_back()?;
+    (last.is_alphanumeric() || last == '_' || last == ')' || last == ']').then_some((end - last.len_utf8(), end))
+}
+
+fn syntax_error(e: pest::error::Error<Rule>, base: u32, text: &str) -> Diagnostic {
     use pest::error::{ErrorVariant, InputLocation};
+    let len = text.len();
     // One character wide, but never past the end of the text (an error at its very end).
     let (start, end) = match e.location {
         InputLocation::Pos(p) => (p, p + 1),
@@ -305,6 +325,16 @@ fn syntax_error(e: pest::error::Error<Rule>, base: u32, len: usize) -> Diagnosti
         }
         ErrorVariant::CustomError { message } => message.clone(),
     };
+    // A missing `;` is found on the next line, where the expression could have gone on with
+    // an operator: point at the end of the statement instead (as rustc does).
+    if expected.contains("an operator") {
+        if let Some((a, b)) = missing_semicolon(text, start) {
+            let at = Span::new(base + a as u32, base + b as u32);
+            return Diagnostic::error(Code::SyntaxError, "syntax error in shading code: expected `;`")
+                .at(at, "expected `;` after this")
+                .note("help: end the statement with `;`");
+        }
+    }
     Diagnostic::error(Code::SyntaxError, "syntax error in shading code").at(span, format!("expected {expected}"))
 }
 

@@ -72,16 +72,20 @@ impl<'s> Loader<'s> {
                 match self.resolve_extends(ext.get_ref(), path) {
                     None => {
                         stack.pop();
-                        return Err(vec![Diagnostic::error(
+                        let builtins = BUILTINS.iter().map(|(n, _)| format!("weft:{n}")).collect::<Vec<_>>().join(", ");
+                        let d = Diagnostic::error(
                             Code::ExtendsNotFound,
                             format!("material `{}` extends `{}`, which was not found", name, ext.get_ref()),
                         )
                         .at(ext_span, "no such material")
-                        .note(format!(
-                            "looked for `{}.toml` beside this file and for a built-in `weft:NAME` ({})",
-                            ext.get_ref(),
-                            BUILTINS.iter().map(|(n, _)| format!("weft:{n}")).collect::<Vec<_>>().join(", ")
-                        ))]);
+                        .note(match ext.get_ref().strip_prefix("weft:") {
+                            Some(_) => format!("the built-in materials are {builtins}"),
+                            None => format!(
+                                "looked for `{}.toml` beside this file and for a built-in `weft:NAME` ({builtins})",
+                                ext.get_ref()
+                            ),
+                        });
+                        return Err(vec![extends_fix(d, ext.get_ref(), path)]);
                     }
                     Some(origin) => {
                         if let Some(last) = stack.last_mut() {
@@ -160,6 +164,41 @@ impl<'s> Loader<'s> {
         let dir = from.parent()?;
         let candidate = dir.join(format!("{name}.toml"));
         candidate.is_file().then_some(Origin::File(candidate))
+    }
+}
+
+/// The fix for an `extends` that names nothing: the built-in's `weft:` spelling for a bare
+/// built-in name, else the closest sibling file or built-in.
+fn extends_fix(d: Diagnostic, ext: &str, from: &Path) -> Diagnostic {
+    if let Some((n, _)) = BUILTINS.iter().find(|(n, _)| *n == ext) {
+        return d.note(format!(
+            "help: write `extends = \"weft:{n}\"`: the built-in, which works wherever the file lies (there is no `{n}.toml` beside this one)"
+        ));
+    }
+    // Compared without the `weft:` prefix, so `standrad` finds `weft:standard` too.
+    let (bare, builtin_only) = match ext.strip_prefix("weft:") {
+        Some(b) => (b, true),
+        None => (ext, false),
+    };
+    let mut candidates: Vec<(String, String)> =
+        BUILTINS.iter().map(|(n, _)| (n.to_string(), format!("weft:{n}"))).collect();
+    if !builtin_only {
+        let dir = from.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let siblings = std::fs::read_dir(dir).into_iter().flatten().flatten();
+        for entry in siblings {
+            let file = entry.file_name();
+            let Some(stem) = file.to_str().and_then(|f| f.strip_suffix(".toml")) else { continue };
+            if is_identifier(stem) && entry.path() != from {
+                candidates.insert(0, (stem.to_string(), stem.to_string()));
+            }
+        }
+    }
+    match crate::diag::did_you_mean(bare, candidates.iter().map(|(k, _)| k.as_str())) {
+        Some(k) => {
+            let spelled = candidates.iter().find(|(c, _)| c == k).map(|(_, s)| s.as_str()).unwrap_or(k);
+            d.note(format!("help: did you mean `extends = \"{spelled}\"`?"))
+        }
+        None => d,
     }
 }
 
@@ -267,8 +306,21 @@ pub fn parse_raw(sources: &SourceMap, file: FileId) -> Result<RawMaterialFile, V
             Some(r) => d.at(sources.span(file, r), label),
             None => d.note(format!("in {}", sources.name(file))),
         };
+        if let Some((key, known)) = unknown_field(&msg) {
+            if let Some(k) = crate::diag::did_you_mean(key, known.iter().copied()) {
+                d = d.note(format!("help: did you mean `{k}`?"));
+            }
+        }
         vec![d]
     })
+}
+
+/// The key and the allowed keys of serde's "unknown field `x`, expected one of `a`, `b`".
+fn unknown_field(msg: &str) -> Option<(&str, Vec<&str>)> {
+    let rest = msg.lines().next()?.strip_prefix("unknown field `")?;
+    let (key, rest) = rest.split_once('`')?;
+    let known = rest.split('`').skip(1).step_by(2).collect();
+    Some((key, known))
 }
 
 pub(super) fn describe_toml_error(msg: &str) -> (Code, &'static str, String) {

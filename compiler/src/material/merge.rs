@@ -442,9 +442,15 @@ impl Cx<'_> {
         if let Some([lo, hi]) = param.range {
             if let Some(bad) = param.default.iter().find(|v| **v < lo || **v > hi) {
                 let sp = rp.default.as_ref().map(|d| self.span(d)).unwrap_or(key_span);
+                let nearest = bad.clamp(lo, hi);
                 self.err(
                     Diagnostic::error(Code::DefaultOutOfRange, format!("default of `{name}` is outside its range"))
-                        .at(sp, format!("{bad} is not in [{lo}, {hi}]")),
+                        .at(sp, format!("{bad} is not in [{lo}, {hi}]"))
+                        .note(format!(
+                            "help: the nearest value in range is {nearest}; or widen the range to `range = [{}, {}]`",
+                            lo.min(*bad),
+                            hi.max(*bad)
+                        )),
                 );
             }
         }
@@ -464,6 +470,17 @@ impl Cx<'_> {
             (ParamType::I32 | ParamType::U32, toml::Value::Integer(i)) => Some(vec![*i as f64]),
             (ParamType::I32 | ParamType::U32, _) => None,
             (_, val) if n == 1 => number(val).map(|x| vec![x]),
+            (ParamType::Color, toml::Value::String(text)) => match weft_interface::color::parse_srgb(text) {
+                Ok(c) => Some(c.iter().map(|x| f64::from(*x)).collect()),
+                Err(e) => {
+                    self.err(
+                        Diagnostic::error(Code::WrongParamValue, format!("wrong colour for `{name}`"))
+                            .at(sp, e)
+                            .note("a colour is linear [r, g, b] or [r, g, b, a], or sRGB text: \"#cc3322\" or \"srgb(0.8, 0.2, 0.13)\""),
+                    );
+                    return None;
+                }
+            },
             (_, toml::Value::Array(a)) if a.len() == n || (ty == ParamType::Color && a.len() == 3) => {
                 let mut c: Option<Vec<f64>> = a.iter().map(number).collect();
                 if let Some(c) = c.as_mut() {
@@ -479,7 +496,10 @@ impl Cx<'_> {
             ParamType::Bool => "`true` or `false`".to_string(),
             ParamType::I32 | ParamType::U32 => "an integer".to_string(),
             ParamType::F32 => "a number".to_string(),
-            ParamType::Color => "an array of 3 or 4 numbers (linear RGB[A])".to_string(),
+            ParamType::Color => {
+                "an array of 3 or 4 numbers (linear RGB[A]) or sRGB text (\"#cc3322\", \"srgb(0.8, 0.2, 0.13)\")"
+                    .to_string()
+            }
             _ => format!("an array of {n} numbers"),
         };
         let Some(out) = out else {

@@ -288,4 +288,21 @@ mod tests {
         let local = (c.base - sm.base(f)) as usize;
         assert_eq!(&text[local..local + 9], "fn f() {}");
     }
+
+    #[test]
+    fn a_colour_default_may_be_written_as_srgb() {
+        let param = |default: &str| {
+            let text = format!("[material]\nname = \"a\"\n[params.tint]\ntype = \"color\"\ndefault = {default}\n");
+            let mut sm = SourceMap::new();
+            let f = sm.add("a.toml", text);
+            let m = Loader::new(&mut sm).load_file(f, Path::new("a.toml"), &mut Vec::new()).expect("loads");
+            m.params[0].default.clone()
+        };
+        // 0x80 = 128/255 sRGB is 0.2158605 linear; alpha is not encoded.
+        let grey = param("\"#80808040\"");
+        assert!(grey[..3].iter().all(|c| (c - 0.215_860_5).abs() < 1e-6), "{grey:?}");
+        assert!((grey[3] - 64.0 / 255.0).abs() < 1e-6, "{grey:?}");
+        assert_eq!(param("\"srgb(1, 0, 1)\""), vec![1.0, 0.0, 1.0, 1.0]);
+        assert_eq!(param("[0.5, 0.25, 0.125]"), vec![0.5, 0.25, 0.125, 1.0], "numbers stay linear");
+    }
 }

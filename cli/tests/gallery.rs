@@ -1,0 +1,113 @@
+//! The README's gallery is a list of `weft render` commands, and this test runs every one of
+//! them (from the repository root, as a user would) and compares its picture with the file
+//! in `docs/gallery/` (the render tests' per-pixel tolerances and ꟻLIP). So every gallery
+//! picture is a command a user can copy and vary, and none can drift from what weft draws.
+//! A missing picture, or one no command makes, is a failure. `WEFT_BLESS=1` runs the
+//! commands as written, rewriting the pictures: look at them before committing.
+
+#[path = "../../runtime/tests/common/mod.rs"]
+mod common;
+
+use std::process::Command;
+use weft_runtime::Image;
+
+/// The marked block of README.md that holds the gallery's commands.
+const BEGIN: &str = "<!-- gallery commands: cli/tests/gallery.rs runs every line -->";
+const END: &str = "<!-- end of the gallery commands -->";
+
+/// One picture: its name (the file stem in docs/gallery/) and the command's arguments after
+/// `weft`.
+struct GalleryCommand {
+    name: String,
+    args: Vec<String>,
+}
+
+fn readme_commands() -> Vec<GalleryCommand> {
+    let readme = std::fs::read_to_string(common::root().join("README.md")).expect("README.md");
+    let start = readme.find(BEGIN).expect("README.md has the gallery commands' start marker");
+    let end = readme[start..].find(END).expect("README.md has the gallery commands' end marker") + start;
+    let mut out = Vec::new();
+    for line in
+        readme[start + BEGIN.len()..end].lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("```"))
+    {
+        assert!(!line.contains(['"', '\'', '\\']), "keep gallery commands free of quoting: {line}");
+        let words: Vec<String> = line.split_whitespace().map(str::to_string).collect();
+        assert!(words.len() > 2 && words[0] == "weft" && words[1] == "render", "not a `weft render` command: {line}");
+        let o = words.iter().position(|w| w == "-o").unwrap_or_else(|| panic!("no -o in: {line}"));
+        let out_file = words.get(o + 1).unwrap_or_else(|| panic!("-o without a file in: {line}"));
+        let name = out_file
+            .strip_prefix("docs/gallery/")
+            .and_then(|f| f.strip_suffix(".png"))
+            .unwrap_or_else(|| panic!("a gallery command writes docs/gallery/NAME.png: {line}"));
+        out.push(GalleryCommand { name: name.to_string(), args: words[1..].to_vec() });
+    }
+    out
+}
+
+#[test]
+fn every_readme_gallery_command_makes_its_picture() {
+    let root = common::root();
+    let textures = Command::new("python3").arg(root.join("scripts/gallery_textures.py")).arg("--check").output();
+    let textures = textures.expect("python3 runs scripts/gallery_textures.py");
+    assert!(textures.status.success(), "{}", String::from_utf8_lossy(&textures.stderr));
+
+    let bless = std::env::var_os("WEFT_BLESS").is_some();
+    let commands = readme_commands();
+    let dir = root.join("docs/gallery");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .expect("docs/gallery")
+        .filter_map(|e| e.ok()?.file_name().to_str()?.strip_suffix(".png").map(str::to_string))
+        .collect();
+    files.sort();
+    let mut names: Vec<String> = commands.iter().map(|c| c.name.clone()).collect();
+    names.sort();
+    let before = names.len();
+    names.dedup();
+    assert_eq!(before, names.len(), "two gallery commands write one picture");
+    if !bless {
+        assert_eq!(names, files, "the README's gallery commands and the pictures in docs/gallery/ differ");
+    }
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let mut failures = Vec::new();
+    for c in &commands {
+        let fresh = tmp.path().join(format!("{}.png", c.name));
+        let mut args = c.args.clone();
+        if !bless {
+            let o = args.iter().position(|w| w == "-o").expect("-o") + 1;
+            args[o] = fresh.to_string_lossy().into_owned();
+        }
+        let run = Command::new(env!("CARGO_BIN_EXE_weft")).args(&args).current_dir(&root).output().expect("run weft");
+        if !run.status.success() {
+            failures.push(format!(
+                "{}: `weft {}` failed:\n{}",
+                c.name,
+                c.args.join(" "),
+                String::from_utf8_lossy(&run.stderr)
+            ));
+            continue;
+        }
+        if bless {
+            continue;
+        }
+        let got = Image::read_png_linear(&fresh).expect("read the fresh picture");
+        let Ok(want) = Image::read_png_linear(&dir.join(format!("{}.png", c.name))) else {
+            failures.push(format!("{}: docs/gallery/{}.png is missing or unreadable", c.name, c.name));
+            continue;
+        };
+        if (got.width, got.height) != (want.width, want.height) {
+            failures
+                .push(format!("{}: {}x{}, the file is {}x{}", c.name, got.width, got.height, want.width, want.height));
+            continue;
+        }
+        let comparison = common::compare_images(&want, &got);
+        eprintln!("{}: {comparison}", c.name);
+        if !comparison.passes() {
+            failures.push(format!("{}: {comparison}", c.name));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "gallery pictures differ (WEFT_BLESS=1 cargo test -p weft --test gallery, look, commit):\n{}",
+        failures.join("\n")
+    );
+}
