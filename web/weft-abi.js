@@ -3,7 +3,7 @@
 // What each value means: docs/manifest.md.
 
 /** The manifest format the contract describes. */
-export const FORMAT_VERSION = 3;
+export const FORMAT_VERSION = 4;
 /** Hex digits of SHA-256 in a content-addressed file name. */
 export const FILE_HASH_DIGITS = 16;
 /** Bind group of the frame uniforms and the environment. */

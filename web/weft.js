@@ -1,5 +1,5 @@
 // weft.js: the web twin of weft-runtime. A dependency-free ES module (serve it as-is, with
-// the generated weft-abi.js and weft-sky.js beside it; no bundler) that opens a library written by `weft build` (manifest format 3), checks every
+// the generated weft-abi.js and weft-sky.js beside it; no bundler) that opens a library written by `weft build` (manifest format 4), checks every
 // value it is given exactly as the Rust runtime does, and draws materials with WebGPU from
 // the WGSL or, where `navigator.gpu` is absent, with WebGL2 from the GLSL ES 3.00 files.
 //

@@ -24,7 +24,7 @@ use std::collections::BTreeMap;
 /// The manifest format these types describe. Readers refuse any other version (the types
 /// deny unknown fields, and [`read_manifest`] checks the number first so that an old
 /// library gets "rebuild it" rather than a field error).
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 
 /// Hex digits of SHA-256 in a shader file's name: files are content-addressed,
 /// `MATERIAL/HASH.EXT`, where HASH is the first 16 hex digits (64 bits, as cargo names its
@@ -661,6 +661,12 @@ pub struct Material {
     /// The distinct GL resource-name tables; [`Variant::gl_names`] is an index into it.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub gl_names: Vec<StageNames>,
+    /// The user-interface groups of its features, params and textures (their `group` and
+    /// `ui_group`), in the order a panel shows them: the groups the material introduces
+    /// first, then those it inherits (the Standard's `Main maps`, `Secondary maps`), each in
+    /// order of first appearance. Items without a group go after these, in a panel's own
+    /// `Features`, `Parameters` or `Textures` group.
+    pub groups: Vec<String>,
     /// Its name (also the folder of its files).
     pub name: String,
     /// Parameters, in uniform-block order.
@@ -1666,8 +1672,8 @@ mod tests {
     fn manifests_of_another_version_are_refused_before_their_fields() {
         assert_eq!(read_manifest(r#"{"format_version": 2, "materials": "old"}"#), Err(ReadError::Version { found: 2 }));
         assert_eq!(read_manifest(r#"{"materials": []}"#), Err(ReadError::NoVersion));
-        assert!(read_manifest(r#"{"format_version": 3"#).is_err());
-        let e = read_manifest(r#"{"format_version": 3, "materials": []}"#).expect_err("incomplete");
+        assert!(read_manifest(r#"{"format_version": 4"#).is_err());
+        let e = read_manifest(r#"{"format_version": 4, "materials": []}"#).expect_err("incomplete");
         assert!(matches!(e, ReadError::Invalid(ref m) if m.contains("line 1")), "{e}");
         assert!(ReadError::Version { found: 1 }.to_string().contains("weft build"));
     }

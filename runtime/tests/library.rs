@@ -28,18 +28,18 @@ fn truncated_or_foreign_manifests_are_errors() {
     }
     std::fs::write(
         tmp.path().join("manifest.json"),
-        text.replacen("\"format_version\": 3", "\"format_version\": 7", 1),
+        text.replacen("\"format_version\": 4", "\"format_version\": 7", 1),
     )
     .expect("write");
     assert!(matches!(Library::open(tmp.path()), Err(Error::FormatVersion { found: 7, .. })));
-    // A format-2 library (before the complete contract) is refused with what to do.
+    // A format-3 library (before the panel's group order) is refused with what to do.
     std::fs::write(
         tmp.path().join("manifest.json"),
-        text.replacen("\"format_version\": 3", "\"format_version\": 2", 1),
+        text.replacen("\"format_version\": 4", "\"format_version\": 3", 1),
     )
     .expect("write");
-    let err = Library::open(tmp.path()).err().expect("format 2 is refused");
-    assert!(matches!(err, Error::FormatVersion { found: 2, expected: 3, .. }), "{err}");
+    let err = Library::open(tmp.path()).err().expect("format 3 is refused");
+    assert!(matches!(err, Error::FormatVersion { found: 3, expected: 4, .. }), "{err}");
     assert!(err.to_string().contains("weft build"), "{err}");
     // The contract is strict: a misspelled field is an error, not silently ignored.
     std::fs::write(

@@ -10,7 +10,11 @@ const canvas = document.getElementById('canvas');
 const errorBox = document.getElementById('error');
 const controls = document.getElementById('controls');
 const select = document.getElementById('material');
+// URL parameters: `?material=NAME` (default laser) and `?lib=URL` (a library folder, default
+// the repository's shaders-out/), e.g. /web/demo/?material=fur&lib=/my-lib/.
 const params = new URLSearchParams(location.search);
+const DEFAULT_MATERIAL = 'laser';
+const libPath = params.get('lib') ?? '../../shaders-out/';
 
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
 renderer.setPixelRatio(1);
@@ -90,6 +94,10 @@ async function apply(fn) {
 /** The panel of one material, from its manifest entry alone. */
 function buildPanel(info, inst) {
   controls.replaceChildren();
+  // The manifest's panel order: features, then the material's own groups, then the ones it
+  // inherits (the Standard's); groups are created in this order and filled below.
+  if (info.features.some((f) => !f.group)) group('Features');
+  for (const g of info.groups) group(g);
   for (const f of info.features) {
     const s = document.createElement('select');
     s.name = `feature:${f.name}`;
@@ -175,11 +183,19 @@ function pixels() {
 }
 
 const ready = (async () => {
-  lib = await weft.Library.open(params.get('lib') ?? '../../shaders-out/');
+  lib = await weft.Library.open(libPath);
   for (const name of lib.materialNames) select.append(new Option(name, name));
   select.onchange = () => selectMaterial(select.value).catch(showError);
-  select.value = params.get('material') ?? 'satin';
-  await selectMaterial(select.value);
+  // ?material=NAME picks the material; an unknown name is said, with the library's
+  // names, and the page still shows the default one.
+  const wanted = params.get('material') ?? DEFAULT_MATERIAL;
+  const known = lib.materialNames;
+  const name = known.includes(wanted) ? wanted : (known.includes(DEFAULT_MATERIAL) ? DEFAULT_MATERIAL : known[0]);
+  select.value = name;
+  await selectMaterial(name);
+  if (name !== wanted) {
+    showError(`unknown material \`${wanted}\` in ${libPath}${weft.hint(wanted, known)}; it has ${known.join(', ')}. Showing \`${name}\`.`);
+  }
 })().catch((e) => {
   showError(e);
   throw e;

@@ -320,6 +320,26 @@ async function demoChecks() {
     }
     throw new Error(`moving ${slider.name} to ${to} left the picture unchanged`);
   });
+  await check('three.js demo: the material\'s own groups come first', async () => {
+    await demo.selectMaterial('satin');
+    const legends = [...demo.controls.querySelectorAll('fieldset > legend')].map((l) => l.textContent);
+    const want = ['Features', ...demo.instance.info.groups];
+    if (legends.slice(0, want.length).join('|') !== want.join('|')) throw new Error(`groups ${legends.join(', ')}; expected ${want.join(', ')} first`);
+    if (legends[1] !== 'Satin') throw new Error(`the first group after Features is ${legends[1]}, not Satin`);
+    return legends.join(', ');
+  });
+  await check('three.js demo: an unknown ?material= is named and the default is shown', async () => {
+    const other = await frame('/web/demo/index.html?material=satn');
+    const d = other.contentWindow.weftDemo;
+    await d.ready;
+    for (const part of ['unknown material `satn`', 'did you mean `satin`', 'Showing `laser`']) {
+      if (!d.error.includes(part)) throw new Error(`the page shows: ${JSON.stringify(d.error)}; expected ${part}`);
+    }
+    if (d.instance?.info.name !== 'laser') throw new Error(`the page shows ${d.instance?.info.name}`);
+    const select = other.contentDocument.getElementById('material');
+    if (select.value !== 'laser') throw new Error(`the menu shows ${JSON.stringify(select.value)}`);
+    return d.error;
+  });
   await check('three.js demo: a bad library shows its error', async () => {
     const bad = await frame('/web/demo/index.html?lib=/bad/format1/');
     const d = bad.contentWindow.weftDemo;

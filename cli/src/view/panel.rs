@@ -55,6 +55,9 @@ impl Viewer {
             }
             groups.entry(g).or_default().push(p);
         }
+        // The manifest's panel order: the material's own groups first, the Standard's after.
+        let shown = &self.instance.info.groups;
+        order.sort_by_key(|g| shown.iter().position(|x| x == g).unwrap_or(usize::MAX));
         for g in order {
             let Some(list) = groups.get(&g) else { continue };
             egui::CollapsingHeader::new(&g).default_open(true).show(ui, |ui| {

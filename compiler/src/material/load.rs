@@ -135,7 +135,9 @@ impl<'s> Loader<'s> {
             filter: Vec::new(),
             code: Vec::new(),
             name_span,
+            inherited_groups: Vec::new(),
         });
+        m.inherited_groups = m.groups();
         m.name = name.clone();
         m.path = path.to_path_buf();
         m.file = file;

@@ -254,9 +254,33 @@ pub struct Material {
     pub code: Vec<CodeChunk>,
     /// Where its `name` is written.
     pub name_span: Span,
+    /// The user-interface groups its parents' features, params and textures use.
+    pub inherited_groups: Vec<String>,
 }
 
 impl Material {
+    /// The non-empty groups of its features, params and textures, in order of first
+    /// appearance.
+    pub fn groups(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        let all = self.features.iter().map(|f| &f.group);
+        for g in all.chain(self.params.iter().map(|p| &p.group)).chain(self.textures.iter().map(|t| &t.group)) {
+            if !g.is_empty() && !out.contains(g) {
+                out.push(g.clone());
+            }
+        }
+        out
+    }
+
+    /// [`Material::groups`] in the order a user interface shows them: the groups this
+    /// material introduces first (its own controls, where the user looks), then the ones it
+    /// inherits (the Standard's).
+    pub fn display_groups(&self) -> Vec<String> {
+        let (inherited, own): (Vec<String>, Vec<String>) =
+            self.groups().into_iter().partition(|g| self.inherited_groups.contains(g));
+        own.into_iter().chain(inherited).collect()
+    }
+
     /// Index of the feature named `name`.
     pub fn feature(&self, name: &str) -> Option<usize> {
         self.features.iter().position(|f| f.name == name)

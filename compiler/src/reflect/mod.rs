@@ -438,6 +438,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
         features,
         files: file_table.names,
         gl_names,
+        groups: m.display_groups(),
         name: m.name.clone(),
         params,
         passes: pass_lists,
