@@ -17,12 +17,20 @@ RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 cargo clippy --manifest-path tests/fuzz/Cargo.toml --bins --quiet -- -D warnings
 # Mesa warns when XDG_RUNTIME_DIR is unset; give lavapipe a private one.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+# three.js for the browser tests and the newcomer test's demo server.
+[ -d web/node_modules/three ] || npm ci --prefix web --no-audit --no-fund --silent
+# The README's install line works: run as written, plus a debug build in this target dir
+# (seconds: the test build's artifacts), into a throwaway root.
+install_root="$(mktemp -d)"
+$(grep -m1 '^    cargo install --path cli ' README.md | sed 's/#.*//') \
+    --debug --locked --offline --target-dir target --root "$install_root" --quiet
+"$install_root/bin/weft" --help > /dev/null
+rm -rf "$install_root"
 cargo test --workspace
 cargo test --workspace --features weft-runtime/compile --test library from_sources
 # weft.js and the three.js adapter in headless Chromium (WebGPU and WebGL2 on SwiftShader),
 # compared with `weft render` on lavapipe: web/test/run.mjs.
 cargo build --quiet --bin weft
-[ -d web/node_modules/three ] || npm ci --prefix web --no-audit --no-fund --silent
 node web/test/run.mjs
 git diff --exit-code --stat -- shaders-out
 if [ -n "$(git status --porcelain -- shaders-out)" ]; then

@@ -399,7 +399,7 @@ mod tests {
         let text = r#"{"doc":"","extends":[],"features":[
             {"default":"off","doc":"","excludes":[],"group":"","label":"","mode":"dynamic","name":"glow","requires":[],"toggle":true,"uniform_offset":16,"values":["off","on"]},
             {"default":"a","doc":"","excludes":[],"group":"","label":"","mode":"static","name":"look","requires":[],"toggle":false,"uniform_offset":null,"values":["a","b"]}],
-          "files":[],"name":"m",
+          "files":[],"groups":[],"name":"m",
           "params":[{"default":0.5,"doc":"","group":"","label":"","name":"gain","offset":0,"range":[0.0,1.0],"size":4,"type":"f32","unit":null},
                     {"default":[1.0,0.0,0.0,1.0],"doc":"","group":"","label":"","name":"tint","offset":0,"range":null,"size":16,"type":"color","unit":null}],
           "passes":[],"source":"","textures":[],
