@@ -341,7 +341,7 @@ export class MaterialInstance {
         if (f.toggle && (value === true || v === 'true')) v = 'on';
         if (f.toggle && (value === false || v === 'false')) v = 'off';
         const vi = f.values.indexOf(v);
-        if (vi < 0) throw new WeftError('UnknownFeatureValue', `feature \`${name}\` has no value \`${value}\`; values: ${f.values.join(', ')}`);
+        if (vi < 0) throw new WeftError('UnknownFeatureValue', `feature \`${name}\` has no value \`${value}\`${hint(value, f.values)}; values: ${f.values.join(', ')}`);
         this.features[fi] = vi;
         if (f.mode !== 'static') this.#writeDynamic(f, vi);
       }

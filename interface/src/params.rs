@@ -41,8 +41,8 @@ pub enum ParamError {
     NotFinite { name: String, value: f64 },
     /// No feature of this name; `hint` as for parameters.
     UnknownFeature { material: String, name: String, hint: String },
-    /// The feature has no such value; `values` lists its values.
-    UnknownFeatureValue { feature: String, value: String, values: String },
+    /// The feature has no such value; `values` lists its values, `hint` as for parameters.
+    UnknownFeatureValue { feature: String, value: String, values: String, hint: String },
     /// The manifest contradicts itself (a default that does not fit, an offset outside the
     /// block).
     Invalid(String),
@@ -344,6 +344,7 @@ impl State {
                 feature: name.to_string(),
                 value: value.to_string(),
                 values: f.values.join(", "),
+                hint: hint(value, f.values.iter().map(String::as_str)),
             })?;
             next.features[fi] = vi;
             if f.mode != FeatureMode::Static {

@@ -40,8 +40,8 @@ pub enum Error {
     NotFinite { name: String, value: f64 },
     #[error("material `{material}` has no feature `{name}`{hint}")]
     UnknownFeature { material: String, name: String, hint: String },
-    #[error("feature `{feature}` has no value `{value}`; values: {values}")]
-    UnknownFeatureValue { feature: String, value: String, values: String },
+    #[error("feature `{feature}` has no value `{value}`{hint}; values: {values}")]
+    UnknownFeatureValue { feature: String, value: String, values: String, hint: String },
     #[error("variant `{key}` of material `{material}` was not built; build it with `weft build --all-variants` or add it to the material's [variants] build patterns")]
     VariantNotBuilt { material: String, key: String },
     #[error("material `{material}` has no texture `{name}`{hint}")]
@@ -76,7 +76,9 @@ impl From<weft_interface::params::ParamError> for Error {
             P::OutOfRange { name, value, min, max } => Error::OutOfRange { name, value, min, max },
             P::NotFinite { name, value } => Error::NotFinite { name, value },
             P::UnknownFeature { material, name, hint } => Error::UnknownFeature { material, name, hint },
-            P::UnknownFeatureValue { feature, value, values } => Error::UnknownFeatureValue { feature, value, values },
+            P::UnknownFeatureValue { feature, value, values, hint } => {
+                Error::UnknownFeatureValue { feature, value, values, hint }
+            }
             P::Invalid(message) => Error::Invalid(message),
         }
     }

@@ -170,6 +170,8 @@ fn setters_refuse_bad_values() {
     assert!(matches!(m.set("smoothness", 1.5), Err(Error::OutOfRange { .. })));
     assert!(matches!(m.set("smoothness", [1.0, 2.0]), Err(Error::WrongType { .. })));
     assert!(matches!(m.set_feature("alpha_mode", "glass"), Err(Error::UnknownFeatureValue { .. })));
+    let typo = m.set_feature("alpha_mode", "fdae").expect_err("a typo");
+    assert!(typo.to_string().contains("(did you mean `fade`?); values: opaque, cutout, fade, transparent"), "{typo}");
     m.set("smoothness", 0.25).expect("in range");
     assert_eq!(m.get("smoothness").expect("get"), Value::F32(0.25));
     m.set_feature("normal_map", "on").expect("toggle");

@@ -208,6 +208,7 @@ async function main() {
   await check('NaN is refused', () => expectError('NotFinite', ['smoothness'], () => inst.set('smoothness', NaN)));
   await check('an unknown material names the closest one', () => expectError('UnknownMaterial', ['did you mean `satin`'], () => lib.instance('satn')));
   await check('an unknown feature value lists the values', () => expectError('UnknownFeatureValue', ['alpha_mode', 'opaque'], () => inst.setFeature('alpha_mode', 'glass')));
+  await check('an unknown feature value names the closest one', () => expectError('UnknownFeatureValue', ['did you mean `fade`'], () => inst.setFeature('alpha_mode', 'fdae')));
   await check('a texture in the wrong colour space is refused', () => expectError('Invalid', ['srgb', 'linear'], () => inst.setTexture('albedo_map', weft.Texture.solid([1, 2, 3, 255], 'linear'))));
   await check('values round-trip through the uniform block', () => {
     inst.set('smoothness', 0.25);
