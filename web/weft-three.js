@@ -237,6 +237,17 @@ export class WeftMesh extends THREE.Group {
     this.prepared = this.built;
   }
 
+  /**
+   * `prepare` without blocking the page: three.js `compileAsync` links the programs (in
+   * parallel where the driver has KHR_parallel_shader_compile) before the first frame that
+   * draws the mesh, so no frame pays for them.
+   */
+  async prepareAsync(renderer, scene, camera) {
+    await renderer.compileAsync(scene, camera);
+    for (const mesh of this.children) this.#bindBlocks(renderer, mesh.material, mesh.userData.blocks);
+    this.prepared = this.built;
+  }
+
   #bindBlocks(renderer, material, blocks) {
     const gl = renderer.getContext();
     // The program three.js linked for this material: bind its blocks to the group points.

@@ -147,6 +147,28 @@ export class Library {
     return new MaterialInstance(this, this.material(name));
   }
 
+  /**
+   * Every pass of every variant the library holds (what its filters built), as
+   * `{ material, key, pass }` entries for a renderer's `prewarm` (weft-runtime's
+   * `Library::warm_list`).
+   */
+  warmList() {
+    const out = [];
+    for (const m of this.manifest.materials) {
+      for (const v of m.variants) {
+        m.passes[v.passes].forEach((_, pass) => out.push({ material: m.name, key: v.key, pass }));
+      }
+    }
+    return out;
+  }
+
+  /** An instance of `entry.material` in variant `entry.key` (a warm-list entry). */
+  instanceOf(entry) {
+    const inst = this.instance(entry.material);
+    if (entry.key !== 'default') inst.setFeatures(entry.key.split(',').map((kv) => kv.split('=')));
+    return inst;
+  }
+
   /** The layout of an engine struct (`FrameUniforms`, `DrawUniforms`, `PointLight`). */
   struct(name) {
     const s = this.manifest.engine.structs[name];
@@ -930,6 +952,23 @@ fn srgb(v: vec3<f32>) -> vec3<f32> { return select(1.055 * pow(v, vec3(1.0 / 2.4
 // WebGPU
 
 /** Draws weft materials with WebGPU from the library's WGSL. */
+/**
+ * One 4 x 4 frame per variant of `list`, after a prewarm made its pipelines: drivers that
+ * finish a pipeline at its first draw (SwiftShader, llvmpipe) do that now, not in the first
+ * real frame (Unity's `ShaderVariantCollection.WarmUp` draws for the same reason).
+ */
+async function warmUpDraws(renderer, lib, list) {
+  const mesh = Mesh.uvSphere(8, 4);
+  const seen = new Set();
+  for (const e of list) {
+    if (seen.has(`${e.material}|${e.key}`)) continue;
+    seen.add(`${e.material}|${e.key}`);
+    const sc = scene(Camera.orthoFront());
+    sc.objects.push({ mesh, material: lib.instanceOf(e) });
+    await renderer.renderHDR(lib, sc, 4, 4);
+  }
+}
+
 export class WebGPURenderer {
   /** `canvas` may be null for off-screen use (`renderHDR`). */
   static async create(canvas = null, { device = null } = {}) {
@@ -948,6 +987,9 @@ export class WebGPURenderer {
     this.canvas = canvas;
     this.modules = new Map();
     this.pipelines = new Map();
+    this.meshes = new WeakMap();
+    /** Pipelines created while drawing because no `prewarm` had made them. */
+    this.createdOnRenderPath = 0;
     this.textures = new WeakMap();
     this.materialLayouts = new Map();
     const U = GPUShaderStage, VF = U.VERTEX | U.FRAGMENT;
@@ -1020,7 +1062,7 @@ export class WebGPURenderer {
    * from the manifest. Rejects with a WeftError carrying the compiler's messages if the WGSL
    * does not compile or the pipeline does not build.
    */
-  async pipeline(lib, m, passIndex, format = 'rgba16float') {
+  async pipeline(lib, m, passIndex, format = 'rgba16float', { prewarm = false } = {}) {
     const variant = m.variant();
     if (variant.files.wgsl === undefined) throw new WeftError('MissingShader', `${variant.key}: the library has no WGSL for this variant`);
     const path = new URL(lib.path(m.info, variant.files.wgsl), lib.url).href;
@@ -1044,19 +1086,53 @@ export class WebGPURenderer {
     const component = (c) => ({ srcFactor: c.src, dstFactor: c.dst, operation: c.op });
     const blend = pass.blend ? { color: component(pass.blend.color), alpha: component(pass.blend.alpha) } : undefined;
     const layout = this.device.createPipelineLayout({ bindGroupLayouts: [this.frameLayout, this.#materialLayout(m.info), this.drawLayout] });
-    this.device.pushErrorScope('validation');
-    const pipeline = this.device.createRenderPipeline({
+    const descriptor = {
       label: `${m.info.name} / ${variant.key} / ${pass.name}`,
       layout,
       vertex: { module, entryPoint: ep.vertex, buffers: [{ arrayStride: stride, attributes }] },
       fragment: { module, entryPoint: ep.fragment, targets: [{ format, blend }] },
       primitive: { topology: 'triangle-list', cullMode: pass.cull, frontFace: 'ccw' },
       depthStencil: { format: 'depth32float', depthWriteEnabled: pass.depth_write, depthCompare: pass.depth_compare },
-    });
-    const error = await this.device.popErrorScope();
-    if (error) throw new WeftError('BadShader', `${m.info.name} / ${variant.key} (pipeline): ${error.message}`);
+    };
+    let pipeline;
+    if (prewarm) {
+      // Off the render path: the browser compiles it without blocking the page.
+      try {
+        pipeline = await this.device.createRenderPipelineAsync(descriptor);
+      } catch (e) {
+        throw new WeftError('BadShader', `${m.info.name} / ${variant.key} (pipeline): ${e.message}`);
+      }
+    } else {
+      this.device.pushErrorScope('validation');
+      pipeline = this.device.createRenderPipeline(descriptor);
+      const error = await this.device.popErrorScope();
+      if (error) throw new WeftError('BadShader', `${m.info.name} / ${variant.key} (pipeline): ${error.message}`);
+      this.createdOnRenderPath++;
+    }
     this.pipelines.set(key, pipeline);
     return pipeline;
+  }
+
+  /**
+   * Creates the pipelines of `list` (default: every pass of every variant, `lib.warmList()`)
+   * with `createRenderPipelineAsync`, all at once, before the first frame, then draws each
+   * variant once at 4 x 4 (`warmUpDraws`): `render` creates none (`createdOnRenderPath`
+   * stays 0). Resolves with the number made.
+   */
+  async prewarm(lib, list = lib.warmList(), format = 'rgba16float') {
+    const before = this.pipelines.size;
+    // One chain per variant (its passes share a module), the variants in parallel.
+    const byVariant = new Map();
+    for (const e of list) {
+      const k = `${e.material}|${e.key}`;
+      byVariant.set(k, [...(byVariant.get(k) ?? []), e]);
+    }
+    await Promise.all([...byVariant.values()].map(async (entries) => {
+      for (const e of entries) await this.pipeline(lib, lib.instanceOf(e), e.pass, format, { prewarm: true });
+    }));
+    const made = this.pipelines.size - before;
+    await warmUpDraws(this, lib, list);
+    return made;
   }
 
   #materialGroup(m) {
@@ -1081,15 +1157,18 @@ export class WebGPURenderer {
     return buf;
   }
 
+  /** The mesh's buffers on this renderer's device (a mesh may be drawn by several). */
   #mesh(mesh) {
-    if (!mesh._gpu) {
+    let buffers = this.meshes.get(mesh);
+    if (!buffers) {
       const vb = this.device.createBuffer({ size: mesh.vertices.byteLength, usage: GPUBufferUsage.VERTEX | GPUBufferUsage.COPY_DST });
       this.device.queue.writeBuffer(vb, 0, mesh.vertices);
       const ib = this.device.createBuffer({ size: mesh.indices.byteLength, usage: GPUBufferUsage.INDEX | GPUBufferUsage.COPY_DST });
       this.device.queue.writeBuffer(ib, 0, mesh.indices);
-      mesh._gpu = { vb, ib };
+      buffers = { vb, ib };
+      this.meshes.set(mesh, buffers);
     }
-    return mesh._gpu;
+    return buffers;
   }
 
   /** Draws `sc` into a new RGBA16F texture of `width` x `height`; returns it. */
@@ -1238,6 +1317,9 @@ export class WebGL2Renderer {
     this.gl = gl;
     this.canvas = canvas;
     this.programs = new Map();
+    this.meshes = new WeakMap();
+    /** Programs linked while drawing because no `prewarm` had linked them. */
+    this.createdOnRenderPath = 0;
     this.textures = new WeakMap();
     this.setEnvironment(defaultEnvironment());
     this.present = this.#link(PRESENT_VS, PRESENT_FS, 'present');
@@ -1288,12 +1370,13 @@ export class WebGL2Renderer {
    * with a WeftError if a stage does not compile, the pair does not link, or a name the
    * manifest lists does not resolve.
    */
-  async program(lib, m) {
+  async program(lib, m, { prewarm = false } = {}) {
     const variant = m.variant();
     const files = variant.files['glsl-es'];
     if (!files) throw new WeftError('MissingShader', `${variant.key}: the library has no GLSL ES for this variant`);
     const key = files.map((i) => new URL(lib.path(m.info, i), lib.url).href).join('|');
     if (this.programs.has(key)) return this.programs.get(key);
+    if (!prewarm) this.createdOnRenderPath++;
     const [vs, fs] = await Promise.all(files.map((i) => lib.text(m.info, i)));
     const label = `${lib.path(m.info, files[0])} + ${lib.path(m.info, files[1])}`;
     const gl = this.gl;
@@ -1333,6 +1416,25 @@ export class WebGL2Renderer {
     const program = { program: p, blocks, samplers, dropped, label };
     this.programs.set(key, program);
     return program;
+  }
+
+  /**
+   * Links the programs of `list` (default: every variant, `lib.warmList()`) before the first
+   * frame, then draws each variant once at 4 x 4 (`warmUpDraws`): `render` links none
+   * (`createdOnRenderPath` stays 0). A WebGL2 program holds every pass of its variant (the
+   * pass state is set per draw). Resolves with the number linked.
+   */
+  async prewarm(lib, list = lib.warmList()) {
+    const before = this.programs.size;
+    const seen = new Set();
+    for (const e of list) {
+      if (seen.has(`${e.material}|${e.key}`)) continue;
+      seen.add(`${e.material}|${e.key}`);
+      await this.program(lib, lib.instanceOf(e), { prewarm: true });
+    }
+    const made = this.programs.size - before;
+    await warmUpDraws(this, lib, list);
+    return made;
   }
 
   /** std140 offsets of a linked program's block members, by member name (for checks). */
@@ -1382,9 +1484,11 @@ export class WebGL2Renderer {
     return buf;
   }
 
+  /** The mesh's vertex array in this renderer's context (a mesh may be drawn by several). */
   #mesh(lib, mesh) {
     const gl = this.gl;
-    if (!mesh._gl) {
+    let arrays = this.meshes.get(mesh);
+    if (!arrays) {
       const vao = gl.createVertexArray();
       gl.bindVertexArray(vao);
       const vb = gl.createBuffer();
@@ -1398,9 +1502,10 @@ export class WebGL2Renderer {
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, ib);
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
       gl.bindVertexArray(null);
-      mesh._gl = { vao };
+      arrays = { vao };
+      this.meshes.set(mesh, arrays);
     }
-    return mesh._gl;
+    return arrays;
   }
 
   /** Draws `sc` into the bound framebuffer of `width` x `height`. */

@@ -25,7 +25,12 @@ pub struct BenchArgs {
     #[cfg(feature = "render")]
     #[arg(long)]
     pub render: bool,
-    /// Image size for --render.
+    /// Instead: each material's first frame on a cold library (its pipelines compiled in the
+    /// frame) and after `Renderer::prewarm`, against a steady frame of the same scene.
+    #[cfg(feature = "render")]
+    #[arg(long)]
+    pub first_frame: bool,
+    /// Image size for --render and --first-frame.
     #[cfg(feature = "render")]
     #[arg(long, default_value_t = 1024)]
     pub size: u32,
@@ -225,6 +230,10 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     #[cfg(feature = "render")]
     if args.render {
         return crate::render_bench::run(&files, args.size, args.iterations);
+    }
+    #[cfg(feature = "render")]
+    if args.first_frame {
+        return crate::render_bench::first_frame(&files, args.size, args.iterations);
     }
     if args.full_space {
         return full_space(&files);

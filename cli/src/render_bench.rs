@@ -46,7 +46,9 @@ fn frame_and_record(
     Ok((best, record))
 }
 
-pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
+/// The materials' default filters compiled to WGSL in a temporary directory (returned, to
+/// keep it alive) and opened.
+fn wgsl_library(files: &[PathBuf], size: u32) -> Result<(tempfile::TempDir, Library), Failure> {
     if size == 0 || size > 8192 {
         return Err(fail(format!("--size {size} is outside 1..=8192")));
     }
@@ -56,6 +58,64 @@ pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
     weft_compiler::library::build_files(files, &out, &options)
         .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
     let lib = Library::open(&out).map_err(runtime)?;
+    Ok((tmp, lib))
+}
+
+/// `weft bench --first-frame`: per material, the first frame that draws it on a cold
+/// library (pipelines and shader modules created in the frame) and on a library prewarmed
+/// with the material's warm list, each against the best steady frame of the same scene; and
+/// the whole library's prewarm on worker threads.
+pub fn first_frame(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
+    let (tmp, _) = wgsl_library(files, size)?;
+    let open = || Library::open(tmp.path().join("lib")).map_err(runtime);
+    let gpu = Gpu::new().map_err(runtime)?;
+    let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
+    let sphere = Arc::new(Mesh::uv_sphere(128, 64));
+    println!("weft bench --first-frame: {size}x{size} on {}, steady = best of {n} frames", gpu.describe());
+    let whole = open()?;
+    let report = renderer.prewarm(&whole, &whole.warm_list()).map_err(runtime)?;
+    println!(
+        "prewarm of the whole library: {} pipelines in {:.0} ms on {} threads",
+        report.pipelines,
+        report.seconds * 1000.0,
+        report.threads
+    );
+    println!("\n| material | cold first frame | prewarm | prewarmed first frame | steady frame | cold / steady | prewarmed / steady (goal <= 1.2) | created in the frame (cold, prewarmed) |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for name in whole.material_names() {
+        let timed_first = |lib: &Library, renderer: &mut Renderer| -> Result<(Duration, Scene), Failure> {
+            let mut scene = Scene::new(Camera::perspective_default());
+            scene.add(sphere.clone(), lib.instance(name).map_err(runtime)?);
+            let t = Instant::now();
+            renderer.render(lib, &scene, size, size).map_err(runtime)?;
+            Ok((t.elapsed(), scene))
+        };
+        let cold_lib = open()?;
+        let (cold, scene) = timed_first(&cold_lib, &mut renderer)?;
+        let steady = frame_time(&mut renderer, &cold_lib, &scene, size, n)?;
+        let warm_lib = open()?;
+        let key = scene.objects[0].material.variant_key();
+        let list: Vec<_> = warm_lib.warm_list().into_iter().filter(|e| e.material == name && e.key == key).collect();
+        let prewarm = renderer.prewarm(&warm_lib, &list).map_err(runtime)?;
+        let (warm, _) = timed_first(&warm_lib, &mut renderer)?;
+        let ratio = |a: Duration| a.as_secs_f64() / steady.as_secs_f64();
+        println!(
+            "| {name} | {:.1} ms | {:.1} ms | {:.1} ms | {:.1} ms | {:.2} | {:.2} | {}, {} |",
+            ms(cold),
+            prewarm.seconds * 1000.0,
+            ms(warm),
+            ms(steady),
+            ratio(cold),
+            ratio(warm),
+            cold_lib.pipelines_created_on_render_path(),
+            warm_lib.pipelines_created_on_render_path()
+        );
+    }
+    Ok(())
+}
+
+pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
+    let (_tmp, lib) = wgsl_library(files, size)?;
     let gpu = Gpu::new().map_err(runtime)?;
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
     let sphere = Arc::new(Mesh::uv_sphere(128, 64));

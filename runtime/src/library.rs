@@ -188,6 +188,12 @@ impl Library {
     pub fn pipelines_created(&self) -> usize {
         self.cache.lock().map(|c| c.created).unwrap_or(0)
     }
+
+    /// Of [`Library::pipelines_created`], those created while drawing because no
+    /// [`crate::Renderer::prewarm`] had made them (each is a shader compile in a frame).
+    pub fn pipelines_created_on_render_path(&self) -> usize {
+        self.cache.lock().map(|c| c.created_on_render_path).unwrap_or(0)
+    }
 }
 
 use weft_interface::params::State;

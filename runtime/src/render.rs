@@ -7,8 +7,8 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::library::{Library, MaterialInstance};
 use crate::manifest::{
-    BlendFactor, BlendOp, Cull, Fallback, PassInfo, StructInfo, TextureDimension, GROUP_DRAW, GROUP_FRAME,
-    GROUP_MATERIAL,
+    BlendFactor, BlendOp, Cull, Fallback, MaterialInfo, PassInfo, StructInfo, TextureDimension, VariantInfo,
+    GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL,
 };
 use crate::mesh::{Mesh, Vertex};
 use crate::scene::{Aov, Environment, Scene};
@@ -72,6 +72,10 @@ pub struct PipelineCache {
     pipelines: HashMap<(String, String, usize, wgpu::TextureFormat, ShaderSource), Arc<wgpu::RenderPipeline>>,
     /// Number of pipelines created.
     pub created: usize,
+    /// Of those, the ones created while drawing (by [`Renderer::render`] or
+    /// [`Renderer::pipeline`]) because no [`Renderer::prewarm`] had made them: each is a
+    /// shader compile in a frame.
+    pub created_on_render_path: usize,
     /// Every (material, variant key, pass index) drawn, kept across devices (the usage list).
     pub(crate) used: std::collections::BTreeSet<(String, String, usize)>,
     /// The device the cached objects belong to; another device empties the cache.
@@ -383,31 +387,32 @@ impl<'g> Renderer<'g> {
         Ok(t)
     }
 
-    fn material_layout(&self, lib: &Library, m: &MaterialInstance) -> Result<Arc<wgpu::BindGroupLayout>> {
+    fn material_layout(&self, lib: &Library, info: &MaterialInfo) -> Result<Arc<wgpu::BindGroupLayout>> {
         let mut cache = self.cache(lib)?;
-        if let Some(l) = cache.layouts.get(&m.info.name) {
+        if let Some(l) = cache.layouts.get(&info.name) {
             return Ok(l.clone());
         }
         let mut entries = Vec::new();
-        if m.info.uniform_block.is_some() {
+        if info.uniform_block.is_some() {
             entries.push(uniform_entry(UNIFORM_BINDING));
         }
-        for t in &m.info.textures {
+        for t in &info.textures {
             entries.push(texture_entry(t.binding, t.dimension == TextureDimension::Cube));
             entries.push(sampler_entry(t.sampler_binding));
         }
         let layout = self.gpu.scoped("creating a material layout", || {
             self.gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(&m.info.name),
+                label: Some(&info.name),
                 entries: &entries,
             })
         })?;
         let layout = Arc::new(layout);
-        cache.layouts.insert(m.info.name.clone(), layout.clone());
+        cache.layouts.insert(info.name.clone(), layout.clone());
         Ok(layout)
     }
 
-    /// The pipeline of (material, current variant, pass) for the HDR target.
+    /// The pipeline of (material, current variant, pass) for the HDR target, created now if
+    /// no [`Renderer::prewarm`] made it: counted in [`PipelineCache::created_on_render_path`].
     pub fn pipeline(
         &self,
         lib: &Library,
@@ -415,15 +420,25 @@ impl<'g> Renderer<'g> {
         pass_index: usize,
     ) -> Result<Arc<wgpu::RenderPipeline>> {
         let variant = m.variant()?;
-        let key = (m.info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
-        {
-            let mut cache = self.cache(lib)?;
-            cache.used.insert((key.0.clone(), key.1.clone(), pass_index));
-            if let Some(p) = cache.pipelines.get(&key) {
-                return Ok(p.clone());
-            }
+        self.cache(lib)?.used.insert((m.info.name.clone(), variant.key.clone(), pass_index));
+        self.pipeline_of(lib, &m.info, variant, pass_index, true)
+    }
+
+    /// The pipeline of a variant's pass: from the cache, or created (and counted as created
+    /// on the render path when `on_render_path`).
+    pub(crate) fn pipeline_of(
+        &self,
+        lib: &Library,
+        info: &MaterialInfo,
+        variant: &VariantInfo,
+        pass_index: usize,
+        on_render_path: bool,
+    ) -> Result<Arc<wgpu::RenderPipeline>> {
+        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
+        if let Some(p) = self.cache(lib)?.pipelines.get(&key) {
+            return Ok(p.clone());
         }
-        let material_layout = self.material_layout(lib, m)?;
+        let material_layout = self.material_layout(lib, info)?;
         let file = match self.shader_source {
             ShaderSource::Wgsl => variant.files.wgsl,
             ShaderSource::SpirV => variant.files.spirv,
@@ -432,7 +447,7 @@ impl<'g> Renderer<'g> {
             path: variant.key.clone(),
             message: format!("the library has no {:?} for this variant", self.shader_source),
         })?;
-        let path = m.info.path(index).unwrap_or_default();
+        let path = info.path(index).unwrap_or_default();
         let module = {
             let cached = lib
                 .cache
@@ -444,7 +459,7 @@ impl<'g> Renderer<'g> {
             match cached {
                 Some(m) => m,
                 None => {
-                    let (path, bytes) = lib.read_material_file(&m.info, index)?;
+                    let (path, bytes) = lib.read_material_file(info, index)?;
                     let source = match self.shader_source {
                         ShaderSource::Wgsl => wgpu::ShaderSource::Wgsl(
                             String::from_utf8(bytes)
@@ -504,8 +519,7 @@ impl<'g> Renderer<'g> {
                 }
             }
         };
-        let pass = m
-            .info
+        let pass = info
             .passes_of(variant)
             .get(pass_index)
             .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
@@ -518,7 +532,7 @@ impl<'g> Renderer<'g> {
         let ep = self.shader_source.entry_points(lib)?;
         let pipeline = self
             .gpu
-            .scoped(&format!("creating the pipeline of {} / {}", m.info.name, variant.key), || {
+            .scoped(&format!("creating the pipeline of {} / {}", info.name, variant.key), || {
                 let layout = self.gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: None,
                     bind_group_layouts: &group_order([&self.frame_layout, &material_layout, &self.draw_layout]),
@@ -564,15 +578,15 @@ impl<'g> Renderer<'g> {
             })
             .map_err(|e| match e {
                 Error::Gpu { message, .. } => {
-                    Error::BadShader { path: format!("{} / {} (pipeline)", m.info.name, variant.key), message }
+                    Error::BadShader { path: format!("{} / {} (pipeline)", info.name, variant.key), message }
                 }
                 other => other,
             })?;
         let pipeline = Arc::new(pipeline);
         let mut cache = self.cache(lib)?;
         cache.created += 1;
-        cache.pipelines.insert(key, pipeline.clone());
-        Ok(pipeline)
+        cache.created_on_render_path += usize::from(on_render_path);
+        Ok(cache.pipelines.entry(key).or_insert(pipeline).clone())
     }
 
     fn frame_bytes(&self, lib: &Library, scene: &Scene, aspect: f32) -> Result<Vec<u8>> {
@@ -635,7 +649,7 @@ impl<'g> Renderer<'g> {
     }
 
     fn material_bind_group(&mut self, lib: &Library, m: &MaterialInstance) -> Result<wgpu::BindGroup> {
-        let layout = self.material_layout(lib, m)?;
+        let layout = self.material_layout(lib, &m.info)?;
         let mut views = Vec::new();
         for (i, t) in m.info.textures.iter().enumerate() {
             let tex = match m.bound_texture(i) {

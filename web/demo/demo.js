@@ -83,7 +83,7 @@ async function apply(fn) {
   try {
     await fn();
     await current.mesh.update();
-    if (current.mesh.prepared !== current.mesh.built) current.mesh.prepare(renderer, scene, camera);
+    if (current.mesh.prepared !== current.mesh.built) await current.mesh.prepareAsync(renderer, scene, camera);
     showError(null);
   } catch (e) {
     showError(e);
@@ -167,7 +167,7 @@ async function selectMaterial(name) {
   const instance = lib.instance(name);
   const mesh = await WeftMesh.create(lib, instance, geometry);
   scene.add(mesh);
-  mesh.prepare(renderer, scene, camera);
+  await mesh.prepareAsync(renderer, scene, camera);
   current = { instance, mesh };
   buildPanel(instance.info, instance);
   showError(null);

@@ -182,6 +182,37 @@ async function main() {
     });
   }
 
+  // Prewarming: a fresh renderer that prewarms the library creates nothing while drawing
+  // every material; the first frames, cold and prewarmed, against a steady one (measured,
+  // reported, not asserted: BENCHMARKS.md).
+  for (const [kind, make] of [['webgpu', () => weft.WebGPURenderer.create(null, { device: gpu.device })], ['webgl2', () => weft.WebGL2Renderer.create(null)]]) {
+    await check(`${kind}: a prewarmed renderer creates no pipeline while drawing`, async () => {
+      const frame = async (renderer, name) => {
+        const sc = weft.scene(weft.Camera.orthoFront());
+        sc.objects.push({ mesh: sphere, material: lib.instance(name) });
+        const t = performance.now();
+        await renderer.renderHDR(lib, sc, 256, 256);
+        return performance.now() - t;
+      };
+      const cold = await make(), warm = await make();
+      const t = performance.now();
+      const made = await warm.prewarm(lib);
+      const prewarmMs = performance.now() - t;
+      const expected = kind === 'webgpu' ? lib.warmList().length : variants.length;
+      if (made !== expected) throw new Error(`prewarm made ${made}, expected ${expected}`);
+      const rows = [];
+      for (const name of lib.materialNames) {
+        const c = await frame(cold, name), w = await frame(warm, name);
+        let steady = Infinity;
+        for (let i = 0; i < 3; i++) steady = Math.min(steady, await frame(warm, name));
+        rows.push(`${name} ${c.toFixed(0)}/${w.toFixed(0)}/${steady.toFixed(0)}`);
+      }
+      if (warm.createdOnRenderPath !== 0) throw new Error(`${warm.createdOnRenderPath} created while drawing after prewarm`);
+      if (cold.createdOnRenderPath < lib.materialNames.length) throw new Error(`the counter counts: ${cold.createdOnRenderPath}`);
+      return `prewarm ${made} in ${prewarmMs.toFixed(0)} ms; first frame cold/prewarmed/steady ms at 256: ${rows.join(', ')}`;
+    });
+  }
+
   // The three.js adapter on the same scene: an orthographic camera from +Z, the same light.
   await threeChecks(lib, size);
 
