@@ -30,6 +30,11 @@ pub struct BenchArgs {
     #[cfg(feature = "render")]
     #[arg(long)]
     pub first_frame: bool,
+    /// With --first-frame: load the driver's pipeline cache from DIR first and save it after
+    /// (Vulkan), so a second run measures first frames with last run's pipelines.
+    #[cfg(feature = "render")]
+    #[arg(long, value_name = "DIR")]
+    pub pipeline_cache: Option<PathBuf>,
     /// Image size for --render and --first-frame.
     #[cfg(feature = "render")]
     #[arg(long, default_value_t = 1024)]
@@ -233,7 +238,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     }
     #[cfg(feature = "render")]
     if args.first_frame {
-        return crate::render_bench::first_frame(&files, args.size, args.iterations);
+        return crate::render_bench::first_frame(&files, args.size, args.iterations, args.pipeline_cache.as_deref());
     }
     if args.full_space {
         return full_space(&files);

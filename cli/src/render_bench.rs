@@ -65,24 +65,31 @@ fn wgsl_library(files: &[PathBuf], size: u32) -> Result<(tempfile::TempDir, Libr
 /// library (pipelines and shader modules created in the frame) and on a library prewarmed
 /// with the material's warm list, each against the best steady frame of the same scene; and
 /// the whole library's prewarm on worker threads.
-pub fn first_frame(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
+pub fn first_frame(files: &[PathBuf], size: u32, n: u32, cache: Option<&std::path::Path>) -> Result<(), Failure> {
     let (tmp, _) = wgsl_library(files, size)?;
     let open = || Library::open(tmp.path().join("lib")).map_err(runtime);
     let gpu = Gpu::new().map_err(runtime)?;
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
+    if let Some(dir) = cache {
+        let had = std::fs::read_dir(dir).map(|d| d.count() > 0).unwrap_or(false);
+        let used = renderer.load_pipeline_cache(dir).map_err(runtime)?;
+        println!(
+            "pipeline cache in {}: {}",
+            dir.display(),
+            match (used, had) {
+                (false, _) => "this back end has none",
+                (true, true) => "loaded from the last run",
+                (true, false) => "empty (first run)",
+            }
+        );
+    }
     let sphere = Arc::new(Mesh::uv_sphere(128, 64));
     println!("weft bench --first-frame: {size}x{size} on {}, steady = best of {n} frames", gpu.describe());
-    let whole = open()?;
-    let report = renderer.prewarm(&whole, &whole.warm_list()).map_err(runtime)?;
-    println!(
-        "prewarm of the whole library: {} pipelines in {:.0} ms on {} threads",
-        report.pipelines,
-        report.seconds * 1000.0,
-        report.threads
-    );
+    let names: Vec<String> = open()?.material_names().iter().map(|n| n.to_string()).collect();
     println!("\n| material | cold first frame | prewarm | prewarmed first frame | steady frame | cold / steady | prewarmed / steady (goal <= 1.2) | created in the frame (cold, prewarmed) |");
     println!("|---|---|---|---|---|---|---|---|");
-    for name in whole.material_names() {
+    for name in &names {
+        let name = name.as_str();
         let timed_first = |lib: &Library, renderer: &mut Renderer| -> Result<(Duration, Scene), Failure> {
             let mut scene = Scene::new(Camera::perspective_default());
             scene.add(sphere.clone(), lib.instance(name).map_err(runtime)?);
@@ -110,6 +117,18 @@ pub fn first_frame(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> 
             cold_lib.pipelines_created_on_render_path(),
             warm_lib.pipelines_created_on_render_path()
         );
+    }
+    // Last, so that the rows above do not find its pipelines in the driver's cache.
+    let whole = open()?;
+    let report = renderer.prewarm(&whole, &whole.warm_list()).map_err(runtime)?;
+    println!(
+        "\nprewarm of the whole library: {} pipelines in {:.0} ms on {} threads",
+        report.pipelines,
+        report.seconds * 1000.0,
+        report.threads
+    );
+    if let Some(dir) = cache {
+        renderer.save_pipeline_cache(dir).map_err(runtime)?;
     }
     Ok(())
 }

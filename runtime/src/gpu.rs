@@ -65,7 +65,10 @@ impl Gpu {
                 label: Some("weft"),
                 // SPIR-V straight to the driver where the back end can (Vulkan), for
                 // `ShaderSource::SpirV`: what an engine that is not wgpu would do.
-                required_features: adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS,
+                // A driver pipeline cache where the back end has one (Vulkan), for
+                // `Renderer::load_pipeline_cache`.
+                required_features: adapter.features()
+                    & (wgpu::Features::PASSTHROUGH_SHADERS | wgpu::Features::PIPELINE_CACHE),
                 required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
                 experimental_features: wgpu::ExperimentalFeatures::disabled(),
                 memory_hints: wgpu::MemoryHints::Performance,

@@ -112,6 +112,8 @@ pub struct Renderer<'g> {
     pub record_seconds: f64,
     /// Which of the library's files the pipelines are made from (default WGSL).
     pub shader_source: ShaderSource,
+    /// The driver's pipeline cache, when one was loaded ([`Renderer::load_pipeline_cache`]).
+    pipeline_cache: Option<wgpu::PipelineCache>,
 }
 
 /// The library target a [`Renderer`] draws from.
@@ -350,7 +352,56 @@ impl<'g> Renderer<'g> {
             shell_draws: ShellDraws::default(),
             record_seconds: 0.0,
             shader_source: ShaderSource::Wgsl,
+            pipeline_cache: None,
         })
+    }
+
+    /// The file in `dir` that holds this device's pipeline cache (named by driver), or
+    /// `None` where the back end has no pipeline cache (only Vulkan has one).
+    fn pipeline_cache_file(&self, dir: &std::path::Path) -> Option<std::path::PathBuf> {
+        if !self.gpu.device.features().contains(wgpu::Features::PIPELINE_CACHE) {
+            return None;
+        }
+        wgpu::util::pipeline_cache_key(&self.gpu.adapter_info).map(|name| dir.join(name))
+    }
+
+    /// Uses the driver's pipeline cache kept in `dir` (from an earlier
+    /// [`Renderer::save_pipeline_cache`]), so pipelines this driver compiled in an earlier
+    /// run are not compiled again: every pipeline made afterwards reads and fills it.
+    /// Returns whether the back end has one (Vulkan); a missing file starts an empty cache,
+    /// and data from another driver or wgpu version is ignored by wgpu and the driver.
+    pub fn load_pipeline_cache(&mut self, dir: &std::path::Path) -> Result<bool> {
+        let Some(file) = self.pipeline_cache_file(dir) else { return Ok(false) };
+        let data = match file.exists() {
+            true => Some(crate::files::read_bounded(&file, 256 << 20)?),
+            false => None,
+        };
+        let cache = self.gpu.scoped("creating the pipeline cache", || {
+            // SAFETY: the data is what `save_pipeline_cache` wrote for this adapter (the
+            // file is named by vendor and device). wgpu checks its header (version, adapter)
+            // and the driver its own; `fallback` makes data they refuse an empty cache.
+            unsafe {
+                self.gpu.device.create_pipeline_cache(&wgpu::PipelineCacheDescriptor {
+                    label: Some("weft pipelines"),
+                    data: data.as_deref(),
+                    fallback: true,
+                })
+            }
+        })?;
+        self.pipeline_cache = Some(cache);
+        Ok(true)
+    }
+
+    /// Writes the pipeline cache into `dir` (atomically), for the next run's
+    /// [`Renderer::load_pipeline_cache`]. Returns whether there was one to write.
+    pub fn save_pipeline_cache(&self, dir: &std::path::Path) -> Result<bool> {
+        let (Some(cache), Some(file)) = (&self.pipeline_cache, self.pipeline_cache_file(dir)) else {
+            return Ok(false);
+        };
+        let Some(data) = cache.get_data() else { return Ok(false) };
+        std::fs::create_dir_all(dir).map_err(|e| Error::Io { path: dir.to_path_buf(), source: e })?;
+        crate::files::write_atomic(&file, &data)?;
+        Ok(true)
     }
 
     /// Makes `env` the bound environment: prefiltered and uploaded once per map (the same
@@ -573,7 +624,7 @@ impl<'g> Renderer<'g> {
                         })],
                     }),
                     multiview_mask: None,
-                    cache: None,
+                    cache: self.pipeline_cache.as_ref(),
                 })
             })
             .map_err(|e| match e {

@@ -63,3 +63,30 @@ fn a_usage_list_warms_what_was_drawn_and_a_bad_one_names_its_entry() {
     bad.variants[0].key = "alpha_mode=glass".into();
     assert!(matches!(lib.warm_list_from_usage(&bad), Err(Error::VariantNotBuilt { .. })));
 }
+
+/// The driver's pipeline cache (Vulkan: lavapipe here) is saved and loaded again; a file
+/// of garbage in its place is ignored, not an error.
+#[test]
+fn the_pipeline_cache_round_trips_and_survives_a_damaged_file() {
+    let gpu = common::gpu();
+    let dir = tempfile::tempdir().expect("tmp");
+    let lib = common::library();
+    let mut renderer = Renderer::new(&gpu).expect("renderer");
+    assert!(renderer.load_pipeline_cache(dir.path()).expect("load"), "Vulkan has a pipeline cache");
+    let list: Vec<WarmEntry> = lib.warm_list().into_iter().filter(|e| e.material == "standard").collect();
+    renderer.prewarm(&lib, &list).expect("prewarm");
+    assert!(renderer.save_pipeline_cache(dir.path()).expect("save"));
+    let files: Vec<_> = std::fs::read_dir(dir.path()).expect("dir").flatten().collect();
+    assert_eq!(files.len(), 1, "one file, named by driver");
+    let saved = std::fs::read(files[0].path()).expect("read");
+    assert!(!saved.is_empty());
+
+    let mut again = Renderer::new(&gpu).expect("renderer");
+    assert!(again.load_pipeline_cache(dir.path()).expect("load the saved cache"));
+    again.prewarm(&common::library(), &list).expect("prewarm with the cache");
+
+    std::fs::write(files[0].path(), b"not a pipeline cache").expect("damage it");
+    let mut damaged = Renderer::new(&gpu).expect("renderer");
+    assert!(damaged.load_pipeline_cache(dir.path()).expect("a damaged cache is ignored"));
+    damaged.prewarm(&common::library(), &list).expect("prewarm without usable data");
+}
