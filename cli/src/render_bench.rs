@@ -84,7 +84,10 @@ pub fn first_frame(files: &[PathBuf], size: u32, n: u32, cache: Option<&std::pat
         );
     }
     let sphere = Arc::new(Mesh::uv_sphere(128, 64));
-    println!("weft bench --first-frame: {size}x{size} on {}, steady = best of {n} frames", gpu.describe());
+    println!(
+        "weft bench --first-frame: {size}x{size} on {}, best of {n} cold starts and of {n} steady frames",
+        gpu.describe()
+    );
     let names: Vec<String> = open()?.material_names().iter().map(|n| n.to_string()).collect();
     println!("\n| material | cold first frame | prewarm | prewarmed first frame | steady frame | cold / steady | prewarmed / steady (goal <= 1.2) | created in the frame (cold, prewarmed) |");
     println!("|---|---|---|---|---|---|---|---|");
@@ -97,19 +100,30 @@ pub fn first_frame(files: &[PathBuf], size: u32, n: u32, cache: Option<&std::pat
             renderer.render(lib, &scene, size, size).map_err(runtime)?;
             Ok((t.elapsed(), scene))
         };
-        let cold_lib = open()?;
-        let (cold, scene) = timed_first(&cold_lib, &mut renderer)?;
+        // Best of n cold starts each (a fresh library has no pipelines), as the steady
+        // frame is the best of n: one first frame is one noisy sample.
+        let (mut cold, mut warm, mut prewarm_s) = (Duration::MAX, Duration::MAX, f64::MAX);
+        let (mut cold_lib, mut warm_lib) = (open()?, open()?);
+        let mut scene = None;
+        for _ in 0..n.max(1) {
+            cold_lib = open()?;
+            let (t, s) = timed_first(&cold_lib, &mut renderer)?;
+            cold = cold.min(t);
+            let key = s.objects[0].material.variant_key();
+            scene = Some(s);
+            warm_lib = open()?;
+            let list: Vec<_> =
+                warm_lib.warm_list().into_iter().filter(|e| e.material == name && e.key == key).collect();
+            prewarm_s = prewarm_s.min(renderer.prewarm(&warm_lib, &list).map_err(runtime)?.seconds);
+            warm = warm.min(timed_first(&warm_lib, &mut renderer)?.0);
+        }
+        let scene = scene.ok_or_else(|| fail("no frame was drawn"))?;
         let steady = frame_time(&mut renderer, &cold_lib, &scene, size, n)?;
-        let warm_lib = open()?;
-        let key = scene.objects[0].material.variant_key();
-        let list: Vec<_> = warm_lib.warm_list().into_iter().filter(|e| e.material == name && e.key == key).collect();
-        let prewarm = renderer.prewarm(&warm_lib, &list).map_err(runtime)?;
-        let (warm, _) = timed_first(&warm_lib, &mut renderer)?;
         let ratio = |a: Duration| a.as_secs_f64() / steady.as_secs_f64();
         println!(
             "| {name} | {:.1} ms | {:.1} ms | {:.1} ms | {:.1} ms | {:.2} | {:.2} | {}, {} |",
             ms(cold),
-            prewarm.seconds * 1000.0,
+            prewarm_s * 1000.0,
             ms(warm),
             ms(steady),
             ratio(cold),
