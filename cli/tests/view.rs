@@ -201,6 +201,8 @@ fn saving_the_material_file_reloads_it_and_a_compile_error_keeps_the_last_good_o
     std::fs::write(&satin, green).expect("write");
     finish(child, &rx, &mut seen);
     assert!(seen.contains("reloaded"), "{seen}");
+    // The reloaded library was prewarmed on its compile thread: its frames created nothing.
+    assert!(seen.contains("; 0 pipelines created while drawing"), "{seen}");
     let shown = crop(&read_png(&shot), viewport(&seen));
     let (mut r, mut g, mut n) = (0f64, 0f64, 0f64);
     for p in shown.data.chunks_exact(4) {

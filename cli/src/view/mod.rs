@@ -102,7 +102,10 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     }
     // One GPU for the whole process; the renderer borrows it for as long as the window lives.
     let gpu: &'static Gpu = Box::leak(Box::new(Gpu::new().map_err(|e| user(e.to_string()))?));
-    let renderer = Renderer::new(gpu).map_err(|e| user(e.to_string()))?;
+    let mut renderer = Renderer::new(gpu).map_err(|e| user(e.to_string()))?;
+    // Before the window opens: the first frame compiles nothing (variants compiled later are
+    // prewarmed on their compile thread, `reload::prewarmed`).
+    renderer.prewarm(&loaded.lib, &loaded.lib.warm_list()).map_err(|e| user(e.to_string()))?;
     let outcome: Arc<Mutex<Option<Result<String, String>>>> = Arc::new(Mutex::new(None));
     let size = args.size as f32;
     let native = eframe::NativeOptions {

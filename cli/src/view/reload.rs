@@ -188,9 +188,10 @@ impl Viewer {
         if matches!(what, Compile::Reload) {
             self.status = "compiling…".into();
         }
-        let (tx, path, ctx) = (self.reload.tx.clone(), self.path.clone(), self.ctx.clone());
+        let (tx, path, ctx, gpu) = (self.reload.tx.clone(), self.path.clone(), self.ctx.clone(), self.gpu);
         std::thread::spawn(move || {
-            let _ = tx.send((what, compile_one(&path, &features, &[], false).map_err(|f| f.text)));
+            let compiled = compile_one(&path, &features, &[], false).map_err(|f| f.text);
+            let _ = tx.send((what, compiled.and_then(|loaded| prewarmed(gpu, loaded))));
             ctx.request_repaint();
         });
     }
@@ -235,4 +236,13 @@ impl Viewer {
         }
         Ok(next)
     }
+}
+
+/// `loaded` with its pipelines made (and warmed up) here on the compile thread, by a renderer
+/// of the viewer's device: the library keeps them, so the frame that switches to the new
+/// variant creates none and does not stall.
+fn prewarmed(gpu: &'static weft_runtime::Gpu, loaded: Loaded) -> Result<Loaded, String> {
+    let mut renderer = Renderer::new(gpu).map_err(|e| e.to_string())?;
+    renderer.prewarm(&loaded.lib, &loaded.lib.warm_list()).map_err(|e| e.to_string())?;
+    Ok(loaded)
 }

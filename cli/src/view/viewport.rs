@@ -73,14 +73,15 @@ impl Viewer {
             let result = write_color_image(&image, &plan.path).map(|()| {
                 let vp = self.frame.viewport_px.unwrap_or(egui::Rect::NOTHING);
                 format!(
-                    "weft view: screenshot {} (window {}x{}, viewport at {},{} {}x{} px)",
+                    "weft view: screenshot {} (window {}x{}, viewport at {},{} {}x{} px); {} pipelines created while drawing",
                     plan.path.display(),
                     image.size[0],
                     image.size[1],
                     vp.min.x.round(),
                     vp.min.y.round(),
                     vp.width().round(),
-                    vp.height().round()
+                    vp.height().round(),
+                    self.loaded.lib.pipelines_created_on_render_path()
                 )
             });
             if let Ok(mut o) = self.outcome.lock() {
