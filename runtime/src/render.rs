@@ -475,21 +475,15 @@ impl<'g> Renderer<'g> {
         self.pipeline_of(lib, &m.info, variant, pass_index, true)
     }
 
-    /// The pipeline of a variant's pass: from the cache, or created (and counted as created
-    /// on the render path when `on_render_path`).
-    pub(crate) fn pipeline_of(
+    /// The shader module of `variant` in the renderer's [`ShaderSource`]: from the library's
+    /// cache, or read (hash-checked), handed to the device (SPIR-V as it is where the device
+    /// allows), and cached.
+    fn shader_module(
         &self,
         lib: &Library,
         info: &MaterialInfo,
         variant: &VariantInfo,
-        pass_index: usize,
-        on_render_path: bool,
-    ) -> Result<Arc<wgpu::RenderPipeline>> {
-        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
-        if let Some(p) = self.cache(lib)?.pipelines.get(&key) {
-            return Ok(p.clone());
-        }
-        let material_layout = self.material_layout(lib, info)?;
+    ) -> Result<Arc<wgpu::ShaderModule>> {
         let file = match self.shader_source {
             ShaderSource::Wgsl => variant.files.wgsl,
             ShaderSource::SpirV => variant.files.spirv,
@@ -570,6 +564,25 @@ impl<'g> Renderer<'g> {
                 }
             }
         };
+        Ok(module)
+    }
+
+    /// The pipeline of a variant's pass: from the cache, or created (and counted as created
+    /// on the render path when `on_render_path`).
+    pub(crate) fn pipeline_of(
+        &self,
+        lib: &Library,
+        info: &MaterialInfo,
+        variant: &VariantInfo,
+        pass_index: usize,
+        on_render_path: bool,
+    ) -> Result<Arc<wgpu::RenderPipeline>> {
+        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
+        if let Some(p) = self.cache(lib)?.pipelines.get(&key) {
+            return Ok(p.clone());
+        }
+        let material_layout = self.material_layout(lib, info)?;
+        let module = self.shader_module(lib, info, variant)?;
         let pass = info
             .passes_of(variant)
             .get(pass_index)
