@@ -520,22 +520,18 @@ fn literal(l: Literal) -> String {
     }
 }
 
+/// The DSL's name of a builtin, from the one table of builtins (`inverse_sqrt`, not naga's
+/// `InverseSqrt`), so a specialised program reads as the material's code.
 fn builtin_name(b: crate::check::typed::Builtin) -> String {
     use crate::check::typed::Builtin;
-    match b {
-        Builtin::Math(m) => format!("{m:?}").to_lowercase(),
-        Builtin::Relational(r) => format!("{r:?}").to_lowercase(),
-        Builtin::Derivative(naga::DerivativeAxis::X) => "dpdx".into(),
-        Builtin::Derivative(naga::DerivativeAxis::Y) => "dpdy".into(),
-        Builtin::Derivative(naga::DerivativeAxis::Width) => "fwidth".into(),
-        Builtin::Select => "select".into(),
-        Builtin::Sample => "sample".into(),
-        Builtin::SampleLevel => "sample_level".into(),
-        Builtin::SampleBias => "sample_bias".into(),
-        Builtin::SampleGrad => "sample_grad".into(),
-        Builtin::TextureSize => "texture_size".into(),
-        Builtin::Bitcast(s) => format!("bitcast<{}>", s.name()),
+    if let Builtin::Bitcast(s) = b {
+        return format!("bitcast<{}>", s.name());
     }
+    crate::check::builtins::SIGNATURES
+        .iter()
+        .find(|sig| sig.op == b)
+        .map(|sig| sig.name.to_string())
+        .unwrap_or_else(|| format!("{b:?}"))
 }
 
 #[cfg(test)]

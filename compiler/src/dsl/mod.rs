@@ -577,7 +577,10 @@ impl P<'_> {
         for p in pair.into_inner() {
             if p.as_rule() == Rule::bin_op {
                 let sp = self.span(&p);
-                ops.push((bin_op(p.as_str()), sp));
+                let op = bin_op(p.as_str()).ok_or_else(|| {
+                    Diagnostic::internal(format!("grammar: `{}` is not a binary operator of the AST", p.as_str()))
+                })?;
+                ops.push((op, sp));
             } else {
                 operands.push(self.unary(p)?);
             }
@@ -750,9 +753,10 @@ fn climb(mut lhs: Expr, min_prec: u8, rest: &mut std::iter::Peekable<std::vec::I
     lhs
 }
 
-fn bin_op(s: &str) -> BinOp {
+/// The AST operator of a `bin_op` token (`None` only if the grammar and this table disagree).
+fn bin_op(s: &str) -> Option<BinOp> {
     use BinOp::*;
-    match s {
+    Some(match s {
         "||" => Or,
         "&&" => And,
         "==" => Eq,
@@ -770,8 +774,9 @@ fn bin_op(s: &str) -> BinOp {
         "%" => Rem,
         "&" => BitAnd,
         "|" => BitOr,
-        _ => BitXor,
-    }
+        "^" => BitXor,
+        _ => return None,
+    })
 }
 
 /// Integer literal text -> value and suffix; `None` if it does not fit in 32 bits.
@@ -794,6 +799,22 @@ fn parse_int(s: &str) -> Option<(u64, IntSuffix)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every operator the grammar's `bin_op` accepts has its own AST operator (an unknown one
+    /// used to become `^`).
+    #[test]
+    fn every_grammar_operator_maps_to_its_own_ast_operator() {
+        let grammar = include_str!("grammar.pest");
+        let rule = grammar.split("bin_op   = @{").nth(1).and_then(|r| r.split('}').next()).expect("bin_op rule");
+        let tokens: Vec<&str> = rule.split('"').skip(1).step_by(2).collect();
+        assert_eq!(tokens.len(), 18, "{tokens:?}");
+        let ops: Vec<BinOp> =
+            tokens.iter().map(|t| bin_op(t).unwrap_or_else(|| panic!("`{t}` has no AST operator"))).collect();
+        for (i, a) in ops.iter().enumerate() {
+            assert!(!ops[i + 1..].contains(a), "`{}` and another token map to {a:?}", tokens[i]);
+        }
+        assert_eq!(bin_op("**"), None);
+    }
 
     /// Found by the `dsl_parser` fuzz target: an error at the very end of the text had a
     /// label one byte past it.
