@@ -287,17 +287,12 @@ impl Analysis {
         p.function(name).map(|i| &p.functions[i])
     }
 
-    /// The byte range of `fn NAME` inside a function's span (its selection range).
+    /// The byte range of a function's name (its selection range).
     fn fn_name_span(&self, f: &Function) -> Span {
-        let Some(place) = self.place(f.span) else { return f.span };
-        let text = self.sources.text(place.file);
-        let body = &text[place.range.clone()];
-        match body.find(&f.name) {
-            Some(i) => {
-                let start = f.span.start + i as u32;
-                Span::new(start, start + f.name.len() as u32)
-            }
-            None => f.span,
+        if f.name_span.is_none() {
+            f.span
+        } else {
+            f.name_span
         }
     }
 
@@ -777,6 +772,22 @@ mod tests {
             got.sort_unstable();
             assert_eq!(got, want, "table `{table}`:\n{text}\n{label}");
         }
+    }
+
+    /// A function's selection and a call's definition are its name, even one that is a
+    /// letter of `fn` (`f`) and is mentioned in a comment before it (found by text, these
+    /// once pointed at the `f` of `fn`).
+    #[test]
+    fn a_function_name_is_found_by_its_span_not_by_text() {
+        let text = "[material]\nname = \"m\"\nextends = \"weft:standard\"\n\n[code]\nsurface = '''\n// f doubles\nfn f(x: f32) -> f32 {\n    return 2.0 * x;\n}\n\nfn surface(s: inout Surface) {\n    s.alpha = f(0.25);\n}\n'''\n";
+        let a = analyze(Path::new("m.toml"), text, true);
+        assert!(a.diagnostics.is_empty(), "{:?}", a.diagnostics);
+        let name = text.find("fn f(").expect("fn f") + 3;
+        let symbols = a.symbols().into_iter().flat_map(|m| m.children).collect::<Vec<_>>();
+        let symbol = symbols.iter().find(|s| s.name == "f").expect("a symbol for f");
+        assert_eq!(symbol.selection, name..name + 1, "{symbol:?}");
+        let d = a.definition(text.find("f(0.25)").expect("the call")).expect("a definition");
+        assert_eq!(d.range, name..name + 1);
     }
 
     #[test]

@@ -180,6 +180,7 @@ impl<'p> Specializer<'_, 'p> {
         }
         let made = Arc::new(Function {
             name: source.name.clone(),
+            name_span: source.name_span,
             params: source.params.clone(),
             ret: source.ret.clone(),
             locals: source.locals.clone(),

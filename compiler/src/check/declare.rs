@@ -184,6 +184,7 @@ impl<'m> Checker<'m> {
         let ret = f.ret.as_ref().map(|t| self.resolve_type(t)).unwrap_or(Ty::Void);
         let func = Function {
             name: name.clone(),
+            name_span: f.name.span,
             params,
             ret,
             locals: Vec::new(),

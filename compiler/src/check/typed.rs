@@ -349,6 +349,8 @@ pub struct FnParam {
 #[derive(Clone, Debug)]
 pub struct Function {
     pub name: String,
+    /// Where its name is written (after `fn`).
+    pub name_span: Span,
     pub params: Vec<FnParam>,
     pub ret: Ty,
     pub locals: Vec<Local>,
