@@ -23,7 +23,7 @@ export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 # (seconds: the test build's artifacts), into a throwaway root.
 install_root="$(mktemp -d)"
 $(grep -m1 '^    cargo install --path cli ' README.md | sed 's/#.*//') \
-    --debug --locked --offline --target-dir "${CARGO_TARGET_DIR:-target}" --root "$install_root" --quiet
+    --debug --locked --target-dir "${CARGO_TARGET_DIR:-target}" --root "$install_root" --quiet
 "$install_root/bin/weft" --help > /dev/null
 rm -rf "$install_root"
 cargo test --workspace
