@@ -323,7 +323,8 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         scene.environment = Environment::off();
     }
     if args.backdrop {
-        let standard = if loaded._dir.is_some() { BACKDROP_MATERIAL } else { "standard" };
+        // Compiled beside a `.toml` as BACKDROP_MATERIAL; a built library has its `standard`.
+        let standard = if lib.material(BACKDROP_MATERIAL).is_ok() { BACKDROP_MATERIAL } else { "standard" };
         let backdrop = lib.instance(standard).map_err(|e| {
             user(format!("--backdrop draws with the library's `standard` material, which it cannot open: {e}"))
         })?;

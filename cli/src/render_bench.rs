@@ -103,21 +103,20 @@ pub fn first_frame(files: &[PathBuf], size: u32, n: u32, cache: Option<&std::pat
         // Best of n cold starts each (a fresh library has no pipelines), as the steady
         // frame is the best of n: one first frame is one noisy sample.
         let (mut cold, mut warm, mut prewarm_s) = (Duration::MAX, Duration::MAX, f64::MAX);
-        let (mut cold_lib, mut warm_lib) = (open()?, open()?);
-        let mut scene = None;
+        let mut last = None;
         for _ in 0..n.max(1) {
-            cold_lib = open()?;
-            let (t, s) = timed_first(&cold_lib, &mut renderer)?;
+            let cold_lib = open()?;
+            let (t, scene) = timed_first(&cold_lib, &mut renderer)?;
             cold = cold.min(t);
-            let key = s.objects[0].material.variant_key();
-            scene = Some(s);
-            warm_lib = open()?;
+            let key = scene.objects[0].material.variant_key();
+            let warm_lib = open()?;
             let list: Vec<_> =
                 warm_lib.warm_list().into_iter().filter(|e| e.material == name && e.key == key).collect();
             prewarm_s = prewarm_s.min(renderer.prewarm(&warm_lib, &list).map_err(runtime)?.seconds);
             warm = warm.min(timed_first(&warm_lib, &mut renderer)?.0);
+            last = Some((cold_lib, warm_lib, scene));
         }
-        let scene = scene.ok_or_else(|| fail("no frame was drawn"))?;
+        let (cold_lib, warm_lib, scene) = last.ok_or_else(|| fail("no frame was drawn"))?;
         let steady = frame_time(&mut renderer, &cold_lib, &scene, size, n)?;
         let ratio = |a: Duration| a.as_secs_f64() / steady.as_secs_f64();
         println!(

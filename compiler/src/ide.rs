@@ -287,15 +287,6 @@ impl Analysis {
         p.function(name).map(|i| &p.functions[i])
     }
 
-    /// The byte range of a function's name (its selection range).
-    fn fn_name_span(&self, f: &Function) -> Span {
-        if f.name_span.is_none() {
-            f.span
-        } else {
-            f.name_span
-        }
-    }
-
     /// Where an inherited definition of hook `name` is written (a parent's code chunk).
     fn inherited_fn(&self, name: &str, not_in: u32) -> Option<(Span, String, String)> {
         let m = self.material.as_ref()?;
@@ -484,7 +475,7 @@ impl Analysis {
                     ExprKind::Texture(i) => Some(m.textures[*i].span),
                     ExprKind::FeatureIs { feature, .. } => Some(m.features[*feature].span),
                     ExprKind::Local(id) => Some(f.locals[*id].span),
-                    ExprKind::Call(fi, _) => Some(self.fn_name_span(&program.functions[*fi])),
+                    ExprKind::Call(fi, _) => Some(program.functions[*fi].name_span),
                     ExprKind::Field(base, _) => match &base.ty {
                         Ty::Struct(s) => Some(program.structs[*s].span),
                         _ => None,
@@ -505,7 +496,7 @@ impl Analysis {
                     return self.place(program.structs[s].span);
                 }
                 if let Some(callee) = self.function_named(word) {
-                    return self.place(self.fn_name_span(callee));
+                    return self.place(callee.name_span);
                 }
             }
             return None;
@@ -544,7 +535,7 @@ impl Analysis {
         }
         if let Some(program) = &self.program {
             for f in &program.functions {
-                push(&f.name, signature(program, f), SymbolKind::Function, f.span, self.fn_name_span(f));
+                push(&f.name, signature(program, f), SymbolKind::Function, f.span, f.name_span);
             }
             for s in &program.structs {
                 push(&s.name, "struct".into(), SymbolKind::Struct, s.span, s.span);

@@ -77,9 +77,9 @@ impl Renderer<'_> {
     /// variant's passes on a small sphere with the material's defaults.
     fn warm_up_draws(&mut self, lib: &Library, jobs: &[&[WarmEntry]]) -> Result<()> {
         // Warm-up draws are not the application's: the usage list stays as it was.
-        let used = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?.used.clone();
+        let used = self.cache(lib)?.used.clone();
         let drawn = self.draw_each_variant(lib, jobs);
-        lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?.used = used;
+        self.cache(lib)?.used = used;
         drawn
     }
 
@@ -112,15 +112,8 @@ impl Renderer<'_> {
         let mut list = list.to_vec();
         list.sort();
         list.dedup();
-        // One job per variant: its passes share one shader module, made once.
-        let mut jobs: Vec<&[WarmEntry]> = Vec::new();
-        let mut rest = list.as_slice();
-        while let Some(first) = rest.first() {
-            let n = rest.iter().take_while(|e| e.material == first.material && e.key == first.key).count();
-            let (job, tail) = rest.split_at(n);
-            jobs.push(job);
-            rest = tail;
-        }
+        // One job per variant (the list is sorted): its passes share one shader module.
+        let jobs: Vec<&[WarmEntry]> = list.chunk_by(|a, b| a.material == b.material && a.key == b.key).collect();
         let before = lib.pipelines_created();
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(jobs.len()).max(1);
         let next = std::sync::atomic::AtomicUsize::new(0);

@@ -422,7 +422,7 @@ impl<'g> Renderer<'g> {
     }
 
     /// The library's cache of GPU objects, emptied first if they belong to another device.
-    fn cache<'l>(&self, lib: &'l Library) -> Result<std::sync::MutexGuard<'l, PipelineCache>> {
+    pub(crate) fn cache<'l>(&self, lib: &'l Library) -> Result<std::sync::MutexGuard<'l, PipelineCache>> {
         let mut c = lib.cache.lock().map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?;
         c.for_gpu(self.gpu.id);
         Ok(c)
@@ -470,9 +470,7 @@ impl<'g> Renderer<'g> {
         m: &MaterialInstance,
         pass_index: usize,
     ) -> Result<Arc<wgpu::RenderPipeline>> {
-        let variant = m.variant()?;
-        self.cache(lib)?.used.insert((m.info.name.clone(), variant.key.clone(), pass_index));
-        self.pipeline_of(lib, &m.info, variant, pass_index, true)
+        self.pipeline_of(lib, &m.info, m.variant()?, pass_index, true)
     }
 
     /// The shader module of `variant` in the renderer's [`ShaderSource`]: from the library's
@@ -567,8 +565,8 @@ impl<'g> Renderer<'g> {
         Ok(module)
     }
 
-    /// The pipeline of a variant's pass: from the cache, or created (and counted as created
-    /// on the render path when `on_render_path`).
+    /// The pipeline of a variant's pass: from the cache, or created. On the render path
+    /// (`on_render_path`) the draw is recorded in the usage list and a creation is counted.
     pub(crate) fn pipeline_of(
         &self,
         lib: &Library,
@@ -578,8 +576,14 @@ impl<'g> Renderer<'g> {
         on_render_path: bool,
     ) -> Result<Arc<wgpu::RenderPipeline>> {
         let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
-        if let Some(p) = self.cache(lib)?.pipelines.get(&key) {
-            return Ok(p.clone());
+        {
+            let mut cache = self.cache(lib)?;
+            if on_render_path {
+                cache.used.insert((info.name.clone(), variant.key.clone(), pass_index));
+            }
+            if let Some(p) = cache.pipelines.get(&key) {
+                return Ok(p.clone());
+            }
         }
         let material_layout = self.material_layout(lib, info)?;
         let module = self.shader_module(lib, info, variant)?;

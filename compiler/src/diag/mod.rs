@@ -308,6 +308,18 @@ pub fn render_all(diags: &[Diagnostic], sources: &SourceMap) -> String {
 
 pub use weft_interface::did_you_mean;
 
+/// Appends a "did you mean" note when a close name exists (and nothing else).
+pub fn help_if_close<'a>(diag: Diagnostic, name: &str, known: impl IntoIterator<Item = &'a str>) -> Diagnostic {
+    match did_you_mean(name, known) {
+        Some(k) => diag.note(did_you_mean_note(k)),
+        None => diag,
+    }
+}
+
+fn did_you_mean_note(k: &str) -> String {
+    format!("help: did you mean `{k}`?")
+}
+
 /// Appends a "did you mean" note when a close name exists, else lists what is allowed.
 pub fn suggest<'a>(
     diag: Diagnostic,
@@ -316,7 +328,7 @@ pub fn suggest<'a>(
     what: &str,
 ) -> Diagnostic {
     match did_you_mean(name, known.clone()) {
-        Some(k) => diag.note(format!("help: did you mean `{k}`?")),
+        Some(k) => diag.note(did_you_mean_note(k)),
         None => {
             let list: Vec<String> = known.into_iter().map(|k| format!("`{k}`")).collect();
             if list.is_empty() {

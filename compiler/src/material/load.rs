@@ -308,10 +308,9 @@ pub fn parse_raw(sources: &SourceMap, file: FileId) -> Result<RawMaterialFile, V
             Some(r) => d.at(sources.span(file, r), label),
             None => d.note(format!("in {}", sources.name(file))),
         };
+        // serde's label lists the allowed keys already: add only a close one.
         if let Some((key, known)) = unknown_field(&msg) {
-            if let Some(k) = crate::diag::did_you_mean(key, known.iter().copied()) {
-                d = d.note(format!("help: did you mean `{k}`?"));
-            }
+            d = crate::diag::help_if_close(d, key, known);
         }
         vec![d]
     })
