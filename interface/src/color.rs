@@ -38,6 +38,12 @@ pub fn is_srgb_form(text: &str) -> bool {
 /// Linear RGBA from `#rrggbb`, `#rrggbbaa`, `srgb(r, g, b)` or `srgb(r, g, b, a)`.
 pub fn parse_srgb(text: &str) -> Result<[f32; 4], String> {
     let t = text.trim();
+    if t.len() > 64 {
+        return Err(format!(
+            "a colour of {} characters is not an sRGB colour: write #rrggbb or srgb(r, g, b)",
+            t.len()
+        ));
+    }
     let srgb = if let Some(hex) = t.strip_prefix('#') {
         hex_components(hex).ok_or_else(|| {
             format!("`{t}` is not a hex colour: write #rrggbb or #rrggbbaa (8-bit sRGB, e.g. #cc3322)")
@@ -111,5 +117,7 @@ mod tests {
             assert!(e.contains("write"), "{bad}: {e}");
         }
         assert!(is_srgb_form(" #fff") && is_srgb_form("sRGB(1,1,1)") && !is_srgb_form("0.5,0.5,0.5"));
+        let huge = format!("#{}", "f".repeat(100_000));
+        assert!(parse_srgb(&huge).unwrap_err().len() < 120, "a huge text is not echoed back");
     }
 }

@@ -371,6 +371,12 @@ impl<'g> Renderer<'g> {
     /// Returns whether the back end has one (Vulkan); a missing file starts an empty cache,
     /// and data from another driver or wgpu version is ignored by wgpu and the driver.
     pub fn load_pipeline_cache(&mut self, dir: &std::path::Path) -> Result<bool> {
+        if dir.exists() && !dir.is_dir() {
+            return Err(Error::Invalid(format!(
+                "the pipeline cache folder `{}` is not a directory; give a folder (it is created if missing)",
+                dir.display()
+            )));
+        }
         let Some(file) = self.pipeline_cache_file(dir) else { return Ok(false) };
         let data = match file.exists() {
             true => Some(crate::files::read_bounded(&file, 256 << 20)?),

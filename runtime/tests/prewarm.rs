@@ -90,3 +90,13 @@ fn the_pipeline_cache_round_trips_and_survives_a_damaged_file() {
     assert!(damaged.load_pipeline_cache(dir.path()).expect("a damaged cache is ignored"));
     damaged.prewarm(&common::library(), &list).expect("prewarm without usable data");
 }
+
+/// A pipeline cache "folder" that is a file is refused with what to give instead.
+#[test]
+fn a_pipeline_cache_path_that_is_a_file_is_an_error() {
+    let gpu = common::gpu();
+    let file = tempfile::NamedTempFile::new().expect("tmp file");
+    let mut renderer = Renderer::new(&gpu).expect("renderer");
+    let e = renderer.load_pipeline_cache(file.path()).expect_err("a file is not a folder");
+    assert!(e.to_string().contains("is not a directory"), "{e}");
+}
