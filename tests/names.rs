@@ -3,7 +3,7 @@
 //! names) that the DSL accepts as an identifier is used as a struct, field, function,
 //! parameter, local, `let` and texture name, in one material; every target is built, and
 //! the outputs must pass glslangValidator's HLSL and GLSL front ends, spirv-val and naga's
-//! WGSL front end (the build's re-check). GLSL, MSL and WGSL keywords naga's writers rename
+//! WGSL front end (`WgslCheck::Reparse`). GLSL, MSL and WGSL keywords naga's writers rename
 //! themselves; the ones they miss the compiler renames (`name_weft`), and the debug names
 //! SPIRV-Cross would write as HLSL keywords are renamed in the SPIR-V it reads.
 
@@ -183,7 +183,11 @@ fn keywords_of_every_target_compiler_are_usable_names() {
     std::fs::create_dir_all(&src).expect("mkdir");
     std::fs::write(src.join("names.toml"), material(GLSLANG_HLSL)).expect("write");
     let out = tmp.path().join("out");
-    let options = weft_compiler::Options { targets: weft_interface_targets(), ..Default::default() };
+    let options = weft_compiler::Options {
+        targets: weft_interface_targets(),
+        wgsl_check: weft_compiler::WgslCheck::Reparse,
+        ..Default::default()
+    };
     weft_compiler::library::build_dir(&src, &out, &options).unwrap_or_else(|f| panic!("{}", f.render()));
     let mut failures = Vec::new();
     let mut checked = 0;

@@ -17,7 +17,7 @@ pub struct BenchArgs {
     pub iterations: u32,
     /// Instead: the full variant space (`--all-variants`), the whole build against naga's
     /// back ends alone on the same variants (the floor of a compile that writes every file),
-    /// both on one thread, once each.
+    /// both on one thread, best of --iterations (at most 3).
     #[arg(long)]
     pub full_space: bool,
     /// Instead of the compile side: render each material's default variant on the sphere
@@ -69,6 +69,8 @@ struct Stages {
     /// The specialisation stage alone (included in `lower`).
     specialize: Duration,
     validate: Duration,
+    /// WGSL's creation-time rules on the validated modules (`emit::wgsl_rules`).
+    wgsl_rules: Duration,
     backends: [Duration; 6],
     variants: usize,
     wgsl: Vec<String>,
@@ -104,9 +106,16 @@ fn stages(files: &[PathBuf], iterations: u32) -> Result<Stages, Failure> {
         let modules = modules.map_err(|d| Failure { diags: vec![d], sources: None })?;
         for (key, (module, _)) in keys.iter().zip(modules) {
             s.variants += 1;
-            let (t, vm) = best(iterations, || emit::validate(module.clone()));
+            // Validation takes the module by value: the copies are made outside the timing.
+            let mut copies = vec![module; iterations.max(1) as usize];
+            let (t, vm) = best(iterations, || emit::validate(copies.pop().expect("one copy per iteration")));
             let vm = vm.map_err(|e| fail(e.to_string()))?;
             s.validate += t;
+            let (t, verdict) = best(iterations, || emit::wgsl_rules::check(&vm));
+            if !matches!(verdict, emit::wgsl_rules::Verdict::Accepted) {
+                return Err(fail(format!("{}: WGSL rules: {verdict:?}", fe.material.name)));
+            }
+            s.wgsl_rules += t;
             for (i, target) in Target::ALL.iter().enumerate() {
                 let (t, out) = best(iterations, || emit::emit(&vm, *target));
                 let out = out.map_err(|e| fail(e.to_string()))?;
@@ -179,49 +188,63 @@ fn incremental_builds(files: &[PathBuf], iterations: u32) -> Result<(Duration, D
     Ok((noop, touched, name, summary.compiled_variants))
 }
 
-/// `weft bench --full-space`: every variant of every material, one thread. The floor is
-/// naga's back ends on the modules the build validated, with nothing else: no front end,
-/// no lowering, no WGSL re-check, no hashing, no files.
-fn full_space(files: &[PathBuf]) -> Result<(), Failure> {
+/// `weft bench --full-space`: every variant of every material, one thread, best of
+/// `iterations` (at most 3: one build writes about 600 MB). The floor is naga's back ends on
+/// the modules the build validated, with nothing else: no front end, no lowering, no WGSL
+/// check, no hashing, no files.
+fn full_space(files: &[PathBuf], iterations: u32) -> Result<(), Failure> {
+    let n = iterations.clamp(1, 3);
     let pool = rayon_pool(1)?;
-    let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
     let all = Options { incremental: false, all_variants: true, ..Options::default() };
-    let t = Instant::now();
-    let summary = pool
-        .install(|| weft_compiler::library::build_files(files, &tmp.path().join("out"), &all))
-        .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })?;
-    let build = t.elapsed();
+    let (build, summary) = best(n, || {
+        let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
+        pool.install(|| weft_compiler::library::build_files(files, &tmp.path().join("out"), &all))
+            .map_err(|f| Failure { diags: f.diagnostics, sources: Some(f.sources) })
+    });
+    let summary = summary?;
     let (mut sources, mut parsed) = (SourceMap::new(), weft_compiler::ParseCache::default());
-    let mut floor = [Duration::ZERO; 6];
-    let mut bytes = 0u64;
-    let mut variants = 0usize;
+    let mut modules = Vec::new();
     for f in files {
         let fe =
             weft_compiler::load_with(&mut sources, &mut parsed, f).map_err(|d| Failure { diags: d, sources: None })?;
         let keys = variants::selected(&fe.material, true, variants::DEFAULT_VARIANT_BUDGET)
             .map_err(|d| Failure { diags: d, sources: None })?;
         for key in keys {
-            variants += 1;
             let (module, _) =
                 lower::lower(&fe.material, &fe.program, &key).map_err(|d| Failure { diags: vec![d], sources: None })?;
-            let vm = emit::validate(module).map_err(|e| fail(e.to_string()))?;
+            modules.push(emit::validate(module).map_err(|e| fail(e.to_string()))?);
+        }
+    }
+    let mut floor = [Duration::MAX; 6];
+    let mut bytes = 0u64;
+    for _ in 0..n {
+        let mut run = [Duration::ZERO; 6];
+        bytes = 0;
+        for vm in &modules {
             for (i, target) in Target::ALL.iter().enumerate() {
                 let t = Instant::now();
-                let out = emit::emit(&vm, *target).map_err(|e| fail(e.to_string()))?;
-                floor[i] += t.elapsed();
+                let out = emit::emit(vm, *target).map_err(|e| fail(e.to_string()))?;
+                run[i] += t.elapsed();
                 bytes += out.iter().map(|o| o.bytes.len() as u64).sum::<u64>();
             }
         }
+        for (f, r) in floor.iter_mut().zip(run) {
+            *f = (*f).min(r);
+        }
     }
     let floor_sum: Duration = floor.iter().sum();
-    println!("weft bench --full-space: {variants} variants x {} targets, 1 thread", Target::ALL.len());
+    println!(
+        "weft bench --full-space: {} variants x {} targets, 1 thread, best of {n}",
+        modules.len(),
+        Target::ALL.len()
+    );
     println!("\n| measure | value |\n|---|---|");
-    println!("| `weft build --all-variants` (front end, lowering, validation, 6 back ends, WGSL re-check, hashing, {} files, {} bytes) | {:.2} s |", summary.files, summary.bytes, build.as_secs_f64());
+    println!("| `weft build --all-variants` (front end, lowering, validation, WGSL rules, 6 back ends, hashing, {} files, {} bytes) | {:.2} s |", summary.files, summary.bytes, build.as_secs_f64());
     for (i, t) in Target::ALL.iter().enumerate() {
         println!("| naga back end {} alone | {:.2} s |", t.name(), floor[i].as_secs_f64());
     }
     println!("| naga back ends alone, all six ({} bytes of output) | {:.2} s |", bytes, floor_sum.as_secs_f64());
-    println!("| build / back ends alone | {:.2} |", build.as_secs_f64() / floor_sum.as_secs_f64().max(1e-9));
+    println!("| build / back ends alone | {:.2} | <= 1.3 |", build.as_secs_f64() / floor_sum.as_secs_f64().max(1e-9));
     Ok(())
 }
 
@@ -241,7 +264,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         return crate::render_bench::first_frame(&files, args.size, args.iterations, args.pipeline_cache.as_deref());
     }
     if args.full_space {
-        return full_space(&files);
+        return full_space(&files, args.iterations);
     }
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     let n = args.iterations;
@@ -252,8 +275,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let (noop, touched, victim, recompiled) = incremental_builds(&files, n)?;
     let s = stages(&files, n)?;
     let backends: Duration = s.backends.iter().sum();
-    let compile = s.front + s.lower + s.validate + backends;
-    let per_variant_front = (s.front + s.lower + s.validate) / s.variants.max(1) as u32;
+    let front_half = s.front + s.lower + s.validate + s.wgsl_rules;
+    let compile = front_half + backends;
+    let per_variant_front = front_half / s.variants.max(1) as u32;
 
     // Baseline A: what a WGSL-template approach pays per variant: parse + validate the WGSL.
     let (base_a, _) = best(n, || {
@@ -268,8 +292,8 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         }
     });
     let base_a_per = base_a / s.wgsl.len().max(1) as u32;
-    // What every build spends re-parsing its WGSL (naga's front end, as a browser would).
-    let (recheck, _) = best(n, || {
+    // What `--reparse-wgsl` (and every test) spends re-parsing the WGSL, as a browser would.
+    let (reparse, _) = best(n, || {
         for text in &s.wgsl {
             let _ = naga::front::wgsl::parse_str(text);
         }
@@ -311,17 +335,17 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     row("lowering (all variants)", format!("{:.2} ms", ms(s.lower)), "");
     row("of which specialisation (all variants)", format!("{:.2} ms", ms(s.specialize)), "");
     row("validation (all variants)", format!("{:.2} ms", ms(s.validate)), "");
+    row("WGSL creation-time rules (all variants)", format!("{:.2} ms", ms(s.wgsl_rules)), "");
     for (i, t) in Target::ALL.iter().enumerate() {
         row(&format!("back end {}", t.name()), format!("{:.2} ms", ms(s.backends[i])), "");
     }
+    let share = |t: Duration| {
+        format!("{:.2} ms / {:.1} ms = {:.1}%", ms(t), ms(one), 100.0 * t.as_secs_f64() / one.as_secs_f64())
+    };
+    row("WGSL creation-time rules in every build (all variants) / whole set, 1 thread", share(s.wgsl_rules), "<= 5%");
     row(
-        "WGSL re-check in every build (naga parse, all variants) / whole set, 1 thread",
-        format!(
-            "{:.2} ms / {:.1} ms = {:.1}%",
-            ms(recheck),
-            ms(one),
-            100.0 * recheck.as_secs_f64() / one.as_secs_f64()
-        ),
+        "the text re-parse instead (`--reparse-wgsl`: naga's WGSL front end, all variants) / whole set",
+        share(reparse),
         "",
     );
     row("total compile / back ends only", format!("{:.2}", compile.as_secs_f64() / backends.as_secs_f64()), "<= 2.0");
@@ -333,7 +357,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             ms(per_variant_front),
             ms(base_a_per)
         ),
-        "<= 0.333",
+        "<= 0.30",
     );
     row(
         "glslangValidator per fragment / our whole compile per variant (B)",

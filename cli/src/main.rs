@@ -12,12 +12,17 @@ mod stats;
 mod view;
 mod watch;
 
+/// glibc's allocator spent a fifth of a full-space build in malloc and free (measured with
+/// perf; BENCHMARKS.md): the CLI allocates with mimalloc.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use weft_compiler::diag::{render_all, Code, Diagnostic, Severity, SourceMap};
-use weft_compiler::{variants, Options, Target};
+use weft_compiler::{variants, Options, Target, WgslCheck};
 
 #[derive(Parser)]
 #[command(
@@ -102,6 +107,10 @@ enum Command {
         /// rebuild keeps the last good output.
         #[arg(long)]
         watch: bool,
+        /// Also parse every WGSL output again with naga's WGSL front end, as a browser would
+        /// read it (slower; the build always checks WGSL's creation-time rules on the IR).
+        #[arg(long)]
+        reparse_wgsl: bool,
     },
     /// What a compiled library holds (like Filament's matinfo): materials, params with
     /// offsets and ranges, textures with bindings, features, variants and passes, bytes per
@@ -280,6 +289,7 @@ fn main() -> ExitCode {
             optimize,
             shard,
             watch,
+            reparse_wgsl,
         } => (|| {
             let shard = shard.as_deref().map(variants::Shard::parse).transpose().map_err(usage)?;
             let optimize = match optimize.as_deref() {
@@ -301,6 +311,7 @@ fn main() -> ExitCode {
                 selection,
                 optimize,
                 shard,
+                wgsl_check: if reparse_wgsl { WgslCheck::Reparse } else { WgslCheck::Rules },
                 ..Options::default()
             };
             if watch {

@@ -35,6 +35,23 @@ pub struct Options {
     /// Build only this part of the variants (`weft build --shard I/N`; `weft merge` joins
     /// the parts).
     pub shard: Option<variants::Shard>,
+    /// How a build makes sure no WGSL output is one a WGSL implementation refuses.
+    pub wgsl_check: WgslCheck,
+}
+
+/// How a build keeps its promise that a WGSL output is never one a WGSL implementation
+/// refuses when it creates the shader. Either way the build fails rather than ship one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum WgslCheck {
+    /// WGSL's creation-time rules checked on the validated IR ([`emit::wgsl_rules`]): naga's
+    /// constant evaluator replayed over every function, and the nesting bound. A module
+    /// the rules do not model (none that weft's lowering makes) is parsed as text instead.
+    #[default]
+    Rules,
+    /// The rules, and also every WGSL output parsed again with naga's front end, as a browser
+    /// would read it (`weft build --reparse-wgsl`; the tests and fuzz targets always do):
+    /// an output the rules pass and the front end refuses is an internal error.
+    Reparse,
 }
 
 impl Default for Options {
@@ -47,6 +64,7 @@ impl Default for Options {
             selection: None,
             optimize: None,
             shard: None,
+            wgsl_check: WgslCheck::Rules,
         }
     }
 }
@@ -118,6 +136,10 @@ pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> Str
     if let Some(shard) = options.shard {
         field(format!("shard={}/{}", shard.index, shard.count).as_bytes());
     }
+    // A stricter check must look at every variant again, not reuse what a build without it made.
+    if options.wgsl_check == WgslCheck::Reparse {
+        field(b"reparse-wgsl");
+    }
     if let Some(sel) = &options.selection {
         let keys = sel.keys.get(&fe.material.name).map(|k| k.join("\n")).unwrap_or_default();
         field(format!("selection\n{keys}").as_bytes());
@@ -160,19 +182,36 @@ pub fn load_str(sources: &mut SourceMap, name: &str, text: &str) -> Result<Front
     Ok(Frontend::new(material, checked.program))
 }
 
-/// Lowers, validates and emits one variant for `targets`. Panics anywhere inside are
-/// caught and reported as internal errors naming material, variant and target.
+/// Lowers, validates and emits one variant for `targets` (with [`WgslCheck::Rules`]).
+/// Panics anywhere inside are caught and reported as internal errors naming material,
+/// variant and target.
 pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> Result<CompiledVariant, Diagnostic> {
+    compile_variant_checked(fe, key, targets, WgslCheck::Rules)
+}
+
+/// [`compile_variant`] with the WGSL check of `wgsl_check` (when `targets` holds WGSL).
+pub fn compile_variant_checked(
+    fe: &Frontend,
+    key: &VariantKey,
+    targets: &[Target],
+    wgsl_check: WgslCheck,
+) -> Result<CompiledVariant, Diagnostic> {
     let m = &fe.material;
     let (module, usage) = guarded(m, key, "lowering", || lower::lower_with(m, &fe.program, key, &fe.specialized))?;
     let vm = emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?;
+    let needs_text = if targets.contains(&Target::Wgsl) {
+        match guarded(m, key, "checking WGSL's rules on", || Ok(emit::wgsl_rules::check(&vm)))? {
+            emit::wgsl_rules::Verdict::Accepted => wgsl_check == WgslCheck::Reparse,
+            emit::wgsl_rules::Verdict::NeedsFrontEnd => true,
+            emit::wgsl_rules::Verdict::Refused(e) => return Err(wgsl_rule_diagnostic(fe, key, e)),
+        }
+    } else {
+        false
+    };
     let mut outputs = Vec::new();
     for &t in targets {
         let out = emit::emit(&vm, t).map_err(|e| backend_diagnostic(m, key, t, e))?;
-        // A WGSL compiler evaluates constant expressions and enforces WGSL's own rules while
-        // parsing; the text must pass naga's front end, or the build fails (never a success
-        // with an output a browser refuses). The checker rejects such inputs first, with spans.
-        if t == Target::Wgsl {
+        if t == Target::Wgsl && needs_text {
             let text = String::from_utf8_lossy(&out[0].bytes);
             if let Err(e) = naga::front::wgsl::parse_str(&text) {
                 return Err(Diagnostic::internal(format!(
@@ -186,6 +225,30 @@ pub fn compile_variant(fe: &Frontend, key: &VariantKey, targets: &[Target]) -> R
         outputs.extend(out);
     }
     Ok(CompiledVariant { key: key.clone(), outputs, usage })
+}
+
+/// A variant WGSL refuses at shader creation, where naga's validator (and so every other
+/// target) accepts it: a constant expression whose value WGSL cannot represent, or code
+/// nested past what WGSL front ends parse.
+fn wgsl_rule_diagnostic(fe: &Frontend, key: &VariantKey, e: emit::wgsl_rules::RuleError) -> Diagnostic {
+    use emit::wgsl_rules::RuleKind;
+    let m = &fe.material;
+    let (code, what, label) = match e.kind {
+        RuleKind::Constant => {
+            (Code::ConstantEvaluation, "a constant expression WGSL cannot evaluate", "this constant expression")
+        }
+        RuleKind::Nesting => (Code::NestedTooDeep, "code nested deeper than WGSL parses", "the deepest expression"),
+    };
+    let d = Diagnostic::error(code, format!("variant `{}` of material `{}` has {what}", key.display(m), m.name));
+    let span = Span::from_naga(e.span);
+    let d = if span.is_none() { d } else { d.at(span, label) };
+    d.note(e.message).note(match e.kind {
+        RuleKind::Constant => {
+            "WGSL evaluates every expression of constants when it creates the shader, and refuses it when \
+                               one fails; the other targets would compute it at run time"
+        }
+        RuleKind::Nesting => "give an inner part of the expression a name with `let`",
+    })
 }
 
 /// The dynamic "uber-shader" form of `fe` over `keys` (normally its selected static
@@ -355,7 +418,8 @@ pub fn compile_material_streaming(
         let results: Vec<Result<CompiledVariant, Diagnostic>> = chunk
             .par_iter()
             .map(|k| {
-                let mut v = compile_variant(&fe, k, &options.targets).and_then(|v| optimized(&fe, v, options))?;
+                let mut v = compile_variant_checked(&fe, k, &options.targets, options.wgsl_check)
+                    .and_then(|v| optimized(&fe, v, options))?;
                 sink(&v)?;
                 if !keep_outputs {
                     v.outputs = Vec::new();

@@ -11,6 +11,7 @@
 //! [`texture_unit`] is 0 for the environment map and 1 + i for material texture i.
 
 pub mod spirv_opt;
+pub mod wgsl_rules;
 use crate::abi::{self, ResourceKind, FS_ENTRY, VS_ENTRY};
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 use naga::ResourceBinding;

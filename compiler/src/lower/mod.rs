@@ -89,12 +89,24 @@ struct Lowerer<'a> {
     spec: &'a Specialized<'a>,
     mb: ModuleBuilder,
     types: HashMap<Ty, Handle<naga::Type>>,
+    /// Scalars and vectors, most expressions' types, by [`small_type_slot`] (no hashing).
+    small_types: [Option<Handle<naga::Type>>; 16],
     fns: HashMap<usize, Handle<naga::Function>>,
     globals: HashMap<GlobalKey, Handle<naga::GlobalVariable>>,
     usage: Usage,
 }
 
 type R<T> = Result<T, IrError>;
+
+/// A scalar's or vector's index into [`Lowerer::small_types`]: 4 scalars x sizes 1..=4.
+fn small_type_slot(t: &Ty) -> Option<usize> {
+    let (size, scalar) = match *t {
+        Ty::Scalar(s) => (1, s),
+        Ty::Vector(n @ 2..=4, s) => (n as usize, s),
+        _ => return None,
+    };
+    Some((size - 1) * 4 + scalar as usize)
+}
 
 impl<'a> Lowerer<'a> {
     fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized<'a>) -> Self {
@@ -104,6 +116,7 @@ impl<'a> Lowerer<'a> {
             spec,
             mb: ModuleBuilder::new(),
             types: HashMap::default(),
+            small_types: [None; 16],
             fns: HashMap::default(),
             globals: HashMap::default(),
             usage: Usage::default(),
@@ -113,11 +126,20 @@ impl<'a> Lowerer<'a> {
     // ---- types and globals --------------------------------------------------------
 
     fn ty(&mut self, t: &Ty) -> R<Handle<naga::Type>> {
+        let slot = small_type_slot(t);
+        if let Some(h) = slot.and_then(|i| self.small_types[i]) {
+            return Ok(h);
+        }
         if let Some(h) = self.types.get(t) {
             return Ok(*h);
         }
         let h = declare_type(&mut self.mb, self.p, t, &io_binding)?;
-        self.types.insert(t.clone(), h);
+        match slot {
+            Some(i) => self.small_types[i] = Some(h),
+            None => {
+                self.types.insert(t.clone(), h);
+            }
+        }
         Ok(h)
     }
 
