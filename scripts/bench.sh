@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every benchmark figure of BENCHMARKS.md in one run, as markdown tables: compile side
-# (weft bench), shader side (weft stats --uber), render side (weft bench --render).
+# (weft bench, weft bench --full-space), shader side (weft stats --uber), render side
+# (weft bench --render, where fur's time goes, first frames cold and prewarmed).
 # Nothing is asserted; ratios are against baselines measured in the same run.
 #
 #   scripts/bench.sh [ITERATIONS]        # default 5
@@ -16,6 +17,10 @@ echo
 echo "## Compile side"
 ./target/release/weft bench --iterations "$n"
 echo
+echo "## The full variant space against naga's back ends alone"
+echo
+./target/release/weft bench --full-space --iterations 3
+echo
 echo "## Shader side: static variants against a dynamic uber-shader"
 echo
 ./target/release/weft stats --uber
@@ -23,3 +28,11 @@ echo
 echo "## Render side"
 echo
 ./target/release/weft bench --render --iterations "$n"
+echo
+echo "## Where fur's time goes (512x512)"
+echo
+scripts/fur_cost.sh 512 3
+echo
+echo "## First frames, cold and prewarmed (256x256)"
+echo
+./target/release/weft bench --first-frame --size 256 --iterations "$n"
