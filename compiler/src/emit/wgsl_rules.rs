@@ -71,31 +71,25 @@ pub fn check(vm: &ValidatedModule) -> Verdict {
     if !module.constants.is_empty() || !module.overrides.is_empty() {
         return Verdict::NeedsFrontEnd;
     }
-    // The evaluator may add types (and needs the module's layouts); it works on a copy of
-    // the module's small arenas, never on the functions.
-    let mut scratch = naga::Module {
-        types: module.types.clone(),
-        global_expressions: module.global_expressions.clone(),
-        ..Default::default()
-    };
-    let mut layouter = Layouter::default();
-    if layouter.update(scratch.to_ctx()).is_err() {
-        return Verdict::NeedsFrontEnd;
-    }
+    // The evaluator may add types (and needs the module's layouts): it works on a copy of the
+    // module's small arenas, made the first time a function has something to evaluate.
+    let mut scratch = None;
     let functions = module.functions.iter().map(|(h, f)| (f, &vm.info()[h]));
     let entries = module.entry_points.iter().enumerate().map(|(i, e)| (&e.function, vm.info().get_entry_point(i)));
     for (function, info) in functions.chain(entries) {
         let name = function.name.clone().unwrap_or_default();
         let refused =
             |kind, (span, message)| Verdict::Refused(RuleError { kind, function: name.clone(), span, message });
-        let written_as_let = lets(function, info);
-        match nesting(function, &written_as_let) {
+        let (written_as_let, deepest_statement) = lets(function, info);
+        match nesting(function, &written_as_let, deepest_statement) {
             Ok(()) => {}
             Err(Some(e)) => return refused(RuleKind::Nesting, e),
             Err(None) => return Verdict::NeedsFrontEnd,
         }
-        if let Err(e) = constants(&mut scratch, &mut layouter, function, &written_as_let) {
-            return refused(RuleKind::Constant, e);
+        match constants(module, &mut scratch, function, &written_as_let) {
+            Ok(()) => {}
+            Err(Some(e)) => return refused(RuleKind::Constant, e),
+            Err(None) => return Verdict::NeedsFrontEnd,
         }
     }
     Verdict::Accepted
@@ -104,26 +98,72 @@ pub fn check(vm: &ValidatedModule) -> Verdict {
 /// Replays `function`'s const-expressions through naga's WGSL constant evaluator: those
 /// the evaluator can evaluate whose operands are all const-expressions (a `let` is not one
 /// for its users). Everything else is a run-time value, which WGSL does not evaluate early.
+/// Only the const-expressions whose evaluation can fail (operations, conversions, indexing)
+/// are evaluated, with the constant operands they read; literals and constructors of
+/// constants alone cannot fail. `Err(None)`: the module's types have no layout.
 fn constants(
-    scratch: &mut naga::Module,
-    layouter: &mut Layouter,
+    module: &naga::Module,
+    scratch: &mut Option<(naga::Module, Layouter)>,
     function: &Function,
     written_as_let: &[bool],
-) -> Result<(), (Span, String)> {
+) -> Result<(), Option<(Span, String)>> {
+    let n = function.expressions.len();
+    // Which expressions are const-expressions, and which of those must be evaluated.
+    let mut is_const = vec![false; n];
+    let mut needed = vec![false; n];
+    let mut any = false;
+    for (h, e) in function.expressions.iter() {
+        let usable = |o: Handle<Expression>| is_const[o.index()] && !written_as_let[o.index()];
+        let c = evaluable(e) && {
+            let mut all = true;
+            operands(e, &mut |o| all &= usable(o));
+            all
+        };
+        is_const[h.index()] = c;
+        let fallible = c
+            && !matches!(
+                e,
+                Expression::Literal(_)
+                    | Expression::ZeroValue(_)
+                    | Expression::Compose { .. }
+                    | Expression::Splat { .. }
+            );
+        needed[h.index()] = fallible;
+        any |= fallible;
+    }
+    if !any {
+        return Ok(());
+    }
+    // The operands an evaluated expression reads are evaluated before it.
+    for (h, e) in function.expressions.iter().rev() {
+        if needed[h.index()] {
+            operands(e, &mut |o| needed[o.index()] = true);
+        }
+    }
+    if scratch.is_none() {
+        let copy = naga::Module {
+            types: module.types.clone(),
+            global_expressions: module.global_expressions.clone(),
+            ..Default::default()
+        };
+        let mut layouter = Layouter::default();
+        layouter.update(copy.to_ctx()).map_err(|_| None)?;
+        *scratch = Some((copy, layouter));
+    }
+    let Some((copy, layouter)) = scratch.as_mut() else { return Err(None) };
     let mut arena = Arena::new();
     let mut tracker = ExpressionKindTracker::new();
     let (mut emitter, mut block) = (Emitter::default(), Block::new());
-    // The replayed handle of each const-expression; `None` for run-time values.
-    let mut replayed: Vec<Option<Handle<Expression>>> = Vec::with_capacity(function.expressions.len());
+    let mut replayed: Vec<Option<Handle<Expression>>> = vec![None; n];
     for (h, e) in function.expressions.iter() {
-        // Operands precede their users (the validator checks it), so each is decided.
-        let Some(copy) = remap(e, &replayed) else {
-            replayed.push(None);
+        if !needed[h.index()] {
             continue;
-        };
+        }
+        // Operands precede their users (the validator checks it) and are replayed.
+        let Some(operation) = remap(e, &replayed) else { return Err(None) };
         let span = function.expressions.get_span(h);
-        let new = ConstantEvaluator::for_wgsl_function(
-            scratch,
+        let value = ConstantEvaluator::for_wgsl_function(
+            copy,
             &mut arena,
             &mut tracker,
             layouter,
@@ -131,15 +171,36 @@ fn constants(
             &mut block,
             false,
         )
-        .try_eval_and_append(copy, span)
-        .map_err(|err| (span, err.to_string()))?;
-        replayed.push((!written_as_let[h.index()]).then_some(new));
+        .try_eval_and_append(operation, span)
+        .map_err(|err| Some((span, err.to_string())))?;
+        replayed[h.index()] = Some(value);
     }
     Ok(())
 }
 
-/// `e` with its operands replaced by their replayed handles when it is a const-expression:
-/// an expression the constant evaluator can evaluate whose operands are all replayed.
+/// Whether the constant evaluator evaluates `e` when its operands are constants.
+fn evaluable(e: &Expression) -> bool {
+    use Expression as E;
+    matches!(
+        e,
+        E::Literal(_)
+            | E::ZeroValue(_)
+            | E::Compose { .. }
+            | E::Splat { .. }
+            | E::AccessIndex { .. }
+            | E::Access { .. }
+            | E::Swizzle { .. }
+            | E::Unary { .. }
+            | E::Binary { .. }
+            | E::Math { .. }
+            | E::As { .. }
+            | E::Select { .. }
+            | E::Relational { .. }
+    )
+}
+
+/// `e` with its operands replaced by their replayed handles; `None` if one is not replayed
+/// or `e` is not [`evaluable`].
 fn remap(e: &Expression, new: &[Option<Handle<Expression>>]) -> Option<Expression> {
     let m = |h: Handle<Expression>| new[h.index()];
     let opt = |h: Option<Handle<Expression>>| match h {
@@ -173,10 +234,12 @@ fn remap(e: &Expression, new: &[Option<Handle<Expression>>]) -> Option<Expressio
 
 /// Which expressions naga's WGSL writer declares with `let` (by handle index): in an
 /// `Emit`, a named expression, or one referenced at least as often as it caches (naga's
-/// `bake_ref_count`), or an image operation.
-fn lets(function: &Function, info: &FunctionInfo) -> Vec<bool> {
+/// `bake_ref_count`), or an image operation. And the deepest statement's level.
+fn lets(function: &Function, info: &FunctionInfo) -> (Vec<bool>, usize) {
     let mut out = vec![false; function.expressions.len()];
-    walk(&function.body, 1, &mut |s, _| {
+    let mut deepest_statement = 0;
+    walk(&function.body, 1, &mut |s, level| {
+        deepest_statement = deepest_statement.max(level);
         if let Statement::Emit(range) = s {
             for h in range.clone() {
                 let e = &function.expressions[h];
@@ -189,7 +252,7 @@ fn lets(function: &Function, info: &FunctionInfo) -> Vec<bool> {
             }
         }
     });
-    out
+    (out, deepest_statement)
 }
 
 /// Calls `f` on every statement of `block` and its nested blocks, with its nesting level
@@ -213,13 +276,15 @@ fn walk(block: &Block, level: usize, f: &mut impl FnMut(&Statement, usize)) {
     }
 }
 
-/// Refuses a function whose deepest statement level plus the deepest an expression is
+/// Refuses a function whose deepest statement level (`deepest_statement`) plus the deepest an expression is
 /// written at reaches [`MAX_WRITTEN_DEPTH`] (an upper bound of the front end's count: any
 /// statement's expressions are at most that deep). `Err(None)` for an expression the bound
 /// does not model.
-fn nesting(function: &Function, written_as_let: &[bool]) -> Result<(), Option<(Span, String)>> {
-    let mut deepest_statement = 0;
-    walk(&function.body, 1, &mut |_, level| deepest_statement = deepest_statement.max(level));
+fn nesting(
+    function: &Function,
+    written_as_let: &[bool],
+    deepest_statement: usize,
+) -> Result<(), Option<(Span, String)>> {
     // Written depth of each expression where it is used (a `let` is a name: 0); where it is
     // written, its own depth.
     let mut used = vec![0usize; function.expressions.len()];
