@@ -6,8 +6,8 @@
 #   scripts/fur_cost.sh [SIZE] [ITERATIONS]      # default 512, 3
 #
 # Rows (shells only; the opaque base pass is unchanged in every copy):
-#   fur_base       the bundled fur (20 shells)
-#   fur_10         10 shells instead of 20
+#   fur_base       the bundled fur (4 shells, each compositing 5 layers)
+#   fur_8          8 shells instead of 4 (40 layers)
 #   fur_nolight    shells return the surface colour: no lighting at all
 #   fur_triv       shells return a constant at once: no surface, no samples, no lighting
 #   fur_trivvs     fur_triv, and a vertex stage that only places the shell
@@ -61,7 +61,7 @@ write_standard("std_triv", (FS, TRIVIAL_FS))
 write_standard("std_trivvs", (FS, TRIVIAL_FS), (VS, TRIVIAL_VS))
 write_standard("std_nolight", (SHADE, NO_LIGHT))
 write_fur("fur_base", "standard")
-write_fur("fur_10", "standard", ("instances = 20", "instances = 10"))
+write_fur("fur_8", "standard", ("instances = 4", "instances = 8"))
 write_fur("fur_nolight", "std_nolight")
 write_fur("fur_triv", "std_triv")
 write_fur("fur_trivvs", "std_trivvs")

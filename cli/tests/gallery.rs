@@ -111,3 +111,29 @@ fn every_readme_gallery_command_makes_its_picture() {
         failures.join("\n")
     );
 }
+
+/// Fur's shells each composite five layers found along the view ray (issue 23): four shell
+/// draws instead of twenty. The picture must stay the one the twenty single-layer shells
+/// drew (`runtime/tests/reference/fur-20-shells-512.png`, `weft render materials/fur.toml
+/// --size 512` with the fur.toml before the change): ꟻLIP at most 0.05, the issue's bound
+/// (measured: 0.047), where five single-layer shells are at 0.21 and three shells of seven
+/// layers at 0.064.
+#[test]
+fn fur_in_four_shells_draws_the_twenty_shell_picture() {
+    let root = common::root();
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let out = tmp.path().join("fur.png");
+    let run = Command::new(env!("CARGO_BIN_EXE_weft"))
+        .args(["render", "materials/fur.toml", "--size", "512", "-o"])
+        .arg(&out)
+        .current_dir(&root)
+        .output()
+        .expect("run weft");
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let got = Image::read_png_linear(&out).expect("read the picture");
+    let want = Image::read_png_linear(&root.join("runtime/tests/reference/fur-20-shells-512.png"))
+        .expect("runtime/tests/reference/fur-20-shells-512.png");
+    let flip = common::Flip::between(&want, &got);
+    eprintln!("fur, 4 shells x 5 layers against 20 shells: {flip}");
+    assert!(flip.mean <= 0.05, "fur drifted from the twenty-shell picture: {flip}");
+}

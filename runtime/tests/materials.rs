@@ -483,8 +483,9 @@ fn strand_highlight(gpu: &Gpu, lib: &Library, light: Vec3, force: Vec3) -> Image
 }
 
 /// fur.toml's strand highlight at normal `n` (= the shell's normal, the view +Z), with its
-/// defaults, composited over the 20 shells as the fade blend does: each shell's highlight
-/// times its alpha, times the transmittance of the shells drawn over it.
+/// defaults, composited over the 4 shells as the fade blend does: each shell's 5 layers
+/// composited inner to outer into its alpha and mean layer, the highlight at that layer times
+/// the alpha, times the transmittance of the shells drawn over it.
 fn strand_highlight_model(n: Vec3, light: Vec3, force: Vec3) -> f32 {
     let (l, v) = (light.normalize(), Vec3::Z);
     let h = (l + v).normalize();
@@ -495,19 +496,30 @@ fn strand_highlight_model(n: Vec3, light: Vec3, force: Vec3) -> f32 {
         let smooth = s * s * (3.0 - 2.0 * s);
         smooth * (1.0 - th * th).max(0.0).sqrt().powf(exponent)
     };
-    let shells = 20;
+    let (shells, sub_layers) = (4, 5);
     let edge_fade = 0.4;
+    let layer_alpha = |k: f32| (1.0 - k * k + v.dot(n) - edge_fade).clamp(0.0, 1.0);
+    // A shell's composite alpha and alpha-weighted mean layer (its layers 1 / 20 apart).
+    let shell = |top: f32| {
+        let (mut alpha, mut layer) = (0.0, 0.0);
+        for k in (0..sub_layers).rev() {
+            let hk = top - k as f32 / (shells * sub_layers) as f32;
+            let a = layer_alpha(hk);
+            alpha = a + alpha * (1.0 - a);
+            layer = hk * a + layer * (1.0 - a);
+        }
+        (alpha, layer / f32::max(alpha, 1e-6))
+    };
     let mut total = 0.0;
     for i in 0..shells {
-        let layer = (i + 1) as f32 / shells as f32;
+        let (alpha, layer) = shell((i + 1) as f32 / shells as f32);
         let t = (n + 2.0 * layer * (force - n * force.length().min(1.0))).normalize();
         let primary = lobe((t + n * 0.0).normalize(), 80.0);
         let secondary = lobe((t + n * 0.3).normalize(), 20.0);
         let wrap = (0.25 + 0.75 * n.dot(l)).clamp(0.0, 1.0);
         let highlight = (0.5 * primary + 0.5 * secondary) * wrap * layer;
-        let alpha = |k: f32| (1.0 - k * k + v.dot(n) - edge_fade).clamp(0.0, 1.0);
-        let over: f32 = (i + 1..shells).map(|j| 1.0 - alpha((j + 1) as f32 / shells as f32)).product();
-        total += highlight * alpha(layer) * over;
+        let over: f32 = (i + 1..shells).map(|j| 1.0 - shell((j + 1) as f32 / shells as f32).0).product();
+        total += highlight * alpha * over;
     }
     total
 }
