@@ -100,7 +100,13 @@ fn stages(files: &[PathBuf], iterations: u32) -> Result<Stages, Failure> {
         s.specialize += t;
         let (t, modules) = best(iterations, || {
             let cache = specialize::Cache::default();
-            keys.iter().map(|k| lower::lower_with(&fe.material, &fe.program, k, &cache)).collect::<Result<Vec<_>, _>>()
+            keys.iter()
+                .map(|k| {
+                    let spec = specialize::specialize_with(&fe.program, &fe.material, k, &cache)
+                        .map_err(|e| Diagnostic::internal(e.to_string()))?;
+                    lower::lower(&fe.material, &fe.program, &spec).map_err(|e| Diagnostic::internal(e.to_string()))
+                })
+                .collect::<Result<Vec<_>, _>>()
         });
         s.lower += t;
         let modules = modules.map_err(|d| Failure { diags: vec![d], sources: None })?;
@@ -211,7 +217,7 @@ fn full_space(files: &[PathBuf], iterations: u32) -> Result<(), Failure> {
             .map_err(|d| Failure { diags: d, sources: None })?;
         for key in keys {
             let (module, _) =
-                lower::lower(&fe.material, &fe.program, &key).map_err(|d| Failure { diags: vec![d], sources: None })?;
+                weft_compiler::lower_variant(&fe, &key).map_err(|d| Failure { diags: vec![d], sources: None })?;
             modules.push(emit::validate(module).map_err(|e| fail(e.to_string()))?);
         }
     }

@@ -12,7 +12,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::{Path, PathBuf};
 use weft_compiler::diag::SourceMap;
-use weft_compiler::internals::lower;
+use weft_compiler::internals::{lower, specialize};
 use weft_compiler::{emit, variants, Options, Target};
 
 fn materials() -> Vec<PathBuf> {
@@ -42,13 +42,15 @@ fn parse_check(c: &mut Criterion) {
 fn front_half(c: &mut Criterion) {
     let fe = laser();
     let key = variants::default_key(&fe.material);
-    let (module, _) = lower::lower(&fe.material, &fe.program, &key).expect("lowers");
+    let (module, _) = weft_compiler::lower_variant(&fe, &key).expect("lowers");
     let vm = emit::validate(module.clone()).expect("valid");
     let wgsl = String::from_utf8(emit::emit(&vm, Target::Wgsl).expect("wgsl")[0].bytes.clone()).expect("utf-8");
     let mut g = c.benchmark_group("front_half/laser_default");
     g.bench_function("weft_lower_validate", |b| {
         b.iter(|| {
-            let (m, _) = lower::lower(&fe.material, &fe.program, &key).expect("lowers");
+            // A fresh specialisation each time, as the first variant of a build pays it.
+            let spec = specialize::specialize(&fe.program, &fe.material, &key).expect("specialises");
+            let (m, _) = lower::lower(&fe.material, &fe.program, &spec).expect("lowers");
             emit::validate(m).is_ok()
         })
     });

@@ -197,7 +197,7 @@ pub fn compile_variant_checked(
     wgsl_check: WgslCheck,
 ) -> Result<CompiledVariant, Diagnostic> {
     let m = &fe.material;
-    let (module, usage) = guarded(m, key, "lowering", || lower::lower_with(m, &fe.program, key, &fe.specialized))?;
+    let (module, usage) = guarded(m, key, "lowering", || lower_variant(fe, key))?;
     let vm = emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?;
     let needs_text = if targets.contains(&Target::Wgsl) {
         match guarded(m, key, "checking WGSL's rules on", || Ok(emit::wgsl_rules::check(&vm)))? {
@@ -225,6 +225,23 @@ pub fn compile_variant_checked(
         outputs.extend(out);
     }
     Ok(CompiledVariant { key: key.clone(), outputs, usage })
+}
+
+/// Specialises `key`'s variant of `fe` (sharing rewritten functions through
+/// `fe.specialized`) and lowers it to a naga module, not yet validated. An error is internal:
+/// the checker accepted the program.
+pub fn lower_variant(fe: &Frontend, key: &VariantKey) -> Result<(naga::Module, crate::lower::Usage), Diagnostic> {
+    let m = &fe.material;
+    let internal = |e: String| {
+        Diagnostic::internal(format!(
+            "internal compiler error: material `{}`, variant `{}`: {e}",
+            m.name,
+            key.display(m)
+        ))
+    };
+    let spec = specialize::specialize_with(&fe.program, m, key, &fe.specialized)
+        .map_err(|e| internal(format!("specialisation: {e}")))?;
+    lower::lower(m, &fe.program, &spec).map_err(|e| internal(e.to_string()))
 }
 
 /// A variant WGSL refuses at shader creation, where naga's validator (and so every other

@@ -80,6 +80,6 @@ pub use library::{Build, BuildSummary};
 
 pub use driver::{
     compile_material, compile_material_streaming, compile_uber_shader, compile_variant, compile_variant_checked,
-    fingerprint, load, load_str, load_with, variants_to_build, CompiledMaterial, CompiledVariant, Frontend, Options,
-    WgslCheck, COMPILER_FINGERPRINT, STREAM_CHUNK, VERSION,
+    fingerprint, load, load_str, load_with, lower_variant, variants_to_build, CompiledMaterial, CompiledVariant,
+    Frontend, Options, WgslCheck, COMPILER_FINGERPRINT, STREAM_CHUNK, VERSION,
 };

@@ -618,8 +618,7 @@ fn surface(s: inout Surface) {
     fn lowering_builds_exactly_the_reachable_functions() {
         let fe = frontend();
         let spec = specialised(&fe, "glow=off");
-        let key = crate::variants::parse_key(&fe.material, "glow=off").expect("key");
-        let (module, usage) = crate::lower::lower(&fe.material, &fe.program, &key).expect("lowers");
+        let (module, usage) = crate::lower::lower(&fe.material, &fe.program, &spec).expect("lowers");
         assert_eq!(module.functions.len(), spec.order.len());
         assert_eq!(module.entry_points.len(), 2);
         let names: Vec<&str> = spec.order.iter().map(|&i| fe.program.functions[i].name.as_str()).collect();

@@ -5,12 +5,10 @@
 //! through [`crate::ir`].
 
 use crate::check::typed::*;
-use crate::diag::Diagnostic;
 use crate::dsl::ast::{BinOp, UnOp};
 use crate::ir::{FnBuilder, IrError, ModuleBuilder};
 use crate::material::{FeatureMode, Material, ParamType, TextureDimension};
-use crate::specialize::{specialize_with, Specialized};
-use crate::variants::VariantKey;
+use crate::specialize::Specialized;
 use naga::{AddressSpace, BinaryOperator as B, Binding, Handle};
 // Lowering hashes types and keys many times per expression: FxHash, not SipHash (no
 // untrusted-key concerns here; naga makes the same choice).
@@ -35,41 +33,31 @@ pub struct Usage {
     pub functions: Vec<String>,
 }
 
-/// Lowers one variant. Errors here are internal (the checker accepted the program).
-pub fn lower(m: &Material, program: &Program, key: &VariantKey) -> Result<(naga::Module, Usage), Diagnostic> {
-    lower_with(m, program, key, &crate::specialize::Cache::default())
+/// Lowering failed: an internal error (the checker accepted the program), in `function`.
+#[derive(Debug)]
+pub struct LowerError {
+    /// The DSL function (or "entry points") it arose in.
+    pub function: String,
+    /// What went wrong.
+    pub error: IrError,
 }
 
-/// [`lower`], sharing specialised functions with the other variants of `cache` (one cache per
-/// material and program).
-pub fn lower_with(
-    m: &Material,
-    program: &Program,
-    key: &VariantKey,
-    cache: &crate::specialize::Cache,
-) -> Result<(naga::Module, Usage), Diagnostic> {
-    let spec =
-        specialize_with(program, m, key, cache).map_err(|e| internal(m, key, "specialisation", e.to_string()))?;
-    lower_specialized(m, program, &spec).map_err(|(func, e)| internal(m, key, &func, e.to_string()))
+impl std::fmt::Display for LowerError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "lowering `{}`: {}", self.function, self.error)
+    }
 }
 
-/// Lowers a specialised variant; an error names the function it arose in.
-fn lower_specialized(
-    m: &Material,
-    program: &Program,
-    spec: &Specialized<'_>,
-) -> Result<(naga::Module, Usage), (String, IrError)> {
+/// Lowers one specialised variant (the specialisation stage's output) to a naga module.
+pub fn lower(m: &Material, program: &Program, spec: &Specialized<'_>) -> Result<(naga::Module, Usage), LowerError> {
     let mut lw = Lowerer::new(m, program, spec);
     for &f in &spec.order {
-        lw.lower_function(f).map_err(|e| (program.functions[f].name.clone(), e))?;
+        lw.lower_function(f).map_err(|error| LowerError { function: program.functions[f].name.clone(), error })?;
     }
-    lw.entry_points(spec.vertex, spec.fragment).map_err(|e| ("entry points".to_string(), e))?;
+    lw.entry_points(spec.vertex, spec.fragment)
+        .map_err(|error| LowerError { function: "entry points".to_string(), error })?;
     let usage = lw.usage;
     Ok((lw.mb.finish(), usage))
-}
-
-fn internal(m: &Material, key: &VariantKey, func: &str, e: String) -> Diagnostic {
-    Diagnostic::internal(format!("lowering `{func}` of material `{}`, variant `{}`: {e}", m.name, key.display(m)))
 }
 
 #[derive(Clone, Copy, Hash, PartialEq, Eq)]
