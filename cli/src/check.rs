@@ -1,0 +1,54 @@
+//! `weft check`: check materials and print diagnostics, once or on every change.
+
+use crate::{watch, Failure};
+use std::path::PathBuf;
+use weft_compiler::diag::{Diagnostic, SourceMap};
+use weft_compiler::{Options, Target};
+
+#[derive(clap::Args)]
+pub struct CheckArgs {
+    /// Material files (`*.toml`) to check.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
+    /// Also lower and validate every variant (not only the default filter).
+    #[arg(long)]
+    pub all_variants: bool,
+    /// Check, then again on every change to a `.toml` beside the files, until Ctrl-C.
+    #[arg(long)]
+    pub watch: bool,
+}
+
+pub fn run(args: CheckArgs, sources: &mut SourceMap) -> Result<(), Failure> {
+    let CheckArgs { files, all_variants, watch } = args;
+    if !watch {
+        return check(sources, &files, all_variants);
+    }
+    watch::watch(&watch::dirs_of(&files), "check", || {
+        let mut sources = SourceMap::new();
+        check(&mut sources, &files, all_variants)
+            .map_err(|f| Failure { diags: f.diags, sources: Some(f.sources.unwrap_or(sources)) })
+    })
+}
+
+fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Result<(), Failure> {
+    let mut diags = Vec::new();
+    let mut count = 0usize;
+    let mut parsed = weft_compiler::ParseCache::default();
+    for f in files {
+        match weft_compiler::load_with(sources, &mut parsed, f) {
+            Err(d) => diags.extend(d),
+            Ok(fe) => {
+                let options = Options { all_variants, targets: vec![Target::Wgsl], ..Options::default() };
+                match weft_compiler::compile_material(fe, &options) {
+                    Ok(cm) => count += cm.variants.len(),
+                    Err(d) => diags.extend(d),
+                }
+            }
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags.into());
+    }
+    println!("weft: {} file(s) ok, {count} variant(s) validated", files.len());
+    Ok(())
+}
