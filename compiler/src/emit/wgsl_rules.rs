@@ -178,7 +178,9 @@ fn constants(
     Ok(())
 }
 
-/// Whether the constant evaluator evaluates `e` when its operands are constants.
+/// Whether the constant evaluator evaluates `e` when its operands are constants: the kinds
+/// [`remap`] rebuilds (a match without the rebuild, for the check's per-expression pass; the
+/// test `evaluable_is_what_remap_rebuilds` keeps the two lists one).
 fn evaluable(e: &Expression) -> bool {
     use Expression as E;
     matches!(
@@ -386,4 +388,42 @@ fn operands(e: &Expression, f: &mut impl FnMut(Handle<Expression>)) -> bool {
         _ => return false,
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use naga::{BinaryOperator, Literal, MathFunction, RelationalFunction, ScalarKind, UnaryOperator};
+
+    #[test]
+    fn evaluable_is_what_remap_rebuilds() {
+        let mut arena: Arena<Expression> = Arena::new();
+        let x = arena.append(Expression::Literal(Literal::F32(1.0)), Span::default());
+        let mut types = naga::UniqueArena::new();
+        let ty =
+            types.insert(naga::Type { name: None, inner: naga::TypeInner::Scalar(naga::Scalar::F32) }, Span::default());
+        let samples = [
+            Expression::Literal(Literal::F32(1.0)),
+            Expression::ZeroValue(ty),
+            Expression::Compose { ty, components: vec![x, x] },
+            Expression::Splat { size: naga::VectorSize::Bi, value: x },
+            Expression::AccessIndex { base: x, index: 0 },
+            Expression::Access { base: x, index: x },
+            Expression::Swizzle { size: naga::VectorSize::Bi, vector: x, pattern: [naga::SwizzleComponent::X; 4] },
+            Expression::Unary { op: UnaryOperator::Negate, expr: x },
+            Expression::Binary { op: BinaryOperator::Add, left: x, right: x },
+            Expression::Math { fun: MathFunction::Clamp, arg: x, arg1: Some(x), arg2: Some(x), arg3: None },
+            Expression::As { expr: x, kind: ScalarKind::Sint, convert: Some(4) },
+            Expression::Select { condition: x, accept: x, reject: x },
+            Expression::Relational { fun: RelationalFunction::All, argument: x },
+            Expression::Load { pointer: x },
+            Expression::FunctionArgument(0),
+            Expression::Derivative { axis: naga::DerivativeAxis::X, ctrl: naga::DerivativeControl::None, expr: x },
+            Expression::ArrayLength(x),
+        ];
+        let all = vec![Some(x); arena.len()];
+        for e in &samples {
+            assert_eq!(evaluable(e), remap(e, &all).is_some(), "{e:?}");
+        }
+    }
 }
