@@ -2,7 +2,7 @@
 //! instances: parameters packed by the manifest's offsets, features, textures.
 
 use crate::error::{hint, Error, Result};
-use crate::manifest::{Manifest, MaterialInfo, ParamInfo, VariantInfo, FORMAT_VERSION};
+use crate::manifest::{parse_manifest, Manifest, MaterialInfo, ParamInfo, VariantInfo};
 use crate::texture::{ColorSpace, Texture};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -21,20 +21,10 @@ pub struct Library {
     pub manifest: Manifest,
     source: Source,
     materials: Vec<Arc<MaterialInfo>>,
-    pub(crate) cache: Mutex<crate::render::PipelineCache>,
+    pub(crate) cache: Mutex<crate::pipeline_cache::PipelineCache>,
     /// Set by [`Library::from_sources`]: compiles a variant at first use.
     #[cfg(feature = "compile")]
     on_demand: Option<Arc<crate::on_demand::OnDemand>>,
-}
-
-pub(crate) fn parse_manifest(text: &str, path: &str) -> Result<Manifest> {
-    use weft_interface::ReadError;
-    weft_interface::read_manifest(text).map_err(|e| match e {
-        ReadError::Version { found } => {
-            Error::FormatVersion { path: path.to_string(), found, expected: FORMAT_VERSION }
-        }
-        other => Error::Manifest { path: path.to_string(), message: other.to_string() },
-    })
 }
 
 impl Library {

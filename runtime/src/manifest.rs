@@ -9,3 +9,15 @@ pub use weft_interface::{
     StructLayout as StructInfo, Texture as TextureInfo, TextureDimension, UniformBlock as Block, Uses,
     Variant as VariantInfo, VariantFiles, FORMAT_VERSION, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL,
 };
+
+/// Reads manifest `text` (from `path`, for messages): a format this runtime does not read is
+/// [`crate::Error::FormatVersion`], anything else wrong [`crate::Error::Manifest`].
+pub(crate) fn parse_manifest(text: &str, path: &str) -> crate::error::Result<Manifest> {
+    use weft_interface::ReadError;
+    weft_interface::read_manifest(text).map_err(|e| match e {
+        ReadError::Version { found } => {
+            crate::error::Error::FormatVersion { path: path.to_string(), found, expected: FORMAT_VERSION }
+        }
+        other => crate::error::Error::Manifest { path: path.to_string(), message: other.to_string() },
+    })
+}

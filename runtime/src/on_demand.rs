@@ -25,7 +25,7 @@ fn options(selection: Option<Selection>) -> weft_compiler::Options {
 
 fn read_manifest(path: &std::path::Path) -> Result<crate::manifest::Manifest> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
-    crate::library::parse_manifest(&text, &path.display().to_string())
+    crate::manifest::parse_manifest(&text, &path.display().to_string())
 }
 
 impl OnDemand {

@@ -11,6 +11,7 @@ use crate::manifest::{
     GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL,
 };
 use crate::mesh::{Mesh, Vertex};
+use crate::pipeline_cache::{PipelineCache, ShaderSource};
 use crate::scene::{Aov, Environment, Scene};
 use crate::texture::{ColorSpace, Image, Texture};
 use glam::{Mat4, Vec3};
@@ -64,33 +65,13 @@ impl EnvironmentGpu {
     }
 }
 
-/// GPU objects made from a library: created on first use, reused after.
-#[derive(Default)]
-pub struct PipelineCache {
-    modules: HashMap<String, Arc<wgpu::ShaderModule>>,
-    layouts: HashMap<String, Arc<wgpu::BindGroupLayout>>,
-    pipelines: HashMap<(String, String, usize, wgpu::TextureFormat, ShaderSource), Arc<wgpu::RenderPipeline>>,
-    /// Number of pipelines created.
-    pub created: usize,
-    /// Of those, the ones created while drawing (by [`Renderer::render`] or
-    /// [`Renderer::pipeline`]) because no [`Renderer::prewarm`] had made them: each is a
-    /// shader compile in a frame.
-    pub created_on_render_path: usize,
-    /// Every (material, variant key, pass index) drawn, kept across devices (the usage list).
-    pub(crate) used: std::collections::BTreeSet<(String, String, usize)>,
-    /// The device the cached objects belong to; another device empties the cache.
-    gpu: u64,
-}
-
-impl PipelineCache {
-    fn for_gpu(&mut self, gpu: u64) {
-        if self.gpu != gpu {
-            self.modules.clear();
-            self.layouts.clear();
-            self.pipelines.clear();
-            self.gpu = gpu;
-        }
-    }
+/// The entry points of `source`'s files, as the library's conventions name them.
+fn entry_points(source: ShaderSource, lib: &Library) -> Result<weft_interface::EntryPoints> {
+    let target = source.target();
+    lib.manifest.conventions.get(target.name()).map(|c| c.entry_points.clone()).ok_or_else(|| Error::MissingShader {
+        path: "manifest.json".into(),
+        message: format!("the library has no conventions for {target} (it was built without that target)"),
+    })
 }
 
 /// Renders scenes with one GPU.
@@ -114,39 +95,6 @@ pub struct Renderer<'g> {
     pub shader_source: ShaderSource,
     /// The driver's pipeline cache, when one was loaded ([`Renderer::load_pipeline_cache`]).
     pipeline_cache: Option<wgpu::PipelineCache>,
-}
-
-/// The library target a [`Renderer`] draws from.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum ShaderSource {
-    /// The WGSL files.
-    #[default]
-    Wgsl,
-    /// The SPIR-V files, handed to the driver as they are where the device allows it
-    /// (Vulkan: `PASSTHROUGH_SHADERS`), else through wgpu's SPIR-V front end; for example
-    /// to check what `weft build --optimize` shipped.
-    SpirV,
-}
-
-impl ShaderSource {
-    /// The manifest's target for these files.
-    pub fn target(self) -> weft_interface::Target {
-        match self {
-            ShaderSource::Wgsl => weft_interface::Target::Wgsl,
-            ShaderSource::SpirV => weft_interface::Target::SpirV,
-        }
-    }
-
-    /// The entry points of this target's files, as the library's conventions name them.
-    fn entry_points(self, lib: &Library) -> Result<weft_interface::EntryPoints> {
-        let target = self.target();
-        lib.manifest.conventions.get(target.name()).map(|c| c.entry_points.clone()).ok_or_else(|| {
-            Error::MissingShader {
-                path: "manifest.json".into(),
-                message: format!("the library has no conventions for {target} (it was built without that target)"),
-            }
-        })
-    }
 }
 
 /// What [`Renderer::uniform_bytes`] gives.
@@ -529,7 +477,7 @@ impl<'g> Renderer<'g> {
                     };
                     // A library's shader that does not compile is the library's fault, not a bug.
                     let passthrough = self.gpu.device.features().contains(wgpu::Features::PASSTHROUGH_SHADERS);
-                    let ep = self.shader_source.entry_points(lib)?;
+                    let ep = entry_points(self.shader_source, lib)?;
                     let module = self
                         .gpu
                         .scoped(&format!("compiling {path}"), || match source {
@@ -603,7 +551,7 @@ impl<'g> Renderer<'g> {
             Cull::Front => Some(wgpu::Face::Front),
             Cull::None => None,
         };
-        let ep = self.shader_source.entry_points(lib)?;
+        let ep = entry_points(self.shader_source, lib)?;
         let pipeline = self
             .gpu
             .scoped(&format!("creating the pipeline of {} / {}", info.name, variant.key), || {
