@@ -101,7 +101,7 @@ impl Renderer<'_> {
     /// Creates the pipelines of `list` (and their shader modules) on worker threads, one
     /// variant's passes per thread at a time, so that [`Renderer::render`] finds them all in
     /// the library's cache: then it creates none (see
-    /// [`crate::render::PipelineCache::created_on_render_path`]). Pipelines already made are
+    /// [`crate::pipeline_cache::PipelineCache::created_on_render_path`]). Pipelines already made are
     /// skipped. Then it draws each variant once into a 4 x 4 target, as Unity's
     /// `ShaderVariantCollection.WarmUp` does: drivers that finish a pipeline at its first
     /// draw (llvmpipe builds its fragment-shader variant then) do that work now, not in the
