@@ -5,18 +5,20 @@
 //! - **Constant evaluation.** WGSL evaluates every const-expression while it creates the
 //!   shader, and an error there refuses the shader: a NaN or infinite result, an integer
 //!   overflow, a division by zero, a shift past the bit width, `clamp` with low above high, a
-//!   constant index past the end of a constant array. Each function's expressions are replayed
-//!   in order through naga's own [`ConstantEvaluator`] under WGSL's rules, as naga's WGSL front
-//!   end does when it reads the text back. An expression the WGSL writer puts in a `let` (a
-//!   named expression, or one it caches because it is used more than once) is not a
-//!   const-expression for what uses it, as WGSL says; every other expression is evaluated,
-//!   dead ones included, so the replay refuses at least what the front end refuses.
+//!   constant index past the end of a constant array. Each function's const-expressions that
+//!   can fail (operations, conversions, indexing), with the constants they read, are replayed in
+//!   order through naga's own [`ConstantEvaluator`] under WGSL's rules, as naga's WGSL front
+//!   end evaluates them when it reads the text back. An expression the WGSL writer puts in a
+//!   `let` (a named expression, or one it caches because it is used more than once) is not a
+//!   const-expression for what uses it, as WGSL says; every other one is evaluated, dead ones
+//!   included, so the replay refuses at least what the front end refuses.
 //! - **Nesting.** naga's WGSL front end stops at 200 levels of statements and expressions
 //!   together. Each statement's depth plus an upper bound of the depth its expressions are
 //!   written at (each operation one level, a `let` none) must stay below [`MAX_WRITTEN_DEPTH`].
 //!
-//! A module with module-scope constants or overrides (weft's lowering makes neither) is not
-//! replayed: [`check`] says so and the caller parses the WGSL text instead.
+//! A module with module-scope constants or overrides, or expressions the nesting bound does not
+//! model (ray queries, cooperative matrices; weft's lowering makes none of these), is not
+//! checked: [`check`] says so and the caller parses the WGSL text instead.
 //!
 //! `tests/wgsl_rules.rs` holds the campaign: for each kind of error, a module naga's
 //! validator accepts and naga's WGSL front end refuses, and this check must refuse it too.
@@ -36,8 +38,8 @@ pub const MAX_WRITTEN_DEPTH: usize = 190;
 pub enum Verdict {
     /// Nothing WGSL would refuse at shader creation.
     Accepted,
-    /// The module uses IR the replay does not model (module-scope constants or overrides):
-    /// only parsing its WGSL text decides.
+    /// The module uses IR the rules do not model (module-scope constants or overrides, ray
+    /// queries, cooperative matrices): only parsing its WGSL text decides.
     NeedsFrontEnd,
     /// WGSL refuses this module.
     Refused(RuleError),
