@@ -314,6 +314,17 @@ impl<'m> Checker<'m> {
                     .note("WGSL evaluates expressions of constants when a shader is created and refuses NaN, infinities and overflow"),
             );
         }
+        if let Some((low, high)) = consts::reversed_clamp(&r) {
+            self.err(
+                Diagnostic::error(
+                    Code::ConstantEvaluation,
+                    format!("`clamp`'s low bound {} is above its high bound {}", low as f32, high as f32),
+                )
+                .at(r.span, "bounds known at compile time")
+                .note("WGSL refuses a `clamp` whose constant bounds are reversed when it creates the shader")
+                .note("help: swap the bounds"),
+            );
+        }
         r
     }
 

@@ -32,6 +32,18 @@ pub(crate) fn problem(e: &Expr) -> Option<String> {
     out_of_range(kind, &values)
 }
 
+/// For `clamp(e, low, high)` whose bounds are both constants: the first component where
+/// `low` is above `high`, as (low, high). WGSL refuses such a call when it creates the shader,
+/// whether or not `e` is a constant (naga's front end only when all three are).
+pub(crate) fn reversed_clamp(e: &Expr) -> Option<(f64, f64)> {
+    let ExprKind::Builtin(Builtin::Math(M::Clamp), args) = &e.kind else { return None };
+    let [_, low, high] = args.as_slice() else { return None };
+    let (low, high) = (eval(low, MAX_DEPTH)?, eval(high, MAX_DEPTH)?);
+    let n = low.len().max(high.len());
+    let at = |v: &[f64], i: usize| if v.len() == 1 { v[0] } else { v.get(i).copied().unwrap_or(f64::NAN) };
+    (0..n).map(|i| (at(&low, i), at(&high, i))).find(|(l, h)| l > h)
+}
+
 /// How deep below an expression its constant operands are evaluated.
 pub(crate) const MAX_DEPTH: u32 = 48;
 
