@@ -40,8 +40,16 @@ pub(crate) fn reversed_clamp(e: &Expr) -> Option<(f64, f64)> {
     let [_, low, high] = args.as_slice() else { return None };
     let (low, high) = (eval(low, MAX_DEPTH)?, eval(high, MAX_DEPTH)?);
     let n = low.len().max(high.len());
-    let at = |v: &[f64], i: usize| if v.len() == 1 { v[0] } else { v.get(i).copied().unwrap_or(f64::NAN) };
-    (0..n).map(|i| (at(&low, i), at(&high, i))).find(|(l, h)| l > h)
+    (0..n).map(|i| (component(&low, i), component(&high, i))).find(|(l, h)| l > h)
+}
+
+/// Component `i` of `v`, a scalar broadcast over any `i`.
+fn component(v: &[f64], i: usize) -> f64 {
+    if v.len() == 1 {
+        v[0]
+    } else {
+        v.get(i).copied().unwrap_or(f64::NAN)
+    }
 }
 
 /// How deep below an expression its constant operands are evaluated.
@@ -157,11 +165,10 @@ fn node(e: &Expr, budget: u32) -> Option<Vec<f64>> {
 /// Component-wise `f`, a scalar operand broadcast over a vector one.
 fn zip(a: &[f64], b: &[f64], f: impl Fn(f64, f64) -> Option<f64>) -> Option<Vec<f64>> {
     let n = a.len().max(b.len());
-    let at = |v: &[f64], i: usize| if v.len() == 1 { v[0] } else { v[i] };
     if (a.len() != n && a.len() != 1) || (b.len() != n && b.len() != 1) {
         return None;
     }
-    (0..n).map(|i| f(at(a, i), at(b, i))).collect()
+    (0..n).map(|i| f(component(a, i), component(b, i))).collect()
 }
 
 fn math(fun: M, a: &[Vec<f64>]) -> Option<Vec<f64>> {

@@ -79,9 +79,9 @@ pub fn check(vm: &ValidatedModule) -> Verdict {
     let functions = module.functions.iter().map(|(h, f)| (f, &vm.info()[h]));
     let entries = module.entry_points.iter().enumerate().map(|(i, e)| (&e.function, vm.info().get_entry_point(i)));
     for (function, info) in functions.chain(entries) {
-        let name = function.name.clone().unwrap_or_default();
-        let refused =
-            |kind, (span, message)| Verdict::Refused(RuleError { kind, function: name.clone(), span, message });
+        let refused = |kind, (span, message)| {
+            Verdict::Refused(RuleError { kind, function: function.name.clone().unwrap_or_default(), span, message })
+        };
         let (written_as_let, deepest_statement) = lets(function, info);
         match nesting(function, &written_as_let, deepest_statement) {
             Ok(()) => {}
