@@ -100,7 +100,7 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
     #[cfg(feature = "render")]
-    Render(render::RenderArgs),
+    Render(Box<render::RenderArgs>),
     /// Open a live editor for a material: panel generated from its manifest, hot reload.
     #[cfg(feature = "viewer")]
     View(view::ViewArgs),
@@ -174,7 +174,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::run(args),
         Command::Stats(args) => stats::run(args),
         #[cfg(feature = "render")]
-        Command::Render(args) => render::run(args),
+        Command::Render(args) => render::run(*args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
     };

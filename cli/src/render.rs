@@ -48,9 +48,142 @@ pub struct RenderArgs {
     /// instead of the procedural sky.
     #[arg(long, value_name = "FILE")]
     pub environment: Option<PathBuf>,
+    #[command(flatten)]
+    pub rig: RigArgs,
     /// The image to write: `.png`, or `.exr` for linear output.
     #[arg(short, long)]
     pub out: PathBuf,
+}
+
+/// The look-development rig ([`weft_runtime::lookdev`]): the orbit camera, the key light and
+/// a turntable. Unset values keep the defaults: the three-quarter view of the unit sphere
+/// and the key light from the upper left front.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct RigArgs {
+    /// Camera yaw in degrees about +Y (0 looks from +Z; positive turns toward +X).
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG")]
+    pub yaw: Option<f32>,
+    /// Camera pitch in degrees above the target's horizon (-89..=89; default 7.1).
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG")]
+    pub pitch: Option<f32>,
+    /// Camera distance from the target in world units (default 3.22; the sphere's radius is 1).
+    #[arg(long, allow_hyphen_values = true, value_name = "UNITS")]
+    pub distance: Option<f32>,
+    /// Vertical field of view in degrees (1..=150; default 40).
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG")]
+    pub fov: Option<f32>,
+    /// Key light azimuth in degrees about +Y from +Z toward +X (default -29.7).
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG")]
+    pub light_azimuth: Option<f32>,
+    /// Key light elevation in degrees above the horizon (-90..=90; default 36.9).
+    #[arg(long, allow_hyphen_values = true, value_name = "DEG")]
+    pub light_elevation: Option<f32>,
+    /// Key light colour: linear `r,g,b`, or sRGB `#rrggbb` / `srgb(r, g, b)` (default white).
+    #[arg(long, value_name = "COLOR")]
+    pub light_color: Option<String>,
+    /// Key light intensity, multiplying its colour (default 1.2).
+    #[arg(long, allow_hyphen_values = true, value_name = "X")]
+    pub light_intensity: Option<f32>,
+    /// Write N frames of a turntable as one looping animated PNG (`-o NAME.png`): the camera
+    /// orbits the subject once (or the light circles it, with `--spin light`).
+    #[arg(long, value_name = "N")]
+    pub turntable: Option<u32>,
+    /// What the turntable turns: camera | light.
+    #[arg(long, default_value = "camera")]
+    pub spin: String,
+    /// Turntable frames per second.
+    #[arg(long, default_value_t = 12)]
+    pub fps: u16,
+}
+
+/// The most turntable frames `--turntable` renders.
+pub const MAX_TURNTABLE_FRAMES: u32 = 720;
+
+/// What [`RigArgs`] asks for, checked.
+pub(crate) struct Rig {
+    /// `None`: the `--camera` given (no orbit flag was set).
+    pub(crate) orbit: Option<weft_runtime::Orbit>,
+    pub(crate) light: weft_runtime::DirectionalLight,
+    /// (frames, what turns, frames a second).
+    pub(crate) turntable: Option<(u32, weft_runtime::Spin, u16)>,
+}
+
+fn light_color(text: &str) -> Result<glam::Vec3, Failure> {
+    let bad = |why: String| user(format!("--light-color `{text}`: {why}"));
+    if weft_interface::color::is_srgb_form(text) {
+        let [r, g, b, _] = weft_interface::color::parse_srgb(text).map_err(bad)?;
+        return Ok(glam::Vec3::new(r, g, b));
+    }
+    let parts: Vec<f32> =
+        text.split(',').map(|c| c.trim().parse::<f32>()).collect::<Result<_, _>>().map_err(|_| {
+            bad("expected linear r,g,b (three numbers, 0 or more) or sRGB #rrggbb / srgb(r, g, b)".into())
+        })?;
+    match parts[..] {
+        [r, g, b] if [r, g, b].iter().all(|c| c.is_finite() && *c >= 0.0) => Ok(glam::Vec3::new(r, g, b)),
+        _ => Err(bad("expected three finite numbers, 0 or more (linear r,g,b)".into())),
+    }
+}
+
+impl RigArgs {
+    /// The orbit, light and turntable asked for; `perspective` says whether `--camera` is the
+    /// perspective one (orbit flags and turntables of the camera need it).
+    pub(crate) fn resolve(&self, perspective: bool) -> Result<Rig, Failure> {
+        let orbit_flags = [self.yaw, self.pitch, self.distance, self.fov];
+        let mut orbit = None;
+        if orbit_flags.iter().any(Option::is_some) || (self.turntable.is_some() && self.spin == "camera") {
+            if !perspective {
+                return Err(user(
+                    "--yaw, --pitch, --distance, --fov and camera turntables move the perspective camera; \
+                     leave out --camera ortho",
+                ));
+            }
+            let d = weft_runtime::Orbit::default();
+            let o = weft_runtime::Orbit {
+                yaw_degrees: self.yaw.unwrap_or(d.yaw_degrees),
+                pitch_degrees: self.pitch.unwrap_or(d.pitch_degrees),
+                distance: self.distance.unwrap_or(d.distance),
+                fov_y_degrees: self.fov.unwrap_or(d.fov_y_degrees),
+                target: d.target,
+            };
+            o.check().map_err(|e| user(e.to_string()))?;
+            orbit = Some(o);
+        }
+        let default = weft_runtime::Scene::new(weft_runtime::Camera::perspective_default()).main_light;
+        let (az, el) = weft_runtime::lookdev::light_angles(default.direction);
+        let mut light = default;
+        if self.light_azimuth.is_some() || self.light_elevation.is_some() {
+            let (az, el) = (self.light_azimuth.unwrap_or(az), self.light_elevation.unwrap_or(el));
+            if !az.is_finite() || !el.is_finite() || !(-90.0..=90.0).contains(&el) {
+                return Err(user(format!(
+                    "light azimuth {az} / elevation {el}: the azimuth must be finite and the elevation within -90..=90"
+                )));
+            }
+            light.direction = weft_runtime::lookdev::light_direction(az, el);
+        }
+        if self.light_color.is_some() || self.light_intensity.is_some() {
+            let color = self.light_color.as_deref().map(light_color).transpose()?.unwrap_or(glam::Vec3::ONE);
+            let intensity = self.light_intensity.unwrap_or(default.color.x);
+            if !intensity.is_finite() || intensity < 0.0 {
+                return Err(user(format!("--light-intensity {intensity} must be a finite number, 0 or more")));
+            }
+            light.color = color * intensity;
+        }
+        let turntable = match self.turntable {
+            None => None,
+            Some(n) if n == 0 || n > MAX_TURNTABLE_FRAMES => {
+                return Err(user(format!("--turntable {n}: expected 1..={MAX_TURNTABLE_FRAMES} frames")));
+            }
+            Some(n) => {
+                let spin = weft_runtime::Spin::parse(&self.spin)
+                    .ok_or_else(|| user(format!("unknown --spin `{}`; expected camera or light", self.spin)))?;
+                if self.fps == 0 {
+                    return Err(user("--fps 0: expected 1 or more frames a second"));
+                }
+                Some((n, spin, self.fps))
+            }
+        };
+        Ok(Rig { orbit, light, turntable })
+    }
 }
 
 fn user(msg: impl Into<String>) -> Failure {
@@ -272,6 +405,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         "ortho" => Camera::ortho_front(),
         other => return Err(user(format!("unknown camera `{other}`; expected perspective or ortho"))),
     };
+    let rig = args.rig.resolve(!camera.is_orthographic())?;
+    if rig.turntable.is_some() && (!png || aovs != [Aov::Beauty]) {
+        return Err(user("--turntable writes beauty as an animated PNG: use `-o NAME.png` and no --aov"));
+    }
+    let camera = rig.orbit.map_or(camera, |o| o.camera());
     // Refused before any work: an output that is not a regular file, a size the device
     // cannot render.
     weft_runtime::files::check_writable(&args.out).map_err(runtime)?;
@@ -316,6 +454,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         m.set_text(&k, &v).map_err(runtime)?;
     }
     let mut scene = Scene::new(camera);
+    scene.main_light = rig.light;
     if let Some(env) = environment {
         scene.environment = env;
     }
@@ -332,6 +471,27 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     }
     let key = m.variant_key();
     scene.add(mesh, m);
+    if let Some((frames, spin, fps)) = rig.turntable {
+        let orbit = rig.orbit.unwrap_or_default();
+        let mut images = Vec::with_capacity(frames as usize);
+        for i in 0..frames {
+            let (o, light) = weft_runtime::lookdev::turntable_frame(&orbit, &rig.light, spin, 360.0, i, frames);
+            if spin == weft_runtime::Spin::Camera {
+                scene.camera = o.camera();
+            }
+            scene.main_light = light;
+            images.push(renderer.render(lib, &scene, width, height).map_err(runtime)?);
+        }
+        weft_runtime::write_turntable(&images, fps, &args.out).map_err(runtime)?;
+        println!(
+            "weft: rendered `{name}` ({key}) {width}x{height}, a {}-frame turntable of the {} at {fps} fps, on {} -> {}",
+            frames,
+            spin.name(),
+            gpu.describe(),
+            args.out.display()
+        );
+        return Ok(());
+    }
     let mut images = Vec::new();
     for &aov in &aovs {
         scene.aov = aov;

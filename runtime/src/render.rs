@@ -938,24 +938,33 @@ pub fn tone_map(img: &Image) -> Image {
     }
 }
 
-/// Renders `scene` and writes it: beauty tone-mapped as 8-bit sRGB, AOVs as 16-bit linear.
+/// Writes a rendered image: beauty tone-mapped as 8-bit sRGB ([`display_beauty`]), AOVs as
+/// 16-bit linear.
 pub fn write_png(img: &Image, aov: Aov, path: &std::path::Path) -> Result<()> {
     match aov {
-        // Blending over the transparent background leaves colour premultiplied by
-        // coverage; PNG stores straight alpha.
-        Aov::Beauty => {
-            let mut t = tone_map(img);
-            for p in &mut t.rgba {
-                if p[3] > 0.0 && p[3] < 1.0 {
-                    for c in 0..3 {
-                        p[c] = (p[c] / p[3]).min(1.0);
-                    }
-                }
-            }
-            t.write_png8_srgb(path)
-        }
+        Aov::Beauty => display_beauty(img).write_png8_srgb(path),
         _ => img.write_png16(path),
     }
+}
+
+/// Beauty as an 8-bit picture stores it: tone-mapped ([`tone_map`]), with straight alpha
+/// (blending over the transparent background leaves colour premultiplied by coverage).
+pub fn display_beauty(img: &Image) -> Image {
+    let mut t = tone_map(img);
+    for p in &mut t.rgba {
+        if p[3] > 0.0 && p[3] < 1.0 {
+            for c in 0..3 {
+                p[c] = (p[c] / p[3]).min(1.0);
+            }
+        }
+    }
+    t
+}
+
+/// Writes beauty `frames` as a looping animated PNG at `fps` ([`display_beauty`] per frame).
+pub fn write_turntable(frames: &[Image], fps: u16, path: &std::path::Path) -> Result<()> {
+    let shown: Vec<Image> = frames.iter().map(display_beauty).collect();
+    Image::write_apng8_srgb(&shown, fps, path)
 }
 
 /// One draw of a frame: one pass of one object.

@@ -227,6 +227,11 @@ impl Image {
 
     /// 8-bit sRGB PNG of an already display-referred image (values 0..1 linear -> sRGB).
     pub fn write_png8_srgb(&self, path: &Path) -> Result<()> {
+        write_png(path, self.width, self.height, png::BitDepth::Eight, &self.srgb8())
+    }
+
+    /// RGBA8: colour encoded sRGB, alpha linear, both clamped to 0..1.
+    fn srgb8(&self) -> Vec<u8> {
         let mut data = Vec::with_capacity(self.rgba.len() * 4);
         for p in &self.rgba {
             for (i, c) in p.iter().enumerate() {
@@ -234,7 +239,65 @@ impl Image {
                 data.push((v * 255.0 + 0.5) as u8);
             }
         }
-        write_png(path, self.width, self.height, png::BitDepth::Eight, &data)
+        data
+    }
+
+    /// Writes `frames` (display-linear, one size) as an animated PNG of 8-bit sRGB frames
+    /// that loops forever at `fps` frames a second; every browser plays it, and a reader
+    /// without APNG support shows the first frame. Written atomically.
+    pub fn write_apng8_srgb(frames: &[Image], fps: u16, path: &Path) -> Result<()> {
+        crate::files::check_writable(path)?;
+        let first = frames.first().ok_or_else(|| Error::Invalid("an animated PNG needs a frame".into()))?;
+        if let Some(odd) = frames.iter().find(|f| (f.width, f.height) != (first.width, first.height)) {
+            return Err(Error::Invalid(format!(
+                "animated PNG frames differ in size: {}x{} and {}x{}",
+                first.width, first.height, odd.width, odd.height
+            )));
+        }
+        let png_err = |e: png::EncodingError| Error::Write { path: path.to_path_buf(), message: e.to_string() };
+        let mut encoded = Vec::new();
+        {
+            let mut enc = png::Encoder::new(&mut encoded, first.width, first.height);
+            enc.set_color(png::ColorType::Rgba);
+            enc.set_depth(png::BitDepth::Eight);
+            enc.set_animated(frames.len() as u32, 0).map_err(png_err)?;
+            enc.set_frame_delay(1, fps.max(1)).map_err(png_err)?;
+            let mut writer = enc.write_header().map_err(png_err)?;
+            for f in frames {
+                writer.write_image_data(&f.srgb8()).map_err(png_err)?;
+            }
+            writer.finish().map_err(png_err)?;
+        }
+        crate::files::write_atomic(path, &encoded)
+    }
+
+    /// Reads every frame of an 8-bit RGBA PNG, animated or not, as sRGB-decoded linear
+    /// colour and linear alpha (what [`Image::write_apng8_srgb`] wrote, to a quantum).
+    pub fn read_png_frames(path: &Path) -> Result<Vec<Image>> {
+        let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
+        let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
+        let limits = png::Limits { bytes: (MAX_TEXTURE_SIDE * MAX_TEXTURE_SIDE * 8) as usize };
+        let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
+        let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
+        let count = reader.info().animation_control().map_or(1, |a| a.num_frames);
+        let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
+        let mut buf = vec![0; size];
+        let mut frames = Vec::new();
+        for _ in 0..count {
+            let info = reader.next_frame(&mut buf).map_err(|e| err(e.to_string()))?;
+            if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
+                return Err(err("expected 8-bit RGBA".into()));
+            }
+            let rgba = buf[..info.buffer_size()]
+                .chunks_exact(4)
+                .map(|c| {
+                    let f = |i: usize| c[i] as f32 / 255.0;
+                    [srgb_to_linear(f(0)), srgb_to_linear(f(1)), srgb_to_linear(f(2)), f(3)]
+                })
+                .collect();
+            frames.push(Image { width: info.width, height: info.height, rgba });
+        }
+        Ok(frames)
     }
 
     /// Reads a PNG written by [`Image::write_png16`] (or any RGBA PNG) back as linear values.

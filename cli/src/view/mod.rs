@@ -30,7 +30,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{
-    tone_map, Camera, Environment, Gpu, Image, MaterialInstance, Mesh, Renderer, Scene, Texture, Value,
+    tone_map, Camera, Environment, Gpu, Image, MaterialInstance, Mesh, Orbit, Renderer, Scene, Texture, Value,
 };
 
 #[derive(clap::Args)]
@@ -184,35 +184,6 @@ struct Plan {
     image: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
 }
 
-/// The camera orbits the origin; the defaults reproduce `Camera::perspective_default()`.
-#[derive(Clone, Copy)]
-struct Orbit {
-    yaw: f32,
-    pitch: f32,
-    distance: f32,
-}
-
-impl Default for Orbit {
-    fn default() -> Self {
-        let eye = glam::Vec3::new(0.0, 0.4, 3.2);
-        Orbit { yaw: 0.0, pitch: (eye.y / eye.length()).asin(), distance: eye.length() }
-    }
-}
-
-impl Orbit {
-    fn camera(&self) -> Camera {
-        let (sy, cy) = self.yaw.sin_cos();
-        let (sp, cp) = self.pitch.sin_cos();
-        let eye = glam::Vec3::new(cp * sy, sp, cp * cy) * self.distance;
-        match Camera::perspective_default() {
-            Camera::Perspective { target, up, fov_y_degrees, near, far, .. } => {
-                Camera::Perspective { eye, target, up, fov_y_degrees, near, far }
-            }
-            other => other,
-        }
-    }
-}
-
 struct Viewer {
     ctx: egui::Context,
     path: PathBuf,
@@ -341,8 +312,9 @@ impl eframe::App for Viewer {
                 ));
                 if response.dragged() {
                     let d = response.drag_delta();
-                    self.orbit.yaw -= d.x * 0.01;
-                    self.orbit.pitch = (self.orbit.pitch + d.y * 0.01).clamp(-1.5, 1.5);
+                    self.orbit.yaw_degrees -= (d.x * 0.01).to_degrees();
+                    self.orbit.pitch_degrees =
+                        (self.orbit.pitch_degrees + (d.y * 0.01).to_degrees()).clamp(-86.0, 86.0);
                     self.dirty = true;
                 }
                 if response.hovered() {

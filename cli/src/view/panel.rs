@@ -212,8 +212,7 @@ impl Viewer {
             let a = ui.add(egui::Slider::new(&mut env.ambient, 0.0..=2.0).text("environment ambient (SH)"));
             self.dirty |= r.changed() || a.changed();
             let (mut az, mut el) = self.light.unwrap_or_else(|| {
-                let d = Scene::new(Camera::perspective_default()).main_light.direction;
-                (d.x.atan2(d.z).to_degrees(), d.y.asin().to_degrees())
+                weft_runtime::lookdev::light_angles(Scene::new(Camera::perspective_default()).main_light.direction)
             });
             let a = ui.add(egui::Slider::new(&mut az, -180.0..=180.0).text("light azimuth °"));
             let e = ui.add(egui::Slider::new(&mut el, -89.0..=89.0).text("light elevation °"));

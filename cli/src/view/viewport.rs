@@ -20,9 +20,7 @@ impl Viewer {
     pub(super) fn scene(&self) -> Scene {
         let mut scene = Scene::new(self.orbit.camera());
         if let Some((az, el)) = self.light {
-            let (sa, ca) = az.to_radians().sin_cos();
-            let (se, ce) = el.to_radians().sin_cos();
-            scene.main_light.direction = glam::Vec3::new(ce * sa, se, ce * ca);
+            scene.main_light.direction = weft_runtime::lookdev::light_direction(az, el);
         }
         scene.environment = self.environment.clone();
         scene.add(self.mesh.clone(), self.instance.clone());
