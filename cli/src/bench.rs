@@ -35,10 +35,20 @@ pub struct BenchArgs {
     #[cfg(feature = "render")]
     #[arg(long, value_name = "DIR")]
     pub pipeline_cache: Option<PathBuf>,
-    /// Image size for --render and --first-frame.
+    /// Instead: each material's stability in motion (a camera orbit and a light sweep at one
+    /// sample, with the default anti-aliasing and 8x8 supersampled): ꟻLIP against the
+    /// reference, temporal flicker, frame times. --size defaults to 128 here.
     #[cfg(feature = "render")]
-    #[arg(long, default_value_t = 1024)]
-    pub size: u32,
+    #[arg(long)]
+    pub stability: bool,
+    /// With --stability: frames in each sequence.
+    #[cfg(feature = "render")]
+    #[arg(long, default_value_t = 12)]
+    pub frames: u32,
+    /// Image size for --render and --first-frame (default 1024) and --stability (default 128).
+    #[cfg(feature = "render")]
+    #[arg(long)]
+    pub size: Option<u32>,
 }
 
 fn fail(msg: String) -> Failure {
@@ -263,11 +273,16 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let files = weft_compiler::library::material_files(&dir).map_err(|d| Failure { diags: vec![d], sources: None })?;
     #[cfg(feature = "render")]
     if args.render {
-        return crate::render_bench::run(&files, args.size, args.iterations);
+        return crate::render_bench::run(&files, args.size.unwrap_or(1024), args.iterations);
     }
     #[cfg(feature = "render")]
     if args.first_frame {
-        return crate::render_bench::first_frame(&files, args.size, args.iterations, args.pipeline_cache.as_deref());
+        let size = args.size.unwrap_or(1024);
+        return crate::render_bench::first_frame(&files, size, args.iterations, args.pipeline_cache.as_deref());
+    }
+    #[cfg(feature = "render")]
+    if args.stability {
+        return crate::stability::run(&files, args.size.unwrap_or(128), args.frames);
     }
     if args.full_space {
         return full_space(&files, args.iterations);

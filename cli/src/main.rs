@@ -12,6 +12,8 @@ mod merge;
 mod render;
 #[cfg(feature = "render")]
 mod render_bench;
+#[cfg(feature = "render")]
+mod stability;
 mod stats;
 mod variant_list;
 #[cfg(feature = "viewer")]

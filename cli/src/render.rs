@@ -48,6 +48,14 @@ pub struct RenderArgs {
     /// instead of the procedural sky.
     #[arg(long, value_name = "FILE")]
     pub environment: Option<PathBuf>,
+    /// Samples per pixel (multisample anti-aliasing of edges and silhouettes): 1 turns it
+    /// off; 1 and 4 work everywhere, 2, 8 and 16 where the device has them.
+    #[arg(long, default_value_t = 4)]
+    pub samples: u32,
+    /// Render K times larger on each side and box-filter down: K² shaded samples per pixel,
+    /// the reference that anti-aliasing is measured against (slow: K² the work).
+    #[arg(long, default_value_t = 1, value_name = "K")]
+    pub supersample: u32,
     #[command(flatten)]
     pub rig: RigArgs,
     /// The image to write: `.png`, or `.exr` for linear output.
@@ -418,6 +426,12 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let gpu = Gpu::new().map_err(runtime)?;
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
     renderer.check_size(width, height).map_err(runtime)?;
+    renderer.set_samples(args.samples).map_err(runtime)?;
+    let supersample = args.supersample;
+    let draw = |renderer: &mut Renderer, lib: &Library, scene: &Scene| match supersample {
+        1 => renderer.render(lib, scene, width, height),
+        k => renderer.render_supersampled(lib, scene, width, height, k),
+    };
     let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
     // A .toml is compiled in memory (the one variant drawn, WGSL), anything else is a
     // library name.
@@ -480,7 +494,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
                 scene.camera = o.camera();
             }
             scene.main_light = light;
-            images.push(renderer.render(lib, &scene, width, height).map_err(runtime)?);
+            images.push(draw(&mut renderer, lib, &scene).map_err(runtime)?);
         }
         weft_runtime::write_turntable(&images, fps, &args.out).map_err(runtime)?;
         println!(
@@ -495,7 +509,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let mut images = Vec::new();
     for &aov in &aovs {
         scene.aov = aov;
-        images.push((aov, renderer.render(lib, &scene, width, height).map_err(runtime)?));
+        images.push((aov, draw(&mut renderer, lib, &scene).map_err(runtime)?));
     }
     if exr {
         let layers: Vec<(&str, &weft_runtime::Image)> = images.iter().map(|(a, img)| (a.name(), img)).collect();

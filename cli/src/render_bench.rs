@@ -10,11 +10,11 @@ use std::time::{Duration, Instant};
 use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{Camera, Gpu, Library, Mesh, Renderer, Scene, ShellDraws};
 
-fn fail(msg: impl Into<String>) -> Failure {
+pub(crate) fn fail(msg: impl Into<String>) -> Failure {
     Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg.into())], sources: None }
 }
 
-fn runtime(e: weft_runtime::Error) -> Failure {
+pub(crate) fn runtime(e: weft_runtime::Error) -> Failure {
     fail(e.to_string())
 }
 
@@ -48,7 +48,7 @@ fn frame_and_record(
 
 /// The materials' default filters compiled to WGSL in a temporary directory (returned, to
 /// keep it alive) and opened.
-fn wgsl_library(files: &[PathBuf], size: u32) -> Result<(tempfile::TempDir, Library), Failure> {
+pub(crate) fn wgsl_library(files: &[PathBuf], size: u32) -> Result<(tempfile::TempDir, Library), Failure> {
     if size == 0 || size > 8192 {
         return Err(fail(format!("--size {size} is outside 1..=8192")));
     }

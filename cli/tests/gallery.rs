@@ -117,14 +117,15 @@ fn every_readme_gallery_command_makes_its_picture() {
 /// drew (`runtime/tests/reference/fur-20-shells-512.png`, `weft render materials/fur.toml
 /// --size 512` with the fur.toml before the change): ꟻLIP at most 0.05, the issue's bound
 /// (measured: 0.047), where five single-layer shells are at 0.21 and three shells of seven
-/// layers at 0.064.
+/// layers at 0.064. Both at one sample per pixel (the reference predates MSAA, issue 24):
+/// the comparison is of the shells' compositing, not of anti-aliasing.
 #[test]
 fn fur_in_four_shells_draws_the_twenty_shell_picture() {
     let root = common::root();
     let tmp = tempfile::tempdir().expect("temp dir");
     let out = tmp.path().join("fur.png");
     let run = Command::new(env!("CARGO_BIN_EXE_weft"))
-        .args(["render", "materials/fur.toml", "--size", "512", "-o"])
+        .args(["render", "materials/fur.toml", "--size", "512", "--samples", "1", "-o"])
         .arg(&out)
         .current_dir(&root)
         .output()

@@ -129,3 +129,25 @@ fn bad_rig_values_are_refused_before_any_output() {
         assert!(!out.exists(), "{args:?} wrote a picture");
     }
 }
+
+#[test]
+fn the_stability_bench_measures_each_mesh_and_motion_against_the_reference() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::copy(root().join("materials/standard.toml"), dir.path().join("standard.toml")).expect("copy");
+    let d = dir.path().to_str().expect("utf-8");
+    let o = weft(&["bench", d, "--stability", "--frames", "3", "--size", "48"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+    let rows: Vec<Vec<&str>> =
+        out.lines().filter(|l| l.starts_with("standard ")).map(|l| l.split_whitespace().collect()).collect();
+    assert_eq!(rows.len(), 4, "sphere and cloth, camera and light:\n{out}");
+    for r in &rows {
+        let flip_one: f32 = r[3].parse().expect("FLIP 1spp");
+        let flip_default: f32 = r[4].parse().expect("FLIP def");
+        assert!(flip_default < flip_one, "4x MSAA is nearer the reference than one sample: {r:?}");
+        assert!(flip_default > 0.0 && flip_default < 0.05, "{r:?}");
+    }
+    let bad = weft(&["bench", d, "--stability", "--frames", "1"]);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("2 to 120 frames"));
+}

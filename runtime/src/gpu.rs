@@ -9,6 +9,8 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub adapter_info: wgpu::AdapterInfo,
+    /// The adapter the device came from (what formats and sample counts it supports).
+    pub(crate) adapter: wgpu::Adapter,
     /// Errors raised outside any scope (kept so they are never lost, never a panic).
     uncaptured: Arc<Mutex<Vec<String>>>,
     /// Unique per device, so GPU objects cached for one device are never used with another.
@@ -66,9 +68,13 @@ impl Gpu {
                 // SPIR-V straight to the driver where the back end can (Vulkan), for
                 // `ShaderSource::SpirV`: what an engine that is not wgpu would do.
                 // A driver pipeline cache where the back end has one (Vulkan), for
-                // `Renderer::load_pipeline_cache`.
+                // `Renderer::load_pipeline_cache`. The adapter's own sample counts (2, 8,
+                // 16 where it has them; WebGPU's core guarantees 1 and 4), for
+                // `Renderer::set_samples`.
                 required_features: adapter.features()
-                    & (wgpu::Features::PASSTHROUGH_SHADERS | wgpu::Features::PIPELINE_CACHE),
+                    & (wgpu::Features::PASSTHROUGH_SHADERS
+                        | wgpu::Features::PIPELINE_CACHE
+                        | wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES),
                 required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
                 experimental_features: wgpu::ExperimentalFeatures::disabled(),
                 memory_hints: wgpu::MemoryHints::Performance,
@@ -84,7 +90,7 @@ impl Gpu {
             }
         }));
         let id = NEXT_GPU_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        Ok(Gpu { device, queue, adapter_info, uncaptured, id })
+        Ok(Gpu { device, queue, adapter_info, adapter, uncaptured, id })
     }
 
     /// A description of the adapter, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan)".

@@ -28,13 +28,16 @@ impl ShaderSource {
     }
 }
 
+/// What a pipeline is made for: (material, variant key, pass index, colour format, shader
+/// source, sample count).
+pub(crate) type PipelineKey = (String, String, usize, wgpu::TextureFormat, ShaderSource, u32);
+
 /// GPU objects made from a library: created on first use, reused after.
 #[derive(Default)]
 pub struct PipelineCache {
     pub(crate) modules: HashMap<String, Arc<wgpu::ShaderModule>>,
     pub(crate) layouts: HashMap<String, Arc<wgpu::BindGroupLayout>>,
-    pub(crate) pipelines:
-        HashMap<(String, String, usize, wgpu::TextureFormat, ShaderSource), Arc<wgpu::RenderPipeline>>,
+    pub(crate) pipelines: HashMap<PipelineKey, Arc<wgpu::RenderPipeline>>,
     /// Number of pipelines created.
     pub created: usize,
     /// Of those, the ones created while drawing (by [`crate::Renderer::render`] or

@@ -1,6 +1,6 @@
 //! Pipelines made before the first frame: a warm list (every pass of every variant an
 //! application will draw, for the renderer's one target: RGBA16F colour, Depth32Float,
-//! weft's 56-byte vertex layout, one sample) and [`Renderer::prewarm`], which creates them on
+//! weft's 56-byte vertex layout, the renderer's sample count) and [`Renderer::prewarm`], which creates them on
 //! worker threads, so that no frame pays for a shader compile.
 
 use crate::error::{Error, Result};

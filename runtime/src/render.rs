@@ -95,6 +95,9 @@ pub struct Renderer<'g> {
     pub shader_source: ShaderSource,
     /// The driver's pipeline cache, when one was loaded ([`Renderer::load_pipeline_cache`]).
     pipeline_cache: Option<wgpu::PipelineCache>,
+    /// Samples per pixel of the colour and depth targets (1: no MSAA; see
+    /// [`Renderer::set_samples`]).
+    samples: u32,
 }
 
 /// What [`Renderer::uniform_bytes`] gives.
@@ -301,7 +304,52 @@ impl<'g> Renderer<'g> {
             record_seconds: 0.0,
             shader_source: ShaderSource::Wgsl,
             pipeline_cache: None,
+            samples: 1,
         })
+    }
+
+    /// The sample counts this device renders weft's targets with (RGBA16F colour and
+    /// Depth32Float depth, resolved): 1 and 4 everywhere (WebGPU's core), and 2, 8 or 16
+    /// where the adapter supports them for both formats.
+    pub fn supported_samples(&self) -> Vec<u32> {
+        let adapter_specific =
+            self.gpu.device.features().contains(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES);
+        let color = self.gpu.adapter.get_texture_format_features(COLOR_FORMAT).flags;
+        let depth = self.gpu.adapter.get_texture_format_features(DEPTH_FORMAT).flags;
+        [1, 2, 4, 8, 16]
+            .into_iter()
+            .filter(|&n| {
+                n == 1
+                    || (n == 4 && !adapter_specific)
+                    || (adapter_specific
+                        && color.sample_count_supported(n)
+                        && depth.sample_count_supported(n)
+                        && color.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE))
+            })
+            .collect()
+    }
+
+    /// Renders with `samples` samples per pixel (multisample anti-aliasing: edges and
+    /// silhouettes; the shading is still once per pixel), resolved to one before read-back.
+    /// A count the device does not support ([`Renderer::supported_samples`]) is an
+    /// [`Error::Limit`] that lists those it does. Pipelines are made per sample count.
+    pub fn set_samples(&mut self, samples: u32) -> Result<()> {
+        let supported = self.supported_samples();
+        if !supported.contains(&samples) {
+            let list: Vec<String> = supported.iter().map(u32::to_string).collect();
+            return Err(Error::Limit(format!(
+                "{samples} samples per pixel: this device renders with {} ({})",
+                list.join(", "),
+                self.gpu.describe()
+            )));
+        }
+        self.samples = samples;
+        Ok(())
+    }
+
+    /// Samples per pixel ([`Renderer::set_samples`]; 1 by default).
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     /// The file in `dir` that holds this device's pipeline cache (named by driver), or
@@ -529,7 +577,7 @@ impl<'g> Renderer<'g> {
         pass_index: usize,
         on_render_path: bool,
     ) -> Result<Arc<wgpu::RenderPipeline>> {
-        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source);
+        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source, self.samples);
         {
             let mut cache = self.cache(lib)?;
             if on_render_path {
@@ -583,7 +631,7 @@ impl<'g> Renderer<'g> {
                         stencil: Default::default(),
                         bias: Default::default(),
                     }),
-                    multisample: Default::default(),
+                    multisample: wgpu::MultisampleState { count: self.samples, ..Default::default() },
                     fragment: Some(wgpu::FragmentState {
                         module: &module,
                         entry_point: Some(&ep.fragment),
@@ -792,6 +840,26 @@ impl<'g> Renderer<'g> {
         Ok(image)
     }
 
+    /// `scene` rendered at `factor` times the size on each side and box-filtered down to
+    /// `width` x `height` ([`Image::box_downsample`]): `factor`² shaded samples per pixel, the
+    /// reference anti-aliasing is measured against (issue 24). Everything a shader derives
+    /// from its pixel footprint (mip levels, derivatives) sees the finer pixels.
+    pub fn render_supersampled(
+        &mut self,
+        lib: &Library,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        factor: u32,
+    ) -> Result<Image> {
+        if !(1..=16).contains(&factor) {
+            return Err(Error::Invalid(format!("supersampling by {factor}: expected 1 to 16 per side")));
+        }
+        let (w, h) = (width.saturating_mul(factor), height.saturating_mul(factor));
+        self.check_size(w, h).map_err(|e| Error::Limit(format!("supersampling {width}x{height} by {factor}: {e}")))?;
+        self.render(lib, scene, w, h)?.box_downsample(factor)
+    }
+
     /// Records the forward pass over `prepared` and the copy into a read-back buffer, and
     /// submits them; returns that buffer. `size` is (width, height, padded bytes per row).
     fn encode(
@@ -805,12 +873,7 @@ impl<'g> Renderer<'g> {
     ) -> wgpu::Buffer {
         let (width, height, padded) = size;
         let gpu = self.gpu;
-        let color =
-            crate::texture::render_target(gpu, "weft hdr", width, height, COLOR_FORMAT, wgpu::TextureUsages::COPY_SRC);
-        let depth =
-            crate::texture::render_target(gpu, "weft depth", width, height, DEPTH_FORMAT, wgpu::TextureUsages::empty());
-        let color_view = color.create_view(&Default::default());
-        let depth_view = depth.create_view(&Default::default());
+        let targets = Targets::new(gpu, width, height, self.samples);
         let frame_buf = gpu.buffer("frame", frame_bytes, wgpu::BufferUsages::UNIFORM);
         let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("frame"),
@@ -852,16 +915,16 @@ impl<'g> Renderer<'g> {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("weft forward"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &color_view,
+                    view: targets.multisampled.as_ref().map_or(&targets.color_view, |(_, v)| v),
                     depth_slice: None,
-                    resolve_target: None,
+                    resolve_target: targets.multisampled.as_ref().map(|_| &targets.color_view),
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
                         store: wgpu::StoreOp::Store,
                     },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
+                    view: &targets.depth_view,
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
                     stencil_ops: None,
                 }),
@@ -902,7 +965,7 @@ impl<'g> Renderer<'g> {
         });
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &color,
+                texture: &targets.color,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
@@ -965,6 +1028,43 @@ pub fn display_beauty(img: &Image) -> Image {
 pub fn write_turntable(frames: &[Image], fps: u16, path: &std::path::Path) -> Result<()> {
     let shown: Vec<Image> = frames.iter().map(display_beauty).collect();
     Image::write_apng8_srgb(&shown, fps, path)
+}
+
+/// A frame's render targets: the single-sampled colour that is read back, the depth, and
+/// with MSAA the multisampled colour that resolves into it.
+struct Targets {
+    color: wgpu::Texture,
+    color_view: wgpu::TextureView,
+    /// Depth, with the frame's sample count.
+    depth_view: wgpu::TextureView,
+    /// With more than one sample: the multisampled colour (resolved into `color`).
+    multisampled: Option<(wgpu::Texture, wgpu::TextureView)>,
+}
+
+impl Targets {
+    fn new(gpu: &Gpu, width: u32, height: u32, samples: u32) -> Targets {
+        use crate::texture::render_target;
+        let color = render_target(gpu, "weft hdr", (width, height, 1), COLOR_FORMAT, wgpu::TextureUsages::COPY_SRC);
+        let depth =
+            render_target(gpu, "weft depth", (width, height, samples), DEPTH_FORMAT, wgpu::TextureUsages::empty());
+        let multisampled = (samples > 1).then(|| {
+            let t = render_target(
+                gpu,
+                "weft hdr msaa",
+                (width, height, samples),
+                COLOR_FORMAT,
+                wgpu::TextureUsages::empty(),
+            );
+            let v = t.create_view(&Default::default());
+            (t, v)
+        });
+        Targets {
+            color_view: color.create_view(&Default::default()),
+            color,
+            depth_view: depth.create_view(&Default::default()),
+            multisampled,
+        }
+    }
 }
 
 /// One draw of a frame: one pass of one object.

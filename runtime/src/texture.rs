@@ -136,20 +136,20 @@ pub(crate) fn upload_mips(
     texture
 }
 
-/// A single-level 2D render target.
+/// A single-level 2D render target of `size` (width, height, samples per pixel).
 pub(crate) fn render_target(
     gpu: &Gpu,
     label: &str,
-    width: u32,
-    height: u32,
+    size: (u32, u32, u32),
     format: wgpu::TextureFormat,
     usage: wgpu::TextureUsages,
 ) -> wgpu::Texture {
+    let (width, height, samples) = size;
     gpu.device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         mip_level_count: 1,
-        sample_count: 1,
+        sample_count: samples,
         dimension: wgpu::TextureDimension::D2,
         format,
         usage: usage | wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -228,6 +228,31 @@ impl Image {
     /// 8-bit sRGB PNG of an already display-referred image (values 0..1 linear -> sRGB).
     pub fn write_png8_srgb(&self, path: &Path) -> Result<()> {
         write_png(path, self.width, self.height, png::BitDepth::Eight, &self.srgb8())
+    }
+
+    /// The mean of each `factor` x `factor` block: a box-filtered picture `factor` times
+    /// smaller on each side (the width and height must be multiples of it). Colour rendered
+    /// over the transparent background is premultiplied, so the mean is the right filter.
+    pub fn box_downsample(&self, factor: u32) -> Result<Image> {
+        if factor == 0 || !self.width.is_multiple_of(factor) || !self.height.is_multiple_of(factor) {
+            return Err(Error::Invalid(format!(
+                "a {}x{} picture cannot be reduced by {factor}: its sides must be multiples of it",
+                self.width, self.height
+            )));
+        }
+        let (w, h, k) = (self.width / factor, self.height / factor, factor as usize);
+        let scale = 1.0 / (k * k) as f32;
+        let mut rgba = vec![[0.0f32; 4]; (w * h) as usize];
+        for (y, row) in self.rgba.chunks_exact(self.width as usize).enumerate() {
+            let out = &mut rgba[(y / k) * w as usize..][..w as usize];
+            for (x, p) in row.iter().enumerate() {
+                let o = &mut out[x / k];
+                for c in 0..4 {
+                    o[c] += p[c] * scale;
+                }
+            }
+        }
+        Ok(Image { width: w, height: h, rgba })
     }
 
     /// RGBA8: colour encoded sRGB, alpha linear, both clamped to 0..1.

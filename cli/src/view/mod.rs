@@ -30,7 +30,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{
-    tone_map, Camera, Environment, Gpu, Image, MaterialInstance, Mesh, Orbit, Renderer, Scene, Texture, Value,
+    display_beauty, Camera, Environment, Gpu, Image, MaterialInstance, Mesh, Orbit, Renderer, Scene, Texture, Value,
 };
 
 #[derive(clap::Args)]
@@ -52,6 +52,9 @@ pub struct ViewArgs {
     /// Size of the rendered view in pixels (square).
     #[arg(long, default_value_t = 512)]
     pub size: u32,
+    /// Samples per pixel (multisample anti-aliasing; 1 turns it off), as `weft render --samples`.
+    #[arg(long, default_value_t = 4)]
+    pub samples: u32,
     /// Capture the window to this PNG and exit (see --frames, --reloads).
     #[arg(long)]
     pub screenshot: Option<PathBuf>,
@@ -103,6 +106,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
     // One GPU for the whole process; the renderer borrows it for as long as the window lives.
     let gpu: &'static Gpu = Box::leak(Box::new(Gpu::new().map_err(|e| user(e.to_string()))?));
     let mut renderer = Renderer::new(gpu).map_err(|e| user(e.to_string()))?;
+    renderer.set_samples(args.samples).map_err(|e| user(e.to_string()))?;
     // Before the window opens: the first frame compiles nothing (variants compiled later are
     // prewarmed on their compile thread, `reload::prewarmed`).
     renderer.prewarm(&loaded.lib, &loaded.lib.warm_list()).map_err(|e| user(e.to_string()))?;

@@ -189,9 +189,10 @@ impl Viewer {
             self.status = "compiling…".into();
         }
         let (tx, path, ctx, gpu) = (self.reload.tx.clone(), self.path.clone(), self.ctx.clone(), self.gpu);
+        let samples = self.renderer.samples();
         std::thread::spawn(move || {
             let compiled = compile_one(&path, &features, &[], false).map_err(|f| f.text);
-            let _ = tx.send((what, compiled.and_then(|loaded| prewarmed(gpu, loaded))));
+            let _ = tx.send((what, compiled.and_then(|loaded| prewarmed(gpu, loaded, samples))));
             ctx.request_repaint();
         });
     }
@@ -241,8 +242,9 @@ impl Viewer {
 /// `loaded` with its pipelines made (and warmed up) here on the compile thread, by a renderer
 /// of the viewer's device: the library keeps them, so the frame that switches to the new
 /// variant creates none and does not stall.
-fn prewarmed(gpu: &'static weft_runtime::Gpu, loaded: Loaded) -> Result<Loaded, String> {
+fn prewarmed(gpu: &'static weft_runtime::Gpu, loaded: Loaded, samples: u32) -> Result<Loaded, String> {
     let mut renderer = Renderer::new(gpu).map_err(|e| e.to_string())?;
+    renderer.set_samples(samples).map_err(|e| e.to_string())?;
     renderer.prewarm(&loaded.lib, &loaded.lib.warm_list()).map_err(|e| e.to_string())?;
     Ok(loaded)
 }

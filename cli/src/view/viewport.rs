@@ -38,7 +38,9 @@ impl Viewer {
         let scene = self.scene();
         match self.renderer.render(&self.loaded.lib, &scene, self.size, self.size) {
             Ok(hdr) => {
-                let mapped = tone_map(&hdr);
+                // Straight alpha over the background, as a browser shows `weft render`'s PNG
+                // (colour over the transparent target is premultiplied: MSAA edges, sheer cloth).
+                let mapped = display_beauty(&hdr);
                 let mut rgba = Vec::with_capacity(mapped.rgba.len() * 4);
                 for p in &mapped.rgba {
                     let a = p[3].clamp(0.0, 1.0);
