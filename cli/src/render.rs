@@ -93,15 +93,20 @@ pub struct RigArgs {
     #[arg(long, allow_hyphen_values = true, value_name = "X")]
     pub light_intensity: Option<f32>,
     /// Write N frames of a turntable as one looping animated PNG (`-o NAME.png`): the camera
-    /// orbits the subject once (or the light circles it, with `--spin light`).
+    /// orbits the subject once (`--spin light`: the light circles it; `--spin object`: the
+    /// subject turns under the light, camera and light orbiting together).
     #[arg(long, value_name = "N")]
     pub turntable: Option<u32>,
-    /// What the turntable turns: camera | light.
+    /// What the turntable turns: camera | light | object.
     #[arg(long, default_value = "camera")]
     pub spin: String,
     /// Turntable frames per second.
     #[arg(long, default_value_t = 12)]
     pub fps: u16,
+    /// Degrees the turntable turns over its N frames (frame i at + DEG x i / N): 360 loops;
+    /// less is a short orbit or light sweep, as `weft bench --stability` measures.
+    #[arg(long, default_value_t = 360.0, allow_hyphen_values = true, value_name = "DEG")]
+    pub sweep: f32,
 }
 
 /// The most turntable frames `--turntable` renders.
@@ -112,8 +117,8 @@ pub(crate) struct Rig {
     /// `None`: the `--camera` given (no orbit flag was set).
     pub(crate) orbit: Option<weft_runtime::Orbit>,
     pub(crate) light: weft_runtime::DirectionalLight,
-    /// (frames, what turns, frames a second).
-    pub(crate) turntable: Option<(u32, weft_runtime::Spin, u16)>,
+    /// (frames, what turns, frames a second, degrees over the frames).
+    pub(crate) turntable: Option<(u32, weft_runtime::Spin, u16, f32)>,
 }
 
 fn light_color(text: &str) -> Result<glam::Vec3, Failure> {
@@ -138,7 +143,8 @@ impl RigArgs {
     pub(crate) fn resolve(&self, perspective: bool) -> Result<Rig, Failure> {
         let orbit_flags = [self.yaw, self.pitch, self.distance, self.fov];
         let mut orbit = None;
-        if orbit_flags.iter().any(Option::is_some) || (self.turntable.is_some() && self.spin == "camera") {
+        let moves_camera = self.spin == "camera" || self.spin == "object";
+        if orbit_flags.iter().any(Option::is_some) || (self.turntable.is_some() && moves_camera) {
             if !perspective {
                 return Err(user(
                     "--yaw, --pitch, --distance, --fov and camera turntables move the perspective camera; \
@@ -183,11 +189,14 @@ impl RigArgs {
             }
             Some(n) => {
                 let spin = weft_runtime::Spin::parse(&self.spin)
-                    .ok_or_else(|| user(format!("unknown --spin `{}`; expected camera or light", self.spin)))?;
+                    .ok_or_else(|| user(format!("unknown --spin `{}`; expected camera, light or object", self.spin)))?;
                 if self.fps == 0 {
                     return Err(user("--fps 0: expected 1 or more frames a second"));
                 }
-                Some((n, spin, self.fps))
+                if !self.sweep.is_finite() || self.sweep.abs() > 3600.0 {
+                    return Err(user(format!("--sweep {}: expected degrees within -3600..=3600", self.sweep)));
+                }
+                Some((n, spin, self.fps, self.sweep))
             }
         };
         Ok(Rig { orbit, light, turntable })
@@ -485,12 +494,12 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     }
     let key = m.variant_key();
     scene.add(mesh, m);
-    if let Some((frames, spin, fps)) = rig.turntable {
+    if let Some((frames, spin, fps, sweep)) = rig.turntable {
         let orbit = rig.orbit.unwrap_or_default();
         let mut images = Vec::with_capacity(frames as usize);
         for i in 0..frames {
-            let (o, light) = weft_runtime::lookdev::turntable_frame(&orbit, &rig.light, spin, 360.0, i, frames);
-            if spin == weft_runtime::Spin::Camera {
+            let (o, light) = weft_runtime::lookdev::turntable_frame(&orbit, &rig.light, spin, sweep, i, frames);
+            if spin != weft_runtime::Spin::Light {
                 scene.camera = o.camera();
             }
             scene.main_light = light;

@@ -2,8 +2,10 @@
 //!
 //! Per material (its default variant and values, on the sphere, from the default camera):
 //! a short camera orbit and a sweep of the key light, each rendered at one sample per pixel,
-//! with the default anti-aliasing (`weft render`'s: 4x MSAA) and as an 8 x 8 supersampled
-//! reference. Every frame is turned into the picture a viewer sees (ACES, straight alpha
+//! with the default anti-aliasing (`weft render`'s: 4x MSAA, and the material's own
+//! filtering at its defaults: the parameters of [`weft_interface::ANTI_ALIASING_GROUP`]) and
+//! as an 8 x 8 supersampled reference; one sample and the reference shade unfiltered (those
+//! parameters at 0). Every frame is turned into the picture a viewer sees (ACES, straight alpha
 //! over sRGB mid-grey, 8-bit sRGB), then measured against the reference's frame:
 //!
 //! - error: ꟻLIP (`nv-flip`, 67 pixels per degree), mean over the frame's pixels;
@@ -12,7 +14,9 @@
 //!   the next in the measured sequence and ΔR the same change in the reference. A sequence
 //!   that changes exactly as the reference does has none; shimmer and crawl add to it.
 //!
-//! And the frame time of each mode on this device (best of the sequence).
+//! And the frame time on this device (best of the sequence) at one sample, at one sample
+//! with the material's filtering, and with the default anti-aliasing: the cost of each
+//! measure.
 
 use crate::render_bench::{fail, runtime, wgsl_library};
 use crate::Failure;
@@ -27,6 +31,8 @@ use weft_runtime::{display_beauty, Image, Library, Mesh, Renderer, Scene};
 enum Mode {
     /// One sample per pixel, nothing else.
     OneSample,
+    /// One sample with the material's own filtering (for the cost of each measure).
+    Filtered,
     /// What `weft render` does by default.
     Default,
     /// 8 x 8 supersampled, one sample each: what the others are measured against.
@@ -64,6 +70,25 @@ fn display(img: &Image) -> Vec<[f32; 3]> {
         .collect()
 }
 
+/// Sets every parameter of the material's anti-aliasing group
+/// ([`weft_interface::ANTI_ALIASING_GROUP`]) to `value`, or back to its default (`None`).
+fn set_anti_aliasing(m: &mut weft_runtime::MaterialInstance, value: Option<f32>) -> Result<(), Failure> {
+    let names: Vec<(String, f32)> = m
+        .info
+        .params
+        .iter()
+        .filter(|p| p.group == weft_interface::ANTI_ALIASING_GROUP)
+        .filter_map(|p| match &p.default {
+            weft_interface::ParamDefault::Float(d) => Some((p.name.clone(), *d as f32)),
+            _ => None,
+        })
+        .collect();
+    for (name, default) in names {
+        m.set(&name, value.unwrap_or(default)).map_err(runtime)?;
+    }
+    Ok(())
+}
+
 fn render_sequence(
     renderer: &mut Renderer,
     lib: &Library,
@@ -73,6 +98,11 @@ fn render_sequence(
     (size, frames): (u32, u32),
 ) -> Result<Sequence, Failure> {
     renderer.set_samples(if mode == Mode::Default { DEFAULT_SAMPLES } else { 1 }).map_err(runtime)?;
+    // One sample and the reference shade unfiltered; the default filters as the material says.
+    let filtering = if matches!(mode, Mode::Default | Mode::Filtered) { None } else { Some(0.0) };
+    for object in &mut scene.objects {
+        set_anti_aliasing(&mut object.material, filtering)?;
+    }
     let (orbit, light) = (Orbit::default(), scene.main_light);
     let step = if spin == Spin::Camera { ORBIT_STEP } else { LIGHT_STEP };
     let mut out = Sequence { frames: Vec::new(), best: Duration::MAX };
@@ -155,7 +185,7 @@ pub fn run(files: &[PathBuf], size: u32, frames: u32) -> Result<(), Failure> {
         gpu.describe()
     );
     println!(
-        "{:<10} {:<6} {:<7} {:>9} {:>9} {:>9} {:>10} {:>9} {:>6} {:>8} {:>8}",
+        "{:<10} {:<6} {:<7} {:>9} {:>9} {:>9} {:>10} {:>9} {:>6} {:>8} {:>8} {:>8}",
         "material",
         "mesh",
         "motion",
@@ -166,6 +196,7 @@ pub fn run(files: &[PathBuf], size: u32, frames: u32) -> Result<(), Failure> {
         "flick def",
         "ratio",
         "ms 1spp",
+        "ms filt",
         "ms def"
     );
     let mut names = lib.material_names();
@@ -178,6 +209,7 @@ pub fn run(files: &[PathBuf], size: u32, frames: u32) -> Result<(), Failure> {
                 let mut seq = |mode| render_sequence(&mut renderer, &lib, &mut scene, spin, mode, (size, frames));
                 let reference = seq(Mode::Reference)?;
                 let one = seq(Mode::OneSample)?;
+                let filtered = seq(Mode::Filtered)?;
                 let default = seq(Mode::Default)?;
                 let (m1, md) = (measure(&one, &reference, size), measure(&default, &reference, size));
                 let ratio = if m1.flicker < FLICKER_FLOOR {
@@ -186,7 +218,8 @@ pub fn run(files: &[PathBuf], size: u32, frames: u32) -> Result<(), Failure> {
                     format!("{:.2}", md.flicker / m1.flicker)
                 };
                 println!(
-                    "{name:<10} {mesh_name:<6} {:<7} {:>9.4} {:>9.4} {:>9.4} {:>10.5} {:>9.5} {ratio:>6} {:>8.1} {:>8.1}",
+                    "{name:<10} {mesh_name:<6} {:<7} {:>9.4} {:>9.4} {:>9.4} {:>10.5} {:>9.5} {ratio:>6} {:>8.1} {:>8.1} \
+                     {:>8.1}",
                     spin.name(),
                     m1.flip_mean,
                     md.flip_mean,
@@ -194,6 +227,7 @@ pub fn run(files: &[PathBuf], size: u32, frames: u32) -> Result<(), Failure> {
                     m1.flicker,
                     md.flicker,
                     one.best.as_secs_f64() * 1e3,
+                    filtered.best.as_secs_f64() * 1e3,
                     default.best.as_secs_f64() * 1e3,
                 );
             }

@@ -89,21 +89,30 @@ fn every_readme_gallery_command_makes_its_picture() {
         if bless {
             continue;
         }
-        let got = Image::read_png_linear(&fresh).expect("read the fresh picture");
-        let Ok(want) = Image::read_png_linear(&dir.join(format!("{}.png", c.name))) else {
+        // Every frame of a turntable (an animated PNG), or the one picture.
+        let got = Image::read_png_frames(&fresh).expect("read the fresh picture");
+        let Ok(want) = Image::read_png_frames(&dir.join(format!("{}.png", c.name))) else {
             failures.push(format!("{}: docs/gallery/{}.png is missing or unreadable", c.name, c.name));
             continue;
         };
-        if (got.width, got.height) != (want.width, want.height) {
-            failures
-                .push(format!("{}: {}x{}, the file is {}x{}", c.name, got.width, got.height, want.width, want.height));
+        if got.len() != want.len() {
+            failures.push(format!("{}: {} frames, the file has {}", c.name, got.len(), want.len()));
             continue;
         }
-        let comparison = common::compare_images(&want, &got);
-        eprintln!("{}: {comparison}", c.name);
-        if !comparison.passes() {
-            failures.push(format!("{}: {comparison}", c.name));
+        let frames = want.len();
+        for (i, (got, want)) in got.iter().zip(&want).enumerate() {
+            let frame = if frames > 1 { format!("{} frame {i}", c.name) } else { c.name.clone() };
+            if (got.width, got.height) != (want.width, want.height) {
+                failures
+                    .push(format!("{frame}: {}x{}, the file is {}x{}", got.width, got.height, want.width, want.height));
+                break;
+            }
+            let comparison = common::compare_images(want, got);
+            if !comparison.passes() {
+                failures.push(format!("{frame}: {comparison}"));
+            }
         }
+        eprintln!("{}: {frames} frame(s) compared", c.name);
     }
     assert!(
         failures.is_empty(),
@@ -117,15 +126,16 @@ fn every_readme_gallery_command_makes_its_picture() {
 /// drew (`runtime/tests/reference/fur-20-shells-512.png`, `weft render materials/fur.toml
 /// --size 512` with the fur.toml before the change): ꟻLIP at most 0.05, the issue's bound
 /// (measured: 0.047), where five single-layer shells are at 0.21 and three shells of seven
-/// layers at 0.064. Both at one sample per pixel (the reference predates MSAA, issue 24):
-/// the comparison is of the shells' compositing, not of anti-aliasing.
+/// layers at 0.064. Both at one sample per pixel and with the hard strand test (the
+/// reference predates MSAA and the strand filter, issue 24): the comparison is of the
+/// shells' compositing, not of anti-aliasing.
 #[test]
 fn fur_in_four_shells_draws_the_twenty_shell_picture() {
     let root = common::root();
     let tmp = tempfile::tempdir().expect("temp dir");
     let out = tmp.path().join("fur.png");
     let run = Command::new(env!("CARGO_BIN_EXE_weft"))
-        .args(["render", "materials/fur.toml", "--size", "512", "--samples", "1", "-o"])
+        .args(["render", "materials/fur.toml", "--size", "512", "--samples", "1", "--set", "strand_filter=0", "-o"])
         .arg(&out)
         .current_dir(&root)
         .output()

@@ -113,7 +113,7 @@ fn bad_rig_values_are_refused_before_any_output() {
         (&["--distance", "-1"], "distance -1 is outside (0, 1000]"),
         (&["--yaw", "inf"], "yaw inf is outside"),
         (&["--turntable", "0"], "--turntable 0: expected 1..=720 frames"),
-        (&["--turntable", "3", "--spin", "sideways"], "unknown --spin `sideways`; expected camera or light"),
+        (&["--turntable", "3", "--spin", "sideways"], "unknown --spin `sideways`; expected camera, light or object"),
         (&["--light-color", "1,2"], "--light-color `1,2`: expected"),
         (&["--light-elevation", "120"], "the elevation within -90..=90"),
         (&["--camera", "ortho", "--yaw", "10"], "leave out --camera ortho"),

@@ -58,6 +58,11 @@ pub const ENVIRONMENT_SAMPLER_BINDING: u32 = 2;
 pub const ENVIRONMENT_UNIT: u32 = 0;
 /// Vertex entry point of every module except GLSL's (`main` there) and HLSL-direct's.
 pub const VS_ENTRY: &str = "vs_main";
+/// The UI group (`Param::group`) of the parameters that scale a material's shader-side
+/// anti-aliasing (filtering a procedural pattern over the pixel footprint): each is 0 for
+/// the unfiltered shading of the original model, and its default filters. An engine that
+/// resolves the pattern itself (supersampling, a reference render) sets them to 0.
+pub const ANTI_ALIASING_GROUP: &str = "Anti-aliasing";
 /// Fragment entry point of every module except GLSL's (`main` there) and HLSL-direct's.
 pub const FS_ENTRY: &str = "fs_main";
 /// The draw-order threshold: passes are drawn by ascending queue; among equal queues, those

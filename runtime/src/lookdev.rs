@@ -110,6 +110,9 @@ pub enum Spin {
     Camera,
     /// The key light circles the subject once, at its elevation (the camera stays).
     Light,
+    /// The subject turns under the light, as on a lookdev turntable: the camera and the key
+    /// light orbit together (the environment stays with the world).
+    Object,
 }
 
 impl Spin {
@@ -118,12 +121,13 @@ impl Spin {
         match self {
             Spin::Camera => "camera",
             Spin::Light => "light",
+            Spin::Object => "object",
         }
     }
 
     /// The spin named `s` ([`Spin::name`]).
     pub fn parse(s: &str) -> Option<Spin> {
-        [Spin::Camera, Spin::Light].into_iter().find(|x| x.name() == s)
+        [Spin::Camera, Spin::Light, Spin::Object].into_iter().find(|x| x.name() == s)
     }
 }
 
@@ -140,12 +144,12 @@ pub fn turntable_frame(
 ) -> (Orbit, DirectionalLight) {
     let step = sweep_degrees / frames.max(1) as f32;
     let angle = step * index as f32;
+    let (az, el) = light_angles(light.direction);
+    let turned_light = DirectionalLight { direction: light_direction(az + angle, el), ..*light };
     match spin {
         Spin::Camera => (orbit.turned(angle), *light),
-        Spin::Light => {
-            let (az, el) = light_angles(light.direction);
-            (*orbit, DirectionalLight { direction: light_direction(az + angle, el), ..*light })
-        }
+        Spin::Light => (*orbit, turned_light),
+        Spin::Object => (orbit.turned(angle), turned_light),
     }
 }
 
@@ -197,5 +201,10 @@ mod tests {
         let (_, l) = turntable_frame(&o, &light, Spin::Light, 360.0, 2, 8);
         let (az, el) = light_angles(l.direction);
         assert!((az - 120.0).abs() < 1e-3 && (el - 40.0).abs() < 1e-3, "({az}, {el})");
+        // An object turntable keeps the light where it was relative to the camera.
+        let (c, l) = turntable_frame(&o, &light, Spin::Object, 360.0, 1, 4);
+        assert!((c.yaw_degrees - 90.0).abs() < 1e-4);
+        let (az, _) = light_angles(l.direction);
+        assert!((az - 120.0).abs() < 1e-3, "{az}");
     }
 }

@@ -285,6 +285,7 @@ impl Image {
             let mut enc = png::Encoder::new(&mut encoded, first.width, first.height);
             enc.set_color(png::ColorType::Rgba);
             enc.set_depth(png::BitDepth::Eight);
+            enc.set_compression(png::Compression::High);
             enc.set_animated(frames.len() as u32, 0).map_err(png_err)?;
             enc.set_frame_delay(1, fps.max(1)).map_err(png_err)?;
             let mut writer = enc.write_header().map_err(png_err)?;
@@ -296,8 +297,9 @@ impl Image {
         crate::files::write_atomic(path, &encoded)
     }
 
-    /// Reads every frame of an 8-bit RGBA PNG, animated or not, as sRGB-decoded linear
-    /// colour and linear alpha (what [`Image::write_apng8_srgb`] wrote, to a quantum).
+    /// Reads every frame of an 8-bit RGBA PNG, animated or not, as its stored values over
+    /// 255 (as [`Image::read_png_linear`] does: colour still sRGB-encoded in a picture weft
+    /// wrote, alpha linear).
     pub fn read_png_frames(path: &Path) -> Result<Vec<Image>> {
         let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
         let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
@@ -315,10 +317,7 @@ impl Image {
             }
             let rgba = buf[..info.buffer_size()]
                 .chunks_exact(4)
-                .map(|c| {
-                    let f = |i: usize| c[i] as f32 / 255.0;
-                    [srgb_to_linear(f(0)), srgb_to_linear(f(1)), srgb_to_linear(f(2)), f(3)]
-                })
+                .map(|c| std::array::from_fn(|i| c[i] as f32 / 255.0))
                 .collect();
             frames.push(Image { width: info.width, height: info.height, rgba });
         }
