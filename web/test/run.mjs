@@ -49,7 +49,7 @@ const materials = manifest.materials.map((m) => m.name);
 const references = {};
 for (const name of materials) {
   const out = path.join(tmp, `${name}.png`);
-  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '-o', out], { encoding: 'utf8' });
+  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--samples', '1', '-o', out], { encoding: 'utf8' });
   if (r.status !== 0) {
     record(`weft render ${name}`, false, `${r.error ?? ''}${r.stderr}`);
     continue;
@@ -67,7 +67,7 @@ const checkerPath = path.join(tmp, 'checker.png');
   }
   fs.writeFileSync(checkerPath, encodePng(n, n, px));
   const out = path.join(tmp, 'standard+checker.png');
-  const r = spawnSync(weft, ['render', 'standard', '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--texture', `albedo_map=${checkerPath}`, '-o', out], { encoding: 'utf8' });
+  const r = spawnSync(weft, ['render', 'standard', '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--samples', '1', '--texture', `albedo_map=${checkerPath}`, '-o', out], { encoding: 'utf8' });
   if (r.status !== 0) record('weft render standard with a texture', false, `${r.error ?? ''}${r.stderr}`);
   else references['standard+checker'] = decodePng(fs.readFileSync(out));
 }
@@ -76,7 +76,7 @@ const checkerPath = path.join(tmp, 'checker.png');
 const SKY = ['standard', 'satin', 'laser'];
 for (const name of SKY) {
   const out = path.join(tmp, `${name}+sky.png`);
-  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--size', String(SIZE), '-o', out], { encoding: 'utf8' });
+  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--size', String(SIZE), '--samples', '1', '-o', out], { encoding: 'utf8' });
   if (r.status !== 0) record(`weft render ${name} with the sky`, false, `${r.error ?? ''}${r.stderr}`);
   else references[`${name}+sky`] = decodePng(fs.readFileSync(out));
 }
