@@ -395,6 +395,35 @@ fn satin_highlight_runs_across_the_warp() {
     assert!(h90 > 2.0 * v90, "warp along V: highlight wider than tall ({h90} vs {v90})");
 }
 
+/// Woven satin is warp-faced (issue 24): at its defaults the weft's short floats add a
+/// broad, dim glow to the warp's band (Irawan-Marschner's weft inclination); with the weft
+/// lobe as sharp as the warp's (`weft_inclination` 0) they add a second bright streak, and
+/// the highlight is a cross. Measured as what the weft lobe adds to the picture a viewer
+/// sees (tone-mapped), against the warp alone, in the gallery's view and light.
+#[test]
+fn satin_at_its_defaults_shows_one_band_not_a_cross() {
+    let lib = common::library();
+    let gpu = common::gpu();
+    let render = |settings: &[(&str, f32)]| {
+        let mut m = lib.instance("satin").expect("satin");
+        for (name, value) in settings {
+            m.set(name, *value).expect("a satin param");
+        }
+        let mut s = Scene::new(Camera::perspective_default());
+        s.environment = Environment::off();
+        s.add(Arc::new(Mesh::uv_sphere(192, 96)), m);
+        tone_map(&Renderer::new(&gpu).expect("renderer").render(&lib, &s, SIZE, SIZE).expect("render"))
+    };
+    let luma = |p: &[f32; 4]| 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    let added = |a: &Image, b: &Image| a.rgba.iter().zip(&b.rgba).map(|(p, q)| luma(p) - luma(q)).fold(0.0, f32::max);
+    let warp = render(&[("warp_weight", 1.0)]);
+    let weft = added(&render(&[]), &warp);
+    let sharp_weft = added(&render(&[("weft_inclination", 0.0)]), &warp);
+    eprintln!("the weft lobe adds at most {weft} (defaults), {sharp_weft} (as sharp as the warp)");
+    assert!(sharp_weft > 0.05, "equal lobes draw a second streak: {sharp_weft}");
+    assert!(weft < sharp_weft / 4.0, "defaults: a dim glow, not a streak: {weft} against {sharp_weft}");
+}
+
 fn glitter_plane(gpu: &Gpu, lib: &Library, model: &str, shift_px: u32, mask: Option<Texture>, intensity: f32) -> Image {
     let mut m = lib.instance("glitter").expect("glitter");
     m.set_feature("model", model).expect("model");
