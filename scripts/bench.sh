@@ -36,3 +36,7 @@ echo
 echo "## First frames, cold and prewarmed (256x256)"
 echo
 ./target/release/weft bench --first-frame --size 256 --iterations "$n"
+echo
+echo "## Stability in motion (128x128, 12 frames)"
+echo
+./target/release/weft bench --stability
