@@ -985,6 +985,8 @@ export class WebGPURenderer {
     this.kind = 'webgpu';
     this.device = device;
     this.canvas = canvas;
+    /** Samples per pixel of the render targets (`setSamples`; 1: no MSAA). */
+    this.samples = 1;
     this.modules = new Map();
     this.pipelines = new Map();
     this.meshes = new WeakMap();
@@ -1062,6 +1064,16 @@ export class WebGPURenderer {
    * from the manifest. Rejects with a WeftError carrying the compiler's messages if the WGSL
    * does not compile or the pipeline does not build.
    */
+  /**
+   * Renders with `samples` samples per pixel (multisample anti-aliasing, resolved before
+   * read-back), as weft-runtime's `Renderer::set_samples`: WebGPU has 1 and 4. Pipelines are
+   * made per sample count (prewarm after setting it).
+   */
+  setSamples(samples) {
+    if (samples !== 1 && samples !== 4) throw new WeftError('Limit', `${samples} samples per pixel: WebGPU renders with 1 or 4`);
+    this.samples = samples;
+  }
+
   async pipeline(lib, m, passIndex, format = 'rgba16float', { prewarm = false } = {}) {
     const variant = m.variant();
     if (variant.files.wgsl === undefined) throw new WeftError('MissingShader', `${variant.key}: the library has no WGSL for this variant`);
@@ -1069,7 +1081,7 @@ export class WebGPURenderer {
     const pass = m.passes()[passIndex];
     if (!pass) throw new WeftError('Invalid', `variant has no pass ${passIndex}`);
     // The module (by its content-addressed URL) and the pass state make the pipeline.
-    const key = `${path}|${JSON.stringify(pass)}|${format}`;
+    const key = `${path}|${JSON.stringify(pass)}|${format}|${this.samples}`;
     if (this.pipelines.has(key)) return this.pipelines.get(key);
     let module = this.modules.get(path);
     if (!module) {
@@ -1093,6 +1105,7 @@ export class WebGPURenderer {
       fragment: { module, entryPoint: ep.fragment, targets: [{ format, blend }] },
       primitive: { topology: 'triangle-list', cullMode: pass.cull, frontFace: 'ccw' },
       depthStencil: { format: 'depth32float', depthWriteEnabled: pass.depth_write, depthCompare: pass.depth_compare },
+      multisample: { count: this.samples },
     };
     let pipeline;
     if (prewarm) {
@@ -1181,7 +1194,9 @@ export class WebGPURenderer {
       prepared.push({ dr, o, pipeline: await this.pipeline(lib, o.material, dr.pass) });
     }
     const color = d.createTexture({ size: [width, height], format: 'rgba16float', usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC | GPUTextureUsage.TEXTURE_BINDING });
-    const depth = d.createTexture({ size: [width, height], format: 'depth32float', usage: GPUTextureUsage.RENDER_ATTACHMENT });
+    const depth = d.createTexture({ size: [width, height], format: 'depth32float', sampleCount: this.samples, usage: GPUTextureUsage.RENDER_ATTACHMENT });
+    // With MSAA: a multisampled colour target that resolves into `color`.
+    const msaa = this.samples > 1 ? d.createTexture({ size: [width, height], format: 'rgba16float', sampleCount: this.samples, usage: GPUTextureUsage.RENDER_ATTACHMENT }) : null;
     const frame = d.createBindGroup({
       layout: this.frameLayout,
       entries: [
@@ -1193,7 +1208,11 @@ export class WebGPURenderer {
     d.pushErrorScope('validation');
     const enc = d.createCommandEncoder();
     const pass = enc.beginRenderPass({
-      colorAttachments: [{ view: color.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }],
+      colorAttachments: [
+        msaa
+          ? { view: msaa.createView(), resolveTarget: color.createView(), loadOp: 'clear', storeOp: 'discard', clearValue: [0, 0, 0, 0] }
+          : { view: color.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] },
+      ],
       depthStencilAttachment: { view: depth.createView(), depthLoadOp: 'clear', depthStoreOp: 'store', depthClearValue: 1 },
     });
     pass.setBindGroup(GROUP_FRAME, frame);
@@ -1316,6 +1335,8 @@ export class WebGL2Renderer {
     this.kind = 'webgl2';
     this.gl = gl;
     this.canvas = canvas;
+    /** Samples per pixel of the render targets (`setSamples`; 1: no MSAA). */
+    this.samples = 1;
     this.programs = new Map();
     this.meshes = new WeakMap();
     /** Programs linked while drawing because no `prewarm` had linked them. */
@@ -1561,6 +1582,46 @@ export class WebGL2Renderer {
     if (err !== gl.NO_ERROR) throw new WeftError('Gpu', `rendering: GL error 0x${err.toString(16)}`);
   }
 
+  /**
+   * Renders with `samples` samples per pixel (multisampled renderbuffers blitted to the
+   * target before read-back), as weft-runtime's `Renderer::set_samples`; a count the context
+   * lacks for RGBA16F is a WeftError('Limit') that lists the ones it has.
+   */
+  setSamples(samples) {
+    const gl = this.gl;
+    const counts = [1, ...Array.from(gl.getInternalformatParameter(gl.RENDERBUFFER, gl.RGBA16F, gl.SAMPLES) ?? [])].sort((a, b) => a - b);
+    if (!counts.includes(samples)) throw new WeftError('Limit', `${samples} samples per pixel: this WebGL2 context renders with ${counts.join(', ')}`);
+    this.samples = samples;
+  }
+
+  /** With MSAA: a multisampled framebuffer (colour and depth renderbuffers) drawn into, then resolved. */
+  #multisampled(width, height) {
+    const gl = this.gl;
+    const fb = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    const [color, depth] = [gl.createRenderbuffer(), gl.createRenderbuffer()];
+    gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.RGBA16F, width, height);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.DEPTH_COMPONENT32F, width, height);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new WeftError('Gpu', `the ${this.samples}-sample RGBA16F render target is not complete`);
+    return { fb, color, depth };
+  }
+
+  /** Draws `sc` into target `t` (through its multisampled framebuffer when it has one). */
+  async #drawInto(t, lib, sc, width, height) {
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.msaa ? t.msaa.fb : t.fb);
+    await this.#draw(lib, sc, width, height);
+    if (!t.msaa) return;
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, t.msaa.fb);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, t.fb);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
+  }
+
   #target(width, height) {
     const gl = this.gl;
     const fb = gl.createFramebuffer();
@@ -1576,7 +1637,8 @@ export class WebGL2Renderer {
     gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT32F, width, height);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new WeftError('Gpu', 'the RGBA16F render target is not complete');
-    return { fb, color, depth };
+    const msaa = this.samples > 1 ? this.#multisampled(width, height) : null;
+    return { fb, color, depth, msaa };
   }
 
   #release(t) {
@@ -1585,6 +1647,11 @@ export class WebGL2Renderer {
     gl.deleteFramebuffer(t.fb);
     gl.deleteTexture(t.color);
     gl.deleteRenderbuffer(t.depth);
+    if (t.msaa) {
+      gl.deleteFramebuffer(t.msaa.fb);
+      gl.deleteRenderbuffer(t.msaa.color);
+      gl.deleteRenderbuffer(t.msaa.depth);
+    }
   }
 
   /** Renders `sc` and reads back linear HDR RGBA (rows top to bottom) as a Float32Array. */
@@ -1592,7 +1659,7 @@ export class WebGL2Renderer {
     const gl = this.gl;
     const t = this.#target(width, height);
     try {
-      await this.#draw(lib, sc, width, height);
+      await this.#drawInto(t, lib, sc, width, height);
       const out = new Float32Array(width * height * 4);
       gl.readPixels(0, 0, width, height, gl.RGBA, gl.FLOAT, out);
       return out;
@@ -1608,7 +1675,7 @@ export class WebGL2Renderer {
     const { width, height } = this.canvas;
     const t = this.#target(width, height);
     try {
-      await this.#draw(lib, sc, width, height);
+      await this.#drawInto(t, lib, sc, width, height);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.viewport(0, 0, width, height);
       gl.disable(gl.DEPTH_TEST);

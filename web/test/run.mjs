@@ -72,6 +72,14 @@ const checkerPath = path.join(tmp, 'checker.png');
   else references['standard+checker'] = decodePng(fs.readFileSync(out));
 }
 
+// With 4x MSAA: the standard, as weft.js draws it after setSamples(4).
+{
+  const out = path.join(tmp, 'standard+msaa.png');
+  const r = spawnSync(weft, ['render', 'standard', '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--samples', '4', '-o', out], { encoding: 'utf8' });
+  if (r.status !== 0) record('weft render standard at 4 samples', false, `${r.error ?? ''}${r.stderr}`);
+  else references['standard+msaa'] = decodePng(fs.readFileSync(out));
+}
+
 // With the environment (the procedural sky): a few materials whose look depends on it.
 const SKY = ['standard', 'satin', 'laser'];
 for (const name of SKY) {
@@ -274,7 +282,7 @@ if (outcome.error) {
 // ---------------------------------------------------------------------------------------
 // Pictures: weft.js on WebGPU, weft.js on WebGL2, weft render on lavapipe
 
-for (const name of [...materials, 'standard+checker', ...SKY.map((n) => `${n}+sky`)]) {
+for (const name of [...materials, 'standard+checker', 'standard+msaa', ...SKY.map((n) => `${n}+sky`)]) {
   const ref = references[name];
   const gpu = images[`webgpu/${name}`], gl = images[`webgl2/${name}`], three = images[`three-ortho/${name}`];
   const againstLavapipe = name === 'fur' ? FUR_TOLERANCE : TOLERANCE;
@@ -282,7 +290,7 @@ for (const name of [...materials, 'standard+checker', ...SKY.map((n) => `${n}+sk
     record(`${name}: pictures from all three renderers`, false, `missing: ${[!ref && 'weft render', !gpu && 'WebGPU', !gl && 'WebGL2'].filter(Boolean).join(', ')}`);
     continue;
   }
-  if (name !== 'standard+checker') {
+  if (name !== 'standard+checker' && name !== 'standard+msaa') {
     if (!three) record(`${name}: a picture from the three.js adapter`, false, 'missing');
     else {
       const t = compare(three, ref.rgba, againstLavapipe);
@@ -298,6 +306,15 @@ for (const name of [...materials, 'standard+checker', ...SKY.map((n) => `${n}+sk
   record(`${name}: weft.js WebGL2 agrees with weft render`, b.ok, b.text);
   const c = compare(gl, gpu);
   record(`${name}: weft.js WebGL2 agrees with WebGPU`, c.ok, c.text);
+}
+
+// MSAA is not a no-op: the 4-sample picture's silhouette differs from the one-sample one.
+{
+  const one = images['webgpu/standard'], four = images['webgpu/standard+msaa'];
+  let edge = 0;
+  if (one && four) for (let i = 3; i < one.length; i += 4) if (Math.abs(one[i] - four[i]) > 32) edge++;
+  const share = edge / (SIZE * SIZE);
+  record('standard+msaa: 4 samples soften the silhouette one sample draws hard', share > 0.01, `${(share * 100).toFixed(2)}% of pixels change alpha by more than 32`);
 }
 
 fs.rmSync(tmp, { recursive: true, force: true });

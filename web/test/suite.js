@@ -167,6 +167,32 @@ async function main() {
     }
   }
 
+  // MSAA: standard at 4 samples, as `weft render --samples 4` draws it; a count WebGPU
+  // lacks is a Limit error.
+  for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
+    await check(`${kind}: draws standard at 4 samples`, async () => {
+      renderer.setSamples(4);
+      try {
+        const sc = weft.scene(weft.Camera.orthoFront());
+        sc.environmentIntensity = 0;
+        sc.environmentAmbient = 0;
+        sc.objects.push({ mesh: sphere, material: lib.instance('standard') });
+        const rgba = weft.toSrgb8(weft.toneMap(await renderer.renderHDR(lib, sc, size, size)));
+        await post('/image', { renderer: kind, material: 'standard+msaa', rgba: toBase64(new Uint8Array(rgba.buffer)) });
+      } finally {
+        renderer.setSamples(1);
+      }
+      let refused = null;
+      try {
+        renderer.setSamples(3);
+      } catch (e) {
+        refused = e;
+      }
+      if (refused?.kind !== 'Limit' || !refused.message.includes('3 samples per pixel')) throw new Error(`setSamples(3): ${refused}`);
+      return 'and setSamples(3) is a Limit error';
+    });
+  }
+
   // Textures: standard with an sRGB checker albedo map (mipmapped), the same PNG weft render gets.
   const checker = await weft.Texture.fromImage(await (await fetch('/refs/checker.png')).blob(), 'srgb');
   for (const [kind, renderer] of [['webgpu', gpu], ['webgl2', gl]]) {
