@@ -22,6 +22,8 @@ export const ENVIRONMENT_SAMPLER_BINDING = 2;
 export const ENVIRONMENT_UNIT = 0;
 /** Bytes per interleaved vertex. */
 export const VERTEX_STRIDE = 56;
+/** UI group of the params that scale shader-side anti-aliasing (0: unfiltered). */
+export const ANTI_ALIASING_GROUP = "Anti-aliasing";
 /** Queues above this draw back to front, the others front to back. */
 export const QUEUE_OPAQUE_MAX = 2500;
 /** A dynamic feature's block member is this + its name. */

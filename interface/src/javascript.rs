@@ -36,6 +36,11 @@ pub fn abi_module() -> String {
     constant("ENVIRONMENT_UNIT", ENVIRONMENT_UNIT.to_string(), "GL texture unit of the environment map.");
     constant("VERTEX_STRIDE", VERTEX_STRIDE.to_string(), "Bytes per interleaved vertex.");
     constant(
+        "ANTI_ALIASING_GROUP",
+        format!("{ANTI_ALIASING_GROUP:?}"),
+        "UI group of the params that scale shader-side anti-aliasing (0: unfiltered).",
+    );
+    constant(
         "QUEUE_OPAQUE_MAX",
         QUEUE_OPAQUE_MAX.to_string(),
         "Queues above this draw back to front, the others front to back.",

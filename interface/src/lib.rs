@@ -783,7 +783,9 @@ pub struct Param {
     /// What it does.
     #[serde(default)]
     pub doc: String,
-    /// UI group.
+    /// UI group. `Anti-aliasing` ([`ANTI_ALIASING_GROUP`]) holds the params that scale the
+    /// material's shader-side anti-aliasing: at 0 it shades unfiltered (for a supersampled
+    /// reference, or an engine that filters otherwise).
     #[serde(default)]
     pub group: String,
     /// UI label.
