@@ -151,3 +151,36 @@ fn the_stability_bench_measures_each_mesh_and_motion_against_the_reference() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("2 to 120 frames"));
 }
+
+/// Issue 24's goals as a regression guard: with the defaults, fur's and glitter's camera
+/// orbits flicker at most half as much as at one sample unfiltered, at mean ꟻLIP at most 0.05
+/// against the 8x8 supersampled reference (quality numbers, deterministic on one driver; not
+/// timings). At 96 px, for the test's time; glitter on the cloth is at 0.58 of one sample's
+/// flicker there (0.41 at the bench's 128 px), so its bound here is 0.65 (BENCHMARKS.md,
+/// "Stability in motion", has the sizes where a goal is missed).
+#[test]
+fn fur_and_glitter_hold_still_in_motion() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for m in ["standard", "fur", "glitter"] {
+        std::fs::copy(root().join(format!("materials/{m}.toml")), dir.path().join(format!("{m}.toml"))).expect("copy");
+    }
+    let d = dir.path().to_str().expect("utf-8");
+    let o = weft(&["bench", d, "--stability", "--frames", "8", "--size", "96"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{out}{}", String::from_utf8_lossy(&o.stderr));
+    for m in ["fur", "glitter"] {
+        for mesh in ["sphere", "cloth"] {
+            let row: Vec<&str> = out
+                .lines()
+                .map(|l| l.split_whitespace().collect::<Vec<_>>())
+                .find(|r| r.len() > 8 && r[0] == m && r[1] == mesh && r[2] == "camera")
+                .unwrap_or_else(|| panic!("no {m} {mesh} camera row in\n{out}"));
+            let flip: f32 = row[4].parse().expect("FLIP def");
+            let (one, default): (f64, f64) =
+                (row[6].parse().expect("flicker 1spp"), row[7].parse().expect("flicker def"));
+            assert!(flip <= 0.05, "{m} on the {mesh}: FLIP {flip} against the reference\n{out}");
+            let bound = if (m, mesh) == ("glitter", "cloth") { 0.65 } else { 0.5 };
+            assert!(default <= bound * one, "{m} on the {mesh}: flicker {default} against {one} at one sample\n{out}");
+        }
+    }
+}
