@@ -98,7 +98,7 @@ fn render_sequence(
     (size, frames): (u32, u32),
 ) -> Result<Sequence, Failure> {
     renderer.set_samples(if mode == Mode::Default { DEFAULT_SAMPLES } else { 1 }).map_err(runtime)?;
-    // One sample and the reference shade unfiltered; the default filters as the material says.
+    // One sample and the reference shade unfiltered; the other modes filter as the material says.
     let filtering = if matches!(mode, Mode::Default | Mode::Filtered) { None } else { Some(0.0) };
     for object in &mut scene.objects {
         set_anti_aliasing(&mut object.material, filtering)?;
