@@ -121,58 +121,65 @@ pub(crate) struct Rig {
     pub(crate) turntable: Option<(u32, weft_runtime::Spin, u16, f32)>,
 }
 
+/// `--light-color`: a colour as a colour parameter takes it ([`weft_runtime::Value::parse`]:
+/// linear numbers, `#rrggbb`, `srgb(...)`), its alpha unused, every channel finite and 0 or more.
 fn light_color(text: &str) -> Result<glam::Vec3, Failure> {
     let bad = |why: String| user(format!("--light-color `{text}`: {why}"));
-    if weft_interface::color::is_srgb_form(text) {
-        let [r, g, b, _] = weft_interface::color::parse_srgb(text).map_err(bad)?;
-        return Ok(glam::Vec3::new(r, g, b));
+    let rgb = match weft_runtime::Value::parse(weft_interface::ParamType::Color, text) {
+        Ok(weft_runtime::Value::Vec4([r, g, b, _])) => glam::Vec3::new(r, g, b),
+        Ok(other) => return Err(bad(format!("parsed as {other:?}, not a colour"))),
+        Err(m) => return Err(bad(format!("expected linear r,g,b or sRGB #rrggbb / srgb(r, g, b): {m}"))),
+    };
+    if !rgb.is_finite() || rgb.min_element() < 0.0 {
+        return Err(bad("expected three finite numbers, 0 or more (linear r,g,b)".into()));
     }
-    let parts: Vec<f32> =
-        text.split(',').map(|c| c.trim().parse::<f32>()).collect::<Result<_, _>>().map_err(|_| {
-            bad("expected linear r,g,b (three numbers, 0 or more) or sRGB #rrggbb / srgb(r, g, b)".into())
-        })?;
-    match parts[..] {
-        [r, g, b] if [r, g, b].iter().all(|c| c.is_finite() && *c >= 0.0) => Ok(glam::Vec3::new(r, g, b)),
-        _ => Err(bad("expected three finite numbers, 0 or more (linear r,g,b)".into())),
-    }
+    Ok(rgb)
 }
 
 impl RigArgs {
     /// The orbit, light and turntable asked for; `perspective` says whether `--camera` is the
     /// perspective one (orbit flags and turntables of the camera need it).
     pub(crate) fn resolve(&self, perspective: bool) -> Result<Rig, Failure> {
+        let turntable = self.turntable()?;
+        let moves_camera = turntable.is_some_and(|(_, spin, _, _)| spin != weft_runtime::Spin::Light);
         let orbit_flags = [self.yaw, self.pitch, self.distance, self.fov];
-        let mut orbit = None;
-        let moves_camera = self.spin == "camera" || self.spin == "object";
-        if orbit_flags.iter().any(Option::is_some) || (self.turntable.is_some() && moves_camera) {
+        let orbit = if orbit_flags.iter().any(Option::is_some) || moves_camera {
             if !perspective {
                 return Err(user(
                     "--yaw, --pitch, --distance, --fov and camera turntables move the perspective camera; \
                      leave out --camera ortho",
                 ));
             }
-            let d = weft_runtime::Orbit::default();
-            let o = weft_runtime::Orbit {
-                yaw_degrees: self.yaw.unwrap_or(d.yaw_degrees),
-                pitch_degrees: self.pitch.unwrap_or(d.pitch_degrees),
-                distance: self.distance.unwrap_or(d.distance),
-                fov_y_degrees: self.fov.unwrap_or(d.fov_y_degrees),
-                target: d.target,
-            };
-            o.check().map_err(|e| user(e.to_string()))?;
-            orbit = Some(o);
-        }
+            Some(self.orbit()?)
+        } else {
+            None
+        };
+        Ok(Rig { orbit, light: self.light()?, turntable })
+    }
+
+    /// The orbit camera: the flags given, the default orbit's values for the others.
+    fn orbit(&self) -> Result<weft_runtime::Orbit, Failure> {
+        let d = weft_runtime::Orbit::default();
+        let o = weft_runtime::Orbit {
+            yaw_degrees: self.yaw.unwrap_or(d.yaw_degrees),
+            pitch_degrees: self.pitch.unwrap_or(d.pitch_degrees),
+            distance: self.distance.unwrap_or(d.distance),
+            fov_y_degrees: self.fov.unwrap_or(d.fov_y_degrees),
+            target: d.target,
+        };
+        o.check().map_err(|e| user(e.to_string()))?;
+        Ok(o)
+    }
+
+    /// The key light: `Scene::new`'s, with the angles, colour and intensity given.
+    fn light(&self) -> Result<weft_runtime::DirectionalLight, Failure> {
         let default = weft_runtime::Scene::new(weft_runtime::Camera::perspective_default()).main_light;
-        let (az, el) = weft_runtime::lookdev::light_angles(default.direction);
         let mut light = default;
         if self.light_azimuth.is_some() || self.light_elevation.is_some() {
+            let (az, el) = weft_runtime::lookdev::light_angles(default.direction);
             let (az, el) = (self.light_azimuth.unwrap_or(az), self.light_elevation.unwrap_or(el));
-            if !az.is_finite() || !el.is_finite() || !(-90.0..=90.0).contains(&el) {
-                return Err(user(format!(
-                    "light azimuth {az} / elevation {el}: the azimuth must be finite and the elevation within -90..=90"
-                )));
-            }
-            light.direction = weft_runtime::lookdev::light_direction(az, el);
+            light.direction =
+                weft_runtime::lookdev::checked_light_direction(az, el).map_err(|e| user(e.to_string()))?;
         }
         if self.light_color.is_some() || self.light_intensity.is_some() {
             let color = self.light_color.as_deref().map(light_color).transpose()?.unwrap_or(glam::Vec3::ONE);
@@ -182,24 +189,24 @@ impl RigArgs {
             }
             light.color = color * intensity;
         }
-        let turntable = match self.turntable {
-            None => None,
-            Some(n) if n == 0 || n > MAX_TURNTABLE_FRAMES => {
-                return Err(user(format!("--turntable {n}: expected 1..={MAX_TURNTABLE_FRAMES} frames")));
-            }
-            Some(n) => {
-                let spin = weft_runtime::Spin::parse(&self.spin)
-                    .ok_or_else(|| user(format!("unknown --spin `{}`; expected camera, light or object", self.spin)))?;
-                if self.fps == 0 {
-                    return Err(user("--fps 0: expected 1 or more frames a second"));
-                }
-                if !self.sweep.is_finite() || self.sweep.abs() > 3600.0 {
-                    return Err(user(format!("--sweep {}: expected degrees within -3600..=3600", self.sweep)));
-                }
-                Some((n, spin, self.fps, self.sweep))
-            }
-        };
-        Ok(Rig { orbit, light, turntable })
+        Ok(light)
+    }
+
+    /// `--turntable N` with its spin, frame rate and sweep, checked.
+    fn turntable(&self) -> Result<Option<(u32, weft_runtime::Spin, u16, f32)>, Failure> {
+        let Some(n) = self.turntable else { return Ok(None) };
+        if n == 0 || n > MAX_TURNTABLE_FRAMES {
+            return Err(user(format!("--turntable {n}: expected 1..={MAX_TURNTABLE_FRAMES} frames")));
+        }
+        let spin = weft_runtime::Spin::parse(&self.spin)
+            .ok_or_else(|| user(format!("unknown --spin `{}`; expected camera, light or object", self.spin)))?;
+        if self.fps == 0 {
+            return Err(user("--fps 0: expected 1 or more frames a second"));
+        }
+        if !self.sweep.is_finite() || self.sweep.abs() > 3600.0 {
+            return Err(user(format!("--sweep {}: expected degrees within -3600..=3600", self.sweep)));
+        }
+        Ok(Some((n, spin, self.fps, self.sweep)))
     }
 }
 

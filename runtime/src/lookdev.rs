@@ -95,6 +95,18 @@ pub fn light_direction(azimuth_degrees: f32, elevation_degrees: f32) -> Vec3 {
     Vec3::new(ce * sa, se, ce * ca)
 }
 
+/// [`light_direction`] of angles within range: a finite azimuth and an elevation in
+/// `-90..=90`, or an [`Error::Invalid`] that says so.
+pub fn checked_light_direction(azimuth_degrees: f32, elevation_degrees: f32) -> Result<Vec3> {
+    if !azimuth_degrees.is_finite() || !(-90.0..=90.0).contains(&elevation_degrees) {
+        return Err(Error::Invalid(format!(
+            "light azimuth {azimuth_degrees} / elevation {elevation_degrees}: the azimuth must be finite and the \
+             elevation within -90..=90"
+        )));
+    }
+    Ok(light_direction(azimuth_degrees, elevation_degrees))
+}
+
 /// The (azimuth, elevation) in degrees of a direction toward a light ([`light_direction`]'s
 /// inverse for a unit vector).
 pub fn light_angles(direction: Vec3) -> (f32, f32) {

@@ -312,21 +312,15 @@ impl<'g> Renderer<'g> {
     /// Depth32Float depth, resolved): 1 and 4 everywhere (WebGPU's core), and 2, 8 or 16
     /// where the adapter supports them for both formats.
     pub fn supported_samples(&self) -> Vec<u32> {
-        let adapter_specific =
-            self.gpu.device.features().contains(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES);
+        if !self.gpu.device.features().contains(wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES) {
+            return vec![1, 4];
+        }
         let color = self.gpu.adapter.get_texture_format_features(COLOR_FORMAT).flags;
         let depth = self.gpu.adapter.get_texture_format_features(DEPTH_FORMAT).flags;
-        [1, 2, 4, 8, 16]
-            .into_iter()
-            .filter(|&n| {
-                n == 1
-                    || (n == 4 && !adapter_specific)
-                    || (adapter_specific
-                        && color.sample_count_supported(n)
-                        && depth.sample_count_supported(n)
-                        && color.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE))
-            })
-            .collect()
+        let resolves = color.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE);
+        let usable =
+            |n: u32| n == 1 || (resolves && color.sample_count_supported(n) && depth.sample_count_supported(n));
+        [1, 2, 4, 8, 16].into_iter().filter(|&n| usable(n)).collect()
     }
 
     /// Renders with `samples` samples per pixel (multisample anti-aliasing: edges and

@@ -297,58 +297,18 @@ impl Image {
         crate::files::write_atomic(path, &encoded)
     }
 
-    /// Reads every frame of an 8-bit RGBA PNG, animated or not, as its stored values over
-    /// 255 (as [`Image::read_png_linear`] does: colour still sRGB-encoded in a picture weft
-    /// wrote, alpha linear).
+    /// Reads every frame of an RGBA PNG, animated or not, as its stored values over their
+    /// largest (as [`Image::read_png_linear`] does: colour still sRGB-encoded in a picture
+    /// weft wrote, alpha linear).
     pub fn read_png_frames(path: &Path) -> Result<Vec<Image>> {
-        let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
-        let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
-        let limits = png::Limits { bytes: (MAX_TEXTURE_SIDE * MAX_TEXTURE_SIDE * 8) as usize };
-        let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
-        let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
-        let count = reader.info().animation_control().map_or(1, |a| a.num_frames);
-        let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
-        let mut buf = vec![0; size];
-        let mut frames = Vec::new();
-        for _ in 0..count {
-            let info = reader.next_frame(&mut buf).map_err(|e| err(e.to_string()))?;
-            if info.color_type != png::ColorType::Rgba || info.bit_depth != png::BitDepth::Eight {
-                return Err(err("expected 8-bit RGBA".into()));
-            }
-            let rgba = buf[..info.buffer_size()]
-                .chunks_exact(4)
-                .map(|c| std::array::from_fn(|i| c[i] as f32 / 255.0))
-                .collect();
-            frames.push(Image { width: info.width, height: info.height, rgba });
-        }
-        Ok(frames)
+        read_png(path, None)
     }
 
-    /// Reads a PNG written by [`Image::write_png16`] (or any RGBA PNG) back as linear values.
+    /// Reads a PNG written by [`Image::write_png16`] (or any RGBA PNG) back as linear values
+    /// (its first frame, if it is animated).
     pub fn read_png_linear(path: &Path) -> Result<Image> {
-        let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
-        let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
-        let limits = png::Limits { bytes: (MAX_TEXTURE_SIDE * MAX_TEXTURE_SIDE * 8) as usize };
-        let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
-        let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
-        let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
-        let mut buf = vec![0; size];
-        let info = reader.next_frame(&mut buf).map_err(|e| err(e.to_string()))?;
-        if info.color_type != png::ColorType::Rgba {
-            return Err(err("expected RGBA".into()));
-        }
-        let rgba = match info.bit_depth {
-            png::BitDepth::Sixteen => buf[..info.buffer_size()]
-                .chunks_exact(8)
-                .map(|c| std::array::from_fn(|i| u16::from_be_bytes([c[2 * i], c[2 * i + 1]]) as f32 / 65535.0))
-                .collect(),
-            png::BitDepth::Eight => buf[..info.buffer_size()]
-                .chunks_exact(4)
-                .map(|c| std::array::from_fn(|i| c[i] as f32 / 255.0))
-                .collect(),
-            d => return Err(err(format!("unsupported bit depth {d:?}"))),
-        };
-        Ok(Image { width: info.width, height: info.height, rgba })
+        let mut frames = read_png(path, Some(1))?;
+        Ok(frames.remove(0))
     }
 }
 
@@ -454,6 +414,40 @@ pub(crate) fn exr_layers(bytes: Vec<u8>, path: &Path) -> Result<Vec<(String, Ima
         out.push((name, l.channel_data.pixels));
     }
     Ok(out)
+}
+
+/// The first `limit` frames (all without one; at least one) of an 8- or 16-bit RGBA PNG, as
+/// its stored values over their largest.
+fn read_png(path: &Path, limit: Option<u32>) -> Result<Vec<Image>> {
+    let err = |m: String| Error::Png { path: path.display().to_string(), message: m };
+    let bytes = crate::files::read_bounded(path, crate::files::MAX_PNG_BYTES)?;
+    let limits = png::Limits { bytes: (MAX_TEXTURE_SIDE * MAX_TEXTURE_SIDE * 8) as usize };
+    let decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
+    let mut reader = decoder.read_info().map_err(|e| err(e.to_string()))?;
+    let count = reader.info().animation_control().map_or(1, |a| a.num_frames).max(1);
+    let count = limit.map_or(count, |l| count.min(l));
+    let size = reader.output_buffer_size().ok_or_else(|| err("image too large".into()))?;
+    let mut buf = vec![0; size];
+    let mut frames = Vec::new();
+    for _ in 0..count {
+        let info = reader.next_frame(&mut buf).map_err(|e| err(e.to_string()))?;
+        if info.color_type != png::ColorType::Rgba {
+            return Err(err("expected RGBA".into()));
+        }
+        let data = &buf[..info.buffer_size()];
+        let rgba = match info.bit_depth {
+            png::BitDepth::Sixteen => data
+                .chunks_exact(8)
+                .map(|c| std::array::from_fn(|i| u16::from_be_bytes([c[2 * i], c[2 * i + 1]]) as f32 / 65535.0))
+                .collect(),
+            png::BitDepth::Eight => {
+                data.chunks_exact(4).map(|c| std::array::from_fn(|i| c[i] as f32 / 255.0)).collect()
+            }
+            d => return Err(err(format!("unsupported bit depth {d:?}"))),
+        };
+        frames.push(Image { width: info.width, height: info.height, rgba });
+    }
+    Ok(frames)
 }
 
 fn write_png(path: &Path, w: u32, h: u32, depth: png::BitDepth, data: &[u8]) -> Result<()> {

@@ -47,15 +47,18 @@ const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'weft-browser-'));
 const manifest = JSON.parse(fs.readFileSync(path.join(root, 'shaders-out/manifest.json'), 'utf8'));
 const materials = manifest.materials.map((m) => m.name);
 const references = {};
-for (const name of materials) {
-  const out = path.join(tmp, `${name}.png`);
-  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--samples', '1', '-o', out], { encoding: 'utf8' });
-  if (r.status !== 0) {
-    record(`weft render ${name}`, false, `${r.error ?? ''}${r.stderr}`);
-    continue;
-  }
-  references[name] = decodePng(fs.readFileSync(out));
+/**
+ * `weft render MATERIAL` of the built library from the ortho test camera at SIZE, one sample
+ * unless `args` say otherwise, kept as `references[label]`; a failure is recorded as `what`.
+ */
+function reference(label, material, args, what) {
+  const out = path.join(tmp, `${label}.png`);
+  const samples = args.includes('--samples') ? [] : ['--samples', '1'];
+  const r = spawnSync(weft, ['render', material, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--size', String(SIZE), ...samples, ...args, '-o', out], { encoding: 'utf8' });
+  if (r.status !== 0) record(what, false, `${r.error ?? ''}${r.stderr}`);
+  else references[label] = decodePng(fs.readFileSync(out));
 }
+for (const name of materials) reference(name, name, ['--no-environment'], `weft render ${name}`);
 
 // A checker texture (sRGB), for the texture path: standard's albedo map.
 const checkerPath = path.join(tmp, 'checker.png');
@@ -66,28 +69,15 @@ const checkerPath = path.join(tmp, 'checker.png');
     px.set(on ? [230, 180, 40, 255] : [30, 60, 200, 255], (y * n + x) * 4);
   }
   fs.writeFileSync(checkerPath, encodePng(n, n, px));
-  const out = path.join(tmp, 'standard+checker.png');
-  const r = spawnSync(weft, ['render', 'standard', '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--samples', '1', '--texture', `albedo_map=${checkerPath}`, '-o', out], { encoding: 'utf8' });
-  if (r.status !== 0) record('weft render standard with a texture', false, `${r.error ?? ''}${r.stderr}`);
-  else references['standard+checker'] = decodePng(fs.readFileSync(out));
+  reference('standard+checker', 'standard', ['--no-environment', '--texture', `albedo_map=${checkerPath}`], 'weft render standard with a texture');
 }
 
 // With 4x MSAA: the standard, as weft.js draws it after setSamples(4).
-{
-  const out = path.join(tmp, 'standard+msaa.png');
-  const r = spawnSync(weft, ['render', 'standard', '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--no-environment', '--size', String(SIZE), '--samples', '4', '-o', out], { encoding: 'utf8' });
-  if (r.status !== 0) record('weft render standard at 4 samples', false, `${r.error ?? ''}${r.stderr}`);
-  else references['standard+msaa'] = decodePng(fs.readFileSync(out));
-}
+reference('standard+msaa', 'standard', ['--no-environment', '--samples', '4'], 'weft render standard at 4 samples');
 
 // With the environment (the procedural sky): a few materials whose look depends on it.
 const SKY = ['standard', 'satin', 'laser'];
-for (const name of SKY) {
-  const out = path.join(tmp, `${name}+sky.png`);
-  const r = spawnSync(weft, ['render', name, '--lib', path.join(root, 'shaders-out'), '--camera', 'ortho', '--size', String(SIZE), '--samples', '1', '-o', out], { encoding: 'utf8' });
-  if (r.status !== 0) record(`weft render ${name} with the sky`, false, `${r.error ?? ''}${r.stderr}`);
-  else references[`${name}+sky`] = decodePng(fs.readFileSync(out));
-}
+for (const name of SKY) reference(`${name}+sky`, name, [], `weft render ${name} with the sky`);
 
 /** A minimal PNG reader for what weft writes: 8-bit RGBA, not interlaced. */
 function decodePng(buf) {
