@@ -208,9 +208,19 @@ pub fn compile_variant_checked(
     } else {
         false
     };
+    // GLSL ES 3.00 has no sample mask: its module drops the fragments whose sample 0 the
+    // mask clears, what the mask means at one sample.
+    let es = if usage.sample_mask && targets.contains(&Target::GlslEs) {
+        let lowering = lower::SampleMaskLowering::DiscardWhereSampleZeroIsClear;
+        let (module, _) = guarded(m, key, "lowering", || lower_variant_with(fe, key, lowering))?;
+        Some(emit::validate(module).map_err(|e| validation_diagnostic(fe, key, e))?)
+    } else {
+        None
+    };
     let mut outputs = Vec::new();
     for &t in targets {
-        let out = emit::emit(&vm, t).map_err(|e| backend_diagnostic(m, key, t, e))?;
+        let module = if t == Target::GlslEs { es.as_ref().unwrap_or(&vm) } else { &vm };
+        let out = emit::emit(module, t).map_err(|e| backend_diagnostic(m, key, t, e))?;
         if t == Target::Wgsl && needs_text {
             let text = String::from_utf8_lossy(&out[0].bytes);
             if let Err(e) = naga::front::wgsl::parse_str(&text) {
@@ -231,6 +241,15 @@ pub fn compile_variant_checked(
 /// `fe.specialized`) and lowers it to a naga module, not yet validated. An error is internal:
 /// the checker accepted the program.
 pub fn lower_variant(fe: &Frontend, key: &VariantKey) -> Result<(naga::Module, crate::lower::Usage), Diagnostic> {
+    lower_variant_with(fe, key, lower::SampleMaskLowering::Output)
+}
+
+/// [`lower_variant`] with `sample_mask` lowered as `mask_lowering` says.
+pub fn lower_variant_with(
+    fe: &Frontend,
+    key: &VariantKey,
+    mask_lowering: lower::SampleMaskLowering,
+) -> Result<(naga::Module, crate::lower::Usage), Diagnostic> {
     let m = &fe.material;
     let internal = |e: String| {
         Diagnostic::internal(format!(
@@ -241,7 +260,7 @@ pub fn lower_variant(fe: &Frontend, key: &VariantKey) -> Result<(naga::Module, c
     };
     let spec = specialize::specialize_with(&fe.program, m, key, &fe.specialized)
         .map_err(|e| internal(format!("specialisation: {e}")))?;
-    lower::lower(m, &fe.program, &spec).map_err(|e| internal(e.to_string()))
+    lower::lower_with(m, &fe.program, &spec, mask_lowering).map_err(|e| internal(e.to_string()))
 }
 
 /// A variant WGSL refuses at shader creation, where naga's validator (and so every other

@@ -88,3 +88,53 @@ fn prewarming_at_four_samples_covers_what_four_samples_draw() {
     renderer.render(&lib, &sphere_scene(&lib), 16, 16).expect("draw");
     assert_eq!(lib.pipelines_created_on_render_path(), 1, "a pipeline per sample count");
 }
+
+/// The Standard's sphere in cutout mode, its albedo map's alpha in `stripes` soft vertical
+/// stripes across u (alpha 0.5 + 0.5 sin), cut at 0.5.
+fn striped_cutout_scene(gpu: &Gpu, lib: &Library, stripes: f32) -> Scene {
+    let width = 256u32;
+    let rgba = (0..width)
+        .flat_map(|x| {
+            let u = (x as f32 + 0.5) / width as f32;
+            let a = 0.5 + 0.5 * (std::f32::consts::TAU * stripes * u).sin();
+            [200, 200, 200, (a * 255.0).round() as u8]
+        })
+        .collect();
+    let stripes =
+        Texture::from_pixels(gpu, &Pixels { width, height: 1, rgba }, ColorSpace::Srgb, "stripes").expect("stripes");
+    let mut m = lib.instance("standard").expect("standard");
+    m.set_feature("alpha_mode", "cutout").expect("cutout");
+    m.set_texture("albedo_map", stripes).expect("albedo map");
+    let mut scene = Scene::new(Camera::perspective_default());
+    scene.add(Arc::new(Mesh::uv_sphere(64, 32)), m);
+    scene
+}
+
+/// Pixels whose alpha is neither 0 nor 1 (a partly covered pixel).
+fn fractional(img: &Image) -> usize {
+    img.rgba.iter().filter(|p| p[3] > 0.01 && p[3] < 0.99).count()
+}
+
+#[test]
+fn cutout_writes_its_alpha_test_as_coverage_when_multisampled() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let scene = striped_cutout_scene(&gpu, &lib, 12.0);
+    let mut renderer = Renderer::new(&gpu).expect("renderer");
+    let reference = renderer.render_supersampled(&lib, &scene, 96, 96, 8).expect("8x8 supersampled");
+    let one = renderer.render(&lib, &scene, 96, 96).expect("1 sample");
+    // One sample is Unity's alpha test: every pixel kept whole or dropped.
+    assert_eq!(fractional(&one), 0, "one sample keeps or drops each pixel");
+    let kept = one.rgba.iter().filter(|p| p[3] > 0.5).count() as f64;
+    renderer.set_samples(4).expect("4 samples");
+    let four = renderer.render(&lib, &scene, 96, 96).expect("4 samples");
+    // The opaque sphere at 4 samples: only its silhouette is partly covered.
+    let silhouette = fractional(&renderer.render(&lib, &sphere_scene(&lib), 96, 96).expect("opaque"));
+    let edges = fractional(&four);
+    assert!(edges > 3 * silhouette, "the stripes' edges are partly covered: {edges} pixels, silhouette {silhouette}");
+    // Coverage is conserved: the mean alpha moves little from one sample's share of kept pixels.
+    let mean4: f64 = four.rgba.iter().map(|p| p[3] as f64).sum();
+    assert!((mean4 / kept - 1.0).abs() < 0.06, "coverage {mean4} against {kept} pixels kept at one sample");
+    let (off1, off4) = (share_off(&one, &reference), share_off(&four, &reference));
+    assert!(off4 < off1 / 2.0, "alpha to coverage: {off4} of pixels off, against {off1} at one sample");
+}

@@ -66,7 +66,8 @@ impl<'m> Checker<'m> {
             ast::StmtKind::Assign { target, op, value } => self.assign_stmt(s, target, op, value, scope),
             ast::StmtKind::Expr(e) => {
                 let te = self.expr(e, scope);
-                if !matches!(te.kind, ExprKind::Call(..)) && !te.ty.is_error() {
+                let call = matches!(te.kind, ExprKind::Call(..) | ExprKind::Builtin(Builtin::SampleMask, _));
+                if !call && !te.ty.is_error() {
                     self.err(
                         Diagnostic::error(Code::UselessExpression, "this expression does nothing")
                             .at(e.span, "only calls can stand alone as statements"),
@@ -869,6 +870,9 @@ impl<'m> Checker<'m> {
                 };
                 let ctx = scope.nonuniform();
                 scope.flow.derivatives.push((span, what, ctx));
+            }
+            if let ExprKind::Builtin(Builtin::SampleMask, _) = &e.kind {
+                scope.flow.fragment_only.push((span, "`sample_mask`"));
             }
             return e;
         }

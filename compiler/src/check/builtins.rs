@@ -46,6 +46,8 @@ pub(crate) enum Rule {
     TextureSize,
     /// `bitcast<T>(x)` for a 32-bit scalar or vector; T's width out.
     Bitcast,
+    /// `sample_mask(mask: u32)`: nothing out (a statement).
+    SampleMask,
 }
 
 /// One builtin function.
@@ -167,6 +169,15 @@ pub(crate) const SIGNATURES: &[Signature] = &[
         "(t: texture) -> vec2<u32>: level-0 size in texels",
     ),
     sig("bitcast", Builtin::Bitcast(Scalar::U32), 1, Rule::Bitcast, "<T>(x) -> T: the same bits as i32, u32 or f32"),
+    sig(
+        "sample_mask",
+        Builtin::SampleMask,
+        1,
+        Rule::SampleMask,
+        "(mask: u32): the samples of the pixel this fragment covers, bit i sample i, ANDed with the \
+         rasterizer's (fragment stage; the last call counts; GLSL ES, which has no sample mask, \
+         discards the fragment where bit 0 is clear)",
+    ),
 ];
 
 /// The signature of the builtin function `name`.
@@ -269,6 +280,7 @@ pub(super) fn call(
             Rule::Sample => sample(&mut c, &mut args, op),
             Rule::TextureSize => texture_size(&mut c, &args),
             Rule::Bitcast => bitcast(&mut c, &mut args, op),
+            Rule::SampleMask => sample_mask(&mut c, &mut args),
         }
     };
     Expr { kind: ExprKind::Builtin(op, args), ty, span }
@@ -403,6 +415,17 @@ fn texture_size(c: &mut Call, args: &[Expr]) -> Ty {
         Ty::Vector(2, Scalar::U32)
     } else {
         c.not_a_texture(&args[0], "`texture_size` takes a texture".into())
+    }
+}
+
+/// `sample_mask(mask)`: a `u32` in, no value out.
+fn sample_mask(c: &mut Call, args: &mut [Expr]) -> Ty {
+    map_arg(args, 0, |a| c.cx.coerce(a, &Ty::U32, "the mask"));
+    let t = args[0].ty.clone();
+    match t {
+        Ty::Scalar(Scalar::U32) => Ty::Void,
+        _ if t.is_error() => Ty::Error,
+        _ => c.fail(format!("expected u32, found {}", c.cx.ty_name(&t))),
     }
 }
 

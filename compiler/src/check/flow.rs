@@ -155,11 +155,15 @@ impl Checker<'_> {
                     .first()
                     .copied());
                 if let Some((span, what)) = direct {
+                    let help = match what {
+                        "`discard`" | "`sample_mask`" => "help: only a fragment can drop itself or its samples",
+                        _ => "help: in the vertex stage sample with `sample_level(texture, uv, 0.0)`",
+                    };
                     errors.push(
                         Diagnostic::error(Code::NotInVertexStage, format!("{what} is not allowed in the vertex stage"))
                             .at(span, "fragment-only operation")
                             .note(format!("reached from the vertex stage through {}", path.join(" -> ")))
-                            .note("help: in the vertex stage sample with `sample_level(texture, uv, 0.0)`"),
+                            .note(help),
                     );
                     continue;
                 }

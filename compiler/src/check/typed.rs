@@ -199,6 +199,8 @@ pub enum Builtin {
     TextureSize,
     /// `bitcast<T>(x)`.
     Bitcast(Scalar),
+    /// `sample_mask(mask)`: the fragment's sample coverage mask (fragment stage; no value).
+    SampleMask,
 }
 
 #[derive(Clone, Debug)]

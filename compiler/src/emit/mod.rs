@@ -10,6 +10,7 @@
 //!
 //! [`texture_unit`] is 0 for the environment map and 1 + i for material texture i.
 
+mod fixups;
 pub mod spirv_opt;
 pub mod wgsl_rules;
 use crate::abi::{self, ResourceKind, FS_ENTRY, VS_ENTRY};
@@ -428,7 +429,8 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 flags: spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH,
                 ..spv::Options::default()
             };
-            let words = spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?;
+            let words =
+                fixups::spirv_sample_mask(spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?)?;
             one("spv", words.iter().flat_map(|w| w.to_le_bytes()).collect())
         }
         Target::Glsl | Target::GlslEs => {
@@ -453,6 +455,7 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                     glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
                         .map_err(|e| backend(target, e))?;
                 let info = w.write().map_err(|e| backend(target, e))?;
+                let s = if stage == naga::ShaderStage::Fragment { fixups::glsl_sample_mask(s)? } else { s };
                 // The resource's manifest name: the DSL's (the IR may have renamed it).
                 let global_name = |h: naga::Handle<naga::GlobalVariable>| {
                     crate::ir::dsl_name(m.global_variables[h].name.as_deref().unwrap_or_default()).to_string()
@@ -482,7 +485,8 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 flags: spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH | spv::WriterFlags::DEBUG,
                 ..spv::Options::default()
             };
-            let words = spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?;
+            let words =
+                fixups::spirv_sample_mask(spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?)?;
             let words = rename_debug_names(&words, crate::ir::is_hlsl_keyword);
             let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
             let mut out = Vec::new();

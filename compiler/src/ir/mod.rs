@@ -430,6 +430,12 @@ impl ModuleBuilder {
         )
     }
 
+    /// Gives global `g` the constant initialiser `value`.
+    pub fn init_global(&mut self, g: Handle<GlobalVariable>, value: Literal) {
+        let init = self.module.global_expressions.append(Expression::Literal(value), Span::UNDEFINED);
+        self.module.global_variables[g].init = Some(init);
+    }
+
     /// Appends a finished function; callees must be added before their callers.
     pub fn add_function(&mut self, f: Function, span: Span) -> Handle<naga::Function> {
         self.module.functions.append(f, span)

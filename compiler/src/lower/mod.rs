@@ -31,6 +31,20 @@ pub struct Usage {
     pub textures: Vec<usize>,
     /// Names of the functions emitted, in order.
     pub functions: Vec<String>,
+    /// Whether the fragment stage writes a sample mask (`sample_mask`).
+    pub sample_mask: bool,
+}
+
+/// How `sample_mask(mask)` lowers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SampleMaskLowering {
+    /// The fragment entry point returns the mask as `@builtin(sample_mask)` beside its
+    /// colour (WGSL, SPIR-V, GLSL 4.50, HLSL `SV_Coverage`, MSL `[[sample_mask]]`).
+    #[default]
+    Output,
+    /// The call discards the fragment where bit 0 of the mask is clear: the mask's meaning
+    /// at one sample, for a target without a sample mask (GLSL ES 3.00).
+    DiscardWhereSampleZeroIsClear,
 }
 
 /// Lowering failed: an internal error (the checker accepted the program), in `function`.
@@ -50,7 +64,17 @@ impl std::fmt::Display for LowerError {
 
 /// Lowers one specialised variant (the specialisation stage's output) to a naga module.
 pub fn lower(m: &Material, program: &Program, spec: &Specialized<'_>) -> Result<(naga::Module, Usage), LowerError> {
-    let mut lw = Lowerer::new(m, program, spec);
+    lower_with(m, program, spec, SampleMaskLowering::Output)
+}
+
+/// [`lower`] with `sample_mask` lowered as `mask_lowering` says.
+pub fn lower_with(
+    m: &Material,
+    program: &Program,
+    spec: &Specialized<'_>,
+    mask_lowering: SampleMaskLowering,
+) -> Result<(naga::Module, Usage), LowerError> {
+    let mut lw = Lowerer::new(m, program, spec, mask_lowering);
     for &f in &spec.order {
         lw.lower_function(f).map_err(|error| LowerError { function: program.functions[f].name.clone(), error })?;
     }
@@ -69,6 +93,8 @@ enum GlobalKey {
     MaterialBlock,
     Texture(usize),
     Sampler(usize),
+    /// The fragment's sample mask, a private `u32` (all ones until `sample_mask` writes it).
+    SampleMask,
 }
 
 struct Lowerer<'a> {
@@ -82,6 +108,7 @@ struct Lowerer<'a> {
     fns: HashMap<usize, Handle<naga::Function>>,
     globals: HashMap<GlobalKey, Handle<naga::GlobalVariable>>,
     usage: Usage,
+    mask_lowering: SampleMaskLowering,
 }
 
 type R<T> = Result<T, IrError>;
@@ -97,7 +124,7 @@ fn small_type_slot(t: &Ty) -> Option<usize> {
 }
 
 impl<'a> Lowerer<'a> {
-    fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized<'a>) -> Self {
+    fn new(m: &'a Material, p: &'a Program, spec: &'a Specialized<'a>, mask_lowering: SampleMaskLowering) -> Self {
         Lowerer {
             m,
             p,
@@ -108,6 +135,7 @@ impl<'a> Lowerer<'a> {
             fns: HashMap::default(),
             globals: HashMap::default(),
             usage: Usage::default(),
+            mask_lowering,
         }
     }
 
@@ -185,6 +213,13 @@ impl<'a> Lowerer<'a> {
                 let name = format!("{}_sampler", self.m.textures[i].name);
                 self.mb.global(&name, handle, Some((GROUP_MATERIAL, TextureSlot::of(i).sampler_binding)), ty)
             }
+            GlobalKey::SampleMask => {
+                self.usage.sample_mask = true;
+                let ty = self.mb.scalar(naga::Scalar::U32);
+                let g = self.mb.global("sample_mask", AddressSpace::Private, None, ty);
+                self.mb.init_global(g, naga::Literal::U32(u32::MAX));
+                g
+            }
         };
         self.globals.insert(k, g);
         Ok(g)
@@ -236,30 +271,43 @@ impl<'a> Lowerer<'a> {
         let vec4 = self.ty(&Ty::vec(4))?;
         let vs_fn = *self.fns.get(&vs).ok_or(IrError::Invariant("vertex_main not lowered"))?;
         let fs_fn = *self.fns.get(&fs).ok_or(IrError::Invariant("fragment_main not lowered"))?;
+        let color = Binding::Location {
+            location: 0,
+            interpolation: None,
+            sampling: None,
+            blend_src: None,
+            per_primitive: false,
+        };
+        let mask = self.globals.get(&GlobalKey::SampleMask).copied();
+        // With a sample mask, the fragment returns `FragmentOutput { color, sample_mask }`.
+        let fs_output = match mask {
+            None => (vec4, Some(color)),
+            Some(_) => {
+                let u32_ty = self.mb.scalar(naga::Scalar::U32);
+                let members = [
+                    ("color".to_string(), vec4, Some(color)),
+                    ("sample_mask".to_string(), u32_ty, Some(Binding::BuiltIn(naga::BuiltIn::SampleMask))),
+                ];
+                (self.mb.struct_type("FragmentOutput", &members)?.0, None)
+            }
+        };
         let stages = [
-            (VS_ENTRY, naga::ShaderStage::Vertex, vin_ty, vout_ty, None, vs_fn),
-            (
-                FS_ENTRY,
-                naga::ShaderStage::Fragment,
-                vout_ty,
-                vec4,
-                Some(Binding::Location {
-                    location: 0,
-                    interpolation: None,
-                    sampling: None,
-                    blend_src: None,
-                    per_primitive: false,
-                }),
-                fs_fn,
-            ),
+            (VS_ENTRY, naga::ShaderStage::Vertex, vin_ty, (vout_ty, None), vs_fn, None),
+            (FS_ENTRY, naga::ShaderStage::Fragment, vout_ty, fs_output, fs_fn, mask),
         ];
-        for (name, stage, input, output, out_binding, callee) in stages {
+        for (name, stage, input, (output, out_binding), callee, mask) in stages {
+            let span = naga::Span::UNDEFINED;
             let mut fb = FnBuilder::new(name);
             fb.add_argument("input", input, None);
             fb.set_result(output, out_binding);
-            let arg = fb.argument(0, naga::Span::UNDEFINED);
-            let r = fb.call(callee, vec![arg], true, naga::Span::UNDEFINED);
-            fb.push_return(r, naga::Span::UNDEFINED);
+            let arg = fb.argument(0, span);
+            let mut r = fb.call(callee, vec![arg], true, span);
+            if let (Some(g), Some(c)) = (mask, r) {
+                let pointer = fb.global(g, span);
+                let m = fb.load(pointer, span);
+                r = Some(fb.compose(output, vec![c, m], span));
+            }
+            fb.push_return(r, span);
             let f = fb.finish();
             self.mb.add_entry_point(name, stage, f);
         }
@@ -491,10 +539,37 @@ impl Body<'_, '_> {
     }
 
     fn expr_maybe_void(&mut self, e: &Expr) -> R<Option<H>> {
-        if let ExprKind::Call(fi, args) = &e.kind {
-            return self.call(*fi, args, e);
+        match &e.kind {
+            ExprKind::Call(fi, args) => self.call(*fi, args, e),
+            ExprKind::Builtin(Builtin::SampleMask, args) => self.sample_mask(&args[0], e).map(|()| None),
+            _ => self.expr(e).map(Some),
         }
-        self.expr(e).map(Some)
+    }
+
+    /// `sample_mask(mask)`, as [`SampleMaskLowering`] says.
+    fn sample_mask(&mut self, mask: &Expr, e: &Expr) -> R<()> {
+        self.declare(e)?;
+        let span = e.span.to_naga();
+        let m = self.expr(mask)?;
+        match self.lw.mask_lowering {
+            SampleMaskLowering::Output => {
+                let g = self.global(GlobalKey::SampleMask, span)?;
+                self.fb.store(g, m, span);
+            }
+            SampleMaskLowering::DiscardWhereSampleZeroIsClear => {
+                let one = self.fb.literal(naga::Literal::U32(1), span);
+                let bit = self.fb.binary(B::And, m, one, span);
+                let zero = self.fb.literal(naga::Literal::U32(0), span);
+                let clear = self.fb.binary(B::Equal, bit, zero, span);
+                self.fb.begin_block();
+                self.fb.push_kill(span);
+                let kill = self.fb.end_block();
+                self.fb.begin_block();
+                let keep = self.fb.end_block();
+                self.fb.push_if(clear, kill, keep, span);
+            }
+        }
+        Ok(())
     }
 
     fn call(&mut self, fi: usize, args: &[Expr], e: &Expr) -> R<Option<H>> {
@@ -728,6 +803,7 @@ impl Body<'_, '_> {
                 let v = self.expr(&args[0])?;
                 Ok(self.fb.derivative(axis, v, span))
             }
+            Builtin::SampleMask => Err(IrError::Invariant("`sample_mask` used as a value")),
             Builtin::Select => {
                 let f = self.expr(&args[0])?;
                 let t = self.expr(&args[1])?;

@@ -140,6 +140,11 @@ struct Light {
     int _end_pad_0;
 };
 
+struct FragmentOutput {
+    float4 color : SV_Target0;
+    uint sample_mask : SV_Coverage;
+};
+
 cbuffer draw : register(b0, space2) { DrawUniforms draw; }
 cbuffer frame : register(b0) { FrameUniforms frame; }
 cbuffer material : register(b0, space1) { MaterialParams material; }
@@ -153,6 +158,7 @@ static const SamplerState occlusion_map_sampler = nagaSamplerHeap[nagaGroup1Samp
 Texture2D<float4> environment : register(t1);
 StructuredBuffer<uint> nagaGroup0SamplerIndexArray : register(t64, space0);
 static const SamplerState environment_sampler = nagaSamplerHeap[nagaGroup0SamplerIndexArray[1]];
+static uint sample_mask = 4294967295u;
 
 struct VertexOutput_vs_main {
     float3 world_position : LOC0;
@@ -325,8 +331,31 @@ void surface(inout Surface s_1)
 float widened_smoothness(float smoothness, float kernel)
 {
     float perceptual = (1.0 - smoothness);
-    float alpha_1 = (perceptual * perceptual);
-    return (1.0 - sqrt(sqrt(saturate(((alpha_1 * alpha_1) + kernel)))));
+    float alpha_2 = (perceptual * perceptual);
+    return (1.0 - sqrt(sqrt(saturate(((alpha_2 * alpha_2) + kernel)))));
+}
+
+uint cutout_coverage_mask(float alpha, float alpha_width)
+{
+    uint mask = (uint)0;
+
+    if ((alpha_width <= 0.0)) {
+        float _e8 = material.cutoff;
+        return ((alpha >= _e8) ? 4294967295u : 0u);
+    }
+    float _e14 = material.cutoff;
+    float c = saturate((((alpha - _e14) / alpha_width) + 0.5));
+    float _e24 = material.cutoff;
+    bool kept = (alpha >= _e24);
+    mask = (kept ? 1u : 0u);
+    uint _e35 = mask;
+    mask = (_e35 | ((c >= 0.125) ? 2u : 0u));
+    uint _e45 = mask;
+    mask = (_e45 | ((kept ? (c >= 0.625) : (c >= 0.375)) ? 4u : 0u));
+    uint _e52 = mask;
+    mask = (_e52 | ((c >= 0.875) ? 8u : 0u));
+    uint _e54 = mask;
+    return (_e54 * 286331153u);
 }
 
 Brdf ZeroValueBrdf() {
@@ -514,7 +543,7 @@ float4 shade(Surface s_9)
 {
     float3 color = (float3)0;
     int i = (int)0;
-    float alpha = (float)0;
+    float alpha_1 = (float)0;
 
     const Brdf _e1 = brdf_terms(s_9);
     float3 _e6 = frame.main_light_direction;
@@ -559,9 +588,9 @@ float4 shade(Surface s_9)
     color = (_e61 + _e60);
     float3 _e65 = color;
     color = (_e65 + s_9.emission);
-    alpha = 1.0;
+    alpha_1 = 1.0;
     float3 _e69 = color;
-    float _e70 = alpha;
+    float _e70 = alpha_1;
     return float4(_e69, _e70);
 }
 
@@ -588,27 +617,32 @@ float4 fragment_main(Varyings input_4)
         s_10.smoothness = _e20;
     }
     float _e22 = s_10.alpha;
-    float _e25 = material.cutoff;
-    if ((_e22 < _e25)) {
+    float _e24 = s_10.alpha;
+    float _e25 = ddx(_e24);
+    float _e27 = s_10.alpha;
+    float _e28 = ddy(_e27);
+    const uint _e31 = cutout_coverage_mask(_e22, length(float2(_e25, _e28)));
+    if ((_e31 == 0u)) {
         discard;
     }
-    Surface _e27 = s_10;
-    const float4 _e28 = shade(_e27);
-    uint _e31 = frame.debug_output;
-    if ((_e31 == 1u)) {
-        return float4((_e28.w).xxx, 1.0);
+    sample_mask = _e31;
+    Surface _e35 = s_10;
+    const float4 _e36 = shade(_e35);
+    uint _e39 = frame.debug_output;
+    if ((_e39 == 1u)) {
+        return float4((_e36.w).xxx, 1.0);
     }
-    uint _e40 = frame.debug_output;
-    if ((_e40 == 2u)) {
-        float3 _e44 = s_10.albedo;
-        return float4(_e44, 1.0);
+    uint _e48 = frame.debug_output;
+    if ((_e48 == 2u)) {
+        float3 _e52 = s_10.albedo;
+        return float4(_e52, 1.0);
     }
-    uint _e49 = frame.debug_output;
-    if ((_e49 == 3u)) {
-        float3 _e53 = s_10.normal;
-        return float4(((_e53 * 0.5) + (0.5).xxx), 1.0);
+    uint _e57 = frame.debug_output;
+    if ((_e57 == 3u)) {
+        float3 _e61 = s_10.normal;
+        return float4(((_e61 * 0.5) + (0.5).xxx), 1.0);
     }
-    return _e28;
+    return _e36;
 }
 
 VertexOutput_vs_main vs_main(VertexInput input)
@@ -619,9 +653,18 @@ VertexOutput_vs_main vs_main(VertexInput input)
     return varyings_1_;
 }
 
-float4 fs_main(FragmentInput_fs_main fragmentinput_fs_main) : SV_Target0
+FragmentOutput ConstructFragmentOutput(float4 arg0, uint arg1) {
+    FragmentOutput ret = (FragmentOutput)0;
+    ret.color = arg0;
+    ret.sample_mask = arg1;
+    return ret;
+}
+
+FragmentOutput fs_main(FragmentInput_fs_main fragmentinput_fs_main)
 {
     Varyings input_1 = { fragmentinput_fs_main.clip_position_1, fragmentinput_fs_main.world_position_1, fragmentinput_fs_main.world_normal_1, fragmentinput_fs_main.world_tangent_1, fragmentinput_fs_main.uv0_1, fragmentinput_fs_main.uv1_1, fragmentinput_fs_main.layer_1 };
     const float4 _e1 = fragment_main(input_1);
-    return _e1;
+    uint _e3 = sample_mask;
+    const FragmentOutput fragmentoutput = ConstructFragmentOutput(_e1, _e3);
+    return fragmentoutput;
 }

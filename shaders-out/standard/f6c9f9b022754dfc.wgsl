@@ -114,6 +114,11 @@ struct Light {
     color: vec3<f32>,
 }
 
+struct FragmentOutput {
+    @location(0) color: vec4<f32>,
+    @builtin(sample_mask) sample_mask: u32,
+}
+
 @group(2) @binding(0) 
 var<uniform> draw: DrawUniforms;
 @group(0) @binding(0) 
@@ -124,6 +129,10 @@ var<uniform> material: MaterialParams;
 var albedo_map: texture_2d<f32>;
 @group(1) @binding(2) 
 var albedo_map_sampler: sampler;
+@group(1) @binding(5) 
+var normal_map: texture_2d<f32>;
+@group(1) @binding(6) 
+var normal_map_sampler: sampler;
 @group(1) @binding(7) 
 var occlusion_map: texture_2d<f32>;
 @group(1) @binding(8) 
@@ -132,6 +141,7 @@ var occlusion_map_sampler: sampler;
 var environment: texture_2d<f32>;
 @group(0) @binding(2) 
 var environment_sampler: sampler;
+var<private> sample_mask: u32 = 4294967295u;
 
 fn shell_layer(instance: u32) -> f32 {
     let _e2 = draw.shell_count;
@@ -196,9 +206,20 @@ fn view_vector(position: vec3<f32>) -> vec3<f32> {
     return normalize((_e11 - position));
 }
 
+fn unpack_normal(packed: vec4<f32>, scale: f32) -> vec3<f32> {
+    var n: vec3<f32>;
+
+    n = ((packed.xyz * 2f) - vec3(1f));
+    let _e8 = n;
+    let _e13 = n.z;
+    n = vec3<f32>((_e8.xy * scale), _e13);
+    let _e15 = n;
+    return _e15;
+}
+
 fn standard_surface(input_3: Varyings) -> Surface {
     var s: Surface;
-    var n: vec3<f32>;
+    var n_1: vec3<f32>;
 
     s = Surface();
     s.geometric_normal = normalize(input_3.world_normal);
@@ -231,26 +252,31 @@ fn standard_surface(input_3: Varyings) -> Surface {
     s.metallic = _e96;
     let _e100 = material.smoothness;
     s.smoothness = _e100;
-    n = vec3<f32>(0f, 0f, 1f);
-    let _e108 = s.tangent;
-    let _e110 = n.x;
-    let _e113 = s.bitangent;
-    let _e115 = n.y;
-    let _e119 = s.geometric_normal;
-    let _e121 = n.z;
-    s.normal = normalize((((_e108 * _e110) + (_e113 * _e115)) + (_e119 * _e121)));
-    let _e130 = s.uv;
-    let _e131 = textureSample(occlusion_map, occlusion_map_sampler, _e130);
-    let _e135 = material.occlusion_strength;
-    s.occlusion = mix(1f, _e131.y, _e135);
+    n_1 = vec3<f32>(0f, 0f, 1f);
+    let _e109 = s.uv;
+    let _e110 = textureSample(normal_map, normal_map_sampler, _e109);
+    let _e113 = material.normal_scale;
+    let _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    let _e117 = s.tangent;
+    let _e119 = n_1.x;
+    let _e122 = s.bitangent;
+    let _e124 = n_1.y;
+    let _e128 = s.geometric_normal;
+    let _e130 = n_1.z;
+    s.normal = normalize((((_e117 * _e119) + (_e122 * _e124)) + (_e128 * _e130)));
+    let _e139 = s.uv;
+    let _e140 = textureSample(occlusion_map, occlusion_map_sampler, _e139);
+    let _e144 = material.occlusion_strength;
+    s.occlusion = mix(1f, _e140.y, _e144);
     s.emission = vec3(0f);
-    let _e140 = s;
-    return _e140;
+    let _e149 = s;
+    return _e149;
 }
 
-fn specular_aa_kernel(n_1: vec3<f32>) -> f32 {
-    let du = dpdx(n_1);
-    let dv = dpdy(n_1);
+fn specular_aa_kernel(n_2: vec3<f32>) -> f32 {
+    let du = dpdx(n_2);
+    let dv = dpdy(n_2);
     let _e7 = material.specular_aa;
     let _e15 = material.specular_aa_threshold;
     return min(((2f * _e7) * (dot(du, du) + dot(dv, dv))), _e15);
@@ -262,8 +288,30 @@ fn surface(s_1: ptr<function, Surface>) {
 
 fn widened_smoothness(smoothness: f32, kernel: f32) -> f32 {
     let perceptual = (1f - smoothness);
-    let alpha_1 = (perceptual * perceptual);
-    return (1f - sqrt(sqrt(saturate(((alpha_1 * alpha_1) + kernel)))));
+    let alpha_2 = (perceptual * perceptual);
+    return (1f - sqrt(sqrt(saturate(((alpha_2 * alpha_2) + kernel)))));
+}
+
+fn cutout_coverage_mask(alpha: f32, alpha_width: f32) -> u32 {
+    var mask: u32;
+
+    if (alpha_width <= 0f) {
+        let _e8 = material.cutoff;
+        return select(0u, 4294967295u, (alpha >= _e8));
+    }
+    let _e14 = material.cutoff;
+    let c = saturate((((alpha - _e14) / alpha_width) + 0.5f));
+    let _e24 = material.cutoff;
+    let kept = (alpha >= _e24);
+    mask = select(0u, 1u, kept);
+    let _e35 = mask;
+    mask = (_e35 | select(0u, 2u, (c >= 0.125f)));
+    let _e45 = mask;
+    mask = (_e45 | select(0u, 4u, select((c >= 0.375f), (c >= 0.625f), kept)));
+    let _e52 = mask;
+    mask = (_e52 | select(0u, 8u, (c >= 0.875f)));
+    let _e54 = mask;
+    return (_e54 * 286331153u);
 }
 
 fn brdf_terms(s_2: Surface) -> Brdf {
@@ -362,18 +410,18 @@ fn point_attenuation(dist: f32, range: f32) -> f32 {
     return ((w * w) / ((dist * dist) + 1f));
 }
 
-fn shade_sh9_(n_2: vec3<f32>) -> vec3<f32> {
-    let n1_ = vec4<f32>(n_2, 1f);
+fn shade_sh9_(n_3: vec3<f32>) -> vec3<f32> {
+    let n1_ = vec4<f32>(n_3, 1f);
     let _e6 = frame.ambient_sh[0];
     let _e11 = frame.ambient_sh[1];
     let _e16 = frame.ambient_sh[2];
     let linear = vec3<f32>(dot(_e6, n1_), dot(_e11, n1_), dot(_e16, n1_));
-    let vb = (n_2.xyzz * n_2.yzzx);
+    let vb = (n_3.xyzz * n_3.yzzx);
     let _e27 = frame.ambient_sh[3];
     let _e32 = frame.ambient_sh[4];
     let _e37 = frame.ambient_sh[5];
     let quadratic = vec3<f32>(dot(_e27, vb), dot(_e32, vb), dot(_e37, vb));
-    let vc = ((n_2.x * n_2.x) - (n_2.y * n_2.y));
+    let vc = ((n_3.x * n_3.x) - (n_3.y * n_3.y));
     let _e55 = frame.ambient_sh[6];
     return max(((linear + quadratic) + (_e55.xyz * vc)), vec3(0f));
 }
@@ -420,7 +468,7 @@ fn indirect(s_8: Surface, b_6: Brdf) -> vec3<f32> {
 fn shade(s_9: Surface) -> vec4<f32> {
     var color: vec3<f32>;
     var i: i32;
-    var alpha: f32;
+    var alpha_1: f32;
 
     let _e1 = brdf_terms(s_9);
     let _e6 = frame.main_light_direction;
@@ -460,9 +508,9 @@ fn shade(s_9: Surface) -> vec4<f32> {
     color = (_e61 + _e60);
     let _e65 = color;
     color = (_e65 + s_9.emission);
-    alpha = 1f;
+    alpha_1 = 1f;
     let _e69 = color;
-    let _e70 = alpha;
+    let _e70 = alpha_1;
     return vec4<f32>(_e69, _e70);
 }
 
@@ -488,27 +536,32 @@ fn fragment_main(input_4: Varyings) -> vec4<f32> {
         s_10.smoothness = _e20;
     }
     let _e22 = s_10.alpha;
-    let _e25 = material.cutoff;
-    if (_e22 < _e25) {
+    let _e24 = s_10.alpha;
+    let _e25 = dpdx(_e24);
+    let _e27 = s_10.alpha;
+    let _e28 = dpdy(_e27);
+    let _e31 = cutout_coverage_mask(_e22, length(vec2<f32>(_e25, _e28)));
+    if (_e31 == 0u) {
         discard;
     }
-    let _e27 = s_10;
-    let _e28 = shade(_e27);
-    let _e31 = frame.debug_output;
-    if (_e31 == 1u) {
-        return vec4<f32>(vec3(_e28.w), 1f);
+    sample_mask = _e31;
+    let _e35 = s_10;
+    let _e36 = shade(_e35);
+    let _e39 = frame.debug_output;
+    if (_e39 == 1u) {
+        return vec4<f32>(vec3(_e36.w), 1f);
     }
-    let _e40 = frame.debug_output;
-    if (_e40 == 2u) {
-        let _e44 = s_10.albedo;
-        return vec4<f32>(_e44, 1f);
+    let _e48 = frame.debug_output;
+    if (_e48 == 2u) {
+        let _e52 = s_10.albedo;
+        return vec4<f32>(_e52, 1f);
     }
-    let _e49 = frame.debug_output;
-    if (_e49 == 3u) {
-        let _e53 = s_10.normal;
-        return vec4<f32>(((_e53 * 0.5f) + vec3(0.5f)), 1f);
+    let _e57 = frame.debug_output;
+    if (_e57 == 3u) {
+        let _e61 = s_10.normal;
+        return vec4<f32>(((_e61 * 0.5f) + vec3(0.5f)), 1f);
     }
-    return _e28;
+    return _e36;
 }
 
 @vertex 
@@ -518,7 +571,8 @@ fn vs_main(input: VertexInput) -> Varyings {
 }
 
 @fragment 
-fn fs_main(input_1: Varyings) -> @location(0) vec4<f32> {
+fn fs_main(input_1: Varyings) -> FragmentOutput {
     let _e1 = fragment_main(input_1);
-    return _e1;
+    let _e3 = sample_mask;
+    return FragmentOutput(_e1, _e3);
 }

@@ -1,8 +1,4 @@
-#version 300 es
-
-precision highp float;
-precision highp int;
-
+#version 450 core
 struct DrawUniforms {
     mat4x4 model;
     mat4x4 normal_matrix;
@@ -109,24 +105,30 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
+struct FragmentOutput {
+    vec4 color;
+    uint sample_mask;
+};
+layout(std140, binding = 0) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
 
-layout(std140) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
+layout(std140, binding = 1) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
 
-uniform highp sampler2D _group_1_binding_1_fs;
+layout(binding = 1) uniform sampler2D _group_1_binding_1_fs;
 
-uniform highp sampler2D _group_1_binding_5_fs;
+layout(binding = 3) uniform sampler2D _group_1_binding_5_fs;
 
-uniform highp sampler2D _group_1_binding_7_fs;
+layout(binding = 4) uniform sampler2D _group_1_binding_7_fs;
 
-uniform highp sampler2D _group_0_binding_1_fs;
+layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
-smooth in vec3 _vs2fs_location0;
-smooth in vec3 _vs2fs_location1;
-smooth in vec4 _vs2fs_location2;
-smooth in vec2 _vs2fs_location3;
-smooth in vec2 _vs2fs_location4;
-smooth in float _vs2fs_location5;
+uint sample_mask = 4294967295u;
+
+layout(location = 0) smooth in vec3 _vs2fs_location0;
+layout(location = 1) smooth in vec3 _vs2fs_location1;
+layout(location = 2) smooth in vec4 _vs2fs_location2;
+layout(location = 3) smooth in vec2 _vs2fs_location3;
+layout(location = 4) smooth in vec2 _vs2fs_location4;
+layout(location = 5) smooth in float _vs2fs_location5;
 layout(location = 0) out vec4 _fs2p_location0;
 
 void vertex(inout Vertex v) {
@@ -223,8 +225,29 @@ void surface(inout Surface s_1) {
 
 float widened_smoothness(float smoothness, float kernel) {
     float perceptual = (1.0 - smoothness);
-    float alpha_1 = (perceptual * perceptual);
-    return (1.0 - sqrt(sqrt(clamp(((alpha_1 * alpha_1) + kernel), 0.0, 1.0))));
+    float alpha_2 = (perceptual * perceptual);
+    return (1.0 - sqrt(sqrt(clamp(((alpha_2 * alpha_2) + kernel), 0.0, 1.0))));
+}
+
+uint cutout_coverage_mask(float alpha, float alpha_width) {
+    uint mask = 0u;
+    if ((alpha_width <= 0.0)) {
+        float _e8 = _group_1_binding_0_fs.cutoff;
+        return ((alpha >= _e8) ? 4294967295u : 0u);
+    }
+    float _e14 = _group_1_binding_0_fs.cutoff;
+    float c = clamp((((alpha - _e14) / alpha_width) + 0.5), 0.0, 1.0);
+    float _e24 = _group_1_binding_0_fs.cutoff;
+    bool kept = (alpha >= _e24);
+    mask = (kept ? 1u : 0u);
+    uint _e35 = mask;
+    mask = (_e35 | ((c >= 0.125) ? 2u : 0u));
+    uint _e45 = mask;
+    mask = (_e45 | ((kept ? (c >= 0.625) : (c >= 0.375)) ? 4u : 0u));
+    uint _e52 = mask;
+    mask = (_e52 | ((c >= 0.875) ? 8u : 0u));
+    uint _e54 = mask;
+    return (_e54 * 286331153u);
 }
 
 Brdf brdf_terms(Surface s_2) {
@@ -379,7 +402,7 @@ vec3 indirect(Surface s_8, Brdf b_6) {
 vec4 shade(Surface s_9) {
     vec3 color = vec3(0.0);
     int i = 0;
-    float alpha = 0.0;
+    float alpha_1 = 0.0;
     Brdf _e1 = brdf_terms(s_9);
     vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
     vec3 _e9 = _group_0_binding_0_fs.main_light_color;
@@ -420,9 +443,9 @@ vec4 shade(Surface s_9) {
     color = (_e61 + _e60);
     vec3 _e65 = color;
     color = (_e65 + s_9.emission);
-    alpha = 1.0;
+    alpha_1 = 1.0;
     vec3 _e69 = color;
-    float _e70 = alpha;
+    float _e70 = alpha_1;
     return vec4(_e69, _e70);
 }
 
@@ -447,33 +470,41 @@ vec4 fragment_main(Varyings input_4) {
         s_10.smoothness = _e20;
     }
     float _e22 = s_10.alpha;
-    float _e25 = _group_1_binding_0_fs.cutoff;
-    if ((_e22 < _e25)) {
+    float _e24 = s_10.alpha;
+    float _e25 = dFdx(_e24);
+    float _e27 = s_10.alpha;
+    float _e28 = dFdy(_e27);
+    uint _e31 = cutout_coverage_mask(_e22, length(vec2(_e25, _e28)));
+    if ((_e31 == 0u)) {
         discard;
     }
-    Surface _e27 = s_10;
-    vec4 _e28 = shade(_e27);
-    uint _e31 = _group_0_binding_0_fs.debug_output;
-    if ((_e31 == 1u)) {
-        return vec4(vec3(_e28.w), 1.0);
+    sample_mask = _e31;
+    Surface _e35 = s_10;
+    vec4 _e36 = shade(_e35);
+    uint _e39 = _group_0_binding_0_fs.debug_output;
+    if ((_e39 == 1u)) {
+        return vec4(vec3(_e36.w), 1.0);
     }
-    uint _e40 = _group_0_binding_0_fs.debug_output;
-    if ((_e40 == 2u)) {
-        vec3 _e44 = s_10.albedo;
-        return vec4(_e44, 1.0);
+    uint _e48 = _group_0_binding_0_fs.debug_output;
+    if ((_e48 == 2u)) {
+        vec3 _e52 = s_10.albedo;
+        return vec4(_e52, 1.0);
     }
-    uint _e49 = _group_0_binding_0_fs.debug_output;
-    if ((_e49 == 3u)) {
-        vec3 _e53 = s_10.normal;
-        return vec4(((_e53 * 0.5) + vec3(0.5)), 1.0);
+    uint _e57 = _group_0_binding_0_fs.debug_output;
+    if ((_e57 == 3u)) {
+        vec3 _e61 = s_10.normal;
+        return vec4(((_e61 * 0.5) + vec3(0.5)), 1.0);
     }
-    return _e28;
+    return _e36;
 }
 
 void main() {
     Varyings input_1 = Varyings(gl_FragCoord, _vs2fs_location0, _vs2fs_location1, _vs2fs_location2, _vs2fs_location3, _vs2fs_location4, _vs2fs_location5);
     vec4 _e1 = fragment_main(input_1);
-    _fs2p_location0 = _e1;
+    uint _e3 = sample_mask;
+    FragmentOutput _tmp_return = FragmentOutput(_e1, _e3);
+    _fs2p_location0 = _tmp_return.color;
+    gl_SampleMask[0] = int(_tmp_return.sample_mask);
     return;
 }
 

@@ -125,6 +125,11 @@ struct Light {
     metal::float3 direction;
     metal::float3 color;
 };
+struct FragmentOutput {
+    metal::float4 color;
+    uint sample_mask;
+    char _pad2[12];
+};
 
 float shell_layer(
     uint instance,
@@ -200,17 +205,32 @@ metal::float3 view_vector(
     return metal::normalize(_e11 - position);
 }
 
+metal::float3 unpack_normal(
+    metal::float4 packed,
+    float scale
+) {
+    metal::float3 n = {};
+    n = (packed.xyz * 2.0) - metal::float3(1.0);
+    metal::float3 _e8 = n;
+    float _e13 = n.z;
+    n = metal::float3(_e8.xy * scale, _e13);
+    metal::float3 _e15 = n;
+    return _e15;
+}
+
 Surface standard_surface(
     Varyings input_3,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> albedo_map,
     metal::sampler albedo_map_sampler,
+    metal::texture2d<float, metal::access::sample> normal_map,
+    metal::sampler normal_map_sampler,
     metal::texture2d<float, metal::access::sample> occlusion_map,
     metal::sampler occlusion_map_sampler
 ) {
     Surface s = {};
-    metal::float3 n = {};
+    metal::float3 n_1 = {};
     s = Surface {};
     s.geometric_normal = metal::normalize(input_3.world_normal);
     s.tangent = metal::normalize(input_3.world_tangent.xyz);
@@ -242,29 +262,34 @@ Surface standard_surface(
     s.metallic = _e96;
     float _e100 = material.smoothness;
     s.smoothness = _e100;
-    n = metal::float3(0.0, 0.0, 1.0);
-    metal::float3 _e108 = s.tangent;
-    float _e110 = n.x;
-    metal::float3 _e113 = s.bitangent;
-    float _e115 = n.y;
-    metal::float3 _e119 = s.geometric_normal;
-    float _e121 = n.z;
-    s.normal = metal::normalize(((_e108 * _e110) + (_e113 * _e115)) + (_e119 * _e121));
-    metal::float2 _e130 = s.uv;
-    metal::float4 _e131 = occlusion_map.sample(occlusion_map_sampler, _e130);
-    float _e135 = material.occlusion_strength;
-    s.occlusion = metal::mix(1.0, _e131.y, _e135);
+    n_1 = metal::float3(0.0, 0.0, 1.0);
+    metal::float2 _e109 = s.uv;
+    metal::float4 _e110 = normal_map.sample(normal_map_sampler, _e109);
+    float _e113 = material.normal_scale;
+    metal::float3 _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    metal::float3 _e117 = s.tangent;
+    float _e119 = n_1.x;
+    metal::float3 _e122 = s.bitangent;
+    float _e124 = n_1.y;
+    metal::float3 _e128 = s.geometric_normal;
+    float _e130 = n_1.z;
+    s.normal = metal::normalize(((_e117 * _e119) + (_e122 * _e124)) + (_e128 * _e130));
+    metal::float2 _e139 = s.uv;
+    metal::float4 _e140 = occlusion_map.sample(occlusion_map_sampler, _e139);
+    float _e144 = material.occlusion_strength;
+    s.occlusion = metal::mix(1.0, _e140.y, _e144);
     s.emission = metal::float3(0.0);
-    Surface _e140 = s;
-    return _e140;
+    Surface _e149 = s;
+    return _e149;
 }
 
 float specular_aa_kernel(
-    metal::float3 n_1,
+    metal::float3 n_2,
     constant MaterialParams& material
 ) {
-    metal::float3 du = metal::dfdx(n_1);
-    metal::float3 dv = metal::dfdy(n_1);
+    metal::float3 du = metal::dfdx(n_2);
+    metal::float3 dv = metal::dfdy(n_2);
     float _e7 = material.specular_aa;
     float _e15 = material.specular_aa_threshold;
     return metal::min((2.0 * _e7) * (metal::dot(du, du) + metal::dot(dv, dv)), _e15);
@@ -281,8 +306,33 @@ float widened_smoothness(
     float kernel_
 ) {
     float perceptual = 1.0 - smoothness;
-    float alpha_1 = perceptual * perceptual;
-    return 1.0 - metal::sqrt(metal::sqrt(metal::saturate((alpha_1 * alpha_1) + kernel_)));
+    float alpha_2 = perceptual * perceptual;
+    return 1.0 - metal::sqrt(metal::sqrt(metal::saturate((alpha_2 * alpha_2) + kernel_)));
+}
+
+uint cutout_coverage_mask(
+    float alpha,
+    float alpha_width,
+    constant MaterialParams& material
+) {
+    uint mask = {};
+    if (alpha_width <= 0.0) {
+        float _e8 = material.cutoff;
+        return (alpha >= _e8) ? 4294967295u : 0u;
+    }
+    float _e14 = material.cutoff;
+    float c = metal::saturate(((alpha - _e14) / alpha_width) + 0.5);
+    float _e24 = material.cutoff;
+    bool kept = alpha >= _e24;
+    mask = kept ? 1u : 0u;
+    uint _e35 = mask;
+    mask = _e35 | ((c >= 0.125) ? 2u : 0u);
+    uint _e45 = mask;
+    mask = _e45 | ((kept ? (c >= 0.625) : (c >= 0.375)) ? 4u : 0u);
+    uint _e52 = mask;
+    mask = _e52 | ((c >= 0.875) ? 8u : 0u);
+    uint _e54 = mask;
+    return _e54 * 286331153u;
 }
 
 Brdf brdf_terms(
@@ -420,20 +470,20 @@ float point_attenuation(
 }
 
 metal::float3 shade_sh9_(
-    metal::float3 n_2,
+    metal::float3 n_3,
     constant FrameUniforms& frame
 ) {
-    metal::float4 n1_ = metal::float4(n_2, 1.0);
+    metal::float4 n1_ = metal::float4(n_3, 1.0);
     metal::float4 _e6 = frame.ambient_sh.inner[0];
     metal::float4 _e11 = frame.ambient_sh.inner[1];
     metal::float4 _e16 = frame.ambient_sh.inner[2];
     metal::float3 linear = metal::float3(metal::dot(_e6, n1_), metal::dot(_e11, n1_), metal::dot(_e16, n1_));
-    metal::float4 vb = n_2.xyzz * n_2.yzzx;
+    metal::float4 vb = n_3.xyzz * n_3.yzzx;
     metal::float4 _e27 = frame.ambient_sh.inner[3];
     metal::float4 _e32 = frame.ambient_sh.inner[4];
     metal::float4 _e37 = frame.ambient_sh.inner[5];
     metal::float3 quadratic = metal::float3(metal::dot(_e27, vb), metal::dot(_e32, vb), metal::dot(_e37, vb));
-    float vc = (n_2.x * n_2.x) - (n_2.y * n_2.y);
+    float vc = (n_3.x * n_3.x) - (n_3.y * n_3.y);
     metal::float4 _e55 = frame.ambient_sh.inner[6];
     return metal::max((linear + quadratic) + (_e55.xyz * vc), metal::float3(0.0));
 }
@@ -507,7 +557,7 @@ metal::float4 shade(
 ) {
     metal::float3 color = {};
     int i = {};
-    float alpha = {};
+    float alpha_1 = {};
     Brdf _e1 = brdf_terms(s_9);
     metal::float3 _e6 = frame.main_light_direction;
     metal::float3 _e9 = frame.main_light_color;
@@ -551,9 +601,9 @@ metal::float4 shade(
     color = _e61 + _e60;
     metal::float3 _e65 = color;
     color = _e65 + s_9.emission;
-    alpha = 1.0;
+    alpha_1 = 1.0;
     metal::float3 _e69 = color;
-    float _e70 = alpha;
+    float _e70 = alpha_1;
     return metal::float4(_e69, _e70);
 }
 
@@ -563,14 +613,17 @@ metal::float4 fragment_main(
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> albedo_map,
     metal::sampler albedo_map_sampler,
+    metal::texture2d<float, metal::access::sample> normal_map,
+    metal::sampler normal_map_sampler,
     metal::texture2d<float, metal::access::sample> occlusion_map,
     metal::sampler occlusion_map_sampler,
     metal::texture2d<float, metal::access::sample> environment,
-    metal::sampler environment_sampler
+    metal::sampler environment_sampler,
+    thread uint& sample_mask
 ) {
     Surface s_10 = {};
     float kernel_1 = {};
-    Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
+    Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, normal_map, normal_map_sampler, occlusion_map, occlusion_map_sampler);
     s_10 = _e2;
     kernel_1 = 0.0;
     float _e7 = material.specular_aa;
@@ -588,27 +641,32 @@ metal::float4 fragment_main(
         s_10.smoothness = _e20;
     }
     float _e22 = s_10.alpha;
-    float _e25 = material.cutoff;
-    if (_e22 < _e25) {
+    float _e24 = s_10.alpha;
+    float _e25 = metal::dfdx(_e24);
+    float _e27 = s_10.alpha;
+    float _e28 = metal::dfdy(_e27);
+    uint _e31 = cutout_coverage_mask(_e22, metal::length(metal::float2(_e25, _e28)), material);
+    if (_e31 == 0u) {
         metal::discard_fragment();
     }
-    Surface _e27 = s_10;
-    metal::float4 _e28 = shade(_e27, frame, environment, environment_sampler);
-    uint _e31 = frame.debug_output;
-    if (_e31 == 1u) {
-        return metal::float4(metal::float3(_e28.w), 1.0);
+    sample_mask = _e31;
+    Surface _e35 = s_10;
+    metal::float4 _e36 = shade(_e35, frame, environment, environment_sampler);
+    uint _e39 = frame.debug_output;
+    if (_e39 == 1u) {
+        return metal::float4(metal::float3(_e36.w), 1.0);
     }
-    uint _e40 = frame.debug_output;
-    if (_e40 == 2u) {
-        metal::float3 _e44 = s_10.albedo;
-        return metal::float4(_e44, 1.0);
+    uint _e48 = frame.debug_output;
+    if (_e48 == 2u) {
+        metal::float3 _e52 = s_10.albedo;
+        return metal::float4(_e52, 1.0);
     }
-    uint _e49 = frame.debug_output;
-    if (_e49 == 3u) {
-        metal::float3 _e53 = s_10.normal;
-        return metal::float4((_e53 * 0.5) + metal::float3(0.5), 1.0);
+    uint _e57 = frame.debug_output;
+    if (_e57 == 3u) {
+        metal::float3 _e61 = s_10.normal;
+        return metal::float4((_e61 * 0.5) + metal::float3(0.5), 1.0);
     }
-    return _e28;
+    return _e36;
 }
 
 struct vs_mainInput {
@@ -649,7 +707,8 @@ struct fs_mainInput {
     float layer [[user(loc5), center_perspective]];
 };
 struct fs_mainOutput {
-    metal::float4 member_1 [[color(0)]];
+    metal::float4 color [[color(0)]];
+    uint sample_mask [[sample_mask]];
 };
 fragment fs_mainOutput fs_main(
   fs_mainInput varyings_1 [[stage_in]]
@@ -658,12 +717,17 @@ fragment fs_mainOutput fs_main(
 , constant MaterialParams& material [[buffer(1)]]
 , metal::texture2d<float, metal::access::sample> albedo_map [[texture(1)]]
 , metal::sampler albedo_map_sampler [[sampler(1)]]
+, metal::texture2d<float, metal::access::sample> normal_map [[texture(3)]]
+, metal::sampler normal_map_sampler [[sampler(3)]]
 , metal::texture2d<float, metal::access::sample> occlusion_map [[texture(4)]]
 , metal::sampler occlusion_map_sampler [[sampler(4)]]
 , metal::texture2d<float, metal::access::sample> environment [[texture(0)]]
 , metal::sampler environment_sampler [[sampler(0)]]
 ) {
+    uint sample_mask = 4294967295u;
     const Varyings input_1 = { clip_position, varyings_1.world_position, varyings_1.world_normal, varyings_1.world_tangent, varyings_1.uv0_, varyings_1.uv1_, varyings_1.layer };
-    metal::float4 _e1 = fragment_main(input_1, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler, environment, environment_sampler);
-    return fs_mainOutput { _e1 };
+    metal::float4 _e1 = fragment_main(input_1, frame, material, albedo_map, albedo_map_sampler, normal_map, normal_map_sampler, occlusion_map, occlusion_map_sampler, environment, environment_sampler, sample_mask);
+    uint _e3 = sample_mask;
+    const auto _tmp_1 = FragmentOutput {_e1, _e3};
+    return fs_mainOutput { _tmp_1.color, _tmp_1.sample_mask };
 }
