@@ -418,6 +418,26 @@ metal::float3 surface_tangent(
     return _e18;
 }
 
+float erf_approx(
+    float x_1
+) {
+    float t_1 = 1.0 / (1.0 + (0.3275911 * metal::abs(x_1)));
+    float y = 1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * metal::exp(-(x_1) * x_1));
+    return (x_1 >= 0.0) ? y : -(y);
+}
+
+float gauss_mass(
+    float m,
+    float s_6,
+    float a,
+    float b_3
+) {
+    float k = 1.0 / (metal::sqrt(2.0) * s_6);
+    float _e11 = erf_approx((b_3 - m) * k);
+    float _e16 = erf_approx((a - m) * k);
+    return 0.5 * (_e11 - _e16);
+}
+
 metal::uint3 pcg3d(
     metal::uint3 seed
 ) {
@@ -454,16 +474,114 @@ metal::uint3 pcg3d(
     return _e61;
 }
 
+uint glint_scramble(
+    metal::int2 cell,
+    int level
+) {
+    metal::uint3 _e11 = pcg3d(metal::uint3(as_type<uint>(cell.x), as_type<uint>(cell.y), as_type<uint>(level) + 101u));
+    return _e11.x >> 30u;
+}
+
+metal::float2 glint_offset(
+    metal::int2 s_7,
+    int level_1
+) {
+    metal::float2 offset = {};
+    float scale = {};
+    int i = {};
+    offset = metal::float2(0.0);
+    scale = 0.5;
+    i = 0;
+    uint2 loop_bound = uint2(4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            int _e62 = i;
+            i = as_type<int>(as_type<uint>(_e62) + as_type<uint>(1));
+        }
+        loop_init = false;
+        int _e7 = i;
+        if (_e7 < 12) {
+        } else {
+            break;
+        }
+        int _e13 = i;
+        int j = as_type<int>(as_type<uint>(as_type<int>(as_type<uint>(level_1) + as_type<uint>(1))) + as_type<uint>(_e13));
+        if (j > 12) {
+            break;
+        }
+        int _e19 = i;
+        int _e24 = i;
+        metal::int2 below = metal::int2(s_7.x >> static_cast<uint>(_e19), s_7.y >> static_cast<uint>(_e24));
+        metal::int2 ancestor = metal::int2(below.x >> 1u, below.y >> 1u);
+        uint q = static_cast<uint>(below.x & 1) | (static_cast<uint>(below.y & 1) << 1u);
+        uint _e46 = glint_scramble(ancestor, j);
+        uint d_4 = q ^ _e46;
+        float _e55 = scale;
+        metal::float2 _e57 = offset;
+        offset = _e57 + (metal::float2(static_cast<float>(d_4 & 1u), static_cast<float>(d_4 >> 1u)) * _e55);
+        float _e60 = scale;
+        scale = _e60 * 0.5;
+    }
+    metal::float2 _e65 = offset;
+    float _e66 = scale;
+    return _e65 + metal::float2(_e66);
+}
+
+metal::int2 glint_facet_cell(
+    metal::int2 s_8,
+    metal::int2 c,
+    int level_2
+) {
+    metal::int2 cell_1 = {};
+    int i_1 = {};
+    cell_1 = s_8;
+    i_1 = 0;
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e43 = i_1;
+            i_1 = as_type<int>(as_type<uint>(_e43) + as_type<uint>(1));
+        }
+        loop_init_1 = false;
+        int _e4 = i_1;
+        if (_e4 < 12) {
+        } else {
+            break;
+        }
+        int _e8 = i_1;
+        int j_1 = as_type<int>(as_type<uint>(level_2) - as_type<uint>(_e8));
+        if (j_1 <= 0) {
+            break;
+        }
+        int _e12 = i_1;
+        uint bit = static_cast<uint>(_e12);
+        uint digit = static_cast<uint>((c.x >> bit) & 1) | (static_cast<uint>((c.y >> bit) & 1) << 1u);
+        metal::int2 _e29 = cell_1;
+        uint _e30 = glint_scramble(_e29, j_1);
+        uint q_1 = digit ^ _e30;
+        metal::int2 _e32 = cell_1;
+        cell_1 = as_type<metal::int2>(as_type<metal::uint2>(as_type<metal::int2>(as_type<metal::uint2>(_e32) * as_type<uint>(2))) + as_type<metal::uint2>(metal::int2(static_cast<int>(q_1 & 1u), static_cast<int>(q_1 >> 1u))));
+    }
+    metal::int2 _e46 = cell_1;
+    return _e46;
+}
+
 int naga_f2i32(float value) {
     return static_cast<int>(metal::clamp(value, -2147483600.0, 2147483500.0));
 }
 
 metal::float3 cell_random(
-    metal::float2 cell,
+    metal::float2 cell_2,
     uint stream
 ) {
-    metal::int2 c = metal::int2(naga_f2i32(cell.x), naga_f2i32(cell.y));
-    metal::uint3 _e13 = pcg3d(metal::uint3(as_type<uint>(c.x), as_type<uint>(c.y), stream));
+    metal::int2 c_1 = metal::int2(naga_f2i32(cell_2.x), naga_f2i32(cell_2.y));
+    metal::uint3 _e13 = pcg3d(metal::uint3(as_type<uint>(c_1.x), as_type<uint>(c_1.y), stream));
     return static_cast<metal::float3>(_e13 >> metal::uint3(8u)) * (1.0 / 16777216.0);
 }
 
@@ -472,26 +590,6 @@ float gauss2_(
     float var
 ) {
     return metal::exp(-(metal::dot(d, d)) / (2.0 * var)) / ((2.0 * 3.1415927) * var);
-}
-
-float erf_approx(
-    float x_1
-) {
-    float t_1 = 1.0 / (1.0 + (0.3275911 * metal::abs(x_1)));
-    float y = 1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * metal::exp(-(x_1) * x_1));
-    return (x_1 >= 0.0) ? y : -(y);
-}
-
-float gauss_mass(
-    float m,
-    float s_6,
-    float a,
-    float b_3
-) {
-    float k = 1.0 / (metal::sqrt(2.0) * s_6);
-    float _e11 = erf_approx((b_3 - m) * k);
-    float _e16 = erf_approx((a - m) * k);
-    return 0.5 * (_e11 - _e16);
 }
 
 int naga_mod(int lhs, int rhs) {
@@ -503,6 +601,10 @@ int naga_div(int lhs, int rhs) {
     return lhs / metal::select(rhs, 1, (lhs == (-2147483647 - 1) & rhs == -1) | (rhs == 0));
 }
 
+metal::int2 naga_f2i32(metal::float2 value) {
+    return static_cast<metal::int2>(metal::clamp(value, -2147483600.0, 2147483500.0));
+}
+
 float glinty_ndf(
     metal::float3 h,
     metal::float2 uv,
@@ -512,8 +614,8 @@ float glinty_ndf(
     float sum = {};
     int m_1 = {};
     float evaluated = {};
-    int ia = {};
     int is = {};
+    int ia = {};
     float _e2 = material.flake_spread;
     float a_1 = metal::max(_e2, 0.05);
     metal::float3 hemi = metal::float3(h.x / a_1, h.y / a_1, metal::max(h.z, 0.0001));
@@ -527,146 +629,152 @@ float glinty_ndf(
     metal::float2 j0_ = footprint.xy * _e45;
     float _e51 = material.filter_size;
     metal::float2 j1_ = footprint.zw * _e51;
-    float lod = metal::max(metal::log2(metal::max(metal::max(metal::length(res * j0_), metal::length(res * j1_)), 0.000001)), 0.0);
+    float lod = metal::clamp(metal::log2(metal::max(metal::max(metal::length(res * j0_), metal::length(res * j1_)), 0.000001)), 0.0, static_cast<float>(as_type<int>(as_type<uint>(12) - as_type<uint>(1))));
     float var_s_uv = (metal::max(metal::dot(j0_, j0_), metal::dot(j1_, j1_)) * 0.25) + 0.000000000001;
+    float _e76 = material.flake_roughness;
+    float _e80 = material.flake_roughness;
+    float var_a = metal::max(((jac * _e76) * _e80) * 0.25, 0.00000001);
+    float sd = metal::sqrt(var_a);
+    float _e90 = gauss_mass(xa.x, sd, 0.0, 1.0);
+    float _e94 = gauss_mass(xa.y, sd, 0.0, 1.0);
+    float inside = _e90 * _e94;
     sum = 0.0;
     m_1 = 0;
-    uint2 loop_bound = uint2(4294967295u);
-    bool loop_init = true;
+    uint2 loop_bound_2 = uint2(4294967295u);
+    bool loop_init_2 = true;
     while(true) {
-        if (metal::all(loop_bound == uint2(0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        if (!loop_init) {
-            int _e220 = m_1;
-            m_1 = as_type<int>(as_type<uint>(_e220) + as_type<uint>(1));
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e236 = m_1;
+            m_1 = as_type<int>(as_type<uint>(_e236) + as_type<uint>(1));
         }
-        loop_init = false;
-        int _e74 = m_1;
-        if (_e74 < 2) {
+        loop_init_2 = false;
+        int _e100 = m_1;
+        if (_e100 < 2) {
         } else {
             break;
         }
-        int _e78 = m_1;
-        float level = metal::floor(lod) + static_cast<float>(_e78);
-        float w = 1.0 - metal::abs(lod - level);
-        float res_s = res * metal::exp2(-(level));
-        float res_a = metal::max(metal::exp2(level), 1.0);
-        float _e93 = material.flake_roughness;
-        float _e97 = material.flake_roughness;
-        float var_a = metal::max(((jac * _e93) * _e97) * 0.25, 0.00000001);
-        metal::float2 ca = metal::floor(xa * res_a);
+        int _e104 = m_1;
+        float level_3 = metal::floor(lod) + static_cast<float>(_e104);
+        float w = 1.0 - metal::abs(lod - level_3);
+        int li = naga_f2i32(level_3);
+        float res_s = res * metal::exp2(-(level_3));
+        float res_a = metal::exp2(level_3);
+        metal::float2 ca = metal::floor((xa * res_a) - metal::float2(0.5));
         metal::float2 cs = metal::floor((uv * res_s) - metal::float2(0.5));
         evaluated = 0.0;
-        ia = 0;
-        uint2 loop_bound_1 = uint2(4294967295u);
-        bool loop_init_1 = true;
+        is = 0;
+        uint2 loop_bound_3 = uint2(4294967295u);
+        bool loop_init_3 = true;
         while(true) {
-            if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-            loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-            if (!loop_init_1) {
-                int _e209 = ia;
-                ia = as_type<int>(as_type<uint>(_e209) + as_type<uint>(1));
+            if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+            if (!loop_init_3) {
+                int _e202 = is;
+                is = as_type<int>(as_type<uint>(_e202) + as_type<uint>(1));
             }
-            loop_init_1 = false;
-            int _e115 = ia;
-            if (_e115 < 4) {
+            loop_init_3 = false;
+            int _e131 = is;
+            if (_e131 < 4) {
             } else {
                 break;
             }
-            int _e118 = ia;
-            int _e122 = ia;
-            metal::float2 cell_a = ca + metal::float2(static_cast<float>(naga_mod(_e118, 2)), static_cast<float>(naga_div(_e122, 2)));
-            is = 0;
-            uint2 loop_bound_2 = uint2(4294967295u);
-            bool loop_init_2 = true;
+            int _e134 = is;
+            int _e138 = is;
+            metal::int2 cell_s = naga_f2i32(cs + metal::float2(static_cast<float>(naga_mod(_e134, 2)), static_cast<float>(naga_div(_e138, 2))));
+            metal::float2 _e145 = glint_offset(cell_s, li);
+            ia = 0;
+            uint2 loop_bound_4 = uint2(4294967295u);
+            bool loop_init_4 = true;
             while(true) {
-                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e186 = is;
-                    is = as_type<int>(as_type<uint>(_e186) + as_type<uint>(1));
+                if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                if (!loop_init_4) {
+                    int _e199 = ia;
+                    ia = as_type<int>(as_type<uint>(_e199) + as_type<uint>(1));
                 }
-                loop_init_2 = false;
-                int _e130 = is;
-                if (_e130 < 4) {
+                loop_init_4 = false;
+                int _e148 = ia;
+                if (_e148 < 4) {
                 } else {
                     break;
                 }
-                int _e133 = is;
-                int _e137 = is;
-                metal::float2 cell_s = cs + metal::float2(static_cast<float>(naga_mod(_e133, 2)), static_cast<float>(naga_div(_e137, 2)));
-                metal::float2 seed_1 = ((cell_s * 4096.0) + cell_a) + metal::float2(level * 131.0);
-                metal::float3 _e151 = cell_random(seed_1, 11u);
-                metal::float3 _e153 = cell_random(seed_1, 13u);
-                metal::float2 gs = (cell_s + _e151.xy) / metal::float2(res_s);
-                metal::float2 ga = ((cell_a + _e153.xy) - metal::float2(0.5)) / metal::float2(res_a);
-                float keep = metal::smoothstep(_e151.z - 0.1, _e151.z + 0.1, w);
-                float _e173 = gauss2_(xa - ga, var_a);
-                float _e180 = gauss2_((uv - gs) * res_s, (var_s_uv * res_s) * res_s);
-                float _e184 = sum;
-                sum = _e184 + (((keep * _e173) * _e180) / (res_a * res_a));
+                int _e151 = ia;
+                int _e155 = ia;
+                metal::float2 cell_a = ca + metal::float2(static_cast<float>(naga_mod(_e151, 2)), static_cast<float>(naga_div(_e155, 2)));
+                if ((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a)) {
+                    metal::int2 _e175 = glint_facet_cell(cell_s, naga_f2i32(cell_a), li);
+                    metal::float2 f = static_cast<metal::float2>(_e175);
+                    metal::float3 _e178 = cell_random(f, 11u);
+                    metal::float2 gs = (f + _e178.xy) / metal::float2(res);
+                    metal::float2 ga = (cell_a + _e145) / metal::float2(res_a);
+                    float _e187 = gauss2_(xa - ga, var_a);
+                    float _e193 = gauss2_((uv - gs) * res_s, (var_s_uv * res_s) * res_s);
+                    float _e197 = evaluated;
+                    evaluated = _e197 + ((_e187 * _e193) / (res_a * res_a));
+                }
             }
-            metal::float2 lo = (ca - metal::float2(0.5)) / metal::float2(res_a);
-            metal::float2 hi = (ca + metal::float2(1.5)) / metal::float2(res_a);
-            float sd = metal::sqrt(var_a);
-            float _e203 = gauss_mass(xa.x, sd, lo.x, hi.x);
-            float _e207 = gauss_mass(xa.y, sd, lo.y, hi.y);
-            evaluated = _e203 * _e207;
         }
-        float _e213 = evaluated;
-        float _e218 = sum;
-        sum = _e218 + (w * metal::max(1.0 - _e213, 0.0));
+        metal::float2 lo = metal::max(ca / metal::float2(res_a), metal::float2(0.0));
+        metal::float2 hi = metal::max(metal::min((ca + metal::float2(2.0)) / metal::float2(res_a), metal::float2(1.0)), lo);
+        float _e222 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e226 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = _e222 * _e226;
+        float _e228 = evaluated;
+        float _e234 = sum;
+        sum = _e234 + (w * (_e228 + metal::max(inside - window, 0.0)));
     }
-    float _e223 = sum;
-    return (_e223 * jac) / 3.1415927;
+    float _e239 = sum;
+    return (_e239 * jac) / 3.1415927;
 }
 
 metal::float3 lighting(
-    Surface s_7,
+    Surface s_9,
     Brdf b_4,
     Light l_1,
     constant MaterialParams& material
 ) {
     float d_1 = {};
     metal::float3 color = {};
-    float nl_3 = metal::saturate(metal::dot(s_7.normal, l_1.direction));
-    metal::float3 _e11 = safe_normalize(l_1.direction + s_7.view);
+    float nl_3 = metal::saturate(metal::dot(s_9.normal, l_1.direction));
+    metal::float3 _e11 = safe_normalize(l_1.direction + s_9.view);
     float lh_3 = metal::saturate(metal::dot(l_1.direction, _e11));
-    metal::float3 _e20 = surface_tangent(s_7, metal::float2(1.0, 0.0));
-    metal::float3 bt = metal::cross(s_7.normal, _e20);
+    metal::float3 _e20 = surface_tangent(s_9, metal::float2(1.0, 0.0));
+    metal::float3 bt = metal::cross(s_9.normal, _e20);
     float _e26 = material.flake_f0_;
     float _e30 = material.flake_f0_;
     float _e34 = pow5_(1.0 - lh_3);
-    float f = _e26 + ((1.0 - _e30) * _e34);
+    float f_1 = _e26 + ((1.0 - _e30) * _e34);
     float _e41 = material.flake_roughness;
     float _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
-    metal::float2 duv_dx = metal::dfdx(s_7.uv);
-    metal::float2 duv_dy = metal::dfdy(s_7.uv);
+    metal::float2 duv_dx = metal::dfdx(s_9.uv);
+    metal::float2 duv_dy = metal::dfdy(s_9.uv);
     d_1 = 0.0;
     metal::float4 _e54 = material.flake_color;
     color = _e54.xyz;
-    metal::float3 ht = metal::float3(metal::dot(_e11, _e20), metal::dot(_e11, bt), metal::dot(_e11, s_7.normal));
-    float _e65 = glinty_ndf(ht, s_7.uv, metal::float4(duv_dx, duv_dy), material);
+    metal::float3 ht = metal::float3(metal::dot(_e11, _e20), metal::dot(_e11, bt), metal::dot(_e11, s_9.normal));
+    float _e65 = glinty_ndf(ht, s_9.uv, metal::float4(duv_dx, duv_dy), material);
     d_1 = _e65;
     float _e71 = material.flake_intensity;
     metal::float3 _e73 = color;
     float _e75 = d_1;
-    return (((((((s_7.custom.w * _e71) * _e73) * _e75) * _e42) * f) * 3.1415927) * nl_3) * l_1.color;
+    return (((((((s_9.custom.w * _e71) * _e73) * _e75) * _e42) * f_1) * 3.1415927) * nl_3) * l_1.color;
 }
 
 metal::float3 direct(
-    Surface s_8,
+    Surface s_10,
     Brdf b_5,
     Light l_2,
     constant MaterialParams& material
 ) {
-    metal::float3 _e5 = safe_normalize(l_2.direction + s_8.view);
-    float nl_4 = metal::saturate(metal::dot(s_8.normal, l_2.direction));
+    metal::float3 _e5 = safe_normalize(l_2.direction + s_10.view);
+    float nl_4 = metal::saturate(metal::dot(s_10.normal, l_2.direction));
     float lh_4 = metal::saturate(metal::dot(l_2.direction, _e5));
     float _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
     float diffuse_term = _e20 * nl_4;
-    metal::float3 _e31 = specular(s_8, b_5, l_2);
-    metal::float3 _e36 = lighting(s_8, b_5, l_2, material);
+    metal::float3 _e31 = specular(s_10, b_5, l_2);
+    metal::float3 _e36 = lighting(s_10, b_5, l_2, material);
     return (((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36;
 }
 
@@ -732,7 +840,7 @@ metal::float3 fresnel_lerp(
 }
 
 metal::float3 ambient_fresnel(
-    Surface s_9,
+    Surface s_11,
     Brdf b_6,
     float grazing
 ) {
@@ -741,77 +849,77 @@ metal::float3 ambient_fresnel(
 }
 
 metal::float3 indirect(
-    Surface s_10,
+    Surface s_12,
     Brdf b_7,
     constant FrameUniforms& frame,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 _e2 = frame.ambient;
-    metal::float3 _e5 = shade_sh9_(s_10.normal, frame);
-    metal::float3 gi_diffuse = (_e2 + _e5) * s_10.occlusion;
-    metal::float3 r_1 = metal::reflect(-(s_10.view), s_10.normal);
+    metal::float3 _e5 = shade_sh9_(s_12.normal, frame);
+    metal::float3 gi_diffuse = (_e2 + _e5) * s_12.occlusion;
+    metal::float3 r_1 = metal::reflect(-(s_12.view), s_12.normal);
     metal::float3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness, frame, environment, environment_sampler);
-    metal::float3 gi_specular = _e18 * s_10.occlusion;
+    metal::float3 gi_specular = _e18 * s_12.occlusion;
     float surface_reduction = 1.0 / ((b_7.roughness * b_7.roughness) + 1.0);
-    float grazing_1 = metal::saturate(s_10.smoothness + (1.0 - b_7.one_minus_reflectivity));
-    metal::float3 _e45 = ambient_fresnel(s_10, b_7, grazing_1);
+    float grazing_1 = metal::saturate(s_12.smoothness + (1.0 - b_7.one_minus_reflectivity));
+    metal::float3 _e45 = ambient_fresnel(s_12, b_7, grazing_1);
     return (b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45);
 }
 
 metal::float4 shade(
-    Surface s_11,
+    Surface s_13,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 color_1 = {};
-    int i = {};
+    int i_2 = {};
     float alpha = {};
-    Brdf _e1 = brdf_terms(s_11);
+    Brdf _e1 = brdf_terms(s_13);
     metal::float3 _e6 = frame.main_light_direction;
     metal::float3 _e9 = frame.main_light_color;
-    metal::float3 _e11 = direct(s_11, _e1, Light {_e6, _e9}, material);
+    metal::float3 _e11 = direct(s_13, _e1, Light {_e6, _e9}, material);
     color_1 = _e11;
-    i = 0;
-    uint2 loop_bound_3 = uint2(4294967295u);
-    bool loop_init_3 = true;
+    i_2 = 0;
+    uint2 loop_bound_5 = uint2(4294967295u);
+    bool loop_init_5 = true;
     while(true) {
-        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e56 = i;
-            i = as_type<int>(as_type<uint>(_e56) + as_type<uint>(1));
+        if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+        loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+        if (!loop_init_5) {
+            int _e56 = i_2;
+            i_2 = as_type<int>(as_type<uint>(_e56) + as_type<uint>(1));
         }
-        loop_init_3 = false;
-        int _e14 = i;
+        loop_init_5 = false;
+        int _e14 = i_2;
         if (_e14 < 4) {
         } else {
             break;
         }
-        int _e17 = i;
+        int _e17 = i_2;
         uint _e21 = frame.point_light_count;
         if (static_cast<uint>(_e17) < _e21) {
-            int _e25 = i;
+            int _e25 = i_2;
             metal::float3 _e28 = frame.point_lights.inner[_e25].position;
-            metal::float3 to_light = _e28 - s_11.position;
+            metal::float3 to_light = _e28 - s_13.position;
             float dist_1 = metal::length(to_light);
-            int _e35 = i;
+            int _e35 = i_2;
             float _e38 = frame.point_lights.inner[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
-            int _e47 = i;
+            int _e47 = i_2;
             metal::float3 _e50 = frame.point_lights.inner[_e47].color;
-            metal::float3 _e53 = direct(s_11, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
+            metal::float3 _e53 = direct(s_13, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
             metal::float3 _e54 = color_1;
             color_1 = _e54 + _e53;
         }
     }
-    metal::float3 _e60 = indirect(s_11, _e1, frame, environment, environment_sampler);
+    metal::float3 _e60 = indirect(s_13, _e1, frame, environment, environment_sampler);
     metal::float3 _e61 = color_1;
     color_1 = _e61 + _e60;
     metal::float3 _e65 = color_1;
-    color_1 = _e65 + s_11.emission;
+    color_1 = _e65 + s_13.emission;
     alpha = 1.0;
     metal::float3 _e69 = color_1;
     float _e70 = alpha;
@@ -831,26 +939,26 @@ metal::float4 fragment_main(
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
-    Surface s_12 = {};
+    Surface s_14 = {};
     float kernel_1 = {};
     Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
-    s_12 = _e2;
+    s_14 = _e2;
     kernel_1 = 0.0;
     float _e7 = material.specular_aa;
     if (_e7 > 0.0) {
-        metal::float3 _e11 = s_12.normal;
+        metal::float3 _e11 = s_14.normal;
         float _e12 = specular_aa_kernel(_e11, material);
         kernel_1 = _e12;
     }
-    surface(s_12, glitter_mask, glitter_mask_sampler);
+    surface(s_14, glitter_mask, glitter_mask_sampler);
     float _e13 = kernel_1;
     if (_e13 > 0.0) {
-        float _e18 = s_12.smoothness;
+        float _e18 = s_14.smoothness;
         float _e19 = kernel_1;
         float _e20 = widened_smoothness(_e18, _e19);
-        s_12.smoothness = _e20;
+        s_14.smoothness = _e20;
     }
-    Surface _e21 = s_12;
+    Surface _e21 = s_14;
     metal::float4 _e22 = shade(_e21, frame, material, environment, environment_sampler);
     uint _e25 = frame.debug_output;
     if (_e25 == 1u) {
@@ -858,12 +966,12 @@ metal::float4 fragment_main(
     }
     uint _e34 = frame.debug_output;
     if (_e34 == 2u) {
-        metal::float3 _e38 = s_12.albedo;
+        metal::float3 _e38 = s_14.albedo;
         return metal::float4(_e38, 1.0);
     }
     uint _e43 = frame.debug_output;
     if (_e43 == 3u) {
-        metal::float3 _e47 = s_12.normal;
+        metal::float3 _e47 = s_14.normal;
         return metal::float4((_e47 * 0.5) + metal::float3(0.5), 1.0);
     }
     return _e22;

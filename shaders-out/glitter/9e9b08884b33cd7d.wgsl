@@ -140,6 +140,10 @@ var albedo_map_sampler: sampler;
 var occlusion_map: texture_2d<f32>;
 @group(1) @binding(8) 
 var occlusion_map_sampler: sampler;
+@group(1) @binding(17) 
+var glitter_mask: texture_2d<f32>;
+@group(1) @binding(18) 
+var glitter_mask_sampler: sampler;
 @group(0) @binding(1) 
 var environment: texture_2d<f32>;
 @group(0) @binding(2) 
@@ -272,8 +276,11 @@ fn surface(s_1: ptr<function, Surface>) {
     var mask: f32;
 
     mask = 1f;
-    let _e7 = mask;
-    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e7);
+    let _e6 = (*s_1).uv;
+    let _e7 = textureSample(glitter_mask, glitter_mask_sampler, _e6);
+    mask = _e7.x;
+    let _e14 = mask;
+    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e14);
     return;
 }
 
@@ -364,6 +371,19 @@ fn surface_tangent(s_5: Surface, dir: vec2<f32>) -> vec3<f32> {
     return _e18;
 }
 
+fn erf_approx(x_1: f32) -> f32 {
+    let t_1 = (1f / (1f + (0.3275911f * abs(x_1))));
+    let y = (1f - ((((((((((1.0614054f * t_1) - 1.4531521f) * t_1) + 1.4214138f) * t_1) - 0.28449672f) * t_1) + 0.2548296f) * t_1) * exp((-(x_1) * x_1))));
+    return select(-(y), y, (x_1 >= 0f));
+}
+
+fn gauss_mass(m: f32, s_6: f32, a: f32, b_3: f32) -> f32 {
+    let k = (1f / (sqrt(2f) * s_6));
+    let _e11 = erf_approx(((b_3 - m) * k));
+    let _e16 = erf_approx(((a - m) * k));
+    return (0.5f * (_e11 - _e16));
+}
+
 fn pcg3d(seed: vec3<u32>) -> vec3<u32> {
     var v_3: vec3<u32>;
 
@@ -399,9 +419,89 @@ fn pcg3d(seed: vec3<u32>) -> vec3<u32> {
     return _e61;
 }
 
-fn cell_random(cell: vec2<f32>, stream: u32) -> vec3<f32> {
-    let c = vec2<i32>(i32(cell.x), i32(cell.y));
-    let _e13 = pcg3d(vec3<u32>(bitcast<u32>(c.x), bitcast<u32>(c.y), stream));
+fn glint_scramble(cell: vec2<i32>, level: i32) -> u32 {
+    let _e11 = pcg3d(vec3<u32>(bitcast<u32>(cell.x), bitcast<u32>(cell.y), (bitcast<u32>(level) + 101u)));
+    return (_e11.x >> 30u);
+}
+
+fn glint_offset(s_7: vec2<i32>, level_1: i32) -> vec2<f32> {
+    var offset: vec2<f32>;
+    var scale: f32;
+    var i: i32;
+
+    offset = vec2(0f);
+    scale = 0.5f;
+    i = 0i;
+    loop {
+        let _e7 = i;
+        if (_e7 < 12i) {
+        } else {
+            break;
+        }
+        let _e13 = i;
+        let j = ((level_1 + 1i) + _e13);
+        if (j > 12i) {
+            break;
+        }
+        let _e19 = i;
+        let _e24 = i;
+        let below = vec2<i32>((s_7.x >> u32(_e19)), (s_7.y >> u32(_e24)));
+        let ancestor = vec2<i32>((below.x >> 1u), (below.y >> 1u));
+        let q = (u32((below.x & 1i)) | (u32((below.y & 1i)) << 1u));
+        let _e46 = glint_scramble(ancestor, j);
+        let d_4 = (q ^ _e46);
+        let _e55 = scale;
+        let _e57 = offset;
+        offset = (_e57 + (vec2<f32>(f32((d_4 & 1u)), f32((d_4 >> 1u))) * _e55));
+        let _e60 = scale;
+        scale = (_e60 * 0.5f);
+        continuing {
+            let _e62 = i;
+            i = (_e62 + 1i);
+        }
+    }
+    let _e65 = offset;
+    let _e66 = scale;
+    return (_e65 + vec2(_e66));
+}
+
+fn glint_facet_cell(s_8: vec2<i32>, c: vec2<i32>, level_2: i32) -> vec2<i32> {
+    var cell_1: vec2<i32>;
+    var i_1: i32;
+
+    cell_1 = s_8;
+    i_1 = 0i;
+    loop {
+        let _e4 = i_1;
+        if (_e4 < 12i) {
+        } else {
+            break;
+        }
+        let _e8 = i_1;
+        let j_1 = (level_2 - _e8);
+        if (j_1 <= 0i) {
+            break;
+        }
+        let _e12 = i_1;
+        let bit = u32(_e12);
+        let digit = (u32(((c.x >> bit) & 1i)) | (u32(((c.y >> bit) & 1i)) << 1u));
+        let _e29 = cell_1;
+        let _e30 = glint_scramble(_e29, j_1);
+        let q_1 = (digit ^ _e30);
+        let _e32 = cell_1;
+        cell_1 = ((_e32 * 2i) + vec2<i32>(i32((q_1 & 1u)), i32((q_1 >> 1u))));
+        continuing {
+            let _e43 = i_1;
+            i_1 = (_e43 + 1i);
+        }
+    }
+    let _e46 = cell_1;
+    return _e46;
+}
+
+fn cell_random(cell_2: vec2<f32>, stream: u32) -> vec3<f32> {
+    let c_1 = vec2<i32>(i32(cell_2.x), i32(cell_2.y));
+    let _e13 = pcg3d(vec3<u32>(bitcast<u32>(c_1.x), bitcast<u32>(c_1.y), stream));
     return (vec3<f32>((_e13 >> vec3(8u))) * (1f / 16777216f));
 }
 
@@ -409,25 +509,12 @@ fn gauss2_(d: vec2<f32>, var_: f32) -> f32 {
     return (exp((-(dot(d, d)) / (2f * var_))) / ((2f * 3.1415927f) * var_));
 }
 
-fn erf_approx(x_1: f32) -> f32 {
-    let t_1 = (1f / (1f + (0.3275911f * abs(x_1))));
-    let y = (1f - ((((((((((1.0614054f * t_1) - 1.4531521f) * t_1) + 1.4214138f) * t_1) - 0.28449672f) * t_1) + 0.2548296f) * t_1) * exp((-(x_1) * x_1))));
-    return select(-(y), y, (x_1 >= 0f));
-}
-
-fn gauss_mass(m: f32, s_6: f32, a: f32, b_3: f32) -> f32 {
-    let k = (1f / (sqrt(2f) * s_6));
-    let _e11 = erf_approx(((b_3 - m) * k));
-    let _e16 = erf_approx(((a - m) * k));
-    return (0.5f * (_e11 - _e16));
-}
-
 fn glinty_ndf(h: vec3<f32>, uv: vec2<f32>, footprint: vec4<f32>) -> f32 {
     var sum: f32;
     var m_1: i32;
     var evaluated: f32;
-    var ia: i32;
     var is: i32;
+    var ia: i32;
 
     let _e2 = material.flake_spread;
     let a_1 = max(_e2, 0.05f);
@@ -442,122 +529,128 @@ fn glinty_ndf(h: vec3<f32>, uv: vec2<f32>, footprint: vec4<f32>) -> f32 {
     let j0_ = (footprint.xy * _e45);
     let _e51 = material.filter_size;
     let j1_ = (footprint.zw * _e51);
-    let lod = max(log2(max(max(length((res * j0_)), length((res * j1_))), 0.000001f)), 0f);
+    let lod = clamp(log2(max(max(length((res * j0_)), length((res * j1_))), 0.000001f)), 0f, f32((12i - 1i)));
     let var_s_uv = ((max(dot(j0_, j0_), dot(j1_, j1_)) * 0.25f) + 0.000000000001f);
+    let _e76 = material.flake_roughness;
+    let _e80 = material.flake_roughness;
+    let var_a = max((((jac * _e76) * _e80) * 0.25f), 0.00000001f);
+    let sd = sqrt(var_a);
+    let _e90 = gauss_mass(xa.x, sd, 0f, 1f);
+    let _e94 = gauss_mass(xa.y, sd, 0f, 1f);
+    let inside = (_e90 * _e94);
     sum = 0f;
     m_1 = 0i;
     loop {
-        let _e74 = m_1;
-        if (_e74 < 2i) {
+        let _e100 = m_1;
+        if (_e100 < 2i) {
         } else {
             break;
         }
-        let _e78 = m_1;
-        let level = (floor(lod) + f32(_e78));
-        let w = (1f - abs((lod - level)));
-        let res_s = (res * exp2(-(level)));
-        let res_a = max(exp2(level), 1f);
-        let _e93 = material.flake_roughness;
-        let _e97 = material.flake_roughness;
-        let var_a = max((((jac * _e93) * _e97) * 0.25f), 0.00000001f);
-        let ca = floor((xa * res_a));
+        let _e104 = m_1;
+        let level_3 = (floor(lod) + f32(_e104));
+        let w = (1f - abs((lod - level_3)));
+        let li = i32(level_3);
+        let res_s = (res * exp2(-(level_3)));
+        let res_a = exp2(level_3);
+        let ca = floor(((xa * res_a) - vec2(0.5f)));
         let cs = floor(((uv * res_s) - vec2(0.5f)));
         evaluated = 0f;
-        ia = 0i;
+        is = 0i;
         loop {
-            let _e115 = ia;
-            if (_e115 < 4i) {
+            let _e131 = is;
+            if (_e131 < 4i) {
             } else {
                 break;
             }
-            let _e118 = ia;
-            let _e122 = ia;
-            let cell_a = (ca + vec2<f32>(f32((_e118 % 2i)), f32((_e122 / 2i))));
-            is = 0i;
+            let _e134 = is;
+            let _e138 = is;
+            let cell_s = vec2<i32>((cs + vec2<f32>(f32((_e134 % 2i)), f32((_e138 / 2i)))));
+            let _e145 = glint_offset(cell_s, li);
+            ia = 0i;
             loop {
-                let _e130 = is;
-                if (_e130 < 4i) {
+                let _e148 = ia;
+                if (_e148 < 4i) {
                 } else {
                     break;
                 }
-                let _e133 = is;
-                let _e137 = is;
-                let cell_s = (cs + vec2<f32>(f32((_e133 % 2i)), f32((_e137 / 2i))));
-                let seed_1 = (((cell_s * 4096f) + cell_a) + vec2((level * 131f)));
-                let _e151 = cell_random(seed_1, 11u);
-                let _e153 = cell_random(seed_1, 13u);
-                let gs = ((cell_s + _e151.xy) / vec2(res_s));
-                let ga = (((cell_a + _e153.xy) - vec2(0.5f)) / vec2(res_a));
-                let keep = smoothstep((_e151.z - 0.1f), (_e151.z + 0.1f), w);
-                let _e173 = gauss2_((xa - ga), var_a);
-                let _e180 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                let _e184 = sum;
-                sum = (_e184 + (((keep * _e173) * _e180) / (res_a * res_a)));
+                let _e151 = ia;
+                let _e155 = ia;
+                let cell_a = (ca + vec2<f32>(f32((_e151 % 2i)), f32((_e155 / 2i))));
+                if ((((cell_a.x >= 0f) && (cell_a.y >= 0f)) && (cell_a.x < res_a)) && (cell_a.y < res_a)) {
+                    let _e175 = glint_facet_cell(cell_s, vec2<i32>(cell_a), li);
+                    let f = vec2<f32>(_e175);
+                    let _e178 = cell_random(f, 11u);
+                    let gs = ((f + _e178.xy) / vec2(res));
+                    let ga = ((cell_a + _e145) / vec2(res_a));
+                    let _e187 = gauss2_((xa - ga), var_a);
+                    let _e193 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    let _e197 = evaluated;
+                    evaluated = (_e197 + ((_e187 * _e193) / (res_a * res_a)));
+                }
                 continuing {
-                    let _e186 = is;
-                    is = (_e186 + 1i);
+                    let _e199 = ia;
+                    ia = (_e199 + 1i);
                 }
             }
-            let lo = ((ca - vec2(0.5f)) / vec2(res_a));
-            let hi = ((ca + vec2(1.5f)) / vec2(res_a));
-            let sd = sqrt(var_a);
-            let _e203 = gauss_mass(xa.x, sd, lo.x, hi.x);
-            let _e207 = gauss_mass(xa.y, sd, lo.y, hi.y);
-            evaluated = (_e203 * _e207);
             continuing {
-                let _e209 = ia;
-                ia = (_e209 + 1i);
+                let _e202 = is;
+                is = (_e202 + 1i);
             }
         }
-        let _e213 = evaluated;
-        let _e218 = sum;
-        sum = (_e218 + (w * max((1f - _e213), 0f)));
+        let lo = max((ca / vec2(res_a)), vec2(0f));
+        let hi = max(min(((ca + vec2(2f)) / vec2(res_a)), vec2(1f)), lo);
+        let _e222 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        let _e226 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        let window = (_e222 * _e226);
+        let _e228 = evaluated;
+        let _e234 = sum;
+        sum = (_e234 + (w * (_e228 + max((inside - window), 0f))));
         continuing {
-            let _e220 = m_1;
-            m_1 = (_e220 + 1i);
+            let _e236 = m_1;
+            m_1 = (_e236 + 1i);
         }
     }
-    let _e223 = sum;
-    return ((_e223 * jac) / 3.1415927f);
+    let _e239 = sum;
+    return ((_e239 * jac) / 3.1415927f);
 }
 
-fn lighting(s_7: Surface, b_4: Brdf, l_1: Light) -> vec3<f32> {
+fn lighting(s_9: Surface, b_4: Brdf, l_1: Light) -> vec3<f32> {
     var d_1: f32;
     var color: vec3<f32>;
 
-    let nl_3 = saturate(dot(s_7.normal, l_1.direction));
-    let _e11 = safe_normalize((l_1.direction + s_7.view));
+    let nl_3 = saturate(dot(s_9.normal, l_1.direction));
+    let _e11 = safe_normalize((l_1.direction + s_9.view));
     let lh_3 = saturate(dot(l_1.direction, _e11));
-    let _e20 = surface_tangent(s_7, vec2<f32>(1f, 0f));
-    let bt = cross(s_7.normal, _e20);
+    let _e20 = surface_tangent(s_9, vec2<f32>(1f, 0f));
+    let bt = cross(s_9.normal, _e20);
     let _e26 = material.flake_f0_;
     let _e30 = material.flake_f0_;
     let _e34 = pow5_((1f - lh_3));
-    let f = (_e26 + ((1f - _e30) * _e34));
+    let f_1 = (_e26 + ((1f - _e30) * _e34));
     let _e41 = material.flake_roughness;
     let _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
-    let duv_dx = dpdx(s_7.uv);
-    let duv_dy = dpdy(s_7.uv);
+    let duv_dx = dpdx(s_9.uv);
+    let duv_dy = dpdy(s_9.uv);
     d_1 = 0f;
     let _e54 = material.flake_color;
     color = _e54.xyz;
-    let ht = vec3<f32>(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_7.normal));
-    let _e65 = glinty_ndf(ht, s_7.uv, vec4<f32>(duv_dx, duv_dy));
+    let ht = vec3<f32>(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_9.normal));
+    let _e65 = glinty_ndf(ht, s_9.uv, vec4<f32>(duv_dx, duv_dy));
     d_1 = _e65;
     let _e71 = material.flake_intensity;
     let _e73 = color;
     let _e75 = d_1;
-    return ((((((((s_7.custom.w * _e71) * _e73) * _e75) * _e42) * f) * 3.1415927f) * nl_3) * l_1.color);
+    return ((((((((s_9.custom.w * _e71) * _e73) * _e75) * _e42) * f_1) * 3.1415927f) * nl_3) * l_1.color);
 }
 
-fn direct(s_8: Surface, b_5: Brdf, l_2: Light) -> vec3<f32> {
-    let _e5 = safe_normalize((l_2.direction + s_8.view));
-    let nl_4 = saturate(dot(s_8.normal, l_2.direction));
+fn direct(s_10: Surface, b_5: Brdf, l_2: Light) -> vec3<f32> {
+    let _e5 = safe_normalize((l_2.direction + s_10.view));
+    let nl_4 = saturate(dot(s_10.normal, l_2.direction));
     let lh_4 = saturate(dot(l_2.direction, _e5));
     let _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
     let diffuse_term = (_e20 * nl_4);
-    let _e31 = specular(s_8, b_5, l_2);
-    let _e36 = lighting(s_8, b_5, l_2);
+    let _e31 = specular(s_10, b_5, l_2);
+    let _e36 = lighting(s_10, b_5, l_2);
     return ((((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
@@ -604,67 +697,67 @@ fn fresnel_lerp(f0_1: vec3<f32>, f90_: vec3<f32>, cos_theta_1: f32) -> vec3<f32>
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-fn ambient_fresnel(s_9: Surface, b_6: Brdf, grazing: f32) -> vec3<f32> {
+fn ambient_fresnel(s_11: Surface, b_6: Brdf, grazing: f32) -> vec3<f32> {
     let _e6 = fresnel_lerp(b_6.specular_color, vec3(grazing), b_6.nv);
     return _e6;
 }
 
-fn indirect(s_10: Surface, b_7: Brdf) -> vec3<f32> {
+fn indirect(s_12: Surface, b_7: Brdf) -> vec3<f32> {
     let _e2 = frame.ambient;
-    let _e5 = shade_sh9_(s_10.normal);
-    let gi_diffuse = ((_e2 + _e5) * s_10.occlusion);
-    let r_1 = reflect(-(s_10.view), s_10.normal);
+    let _e5 = shade_sh9_(s_12.normal);
+    let gi_diffuse = ((_e2 + _e5) * s_12.occlusion);
+    let r_1 = reflect(-(s_12.view), s_12.normal);
     let _e18 = environment_radiance(r_1, b_7.perceptual_roughness);
-    let gi_specular = (_e18 * s_10.occlusion);
+    let gi_specular = (_e18 * s_12.occlusion);
     let surface_reduction = (1f / ((b_7.roughness * b_7.roughness) + 1f));
-    let grazing_1 = saturate((s_10.smoothness + (1f - b_7.one_minus_reflectivity)));
-    let _e45 = ambient_fresnel(s_10, b_7, grazing_1);
+    let grazing_1 = saturate((s_12.smoothness + (1f - b_7.one_minus_reflectivity)));
+    let _e45 = ambient_fresnel(s_12, b_7, grazing_1);
     return ((b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
-fn shade(s_11: Surface) -> vec4<f32> {
+fn shade(s_13: Surface) -> vec4<f32> {
     var color_1: vec3<f32>;
-    var i: i32;
+    var i_2: i32;
     var alpha: f32;
 
-    let _e1 = brdf_terms(s_11);
+    let _e1 = brdf_terms(s_13);
     let _e6 = frame.main_light_direction;
     let _e9 = frame.main_light_color;
-    let _e11 = direct(s_11, _e1, Light(_e6, _e9));
+    let _e11 = direct(s_13, _e1, Light(_e6, _e9));
     color_1 = _e11;
-    i = 0i;
+    i_2 = 0i;
     loop {
-        let _e14 = i;
+        let _e14 = i_2;
         if (_e14 < 4i) {
         } else {
             break;
         }
-        let _e17 = i;
+        let _e17 = i_2;
         let _e21 = frame.point_light_count;
         if (u32(_e17) < _e21) {
-            let _e25 = i;
+            let _e25 = i_2;
             let _e28 = frame.point_lights[_e25].position;
-            let to_light = (_e28 - s_11.position);
+            let to_light = (_e28 - s_13.position);
             let dist_1 = length(to_light);
-            let _e35 = i;
+            let _e35 = i_2;
             let _e38 = frame.point_lights[_e35].range;
             let _e39 = point_attenuation(dist_1, _e38);
-            let _e47 = i;
+            let _e47 = i_2;
             let _e50 = frame.point_lights[_e47].color;
-            let _e53 = direct(s_11, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
+            let _e53 = direct(s_13, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
             let _e54 = color_1;
             color_1 = (_e54 + _e53);
         }
         continuing {
-            let _e56 = i;
-            i = (_e56 + 1i);
+            let _e56 = i_2;
+            i_2 = (_e56 + 1i);
         }
     }
-    let _e60 = indirect(s_11, _e1);
+    let _e60 = indirect(s_13, _e1);
     let _e61 = color_1;
     color_1 = (_e61 + _e60);
     let _e65 = color_1;
-    color_1 = (_e65 + s_11.emission);
+    color_1 = (_e65 + s_13.emission);
     alpha = 1f;
     let _e69 = color_1;
     let _e70 = alpha;
@@ -672,27 +765,27 @@ fn shade(s_11: Surface) -> vec4<f32> {
 }
 
 fn fragment_main(input_4: Varyings) -> vec4<f32> {
-    var s_12: Surface;
+    var s_14: Surface;
     var kernel_1: f32;
 
     let _e2 = standard_surface(input_4);
-    s_12 = _e2;
+    s_14 = _e2;
     kernel_1 = 0f;
     let _e7 = material.specular_aa;
     if (_e7 > 0f) {
-        let _e11 = s_12.normal;
+        let _e11 = s_14.normal;
         let _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface((&s_12));
+    surface((&s_14));
     let _e13 = kernel_1;
     if (_e13 > 0f) {
-        let _e18 = s_12.smoothness;
+        let _e18 = s_14.smoothness;
         let _e19 = kernel_1;
         let _e20 = widened_smoothness(_e18, _e19);
-        s_12.smoothness = _e20;
+        s_14.smoothness = _e20;
     }
-    let _e21 = s_12;
+    let _e21 = s_14;
     let _e22 = shade(_e21);
     let _e25 = frame.debug_output;
     if (_e25 == 1u) {
@@ -700,12 +793,12 @@ fn fragment_main(input_4: Varyings) -> vec4<f32> {
     }
     let _e34 = frame.debug_output;
     if (_e34 == 2u) {
-        let _e38 = s_12.albedo;
+        let _e38 = s_14.albedo;
         return vec4<f32>(_e38, 1f);
     }
     let _e43 = frame.debug_output;
     if (_e43 == 3u) {
-        let _e47 = s_12.normal;
+        let _e47 = s_14.normal;
         return vec4<f32>(((_e47 * 0.5f) + vec3(0.5f)), 1f);
     }
     return _e22;

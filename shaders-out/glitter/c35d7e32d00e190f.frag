@@ -1,8 +1,4 @@
-#version 300 es
-
-precision highp float;
-precision highp int;
-
+#version 450 core
 struct DrawUniforms {
     mat4x4 model;
     mat4x4 normal_matrix;
@@ -121,22 +117,24 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
+layout(std140, binding = 0) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
 
-layout(std140) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
+layout(std140, binding = 1) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
 
-uniform highp sampler2D _group_1_binding_1_fs;
+layout(binding = 1) uniform sampler2D _group_1_binding_1_fs;
 
-uniform highp sampler2D _group_1_binding_7_fs;
+layout(binding = 4) uniform sampler2D _group_1_binding_7_fs;
 
-uniform highp sampler2D _group_0_binding_1_fs;
+layout(binding = 9) uniform sampler2D _group_1_binding_17_fs;
 
-smooth in vec3 _vs2fs_location0;
-smooth in vec3 _vs2fs_location1;
-smooth in vec4 _vs2fs_location2;
-smooth in vec2 _vs2fs_location3;
-smooth in vec2 _vs2fs_location4;
-smooth in float _vs2fs_location5;
+layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
+
+layout(location = 0) smooth in vec3 _vs2fs_location0;
+layout(location = 1) smooth in vec3 _vs2fs_location1;
+layout(location = 2) smooth in vec4 _vs2fs_location2;
+layout(location = 3) smooth in vec2 _vs2fs_location3;
+layout(location = 4) smooth in vec2 _vs2fs_location4;
+layout(location = 5) smooth in float _vs2fs_location5;
 layout(location = 0) out vec4 _fs2p_location0;
 
 void vertex(inout Vertex v) {
@@ -215,8 +213,11 @@ float specular_aa_kernel(vec3 n_1) {
 void surface(inout Surface s_1) {
     float mask = 0.0;
     mask = 1.0;
-    float _e7 = mask;
-    s_1.custom = vec4(0.0, 0.0, 0.0, _e7);
+    vec2 _e6 = s_1.uv;
+    vec4 _e7 = texture(_group_1_binding_17_fs, vec2(_e6));
+    mask = _e7.x;
+    float _e14 = mask;
+    s_1.custom = vec4(0.0, 0.0, 0.0, _e14);
     return;
 }
 
@@ -305,6 +306,19 @@ vec3 surface_tangent(Surface s_5, vec2 dir) {
     return _e18;
 }
 
+float erf_approx(float x_1) {
+    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
+    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
+    return ((x_1 >= 0.0) ? y : -(y));
+}
+
+float gauss_mass(float m, float s_6, float a, float b_3) {
+    float k = (1.0 / (sqrt(2.0) * s_6));
+    float _e11 = erf_approx(((b_3 - m) * k));
+    float _e16 = erf_approx(((a - m) * k));
+    return (0.5 * (_e11 - _e16));
+}
+
 uvec3 pcg3d(uvec3 seed) {
     uvec3 v_3 = uvec3(0u);
     v_3 = ((seed * 1664525u) + uvec3(1013904223u));
@@ -339,9 +353,91 @@ uvec3 pcg3d(uvec3 seed) {
     return _e61;
 }
 
-vec3 cell_random(vec2 cell, uint stream) {
-    ivec2 c = ivec2(int(cell.x), int(cell.y));
-    uvec3 _e13 = pcg3d(uvec3(uint(c.x), uint(c.y), stream));
+uint glint_scramble(ivec2 cell, int level) {
+    uvec3 _e11 = pcg3d(uvec3(uint(cell.x), uint(cell.y), (uint(level) + 101u)));
+    return (_e11.x >> 30u);
+}
+
+vec2 glint_offset(ivec2 s_7, int level_1) {
+    vec2 offset = vec2(0.0);
+    float scale = 0.0;
+    int i = 0;
+    offset = vec2(0.0);
+    scale = 0.5;
+    i = 0;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            int _e62 = i;
+            i = (_e62 + 1);
+        }
+        loop_init = false;
+        int _e7 = i;
+        if ((_e7 < 12)) {
+        } else {
+            break;
+        }
+        int _e13 = i;
+        int j = ((level_1 + 1) + _e13);
+        if ((j > 12)) {
+            break;
+        }
+        int _e19 = i;
+        int _e24 = i;
+        ivec2 below = ivec2((s_7.x >> uint(_e19)), (s_7.y >> uint(_e24)));
+        ivec2 ancestor = ivec2((below.x >> 1u), (below.y >> 1u));
+        uint q = (uint((below.x & 1)) | (uint((below.y & 1)) << 1u));
+        uint _e46 = glint_scramble(ancestor, j);
+        uint d_4 = (q ^ _e46);
+        float _e55 = scale;
+        vec2 _e57 = offset;
+        offset = (_e57 + (vec2(float((d_4 & 1u)), float((d_4 >> 1u))) * _e55));
+        float _e60 = scale;
+        scale = (_e60 * 0.5);
+    }
+    vec2 _e65 = offset;
+    float _e66 = scale;
+    return (_e65 + vec2(_e66));
+}
+
+ivec2 glint_facet_cell(ivec2 s_8, ivec2 c, int level_2) {
+    ivec2 cell_1 = ivec2(0);
+    int i_1 = 0;
+    cell_1 = s_8;
+    i_1 = 0;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            int _e43 = i_1;
+            i_1 = (_e43 + 1);
+        }
+        loop_init_1 = false;
+        int _e4 = i_1;
+        if ((_e4 < 12)) {
+        } else {
+            break;
+        }
+        int _e8 = i_1;
+        int j_1 = (level_2 - _e8);
+        if ((j_1 <= 0)) {
+            break;
+        }
+        int _e12 = i_1;
+        uint bit = uint(_e12);
+        uint digit = (uint(((c.x >> bit) & 1)) | (uint(((c.y >> bit) & 1)) << 1u));
+        ivec2 _e29 = cell_1;
+        uint _e30 = glint_scramble(_e29, j_1);
+        uint q_1 = (digit ^ _e30);
+        ivec2 _e32 = cell_1;
+        cell_1 = ((_e32 * 2) + ivec2(int((q_1 & 1u)), int((q_1 >> 1u))));
+    }
+    ivec2 _e46 = cell_1;
+    return _e46;
+}
+
+vec3 cell_random(vec2 cell_2, uint stream) {
+    ivec2 c_1 = ivec2(int(cell_2.x), int(cell_2.y));
+    uvec3 _e13 = pcg3d(uvec3(uint(c_1.x), uint(c_1.y), stream));
     return (vec3((_e13 >> uvec3(8u))) * (1.0 / 16777216.0));
 }
 
@@ -349,25 +445,12 @@ float gauss2_(vec2 d, float var) {
     return (exp((-(dot(d, d)) / (2.0 * var))) / ((2.0 * 3.1415927) * var));
 }
 
-float erf_approx(float x_1) {
-    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
-    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
-    return ((x_1 >= 0.0) ? y : -(y));
-}
-
-float gauss_mass(float m, float s_6, float a, float b_3) {
-    float k = (1.0 / (sqrt(2.0) * s_6));
-    float _e11 = erf_approx(((b_3 - m) * k));
-    float _e16 = erf_approx(((a - m) * k));
-    return (0.5 * (_e11 - _e16));
-}
-
 float glinty_ndf(vec3 h, vec2 uv, vec4 footprint) {
     float sum = 0.0;
     int m_1 = 0;
     float evaluated = 0.0;
-    int ia = 0;
     int is = 0;
+    int ia = 0;
     float _e2 = _group_1_binding_0_fs.flake_spread;
     float a_1 = max(_e2, 0.05);
     vec3 hemi = vec3((h.x / a_1), (h.y / a_1), max(h.z, 0.0001));
@@ -381,127 +464,133 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint) {
     vec2 j0_ = (footprint.xy * _e45);
     float _e51 = _group_1_binding_0_fs.filter_size;
     vec2 j1_ = (footprint.zw * _e51);
-    float lod = max(log2(max(max(length((res * j0_)), length((res * j1_))), 1e-6)), 0.0);
+    float lod = clamp(log2(max(max(length((res * j0_)), length((res * j1_))), 1e-6)), 0.0, float((12 - 1)));
     float var_s_uv = ((max(dot(j0_, j0_), dot(j1_, j1_)) * 0.25) + 1e-12);
+    float _e76 = _group_1_binding_0_fs.flake_roughness;
+    float _e80 = _group_1_binding_0_fs.flake_roughness;
+    float var_a = max((((jac * _e76) * _e80) * 0.25), 1e-8);
+    float sd = sqrt(var_a);
+    float _e90 = gauss_mass(xa.x, sd, 0.0, 1.0);
+    float _e94 = gauss_mass(xa.y, sd, 0.0, 1.0);
+    float inside = (_e90 * _e94);
     sum = 0.0;
     m_1 = 0;
-    bool loop_init = true;
+    bool loop_init_2 = true;
     while(true) {
-        if (!loop_init) {
-            int _e220 = m_1;
-            m_1 = (_e220 + 1);
+        if (!loop_init_2) {
+            int _e236 = m_1;
+            m_1 = (_e236 + 1);
         }
-        loop_init = false;
-        int _e74 = m_1;
-        if ((_e74 < 2)) {
+        loop_init_2 = false;
+        int _e100 = m_1;
+        if ((_e100 < 2)) {
         } else {
             break;
         }
-        int _e78 = m_1;
-        float level = (floor(lod) + float(_e78));
-        float w = (1.0 - abs((lod - level)));
-        float res_s = (res * exp2(-(level)));
-        float res_a = max(exp2(level), 1.0);
-        float _e93 = _group_1_binding_0_fs.flake_roughness;
-        float _e97 = _group_1_binding_0_fs.flake_roughness;
-        float var_a = max((((jac * _e93) * _e97) * 0.25), 1e-8);
-        vec2 ca = floor((xa * res_a));
+        int _e104 = m_1;
+        float level_3 = (floor(lod) + float(_e104));
+        float w = (1.0 - abs((lod - level_3)));
+        int li = int(level_3);
+        float res_s = (res * exp2(-(level_3)));
+        float res_a = exp2(level_3);
+        vec2 ca = floor(((xa * res_a) - vec2(0.5)));
         vec2 cs = floor(((uv * res_s) - vec2(0.5)));
         evaluated = 0.0;
-        ia = 0;
-        bool loop_init_1 = true;
+        is = 0;
+        bool loop_init_3 = true;
         while(true) {
-            if (!loop_init_1) {
-                int _e209 = ia;
-                ia = (_e209 + 1);
+            if (!loop_init_3) {
+                int _e202 = is;
+                is = (_e202 + 1);
             }
-            loop_init_1 = false;
-            int _e115 = ia;
-            if ((_e115 < 4)) {
+            loop_init_3 = false;
+            int _e131 = is;
+            if ((_e131 < 4)) {
             } else {
                 break;
             }
-            int _e118 = ia;
-            int _e122 = ia;
-            vec2 cell_a = (ca + vec2(float((_e118 % 2)), float((_e122 / 2))));
-            is = 0;
-            bool loop_init_2 = true;
+            int _e134 = is;
+            int _e138 = is;
+            ivec2 cell_s = ivec2((cs + vec2(float((_e134 % 2)), float((_e138 / 2)))));
+            vec2 _e145 = glint_offset(cell_s, li);
+            ia = 0;
+            bool loop_init_4 = true;
             while(true) {
-                if (!loop_init_2) {
-                    int _e186 = is;
-                    is = (_e186 + 1);
+                if (!loop_init_4) {
+                    int _e199 = ia;
+                    ia = (_e199 + 1);
                 }
-                loop_init_2 = false;
-                int _e130 = is;
-                if ((_e130 < 4)) {
+                loop_init_4 = false;
+                int _e148 = ia;
+                if ((_e148 < 4)) {
                 } else {
                     break;
                 }
-                int _e133 = is;
-                int _e137 = is;
-                vec2 cell_s = (cs + vec2(float((_e133 % 2)), float((_e137 / 2))));
-                vec2 seed_1 = (((cell_s * 4096.0) + cell_a) + vec2((level * 131.0)));
-                vec3 _e151 = cell_random(seed_1, 11u);
-                vec3 _e153 = cell_random(seed_1, 13u);
-                vec2 gs = ((cell_s + _e151.xy) / vec2(res_s));
-                vec2 ga = (((cell_a + _e153.xy) - vec2(0.5)) / vec2(res_a));
-                float keep = smoothstep((_e151.z - 0.1), (_e151.z + 0.1), w);
-                float _e173 = gauss2_((xa - ga), var_a);
-                float _e180 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                float _e184 = sum;
-                sum = (_e184 + (((keep * _e173) * _e180) / (res_a * res_a)));
+                int _e151 = ia;
+                int _e155 = ia;
+                vec2 cell_a = (ca + vec2(float((_e151 % 2)), float((_e155 / 2))));
+                if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
+                    ivec2 _e175 = glint_facet_cell(cell_s, ivec2(cell_a), li);
+                    vec2 f = vec2(_e175);
+                    vec3 _e178 = cell_random(f, 11u);
+                    vec2 gs = ((f + _e178.xy) / vec2(res));
+                    vec2 ga = ((cell_a + _e145) / vec2(res_a));
+                    float _e187 = gauss2_((xa - ga), var_a);
+                    float _e193 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e197 = evaluated;
+                    evaluated = (_e197 + ((_e187 * _e193) / (res_a * res_a)));
+                }
             }
-            vec2 lo = ((ca - vec2(0.5)) / vec2(res_a));
-            vec2 hi = ((ca + vec2(1.5)) / vec2(res_a));
-            float sd = sqrt(var_a);
-            float _e203 = gauss_mass(xa.x, sd, lo.x, hi.x);
-            float _e207 = gauss_mass(xa.y, sd, lo.y, hi.y);
-            evaluated = (_e203 * _e207);
         }
-        float _e213 = evaluated;
-        float _e218 = sum;
-        sum = (_e218 + (w * max((1.0 - _e213), 0.0)));
+        vec2 lo = max((ca / vec2(res_a)), vec2(0.0));
+        vec2 hi = max(min(((ca + vec2(2.0)) / vec2(res_a)), vec2(1.0)), lo);
+        float _e222 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e226 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e222 * _e226);
+        float _e228 = evaluated;
+        float _e234 = sum;
+        sum = (_e234 + (w * (_e228 + max((inside - window), 0.0))));
     }
-    float _e223 = sum;
-    return ((_e223 * jac) / 3.1415927);
+    float _e239 = sum;
+    return ((_e239 * jac) / 3.1415927);
 }
 
-vec3 lighting(Surface s_7, Brdf b_4, Light l_1) {
+vec3 lighting(Surface s_9, Brdf b_4, Light l_1) {
     float d_1 = 0.0;
     vec3 color = vec3(0.0);
-    float nl_3 = clamp(dot(s_7.normal, l_1.direction), 0.0, 1.0);
-    vec3 _e11 = safe_normalize((l_1.direction + s_7.view));
+    float nl_3 = clamp(dot(s_9.normal, l_1.direction), 0.0, 1.0);
+    vec3 _e11 = safe_normalize((l_1.direction + s_9.view));
     float lh_3 = clamp(dot(l_1.direction, _e11), 0.0, 1.0);
-    vec3 _e20 = surface_tangent(s_7, vec2(1.0, 0.0));
-    vec3 bt = cross(s_7.normal, _e20);
+    vec3 _e20 = surface_tangent(s_9, vec2(1.0, 0.0));
+    vec3 bt = cross(s_9.normal, _e20);
     float _e26 = _group_1_binding_0_fs.flake_f0_;
     float _e30 = _group_1_binding_0_fs.flake_f0_;
     float _e34 = pow5_((1.0 - lh_3));
-    float f = (_e26 + ((1.0 - _e30) * _e34));
+    float f_1 = (_e26 + ((1.0 - _e30) * _e34));
     float _e41 = _group_1_binding_0_fs.flake_roughness;
     float _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
-    vec2 duv_dx = dFdx(s_7.uv);
-    vec2 duv_dy = dFdy(s_7.uv);
+    vec2 duv_dx = dFdx(s_9.uv);
+    vec2 duv_dy = dFdy(s_9.uv);
     d_1 = 0.0;
     vec4 _e54 = _group_1_binding_0_fs.flake_color;
     color = _e54.xyz;
-    vec3 ht = vec3(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_7.normal));
-    float _e65 = glinty_ndf(ht, s_7.uv, vec4(duv_dx, duv_dy));
+    vec3 ht = vec3(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_9.normal));
+    float _e65 = glinty_ndf(ht, s_9.uv, vec4(duv_dx, duv_dy));
     d_1 = _e65;
     float _e71 = _group_1_binding_0_fs.flake_intensity;
     vec3 _e73 = color;
     float _e75 = d_1;
-    return ((((((((s_7.custom.w * _e71) * _e73) * _e75) * _e42) * f) * 3.1415927) * nl_3) * l_1.color);
+    return ((((((((s_9.custom.w * _e71) * _e73) * _e75) * _e42) * f_1) * 3.1415927) * nl_3) * l_1.color);
 }
 
-vec3 direct(Surface s_8, Brdf b_5, Light l_2) {
-    vec3 _e5 = safe_normalize((l_2.direction + s_8.view));
-    float nl_4 = clamp(dot(s_8.normal, l_2.direction), 0.0, 1.0);
+vec3 direct(Surface s_10, Brdf b_5, Light l_2) {
+    vec3 _e5 = safe_normalize((l_2.direction + s_10.view));
+    float nl_4 = clamp(dot(s_10.normal, l_2.direction), 0.0, 1.0);
     float lh_4 = clamp(dot(l_2.direction, _e5), 0.0, 1.0);
     float _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
     float diffuse_term = (_e20 * nl_4);
-    vec3 _e31 = specular(s_8, b_5, l_2);
-    vec3 _e36 = lighting(s_8, b_5, l_2);
+    vec3 _e31 = specular(s_10, b_5, l_2);
+    vec3 _e36 = lighting(s_10, b_5, l_2);
     return ((((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
@@ -548,68 +637,68 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_9, Brdf b_6, float grazing) {
+vec3 ambient_fresnel(Surface s_11, Brdf b_6, float grazing) {
     vec3 _e6 = fresnel_lerp(b_6.specular_color, vec3(grazing), b_6.nv);
     return _e6;
 }
 
-vec3 indirect(Surface s_10, Brdf b_7) {
+vec3 indirect(Surface s_12, Brdf b_7) {
     vec3 _e2 = _group_0_binding_0_fs.ambient;
-    vec3 _e5 = shade_sh9_(s_10.normal);
-    vec3 gi_diffuse = ((_e2 + _e5) * s_10.occlusion);
-    vec3 r_1 = reflect(-(s_10.view), s_10.normal);
+    vec3 _e5 = shade_sh9_(s_12.normal);
+    vec3 gi_diffuse = ((_e2 + _e5) * s_12.occlusion);
+    vec3 r_1 = reflect(-(s_12.view), s_12.normal);
     vec3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness);
-    vec3 gi_specular = (_e18 * s_10.occlusion);
+    vec3 gi_specular = (_e18 * s_12.occlusion);
     float surface_reduction = (1.0 / ((b_7.roughness * b_7.roughness) + 1.0));
-    float grazing_1 = clamp((s_10.smoothness + (1.0 - b_7.one_minus_reflectivity)), 0.0, 1.0);
-    vec3 _e45 = ambient_fresnel(s_10, b_7, grazing_1);
+    float grazing_1 = clamp((s_12.smoothness + (1.0 - b_7.one_minus_reflectivity)), 0.0, 1.0);
+    vec3 _e45 = ambient_fresnel(s_12, b_7, grazing_1);
     return ((b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
-vec4 shade(Surface s_11) {
+vec4 shade(Surface s_13) {
     vec3 color_1 = vec3(0.0);
-    int i = 0;
+    int i_2 = 0;
     float alpha = 0.0;
-    Brdf _e1 = brdf_terms(s_11);
+    Brdf _e1 = brdf_terms(s_13);
     vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
     vec3 _e9 = _group_0_binding_0_fs.main_light_color;
-    vec3 _e11 = direct(s_11, _e1, Light(_e6, _e9));
+    vec3 _e11 = direct(s_13, _e1, Light(_e6, _e9));
     color_1 = _e11;
-    i = 0;
-    bool loop_init_3 = true;
+    i_2 = 0;
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_3) {
-            int _e56 = i;
-            i = (_e56 + 1);
+        if (!loop_init_5) {
+            int _e56 = i_2;
+            i_2 = (_e56 + 1);
         }
-        loop_init_3 = false;
-        int _e14 = i;
+        loop_init_5 = false;
+        int _e14 = i_2;
         if ((_e14 < 4)) {
         } else {
             break;
         }
-        int _e17 = i;
+        int _e17 = i_2;
         uint _e21 = _group_0_binding_0_fs.point_light_count;
         if ((uint(_e17) < _e21)) {
-            int _e25 = i;
+            int _e25 = i_2;
             vec3 _e28 = _group_0_binding_0_fs.point_lights[_e25].position;
-            vec3 to_light = (_e28 - s_11.position);
+            vec3 to_light = (_e28 - s_13.position);
             float dist_1 = length(to_light);
-            int _e35 = i;
+            int _e35 = i_2;
             float _e38 = _group_0_binding_0_fs.point_lights[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
-            int _e47 = i;
+            int _e47 = i_2;
             vec3 _e50 = _group_0_binding_0_fs.point_lights[_e47].color;
-            vec3 _e53 = direct(s_11, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
+            vec3 _e53 = direct(s_13, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
             vec3 _e54 = color_1;
             color_1 = (_e54 + _e53);
         }
     }
-    vec3 _e60 = indirect(s_11, _e1);
+    vec3 _e60 = indirect(s_13, _e1);
     vec3 _e61 = color_1;
     color_1 = (_e61 + _e60);
     vec3 _e65 = color_1;
-    color_1 = (_e65 + s_11.emission);
+    color_1 = (_e65 + s_13.emission);
     alpha = 1.0;
     vec3 _e69 = color_1;
     float _e70 = alpha;
@@ -617,26 +706,26 @@ vec4 shade(Surface s_11) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_12 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
+    Surface s_14 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     float kernel_1 = 0.0;
     Surface _e2 = standard_surface(input_4);
-    s_12 = _e2;
+    s_14 = _e2;
     kernel_1 = 0.0;
     float _e7 = _group_1_binding_0_fs.specular_aa;
     if ((_e7 > 0.0)) {
-        vec3 _e11 = s_12.normal;
+        vec3 _e11 = s_14.normal;
         float _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface(s_12);
+    surface(s_14);
     float _e13 = kernel_1;
     if ((_e13 > 0.0)) {
-        float _e18 = s_12.smoothness;
+        float _e18 = s_14.smoothness;
         float _e19 = kernel_1;
         float _e20 = widened_smoothness(_e18, _e19);
-        s_12.smoothness = _e20;
+        s_14.smoothness = _e20;
     }
-    Surface _e21 = s_12;
+    Surface _e21 = s_14;
     vec4 _e22 = shade(_e21);
     uint _e25 = _group_0_binding_0_fs.debug_output;
     if ((_e25 == 1u)) {
@@ -644,12 +733,12 @@ vec4 fragment_main(Varyings input_4) {
     }
     uint _e34 = _group_0_binding_0_fs.debug_output;
     if ((_e34 == 2u)) {
-        vec3 _e38 = s_12.albedo;
+        vec3 _e38 = s_14.albedo;
         return vec4(_e38, 1.0);
     }
     uint _e43 = _group_0_binding_0_fs.debug_output;
     if ((_e43 == 3u)) {
-        vec3 _e47 = s_12.normal;
+        vec3 _e47 = s_14.normal;
         return vec4(((_e47 * 0.5) + vec3(0.5)), 1.0);
     }
     return _e22;

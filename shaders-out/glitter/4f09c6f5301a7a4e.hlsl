@@ -163,8 +163,6 @@ StructuredBuffer<uint> nagaGroup1SamplerIndexArray : register(t64, space1);
 static const SamplerState albedo_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[1]];
 Texture2D<float4> occlusion_map : register(t7, space1);
 static const SamplerState occlusion_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[4]];
-Texture2D<float4> glitter_mask : register(t17, space1);
-static const SamplerState glitter_mask_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[9]];
 Texture2D<float4> environment : register(t1);
 StructuredBuffer<uint> nagaGroup0SamplerIndexArray : register(t64, space0);
 static const SamplerState environment_sampler = nagaSamplerHeap[nagaGroup0SamplerIndexArray[1]];
@@ -337,11 +335,8 @@ void surface(inout Surface s_1)
     float mask = (float)0;
 
     mask = 1.0;
-    float2 _e6 = s_1.uv;
-    float4 _e7 = glitter_mask.Sample(glitter_mask_sampler, _e6);
-    mask = _e7.x;
-    float _e14 = mask;
-    s_1.custom = float4(0.0, 0.0, 0.0, _e14);
+    float _e7 = mask;
+    s_1.custom = float4(0.0, 0.0, 0.0, _e7);
     return;
 }
 
@@ -448,6 +443,21 @@ float3 surface_tangent(Surface s_5, float2 dir)
     return _e18;
 }
 
+float erf_approx(float x_1)
+{
+    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
+    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
+    return ((x_1 >= 0.0) ? y : -(y));
+}
+
+float gauss_mass(float m, float s_6, float a, float b_3)
+{
+    float k = (1.0 / (sqrt(2.0) * s_6));
+    const float _e11 = erf_approx(((b_3 - m) * k));
+    const float _e16 = erf_approx(((a - m) * k));
+    return (0.5 * (_e11 - _e16));
+}
+
 uint3 pcg3d(uint3 seed)
 {
     uint3 v_3 = (uint3)0;
@@ -484,35 +494,113 @@ uint3 pcg3d(uint3 seed)
     return _e61;
 }
 
+uint glint_scramble(int2 cell, int level)
+{
+    const uint3 _e11 = pcg3d(uint3(asuint(cell.x), asuint(cell.y), (asuint(level) + 101u)));
+    return (_e11.x >> 30u);
+}
+
+float2 glint_offset(int2 s_7, int level_1)
+{
+    float2 offset = (float2)0;
+    float scale = (float)0;
+    int i = (int)0;
+
+    offset = (0.0).xx;
+    scale = 0.5;
+    i = int(0);
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            int _e62 = i;
+            i = asint(asuint(_e62) + asuint(int(1)));
+        }
+        loop_init = false;
+        int _e7 = i;
+        if ((_e7 < int(12))) {
+        } else {
+            break;
+        }
+        int _e13 = i;
+        int j = asint(asuint(asint(asuint(level_1) + asuint(int(1)))) + asuint(_e13));
+        if ((j > int(12))) {
+            break;
+        }
+        int _e19 = i;
+        int _e24 = i;
+        int2 below = int2((s_7.x >> uint(_e19)), (s_7.y >> uint(_e24)));
+        int2 ancestor = int2((below.x >> 1u), (below.y >> 1u));
+        uint q = (uint((below.x & int(1))) | (uint((below.y & int(1))) << 1u));
+        const uint _e46 = glint_scramble(ancestor, j);
+        uint d_4 = (q ^ _e46);
+        float _e55 = scale;
+        float2 _e57 = offset;
+        offset = (_e57 + (float2(float((d_4 & 1u)), float((d_4 >> 1u))) * _e55));
+        float _e60 = scale;
+        scale = (_e60 * 0.5);
+    }
+    float2 _e65 = offset;
+    float _e66 = scale;
+    return (_e65 + (_e66).xx);
+}
+
+int2 glint_facet_cell(int2 s_8, int2 c, int level_2)
+{
+    int2 cell_1 = (int2)0;
+    int i_1 = (int)0;
+
+    cell_1 = s_8;
+    i_1 = int(0);
+    uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e43 = i_1;
+            i_1 = asint(asuint(_e43) + asuint(int(1)));
+        }
+        loop_init_1 = false;
+        int _e4 = i_1;
+        if ((_e4 < int(12))) {
+        } else {
+            break;
+        }
+        int _e8 = i_1;
+        int j_1 = asint(asuint(level_2) - asuint(_e8));
+        if ((j_1 <= int(0))) {
+            break;
+        }
+        int _e12 = i_1;
+        uint bit = uint(_e12);
+        uint digit = (uint(((c.x >> bit) & int(1))) | (uint(((c.y >> bit) & int(1))) << 1u));
+        int2 _e29 = cell_1;
+        const uint _e30 = glint_scramble(_e29, j_1);
+        uint q_1 = (digit ^ _e30);
+        int2 _e32 = cell_1;
+        cell_1 = asint(asuint(asint(asuint(_e32) * asuint(int(2)))) + asuint(int2(int((q_1 & 1u)), int((q_1 >> 1u)))));
+    }
+    int2 _e46 = cell_1;
+    return _e46;
+}
+
 int naga_f2i32(float value) {
     return int(clamp(value, -2147483600.0, 2147483500.0));
 }
 
-float3 cell_random(float2 cell, uint stream)
+float3 cell_random(float2 cell_2, uint stream)
 {
-    int2 c = int2(naga_f2i32(cell.x), naga_f2i32(cell.y));
-    const uint3 _e13 = pcg3d(uint3(asuint(c.x), asuint(c.y), stream));
+    int2 c_1 = int2(naga_f2i32(cell_2.x), naga_f2i32(cell_2.y));
+    const uint3 _e13 = pcg3d(uint3(asuint(c_1.x), asuint(c_1.y), stream));
     return (float3((_e13 >> (8u).xxx)) * (1.0 / 16777216.0));
 }
 
 float gauss2_(float2 d, float var)
 {
     return (exp((-(dot(d, d)) / (2.0 * var))) / ((2.0 * 3.1415927) * var));
-}
-
-float erf_approx(float x_1)
-{
-    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
-    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
-    return ((x_1 >= 0.0) ? y : -(y));
-}
-
-float gauss_mass(float m, float s_6, float a, float b_3)
-{
-    float k = (1.0 / (sqrt(2.0) * s_6));
-    const float _e11 = erf_approx(((b_3 - m) * k));
-    const float _e16 = erf_approx(((a - m) * k));
-    return (0.5 * (_e11 - _e16));
 }
 
 int naga_mod(int lhs, int rhs) {
@@ -524,13 +612,17 @@ int naga_div(int lhs, int rhs) {
     return lhs / (((lhs == int(-2147483647 - 1) & rhs == -1) | (rhs == 0)) ? 1 : rhs);
 }
 
+int2 naga_f2i32(float2 value) {
+    return int2(clamp(value, -2147483600.0, 2147483500.0));
+}
+
 float glinty_ndf(float3 h, float2 uv, float4 footprint)
 {
     float sum = (float)0;
     int m_1 = (int)0;
     float evaluated = (float)0;
-    int ia = (int)0;
     int is = (int)0;
+    int ia = (int)0;
 
     float _e2 = material.flake_spread;
     float a_1 = max(_e2, 0.05);
@@ -545,139 +637,145 @@ float glinty_ndf(float3 h, float2 uv, float4 footprint)
     float2 j0_ = (footprint.xy * _e45);
     float _e51 = material.filter_size;
     float2 j1_ = (footprint.zw * _e51);
-    float lod = max(log2(max(max(length((res * j0_)), length((res * j1_))), 1e-6)), 0.0);
+    float lod = clamp(log2(max(max(length((res * j0_)), length((res * j1_))), 1e-6)), 0.0, float(asint(asuint(int(12)) - asuint(int(1)))));
     float var_s_uv = ((max(dot(j0_, j0_), dot(j1_, j1_)) * 0.25) + 1e-12);
+    float _e76 = material.flake_roughness;
+    float _e80 = material.flake_roughness;
+    float var_a = max((((jac * _e76) * _e80) * 0.25), 1e-8);
+    float sd = sqrt(var_a);
+    const float _e90 = gauss_mass(xa.x, sd, 0.0, 1.0);
+    const float _e94 = gauss_mass(xa.y, sd, 0.0, 1.0);
+    float inside = (_e90 * _e94);
     sum = 0.0;
     m_1 = int(0);
-    uint2 loop_bound = uint2(4294967295u, 4294967295u);
-    bool loop_init = true;
+    uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
+    bool loop_init_2 = true;
     while(true) {
-        if (all(loop_bound == uint2(0u, 0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        if (!loop_init) {
-            int _e220 = m_1;
-            m_1 = asint(asuint(_e220) + asuint(int(1)));
+        if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e236 = m_1;
+            m_1 = asint(asuint(_e236) + asuint(int(1)));
         }
-        loop_init = false;
-        int _e74 = m_1;
-        if ((_e74 < int(2))) {
+        loop_init_2 = false;
+        int _e100 = m_1;
+        if ((_e100 < int(2))) {
         } else {
             break;
         }
-        int _e78 = m_1;
-        float level = (floor(lod) + float(_e78));
-        float w = (1.0 - abs((lod - level)));
-        float res_s = (res * exp2(-(level)));
-        float res_a = max(exp2(level), 1.0);
-        float _e93 = material.flake_roughness;
-        float _e97 = material.flake_roughness;
-        float var_a = max((((jac * _e93) * _e97) * 0.25), 1e-8);
-        float2 ca = floor((xa * res_a));
+        int _e104 = m_1;
+        float level_3 = (floor(lod) + float(_e104));
+        float w = (1.0 - abs((lod - level_3)));
+        int li = naga_f2i32(level_3);
+        float res_s = (res * exp2(-(level_3)));
+        float res_a = exp2(level_3);
+        float2 ca = floor(((xa * res_a) - (0.5).xx));
         float2 cs = floor(((uv * res_s) - (0.5).xx));
         evaluated = 0.0;
-        ia = int(0);
-        uint2 loop_bound_1 = uint2(4294967295u, 4294967295u);
-        bool loop_init_1 = true;
+        is = int(0);
+        uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
+        bool loop_init_3 = true;
         while(true) {
-            if (all(loop_bound_1 == uint2(0u, 0u))) { break; }
-            loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-            if (!loop_init_1) {
-                int _e209 = ia;
-                ia = asint(asuint(_e209) + asuint(int(1)));
+            if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
+            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+            if (!loop_init_3) {
+                int _e202 = is;
+                is = asint(asuint(_e202) + asuint(int(1)));
             }
-            loop_init_1 = false;
-            int _e115 = ia;
-            if ((_e115 < int(4))) {
+            loop_init_3 = false;
+            int _e131 = is;
+            if ((_e131 < int(4))) {
             } else {
                 break;
             }
-            int _e118 = ia;
-            int _e122 = ia;
-            float2 cell_a = (ca + float2(float(naga_mod(_e118, int(2))), float(naga_div(_e122, int(2)))));
-            is = int(0);
-            uint2 loop_bound_2 = uint2(4294967295u, 4294967295u);
-            bool loop_init_2 = true;
+            int _e134 = is;
+            int _e138 = is;
+            int2 cell_s = naga_f2i32((cs + float2(float(naga_mod(_e134, int(2))), float(naga_div(_e138, int(2))))));
+            const float2 _e145 = glint_offset(cell_s, li);
+            ia = int(0);
+            uint2 loop_bound_4 = uint2(4294967295u, 4294967295u);
+            bool loop_init_4 = true;
             while(true) {
-                if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    int _e186 = is;
-                    is = asint(asuint(_e186) + asuint(int(1)));
+                if (all(loop_bound_4 == uint2(0u, 0u))) { break; }
+                loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                if (!loop_init_4) {
+                    int _e199 = ia;
+                    ia = asint(asuint(_e199) + asuint(int(1)));
                 }
-                loop_init_2 = false;
-                int _e130 = is;
-                if ((_e130 < int(4))) {
+                loop_init_4 = false;
+                int _e148 = ia;
+                if ((_e148 < int(4))) {
                 } else {
                     break;
                 }
-                int _e133 = is;
-                int _e137 = is;
-                float2 cell_s = (cs + float2(float(naga_mod(_e133, int(2))), float(naga_div(_e137, int(2)))));
-                float2 seed_1 = (((cell_s * 4096.0) + cell_a) + ((level * 131.0)).xx);
-                const float3 _e151 = cell_random(seed_1, 11u);
-                const float3 _e153 = cell_random(seed_1, 13u);
-                float2 gs = ((cell_s + _e151.xy) / (res_s).xx);
-                float2 ga = (((cell_a + _e153.xy) - (0.5).xx) / (res_a).xx);
-                float keep = smoothstep((_e151.z - 0.1), (_e151.z + 0.1), w);
-                const float _e173 = gauss2_((xa - ga), var_a);
-                const float _e180 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                float _e184 = sum;
-                sum = (_e184 + (((keep * _e173) * _e180) / (res_a * res_a)));
+                int _e151 = ia;
+                int _e155 = ia;
+                float2 cell_a = (ca + float2(float(naga_mod(_e151, int(2))), float(naga_div(_e155, int(2)))));
+                if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
+                    const int2 _e175 = glint_facet_cell(cell_s, naga_f2i32(cell_a), li);
+                    float2 f = float2(_e175);
+                    const float3 _e178 = cell_random(f, 11u);
+                    float2 gs = ((f + _e178.xy) / (res).xx);
+                    float2 ga = ((cell_a + _e145) / (res_a).xx);
+                    const float _e187 = gauss2_((xa - ga), var_a);
+                    const float _e193 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e197 = evaluated;
+                    evaluated = (_e197 + ((_e187 * _e193) / (res_a * res_a)));
+                }
             }
-            float2 lo = ((ca - (0.5).xx) / (res_a).xx);
-            float2 hi = ((ca + (1.5).xx) / (res_a).xx);
-            float sd = sqrt(var_a);
-            const float _e203 = gauss_mass(xa.x, sd, lo.x, hi.x);
-            const float _e207 = gauss_mass(xa.y, sd, lo.y, hi.y);
-            evaluated = (_e203 * _e207);
         }
-        float _e213 = evaluated;
-        float _e218 = sum;
-        sum = (_e218 + (w * max((1.0 - _e213), 0.0)));
+        float2 lo = max((ca / (res_a).xx), (0.0).xx);
+        float2 hi = max(min(((ca + (2.0).xx) / (res_a).xx), (1.0).xx), lo);
+        const float _e222 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        const float _e226 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e222 * _e226);
+        float _e228 = evaluated;
+        float _e234 = sum;
+        sum = (_e234 + (w * (_e228 + max((inside - window), 0.0))));
     }
-    float _e223 = sum;
-    return ((_e223 * jac) / 3.1415927);
+    float _e239 = sum;
+    return ((_e239 * jac) / 3.1415927);
 }
 
-float3 lighting(Surface s_7, Brdf b_4, Light l_1)
+float3 lighting(Surface s_9, Brdf b_4, Light l_1)
 {
     float d_1 = (float)0;
     float3 color = (float3)0;
 
-    float nl_3 = saturate(dot(s_7.normal, l_1.direction));
-    const float3 _e11 = safe_normalize((l_1.direction + s_7.view));
+    float nl_3 = saturate(dot(s_9.normal, l_1.direction));
+    const float3 _e11 = safe_normalize((l_1.direction + s_9.view));
     float lh_3 = saturate(dot(l_1.direction, _e11));
-    const float3 _e20 = surface_tangent(s_7, float2(1.0, 0.0));
-    float3 bt = cross(s_7.normal, _e20);
+    const float3 _e20 = surface_tangent(s_9, float2(1.0, 0.0));
+    float3 bt = cross(s_9.normal, _e20);
     float _e26 = material.flake_f0_;
     float _e30 = material.flake_f0_;
     const float _e34 = pow5_((1.0 - lh_3));
-    float f = (_e26 + ((1.0 - _e30) * _e34));
+    float f_1 = (_e26 + ((1.0 - _e30) * _e34));
     float _e41 = material.flake_roughness;
     const float _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
-    float2 duv_dx = ddx(s_7.uv);
-    float2 duv_dy = ddy(s_7.uv);
+    float2 duv_dx = ddx(s_9.uv);
+    float2 duv_dy = ddy(s_9.uv);
     d_1 = 0.0;
     float4 _e54 = material.flake_color;
     color = _e54.xyz;
-    float3 ht = float3(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_7.normal));
-    const float _e65 = glinty_ndf(ht, s_7.uv, float4(duv_dx, duv_dy));
+    float3 ht = float3(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_9.normal));
+    const float _e65 = glinty_ndf(ht, s_9.uv, float4(duv_dx, duv_dy));
     d_1 = _e65;
     float _e71 = material.flake_intensity;
     float3 _e73 = color;
     float _e75 = d_1;
-    return ((((((((s_7.custom.w * _e71) * _e73) * _e75) * _e42) * f) * 3.1415927) * nl_3) * l_1.color);
+    return ((((((((s_9.custom.w * _e71) * _e73) * _e75) * _e42) * f_1) * 3.1415927) * nl_3) * l_1.color);
 }
 
-float3 direct(Surface s_8, Brdf b_5, Light l_2)
+float3 direct(Surface s_10, Brdf b_5, Light l_2)
 {
-    const float3 _e5 = safe_normalize((l_2.direction + s_8.view));
-    float nl_4 = saturate(dot(s_8.normal, l_2.direction));
+    const float3 _e5 = safe_normalize((l_2.direction + s_10.view));
+    float nl_4 = saturate(dot(s_10.normal, l_2.direction));
     float lh_4 = saturate(dot(l_2.direction, _e5));
     const float _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
     float diffuse_term = (_e20 * nl_4);
-    const float3 _e31 = specular(s_8, b_5, l_2);
-    const float3 _e36 = lighting(s_8, b_5, l_2);
+    const float3 _e31 = specular(s_10, b_5, l_2);
+    const float3 _e36 = lighting(s_10, b_5, l_2);
     return ((((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
@@ -729,23 +827,23 @@ float3 fresnel_lerp(float3 f0_1, float3 f90_, float cos_theta_1)
     return lerp(f0_1, f90_, (_e5).xxx);
 }
 
-float3 ambient_fresnel(Surface s_9, Brdf b_6, float grazing)
+float3 ambient_fresnel(Surface s_11, Brdf b_6, float grazing)
 {
     const float3 _e6 = fresnel_lerp(b_6.specular_color, (grazing).xxx, b_6.nv);
     return _e6;
 }
 
-float3 indirect(Surface s_10, Brdf b_7)
+float3 indirect(Surface s_12, Brdf b_7)
 {
     float3 _e2 = frame.ambient;
-    const float3 _e5 = shade_sh9_(s_10.normal);
-    float3 gi_diffuse = ((_e2 + _e5) * s_10.occlusion);
-    float3 r_1 = reflect(-(s_10.view), s_10.normal);
+    const float3 _e5 = shade_sh9_(s_12.normal);
+    float3 gi_diffuse = ((_e2 + _e5) * s_12.occlusion);
+    float3 r_1 = reflect(-(s_12.view), s_12.normal);
     const float3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness);
-    float3 gi_specular = (_e18 * s_10.occlusion);
+    float3 gi_specular = (_e18 * s_12.occlusion);
     float surface_reduction = (1.0 / ((b_7.roughness * b_7.roughness) + 1.0));
-    float grazing_1 = saturate((s_10.smoothness + (1.0 - b_7.one_minus_reflectivity)));
-    const float3 _e45 = ambient_fresnel(s_10, b_7, grazing_1);
+    float grazing_1 = saturate((s_12.smoothness + (1.0 - b_7.one_minus_reflectivity)));
+    const float3 _e45 = ambient_fresnel(s_12, b_7, grazing_1);
     return ((b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
@@ -756,55 +854,55 @@ Light ConstructLight(float3 arg0, float3 arg1) {
     return ret;
 }
 
-float4 shade(Surface s_11)
+float4 shade(Surface s_13)
 {
     float3 color_1 = (float3)0;
-    int i = (int)0;
+    int i_2 = (int)0;
     float alpha = (float)0;
 
-    const Brdf _e1 = brdf_terms(s_11);
+    const Brdf _e1 = brdf_terms(s_13);
     float3 _e6 = frame.main_light_direction;
     float3 _e9 = frame.main_light_color;
-    const float3 _e11 = direct(s_11, _e1, ConstructLight(_e6, _e9));
+    const float3 _e11 = direct(s_13, _e1, ConstructLight(_e6, _e9));
     color_1 = _e11;
-    i = int(0);
-    uint2 loop_bound_3 = uint2(4294967295u, 4294967295u);
-    bool loop_init_3 = true;
+    i_2 = int(0);
+    uint2 loop_bound_5 = uint2(4294967295u, 4294967295u);
+    bool loop_init_5 = true;
     while(true) {
-        if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
-        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-        if (!loop_init_3) {
-            int _e56 = i;
-            i = asint(asuint(_e56) + asuint(int(1)));
+        if (all(loop_bound_5 == uint2(0u, 0u))) { break; }
+        loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+        if (!loop_init_5) {
+            int _e56 = i_2;
+            i_2 = asint(asuint(_e56) + asuint(int(1)));
         }
-        loop_init_3 = false;
-        int _e14 = i;
+        loop_init_5 = false;
+        int _e14 = i_2;
         if ((_e14 < int(4))) {
         } else {
             break;
         }
-        int _e17 = i;
+        int _e17 = i_2;
         uint _e21 = frame.point_light_count;
         if ((uint(_e17) < _e21)) {
-            int _e25 = i;
+            int _e25 = i_2;
             float3 _e28 = frame.point_lights[_e25].position;
-            float3 to_light = (_e28 - s_11.position);
+            float3 to_light = (_e28 - s_13.position);
             float dist_1 = length(to_light);
-            int _e35 = i;
+            int _e35 = i_2;
             float _e38 = frame.point_lights[_e35].range;
             const float _e39 = point_attenuation(dist_1, _e38);
-            int _e47 = i;
+            int _e47 = i_2;
             float3 _e50 = frame.point_lights[_e47].color;
-            const float3 _e53 = direct(s_11, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
+            const float3 _e53 = direct(s_13, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
             float3 _e54 = color_1;
             color_1 = (_e54 + _e53);
         }
     }
-    const float3 _e60 = indirect(s_11, _e1);
+    const float3 _e60 = indirect(s_13, _e1);
     float3 _e61 = color_1;
     color_1 = (_e61 + _e60);
     float3 _e65 = color_1;
-    color_1 = (_e65 + s_11.emission);
+    color_1 = (_e65 + s_13.emission);
     alpha = 1.0;
     float3 _e69 = color_1;
     float _e70 = alpha;
@@ -813,27 +911,27 @@ float4 shade(Surface s_11)
 
 float4 fragment_main(Varyings input_4)
 {
-    Surface s_12 = (Surface)0;
+    Surface s_14 = (Surface)0;
     float kernel_1 = (float)0;
 
     const Surface _e2 = standard_surface(input_4);
-    s_12 = _e2;
+    s_14 = _e2;
     kernel_1 = 0.0;
     float _e7 = material.specular_aa;
     if ((_e7 > 0.0)) {
-        float3 _e11 = s_12.normal;
+        float3 _e11 = s_14.normal;
         const float _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface(s_12);
+    surface(s_14);
     float _e13 = kernel_1;
     if ((_e13 > 0.0)) {
-        float _e18 = s_12.smoothness;
+        float _e18 = s_14.smoothness;
         float _e19 = kernel_1;
         const float _e20 = widened_smoothness(_e18, _e19);
-        s_12.smoothness = _e20;
+        s_14.smoothness = _e20;
     }
-    Surface _e21 = s_12;
+    Surface _e21 = s_14;
     const float4 _e22 = shade(_e21);
     uint _e25 = frame.debug_output;
     if ((_e25 == 1u)) {
@@ -841,12 +939,12 @@ float4 fragment_main(Varyings input_4)
     }
     uint _e34 = frame.debug_output;
     if ((_e34 == 2u)) {
-        float3 _e38 = s_12.albedo;
+        float3 _e38 = s_14.albedo;
         return float4(_e38, 1.0);
     }
     uint _e43 = frame.debug_output;
     if ((_e43 == 3u)) {
-        float3 _e47 = s_12.normal;
+        float3 _e47 = s_14.normal;
         return float4(((_e47 * 0.5) + (0.5).xxx), 1.0);
     }
     return _e22;

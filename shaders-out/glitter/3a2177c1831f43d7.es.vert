@@ -1,4 +1,8 @@
-#version 450 core
+#version 300 es
+
+precision highp float;
+precision highp int;
+
 uniform uint naga_vs_first_instance;
 
 struct DrawUniforms {
@@ -119,21 +123,21 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140, binding = 2) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
+layout(std140) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
 
-layout(std140, binding = 0) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
+layout(std140) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
 
 layout(location = 0) in vec3 _p2vs_location0;
 layout(location = 1) in vec3 _p2vs_location1;
 layout(location = 2) in vec4 _p2vs_location2;
 layout(location = 3) in vec2 _p2vs_location3;
 layout(location = 4) in vec2 _p2vs_location4;
-layout(location = 0) smooth out vec3 _vs2fs_location0;
-layout(location = 1) smooth out vec3 _vs2fs_location1;
-layout(location = 2) smooth out vec4 _vs2fs_location2;
-layout(location = 3) smooth out vec2 _vs2fs_location3;
-layout(location = 4) smooth out vec2 _vs2fs_location4;
-layout(location = 5) smooth out float _vs2fs_location5;
+smooth out vec3 _vs2fs_location0;
+smooth out vec3 _vs2fs_location1;
+smooth out vec4 _vs2fs_location2;
+smooth out vec2 _vs2fs_location3;
+smooth out vec2 _vs2fs_location4;
+smooth out float _vs2fs_location5;
 
 float shell_layer(uint instance) {
     uint _e2 = _group_2_binding_0_vs.shell_count;
@@ -195,14 +199,6 @@ vec3 view_vector(vec3 position) {
     }
     vec3 _e11 = _group_0_binding_0_vs.camera_position;
     return normalize((_e11 - position));
-}
-
-void surface(inout Surface s_1) {
-    float mask = 0.0;
-    mask = 1.0;
-    float _e7 = mask;
-    s_1.custom = vec4(0.0, 0.0, 0.0, _e7);
-    return;
 }
 
 float widened_smoothness(float smoothness, float kernel) {
@@ -290,6 +286,19 @@ vec3 surface_tangent(Surface s_5, vec2 dir) {
     return _e18;
 }
 
+float erf_approx(float x_1) {
+    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
+    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
+    return ((x_1 >= 0.0) ? y : -(y));
+}
+
+float gauss_mass(float m, float s_6, float a, float b_3) {
+    float k = (1.0 / (sqrt(2.0) * s_6));
+    float _e11 = erf_approx(((b_3 - m) * k));
+    float _e16 = erf_approx(((a - m) * k));
+    return (0.5 * (_e11 - _e16));
+}
+
 uvec3 pcg3d(uvec3 seed) {
     uvec3 v_3 = uvec3(0u);
     v_3 = ((seed * 1664525u) + uvec3(1013904223u));
@@ -324,27 +333,96 @@ uvec3 pcg3d(uvec3 seed) {
     return _e61;
 }
 
-vec3 cell_random(vec2 cell, uint stream) {
-    ivec2 c = ivec2(int(cell.x), int(cell.y));
-    uvec3 _e13 = pcg3d(uvec3(uint(c.x), uint(c.y), stream));
+uint glint_scramble(ivec2 cell, int level) {
+    uvec3 _e11 = pcg3d(uvec3(uint(cell.x), uint(cell.y), (uint(level) + 101u)));
+    return (_e11.x >> 30u);
+}
+
+vec2 glint_offset(ivec2 s_7, int level_1) {
+    vec2 offset = vec2(0.0);
+    float scale = 0.0;
+    int i = 0;
+    offset = vec2(0.0);
+    scale = 0.5;
+    i = 0;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            int _e62 = i;
+            i = (_e62 + 1);
+        }
+        loop_init = false;
+        int _e7 = i;
+        if ((_e7 < 12)) {
+        } else {
+            break;
+        }
+        int _e13 = i;
+        int j = ((level_1 + 1) + _e13);
+        if ((j > 12)) {
+            break;
+        }
+        int _e19 = i;
+        int _e24 = i;
+        ivec2 below = ivec2((s_7.x >> uint(_e19)), (s_7.y >> uint(_e24)));
+        ivec2 ancestor = ivec2((below.x >> 1u), (below.y >> 1u));
+        uint q = (uint((below.x & 1)) | (uint((below.y & 1)) << 1u));
+        uint _e46 = glint_scramble(ancestor, j);
+        uint d_4 = (q ^ _e46);
+        float _e55 = scale;
+        vec2 _e57 = offset;
+        offset = (_e57 + (vec2(float((d_4 & 1u)), float((d_4 >> 1u))) * _e55));
+        float _e60 = scale;
+        scale = (_e60 * 0.5);
+    }
+    vec2 _e65 = offset;
+    float _e66 = scale;
+    return (_e65 + vec2(_e66));
+}
+
+ivec2 glint_facet_cell(ivec2 s_8, ivec2 c, int level_2) {
+    ivec2 cell_1 = ivec2(0);
+    int i_1 = 0;
+    cell_1 = s_8;
+    i_1 = 0;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            int _e43 = i_1;
+            i_1 = (_e43 + 1);
+        }
+        loop_init_1 = false;
+        int _e4 = i_1;
+        if ((_e4 < 12)) {
+        } else {
+            break;
+        }
+        int _e8 = i_1;
+        int j_1 = (level_2 - _e8);
+        if ((j_1 <= 0)) {
+            break;
+        }
+        int _e12 = i_1;
+        uint bit = uint(_e12);
+        uint digit = (uint(((c.x >> bit) & 1)) | (uint(((c.y >> bit) & 1)) << 1u));
+        ivec2 _e29 = cell_1;
+        uint _e30 = glint_scramble(_e29, j_1);
+        uint q_1 = (digit ^ _e30);
+        ivec2 _e32 = cell_1;
+        cell_1 = ((_e32 * 2) + ivec2(int((q_1 & 1u)), int((q_1 >> 1u))));
+    }
+    ivec2 _e46 = cell_1;
+    return _e46;
+}
+
+vec3 cell_random(vec2 cell_2, uint stream) {
+    ivec2 c_1 = ivec2(int(cell_2.x), int(cell_2.y));
+    uvec3 _e13 = pcg3d(uvec3(uint(c_1.x), uint(c_1.y), stream));
     return (vec3((_e13 >> uvec3(8u))) * (1.0 / 16777216.0));
 }
 
 float gauss2_(vec2 d, float var) {
     return (exp((-(dot(d, d)) / (2.0 * var))) / ((2.0 * 3.1415927) * var));
-}
-
-float erf_approx(float x_1) {
-    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
-    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
-    return ((x_1 >= 0.0) ? y : -(y));
-}
-
-float gauss_mass(float m, float s_6, float a, float b_3) {
-    float k = (1.0 / (sqrt(2.0) * s_6));
-    float _e11 = erf_approx(((b_3 - m) * k));
-    float _e16 = erf_approx(((a - m) * k));
-    return (0.5 * (_e11 - _e16));
 }
 
 float point_attenuation(float dist, float range) {
@@ -380,7 +458,7 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_9, Brdf b_6, float grazing) {
+vec3 ambient_fresnel(Surface s_11, Brdf b_6, float grazing) {
     vec3 _e6 = fresnel_lerp(b_6.specular_color, vec3(grazing), b_6.nv);
     return _e6;
 }
