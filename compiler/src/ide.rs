@@ -281,6 +281,22 @@ impl Analysis {
         Some((f, best))
     }
 
+    /// The `///` lines right above the item at global span `item`, without their markers.
+    fn doc_comment(&self, item: Span) -> Option<String> {
+        let (file, range) = self.sources.locate(item)?;
+        let text = self.sources.text(file);
+        let above = &text[..text[..range.start].rfind('\n').unwrap_or(0)];
+        let mut lines: Vec<&str> = above
+            .lines()
+            .rev()
+            .map(str::trim)
+            .take_while(|l| l.starts_with("///"))
+            .map(|l| l.trim_start_matches('/').trim())
+            .collect();
+        lines.reverse();
+        (!lines.is_empty()).then(|| lines.join("\n"))
+    }
+
     /// The function named `name` in the program.
     fn function_named(&self, name: &str) -> Option<&Function> {
         let p = self.program.as_ref()?;
@@ -291,8 +307,15 @@ impl Analysis {
     fn inherited_fn(&self, name: &str, not_in: u32) -> Option<(Span, String, String)> {
         let m = self.material.as_ref()?;
         let needle = format!("fn {name}(");
+        // A declaration starts its line (a mention in a comment or a string does not).
+        let declared_at = |text: &str| {
+            text.match_indices(&needle).map(|(i, _)| i).find(|&i| {
+                let line_start = text[..i].rfind('\n').map_or(0, |n| n + 1);
+                text[line_start..i].trim().is_empty()
+            })
+        };
         for chunk in &m.code {
-            if let Some(i) = chunk.text.find(&needle) {
+            if let Some(i) = declared_at(&chunk.text) {
                 let start = chunk.base + i as u32;
                 if chunk.base <= not_in && not_in <= chunk.base + chunk.text.len() as u32 {
                     continue;
@@ -342,7 +365,9 @@ impl Analysis {
                     },
                     ExprKind::Call(fi, _) => {
                         let callee = &program.functions[*fi];
+                        let doc = self.doc_comment(callee.span).map(|d| format!("\n\n{d}")).unwrap_or_default();
                         code(&signature(program, callee))
+                            + &doc
                             + &format!("\n\n[code] {} of `{}`", callee.origin.hook, callee.origin.material)
                     }
                     ExprKind::Builtin(_, args) => {
