@@ -8,8 +8,10 @@ use weft_runtime::{Aov, Camera, Environment, Gpu, Library, Mesh, Renderer, Scene
 
 #[derive(clap::Args)]
 pub struct RenderArgs {
-    /// A material .toml (compiled in memory: the variant drawn) or a material name in --lib.
-    pub material: String,
+    /// A material .toml (compiled in memory: the variant drawn) or a material name in --lib;
+    /// left out with a glTF `--mesh`, each part is drawn with the file's own material, mapped
+    /// onto --lib's standard, satin or laser (README, "Bring your glTF").
+    pub material: Option<String>,
     /// Library to look names up in (default `shaders-out`).
     #[arg(long)]
     pub lib: Option<PathBuf>,
@@ -383,8 +385,8 @@ fn same_file(a: &Path, b: &Path) -> bool {
 /// the environment map would be replaced by the picture.
 fn refuse_overwriting_an_input(args: &RenderArgs) -> Result<(), Failure> {
     let mut inputs: Vec<(String, PathBuf)> = Vec::new();
-    if args.material.ends_with(".toml") {
-        inputs.push(("the material".into(), PathBuf::from(&args.material)));
+    if let Some(material) = args.material.as_ref().filter(|m| m.ends_with(".toml")) {
+        inputs.push(("the material".into(), PathBuf::from(material)));
     }
     for t in &args.texture {
         let (k, v) = split(t, "--texture")?;
@@ -448,42 +450,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         1 => renderer.render(lib, scene, width, height),
         k => renderer.render_supersampled(lib, scene, width, height, k),
     };
-    let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
-    // A .toml is compiled in memory (the one variant drawn, WGSL), anything else is a
-    // library name.
-    let loaded = if args.material.ends_with(".toml") {
-        let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
-        let textures: Vec<String> =
-            args.texture.iter().map(|t| split(t, "--texture").map(|(k, _)| k)).collect::<Result<_, _>>()?;
-        compile_one(Path::new(&args.material), &features, &textures, args.backdrop)?
-    } else {
-        let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
-        Loaded { lib: Library::open(&dir).map_err(runtime)?, name: args.material.clone(), _dir: None }
+    let (loaded, mut scene, label) = match &args.material {
+        Some(material) => material_scene(&args, &gpu, material, camera)?,
+        None => gltf_scene(&args, &gpu, camera)?,
     };
-    let (lib, name) = (&loaded.lib, &loaded.name);
-    let mut m = lib.instance(name).map_err(runtime)?;
-    // All features at once, with those that the textures switch on: a library compiled on
-    // demand holds only the final variant, not the ones on the way to it.
-    let mut features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
-    for t in &args.texture {
-        let (k, _) = split(t, "--texture")?;
-        if let Some(link) = m.info.textures.iter().find(|x| x.name == k).and_then(|x| x.feature.clone()) {
-            features.push((link.name, link.value));
-        }
-    }
-    let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
-    m.set_features(&pairs).map_err(runtime)?;
-    for t in &args.texture {
-        let (k, v) = split(t, "--texture")?;
-        let space = m.texture_space(&k).map_err(runtime)?;
-        let tex = Texture::from_png(&gpu, &v, space).map_err(runtime)?;
-        m.set_texture(&k, tex).map_err(runtime)?;
-    }
-    for s in &args.set {
-        let (k, v) = split(s, "--set")?;
-        m.set_text(&k, &v).map_err(runtime)?;
-    }
-    let mut scene = Scene::new(camera);
+    let lib = &loaded.lib;
     scene.main_light = rig.light;
     if let Some(env) = environment {
         scene.environment = env;
@@ -499,8 +470,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         })?;
         scene.add_backdrop(&gpu, backdrop).map_err(runtime)?;
     }
-    let key = m.variant_key();
-    scene.add(mesh, m);
+
     if let Some((frames, spin, fps, sweep)) = rig.turntable {
         let orbit = rig.orbit.unwrap_or_default();
         let mut images = Vec::with_capacity(frames as usize);
@@ -514,7 +484,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         }
         weft_runtime::write_turntable(&images, fps, &args.out).map_err(runtime)?;
         println!(
-            "weft: rendered `{name}` ({key}) {width}x{height}, a {}-frame turntable of the {} at {fps} fps, on {} -> {}",
+            "weft: rendered {label} {width}x{height}, a {}-frame turntable of the {} at {fps} fps, on {} -> {}",
             frames,
             spin.name(),
             gpu.describe(),
@@ -534,6 +504,82 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         let (aov, image) = &images[0];
         weft_runtime::render::write_png(image, *aov, &args.out).map_err(runtime)?;
     }
-    println!("weft: rendered `{name}` ({key}) {width}x{height} on {} -> {}", gpu.describe(), args.out.display());
+    println!("weft: rendered {label} {width}x{height} on {} -> {}", gpu.describe(), args.out.display());
     Ok(())
+}
+
+/// The scene of one material on `--mesh`, with `--set`, `--feature` and `--texture` applied;
+/// the label names the material and its variant.
+fn material_scene(
+    args: &RenderArgs,
+    gpu: &Gpu,
+    material: &str,
+    camera: Camera,
+) -> Result<(Loaded, Scene, String), Failure> {
+    let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
+    // A .toml is compiled in memory (the one variant drawn, WGSL), anything else is a
+    // library name.
+    let loaded = if material.ends_with(".toml") {
+        let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+        let textures: Vec<String> =
+            args.texture.iter().map(|t| split(t, "--texture").map(|(k, _)| k)).collect::<Result<_, _>>()?;
+        compile_one(Path::new(material), &features, &textures, args.backdrop)?
+    } else {
+        let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
+        Loaded { lib: Library::open(&dir).map_err(runtime)?, name: material.to_string(), _dir: None }
+    };
+    let (lib, name) = (&loaded.lib, &loaded.name);
+    let mut m = lib.instance(name).map_err(runtime)?;
+    // All features at once, with those that the textures switch on: a library compiled on
+    // demand holds only the final variant, not the ones on the way to it.
+    let mut features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+    for t in &args.texture {
+        let (k, _) = split(t, "--texture")?;
+        if let Some(link) = m.info.textures.iter().find(|x| x.name == k).and_then(|x| x.feature.clone()) {
+            features.push((link.name, link.value));
+        }
+    }
+    let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    m.set_features(&pairs).map_err(runtime)?;
+    for t in &args.texture {
+        let (k, v) = split(t, "--texture")?;
+        let space = m.texture_space(&k).map_err(runtime)?;
+        let tex = Texture::from_png(gpu, &v, space).map_err(runtime)?;
+        m.set_texture(&k, tex).map_err(runtime)?;
+    }
+    for s in &args.set {
+        let (k, v) = split(s, "--set")?;
+        m.set_text(&k, &v).map_err(runtime)?;
+    }
+    let key = m.variant_key();
+    let label = format!("`{name}` ({key})");
+    let mut scene = Scene::new(camera);
+    scene.add(mesh, m);
+    Ok((loaded, scene, label))
+}
+
+/// The scene of a glTF `--mesh` drawn with its own materials, mapped onto `--lib`'s; what the
+/// mapping dropped is printed as warnings.
+fn gltf_scene(args: &RenderArgs, gpu: &Gpu, camera: Camera) -> Result<(Loaded, Scene, String), Failure> {
+    if !(args.mesh.ends_with(".gltf") || args.mesh.ends_with(".glb")) {
+        return Err(user("name a MATERIAL (a .toml or a name in --lib), or a glTF `--mesh` to draw its own materials"));
+    }
+    if !args.set.is_empty() || !args.feature.is_empty() || !args.texture.is_empty() {
+        return Err(user(
+            "--set, --feature and --texture apply to a MATERIAL: name one, or leave them out to draw the glTF's own",
+        ));
+    }
+    let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
+    let loaded = Loaded { lib: Library::open(&dir).map_err(runtime)?, name: String::new(), _dir: None };
+    let file = weft_runtime::load_gltf(gpu, &loaded.lib, Path::new(&args.mesh)).map_err(runtime)?;
+    for w in &file.warnings {
+        eprintln!("weft: warning: {w}");
+    }
+    let names: Vec<String> = file.parts.iter().map(|(_, m)| format!("`{}`", m.info.name)).collect();
+    let label = format!("`{}` with its {} material(s) as {}", args.mesh, file.parts.len(), names.join(", "));
+    let mut scene = Scene::new(camera);
+    for (mesh, m) in file.parts {
+        scene.add(mesh, m);
+    }
+    Ok((loaded, scene, label))
 }

@@ -1116,3 +1116,60 @@ fn building_from_inside_the_material_folder_names_the_output_to_use() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert!(tmp.path().join("shaders-out/manifest.json").is_file());
 }
+
+/// Standard base64 (with padding), for the data URIs of generated glTF files.
+fn base64(bytes: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::new();
+    for c in bytes.chunks(3) {
+        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        for i in 0..4 {
+            out.push(if i <= c.len() { A[(n >> (18 - 6 * i) & 63) as usize] as char } else { '=' });
+        }
+    }
+    out
+}
+
+#[test]
+fn render_draws_a_gltf_with_its_own_materials_and_says_what_it_dropped() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    // One triangle facing +z, with a red, double-sided material.
+    let positions: [[f32; 3]; 3] = [[-0.8, -0.8, 0.0], [0.8, -0.8, 0.0], [0.0, 0.8, 0.0]];
+    let bytes: Vec<u8> = positions.iter().flatten().flat_map(|f| f.to_le_bytes()).collect();
+    let gltf = format!(
+        r#"{{"asset": {{"version": "2.0"}}, "scene": 0, "scenes": [{{"nodes": [0]}}], "nodes": [{{"mesh": 0}}],
+  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0}}, "material": 0}}]}}],
+  "materials": [{{"name": "red", "doubleSided": true, "pbrMetallicRoughness": {{"baseColorFactor": [0.9, 0.05, 0.05, 1], "metallicFactor": 0}}}}],
+  "buffers": [{{"byteLength": 36, "uri": "data:application/octet-stream;base64,{}"}}],
+  "bufferViews": [{{"buffer": 0, "byteLength": 36}}],
+  "accessors": [{{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [-0.8, -0.8, 0], "max": [0.8, 0.8, 0]}}]}}"#,
+        base64(&bytes)
+    );
+    let mesh = dir.path().join("triangle.gltf");
+    std::fs::write(&mesh, gltf).expect("write");
+    let out = dir.path().join("t.png");
+    let (m, o) = (mesh.to_str().expect("utf-8"), out.to_str().expect("utf-8"));
+    let r = weft(&["render", "--mesh", m, "--camera", "ortho", "--size", "32", "-o", o]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    assert!(text(&r.stderr).contains("warning: `red`: doubleSided dropped"), "{}", text(&r.stderr));
+    assert!(text(&r.stdout).contains("with its 1 material(s) as `standard`"), "{}", text(&r.stdout));
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).expect("png")));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("png frame");
+    let centre = ((16 * info.width + 16) * 4) as usize;
+    let px = &buf[centre..centre + 4];
+    assert!(px[0] > 2 * px[1] && px[3] == 255, "the file's red: {px:?}");
+    // Without a MATERIAL the mesh must be a glTF, and --set has nothing to apply to.
+    for (args, want) in [
+        (vec!["render", "--mesh", "sphere", "-o", o], "name a MATERIAL"),
+        (
+            vec!["render", "--mesh", m, "--set", "metallic=1", "-o", o],
+            "--set, --feature and --texture apply to a MATERIAL",
+        ),
+    ] {
+        let r = weft(&args);
+        assert_eq!(r.status.code(), Some(1), "{args:?}");
+        assert!(text(&r.stderr).contains(want), "{args:?}: {}", text(&r.stderr));
+    }
+}

@@ -20,6 +20,7 @@
 pub mod environment;
 pub mod error;
 pub mod files;
+pub mod gltf_material;
 pub mod gpu;
 pub mod library;
 pub mod lookdev;
@@ -35,6 +36,7 @@ pub mod texture;
 mod on_demand;
 pub use environment::{EnvironmentMap, ShAmbient};
 pub use error::{Error, Result};
+pub use gltf_material::{load_gltf, GltfScene};
 pub use gpu::Gpu;
 pub use library::{Library, MaterialInstance, Value};
 pub use lookdev::{Orbit, Spin};

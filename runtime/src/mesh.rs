@@ -155,49 +155,46 @@ impl Mesh {
     }
 
     pub fn from_gltf(path: &Path) -> Result<Mesh> {
-        let err = |m: String| Error::Mesh { path: path.display().to_string(), message: m };
-        let bytes = crate::files::read_bounded(path, crate::files::MAX_GLTF_BYTES)?;
-        let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| err(e.to_string()))?;
-        let buffers = gltf_buffers(&gltf, path).map_err(err)?;
-        let doc = &gltf.document;
+        let file = GltfFile::read(path)?;
         let mut out = Mesh::default();
-        let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or_else(|| err("no scene".into()))?;
-        // The node hierarchy must be a tree: each node reached once (a node that is its own
-        // descendant would otherwise be walked forever).
-        let mut seen = vec![false; doc.nodes().len()];
-        let mut stack: Vec<(gltf::Node, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
-        while let Some((node, parent, depth)) = stack.pop() {
-            let i = node.index();
-            if seen.get(i).copied().unwrap_or(true) {
-                return Err(err(format!(
-                    "node {i} is reached twice (it is its own descendant, or has two parents); \
-                     glTF node hierarchies are trees"
-                )));
+        file.walk(|_, part, world| {
+            if out.vertices.len() + part.vertices.len() > MAX_VERTICES {
+                return Err(format!("more than {MAX_VERTICES} vertices in all"));
             }
-            seen[i] = true;
-            if depth > MAX_NODE_DEPTH {
-                return Err(err(format!("the node hierarchy is deeper than {MAX_NODE_DEPTH} levels")));
-            }
-            let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
-            if let Some(mesh) = node.mesh() {
-                for prim in mesh.primitives() {
-                    if prim.mode() != gltf::mesh::Mode::Triangles {
-                        continue;
-                    }
-                    let where_ = format!("mesh {} primitive {}", mesh.index(), prim.index());
-                    let part = primitive(&prim, &buffers, &where_).map_err(err)?;
-                    if out.vertices.len() + part.vertices.len() > MAX_VERTICES {
-                        return Err(err(format!("more than {MAX_VERTICES} vertices in all")));
-                    }
-                    out.append(&part, world);
-                }
-            }
-            stack.extend(node.children().map(|c| (c, world, depth + 1)));
-        }
+            out.append(&part, world);
+            Ok(())
+        })?;
         if out.indices.is_empty() {
-            return Err(err("no triangle meshes".into()));
+            return Err(file.error("no triangle meshes".into()));
         }
         Ok(out)
+    }
+
+    /// The triangles of a glTF file grouped by the `materials` index their primitives name
+    /// (`None`: glTF's default material), in order of first appearance, with node
+    /// transforms applied: what [`crate::gltf_material::load_gltf`] draws.
+    pub fn gltf_parts(file: &GltfFile) -> Result<Vec<(Option<usize>, Mesh)>> {
+        let mut parts: Vec<(Option<usize>, Mesh)> = Vec::new();
+        let mut total = 0;
+        file.walk(|material, part, world| {
+            total += part.vertices.len();
+            if total > MAX_VERTICES {
+                return Err(format!("more than {MAX_VERTICES} vertices in all"));
+            }
+            let i = match parts.iter().position(|(m, _)| *m == material) {
+                Some(i) => i,
+                None => {
+                    parts.push((material, Mesh::default()));
+                    parts.len() - 1
+                }
+            };
+            parts[i].1.append(&part, world);
+            Ok(())
+        })?;
+        if parts.is_empty() {
+            return Err(file.error("no triangle meshes".into()));
+        }
+        Ok(parts)
     }
 
     fn append(&mut self, part: &Mesh, world: Mat4) {
@@ -241,6 +238,103 @@ impl Mesh {
 pub const MAX_NODE_DEPTH: usize = 256;
 pub const MAX_VERTICES: usize = 16 << 20;
 
+/// A glTF file as read, with its buffers (within the runtime's bounds).
+pub struct GltfFile {
+    pub path: std::path::PathBuf,
+    /// The file's bytes (the JSON, or the GLB).
+    pub bytes: Vec<u8>,
+    pub gltf: gltf::Gltf,
+    pub buffers: Vec<gltf::buffer::Data>,
+}
+
+impl GltfFile {
+    /// Reads and parses `path` and every buffer it names.
+    pub fn read(path: &Path) -> Result<GltfFile> {
+        let err = |m: String| Error::Mesh { path: path.display().to_string(), message: m };
+        let bytes = crate::files::read_bounded(path, crate::files::MAX_GLTF_BYTES)?;
+        let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| err(e.to_string()))?;
+        let buffers = gltf_buffers(&gltf, path).map_err(err)?;
+        Ok(GltfFile { path: path.to_path_buf(), bytes, gltf, buffers })
+    }
+
+    /// An error about this file.
+    pub fn error(&self, message: String) -> Error {
+        Error::Mesh { path: self.path.display().to_string(), message }
+    }
+
+    /// Calls `each(material, primitive, world)` for every triangle primitive of the default
+    /// scene, walking its node tree (a node reached twice, or deeper than
+    /// [`MAX_NODE_DEPTH`], is an error).
+    fn walk(&self, mut each: impl FnMut(Option<usize>, Mesh, Mat4) -> std::result::Result<(), String>) -> Result<()> {
+        let err = |m: String| self.error(m);
+        let doc = &self.gltf.document;
+        let scene = doc.default_scene().or_else(|| doc.scenes().next()).ok_or_else(|| err("no scene".into()))?;
+        // The node hierarchy must be a tree: each node reached once (a node that is its own
+        // descendant would otherwise be walked forever).
+        let mut seen = vec![false; doc.nodes().len()];
+        let mut stack: Vec<(gltf::Node, Mat4, usize)> = scene.nodes().map(|n| (n, Mat4::IDENTITY, 0)).collect();
+        while let Some((node, parent, depth)) = stack.pop() {
+            let i = node.index();
+            if seen.get(i).copied().unwrap_or(true) {
+                return Err(err(format!(
+                    "node {i} is reached twice (it is its own descendant, or has two parents); \
+                     glTF node hierarchies are trees"
+                )));
+            }
+            seen[i] = true;
+            if depth > MAX_NODE_DEPTH {
+                return Err(err(format!("the node hierarchy is deeper than {MAX_NODE_DEPTH} levels")));
+            }
+            let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+            if let Some(mesh) = node.mesh() {
+                for prim in mesh.primitives() {
+                    if prim.mode() != gltf::mesh::Mode::Triangles {
+                        continue;
+                    }
+                    let where_ = format!("mesh {} primitive {}", mesh.index(), prim.index());
+                    let part = primitive(&prim, &self.buffers, &where_).map_err(err)?;
+                    each(prim.material().index(), part, world).map_err(err)?;
+                }
+            }
+            stack.extend(node.children().map(|c| (c, world, depth + 1)));
+        }
+        Ok(())
+    }
+
+    /// The bytes of image `index` (a buffer view, a `data:` URI or a file beside the glTF).
+    pub fn image_bytes(&self, index: usize) -> std::result::Result<Vec<u8>, String> {
+        let image = self.gltf.document.images().nth(index).ok_or(format!("no image {index}"))?;
+        match image.source() {
+            gltf::image::Source::View { view, .. } => {
+                let data = self.buffers.get(view.buffer().index()).ok_or(format!("image {index}: no buffer"))?;
+                let range = view.offset()..view.offset() + view.length();
+                data.get(range).map(<[u8]>::to_vec).ok_or(format!("image {index}: its view runs past the buffer"))
+            }
+            gltf::image::Source::Uri { uri, .. } => {
+                let base = self.path.parent().unwrap_or(Path::new("."));
+                resolve_uri(uri, base, &format!("image {index}"), crate::files::MAX_PNG_BYTES)
+            }
+        }
+    }
+}
+
+/// The bytes a glTF URI names: a `data:` URI, or a relative file (percent-encoded) beside the
+/// file, a regular file of at most `limit` bytes.
+fn resolve_uri(uri: &str, base: &Path, what: &str, limit: u64) -> std::result::Result<Vec<u8>, String> {
+    if uri.starts_with("data:") {
+        return Ok(gltf::buffer::Data::from_source(gltf::buffer::Source::Uri(uri), None)
+            .map_err(|e| format!("{what}: {e}"))?
+            .0);
+    }
+    let rel = uri.strip_prefix("file://").or_else(|| uri.strip_prefix("file:")).unwrap_or(uri);
+    if rel.contains(':') && !uri.starts_with("file:") {
+        return Err(format!("{what}: unsupported URI `{uri}` (expected a relative file or data: URI)"));
+    }
+    let rel = percent_decode(rel).ok_or(format!("{what}: URI `{uri}` is not valid percent-encoded UTF-8"))?;
+    let file = base.join(rel);
+    crate::files::read_bounded(&file, limit).map_err(|e| format!("{what} (`{}`): {e}", file.display()))
+}
+
 /// Every buffer of `gltf`, read with the runtime's bounds: the GLB blob, `data:` URIs, or
 /// files beside `path` (regular files only, each at most [`crate::files::MAX_GLTF_BYTES`]).
 fn gltf_buffers(gltf: &gltf::Gltf, path: &Path) -> std::result::Result<Vec<gltf::buffer::Data>, String> {
@@ -256,19 +350,8 @@ fn gltf_buffers(gltf: &gltf::Gltf, path: &Path) -> std::result::Result<Vec<gltf:
             gltf::buffer::Source::Bin => {
                 blob.take().ok_or(format!("buffer {i} refers to a GLB chunk the file lacks"))?
             }
-            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
-                gltf::buffer::Data::from_source(b.source(), None).map_err(|e| format!("buffer {i}: {e}"))?.0
-            }
             gltf::buffer::Source::Uri(uri) => {
-                let rel = uri.strip_prefix("file://").or_else(|| uri.strip_prefix("file:")).unwrap_or(uri);
-                if rel.contains(':') && !uri.starts_with("file:") {
-                    return Err(format!("buffer {i}: unsupported URI `{uri}` (expected a relative file or data: URI)"));
-                }
-                let rel =
-                    percent_decode(rel).ok_or(format!("buffer {i}: URI `{uri}` is not valid percent-encoded UTF-8"))?;
-                let file = base.join(rel);
-                crate::files::read_bounded(&file, crate::files::MAX_GLTF_BYTES)
-                    .map_err(|e| format!("buffer {i} (`{}`): {e}", file.display()))?
+                resolve_uri(uri, base, &format!("buffer {i}"), crate::files::MAX_GLTF_BYTES)?
             }
         };
         if data.len() < b.length() {

@@ -1,0 +1,256 @@
+//! glTF materials in (issue 25): the mapping of core metallic-roughness and the KHR cloth
+//! extensions onto weft's materials, its warnings and errors, and a file drawn with its own
+//! materials. Every file is generated here.
+
+mod common;
+mod data_uri;
+
+use data_uri::base64;
+use serde_json::{json, Value as Json};
+use weft_runtime::gltf_material::{map_materials, Bake, MappedMaterial};
+use weft_runtime::*;
+
+/// The mapping of a file whose materials are `materials` (and `extra` merged into the root).
+fn map(materials: Json, extra: Json) -> Result<Vec<MappedMaterial>, String> {
+    let mut root =
+        json!({"asset": {"version": "2.0"}, "materials": materials, "textures": [{"source": 0}, {"source": 0}]});
+    if let (Some(r), Some(e)) = (root.as_object_mut(), extra.as_object()) {
+        r.extend(e.clone());
+    }
+    map_materials(&root)
+}
+
+fn param(m: &MappedMaterial, name: &str) -> Value {
+    m.params.iter().rev().find(|(n, _)| *n == name).map(|(_, v)| *v).unwrap_or_else(|| panic!("no `{name}` in {m:?}"))
+}
+
+fn feature<'a>(m: &'a MappedMaterial, name: &str) -> Option<&'a str> {
+    m.features.iter().rev().find(|(n, _)| *n == name).map(|(_, v)| *v)
+}
+
+#[test]
+fn core_metallic_roughness_maps_onto_the_standard() {
+    let mapped = map(
+        json!([{
+            "name": "wool",
+            "pbrMetallicRoughness": {
+                "baseColorFactor": [0.8, 0.2, 0.1, 0.9], "metallicFactor": 0.25, "roughnessFactor": 0.3,
+                "baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform": {"scale": [4, 2], "offset": [0.5, 0]}}},
+                "metallicRoughnessTexture": {"index": 1}
+            },
+            "normalTexture": {"index": 1, "scale": 0.5},
+            "occlusionTexture": {"index": 1, "strength": 0.75},
+            "emissiveFactor": [1.0, 0.5, 0.0],
+            "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2.0}, "KHR_materials_clearcoat": {}},
+            "alphaMode": "MASK", "alphaCutoff": 0.3, "doubleSided": true
+        }]),
+        json!({}),
+    )
+    .expect("maps");
+    let m = &mapped[0];
+    assert_eq!((m.material, m.name.as_str()), ("standard", "wool"));
+    assert_eq!(param(m, "color"), Value::Vec4([0.8, 0.2, 0.1, 0.9]));
+    assert_eq!(param(m, "metallic"), Value::F32(0.25));
+    assert_eq!(param(m, "smoothness"), Value::F32(1.0 - 0.3), "smoothness is 1 - roughness");
+    assert_eq!(param(m, "main_tiling"), Value::Vec4([4.0, 2.0, 0.5, 0.0]));
+    assert_eq!(param(m, "normal_scale"), Value::F32(0.5));
+    assert_eq!(param(m, "occlusion_strength"), Value::F32(0.75));
+    assert_eq!(param(m, "emission_color"), Value::Vec4([2.0, 1.0, 0.0, 1.0]), "factor x strength");
+    assert_eq!(param(m, "cutoff"), Value::F32(0.3));
+    for (f, v) in [("alpha_mode", "cutout"), ("metallic_map", "on"), ("normal_map", "on"), ("emission", "on")] {
+        assert_eq!(feature(m, f), Some(v), "{f}");
+    }
+    let slots: Vec<(&str, bool, Bake)> = m.textures.iter().map(|t| (t.slot, t.srgb, t.bake)).collect();
+    assert_eq!(
+        slots,
+        [
+            ("albedo_map", true, Bake::None),
+            ("metallic_gloss_map", false, Bake::MetallicRoughness { metallic: 0.25, roughness: 0.3 }),
+            ("normal_map", false, Bake::None),
+            ("occlusion_map", false, Bake::Occlusion),
+        ]
+    );
+    let warnings = m.warnings.join("\n");
+    assert!(warnings.contains("KHR_materials_clearcoat dropped"), "{warnings}");
+    assert!(warnings.contains("doubleSided dropped"), "{warnings}");
+    // BLEND is fade; an empty material is glTF's defaults (metallic 1, roughness 1).
+    let mapped = map(json!([{"alphaMode": "BLEND"}, {}]), json!({})).expect("maps");
+    assert_eq!(feature(&mapped[0], "alpha_mode"), Some("fade"));
+    assert_eq!((param(&mapped[1], "metallic"), param(&mapped[1], "smoothness")), (Value::F32(1.0), Value::F32(0.0)));
+    assert_eq!(mapped[1].name, "material 1");
+    assert!(mapped[1].warnings.is_empty() && mapped[1].textures.is_empty());
+}
+
+#[test]
+fn the_cloth_extensions_map_onto_satin_and_laser() {
+    let mapped = map(
+        json!([
+            {"extensions": {"KHR_materials_sheen": {"sheenColorFactor": [0.9, 0.8, 0.7], "sheenRoughnessFactor": 0.1}}},
+            {"extensions": {"KHR_materials_anisotropy": {"anisotropyStrength": 0.6, "anisotropyRotation": 1.0}}},
+            {"extensions": {"KHR_materials_iridescence": {"iridescenceFactor": 0.8, "iridescenceIor": 1.5,
+                "iridescenceThicknessMinimum": 200, "iridescenceThicknessMaximum": 600},
+                "KHR_materials_sheen": {}}}
+        ]),
+        json!({"extensionsUsed": ["KHR_materials_sheen", "KHR_materials_anisotropy", "KHR_materials_iridescence"]}),
+    )
+    .expect("maps");
+    let (sheen, aniso, film) = (&mapped[0], &mapped[1], &mapped[2]);
+    assert_eq!((sheen.material, feature(sheen, "sheen")), ("satin", Some("on")));
+    assert_eq!(param(sheen, "sheen_color"), Value::Vec4([0.9, 0.8, 0.7, 1.0]));
+    assert_eq!(param(sheen, "sheen_roughness"), Value::F32(0.3), "clamped into satin's range");
+    assert!(sheen.warnings.iter().any(|w| w.contains("clamped to 0.3")), "{:?}", sheen.warnings);
+    assert_eq!((aniso.material, feature(aniso, "sheen")), ("satin", Some("off")));
+    assert_eq!(param(aniso, "anisotropy"), Value::F32(0.6));
+    let Value::F32(angle) = param(aniso, "thread_angle") else { panic!("an angle") };
+    assert!((angle - 1.0f32.to_degrees()).abs() < 1e-4, "radians to degrees: {angle}");
+    assert_eq!((film.material, feature(film, "control")), ("laser", Some("thin_film")));
+    for (p, v) in [("iridescence", 0.8), ("film_ior", 1.5), ("thickness_min", 200.0), ("thickness_max", 600.0)] {
+        assert_eq!(param(film, p), Value::F32(v), "{p}");
+    }
+    assert!(film.warnings.iter().any(|w| w.contains("KHR_materials_sheen dropped")), "{:?}", film.warnings);
+}
+
+#[test]
+fn bad_materials_are_errors_that_say_where() {
+    let cases = [
+        (
+            json!([{"pbrMetallicRoughness": {"metallicFactor": 1.5}}]),
+            json!({}),
+            "materials[0].pbrMetallicRoughness.metallicFactor = 1.5 is outside [0, 1]",
+        ),
+        (
+            json!([{}, {"normalTexture": {"index": 7}}]),
+            json!({}),
+            "materials[1].normalTexture.index = 7, but the file has 2 textures",
+        ),
+        (json!([{"alphaMode": "CUTOUT"}]), json!({}), "alphaMode = `CUTOUT`; expected OPAQUE, MASK or BLEND"),
+        (
+            json!([{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1]}}]),
+            json!({}),
+            "baseColorFactor must be 4 numbers in [0, 1]",
+        ),
+        (json!([{"emissiveFactor": [0, 0, -1]}]), json!({}), "emissiveFactor must be 3 numbers"),
+        (
+            json!([]),
+            json!({"extensionsRequired": ["KHR_draco_mesh_compression"]}),
+            "requires `KHR_draco_mesh_compression`, which weft does not map",
+        ),
+    ];
+    for (materials, extra, want) in cases {
+        let e = map(materials, extra).expect_err(want);
+        assert!(e.contains(want), "{e}\nwanted: {want}");
+    }
+}
+
+/// Two quads side by side (x < 0: material 0, x > 0: material 1), facing +z, and `materials`.
+fn two_quads(materials: Json, textures: Json, images: Json) -> String {
+    let quad = |x0: f32| [[x0, -0.5, 0.0], [x0 + 0.9, -0.5, 0.0], [x0 + 0.9, 0.5, 0.0], [x0, 0.5, 0.0]];
+    let positions: Vec<[f32; 3]> = quad(-0.95).into_iter().chain(quad(0.05)).collect();
+    let normals = [[0.0f32, 0.0, 1.0]; 8];
+    let uvs: Vec<[f32; 2]> = (0..2).flat_map(|_| [[0.0f32, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]]).collect();
+    let indices: [u16; 6] = [0, 1, 2, 0, 2, 3];
+    let mut bytes: Vec<u8> = Vec::new();
+    bytes.extend(positions.iter().flatten().flat_map(|f| f.to_le_bytes()));
+    bytes.extend(normals.iter().flatten().flat_map(|f| f.to_le_bytes()));
+    bytes.extend(uvs.iter().flatten().flat_map(|f| f.to_le_bytes()));
+    bytes.extend(indices.iter().flat_map(|i| i.to_le_bytes()));
+    let prim = |first: usize, material: usize| json!({"attributes": {"POSITION": first, "NORMAL": first + 1, "TEXCOORD_0": first + 2}, "indices": 6, "material": material});
+    let view = |offset: usize, len: usize| json!({"buffer": 0, "byteOffset": offset, "byteLength": len});
+    let acc = |view: usize, offset: usize, count: usize, ty: &str, ct: u32| json!({"bufferView": view, "byteOffset": offset, "componentType": ct, "count": count, "type": ty});
+    let position = |offset| {
+        let mut a = acc(0, offset, 4, "VEC3", 5126);
+        let (lo, hi) = if offset == 0 { (-0.95, -0.05) } else { (0.05, 0.95) };
+        a["min"] = json!([lo, -0.5, 0.0]);
+        a["max"] = json!([hi, 0.5, 0.0]);
+        a
+    };
+    json!({
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [prim(0, 0), prim(3, 1)]}],
+        "buffers": [{"byteLength": bytes.len(), "uri": format!("data:application/octet-stream;base64,{}", base64(&bytes))}],
+        "bufferViews": [view(0, 96), view(96, 96), view(192, 64), view(256, 12)],
+        "accessors": [
+            position(0), acc(1, 0, 4, "VEC3", 5126), acc(2, 0, 4, "VEC2", 5126),
+            position(48), acc(1, 48, 4, "VEC3", 5126), acc(2, 32, 4, "VEC2", 5126),
+            acc(3, 0, 6, "SCALAR", 5123)
+        ],
+        "materials": materials, "textures": textures, "images": images
+    })
+    .to_string()
+}
+
+/// A 2x2 PNG of one colour, as a data URI.
+fn png_uri(rgba: [u8; 4]) -> String {
+    let mut out = Vec::new();
+    {
+        let mut e = png::Encoder::new(&mut out, 2, 2);
+        e.set_color(png::ColorType::Rgba);
+        e.set_depth(png::BitDepth::Eight);
+        let mut w = e.write_header().expect("header");
+        w.write_image_data(&rgba.repeat(4)).expect("pixels");
+    }
+    format!("data:image/png;base64,{}", base64(&out))
+}
+
+#[test]
+fn a_gltf_draws_each_part_with_its_own_material() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("two.gltf");
+    let text = two_quads(
+        json!([
+            {"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.05, 0.05, 1], "metallicFactor": 0, "roughnessFactor": 0.8}},
+            {"name": "green map", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0, "roughnessFactor": 0.8}}
+        ]),
+        json!([{"source": 0}]),
+        json!([{"uri": png_uri([20, 200, 20, 255])}]),
+    );
+    std::fs::write(&path, text).expect("write");
+    let file = load_gltf(&gpu, &lib, &path).expect("loads");
+    assert_eq!(file.parts.len(), 2, "one part per material");
+    assert!(file.warnings.is_empty(), "{:?}", file.warnings);
+    let mut scene = Scene::new(Camera::ortho_front());
+    for (mesh, m) in file.parts {
+        scene.add(mesh, m);
+    }
+    let img = Renderer::new(&gpu).expect("renderer").render(&lib, &scene, 64, 64).expect("render");
+    let (left, right) = (img.pixel(16, 32), img.pixel(48, 32));
+    assert!(left[0] > 3.0 * left[1] && left[0] > 3.0 * left[2], "the red factor: {left:?}");
+    assert!(right[1] > 3.0 * right[0] && right[1] > 3.0 * right[2], "the green texture: {right:?}");
+    assert_eq!(img.pixel(32, 4)[3], 0.0, "nothing drawn outside the quads");
+}
+
+#[test]
+fn a_broken_gltf_material_is_an_error_naming_the_file() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = [
+        (
+            json!([{}, {"pbrMetallicRoughness": {"roughnessFactor": -1}}]),
+            json!([]),
+            json!([]),
+            "roughnessFactor = -1 is outside",
+        ),
+        (
+            json!([{}, {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]),
+            json!([{"source": 0}]),
+            json!([{"uri": "missing.png"}]),
+            "missing.png",
+        ),
+        (
+            json!([{}, {"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]),
+            json!([{"source": 0}]),
+            json!([{"uri": "data:image/png;base64,AAAA"}]),
+            "texture 0",
+        ),
+    ];
+    for (i, (materials, textures, images, want)) in cases.into_iter().enumerate() {
+        let path = dir.path().join(format!("bad{i}.gltf"));
+        std::fs::write(&path, two_quads(materials, textures, images)).expect("write");
+        let e = load_gltf(&gpu, &lib, &path).err().unwrap_or_else(|| panic!("case {i} loads"));
+        let text = e.to_string();
+        assert!(text.contains(want) && text.contains(&format!("bad{i}.gltf")), "case {i}: {text}");
+    }
+}
