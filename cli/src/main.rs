@@ -5,6 +5,8 @@ mod bench;
 mod build;
 mod check;
 mod emit;
+#[cfg(feature = "render")]
+mod export;
 mod info;
 mod lsp;
 mod merge;
@@ -103,6 +105,9 @@ enum Command {
     /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
     #[cfg(feature = "render")]
     Render(Box<render::RenderArgs>),
+    /// Write a material and its values as binary glTF (core + KHR extensions, and the exact weft entry).
+    #[cfg(feature = "render")]
+    Export(export::ExportArgs),
     /// Open a live editor for a material: panel generated from its manifest, hot reload.
     #[cfg(feature = "viewer")]
     View(view::ViewArgs),
@@ -177,6 +182,8 @@ fn main() -> ExitCode {
         Command::Stats(args) => stats::run(args),
         #[cfg(feature = "render")]
         Command::Render(args) => render::run(*args),
+        #[cfg(feature = "render")]
+        Command::Export(args) => export::run(args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
     };

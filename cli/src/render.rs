@@ -212,11 +212,11 @@ impl RigArgs {
     }
 }
 
-fn user(msg: impl Into<String>) -> Failure {
+pub(crate) fn user(msg: impl Into<String>) -> Failure {
     Failure { diags: vec![Diagnostic::error(Code::CommandLine, msg.into())], sources: None }
 }
 
-fn runtime(e: weft_runtime::Error) -> Failure {
+pub(crate) fn runtime(e: weft_runtime::Error) -> Failure {
     let d = match e {
         weft_runtime::Error::Gpu { .. } => Diagnostic::internal(e.to_string()),
         other => Diagnostic::error(Code::RenderFailed, other.to_string()),
@@ -368,7 +368,7 @@ impl From<CompileFailure> for Failure {
 }
 
 /// Whether `a` and `b` name one existing file (through links, `..` or a hard link).
-fn same_file(a: &Path, b: &Path) -> bool {
+pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
     #[cfg(unix)]
     {
         use std::os::unix::fs::MetadataExt;
@@ -517,23 +517,54 @@ fn material_scene(
     camera: Camera,
 ) -> Result<(Loaded, Scene, String), Failure> {
     let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
+    let choice = MaterialChoice {
+        material,
+        lib: args.lib.clone(),
+        set: &args.set,
+        feature: &args.feature,
+        texture: &args.texture,
+        backdrop: args.backdrop,
+    };
+    let (loaded, m) = load_material(&choice, Some(gpu))?;
+    let label = format!("`{}` ({})", loaded.name, m.variant_key());
+    let mut scene = Scene::new(camera);
+    scene.add(mesh, m);
+    Ok((loaded, scene, label))
+}
+
+/// The material a command draws or exports, and the values it is given.
+pub(crate) struct MaterialChoice<'a> {
+    /// A `.toml` (compiled in memory) or a material name in `lib`.
+    pub(crate) material: &'a str,
+    pub(crate) lib: Option<PathBuf>,
+    pub(crate) set: &'a [String],
+    pub(crate) feature: &'a [String],
+    pub(crate) texture: &'a [String],
+    /// Compile the Standard beside a `.toml` for the backdrop.
+    pub(crate) backdrop: bool,
+}
+
+/// The instance `choice` names, with its features, textures (which need `gpu`) and values.
+pub(crate) fn load_material(
+    choice: &MaterialChoice,
+    gpu: Option<&Gpu>,
+) -> Result<(Loaded, weft_runtime::MaterialInstance), Failure> {
     // A .toml is compiled in memory (the one variant drawn, WGSL), anything else is a
     // library name.
-    let loaded = if material.ends_with(".toml") {
-        let features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+    let loaded = if choice.material.ends_with(".toml") {
+        let features = choice.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
         let textures: Vec<String> =
-            args.texture.iter().map(|t| split(t, "--texture").map(|(k, _)| k)).collect::<Result<_, _>>()?;
-        compile_one(Path::new(material), &features, &textures, args.backdrop)?
+            choice.texture.iter().map(|t| split(t, "--texture").map(|(k, _)| k)).collect::<Result<_, _>>()?;
+        compile_one(Path::new(choice.material), &features, &textures, choice.backdrop)?
     } else {
-        let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
-        Loaded { lib: Library::open(&dir).map_err(runtime)?, name: material.to_string(), _dir: None }
+        let dir = choice.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
+        Loaded { lib: Library::open(&dir).map_err(runtime)?, name: choice.material.to_string(), _dir: None }
     };
-    let (lib, name) = (&loaded.lib, &loaded.name);
-    let mut m = lib.instance(name).map_err(runtime)?;
+    let mut m = loaded.lib.instance(&loaded.name).map_err(runtime)?;
     // All features at once, with those that the textures switch on: a library compiled on
     // demand holds only the final variant, not the ones on the way to it.
-    let mut features = args.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
-    for t in &args.texture {
+    let mut features = choice.feature.iter().map(|f| split(f, "--feature")).collect::<Result<Vec<_>, _>>()?;
+    for t in choice.texture {
         let (k, _) = split(t, "--texture")?;
         if let Some(link) = m.info.textures.iter().find(|x| x.name == k).and_then(|x| x.feature.clone()) {
             features.push((link.name, link.value));
@@ -541,21 +572,18 @@ fn material_scene(
     }
     let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
     m.set_features(&pairs).map_err(runtime)?;
-    for t in &args.texture {
+    for t in choice.texture {
         let (k, v) = split(t, "--texture")?;
+        let gpu = gpu.ok_or_else(|| user("--texture needs a GPU, which this command does not open"))?;
         let space = m.texture_space(&k).map_err(runtime)?;
         let tex = Texture::from_png(gpu, &v, space).map_err(runtime)?;
         m.set_texture(&k, tex).map_err(runtime)?;
     }
-    for s in &args.set {
+    for s in choice.set {
         let (k, v) = split(s, "--set")?;
         m.set_text(&k, &v).map_err(runtime)?;
     }
-    let key = m.variant_key();
-    let label = format!("`{name}` ({key})");
-    let mut scene = Scene::new(camera);
-    scene.add(mesh, m);
-    Ok((loaded, scene, label))
+    Ok((loaded, m))
 }
 
 /// The scene of a glTF `--mesh` drawn with its own materials, mapped onto `--lib`'s; what the

@@ -1173,3 +1173,46 @@ fn render_draws_a_gltf_with_its_own_materials_and_says_what_it_dropped() {
         assert!(text(&r.stderr).contains(want), "{args:?}: {}", text(&r.stderr));
     }
 }
+
+/// `weft export` writes each bundled material (from shaders-out, no GPU) as a `.glb` that
+/// the Khronos glTF-Validator (npm `gltf-validator`, pinned in web/package.json) accepts with
+/// no error and no warning; what glTF cannot carry is a note on stderr.
+#[test]
+fn export_writes_gltf_the_khronos_validator_accepts() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut files = Vec::new();
+    for m in ["standard", "satin", "laser", "glitter", "gauze", "fur"] {
+        let out = dir.path().join(format!("{m}.glb"));
+        let o = out.to_str().expect("utf-8").to_string();
+        let mut args = vec!["export", m, "--mesh", "cube", "-o", &o];
+        if m == "satin" {
+            args.extend(["--feature", "sheen=on"]);
+        }
+        let r = weft(&args);
+        assert!(r.status.success(), "{m}: {}", text(&r.stderr));
+        assert!(text(&r.stdout).contains("WEFT_materials_weft"), "{m}: {}", text(&r.stdout));
+        if m == "glitter" {
+            assert!(text(&r.stderr).contains("flakes have no glTF form"), "{}", text(&r.stderr));
+        }
+        files.push(o);
+    }
+    let script = root().join("web/test/validate_gltf.mjs");
+    let r = Command::new("node").arg(&script).args(&files).current_dir(root()).output().expect("run node");
+    let report = text(&r.stdout);
+    assert!(r.status.success(), "the validator found errors:\n{report}{}", text(&r.stderr));
+    assert_eq!(report.lines().count(), files.len(), "{report}");
+    for line in report.lines() {
+        assert!(line.contains(r#""errors":0,"warnings":0"#), "{line}");
+    }
+    // Not a .glb, and an output that is the mesh it reads, are refused.
+    let before = std::fs::read(&files[0]).expect("the standard's file");
+    for (args, want) in [
+        (vec!["export", "standard", "-o", "x.gltf"], "name the file `.glb`"),
+        (vec!["export", "standard", "--mesh", &files[0], "-o", &files[0]], "is the mesh"),
+    ] {
+        let r = weft(&args);
+        assert_eq!(r.status.code(), Some(1), "{args:?}");
+        assert!(text(&r.stderr).contains(want), "{args:?}: {}", text(&r.stderr));
+    }
+    assert_eq!(std::fs::read(&files[0]).expect("still there"), before, "the mesh is left as it was");
+}

@@ -19,8 +19,13 @@
 use crate::{Result, Value};
 use serde_json::Value as Json;
 
+/// The extension weft writes beside a material's closest glTF form: the weft material's
+/// name, its static features and every parameter, so a weft reader gets it back exactly.
+pub const WEFT_EXTENSION: &str = "WEFT_materials_weft";
+
 /// Extensions the mapping reads.
 pub const MAPPED_EXTENSIONS: &[&str] = &[
+    WEFT_EXTENSION,
     "KHR_materials_emissive_strength",
     "KHR_texture_transform",
     "KHR_materials_sheen",
@@ -60,8 +65,9 @@ pub struct MappedMaterial {
     pub index: usize,
     /// Its glTF name, or `material N`.
     pub name: String,
-    /// The weft material: `standard`, `satin` or `laser`.
-    pub material: &'static str,
+    /// The weft material: `standard`, `satin` or `laser`; or, from the file's
+    /// [`WEFT_EXTENSION`] entry, the material it names.
+    pub material: String,
     /// Parameter values, in the order they are set.
     pub params: Vec<(&'static str, Value)>,
     /// Static feature values.
@@ -70,6 +76,9 @@ pub struct MappedMaterial {
     pub textures: Vec<TextureUse>,
     /// What the mapping dropped, one sentence each.
     pub warnings: Vec<String>,
+    /// From the file's [`WEFT_EXTENSION`] entry: every feature and parameter as text
+    /// (`Value::parse`'s form), set after the mapping's own, so the material comes back exactly.
+    pub exact: Vec<(String, String)>,
 }
 
 /// The JSON of a `.gltf`, or of a `.glb`'s first chunk.
@@ -160,11 +169,12 @@ fn map_one(index: usize, json: &Json, textures: usize) -> std::result::Result<Ma
     let mut m = MappedMaterial {
         index,
         name,
-        material: "standard",
+        material: "standard".into(),
         params: Vec::new(),
         features: Vec::new(),
         textures: Vec::new(),
         warnings: Vec::new(),
+        exact: Vec::new(),
     };
     core(&r, &mut m)?;
     if ext("KHR_materials_iridescence").is_some() {
@@ -175,12 +185,46 @@ fn map_one(index: usize, json: &Json, textures: usize) -> std::result::Result<Ma
     } else if ext("KHR_materials_sheen").is_some() || ext("KHR_materials_anisotropy").is_some() {
         satin(&r, &mut m, ext("KHR_materials_sheen").is_some(), ext("KHR_materials_anisotropy").is_some())?;
     }
+    if let Some(entry) = ext(WEFT_EXTENSION) {
+        exact(&r, entry, &mut m)?;
+    }
     if let Some(all) = json.get("extensions").and_then(Json::as_object) {
         for e in all.keys().filter(|e| !MAPPED_EXTENSIONS.contains(&e.as_str())) {
             m.warnings.push(format!("{e} dropped: weft does not map it"));
         }
     }
     Ok(m)
+}
+
+/// The [`WEFT_EXTENSION`] entry: `{"material": NAME, "features": {F: V}, "values": {P: x or [x, ...]}}`.
+fn exact(r: &Reader, entry: &Json, m: &mut MappedMaterial) -> std::result::Result<(), String> {
+    let at = format!("{}.extensions.{WEFT_EXTENSION}", r.at);
+    let name = entry.get("material").and_then(Json::as_str).ok_or(format!("{at}.material is not a string"))?;
+    m.material = name.to_string();
+    // The mapping's features are replaced: the entry names every one the material has.
+    m.features.clear();
+    for (key, field) in [("features", true), ("values", false)] {
+        let Some(map) = entry.get(key) else { continue };
+        let map = map.as_object().ok_or(format!("{at}.{key} is not an object"))?;
+        for (k, v) in map {
+            let text = match v {
+                Json::String(s) if field => s.clone(),
+                Json::Bool(b) if !field => b.to_string(),
+                Json::Number(n) if !field => n.to_string(),
+                Json::Array(a) if !field && a.iter().all(Json::is_number) => {
+                    a.iter().map(Json::to_string).collect::<Vec<_>>().join(",")
+                }
+                _ => {
+                    return Err(format!(
+                        "{at}.{key}.{k} is not a {}",
+                        if field { "string" } else { "number or numbers" }
+                    ))
+                }
+            };
+            m.exact.push((k.clone(), text));
+        }
+    }
+    Ok(())
 }
 
 /// Core metallic-roughness, emission and alpha onto the Standard's parameters.
@@ -264,7 +308,7 @@ fn transform(r: &Reader, texture: &[&str], m: &mut MappedMaterial) -> std::resul
 
 /// `KHR_materials_sheen` and `KHR_materials_anisotropy` onto satin.
 fn satin(r: &Reader, m: &mut MappedMaterial, sheen: bool, anisotropy: bool) -> std::result::Result<(), String> {
-    m.material = "satin";
+    m.material = "satin".into();
     m.features.push(("sheen", if sheen { "on" } else { "off" }));
     if sheen {
         let s = ["extensions", "KHR_materials_sheen"];
@@ -300,7 +344,7 @@ fn satin(r: &Reader, m: &mut MappedMaterial, sheen: bool, anisotropy: bool) -> s
 
 /// `KHR_materials_iridescence` onto laser's thin film (IOR, thickness range, strength).
 fn iridescence(r: &Reader, m: &mut MappedMaterial) -> std::result::Result<(), String> {
-    m.material = "laser";
+    m.material = "laser".into();
     m.features.push(("control", "thin_film"));
     let i = ["extensions", "KHR_materials_iridescence"];
     let at = |k: &'static str| [&i[..], &[k]].concat();
@@ -358,10 +402,21 @@ fn instance(
     file: &crate::mesh::GltfFile,
     m: &MappedMaterial,
 ) -> Result<crate::MaterialInstance> {
-    let mut inst = lib.instance(m.material)?;
-    inst.set_features(&m.features)?;
-    for (name, value) in &m.params {
-        inst.set(name, *value)?;
+    let mut inst = lib.instance(&m.material)?;
+    let features: Vec<&str> = inst.info.features.iter().map(|f| f.name.as_str()).collect();
+    let (exact_features, exact_values): (Vec<_>, Vec<_>) =
+        m.exact.iter().partition(|(k, _)| features.contains(&k.as_str()));
+    if exact_features.is_empty() {
+        inst.set_features(&m.features)?;
+        for (name, value) in &m.params {
+            inst.set(name, *value)?;
+        }
+    } else {
+        let pairs: Vec<(&str, &str)> = exact_features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+        inst.set_features(&pairs)?;
+    }
+    for (name, text) in exact_values {
+        inst.set_text(name, text)?;
     }
     for t in &m.textures {
         let pixels = texture_pixels(file, t).map_err(|e| file.error(format!("`{}`: {e}", m.name)))?;
@@ -405,4 +460,209 @@ fn texture_pixels(file: &crate::mesh::GltfFile, t: &TextureUse) -> std::result::
     }
     let (width, height) = rgba.dimensions();
     Ok(crate::Pixels { width, height, rgba: rgba.into_raw() })
+}
+
+/// A weft material's closest glTF form (core + KHR extensions), with the exact
+/// [`WEFT_EXTENSION`] entry beside it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExportedMaterial {
+    /// The glTF `materials` entry.
+    pub json: Json,
+    /// The extensions it uses, for the root's `extensionsUsed`.
+    pub extensions: Vec<&'static str>,
+    /// What a glTF reader without weft will not see, one sentence each.
+    pub warnings: Vec<String>,
+}
+
+/// The glTF form of instance `m`: the inverse of [`map_materials`] for what it maps (the
+/// Standard's factors, alpha mode and emission; satin's sheen and anisotropy; laser's thin
+/// film), everything in the [`WEFT_EXTENSION`] entry, and a warning for each part of the
+/// look that only the entry carries. Textures are not written.
+pub fn export_material(m: &crate::MaterialInstance) -> Result<ExportedMaterial> {
+    let f = |name: &str| match m.get(name) {
+        Ok(Value::F32(x)) => Some(x),
+        _ => None,
+    };
+    let v4 = |name: &str| match m.get(name) {
+        Ok(Value::Vec4(x)) => Some(x),
+        Ok(Value::Vec3([a, b, c])) => Some([a, b, c, 1.0]),
+        _ => None,
+    };
+    let feature = |name: &str| m.feature(name).ok().map(str::to_string);
+    let mut warnings = Vec::new();
+    let mut extensions = vec![WEFT_EXTENSION];
+    let color = v4("color").unwrap_or([1.0; 4]);
+    if color.iter().any(|c| !(0.0..=1.0).contains(c)) {
+        warnings.push("color clamped into glTF's [0, 1]".to_string());
+    }
+    let mut json = serde_json::json!({
+        "name": m.name(),
+        "pbrMetallicRoughness": {
+            "baseColorFactor": color.map(|c| c.clamp(0.0, 1.0)),
+            "metallicFactor": f("metallic").unwrap_or(0.0),
+            "roughnessFactor": 1.0 - f("smoothness").unwrap_or(0.5),
+        },
+    });
+    let mut ext = serde_json::Map::new();
+    if feature("emission").as_deref() == Some("on") {
+        let e = v4("emission_color").unwrap_or([0.0; 4]);
+        let peak = e[..3].iter().copied().fold(0.0f32, f32::max);
+        let scale = if peak > 1.0 { peak } else { 1.0 };
+        json["emissiveFactor"] = serde_json::json!([e[0] / scale, e[1] / scale, e[2] / scale]);
+        if scale > 1.0 {
+            ext.insert("KHR_materials_emissive_strength".into(), serde_json::json!({"emissiveStrength": scale}));
+            extensions.push("KHR_materials_emissive_strength");
+        }
+    }
+    match feature("alpha_mode").as_deref() {
+        Some("cutout") => {
+            json["alphaMode"] = "MASK".into();
+            json["alphaCutoff"] = f("cutoff").unwrap_or(0.5).into();
+        }
+        Some("fade") => json["alphaMode"] = "BLEND".into(),
+        Some("transparent") => {
+            json["alphaMode"] = "BLEND".into();
+            warnings.push("transparent is BLEND in glTF: the reflections it keeps at alpha 0 are lost".into());
+        }
+        _ => {}
+    }
+    let family = |name: &str| m.name() == name || m.info.extends.iter().any(|e| e == name);
+    if family("satin") {
+        if feature("sheen").as_deref() == Some("on") {
+            let c = v4("sheen_color").unwrap_or([0.0; 4]);
+            let rgb = [c[0], c[1], c[2]].map(|x| x.clamp(0.0, 1.0));
+            let roughness = f("sheen_roughness").unwrap_or(0.5);
+            ext.insert(
+                "KHR_materials_sheen".into(),
+                serde_json::json!({"sheenColorFactor": rgb, "sheenRoughnessFactor": roughness}),
+            );
+            extensions.push("KHR_materials_sheen");
+        }
+        if let Some(a) = f("anisotropy").filter(|a| *a > 0.0) {
+            let rotation = f("thread_angle").unwrap_or(0.0).to_radians();
+            ext.insert(
+                "KHR_materials_anisotropy".into(),
+                serde_json::json!({"anisotropyStrength": a, "anisotropyRotation": rotation}),
+            );
+            extensions.push("KHR_materials_anisotropy");
+        }
+        warnings.push("satin's warp and weft lobes are one anisotropic GGX lobe in glTF".into());
+    } else if family("laser") {
+        let film = serde_json::json!({
+            "iridescenceFactor": f("iridescence").unwrap_or(1.0),
+            "iridescenceIor": f("film_ior").unwrap_or(1.3),
+            "iridescenceThicknessMinimum": f("thickness_min").unwrap_or(100.0),
+            "iridescenceThicknessMaximum": f("thickness_max").unwrap_or(400.0),
+        });
+        ext.insert("KHR_materials_iridescence".into(), film);
+        extensions.push("KHR_materials_iridescence");
+        if feature("control").as_deref() != Some("thin_film") {
+            warnings
+                .push("laser's hue ring is written as glTF's thin film at laser's film values, not as the ring".into());
+        }
+    } else if family("glitter") {
+        warnings.push("glitter's flakes have no glTF form: a glTF reader shows the base".into());
+    } else if family("fur") {
+        warnings.push("fur's shells have no glTF form: a glTF reader shows the base surface".into());
+    } else if family("gauze") {
+        warnings.push("gauze's weave and sheerness have no glTF form: a glTF reader shows the base".into());
+    }
+    ext.insert(WEFT_EXTENSION.into(), weft_entry(m));
+    json["extensions"] = Json::Object(ext);
+    Ok(ExportedMaterial { json, extensions, warnings })
+}
+
+/// The [`WEFT_EXTENSION`] entry of `m`: its name, static features and every parameter.
+fn weft_entry(m: &crate::MaterialInstance) -> Json {
+    let mut features = serde_json::Map::new();
+    for f in &m.info.features {
+        if let Ok(v) = m.feature(&f.name) {
+            features.insert(f.name.clone(), v.into());
+        }
+    }
+    let mut values = serde_json::Map::new();
+    for p in &m.info.params {
+        let v = match m.get(&p.name) {
+            Ok(Value::F32(x)) => serde_json::json!(x),
+            Ok(Value::Vec2(x)) => serde_json::json!(x),
+            Ok(Value::Vec3(x)) => serde_json::json!(x),
+            Ok(Value::Vec4(x)) => serde_json::json!(x),
+            Ok(Value::I32(x)) => serde_json::json!(x),
+            Ok(Value::U32(x)) => serde_json::json!(x),
+            Ok(Value::Bool(x)) => serde_json::json!(x),
+            Err(_) => continue,
+        };
+        values.insert(p.name.clone(), v);
+    }
+    serde_json::json!({"material": m.name(), "features": features, "values": values})
+}
+
+/// A binary glTF (`.glb`) of `mesh` drawn with `material`: positions, normals, tangents,
+/// uv0 and 32-bit indices in one buffer, one node, one scene.
+pub fn glb(mesh: &crate::Mesh, material: &ExportedMaterial) -> Vec<u8> {
+    let n = mesh.vertices.len();
+    let mut bin: Vec<u8> = Vec::new();
+    let mut views = Vec::new();
+    let mut section = |bin: &mut Vec<u8>, bytes: Vec<u8>, target: u32| {
+        let offset = bin.len();
+        bin.extend(&bytes);
+        views.push(serde_json::json!({"buffer": 0, "byteOffset": offset, "byteLength": bytes.len(), "target": target}));
+    };
+    let floats = |f: &dyn Fn(&crate::mesh::Vertex) -> Vec<f32>| -> Vec<u8> {
+        mesh.vertices.iter().flat_map(f).flat_map(f32::to_le_bytes).collect()
+    };
+    section(&mut bin, floats(&|v| v.position.to_vec()), 34962);
+    section(&mut bin, floats(&|v| v.normal.to_vec()), 34962);
+    section(&mut bin, floats(&|v| v.tangent.to_vec()), 34962);
+    section(&mut bin, floats(&|v| v.uv0.to_vec()), 34962);
+    section(&mut bin, mesh.indices.iter().flat_map(|i| i.to_le_bytes()).collect(), 34963);
+    let (mut lo, mut hi) = ([f32::MAX; 3], [f32::MIN; 3]);
+    for v in &mesh.vertices {
+        for k in 0..3 {
+            lo[k] = lo[k].min(v.position[k]);
+            hi[k] = hi[k].max(v.position[k]);
+        }
+    }
+    let accessor = |view: usize, ty: &str, count: usize, ct: u32| serde_json::json!({"bufferView": view, "componentType": ct, "count": count, "type": ty});
+    let mut position = accessor(0, "VEC3", n, 5126);
+    position["min"] = serde_json::json!(lo);
+    position["max"] = serde_json::json!(hi);
+    let root = serde_json::json!({
+        "asset": {"version": "2.0", "generator": concat!("weft ", env!("CARGO_PKG_VERSION"))},
+        "extensionsUsed": material.extensions,
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{
+            "attributes": {"POSITION": 0, "NORMAL": 1, "TANGENT": 2, "TEXCOORD_0": 3},
+            "indices": 4, "material": 0
+        }]}],
+        "materials": [material.json],
+        "accessors": [
+            position,
+            accessor(1, "VEC3", n, 5126),
+            accessor(2, "VEC4", n, 5126),
+            accessor(3, "VEC2", n, 5126),
+            accessor(4, "SCALAR", mesh.indices.len(), 5125)
+        ],
+        "bufferViews": views,
+        "buffers": [{"byteLength": bin.len()}]
+    });
+    let mut json = root.to_string().into_bytes();
+    while !json.len().is_multiple_of(4) {
+        json.push(b' ');
+    }
+    while !bin.len().is_multiple_of(4) {
+        bin.push(0);
+    }
+    let total = 12 + 8 + json.len() + 8 + bin.len();
+    let mut out = Vec::with_capacity(total);
+    for word in [0x4654_6C67u32, 2, total as u32, json.len() as u32, 0x4E4F_534A] {
+        out.extend(word.to_le_bytes());
+    }
+    out.extend(&json);
+    out.extend((bin.len() as u32).to_le_bytes());
+    out.extend(0x004E_4942u32.to_le_bytes());
+    out.extend(&bin);
+    out
 }

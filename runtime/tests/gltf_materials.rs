@@ -48,7 +48,7 @@ fn core_metallic_roughness_maps_onto_the_standard() {
     )
     .expect("maps");
     let m = &mapped[0];
-    assert_eq!((m.material, m.name.as_str()), ("standard", "wool"));
+    assert_eq!((m.material.as_str(), m.name.as_str()), ("standard", "wool"));
     assert_eq!(param(m, "color"), Value::Vec4([0.8, 0.2, 0.1, 0.9]));
     assert_eq!(param(m, "metallic"), Value::F32(0.25));
     assert_eq!(param(m, "smoothness"), Value::F32(1.0 - 0.3), "smoothness is 1 - roughness");
@@ -95,15 +95,15 @@ fn the_cloth_extensions_map_onto_satin_and_laser() {
     )
     .expect("maps");
     let (sheen, aniso, film) = (&mapped[0], &mapped[1], &mapped[2]);
-    assert_eq!((sheen.material, feature(sheen, "sheen")), ("satin", Some("on")));
+    assert_eq!((sheen.material.as_str(), feature(sheen, "sheen")), ("satin", Some("on")));
     assert_eq!(param(sheen, "sheen_color"), Value::Vec4([0.9, 0.8, 0.7, 1.0]));
     assert_eq!(param(sheen, "sheen_roughness"), Value::F32(0.3), "clamped into satin's range");
     assert!(sheen.warnings.iter().any(|w| w.contains("clamped to 0.3")), "{:?}", sheen.warnings);
-    assert_eq!((aniso.material, feature(aniso, "sheen")), ("satin", Some("off")));
+    assert_eq!((aniso.material.as_str(), feature(aniso, "sheen")), ("satin", Some("off")));
     assert_eq!(param(aniso, "anisotropy"), Value::F32(0.6));
     let Value::F32(angle) = param(aniso, "thread_angle") else { panic!("an angle") };
     assert!((angle - 1.0f32.to_degrees()).abs() < 1e-4, "radians to degrees: {angle}");
-    assert_eq!((film.material, feature(film, "control")), ("laser", Some("thin_film")));
+    assert_eq!((film.material.as_str(), feature(film, "control")), ("laser", Some("thin_film")));
     for (p, v) in [("iridescence", 0.8), ("film_ior", 1.5), ("thickness_min", 200.0), ("thickness_max", 600.0)] {
         assert_eq!(param(film, p), Value::F32(v), "{p}");
     }
@@ -252,5 +252,90 @@ fn a_broken_gltf_material_is_an_error_naming_the_file() {
         let e = load_gltf(&gpu, &lib, &path).err().unwrap_or_else(|| panic!("case {i} loads"));
         let text = e.to_string();
         assert!(text.contains(want) && text.contains(&format!("bad{i}.gltf")), "case {i}: {text}");
+    }
+}
+
+/// `m` exported, written as a `.glb` on a small sphere (without the exact weft entry when
+/// `exact` is false) and loaded back: the instance the file's material becomes.
+fn round_trip(gpu: &Gpu, lib: &Library, m: &MaterialInstance, exact: bool) -> MaterialInstance {
+    use weft_runtime::gltf_material::{export_material, glb, WEFT_EXTENSION};
+    let mut exported = export_material(m).expect("exports");
+    if !exact {
+        exported.json["extensions"].as_object_mut().expect("extensions").remove(WEFT_EXTENSION);
+        exported.extensions.retain(|e| *e != WEFT_EXTENSION);
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("m.glb");
+    std::fs::write(&path, glb(&Mesh::uv_sphere(8, 4), &exported)).expect("write");
+    let mut file = load_gltf(gpu, lib, &path).expect("loads back");
+    assert_eq!(file.parts.len(), 1);
+    file.parts.remove(0).1
+}
+
+#[test]
+fn every_material_comes_back_exactly_through_the_weft_entry() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    for name in ["standard", "satin", "laser", "glitter", "gauze", "fur"] {
+        let mut m = lib.instance(name).expect("bundled");
+        // Off-default values, so that a value left at its default would show.
+        for p in m.info.params.clone() {
+            if let Ok(Value::F32(x)) = m.get(&p.name) {
+                let _ = m.set(&p.name, x * 0.75 + 0.01);
+            }
+        }
+        let back = round_trip(&gpu, &lib, &m, true);
+        assert_eq!(back.name(), name);
+        assert_eq!(back.variant_key(), m.variant_key(), "{name}");
+        for p in &m.info.params {
+            assert_eq!(back.get(&p.name).ok(), m.get(&p.name).ok(), "{name}.{}", p.name);
+        }
+    }
+}
+
+#[test]
+fn without_the_weft_entry_satin_comes_back_through_sheen_and_anisotropy() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let mut m = lib.instance("satin").expect("satin");
+    m.set_feature("sheen", "on").expect("sheen");
+    for (p, v) in [
+        ("sheen_color", "0.6,0.5,0.4"),
+        ("sheen_roughness", "0.45"),
+        ("anisotropy", "0.5"),
+        ("thread_angle", "30"),
+        ("smoothness", "0.6"),
+        ("color", "0.3,0.1,0.2"),
+    ] {
+        m.set_text(p, v).expect(p);
+    }
+    let back = round_trip(&gpu, &lib, &m, false);
+    assert_eq!((back.name(), back.feature("sheen").ok()), ("satin", Some("on")));
+    let near = |p: &str| match (back.get(p).expect(p), m.get(p).expect(p)) {
+        (Value::F32(a), Value::F32(b)) => (a - b).abs() < 1e-4,
+        (Value::Vec4(a), Value::Vec4(b)) => a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-4),
+        (a, b) => a == b,
+    };
+    for p in ["sheen_color", "sheen_roughness", "anisotropy", "thread_angle", "smoothness", "color", "metallic"] {
+        assert!(near(p), "{p}: {:?} against {:?}", back.get(p), m.get(p));
+    }
+    // What glTF cannot say comes back at satin's defaults.
+    let fresh = lib.instance("satin").expect("satin");
+    assert_eq!(back.get("warp_weight").ok(), fresh.get("warp_weight").ok());
+}
+
+#[test]
+fn without_the_weft_entry_laser_comes_back_as_its_thin_film() {
+    let gpu = common::gpu();
+    let lib = common::library();
+    let mut m = lib.instance("laser").expect("laser");
+    m.set_feature("control", "thin_film").expect("thin film");
+    for (p, v) in [("film_ior", "1.6"), ("thickness_min", "150"), ("thickness_max", "700"), ("iridescence", "0.7")] {
+        m.set_text(p, v).expect(p);
+    }
+    let back = round_trip(&gpu, &lib, &m, false);
+    assert_eq!((back.name(), back.feature("control").ok()), ("laser", Some("thin_film")));
+    for p in ["film_ior", "thickness_min", "thickness_max", "iridescence"] {
+        assert_eq!(back.get(p).ok(), m.get(p).ok(), "{p}");
     }
 }

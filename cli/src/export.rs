@@ -1,0 +1,68 @@
+//! `weft export`: a material and its values as a binary glTF, its closest form in core glTF
+//! and KHR extensions with the exact weft entry beside it (README, "Take your material
+//! elsewhere"). No GPU is opened.
+
+use crate::render::{load_material, runtime, same_file, user, MaterialChoice};
+use crate::Failure;
+use std::path::PathBuf;
+use weft_runtime::gltf_material::{export_material, glb};
+use weft_runtime::Mesh;
+
+#[derive(clap::Args)]
+pub struct ExportArgs {
+    /// A material .toml (compiled in memory) or a material name in --lib.
+    pub material: String,
+    /// Library to look names up in (default `shaders-out`).
+    #[arg(long)]
+    pub lib: Option<PathBuf>,
+    /// Parameter value, e.g. `--set smoothness=0.8 --set color=1,0.5,0.2`.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Feature value, e.g. `--feature sheen=on`.
+    #[arg(long = "feature", value_name = "NAME=VALUE")]
+    pub feature: Vec<String>,
+    /// The mesh the material is written on: sphere | plane | cube | cloth | FILE.gltf | FILE.glb
+    #[arg(long, default_value = "sphere")]
+    pub mesh: String,
+    /// The `.glb` to write (atomically).
+    #[arg(short, long)]
+    pub out: PathBuf,
+}
+
+pub fn run(args: ExportArgs) -> Result<(), Failure> {
+    if !args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb")) {
+        return Err(user(format!("`{}`: weft export writes binary glTF; name the file `.glb`", args.out.display())));
+    }
+    for (what, input) in [("the material", &args.material), ("the mesh", &args.mesh)] {
+        if same_file(&PathBuf::from(input), &args.out) {
+            return Err(user(format!("`-o {}` is {what}: write the glTF somewhere else", args.out.display())));
+        }
+    }
+    weft_runtime::files::check_writable(&args.out).map_err(runtime)?;
+    let mesh = Mesh::from_spec(&args.mesh).map_err(runtime)?;
+    let choice = MaterialChoice {
+        material: &args.material,
+        lib: args.lib.clone(),
+        set: &args.set,
+        feature: &args.feature,
+        texture: &[],
+        backdrop: false,
+    };
+    let (loaded, m) = load_material(&choice, None)?;
+    let exported = export_material(&m).map_err(runtime)?;
+    for w in &exported.warnings {
+        eprintln!(
+            "weft: note: {w} (the {} entry carries it for a weft reader)",
+            weft_runtime::gltf_material::WEFT_EXTENSION
+        );
+    }
+    weft_runtime::files::write_atomic(&args.out, &glb(&mesh, &exported)).map_err(runtime)?;
+    println!(
+        "weft: exported `{}` ({}) as glTF with {} -> {}",
+        loaded.name,
+        m.variant_key(),
+        exported.extensions.join(", "),
+        args.out.display()
+    );
+    Ok(())
+}
