@@ -1,6 +1,7 @@
-//! `weft export`: a material and its values as a binary glTF, its closest form in core glTF
-//! and KHR extensions with the exact weft entry beside it (README, "Take your material
-//! elsewhere"). No GPU is opened.
+//! `weft export`: a material and its values as a binary glTF (`.glb`: its closest form in
+//! core glTF and KHR extensions, with the exact weft entry beside it) or as a MaterialX
+//! document with an OpenPBR Surface (`.mtlx`). README, "Take your material elsewhere". No GPU
+//! is opened.
 
 use crate::render::{load_material, runtime, same_file, user, MaterialChoice};
 use crate::Failure;
@@ -24,14 +25,18 @@ pub struct ExportArgs {
     /// The mesh the material is written on: sphere | plane | cube | cloth | FILE.gltf | FILE.glb
     #[arg(long, default_value = "sphere")]
     pub mesh: String,
-    /// The `.glb` to write (atomically).
+    /// The file to write (atomically): `.glb` (binary glTF) or `.mtlx` (MaterialX, OpenPBR).
     #[arg(short, long)]
     pub out: PathBuf,
 }
 
 pub fn run(args: ExportArgs) -> Result<(), Failure> {
-    if !args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb")) {
-        return Err(user(format!("`{}`: weft export writes binary glTF; name the file `.glb`", args.out.display())));
+    let ext = args.out.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+    if ext != "glb" && ext != "mtlx" {
+        return Err(user(format!(
+            "`{}`: weft export writes binary glTF (`.glb`) or MaterialX with OpenPBR (`.mtlx`); name the file with one of them",
+            args.out.display()
+        )));
     }
     for (what, input) in [("the material", &args.material), ("the mesh", &args.mesh)] {
         if same_file(&PathBuf::from(input), &args.out) {
@@ -49,6 +54,22 @@ pub fn run(args: ExportArgs) -> Result<(), Failure> {
         backdrop: false,
     };
     let (loaded, m) = load_material(&choice, None)?;
+    if ext == "mtlx" {
+        let pbr = weft_runtime::openpbr::openpbr(&m);
+        for w in &pbr.warnings {
+            eprintln!("weft: note: not in OpenPBR: {w}");
+        }
+        let text = weft_runtime::openpbr::mtlx_document(&loaded.name, &m.variant_key(), &pbr);
+        weft_runtime::files::write_atomic(&args.out, text.as_bytes()).map_err(runtime)?;
+        println!(
+            "weft: exported `{}` ({}) as MaterialX, an OpenPBR Surface with {} inputs -> {}",
+            loaded.name,
+            m.variant_key(),
+            pbr.inputs.len(),
+            args.out.display()
+        );
+        return Ok(());
+    }
     let exported = export_material(&m).map_err(runtime)?;
     for w in &exported.warnings {
         eprintln!(

@@ -1207,7 +1207,7 @@ fn export_writes_gltf_the_khronos_validator_accepts() {
     // Not a .glb, and an output that is the mesh it reads, are refused.
     let before = std::fs::read(&files[0]).expect("the standard's file");
     for (args, want) in [
-        (vec!["export", "standard", "-o", "x.gltf"], "name the file `.glb`"),
+        (vec!["export", "standard", "-o", "x.gltf"], "binary glTF (`.glb`) or MaterialX with OpenPBR (`.mtlx`)"),
         (vec!["export", "standard", "--mesh", &files[0], "-o", &files[0]], "is the mesh"),
     ] {
         let r = weft(&args);
@@ -1215,4 +1215,36 @@ fn export_writes_gltf_the_khronos_validator_accepts() {
         assert!(text(&r.stderr).contains(want), "{args:?}: {}", text(&r.stderr));
     }
     assert_eq!(std::fs::read(&files[0]).expect("still there"), before, "the mesh is left as it was");
+}
+
+/// `weft export -o NAME.mtlx`: each bundled material as a MaterialX document with an OpenPBR
+/// Surface that MaterialX itself (PyPI `materialx`, installed by .ci/run) validates against
+/// its standard libraries and turns into GLSL and OSL (`tests/mtlx_check.py`).
+#[test]
+fn export_writes_materialx_openpbr_that_materialx_validates_and_generates() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut files = Vec::new();
+    for m in ["standard", "satin", "laser", "glitter", "gauze", "fur"] {
+        let out = dir.path().join(format!("{m}.mtlx"));
+        let o = out.to_str().expect("utf-8").to_string();
+        let mut args = vec!["export", m, "-o", &o];
+        if m == "satin" {
+            args.extend(["--feature", "sheen=on", "--set", "sheen_color=0.7,0.6,0.5"]);
+        }
+        let r = weft(&args);
+        assert!(r.status.success(), "{m}: {}", text(&r.stderr));
+        let doc = std::fs::read_to_string(&out).expect("written");
+        assert!(doc.contains("<open_pbr_surface"), "{doc}");
+        if m == "satin" {
+            assert!(doc.contains(r#"<input name="fuzz_color" type="color3" value="0.7, 0.6, 0.5" />"#), "{doc}");
+        }
+        if m == "fur" {
+            assert!(text(&r.stderr).contains("not in OpenPBR: fur's shells"), "{}", text(&r.stderr));
+        }
+        files.push(o);
+    }
+    let r = Command::new("python3").arg(root().join("tests/mtlx_check.py")).args(&files).output().expect("run python3");
+    let report = text(&r.stdout);
+    assert!(r.status.success(), "MaterialX refused a document:\n{report}{}", text(&r.stderr));
+    assert_eq!(report.lines().filter(|l| l.contains(": ok: genglsl")).count(), files.len(), "{report}");
 }

@@ -26,6 +26,7 @@ pub mod library;
 pub mod lookdev;
 pub mod manifest;
 pub mod mesh;
+pub mod openpbr;
 pub mod pipeline_cache;
 pub mod prewarm;
 pub mod render;
