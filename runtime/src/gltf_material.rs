@@ -65,8 +65,7 @@ pub struct MappedMaterial {
     pub index: usize,
     /// Its glTF name, or `material N`.
     pub name: String,
-    /// The weft material: `standard`, `satin` or `laser`; or, from the file's
-    /// [`WEFT_EXTENSION`] entry, the material it names.
+    /// The closest weft material: `standard`, `satin` or `laser`.
     pub material: String,
     /// Parameter values, in the order they are set.
     pub params: Vec<(&'static str, Value)>,
@@ -76,9 +75,20 @@ pub struct MappedMaterial {
     pub textures: Vec<TextureUse>,
     /// What the mapping dropped, one sentence each.
     pub warnings: Vec<String>,
-    /// From the file's [`WEFT_EXTENSION`] entry: every feature and parameter as text
-    /// (`Value::parse`'s form), set after the mapping's own, so the material comes back exactly.
-    pub exact: Vec<(String, String)>,
+    /// The file's [`WEFT_EXTENSION`] entry, when it has one: drawn instead of the mapping
+    /// where the library has the material it names.
+    pub exact: Option<ExactMaterial>,
+}
+
+/// A [`WEFT_EXTENSION`] entry: a weft material exactly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExactMaterial {
+    /// The weft material's name.
+    pub material: String,
+    /// Every static feature's value.
+    pub features: Vec<(String, String)>,
+    /// Every parameter, as text (`Value::parse`'s form).
+    pub values: Vec<(String, String)>,
 }
 
 /// The JSON of a `.gltf`, or of a `.glb`'s first chunk.
@@ -174,7 +184,7 @@ fn map_one(index: usize, json: &Json, textures: usize) -> std::result::Result<Ma
         features: Vec::new(),
         textures: Vec::new(),
         warnings: Vec::new(),
-        exact: Vec::new(),
+        exact: None,
     };
     core(&r, &mut m)?;
     if ext("KHR_materials_iridescence").is_some() {
@@ -186,7 +196,7 @@ fn map_one(index: usize, json: &Json, textures: usize) -> std::result::Result<Ma
         satin(&r, &mut m, ext("KHR_materials_sheen").is_some(), ext("KHR_materials_anisotropy").is_some())?;
     }
     if let Some(entry) = ext(WEFT_EXTENSION) {
-        exact(&r, entry, &mut m)?;
+        m.exact = Some(exact(&r, entry)?);
     }
     if let Some(all) = json.get("extensions").and_then(Json::as_object) {
         for e in all.keys().filter(|e| !MAPPED_EXTENSIONS.contains(&e.as_str())) {
@@ -197,12 +207,10 @@ fn map_one(index: usize, json: &Json, textures: usize) -> std::result::Result<Ma
 }
 
 /// The [`WEFT_EXTENSION`] entry: `{"material": NAME, "features": {F: V}, "values": {P: x or [x, ...]}}`.
-fn exact(r: &Reader, entry: &Json, m: &mut MappedMaterial) -> std::result::Result<(), String> {
+fn exact(r: &Reader, entry: &Json) -> std::result::Result<ExactMaterial, String> {
     let at = format!("{}.extensions.{WEFT_EXTENSION}", r.at);
     let name = entry.get("material").and_then(Json::as_str).ok_or(format!("{at}.material is not a string"))?;
-    m.material = name.to_string();
-    // The mapping's features are replaced: the entry names every one the material has.
-    m.features.clear();
+    let mut out = ExactMaterial { material: name.to_string(), features: Vec::new(), values: Vec::new() };
     for (key, field) in [("features", true), ("values", false)] {
         let Some(map) = entry.get(key) else { continue };
         let map = map.as_object().ok_or(format!("{at}.{key} is not an object"))?;
@@ -221,10 +229,10 @@ fn exact(r: &Reader, entry: &Json, m: &mut MappedMaterial) -> std::result::Resul
                     ))
                 }
             };
-            m.exact.push((k.clone(), text));
+            if field { &mut out.features } else { &mut out.values }.push((k.clone(), text));
         }
     }
-    Ok(())
+    Ok(out)
 }
 
 /// Core metallic-roughness, emission and alpha onto the Standard's parameters.
@@ -379,7 +387,10 @@ pub fn load_gltf(gpu: &crate::Gpu, lib: &crate::Library, path: &std::path::Path)
     let file = crate::mesh::GltfFile::read(path)?;
     let json = gltf_json(&file.bytes).map_err(|m| file.error(m))?;
     let mapped = map_materials(&json).map_err(|m| file.error(m))?;
-    let default = map_one(usize::MAX, &Json::Object(Default::default()), 0).map_err(|m| file.error(m))?;
+    let mut default = map_one(0, &Json::Object(Default::default()), 0).map_err(|m| file.error(m))?;
+    default.name = "the glTF default material".into();
+    let mut warnings: Vec<String> =
+        mapped.iter().flat_map(|m| m.warnings.iter().map(move |w| format!("`{}`: {w}", m.name))).collect();
     let mut parts = Vec::new();
     for (index, mesh) in crate::Mesh::gltf_parts(&file)? {
         let m = match index {
@@ -388,43 +399,59 @@ pub fn load_gltf(gpu: &crate::Gpu, lib: &crate::Library, path: &std::path::Path)
                 .ok_or_else(|| file.error(format!("a primitive names material {i}, which the file lacks")))?,
             None => &default,
         };
-        let instance = instance(gpu, lib, &file, m)?;
-        parts.push((std::sync::Arc::new(mesh), instance));
+        let mut inst = match m.exact.as_ref().map(|e| (e, lib.instance(&e.material))) {
+            Some((e, Ok(inst))) => exact_instance(inst, e)?,
+            Some((e, Err(_))) => {
+                warnings.push(format!(
+                    "`{}`: its {WEFT_EXTENSION} entry names `{}`, which the library lacks: drawn as its glTF form",
+                    m.name, e.material
+                ));
+                mapped_instance(lib, m)?
+            }
+            None => mapped_instance(lib, m)?,
+        };
+        bind_textures(gpu, &file, m, &mut inst)?;
+        parts.push((std::sync::Arc::new(mesh), inst));
     }
-    let warnings = mapped.iter().flat_map(|m| m.warnings.iter().map(move |w| format!("`{}`: {w}", m.name))).collect();
     Ok(GltfScene { parts, mapped, warnings })
 }
 
-/// The instance of `lib` that `m` describes, its textures uploaded.
-fn instance(
-    gpu: &crate::Gpu,
-    lib: &crate::Library,
-    file: &crate::mesh::GltfFile,
-    m: &MappedMaterial,
-) -> Result<crate::MaterialInstance> {
+/// The instance of `lib` that the mapping `m` describes.
+fn mapped_instance(lib: &crate::Library, m: &MappedMaterial) -> Result<crate::MaterialInstance> {
     let mut inst = lib.instance(&m.material)?;
-    let features: Vec<&str> = inst.info.features.iter().map(|f| f.name.as_str()).collect();
-    let (exact_features, exact_values): (Vec<_>, Vec<_>) =
-        m.exact.iter().partition(|(k, _)| features.contains(&k.as_str()));
-    if exact_features.is_empty() {
-        inst.set_features(&m.features)?;
-        for (name, value) in &m.params {
-            inst.set(name, *value)?;
-        }
-    } else {
-        let pairs: Vec<(&str, &str)> = exact_features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
-        inst.set_features(&pairs)?;
+    inst.set_features(&m.features)?;
+    for (name, value) in &m.params {
+        inst.set(name, *value)?;
     }
-    for (name, text) in exact_values {
+    Ok(inst)
+}
+
+/// `inst` with the entry's features and values.
+fn exact_instance(mut inst: crate::MaterialInstance, e: &ExactMaterial) -> Result<crate::MaterialInstance> {
+    let pairs: Vec<(&str, &str)> = e.features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    inst.set_features(&pairs)?;
+    for (name, text) in &e.values {
         inst.set_text(name, text)?;
     }
-    for t in &m.textures {
+    Ok(inst)
+}
+
+/// Binds the textures `m` maps, decoded and baked, to `inst`.
+fn bind_textures(
+    gpu: &crate::Gpu,
+    file: &crate::mesh::GltfFile,
+    m: &MappedMaterial,
+    inst: &mut crate::MaterialInstance,
+) -> Result<()> {
+    // A material named by the exact entry may lack a slot the glTF fills: it is not bound.
+    let info = inst.info.clone();
+    for t in m.textures.iter().filter(|t| info.textures.iter().any(|x| x.name == t.slot)) {
         let pixels = texture_pixels(file, t).map_err(|e| file.error(format!("`{}`: {e}", m.name)))?;
         let space = if t.srgb { crate::ColorSpace::Srgb } else { crate::ColorSpace::Linear };
         let texture = crate::Texture::from_pixels(gpu, &pixels, space, t.slot)?;
         inst.set_texture(t.slot, texture)?;
     }
-    Ok(inst)
+    Ok(())
 }
 
 /// The texels of glTF texture `t.texture`, decoded and baked.

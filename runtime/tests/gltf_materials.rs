@@ -339,3 +339,21 @@ fn without_the_weft_entry_laser_comes_back_as_its_thin_film() {
         assert_eq!(back.get(p).ok(), m.get(p).ok(), "{p}");
     }
 }
+
+#[test]
+fn an_entry_naming_a_material_the_library_lacks_falls_back_to_the_gltf_form() {
+    use weft_runtime::gltf_material::{export_material, glb, WEFT_EXTENSION};
+    let gpu = common::gpu();
+    let lib = common::library();
+    let mut m = lib.instance("satin").expect("satin");
+    m.set_feature("sheen", "on").expect("sheen");
+    let mut exported = export_material(&m).expect("exports");
+    exported.json["extensions"][WEFT_EXTENSION]["material"] = "velvet".into();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("velvet.glb");
+    std::fs::write(&path, glb(&Mesh::uv_sphere(8, 4), &exported)).expect("write");
+    let file = load_gltf(&gpu, &lib, &path).expect("loads");
+    assert_eq!(file.parts[0].1.name(), "satin", "the KHR form, mapped");
+    assert_eq!(file.parts[0].1.feature("sheen").ok(), Some("on"));
+    assert!(file.warnings.iter().any(|w| w.contains("names `velvet`, which the library lacks")), "{:?}", file.warnings);
+}
