@@ -7,6 +7,8 @@ mod check;
 mod emit;
 #[cfg(feature = "render")]
 mod export;
+#[cfg(feature = "render")]
+mod flip;
 mod info;
 mod lsp;
 mod merge;
@@ -108,6 +110,9 @@ enum Command {
     /// Write a material and its values as binary glTF (core + KHR extensions, and the exact weft entry).
     #[cfg(feature = "render")]
     Export(export::ExportArgs),
+    /// The mean ꟻLIP between two pictures (another renderer's against weft's, say).
+    #[cfg(feature = "render")]
+    Flip(flip::FlipArgs),
     /// Open a live editor for a material: panel generated from its manifest, hot reload.
     #[cfg(feature = "viewer")]
     View(view::ViewArgs),
@@ -184,6 +189,8 @@ fn main() -> ExitCode {
         Command::Render(args) => render::run(*args),
         #[cfg(feature = "render")]
         Command::Export(args) => export::run(args),
+        #[cfg(feature = "render")]
+        Command::Flip(args) => flip::run(args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
     };

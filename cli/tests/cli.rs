@@ -1248,3 +1248,29 @@ fn export_writes_materialx_openpbr_that_materialx_validates_and_generates() {
     assert!(r.status.success(), "MaterialX refused a document:\n{report}{}", text(&r.stderr));
     assert_eq!(report.lines().filter(|l| l.contains(": ok: genglsl")).count(), files.len(), "{report}");
 }
+
+/// `weft flip`: 0 for a picture against itself, more for a visible change, and pictures of
+/// two sizes refused with exit code 1.
+#[test]
+fn flip_measures_the_difference_of_two_pictures() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = |n: &str| dir.path().join(n).to_str().expect("utf-8").to_string();
+    let (a, b, c) = (path("a.png"), path("b.png"), path("c.png"));
+    for (out, extra) in [(&a, "smoothness=0.5"), (&b, "smoothness=0.95")] {
+        let r = weft(&["render", "standard", "--camera", "ortho", "--size", "64", "--set", extra, "-o", out]);
+        assert!(r.status.success(), "{}", text(&r.stderr));
+    }
+    let r = weft(&["render", "standard", "--size", "32", "-o", &c]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let mean = |x: &str, y: &str| -> f32 {
+        let r = weft(&["flip", x, y]);
+        assert!(r.status.success(), "{}", text(&r.stderr));
+        text(&r.stdout).split_whitespace().next().and_then(|v| v.parse().ok()).expect("a number first")
+    };
+    assert_eq!(mean(&a, &a), 0.0);
+    let changed = mean(&a, &b);
+    assert!(changed > 0.01, "a smoother highlight is visible: {changed}");
+    let r = weft(&["flip", &a, &c]);
+    assert_eq!(r.status.code(), Some(1));
+    assert!(text(&r.stderr).contains("compares pictures of one size"), "{}", text(&r.stderr));
+}
