@@ -592,7 +592,13 @@ pub fn export_material(m: &crate::MaterialInstance) -> Result<ExportedMaterial> 
     } else if family("fur") {
         warnings.push("fur's shells have no glTF form: a glTF reader shows the base surface".into());
     } else if family("gauze") {
-        warnings.push("gauze's weave and sheerness have no glTF form: a glTF reader shows the base".into());
+        // Its opacity sin(theta)^denier grows toward grazing angles: glTF's is a constant,
+        // its mean over the hemisphere (the cosine-weighted mean is 2 / (denier + 2)).
+        let opacity = 2.0 / (f("denier").unwrap_or(1.5) + 2.0);
+        json["pbrMetallicRoughness"]["baseColorFactor"][3] = (color[3].clamp(0.0, 1.0) * opacity).into();
+        json["alphaMode"] = "BLEND".into();
+        warnings
+            .push("gauze's weave and its view-dependent sheerness: glTF has its mean opacity, 2 / (denier + 2)".into());
     }
     ext.insert(WEFT_EXTENSION.into(), weft_entry(m));
     json["extensions"] = Json::Object(ext);

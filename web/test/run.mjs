@@ -79,6 +79,14 @@ reference('standard+msaa', 'standard', ['--no-environment', '--samples', '4'], '
 const SKY = ['standard', 'satin', 'laser'];
 for (const name of SKY) reference(`${name}+sky`, name, [], `weft render ${name} with the sky`);
 
+// Each material as glTF (`weft export`), for three.js's own MeshPhysicalMaterial.
+const gltfDir = path.join(tmp, 'gltf');
+fs.mkdirSync(gltfDir);
+for (const name of materials) {
+  const r = spawnSync(weft, ['export', name, '--lib', path.join(root, 'shaders-out'), '--mesh', 'sphere', '-o', path.join(gltfDir, `${name}.glb`)], { encoding: 'utf8' });
+  if (r.status !== 0) record(`weft export ${name}`, false, `${r.error ?? ''}${r.stderr}`);
+}
+
 /** A minimal PNG reader for what weft writes: 8-bit RGBA, not interlaced. */
 function decodePng(buf) {
   let pos = 8;
@@ -230,6 +238,11 @@ const server = http.createServer((req, res) => {
     res.setHeader('content-type', 'image/png');
     return res.end(fs.readFileSync(checkerPath));
   }
+  const glb = rel.match(/^\/gltf\/([a-z0-9_]+)\.glb$/);
+  if (glb && fs.existsSync(path.join(gltfDir, `${glb[1]}.glb`))) {
+    res.setHeader('content-type', 'model/gltf-binary');
+    return res.end(fs.readFileSync(path.join(gltfDir, `${glb[1]}.glb`)));
+  }
   if (rel === '/refs.json') {
     res.setHeader('content-type', 'application/json');
     return res.end(JSON.stringify({ size: SIZE, materials }));
@@ -297,6 +310,27 @@ for (const name of [...materials, 'standard+checker', 'standard+msaa', ...SKY.ma
   const c = compare(gl, gpu);
   record(`${name}: weft.js WebGL2 agrees with WebGPU`, c.ok, c.text);
 }
+
+// The difference a material's glTF form makes: three.js's MeshPhysicalMaterial on the exported
+// file against weft render, as mean FLIP (`weft flip`). Informational, except that each
+// picture must exist and the Standard's, which glTF expresses whole, must stay close.
+const gltfFlip = {};
+for (const name of materials) {
+  const three = images[`three-gltf/${name}`];
+  if (!three || !references[name]) {
+    record(`${name}: a picture of its glTF from three.js`, false, 'missing');
+    continue;
+  }
+  const a = path.join(tmp, `flip-ref-${name}.png`), b = path.join(tmp, `flip-three-${name}.png`);
+  fs.writeFileSync(a, encodePng(SIZE, SIZE, references[name].rgba));
+  fs.writeFileSync(b, encodePng(SIZE, SIZE, three));
+  const r = spawnSync(weft, ['flip', a, b], { encoding: 'utf8' });
+  const value = Number.parseFloat(r.stdout);
+  gltfFlip[name] = value;
+  const bound = name === 'standard' ? 0.1 : 1;
+  record(`${name}: three.js on its glTF against weft render`, r.status === 0 && value <= bound, r.status === 0 ? `FLIP ${value.toFixed(4)}${bound < 1 ? ` (at most ${bound})` : ''}` : r.stderr);
+}
+console.log(`glTF FLIP (three.js MeshPhysicalMaterial against weft render, ${SIZE} px, ortho, sun only): ${Object.entries(gltfFlip).map(([n, v]) => `${n} ${v.toFixed(4)}`).join(', ')}`);
 
 // MSAA is not a no-op: the 4-sample picture's silhouette differs from the one-sample one.
 {

@@ -241,6 +241,8 @@ async function main() {
 
   // The three.js adapter on the same scene: an orthographic camera from +Z, the same light.
   await threeChecks(lib, size);
+  // three.js's own MeshPhysicalMaterial on each material's exported glTF (issue 25's measure).
+  await gltfChecks(lib, size);
 
   // Bad input: a clear Error, never a blank canvas.
   await check('an unknown format version is refused', () => expectError('FormatVersion', ['format_version 1', 'weft build'], () => weft.Library.open('/bad/format1/')));
@@ -318,6 +320,50 @@ async function threeChecks(lib, size) {
       for (let y = 0; y < size; y++) for (let x = 0; x < size * 4; x++) hdr[y * size * 4 + x] = THREE.DataUtils.fromHalfFloat(half[(size - 1 - y) * size * 4 + x]);
       const rgba = weft.toSrgb8(weft.toneMap(hdr));
       await post('/image', { renderer: 'three-ortho', material: withSky ? `${name}+sky` : name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+    });
+  }
+}
+
+/**
+ * `weft export NAME -o NAME.glb` (served as /gltf/NAME.glb) loaded by three.js's GLTFLoader
+ * and drawn with three.js's own MeshPhysicalMaterial, in the scene of `weft render --camera
+ * ortho --no-environment`: the runner measures each picture's FLIP against weft's. The sun's
+ * intensity is 1.2 pi: a Unity light of colour c gives albedo c NdotL, a three.js light
+ * albedo c NdotL / pi.
+ */
+async function gltfChecks(lib, size) {
+  const THREE = await import('three');
+  const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
+  const { createWeftTarget } = await import('../weft-three.js');
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = size;
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 20);
+  camera.position.set(0, 0, 5);
+  camera.lookAt(0, 0, 0);
+  const target = createWeftTarget(size, size);
+  for (const name of lib.materialNames) {
+    await check(`three.js draws ${name}'s exported glTF with its own material`, async () => {
+      const gltf = await new GLTFLoader().loadAsync(`/gltf/${name}.glb`);
+      const scene = new THREE.Scene();
+      const sun = new THREE.DirectionalLight(0xffffff, 1.2 * Math.PI);
+      sun.position.set(-0.4, 0.6, 0.7);
+      scene.add(sun, sun.target, gltf.scene);
+      let material = null;
+      gltf.scene.traverse((o) => (material ??= o.material ?? null));
+      renderer.setRenderTarget(target);
+      renderer.setClearColor(0x000000, 0);
+      renderer.clear();
+      renderer.render(scene, camera);
+      const half = new Uint16Array(size * size * 4);
+      renderer.readRenderTargetPixels(target, 0, 0, size, size, half);
+      renderer.setRenderTarget(null);
+      const hdr = new Float32Array(size * size * 4);
+      for (let y = 0; y < size; y++) for (let x = 0; x < size * 4; x++) hdr[y * size * 4 + x] = THREE.DataUtils.fromHalfFloat(half[(size - 1 - y) * size * 4 + x]);
+      const rgba = weft.toSrgb8(weft.toneMap(hdr));
+      await post('/image', { renderer: 'three-gltf', material: name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+      const used = ['sheen', 'iridescence', 'anisotropy'].filter((k) => material?.[k] > 0);
+      return `${material?.type ?? 'no material'}${used.length ? ` with ${used.join(', ')}` : ''}`;
     });
   }
 }
