@@ -79,12 +79,16 @@ reference('standard+msaa', 'standard', ['--no-environment', '--samples', '4'], '
 const SKY = ['standard', 'satin', 'laser'];
 for (const name of SKY) reference(`${name}+sky`, name, [], `weft render ${name} with the sky`);
 
-// Each material as glTF (`weft export`), for three.js's own MeshPhysicalMaterial.
+// Each material as glTF (`weft export`), at its defaults and at the feature values whose glTF
+// form differs most, for three.js's own materials.
 const gltfDir = path.join(tmp, 'gltf');
 fs.mkdirSync(gltfDir);
-for (const name of materials) {
-  const r = spawnSync(weft, ['export', name, '--lib', path.join(root, 'shaders-out'), '--mesh', 'sphere', '-o', path.join(gltfDir, `${name}.glb`)], { encoding: 'utf8' });
-  if (r.status !== 0) record(`weft export ${name}`, false, `${r.error ?? ''}${r.stderr}`);
+const FEATURE_LOOKS = [['satin', 'sheen=on'], ['laser', 'control=thin_film'], ['standard', 'alpha_mode=fade'], ['glitter', 'model=glinty']];
+const gltfLooks = [...materials.map((n) => ({ label: n, material: n, args: [] })), ...FEATURE_LOOKS.map(([n, f]) => ({ label: `${n}_${f.replace('=', '_')}`, material: n, args: ['--feature', f] }))];
+for (const look of gltfLooks) {
+  if (look.args.length) reference(look.label, look.material, ['--no-environment', ...look.args], `weft render ${look.material} ${look.args.join(' ')}`);
+  const r = spawnSync(weft, ['export', look.material, ...look.args, '--lib', path.join(root, 'shaders-out'), '--mesh', 'sphere', '-o', path.join(gltfDir, `${look.label}.glb`)], { encoding: 'utf8' });
+  if (r.status !== 0) record(`weft export ${look.label}`, false, `${r.error ?? ''}${r.stderr}`);
 }
 
 /** A minimal PNG reader for what weft writes: 8-bit RGBA, not interlaced. */
@@ -245,7 +249,7 @@ const server = http.createServer((req, res) => {
   }
   if (rel === '/refs.json') {
     res.setHeader('content-type', 'application/json');
-    return res.end(JSON.stringify({ size: SIZE, materials }));
+    return res.end(JSON.stringify({ size: SIZE, materials, gltf: gltfLooks.map((l) => l.label) }));
   }
   const file = path.normalize(path.join(root, rel));
   if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
@@ -315,7 +319,7 @@ for (const name of [...materials, 'standard+checker', 'standard+msaa', ...SKY.ma
 // file against weft render, as mean FLIP (`weft flip`). Informational, except that each
 // picture must exist and the Standard's, which glTF expresses whole, must stay close.
 const gltfFlip = {};
-for (const name of materials) {
+for (const { label: name } of gltfLooks) {
   const three = images[`three-gltf/${name}`];
   if (!three || !references[name]) {
     record(`${name}: a picture of its glTF from three.js`, false, 'missing');

@@ -342,7 +342,8 @@ async function gltfChecks(lib, size) {
   camera.position.set(0, 0, 5);
   camera.lookAt(0, 0, 0);
   const target = createWeftTarget(size, size);
-  for (const name of lib.materialNames) {
+  const { gltf: looks } = await (await fetch('/refs.json')).json();
+  for (const name of looks) {
     await check(`three.js draws ${name}'s exported glTF with its own material`, async () => {
       const gltf = await new GLTFLoader().loadAsync(`/gltf/${name}.glb`);
       const scene = new THREE.Scene();
