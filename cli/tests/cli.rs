@@ -1241,6 +1241,13 @@ fn export_writes_materialx_openpbr_that_materialx_validates_and_generates() {
         if m == "fur" {
             assert!(text(&r.stderr).contains("not in OpenPBR: fur's shells"), "{}", text(&r.stderr));
         }
+        // Each input once (gauze's opacity is its fade alpha times the weave's mean).
+        let mut names: Vec<&str> =
+            doc.lines().filter_map(|l| l.split("<input name=\"").nth(1)?.split('"').next()).collect();
+        let all = names.len();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), all, "{m}: an input written twice:\n{doc}");
         files.push(o);
     }
     let r = Command::new("python3").arg(root().join("tests/mtlx_check.py")).args(&files).output().expect("run python3");

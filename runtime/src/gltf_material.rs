@@ -506,103 +506,131 @@ pub struct ExportedMaterial {
 /// film), everything in the [`WEFT_EXTENSION`] entry, and a warning for each part of the
 /// look that only the entry carries. Textures are not written.
 pub fn export_material(m: &crate::MaterialInstance) -> Result<ExportedMaterial> {
-    let f = |name: &str| match m.get(name) {
-        Ok(Value::F32(x)) => Some(x),
-        _ => None,
-    };
-    let v4 = |name: &str| match m.get(name) {
-        Ok(Value::Vec4(x)) => Some(x),
-        Ok(Value::Vec3([a, b, c])) => Some([a, b, c, 1.0]),
-        _ => None,
-    };
-    let feature = |name: &str| m.feature(name).ok().map(str::to_string);
-    let mut warnings = Vec::new();
-    let mut extensions = vec![WEFT_EXTENSION];
-    let color = v4("color").unwrap_or([1.0; 4]);
+    let v = InstanceValues(m);
+    let mut out = ExportedMaterial { json: Json::Null, extensions: vec![WEFT_EXTENSION], warnings: Vec::new() };
+    let mut ext = serde_json::Map::new();
+    out.json = core_form(&v, &mut ext, &mut out);
+    family_form(&v, &mut ext, &mut out);
+    ext.insert(WEFT_EXTENSION.into(), weft_entry(m));
+    out.json["extensions"] = Json::Object(ext);
+    Ok(out)
+}
+
+/// The values of an instance as the export mappings read them (glTF here, OpenPBR in
+/// [`crate::openpbr`]).
+pub(crate) struct InstanceValues<'a>(pub(crate) &'a crate::MaterialInstance);
+
+impl InstanceValues<'_> {
+    /// An `f32` parameter.
+    pub(crate) fn f(&self, name: &str) -> Option<f32> {
+        match self.0.get(name) {
+            Ok(Value::F32(x)) => Some(x),
+            _ => None,
+        }
+    }
+
+    /// A colour or vector parameter as RGBA (a `vec3` with alpha 1).
+    pub(crate) fn rgba(&self, name: &str) -> Option<[f32; 4]> {
+        match self.0.get(name) {
+            Ok(Value::Vec4(x)) => Some(x),
+            Ok(Value::Vec3([a, b, c])) => Some([a, b, c, 1.0]),
+            _ => None,
+        }
+    }
+
+    /// Whether static feature `name` has `value`.
+    pub(crate) fn is(&self, name: &str, value: &str) -> bool {
+        self.0.feature(name).ok() == Some(value)
+    }
+
+    /// Whether the material is `name` or extends it.
+    pub(crate) fn family(&self, name: &str) -> bool {
+        self.0.name() == name || self.0.info.extends.iter().any(|e| e == name)
+    }
+}
+
+/// The core glTF material: base colour, metallic, roughness, emission and alpha mode.
+fn core_form(v: &InstanceValues, ext: &mut serde_json::Map<String, Json>, out: &mut ExportedMaterial) -> Json {
+    let color = v.rgba("color").unwrap_or([1.0; 4]);
     if color.iter().any(|c| !(0.0..=1.0).contains(c)) {
-        warnings.push("color clamped into glTF's [0, 1]".to_string());
+        out.warnings.push("color clamped into glTF's [0, 1]".to_string());
     }
     let mut json = serde_json::json!({
-        "name": m.name(),
+        "name": v.0.name(),
         "pbrMetallicRoughness": {
             "baseColorFactor": color.map(|c| c.clamp(0.0, 1.0)),
-            "metallicFactor": f("metallic").unwrap_or(0.0),
-            "roughnessFactor": 1.0 - f("smoothness").unwrap_or(0.5),
+            "metallicFactor": v.f("metallic").unwrap_or(0.0),
+            "roughnessFactor": 1.0 - v.f("smoothness").unwrap_or(0.5),
         },
     });
-    let mut ext = serde_json::Map::new();
-    if feature("emission").as_deref() == Some("on") {
-        let e = v4("emission_color").unwrap_or([0.0; 4]);
+    if v.is("emission", "on") {
+        let e = v.rgba("emission_color").unwrap_or([0.0; 4]);
         let peak = e[..3].iter().copied().fold(0.0f32, f32::max);
         let scale = if peak > 1.0 { peak } else { 1.0 };
         json["emissiveFactor"] = serde_json::json!([e[0] / scale, e[1] / scale, e[2] / scale]);
         if scale > 1.0 {
             ext.insert("KHR_materials_emissive_strength".into(), serde_json::json!({"emissiveStrength": scale}));
-            extensions.push("KHR_materials_emissive_strength");
+            out.extensions.push("KHR_materials_emissive_strength");
         }
     }
-    match feature("alpha_mode").as_deref() {
-        Some("cutout") => {
-            json["alphaMode"] = "MASK".into();
-            json["alphaCutoff"] = f("cutoff").unwrap_or(0.5).into();
-        }
-        Some("fade") => json["alphaMode"] = "BLEND".into(),
-        Some("transparent") => {
-            json["alphaMode"] = "BLEND".into();
-            warnings.push("transparent is BLEND in glTF: the reflections it keeps at alpha 0 are lost".into());
-        }
-        _ => {}
+    if v.is("alpha_mode", "cutout") {
+        json["alphaMode"] = "MASK".into();
+        json["alphaCutoff"] = v.f("cutoff").unwrap_or(0.5).into();
+    } else if v.is("alpha_mode", "fade") {
+        json["alphaMode"] = "BLEND".into();
+    } else if v.is("alpha_mode", "transparent") {
+        json["alphaMode"] = "BLEND".into();
+        out.warnings.push("transparent is BLEND in glTF: the reflections it keeps at alpha 0 are lost".into());
     }
-    let family = |name: &str| m.name() == name || m.info.extends.iter().any(|e| e == name);
-    if family("satin") {
-        if feature("sheen").as_deref() == Some("on") {
-            let c = v4("sheen_color").unwrap_or([0.0; 4]);
+    json
+}
+
+/// What the material's family adds to the core form: satin's sheen and anisotropy, laser's
+/// thin film, gauze's mean opacity; or the note that its look has no glTF form.
+fn family_form(v: &InstanceValues, ext: &mut serde_json::Map<String, Json>, out: &mut ExportedMaterial) {
+    if v.family("satin") {
+        if v.is("sheen", "on") {
+            let c = v.rgba("sheen_color").unwrap_or([0.0; 4]);
             let rgb = [c[0], c[1], c[2]].map(|x| x.clamp(0.0, 1.0));
-            let roughness = f("sheen_roughness").unwrap_or(0.5);
-            ext.insert(
-                "KHR_materials_sheen".into(),
-                serde_json::json!({"sheenColorFactor": rgb, "sheenRoughnessFactor": roughness}),
-            );
-            extensions.push("KHR_materials_sheen");
+            let roughness = v.f("sheen_roughness").unwrap_or(0.5);
+            let sheen = serde_json::json!({"sheenColorFactor": rgb, "sheenRoughnessFactor": roughness});
+            ext.insert("KHR_materials_sheen".into(), sheen);
+            out.extensions.push("KHR_materials_sheen");
         }
-        if let Some(a) = f("anisotropy").filter(|a| *a > 0.0) {
-            let rotation = f("thread_angle").unwrap_or(0.0).to_radians();
-            ext.insert(
-                "KHR_materials_anisotropy".into(),
-                serde_json::json!({"anisotropyStrength": a, "anisotropyRotation": rotation}),
-            );
-            extensions.push("KHR_materials_anisotropy");
+        if let Some(a) = v.f("anisotropy").filter(|a| *a > 0.0) {
+            let rotation = v.f("thread_angle").unwrap_or(0.0).to_radians();
+            let anisotropy = serde_json::json!({"anisotropyStrength": a, "anisotropyRotation": rotation});
+            ext.insert("KHR_materials_anisotropy".into(), anisotropy);
+            out.extensions.push("KHR_materials_anisotropy");
         }
-        warnings.push("satin's warp and weft lobes are one anisotropic GGX lobe in glTF".into());
-    } else if family("laser") {
+        out.warnings.push("satin's warp and weft lobes are one anisotropic GGX lobe in glTF".into());
+    } else if v.family("laser") {
         let film = serde_json::json!({
-            "iridescenceFactor": f("iridescence").unwrap_or(1.0),
-            "iridescenceIor": f("film_ior").unwrap_or(1.3),
-            "iridescenceThicknessMinimum": f("thickness_min").unwrap_or(100.0),
-            "iridescenceThicknessMaximum": f("thickness_max").unwrap_or(400.0),
+            "iridescenceFactor": v.f("iridescence").unwrap_or(1.0),
+            "iridescenceIor": v.f("film_ior").unwrap_or(1.3),
+            "iridescenceThicknessMinimum": v.f("thickness_min").unwrap_or(100.0),
+            "iridescenceThicknessMaximum": v.f("thickness_max").unwrap_or(400.0),
         });
         ext.insert("KHR_materials_iridescence".into(), film);
-        extensions.push("KHR_materials_iridescence");
-        if feature("control").as_deref() != Some("thin_film") {
-            warnings
+        out.extensions.push("KHR_materials_iridescence");
+        if !v.is("control", "thin_film") {
+            out.warnings
                 .push("laser's hue ring is written as glTF's thin film at laser's film values, not as the ring".into());
         }
-    } else if family("glitter") {
-        warnings.push("glitter's flakes have no glTF form: a glTF reader shows the base".into());
-    } else if family("fur") {
-        warnings.push("fur's shells have no glTF form: a glTF reader shows the base surface".into());
-    } else if family("gauze") {
+    } else if v.family("glitter") {
+        out.warnings.push("glitter's flakes have no glTF form: a glTF reader shows the base".into());
+    } else if v.family("fur") {
+        out.warnings.push("fur's shells have no glTF form: a glTF reader shows the base surface".into());
+    } else if v.family("gauze") {
         // Its opacity sin(theta)^denier grows toward grazing angles: glTF's is a constant,
         // its mean over the hemisphere (the cosine-weighted mean is 2 / (denier + 2)).
-        let opacity = 2.0 / (f("denier").unwrap_or(1.5) + 2.0);
-        json["pbrMetallicRoughness"]["baseColorFactor"][3] = (color[3].clamp(0.0, 1.0) * opacity).into();
-        json["alphaMode"] = "BLEND".into();
-        warnings
+        let opacity = 2.0 / (v.f("denier").unwrap_or(1.5) + 2.0);
+        let alpha = v.rgba("color").map_or(1.0, |c| c[3].clamp(0.0, 1.0));
+        out.json["pbrMetallicRoughness"]["baseColorFactor"][3] = (alpha * opacity).into();
+        out.json["alphaMode"] = "BLEND".into();
+        out.warnings
             .push("gauze's weave and its view-dependent sheerness: glTF has its mean opacity, 2 / (denier + 2)".into());
     }
-    ext.insert(WEFT_EXTENSION.into(), weft_entry(m));
-    json["extensions"] = Json::Object(ext);
-    Ok(ExportedMaterial { json, extensions, warnings })
 }
 
 /// The [`WEFT_EXTENSION`] entry of `m`: its name, static features and every parameter.

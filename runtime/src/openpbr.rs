@@ -11,7 +11,8 @@
 //! micrometres, the middle of its range); gauze's view-dependent opacity its mean
 //! (2 / (denier + 2)) and its anisotropy; fur's tips `fuzz`.
 
-use crate::{MaterialInstance, Value};
+use crate::gltf_material::InstanceValues;
+use crate::MaterialInstance;
 
 /// One OpenPBR input: name, MaterialX type, value as MaterialX writes it.
 pub type Input = (&'static str, &'static str, String);
@@ -35,79 +36,80 @@ fn color3(c: [f32; 3]) -> String {
 
 /// The OpenPBR inputs for instance `m`.
 pub fn openpbr(m: &MaterialInstance) -> OpenPbr {
-    let f = |name: &str| match m.get(name) {
-        Ok(Value::F32(x)) => Some(x),
-        _ => None,
-    };
-    let rgb = |name: &str| match m.get(name) {
-        Ok(Value::Vec4([r, g, b, _]) | Value::Vec3([r, g, b])) => Some([r, g, b]),
-        _ => None,
-    };
-    let feature = |name: &str| m.feature(name).ok().map(str::to_string);
-    let family = |name: &str| m.name() == name || m.info.extends.iter().any(|e| e == name);
-    let mut inputs: Vec<Input> = Vec::new();
-    let mut warnings = Vec::new();
-    inputs.push(("base_color", "color3", color3(rgb("color").unwrap_or([0.8; 3]))));
-    inputs.push(("base_metalness", "float", float(f("metallic").unwrap_or(0.0))));
-    inputs.push(("specular_roughness", "float", float(1.0 - f("smoothness").unwrap_or(0.5))));
+    let v = InstanceValues(m);
+    let mut pbr = OpenPbr { inputs: Vec::new(), warnings: Vec::new() };
+    core_inputs(&v, &mut pbr);
+    family_inputs(&v, &mut pbr);
+    pbr
+}
+
+fn rgb(v: &InstanceValues, name: &str) -> Option<[f32; 3]> {
+    v.rgba(name).map(|[r, g, b, _]| [r, g, b])
+}
+
+/// Base, specular, emission and opacity: what every material has from the Standard.
+fn core_inputs(v: &InstanceValues, pbr: &mut OpenPbr) {
+    let inputs = &mut pbr.inputs;
+    inputs.push(("base_color", "color3", color3(rgb(v, "color").unwrap_or([0.8; 3]))));
+    inputs.push(("base_metalness", "float", float(v.f("metallic").unwrap_or(0.0))));
+    inputs.push(("specular_roughness", "float", float(1.0 - v.f("smoothness").unwrap_or(0.5))));
     inputs.push(("specular_ior", "float", float(1.5)));
-    if feature("emission").as_deref() == Some("on") {
-        let e = rgb("emission_color").unwrap_or([0.0; 3]);
+    if v.is("emission", "on") {
+        let e = rgb(v, "emission_color").unwrap_or([0.0; 3]);
         let peak = e.iter().copied().fold(0.0f32, f32::max);
         if peak > 0.0 {
             inputs.push(("emission_color", "color3", color3(e.map(|c| c / peak))));
             inputs.push(("emission_luminance", "float", float(peak)));
         }
     }
-    match feature("alpha_mode").as_deref() {
-        Some("cutout") => {
-            let alpha = match m.get("color") {
-                Ok(Value::Vec4(c)) => c[3],
-                _ => 1.0,
-            };
-            inputs.push(("geometry_opacity", "float", float(alpha)));
-            warnings.push("cutout's alpha test is the renderer's: OpenPBR's opacity is fractional".into());
-        }
-        Some("fade" | "transparent") => {
-            if let Ok(Value::Vec4(c)) = m.get("color") {
-                inputs.push(("geometry_opacity", "float", float(c[3])));
-            }
-        }
-        _ => {}
+    let alpha = v.rgba("color").map_or(1.0, |c| c[3]);
+    if v.is("alpha_mode", "cutout") {
+        inputs.push(("geometry_opacity", "float", float(alpha)));
+        pbr.warnings.push("cutout's alpha test is the renderer's: OpenPBR's opacity is fractional".into());
+    } else if v.is("alpha_mode", "fade") || v.is("alpha_mode", "transparent") {
+        inputs.push(("geometry_opacity", "float", float(alpha)));
     }
-    if family("satin") {
-        if feature("sheen").as_deref() == Some("on") {
+}
+
+/// What the material's family adds: satin's fuzz and anisotropy, laser's thin film, gauze's
+/// mean opacity, fur's tips; or the note that its look has no OpenPBR form.
+fn family_inputs(v: &InstanceValues, pbr: &mut OpenPbr) {
+    let (inputs, warnings) = (&mut pbr.inputs, &mut pbr.warnings);
+    if v.family("satin") {
+        if v.is("sheen", "on") {
             inputs.push(("fuzz_weight", "float", float(1.0)));
-            inputs.push(("fuzz_color", "color3", color3(rgb("sheen_color").unwrap_or([1.0; 3]))));
-            inputs.push(("fuzz_roughness", "float", float(f("sheen_roughness").unwrap_or(0.5))));
+            inputs.push(("fuzz_color", "color3", color3(rgb(v, "sheen_color").unwrap_or([1.0; 3]))));
+            inputs.push(("fuzz_roughness", "float", float(v.f("sheen_roughness").unwrap_or(0.5))));
         }
-        inputs.push(("specular_roughness_anisotropy", "float", float(f("anisotropy").unwrap_or(0.0))));
+        inputs.push(("specular_roughness_anisotropy", "float", float(v.f("anisotropy").unwrap_or(0.0))));
         warnings.push(
             "satin's thread angle and its two thread lobes: OpenPBR has one anisotropic lobe along geometry_tangent"
                 .into(),
         );
-    } else if family("laser") {
-        let (lo, hi) = (f("thickness_min").unwrap_or(100.0), f("thickness_max").unwrap_or(400.0));
-        inputs.push(("thin_film_weight", "float", float(f("iridescence").unwrap_or(1.0))));
+    } else if v.family("laser") {
+        let (lo, hi) = (v.f("thickness_min").unwrap_or(100.0), v.f("thickness_max").unwrap_or(400.0));
+        inputs.push(("thin_film_weight", "float", float(v.f("iridescence").unwrap_or(1.0))));
         inputs.push(("thin_film_thickness", "float", float((lo + hi) * 0.5 / 1000.0)));
-        inputs.push(("thin_film_ior", "float", float(f("film_ior").unwrap_or(1.3))));
+        inputs.push(("thin_film_ior", "float", float(v.f("film_ior").unwrap_or(1.3))));
         warnings.push("laser's film thickness range is its middle, in micrometres".into());
-        if feature("control").as_deref() != Some("thin_film") {
+        if !v.is("control", "thin_film") {
             warnings.push("laser's hue ring is written as OpenPBR's thin film at laser's film values".into());
         }
-    } else if family("gauze") {
-        let denier = f("denier").unwrap_or(1.5);
-        inputs.push(("geometry_opacity", "float", float(2.0 / (denier + 2.0))));
-        inputs.push(("specular_roughness_anisotropy", "float", float(f("anisotropy").unwrap_or(0.0).abs())));
+    } else if v.family("gauze") {
+        // Its view-dependent opacity's mean, times its colour's alpha (one opacity input).
+        let denier = v.f("denier").unwrap_or(1.5);
+        let alpha = v.rgba("color").map_or(1.0, |c| c[3]);
+        inputs.retain(|(name, ..)| *name != "geometry_opacity");
+        inputs.push(("geometry_opacity", "float", float(alpha * 2.0 / (denier + 2.0))));
+        inputs.push(("specular_roughness_anisotropy", "float", float(v.f("anisotropy").unwrap_or(0.0).abs())));
         warnings.push("gauze's opacity grows toward grazing angles (sin(theta)^denier): OpenPBR's is its mean".into());
-    } else if family("fur") {
+    } else if v.family("fur") {
         inputs.push(("fuzz_weight", "float", float(1.0)));
-        inputs.push(("fuzz_color", "color3", color3(rgb("tip_color").unwrap_or([1.0; 3]))));
+        inputs.push(("fuzz_color", "color3", color3(rgb(v, "tip_color").unwrap_or([1.0; 3]))));
         warnings.push("fur's shells have no OpenPBR form: fuzz stands for the tips".into());
-    } else if family("glitter") {
+    } else if v.family("glitter") {
         warnings.push("glitter's flakes have no OpenPBR form: the base shows".into());
     }
-    OpenPbr { inputs, warnings }
 }
 
 /// A MaterialX 1.39 document: an `open_pbr_surface` named `NAME_surface` and a
