@@ -413,151 +413,90 @@ fn write_outputs(
     diags: &mut Vec<Diagnostic>,
     progress: Progress<'_>,
 ) -> Result<BuildSummary, Diagnostic> {
-    use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+    use std::sync::atomic::{AtomicUsize, Ordering};
     // A no-op rebuild: every material reused and the manifest unchanged.
     if !diags.iter().any(Diagnostic::is_error) {
         if let Some(summary) = up_to_date(&jobs, out, options, shard_build.as_deref()) {
             return Ok(BuildSummary { recovered, ..summary });
         }
     }
-    let io = |what: &str, p: &Path, e: std::io::Error| {
-        Diagnostic::error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))
-    };
-    let tmp = guard.tmp();
-    let _ = std::fs::remove_dir_all(&tmp);
-    std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
-    let files_written = AtomicUsize::new(0);
+    let tree = out_dir::TreeWriter::create(guard)?;
     let total: usize = jobs
         .iter()
         .filter(|(_, _, r)| r.is_none())
         .map(|(fe, _, _)| crate::variants_to_build(fe, options).map_or(0, |(k, _)| k.len()))
         .sum();
     let compiled = AtomicUsize::new(0);
-    let bytes_written = AtomicU64::new(0);
-    let write = |rel: &str, bytes: &[u8]| {
-        let path = tmp.join(rel);
-        if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
+    let mut summary = BuildSummary { materials: jobs.len(), ..Default::default() };
+    let mut entries = Vec::new();
+    let mut built: Vec<Built> = Vec::new();
+    for (fe, hash, reused) in jobs {
+        if let Some(r) = reused {
+            summary.reused += 1;
+            summary.variants += r.variant_count();
+            // Content-addressed files never change: link them, copy where that fails.
+            for (rel, size) in &r.files {
+                tree.link(&out.join(rel), rel, *size)?;
+            }
+            entries.push(r.entry.clone());
+            built.push(Built::Reused(fe, Box::new(r)));
+            continue;
         }
-        std::fs::write(&path, bytes).map_err(|e| io("write", &path, e))?;
-        out_dir::fault_point();
-        files_written.fetch_add(1, Ordering::Relaxed);
-        bytes_written.fetch_add(bytes.len() as u64, Ordering::Relaxed);
-        Ok::<(), Diagnostic>(())
+        let name = fe.material.name.clone();
+        let per_variant: std::sync::Mutex<
+            std::collections::HashMap<crate::variants::VariantKey, Vec<reflect::FileEntry>>,
+        > = Default::default();
+        let sink = |v: &crate::CompiledVariant| -> Result<(), Diagnostic> {
+            let mut fs = Vec::new();
+            for o in &v.outputs {
+                let sha = crate::hash::sha256_hex(&o.bytes);
+                let file = reflect::output_name(o, &sha);
+                tree.write_addressed(&format!("{name}/{file}"), &sha, &o.bytes)?;
+                fs.push(reflect::FileEntry {
+                    target: o.target,
+                    stage: o.stage,
+                    name: file,
+                    glsl_names: o.glsl_names.clone(),
+                });
+            }
+            per_variant.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?.insert(v.key.clone(), fs);
+            progress(compiled.fetch_add(1, Ordering::Relaxed) + 1, total);
+            Ok(())
+        };
+        match crate::compile_material_streaming(fe, options, &sink, false) {
+            Ok(cm) => {
+                let mut per_variant =
+                    per_variant.into_inner().map_err(|_| Diagnostic::internal("build state poisoned"))?;
+                let files: Vec<Vec<reflect::FileEntry>> =
+                    cm.variants.iter().map(|v| per_variant.remove(&v.key).unwrap_or_default()).collect();
+                summary.variants += cm.variants.len();
+                summary.compiled_variants += cm.variants.len();
+                summary.skipped.extend(cm.skipped.iter().cloned());
+                let keys: Vec<crate::variants::VariantKey> = cm.variants.iter().map(|v| v.key.clone()).collect();
+                diags.extend(crate::redundant::redundant_feature_values(&cm.frontend.material, &keys, &files));
+                diags.extend(crate::redundant::dead_texture_samples(&cm.frontend, &keys));
+                entries.push(reflect::material_entry(&cm, &files));
+                built.push(Built::Compiled(cm, hash));
+            }
+            Err(d) => diags.extend(d),
+        }
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Ok(summary);
+    }
+    let Some(first) = built.first() else {
+        return Err(Diagnostic::error(Code::NoMaterials, "no materials to build"));
     };
-    let result = (|| {
-        let mut summary = BuildSummary { materials: jobs.len(), ..Default::default() };
-        let mut entries = Vec::new();
-        let mut built: Vec<Built> = Vec::new();
-        for (fe, hash, reused) in jobs {
-            if let Some(r) = reused {
-                summary.reused += 1;
-                summary.variants += r.variant_count();
-                for (rel, size) in &r.files {
-                    // Content-addressed files never change: link them, copy where that fails.
-                    let (from, to) = (out.join(rel), tmp.join(rel));
-                    if let Some(dir) = to.parent() {
-                        std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
-                    }
-                    if std::fs::hard_link(&from, &to).is_err() {
-                        std::fs::copy(&from, &to).map_err(|e| io("copy", &from, e))?;
-                    }
-                    out_dir::fault_point();
-                    files_written.fetch_add(1, Ordering::Relaxed);
-                    bytes_written.fetch_add(*size, Ordering::Relaxed);
-                }
-                entries.push(r.entry.clone());
-                built.push(Built::Reused(fe, Box::new(r)));
-                continue;
-            }
-            let name = fe.material.name.clone();
-            // name -> the full SHA-256 of what was written under it; per variant its files.
-            let written: std::sync::Mutex<std::collections::HashMap<String, String>> = Default::default();
-            let per_variant: std::sync::Mutex<
-                std::collections::HashMap<crate::variants::VariantKey, Vec<reflect::FileEntry>>,
-            > = Default::default();
-            let sink = |v: &crate::CompiledVariant| -> Result<(), Diagnostic> {
-                let mut fs = Vec::new();
-                for o in &v.outputs {
-                    let sha = crate::hash::sha256_hex(&o.bytes);
-                    let file = reflect::output_name(o, &sha);
-                    let first = {
-                        let mut w = written.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?;
-                        match w.get(&file) {
-                            None => {
-                                w.insert(file.clone(), sha);
-                                true
-                            }
-                            // Two different texts whose SHA-256 share the first 64 bits:
-                            // refuse rather than let one variant point at the other's file.
-                            Some(prev) if *prev != sha => {
-                                return Err(Diagnostic::internal(format!(
-                                    "two outputs of `{name}` share the content-addressed name `{file}` ({prev} and {sha})"
-                                )));
-                            }
-                            Some(_) => false,
-                        }
-                    };
-                    if first {
-                        write(&format!("{name}/{file}"), &o.bytes)?;
-                    }
-                    fs.push(reflect::FileEntry {
-                        target: o.target,
-                        stage: o.stage,
-                        name: file,
-                        glsl_names: o.glsl_names.clone(),
-                    });
-                }
-                per_variant.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?.insert(v.key.clone(), fs);
-                progress(compiled.fetch_add(1, Ordering::Relaxed) + 1, total);
-                Ok(())
-            };
-            std::fs::create_dir_all(tmp.join(&name)).map_err(|e| io("create", &tmp.join(&name), e))?;
-            match crate::compile_material_streaming(fe, options, &sink, false) {
-                Ok(cm) => {
-                    let mut per_variant =
-                        per_variant.into_inner().map_err(|_| Diagnostic::internal("build state poisoned"))?;
-                    let files: Vec<Vec<reflect::FileEntry>> =
-                        cm.variants.iter().map(|v| per_variant.remove(&v.key).unwrap_or_default()).collect();
-                    summary.variants += cm.variants.len();
-                    summary.compiled_variants += cm.variants.len();
-                    summary.skipped.extend(cm.skipped.iter().cloned());
-                    let keys: Vec<crate::variants::VariantKey> = cm.variants.iter().map(|v| v.key.clone()).collect();
-                    diags.extend(crate::redundant::redundant_feature_values(&cm.frontend.material, &keys, &files));
-                    diags.extend(crate::redundant::dead_texture_samples(&cm.frontend, &keys));
-                    entries.push(reflect::material_entry(&cm, &files));
-                    built.push(Built::Compiled(cm, hash));
-                }
-                Err(d) => diags.extend(d),
-            }
-        }
-        if diags.iter().any(Diagnostic::is_error) {
-            return Ok(summary);
-        }
-        let Some(first) = built.first() else {
-            return Err(Diagnostic::error(Code::NoMaterials, "no materials to build"));
-        };
-        let first = match first {
-            Built::Compiled(cm, _) => &cm.frontend,
-            Built::Reused(fe, _) => fe,
-        };
-        let text = manifest_text(first, entries, options, shard_build.as_deref())?;
-        write("manifest.json", text.as_bytes())?;
-        write(FINGERPRINTS_FILE, fingerprints_text(built.iter().map(Built::fingerprint)).as_bytes())?;
-        summary.files = files_written.load(Ordering::Relaxed);
-        summary.bytes = bytes_written.load(Ordering::Relaxed);
-        Ok(summary)
-    })();
-    let failed = result.is_err() || diags.iter().any(Diagnostic::is_error);
-    if failed {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return result;
-    }
-    if let Err(d) = out_dir::swap_in(out, guard) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(d);
-    }
-    result.map(|summary| BuildSummary { recovered, ..summary })
+    let first = match first {
+        Built::Compiled(cm, _) => &cm.frontend,
+        Built::Reused(fe, _) => fe,
+    };
+    let text = manifest_text(first, entries, options, shard_build.as_deref())?;
+    tree.write("manifest.json", text.as_bytes())?;
+    tree.write(FINGERPRINTS_FILE, fingerprints_text(built.iter().map(Built::fingerprint)).as_bytes())?;
+    (summary.files, summary.bytes) = tree.written();
+    tree.commit(out)?;
+    Ok(BuildSummary { recovered, ..summary })
 }
 
 /// The `build.rs` front end: compiles a material directory into `OUT_DIR` (or a chosen

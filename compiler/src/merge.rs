@@ -194,50 +194,24 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
 
     // Write it: files checked against their names, then the manifest, then one swap.
     let (guard, recovered) = out_dir::prepare(out)?;
-    let tmp = guard.tmp();
-    let _ = std::fs::remove_dir_all(&tmp);
-    let io = |what: &str, p: &Path, e: std::io::Error| {
-        error(Code::WriteFailed, format!("cannot {what} `{}`: {e}", p.display()))
-    };
-    let result = (|| {
-        std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
-        let mut summary = BuildSummary { materials: merged.materials.len(), recovered, ..Default::default() };
-        for (from, rel) in &copies {
-            let bytes = std::fs::read(from).map_err(|e| io("read", from, e))?;
-            if !reflect::matches_its_name(rel, &bytes) {
-                return Err(error(
-                    Code::InvalidLibrary,
-                    format!("`{}` is damaged: its SHA-256 does not match its name", from.display()),
-                ));
-            }
-            let to = tmp.join(rel);
-            if let Some(dir) = to.parent() {
-                std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
-            }
-            std::fs::write(&to, &bytes).map_err(|e| io("write", &to, e))?;
-            out_dir::fault_point();
-            summary.files += 1;
-            summary.bytes += bytes.len() as u64;
+    let tree = out_dir::TreeWriter::create(&guard)?;
+    for (from, rel) in &copies {
+        let bytes = std::fs::read(from)
+            .map_err(|e| error(Code::WriteFailed, format!("cannot read `{}`: {e}", from.display())))?;
+        if !reflect::matches_its_name(rel, &bytes) {
+            return Err(error(
+                Code::InvalidLibrary,
+                format!("`{}` is damaged: its SHA-256 does not match its name", from.display()),
+            ));
         }
-        let value = serde_json::to_value(&merged).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
-        let text = reflect::json::to_text(&value);
-        let manifest = tmp.join("manifest.json");
-        std::fs::write(&manifest, text.as_bytes()).map_err(|e| io("write", &manifest, e))?;
-        summary.files += 1;
-        summary.bytes += text.len() as u64;
-        summary.variants = merged.materials.iter().map(|m| m.variants.len()).sum();
-        Ok(summary)
-    })();
-    let summary = match result {
-        Ok(s) => s,
-        Err(d) => {
-            let _ = std::fs::remove_dir_all(&tmp);
-            return Err(d);
-        }
-    };
-    if let Err(d) = out_dir::swap_in(out, &guard) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(d);
+        tree.write(rel, &bytes)?;
     }
+    let value = serde_json::to_value(&merged).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
+    tree.write("manifest.json", reflect::json::to_text(&value).as_bytes())?;
+    let (files, bytes) = tree.written();
+    let variants = merged.materials.iter().map(|m| m.variants.len()).sum();
+    tree.commit(out)?;
+    let summary =
+        BuildSummary { materials: merged.materials.len(), recovered, files, bytes, variants, ..Default::default() };
     Ok(BuildSummary { seconds: start.elapsed().as_secs_f64(), ..summary })
 }

@@ -288,6 +288,116 @@ fn recover(out: &Path, guard: &Guard) -> Result<Vec<String>, Diagnostic> {
     Ok(notes)
 }
 
+/// The temporary tree a build or a merge writes (`guard.tmp()`), put in place of the output
+/// by one [`swap_in`] in [`TreeWriter::commit`]; dropped without a commit, it is removed. Every
+/// write is a [`fault_point`] and is counted; content-addressed names are checked against
+/// what was written under them before.
+pub struct TreeWriter<'g> {
+    guard: &'g Guard,
+    tmp: PathBuf,
+    files: std::sync::atomic::AtomicUsize,
+    bytes: std::sync::atomic::AtomicU64,
+    /// Content-addressed path -> the full SHA-256 of what was written there.
+    addressed: std::sync::Mutex<std::collections::HashMap<String, String>>,
+    committed: bool,
+}
+
+impl<'g> TreeWriter<'g> {
+    /// Starts an empty temporary tree for `guard`'s output (an older one of this process is removed).
+    pub fn create(guard: &'g Guard) -> Result<TreeWriter<'g>, Diagnostic> {
+        let tmp = guard.tmp();
+        let _ = std::fs::remove_dir_all(&tmp);
+        std::fs::create_dir_all(&tmp).map_err(|e| io("create", &tmp, e))?;
+        Ok(TreeWriter {
+            guard,
+            tmp,
+            files: Default::default(),
+            bytes: Default::default(),
+            addressed: Default::default(),
+            committed: false,
+        })
+    }
+
+    fn target(&self, rel: &str) -> Result<PathBuf, Diagnostic> {
+        let path = self.tmp.join(rel);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).map_err(|e| io("create", dir, e))?;
+        }
+        Ok(path)
+    }
+
+    fn count(&self, bytes: u64) {
+        use std::sync::atomic::Ordering;
+        fault_point();
+        self.files.fetch_add(1, Ordering::Relaxed);
+        self.bytes.fetch_add(bytes, Ordering::Relaxed);
+    }
+
+    /// Writes `bytes` at `rel` in the tree.
+    pub fn write(&self, rel: &str, bytes: &[u8]) -> Result<(), Diagnostic> {
+        let path = self.target(rel)?;
+        std::fs::write(&path, bytes).map_err(|e| io("write", &path, e))?;
+        self.count(bytes.len() as u64);
+        Ok(())
+    }
+
+    /// Writes `bytes`, whose SHA-256 is `sha`, at the content-addressed `rel` unless it is
+    /// there already; two different texts under one name (their SHA-256 share the name's 64
+    /// bits) are refused rather than one pointing at the other's file.
+    pub fn write_addressed(&self, rel: &str, sha: &str, bytes: &[u8]) -> Result<(), Diagnostic> {
+        let first = {
+            let mut names = self.addressed.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?;
+            match names.get(rel) {
+                None => {
+                    names.insert(rel.to_string(), sha.to_string());
+                    true
+                }
+                Some(prev) if prev != sha => {
+                    return Err(Diagnostic::internal(format!(
+                        "two outputs share the content-addressed name `{rel}` ({prev} and {sha})"
+                    )))
+                }
+                Some(_) => false,
+            }
+        };
+        if first {
+            self.write(rel, bytes)?;
+        }
+        Ok(())
+    }
+
+    /// Puts the file `from` (of `size` bytes) at `rel`: a hard link, a copy where that fails.
+    pub fn link(&self, from: &Path, rel: &str, size: u64) -> Result<(), Diagnostic> {
+        let to = self.target(rel)?;
+        if std::fs::hard_link(from, &to).is_err() {
+            std::fs::copy(from, &to).map_err(|e| io("copy", from, e))?;
+        }
+        self.count(size);
+        Ok(())
+    }
+
+    /// Files and bytes written so far.
+    pub fn written(&self) -> (usize, u64) {
+        use std::sync::atomic::Ordering;
+        (self.files.load(Ordering::Relaxed), self.bytes.load(Ordering::Relaxed))
+    }
+
+    /// Puts the tree in place of `out` (one swap); on failure the tree is removed.
+    pub fn commit(mut self, out: &Path) -> Result<(), Diagnostic> {
+        let swapped = swap_in(out, self.guard);
+        self.committed = swapped.is_ok();
+        swapped
+    }
+}
+
+impl Drop for TreeWriter<'_> {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_dir_all(&self.tmp);
+        }
+    }
+}
+
 /// Puts the complete tree `guard.tmp()` in place of `out`.
 pub fn swap_in(out: &Path, guard: &Guard) -> Result<(), Diagnostic> {
     let tmp = guard.tmp();
