@@ -65,6 +65,15 @@ fn order_of(m: &wi::Material, key: &str) -> Result<Vec<usize>, Diagnostic> {
 /// Joins `shards` into `out`.
 pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic> {
     let start = std::time::Instant::now();
+    let libs = read_shards(out, shards)?;
+    let (merged, copies) = merged_library(&libs)?;
+    let summary = write_merged(out, &merged, &copies)?;
+    Ok(BuildSummary { seconds: start.elapsed().as_secs_f64(), ..summary })
+}
+
+/// Every shard of `shards`, checked to be all N parts of one build, each once, none of them
+/// `out` or inside it or holding it.
+fn read_shards(out: &Path, shards: &[PathBuf]) -> Result<Vec<ShardLib>, Diagnostic> {
     if shards.is_empty() {
         return Err(error(Code::MergeMismatch, "no shards to merge"));
     }
@@ -118,8 +127,13 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         }
     }
     out_dir::check_output(out, &out_dir::Sources { dirs: shards.to_vec(), files: Vec::new() })?;
+    Ok(libs)
+}
 
-    // The library a single machine would have written.
+/// The manifest a single machine would have written, and the files to copy into it:
+/// `(source file, path in the output)`.
+fn merged_library(libs: &[ShardLib]) -> Result<(wi::Manifest, Vec<(PathBuf, String)>), Diagnostic> {
+    let first = &libs[0];
     let mut merged = first.manifest.clone();
     if let Some(b) = merged.build.as_mut() {
         b.shard = None;
@@ -191,11 +205,15 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         }
         target.files = table.names;
     }
+    Ok((merged, copies))
+}
 
-    // Write it: files checked against their names, then the manifest, then one swap.
+/// Writes the merged library into `out`: each file checked against its name, the manifest,
+/// then one swap.
+fn write_merged(out: &Path, merged: &wi::Manifest, copies: &[(PathBuf, String)]) -> Result<BuildSummary, Diagnostic> {
     let (guard, recovered) = out_dir::prepare(out)?;
     let tree = out_dir::TreeWriter::create(&guard)?;
-    for (from, rel) in &copies {
+    for (from, rel) in copies {
         let bytes = std::fs::read(from)
             .map_err(|e| error(Code::WriteFailed, format!("cannot read `{}`: {e}", from.display())))?;
         if !reflect::matches_its_name(rel, &bytes) {
@@ -206,12 +224,12 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<BuildSummary, Diagnostic>
         }
         tree.write(rel, &bytes)?;
     }
-    let value = serde_json::to_value(&merged).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
+    let value = serde_json::to_value(merged).map_err(|e| Diagnostic::internal(format!("manifest: {e}")))?;
     tree.write("manifest.json", reflect::json::to_text(&value).as_bytes())?;
     let (files, bytes) = tree.written();
     let variants = merged.materials.iter().map(|m| m.variants.len()).sum();
     tree.commit(out)?;
     let summary =
         BuildSummary { materials: merged.materials.len(), recovered, files, bytes, variants, ..Default::default() };
-    Ok(BuildSummary { seconds: start.elapsed().as_secs_f64(), ..summary })
+    Ok(summary)
 }
