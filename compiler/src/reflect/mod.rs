@@ -5,6 +5,7 @@
 use crate::abi::{self, BlockMember, TextureSlot, GROUP_DRAW, GROUP_FRAME, GROUP_MATERIAL};
 use crate::check::typed::Program;
 use crate::emit::{Output, Target};
+use crate::ir::StructLayout;
 use crate::material::{Blend, FeatureMode, Material, ParamType, RenderState};
 use crate::variants::VariantKey;
 use crate::CompiledMaterial;
@@ -257,19 +258,39 @@ pub fn variant_passes(m: &Material, key: &VariantKey) -> Vec<(String, u32, Rende
 pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Material {
     let m = &cm.frontend.material;
     let block = abi::material_block_layout(m);
-    let members = abi::material_block_members(m);
-    let offset_of = |name: &str| -> (Option<u32>, Option<u32>) {
-        block
-            .as_ref()
-            .and_then(|l| l.members.iter().find(|(n, ..)| n == name))
-            .map(|(_, o, s)| (Some(*o), Some(*s)))
-            .unwrap_or((None, None))
-    };
-    let params = m
-        .params
+    let mut tables = VariantTables::default();
+    let variants = cm.variants.iter().zip(files).map(|(v, fs)| tables.variant(m, v, fs)).collect();
+    wi::Material {
+        doc: m.doc.clone(),
+        extends: m.chain[1..].to_vec(),
+        features: feature_entries(m, block.as_ref()),
+        files: tables.files.names,
+        gl_names: tables.gl_names,
+        groups: m.display_groups(),
+        name: m.name.clone(),
+        params: param_entries(m, block.as_ref()),
+        passes: tables.passes,
+        source: m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
+        textures: texture_entries(m),
+        uniform_block: block.as_ref().map(|l| uniform_block_entry(m, l)),
+        uses: tables.uses,
+        variants,
+    }
+}
+
+/// The byte offset and size of uniform-block member `name`, if the block has it.
+fn member_at(block: Option<&StructLayout>, name: &str) -> (Option<u32>, Option<u32>) {
+    block
+        .and_then(|l| l.members.iter().find(|(n, ..)| n == name))
+        .map(|(_, o, s)| (Some(*o), Some(*s)))
+        .unwrap_or((None, None))
+}
+
+fn param_entries(m: &Material, block: Option<&StructLayout>) -> Vec<wi::Param> {
+    m.params
         .iter()
         .map(|prm| {
-            let (offset, size) = offset_of(&prm.name);
+            let (offset, size) = member_at(block, &prm.name);
             let default = match prm.ty {
                 ParamType::Bool => wi::ParamDefault::Bool(prm.default[0] != 0.0),
                 ParamType::I32 | ParamType::U32 => wi::ParamDefault::Int(prm.default[0] as i64),
@@ -289,9 +310,11 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 unit: prm.unit.clone(),
             }
         })
-        .collect();
-    let textures = m
-        .textures
+        .collect()
+}
+
+fn texture_entries(m: &Material) -> Vec<wi::Texture> {
+    m.textures
         .iter()
         .enumerate()
         .map(|(i, t)| wi::Texture {
@@ -312,9 +335,11 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             ui_group: t.group.clone(),
             unit: TextureSlot::of(i).unit,
         })
-        .collect();
-    let features = m
-        .features
+        .collect()
+}
+
+fn feature_entries(m: &Material, block: Option<&StructLayout>) -> Vec<wi::Feature> {
+    m.features
         .iter()
         .map(|f| {
             let rel = |list: &Vec<(usize, crate::material::Condition)>| -> Vec<wi::Relation> {
@@ -337,77 +362,89 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
                 requires: rel(&f.requires),
                 toggle: f.toggle,
                 uniform_offset: if f.mode == FeatureMode::Dynamic {
-                    offset_of(&abi::feature_member(&f.name)).0
+                    member_at(block, &abi::feature_member(&f.name)).0
                 } else {
                     None
                 },
                 values: f.values.clone(),
             }
         })
-        .collect();
-    let mut file_table = FileTable::default();
-    let mut gl_names: Vec<wi::StageNames> = Vec::new();
-    let mut pass_lists: Vec<Vec<wi::Pass>> = Vec::new();
-    let mut uses: Vec<wi::Uses> = Vec::new();
-    let variants = cm
-        .variants
-        .iter()
-        .zip(files)
-        .map(|(v, fs)| {
-            let mut out = wi::VariantFiles::default();
-            // The GL names, from the first GL target (naga names GLSL and GLSL ES alike;
-            // tests/validators.rs checks every listed name against both).
-            let mut names: Option<wi::StageNames> = None;
-            for f in fs {
-                let (index, _) = file_table.index(&f.name);
-                let stage = usize::from(f.stage != Some(naga::ShaderStage::Vertex));
-                out.set(f.target, stage, index);
-                if matches!(f.target, Target::Glsl | Target::GlslEs) {
-                    let table = names.get_or_insert_with(Default::default);
-                    let stage_names = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
-                    stage_names.blocks.extend(f.glsl_names.blocks.iter().map(|(k, v)| (k.clone(), v.clone())));
-                    stage_names.samplers.extend(f.glsl_names.samplers.iter().map(|(k, v)| (k.clone(), v.clone())));
-                }
+        .collect()
+}
+
+/// The tables a material's variants index into (files, GL names, pass lists, uses), built
+/// as each variant is added.
+#[derive(Default)]
+struct VariantTables {
+    files: FileTable,
+    gl_names: Vec<wi::StageNames>,
+    passes: Vec<Vec<wi::Pass>>,
+    uses: Vec<wi::Uses>,
+}
+
+impl VariantTables {
+    /// Variant `v` (its files `fs`) as indices into the tables.
+    fn variant(&mut self, m: &Material, v: &crate::CompiledVariant, fs: &[FileEntry]) -> wi::Variant {
+        let mut out = wi::VariantFiles::default();
+        // The GL names, from the first GL target (naga names GLSL and GLSL ES alike;
+        // tests/validators.rs checks every listed name against both).
+        let mut names: Option<wi::StageNames> = None;
+        for f in fs {
+            let (index, _) = self.files.index(&f.name);
+            let stage = usize::from(f.stage != Some(naga::ShaderStage::Vertex));
+            out.set(f.target, stage, index);
+            if matches!(f.target, Target::Glsl | Target::GlslEs) {
+                let table = names.get_or_insert_with(Default::default);
+                let stage_names = if stage == 0 { &mut table.vertex } else { &mut table.fragment };
+                stage_names.blocks.extend(f.glsl_names.blocks.iter().map(|(k, v)| (k.clone(), v.clone())));
+                stage_names.samplers.extend(f.glsl_names.samplers.iter().map(|(k, v)| (k.clone(), v.clone())));
             }
-            let passes = variant_passes(m, &v.key)
-                .into_iter()
-                .map(|(name, instances, s)| {
-                    let blend = blend(s.blend);
-                    let shells = instances > 1;
-                    wi::Pass {
-                        color_alpha: color_alpha(blend.as_ref()),
-                        blend,
-                        cull: s.cull,
-                        depth_compare: wi::CompareFunction::LessEqual,
-                        depth_write: s.depth_write,
-                        instances,
-                        name,
-                        queue: s.queue,
-                        shell_count: if shells { instances } else { 0 },
-                        shells,
-                    }
-                })
-                .collect();
-            wi::Variant {
-                files: out,
-                gl_names: names.map(|n| intern(&mut gl_names, n)),
-                key: v.key.display(m).to_string(),
-                passes: intern(&mut pass_lists, passes),
-                uses: intern(
-                    &mut uses,
-                    wi::Uses {
-                        draw: v.usage.draw,
-                        environment: v.usage.environment,
-                        environment_sampler: v.usage.environment,
-                        frame: v.usage.frame,
-                        material: v.usage.material_block,
-                        textures: v.usage.textures.iter().map(|&i| m.textures[i].name.clone()).collect(),
-                    },
-                ),
+        }
+        let uses = wi::Uses {
+            draw: v.usage.draw,
+            environment: v.usage.environment,
+            environment_sampler: v.usage.environment,
+            frame: v.usage.frame,
+            material: v.usage.material_block,
+            textures: v.usage.textures.iter().map(|&i| m.textures[i].name.clone()).collect(),
+        };
+        wi::Variant {
+            files: out,
+            gl_names: names.map(|n| intern(&mut self.gl_names, n)),
+            key: v.key.display(m).to_string(),
+            passes: intern(&mut self.passes, pass_entries(m, &v.key)),
+            uses: intern(&mut self.uses, uses),
+        }
+    }
+}
+
+/// The passes of variant `key`, with their render state as the manifest gives it.
+fn pass_entries(m: &Material, key: &crate::variants::VariantKey) -> Vec<wi::Pass> {
+    variant_passes(m, key)
+        .into_iter()
+        .map(|(name, instances, s)| {
+            let blend = blend(s.blend);
+            let shells = instances > 1;
+            wi::Pass {
+                color_alpha: color_alpha(blend.as_ref()),
+                blend,
+                cull: s.cull,
+                depth_compare: wi::CompareFunction::LessEqual,
+                depth_write: s.depth_write,
+                instances,
+                name,
+                queue: s.queue,
+                shell_count: if shells { instances } else { 0 },
+                shells,
             }
         })
-        .collect();
-    let uniform_block = block.as_ref().map(|l| wi::UniformBlock {
+        .collect()
+}
+
+/// The material block's fields, offsets and size.
+fn uniform_block_entry(m: &Material, l: &StructLayout) -> wi::UniformBlock {
+    let members = abi::material_block_members(m);
+    wi::UniformBlock {
         binding: 0,
         fields: l
             .members
@@ -431,22 +468,6 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
             .collect(),
         group: GROUP_MATERIAL,
         size: l.span,
-    });
-    wi::Material {
-        doc: m.doc.clone(),
-        extends: m.chain[1..].to_vec(),
-        features,
-        files: file_table.names,
-        gl_names,
-        groups: m.display_groups(),
-        name: m.name.clone(),
-        params,
-        passes: pass_lists,
-        source: m.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
-        textures,
-        uniform_block,
-        uses,
-        variants,
     }
 }
 
