@@ -56,6 +56,16 @@ impl Cx<'_> {
         s.as_ref().map(|s| s.get_ref().clone())
     }
 
+    /// The one rule for a declaration's UI text (params, textures, features alike): each of
+    /// label, doc and group that is given replaces the inherited (or default) one.
+    fn describe(&self, into: [&mut String; 3], from: [&Option<Spanned<String>>; 3]) {
+        for (to, raw) in into.into_iter().zip(from) {
+            if let Some(text) = self.text(raw) {
+                *to = text;
+            }
+        }
+    }
+
     fn name_ok(&mut self, key: &Spanned<String>, what: &str) -> bool {
         if is_identifier(key.get_ref()) {
             true
@@ -426,15 +436,7 @@ impl Cx<'_> {
                 param.default = v;
             }
         }
-        if let Some(l) = self.text(&rp.label) {
-            param.label = l;
-        }
-        if let Some(d) = self.text(&rp.doc) {
-            param.doc = d;
-        }
-        if let Some(g) = self.text(&rp.group) {
-            param.group = g;
-        }
+        self.describe([&mut param.label, &mut param.doc, &mut param.group], [&rp.label, &rp.doc, &rp.group]);
         if let Some(u) = self.text(&rp.unit) {
             param.unit = Some(u);
         }
@@ -558,135 +560,132 @@ impl Cx<'_> {
                 span: key_span,
             },
         };
-        if let Some(vals) = &rf.values {
-            let sp = self.span(vals);
-            if existing.is_some() {
-                self.err(
-                    Diagnostic::error(
-                        Code::FeatureValuesInherited,
-                        format!("feature `{name}` is inherited; its values cannot change"),
-                    )
-                    .at(sp, "remove `values` (a child may change default, mode, label and doc)")
-                    .also(feat.span, "inherited declaration"),
-                );
-                return;
-            }
-            let list = vals.get_ref();
-            let bools: Vec<Option<bool>> = list.iter().map(|v| v.get_ref().as_bool()).collect();
-            if !list.is_empty() && bools.iter().all(Option::is_some) {
-                if bools != [Some(false), Some(true)] {
-                    self.err(
-                        Diagnostic::error(
-                            Code::InvalidFeatureValues,
-                            "a toggle feature must be declared as `[false, true]`",
-                        )
-                        .at(sp, "here"),
-                    );
-                    return;
-                }
-                feat.toggle = true;
-                feat.values = vec!["off".into(), "on".into()];
-            } else {
-                for v in list {
-                    let vsp = self.span(v);
-                    match v.get_ref().as_str() {
-                        Some(s) if is_identifier(s) => {
-                            if feat.values.iter().any(|x| x == s) {
-                                self.err(
-                                    Diagnostic::error(
-                                        Code::InvalidFeatureValues,
-                                        format!("duplicate value `{s}` in feature `{name}`"),
-                                    )
-                                    .at(vsp, "listed twice"),
-                                );
-                            } else {
-                                feat.values.push(s.to_string());
-                            }
-                        }
-                        _ => self.err(
-                            Diagnostic::error(Code::InvalidFeatureValues, format!("invalid value in feature `{name}`"))
-                                .at(vsp, "expected an identifier string, or `[false, true]` for a toggle"),
-                        ),
-                    }
-                }
-            }
-            if feat.values.len() < 2 {
-                self.err(
-                    Diagnostic::error(
-                        Code::InvalidFeatureValues,
-                        format!("feature `{name}` needs at least two values"),
-                    )
-                    .at(sp, "here"),
-                );
-                return;
-            }
-            if feat.values.len() > 64 {
-                self.err(
-                    Diagnostic::error(Code::InvalidFeatureValues, format!("feature `{name}` has more than 64 values"))
-                        .at(sp, "here"),
-                );
-                return;
-            }
-        } else if existing.is_none() {
-            self.err(
-                Diagnostic::error(Code::InvalidFeatureValues, format!("feature `{name}` has no values"))
-                    .at(key_span, "add `values = [...]`"),
-            );
+        if !self.feature_values(&mut feat, rf, existing.is_some(), key_span) {
             return;
         }
         if let Some(d) = &rf.default {
-            let sp = self.span(d);
-            let text = match d.get_ref() {
-                toml::Value::Boolean(b) => Some(if *b { "on".to_string() } else { "off".to_string() }),
-                toml::Value::String(s) => Some(s.clone()),
-                _ => None,
-            };
-            match text.and_then(|t| feat.value_index(&t).map(|i| (t, i))) {
-                Some((_, i)) => feat.default = i,
-                None => {
-                    let d = Diagnostic::error(
-                        Code::FeatureDefaultUnknown,
-                        format!("default of feature `{name}` is not one of its values"),
-                    )
-                    .at(sp, "not a declared value");
-                    let d = suggest(
-                        d,
-                        &value_display(rf.default.as_ref().map(|s| s.get_ref())),
-                        feat.values.iter().map(String::as_str),
-                        "value",
-                    );
-                    self.err(d);
-                }
-            }
+            self.feature_default(&mut feat, d);
         }
         if let Some(mode) = &rf.mode {
-            feat.mode = match spelled(FeatureMode::VALUES, FeatureMode::name, &[], mode.get_ref()) {
-                Some(m) => m,
-                None => {
-                    let sp = self.span(mode);
-                    self.err(
-                        Diagnostic::error(
-                            Code::UnknownFeatureMode,
-                            format!("unknown feature mode `{}`", mode.get_ref()),
-                        )
-                        .at(sp, format!("expected {}", expected(FeatureMode::VALUES, FeatureMode::name))),
-                    );
-                    feat.mode
-                }
-            }
+            self.feature_mode(&mut feat, mode);
         }
-        if let Some(l) = self.text(&rf.label) {
-            feat.label = l;
-        }
-        if let Some(d) = self.text(&rf.doc) {
-            feat.doc = d;
-        }
-        if let Some(g) = self.text(&rf.group) {
-            feat.group = g;
-        }
+        self.describe([&mut feat.label, &mut feat.doc, &mut feat.group], [&rf.label, &rf.doc, &rf.group]);
         match existing {
             Some(i) => m.features[i] = feat,
             None => m.features.push(feat),
+        }
+    }
+
+    /// A feature's `values`: a toggle's `[false, true]` or two to 64 identifiers, which an
+    /// inherited feature may not change. False when the feature cannot be declared.
+    fn feature_values(&mut self, feat: &mut Feature, rf: &RawFeature, inherited: bool, key_span: Span) -> bool {
+        let name = feat.name.clone();
+        let Some(vals) = &rf.values else {
+            if !inherited {
+                self.err(
+                    Diagnostic::error(Code::InvalidFeatureValues, format!("feature `{name}` has no values"))
+                        .at(key_span, "add `values = [...]`"),
+                );
+                return false;
+            }
+            return true;
+        };
+        let sp = self.span(vals);
+        if inherited {
+            self.err(
+                Diagnostic::error(
+                    Code::FeatureValuesInherited,
+                    format!("feature `{name}` is inherited; its values cannot change"),
+                )
+                .at(sp, "remove `values` (a child may change default, mode, label and doc)")
+                .also(feat.span, "inherited declaration"),
+            );
+            return false;
+        }
+        if !self.feature_value_list(feat, vals.get_ref(), sp) {
+            return false;
+        }
+        let count = match feat.values.len() {
+            n if n < 2 => "needs at least two values",
+            n if n > 64 => "has more than 64 values",
+            _ => return true,
+        };
+        self.err(Diagnostic::error(Code::InvalidFeatureValues, format!("feature `{name}` {count}")).at(sp, "here"));
+        false
+    }
+
+    /// The listed values into `feat`: a toggle (`[false, true]`, named off and on) or
+    /// identifiers, each once. False for a toggle declared otherwise.
+    fn feature_value_list(&mut self, feat: &mut Feature, list: &[Spanned<toml::Value>], sp: Span) -> bool {
+        let name = feat.name.clone();
+        let bools: Vec<Option<bool>> = list.iter().map(|v| v.get_ref().as_bool()).collect();
+        if !list.is_empty() && bools.iter().all(Option::is_some) {
+            if bools != [Some(false), Some(true)] {
+                self.err(
+                    Diagnostic::error(
+                        Code::InvalidFeatureValues,
+                        "a toggle feature must be declared as `[false, true]`",
+                    )
+                    .at(sp, "here"),
+                );
+                return false;
+            }
+            feat.toggle = true;
+            feat.values = vec!["off".into(), "on".into()];
+            return true;
+        }
+        for v in list {
+            let vsp = self.span(v);
+            match v.get_ref().as_str() {
+                Some(s) if is_identifier(s) && feat.values.iter().any(|x| x == s) => self.err(
+                    Diagnostic::error(Code::InvalidFeatureValues, format!("duplicate value `{s}` in feature `{name}`"))
+                        .at(vsp, "listed twice"),
+                ),
+                Some(s) if is_identifier(s) => feat.values.push(s.to_string()),
+                _ => self.err(
+                    Diagnostic::error(Code::InvalidFeatureValues, format!("invalid value in feature `{name}`"))
+                        .at(vsp, "expected an identifier string, or `[false, true]` for a toggle"),
+                ),
+            }
+        }
+        true
+    }
+
+    /// A feature's `default`: one of its values (a toggle's as a bool).
+    fn feature_default(&mut self, feat: &mut Feature, d: &Spanned<toml::Value>) {
+        let name = feat.name.clone();
+        let sp = self.span(d);
+        let text = match d.get_ref() {
+            toml::Value::Boolean(b) => Some(if *b { "on".to_string() } else { "off".to_string() }),
+            toml::Value::String(s) => Some(s.clone()),
+            _ => None,
+        };
+        match text.and_then(|t| feat.value_index(&t).map(|i| (t, i))) {
+            Some((_, i)) => feat.default = i,
+            None => {
+                let error = Diagnostic::error(
+                    Code::FeatureDefaultUnknown,
+                    format!("default of feature `{name}` is not one of its values"),
+                )
+                .at(sp, "not a declared value");
+                let given = value_display(Some(d.get_ref()));
+                self.err(suggest(error, &given, feat.values.iter().map(String::as_str), "value"));
+            }
+        }
+    }
+
+    /// A feature's `mode`: static or dynamic.
+    fn feature_mode(&mut self, feat: &mut Feature, mode: &Spanned<String>) {
+        feat.mode = match spelled(FeatureMode::VALUES, FeatureMode::name, &[], mode.get_ref()) {
+            Some(m) => m,
+            None => {
+                let sp = self.span(mode);
+                self.err(
+                    Diagnostic::error(Code::UnknownFeatureMode, format!("unknown feature mode `{}`", mode.get_ref()))
+                        .at(sp, format!("expected {}", expected(FeatureMode::VALUES, FeatureMode::name))),
+                );
+                feat.mode
+            }
         }
     }
 
@@ -828,15 +827,7 @@ impl Cx<'_> {
                 Err(d) => self.err(d),
             }
         }
-        if let Some(l) = self.text(&rt.label) {
-            tex.label = l;
-        }
-        if let Some(d) = self.text(&rt.doc) {
-            tex.doc = d;
-        }
-        if let Some(g) = self.text(&rt.group) {
-            tex.group = g;
-        }
+        self.describe([&mut tex.label, &mut tex.doc, &mut tex.group], [&rt.label, &rt.doc, &rt.group]);
         match existing {
             Some(i) => m.textures[i] = tex,
             None => m.textures.push(tex),
