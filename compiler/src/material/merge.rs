@@ -347,51 +347,7 @@ impl Cx<'_> {
         let rp = p.get_ref();
         let key_span = self.span(key);
         let existing = m.param(&name);
-        let ty = match (&rp.ty, existing) {
-            (Some(t), ex) => {
-                let found = ParamType::ALL.iter().find(|(n, _)| *n == t.get_ref()).map(|(_, t)| *t);
-                let sp = self.span(t);
-                match found {
-                    None => {
-                        let d = Diagnostic::error(
-                            Code::UnknownParamType,
-                            format!("unknown parameter type `{}`", t.get_ref()),
-                        )
-                        .at(sp, "not a parameter type");
-                        let d = suggest(d, t.get_ref(), ParamType::ALL.iter().map(|(n, _)| *n), "type");
-                        self.err(d);
-                        return;
-                    }
-                    Some(ty) => {
-                        if let Some(i) = ex {
-                            if m.params[i].ty != ty {
-                                self.err(
-                                    Diagnostic::error(
-                                        Code::ParamTypeChanged,
-                                        format!(
-                                            "parameter `{name}` is inherited as {} and cannot change type",
-                                            m.params[i].ty.name()
-                                        ),
-                                    )
-                                    .at(sp, format!("declared here as {}", ty.name()))
-                                    .also(m.params[i].span, "inherited declaration"),
-                                );
-                                return;
-                            }
-                        }
-                        ty
-                    }
-                }
-            }
-            (None, Some(i)) => m.params[i].ty,
-            (None, None) => {
-                self.err(
-                    Diagnostic::error(Code::ParamWithoutType, format!("parameter `{name}` has no type"))
-                        .at(key_span, "add `type = \"f32\"` (or vec2, vec3, vec4, color, i32, u32, bool)"),
-                );
-                return;
-            }
-        };
+        let Some(ty) = self.param_type(m, &name, rp, existing, key_span) else { return };
         let mut param = match existing {
             Some(i) => m.params[i].clone(),
             None => Param {
@@ -407,29 +363,7 @@ impl Cx<'_> {
             },
         };
         if let Some(r) = &rp.range {
-            let sp = self.span(r);
-            let nums: Vec<Option<f64>> = r.get_ref().iter().map(|v| number(v.get_ref())).collect();
-            match nums.as_slice() {
-                [Some(lo), Some(hi)] => {
-                    if lo > hi {
-                        self.err(
-                            Diagnostic::error(Code::InvalidRange, format!("range of `{name}` is empty"))
-                                .at(sp, format!("min {lo} is greater than max {hi}")),
-                        );
-                    } else if matches!(ty, ParamType::Bool) {
-                        self.err(
-                            Diagnostic::error(Code::InvalidRange, "a bool parameter has no range")
-                                .at(sp, "remove this"),
-                        );
-                    } else {
-                        param.range = Some([*lo, *hi]);
-                    }
-                }
-                _ => self.err(
-                    Diagnostic::error(Code::InvalidRange, format!("invalid range for `{name}`"))
-                        .at(sp, "expected [min, max] with two numbers"),
-                ),
-            }
+            self.param_range(&mut param, r);
         }
         if let Some(d) = &rp.default {
             if let Some(v) = self.value_of(ty, d, &name) {
@@ -440,25 +374,93 @@ impl Cx<'_> {
         if let Some(u) = self.text(&rp.unit) {
             param.unit = Some(u);
         }
-        // Defaults must lie in their range, whether the default or the range changed.
-        if let Some([lo, hi]) = param.range {
-            if let Some(bad) = param.default.iter().find(|v| **v < lo || **v > hi) {
-                let sp = rp.default.as_ref().map(|d| self.span(d)).unwrap_or(key_span);
-                let nearest = bad.clamp(lo, hi);
-                self.err(
-                    Diagnostic::error(Code::DefaultOutOfRange, format!("default of `{name}` is outside its range"))
-                        .at(sp, format!("{bad} is not in [{lo}, {hi}]"))
-                        .note(format!(
-                            "help: the nearest value in range is {nearest}; or widen the range to `range = [{}, {}]`",
-                            lo.min(*bad),
-                            hi.max(*bad)
-                        )),
-                );
-            }
-        }
+        let default_span = rp.default.as_ref().map(|d| self.span(d)).unwrap_or(key_span);
+        self.default_in_range(&param, default_span);
         match existing {
             Some(i) => m.params[i] = param,
             None => m.params.push(param),
+        }
+    }
+
+    /// A param's `type`: a known one, the inherited one unchanged, or (neither declared nor
+    /// inherited) an error.
+    fn param_type(
+        &mut self,
+        m: &Material,
+        name: &str,
+        rp: &RawParam,
+        existing: Option<usize>,
+        key_span: Span,
+    ) -> Option<ParamType> {
+        let Some(t) = &rp.ty else {
+            if existing.is_none() {
+                self.err(
+                    Diagnostic::error(Code::ParamWithoutType, format!("parameter `{name}` has no type"))
+                        .at(key_span, "add `type = \"f32\"` (or vec2, vec3, vec4, color, i32, u32, bool)"),
+                );
+            }
+            return existing.map(|i| m.params[i].ty);
+        };
+        let sp = self.span(t);
+        let Some(ty) = ParamType::ALL.iter().find(|(n, _)| *n == t.get_ref()).map(|(_, t)| *t) else {
+            let d = Diagnostic::error(Code::UnknownParamType, format!("unknown parameter type `{}`", t.get_ref()))
+                .at(sp, "not a parameter type");
+            self.err(suggest(d, t.get_ref(), ParamType::ALL.iter().map(|(n, _)| *n), "type"));
+            return None;
+        };
+        match existing.map(|i| &m.params[i]) {
+            Some(inherited) if inherited.ty != ty => {
+                self.err(
+                    Diagnostic::error(
+                        Code::ParamTypeChanged,
+                        format!("parameter `{name}` is inherited as {} and cannot change type", inherited.ty.name()),
+                    )
+                    .at(sp, format!("declared here as {}", ty.name()))
+                    .also(inherited.span, "inherited declaration"),
+                );
+                None
+            }
+            _ => Some(ty),
+        }
+    }
+
+    /// A param's `range`: two numbers, min at most max; a bool has none.
+    fn param_range(&mut self, param: &mut Param, r: &Spanned<Vec<Spanned<toml::Value>>>) {
+        let sp = self.span(r);
+        let name = &param.name;
+        let nums: Vec<Option<f64>> = r.get_ref().iter().map(|v| number(v.get_ref())).collect();
+        let error = match nums.as_slice() {
+            [Some(lo), Some(hi)] if lo > hi => {
+                Diagnostic::error(Code::InvalidRange, format!("range of `{name}` is empty"))
+                    .at(sp, format!("min {lo} is greater than max {hi}"))
+            }
+            [Some(_), Some(_)] if matches!(param.ty, ParamType::Bool) => {
+                Diagnostic::error(Code::InvalidRange, "a bool parameter has no range").at(sp, "remove this")
+            }
+            [Some(lo), Some(hi)] => {
+                param.range = Some([*lo, *hi]);
+                return;
+            }
+            _ => Diagnostic::error(Code::InvalidRange, format!("invalid range for `{name}`"))
+                .at(sp, "expected [min, max] with two numbers"),
+        };
+        self.err(error);
+    }
+
+    /// Defaults must lie in their range, whether the default or the range changed.
+    fn default_in_range(&mut self, param: &Param, sp: Span) {
+        let Some([lo, hi]) = param.range else { return };
+        if let Some(bad) = param.default.iter().find(|v| **v < lo || **v > hi) {
+            let nearest = bad.clamp(lo, hi);
+            self.err(
+                Diagnostic::error(Code::DefaultOutOfRange, format!("default of `{}` is outside its range", param.name))
+                    .at(sp, format!("{bad} is not in [{lo}, {hi}]"))
+                    .note(format!(
+                        "help: the nearest value in range is {nearest}; or widen the range to `range = [{}, {}]`",
+                        lo.min(*bad),
+                        hi.max(*bad)
+                    )),
+            );
         }
     }
 
