@@ -27,6 +27,16 @@ fn spelled<T: Copy>(values: &[T], name: fn(T) -> &'static str, aliases: &[(&str,
 }
 
 /// "`a`, `b` or `c`": the manifest names of `values`, for an error's label.
+/// An enum's spellings in material files: what it is called in messages, its values and
+/// their names, and accepted aliases.
+#[derive(Clone, Copy)]
+struct Spelling<'a, T: 'static> {
+    what: &'a str,
+    values: &'static [T],
+    name: fn(T) -> &'static str,
+    aliases: &'a [(&'a str, T)],
+}
+
 fn expected<T: Copy>(values: &[T], name: fn(T) -> &'static str) -> String {
     let names: Vec<String> = values.iter().map(|v| format!("`{}`", name(*v))).collect();
     match names.split_last() {
@@ -54,6 +64,26 @@ impl Cx<'_> {
 
     fn text(&self, s: &Option<Spanned<String>>) -> Option<String> {
         s.as_ref().map(|s| s.get_ref().clone())
+    }
+
+    /// `raw` spelled as one of `names.values` (or an alias), else an error (`unknown WHAT`,
+    /// listing them) and `current` kept.
+    fn one_of<T: Copy>(&mut self, raw: &Spanned<String>, names: Spelling<T>, code: Code, current: T) -> T {
+        self.spelling(raw, names, code).unwrap_or(current)
+    }
+
+    /// `raw` spelled as one of `names.values` (or an alias), else an error (`unknown WHAT`,
+    /// listing them) and `None`.
+    fn spelling<T: Copy>(&mut self, raw: &Spanned<String>, names: Spelling<T>, code: Code) -> Option<T> {
+        if let Some(v) = spelled(names.values, names.name, names.aliases, raw.get_ref()) {
+            return Some(v);
+        }
+        let sp = self.span(raw);
+        self.err(
+            Diagnostic::error(code, format!("unknown {} `{}`", names.what, raw.get_ref()))
+                .at(sp, format!("expected {}", expected(names.values, names.name))),
+        );
+        None
     }
 
     /// The one rule for a declaration's UI text (params, textures, features alike): each of
@@ -236,15 +266,13 @@ impl Cx<'_> {
             blend: blend.as_ref().and_then(|b| self.blend(b)),
             depth_write: depth_write.as_ref().map(|d| *d.get_ref()),
             cull: cull.as_ref().and_then(|c| {
-                let v = spelled(Cull::VALUES, Cull::name, &[("off", Cull::None)], c.get_ref());
-                if v.is_none() {
-                    let sp = self.span(c);
-                    self.err(
-                        Diagnostic::error(Code::InvalidRenderState, format!("unknown cull mode `{}`", c.get_ref()))
-                            .at(sp, format!("expected {}", expected(Cull::VALUES, Cull::name))),
-                    );
-                }
-                v
+                let names = Spelling {
+                    what: "cull mode",
+                    values: Cull::VALUES,
+                    name: Cull::name,
+                    aliases: &[("off", Cull::None)],
+                };
+                self.spelling(c, names, Code::InvalidRenderState)
             }),
         }
     }
@@ -678,17 +706,9 @@ impl Cx<'_> {
 
     /// A feature's `mode`: static or dynamic.
     fn feature_mode(&mut self, feat: &mut Feature, mode: &Spanned<String>) {
-        feat.mode = match spelled(FeatureMode::VALUES, FeatureMode::name, &[], mode.get_ref()) {
-            Some(m) => m,
-            None => {
-                let sp = self.span(mode);
-                self.err(
-                    Diagnostic::error(Code::UnknownFeatureMode, format!("unknown feature mode `{}`", mode.get_ref()))
-                        .at(sp, format!("expected {}", expected(FeatureMode::VALUES, FeatureMode::name))),
-                );
-                feat.mode
-            }
-        }
+        let names =
+            Spelling { what: "feature mode", values: FeatureMode::VALUES, name: FeatureMode::name, aliases: &[] };
+        feat.mode = self.one_of(mode, names, Code::UnknownFeatureMode, feat.mode);
     }
 
     fn feature_relations(&mut self, m: &mut Material, idx: usize, f: &Spanned<RawFeature>) {
@@ -772,31 +792,19 @@ impl Cx<'_> {
             },
         };
         if let Some(d) = &rt.dimension {
-            tex.dim = match spelled(TextureDimension::VALUES, TextureDimension::name, &[], d.get_ref()) {
-                Some(dim) => dim,
-                None => {
-                    let sp = self.span(d);
-                    self.err(
-                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture dimension `{}`", d.get_ref()))
-                            .at(sp, format!("expected {}", expected(TextureDimension::VALUES, TextureDimension::name))),
-                    );
-                    tex.dim
-                }
+            let names = Spelling {
+                what: "texture dimension",
+                values: TextureDimension::VALUES,
+                name: TextureDimension::name,
+                aliases: &[],
             };
+            tex.dim = self.one_of(d, names, Code::InvalidTexture, tex.dim);
         }
         match &rt.color {
             Some(c) => {
-                tex.color = match spelled(ColorSpace::VALUES, ColorSpace::name, &[], c.get_ref()) {
-                    Some(space) => space,
-                    None => {
-                        let sp = self.span(c);
-                        self.err(
-                            Diagnostic::error(Code::InvalidTexture, format!("unknown colour space `{}`", c.get_ref()))
-                                .at(sp, format!("expected {}", expected(ColorSpace::VALUES, ColorSpace::name))),
-                        );
-                        tex.color
-                    }
-                }
+                let names =
+                    Spelling { what: "colour space", values: ColorSpace::VALUES, name: ColorSpace::name, aliases: &[] };
+                tex.color = self.one_of(c, names, Code::InvalidTexture, tex.color);
             }
             None if existing.is_none() => self.err(
                 Diagnostic::error(
@@ -809,17 +817,13 @@ impl Cx<'_> {
         }
         if let Some(f) = &rt.fallback {
             let aliases = [("gray", Fallback::Grey), ("bump", Fallback::Normal)];
-            tex.fallback = match spelled(Fallback::VALUES, Fallback::name, &aliases, f.get_ref()) {
-                Some(fallback) => fallback,
-                None => {
-                    let sp = self.span(f);
-                    self.err(
-                        Diagnostic::error(Code::InvalidTexture, format!("unknown texture fallback `{}`", f.get_ref()))
-                            .at(sp, format!("expected {}", expected(Fallback::VALUES, Fallback::name))),
-                    );
-                    tex.fallback
-                }
+            let names = Spelling {
+                what: "texture fallback",
+                values: Fallback::VALUES,
+                name: Fallback::name,
+                aliases: &aliases,
             };
+            tex.fallback = self.one_of(f, names, Code::InvalidTexture, tex.fallback);
         }
         if let Some(f) = &rt.feature {
             let sp = self.span(f);
