@@ -865,25 +865,10 @@ impl<'g> Renderer<'g> {
         stats: &mut DrawStats,
         record_seconds: &mut f64,
     ) -> wgpu::Buffer {
-        let (width, height, padded) = size;
+        let (width, height, _) = size;
         let gpu = self.gpu;
         let targets = Targets::new(gpu, width, height, self.samples);
-        let frame_buf = gpu.buffer("frame", frame_bytes, wgpu::BufferUsages::UNIFORM);
-        let frame_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("frame"),
-            layout: &self.frame_layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: UNIFORM_BINDING, resource: frame_buf.as_entire_binding() },
-                wgpu::BindGroupEntry {
-                    binding: ENVIRONMENT_BINDING,
-                    resource: wgpu::BindingResource::TextureView(&self.environment.texture.view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: ENVIRONMENT_SAMPLER_BINDING,
-                    resource: wgpu::BindingResource::Sampler(&self.env_sampler),
-                },
-            ],
-        });
+        let frame_group = self.frame_group(frame_bytes);
         let mesh_bufs: Vec<(wgpu::Buffer, wgpu::Buffer, u32)> = meshes
             .iter()
             .map(|m| {
@@ -927,31 +912,79 @@ impl<'g> Renderer<'g> {
                 multiview_mask: None,
             });
             pass.set_bind_group(GROUP_FRAME, &frame_group, &[]);
-            for (i, d) in prepared.iter().enumerate() {
-                let (vb, ib, count) = &mesh_bufs[d.object];
-                let instances = &d.instances;
-                pass.set_pipeline(&d.pipeline);
-                pass.set_bind_group(GROUP_MATERIAL, &d.material, &[]);
-                pass.set_bind_group(GROUP_DRAW, &draw_groups[i], &[]);
-                pass.set_vertex_buffer(0, vb.slice(..));
-                pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
-                // Shells: one instanced draw; the vertex stage takes the layer from the instance.
-                match self.shell_draws {
-                    ShellDraws::Instanced => {
-                        pass.draw_indexed(0..*count, 0, 0..*instances);
-                        stats.draw_calls += 1;
-                    }
-                    ShellDraws::Separate => {
-                        for layer in 0..*instances {
-                            pass.draw_indexed(0..*count, 0, layer..layer + 1);
-                            stats.draw_calls += 1;
-                        }
-                    }
-                }
-                stats.instances += *instances;
+            for (d, draw_group) in prepared.iter().zip(&draw_groups) {
+                self.draw(&mut pass, d, &mesh_bufs[d.object], draw_group, stats);
             }
         }
-        let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        let readback = self.copy_out(&mut encoder, &targets.color, size);
+        let commands = encoder.finish();
+        *record_seconds = recording.elapsed().as_secs_f64();
+        gpu.queue.submit([commands]);
+        readback
+    }
+
+    /// The frame's bind group: its uniforms (`frame_bytes`), the environment and its sampler.
+    fn frame_group(&self, frame_bytes: &[u8]) -> wgpu::BindGroup {
+        let frame_buf = self.gpu.buffer("frame", frame_bytes, wgpu::BufferUsages::UNIFORM);
+        self.gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &self.frame_layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: UNIFORM_BINDING, resource: frame_buf.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: ENVIRONMENT_BINDING,
+                    resource: wgpu::BindingResource::TextureView(&self.environment.texture.view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: ENVIRONMENT_SAMPLER_BINDING,
+                    resource: wgpu::BindingResource::Sampler(&self.env_sampler),
+                },
+            ],
+        })
+    }
+
+    /// One prepared pass of one object: its pipeline and groups, and its instances as one
+    /// instanced draw or one draw each ([`ShellDraws`]).
+    fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        d: &PreparedDraw,
+        (vb, ib, count): &(wgpu::Buffer, wgpu::Buffer, u32),
+        draw_group: &wgpu::BindGroup,
+        stats: &mut DrawStats,
+    ) {
+        let instances = d.instances;
+        pass.set_pipeline(&d.pipeline);
+        pass.set_bind_group(GROUP_MATERIAL, &d.material, &[]);
+        pass.set_bind_group(GROUP_DRAW, draw_group, &[]);
+        pass.set_vertex_buffer(0, vb.slice(..));
+        pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+        // Shells: one instanced draw; the vertex stage takes the layer from the instance.
+        match self.shell_draws {
+            ShellDraws::Instanced => {
+                pass.draw_indexed(0..*count, 0, 0..instances);
+                stats.draw_calls += 1;
+            }
+            ShellDraws::Separate => {
+                for layer in 0..instances {
+                    pass.draw_indexed(0..*count, 0, layer..layer + 1);
+                    stats.draw_calls += 1;
+                }
+            }
+        }
+        stats.instances += instances;
+    }
+
+    /// Copies the resolved colour target into a buffer the CPU maps (`size`: width, height,
+    /// bytes per row padded to wgpu's alignment).
+    fn copy_out(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        color: &wgpu::Texture,
+        size: (u32, u32, u32),
+    ) -> wgpu::Buffer {
+        let (width, height, padded) = size;
+        let readback = self.gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: (padded * height) as u64,
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
@@ -959,7 +992,7 @@ impl<'g> Renderer<'g> {
         });
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &targets.color,
+                texture: color,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
@@ -974,9 +1007,6 @@ impl<'g> Renderer<'g> {
             },
             wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         );
-        let commands = encoder.finish();
-        *record_seconds = recording.elapsed().as_secs_f64();
-        gpu.queue.submit([commands]);
         readback
     }
 }
