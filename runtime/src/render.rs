@@ -487,78 +487,76 @@ impl<'g> Renderer<'g> {
             message: format!("the library has no {:?} for this variant", self.shader_source),
         })?;
         let path = info.path(index).unwrap_or_default();
-        let module = {
-            let cached = lib
-                .cache
-                .lock()
-                .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?
-                .modules
-                .get(&path)
-                .cloned();
-            match cached {
-                Some(m) => m,
-                None => {
-                    let (path, bytes) = lib.read_material_file(info, index)?;
-                    let source = match self.shader_source {
-                        ShaderSource::Wgsl => wgpu::ShaderSource::Wgsl(
-                            String::from_utf8(bytes)
-                                .map_err(|_| Error::MissingShader { path: path.clone(), message: "not UTF-8".into() })?
-                                .into(),
-                        ),
-                        ShaderSource::SpirV => {
-                            if bytes.len() % 4 != 0 {
-                                return Err(Error::BadShader {
-                                    path,
-                                    message: "not SPIR-V (length not a multiple of 4)".into(),
-                                });
-                            }
-                            let words: Vec<u32> =
-                                bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
-                            wgpu::ShaderSource::SpirV(words.into())
-                        }
-                    };
-                    // A library's shader that does not compile is the library's fault, not a bug.
-                    let passthrough = self.gpu.device.features().contains(wgpu::Features::PASSTHROUGH_SHADERS);
-                    let ep = entry_points(self.shader_source, lib)?;
-                    let module = self
-                        .gpu
-                        .scoped(&format!("compiling {path}"), || match source {
-                            wgpu::ShaderSource::SpirV(words) if passthrough => {
-                                let entry = |name: &str| wgpu::PassthroughShaderEntryPoint {
-                                    name: name.to_string().into(),
-                                    workgroup_size: (1, 1, 1),
-                                };
-                                let desc = wgpu::ShaderModuleDescriptorPassthrough {
-                                    label: Some(&path),
-                                    entry_points: vec![entry(&ep.vertex), entry(&ep.fragment)].into(),
-                                    spirv: Some(words),
-                                    ..Default::default()
-                                };
-                                // SAFETY: the driver gets the module as-is. It is the file the
-                                // manifest names, checked against its SHA-256 above, and weft's
-                                // build validated it with naga and spirv-val.
-                                unsafe { self.gpu.device.create_shader_module_passthrough(desc) }
-                            }
-                            source => self
-                                .gpu
-                                .device
-                                .create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(&path), source }),
-                        })
-                        .map_err(|e| match e {
-                            Error::Gpu { message, .. } => Error::BadShader { path: path.clone(), message },
-                            other => other,
-                        })?;
-                    let module = Arc::new(module);
-                    lib.cache
-                        .lock()
-                        .map_err(|_| Error::Invalid("pipeline cache poisoned".into()))?
-                        .modules
-                        .insert(path.clone(), module.clone());
-                    module
-                }
-            }
-        };
+        let poisoned = || Error::Invalid("pipeline cache poisoned".into());
+        let cached = lib.cache.lock().map_err(|_| poisoned())?.modules.get(&path).cloned();
+        if let Some(m) = cached {
+            return Ok(m);
+        }
+        let (path, bytes) = lib.read_material_file(info, index)?;
+        let source = self.source_of(&path, bytes)?;
+        let module = Arc::new(self.create_module(lib, &path, source)?);
+        lib.cache.lock().map_err(|_| poisoned())?.modules.insert(path, module.clone());
         Ok(module)
+    }
+
+    /// A shader file's bytes (checked against its name already) as the source wgpu takes.
+    fn source_of(&self, path: &str, bytes: Vec<u8>) -> Result<wgpu::ShaderSource<'static>> {
+        Ok(match self.shader_source {
+            ShaderSource::Wgsl => wgpu::ShaderSource::Wgsl(
+                String::from_utf8(bytes)
+                    .map_err(|_| Error::MissingShader { path: path.to_string(), message: "not UTF-8".into() })?
+                    .into(),
+            ),
+            ShaderSource::SpirV => {
+                if !bytes.len().is_multiple_of(4) {
+                    return Err(Error::BadShader {
+                        path: path.to_string(),
+                        message: "not SPIR-V (length not a multiple of 4)".into(),
+                    });
+                }
+                let words: Vec<u32> =
+                    bytes.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+                wgpu::ShaderSource::SpirV(words.into())
+            }
+        })
+    }
+
+    /// The module of `source` (SPIR-V as-is where the device takes passthrough shaders). A
+    /// library's shader that does not compile is the library's fault, not a bug: `BadShader`.
+    fn create_module(
+        &self,
+        lib: &Library,
+        path: &str,
+        source: wgpu::ShaderSource<'static>,
+    ) -> Result<wgpu::ShaderModule> {
+        let passthrough = self.gpu.device.features().contains(wgpu::Features::PASSTHROUGH_SHADERS);
+        let ep = entry_points(self.shader_source, lib)?;
+        self.gpu
+            .scoped(&format!("compiling {path}"), || match source {
+                wgpu::ShaderSource::SpirV(words) if passthrough => {
+                    let entry = |name: &str| wgpu::PassthroughShaderEntryPoint {
+                        name: name.to_string().into(),
+                        workgroup_size: (1, 1, 1),
+                    };
+                    let desc = wgpu::ShaderModuleDescriptorPassthrough {
+                        label: Some(path),
+                        entry_points: vec![entry(&ep.vertex), entry(&ep.fragment)].into(),
+                        spirv: Some(words),
+                        ..Default::default()
+                    };
+                    // SAFETY: the driver gets the module as-is. It is the file the
+                    // manifest names, checked against its SHA-256 above, and weft's
+                    // build validated it with naga and spirv-val.
+                    unsafe { self.gpu.device.create_shader_module_passthrough(desc) }
+                }
+                source => {
+                    self.gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(path), source })
+                }
+            })
+            .map_err(|e| match e {
+                Error::Gpu { message, .. } => Error::BadShader { path: path.to_string(), message },
+                other => other,
+            })
     }
 
     /// The pipeline of a variant's pass: from the cache, or created. On the render path
@@ -587,59 +585,13 @@ impl<'g> Renderer<'g> {
             .passes_of(variant)
             .get(pass_index)
             .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
-        let blend = blend_state(pass)?;
-        let cull = match pass.cull {
-            Cull::Back => Some(wgpu::Face::Back),
-            Cull::Front => Some(wgpu::Face::Front),
-            Cull::None => None,
-        };
-        let ep = entry_points(self.shader_source, lib)?;
+        let label = format!("{} / {}", info.name, variant.key);
         let pipeline = self
             .gpu
-            .scoped(&format!("creating the pipeline of {} / {}", info.name, variant.key), || {
-                let layout = self.gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: None,
-                    bind_group_layouts: &group_order([&self.frame_layout, &material_layout, &self.draw_layout]),
-                    immediate_size: 0,
-                });
-                self.gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                    label: Some(&variant.key),
-                    layout: Some(&layout),
-                    vertex: wgpu::VertexState {
-                        module: &module,
-                        entry_point: Some(&ep.vertex),
-                        compilation_options: Default::default(),
-                        buffers: &[Some(Vertex::layout())],
-                    },
-                    primitive: wgpu::PrimitiveState {
-                        cull_mode: cull,
-                        front_face: wgpu::FrontFace::Ccw,
-                        ..Default::default()
-                    },
-                    depth_stencil: Some(wgpu::DepthStencilState {
-                        format: DEPTH_FORMAT,
-                        depth_write_enabled: Some(pass.depth_write),
-                        depth_compare: Some(match pass.depth_compare {
-                            weft_interface::CompareFunction::LessEqual => wgpu::CompareFunction::LessEqual,
-                        }),
-                        stencil: Default::default(),
-                        bias: Default::default(),
-                    }),
-                    multisample: wgpu::MultisampleState { count: self.samples, ..Default::default() },
-                    fragment: Some(wgpu::FragmentState {
-                        module: &module,
-                        entry_point: Some(&ep.fragment),
-                        compilation_options: Default::default(),
-                        targets: &[Some(wgpu::ColorTargetState {
-                            format: COLOR_FORMAT,
-                            blend,
-                            write_mask: wgpu::ColorWrites::ALL,
-                        })],
-                    }),
-                    multiview_mask: None,
-                    cache: self.pipeline_cache.as_ref(),
-                })
+            .scoped(&format!("creating the pipeline of {label}"), || {
+                self.create_pipeline(lib, &module, &material_layout, pass, &variant.key)
             })
+            .and_then(|p| p)
             .map_err(|e| match e {
                 Error::Gpu { message, .. } => {
                     Error::BadShader { path: format!("{} / {} (pipeline)", info.name, variant.key), message }
@@ -651,6 +603,63 @@ impl<'g> Renderer<'g> {
         cache.created += 1;
         cache.created_on_render_path += usize::from(on_render_path);
         Ok(cache.pipelines.entry(key).or_insert(pipeline).clone())
+    }
+
+    /// The render pipeline of one pass: the engine's bind groups with the material's, the
+    /// vertex layout, the pass's cull, depth and blend state, the renderer's sample count.
+    fn create_pipeline(
+        &self,
+        lib: &Library,
+        module: &wgpu::ShaderModule,
+        material_layout: &wgpu::BindGroupLayout,
+        pass: &weft_interface::Pass,
+        label: &str,
+    ) -> Result<wgpu::RenderPipeline> {
+        let blend = blend_state(pass)?;
+        let cull = match pass.cull {
+            Cull::Back => Some(wgpu::Face::Back),
+            Cull::Front => Some(wgpu::Face::Front),
+            Cull::None => None,
+        };
+        let ep = entry_points(self.shader_source, lib)?;
+        let layout = self.gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: None,
+            bind_group_layouts: &group_order([&self.frame_layout, material_layout, &self.draw_layout]),
+            immediate_size: 0,
+        });
+        Ok(self.gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(label),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module,
+                entry_point: Some(&ep.vertex),
+                compilation_options: Default::default(),
+                buffers: &[Some(Vertex::layout())],
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: cull, front_face: wgpu::FrontFace::Ccw, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(pass.depth_write),
+                depth_compare: Some(match pass.depth_compare {
+                    weft_interface::CompareFunction::LessEqual => wgpu::CompareFunction::LessEqual,
+                }),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState { count: self.samples, ..Default::default() },
+            fragment: Some(wgpu::FragmentState {
+                module,
+                entry_point: Some(&ep.fragment),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOR_FORMAT,
+                    blend,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: self.pipeline_cache.as_ref(),
+        }))
     }
 
     fn frame_bytes(&self, lib: &Library, scene: &Scene, aspect: f32) -> Result<Vec<u8>> {
