@@ -442,33 +442,9 @@ fn write_outputs(
             built.push(Built::Reused(fe, Box::new(r)));
             continue;
         }
-        let name = fe.material.name.clone();
-        let per_variant: std::sync::Mutex<
-            std::collections::HashMap<crate::variants::VariantKey, Vec<reflect::FileEntry>>,
-        > = Default::default();
-        let sink = |v: &crate::CompiledVariant| -> Result<(), Diagnostic> {
-            let mut fs = Vec::new();
-            for o in &v.outputs {
-                let sha = crate::hash::sha256_hex(&o.bytes);
-                let file = reflect::output_name(o, &sha);
-                tree.write_addressed(&format!("{name}/{file}"), &sha, &o.bytes)?;
-                fs.push(reflect::FileEntry {
-                    target: o.target,
-                    stage: o.stage,
-                    name: file,
-                    glsl_names: o.glsl_names.clone(),
-                });
-            }
-            per_variant.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?.insert(v.key.clone(), fs);
-            progress(compiled.fetch_add(1, Ordering::Relaxed) + 1, total);
-            Ok(())
-        };
-        match crate::compile_material_streaming(fe, options, &sink, false) {
-            Ok(cm) => {
-                let mut per_variant =
-                    per_variant.into_inner().map_err(|_| Diagnostic::internal("build state poisoned"))?;
-                let files: Vec<Vec<reflect::FileEntry>> =
-                    cm.variants.iter().map(|v| per_variant.remove(&v.key).unwrap_or_default()).collect();
+        let counter = || progress(compiled.fetch_add(1, Ordering::Relaxed) + 1, total);
+        match compile_into(&tree, fe, options, &counter)? {
+            Ok((cm, files)) => {
                 summary.variants += cm.variants.len();
                 summary.compiled_variants += cm.variants.len();
                 summary.skipped.extend(cm.skipped.iter().cloned());
@@ -497,6 +473,47 @@ fn write_outputs(
     (summary.files, summary.bytes) = tree.written();
     tree.commit(out)?;
     Ok(BuildSummary { recovered, ..summary })
+}
+
+/// A material compiled into the output tree, with each variant's files.
+type CompiledInto = (CompiledMaterial, Vec<Vec<reflect::FileEntry>>);
+
+/// Compiles `fe` into `tree`, each variant's files written (content-addressed) as it is
+/// done and `done` called once per variant: the compiled material and each variant's files,
+/// or its diagnostics. The outer error is the tree's (a file that cannot be written).
+fn compile_into(
+    tree: &out_dir::TreeWriter,
+    fe: Frontend,
+    options: &Options,
+    done: &(dyn Fn() + Sync),
+) -> Result<Result<CompiledInto, Vec<Diagnostic>>, Diagnostic> {
+    let name = fe.material.name.clone();
+    let per_variant: std::sync::Mutex<std::collections::HashMap<crate::variants::VariantKey, Vec<reflect::FileEntry>>> =
+        Default::default();
+    let sink = |v: &crate::CompiledVariant| -> Result<(), Diagnostic> {
+        let mut fs = Vec::new();
+        for o in &v.outputs {
+            let sha = crate::hash::sha256_hex(&o.bytes);
+            let file = reflect::output_name(o, &sha);
+            tree.write_addressed(&format!("{name}/{file}"), &sha, &o.bytes)?;
+            fs.push(reflect::FileEntry {
+                target: o.target,
+                stage: o.stage,
+                name: file,
+                glsl_names: o.glsl_names.clone(),
+            });
+        }
+        per_variant.lock().map_err(|_| Diagnostic::internal("build state poisoned"))?.insert(v.key.clone(), fs);
+        done();
+        Ok(())
+    };
+    let cm = match crate::compile_material_streaming(fe, options, &sink, false) {
+        Ok(cm) => cm,
+        Err(d) => return Ok(Err(d)),
+    };
+    let mut per_variant = per_variant.into_inner().map_err(|_| Diagnostic::internal("build state poisoned"))?;
+    let files = cm.variants.iter().map(|v| per_variant.remove(&v.key).unwrap_or_default()).collect();
+    Ok(Ok((cm, files)))
 }
 
 /// The `build.rs` front end: compiles a material directory into `OUT_DIR` (or a chosen
