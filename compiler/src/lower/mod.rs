@@ -617,32 +617,7 @@ impl Body<'_, '_> {
                     Ok(v)
                 }
             }
-            ExprKind::FeatureIs { feature, values } => {
-                // Only dynamic features are left after specialisation: the value index lives
-                // in the material block.
-                if self.lw.m.features[*feature].mode != FeatureMode::Dynamic {
-                    return Err(IrError::Invariant("a static feature test survived specialisation"));
-                }
-                let member = material_block_members(self.lw.m)
-                    .iter()
-                    .position(|(n, _)| *n == crate::abi::feature_member(&self.lw.m.features[*feature].name))
-                    .ok_or(IrError::Invariant("dynamic feature missing from the block"))?
-                    as u32;
-                let block = self.global(GlobalKey::MaterialBlock, span)?;
-                let ptr = self.fb.access_index(block, member, span);
-                let v = self.fb.load(ptr, span);
-                if values.count_ones() == 1 {
-                    let want = self.fb.literal(naga::Literal::U32(values.trailing_zeros()), span);
-                    Ok(self.fb.binary(B::Equal, v, want, span))
-                } else {
-                    let one = self.fb.literal(naga::Literal::U32(1), span);
-                    let bit = self.fb.binary(B::ShiftLeft, one, v, span);
-                    let set = self.fb.literal(naga::Literal::U32(*values as u32), span);
-                    let hit = self.fb.binary(B::And, bit, set, span);
-                    let zero = self.fb.literal(naga::Literal::U32(0), span);
-                    Ok(self.fb.binary(B::NotEqual, hit, zero, span))
-                }
-            }
+            ExprKind::FeatureIs { feature, values } => self.feature_test(*feature, *values, span),
             ExprKind::Texture(_) | ExprKind::Engine(EngineGlobal::Environment) => {
                 Err(IrError::Invariant("a texture is not a value"))
             }
@@ -668,11 +643,62 @@ impl Body<'_, '_> {
                 let (l, r) = (self.expr(a)?, self.expr(b)?);
                 self.binary_values(*op, l, &a.ty, r, &b.ty, &e.ty, span)
             }
+            ExprKind::Field(..) | ExprKind::Swizzle(..) | ExprKind::Index(..) => self.access_value(e, span),
+            ExprKind::Call(fi, args) => {
+                self.call(*fi, args, e)?.ok_or(IrError::Invariant("a call without a value used as a value"))
+            }
+            ExprKind::Builtin(b, args) => self.builtin(*b, args, e),
+            ExprKind::Construct(args) => self.construct(&e.ty, args, span),
+            ExprKind::Convert(x) => {
+                let v = self.expr(x)?;
+                let s = e.ty.scalar().ok_or(IrError::Invariant("conversion to a non-scalar type"))?;
+                let width = if s == Scalar::Bool { 1 } else { 4 };
+                Ok(self.fb.cast(v, scalar_kind(s), Some(width), span))
+            }
+            ExprKind::If(c, a, b) => {
+                let cv = self.expr(c)?;
+                let (av, bv) = (self.expr(a)?, self.expr(b)?);
+                Ok(self.fb.select(cv, av, bv, span))
+            }
+        }
+    }
+
+    /// A dynamic feature test: the value index in the material block against one value
+    /// (`==`) or a set of them (a bit of `values`).
+    fn feature_test(&mut self, feature: usize, values: u64, span: naga::Span) -> R<H> {
+        // Only dynamic features are left after specialisation: the value index lives
+        // in the material block.
+        if self.lw.m.features[feature].mode != FeatureMode::Dynamic {
+            return Err(IrError::Invariant("a static feature test survived specialisation"));
+        }
+        let member = material_block_members(self.lw.m)
+            .iter()
+            .position(|(n, _)| *n == crate::abi::feature_member(&self.lw.m.features[feature].name))
+            .ok_or(IrError::Invariant("dynamic feature missing from the block"))? as u32;
+        let block = self.global(GlobalKey::MaterialBlock, span)?;
+        let ptr = self.fb.access_index(block, member, span);
+        let v = self.fb.load(ptr, span);
+        if values.count_ones() == 1 {
+            let want = self.fb.literal(naga::Literal::U32(values.trailing_zeros()), span);
+            Ok(self.fb.binary(B::Equal, v, want, span))
+        } else {
+            let one = self.fb.literal(naga::Literal::U32(1), span);
+            let bit = self.fb.binary(B::ShiftLeft, one, v, span);
+            let set = self.fb.literal(naga::Literal::U32(values as u32), span);
+            let hit = self.fb.binary(B::And, bit, set, span);
+            let zero = self.fb.literal(naga::Literal::U32(0), span);
+            Ok(self.fb.binary(B::NotEqual, hit, zero, span))
+        }
+    }
+
+    /// A field, swizzle or index: a load through its place where it names storage, else an
+    /// access into the base's value.
+    fn access_value(&mut self, e: &Expr, span: naga::Span) -> R<H> {
+        match &e.kind {
             ExprKind::Field(base, i) => {
                 if let Some(p) = self.place(e)? {
                     return Ok(self.fb.load(p, span));
                 }
-                let _ = base;
                 let v = self.expr(base)?;
                 Ok(self.fb.access_index(v, *i, span))
             }
@@ -703,22 +729,7 @@ impl Body<'_, '_> {
                     }
                 }
             }
-            ExprKind::Call(fi, args) => {
-                self.call(*fi, args, e)?.ok_or(IrError::Invariant("a call without a value used as a value"))
-            }
-            ExprKind::Builtin(b, args) => self.builtin(*b, args, e),
-            ExprKind::Construct(args) => self.construct(&e.ty, args, span),
-            ExprKind::Convert(x) => {
-                let v = self.expr(x)?;
-                let s = e.ty.scalar().ok_or(IrError::Invariant("conversion to a non-scalar type"))?;
-                let width = if s == Scalar::Bool { 1 } else { 4 };
-                Ok(self.fb.cast(v, scalar_kind(s), Some(width), span))
-            }
-            ExprKind::If(c, a, b) => {
-                let cv = self.expr(c)?;
-                let (av, bv) = (self.expr(a)?, self.expr(b)?);
-                Ok(self.fb.select(cv, av, bv, span))
-            }
+            _ => Err(IrError::Invariant("not a field, swizzle or index")),
         }
     }
 
