@@ -349,25 +349,7 @@ impl<'m> Checker<'m> {
             },
             ast::ExprKind::Bool(b) => mk(ExprKind::Literal(Literal::Bool(*b)), Ty::BOOL),
             ast::ExprKind::Name(n) => self.name(n, span, scope),
-            ast::ExprKind::Feature(id) => match self.m.feature(&id.name) {
-                Some(fi) if self.m.features[fi].toggle => {
-                    mk(ExprKind::FeatureIs { feature: fi, values: 1 << 1 }, Ty::BOOL)
-                }
-                Some(_) => {
-                    self.err(
-                        Diagnostic::error(Code::InvalidFeatureTest, format!("feature `{}` is not a toggle", id.name))
-                            .at(span, "compare it with a value: `feature.NAME == VALUE`"),
-                    );
-                    mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error)
-                }
-                None => {
-                    let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{}`", id.name))
-                        .at(id.span, "not declared under [features]");
-                    let d = suggest(d, &id.name, self.m.features.iter().map(|f| f.name.as_str()), "feature");
-                    self.err(d);
-                    mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error)
-                }
-            },
+            ast::ExprKind::Feature(id) => self.toggle_test(id, span),
             ast::ExprKind::Unary(op, inner) => {
                 if let (ast::UnOp::Neg, ast::ExprKind::Int(v, suffix)) = (op, &inner.kind) {
                     // Negative integer literals: fold so that -2147483648 fits.
@@ -398,67 +380,94 @@ impl<'m> Checker<'m> {
                 let b = self.expr(base, scope);
                 self.member(b, field, span)
             }
-            ast::ExprKind::Index(base, index) => {
-                let b = self.expr(base, scope);
-                let i = self.expr(index, scope);
-                let i = if i.ty.is_abstract() { self.coerce(i, &Ty::I32, "an index") } else { i };
-                if !matches!(i.ty, Ty::Scalar(Scalar::I32 | Scalar::U32) | Ty::Error) {
-                    let t = self.ty_name(&i.ty);
-                    self.err(
-                        Diagnostic::error(Code::InvalidIndex, "index must be an integer")
-                            .at(index.span, format!("found {t}")),
-                    );
-                }
-                // naga refuses a constant index outside a vector's, matrix's or array's size.
-                let (elem, len) = match &b.ty {
-                    Ty::Array(t, n) => ((**t).clone(), Some(*n as i64)),
-                    Ty::Vector(n, s) => (Ty::Scalar(*s), Some(*n as i64)),
-                    Ty::Matrix(c, r) => (Ty::vec(*r), Some(*c as i64)),
-                    Ty::Error => (Ty::Error, None),
-                    other => {
-                        let t = self.ty_name(other);
-                        self.err(
-                            Diagnostic::error(Code::InvalidIndex, format!("cannot index into {t}"))
-                                .at(base.span, "not an array, vector or matrix"),
-                        );
-                        (Ty::Error, None)
-                    }
-                };
-                if let (Some(n), Some(v)) = (len, const_eval(&i).map(lit_i64)) {
-                    if v < 0 || v >= n {
-                        self.err(
-                            Diagnostic::error(Code::InvalidIndex, "index out of bounds")
-                                .at(index.span, format!("{v} is outside 0..{n}")),
-                        );
-                    }
-                }
-                mk(ExprKind::Index(Box::new(b), Box::new(i)), elem)
-            }
+            ast::ExprKind::Index(base, index) => self.index(base, index, span, scope),
             ast::ExprKind::Call { callee, generics, args } => self.call(callee, generics, args, span, scope),
-            ast::ExprKind::If(c, a, b) => {
-                let c = self.expr(c, scope);
-                let c = self.coerce(c, &Ty::BOOL, "an `if` condition");
-                let a = self.expr(a, scope);
-                let b = self.expr(b, scope);
-                let (a, b) = self.unify_pair(a, b);
-                let (a, b) = (self.concretize(a), self.concretize(b));
-                if a.ty != b.ty && !a.ty.is_error() && !b.ty.is_error() {
-                    let (x, y) = (self.ty_name(&a.ty), self.ty_name(&b.ty));
-                    self.err(
-                        Diagnostic::error(Code::TypeMismatch, "the branches of `if` have different types")
-                            .at(span, format!("{x} and {y}")),
-                    );
-                }
-                if !matches!(a.ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Error) {
-                    self.err(
-                        Diagnostic::error(Code::InvalidIfExpression, "an `if` expression must give a scalar or vector")
-                            .at(span, "use an `if` statement"),
-                    );
-                }
-                let ty = a.ty.clone();
-                mk(ExprKind::If(Box::new(c), Box::new(a), Box::new(b)), ty)
+            ast::ExprKind::If(c, a, b) => self.if_value(c, a, b, span, scope),
+        }
+    }
+
+    /// `feature.NAME` alone: a toggle's test (`on`); any other feature must be compared.
+    fn toggle_test(&mut self, id: &ast::Ident, span: Span) -> Expr {
+        let mk = |kind, ty| Expr { kind, ty, span };
+        match self.m.feature(&id.name) {
+            Some(fi) if self.m.features[fi].toggle => mk(ExprKind::FeatureIs { feature: fi, values: 1 << 1 }, Ty::BOOL),
+            Some(_) => {
+                self.err(
+                    Diagnostic::error(Code::InvalidFeatureTest, format!("feature `{}` is not a toggle", id.name))
+                        .at(span, "compare it with a value: `feature.NAME == VALUE`"),
+                );
+                mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error)
+            }
+            None => {
+                let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{}`", id.name))
+                    .at(id.span, "not declared under [features]");
+                let d = suggest(d, &id.name, self.m.features.iter().map(|f| f.name.as_str()), "feature");
+                self.err(d);
+                mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error)
             }
         }
+    }
+
+    /// `base[index]`: an integer index into an array, vector or matrix, in bounds where it is
+    /// a constant (naga refuses a constant index outside the size).
+    fn index(&mut self, base: &ast::Expr, index: &ast::Expr, span: Span, scope: &mut Scope) -> Expr {
+        let b = self.expr(base, scope);
+        let i = self.expr(index, scope);
+        let i = if i.ty.is_abstract() { self.coerce(i, &Ty::I32, "an index") } else { i };
+        if !matches!(i.ty, Ty::Scalar(Scalar::I32 | Scalar::U32) | Ty::Error) {
+            let t = self.ty_name(&i.ty);
+            self.err(
+                Diagnostic::error(Code::InvalidIndex, "index must be an integer").at(index.span, format!("found {t}")),
+            );
+        }
+        let (elem, len) = match &b.ty {
+            Ty::Array(t, n) => ((**t).clone(), Some(*n as i64)),
+            Ty::Vector(n, s) => (Ty::Scalar(*s), Some(*n as i64)),
+            Ty::Matrix(c, r) => (Ty::vec(*r), Some(*c as i64)),
+            Ty::Error => (Ty::Error, None),
+            other => {
+                let t = self.ty_name(other);
+                self.err(
+                    Diagnostic::error(Code::InvalidIndex, format!("cannot index into {t}"))
+                        .at(base.span, "not an array, vector or matrix"),
+                );
+                (Ty::Error, None)
+            }
+        };
+        if let (Some(n), Some(v)) = (len, const_eval(&i).map(lit_i64)) {
+            if v < 0 || v >= n {
+                self.err(
+                    Diagnostic::error(Code::InvalidIndex, "index out of bounds")
+                        .at(index.span, format!("{v} is outside 0..{n}")),
+                );
+            }
+        }
+        Expr { kind: ExprKind::Index(Box::new(b), Box::new(i)), ty: elem, span }
+    }
+
+    /// `if c { a } else { b }` as a value: a bool condition, branches of one scalar or vector type.
+    fn if_value(&mut self, c: &ast::Expr, a: &ast::Expr, b: &ast::Expr, span: Span, scope: &mut Scope) -> Expr {
+        let c = self.expr(c, scope);
+        let c = self.coerce(c, &Ty::BOOL, "an `if` condition");
+        let a = self.expr(a, scope);
+        let b = self.expr(b, scope);
+        let (a, b) = self.unify_pair(a, b);
+        let (a, b) = (self.concretize(a), self.concretize(b));
+        if a.ty != b.ty && !a.ty.is_error() && !b.ty.is_error() {
+            let (x, y) = (self.ty_name(&a.ty), self.ty_name(&b.ty));
+            self.err(
+                Diagnostic::error(Code::TypeMismatch, "the branches of `if` have different types")
+                    .at(span, format!("{x} and {y}")),
+            );
+        }
+        if !matches!(a.ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Error) {
+            self.err(
+                Diagnostic::error(Code::InvalidIfExpression, "an `if` expression must give a scalar or vector")
+                    .at(span, "use an `if` statement"),
+            );
+        }
+        let ty = a.ty.clone();
+        Expr { kind: ExprKind::If(Box::new(c), Box::new(a), Box::new(b)), ty, span }
     }
 
     pub(super) fn feature_test(&mut self, f: &ast::Ident, negate: bool, value: &ast::Expr, span: Span) -> Expr {
