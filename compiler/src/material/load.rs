@@ -65,62 +65,19 @@ impl<'s> Loader<'s> {
         stack.push((identity, name_span));
 
         // The parent first: our items are merged on top of it.
-        let mut base = match &raw.material.get_ref().extends {
+        let parent = match &raw.material.get_ref().extends {
             None => None,
-            Some(ext) => {
-                let ext_span = span_of(self.sources, file, ext);
-                match self.resolve_extends(ext.get_ref(), path) {
-                    None => {
-                        stack.pop();
-                        let builtins = BUILTINS.iter().map(|(n, _)| format!("weft:{n}")).collect::<Vec<_>>().join(", ");
-                        let d = Diagnostic::error(
-                            Code::ExtendsNotFound,
-                            format!("material `{}` extends `{}`, which was not found", name, ext.get_ref()),
-                        )
-                        .at(ext_span, "no such material")
-                        .note(match ext.get_ref().strip_prefix("weft:") {
-                            Some(_) => format!("the built-in materials are {builtins}"),
-                            None => format!(
-                                "looked for `{}.toml` beside this file and for a built-in `weft:NAME` ({builtins})",
-                                ext.get_ref()
-                            ),
-                        });
-                        return Err(vec![extends_fix(d, ext.get_ref(), path)]);
-                    }
-                    Some(origin) => {
-                        if let Some(last) = stack.last_mut() {
-                            last.1 = ext_span;
-                        }
-                        let parent = match origin {
-                            // A parent shared by several materials is read once.
-                            Origin::File(p) => match self.sources.find(&p.display().to_string()) {
-                                Some(f) => self.load_file(f, &p, stack),
-                                None => match read_source_into(self.sources, &p) {
-                                    Ok(f) => self.load_file(f, &p, stack),
-                                    Err(e) => Err(e),
-                                },
-                            },
-                            Origin::Builtin(n, text) => {
-                                let name = format!("weft:{n}");
-                                let f =
-                                    self.sources.find(&name).unwrap_or_else(|| self.sources.add(name.clone(), text));
-                                self.load_file(f, Path::new(&name), stack)
-                            }
-                        };
-                        match parent {
-                            Ok(p) => Some(p),
-                            Err(e) => {
-                                stack.pop();
-                                return Err(e);
-                            }
-                        }
-                    }
+            Some(ext) => match self.load_parent(file, path, &name, ext, stack) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    stack.pop();
+                    return Err(e);
                 }
-            }
+            },
         };
         stack.pop();
 
-        let mut m = base.take().unwrap_or_else(|| Material {
+        let mut m = parent.unwrap_or_else(|| Material {
             name: String::new(),
             doc: String::new(),
             path: PathBuf::new(),
@@ -153,6 +110,53 @@ impl<'s> Loader<'s> {
             Ok(m)
         } else {
             Err(diags)
+        }
+    }
+
+    /// The material `ext` names (a file beside `path` or a built-in), loaded with the chain
+    /// `stack` above it; a name that resolves to nothing is an error with the places looked.
+    fn load_parent(
+        &mut self,
+        file: FileId,
+        path: &Path,
+        name: &str,
+        ext: &toml::Spanned<String>,
+        stack: &mut Vec<(String, Span)>,
+    ) -> Result<Material, Vec<Diagnostic>> {
+        let ext_span = span_of(self.sources, file, ext);
+        let Some(origin) = self.resolve_extends(ext.get_ref(), path) else {
+            let builtins = BUILTINS.iter().map(|(n, _)| format!("weft:{n}")).collect::<Vec<_>>().join(", ");
+            let d = Diagnostic::error(
+                Code::ExtendsNotFound,
+                format!("material `{}` extends `{}`, which was not found", name, ext.get_ref()),
+            )
+            .at(ext_span, "no such material")
+            .note(match ext.get_ref().strip_prefix("weft:") {
+                Some(_) => format!("the built-in materials are {builtins}"),
+                None => format!(
+                    "looked for `{}.toml` beside this file and for a built-in `weft:NAME` ({builtins})",
+                    ext.get_ref()
+                ),
+            });
+            return Err(vec![extends_fix(d, ext.get_ref(), path)]);
+        };
+        if let Some(last) = stack.last_mut() {
+            last.1 = ext_span;
+        }
+        match origin {
+            // A parent shared by several materials is read once.
+            Origin::File(p) => {
+                let f = match self.sources.find(&p.display().to_string()) {
+                    Some(f) => f,
+                    None => read_source_into(self.sources, &p)?,
+                };
+                self.load_file(f, &p, stack)
+            }
+            Origin::Builtin(n, text) => {
+                let name = format!("weft:{n}");
+                let f = self.sources.find(&name).unwrap_or_else(|| self.sources.add(name.clone(), text));
+                self.load_file(f, Path::new(&name), stack)
+            }
         }
     }
 
