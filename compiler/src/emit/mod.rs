@@ -422,52 +422,8 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
                 .map_err(|e| backend(target, e))?;
             one("wgsl", s.into_bytes())
         }
-        Target::SpirV => {
-            use naga::back::spv;
-            let opts = spv::Options {
-                lang_version: (1, 0),
-                flags: spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH,
-                ..spv::Options::default()
-            };
-            let words =
-                fixups::spirv_sample_mask(spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?)?;
-            one("spv", words.iter().flat_map(|w| w.to_le_bytes()).collect())
-        }
-        Target::Glsl | Target::GlslEs => {
-            use naga::back::glsl;
-            let version =
-                if target == Target::Glsl { glsl::Version::Desktop(450) } else { glsl::Version::new_gles(300) };
-            let opts = glsl::Options {
-                version,
-                writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
-                binding_map: glsl_binding_map(m),
-                zero_initialize_workgroup_memory: false,
-            };
-            let mut out = Vec::new();
-            for (stage, entry, suffix) in [
-                (naga::ShaderStage::Vertex, VS_ENTRY, if target == Target::Glsl { "vert" } else { "es.vert" }),
-                (naga::ShaderStage::Fragment, FS_ENTRY, if target == Target::Glsl { "frag" } else { "es.frag" }),
-            ] {
-                let pipeline =
-                    glsl::PipelineOptions { shader_stage: stage, entry_point: entry.to_string(), multiview: None };
-                let mut s = String::new();
-                let mut w =
-                    glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
-                        .map_err(|e| backend(target, e))?;
-                let info = w.write().map_err(|e| backend(target, e))?;
-                let s = if stage == naga::ShaderStage::Fragment { fixups::glsl_sample_mask(s)? } else { s };
-                // The resource's manifest name: the DSL's (the IR may have renamed it).
-                let global_name = |h: naga::Handle<naga::GlobalVariable>| {
-                    crate::ir::dsl_name(m.global_variables[h].name.as_deref().unwrap_or_default()).to_string()
-                };
-                let glsl_names = weft_interface::GlStageNames {
-                    blocks: info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect(),
-                    samplers: info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())).collect(),
-                };
-                out.push(Output { target, stage: Some(stage), suffix, bytes: s.into_bytes(), glsl_names });
-            }
-            Ok(out)
-        }
+        Target::SpirV => one("spv", spirv_words(vm, target, false)?.iter().flat_map(|w| w.to_le_bytes()).collect()),
+        Target::Glsl | Target::GlslEs => glsl(vm, target),
         Target::Hlsl => {
             use naga::back::hlsl;
             let opts = hlsl_options(m);
@@ -477,28 +433,7 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             w.write(m, info, None).map_err(|e| backend(target, e))?;
             one("hlsl", s.into_bytes())
         }
-        Target::HlslDirect => {
-            use naga::back::spv;
-            // SPIR-V with debug names, so the HLSL keeps the resources' names.
-            let opts = spv::Options {
-                lang_version: (1, 0),
-                flags: spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH | spv::WriterFlags::DEBUG,
-                ..spv::Options::default()
-            };
-            let words =
-                fixups::spirv_sample_mask(spv::write_vec(m, info, &opts, None).map_err(|e| backend(target, e))?)?;
-            let words = rename_debug_names(&words, crate::ir::is_hlsl_keyword);
-            let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
-            let mut out = Vec::new();
-            for (stage, entry, flag, suffix) in [
-                (naga::ShaderStage::Vertex, VS_ENTRY, "vert", "vs.hlsl"),
-                (naga::ShaderStage::Fragment, FS_ENTRY, "frag", "ps.hlsl"),
-            ] {
-                let text = spirv_cross_hlsl(&bytes, entry, flag)?;
-                out.push(Output { target, stage: Some(stage), suffix, bytes: text, glsl_names: Default::default() });
-            }
-            Ok(out)
-        }
+        Target::HlslDirect => hlsl_direct(vm, target),
         Target::Msl => {
             use naga::back::msl;
             let opts = msl_options(m);
@@ -507,4 +442,67 @@ fn emit_inner(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitE
             one("metal", s.into_bytes())
         }
     }
+}
+
+/// The module as SPIR-V 1.0 words (naga's, with the sample-mask repair), with debug names
+/// where `debug` (SPIRV-Cross keeps them as the HLSL's names).
+fn spirv_words(vm: &ValidatedModule, target: Target, debug: bool) -> Result<Vec<u32>, EmitError> {
+    use naga::back::spv;
+    let mut flags = spv::WriterFlags::LABEL_VARYINGS | spv::WriterFlags::CLAMP_FRAG_DEPTH;
+    if debug {
+        flags |= spv::WriterFlags::DEBUG;
+    }
+    let opts = spv::Options { lang_version: (1, 0), flags, ..spv::Options::default() };
+    fixups::spirv_sample_mask(spv::write_vec(&vm.module, &vm.info, &opts, None).map_err(|e| backend(target, e))?)
+}
+
+/// GLSL 4.50 or GLSL ES 3.00: one file per stage, with the GL names of its resources.
+fn glsl(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
+    use naga::back::glsl;
+    let (m, info) = (&vm.module, &vm.info);
+    let version = if target == Target::Glsl { glsl::Version::Desktop(450) } else { glsl::Version::new_gles(300) };
+    let opts = glsl::Options {
+        version,
+        writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE,
+        binding_map: glsl_binding_map(m),
+        zero_initialize_workgroup_memory: false,
+    };
+    let mut out = Vec::new();
+    for (stage, entry, suffix) in [
+        (naga::ShaderStage::Vertex, VS_ENTRY, if target == Target::Glsl { "vert" } else { "es.vert" }),
+        (naga::ShaderStage::Fragment, FS_ENTRY, if target == Target::Glsl { "frag" } else { "es.frag" }),
+    ] {
+        let pipeline = glsl::PipelineOptions { shader_stage: stage, entry_point: entry.to_string(), multiview: None };
+        let mut s = String::new();
+        let mut w = glsl::Writer::new(&mut s, m, info, &opts, &pipeline, naga::proc::BoundsCheckPolicies::default())
+            .map_err(|e| backend(target, e))?;
+        let info = w.write().map_err(|e| backend(target, e))?;
+        let s = if stage == naga::ShaderStage::Fragment { fixups::glsl_sample_mask(s)? } else { s };
+        // The resource's manifest name: the DSL's (the IR may have renamed it).
+        let global_name = |h: naga::Handle<naga::GlobalVariable>| {
+            crate::ir::dsl_name(m.global_variables[h].name.as_deref().unwrap_or_default()).to_string()
+        };
+        let glsl_names = weft_interface::GlStageNames {
+            blocks: info.uniforms.iter().map(|(h, n)| (global_name(*h), n.clone())).collect(),
+            samplers: info.texture_mapping.iter().map(|(n, t)| (global_name(t.texture), n.clone())).collect(),
+        };
+        out.push(Output { target, stage: Some(stage), suffix, bytes: s.into_bytes(), glsl_names });
+    }
+    Ok(out)
+}
+
+/// HLSL with direct sampler registers: the SPIR-V (with debug names, so the HLSL keeps the
+/// resources' names) through SPIRV-Cross, one file per stage.
+fn hlsl_direct(vm: &ValidatedModule, target: Target) -> Result<Vec<Output>, EmitError> {
+    let words = rename_debug_names(&spirv_words(vm, target, true)?, crate::ir::is_hlsl_keyword);
+    let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
+    let mut out = Vec::new();
+    for (stage, entry, flag, suffix) in [
+        (naga::ShaderStage::Vertex, VS_ENTRY, "vert", "vs.hlsl"),
+        (naga::ShaderStage::Fragment, FS_ENTRY, "frag", "ps.hlsl"),
+    ] {
+        let text = spirv_cross_hlsl(&bytes, entry, flag)?;
+        out.push(Output { target, stage: Some(stage), suffix, bytes: text, glsl_names: Default::default() });
+    }
+    Ok(out)
 }
