@@ -586,28 +586,15 @@ impl Analysis {
 pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completion> {
     let offset = offset.min(text.len());
     let before = &text[..offset];
-    let item = |label: &str, kind: CompletionKind, detail: String| Completion { label: label.into(), kind, detail };
     let Some(m) = known.material.as_ref() else { return Vec::new() };
     if !in_code(text, offset) {
         return schema_completions(before);
     }
-    let program = known.program.as_ref();
     // The word being typed, and what stands before it.
     let word_start = before.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
     let lead = before[..word_start].trim_end_matches(' ');
-    // `feature.` and `feature.F == `.
-    if lead.ends_with("feature.") {
-        return m.features.iter().map(|f| item(&f.name, CompletionKind::Feature, f.values.join(" | "))).collect();
-    }
-    if let Some(rest) = lead.strip_suffix("==").or_else(|| lead.strip_suffix("!=")) {
-        let rest = rest.trim_end();
-        let name_start = rest.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
-        if rest[..name_start].ends_with("feature.") {
-            if let Some(fi) = m.feature(&rest[name_start..]) {
-                let f = &m.features[fi];
-                return f.values.iter().map(|v| item(v, CompletionKind::FeatureValue, f.name.clone())).collect();
-            }
-        }
+    if let Some(features) = feature_completions(m, lead) {
+        return features;
     }
     // The function around the cursor (by its `fn NAME(` text).
     let enclosing = before
@@ -616,53 +603,78 @@ pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completio
         .and_then(|name| known.function_named(name));
     // `a.b.` : fields of a struct, components of a vector.
     if let Some(chain) = lead.strip_suffix('.') {
-        let chain_start =
-            chain.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.')).map_or(0, |i| i + 1);
-        let mut parts = chain[chain_start..].split('.');
-        let root = parts.next().unwrap_or("");
-        let Some(program) = program else { return Vec::new() };
-        let mut ty = enclosing.and_then(|f| {
-            f.locals
-                .iter()
-                .rev()
-                .find(|l| l.name == root)
-                .map(|l| l.ty.clone())
-                .or_else(|| f.params.iter().find(|p| p.name == root).map(|p| p.ty.clone()))
-        });
-        if ty.is_none() {
-            ty = match root {
-                _ if EngineGlobal::named(root).is_some() => EngineGlobal::named(root)
-                    .and_then(EngineGlobal::struct_name)
-                    .and_then(|s| program.struct_id(s))
-                    .map(Ty::Struct),
-                _ => m.param(root).map(|i| Ty::of_param(m.params[i].ty)),
-            };
-        }
-        for field in parts {
-            ty = match ty {
-                Some(Ty::Struct(s)) => {
-                    program.structs[s].fields.iter().find(|(n, _)| n == field).map(|(_, t)| t.clone())
-                }
-                Some(Ty::Vector(_, s)) if field.len() == 1 => Some(Ty::Scalar(s)),
-                Some(Ty::Vector(_, s)) => Some(Ty::Vector(field.len() as u8, s)),
-                _ => None,
-            };
-        }
-        return match ty {
-            Some(Ty::Struct(s)) => program.structs[s]
-                .fields
-                .iter()
-                .map(|(n, t)| item(n, CompletionKind::Field, program.ty_name(t)))
-                .collect(),
-            Some(Ty::Vector(n, s)) => ["x", "y", "z", "w", "r", "g", "b", "a"]
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| i % 4 < n as usize)
-                .map(|(_, c)| item(c, CompletionKind::Field, s.name().to_string()))
-                .collect(),
-            _ => Vec::new(),
+        let Some(program) = known.program.as_ref() else { return Vec::new() };
+        return member_completions(m, program, enclosing, chain);
+    }
+    name_completions(m, known.program.as_ref(), enclosing)
+}
+
+fn item(label: &str, kind: CompletionKind, detail: String) -> Completion {
+    Completion { label: label.into(), kind, detail }
+}
+
+/// After `feature.`: the features; after `feature.F ==` (or `!=`): F's values.
+fn feature_completions(m: &Material, lead: &str) -> Option<Vec<Completion>> {
+    if lead.ends_with("feature.") {
+        return Some(m.features.iter().map(|f| item(&f.name, CompletionKind::Feature, f.values.join(" | "))).collect());
+    }
+    let rest = lead.strip_suffix("==").or_else(|| lead.strip_suffix("!="))?.trim_end();
+    let name_start = rest.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).map_or(0, |i| i + 1);
+    if !rest[..name_start].ends_with("feature.") {
+        return None;
+    }
+    let f = &m.features[m.feature(&rest[name_start..])?];
+    Some(f.values.iter().map(|v| item(v, CompletionKind::FeatureValue, f.name.clone())).collect())
+}
+
+/// After `a.b.`: the fields of the struct or the components of the vector the chain names
+/// (a local or parameter of `enclosing`, an engine uniform, a material param).
+fn member_completions(m: &Material, program: &Program, enclosing: Option<&Function>, chain: &str) -> Vec<Completion> {
+    let chain_start = chain.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.')).map_or(0, |i| i + 1);
+    let mut parts = chain[chain_start..].split('.');
+    let root = parts.next().unwrap_or("");
+    let mut ty = enclosing.and_then(|f| {
+        f.locals
+            .iter()
+            .rev()
+            .find(|l| l.name == root)
+            .map(|l| l.ty.clone())
+            .or_else(|| f.params.iter().find(|p| p.name == root).map(|p| p.ty.clone()))
+    });
+    if ty.is_none() {
+        ty = match root {
+            _ if EngineGlobal::named(root).is_some() => EngineGlobal::named(root)
+                .and_then(EngineGlobal::struct_name)
+                .and_then(|s| program.struct_id(s))
+                .map(Ty::Struct),
+            _ => m.param(root).map(|i| Ty::of_param(m.params[i].ty)),
         };
     }
+    for field in parts {
+        ty = match ty {
+            Some(Ty::Struct(s)) => program.structs[s].fields.iter().find(|(n, _)| n == field).map(|(_, t)| t.clone()),
+            Some(Ty::Vector(_, s)) if field.len() == 1 => Some(Ty::Scalar(s)),
+            Some(Ty::Vector(_, s)) => Some(Ty::Vector(field.len() as u8, s)),
+            _ => None,
+        };
+    }
+    match ty {
+        Some(Ty::Struct(s)) => {
+            program.structs[s].fields.iter().map(|(n, t)| item(n, CompletionKind::Field, program.ty_name(t))).collect()
+        }
+        Some(Ty::Vector(n, s)) => ["x", "y", "z", "w", "r", "g", "b", "a"]
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| i % 4 < n as usize)
+            .map(|(_, c)| item(c, CompletionKind::Field, s.name().to_string()))
+            .collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Every name the cursor may start: locals and parameters of `enclosing`, material params
+/// and textures, functions, structs, builtins, types, keywords and the engine globals.
+fn name_completions(m: &Material, program: Option<&Program>, enclosing: Option<&Function>) -> Vec<Completion> {
     let mut out = Vec::new();
     if let (Some(f), Some(program)) = (enclosing, program) {
         for p in &f.params {
