@@ -496,102 +496,22 @@ pub(super) fn construct(cx: &mut Checker, ty: Ty, args: Vec<Expr>, span: Span, c
     if args.iter().any(|a| a.ty.is_error()) {
         return mk(ExprKind::Construct(args), Ty::Error);
     }
-    let fail = |cx: &mut Checker, msg: String| {
-        let t = cx.ty_name(&ty);
-        cx.err(
-            Diagnostic::error(Code::InvalidConstructor, format!("cannot construct {t} from these arguments"))
-                .at(span, msg),
-        );
-        Expr { kind: ExprKind::Construct(Vec::new()), ty: Ty::Error, span }
-    };
+    let c = Construct { ty: ty.clone(), span };
     match ty.clone() {
-        Ty::Scalar(s) => {
-            if args.len() != 1 {
-                return fail(cx, "a conversion takes one argument".into());
-            }
-            let a = args.into_iter().next().expect("one argument");
-            if a.ty.is_abstract() {
-                if let ExprKind::Literal(_) | ExprKind::Unary(..) = a.kind {
-                    let target = if s == Scalar::Bool { Ty::BOOL } else { Ty::Scalar(s) };
-                    if s != Scalar::Bool {
-                        return cx.coerce(a, &target, "the conversion");
-                    }
-                }
-            }
-            let a = cx.concretize(a);
-            match a.ty {
-                Ty::Scalar(_) => mk(ExprKind::Convert(Box::new(a)), ty),
-                ref t => {
-                    let t = cx.ty_name(t);
-                    fail(cx, format!("expected a scalar, found {t}"))
-                }
-            }
-        }
-        Ty::Vector(n, s) => {
-            if args.is_empty() {
-                return mk(ExprKind::Construct(args), ty);
-            }
-            if args.len() == 1 {
-                let a = args.into_iter().next().expect("one argument");
-                let a = if a.ty.is_abstract() { cx.coerce(a, &Ty::Scalar(s), "the component") } else { a };
-                return match a.ty.clone() {
-                    Ty::Scalar(x) if x == s => mk(ExprKind::Construct(vec![a]), ty),
-                    Ty::Scalar(_) => {
-                        let conv = Expr { kind: ExprKind::Convert(Box::new(a)), ty: Ty::Scalar(s), span };
-                        mk(ExprKind::Construct(vec![conv]), ty)
-                    }
-                    Ty::Vector(m, x) if m == n && x == s => a,
-                    Ty::Vector(m, _) if m == n => mk(ExprKind::Convert(Box::new(a)), ty),
-                    t => {
-                        let t = cx.ty_name(&t);
-                        fail(cx, format!("expected a scalar or a vec{n}, found {t}"))
-                    }
-                };
-            }
-            let mut out = Vec::new();
-            let mut total = 0u8;
-            for a in args {
-                let a = if a.ty.is_abstract() { cx.coerce(a, &Ty::Scalar(s), "the component") } else { a };
-                match a.ty {
-                    Ty::Scalar(x) if x == s => total += 1,
-                    Ty::Vector(m, x) if x == s => total += m,
-                    ref t => {
-                        let t = cx.ty_name(t);
-                        let sp = a.span;
-                        cx.err(
-                            Diagnostic::error(
-                                Code::TypeMismatch,
-                                format!("expected components of {}, found {t}", s.name()),
-                            )
-                            .at(sp, "wrong component type"),
-                        );
-                        return mk(ExprKind::Construct(out), Ty::Error);
-                    }
-                }
-                out.push(a);
-            }
-            if total != n {
-                return fail(cx, format!("vec{n} needs {n} components, {total} given"));
-            }
-            mk(ExprKind::Construct(out), ty)
-        }
-        Ty::Matrix(c, r) => {
-            if args.is_empty() {
-                return mk(ExprKind::Construct(args), ty);
-            }
-            if args.len() != c as usize || args.iter().any(|a| a.ty != Ty::vec(r)) {
-                return fail(cx, format!("expected {c} columns of vec{r}<f32>"));
+        Ty::Scalar(s) => c.scalar(cx, s, args),
+        Ty::Vector(n, s) => c.vector(cx, n, s, args),
+        Ty::Matrix(_, _) | Ty::Struct(_) if args.is_empty() => mk(ExprKind::Construct(args), ty),
+        Ty::Matrix(cols, r) => {
+            if args.len() != cols as usize || args.iter().any(|a| a.ty != Ty::vec(r)) {
+                return c.fail(cx, format!("expected {cols} columns of vec{r}<f32>"));
             }
             mk(ExprKind::Construct(args), ty)
         }
         Ty::Struct(id) => {
             let fields = cx.structs[id].fields.clone();
-            if args.is_empty() {
-                return mk(ExprKind::Construct(args), ty);
-            }
             if args.len() != fields.len() {
                 let names: Vec<&str> = fields.iter().map(|(n, _)| n.as_str()).collect();
-                return fail(cx, format!("expected {} values ({}) or none", fields.len(), names.join(", ")));
+                return c.fail(cx, format!("expected {} values ({}) or none", fields.len(), names.join(", ")));
             }
             let out =
                 args.into_iter().zip(&fields).map(|(a, (n, t))| cx.coerce(a, t, &format!("field `{n}`"))).collect();
@@ -605,5 +525,95 @@ pub(super) fn construct(cx: &mut Checker, ty: Ty, args: Vec<Expr>, span: Span, c
             );
             mk(ExprKind::Construct(args), Ty::Error)
         }
+    }
+}
+
+/// One constructor call being checked: the type built and the call's span.
+struct Construct {
+    ty: Ty,
+    span: Span,
+}
+
+impl Construct {
+    fn mk(&self, kind: ExprKind, ty: Ty) -> Expr {
+        Expr { kind, ty, span: self.span }
+    }
+
+    fn fail(&self, cx: &mut Checker, msg: String) -> Expr {
+        let t = cx.ty_name(&self.ty);
+        cx.err(
+            Diagnostic::error(Code::InvalidConstructor, format!("cannot construct {t} from these arguments"))
+                .at(self.span, msg),
+        );
+        self.mk(ExprKind::Construct(Vec::new()), Ty::Error)
+    }
+
+    /// A conversion to scalar `s` (an abstract literal takes the type directly).
+    fn scalar(&self, cx: &mut Checker, s: Scalar, args: Vec<Expr>) -> Expr {
+        let Ok([a]) = <[Expr; 1]>::try_from(args) else {
+            return self.fail(cx, "a conversion takes one argument".into());
+        };
+        if a.ty.is_abstract() && s != Scalar::Bool && matches!(a.kind, ExprKind::Literal(_) | ExprKind::Unary(..)) {
+            return cx.coerce(a, &Ty::Scalar(s), "the conversion");
+        }
+        let a = cx.concretize(a);
+        match a.ty {
+            Ty::Scalar(_) => self.mk(ExprKind::Convert(Box::new(a)), self.ty.clone()),
+            ref t => {
+                let t = cx.ty_name(t);
+                self.fail(cx, format!("expected a scalar, found {t}"))
+            }
+        }
+    }
+
+    /// `vecN<s>(...)`: none (zero), one scalar (splat) or vector (conversion), or components
+    /// adding up to N.
+    fn vector(&self, cx: &mut Checker, n: u8, s: Scalar, args: Vec<Expr>) -> Expr {
+        let ty = self.ty.clone();
+        if args.is_empty() {
+            return self.mk(ExprKind::Construct(args), ty);
+        }
+        if args.len() == 1 {
+            let a = args.into_iter().next().expect("one argument");
+            let a = if a.ty.is_abstract() { cx.coerce(a, &Ty::Scalar(s), "the component") } else { a };
+            return match a.ty.clone() {
+                Ty::Scalar(x) if x == s => self.mk(ExprKind::Construct(vec![a]), ty),
+                Ty::Scalar(_) => {
+                    let conv = Expr { kind: ExprKind::Convert(Box::new(a)), ty: Ty::Scalar(s), span: self.span };
+                    self.mk(ExprKind::Construct(vec![conv]), ty)
+                }
+                Ty::Vector(m, x) if m == n && x == s => a,
+                Ty::Vector(m, _) if m == n => self.mk(ExprKind::Convert(Box::new(a)), ty),
+                t => {
+                    let t = cx.ty_name(&t);
+                    self.fail(cx, format!("expected a scalar or a vec{n}, found {t}"))
+                }
+            };
+        }
+        let mut out = Vec::new();
+        let mut total = 0u8;
+        for a in args {
+            let a = if a.ty.is_abstract() { cx.coerce(a, &Ty::Scalar(s), "the component") } else { a };
+            match a.ty {
+                Ty::Scalar(x) if x == s => total += 1,
+                Ty::Vector(m, x) if x == s => total += m,
+                ref t => {
+                    let t = cx.ty_name(t);
+                    cx.err(
+                        Diagnostic::error(
+                            Code::TypeMismatch,
+                            format!("expected components of {}, found {t}", s.name()),
+                        )
+                        .at(a.span, "wrong component type"),
+                    );
+                    return self.mk(ExprKind::Construct(out), Ty::Error);
+                }
+            }
+            out.push(a);
+        }
+        if total != n {
+            return self.fail(cx, format!("vec{n} needs {n} components, {total} given"));
+        }
+        self.mk(ExprKind::Construct(out), ty)
     }
 }
