@@ -445,41 +445,7 @@ impl Body<'_, '_> {
                 let b = self.nested(otherwise)?;
                 self.fb.push_if(c, a, b, span);
             }
-            StmtKind::For { var, from, to, body } => {
-                let t = lit_ty(*from);
-                let ty = self.ty(&t)?;
-                let name = self.f.locals[*var].name.clone();
-                let ptr = self.fb.local(&self.lw.mb, &name, ty, span);
-                let start = self.fb.literal(naga_lit(*from), span);
-                self.fb.store(ptr, start, span);
-                self.locals[*var] = Some(Slot::Pointer(ptr));
-                // loop { if !(i < to) { break; } body } continuing { i += 1 }
-                self.fb.begin_block();
-                let i = self.fb.load(ptr, span);
-                let end = self.fb.literal(naga_lit(*to), span);
-                let cmp = self.fb.binary(B::Less, i, end, span);
-                self.fb.begin_block();
-                let accept = self.fb.end_block();
-                self.fb.begin_block();
-                self.fb.push_break(span);
-                let reject = self.fb.end_block();
-                self.fb.push_if(cmp, accept, reject, span);
-                self.block(body)?;
-                let body_block = self.fb.end_block();
-                self.fb.begin_block();
-                let cur = self.fb.load(ptr, span);
-                let one = self.fb.literal(
-                    naga_lit(match from {
-                        Literal::U32(_) => Literal::U32(1),
-                        _ => Literal::I32(1),
-                    }),
-                    span,
-                );
-                let next = self.fb.binary(B::Add, cur, one, span);
-                self.fb.store(ptr, next, span);
-                let continuing = self.fb.end_block();
-                self.fb.push_loop(body_block, continuing, span);
-            }
+            StmtKind::For { var, from, to, body } => self.for_loop(*var, *from, *to, body, span)?,
             StmtKind::Return(v) => {
                 let h = match v {
                     Some(e) => Some(self.expr(e)?),
@@ -495,6 +461,46 @@ impl Body<'_, '_> {
             }
             StmtKind::Block(b) => self.block(b)?,
         }
+        Ok(())
+    }
+
+    /// `for var in from..to { body }`: `loop { if !(var < to) { break; } body } continuing
+    /// { var += 1 }`, the counter a local initialised to `from`.
+    fn for_loop(&mut self, var: LocalId, from: Literal, to: Literal, body: &[Stmt], span: naga::Span) -> R<()> {
+        let t = lit_ty(from);
+        let ty = self.ty(&t)?;
+        let name = self.f.locals[var].name.clone();
+        let ptr = self.fb.local(&self.lw.mb, &name, ty, span);
+        let start = self.fb.literal(naga_lit(from), span);
+        self.fb.store(ptr, start, span);
+        self.locals[var] = Some(Slot::Pointer(ptr));
+        // loop { if !(i < to) { break; } body } continuing { i += 1 }
+        self.fb.begin_block();
+        let i = self.fb.load(ptr, span);
+        let end = self.fb.literal(naga_lit(to), span);
+        let cmp = self.fb.binary(B::Less, i, end, span);
+        self.fb.begin_block();
+        let accept = self.fb.end_block();
+        self.fb.begin_block();
+        self.fb.push_break(span);
+        let reject = self.fb.end_block();
+        self.fb.push_if(cmp, accept, reject, span);
+        self.block(body)?;
+        let body_block = self.fb.end_block();
+        self.fb.begin_block();
+        let cur = self.fb.load(ptr, span);
+        let one = self.fb.literal(
+            naga_lit(match from {
+                Literal::U32(_) => Literal::U32(1),
+                _ => Literal::I32(1),
+            }),
+            span,
+        );
+        let next = self.fb.binary(B::Add, cur, one, span);
+        self.fb.store(ptr, next, span);
+        let continuing = self.fb.end_block();
+        self.fb.push_loop(body_block, continuing, span);
+
         Ok(())
     }
 
