@@ -667,19 +667,8 @@ impl<'m> Checker<'m> {
     }
 
     pub(crate) fn binary(&mut self, op: ast::BinOp, a: Expr, b: Expr, span: Span) -> Expr {
-        use ast::BinOp::*;
         let (a, b) = self.unify_pair(a, b);
-        let fail = |this: &mut Self, a: &Expr, b: &Expr| {
-            if !a.ty.is_error() && !b.ty.is_error() {
-                let (x, y) = (this.ty_name(&a.ty), this.ty_name(&b.ty));
-                this.err(
-                    Diagnostic::error(Code::InvalidOperands, format!("cannot apply `{}` to {x} and {y}", op.symbol()))
-                        .at(span, "mismatched operand types"),
-                );
-            }
-            Ty::Error
-        };
-        if matches!(op, Div | Rem) {
+        if matches!(op, ast::BinOp::Div | ast::BinOp::Rem) {
             if let Some(z) = const_eval(&b) {
                 if lit_f64(z) == 0.0 {
                     self.err(
@@ -689,72 +678,16 @@ impl<'m> Checker<'m> {
                 }
             }
         }
-        let ty = match op {
-            And | Or => {
-                if a.ty == Ty::BOOL && b.ty == Ty::BOOL {
-                    Ty::BOOL
-                } else {
-                    fail(self, &a, &b)
-                }
+        let ty = binary_type(op, &a.ty, &b.ty).unwrap_or_else(|| {
+            if !a.ty.is_error() && !b.ty.is_error() {
+                let (x, y) = (self.ty_name(&a.ty), self.ty_name(&b.ty));
+                self.err(
+                    Diagnostic::error(Code::InvalidOperands, format!("cannot apply `{}` to {x} and {y}", op.symbol()))
+                        .at(span, "mismatched operand types"),
+                );
             }
-            Eq | Ne | Lt | Le | Gt | Ge => match (&a.ty, &b.ty) {
-                (x, y)
-                    if x == y && x.width().is_some() && (matches!(op, Eq | Ne) || x.scalar() != Some(Scalar::Bool)) =>
-                {
-                    Ty::with_width(Scalar::Bool, x.width().unwrap_or(1))
-                }
-                (x, y) if x.is_abstract() && y.is_abstract() => Ty::BOOL,
-                _ => fail(self, &a, &b),
-            },
-            BitAnd | BitOr | BitXor | Shl | Shr => {
-                let ints = |t: &Ty| matches!(t.scalar(), Some(Scalar::I32 | Scalar::U32)) && t.width().is_some();
-                if matches!(op, Shl | Shr) {
-                    if ints(&a.ty)
-                        && (b.ty.scalar() == Some(Scalar::U32) || b.ty.is_abstract())
-                        && a.ty.width() == b.ty.width()
-                    {
-                        a.ty.clone()
-                    } else {
-                        fail(self, &a, &b)
-                    }
-                } else if a.ty == b.ty && ints(&a.ty) {
-                    a.ty.clone()
-                } else if a.ty == Ty::BOOL && b.ty == Ty::BOOL && op != BitXor {
-                    Ty::BOOL
-                } else {
-                    fail(self, &a, &b)
-                }
-            }
-            Add | Sub | Mul | Div | Rem => match (&a.ty, &b.ty) {
-                (Ty::Matrix(c, r), Ty::Vector(n, Scalar::F32)) if op == Mul && n == c => Ty::vec(*r),
-                (Ty::Vector(n, Scalar::F32), Ty::Matrix(c, r)) if op == Mul && n == r => Ty::vec(*c),
-                (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if op == Mul && c1 == r2 => Ty::Matrix(*c2, *r1),
-                (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if matches!(op, Add | Sub) && c1 == c2 && r1 == r2 => {
-                    a.ty.clone()
-                }
-                (Ty::Matrix(..), Ty::Scalar(Scalar::F32)) | (Ty::Scalar(Scalar::F32), Ty::Matrix(..)) if op == Mul => {
-                    if matches!(a.ty, Ty::Matrix(..)) {
-                        a.ty.clone()
-                    } else {
-                        b.ty.clone()
-                    }
-                }
-                (x, y)
-                    if x.width().is_some()
-                        && y.width().is_some()
-                        && x.scalar() == y.scalar()
-                        && x.scalar() != Some(Scalar::Bool) =>
-                {
-                    match (x.width(), y.width()) {
-                        (Some(p), Some(q)) if p == q => x.clone(),
-                        (Some(1), Some(_)) => y.clone(),
-                        (Some(_), Some(1)) => x.clone(),
-                        _ => fail(self, &a, &b),
-                    }
-                }
-                _ => fail(self, &a, &b),
-            },
-        };
+            Ty::Error
+        });
         Expr { kind: ExprKind::Binary(op, Box::new(a), Box::new(b)), ty, span }
     }
 
@@ -923,4 +856,66 @@ pub(super) fn retype_literal(e: &Expr, s: Scalar) -> Option<Expr> {
         _ => return None,
     };
     Some(Expr { kind, ty: Ty::Scalar(s), span: e.span })
+}
+
+/// The type of `a op b` for operand types already unified (abstract literals take the other
+/// side's type), WGSL's rules; `None` where the operator does not apply to them.
+fn binary_type(op: ast::BinOp, a: &Ty, b: &Ty) -> Option<Ty> {
+    use ast::BinOp::*;
+    match op {
+        And | Or => (*a == Ty::BOOL && *b == Ty::BOOL).then_some(Ty::BOOL),
+        Eq | Ne | Lt | Le | Gt | Ge => match (a, b) {
+            (x, y) if x == y && x.width().is_some() && (matches!(op, Eq | Ne) || x.scalar() != Some(Scalar::Bool)) => {
+                Some(Ty::with_width(Scalar::Bool, x.width().unwrap_or(1)))
+            }
+            (x, y) if x.is_abstract() && y.is_abstract() => Some(Ty::BOOL),
+            _ => None,
+        },
+        BitAnd | BitOr | BitXor | Shl | Shr => bitwise_type(op, a, b),
+        Add | Sub | Mul | Div | Rem => arithmetic_type(op, a, b),
+    }
+}
+
+/// Bitwise operators and shifts: integers of one width (a shift's amount is `u32`); `&` and
+/// `|` also on bools.
+fn bitwise_type(op: ast::BinOp, a: &Ty, b: &Ty) -> Option<Ty> {
+    use ast::BinOp::*;
+    let ints = |t: &Ty| matches!(t.scalar(), Some(Scalar::I32 | Scalar::U32)) && t.width().is_some();
+    if matches!(op, Shl | Shr) {
+        let amount = b.scalar() == Some(Scalar::U32) || b.is_abstract();
+        return (ints(a) && amount && a.width() == b.width()).then(|| a.clone());
+    }
+    if a == b && ints(a) {
+        Some(a.clone())
+    } else {
+        (*a == Ty::BOOL && *b == Ty::BOOL && op != BitXor).then_some(Ty::BOOL)
+    }
+}
+
+/// `+ - * / %`: matching numbers (a scalar splats against a vector), and the matrix products
+/// and sums.
+fn arithmetic_type(op: ast::BinOp, a: &Ty, b: &Ty) -> Option<Ty> {
+    use ast::BinOp::*;
+    match (a, b) {
+        (Ty::Matrix(c, r), Ty::Vector(n, Scalar::F32)) if op == Mul && n == c => Some(Ty::vec(*r)),
+        (Ty::Vector(n, Scalar::F32), Ty::Matrix(c, r)) if op == Mul && n == r => Some(Ty::vec(*c)),
+        (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if op == Mul && c1 == r2 => Some(Ty::Matrix(*c2, *r1)),
+        (Ty::Matrix(c1, r1), Ty::Matrix(c2, r2)) if matches!(op, Add | Sub) && c1 == c2 && r1 == r2 => Some(a.clone()),
+        (Ty::Matrix(..), Ty::Scalar(Scalar::F32)) if op == Mul => Some(a.clone()),
+        (Ty::Scalar(Scalar::F32), Ty::Matrix(..)) if op == Mul => Some(b.clone()),
+        (x, y)
+            if x.width().is_some()
+                && y.width().is_some()
+                && x.scalar() == y.scalar()
+                && x.scalar() != Some(Scalar::Bool) =>
+        {
+            match (x.width(), y.width()) {
+                (Some(p), Some(q)) if p == q => Some(x.clone()),
+                (Some(1), Some(_)) => Some(y.clone()),
+                (Some(_), Some(1)) => Some(x.clone()),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
 }
