@@ -768,54 +768,11 @@ impl<'m> Checker<'m> {
             return builtins::construct(self, Ty::Struct(id), targs, span, callee.span);
         }
         if let Some(&fi) = self.fn_index.get(name) {
-            let params = self.fns[fi].func.params.clone();
-            let ret = self.fns[fi].func.ret.clone();
-            if params.len() != targs.len() {
-                let sig = self.signature(&self.fns[fi].func);
-                self.err(
-                    Diagnostic::error(
-                        Code::WrongArgumentCount,
-                        format!("`{name}` takes {} argument(s), {} given", params.len(), targs.len()),
-                    )
-                    .at(span, format!("expected `{sig}`")),
-                );
-                return Expr { kind: ExprKind::Call(fi, targs), ty: ret, span };
-            }
-            let mut out = Vec::new();
-            for (p, a) in params.iter().zip(targs) {
-                let a = self.coerce(a, &p.ty, &format!("parameter `{}`", p.name));
-                if p.inout && !a.ty.is_error() && !self.is_place(&a, scope) {
-                    self.err(
-                        Diagnostic::error(
-                            Code::InvalidCall,
-                            format!("`inout` parameter `{}` needs a variable", p.name),
-                        )
-                        .at(a.span, "not assignable")
-                        .note("declare it with `var` first"),
-                    );
-                }
-                out.push(a);
-            }
-            scope.calls.push((fi, callee.span));
-            let ctx = scope.nonuniform();
-            scope.flow.calls.push((fi, callee.span, ctx));
-            return Expr { kind: ExprKind::Call(fi, out), ty: ret, span };
+            return self.user_call(fi, callee, targs, span, scope);
         }
         if builtins::is_builtin(name) {
             let e = builtins::call(self, name, generics, targs, span, callee.span);
-            if let ExprKind::Builtin(b @ (Builtin::Sample | Builtin::SampleBias | Builtin::Derivative(_)), _) = &e.kind
-            {
-                let what = match b {
-                    Builtin::Sample => "`sample`",
-                    Builtin::SampleBias => "`sample_bias`",
-                    _ => "a derivative (`dpdx`, `dpdy`, `fwidth`)",
-                };
-                let ctx = scope.nonuniform();
-                scope.flow.derivatives.push((span, what, ctx));
-            }
-            if let ExprKind::Builtin(Builtin::SampleMask, _) = &e.kind {
-                scope.flow.fragment_only.push((span, "`sample_mask`"));
-            }
+            note_stage_rules(&e, span, scope);
             return e;
         }
         let mut known: Vec<&str> = self.fn_index.keys().map(String::as_str).collect();
@@ -826,6 +783,58 @@ impl<'m> Checker<'m> {
         let d = if d.notes.iter().any(|n| n.starts_with("known")) { Diagnostic { notes: Vec::new(), ..d } } else { d };
         self.err(d);
         Expr { kind: ExprKind::Construct(targs), ty: Ty::Error, span }
+    }
+
+    /// A call of DSL function `fi`: its arity, each argument coerced to its parameter (an
+    /// `inout` one must be a variable), and the call recorded for the stage and uniformity rules.
+    fn user_call(&mut self, fi: usize, callee: &ast::Ident, targs: Vec<Expr>, span: Span, scope: &mut Scope) -> Expr {
+        let name = callee.name.as_str();
+        let params = self.fns[fi].func.params.clone();
+        let ret = self.fns[fi].func.ret.clone();
+        if params.len() != targs.len() {
+            let sig = self.signature(&self.fns[fi].func);
+            self.err(
+                Diagnostic::error(
+                    Code::WrongArgumentCount,
+                    format!("`{name}` takes {} argument(s), {} given", params.len(), targs.len()),
+                )
+                .at(span, format!("expected `{sig}`")),
+            );
+            return Expr { kind: ExprKind::Call(fi, targs), ty: ret, span };
+        }
+        let mut out = Vec::new();
+        for (p, a) in params.iter().zip(targs) {
+            let a = self.coerce(a, &p.ty, &format!("parameter `{}`", p.name));
+            if p.inout && !a.ty.is_error() && !self.is_place(&a, scope) {
+                self.err(
+                    Diagnostic::error(Code::InvalidCall, format!("`inout` parameter `{}` needs a variable", p.name))
+                        .at(a.span, "not assignable")
+                        .note("declare it with `var` first"),
+                );
+            }
+            out.push(a);
+        }
+        scope.calls.push((fi, callee.span));
+        let ctx = scope.nonuniform();
+        scope.flow.calls.push((fi, callee.span, ctx));
+        Expr { kind: ExprKind::Call(fi, out), ty: ret, span }
+    }
+}
+
+/// Records what a builtin call `e` means for the stage and uniformity rules: implicit
+/// derivatives (`sample`, `sample_bias`, `dpdx`, ...) and fragment-only `sample_mask`.
+fn note_stage_rules(e: &Expr, span: Span, scope: &mut Scope) {
+    if let ExprKind::Builtin(b @ (Builtin::Sample | Builtin::SampleBias | Builtin::Derivative(_)), _) = &e.kind {
+        let what = match b {
+            Builtin::Sample => "`sample`",
+            Builtin::SampleBias => "`sample_bias`",
+            _ => "a derivative (`dpdx`, `dpdy`, `fwidth`)",
+        };
+        let ctx = scope.nonuniform();
+        scope.flow.derivatives.push((span, what, ctx));
+    }
+    if let ExprKind::Builtin(Builtin::SampleMask, _) = &e.kind {
+        scope.flow.fragment_only.push((span, "`sample_mask`"));
     }
 }
 
