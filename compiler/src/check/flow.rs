@@ -87,11 +87,20 @@ impl Checker<'_> {
     /// stage (naga does not enforce this, browsers do), and neither they nor `discard`
     /// may run in the vertex stage.
     pub(super) fn check_uniformity(&mut self) {
+        let (needs, fragment) = self.transitive_needs();
+        let mut errors = self.non_uniform_derivatives(&needs);
+        errors.extend(self.fragment_only_in_vertex(&fragment));
+        self.diags.extend(errors);
+    }
+
+    /// Per function, the first implicit-derivative operation it performs (`needs`) and the
+    /// first fragment-only one (`fragment`: a derivative, `discard`, `sample_mask`), directly
+    /// or through the functions it calls.
+    fn transitive_needs(&self) -> (Vec<Needs>, Vec<Needs>) {
         let n = self.fns.len();
-        // needs[f]: the first implicit-derivative operation f performs, directly or through a call.
-        let mut needs: Vec<Option<(Span, &'static str)>> =
+        let mut needs: Vec<Needs> =
             self.fns.iter().map(|f| f.flow.derivatives.first().map(|(s, w, _)| (*s, *w))).collect();
-        let mut fragment: Vec<Option<(Span, &'static str)>> = self
+        let mut fragment: Vec<Needs> = self
             .fns
             .iter()
             .map(|f| f.flow.derivatives.first().map(|(s, w, _)| (*s, *w)).or(f.flow.fragment_only.first().copied()))
@@ -114,6 +123,12 @@ impl Checker<'_> {
                 }
             }
         }
+        (needs, fragment)
+    }
+
+    /// Derivatives, and calls of functions that take them, under a condition that differs
+    /// between pixels.
+    fn non_uniform_derivatives(&self, needs: &[Needs]) -> Vec<Diagnostic> {
         let mut errors = Vec::new();
         for f in &self.fns {
             for &(span, what, ctx) in &f.flow.derivatives {
@@ -140,45 +155,50 @@ impl Checker<'_> {
                 }
             }
         }
-        // The vertex stage: nothing reachable from vertex_main may be fragment-only.
-        if let Some(&vs) = self.fn_index.get(VERTEX_MAIN) {
-            let mut seen = vec![false; n];
-            let mut stack = vec![(vs, vec![self.fns[vs].func.name.clone()])];
-            while let Some((f, path)) = stack.pop() {
-                if seen[f] {
-                    continue;
-                }
-                seen[f] = true;
-                let direct = self.fns[f].flow.derivatives.first().map(|(s, w, _)| (*s, *w)).or(self.fns[f]
-                    .flow
-                    .fragment_only
-                    .first()
-                    .copied());
-                if let Some((span, what)) = direct {
-                    let help = match what {
-                        "`discard`" | "`sample_mask`" => "help: only a fragment can drop itself or its samples",
-                        _ => "help: in the vertex stage sample with `sample_level(texture, uv, 0.0)`",
-                    };
-                    errors.push(
-                        Diagnostic::error(Code::NotInVertexStage, format!("{what} is not allowed in the vertex stage"))
-                            .at(span, "fragment-only operation")
-                            .note(format!("reached from the vertex stage through {}", path.join(" -> ")))
-                            .note(help),
-                    );
-                    continue;
-                }
-                for &(g, _, _) in &self.fns[f].flow.calls {
-                    if fragment[g].is_some() && !seen[g] {
-                        let mut p = path.clone();
-                        p.push(self.fns[g].func.name.clone());
-                        stack.push((g, p));
-                    }
+        errors
+    }
+
+    /// The vertex stage: nothing reachable from vertex_main may be fragment-only; each error
+    /// names the call path.
+    fn fragment_only_in_vertex(&self, fragment: &[Needs]) -> Vec<Diagnostic> {
+        let mut errors = Vec::new();
+        let Some(&vs) = self.fn_index.get(VERTEX_MAIN) else { return errors };
+        let mut seen = vec![false; self.fns.len()];
+        let mut stack = vec![(vs, vec![self.fns[vs].func.name.clone()])];
+        while let Some((f, path)) = stack.pop() {
+            if seen[f] {
+                continue;
+            }
+            seen[f] = true;
+            let flow = &self.fns[f].flow;
+            let direct = flow.derivatives.first().map(|(s, w, _)| (*s, *w)).or(flow.fragment_only.first().copied());
+            if let Some((span, what)) = direct {
+                let help = match what {
+                    "`discard`" | "`sample_mask`" => "help: only a fragment can drop itself or its samples",
+                    _ => "help: in the vertex stage sample with `sample_level(texture, uv, 0.0)`",
+                };
+                errors.push(
+                    Diagnostic::error(Code::NotInVertexStage, format!("{what} is not allowed in the vertex stage"))
+                        .at(span, "fragment-only operation")
+                        .note(format!("reached from the vertex stage through {}", path.join(" -> ")))
+                        .note(help),
+                );
+                continue;
+            }
+            for &(g, _, _) in &flow.calls {
+                if fragment[g].is_some() && !seen[g] {
+                    let mut p = path.clone();
+                    p.push(self.fns[g].func.name.clone());
+                    stack.push((g, p));
                 }
             }
         }
-        self.diags.extend(errors);
+        errors
     }
 }
+
+/// The first operation of a kind a function performs: where, and what it is.
+type Needs = Option<(Span, &'static str)>;
 
 /// Whether every path through `stmts` ends in `return` or `discard`.
 pub(super) fn block_returns(stmts: &[Stmt]) -> bool {
