@@ -192,46 +192,55 @@ impl<'m> Checker<'m> {
             span: f.span,
             origin: f.origin.clone(),
         };
+        let entry = FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default() };
         let idx = match self.fn_index.get(&name).copied() {
             Some(i) => {
-                let prev = &self.fns[i];
-                if prev.func.origin.material == f.origin.material {
-                    let prev_span = prev.decl_span;
-                    self.err(
-                        Diagnostic::error(Code::DefinedTwice, format!("function `{name}` is defined twice"))
-                            .at(f.name.span, "redefined here")
-                            .also(prev_span, "first defined here"),
-                    );
+                if !self.may_override(i, f, &entry.func) {
                     return;
                 }
-                // An override of an inherited hook: same signature.
-                let same = prev.func.ret == func.ret
-                    && prev.func.params.len() == func.params.len()
-                    && prev.func.params.iter().zip(&func.params).all(|(a, b)| a.ty == b.ty && a.inout == b.inout);
-                if !same {
-                    let want = self.signature(&prev.func);
-                    let prev_span = prev.decl_span;
-                    self.err(
-                        Diagnostic::error(
-                            Code::HookSignature,
-                            format!("`{name}` overrides an inherited function with a different signature"),
-                        )
-                        .at(f.name.span, format!("expected `{want}`"))
-                        .also(prev_span, "inherited definition"),
-                    );
-                    return;
-                }
-                self.fns[i] = FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default() };
+                self.fns[i] = entry;
                 i
             }
             None => {
-                self.fns.push(FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default() });
+                self.fns.push(entry);
                 self.fn_index.insert(name, self.fns.len() - 1);
                 self.fns.len() - 1
             }
         };
         self.pending.retain(|(i, _)| *i != idx);
         self.pending.push((idx, f));
+    }
+
+    /// Whether `func` (declared by `f`) may replace function `i`: an inherited hook of the
+    /// same signature; a second definition in one material, or another signature, is an error.
+    fn may_override(&mut self, i: usize, f: &ast::FnDecl, func: &Function) -> bool {
+        let name = &func.name;
+        let prev = &self.fns[i];
+        let prev_span = prev.decl_span;
+        if prev.func.origin.material == f.origin.material {
+            self.err(
+                Diagnostic::error(Code::DefinedTwice, format!("function `{name}` is defined twice"))
+                    .at(f.name.span, "redefined here")
+                    .also(prev_span, "first defined here"),
+            );
+            return false;
+        }
+        let same = prev.func.ret == func.ret
+            && prev.func.params.len() == func.params.len()
+            && prev.func.params.iter().zip(&func.params).all(|(a, b)| a.ty == b.ty && a.inout == b.inout);
+        if !same {
+            let want = self.signature(&prev.func);
+            self.err(
+                Diagnostic::error(
+                    Code::HookSignature,
+                    format!("`{name}` overrides an inherited function with a different signature"),
+                )
+                .at(f.name.span, format!("expected `{want}`"))
+                .also(prev_span, "inherited definition"),
+            );
+            return false;
+        }
+        true
     }
 
     pub(super) fn signature(&self, f: &Function) -> String {
