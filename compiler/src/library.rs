@@ -188,37 +188,7 @@ fn build_sources(
             Err(d) => diags.extend(d),
         }
     }
-    // Material names must be unique: they name the output folders.
-    let mut names = std::collections::HashMap::new();
-    for fe in &frontends {
-        if let Some(prev) = names.insert(fe.material.name.clone(), fe.material.name_span) {
-            diags.push(
-                Diagnostic::error(
-                    Code::DuplicateMaterialName,
-                    format!("two materials are named `{}`", fe.material.name),
-                )
-                .at(fe.material.name_span, "second material with this name")
-                .also(prev, "first one"),
-            );
-        }
-    }
-    // A selection may only name materials that are built.
-    if let Some(sel) = &options.selection {
-        for name in sel.keys.keys() {
-            if !names.contains_key(name) {
-                let d = Diagnostic::error(
-                    Code::UnknownMaterial,
-                    format!("the variant list names material `{name}`, which is not among the materials built"),
-                );
-                let d = crate::diag::suggest(d, name, names.keys().map(String::as_str), "material");
-                diags.push(d.note(format!("materials: {}", {
-                    let mut all: Vec<&str> = names.keys().map(String::as_str).collect();
-                    all.sort_unstable();
-                    all.join(", ")
-                })));
-            }
-        }
-    }
+    diags.extend(name_errors(&frontends, options));
     let inputs: Vec<PathBuf> = files.to_vec();
     let previous = if options.incremental { previous_build(out) } else { Default::default() };
     let jobs: Vec<(Frontend, String, Option<Reused>)> = frontends
@@ -251,6 +221,37 @@ fn build_sources(
     summary.seconds = start.elapsed().as_secs_f64();
     summary.inputs = inputs;
     Ok(summary)
+}
+
+/// Material names must be unique (they name the output folders), and a variant list may
+/// only name materials that are built.
+fn name_errors(frontends: &[Frontend], options: &Options) -> Vec<Diagnostic> {
+    let mut diags = Vec::new();
+    let mut names = std::collections::HashMap::new();
+    for fe in frontends {
+        if let Some(prev) = names.insert(fe.material.name.clone(), fe.material.name_span) {
+            diags.push(
+                Diagnostic::error(
+                    Code::DuplicateMaterialName,
+                    format!("two materials are named `{}`", fe.material.name),
+                )
+                .at(fe.material.name_span, "second material with this name")
+                .also(prev, "first one"),
+            );
+        }
+    }
+    let Some(sel) = &options.selection else { return diags };
+    let mut all: Vec<&str> = names.keys().map(String::as_str).collect();
+    all.sort_unstable();
+    for name in sel.keys.keys().filter(|n| !names.contains_key(*n)) {
+        let d = Diagnostic::error(
+            Code::UnknownMaterial,
+            format!("the variant list names material `{name}`, which is not among the materials built"),
+        );
+        let d = crate::diag::suggest(d, name, names.keys().map(String::as_str), "material");
+        diags.push(d.note(format!("materials: {}", all.join(", "))));
+    }
+    diags
 }
 
 /// A material taken from the previous build: its manifest entry and its files (path
