@@ -117,7 +117,6 @@ fn layout(program: &Program, name: &str) -> Option<wi::StructLayout> {
 
 /// The engine interface shared by all materials.
 fn engine(program: &Program) -> wi::Engine {
-    use wi::resource;
     let attributes = abi::VERTEX_ATTRIBUTES
         .iter()
         .map(|(n, location, format, offset, doc)| wi::VertexAttribute {
@@ -139,6 +138,18 @@ fn engine(program: &Program) -> wi::Engine {
             (n, l)
         })
         .collect();
+    wi::Engine {
+        color_output: wi::ColorOutput { encoding: wi::ColorEncoding::Linear, location: 0 },
+        resources: engine_resources(),
+        structs,
+        vertex_layout: wi::VertexLayout { attributes, stride: wi::VERTEX_STRIDE, uv_origin: "top-left".into() },
+    }
+}
+
+/// The engine's resources, each with its slot in every target: the frame uniforms, the
+/// environment map and its sampler, the draw uniforms.
+fn engine_resources() -> Vec<wi::EngineResource> {
+    use wi::resource;
     use wi::BindingKind::*;
     let uniform = |name: &str, group: u32, struct_name: &str, doc: &str| wi::EngineResource {
         binding: abi::UNIFORM_BINDING,
@@ -156,46 +167,41 @@ fn engine(program: &Program) -> wi::Engine {
     };
     let env_binding = abi::ENVIRONMENT_BINDING;
     let env_sampler = abi::ENVIRONMENT_SAMPLER_BINDING;
-    wi::Engine {
-        color_output: wi::ColorOutput { encoding: wi::ColorEncoding::Linear, location: 0 },
-        resources: vec![
-            uniform(resource::FRAME, GROUP_FRAME, "FrameUniforms", "camera, lights and ambient of the frame"),
-            wi::EngineResource {
-                binding: env_binding,
-                color: Some(wi::ColorSpace::Linear),
-                doc: "equirectangular linear HDR reflection map (rgba16float in weft-runtime), its mip chain \
-                      prefiltered by roughness (see `FrameUniforms.environment_mips`); direction d maps to \
-                      u = atan2(d.x, -d.z) / (2 pi) + 0.5, v = acos(d.y) / pi (v = 0 straight up)"
-                    .into(),
-                gl: Some(wi::ENVIRONMENT_UNIT),
-                group: GROUP_FRAME,
-                hlsl: format!("register(t{env_binding}, space{GROUP_FRAME})"),
-                hlsl_direct: format!("register(t{env_binding}, space{GROUP_FRAME})"),
-                kind: Texture2d,
-                msl: format!("texture({})", wi::ENVIRONMENT_UNIT),
-                name: resource::ENVIRONMENT.into(),
-                sampler: None,
-                struct_name: None,
-            },
-            wi::EngineResource {
-                binding: env_sampler,
-                color: None,
-                doc: "the environment map's sampler (GL: the state of unit 0)".into(),
-                gl: None,
-                group: GROUP_FRAME,
-                hlsl: format!("nagaGroup{GROUP_FRAME}SamplerIndexArray[{}]", env_sampler / 2),
-                hlsl_direct: format!("register(s{env_sampler}, space{GROUP_FRAME})"),
-                kind: Sampler,
-                msl: format!("sampler({})", wi::ENVIRONMENT_UNIT),
-                name: resource::ENVIRONMENT_SAMPLER.into(),
-                sampler: Some(wi::SamplerState::ENVIRONMENT),
-                struct_name: None,
-            },
-            uniform(resource::DRAW, GROUP_DRAW, "DrawUniforms", "the object's transforms and the pass's shell count"),
-        ],
-        structs,
-        vertex_layout: wi::VertexLayout { attributes, stride: wi::VERTEX_STRIDE, uv_origin: "top-left".into() },
-    }
+    vec![
+        uniform(resource::FRAME, GROUP_FRAME, "FrameUniforms", "camera, lights and ambient of the frame"),
+        wi::EngineResource {
+            binding: env_binding,
+            color: Some(wi::ColorSpace::Linear),
+            doc: "equirectangular linear HDR reflection map (rgba16float in weft-runtime), its mip chain \
+                  prefiltered by roughness (see `FrameUniforms.environment_mips`); direction d maps to \
+                  u = atan2(d.x, -d.z) / (2 pi) + 0.5, v = acos(d.y) / pi (v = 0 straight up)"
+                .into(),
+            gl: Some(wi::ENVIRONMENT_UNIT),
+            group: GROUP_FRAME,
+            hlsl: format!("register(t{env_binding}, space{GROUP_FRAME})"),
+            hlsl_direct: format!("register(t{env_binding}, space{GROUP_FRAME})"),
+            kind: Texture2d,
+            msl: format!("texture({})", wi::ENVIRONMENT_UNIT),
+            name: resource::ENVIRONMENT.into(),
+            sampler: None,
+            struct_name: None,
+        },
+        wi::EngineResource {
+            binding: env_sampler,
+            color: None,
+            doc: "the environment map's sampler (GL: the state of unit 0)".into(),
+            gl: None,
+            group: GROUP_FRAME,
+            hlsl: format!("nagaGroup{GROUP_FRAME}SamplerIndexArray[{}]", env_sampler / 2),
+            hlsl_direct: format!("register(s{env_sampler}, space{GROUP_FRAME})"),
+            kind: Sampler,
+            msl: format!("sampler({})", wi::ENVIRONMENT_UNIT),
+            name: resource::ENVIRONMENT_SAMPLER.into(),
+            sampler: Some(wi::SamplerState::ENVIRONMENT),
+            struct_name: None,
+        },
+        uniform(resource::DRAW, GROUP_DRAW, "DrawUniforms", "the object's transforms and the pass's shell count"),
+    ]
 }
 
 /// The blend state an engine sets: colour as the material declares (factors `one` for
