@@ -331,87 +331,13 @@ impl Analysis {
     pub fn hover(&self, offset: usize) -> Option<Hover> {
         let g = self.global(offset);
         let m = self.material.as_ref()?;
-        let code = |s: &str| format!("```weft\n{s}\n```");
         if let Some((f, e)) = self.expr_at(g) {
             let program = self.program.as_ref()?;
             if let Some(e) = e {
                 let range = self.local(e.span)?;
-                let ty = program.ty_name(&e.ty);
-                let md = match &e.kind {
-                    ExprKind::Param(i) => self.param_doc(*i),
-                    ExprKind::Texture(i) => self.texture_doc(*i),
-                    ExprKind::FeatureIs { feature, .. } => self.feature_doc(*feature),
-                    ExprKind::Local(id) => {
-                        let l = &f.locals[*id];
-                        code(&format!(
-                            "{} {}: {}",
-                            if l.mutable { "var" } else { "let" },
-                            l.name,
-                            program.ty_name(&l.ty)
-                        ))
-                    }
-                    ExprKind::Arg(i) => {
-                        let p = &f.params[*i as usize];
-                        code(&format!("{}{}: {}", if p.inout { "inout " } else { "" }, p.name, program.ty_name(&p.ty)))
-                            + &format!("\n\nparameter of `{}`", f.name)
-                    }
-                    ExprKind::Field(base, idx) => match &base.ty {
-                        Ty::Struct(s) => {
-                            let def = &program.structs[*s];
-                            let (name, fty) = &def.fields[*idx as usize];
-                            code(&format!("{}.{name}: {}", def.name, program.ty_name(fty)))
-                        }
-                        _ => code(&ty),
-                    },
-                    ExprKind::Call(fi, _) => {
-                        let callee = &program.functions[*fi];
-                        let doc = self.doc_comment(callee.span).map(|d| format!("\n\n{d}")).unwrap_or_default();
-                        code(&signature(program, callee))
-                            + &doc
-                            + &format!("\n\n[code] {} of `{}`", callee.origin.hook, callee.origin.material)
-                    }
-                    ExprKind::Builtin(_, args) => {
-                        let name = word_at(self.text(), range.start).map(|(_, w)| w).unwrap_or("builtin");
-                        let types: Vec<String> = args.iter().map(|a| program.ty_name(&a.ty)).collect();
-                        let general =
-                            builtin_signature(name).map(|s| format!("\n\nbuiltin `{name}{s}`")).unwrap_or_default();
-                        code(&format!("{name}({}) -> {ty}", types.join(", "))) + &general
-                    }
-                    ExprKind::Engine(g) => {
-                        code(&format!("{}: {ty}", format!("{g:?}").to_lowercase()))
-                            + "\n\nprovided by the engine (docs/manifest.md)"
-                    }
-                    _ => code(&ty),
-                };
-                return Some(Hover { markdown: md, range });
+                return Some(Hover { markdown: self.expr_hover(program, f, e, range.start), range });
             }
-            // A local's declaration, the function's own name, or a type name.
-            if let Some(l) = f.locals.iter().find(|l| contains(l.span, g)) {
-                let md =
-                    code(&format!("{} {}: {}", if l.mutable { "var" } else { "let" }, l.name, program.ty_name(&l.ty)));
-                return Some(Hover { markdown: md, range: self.local(l.span)? });
-            }
-            let (range, word) = word_at(self.text(), offset)?;
-            if word == f.name {
-                let mut md = code(&signature(program, f));
-                if let Some((_, line, parent)) = self.inherited_fn(&f.name, f.span.start) {
-                    md += &format!("\n\noverrides `{line}` of `{parent}`");
-                }
-                return Some(Hover { markdown: md, range });
-            }
-            if let Some(s) = program.struct_id(word) {
-                let def = &program.structs[s];
-                let fields: Vec<String> =
-                    def.fields.iter().map(|(n, t)| format!("    {n}: {},", program.ty_name(t))).collect();
-                return Some(Hover {
-                    markdown: code(&format!("struct {} {{\n{}\n}}", def.name, fields.join("\n"))),
-                    range,
-                });
-            }
-            if let Some(sig) = builtin_signature(word) {
-                return Some(Hover { markdown: code(&format!("{word}{sig}")), range });
-            }
-            return None;
+            return self.name_hover(program, f, g, offset);
         }
         // The material description: a param, texture or feature table.
         if let Some(i) = m.params.iter().position(|p| contains(p.span, g)) {
@@ -424,6 +350,74 @@ impl Analysis {
             return Some(Hover { markdown: self.feature_doc(i), range: self.local(m.features[i].span)? });
         }
         None
+    }
+
+    /// The hover of expression `e` in function `f` (`at`: its start in the document).
+    fn expr_hover(&self, program: &Program, f: &Function, e: &Expr, at: usize) -> String {
+        let ty = program.ty_name(&e.ty);
+        match &e.kind {
+            ExprKind::Param(i) => self.param_doc(*i),
+            ExprKind::Texture(i) => self.texture_doc(*i),
+            ExprKind::FeatureIs { feature, .. } => self.feature_doc(*feature),
+            ExprKind::Local(id) => local_hover(program, &f.locals[*id]),
+            ExprKind::Arg(i) => {
+                let p = &f.params[*i as usize];
+                code(&format!("{}{}: {}", if p.inout { "inout " } else { "" }, p.name, program.ty_name(&p.ty)))
+                    + &format!("\n\nparameter of `{}`", f.name)
+            }
+            ExprKind::Field(base, idx) => match &base.ty {
+                Ty::Struct(s) => {
+                    let def = &program.structs[*s];
+                    let (name, fty) = &def.fields[*idx as usize];
+                    code(&format!("{}.{name}: {}", def.name, program.ty_name(fty)))
+                }
+                _ => code(&ty),
+            },
+            ExprKind::Call(fi, _) => {
+                let callee = &program.functions[*fi];
+                let doc = self.doc_comment(callee.span).map(|d| format!("\n\n{d}")).unwrap_or_default();
+                code(&signature(program, callee))
+                    + &doc
+                    + &format!("\n\n[code] {} of `{}`", callee.origin.hook, callee.origin.material)
+            }
+            ExprKind::Builtin(_, args) => {
+                let name = word_at(self.text(), at).map(|(_, w)| w).unwrap_or("builtin");
+                let types: Vec<String> = args.iter().map(|a| program.ty_name(&a.ty)).collect();
+                let general = builtin_signature(name).map(|s| format!("\n\nbuiltin `{name}{s}`")).unwrap_or_default();
+                code(&format!("{name}({}) -> {ty}", types.join(", "))) + &general
+            }
+            ExprKind::Engine(g) => {
+                code(&format!("{}: {ty}", format!("{g:?}").to_lowercase()))
+                    + "\n\nprovided by the engine (docs/manifest.md)"
+            }
+            _ => code(&ty),
+        }
+    }
+
+    /// The hover of a name in `f` that is no expression: a local's declaration, the
+    /// function's own name (and the hook it overrides), a struct or a builtin.
+    fn name_hover(&self, program: &Program, f: &Function, g: u32, offset: usize) -> Option<Hover> {
+        if let Some(l) = f.locals.iter().find(|l| contains(l.span, g)) {
+            return Some(Hover { markdown: local_hover(program, l), range: self.local(l.span)? });
+        }
+        let (range, word) = word_at(self.text(), offset)?;
+        if word == f.name {
+            let mut md = code(&signature(program, f));
+            if let Some((_, line, parent)) = self.inherited_fn(&f.name, f.span.start) {
+                md += &format!("\n\noverrides `{line}` of `{parent}`");
+            }
+            return Some(Hover { markdown: md, range });
+        }
+        if let Some(s) = program.struct_id(word) {
+            let def = &program.structs[s];
+            let fields: Vec<String> =
+                def.fields.iter().map(|(n, t)| format!("    {n}: {},", program.ty_name(t))).collect();
+            return Some(Hover {
+                markdown: code(&format!("struct {} {{\n{}\n}}", def.name, fields.join("\n"))),
+                range,
+            });
+        }
+        builtin_signature(word).map(|sig| Hover { markdown: code(&format!("{word}{sig}")), range })
     }
 
     fn param_doc(&self, i: usize) -> String {
@@ -713,6 +707,16 @@ fn name_completions(m: &Material, program: Option<&Program>, enclosing: Option<&
         out.push(item(g, CompletionKind::Local, format!("engine: {d}")));
     }
     out
+}
+
+/// DSL code as hover markdown.
+fn code(s: &str) -> String {
+    format!("```weft\n{s}\n```")
+}
+
+/// A local's hover: `let` or `var`, its name and type.
+fn local_hover(program: &Program, l: &crate::check::typed::Local) -> String {
+    code(&format!("{} {}: {}", if l.mutable { "var" } else { "let" }, l.name, program.ty_name(&l.ty)))
 }
 
 /// Keys of the material schema for the table the cursor is in, when the cursor starts a key.
