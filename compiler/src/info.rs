@@ -151,26 +151,7 @@ impl Library {
         );
         let _ = writeln!(out, "targets: {}", targets.join(", "));
         if let Some(b) = &m.build {
-            let mut opts = vec![format!("max_variants {}", b.max_variants)];
-            if b.all_variants {
-                opts.push("all variants".into());
-            }
-            if b.selected {
-                opts.push("explicit variant list".into());
-            }
-            if let Some(o) = b.optimize {
-                opts.push(format!(
-                    "SPIR-V optimised for {}",
-                    match o {
-                        wi::SpirvOptimize::Performance => "performance",
-                        wi::SpirvOptimize::Size => "size",
-                    }
-                ));
-            }
-            if let Some(s) = &b.shard {
-                opts.push(format!("shard {}/{} of build {}", s.index, s.count, &s.build[..16.min(s.build.len())]));
-            }
-            let _ = writeln!(out, "build: {}", opts.join(", "));
+            let _ = writeln!(out, "build: {}", build_options(b).join(", "));
         }
         let list: Vec<&wi::Material> = match material {
             Some(name) => vec![self.material(name)?],
@@ -188,68 +169,8 @@ impl Library {
                 mat.files.len(),
                 bytes.join(", ")
             );
-            if material.is_none() {
-                continue;
-            }
-            if !mat.doc.is_empty() {
-                let _ = writeln!(out, "  {}", mat.doc);
-            }
-            if let Some(b) = &mat.uniform_block {
-                let _ = writeln!(out, "  uniform block: group {} binding {}, {} bytes", b.group, b.binding, b.size);
-            }
-            let _ = writeln!(out, "  params (offset, size, type, range, default):");
-            for p in &mat.params {
-                let range = p.range.map(|[lo, hi]| format!("[{lo}, {hi}]")).unwrap_or_else(|| "-".into());
-                let _ = writeln!(
-                    out,
-                    "    {:<24} {:>4} {:>3}  {:<6} {:<12} {}",
-                    p.name,
-                    p.offset.map(|o| o.to_string()).unwrap_or_default(),
-                    p.size.map(|o| o.to_string()).unwrap_or_default(),
-                    p.ty.name(),
-                    range,
-                    serde_json::to_string(&p.default).unwrap_or_default()
-                );
-            }
-            let _ = writeln!(out, "  textures (binding, sampler, GL unit, colour, fallback):");
-            for t in &mat.textures {
-                let _ = writeln!(
-                    out,
-                    "    {:<24} group {} binding {:>2} sampler {:>2} unit {:>2}  {:<6} {}",
-                    t.name, t.group, t.binding, t.sampler_binding, t.unit, t.color, t.fallback
-                );
-            }
-            let _ = writeln!(out, "  features:");
-            for f in &mat.features {
-                let _ =
-                    writeln!(out, "    {:<24} {:<7} {} (default {})", f.name, f.mode, f.values.join("|"), f.default);
-            }
-            let _ = writeln!(out, "  variants (passes: queue, blend, depth write, cull):");
-            for v in &mat.variants {
-                let passes: Vec<String> = mat
-                    .passes_of(v)
-                    .iter()
-                    .map(|p| {
-                        let blend = p.blend.map(|b| {
-                            format!(
-                                "{}*src {} {}*dst",
-                                spelled(&b.color.src),
-                                spelled(&b.color.op),
-                                spelled(&b.color.dst)
-                            )
-                        });
-                        format!(
-                            "{}{} q{} {} z{} cull {}",
-                            p.name,
-                            if p.shells { format!(" x{}", p.instances) } else { String::new() },
-                            p.queue,
-                            blend.unwrap_or_else(|| "opaque".into()),
-                            if p.depth_write { "+" } else { "-" },
-                            p.cull
-                        )
-                    })
-                    .collect();
-                let _ = writeln!(out, "    {}  [{}]", v.key, passes.join("; "));
+            if material.is_some() {
+                material_details(&mut out, mat);
             }
         }
         Ok(out)
@@ -335,4 +256,84 @@ fn canonical_key(m: &wi::Material, key: &str) -> Result<String, Diagnostic> {
         ),
     })?;
     Ok(m.key_text(&values))
+}
+
+/// The build options a library records, as `weft info` lists them.
+fn build_options(b: &wi::BuildOptions) -> Vec<String> {
+    let mut opts = vec![format!("max_variants {}", b.max_variants)];
+    if b.all_variants {
+        opts.push("all variants".into());
+    }
+    if b.selected {
+        opts.push("explicit variant list".into());
+    }
+    if let Some(o) = b.optimize {
+        let goal = match o {
+            wi::SpirvOptimize::Performance => "performance",
+            wi::SpirvOptimize::Size => "size",
+        };
+        opts.push(format!("SPIR-V optimised for {goal}"));
+    }
+    if let Some(s) = &b.shard {
+        opts.push(format!("shard {}/{} of build {}", s.index, s.count, &s.build[..16.min(s.build.len())]));
+    }
+    opts
+}
+
+/// One material in full: doc, uniform block, params, textures, features, and each variant
+/// with its passes' state.
+fn material_details(out: &mut String, mat: &wi::Material) {
+    if !mat.doc.is_empty() {
+        let _ = writeln!(out, "  {}", mat.doc);
+    }
+    if let Some(b) = &mat.uniform_block {
+        let _ = writeln!(out, "  uniform block: group {} binding {}, {} bytes", b.group, b.binding, b.size);
+    }
+    let _ = writeln!(out, "  params (offset, size, type, range, default):");
+    for p in &mat.params {
+        let range = p.range.map(|[lo, hi]| format!("[{lo}, {hi}]")).unwrap_or_else(|| "-".into());
+        let _ = writeln!(
+            out,
+            "    {:<24} {:>4} {:>3}  {:<6} {:<12} {}",
+            p.name,
+            p.offset.map(|o| o.to_string()).unwrap_or_default(),
+            p.size.map(|o| o.to_string()).unwrap_or_default(),
+            p.ty.name(),
+            range,
+            serde_json::to_string(&p.default).unwrap_or_default()
+        );
+    }
+    let _ = writeln!(out, "  textures (binding, sampler, GL unit, colour, fallback):");
+    for t in &mat.textures {
+        let _ = writeln!(
+            out,
+            "    {:<24} group {} binding {:>2} sampler {:>2} unit {:>2}  {:<6} {}",
+            t.name, t.group, t.binding, t.sampler_binding, t.unit, t.color, t.fallback
+        );
+    }
+    let _ = writeln!(out, "  features:");
+    for f in &mat.features {
+        let _ = writeln!(out, "    {:<24} {:<7} {} (default {})", f.name, f.mode, f.values.join("|"), f.default);
+    }
+    let _ = writeln!(out, "  variants (passes: queue, blend, depth write, cull):");
+    for v in &mat.variants {
+        let passes: Vec<String> = mat.passes_of(v).iter().map(pass_summary).collect();
+        let _ = writeln!(out, "    {}  [{}]", v.key, passes.join("; "));
+    }
+}
+
+/// A pass in one line: name, shells, queue, blend, depth write, cull.
+fn pass_summary(p: &wi::Pass) -> String {
+    let blend = p
+        .blend
+        .map(|b| format!("{}*src {} {}*dst", spelled(&b.color.src), spelled(&b.color.op), spelled(&b.color.dst)));
+    format!(
+        "{}{} q{} {} z{} cull {}",
+        p.name,
+        if p.shells { format!(" x{}", p.instances) } else { String::new() },
+        p.queue,
+        blend.unwrap_or_else(|| "opaque".into()),
+        if p.depth_write { "+" } else { "-" },
+        p.cull
+    )
 }
