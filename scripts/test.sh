@@ -18,7 +18,12 @@ cargo clippy --manifest-path tests/fuzz/Cargo.toml --bins --quiet -- -D warnings
 # Mesa warns when XDG_RUNTIME_DIR is unset; give lavapipe a private one.
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 # three.js for the browser tests and the newcomer test's demo server.
-{ [ -d web/node_modules/three ] && [ -d web/node_modules/gltf-validator ]; } || npm ci --prefix web --no-audit --no-fund --silent
+for pkg in three gltf-validator eslint typescript; do
+    [ -d "web/node_modules/$pkg" ] || { npm ci --prefix web --no-audit --no-fund --silent; break; }
+done
+# weft.js and its modules: ESLint's recommended rules (an identifier used but not imported,
+# or imported and unused, fails) and TypeScript's checker over the JavaScript and its JSDoc.
+(cd web && npx --no-install eslint . && npx --no-install tsc -p .)
 # The README's install line works: run as written, plus a debug build in this target dir
 # (seconds: the test build's artifacts), into a throwaway root.
 install_root="$(mktemp -d)"

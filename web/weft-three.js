@@ -178,7 +178,7 @@ export class WeftMesh extends THREE.Group {
     }
     for (const child of [...this.children]) {
       this.remove(child);
-      child.material.dispose();
+      /** @type {THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>} */ (child).material.dispose();
     }
     inst.passes().forEach((pass, pi) => {
       const material = new THREE.RawShaderMaterial({
@@ -233,7 +233,7 @@ export class WeftMesh extends THREE.Group {
    */
   prepare(renderer, scene, camera) {
     renderer.compile(scene, camera);
-    for (const mesh of this.children) this.#bindBlocks(renderer, mesh.material, mesh.userData.blocks);
+    for (const mesh of this.#passMeshes()) this.#bindBlocks(renderer, mesh.material, mesh.userData.blocks);
     this.prepared = this.built;
   }
 
@@ -244,7 +244,7 @@ export class WeftMesh extends THREE.Group {
    */
   async prepareAsync(renderer, scene, camera) {
     await renderer.compileAsync(scene, camera);
-    for (const mesh of this.children) this.#bindBlocks(renderer, mesh.material, mesh.userData.blocks);
+    for (const mesh of this.#passMeshes()) this.#bindBlocks(renderer, mesh.material, mesh.userData.blocks);
     this.prepared = this.built;
   }
 
@@ -287,8 +287,14 @@ export class WeftMesh extends THREE.Group {
     gl.bindBuffer(gl.UNIFORM_BUFFER, null);
   }
 
+  /** The children: one mesh (with its ShaderMaterial) per pass. */
+  #passMeshes() {
+    return /** @type {THREE.Mesh<THREE.BufferGeometry, THREE.ShaderMaterial>[]} */ (this.children);
+  }
+
   /** Lights from the three.js scene: the first DirectionalLight, every AmbientLight. */
   #frame(scene, camera) {
+    /** @type {THREE.DirectionalLight | null} */
     let sun = null;
     const ambient = [0, 0, 0];
     scene.traverseVisible((o) => {
@@ -306,7 +312,7 @@ export class WeftMesh extends THREE.Group {
   }
 
   dispose() {
-    for (const child of this.children) child.material.dispose();
+    for (const mesh of this.#passMeshes()) mesh.material.dispose();
   }
 }
 
