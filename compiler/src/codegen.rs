@@ -85,63 +85,74 @@ pub fn rust_bindings(manifest: &Manifest, out_dir: &Path) -> Result<String, Stri
             let _ = writeln!(out, "}}\n");
             continue;
         };
-        let size = u64::from(block.size);
-        let _ =
-            writeln!(out, "\n    /// The uniform block (group 1, binding 0), byte for byte as the shader reads it.");
-        let _ = writeln!(out, "    #[repr(C)]");
-        let _ = writeln!(out, "    #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]");
-        let _ = writeln!(out, "    pub struct Params {{");
-        let mut cursor = 0u64;
-        let mut pads = 0;
-        let mut fields = Vec::new();
-        for f in &block.fields {
-            let fname = f.name.as_str();
-            let off = u64::from(f.offset);
-            let rty = rust_type(&f.ty).ok_or_else(|| format!("no Rust type for `{}`", f.ty))?;
-            if off > cursor {
-                let _ = writeln!(out, "        pub _weft_pad{pads}: [u8; {}],", off - cursor);
-                pads += 1;
-            }
-            let param = m.params.iter().find(|p| p.name == fname);
-            if let Some(p) = param {
-                let label = &p.label;
-                let range = match p.range {
-                    Some([lo, hi]) => format!(" Range [{}, {}].", float(lo), float(hi)),
-                    None => String::new(),
-                };
-                let _ = writeln!(out, "        /// {label} ({}).{range}", p.ty.name());
-                doc_lines(&mut out, "        ", &p.doc);
-            } else {
-                let _ = writeln!(out, "        /// Value index of a dynamic feature.");
-            }
-            let _ = writeln!(out, "        pub {}: {rty},", ident(fname));
-            fields.push((fname.to_string(), off, param.map(default_literal).unwrap_or_else(|| "0".into())));
-            cursor = off + u64::from(f.size);
-        }
-        if size > cursor {
-            let _ = writeln!(out, "        pub _weft_pad{pads}: [u8; {}],", size - cursor);
-            pads += 1;
-        }
-        let _ = writeln!(out, "    }}\n");
-        let _ = writeln!(out, "    impl Default for Params {{");
-        let _ = writeln!(out, "        /// The material's declared defaults.");
-        let _ = writeln!(out, "        fn default() -> Self {{");
-        let _ = writeln!(out, "            Params {{");
-        for (f, _, d) in &fields {
-            let _ = writeln!(out, "                {}: {d},", ident(f));
-        }
-        for i in 0..pads {
-            let _ = writeln!(out, "                _weft_pad{i}: bytemuck::Zeroable::zeroed(),");
-        }
-        let _ = writeln!(out, "            }}\n        }}\n    }}\n");
-        let _ = writeln!(out, "    // The manifest's layout, checked by the compiler.");
-        let _ = writeln!(out, "    const _: () = {{");
-        let _ = writeln!(out, "        assert!(core::mem::size_of::<Params>() == {size});");
-        for (f, off, _) in &fields {
-            let _ = writeln!(out, "        assert!(core::mem::offset_of!(Params, {}) == {off});", ident(f));
-        }
-        let _ = writeln!(out, "    }};");
+        params_struct(&mut out, m, block)?;
         let _ = writeln!(out, "}}\n");
     }
     Ok(out)
+}
+
+/// A material's `Params` struct: the uniform block's fields at their offsets (padding
+/// between), each param documented, `Default` with the declared defaults, and compile-time
+/// asserts of the manifest's layout.
+fn params_struct(
+    out: &mut String,
+    m: &weft_interface::Material,
+    block: &weft_interface::UniformBlock,
+) -> Result<(), String> {
+    let size = u64::from(block.size);
+    let _ = writeln!(out, "\n    /// The uniform block (group 1, binding 0), byte for byte as the shader reads it.");
+    let _ = writeln!(out, "    #[repr(C)]");
+    let _ = writeln!(out, "    #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]");
+    let _ = writeln!(out, "    pub struct Params {{");
+    let mut cursor = 0u64;
+    let mut pads = 0;
+    let mut fields = Vec::new();
+    for f in &block.fields {
+        let fname = f.name.as_str();
+        let off = u64::from(f.offset);
+        let rty = rust_type(&f.ty).ok_or_else(|| format!("no Rust type for `{}`", f.ty))?;
+        if off > cursor {
+            let _ = writeln!(out, "        pub _weft_pad{pads}: [u8; {}],", off - cursor);
+            pads += 1;
+        }
+        let param = m.params.iter().find(|p| p.name == fname);
+        if let Some(p) = param {
+            let label = &p.label;
+            let range = match p.range {
+                Some([lo, hi]) => format!(" Range [{}, {}].", float(lo), float(hi)),
+                None => String::new(),
+            };
+            let _ = writeln!(out, "        /// {label} ({}).{range}", p.ty.name());
+            doc_lines(out, "        ", &p.doc);
+        } else {
+            let _ = writeln!(out, "        /// Value index of a dynamic feature.");
+        }
+        let _ = writeln!(out, "        pub {}: {rty},", ident(fname));
+        fields.push((fname.to_string(), off, param.map(default_literal).unwrap_or_else(|| "0".into())));
+        cursor = off + u64::from(f.size);
+    }
+    if size > cursor {
+        let _ = writeln!(out, "        pub _weft_pad{pads}: [u8; {}],", size - cursor);
+        pads += 1;
+    }
+    let _ = writeln!(out, "    }}\n");
+    let _ = writeln!(out, "    impl Default for Params {{");
+    let _ = writeln!(out, "        /// The material's declared defaults.");
+    let _ = writeln!(out, "        fn default() -> Self {{");
+    let _ = writeln!(out, "            Params {{");
+    for (f, _, d) in &fields {
+        let _ = writeln!(out, "                {}: {d},", ident(f));
+    }
+    for i in 0..pads {
+        let _ = writeln!(out, "                _weft_pad{i}: bytemuck::Zeroable::zeroed(),");
+    }
+    let _ = writeln!(out, "            }}\n        }}\n    }}\n");
+    let _ = writeln!(out, "    // The manifest's layout, checked by the compiler.");
+    let _ = writeln!(out, "    const _: () = {{");
+    let _ = writeln!(out, "        assert!(core::mem::size_of::<Params>() == {size});");
+    for (f, off, _) in &fields {
+        let _ = writeln!(out, "        assert!(core::mem::offset_of!(Params, {}) == {off});", ident(f));
+    }
+    let _ = writeln!(out, "    }};");
+    Ok(())
 }
