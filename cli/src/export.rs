@@ -3,7 +3,7 @@
 //! document with an OpenPBR Surface (`.mtlx`). README, "Take your material elsewhere". No GPU
 //! is opened.
 
-use crate::render::{load_material, runtime, same_file, user, MaterialChoice};
+use crate::render::{load_material, runtime, same_file, user, MaterialChoice, MaterialValues};
 use crate::Failure;
 use std::path::PathBuf;
 use weft_runtime::gltf_material::{export_material, glb};
@@ -13,15 +13,8 @@ use weft_runtime::Mesh;
 pub struct ExportArgs {
     /// A material .toml (compiled in memory) or a material name in --lib.
     pub material: String,
-    /// Library to look names up in (default `shaders-out`).
-    #[arg(long)]
-    pub lib: Option<PathBuf>,
-    /// Parameter value, e.g. `--set smoothness=0.8 --set color=1,0.5,0.2`.
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    pub set: Vec<String>,
-    /// Feature value, e.g. `--feature sheen=on`.
-    #[arg(long = "feature", value_name = "NAME=VALUE")]
-    pub feature: Vec<String>,
+    #[command(flatten)]
+    pub values: MaterialValues,
     /// The mesh the material is written on: sphere | plane | cube | cloth | FILE.gltf | FILE.glb
     #[arg(long, default_value = "sphere")]
     pub mesh: String,
@@ -47,9 +40,9 @@ pub fn run(args: ExportArgs) -> Result<(), Failure> {
     let mesh = Mesh::from_spec(&args.mesh).map_err(runtime)?;
     let choice = MaterialChoice {
         material: &args.material,
-        lib: args.lib.clone(),
-        set: &args.set,
-        feature: &args.feature,
+        lib: args.values.lib.clone(),
+        set: &args.values.set,
+        feature: &args.values.feature,
         texture: &[],
         backdrop: false,
     };

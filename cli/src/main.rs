@@ -107,7 +107,7 @@ enum Command {
     /// Render a material headless (Vulkan; lavapipe without a GPU) to a PNG.
     #[cfg(feature = "render")]
     Render(Box<render::RenderArgs>),
-    /// Write a material and its values as binary glTF (core + KHR extensions, and the exact weft entry).
+    /// Write a material and its values as binary glTF (KHR extensions and the exact weft entry) or MaterialX (OpenPBR).
     #[cfg(feature = "render")]
     Export(export::ExportArgs),
     /// The mean ꟻLIP between two pictures (another renderer's against weft's, say).

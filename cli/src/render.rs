@@ -6,12 +6,9 @@ use std::sync::Arc;
 use weft_compiler::diag::{Code, Diagnostic};
 use weft_runtime::{Aov, Camera, Environment, Gpu, Library, Mesh, Renderer, Scene, Texture};
 
+/// Where a material name is looked up, and the values it is given (`weft render`, `weft export`).
 #[derive(clap::Args)]
-pub struct RenderArgs {
-    /// A material .toml (compiled in memory: the variant drawn) or a material name in --lib;
-    /// left out with a glTF `--mesh`, each part is drawn with the file's own material, mapped
-    /// onto --lib's standard, satin or laser (README, "Bring your glTF").
-    pub material: Option<String>,
+pub struct MaterialValues {
     /// Library to look names up in (default `shaders-out`).
     #[arg(long)]
     pub lib: Option<PathBuf>,
@@ -21,6 +18,16 @@ pub struct RenderArgs {
     /// Feature value, e.g. `--feature alpha_mode=fade` (toggles: on/off, true/false).
     #[arg(long = "feature", value_name = "NAME=VALUE")]
     pub feature: Vec<String>,
+}
+
+#[derive(clap::Args)]
+pub struct RenderArgs {
+    /// A material .toml (compiled in memory: the variant drawn) or a material name in --lib;
+    /// left out with a glTF `--mesh`, each part is drawn with the file's own material, mapped
+    /// onto --lib's standard, satin or laser (README, "Bring your glTF").
+    pub material: Option<String>,
+    #[command(flatten)]
+    pub values: MaterialValues,
     /// Texture from a PNG, uploaded in the slot's declared colour space.
     #[arg(long = "texture", value_name = "NAME=PNG")]
     pub texture: Vec<String>,
@@ -519,9 +526,9 @@ fn material_scene(
     let mesh = Arc::new(Mesh::from_spec(&args.mesh).map_err(runtime)?);
     let choice = MaterialChoice {
         material,
-        lib: args.lib.clone(),
-        set: &args.set,
-        feature: &args.feature,
+        lib: args.values.lib.clone(),
+        set: &args.values.set,
+        feature: &args.values.feature,
         texture: &args.texture,
         backdrop: args.backdrop,
     };
@@ -592,12 +599,12 @@ fn gltf_scene(args: &RenderArgs, gpu: &Gpu, camera: Camera) -> Result<(Loaded, S
     if !(args.mesh.ends_with(".gltf") || args.mesh.ends_with(".glb")) {
         return Err(user("name a MATERIAL (a .toml or a name in --lib), or a glTF `--mesh` to draw its own materials"));
     }
-    if !args.set.is_empty() || !args.feature.is_empty() || !args.texture.is_empty() {
+    if !args.values.set.is_empty() || !args.values.feature.is_empty() || !args.texture.is_empty() {
         return Err(user(
             "--set, --feature and --texture apply to a MATERIAL: name one, or leave them out to draw the glTF's own",
         ));
     }
-    let dir = args.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
+    let dir = args.values.lib.clone().unwrap_or_else(|| PathBuf::from("shaders-out"));
     let loaded = Loaded { lib: Library::open(&dir).map_err(runtime)?, name: String::new(), _dir: None };
     let file = weft_runtime::load_gltf(gpu, &loaded.lib, Path::new(&args.mesh)).map_err(runtime)?;
     for w in &file.warnings {

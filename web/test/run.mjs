@@ -334,7 +334,7 @@ for (const { label: name } of gltfLooks) {
   const bound = name === 'standard' ? 0.1 : 1;
   record(`${name}: three.js on its glTF against weft render`, r.status === 0 && value <= bound, r.status === 0 ? `FLIP ${value.toFixed(4)}${bound < 1 ? ` (at most ${bound})` : ''}` : r.stderr);
 }
-console.log(`glTF FLIP (three.js MeshPhysicalMaterial against weft render, ${SIZE} px, ortho, sun only): ${Object.entries(gltfFlip).map(([n, v]) => `${n} ${v.toFixed(4)}`).join(', ')}`);
+console.log(`glTF FLIP (three.js's own materials against weft render, ${SIZE} px, ortho, sun only): ${Object.entries(gltfFlip).map(([n, v]) => `${n} ${v.toFixed(4)}`).join(', ')}`);
 
 // MSAA is not a no-op: the 4-sample picture's silhouette differs from the one-sample one.
 {

@@ -286,27 +286,51 @@ async function main() {
 
 /** WeftMesh in a three.js scene equal to `weft render --camera ortho --no-environment`. */
 async function threeChecks(lib, size) {
+  const { WeftMesh, geometryFromWeftMesh } = await import('../weft-three.js');
+  const rig = await threeRig(size);
+  const geometry = geometryFromWeftMesh(sphere);
+  const cases = [...lib.materialNames.map((n) => [n, false]), ...['standard', 'satin', 'laser'].map((n) => [n, true])];
+  for (const [name, withSky] of cases) {
+    await check(`three.js adapter: draws ${name}${withSky ? ' with the sky' : ''}`, async () => {
+      const scene = rig.sceneWithSun(1.2);
+      const sky = withSky ? 1 : 0;
+      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry, { environmentIntensity: sky, environmentAmbient: sky });
+      scene.add(mesh);
+      mesh.prepare(rig.renderer, scene, rig.camera);
+      const rgba = rig.draw(scene);
+      mesh.dispose();
+      await post('/image', { renderer: 'three-ortho', material: withSky ? `${name}+sky` : name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
+    });
+  }
+}
+
+/**
+ * A three.js scene equal to `weft render --camera ortho --no-environment`: the orthographic
+ * camera from +Z, a half-float target; `draw` renders a scene and returns what `weft render`
+ * writes (tone-mapped sRGB8, rows top to bottom).
+ */
+async function threeRig(size) {
   const THREE = await import('three');
-  const { WeftMesh, createWeftTarget, geometryFromWeftMesh } = await import('../weft-three.js');
+  const { createWeftTarget } = await import('../weft-three.js');
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = size;
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
   const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 20);
   camera.position.set(0, 0, 5);
   camera.lookAt(0, 0, 0);
-  const geometry = geometryFromWeftMesh(sphere);
   const target = createWeftTarget(size, size);
-  const cases = [...lib.materialNames.map((n) => [n, false]), ...['standard', 'satin', 'laser'].map((n) => [n, true])];
-  for (const [name, withSky] of cases) {
-    await check(`three.js adapter: draws ${name}${withSky ? ' with the sky' : ''}`, async () => {
+  return {
+    renderer,
+    camera,
+    /** A scene with weft's key light (direction (-0.4, 0.6, 0.7)) at `intensity`. */
+    sceneWithSun(intensity) {
       const scene = new THREE.Scene();
-      const sun = new THREE.DirectionalLight(0xffffff, 1.2);
+      const sun = new THREE.DirectionalLight(0xffffff, intensity);
       sun.position.set(-0.4, 0.6, 0.7);
       scene.add(sun, sun.target);
-      const sky = withSky ? 1 : 0;
-      const mesh = await WeftMesh.create(lib, lib.instance(name), geometry, { environmentIntensity: sky, environmentAmbient: sky });
-      scene.add(mesh);
-      mesh.prepare(renderer, scene, camera);
+      return scene;
+    },
+    draw(scene) {
       renderer.setRenderTarget(target);
       renderer.setClearColor(0x000000, 0);
       renderer.clear();
@@ -314,14 +338,12 @@ async function threeChecks(lib, size) {
       const half = new Uint16Array(size * size * 4);
       renderer.readRenderTargetPixels(target, 0, 0, size, size, half);
       renderer.setRenderTarget(null);
-      mesh.dispose();
       // three.js keeps GL's orientation: rows bottom to top. Flip to the others' order.
       const hdr = new Float32Array(size * size * 4);
       for (let y = 0; y < size; y++) for (let x = 0; x < size * 4; x++) hdr[y * size * 4 + x] = THREE.DataUtils.fromHalfFloat(half[(size - 1 - y) * size * 4 + x]);
-      const rgba = weft.toSrgb8(weft.toneMap(hdr));
-      await post('/image', { renderer: 'three-ortho', material: withSky ? `${name}+sky` : name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
-    });
-  }
+      return weft.toSrgb8(weft.toneMap(hdr));
+    },
+  };
 }
 
 /**
@@ -332,36 +354,17 @@ async function threeChecks(lib, size) {
  * albedo c NdotL / pi.
  */
 async function gltfChecks(lib, size) {
-  const THREE = await import('three');
   const { GLTFLoader } = await import('three/addons/loaders/GLTFLoader.js');
-  const { createWeftTarget } = await import('../weft-three.js');
-  const canvas = document.createElement('canvas');
-  canvas.width = canvas.height = size;
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false });
-  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0.01, 20);
-  camera.position.set(0, 0, 5);
-  camera.lookAt(0, 0, 0);
-  const target = createWeftTarget(size, size);
+  const rig = await threeRig(size);
   const { gltf: looks } = await (await fetch('/refs.json')).json();
   for (const name of looks) {
     await check(`three.js draws ${name}'s exported glTF with its own material`, async () => {
       const gltf = await new GLTFLoader().loadAsync(`/gltf/${name}.glb`);
-      const scene = new THREE.Scene();
-      const sun = new THREE.DirectionalLight(0xffffff, 1.2 * Math.PI);
-      sun.position.set(-0.4, 0.6, 0.7);
-      scene.add(sun, sun.target, gltf.scene);
+      const scene = rig.sceneWithSun(1.2 * Math.PI);
+      scene.add(gltf.scene);
       let material = null;
       gltf.scene.traverse((o) => (material ??= o.material ?? null));
-      renderer.setRenderTarget(target);
-      renderer.setClearColor(0x000000, 0);
-      renderer.clear();
-      renderer.render(scene, camera);
-      const half = new Uint16Array(size * size * 4);
-      renderer.readRenderTargetPixels(target, 0, 0, size, size, half);
-      renderer.setRenderTarget(null);
-      const hdr = new Float32Array(size * size * 4);
-      for (let y = 0; y < size; y++) for (let x = 0; x < size * 4; x++) hdr[y * size * 4 + x] = THREE.DataUtils.fromHalfFloat(half[(size - 1 - y) * size * 4 + x]);
-      const rgba = weft.toSrgb8(weft.toneMap(hdr));
+      const rgba = rig.draw(scene);
       await post('/image', { renderer: 'three-gltf', material: name, rgba: toBase64(new Uint8Array(rgba.buffer)) });
       const used = ['sheen', 'iridescence', 'anisotropy'].filter((k) => material?.[k] > 0);
       return `${material?.type ?? 'no material'}${used.length ? ` with ${used.join(', ')}` : ''}`;
