@@ -95,33 +95,13 @@ fn text_digest(text: &str) -> u64 {
 /// [`MAX_NESTING`], more than [`MAX_IFS`] `if`s (an `else if` chain nests), non-ASCII or
 /// control characters outside comments, and an unterminated block comment.
 fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
-    let at = |i: usize, len: usize| Span::new(base + i as u32, base + (i + len) as u32);
-    let mut depth = 0usize;
-    let mut ifs = 0usize;
-    let mut angles = 0usize;
-    let mut name_start: Option<usize> = None;
-    let bytes = text.as_bytes();
+    let mut scan = LimitScan { bytes: text.as_bytes(), base, ..LimitScan::default() };
     let mut block_comment: Option<usize> = None;
     let mut line_comment = false;
     let mut chars = text.char_indices().peekable();
     while let Some((i, c)) = chars.next() {
         let next = chars.peek().map(|&(_, n)| n);
-        // Names: measured outside comments (a digit cannot start one).
-        let in_comment = line_comment || block_comment.is_some();
-        if !in_comment && c.is_ascii() && is_ident_byte(c as u8) {
-            if name_start.is_none() && !c.is_ascii_digit() && (i == 0 || !is_ident_byte(bytes[i - 1])) {
-                name_start = Some(i);
-            }
-            if let Some(start) = name_start {
-                if i + 1 - start > MAX_NAME_LEN {
-                    return Err(Diagnostic::error(Code::NameTooLong, "name too long")
-                        .at(at(start, MAX_NAME_LEN), format!("more than {MAX_NAME_LEN} characters"))
-                        .note("GLSL compilers refuse long names, and the back ends lengthen some"));
-                }
-            }
-        } else {
-            name_start = None;
-        }
+        scan.name_char(i, c, line_comment || block_comment.is_some())?;
         if line_comment {
             line_comment = c != '\n';
             continue;
@@ -133,36 +113,88 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
             }
             continue;
         }
-        match c {
-            '/' if next == Some('/') => line_comment = true,
-            '/' if next == Some('*') => {
+        match (c, next) {
+            ('/', Some('/')) => line_comment = true,
+            ('/', Some('*')) => {
                 chars.next();
                 block_comment = Some(i);
             }
+            _ => scan.code_char(i, c)?,
+        }
+    }
+    if let Some(i) = block_comment {
+        return Err(Diagnostic::error(Code::UnterminatedComment, "unterminated block comment")
+            .at(scan.at(i, 2), "this `/*` has no closing `*/`"));
+    }
+    Ok(())
+}
+
+/// [`check_nesting`]'s counters over the code outside comments.
+#[derive(Default)]
+struct LimitScan<'a> {
+    bytes: &'a [u8],
+    base: u32,
+    /// Open brackets of any kind.
+    depth: usize,
+    /// `if` keywords so far.
+    ifs: usize,
+    /// Open `<` of type arguments.
+    angles: usize,
+    /// Where the name the scan is in began.
+    name_start: Option<usize>,
+}
+
+impl LimitScan<'_> {
+    fn at(&self, i: usize, len: usize) -> Span {
+        Span::new(self.base + i as u32, self.base + (i + len) as u32)
+    }
+
+    /// Measures names outside comments (a digit cannot start one) against [`MAX_NAME_LEN`].
+    fn name_char(&mut self, i: usize, c: char, in_comment: bool) -> Result<(), Diagnostic> {
+        if in_comment || !c.is_ascii() || !is_ident_byte(c as u8) {
+            self.name_start = None;
+            return Ok(());
+        }
+        if self.name_start.is_none() && !c.is_ascii_digit() && (i == 0 || !is_ident_byte(self.bytes[i - 1])) {
+            self.name_start = Some(i);
+        }
+        match self.name_start {
+            Some(start) if i + 1 - start > MAX_NAME_LEN => Err(Diagnostic::error(Code::NameTooLong, "name too long")
+                .at(self.at(start, MAX_NAME_LEN), format!("more than {MAX_NAME_LEN} characters"))
+                .note("GLSL compilers refuse long names, and the back ends lengthen some")),
+            _ => Ok(()),
+        }
+    }
+
+    /// One character of code (not in a comment, not opening one): brackets, type
+    /// arguments, `if`s and the characters shading code may not hold.
+    fn code_char(&mut self, i: usize, c: char) -> Result<(), Diagnostic> {
+        let bytes = self.bytes;
+        match c {
             '(' | '[' | '{' => {
-                depth += 1;
-                if depth > MAX_NESTING {
+                self.depth += 1;
+                if self.depth > MAX_NESTING {
                     return Err(Diagnostic::error(Code::NestedTooDeep, "code is nested too deeply")
-                        .at(at(i, 1), format!("more than {MAX_NESTING} levels of brackets")));
+                        .at(self.at(i, 1), format!("more than {MAX_NESTING} levels of brackets")));
                 }
             }
-            ')' | ']' | '}' => depth = depth.saturating_sub(1),
+            ')' | ']' | '}' => self.depth = self.depth.saturating_sub(1),
             '<' if type_name_before(bytes, i) => {
-                angles += 1;
-                if angles > MAX_TYPE_NESTING {
+                self.angles += 1;
+                if self.angles > MAX_TYPE_NESTING {
                     return Err(Diagnostic::error(Code::NestedTooDeep, "type nested too deeply")
-                        .at(at(i, 1), format!("more than {MAX_TYPE_NESTING} levels of type arguments")));
+                        .at(self.at(i, 1), format!("more than {MAX_TYPE_NESTING} levels of type arguments")));
                 }
             }
-            '>' => angles = angles.saturating_sub(1),
+            '>' => self.angles = self.angles.saturating_sub(1),
             'i' if bytes.get(i + 1) == Some(&b'f')
                 && (i == 0 || !is_ident_byte(bytes[i - 1]))
                 && !bytes.get(i + 2).is_some_and(|b| is_ident_byte(*b)) =>
             {
-                ifs += 1;
-                if ifs > MAX_IFS {
+                self.ifs += 1;
+                if self.ifs > MAX_IFS {
                     return Err(Diagnostic::error(Code::TooLong, "too many `if`s in one code entry")
-                        .at(at(i, 2), format!("more than {MAX_IFS}"))
+                        .at(self.at(i, 2), format!("more than {MAX_IFS}"))
                         .note("help: a long `else if` chain is a lookup: index a `const` array instead"));
                 }
             }
@@ -172,24 +204,20 @@ fn check_nesting(text: &str, base: u32) -> Result<(), Diagnostic> {
                     Code::InvalidCharacter,
                     format!("control character U+{:04X} in shading code", c as u32),
                 )
-                .at(at(i, c.len_utf8()), "not allowed here"));
+                .at(self.at(i, c.len_utf8()), "not allowed here"));
             }
             c if !c.is_ascii() => {
                 return Err(Diagnostic::error(
                     Code::InvalidCharacter,
                     format!("non-ASCII character `{c}` in shading code"),
                 )
-                .at(at(i, c.len_utf8()), "names and operators are ASCII")
+                .at(self.at(i, c.len_utf8()), "names and operators are ASCII")
                 .note("non-ASCII text is allowed in comments"));
             }
             _ => {}
         }
+        Ok(())
     }
-    if let Some(i) = block_comment {
-        return Err(Diagnostic::error(Code::UnterminatedComment, "unterminated block comment")
-            .at(at(i, 2), "this `/*` has no closing `*/`"));
-    }
-    Ok(())
 }
 
 /// Nesting depth of `b` in the generated code (see [`MAX_STMT_DEPTH`]) and the span of the
