@@ -211,95 +211,11 @@ fn msl_options(m: &naga::Module) -> naga::back::msl::Options {
 /// following from the writer options below (tested against the written text in
 /// `tests/validators.rs`).
 pub fn conventions(target: Target) -> weft_interface::TargetConventions {
-    use weft_interface::{
-        DepthRange, EntryPoints, InjectedResource, InjectedValue, Stages, TargetConventions, Winding,
-    };
-    let entry = |vertex: &str, fragment: &str| EntryPoints { fragment: fragment.into(), vertex: vertex.into() };
-    let webgpu_like = |binding_model: &str, notes: &str| TargetConventions {
-        binding_model: binding_model.into(),
-        clip_depth: DepthRange::ZeroToOne,
-        clip_y_flipped: false,
-        entry_points: entry(VS_ENTRY, FS_ENTRY),
-        front_face: Winding::Ccw,
-        injected: Vec::new(),
-        notes: notes.into(),
-        upside_down_on_screen: false,
-    };
-    let heap = |name: &str, ty: &str, slot: &str, value, group, doc: &str| InjectedResource {
-        doc: doc.into(),
-        droppable: false,
-        group,
-        name: name.into(),
-        slot: slot.into(),
-        stage: Stages::Both,
-        ty: ty.into(),
-        value,
-    };
+    use weft_interface::TargetConventions;
     match target {
-        Target::Glsl | Target::GlslEs => TargetConventions {
-            binding_model: "uniform blocks at the binding point of their resource's `gl` (0 frame, 1 material, 2 \
-                            draw), written as layout(binding) in GLSL 450 and bound by the block names of \
-                            `gl_names` in GLSL ES; combined samplers on texture units: the environment's `gl` (0), \
-                            each material texture's `unit` (1 + i)"
-                .into(),
-            clip_depth: DepthRange::MinusOneToOne,
-            clip_y_flipped: true,
-            entry_points: entry("main", "main"),
-            // The y flip mirrors the image, and with it the winding of every triangle.
-            front_face: Winding::Cw,
-            injected: vec![InjectedResource {
-                doc: "the first instance of the draw (0 for an ordinary draw): GL's gl_InstanceID does not include \
-                      it, and the shell passes read the instance index. Drivers drop it from programs that do not \
-                      read the instance index (most non-shell variants)"
-                    .into(),
-                droppable: true,
-                group: None,
-                name: "naga_vs_first_instance".into(),
-                slot: "uniform".into(),
-                stage: Stages::Vertex,
-                ty: "uint".into(),
-                value: InjectedValue::FirstInstance,
-            }],
-            notes: "the vertex stage ends with gl_Position.yz = (-y, 2z - w): GL clip space, with y negated, so \
-                    declare clockwise front faces for the manifest's cull modes"
-                .into(),
-            upside_down_on_screen: true,
-        },
+        Target::Glsl | Target::GlslEs => gl_conventions(),
         Target::Hlsl => TargetConventions {
-            injected: vec![
-                heap(
-                    "nagaSamplerHeap",
-                    "SamplerState[2048]",
-                    "register(s0, space0)",
-                    InjectedValue::SamplerHeap,
-                    None,
-                    "every sampler the draw uses, at the indices the index arrays name",
-                ),
-                heap(
-                    "nagaComparisonSamplerHeap",
-                    "SamplerComparisonState[2048]",
-                    "register(s0, space1)",
-                    InjectedValue::ComparisonSamplerHeap,
-                    None,
-                    "declared, unused by weft's materials",
-                ),
-                heap(
-                    "nagaGroup0SamplerIndexArray",
-                    "StructuredBuffer<uint>",
-                    "register(t64, space0)",
-                    InjectedValue::SamplerIndexArray,
-                    Some(0),
-                    "heap indices of group 0's samplers (entry 1: the environment sampler)",
-                ),
-                heap(
-                    "nagaGroup1SamplerIndexArray",
-                    "StructuredBuffer<uint>",
-                    "register(t64, space1)",
-                    InjectedValue::SamplerIndexArray,
-                    Some(1),
-                    "heap indices of the material's samplers (entry 1 + i: the sampler of texture i)",
-                ),
-            ],
+            injected: hlsl_sampler_heaps(),
             ..webgpu_like(
                 "naga's DX12 binding model (wgpu's): cbuffers at register(b0, spaceG) for group G, texture binding \
                  B at register(tB, spaceG); samplers are not bound directly but taken from a sampler heap through \
@@ -314,7 +230,7 @@ pub fn conventions(target: Target) -> weft_interface::TargetConventions {
             "clip space as WebGPU's (+y up, depth 0..1), which is Metal's",
         ),
         Target::HlslDirect => TargetConventions {
-            entry_points: entry("main", "main"),
+            entry_points: entry_points("main", "main"),
             ..webgpu_like(
                 "the listed bindings as direct registers: uniform block of group G at register(b0, spaceG), texture \
                  binding B at register(tB, spaceG), sampler binding B at register(sB, spaceG) (an ordinary D3D12 \
@@ -330,6 +246,119 @@ pub fn conventions(target: Target) -> weft_interface::TargetConventions {
              (VK_KHR_maintenance1, core in Vulkan 1.1), as wgpu does, or the image is upside down and the winding \
              reversed",
         ),
+    }
+}
+
+/// The entry point names of a target's stages.
+fn entry_points(vertex: &str, fragment: &str) -> weft_interface::EntryPoints {
+    weft_interface::EntryPoints { fragment: fragment.into(), vertex: vertex.into() }
+}
+
+/// The conventions of a target that keeps WebGPU's clip space, winding and entry points.
+fn webgpu_like(binding_model: &str, notes: &str) -> weft_interface::TargetConventions {
+    weft_interface::TargetConventions {
+        binding_model: binding_model.into(),
+        clip_depth: weft_interface::DepthRange::ZeroToOne,
+        clip_y_flipped: false,
+        entry_points: entry_points(VS_ENTRY, FS_ENTRY),
+        front_face: weft_interface::Winding::Ccw,
+        injected: Vec::new(),
+        notes: notes.into(),
+        upside_down_on_screen: false,
+    }
+}
+
+/// GLSL 4.50's and GLSL ES 3.00's conventions: GL clip space and the first-instance uniform.
+fn gl_conventions() -> weft_interface::TargetConventions {
+    use weft_interface::{DepthRange, InjectedResource, InjectedValue, Stages, TargetConventions, Winding};
+    TargetConventions {
+        binding_model: "uniform blocks at the binding point of their resource's `gl` (0 frame, 1 material, 2 \
+                        draw), written as layout(binding) in GLSL 450 and bound by the block names of \
+                        `gl_names` in GLSL ES; combined samplers on texture units: the environment's `gl` (0), \
+                        each material texture's `unit` (1 + i)"
+            .into(),
+        clip_depth: DepthRange::MinusOneToOne,
+        clip_y_flipped: true,
+        entry_points: entry_points("main", "main"),
+        // The y flip mirrors the image, and with it the winding of every triangle.
+        front_face: Winding::Cw,
+        injected: vec![InjectedResource {
+            doc: "the first instance of the draw (0 for an ordinary draw): GL's gl_InstanceID does not include \
+                  it, and the shell passes read the instance index. Drivers drop it from programs that do not \
+                  read the instance index (most non-shell variants)"
+                .into(),
+            droppable: true,
+            group: None,
+            name: "naga_vs_first_instance".into(),
+            slot: "uniform".into(),
+            stage: Stages::Vertex,
+            ty: "uint".into(),
+            value: InjectedValue::FirstInstance,
+        }],
+        notes: "the vertex stage ends with gl_Position.yz = (-y, 2z - w): GL clip space, with y negated, so \
+                declare clockwise front faces for the manifest's cull modes"
+            .into(),
+        upside_down_on_screen: true,
+    }
+}
+
+/// The sampler heaps and index arrays naga's HLSL writer declares (wgpu's DX12 binding model).
+fn hlsl_sampler_heaps() -> Vec<weft_interface::InjectedResource> {
+    use weft_interface::InjectedValue;
+    vec![
+        sampler_heap(
+            "nagaSamplerHeap",
+            "SamplerState[2048]",
+            "register(s0, space0)",
+            InjectedValue::SamplerHeap,
+            None,
+            "every sampler the draw uses, at the indices the index arrays name",
+        ),
+        sampler_heap(
+            "nagaComparisonSamplerHeap",
+            "SamplerComparisonState[2048]",
+            "register(s0, space1)",
+            InjectedValue::ComparisonSamplerHeap,
+            None,
+            "declared, unused by weft's materials",
+        ),
+        sampler_heap(
+            "nagaGroup0SamplerIndexArray",
+            "StructuredBuffer<uint>",
+            "register(t64, space0)",
+            InjectedValue::SamplerIndexArray,
+            Some(0),
+            "heap indices of group 0's samplers (entry 1: the environment sampler)",
+        ),
+        sampler_heap(
+            "nagaGroup1SamplerIndexArray",
+            "StructuredBuffer<uint>",
+            "register(t64, space1)",
+            InjectedValue::SamplerIndexArray,
+            Some(1),
+            "heap indices of the material's samplers (entry 1 + i: the sampler of texture i)",
+        ),
+    ]
+}
+
+/// One resource of [`hlsl_sampler_heaps`], for both stages and never droppable.
+fn sampler_heap(
+    name: &str,
+    ty: &str,
+    slot: &str,
+    value: weft_interface::InjectedValue,
+    group: Option<u32>,
+    doc: &str,
+) -> weft_interface::InjectedResource {
+    weft_interface::InjectedResource {
+        doc: doc.into(),
+        droppable: false,
+        group,
+        name: name.into(),
+        slot: slot.into(),
+        stage: weft_interface::Stages::Both,
+        ty: ty.into(),
+        value,
     }
 }
 
