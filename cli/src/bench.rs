@@ -288,21 +288,41 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         return full_space(&files, args.iterations);
     }
     let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
-    let n = args.iterations;
-    println!("weft bench: {} materials in {}, best of {n}, {cores} cores", files.len(), dir.display());
+    println!("weft bench: {} materials in {}, best of {}, {cores} cores", files.len(), dir.display(), args.iterations);
+    let measured = compile_side(&files, cores, args.iterations)?;
+    print_compile_side(&measured);
+    Ok(())
+}
 
-    let one = whole_build(&files, 1, n)?;
-    let all = whole_build(&files, cores, n)?;
-    let (noop, touched, victim, recompiled) = incremental_builds(&files, n)?;
-    let s = stages(&files, n)?;
-    let backends: Duration = s.backends.iter().sum();
-    let front_half = s.front + s.lower + s.validate + s.wgsl_rules;
-    let compile = front_half + backends;
-    let per_variant_front = front_half / s.variants.max(1) as u32;
+/// The compile side's figures, each with the baseline measured in the same run.
+struct CompileSide {
+    cores: usize,
+    /// Whole cold builds on one thread and on `cores`.
+    one: Duration,
+    all: Duration,
+    /// Incremental: a no-op rebuild, and one material (`victim`, `recompiled` variants) edited.
+    noop: Duration,
+    touched: Duration,
+    victim: String,
+    recompiled: usize,
+    stages: Stages,
+    /// Baseline A: naga's WGSL front end plus validation, per variant.
+    naga_wgsl_per_variant: Duration,
+    /// What `--reparse-wgsl` (and every test) spends re-parsing the WGSL, all variants.
+    reparse: Duration,
+    /// Baseline B: glslangValidator per GLSL fragment shader, and whether it accepted all.
+    glslang_per_fragment: Duration,
+    glslang_ok: bool,
+}
 
+fn compile_side(files: &[PathBuf], cores: usize, n: u32) -> Result<CompileSide, Failure> {
+    let one = whole_build(files, 1, n)?;
+    let all = whole_build(files, cores, n)?;
+    let (noop, touched, victim, recompiled) = incremental_builds(files, n)?;
+    let stages = stages(files, n)?;
     // Baseline A: what a WGSL-template approach pays per variant: parse + validate the WGSL.
-    let (base_a, _) = best(n, || {
-        for text in &s.wgsl {
+    let (naga_wgsl, _) = best(n, || {
+        for text in &stages.wgsl {
             if let Ok(m) = naga::front::wgsl::parse_str(text) {
                 let _ = naga::valid::Validator::new(
                     naga::valid::ValidationFlags::all(),
@@ -312,19 +332,35 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
             }
         }
     });
-    let base_a_per = base_a / s.wgsl.len().max(1) as u32;
-    // What `--reparse-wgsl` (and every test) spends re-parsing the WGSL, as a browser would.
     let (reparse, _) = best(n, || {
-        for text in &s.wgsl {
+        for text in &stages.wgsl {
             let _ = naga::front::wgsl::parse_str(text);
         }
     });
+    let (glslang, glslang_ok) = glslang_fragments(&stages.glsl_frag)?;
+    Ok(CompileSide {
+        cores,
+        one,
+        all,
+        noop,
+        touched,
+        victim,
+        recompiled,
+        naga_wgsl_per_variant: naga_wgsl / stages.wgsl.len().max(1) as u32,
+        reparse,
+        glslang_per_fragment: glslang / stages.glsl_frag.len().max(1) as u32,
+        glslang_ok,
+        stages,
+    })
+}
 
-    // Baseline B: glslangValidator compiling each GLSL fragment shader to SPIR-V.
+/// Baseline B: glslangValidator compiling each GLSL fragment shader to SPIR-V, in all, and
+/// whether every one compiled.
+fn glslang_fragments(fragments: &[(String, Vec<u8>)]) -> Result<(Duration, bool), Failure> {
     let tmp = tempfile::tempdir().map_err(|e| fail(e.to_string()))?;
     let mut glslang = Duration::ZERO;
     let mut glslang_ok = true;
-    for (name, bytes) in &s.glsl_frag {
+    for (name, bytes) in fragments {
         let p = tmp.path().join(format!("{name}.frag"));
         std::fs::write(&p, bytes).map_err(|e| fail(e.to_string()))?;
         let (t, status) = best(1, || {
@@ -338,18 +374,27 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         glslang_ok &= status.map(|o| o.status.success()).unwrap_or(false);
         glslang += t;
     }
-    let glslang_per = glslang / s.glsl_frag.len().max(1) as u32;
+    Ok((glslang, glslang_ok))
+}
+
+fn print_compile_side(m: &CompileSide) {
+    let s = &m.stages;
+    let backends: Duration = s.backends.iter().sum();
+    let front_half = s.front + s.lower + s.validate + s.wgsl_rules;
+    let compile = front_half + backends;
+    let per_variant_front = front_half / s.variants.max(1) as u32;
     let ours_per = compile / s.variants.max(1) as u32;
+    let (one, cores) = (m.one, m.cores);
 
     let row = |what: &str, value: String, goal: &str| println!("| {what} | {value} | {goal} |");
     println!("\n| measure | value | goal |\n|---|---|---|");
     row("variants x targets", format!("{} x {}", s.variants, Target::ALL.len()), "");
     row("whole set, cold, 1 thread", format!("{:.1} ms", ms(one)), "< 1000 ms");
-    row(&format!("whole set, cold, {cores} threads"), format!("{:.1} ms", ms(all)), "< 1000 ms");
-    row("incremental: nothing changed (no-op rebuild)", format!("{:.1} ms", ms(noop)), "");
+    row(&format!("whole set, cold, {cores} threads"), format!("{:.1} ms", ms(m.all)), "< 1000 ms");
+    row("incremental: nothing changed (no-op rebuild)", format!("{:.1} ms", ms(m.noop)), "");
     row(
-        &format!("incremental: `{victim}` edited ({recompiled} variants recompiled)"),
-        format!("{:.1} ms", ms(touched)),
+        &format!("incremental: `{}` edited ({} variants recompiled)", m.victim, m.recompiled),
+        format!("{:.1} ms", ms(m.touched)),
         "only its variants",
     );
     row("parse + check (all materials)", format!("{:.2} ms", ms(s.front)), "");
@@ -366,7 +411,7 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     row("WGSL creation-time rules in every build (all variants) / whole set, 1 thread", share(s.wgsl_rules), "<= 5%");
     row(
         "the text re-parse instead (`--reparse-wgsl`: naga's WGSL front end, all variants) / whole set",
-        share(reparse),
+        share(m.reparse),
         "",
     );
     row("total compile / back ends only", format!("{:.2}", compile.as_secs_f64() / backends.as_secs_f64()), "<= 2.0");
@@ -374,9 +419,9 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "front half per variant / naga WGSL parse+validate per variant (A)",
         format!(
             "{:.3} ({:.3} ms / {:.3} ms)",
-            per_variant_front.as_secs_f64() / base_a_per.as_secs_f64(),
+            per_variant_front.as_secs_f64() / m.naga_wgsl_per_variant.as_secs_f64(),
             ms(per_variant_front),
-            ms(base_a_per)
+            ms(m.naga_wgsl_per_variant)
         ),
         "<= 0.30",
     );
@@ -384,13 +429,11 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         "glslangValidator per fragment / our whole compile per variant (B)",
         format!(
             "{:.1}x ({:.2} ms / {:.3} ms){}",
-            glslang_per.as_secs_f64() / ours_per.as_secs_f64(),
-            ms(glslang_per),
+            m.glslang_per_fragment.as_secs_f64() / ours_per.as_secs_f64(),
+            ms(m.glslang_per_fragment),
             ms(ours_per),
-            if glslang_ok { "" } else { " (glslang failed on some)" }
+            if m.glslang_ok { "" } else { " (glslang failed on some)" }
         ),
         ">= 30x",
     );
-
-    Ok(())
 }
