@@ -126,9 +126,11 @@ pub(crate) struct Rig {
     /// `None`: the `--camera` given (no orbit flag was set).
     pub(crate) orbit: Option<weft_runtime::Orbit>,
     pub(crate) light: weft_runtime::DirectionalLight,
-    /// (frames, what turns, frames a second, degrees over the frames).
-    pub(crate) turntable: Option<(u32, weft_runtime::Spin, u16, f32)>,
+    pub(crate) turntable: Option<Turntable>,
 }
+
+/// A checked `--turntable`: (frames, what turns, frames a second, degrees over the frames).
+pub(crate) type Turntable = (u32, weft_runtime::Spin, u16, f32);
 
 /// `--light-color`: a colour as a colour parameter takes it ([`weft_runtime::Value::parse`]:
 /// linear numbers, `#rrggbb`, `srgb(...)`), its alpha unused, every channel finite and 0 or more.
@@ -202,7 +204,7 @@ impl RigArgs {
     }
 
     /// `--turntable N` with its spin, frame rate and sweep, checked.
-    fn turntable(&self) -> Result<Option<(u32, weft_runtime::Spin, u16, f32)>, Failure> {
+    fn turntable(&self) -> Result<Option<Turntable>, Failure> {
         let Some(n) = self.turntable else { return Ok(None) };
         if n == 0 || n > MAX_TURNTABLE_FRAMES {
             return Err(user(format!("--turntable {n}: expected 1..={MAX_TURNTABLE_FRAMES} frames")));
@@ -417,29 +419,14 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (width, height) = parse_size(&args.size)?;
     // An input named as the output is the worse mistake: say that first.
     refuse_overwriting_an_input(&args)?;
-    // An `.exr` is linear (beauty before tone mapping); `--aov all` writes every AOV into one.
-    let exr = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("exr"));
-    let png = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    if !exr && !png {
-        return Err(user(format!(
-            "`{}`: weft render writes `.png` (tone-mapped sRGB) or `.exr` (linear); name the file with one of them",
-            args.out.display()
-        )));
-    }
-    let aovs: Vec<Aov> = match args.aov.as_str() {
-        "all" if exr => Aov::ALL.to_vec(),
-        "all" => return Err(user("`--aov all` writes every AOV as a layer of one OpenEXR file: use `-o NAME.exr`")),
-        name => vec![Aov::parse(name).ok_or_else(|| {
-            user(format!("unknown AOV `{name}`; expected beauty, alpha, albedo, normal or all (with -o NAME.exr)"))
-        })?],
-    };
+    let (exr, aovs) = output_plan(&args)?;
     let camera = match args.camera.as_str() {
         "perspective" => Camera::perspective_default(),
         "ortho" => Camera::ortho_front(),
         other => return Err(user(format!("unknown camera `{other}`; expected perspective or ortho"))),
     };
     let rig = args.rig.resolve(!camera.is_orthographic())?;
-    if rig.turntable.is_some() && (!png || aovs != [Aov::Beauty]) {
+    if rig.turntable.is_some() && (exr || aovs != [Aov::Beauty]) {
         return Err(user("--turntable writes beauty as an animated PNG: use `-o NAME.png` and no --aov"));
     }
     let camera = rig.orbit.map_or(camera, |o| o.camera());
@@ -452,11 +439,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let mut renderer = Renderer::new(&gpu).map_err(runtime)?;
     renderer.check_size(width, height).map_err(runtime)?;
     renderer.set_samples(args.samples).map_err(runtime)?;
-    let supersample = args.supersample;
-    let draw = |renderer: &mut Renderer, lib: &Library, scene: &Scene| match supersample {
-        1 => renderer.render(lib, scene, width, height),
-        k => renderer.render_supersampled(lib, scene, width, height, k),
-    };
+    let frame = Frame { width, height, supersample: args.supersample };
     let (loaded, mut scene, label) = match &args.material {
         Some(material) => material_scene(&args, &gpu, material, camera)?,
         None => gltf_scene(&args, &gpu, camera)?,
@@ -470,49 +453,118 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         scene.environment = Environment::off();
     }
     if args.backdrop {
-        // Compiled beside a `.toml` as BACKDROP_MATERIAL; a built library has its `standard`.
-        let standard = if lib.material(BACKDROP_MATERIAL).is_ok() { BACKDROP_MATERIAL } else { "standard" };
-        let backdrop = lib.instance(standard).map_err(|e| {
-            user(format!("--backdrop draws with the library's `standard` material, which it cannot open: {e}"))
-        })?;
-        scene.add_backdrop(&gpu, backdrop).map_err(runtime)?;
+        add_backdrop(&gpu, lib, &mut scene)?;
     }
-
-    if let Some((frames, spin, fps, sweep)) = rig.turntable {
-        let orbit = rig.orbit.unwrap_or_default();
-        let mut images = Vec::with_capacity(frames as usize);
-        for i in 0..frames {
-            let (o, light) = weft_runtime::lookdev::turntable_frame(&orbit, &rig.light, spin, sweep, i, frames);
-            if spin != weft_runtime::Spin::Light {
-                scene.camera = o.camera();
-            }
-            scene.main_light = light;
-            images.push(draw(&mut renderer, lib, &scene).map_err(runtime)?);
+    let done = match rig.turntable {
+        Some(turntable) => {
+            let orbit = rig.orbit.unwrap_or_default();
+            let what =
+                render_turntable(&mut renderer, lib, &mut scene, &frame, (&orbit, &rig.light), turntable, &args.out)?;
+            format!("{label} {width}x{height}, {what},")
         }
-        weft_runtime::write_turntable(&images, fps, &args.out).map_err(runtime)?;
-        println!(
-            "weft: rendered {label} {width}x{height}, a {}-frame turntable of the {} at {fps} fps, on {} -> {}",
-            frames,
-            spin.name(),
-            gpu.describe(),
+        None => {
+            render_stills(&mut renderer, lib, &mut scene, &frame, &aovs, exr, &args.out)?;
+            format!("{label} {width}x{height}")
+        }
+    };
+    println!("weft: rendered {done} on {} -> {}", gpu.describe(), args.out.display());
+    Ok(())
+}
+
+/// Whether `-o` is an OpenEXR file (linear: beauty before tone mapping) rather than a PNG
+/// (tone-mapped sRGB), and the AOVs to write (`--aov all`: every one, as EXR layers).
+fn output_plan(args: &RenderArgs) -> Result<(bool, Vec<Aov>), Failure> {
+    let exr = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("exr"));
+    let png = args.out.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !exr && !png {
+        return Err(user(format!(
+            "`{}`: weft render writes `.png` (tone-mapped sRGB) or `.exr` (linear); name the file with one of them",
             args.out.display()
-        );
-        return Ok(());
+        )));
     }
+    let aovs = match args.aov.as_str() {
+        "all" if exr => Aov::ALL.to_vec(),
+        "all" => return Err(user("`--aov all` writes every AOV as a layer of one OpenEXR file: use `-o NAME.exr`")),
+        name => vec![Aov::parse(name).ok_or_else(|| {
+            user(format!("unknown AOV `{name}`; expected beauty, alpha, albedo, normal or all (with -o NAME.exr)"))
+        })?],
+    };
+    Ok((exr, aovs))
+}
+
+/// The picture's size and `--supersample` factor.
+struct Frame {
+    width: u32,
+    height: u32,
+    supersample: u32,
+}
+
+impl Frame {
+    fn draw(&self, renderer: &mut Renderer, lib: &Library, scene: &Scene) -> Result<weft_runtime::Image, Failure> {
+        match self.supersample {
+            1 => renderer.render(lib, scene, self.width, self.height),
+            k => renderer.render_supersampled(lib, scene, self.width, self.height, k),
+        }
+        .map_err(runtime)
+    }
+}
+
+/// `--backdrop`: a floor and wall drawn with the library's Standard.
+fn add_backdrop(gpu: &Gpu, lib: &Library, scene: &mut Scene) -> Result<(), Failure> {
+    // Compiled beside a `.toml` as BACKDROP_MATERIAL; a built library has its `standard`.
+    let standard = if lib.material(BACKDROP_MATERIAL).is_ok() { BACKDROP_MATERIAL } else { "standard" };
+    let backdrop = lib.instance(standard).map_err(|e| {
+        user(format!("--backdrop draws with the library's `standard` material, which it cannot open: {e}"))
+    })?;
+    scene.add_backdrop(gpu, backdrop).map_err(runtime)
+}
+
+/// `--turntable`: the frames of the orbit or light sweep, as one animated PNG at `out`.
+/// Returns what was written, in words.
+fn render_turntable(
+    renderer: &mut Renderer,
+    lib: &Library,
+    scene: &mut Scene,
+    frame: &Frame,
+    (orbit, light): (&weft_runtime::Orbit, &weft_runtime::DirectionalLight),
+    (frames, spin, fps, sweep): Turntable,
+    out: &Path,
+) -> Result<String, Failure> {
+    let mut images = Vec::with_capacity(frames as usize);
+    for i in 0..frames {
+        let (o, light) = weft_runtime::lookdev::turntable_frame(orbit, light, spin, sweep, i, frames);
+        if spin != weft_runtime::Spin::Light {
+            scene.camera = o.camera();
+        }
+        scene.main_light = light;
+        images.push(frame.draw(renderer, lib, scene)?);
+    }
+    weft_runtime::write_turntable(&images, fps, out).map_err(runtime)?;
+    Ok(format!("a {frames}-frame turntable of the {} at {fps} fps", spin.name()))
+}
+
+/// One picture per AOV: the layers of one OpenEXR file, or the PNG of the one AOV.
+fn render_stills(
+    renderer: &mut Renderer,
+    lib: &Library,
+    scene: &mut Scene,
+    frame: &Frame,
+    aovs: &[Aov],
+    exr: bool,
+    out: &Path,
+) -> Result<(), Failure> {
     let mut images = Vec::new();
-    for &aov in &aovs {
+    for &aov in aovs {
         scene.aov = aov;
-        images.push((aov, draw(&mut renderer, lib, &scene).map_err(runtime)?));
+        images.push((aov, frame.draw(renderer, lib, scene)?));
     }
     if exr {
         let layers: Vec<(&str, &weft_runtime::Image)> = images.iter().map(|(a, img)| (a.name(), img)).collect();
-        weft_runtime::texture::write_exr(&args.out, &layers).map_err(runtime)?;
+        weft_runtime::texture::write_exr(out, &layers).map_err(runtime)
     } else {
         let (aov, image) = &images[0];
-        weft_runtime::render::write_png(image, *aov, &args.out).map_err(runtime)?;
+        weft_runtime::render::write_png(image, *aov, out).map_err(runtime)
     }
-    println!("weft: rendered {label} {width}x{height} on {} -> {}", gpu.describe(), args.out.display());
-    Ok(())
 }
 
 /// The scene of one material on `--mesh`, with `--set`, `--feature` and `--texture` applied;
