@@ -66,103 +66,123 @@ fn reply_error(id: serde_json::Value, code: i32, message: String) {
 /// missing or huge Content-Length, a message of no known shape) is answered with an error and
 /// skipped instead of ending the session. Returns the connection and the writer thread.
 fn stdio_connection() -> (Connection, std::thread::JoinHandle<()>) {
-    use std::io::{BufRead, Read};
     let (to_writer, from_server) = crossbeam_channel::unbounded::<Message>();
     let (to_server, from_reader) = crossbeam_channel::unbounded::<Message>();
-    let writer = std::thread::spawn(move || {
-        for m in from_server {
-            let Ok(body) = serde_json::to_vec(&m) else { continue };
-            // `Message` serialises without the protocol version; add it.
-            let body = match serde_json::from_slice::<serde_json::Value>(&body) {
-                Ok(serde_json::Value::Object(mut o)) => {
-                    o.insert("jsonrpc".into(), "2.0".into());
-                    serde_json::Value::Object(o).to_string().into_bytes()
-                }
-                _ => body,
-            };
-            if write_frame(&body).is_err() {
-                return;
+    let writer = std::thread::spawn(move || write_messages(from_server));
+    std::thread::spawn(move || read_messages(to_server));
+    (Connection { sender: to_writer, receiver: from_reader }, writer)
+}
+
+/// The writer thread: each message the server sends, framed on stdout, until stdout closes.
+fn write_messages(from_server: crossbeam_channel::Receiver<Message>) {
+    for m in from_server {
+        let Ok(body) = serde_json::to_vec(&m) else { continue };
+        // `Message` serialises without the protocol version; add it.
+        let body = match serde_json::from_slice::<serde_json::Value>(&body) {
+            Ok(serde_json::Value::Object(mut o)) => {
+                o.insert("jsonrpc".into(), "2.0".into());
+                serde_json::Value::Object(o).to_string().into_bytes()
             }
+            _ => body,
+        };
+        if write_frame(&body).is_err() {
+            return;
         }
-    });
-    std::thread::spawn(move || {
-        let mut input = std::io::BufReader::new(std::io::stdin().lock());
-        loop {
-            let mut length: Option<u64> = None;
-            let mut saw_header = false;
-            loop {
-                let mut line = String::new();
-                match input.read_line(&mut line) {
-                    Ok(0) | Err(_) => return,
-                    Ok(_) => {}
-                }
-                let line = line.trim_end();
-                if line.is_empty() {
-                    if saw_header {
-                        break;
-                    }
-                    continue;
-                }
-                saw_header = true;
-                if let Some((name, value)) = line.split_once(':') {
-                    if name.trim().eq_ignore_ascii_case("content-length") {
-                        length = value.trim().parse().ok();
-                    }
-                }
-            }
-            let Some(length) = length else {
-                reply_error(serde_json::Value::Null, -32700, "a message without a valid Content-Length".into());
-                continue;
-            };
-            if length > MAX_BODY {
-                let skipped = std::io::copy(&mut (&mut input).take(length), &mut std::io::sink());
-                reply_error(
-                    serde_json::Value::Null,
-                    -32600,
-                    format!("a message of {length} bytes; the limit is {MAX_BODY}"),
-                );
-                if skipped.map_or(true, |n| n < length) {
+    }
+}
+
+/// The reader thread: each well-formed message on stdin to the server, each malformed one
+/// answered with an error, until stdin ends or the server hangs up.
+fn read_messages(to_server: crossbeam_channel::Sender<Message>) {
+    let mut input = std::io::BufReader::new(std::io::stdin().lock());
+    loop {
+        let body = match read_frame(&mut input) {
+            Frame::Body(body) => body,
+            Frame::Skipped => continue,
+            Frame::End => return,
+        };
+        match parse_message(&body) {
+            Ok(m) => {
+                if to_server.send(m).is_err() {
                     return;
                 }
-                continue;
             }
-            let mut body = vec![0; length as usize];
-            if input.read_exact(&mut body).is_err() {
-                return;
+            Err((id, code, message)) => reply_error(id, code, message),
+        }
+    }
+}
+
+/// What one frame of stdin held.
+enum Frame {
+    Body(Vec<u8>),
+    /// A frame without a usable length, or too long, answered with an error.
+    Skipped,
+    /// Stdin ended (or cannot be read).
+    End,
+}
+
+fn read_frame(input: &mut impl std::io::BufRead) -> Frame {
+    use std::io::Read;
+    let Some(length) = content_length(input) else { return Frame::End };
+    let Some(length) = length else {
+        reply_error(serde_json::Value::Null, -32700, "a message without a valid Content-Length".into());
+        return Frame::Skipped;
+    };
+    if length > MAX_BODY {
+        let skipped = std::io::copy(&mut input.take(length), &mut std::io::sink());
+        reply_error(serde_json::Value::Null, -32600, format!("a message of {length} bytes; the limit is {MAX_BODY}"));
+        return if skipped.map_or(true, |n| n < length) { Frame::End } else { Frame::Skipped };
+    }
+    let mut body = vec![0; length as usize];
+    match input.read_exact(&mut body) {
+        Ok(()) => Frame::Body(body),
+        Err(_) => Frame::End,
+    }
+}
+
+/// Reads a frame's header lines up to the blank line after them: the Content-Length they
+/// give, if valid; `None` where stdin ends first.
+fn content_length(input: &mut impl std::io::BufRead) -> Option<Option<u64>> {
+    let mut length: Option<u64> = None;
+    let mut saw_header = false;
+    loop {
+        let mut line = String::new();
+        match input.read_line(&mut line) {
+            Ok(0) | Err(_) => return None,
+            Ok(_) => {}
+        }
+        let line = line.trim_end();
+        if line.is_empty() {
+            if saw_header {
+                return Some(length);
             }
-            match serde_json::from_slice::<serde_json::Value>(&body) {
-                Err(e) => reply_error(serde_json::Value::Null, -32700, format!("not JSON: {e}")),
-                // A request or notification names its method; a response has a result or an
-                // error (serde alone would take anything with an `id` for a response).
-                Ok(v)
-                    if !match (v.get("method"), v.get("id")) {
-                        (Some(m), _) => m.is_string(),
-                        (None, Some(_)) => v.get("result").is_some() || v.get("error").is_some(),
-                        (None, None) => false,
-                    } =>
-                {
-                    let id = v.get("id").filter(|i| i.is_number() || i.is_string()).cloned();
-                    reply_error(
-                        id.unwrap_or_default(),
-                        -32600,
-                        "not a JSON-RPC request, notification or response".into(),
-                    );
-                }
-                Ok(v) => match serde_json::from_value::<Message>(v.clone()) {
-                    Ok(m) => {
-                        if to_server.send(m).is_err() {
-                            return;
-                        }
-                    }
-                    Err(e) => {
-                        let id = v.get("id").filter(|i| i.is_number() || i.is_string()).cloned();
-                        reply_error(id.unwrap_or_default(), -32600, format!("not a JSON-RPC message: {e}"));
-                    }
-                },
+            continue;
+        }
+        saw_header = true;
+        if let Some((name, value)) = line.split_once(':') {
+            if name.trim().eq_ignore_ascii_case("content-length") {
+                length = value.trim().parse().ok();
             }
         }
-    });
-    (Connection { sender: to_writer, receiver: from_reader }, writer)
+    }
+}
+
+/// A frame's body as a message, or the error to answer it with (id, code, message).
+fn parse_message(body: &[u8]) -> Result<Message, (serde_json::Value, i32, String)> {
+    let v = serde_json::from_slice::<serde_json::Value>(body)
+        .map_err(|e| (serde_json::Value::Null, -32700, format!("not JSON: {e}")))?;
+    let id = || v.get("id").filter(|i| i.is_number() || i.is_string()).cloned().unwrap_or_default();
+    // A request or notification names its method; a response has a result or an error
+    // (serde alone would take anything with an `id` for a response).
+    let known_shape = match (v.get("method"), v.get("id")) {
+        (Some(m), _) => m.is_string(),
+        (None, Some(_)) => v.get("result").is_some() || v.get("error").is_some(),
+        (None, None) => false,
+    };
+    if !known_shape {
+        return Err((id(), -32600, "not a JSON-RPC request, notification or response".into()));
+    }
+    serde_json::from_value::<Message>(v.clone()).map_err(|e| (id(), -32600, format!("not a JSON-RPC message: {e}")))
 }
 
 /// Runs the server on stdin/stdout until the client says `exit`.
