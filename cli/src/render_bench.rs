@@ -153,25 +153,42 @@ pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
     let sphere = Arc::new(Mesh::uv_sphere(128, 64));
     println!("weft bench --render: {size}x{size}, best of {n} frames, on {}", gpu.describe());
     println!("(a frame: upload, draw, copy back to the CPU; tone mapping is not included)");
-
-    let empty = frame_time(&mut renderer, &lib, &Scene::new(Camera::perspective_default()), size, n)?;
-    let scene_of = |name: &str| -> Result<Scene, Failure> {
+    let scene_of = |mesh: &Arc<Mesh>, name: &str| -> Result<Scene, Failure> {
         let mut scene = Scene::new(Camera::perspective_default());
-        scene.add(sphere.clone(), lib.instance(name).map_err(runtime)?);
+        scene.add(mesh.clone(), lib.instance(name).map_err(runtime)?);
         Ok(scene)
     };
+    let empty = frame_time(&mut renderer, &lib, &Scene::new(Camera::perspective_default()), size, n)?;
     let mut rows = Vec::new();
     for name in lib.material_names() {
-        let scene = scene_of(name)?;
+        let scene = scene_of(&sphere, name)?;
         let t = frame_time(&mut renderer, &lib, &scene, size, n)?;
         let key = scene.objects[0].material.variant_key();
         rows.push((name.to_string(), key, t, renderer.stats));
     }
+    print_material_frames(empty, &rows);
+    // Shells: one instanced draw against one draw per layer, same picture.
+    if let Some(fur) = lib.material_names().into_iter().find(|n| *n == "fur") {
+        // Small frames, where draw overhead rather than shading dominates, and a 12-triangle
+        // cube at 64x64: almost no vertex or pixel work, draw overhead only.
+        let scenes = (scene_of(&sphere, fur)?, scene_of(&Arc::new(Mesh::cube()), fur)?);
+        let small = 64;
+        let instanced = shell_row(&mut renderer, &lib, &scenes, (size, small), n, ShellDraws::Instanced)?;
+        let separate = shell_row(&mut renderer, &lib, &scenes, (size, small), n, ShellDraws::Separate)?;
+        renderer.shell_draws = ShellDraws::Instanced;
+        print_shell_rows(&instanced, &separate, size, small);
+    }
+    Ok(())
+}
+
+/// One row per material: its default variant's frame, less the empty frame, against the
+/// Standard's.
+fn print_material_frames(empty: Duration, rows: &[(String, String, Duration, weft_runtime::DrawStats)]) {
     let standard = rows.iter().find(|r| r.0 == "standard").map(|r| r.2.saturating_sub(empty));
     println!("\n| material | default variant | frame | frame - empty | shading / Standard's | draws | instances |");
     println!("|---|---|---|---|---|---|---|");
     println!("| (empty frame) | | {:.2} ms | | | 0 | 0 |", ms(empty));
-    for (name, key, t, stats) in &rows {
+    for (name, key, t, stats) in rows {
         let shading = t.saturating_sub(empty);
         let vs = standard.map(|s| format!("{:.2}", shading.as_secs_f64() / s.as_secs_f64())).unwrap_or_default();
         println!(
@@ -182,60 +199,59 @@ pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
             stats.instances
         );
     }
+}
 
-    // Shells: one instanced draw against one draw per layer, same picture.
-    if let Some(fur) = lib.material_names().into_iter().find(|n| *n == "fur") {
-        let scene = scene_of(fur)?;
-        renderer.shell_draws = ShellDraws::Instanced;
-        let instanced = frame_time(&mut renderer, &lib, &scene, size, n)?;
-        let inst_stats = renderer.stats;
-        renderer.shell_draws = ShellDraws::Separate;
-        let separate = frame_time(&mut renderer, &lib, &scene, size, n)?;
-        let sep_stats = renderer.stats;
-        renderer.shell_draws = ShellDraws::Instanced;
-        // Small frames, where draw overhead rather than shading dominates.
-        let small = 64;
-        let instanced_small = frame_time(&mut renderer, &lib, &scene, small, n)?;
-        renderer.shell_draws = ShellDraws::Separate;
-        let separate_small = frame_time(&mut renderer, &lib, &scene, small, n)?;
-        // And a 12-triangle cube at 64x64: almost no vertex or pixel work, draw overhead only.
-        let mut cube = Scene::new(Camera::perspective_default());
-        cube.add(Arc::new(Mesh::cube()), lib.instance(fur).map_err(runtime)?);
-        renderer.shell_draws = ShellDraws::Instanced;
-        let (instanced_cube, instanced_rec) = frame_and_record(&mut renderer, &lib, &cube, small, n.max(20))?;
-        renderer.shell_draws = ShellDraws::Separate;
-        let (separate_cube, separate_rec) = frame_and_record(&mut renderer, &lib, &cube, small, n.max(20))?;
-        renderer.shell_draws = ShellDraws::Instanced;
+/// Fur's frames with one way of drawing its shells.
+struct ShellRow {
+    sphere: Duration,
+    sphere_small: Duration,
+    cube_small: Duration,
+    /// CPU time recording the cube's frame.
+    recording: Duration,
+    /// The draws of the sphere's frame.
+    stats: weft_runtime::DrawStats,
+}
+
+/// Fur on the sphere at `size` and `small`, and on the cube at `small`, its shells drawn as
+/// `draws` says.
+fn shell_row(
+    renderer: &mut Renderer,
+    lib: &Library,
+    (sphere, cube): &(Scene, Scene),
+    (size, small): (u32, u32),
+    n: u32,
+    draws: ShellDraws,
+) -> Result<ShellRow, Failure> {
+    renderer.shell_draws = draws;
+    let sphere_time = frame_time(renderer, lib, sphere, size, n)?;
+    let stats = renderer.stats;
+    let sphere_small = frame_time(renderer, lib, sphere, small, n)?;
+    let (cube_small, recording) = frame_and_record(renderer, lib, cube, small, n.max(20))?;
+    Ok(ShellRow { sphere: sphere_time, sphere_small, cube_small, recording, stats })
+}
+
+fn print_shell_rows(instanced: &ShellRow, separate: &ShellRow, size: u32, small: u32) {
+    println!(
+        "\n| fur shells | sphere {size}x{size} | sphere {small}x{small} | cube {small}x{small} | CPU recording | draws | instances |"
+    );
+    println!("|---|---|---|---|---|---|---|");
+    for (what, row) in [("one instanced draw", instanced), ("one draw per layer", separate)] {
         println!(
-            "\n| fur shells | sphere {size}x{size} | sphere {small}x{small} | cube {small}x{small} | CPU recording | draws | instances |"
-        );
-        println!("|---|---|---|---|---|---|---|");
-        println!(
-            "| one instanced draw | {:.2} ms | {:.2} ms | {:.3} ms | {:.1} us | {} | {} |",
-            ms(instanced),
-            ms(instanced_small),
-            ms(instanced_cube),
-            instanced_rec.as_secs_f64() * 1e6,
-            inst_stats.draw_calls,
-            inst_stats.instances
-        );
-        println!(
-            "| one draw per layer | {:.2} ms | {:.2} ms | {:.3} ms | {:.1} us | {} | {} |",
-            ms(separate),
-            ms(separate_small),
-            ms(separate_cube),
-            separate_rec.as_secs_f64() * 1e6,
-            sep_stats.draw_calls,
-            sep_stats.instances
-        );
-        let ratio = |a: Duration, b: Duration| a.as_secs_f64() / b.as_secs_f64();
-        println!(
-            "| separate / instanced (goal >= 1.5) | {:.2} | {:.2} | {:.2} | {:.2} | | |",
-            ratio(separate, instanced),
-            ratio(separate_small, instanced_small),
-            ratio(separate_cube, instanced_cube),
-            ratio(separate_rec, instanced_rec)
+            "| {what} | {:.2} ms | {:.2} ms | {:.3} ms | {:.1} us | {} | {} |",
+            ms(row.sphere),
+            ms(row.sphere_small),
+            ms(row.cube_small),
+            row.recording.as_secs_f64() * 1e6,
+            row.stats.draw_calls,
+            row.stats.instances
         );
     }
-    Ok(())
+    let ratio = |a: Duration, b: Duration| a.as_secs_f64() / b.as_secs_f64();
+    println!(
+        "| separate / instanced (goal >= 1.5) | {:.2} | {:.2} | {:.2} | {:.2} | | |",
+        ratio(separate.sphere, instanced.sphere),
+        ratio(separate.sphere_small, instanced.sphere_small),
+        ratio(separate.cube_small, instanced.cube_small),
+        ratio(separate.recording, instanced.recording)
+    );
 }
