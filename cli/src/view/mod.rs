@@ -93,16 +93,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         Some(path) => Environment::from_file(path).map_err(|e| user(e.to_string()))?,
         None => Environment::sky(),
     };
-    let mut instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
-    let mut touched = HashSet::new();
-    let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
-    instance.set_features(&pairs).map_err(|e| user(e.to_string()))?;
-    touched.extend(features.iter().map(|(k, _)| k.clone()));
-    for p in &args.set {
-        let (k, v) = split(p, "--set")?;
-        instance.set_text(&k, &v).map_err(|e| user(e.to_string()))?;
-        touched.insert(k);
-    }
+    let (instance, touched) = initial_instance(&loaded, &features, &args.set)?;
     // One GPU for the whole process; the renderer borrows it for as long as the window lives.
     let gpu: &'static Gpu = Box::leak(Box::new(Gpu::new().map_err(|e| user(e.to_string()))?));
     let mut renderer = Renderer::new(gpu).map_err(|e| user(e.to_string()))?;
@@ -118,14 +109,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
             .with_title(format!("weft view — {}", args.material.display())),
         ..Default::default()
     };
-    let plan = args.screenshot.clone().map(|path| Plan {
-        path,
-        frames: args.frames,
-        reloads: args.reloads,
-        deadline: Instant::now() + Duration::from_secs(args.timeout),
-        requested: false,
-        image: Arc::new(Mutex::new(None)),
-    });
+    let plan = screenshot_plan(&args);
     let state_outcome = outcome.clone();
     let material = args.material.clone();
     let mesh_spec = args.mesh.clone();
@@ -158,8 +142,7 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
             sources: None,
         });
     }
-    let outcome = outcome.lock().map(|mut o| o.take()).unwrap_or(None);
-    match outcome {
+    match outcome.lock().map(|mut o| o.take()).unwrap_or(None) {
         Some(Ok(message)) => {
             println!("{message}");
             Ok(())
@@ -167,6 +150,38 @@ pub fn run(args: ViewArgs) -> Result<(), Failure> {
         Some(Err(message)) => Err(user(message)),
         None => Ok(()),
     }
+}
+
+/// The shown material's instance with `--feature`'s and `--set`'s values, and the names
+/// they set (kept across reloads).
+fn initial_instance(
+    loaded: &Loaded,
+    features: &[(String, String)],
+    sets: &[String],
+) -> Result<(MaterialInstance, HashSet<String>), Failure> {
+    let mut instance = loaded.lib.instance(&loaded.name).map_err(|e| user(e.to_string()))?;
+    let mut touched = HashSet::new();
+    let pairs: Vec<(&str, &str)> = features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    instance.set_features(&pairs).map_err(|e| user(e.to_string()))?;
+    touched.extend(features.iter().map(|(k, _)| k.clone()));
+    for p in sets {
+        let (k, v) = split(p, "--set")?;
+        instance.set_text(&k, &v).map_err(|e| user(e.to_string()))?;
+        touched.insert(k);
+    }
+    Ok((instance, touched))
+}
+
+/// `--screenshot`'s plan: the file, the frames and reloads before it, the deadline.
+fn screenshot_plan(args: &ViewArgs) -> Option<Plan> {
+    args.screenshot.clone().map(|path| Plan {
+        path,
+        frames: args.frames,
+        reloads: args.reloads,
+        deadline: Instant::now() + Duration::from_secs(args.timeout),
+        requested: false,
+        image: Arc::new(Mutex::new(None)),
+    })
 }
 
 /// What a background compile was for.
