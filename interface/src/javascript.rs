@@ -14,42 +14,61 @@ pub fn abi_module() -> String {
          // The test command regenerates it and fails on any difference; WEFT_BLESS=1 rewrites it.\n\
          // What each value means: docs/manifest.md.\n\n",
     );
-    let mut constant = |name: &str, value: String, doc: &str| {
-        let _ = writeln!(js, "/** {doc} */\nexport const {name} = {value};");
-    };
-    constant("FORMAT_VERSION", FORMAT_VERSION.to_string(), "The manifest format the contract describes.");
+    push_numbers(&mut js);
+    push_tables(&mut js);
+    push_enumerations(&mut js);
+    js
+}
+
+/// One exported constant with its doc comment.
+fn constant(js: &mut String, name: &str, value: String, doc: &str) {
+    let _ = writeln!(js, "/** {doc} */\nexport const {name} = {value};");
+}
+
+/// The contract's numbers: format, bind groups and bindings, units, strides, prefixes.
+fn push_numbers(js: &mut String) {
+    constant(js, "FORMAT_VERSION", FORMAT_VERSION.to_string(), "The manifest format the contract describes.");
     constant(
+        js,
         "FILE_HASH_DIGITS",
         FILE_HASH_DIGITS.to_string(),
         "Hex digits of SHA-256 in a content-addressed file name.",
     );
-    constant("GROUP_FRAME", GROUP_FRAME.to_string(), "Bind group of the frame uniforms and the environment.");
-    constant("GROUP_MATERIAL", GROUP_MATERIAL.to_string(), "Bind group of the material's block and textures.");
-    constant("GROUP_DRAW", GROUP_DRAW.to_string(), "Bind group of the draw uniforms.");
-    constant("UNIFORM_BINDING", UNIFORM_BINDING.to_string(), "Binding of the uniform block in each group.");
-    constant("ENVIRONMENT_BINDING", ENVIRONMENT_BINDING.to_string(), "Binding of the environment map in group 0.");
+    constant(js, "GROUP_FRAME", GROUP_FRAME.to_string(), "Bind group of the frame uniforms and the environment.");
+    constant(js, "GROUP_MATERIAL", GROUP_MATERIAL.to_string(), "Bind group of the material's block and textures.");
+    constant(js, "GROUP_DRAW", GROUP_DRAW.to_string(), "Bind group of the draw uniforms.");
+    constant(js, "UNIFORM_BINDING", UNIFORM_BINDING.to_string(), "Binding of the uniform block in each group.");
+    constant(js, "ENVIRONMENT_BINDING", ENVIRONMENT_BINDING.to_string(), "Binding of the environment map in group 0.");
     constant(
+        js,
         "ENVIRONMENT_SAMPLER_BINDING",
         ENVIRONMENT_SAMPLER_BINDING.to_string(),
         "Binding of the environment map's sampler in group 0.",
     );
-    constant("ENVIRONMENT_UNIT", ENVIRONMENT_UNIT.to_string(), "GL texture unit of the environment map.");
-    constant("VERTEX_STRIDE", VERTEX_STRIDE.to_string(), "Bytes per interleaved vertex.");
+    constant(js, "ENVIRONMENT_UNIT", ENVIRONMENT_UNIT.to_string(), "GL texture unit of the environment map.");
+    constant(js, "VERTEX_STRIDE", VERTEX_STRIDE.to_string(), "Bytes per interleaved vertex.");
     constant(
+        js,
         "ANTI_ALIASING_GROUP",
         format!("{ANTI_ALIASING_GROUP:?}"),
         "UI group of the params that scale shader-side anti-aliasing (0: unfiltered).",
     );
     constant(
+        js,
         "QUEUE_OPAQUE_MAX",
         QUEUE_OPAQUE_MAX.to_string(),
         "Queues above this draw back to front, the others front to back.",
     );
     constant(
+        js,
         "FEATURE_MEMBER_PREFIX",
         json(&feature_member("")),
         "A dynamic feature's block member is this + its name.",
     );
+}
+
+/// The contract's tables: vertex attributes, resources, GL constants, sampler states.
+fn push_tables(js: &mut String) {
     let attributes: Vec<String> = VERTEX_ATTRIBUTES
         .iter()
         .map(|(name, location, format, offset, _)| {
@@ -62,37 +81,47 @@ pub fn abi_module() -> String {
         })
         .collect();
     constant(
+        js,
         "VERTEX_ATTRIBUTES",
         format!("Object.freeze([\n  {},\n])", attributes.join(",\n  ")),
         "The vertex attributes in buffer order.",
     );
-    constant("RESOURCES", list(resource::ALL.iter().copied()), "The engine resources' names.");
+    constant(js, "RESOURCES", list(resource::ALL.iter().copied()), "The engine resources' names.");
     constant(
+        js,
         "BLOCK_RESOURCES",
         list([resource::FRAME, resource::MATERIAL, resource::DRAW].into_iter()),
         "Resources that are uniform blocks (GL: block binding point = group).",
     );
     constant(
+        js,
         "GL_BLEND_FACTOR",
         table(BlendFactor::VALUES.iter().map(|f| (f.name(), gl_constant(f.gl())))),
         "Blend factors (the manifest's WebGPU names) to their GL constants.",
     );
     constant(
+        js,
         "GL_BLEND_EQUATION",
         table(BlendOp::VALUES.iter().map(|o| (o.name(), gl_constant(o.gl())))),
         "Blend operations to their GL equations.",
     );
     constant(
+        js,
         "GL_ADDRESS_MODE",
         table(AddressMode::VALUES.iter().map(|m| (m.name(), gl_constant(address_gl(*m))))),
         "Sampler address modes to GL wrap modes.",
     );
     constant(
+        js,
         "SAMPLER_MATERIAL_TEXTURE",
         sampler_js(&SamplerState::MATERIAL_TEXTURE),
         "The sampler state of every material texture.",
     );
-    constant("SAMPLER_ENVIRONMENT", sampler_js(&SamplerState::ENVIRONMENT), "The environment map's sampler state.");
+    constant(js, "SAMPLER_ENVIRONMENT", sampler_js(&SamplerState::ENVIRONMENT), "The environment map's sampler state.");
+}
+
+/// Every value of each enumeration.
+fn push_enumerations(js: &mut String) {
     js.push_str("\n// Every value of each enumeration, in the manifest's spelling.\n");
     let mut values = |name: &str, names: Vec<&'static str>| {
         let _ = writeln!(js, "export const {name} = {};", list(names.into_iter()));
@@ -108,7 +137,6 @@ pub fn abi_module() -> String {
     values("FEATURE_MODES", FeatureMode::VALUES.iter().map(|v| v.name()).collect());
     values("PARAM_TYPES", ParamType::ALL.iter().map(|(n, _)| *n).collect());
     values("INJECTED_VALUES", InjectedValue::VALUES.iter().map(|v| v.name()).collect());
-    js
 }
 
 fn json(s: &str) -> String {
