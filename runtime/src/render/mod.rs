@@ -271,52 +271,6 @@ impl<'g> Renderer<'g> {
         Ok(t)
     }
 
-    /// The pipeline of a variant's pass: from the cache, or created. On the render path
-    /// (`on_render_path`) the draw is recorded in the usage list and a creation is counted.
-    pub(crate) fn pipeline_of(
-        &self,
-        lib: &Library,
-        info: &MaterialInfo,
-        variant: &VariantInfo,
-        pass_index: usize,
-        on_render_path: bool,
-    ) -> Result<Arc<wgpu::RenderPipeline>> {
-        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source, self.samples);
-        {
-            let mut cache = self.cache(lib)?;
-            if on_render_path {
-                cache.used.insert((info.name.clone(), variant.key.clone(), pass_index));
-            }
-            if let Some(p) = cache.pipelines.get(&key) {
-                return Ok(p.clone());
-            }
-        }
-        let material_layout = self.material_layout(lib, info)?;
-        let module = self.shader_module(lib, info, variant)?;
-        let pass = info
-            .passes_of(variant)
-            .get(pass_index)
-            .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
-        let label = format!("{} / {}", info.name, variant.key);
-        let pipeline = self
-            .gpu
-            .scoped(&format!("creating the pipeline of {label}"), || {
-                self.create_pipeline(lib, &module, &material_layout, pass, &variant.key)
-            })
-            .and_then(|p| p)
-            .map_err(|e| match e {
-                Error::Gpu { message, .. } => {
-                    Error::BadShader { path: format!("{} / {} (pipeline)", info.name, variant.key), message }
-                }
-                other => other,
-            })?;
-        let pipeline = Arc::new(pipeline);
-        let mut cache = self.cache(lib)?;
-        cache.created += 1;
-        cache.created_on_render_path += usize::from(on_render_path);
-        Ok(cache.pipelines.entry(key).or_insert(pipeline).clone())
-    }
-
     fn frame_bytes(&self, lib: &Library, scene: &Scene, aspect: f32) -> Result<Vec<u8>> {
         let info = struct_info(lib, "FrameUniforms")?;
         let light = struct_info(lib, "PointLight")?;

@@ -199,6 +199,52 @@ impl<'g> Renderer<'g> {
         Ok(layout)
     }
 
+    /// The pipeline of a variant's pass: from the cache, or created. On the render path
+    /// (`on_render_path`) the draw is recorded in the usage list and a creation is counted.
+    pub(crate) fn pipeline_of(
+        &self,
+        lib: &Library,
+        info: &MaterialInfo,
+        variant: &VariantInfo,
+        pass_index: usize,
+        on_render_path: bool,
+    ) -> Result<Arc<wgpu::RenderPipeline>> {
+        let key = (info.name.clone(), variant.key.clone(), pass_index, COLOR_FORMAT, self.shader_source, self.samples);
+        {
+            let mut cache = self.cache(lib)?;
+            if on_render_path {
+                cache.used.insert((info.name.clone(), variant.key.clone(), pass_index));
+            }
+            if let Some(p) = cache.pipelines.get(&key) {
+                return Ok(p.clone());
+            }
+        }
+        let material_layout = self.material_layout(lib, info)?;
+        let module = self.shader_module(lib, info, variant)?;
+        let pass = info
+            .passes_of(variant)
+            .get(pass_index)
+            .ok_or_else(|| Error::Invalid(format!("variant has no pass {pass_index}")))?;
+        let label = format!("{} / {}", info.name, variant.key);
+        let pipeline = self
+            .gpu
+            .scoped(&format!("creating the pipeline of {label}"), || {
+                self.create_pipeline(lib, &module, &material_layout, pass, &variant.key)
+            })
+            .and_then(|p| p)
+            .map_err(|e| match e {
+                Error::Gpu { message, .. } => {
+                    Error::BadShader { path: format!("{} / {} (pipeline)", info.name, variant.key), message }
+                }
+                other => other,
+            })?;
+        let pipeline = Arc::new(pipeline);
+        let mut cache = self.cache(lib)?;
+        cache.created += 1;
+        cache.created_on_render_path += usize::from(on_render_path);
+        Ok(cache.pipelines.entry(key).or_insert(pipeline).clone())
+    }
+
     /// The pipeline of (material, current variant, pass) for the HDR target, created now if
     /// no [`Renderer::prewarm`] made it: counted in [`PipelineCache::created_on_render_path`].
     pub fn pipeline(
@@ -213,7 +259,7 @@ impl<'g> Renderer<'g> {
     /// The shader module of `variant` in the renderer's [`ShaderSource`]: from the library's
     /// cache, or read (hash-checked), handed to the device (SPIR-V as it is where the device
     /// allows), and cached.
-    pub(super) fn shader_module(
+    fn shader_module(
         &self,
         lib: &Library,
         info: &MaterialInfo,
@@ -302,7 +348,7 @@ impl<'g> Renderer<'g> {
 
     /// The render pipeline of one pass: the engine's bind groups with the material's, the
     /// vertex layout, the pass's cull, depth and blend state, the renderer's sample count.
-    pub(super) fn create_pipeline(
+    fn create_pipeline(
         &self,
         lib: &Library,
         module: &wgpu::ShaderModule,
