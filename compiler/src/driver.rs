@@ -120,8 +120,9 @@ pub struct CompiledMaterial {
 pub const COMPILER_FINGERPRINT: &str = env!("WEFT_COMPILER_FINGERPRINT");
 
 /// SHA-256 over everything a material's outputs depend on: the compiler, the options that
-/// change outputs, the material file's name and the text of every file in its `extends` chain (the built-in
-/// prelude and Standard library are part of the compiler's fingerprint). Equal fingerprints
+/// change outputs, the material file's name, the text of every file in its `extends` chain and the
+/// name and text of every module it imports (the built-in prelude, Standard library and `weft:`
+/// modules are part of the compiler's fingerprint too). Equal fingerprints
 /// mean byte-identical outputs.
 pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> String {
     let mut h = hash::Fields::default();
@@ -146,6 +147,11 @@ pub fn fingerprint(fe: &Frontend, sources: &SourceMap, options: &Options) -> Str
     }
     field(fe.material.path.file_name().map(|n| n.to_string_lossy().to_string()).unwrap_or_default().as_bytes());
     for &f in &fe.material.files {
+        field(sources.text(f).as_bytes());
+    }
+    // Every module it imports, directly or not: an edited module rebuilds its importers.
+    for &f in &fe.program.module_files {
+        field(sources.name(f).as_bytes());
         field(sources.text(f).as_bytes());
     }
     h.finish()

@@ -589,9 +589,9 @@ fn surface(s: inout Surface) {
         let off = specialised(&fe, "glow=off");
         let glow_only = fe.program.function("glow_only").expect("declared");
         assert!(off.function(glow_only).is_none(), "only the dead arm calls it");
-        let pow5 = fe.program.function("pow5").expect("the Standard's");
+        let schlick = fe.program.function("fresnel_schlick").expect("the Standard's");
         assert!(
-            matches!(off.functions[pow5], Some(SpecializedFn::Unchanged(_))),
+            matches!(off.functions[schlick], Some(SpecializedFn::Unchanged(_))),
             "nothing to fold: borrowed, not copied"
         );
         assert!(!off.order.contains(&glow_only));

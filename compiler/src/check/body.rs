@@ -386,9 +386,22 @@ impl<'m> Checker<'m> {
         }
     }
 
+    /// Reports a feature test in a module's code (features are a material's); true if it was one.
+    fn feature_in_module(&mut self, span: Span) -> bool {
+        let Some(module) = self.in_module() else { return false };
+        let d = Diagnostic::error(Code::ModuleContent, format!("module `{module}` tests a feature"))
+            .at(span, "features are a material's; a module cannot see them")
+            .note("help: test the feature in the material's code and call the module function each arm needs");
+        self.err(d);
+        true
+    }
+
     /// `feature.NAME` alone: a toggle's test (`on`); any other feature must be compared.
     fn toggle_test(&mut self, id: &ast::Ident, span: Span) -> Expr {
         let mk = |kind, ty| Expr { kind, ty, span };
+        if self.feature_in_module(span) {
+            return mk(ExprKind::Literal(Literal::Bool(false)), Ty::Error);
+        }
         match self.m.feature(&id.name) {
             Some(fi) if self.m.features[fi].toggle => mk(ExprKind::FeatureIs { feature: fi, values: 1 << 1 }, Ty::BOOL),
             Some(_) => {
@@ -472,6 +485,9 @@ impl<'m> Checker<'m> {
 
     pub(super) fn feature_test(&mut self, f: &ast::Ident, negate: bool, value: &ast::Expr, span: Span) -> Expr {
         let err = |ty| Expr { kind: ExprKind::Literal(Literal::Bool(false)), ty, span };
+        if self.feature_in_module(span) {
+            return err(Ty::Error);
+        }
         let Some(fi) = self.m.feature(&f.name) else {
             let d = Diagnostic::error(Code::UnknownFeature, format!("unknown feature `{}`", f.name))
                 .at(f.span, "not declared under [features]");
@@ -511,7 +527,7 @@ impl<'m> Checker<'m> {
                 ScopeRef::Arg(i, ty) => mk(ExprKind::Arg(i), ty),
             };
         }
-        if let Some((v, _)) = self.consts.get(n) {
+        if let Some((v, _)) = self.consts.get(&self.key(n)) {
             let ty = match v {
                 Literal::F32(_) => Ty::F32,
                 Literal::I32(_) => Ty::I32,
@@ -520,10 +536,29 @@ impl<'m> Checker<'m> {
             };
             return mk(ExprKind::Literal(*v), ty);
         }
-        if let Some(pi) = self.m.param(n) {
+        if self.silenced(n) {
+            return mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error);
+        }
+        if let Some(d) = self.unknown_qualifier(n, span) {
+            self.err(d);
+            return mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error);
+        }
+        if let Some(module) = self.in_module() {
+            if self.m.param(n).is_some() || self.m.texture(n).is_some() {
+                let d = Diagnostic::error(
+                    Code::ModuleContent,
+                    format!("module `{module}` reads `{n}`, a material's param or texture"),
+                )
+                .at(span, "a module sees only its own names, its imports and the prelude")
+                .note(format!("help: take `{n}` as an argument, and pass it from the material's code"));
+                self.err(d);
+                return mk(ExprKind::Literal(Literal::F32(0.0)), Ty::Error);
+            }
+        }
+        if let Some(pi) = self.m.param(n).filter(|_| self.in_module().is_none()) {
             return mk(ExprKind::Param(pi), Ty::of_param(self.m.params[pi].ty));
         }
-        if let Some(ti) = self.m.texture(n) {
+        if let Some(ti) = self.m.texture(n).filter(|_| self.in_module().is_none()) {
             let ty = match self.m.textures[ti].dim {
                 TextureDimension::D2 => Ty::Texture2d,
                 TextureDimension::Cube => Ty::TextureCube,
@@ -533,7 +568,7 @@ impl<'m> Checker<'m> {
         if let Some(g) = EngineGlobal::named(n) {
             match g.struct_name() {
                 Some(sname) => {
-                    if let Some(id) = self.structs.iter().position(|s| s.name == sname) {
+                    if let Some(&id) = self.struct_index.get(sname) {
                         return mk(ExprKind::Engine(g), Ty::Struct(id));
                     }
                 }
@@ -541,9 +576,11 @@ impl<'m> Checker<'m> {
             }
         }
         let mut known: Vec<String> = scope.visible_names();
-        known.extend(self.consts.keys().cloned());
-        known.extend(self.m.params.iter().map(|p| p.name.clone()));
-        known.extend(self.m.textures.iter().map(|t| t.name.clone()));
+        known.extend(self.visible_names().into_iter().filter(|n| self.consts.contains_key(&self.key(n))));
+        if self.in_module().is_none() {
+            known.extend(self.m.params.iter().map(|p| p.name.clone()));
+            known.extend(self.m.textures.iter().map(|t| t.name.clone()));
+        }
         let d = Diagnostic::error(Code::UnknownName, format!("unknown name `{n}`"))
             .at(span, "not a local, parameter, texture or constant");
         let d = match crate::diag::did_you_mean(n, known.iter().map(String::as_str)) {
@@ -764,18 +801,28 @@ impl<'m> Checker<'m> {
                 }
             };
         }
-        if let Some(id) = self.structs.iter().position(|s| s.name == name) {
+        let key = self.key(name);
+        if let Some(&id) = self.struct_index.get(&key) {
             return builtins::construct(self, Ty::Struct(id), targs, span, callee.span);
         }
-        if let Some(&fi) = self.fn_index.get(name) {
+        if let Some(&fi) = self.fn_index.get(&key) {
             return self.user_call(fi, callee, targs, span, scope);
+        }
+        if self.silenced(name) {
+            return Expr { kind: ExprKind::Construct(targs), ty: Ty::Error, span };
+        }
+        if let Some(d) = self.unknown_qualifier(name, callee.span) {
+            self.err(d);
+            return Expr { kind: ExprKind::Construct(targs), ty: Ty::Error, span };
         }
         if builtins::is_builtin(name) {
             let e = builtins::call(self, name, generics, targs, span, callee.span);
             note_stage_rules(&e, span, scope);
             return e;
         }
-        let mut known: Vec<&str> = self.fn_index.keys().map(String::as_str).collect();
+        let visible: Vec<String> =
+            self.visible_names().into_iter().filter(|n| self.fn_index.contains_key(&self.key(n))).collect();
+        let mut known: Vec<&str> = visible.iter().map(String::as_str).collect();
         known.extend(builtins::SIGNATURES.iter().map(|s| s.name as &str));
         let d = Diagnostic::error(Code::UnknownFunction, format!("unknown function `{name}`"))
             .at(callee.span, "not a function, builtin or type");

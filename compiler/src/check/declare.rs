@@ -4,20 +4,24 @@
 use super::*;
 
 impl<'m> Checker<'m> {
-    pub(super) fn declare(&mut self, items: &[&'m ast::Item]) {
-        // Structs and consts in order; then function signatures.
-        for item in items.iter().copied() {
+    /// Declares `items`, each in its namespace: structs and consts in order, then function
+    /// signatures (a signature may name a struct declared after it).
+    pub(super) fn declare(&mut self, items: &[(names::Ns, &'m ast::Item)]) {
+        for &(ns, item) in items {
+            self.ns = ns;
             match item {
                 ast::Item::Struct(s) => self.declare_struct(s),
                 ast::Item::Const(c) => self.declare_const(c),
-                ast::Item::Fn(_) => {}
+                ast::Item::Fn(_) | ast::Item::Import(_) => {}
             }
         }
-        for item in items.iter().copied() {
+        for &(ns, item) in items {
             if let ast::Item::Fn(f) = item {
+                self.ns = ns;
                 self.declare_fn(f);
             }
         }
+        self.ns = names::Ns::Material;
     }
 
     /// A `VertexInput` field must be one the engine provides: a vertex attribute of the
@@ -64,7 +68,13 @@ impl<'m> Checker<'m> {
 
     pub(super) fn declare_struct(&mut self, s: &ast::StructDecl) {
         let name = &s.name.name;
-        if let Some(prev) = self.struct_spans.get(name).copied() {
+        match self.import_clash(&s.name, &s.origin.material) {
+            names::Clash::DefinedTwice => return,
+            names::Clash::Overrides(_) => self.drop_import(&s.name.name),
+            names::Clash::None => {}
+        }
+        let key = self.key(name);
+        if let Some(prev) = self.struct_spans.get(&key).copied() {
             self.err(
                 Diagnostic::error(Code::DefinedTwice, format!("struct `{name}` is defined twice"))
                     .at(s.name.span, "redefined here")
@@ -115,13 +125,21 @@ impl<'m> Checker<'m> {
                     .at(s.name.span, format!("more than {MAX_STRUCT_NESTING} levels of structs and arrays")),
             );
         }
-        self.struct_spans.insert(name.clone(), s.name.span);
+        self.struct_spans.insert(key.clone(), s.name.span);
+        self.struct_index.insert(key, self.structs.len());
         self.struct_depths.push(depth);
-        self.structs.push(StructDef { name: name.clone(), fields, span: s.span });
+        let module = self.in_module().is_some();
+        self.structs.push(StructDef { name: name.clone(), fields, span: s.span, module });
     }
 
     pub(super) fn declare_const(&mut self, c: &ast::ConstDecl) {
-        if let Some((_, prev)) = self.consts.get(&c.name.name) {
+        match self.import_clash(&c.name, &c.origin.material) {
+            names::Clash::DefinedTwice => return,
+            names::Clash::Overrides(_) => self.drop_import(&c.name.name),
+            names::Clash::None => {}
+        }
+        let key = self.key(&c.name.name);
+        if let Some((_, prev)) = self.consts.get(&key) {
             let prev = *prev;
             self.err(
                 Diagnostic::error(Code::DefinedTwice, format!("constant `{}` is defined twice", c.name.name))
@@ -140,7 +158,7 @@ impl<'m> Checker<'m> {
         }
         match const_eval(&e) {
             Some(v) => {
-                self.consts.insert(c.name.name.clone(), (v, c.name.span));
+                self.consts.insert(key, (v, c.name.span));
             }
             None if e.ty.is_error() => {}
             None => self.err(
@@ -159,6 +177,25 @@ impl<'m> Checker<'m> {
             );
             return;
         }
+        if let Some(module) = self.in_module() {
+            if names::MATERIAL_ONLY_FUNCTIONS.contains(&name.as_str()) {
+                let d = Diagnostic::error(
+                    Code::ModuleContent,
+                    format!("module `{module}` defines `{name}`, a material's hook"),
+                )
+                .at(f.name.span, "hooks and stage functions belong to a material")
+                .note(format!(
+                    "help: rename it (a material's `{name}` can call it), or move it into the material's `[code]`"
+                ));
+                self.err(d);
+                return;
+            }
+        }
+        let overridden = match self.import_clash(&f.name, &f.origin.material) {
+            names::Clash::DefinedTwice => return,
+            names::Clash::Overrides(k) => Some(k),
+            names::Clash::None => None,
+        };
         let params: Vec<FnParam> = f
             .params
             .iter()
@@ -192,8 +229,19 @@ impl<'m> Checker<'m> {
             span: f.span,
             origin: f.origin.clone(),
         };
-        let entry = FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default() };
-        let idx = match self.fn_index.get(&name).copied() {
+        let entry = FnEntry { func, decl_span: f.name.span, calls: Vec::new(), flow: Flow::default(), ns: self.ns };
+        // A child's definition of a name its parent imported overrides the module's function
+        // in the material's namespace: the signature must match as for any override.
+        if let Some(k) = overridden {
+            if let Some(i) = self.fn_index.get(&k).copied() {
+                if !self.may_override(i, f, &entry.func) {
+                    return;
+                }
+            }
+            self.drop_import(&name);
+        }
+        let key = self.key(&name);
+        let idx = match self.fn_index.get(&key).copied() {
             Some(i) => {
                 if !self.may_override(i, f, &entry.func) {
                     return;
@@ -203,7 +251,7 @@ impl<'m> Checker<'m> {
             }
             None => {
                 self.fns.push(entry);
-                self.fn_index.insert(name, self.fns.len() - 1);
+                self.fn_index.insert(key, self.fns.len() - 1);
                 self.fns.len() - 1
             }
         };

@@ -8,6 +8,8 @@ pub(crate) mod builtins;
 mod consts;
 mod declare;
 mod flow;
+pub mod modules;
+mod names;
 mod scope;
 pub mod typed;
 mod types;
@@ -60,37 +62,56 @@ pub fn check_partial(
 ) -> (Program, Vec<Diagnostic>) {
     let prelude_file = sources.find("weft:prelude").unwrap_or_else(|| sources.add("weft:prelude", PRELUDE));
     let prelude_base = sources.base(prelude_file);
-    // Parse: the prelude, then every chunk in chain order (parents first).
+    // Parse: the prelude, then every chunk in chain order (parents first), then the modules
+    // they import.
     let mut parse_diags = Vec::new();
-    let mut chunks: Vec<std::sync::Arc<Vec<ast::Item>>> = Vec::new();
     let prelude_origin = ast::Origin { material: "weft".into(), hook: "prelude".into() };
-    let mut parse = |text: &str, base: u32, origin: &ast::Origin| match cache.parse(text, base, origin) {
-        Ok(items) => chunks.push(items),
-        Err(d) => parse_diags.push(d),
+    let prelude = match cache.parse(PRELUDE, prelude_base, &prelude_origin) {
+        Ok(items) => Some(items),
+        Err(d) => {
+            parse_diags.push(d);
+            None
+        }
     };
-    parse(PRELUDE, prelude_base, &prelude_origin);
-    for chunk in &material.code {
-        let origin = ast::Origin { material: chunk.material.clone(), hook: chunk.hook.clone() };
-        parse(&chunk.text, chunk.base, &origin);
+    let chunks: Vec<Option<std::sync::Arc<Vec<ast::Item>>>> = material
+        .code
+        .iter()
+        .map(|chunk| {
+            let origin = ast::Origin { material: chunk.material.clone(), hook: chunk.hook.clone() };
+            cache.parse(&chunk.text, chunk.base, &origin).map_err(|d| parse_diags.push(d)).ok()
+        })
+        .collect();
+    let modules = modules::resolve(material, &chunks, sources, cache, &mut parse_diags);
+    let mut items: Vec<(names::Ns, &ast::Item)> = Vec::new();
+    items.extend(prelude.iter().flat_map(|c| c.iter()).map(|i| (names::Ns::Material, i)));
+    for (i, m) in modules.list.iter().enumerate() {
+        items.extend(m.items.iter().map(|it| (names::Ns::Module(i), it)));
     }
-    let items: Vec<&ast::Item> = chunks.iter().flat_map(|c| c.iter()).collect();
+    items.extend(chunks.iter().flatten().flat_map(|c| c.iter()).map(|i| (names::Ns::Material, i)));
     let mut cx = Checker {
         m: material,
         diags: parse_diags,
         structs: Vec::new(),
         struct_spans: HashMap::default(),
+        struct_index: HashMap::default(),
         struct_depths: Vec::new(),
         consts: HashMap::default(),
         fns: Vec::new(),
         fn_index: HashMap::default(),
         pending: Vec::new(),
+        names: names::Names::default(),
+        ns: names::Ns::Material,
     };
+    cx.names.prelude = prelude.iter().flat_map(|p| names::item_names(p)).map(str::to_string).collect();
+    cx.import_all(&modules);
     let parse_failed = !cx.diags.is_empty();
     cx.declare(&items);
     let bodies = std::mem::take(&mut cx.pending);
     for (idx, decl) in bodies {
+        cx.ns = cx.fns[idx].ns;
         cx.check_fn(idx, decl);
     }
+    cx.ns = names::Ns::Material;
     cx.check_recursion();
     cx.check_uniformity();
     // A chunk that failed to parse may hold the stage functions: do not pile on.
@@ -98,7 +119,9 @@ pub fn check_partial(
         cx.check_entry(VERTEX_MAIN, "VertexInput", "Varyings", material);
         cx.check_entry(FRAGMENT_MAIN, "Varyings", "vec4<f32>", material);
     }
-    (Program { structs: cx.structs, functions: cx.fns.into_iter().map(|f| f.func).collect() }, cx.diags)
+    let module_files = modules.list.iter().map(|m| m.file).collect();
+    let functions = cx.fns.into_iter().map(|f| f.func).collect();
+    (Program { structs: cx.structs, functions, module_files }, cx.diags)
 }
 
 /// Struct-in-struct (and array) levels allowed: the type walks of the checker, lowering and
@@ -112,6 +135,8 @@ struct FnEntry {
     calls: Vec<(usize, Span)>,
     /// Uniformity facts of the body (see [`Checker::check_uniformity`]).
     flow: Flow,
+    /// The namespace its body is checked in.
+    ns: names::Ns,
 }
 
 /// What the uniformity and stage analysis needs from one function body.
@@ -130,6 +155,8 @@ struct Checker<'m> {
     diags: Vec<Diagnostic>,
     structs: Vec<StructDef>,
     struct_spans: HashMap<String, Span>,
+    /// Structs by table key (see [`names`]).
+    struct_index: HashMap<String, usize>,
     /// How deeply each struct nests (a struct of scalars is 1), by struct id: every walk
     /// over types recurses that deep, so it is limited ([`MAX_STRUCT_NESTING`]).
     struct_depths: Vec<usize>,
@@ -138,6 +165,10 @@ struct Checker<'m> {
     fn_index: HashMap<String, usize>,
     /// Bodies waiting to be checked once every signature is known.
     pending: Vec<(usize, &'m ast::FnDecl)>,
+    /// What each namespace sees.
+    names: names::Names,
+    /// The namespace being declared or checked.
+    ns: names::Ns,
 }
 
 impl<'m> Checker<'m> {

@@ -118,6 +118,8 @@ pub struct StructDef {
     pub name: String,
     pub fields: Vec<(String, Ty)>,
     pub span: Span,
+    /// Declared by a module (not found by [`Program::struct_id`]).
+    pub module: bool,
 }
 
 /// A constant value, folded at check time.
@@ -366,14 +368,19 @@ pub struct Function {
 pub struct Program {
     pub structs: Vec<StructDef>,
     pub functions: Vec<Function>,
+    /// The files of the modules the material imports, directly or through other modules.
+    pub module_files: Vec<crate::diag::FileId>,
 }
 
 impl Program {
+    /// The material's (or the prelude's) function `name`; module functions are not found
+    /// by name, as only their namespace sees them.
     pub fn function(&self, name: &str) -> Option<usize> {
-        self.functions.iter().position(|f| f.name == name)
+        self.functions.iter().position(|f| f.name == name && !super::names::from_module(&f.origin))
     }
+    /// The material's (or the prelude's) struct `name`.
     pub fn struct_id(&self, name: &str) -> Option<StructId> {
-        self.structs.iter().position(|s| s.name == name)
+        self.structs.iter().position(|s| s.name == name && !s.module)
     }
 }
 

@@ -77,7 +77,7 @@ impl<'m> Checker<'m> {
         if let Some(r) = self.builtin_type(&t.name.name, &t.args) {
             return r;
         }
-        match self.structs.iter().position(|s| s.name == t.name.name) {
+        match self.struct_index.get(&self.key(&t.name.name)).copied() {
             Some(id) if t.args.is_empty() => Ok(Ty::Struct(id)),
             Some(_) => Err(format!("struct `{}` takes no type arguments", t.name.name)),
             None => Err(format!("unknown type `{}`", t.name.name)),
@@ -91,8 +91,15 @@ impl<'m> Checker<'m> {
                 let known: Vec<String> = ["f32", "i32", "u32", "bool", "vec2", "vec3", "vec4", "mat3x3", "mat4x4"]
                     .iter()
                     .map(|s| s.to_string())
-                    .chain(self.structs.iter().map(|s| s.name.clone()))
+                    .chain(self.visible_names().into_iter().filter(|n| self.struct_index.contains_key(&self.key(n))))
                     .collect();
+                if self.silenced(&t.name.name) {
+                    return Ty::Error;
+                }
+                if let Some(d) = self.unknown_qualifier(&t.name.name, t.name.span) {
+                    self.err(d);
+                    return Ty::Error;
+                }
                 let d = Diagnostic::error(Code::UnknownType, msg).at(t.span, "not a type");
                 let d = suggest(d, &t.name.name, known.iter().map(String::as_str), "type");
                 self.err(d);

@@ -156,6 +156,16 @@ codes! {
         fix: "Use one of the vertex attributes the engine interface provides (docs/manifest.md).";
     VertexInputType = "E0313", "a vertex input has the wrong type",
         fix: "Declare the vertex input with the type the engine provides.";
+    ModuleNotFound = "E0314", "an imported module is not found",
+        fix: "`import weft::NAME` names a module weft ships (`weft show weft:modules` lists them); any other path is a `.weft` file relative to the importing file, `super` for its parent folder: `import lobes::{rim};` reads `lobes.weft` beside it.";
+    ImportCycle = "E0315", "modules import each other in a cycle",
+        fix: "Move what both modules need into a third module that both import.";
+    UnknownImport = "E0316", "an imported name is not in the module",
+        fix: "Import a function, struct or constant the module defines (the note lists them), or correct the spelling.";
+    ModuleContent = "E0317", "a module holds what only a material may",
+        fix: "A module holds functions, structs and constants of its own. Hooks, stage functions, params, textures and feature tests belong to a material: pass the values a module function needs as arguments.";
+    UnknownModule = "E0318", "a qualified name's module is not imported",
+        fix: "Import the module first (`import weft::sheen;` makes `sheen::NAME` available), or import the name itself.";
 
     // Types and calls.
     TypeMismatch = "E0401", "mismatched types",

@@ -34,6 +34,35 @@ pub enum Item {
     Fn(FnDecl),
     Struct(StructDecl),
     Const(ConstDecl),
+    Import(ImportDecl),
+}
+
+/// `import weft::sheen;` or `import weft::sheen::{charlie_d, neubelt_v};`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImportDecl {
+    /// The module's path: `weft` then a shipped module's name, or segments of a path
+    /// relative to the importing file (`super` for its parent folder), the last one a
+    /// `.weft` file's stem.
+    pub path: Vec<Ident>,
+    /// The names brought in; `None` imports the module for qualified use
+    /// (`sheen::charlie_d`), under its last segment.
+    pub names: Option<Vec<Ident>>,
+    pub span: Span,
+}
+
+impl ImportDecl {
+    /// The path as written, `weft::sheen`.
+    pub fn path_text(&self) -> String {
+        self.path.iter().map(|i| i.name.as_str()).collect::<Vec<_>>().join("::")
+    }
+
+    /// The span of the whole path.
+    pub fn path_span(&self) -> Span {
+        match (self.path.first(), self.path.last()) {
+            (Some(a), Some(b)) => Span::new(a.span.start, b.span.end),
+            _ => self.span,
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -49,6 +49,7 @@ pub fn parse(text: &str, base: u32, origin: &Origin) -> Result<Vec<Item>, Diagno
             Rule::fn_decl => items.push(Item::Fn(p.fn_decl(pair)?)),
             Rule::struct_decl => items.push(Item::Struct(p.struct_decl(pair)?)),
             Rule::const_decl => items.push(Item::Const(p.const_decl(pair)?)),
+            Rule::import_decl => items.push(Item::Import(p.import_decl(pair)?)),
             Rule::EOI => {}
             r => return Err(Diagnostic::internal(format!("unexpected rule {r:?}"))),
         }
@@ -280,7 +281,7 @@ fn is_ident_byte(b: u8) -> bool {
 
 fn rule_name(r: &Rule) -> &'static str {
     match r {
-        Rule::ident | Rule::name => "an identifier",
+        Rule::ident | Rule::name | Rule::path | Rule::module_path => "an identifier",
         Rule::expr | Rule::bin_expr | Rule::unary | Rule::postfix => "an expression",
         Rule::ty => "a type",
         Rule::block => "`{`",
@@ -397,6 +398,20 @@ impl P<'_> {
             })
             .collect();
         TypeExpr { name, args, span }
+    }
+
+    fn import_decl(&self, pair: Pair<Rule>) -> R<ImportDecl> {
+        let span = self.span(&pair);
+        let mut path = Vec::new();
+        let mut names = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::module_path => path = p.into_inner().map(|i| self.ident(i)).collect(),
+                Rule::import_names => names = Some(p.into_inner().map(|i| self.ident(i)).collect()),
+                r => return Err(Diagnostic::internal(format!("import: unexpected {r:?}"))),
+            }
+        }
+        Ok(ImportDecl { path, names, span })
     }
 
     fn struct_decl(&self, pair: Pair<Rule>) -> R<StructDecl> {
