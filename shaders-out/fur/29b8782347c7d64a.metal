@@ -1,0 +1,990 @@
+// language: metal2.1
+#include <metal_stdlib>
+#include <simd/simd.h>
+
+using metal::uint;
+
+struct DrawUniforms {
+    metal::float4x4 model;
+    metal::float4x4 normal_matrix;
+    uint shell_count;
+    uint _pad0_;
+    uint _pad1_;
+    uint _pad2_;
+};
+struct Vertex {
+    metal::float3 position;
+    metal::float3 normal;
+    metal::float4 tangent;
+    metal::float2 uv0_;
+    metal::float2 uv1_;
+    float layer;
+    char _pad6[12];
+};
+struct MaterialParams {
+    metal::float4 color;
+    metal::float4 main_tiling;
+    float metallic;
+    float smoothness;
+    float gloss_map_scale;
+    float normal_scale;
+    float occlusion_strength;
+    char _pad7[12];
+    metal::float4 emission_color;
+    float cutoff;
+    float specular_aa;
+    float specular_aa_threshold;
+    char _pad11[4];
+    metal::float4 detail_tiling;
+    float detail_normal_scale;
+    uint detail_uv;
+    float fur_length;
+    float layer_tiling;
+    float strand_filter;
+    float ambient_occlusion;
+    float cutoff_end;
+    float edge_fade;
+    metal::packed_float3 force_direction;
+    float force_scale;
+    float force_map_scale;
+    float height_scale;
+    char _pad24[8];
+    metal::float4 tip_color;
+    float primary_shift;
+    float secondary_shift;
+    float primary_exponent;
+    float secondary_exponent;
+    metal::float4 primary_color;
+    metal::float4 secondary_color;
+};
+struct VertexInput {
+    metal::float3 position;
+    metal::float3 normal;
+    metal::float4 tangent;
+    metal::float2 uv0_;
+    metal::float2 uv1_;
+    uint instance;
+    char _pad6[12];
+};
+struct Varyings {
+    metal::float4 clip_position;
+    metal::float3 world_position;
+    metal::float3 world_normal;
+    metal::float4 world_tangent;
+    metal::float2 uv0_;
+    metal::float2 uv1_;
+    float layer;
+    char _pad7[12];
+};
+struct PointLight {
+    metal::packed_float3 position;
+    float range;
+    metal::packed_float3 color;
+    float _pad;
+};
+struct type_12 {
+    PointLight inner[4];
+};
+struct type_13 {
+    metal::float4 inner[7];
+};
+struct FrameUniforms {
+    metal::float4x4 view_proj;
+    metal::packed_float3 camera_position;
+    float time;
+    metal::packed_float3 camera_direction;
+    uint orthographic;
+    metal::packed_float3 main_light_direction;
+    uint point_light_count;
+    metal::packed_float3 main_light_color;
+    float environment_intensity;
+    metal::packed_float3 ambient;
+    float environment_mips;
+    uint debug_output;
+    uint _pad0_;
+    uint _pad1_;
+    uint _pad2_;
+    type_12 point_lights;
+    type_13 ambient_sh;
+};
+struct Surface {
+    metal::packed_float3 albedo;
+    float alpha;
+    float metallic;
+    float smoothness;
+    float occlusion;
+    char _pad5[4];
+    metal::float3 emission;
+    metal::float3 normal;
+    metal::float3 geometric_normal;
+    metal::float3 tangent;
+    metal::float3 bitangent;
+    metal::float3 view;
+    metal::float3 position;
+    metal::float2 uv;
+    metal::float2 uv0_;
+    metal::float2 uv1_;
+    metal::float2 detail_uv;
+    float layer;
+    char _pad17[12];
+    metal::float4 custom;
+};
+struct Brdf {
+    metal::float3 diffuse_color;
+    metal::packed_float3 specular_color;
+    float one_minus_reflectivity;
+    float perceptual_roughness;
+    float roughness;
+    float nv;
+    char _pad6[4];
+};
+struct Light {
+    metal::float3 direction;
+    metal::float3 color;
+};
+
+float shell_layer(
+    uint instance,
+    constant DrawUniforms& draw
+) {
+    uint _e2 = draw.shell_count;
+    if (_e2 == 0u) {
+        return 0.0;
+    }
+    uint _e12 = draw.shell_count;
+    return static_cast<float>(instance + 1u) / static_cast<float>(_e12);
+}
+
+float shell_height(
+    float top,
+    float count,
+    float b
+) {
+    float lowest = top - (static_cast<float>(as_type<int>(as_type<uint>(5) - as_type<uint>(1))) / count);
+    float peak = 0.5 / metal::max(1.0 - b, 0.001);
+    return metal::clamp(peak, lowest, top);
+}
+
+void vertex_(
+    thread Vertex& v,
+    constant DrawUniforms& draw,
+    constant MaterialParams& material,
+    metal::texture2d<float, metal::access::sample> height_map,
+    metal::sampler height_map_sampler,
+    metal::texture2d<float, metal::access::sample> force_map,
+    metal::sampler force_map_sampler
+) {
+    float len = {};
+    metal::float3 force = {};
+    float h = {};
+    float _e3 = material.fur_length;
+    len = _e3;
+    metal::float2 _e8 = v.uv0_;
+    metal::float4 _e10 = height_map.sample(height_map_sampler, _e8, metal::level(0.0));
+    float _e14 = material.height_scale;
+    float _e16 = len;
+    len = _e16 * (_e10.x * _e14);
+    metal::float3 _e21 = material.force_direction;
+    float _e24 = material.force_scale;
+    force = _e21 * _e24;
+    metal::float2 _e30 = v.uv0_;
+    metal::float4 _e32 = force_map.sample(force_map_sampler, _e30, metal::level(0.0));
+    float _e41 = material.force_map_scale;
+    metal::float3 _e43 = force;
+    force = _e43 + (((_e32.xyz * 2.0) - metal::float3(1.0)) * _e41);
+    metal::float3 n_3 = v.normal;
+    metal::float3 _e48 = force;
+    metal::float3 _e50 = force;
+    metal::float3 target = _e48 + (n_3 * (1.0 - metal::min(metal::length(_e50), 1.0)));
+    float _e60 = v.layer;
+    h = _e60;
+    uint _e63 = draw.shell_count;
+    if (_e63 > 0u) {
+        float _e68 = v.layer;
+        uint _e71 = draw.shell_count;
+        float _e77 = shell_height(_e68, static_cast<float>(_e71 * static_cast<uint>(5)), metal::dot(target, n_3));
+        h = _e77;
+    }
+    float _e80 = h;
+    float _e83 = len;
+    float _e85 = h;
+    metal::float3 _e87 = v.position;
+    v.position = _e87 + ((metal::mix(n_3, target, metal::float3(_e80)) * _e83) * _e85);
+    return;
+}
+
+Varyings vertex_main(
+    VertexInput input_2,
+    constant DrawUniforms& draw,
+    constant MaterialParams& material,
+    metal::texture2d<float, metal::access::sample> height_map,
+    metal::sampler height_map_sampler,
+    metal::texture2d<float, metal::access::sample> force_map,
+    metal::sampler force_map_sampler,
+    constant FrameUniforms& frame
+) {
+    Vertex v_1 = {};
+    Varyings out = {};
+    v_1 = Vertex {};
+    v_1.position = input_2.position;
+    v_1.normal = input_2.normal;
+    v_1.tangent = input_2.tangent;
+    v_1.uv0_ = input_2.uv0_;
+    v_1.uv1_ = input_2.uv1_;
+    float _e20 = shell_layer(input_2.instance, draw);
+    v_1.layer = _e20;
+    vertex_(v_1, draw, material, height_map, height_map_sampler, force_map, force_map_sampler);
+    metal::float4x4 _e23 = draw.model;
+    metal::float3 _e25 = v_1.position;
+    metal::float4 world = _e23 * metal::float4(_e25, 1.0);
+    metal::float4 _e32 = draw.normal_matrix[0];
+    metal::float4 _e37 = draw.normal_matrix[1];
+    metal::float4 _e42 = draw.normal_matrix[2];
+    metal::float3x3 nm = metal::float3x3(_e32.xyz, _e37.xyz, _e42.xyz);
+    out = Varyings {};
+    metal::float4x4 _e50 = frame.view_proj;
+    out.clip_position = _e50 * world;
+    out.world_position = world.xyz;
+    metal::float3 _e56 = v_1.normal;
+    out.world_normal = metal::normalize(nm * _e56);
+    metal::float4x4 _e62 = draw.model;
+    metal::float4 _e64 = v_1.tangent;
+    float _e73 = v_1.tangent.w;
+    out.world_tangent = metal::float4(metal::normalize((_e62 * metal::float4(_e64.xyz, 0.0)).xyz), _e73);
+    metal::float2 _e77 = v_1.uv0_;
+    out.uv0_ = _e77;
+    metal::float2 _e80 = v_1.uv1_;
+    out.uv1_ = _e80;
+    float _e83 = v_1.layer;
+    out.layer = _e83;
+    Varyings _e84 = out;
+    return _e84;
+}
+
+metal::float3 view_vector(
+    metal::float3 position,
+    constant FrameUniforms& frame
+) {
+    uint _e2 = frame.orthographic;
+    if (_e2 == 1u) {
+        metal::float3 _e7 = frame.camera_direction;
+        return -(_e7);
+    }
+    metal::float3 _e11 = frame.camera_position;
+    return metal::normalize(_e11 - position);
+}
+
+Surface standard_surface(
+    Varyings input_3,
+    constant MaterialParams& material,
+    constant FrameUniforms& frame,
+    metal::texture2d<float, metal::access::sample> albedo_map,
+    metal::sampler albedo_map_sampler,
+    metal::texture2d<float, metal::access::sample> occlusion_map,
+    metal::sampler occlusion_map_sampler
+) {
+    Surface s = {};
+    metal::float3 n = {};
+    s = Surface {};
+    s.geometric_normal = metal::normalize(input_3.world_normal);
+    s.tangent = metal::normalize(input_3.world_tangent.xyz);
+    metal::float3 _e13 = s.geometric_normal;
+    metal::float3 _e15 = s.tangent;
+    s.bitangent = metal::cross(_e13, _e15) * input_3.world_tangent.w;
+    s.position = input_3.world_position;
+    metal::float3 _e27 = view_vector(input_3.world_position, frame);
+    s.view = _e27;
+    s.uv0_ = input_3.uv0_;
+    s.uv1_ = input_3.uv1_;
+    s.layer = input_3.layer;
+    s.custom = metal::float4(0.0);
+    metal::float4 _e45 = material.main_tiling;
+    metal::float4 _e50 = material.main_tiling;
+    s.uv = (input_3.uv0_ * _e45.xy) + _e50.zw;
+    uint _e59 = material.detail_uv;
+    metal::float2 detail_src = (_e59 == 1u) ? input_3.uv1_ : input_3.uv0_;
+    metal::float4 _e66 = material.detail_tiling;
+    metal::float4 _e71 = material.detail_tiling;
+    s.detail_uv = (detail_src * _e66.xy) + _e71.zw;
+    metal::float2 _e77 = s.uv;
+    metal::float4 base = albedo_map.sample(albedo_map_sampler, _e77);
+    metal::float4 _e82 = material.color;
+    s.albedo = _e82.xyz * base.xyz;
+    float _e90 = material.color.w;
+    s.alpha = _e90 * base.w;
+    float _e96 = material.metallic;
+    s.metallic = _e96;
+    float _e100 = material.smoothness;
+    s.smoothness = _e100;
+    n = metal::float3(0.0, 0.0, 1.0);
+    metal::float3 _e108 = s.tangent;
+    float _e110 = n.x;
+    metal::float3 _e113 = s.bitangent;
+    float _e115 = n.y;
+    metal::float3 _e119 = s.geometric_normal;
+    float _e121 = n.z;
+    s.normal = metal::normalize(((_e108 * _e110) + (_e113 * _e115)) + (_e119 * _e121));
+    metal::float2 _e130 = s.uv;
+    metal::float4 _e131 = occlusion_map.sample(occlusion_map_sampler, _e130);
+    float _e135 = material.occlusion_strength;
+    s.occlusion = metal::mix(1.0, _e131.y, _e135);
+    s.emission = metal::float3(0.0);
+    Surface _e140 = s;
+    return _e140;
+}
+
+float specular_aa_kernel(
+    metal::float3 n_1,
+    constant MaterialParams& material
+) {
+    metal::float3 du = metal::dfdx(n_1);
+    metal::float3 dv = metal::dfdy(n_1);
+    float _e7 = material.specular_aa;
+    float _e15 = material.specular_aa_threshold;
+    return metal::min((2.0 * _e7) * (metal::dot(du, du) + metal::dot(dv, dv)), _e15);
+}
+
+metal::uint2 pcg2d(
+    metal::uint2 seed
+) {
+    metal::uint2 v_2 = {};
+    v_2 = (seed * 1664525u) + metal::uint2(1013904223u);
+    uint _e9 = v_2.y;
+    uint _e12 = v_2.x;
+    v_2.x = _e12 + (_e9 * 1664525u);
+    uint _e16 = v_2.x;
+    uint _e19 = v_2.y;
+    v_2.y = _e19 + (_e16 * 1664525u);
+    metal::uint2 _e21 = v_2;
+    metal::uint2 _e22 = v_2;
+    v_2 = _e21 ^ (_e22 >> metal::uint2(16u));
+    uint _e29 = v_2.y;
+    uint _e32 = v_2.x;
+    v_2.x = _e32 + (_e29 * 1664525u);
+    uint _e36 = v_2.x;
+    uint _e39 = v_2.y;
+    v_2.y = _e39 + (_e36 * 1664525u);
+    metal::uint2 _e41 = v_2;
+    metal::uint2 _e42 = v_2;
+    v_2 = _e41 ^ (_e42 >> metal::uint2(16u));
+    metal::uint2 _e47 = v_2;
+    return _e47;
+}
+
+float noise_tile_cell(
+    int x,
+    int y
+) {
+    metal::uint2 _e9 = pcg2d(metal::uint2(as_type<uint>(x & 127), as_type<uint>(y & 127)));
+    return static_cast<float>(_e9.x >> 8u) * (1.0 / 16777215.0);
+}
+
+int naga_f2i32(float value) {
+    return static_cast<int>(metal::clamp(value, -2147483600.0, 2147483500.0));
+}
+
+float noise_tile(
+    metal::float2 uv
+) {
+    metal::float2 p = (uv * 128.0) - metal::float2(0.5);
+    metal::float2 cell = metal::floor(p);
+    metal::float2 f = p - cell;
+    int x_3 = naga_f2i32(cell.x);
+    int y_1 = naga_f2i32(cell.y);
+    float _e12 = noise_tile_cell(x_3, y_1);
+    float _e15 = noise_tile_cell(as_type<int>(as_type<uint>(x_3) + as_type<uint>(1)), y_1);
+    float bottom = metal::mix(_e12, _e15, f.x);
+    float _e20 = noise_tile_cell(x_3, as_type<int>(as_type<uint>(y_1) + as_type<uint>(1)));
+    float _e25 = noise_tile_cell(as_type<int>(as_type<uint>(x_3) + as_type<uint>(1)), as_type<int>(as_type<uint>(y_1) + as_type<uint>(1)));
+    float top_2 = metal::mix(_e20, _e25, f.x);
+    return metal::mix(bottom, top_2, f.y);
+}
+
+float normal_cdf(
+    float x_1
+) {
+    return 1.0 / (1.0 + metal::exp(-(1.702) * x_1));
+}
+
+float strand_cover(
+    float hair,
+    float threshold,
+    float extent,
+    float area
+) {
+    if (extent <= 0.0) {
+        return (hair >= threshold) ? 1.0 : 0.0;
+    }
+    float _e20 = normal_cdf((hair - threshold) / metal::max(0.115 * metal::min(extent, 1.0), 0.0001));
+    float _e26 = normal_cdf((0.5 - threshold) / 0.19);
+    return metal::mix(_e20, _e26, 1.0 - metal::rsqrt(metal::max(area, 1.0)));
+}
+
+metal::float3 shell_coverage(
+    Surface s_1,
+    float top_1,
+    float len_1,
+    metal::float3 force_1,
+    constant DrawUniforms& draw,
+    constant MaterialParams& material
+) {
+    float area_1 = {};
+    float alpha = {};
+    float occlusion = {};
+    float layer = {};
+    int k = {};
+    float hair_1 = {};
+    metal::float3 n_4 = s_1.geometric_normal;
+    metal::float4 _e5 = draw.model[0];
+    float scale = metal::length(_e5.xyz);
+    metal::float4x4 _e10 = draw.model;
+    metal::float3 world_force = (_e10 * metal::float4(force_1, 0.0)).xyz / metal::float3(metal::max(scale, 0.000001));
+    metal::float3 bent = world_force + (n_4 * (1.0 - metal::min(metal::length(force_1), 1.0)));
+    float world_len = len_1 * scale;
+    uint _e33 = draw.shell_count;
+    float spacing = 1.0 / static_cast<float>(_e33 * static_cast<uint>(5));
+    float _e43 = shell_height(top_1, 1.0 / spacing, metal::dot(bent, n_4));
+    metal::float3 shell_top = metal::mix(n_4, bent, metal::float3(_e43)) * (world_len * _e43);
+    metal::float3 dp1_ = metal::dfdx(s_1.position);
+    metal::float3 dp2_ = metal::dfdy(s_1.position);
+    metal::float2 duv1_ = metal::dfdx(s_1.uv0_);
+    metal::float2 duv2_ = metal::dfdy(s_1.uv0_);
+    metal::float3 dp2perp = metal::cross(dp2_, n_4);
+    metal::float3 dp1perp = metal::cross(n_4, dp1_);
+    float det = metal::dot(dp1_, dp2perp);
+    float inv_det = (metal::abs(det) > 0.000000000001) ? (1.0 / det) : 0.0;
+    metal::float3 grad_u = ((dp2perp * duv1_.x) + (dp1perp * duv2_.x)) * inv_det;
+    metal::float3 grad_v = ((dp2perp * duv1_.y) + (dp1perp * duv2_.y)) * inv_det;
+    float facing = metal::dot(s_1.view, n_4);
+    metal::float3 _e85 = metal::dfdx(n_4);
+    metal::float3 _e87 = metal::dfdy(n_4);
+    float curvature = (metal::length(_e85) + metal::length(_e87)) / metal::max(metal::length(dp1_) + metal::length(dp2_), 0.000001);
+    float grazing_1 = metal::sqrt(metal::max(1.0 - (facing * facing), 0.0));
+    float _e104 = material.strand_filter;
+    float _e107 = material.layer_tiling;
+    float cell_scale = (_e104 * _e107) * 128.0;
+    float extent_1 = cell_scale * metal::max(metal::length(duv1_), metal::length(duv2_));
+    area_1 = (cell_scale * cell_scale) * metal::abs((duv1_.x * duv2_.y) - (duv1_.y * duv2_.x));
+    alpha = 0.0;
+    occlusion = 0.0;
+    layer = 0.0;
+    k = 0;
+    uint2 loop_bound = uint2(4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            int _e222 = k;
+            k = as_type<int>(as_type<uint>(_e222) + as_type<uint>(1));
+        }
+        loop_init = false;
+        int _e134 = k;
+        if (_e134 < 5) {
+        } else {
+            break;
+        }
+        int _e141 = k;
+        float h_1 = top_1 - (static_cast<float>(as_type<int>(as_type<uint>(as_type<int>(as_type<uint>(5) - as_type<uint>(1))) - as_type<uint>(_e141))) * spacing);
+        metal::float3 rise = shell_top - (metal::mix(n_4, bent, metal::float3(h_1)) * (world_len * h_1));
+        float depth = metal::dot(rise, n_4);
+        metal::float3 offset = rise - (s_1.view * (depth / metal::max(facing, 0.1)));
+        metal::float2 uv_1 = s_1.uv0_ + metal::float2(metal::dot(grad_u, offset), metal::dot(grad_v, offset));
+        hair_1 = 0.0;
+        float _e169 = material.layer_tiling;
+        float _e171 = noise_tile(uv_1 * _e169);
+        hair_1 = _e171;
+        bool above_base = metal::dot(metal::mix(n_4, bent, metal::float3(h_1)), n_4) >= 0.0;
+        bool reached = above_base && (grazing_1 < (1.0 - (depth * curvature)));
+        float _e183 = hair_1;
+        float _e186 = material.cutoff;
+        float _e189 = material.cutoff_end;
+        float _e191 = area_1;
+        float _e192 = strand_cover(_e183, metal::mix(_e186, _e189, h_1), extent_1, _e191);
+        float mask = reached ? _e192 : 0.0;
+        float _e200 = material.edge_fade;
+        float a = mask * metal::saturate(((1.0 - (h_1 * h_1)) + facing) - _e200);
+        float _e204 = alpha;
+        alpha = a + (_e204 * (1.0 - a));
+        float _e212 = material.ambient_occlusion;
+        float _e217 = occlusion;
+        occlusion = (metal::mix(1.0 - _e212, 1.0, h_1) * a) + (_e217 * (1.0 - a));
+    }
+    float _e226 = alpha;
+    float weight = 1.0 / metal::max(_e226, 0.000001);
+    float _e230 = alpha;
+    float _e231 = occlusion;
+    float _e233 = layer;
+    return metal::float3(_e230, _e231 * weight, _e233 * weight);
+}
+
+void surface(
+    thread Surface& s_2,
+    constant DrawUniforms& draw,
+    constant MaterialParams& material,
+    metal::texture2d<float, metal::access::sample> height_map,
+    metal::sampler height_map_sampler,
+    metal::texture2d<float, metal::access::sample> force_map,
+    metal::sampler force_map_sampler,
+    metal::texture2d<float, metal::access::sample> tip_map,
+    metal::sampler tip_map_sampler
+) {
+    float len_2 = {};
+    metal::float3 force_2 = {};
+    metal::float3 coverage = {};
+    float top_3 = s_2.layer;
+    float _e6 = material.fur_length;
+    len_2 = _e6;
+    metal::float2 _e11 = s_2.uv0_;
+    metal::float4 _e13 = height_map.sample(height_map_sampler, _e11, metal::level(0.0));
+    float _e17 = material.height_scale;
+    float _e19 = len_2;
+    len_2 = _e19 * (_e13.x * _e17);
+    metal::float3 _e24 = material.force_direction;
+    float _e27 = material.force_scale;
+    force_2 = _e24 * _e27;
+    metal::float2 _e33 = s_2.uv0_;
+    metal::float4 _e35 = force_map.sample(force_map_sampler, _e33, metal::level(0.0));
+    float _e44 = material.force_map_scale;
+    metal::float3 _e46 = force_2;
+    force_2 = _e46 + (((_e35.xyz * 2.0) - metal::float3(1.0)) * _e44);
+    float _e53 = material.ambient_occlusion;
+    coverage = metal::float3(1.0, 1.0 - _e53, 0.0);
+    uint _e59 = draw.shell_count;
+    if (_e59 > 0u) {
+        Surface _e63 = s_2;
+        float _e64 = len_2;
+        metal::float3 _e65 = force_2;
+        metal::float3 _e66 = shell_coverage(_e63, top_3, _e64, _e65, draw, material);
+        coverage = _e66;
+    }
+    metal::float3 _e71 = s_2.albedo;
+    metal::float4 _e74 = material.tip_color;
+    metal::float2 _e80 = s_2.uv;
+    metal::float4 _e81 = tip_map.sample(tip_map_sampler, _e80);
+    s_2.albedo = metal::mix(_e71, _e74.xyz, metal::float3(_e81.x));
+    float _e88 = coverage.y;
+    metal::float3 _e89 = s_2.albedo;
+    s_2.albedo = _e89 * _e88;
+    float _e94 = coverage.y;
+    float _e95 = s_2.occlusion;
+    s_2.occlusion = _e95 * _e94;
+    float _e100 = coverage.x;
+    s_2.alpha = _e100;
+    float _e103 = s_2.alpha;
+    if (_e103 <= 0.004) {
+        metal::discard_fragment();
+    } else {
+        return;
+    }
+}
+
+float widened_smoothness(
+    float smoothness,
+    float kernel_
+) {
+    float perceptual = 1.0 - smoothness;
+    float alpha_2 = perceptual * perceptual;
+    return 1.0 - metal::sqrt(metal::sqrt(metal::saturate((alpha_2 * alpha_2) + kernel_)));
+}
+
+Brdf brdf_terms(
+    Surface s_3
+) {
+    Brdf b_1 = {};
+    b_1 = Brdf {};
+    b_1.specular_color = metal::mix(metal::float3(0.04), s_3.albedo, metal::float3(s_3.metallic));
+    b_1.one_minus_reflectivity = (1.0 - 0.04) * (1.0 - s_3.metallic);
+    float _e24 = b_1.one_minus_reflectivity;
+    b_1.diffuse_color = s_3.albedo * _e24;
+    b_1.perceptual_roughness = 1.0 - s_3.smoothness;
+    float _e33 = b_1.perceptual_roughness;
+    float _e35 = b_1.perceptual_roughness;
+    b_1.roughness = metal::max(_e33 * _e35, 0.002);
+    b_1.nv = metal::abs(metal::dot(s_3.normal, s_3.view));
+    Brdf _e46 = b_1;
+    return _e46;
+}
+
+metal::float3 safe_normalize(
+    metal::float3 v_3
+) {
+    return v_3 * metal::rsqrt(metal::max(0.001, metal::dot(v_3, v_3)));
+}
+
+float pow5_(
+    float x_2
+) {
+    float x2_ = x_2 * x_2;
+    return (x2_ * x2_) * x_2;
+}
+
+float disney_diffuse(
+    float nv,
+    float nl,
+    float lh,
+    float perceptual_roughness
+) {
+    float fd90_ = 0.5 + (((2.0 * lh) * lh) * perceptual_roughness);
+    float _e15 = pow5_(1.0 - nl);
+    float light_scatter = 1.0 + ((fd90_ - 1.0) * _e15);
+    float _e24 = pow5_(1.0 - nv);
+    float view_scatter = 1.0 + ((fd90_ - 1.0) * _e24);
+    return light_scatter * view_scatter;
+}
+
+float smith_joint_ggx_visibility(
+    float nl_1,
+    float nv_1,
+    float roughness
+) {
+    float lambda_v = nl_1 * ((nv_1 * (1.0 - roughness)) + roughness);
+    float lambda_l = nv_1 * ((nl_1 * (1.0 - roughness)) + roughness);
+    return 0.5 / ((lambda_v + lambda_l) + 0.00001);
+}
+
+float ggx_term(
+    float nh,
+    float roughness_1
+) {
+    float a2_ = roughness_1 * roughness_1;
+    float d_1 = (((nh * a2_) - nh) * nh) + 1.0;
+    return ((1.0 / 3.1415927) * a2_) / ((d_1 * d_1) + 0.0000001);
+}
+
+metal::float3 fresnel_schlick(
+    metal::float3 f0_,
+    float cos_theta
+) {
+    float _e8 = pow5_(1.0 - cos_theta);
+    return f0_ + ((metal::float3(1.0) - f0_) * _e8);
+}
+
+metal::float3 fresnel(
+    Surface s_4,
+    Brdf b_2,
+    float lh_1
+) {
+    metal::float3 _e3 = fresnel_schlick(b_2.specular_color, lh_1);
+    return _e3;
+}
+
+metal::float3 specular(
+    Surface s_5,
+    Brdf b_3,
+    Light l
+) {
+    float specular_term = {};
+    metal::float3 _e5 = safe_normalize(l.direction + s_5.view);
+    float nl_2 = metal::saturate(metal::dot(s_5.normal, l.direction));
+    float nh_1 = metal::saturate(metal::dot(s_5.normal, _e5));
+    float lh_2 = metal::saturate(metal::dot(l.direction, _e5));
+    float _e24 = smith_joint_ggx_visibility(nl_2, b_3.nv, b_3.roughness);
+    float _e27 = ggx_term(nh_1, b_3.roughness);
+    specular_term = metal::max(0.0, ((_e24 * _e27) * 3.1415927) * nl_2);
+    if (!(metal::any(b_3.specular_color != metal::float3(0.0)))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    metal::float3 _e49 = fresnel(s_5, b_3, lh_2);
+    return (_e43 * l.color) * _e49;
+}
+
+metal::float3 lighting(
+    Surface s_6,
+    Brdf b_4,
+    Light l_1
+) {
+    metal::float3 highlight = {};
+    highlight = metal::float3(0.0);
+    metal::float3 _e3 = highlight;
+    return _e3;
+}
+
+metal::float3 direct(
+    Surface s_7,
+    Brdf b_5,
+    Light l_2
+) {
+    metal::float3 _e5 = safe_normalize(l_2.direction + s_7.view);
+    float nl_3 = metal::saturate(metal::dot(s_7.normal, l_2.direction));
+    float lh_3 = metal::saturate(metal::dot(l_2.direction, _e5));
+    float _e20 = disney_diffuse(b_5.nv, nl_3, lh_3, b_5.perceptual_roughness);
+    float diffuse_term = _e20 * nl_3;
+    metal::float3 _e31 = specular(s_7, b_5, l_2);
+    metal::float3 _e36 = lighting(s_7, b_5, l_2);
+    return (((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36;
+}
+
+float point_attenuation(
+    float dist,
+    float range
+) {
+    float x_4 = dist / metal::max(range, 0.0001);
+    float w = metal::saturate(1.0 - (((x_4 * x_4) * x_4) * x_4));
+    return (w * w) / ((dist * dist) + 1.0);
+}
+
+metal::float3 shade_sh9_(
+    metal::float3 n_2,
+    constant FrameUniforms& frame
+) {
+    metal::float4 n1_ = metal::float4(n_2, 1.0);
+    metal::float4 _e6 = frame.ambient_sh.inner[0];
+    metal::float4 _e11 = frame.ambient_sh.inner[1];
+    metal::float4 _e16 = frame.ambient_sh.inner[2];
+    metal::float3 linear = metal::float3(metal::dot(_e6, n1_), metal::dot(_e11, n1_), metal::dot(_e16, n1_));
+    metal::float4 vb = n_2.xyzz * n_2.yzzx;
+    metal::float4 _e27 = frame.ambient_sh.inner[3];
+    metal::float4 _e32 = frame.ambient_sh.inner[4];
+    metal::float4 _e37 = frame.ambient_sh.inner[5];
+    metal::float3 quadratic = metal::float3(metal::dot(_e27, vb), metal::dot(_e32, vb), metal::dot(_e37, vb));
+    float vc = (n_2.x * n_2.x) - (n_2.y * n_2.y);
+    metal::float4 _e55 = frame.ambient_sh.inner[6];
+    return metal::max((linear + quadratic) + (_e55.xyz * vc), metal::float3(0.0));
+}
+
+metal::float2 equirect_uv(
+    metal::float3 d
+) {
+    float u = (metal::atan2(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5;
+    float v_4 = metal::acos(metal::clamp(d.y, -(1.0), 1.0)) / 3.1415927;
+    return metal::float2(u, v_4);
+}
+
+metal::float3 environment_radiance(
+    metal::float3 dir,
+    float perceptual_roughness_1,
+    constant FrameUniforms& frame,
+    metal::texture2d<float, metal::access::sample> environment,
+    metal::sampler environment_sampler
+) {
+    float r = perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1));
+    float _e11 = frame.environment_mips;
+    float mip = metal::min(r * 6.0, metal::max(_e11 - 1.0, 0.0));
+    metal::float2 _e20 = equirect_uv(dir);
+    metal::float4 _e21 = environment.sample(environment_sampler, _e20, metal::level(mip));
+    float _e25 = frame.environment_intensity;
+    return _e21.xyz * _e25;
+}
+
+metal::float3 fresnel_lerp(
+    metal::float3 f0_1,
+    metal::float3 f90_,
+    float cos_theta_1
+) {
+    float _e5 = pow5_(1.0 - cos_theta_1);
+    return metal::mix(f0_1, f90_, metal::float3(_e5));
+}
+
+metal::float3 ambient_fresnel(
+    Surface s_8,
+    Brdf b_6,
+    float grazing
+) {
+    metal::float3 _e6 = fresnel_lerp(b_6.specular_color, metal::float3(grazing), b_6.nv);
+    return _e6;
+}
+
+metal::float3 indirect(
+    Surface s_9,
+    Brdf b_7,
+    constant FrameUniforms& frame,
+    metal::texture2d<float, metal::access::sample> environment,
+    metal::sampler environment_sampler
+) {
+    metal::float3 _e2 = frame.ambient;
+    metal::float3 _e5 = shade_sh9_(s_9.normal, frame);
+    metal::float3 gi_diffuse = (_e2 + _e5) * s_9.occlusion;
+    metal::float3 r_1 = metal::reflect(-(s_9.view), s_9.normal);
+    metal::float3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness, frame, environment, environment_sampler);
+    metal::float3 gi_specular = _e18 * s_9.occlusion;
+    float surface_reduction = 1.0 / ((b_7.roughness * b_7.roughness) + 1.0);
+    float grazing_2 = metal::saturate(s_9.smoothness + (1.0 - b_7.one_minus_reflectivity));
+    metal::float3 _e45 = ambient_fresnel(s_9, b_7, grazing_2);
+    return (b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45);
+}
+
+metal::float4 shade(
+    Surface s_10,
+    constant FrameUniforms& frame,
+    metal::texture2d<float, metal::access::sample> environment,
+    metal::sampler environment_sampler
+) {
+    metal::float3 color = {};
+    int i = {};
+    float alpha_1 = {};
+    Brdf _e1 = brdf_terms(s_10);
+    metal::float3 _e6 = frame.main_light_direction;
+    metal::float3 _e9 = frame.main_light_color;
+    metal::float3 _e11 = direct(s_10, _e1, Light {_e6, _e9});
+    color = _e11;
+    i = 0;
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e56 = i;
+            i = as_type<int>(as_type<uint>(_e56) + as_type<uint>(1));
+        }
+        loop_init_1 = false;
+        int _e14 = i;
+        if (_e14 < 4) {
+        } else {
+            break;
+        }
+        int _e17 = i;
+        uint _e21 = frame.point_light_count;
+        if (static_cast<uint>(_e17) < _e21) {
+            int _e25 = i;
+            metal::float3 _e28 = frame.point_lights.inner[_e25].position;
+            metal::float3 to_light = _e28 - s_10.position;
+            float dist_1 = metal::length(to_light);
+            int _e35 = i;
+            float _e38 = frame.point_lights.inner[_e35].range;
+            float _e39 = point_attenuation(dist_1, _e38);
+            int _e47 = i;
+            metal::float3 _e50 = frame.point_lights.inner[_e47].color;
+            metal::float3 _e53 = direct(s_10, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39});
+            metal::float3 _e54 = color;
+            color = _e54 + _e53;
+        }
+    }
+    metal::float3 _e60 = indirect(s_10, _e1, frame, environment, environment_sampler);
+    metal::float3 _e61 = color;
+    color = _e61 + _e60;
+    metal::float3 _e65 = color;
+    color = _e65 + s_10.emission;
+    alpha_1 = 1.0;
+    alpha_1 = s_10.alpha;
+    metal::float3 _e71 = color;
+    float _e72 = alpha_1;
+    return metal::float4(_e71, _e72);
+}
+
+metal::float4 fragment_main(
+    Varyings input_4,
+    constant DrawUniforms& draw,
+    constant MaterialParams& material,
+    metal::texture2d<float, metal::access::sample> height_map,
+    metal::sampler height_map_sampler,
+    metal::texture2d<float, metal::access::sample> force_map,
+    metal::sampler force_map_sampler,
+    constant FrameUniforms& frame,
+    metal::texture2d<float, metal::access::sample> albedo_map,
+    metal::sampler albedo_map_sampler,
+    metal::texture2d<float, metal::access::sample> occlusion_map,
+    metal::sampler occlusion_map_sampler,
+    metal::texture2d<float, metal::access::sample> tip_map,
+    metal::sampler tip_map_sampler,
+    metal::texture2d<float, metal::access::sample> environment,
+    metal::sampler environment_sampler
+) {
+    Surface s_11 = {};
+    float kernel_1 = {};
+    Surface _e2 = standard_surface(input_4, material, frame, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
+    s_11 = _e2;
+    kernel_1 = 0.0;
+    float _e7 = material.specular_aa;
+    if (_e7 > 0.0) {
+        metal::float3 _e11 = s_11.normal;
+        float _e12 = specular_aa_kernel(_e11, material);
+        kernel_1 = _e12;
+    }
+    surface(s_11, draw, material, height_map, height_map_sampler, force_map, force_map_sampler, tip_map, tip_map_sampler);
+    float _e13 = kernel_1;
+    if (_e13 > 0.0) {
+        float _e18 = s_11.smoothness;
+        float _e19 = kernel_1;
+        float _e20 = widened_smoothness(_e18, _e19);
+        s_11.smoothness = _e20;
+    }
+    Surface _e21 = s_11;
+    metal::float4 _e22 = shade(_e21, frame, environment, environment_sampler);
+    uint _e25 = frame.debug_output;
+    if (_e25 == 1u) {
+        return metal::float4(metal::float3(_e22.w), 1.0);
+    }
+    uint _e34 = frame.debug_output;
+    if (_e34 == 2u) {
+        metal::float3 _e38 = s_11.albedo;
+        return metal::float4(_e38, 1.0);
+    }
+    uint _e43 = frame.debug_output;
+    if (_e43 == 3u) {
+        metal::float3 _e47 = s_11.normal;
+        return metal::float4((_e47 * 0.5) + metal::float3(0.5), 1.0);
+    }
+    return _e22;
+}
+
+struct vs_mainInput {
+    metal::float3 position_1 [[attribute(0)]];
+    metal::float3 normal [[attribute(1)]];
+    metal::float4 tangent [[attribute(2)]];
+    metal::float2 uv0_ [[attribute(3)]];
+    metal::float2 uv1_ [[attribute(4)]];
+};
+struct vs_mainOutput {
+    metal::float4 clip_position [[position]];
+    metal::float3 world_position [[user(loc0), center_perspective]];
+    metal::float3 world_normal [[user(loc1), center_perspective]];
+    metal::float4 world_tangent [[user(loc2), center_perspective]];
+    metal::float2 uv0_ [[user(loc3), center_perspective]];
+    metal::float2 uv1_ [[user(loc4), center_perspective]];
+    float layer [[user(loc5), center_perspective]];
+};
+vertex vs_mainOutput vs_main(
+  vs_mainInput varyings [[stage_in]]
+, uint instance_1 [[instance_id]]
+, constant DrawUniforms& draw [[buffer(2)]]
+, constant MaterialParams& material [[buffer(1)]]
+, metal::texture2d<float, metal::access::sample> height_map [[texture(12)]]
+, metal::sampler height_map_sampler [[sampler(12)]]
+, metal::texture2d<float, metal::access::sample> force_map [[texture(11)]]
+, metal::sampler force_map_sampler [[sampler(11)]]
+, constant FrameUniforms& frame [[buffer(0)]]
+) {
+    const VertexInput input = { varyings.position_1, varyings.normal, varyings.tangent, varyings.uv0_, varyings.uv1_, instance_1 };
+    Varyings _e1 = vertex_main(input, draw, material, height_map, height_map_sampler, force_map, force_map_sampler, frame);
+    const auto _tmp = _e1;
+    return vs_mainOutput { _tmp.clip_position, _tmp.world_position, _tmp.world_normal, _tmp.world_tangent, _tmp.uv0_, _tmp.uv1_, _tmp.layer };
+}
+
+
+struct fs_mainInput {
+    metal::float3 world_position [[user(loc0), center_perspective]];
+    metal::float3 world_normal [[user(loc1), center_perspective]];
+    metal::float4 world_tangent [[user(loc2), center_perspective]];
+    metal::float2 uv0_ [[user(loc3), center_perspective]];
+    metal::float2 uv1_ [[user(loc4), center_perspective]];
+    float layer_1 [[user(loc5), center_perspective]];
+};
+struct fs_mainOutput {
+    metal::float4 member_1 [[color(0)]];
+};
+fragment fs_mainOutput fs_main(
+  fs_mainInput varyings_1 [[stage_in]]
+, metal::float4 clip_position [[position]]
+, constant DrawUniforms& draw [[buffer(2)]]
+, constant MaterialParams& material [[buffer(1)]]
+, metal::texture2d<float, metal::access::sample> height_map [[texture(12)]]
+, metal::sampler height_map_sampler [[sampler(12)]]
+, metal::texture2d<float, metal::access::sample> force_map [[texture(11)]]
+, metal::sampler force_map_sampler [[sampler(11)]]
+, constant FrameUniforms& frame [[buffer(0)]]
+, metal::texture2d<float, metal::access::sample> albedo_map [[texture(1)]]
+, metal::sampler albedo_map_sampler [[sampler(1)]]
+, metal::texture2d<float, metal::access::sample> occlusion_map [[texture(4)]]
+, metal::sampler occlusion_map_sampler [[sampler(4)]]
+, metal::texture2d<float, metal::access::sample> tip_map [[texture(10)]]
+, metal::sampler tip_map_sampler [[sampler(10)]]
+, metal::texture2d<float, metal::access::sample> environment [[texture(0)]]
+, metal::sampler environment_sampler [[sampler(0)]]
+) {
+    const Varyings input_1 = { clip_position, varyings_1.world_position, varyings_1.world_normal, varyings_1.world_tangent, varyings_1.uv0_, varyings_1.uv1_, varyings_1.layer_1 };
+    metal::float4 _e1 = fragment_main(input_1, draw, material, height_map, height_map_sampler, force_map, force_map_sampler, frame, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler, tip_map, tip_map_sampler, environment, environment_sampler);
+    return fs_mainOutput { _e1 };
+}
