@@ -84,7 +84,18 @@ pub fn run(args: BuildArgs) -> Result<(), Failure> {
         ..Options::default()
     };
     if watch {
-        let dirs = vec![dir.clone().unwrap_or_else(|| PathBuf::from("materials"))];
+        let root = dir.clone().unwrap_or_else(|| PathBuf::from("materials"));
+        let materials: Vec<PathBuf> = std::fs::read_dir(&root)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .collect();
+        let mut dirs = vec![root];
+        dirs.extend(watch::module_dirs(&materials));
+        dirs.sort();
+        dirs.dedup();
         return watch::watch(&dirs, "build", || build(dir.clone(), out.clone(), targets.clone(), options.clone()));
     }
     build(dir, out, targets, options)

@@ -13,7 +13,8 @@ pub struct CheckArgs {
     /// Also lower and validate every variant (not only the default filter).
     #[arg(long)]
     pub all_variants: bool,
-    /// Check, then again on every change to a `.toml` beside the files, until Ctrl-C.
+    /// Check, then again on every change to a `.toml` beside the files or to a `.weft`
+    /// module they import, until Ctrl-C.
     #[arg(long)]
     pub watch: bool,
 }
@@ -23,7 +24,11 @@ pub fn run(args: CheckArgs, sources: &mut SourceMap) -> Result<(), Failure> {
     if !watch {
         return check(sources, &files, all_variants);
     }
-    watch::watch(&watch::dirs_of(&files), "check", || {
+    let mut dirs = watch::dirs_of(&files);
+    dirs.extend(watch::module_dirs(&files));
+    dirs.sort();
+    dirs.dedup();
+    watch::watch(&dirs, "check", || {
         let mut sources = SourceMap::new();
         check(&mut sources, &files, all_variants)
             .map_err(|f| Failure { diags: f.diags, sources: Some(f.sources.unwrap_or(sources)) })

@@ -28,7 +28,7 @@ pub fn run(args: EmitArgs, sources: &mut SourceMap) -> Result<(), Failure> {
 fn emit(sources: &mut SourceMap, file: &Path, variant: &str, target: &str, stage: Option<&str>) -> Result<(), Failure> {
     let specialized = target == "specialized";
     let target = if specialized { Target::Wgsl } else { parse_targets(Some(vec![target.to_string()]))?[0] };
-    let fe = weft_compiler::load(sources, file)?;
+    let fe = load(sources, file)?;
     let key = variants::parse_key(&fe.material, variant)
         .map_err(|m| Failure::from(vec![Diagnostic::error(Code::NotAVariantKey, m)]))?;
     if specialized {
@@ -56,4 +56,22 @@ fn emit(sources: &mut SourceMap, file: &Path, variant: &str, target: &str, stage
         let _ = stdout.write_all(&o.bytes);
     }
     Ok(())
+}
+
+/// Loads the material at `file`, or the built-in material it names (`weft:standard`). A
+/// shading module (`weft:sheen`) is no material: it has no variant to print.
+fn load(sources: &mut SourceMap, file: &Path) -> Result<weft_compiler::Frontend, Failure> {
+    let name = file.to_string_lossy();
+    if !name.starts_with("weft:") {
+        return Ok(weft_compiler::load(sources, file)?);
+    }
+    let Some(text) = weft_compiler::builtin_file(&name) else {
+        return Err(usage(format!("weft ships no file `{name}` (`weft show` lists them)")));
+    };
+    if !weft_compiler::material::BUILTINS.iter().any(|(n, _)| format!("weft:{n}") == name) {
+        return Err(usage(format!(
+            "`{name}` is a shading module, not a material: it has no variants to emit; `weft show {name}` prints it"
+        )));
+    }
+    Ok(weft_compiler::load_str(sources, &name, text)?)
 }

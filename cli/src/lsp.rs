@@ -590,14 +590,16 @@ fn uri_of_path(path: &Path) -> String {
     s
 }
 
-/// The URI of a file of an analysis. Built-in files (`weft:standard`, `weft:prelude`) are
+/// The URI of a file of an analysis. Built-in files (`weft:standard`, `weft:prelude`, the
+/// `weft:` modules) are
 /// written once to the user's cache directory, so that an editor can open them.
 fn uri_of(sources: &SourceMap, file: FileId) -> String {
     let name = sources.name(file);
     match name.strip_prefix("weft:") {
         None => uri_of_path(Path::new(name)),
         Some(builtin) => {
-            let ext = if builtin == "prelude" { "weft" } else { "toml" };
+            let material = weft_compiler::material::BUILTINS.iter().any(|(n, _)| *n == builtin);
+            let ext = if material { "toml" } else { "weft" };
             let dir = std::env::var_os("XDG_CACHE_HOME")
                 .map(PathBuf::from)
                 .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))

@@ -16,6 +16,7 @@ mod merge;
 mod render;
 #[cfg(feature = "render")]
 mod render_bench;
+mod show;
 #[cfg(feature = "render")]
 mod stability;
 mod stats;
@@ -100,6 +101,9 @@ enum Command {
     Variants(variant_list::VariantsArgs),
     /// Print one output of one variant to stdout.
     Emit(emit::EmitArgs),
+    /// Print a file weft ships (`weft:standard`, `weft:prelude`, a `weft:` module), the
+    /// files diagnostics point into; without a name, list them.
+    Show(show::ShowArgs),
     /// Per-variant shader cost (SPIR-V instructions, samples, ALU, branches; also after spirv-opt -O).
     Stats(stats::StatsArgs),
     /// Time the compiler against baselines measured in the same run (see BENCHMARKS.md).
@@ -182,6 +186,7 @@ fn main() -> ExitCode {
         Command::Check(args) => check::run(args, &mut sources),
         Command::Variants(args) => variant_list::run(args, &mut sources),
         Command::Emit(args) => emit::run(args, &mut sources),
+        Command::Show(args) => show::run(args),
         Command::Lsp => lsp::run(),
         Command::Bench(args) => bench::run(args),
         Command::Stats(args) => stats::run(args),

@@ -1,5 +1,5 @@
 //! `--watch` for `weft build` and `weft check`: run once, then again whenever a `.toml` file
-//! in the watched directories changes (debounced: editors write in several steps), one
+//! or a `.weft` module in the watched directories changes (debounced: editors write in several steps), one
 //! summary line per run. A failed run prints its diagnostics and leaves the last good output
 //! as it was (builds are atomic and incremental). Ctrl-C ends it with exit status 0.
 
@@ -33,6 +33,27 @@ fn report(result: Result<(), Failure>, what: &str) {
     }
 }
 
+/// Whether `path` is a file a material build reads: a material (`.toml`) or a shading
+/// module (`.weft`).
+pub fn is_source(path: &Path) -> bool {
+    path.extension().is_some_and(|x| x == "toml" || x == "weft")
+}
+
+/// The folders of the modules the materials `files` import (directly or not), beside
+/// `dirs_of(files)`: what a watcher must see so that an edited module rebuilds. Materials
+/// that do not load add nothing (the first run reports them).
+pub fn module_dirs(files: &[PathBuf]) -> Vec<PathBuf> {
+    let mut modules = Vec::new();
+    for f in files {
+        let mut sources = SourceMap::new();
+        if let Ok(fe) = weft_compiler::load(&mut sources, f) {
+            let names = fe.program.module_files.iter().map(|&m| sources.name(m).to_string());
+            modules.extend(names.filter(|n| !n.starts_with("weft:")).map(PathBuf::from));
+        }
+    }
+    dirs_of(&modules)
+}
+
 /// Runs `run` now and after every change under `dirs` until Ctrl-C.
 pub fn watch(dirs: &[PathBuf], what: &str, mut run: impl FnMut() -> Result<(), Failure>) -> Result<(), Failure> {
     let stop = Arc::new(AtomicBool::new(false));
@@ -43,7 +64,7 @@ pub fn watch(dirs: &[PathBuf], what: &str, mut run: impl FnMut() -> Result<(), F
     let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
         if let Ok(e) = event {
             let relevant = e.kind.is_modify() || e.kind.is_create() || e.kind.is_remove();
-            if relevant && e.paths.iter().any(|p| p.extension().is_some_and(|x| x == "toml")) {
+            if relevant && e.paths.iter().any(|p| is_source(p)) {
                 let _ = tx.send(());
             }
         }

@@ -1281,3 +1281,30 @@ fn flip_measures_the_difference_of_two_pictures() {
     assert_eq!(r.status.code(), Some(1));
     assert!(text(&r.stderr).contains("compares pictures of one size"), "{}", text(&r.stderr));
 }
+
+/// `weft show` prints every shipped file a diagnostic can point into, byte for byte, and
+/// `weft emit` takes a built-in material's `weft:` name.
+#[test]
+fn show_prints_every_shipped_file_and_emit_takes_weft_names() {
+    let list = weft(&["show"]);
+    assert!(list.status.success(), "{}", String::from_utf8_lossy(&list.stderr));
+    let listed = String::from_utf8_lossy(&list.stdout).to_string();
+    for (name, text) in weft_compiler::builtin_files() {
+        assert!(listed.lines().any(|l| l.starts_with(&format!("{name} "))), "{name} listed:\n{listed}");
+        let shown = weft(&["show", &name]);
+        assert!(shown.status.success());
+        assert_eq!(String::from_utf8_lossy(&shown.stdout), text, "{name}");
+    }
+    let bare = weft(&["show", "sheen"]);
+    assert_eq!(String::from_utf8_lossy(&bare.stdout), weft_compiler::builtin_file("weft:sheen").expect("shipped"));
+    let typo = weft(&["show", "weft:shen"]);
+    assert_eq!(typo.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&typo.stderr).contains("did you mean `weft:sheen`?"));
+
+    let standard = weft(&["emit", "weft:standard"]);
+    assert!(standard.status.success(), "{}", String::from_utf8_lossy(&standard.stderr));
+    assert!(String::from_utf8_lossy(&standard.stdout).contains("@fragment"));
+    let module = weft(&["emit", "weft:sheen"]);
+    assert_eq!(module.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&module.stderr).contains("weft show weft:sheen"));
+}

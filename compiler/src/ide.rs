@@ -376,9 +376,12 @@ impl Analysis {
             ExprKind::Call(fi, _) => {
                 let callee = &program.functions[*fi];
                 let doc = self.doc_comment(callee.span).map(|d| format!("\n\n{d}")).unwrap_or_default();
-                code(&signature(program, callee))
-                    + &doc
-                    + &format!("\n\n[code] {} of `{}`", callee.origin.hook, callee.origin.material)
+                let place = if crate::check::names::from_module(&callee.origin) {
+                    format!("\n\nfrom module `{}`", callee.origin.material)
+                } else {
+                    format!("\n\n[code] {} of `{}`", callee.origin.hook, callee.origin.material)
+                };
+                code(&signature(program, callee)) + &doc + &place
             }
             ExprKind::Builtin(_, args) => {
                 let name = word_at(self.text(), at).map(|(_, w)| w).unwrap_or("builtin");

@@ -83,3 +83,18 @@ pub use driver::{
     fingerprint, load, load_str, load_with, lower_variant, variants_to_build, CompiledMaterial, CompiledVariant,
     Frontend, Options, WgslCheck, COMPILER_FINGERPRINT, STREAM_CHUNK, VERSION,
 };
+
+/// Every file weft ships, as diagnostics name it: `weft:prelude` (the engine interface),
+/// each built-in material (`weft:standard`) and each shading module (`weft:sheen`), with
+/// its text. `weft show` prints them.
+pub fn builtin_files() -> Vec<(String, &'static str)> {
+    let mut files = vec![("weft:prelude".to_string(), check::PRELUDE)];
+    files.extend(material::BUILTINS.iter().map(|(n, t)| (format!("weft:{n}"), *t)));
+    files.extend(check::modules::BUILTIN_MODULES.iter().map(|(n, t)| (format!("weft:{n}"), *t)));
+    files
+}
+
+/// The text of the shipped file `name` (`weft:standard`, `weft:sheen`; see [`builtin_files`]).
+pub fn builtin_file(name: &str) -> Option<&'static str> {
+    builtin_files().into_iter().find(|(n, _)| n == name).map(|(_, t)| t)
+}

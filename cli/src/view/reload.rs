@@ -17,7 +17,7 @@ pub(super) struct Reloads {
     pub(super) variants: BTreeMap<String, Loaded>,
     /// Static feature values asked for while their variant compiles (the old one stays shown).
     pub(super) pending: Option<Vec<(String, String)>>,
-    /// One event per change to a `.toml` file of the material's folder.
+    /// One event per change to a `.toml` or `.weft` file of the folders watched.
     pub(super) changes: Receiver<()>,
     _watcher: Option<notify::RecommendedWatcher>,
     /// When the next reload runs (changes are debounced by 150 ms).
@@ -29,8 +29,8 @@ pub(super) struct Reloads {
 }
 
 impl Reloads {
-    /// Watches the folder of `path` (the material file itself and the siblings it extends);
-    /// each change repaints `ctx`.
+    /// Watches the folder of `path` (the material file itself and the siblings it extends)
+    /// and those of the modules it imports; each change repaints `ctx`.
     pub(super) fn watch(ctx: &egui::Context, path: &Path) -> Result<Reloads, Box<dyn std::error::Error + Send + Sync>> {
         let (tx, rx) = channel();
         let (change_tx, changes) = channel();
@@ -40,14 +40,17 @@ impl Reloads {
             let mut w = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
                 if let Ok(e) = event {
                     let relevant = e.kind.is_modify() || e.kind.is_create();
-                    if relevant && e.paths.iter().any(|p| p.extension().is_some_and(|x| x == "toml")) {
+                    if relevant && e.paths.iter().any(|p| crate::watch::is_source(p)) {
                         let _ = change_tx.send(());
                         repaint.request_repaint();
                     }
                 }
             })?;
-            let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-            w.watch(dir, notify::RecursiveMode::NonRecursive)?;
+            // The material's folder, and the folders of the modules it imports.
+            let file = [path.to_path_buf()];
+            for dir in crate::watch::dirs_of(&file).iter().chain(&crate::watch::module_dirs(&file)) {
+                w.watch(dir, notify::RecursiveMode::NonRecursive)?;
+            }
             Some(w)
         };
         Ok(Reloads {

@@ -9,7 +9,7 @@ mod consts;
 mod declare;
 mod flow;
 pub mod modules;
-mod names;
+pub(crate) mod names;
 mod scope;
 pub mod typed;
 mod types;

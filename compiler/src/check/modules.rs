@@ -407,4 +407,28 @@ mod tests {
         assert!(names[0].ends_with("base.weft") && !names[0].contains(".."), "{names:?}");
         assert!(Path::new(names[1]).ends_with("lib/inner.weft"), "{names:?}");
     }
+
+    #[test]
+    fn an_edited_module_changes_the_fingerprint_of_its_importers() {
+        let dir = tempfile::tempdir().expect("a temporary folder");
+        let m = dir.path().join("m.toml");
+        std::fs::write(
+            &m,
+            material("import lobes::{rim};\n\nfn surface(s: inout Surface) {\n    s.alpha = rim(0.5);\n}"),
+        )
+        .expect("written");
+        let fingerprint = |rim: &str| {
+            std::fs::write(
+                dir.path().join("lobes.weft"),
+                format!("fn rim(nv: f32) -> f32 {{\n    return {rim};\n}}\n"),
+            )
+            .expect("written");
+            let mut sources = SourceMap::new();
+            let fe = crate::load(&mut sources, &m).expect("loads");
+            crate::fingerprint(&fe, &sources, &crate::Options::default())
+        };
+        let first = fingerprint("1.0 - nv");
+        assert_eq!(first, fingerprint("1.0 - nv"), "the same files, the same fingerprint");
+        assert_ne!(first, fingerprint("0.5 * nv"), "an edited module rebuilds its importers");
+    }
 }
