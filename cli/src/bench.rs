@@ -21,7 +21,7 @@ pub struct BenchArgs {
     #[arg(long)]
     pub full_space: bool,
     /// Instead of the compile side: render each material's default variant on the sphere
-    /// and time it (lavapipe without a GPU), plus fur shells instanced against separate draws.
+    /// and time it (lavapipe without a GPU), plus shell passes instanced against separate draws.
     #[cfg(feature = "render")]
     #[arg(long)]
     pub render: bool,
@@ -185,10 +185,16 @@ fn incremental_builds(files: &[PathBuf], iterations: u32) -> Result<(Duration, D
     build()?;
     let (noop, r) = best(iterations, build);
     r?;
-    // Edit one material: gauze when present, else the last.
+    // Edit one material: the smallest file that extends a material of the folder rather than
+    // a built-in.
+    let size = |p: &&PathBuf| std::fs::metadata(p).map_or(u64::MAX, |m| m.len());
+    let extends = |p: &&PathBuf| {
+        std::fs::read_to_string(p).is_ok_and(|t| t.contains("\nextends = \"") && !t.contains("\nextends = \"weft:"))
+    };
     let victim = copies
         .iter()
-        .find(|p| p.ends_with("gauze.toml"))
+        .filter(extends)
+        .min_by_key(size)
         .or(copies.last())
         .cloned()
         .ok_or_else(|| fail("no materials".into()))?;

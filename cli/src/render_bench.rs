@@ -1,7 +1,7 @@
 //! `weft bench --render`: frame times on the device `Gpu::new` picks (lavapipe without a
 //! GPU), each material's default variant on the sphere, against an empty frame and the
-//! plain Standard measured in the same run; and fur's shells as one instanced draw against
-//! one draw per layer.
+//! plain Standard measured in the same run; and the first material with a shell pass, its
+//! layers as one instanced draw against one draw per layer.
 
 use crate::Failure;
 use std::path::PathBuf;
@@ -168,15 +168,16 @@ pub fn run(files: &[PathBuf], size: u32, n: u32) -> Result<(), Failure> {
     }
     print_material_frames(empty, &rows);
     // Shells: one instanced draw against one draw per layer, same picture.
-    if let Some(fur) = lib.material_names().into_iter().find(|n| *n == "fur") {
+    let shells = |name: &&str| lib.material(name).is_ok_and(|m| m.passes.iter().flatten().any(|p| p.instances > 1));
+    if let Some(shelled) = lib.material_names().into_iter().find(shells) {
         // Small frames, where draw overhead rather than shading dominates, and a 12-triangle
         // cube at 64x64: almost no vertex or pixel work, draw overhead only.
-        let scenes = (scene_of(&sphere, fur)?, scene_of(&Arc::new(Mesh::cube()), fur)?);
+        let scenes = (scene_of(&sphere, shelled)?, scene_of(&Arc::new(Mesh::cube()), shelled)?);
         let small = 64;
         let instanced = shell_row(&mut renderer, &lib, &scenes, (size, small), n, ShellDraws::Instanced)?;
         let separate = shell_row(&mut renderer, &lib, &scenes, (size, small), n, ShellDraws::Separate)?;
         renderer.shell_draws = ShellDraws::Instanced;
-        print_shell_rows(&instanced, &separate, size, small);
+        print_shell_rows(shelled, &instanced, &separate, size, small);
     }
     Ok(())
 }
@@ -230,9 +231,9 @@ fn shell_row(
     Ok(ShellRow { sphere: sphere_time, sphere_small, cube_small, recording, stats })
 }
 
-fn print_shell_rows(instanced: &ShellRow, separate: &ShellRow, size: u32, small: u32) {
+fn print_shell_rows(material: &str, instanced: &ShellRow, separate: &ShellRow, size: u32, small: u32) {
     println!(
-        "\n| fur shells | sphere {size}x{size} | sphere {small}x{small} | cube {small}x{small} | CPU recording | draws | instances |"
+        "\n| {material} shells | sphere {size}x{size} | sphere {small}x{small} | cube {small}x{small} | CPU recording | draws | instances |"
     );
     println!("|---|---|---|---|---|---|---|");
     for (what, row) in [("one instanced draw", instanced), ("one draw per layer", separate)] {

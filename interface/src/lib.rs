@@ -672,6 +672,10 @@ pub struct Material {
     /// order of first appearance. Items without a group go after these, in a panel's own
     /// `Features`, `Parameters` or `Textures` group.
     pub groups: Vec<String>,
+    /// How it maps to glTF 2.0 and OpenPBR (its file's `[[gltf]]` and `[[openpbr]]` rows,
+    /// its parents' first); absent when nothing in its chain declares any.
+    #[serde(default, skip_serializing_if = "interchange::Interchange::is_empty")]
+    pub interchange: interchange::Interchange,
     /// Its name (also the folder of its files).
     pub name: String,
     /// Parameters, in uniform-block order.
@@ -1361,6 +1365,7 @@ pub struct Uses {
 }
 
 pub mod color;
+pub mod interchange;
 pub mod javascript;
 pub mod params;
 #[cfg(feature = "schema")]

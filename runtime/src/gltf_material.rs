@@ -1,37 +1,39 @@
-//! glTF 2.0 materials as weft material instances, by one documented mapping (README, "Bring
-//! your glTF"). [`map_materials`] reads a file's JSON and says, per glTF material, which weft
-//! material stands for it, with which values, features and textures, and what was dropped;
-//! it neither touches a GPU nor reads a texture. [`load_gltf`] then builds the drawable parts.
+//! glTF 2.0 materials as weft material instances and back, by the rows each material's
+//! file declares (`[[gltf]]`, carried by the manifest: `weft_interface::interchange`).
+//! [`map_materials`] reads a file's JSON and says, per glTF material, which of the
+//! library's materials stands for it, with which values, features and textures, and what
+//! was dropped; it neither touches a GPU nor reads a texture. [`load_gltf`] then builds the
+//! drawable parts; [`export_material`] is the way back. No material is known here by name.
 //!
-//! - Core metallic-roughness onto the Standard: base colour (linear RGBA) and its texture
-//!   (sRGB), metallic, roughness (`smoothness = 1 - roughness`), the metallic-roughness
-//!   texture (baked: weft's map holds metallic in R and smoothness in A, glTF's roughness in G
-//!   and metallic in B), normal texture and scale, occlusion texture (baked: weft reads G,
-//!   glTF R) and strength, emissive factor times `KHR_materials_emissive_strength` and its
-//!   texture, alpha modes (OPAQUE, MASK at `alphaCutoff`, BLEND as `fade`), and
-//!   `KHR_texture_transform` of the base colour texture (scale and offset; not rotation).
-//! - `KHR_materials_sheen` onto satin's sheen, `KHR_materials_anisotropy` onto satin's
-//!   anisotropic lobes, `KHR_materials_iridescence` onto laser's thin film.
-//! - Anything else: the closest of those, with a warning that names what was dropped. An
-//!   extension the file requires and weft does not map is an error, as is a factor outside
-//!   the range glTF allows or a texture index the file does not have.
+//! - The material: the one whose rows read the most of the glTF material's extensions,
+//!   then the one that reads the fewest it lacks, then the shorter `extends` chain (so a
+//!   core-only material is the Standard), then the one with fewer rows.
+//! - Its rows, in order: feature rows (a glTF string, or a field's presence), texture rows
+//!   (a texture-info object onto a slot, baked, selecting the slot's feature; its
+//!   `KHR_texture_transform` onto the transform param), then param rows whose conditions
+//!   hold, reading glTF's default where the field is absent. A value outside the param's
+//!   range is clamped into it (an angle wraps), with a warning naming the value and limit.
+//! - Anything the material does not read is a warning that names it. A value outside the
+//!   range glTF allows, a texture index the file lacks or an extension the file requires
+//!   and no row reads is an error.
 
+use crate::interchange::{holds, numbers_of, set_path, value_like};
+use crate::manifest::MaterialInfo;
 use crate::{Result, Value};
 use serde_json::Value as Json;
+use weft_interface::interchange::{self as ic, FieldType, Mapping};
 
 /// The extension weft writes beside a material's closest glTF form: the weft material's
 /// name, its static features and every parameter, so a weft reader gets it back exactly.
 pub const WEFT_EXTENSION: &str = "WEFT_materials_weft";
 
-/// Extensions the mapping reads.
-pub const MAPPED_EXTENSIONS: &[&str] = &[
-    WEFT_EXTENSION,
-    "KHR_materials_emissive_strength",
-    "KHR_texture_transform",
-    "KHR_materials_sheen",
-    "KHR_materials_anisotropy",
-    "KHR_materials_iridescence",
-];
+/// The extensions the mapping reads: weft's own, `KHR_texture_transform` and every
+/// extension of `weft_interface::interchange::GLTF_FIELDS`.
+pub fn mapped_extensions() -> Vec<&'static str> {
+    let mut out = vec![WEFT_EXTENSION, "KHR_texture_transform"];
+    out.extend(ic::gltf_extensions());
+    out
+}
 
 /// How a glTF texture's texels become a weft texture's.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,7 +51,7 @@ pub enum Bake {
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextureUse {
     /// The weft texture slot.
-    pub slot: &'static str,
+    pub slot: String,
     /// The glTF `textures` index.
     pub texture: usize,
     /// Whether the slot reads sRGB.
@@ -65,15 +67,15 @@ pub struct MappedMaterial {
     pub index: usize,
     /// Its glTF name, or `material N`.
     pub name: String,
-    /// The closest weft material: `standard`, `satin` or `laser`.
+    /// The library's material that stands for it.
     pub material: String,
     /// Parameter values, in the order they are set.
-    pub params: Vec<(&'static str, Value)>,
+    pub params: Vec<(String, Value)>,
     /// Static feature values.
-    pub features: Vec<(&'static str, &'static str)>,
+    pub features: Vec<(String, String)>,
     /// Textures to bind.
     pub textures: Vec<TextureUse>,
-    /// What the mapping dropped, one sentence each.
+    /// What the mapping dropped or changed, one sentence each.
     pub warnings: Vec<String>,
     /// The file's [`WEFT_EXTENSION`] entry, when it has one: drawn instead of the mapping
     /// where the library has the material it names.
@@ -106,27 +108,32 @@ pub fn gltf_json(bytes: &[u8]) -> std::result::Result<Json, String> {
     serde_json::from_slice(text).map_err(|e| format!("not glTF JSON: {e}"))
 }
 
-/// The mapping of every material of the glTF JSON `root`.
-pub fn map_materials(root: &Json) -> std::result::Result<Vec<MappedMaterial>, String> {
-    let known = |e: &str| MAPPED_EXTENSIONS.contains(&e);
+/// The mapping of every material of the glTF JSON `root` onto `materials` (a library's,
+/// [`crate::Library::materials`]): each picks among those with `[[gltf]]` rows.
+pub fn map_materials(root: &Json, materials: &[&MaterialInfo]) -> std::result::Result<Vec<MappedMaterial>, String> {
+    let known = mapped_extensions();
     for e in strings(root.get("extensionsRequired")) {
-        if !known(e) {
-            return Err(format!(
-                "the file requires `{e}`, which weft does not map (it maps {})",
-                MAPPED_EXTENSIONS.join(", ")
-            ));
+        if !known.contains(&e) {
+            return Err(format!("the file requires `{e}`, which weft does not map (it maps {})", known.join(", ")));
         }
     }
+    let candidates: Vec<&MaterialInfo> = materials.iter().copied().filter(|m| !m.interchange.gltf.is_empty()).collect();
+    if candidates.is_empty() {
+        return Err(
+            "the library has no material with [[gltf]] rows to stand for a glTF material (the Standard has them)"
+                .into(),
+        );
+    }
     let textures = root.get("textures").and_then(Json::as_array).map_or(0, Vec::len);
-    let materials = root.get("materials").and_then(Json::as_array).cloned().unwrap_or_default();
-    materials.iter().enumerate().map(|(i, m)| map_one(i, m, textures)).collect()
+    let list = root.get("materials").and_then(Json::as_array).cloned().unwrap_or_default();
+    list.iter().enumerate().map(|(i, m)| map_one(i, m, textures, &candidates)).collect()
 }
 
 fn strings(v: Option<&Json>) -> impl Iterator<Item = &str> {
     v.and_then(Json::as_array).into_iter().flatten().filter_map(Json::as_str)
 }
 
-/// Reads numbers at JSON paths of one material, checking the ranges glTF gives them.
+/// Reads values at JSON paths of one material, checking them against the catalogue.
 struct Reader<'a> {
     at: String,
     json: &'a Json,
@@ -134,76 +141,314 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
-    fn get(&self, path: &[&str]) -> Option<&Json> {
-        path.iter().try_fold(self.json, |v, k| v.get(*k))
+    fn get(&self, path: &str) -> Option<&Json> {
+        path.split('.').try_fold(self.json, |v, k| v.get(k))
     }
 
-    fn number(&self, path: &[&str], default: f32, min: f32, max: f32) -> std::result::Result<f32, String> {
-        let Some(v) = self.get(path) else { return Ok(default) };
-        let x = v.as_f64().ok_or_else(|| format!("{}.{} is not a number", self.at, path.join(".")))? as f32;
-        if !(min..=max).contains(&x) {
-            return Err(format!("{}.{} = {x} is outside [{min}, {max}]", self.at, path.join(".")));
+    /// The numbers of `field`, or glTF's default where it is absent; an error where they
+    /// are not numbers or lie outside glTF's range.
+    fn numbers(&self, field: &ic::Field) -> std::result::Result<Vec<f64>, String> {
+        let Some(v) = self.get(field.path) else { return Ok(field.default.to_vec()) };
+        let n = numbers_of(field);
+        let [lo, hi] = field.range;
+        let values: Option<Vec<f64>> = match v {
+            Json::Array(a) if n > 1 && a.len() == n => a.iter().map(Json::as_f64).collect(),
+            v if n == 1 => v.as_f64().map(|x| vec![x]),
+            _ => None,
+        };
+        let range = if hi == f64::MAX { format!("[{lo}, ...)") } else { format!("[{lo}, {hi}]") };
+        match values {
+            Some(x) if n == 1 && !(lo..=hi).contains(&x[0]) => {
+                Err(format!("{}.{} = {} is outside {range}", self.at, field.path, x[0]))
+            }
+            Some(x) if x.iter().all(|c| (lo..=hi).contains(c)) => Ok(x),
+            _ if n == 1 => Err(format!("{}.{} is not a number", self.at, field.path)),
+            _ => Err(format!("{}.{} must be {n} numbers in {range}", self.at, field.path)),
         }
-        Ok(x)
-    }
-
-    fn numbers<const N: usize>(&self, path: &[&str], default: [f32; N]) -> std::result::Result<[f32; N], String> {
-        let Some(v) = self.get(path) else { return Ok(default) };
-        let bad = || format!("{}.{} must be {N} numbers in [0, 1]", self.at, path.join("."));
-        let a = v.as_array().filter(|a| a.len() == N).ok_or_else(bad)?;
-        let mut out = [0.0; N];
-        for (o, x) in out.iter_mut().zip(a) {
-            *o = x.as_f64().filter(|x| (0.0..=1.0).contains(x)).ok_or_else(bad)? as f32;
-        }
-        Ok(out)
     }
 
     /// A texture reference's `textures` index, checked against the file.
-    fn texture(&self, path: &[&str]) -> std::result::Result<Option<usize>, String> {
+    fn texture(&self, path: &str) -> std::result::Result<Option<usize>, String> {
         let Some(info) = self.get(path) else { return Ok(None) };
         let index = info.get("index").and_then(Json::as_u64).map(|i| i as usize);
         match index {
             Some(i) if i < self.textures => Ok(Some(i)),
-            Some(i) => {
-                Err(format!("{}.{}.index = {i}, but the file has {} textures", self.at, path.join("."), self.textures))
+            Some(i) => Err(format!("{}.{path}.index = {i}, but the file has {} textures", self.at, self.textures)),
+            None => Err(format!("{}.{path} has no index", self.at)),
+        }
+    }
+
+    /// Whether the glTF material says something at `field`: an object or string is there,
+    /// or numbers differ from glTF's default.
+    fn says(&self, field: &ic::Field) -> bool {
+        match (self.get(field.path), field.ty) {
+            (None, _) => false,
+            (Some(v), FieldType::Numbers(_)) => {
+                self.numbers(field).map_or(true, |x| x != field.default) && !v.is_null()
             }
-            None => Err(format!("{}.{} has no index", self.at, path.join("."))),
+            (Some(Json::Bool(b)), FieldType::Bool) => *b,
+            (Some(_), _) => true,
         }
     }
 }
 
-fn map_one(index: usize, json: &Json, textures: usize) -> std::result::Result<MappedMaterial, String> {
+/// The extensions `m`'s import rows read.
+fn reads(m: &MaterialInfo) -> Vec<&str> {
+    let mut out: Vec<&str> = Vec::new();
+    for row in m.interchange.gltf.iter().filter(|r| r.imports()) {
+        let fields = [row.field(), if let Mapping::Param { strength, .. } = row { strength.as_deref() } else { None }];
+        for e in fields.into_iter().flatten().filter_map(|f| f.strip_prefix("extensions.")?.split('.').next()) {
+            if !out.contains(&e) {
+                out.push(e);
+            }
+        }
+    }
+    out
+}
+
+/// The candidate that stands for a glTF material with extensions `present`.
+fn pick<'a>(candidates: &[&'a MaterialInfo], present: &[&str]) -> &'a MaterialInfo {
+    let rank = |m: &MaterialInfo| {
+        let r = reads(m);
+        let hit = r.iter().filter(|e| present.contains(e)).count();
+        let rows = m.interchange.gltf.iter().filter(|r| r.imports()).count();
+        (std::cmp::Reverse(hit), r.len() - hit, m.extends.len(), rows)
+    };
+    candidates.iter().copied().min_by_key(|m| rank(m)).unwrap_or(candidates[0])
+}
+
+fn map_one(
+    index: usize,
+    json: &Json,
+    textures: usize,
+    candidates: &[&MaterialInfo],
+) -> std::result::Result<MappedMaterial, String> {
     let r = Reader { at: format!("materials[{index}]"), json, textures };
-    let ext = |name: &str| json.get("extensions").and_then(|e| e.get(name));
+    let present: Vec<&str> = json
+        .get("extensions")
+        .and_then(Json::as_object)
+        .map(|e| e.keys().map(String::as_str).collect())
+        .unwrap_or_default();
+    let target = pick(candidates, &present);
     let name = json.get("name").and_then(Json::as_str).map_or(format!("material {index}"), str::to_string);
     let mut m = MappedMaterial {
         index,
         name,
-        material: "standard".into(),
+        material: target.name.clone(),
         params: Vec::new(),
         features: Vec::new(),
         textures: Vec::new(),
         warnings: Vec::new(),
         exact: None,
     };
-    core(&r, &mut m)?;
-    if ext("KHR_materials_iridescence").is_some() {
-        iridescence(&r, &mut m)?;
-        for dropped in ["KHR_materials_sheen", "KHR_materials_anisotropy"].into_iter().filter(|e| ext(e).is_some()) {
-            m.warnings.push(format!("{dropped} dropped: laser's thin film has no such lobe"));
-        }
-    } else if ext("KHR_materials_sheen").is_some() || ext("KHR_materials_anisotropy").is_some() {
-        satin(&r, &mut m, ext("KHR_materials_sheen").is_some(), ext("KHR_materials_anisotropy").is_some())?;
-    }
-    if let Some(entry) = ext(WEFT_EXTENSION) {
+    import_rows(&r, target, &mut m)?;
+    dropped(&r, target, &present, &mut m);
+    if let Some(entry) = json.get("extensions").and_then(|e| e.get(WEFT_EXTENSION)) {
         m.exact = Some(exact(&r, entry)?);
     }
-    if let Some(all) = json.get("extensions").and_then(Json::as_object) {
-        for e in all.keys().filter(|e| !MAPPED_EXTENSIONS.contains(&e.as_str())) {
-            m.warnings.push(format!("{e} dropped: weft does not map it"));
+    Ok(m)
+}
+
+/// The catalogue entry of a row's glTF field (the compiler checked that it has one).
+fn gltf_field(path: &str) -> std::result::Result<ic::Field, String> {
+    ic::field(ic::GLTF_FIELDS, path)
+        .ok_or_else(|| format!("`{path}` is not a glTF field this weft reads: rebuild the library"))
+}
+
+/// Applies `target`'s import rows: features, then textures, then params.
+fn import_rows(r: &Reader, target: &MaterialInfo, m: &mut MappedMaterial) -> std::result::Result<(), String> {
+    let rows: Vec<&Mapping> = target.interchange.gltf.iter().filter(|x| x.imports()).collect();
+    for row in &rows {
+        if let Mapping::Feature { feature, field, present, values } = row {
+            let f = gltf_field(field)?;
+            let toggle = target.features.iter().any(|x| &x.name == feature && x.toggle);
+            let chosen = if values.is_empty() {
+                match r.says(&f) {
+                    true => present.clone(),
+                    false => toggle.then(|| "off".to_string()),
+                }
+            } else {
+                let FieldType::Choice(choices) = f.ty else { continue };
+                let text = r.get(field).and_then(Json::as_str).unwrap_or(choices[0]);
+                match values.iter().find(|[_, g]| g == text) {
+                    Some([w, _]) => Some(w.clone()),
+                    None if choices.contains(&text) => None,
+                    None => {
+                        let (last, rest) = choices.split_last().unwrap_or((&"", &[]));
+                        return Err(format!("{}.{field} = `{text}`; expected {} or {last}", r.at, rest.join(", ")));
+                    }
+                }
+            };
+            if let Some(v) = chosen {
+                m.features.push((feature.clone(), v));
+            }
         }
     }
-    Ok(m)
+    for row in &rows {
+        if let Mapping::Texture { bake, field, set, texture, transform } = row {
+            let Some(t) = r.texture(field)? else { continue };
+            let slot = target.textures.iter().find(|x| &x.name == texture);
+            let bake = match bake {
+                ic::Bake::None => Bake::None,
+                ic::Bake::Occlusion => Bake::Occlusion,
+                ic::Bake::MetallicRoughness => {
+                    let factor = |p: &str| gltf_field(p).and_then(|f| r.numbers(&f)).map(|v| v[0] as f32);
+                    Bake::MetallicRoughness {
+                        metallic: factor("pbrMetallicRoughness.metallicFactor")?,
+                        roughness: factor("pbrMetallicRoughness.roughnessFactor")?,
+                    }
+                }
+            };
+            let srgb = slot.is_some_and(|s| s.color == weft_interface::ColorSpace::Srgb);
+            m.textures.push(TextureUse { slot: texture.clone(), texture: t, srgb, bake });
+            if let Some(fv) = slot.and_then(|s| s.feature.as_ref()) {
+                m.features.push((fv.name.clone(), fv.value.clone()));
+            }
+            for (p, x) in set {
+                m.params.push((p.clone(), Value::F32(*x as f32)));
+            }
+            if let Some(param) = transform {
+                texture_transform(r, field, param, m)?;
+            }
+        }
+    }
+    for row in &rows {
+        if let Mapping::Param { field, offset, param, periodic, scale, strength, swizzle, when, .. } = row {
+            let feature = |f: &str| {
+                m.features
+                    .iter()
+                    .rev()
+                    .find(|(n, _)| n == f)
+                    .map(|(_, v)| v.as_str())
+                    .or_else(|| target.features.iter().find(|x| x.name == f).map(|x| x.default.as_str()))
+            };
+            if !holds(when, feature) {
+                continue;
+            }
+            let mut v = r.numbers(&gltf_field(field)?)?;
+            if let Some(s) = strength {
+                let k = r.numbers(&gltf_field(s)?)?[0];
+                v.iter_mut().for_each(|x| *x *= k);
+            }
+            let v: Vec<f64> = v.iter().map(|x| (x - offset) / scale).collect();
+            let value = imported(target, param, swizzle.as_deref(), v, *periodic, field, m)?;
+            m.params.push((param.clone(), value));
+        }
+    }
+    Ok(())
+}
+
+/// `v` (the field's numbers, converted) as a value of `param`: into the components a
+/// swizzle names, wrapped (an angle) or clamped into the param's range with a warning.
+fn imported(
+    target: &MaterialInfo,
+    param: &str,
+    swizzle: Option<&str>,
+    mut v: Vec<f64>,
+    periodic: bool,
+    field: &str,
+    m: &mut MappedMaterial,
+) -> std::result::Result<Value, String> {
+    let p =
+        target.params.iter().find(|p| p.name == param).ok_or(format!("`{}` has no param `{param}`", target.name))?;
+    if let Some([lo, hi]) = p.range {
+        for x in v.iter_mut() {
+            let kept = if periodic && hi > lo { lo + (*x - lo).rem_euclid(hi - lo) } else { x.clamp(lo, hi) };
+            if (kept - *x).abs() > 1e-9 && !periodic {
+                m.warnings.push(format!(
+                    "{field} {} clamped to {kept}: `{}`'s {param} spans [{lo}, {hi}]",
+                    *x as f32, target.name
+                ));
+            }
+            *x = kept;
+        }
+    }
+    let current = m.params.iter().rev().find(|(n, _)| n == param).map(|(_, v)| *v);
+    let like = current.unwrap_or_else(|| default_value(p));
+    let placed: Vec<f64> = match swizzle {
+        None => v,
+        Some(s) => {
+            let mut all = like.components();
+            for (c, x) in s.chars().zip(v) {
+                if let Some(i) = "xyzwrgba".find(c) {
+                    all[i % 4] = x;
+                }
+            }
+            all
+        }
+    };
+    Ok(value_like(like, &placed))
+}
+
+/// A param's default as a [`Value`].
+fn default_value(p: &crate::manifest::ParamInfo) -> Value {
+    use weft_interface::ParamDefault as D;
+    let f = |v: &[f64], i: usize| v.get(i).copied().unwrap_or(0.0) as f32;
+    let c: Vec<f64> = match &p.default {
+        D::Float(x) => vec![*x],
+        D::Int(x) => vec![*x as f64],
+        D::Vector(v) => v.clone(),
+        D::Bool(b) => vec![f64::from(u8::from(*b))],
+    };
+    match p.ty {
+        weft_interface::ParamType::Vec2 => Value::Vec2([f(&c, 0), f(&c, 1)]),
+        weft_interface::ParamType::Vec3 => Value::Vec3([f(&c, 0), f(&c, 1), f(&c, 2)]),
+        weft_interface::ParamType::Vec4 | weft_interface::ParamType::Color => {
+            Value::Vec4([f(&c, 0), f(&c, 1), f(&c, 2), f(&c, 3)])
+        }
+        _ => Value::F32(f(&c, 0)),
+    }
+}
+
+/// The warnings for what the glTF material says and `target` does not read.
+fn dropped(r: &Reader, target: &MaterialInfo, present: &[&str], m: &mut MappedMaterial) {
+    let rows: Vec<&Mapping> = target.interchange.gltf.iter().filter(|x| x.imports()).collect();
+    let read = |path: &str| {
+        rows.iter().any(|row| {
+            let strength = if let Mapping::Param { strength, .. } = row { strength.as_deref() } else { None };
+            [row.field(), strength].into_iter().flatten().any(|f| f == path || f.starts_with(&format!("{path}.")))
+        })
+    };
+    let mut gone: Vec<&str> = Vec::new();
+    for f in ic::GLTF_FIELDS.iter().filter(|f| r.says(f) && !read(f.path)) {
+        if !gone.iter().any(|g| f.path.starts_with(&format!("{g}."))) {
+            gone.push(f.path);
+        }
+    }
+    for g in gone {
+        let short = g.strip_prefix("extensions.").unwrap_or(g);
+        m.warnings.push(format!("{short} dropped: `{}` does not map it", target.name));
+    }
+    let known = mapped_extensions();
+    for e in present.iter().filter(|e| !known.contains(e)) {
+        m.warnings.push(format!("{e} dropped: weft does not map it"));
+    }
+}
+
+/// `KHR_texture_transform` of the texture-info at `texture` onto the vec4 `param` (Unity's
+/// `_ST`: xy scale, zw offset); its rotation is dropped with a warning.
+fn texture_transform(
+    r: &Reader,
+    texture: &str,
+    param: &str,
+    m: &mut MappedMaterial,
+) -> std::result::Result<(), String> {
+    let at = |k: &str| format!("{texture}.extensions.KHR_texture_transform.{k}");
+    if r.get(&at("offset")).is_none() && r.get(&at("scale")).is_none() && r.get(&at("rotation")).is_none() {
+        return Ok(());
+    }
+    let pair = |k: &str, default: [f32; 2]| -> std::result::Result<[f32; 2], String> {
+        let Some(v) = r.get(&at(k)) else { return Ok(default) };
+        let a =
+            v.as_array().filter(|a| a.len() == 2).and_then(|a| Some([a[0].as_f64()? as f32, a[1].as_f64()? as f32]));
+        a.ok_or_else(|| format!("{}.{} must be two numbers", r.at, at(k)))
+    };
+    let (scale, offset) = (pair("scale", [1.0, 1.0])?, pair("offset", [0.0, 0.0])?);
+    m.params.push((param.to_string(), Value::Vec4([scale[0], scale[1], offset[0], offset[1]])));
+    if r.get(&at("rotation")).and_then(Json::as_f64).is_some_and(|a| a != 0.0) {
+        m.warnings.push(format!("KHR_texture_transform.rotation dropped: `{param}` tiles and offsets only"));
+    }
+    Ok(())
 }
 
 /// The [`WEFT_EXTENSION`] entry: `{"material": NAME, "features": {F: V}, "values": {P: x or [x, ...]}}`.
@@ -235,141 +480,6 @@ fn exact(r: &Reader, entry: &Json) -> std::result::Result<ExactMaterial, String>
     Ok(out)
 }
 
-/// Core metallic-roughness, emission and alpha onto the Standard's parameters.
-fn core(r: &Reader, m: &mut MappedMaterial) -> std::result::Result<(), String> {
-    let pbr = "pbrMetallicRoughness";
-    m.params.push(("color", Value::Vec4(r.numbers([pbr, "baseColorFactor"].as_slice(), [1.0; 4])?)));
-    let metallic = r.number(&[pbr, "metallicFactor"], 1.0, 0.0, 1.0)?;
-    let roughness = r.number(&[pbr, "roughnessFactor"], 1.0, 0.0, 1.0)?;
-    m.params.push(("metallic", Value::F32(metallic)));
-    m.params.push(("smoothness", Value::F32(1.0 - roughness)));
-    if let Some(t) = r.texture(&[pbr, "baseColorTexture"])? {
-        m.textures.push(TextureUse { slot: "albedo_map", texture: t, srgb: true, bake: Bake::None });
-        transform(r, &[pbr, "baseColorTexture"], m)?;
-    }
-    if let Some(t) = r.texture(&[pbr, "metallicRoughnessTexture"])? {
-        m.textures.push(TextureUse {
-            slot: "metallic_gloss_map",
-            texture: t,
-            srgb: false,
-            bake: Bake::MetallicRoughness { metallic, roughness },
-        });
-        m.features.push(("metallic_map", "on"));
-        m.params.push(("gloss_map_scale", Value::F32(1.0)));
-    }
-    if let Some(t) = r.texture(&["normalTexture"])? {
-        m.textures.push(TextureUse { slot: "normal_map", texture: t, srgb: false, bake: Bake::None });
-        m.features.push(("normal_map", "on"));
-        m.params.push(("normal_scale", Value::F32(r.number(&["normalTexture", "scale"], 1.0, -4.0, 4.0)?)));
-    }
-    if let Some(t) = r.texture(&["occlusionTexture"])? {
-        m.textures.push(TextureUse { slot: "occlusion_map", texture: t, srgb: false, bake: Bake::Occlusion });
-        m.params.push(("occlusion_strength", Value::F32(r.number(&["occlusionTexture", "strength"], 1.0, 0.0, 1.0)?)));
-    }
-    let emissive = r.numbers(&["emissiveFactor"], [0.0; 3])?;
-    let strength =
-        r.number(&["extensions", "KHR_materials_emissive_strength", "emissiveStrength"], 1.0, 0.0, f32::MAX)?;
-    let emission_map = r.texture(&["emissiveTexture"])?;
-    if emissive.iter().any(|c| *c > 0.0) || emission_map.is_some() {
-        m.features.push(("emission", "on"));
-        let [e0, e1, e2] = emissive.map(|c| c * strength);
-        m.params.push(("emission_color", Value::Vec4([e0, e1, e2, 1.0])));
-        if let Some(t) = emission_map {
-            m.textures.push(TextureUse { slot: "emission_map", texture: t, srgb: true, bake: Bake::None });
-        }
-    }
-    match r.json.get("alphaMode").and_then(Json::as_str).unwrap_or("OPAQUE") {
-        "OPAQUE" => {}
-        "MASK" => {
-            m.features.push(("alpha_mode", "cutout"));
-            m.params.push(("cutoff", Value::F32(r.number(&["alphaCutoff"], 0.5, 0.0, 1.0)?)));
-        }
-        "BLEND" => m.features.push(("alpha_mode", "fade")),
-        other => return Err(format!("{}.alphaMode = `{other}`; expected OPAQUE, MASK or BLEND", r.at)),
-    }
-    if r.json.get("doubleSided").and_then(Json::as_bool) == Some(true) {
-        m.warnings.push("doubleSided dropped: weft's materials cull back faces".into());
-    }
-    Ok(())
-}
-
-/// `KHR_texture_transform` of the base colour texture onto `main_tiling` (Unity's
-/// `_MainTex_ST`: xy scale, zw offset).
-fn transform(r: &Reader, texture: &[&str], m: &mut MappedMaterial) -> std::result::Result<(), String> {
-    let ext = |k: &'static str| [texture, &["extensions", "KHR_texture_transform", k]].concat();
-    if r.get(&ext("offset")).is_none() && r.get(&ext("scale")).is_none() && r.get(&ext("rotation")).is_none() {
-        return Ok(());
-    }
-    let pair = |k: &'static str, default: [f32; 2]| -> std::result::Result<[f32; 2], String> {
-        let Some(v) = r.get(&ext(k)) else { return Ok(default) };
-        let a =
-            v.as_array().filter(|a| a.len() == 2).and_then(|a| Some([a[0].as_f64()? as f32, a[1].as_f64()? as f32]));
-        a.ok_or_else(|| format!("{}.{} must be two numbers", r.at, ext(k).join(".")))
-    };
-    let (scale, offset) = (pair("scale", [1.0, 1.0])?, pair("offset", [0.0, 0.0])?);
-    m.params.push(("main_tiling", Value::Vec4([scale[0], scale[1], offset[0], offset[1]])));
-    if r.get(&ext("rotation")).and_then(Json::as_f64).is_some_and(|a| a != 0.0) {
-        m.warnings.push("KHR_texture_transform.rotation dropped: weft's main maps tile and offset only".into());
-    }
-    Ok(())
-}
-
-/// `KHR_materials_sheen` and `KHR_materials_anisotropy` onto satin.
-fn satin(r: &Reader, m: &mut MappedMaterial, sheen: bool, anisotropy: bool) -> std::result::Result<(), String> {
-    m.material = "satin".into();
-    m.features.push(("sheen", if sheen { "on" } else { "off" }));
-    if sheen {
-        let s = ["extensions", "KHR_materials_sheen"];
-        let color = r.numbers(&[&s[..], &["sheenColorFactor"]].concat(), [0.0; 3])?;
-        m.params.push(("sheen_color", Value::Vec4([color[0], color[1], color[2], 1.0])));
-        let roughness = r.number(&[&s[..], &["sheenRoughnessFactor"]].concat(), 0.0, 0.0, 1.0)?;
-        let kept = roughness.clamp(0.3, 0.7);
-        if kept != roughness {
-            m.warnings
-                .push(format!("sheenRoughnessFactor {roughness} clamped to {kept}: satin's sheen spans [0.3, 0.7]"));
-        }
-        m.params.push(("sheen_roughness", Value::F32(kept)));
-        if r.get(&[&s[..], &["sheenColorTexture"]].concat()).is_some() {
-            m.warnings.push("sheenColorTexture dropped: satin's sheen colour is a value".into());
-        }
-    }
-    if anisotropy {
-        let a = ["extensions", "KHR_materials_anisotropy"];
-        let strength = r.number(&[&a[..], &["anisotropyStrength"]].concat(), 0.0, 0.0, 1.0)?;
-        let kept = strength.min(0.95);
-        if kept != strength {
-            m.warnings
-                .push(format!("anisotropyStrength {strength} clamped to {kept}: satin's anisotropy spans [0, 0.95]"));
-        }
-        m.params.push(("anisotropy", Value::F32(kept)));
-        let rotation = r.number(&[&a[..], &["anisotropyRotation"]].concat(), 0.0, -1.0e6, 1.0e6)?;
-        m.params.push(("thread_angle", Value::F32(rotation.to_degrees().rem_euclid(180.0))));
-    } else {
-        m.params.push(("anisotropy", Value::F32(0.0)));
-    }
-    Ok(())
-}
-
-/// `KHR_materials_iridescence` onto laser's thin film (IOR, thickness range, strength).
-fn iridescence(r: &Reader, m: &mut MappedMaterial) -> std::result::Result<(), String> {
-    m.material = "laser".into();
-    m.features.push(("control", "thin_film"));
-    let i = ["extensions", "KHR_materials_iridescence"];
-    let at = |k: &'static str| [&i[..], &[k]].concat();
-    m.params.push(("iridescence", Value::F32(r.number(&at("iridescenceFactor"), 0.0, 0.0, 1.0)?)));
-    m.params.push(("film_ior", Value::F32(r.number(&at("iridescenceIor"), 1.3, 1.0, 2.5)?)));
-    let lo = r.number(&at("iridescenceThicknessMinimum"), 100.0, 0.0, 2000.0)?;
-    let hi = r.number(&at("iridescenceThicknessMaximum"), 400.0, 0.0, 2000.0)?;
-    m.params.push(("thickness_min", Value::F32(lo)));
-    m.params.push(("thickness_max", Value::F32(hi)));
-    for k in ["iridescenceTexture", "iridescenceThicknessTexture"] {
-        if r.get(&at(k)).is_some() {
-            m.warnings.push(format!("{k} dropped: laser's film is uniform"));
-        }
-    }
-    Ok(())
-}
-
 /// A glTF file's triangles grouped by material, each drawn with its mapped weft material.
 pub struct GltfScene {
     /// One mesh per glTF material the file's primitives use, with its instance.
@@ -380,14 +490,16 @@ pub struct GltfScene {
     pub warnings: Vec<String>,
 }
 
-/// Loads a glTF file's meshes and draws each with its own material, mapped onto `lib`'s
-/// `standard`, `satin` or `laser` (which must be built, with the variants the mapping picks).
+/// Loads a glTF file's meshes and draws each with its own material, mapped onto one of
+/// `lib`'s materials (which must be built, with the variants the mapping picks).
 /// Textures are decoded (PNG, JPEG) and baked as the mapping says.
 pub fn load_gltf(gpu: &crate::Gpu, lib: &crate::Library, path: &std::path::Path) -> Result<GltfScene> {
     let file = crate::mesh::GltfFile::read(path)?;
     let json = gltf_json(&file.bytes).map_err(|m| file.error(m))?;
-    let mapped = map_materials(&json).map_err(|m| file.error(m))?;
-    let mut default = map_one(0, &Json::Object(Default::default()), 0).map_err(|m| file.error(m))?;
+    let infos: Vec<&MaterialInfo> = lib.materials().map(|m| &**m).collect();
+    let mapped = map_materials(&json, &infos).map_err(|m| file.error(m))?;
+    let mut default =
+        map_materials(&serde_json::json!({"materials": [{}]}), &infos).map_err(|m| file.error(m))?.remove(0);
     default.name = "the glTF default material".into();
     let mut warnings: Vec<String> =
         mapped.iter().flat_map(|m| m.warnings.iter().map(move |w| format!("`{}`: {w}", m.name))).collect();
@@ -419,7 +531,8 @@ pub fn load_gltf(gpu: &crate::Gpu, lib: &crate::Library, path: &std::path::Path)
 /// The instance of `lib` that the mapping `m` describes.
 fn mapped_instance(lib: &crate::Library, m: &MappedMaterial) -> Result<crate::MaterialInstance> {
     let mut inst = lib.instance(&m.material)?;
-    inst.set_features(&m.features)?;
+    let features: Vec<(&str, &str)> = m.features.iter().map(|(k, v)| (k.as_str(), v.as_str())).collect();
+    inst.set_features(&features)?;
     for (name, value) in &m.params {
         inst.set(name, *value)?;
     }
@@ -448,8 +561,8 @@ fn bind_textures(
     for t in m.textures.iter().filter(|t| info.textures.iter().any(|x| x.name == t.slot)) {
         let pixels = texture_pixels(file, t).map_err(|e| file.error(format!("`{}`: {e}", m.name)))?;
         let space = if t.srgb { crate::ColorSpace::Srgb } else { crate::ColorSpace::Linear };
-        let texture = crate::Texture::from_pixels(gpu, &pixels, space, t.slot)?;
-        inst.set_texture(t.slot, texture)?;
+        let texture = crate::Texture::from_pixels(gpu, &pixels, space, &t.slot)?;
+        inst.set_texture(&t.slot, texture)?;
     }
     Ok(())
 }
@@ -496,141 +609,42 @@ pub struct ExportedMaterial {
     /// The glTF `materials` entry.
     pub json: Json,
     /// The extensions it uses, for the root's `extensionsUsed`.
-    pub extensions: Vec<&'static str>,
+    pub extensions: Vec<String>,
     /// What a glTF reader without weft will not see, one sentence each.
     pub warnings: Vec<String>,
 }
 
-/// The glTF form of instance `m`: the inverse of [`map_materials`] for what it maps (the
-/// Standard's factors, alpha mode and emission; satin's sheen and anisotropy; laser's thin
-/// film), everything in the [`WEFT_EXTENSION`] entry, and a warning for each part of the
-/// look that only the entry carries. Textures are not written.
+/// The glTF form of instance `m`: its material's `[[gltf]]` rows applied (the inverse of
+/// [`map_materials`] for what they map), everything in the [`WEFT_EXTENSION`] entry, and a
+/// warning for each note that applies, each value clamped into glTF's range, and, where the
+/// material's own file declares no rows, its own params and features (which only the entry
+/// carries). Textures are not written.
 pub fn export_material(m: &crate::MaterialInstance) -> Result<ExportedMaterial> {
-    let v = InstanceValues(m);
-    let mut out = ExportedMaterial { json: Json::Null, extensions: vec![WEFT_EXTENSION], warnings: Vec::new() };
-    let mut ext = serde_json::Map::new();
-    out.json = core_form(&v, &mut ext, &mut out);
-    family_form(&v, &mut ext, &mut out);
-    ext.insert(WEFT_EXTENSION.into(), weft_entry(m));
-    out.json["extensions"] = Json::Object(ext);
-    Ok(out)
+    let (written, mut warnings) = crate::interchange::export(&m.info.interchange.gltf, m, ic::GLTF_FIELDS, "glTF");
+    let mut json = serde_json::json!({"name": m.name()});
+    for (field, value) in written {
+        set_path(&mut json, &field, value);
+    }
+    set_path(&mut json, &format!("extensions.{WEFT_EXTENSION}"), weft_entry(m));
+    if let Some(w) = unmapped_warning(&m.info, "glTF") {
+        warnings.push(w);
+    }
+    let extensions = json["extensions"].as_object().map(|e| e.keys().cloned().collect()).unwrap_or_default();
+    Ok(ExportedMaterial { json, extensions, warnings })
 }
 
-/// The values of an instance as the export mappings read them (glTF here, OpenPBR in
-/// [`crate::openpbr`]).
-pub(crate) struct InstanceValues<'a>(pub(crate) &'a crate::MaterialInstance);
-
-impl InstanceValues<'_> {
-    /// An `f32` parameter.
-    pub(crate) fn f(&self, name: &str) -> Option<f32> {
-        match self.0.get(name) {
-            Ok(Value::F32(x)) => Some(x),
-            _ => None,
-        }
-    }
-
-    /// A colour or vector parameter as RGBA (a `vec3` with alpha 1).
-    pub(crate) fn rgba(&self, name: &str) -> Option<[f32; 4]> {
-        match self.0.get(name) {
-            Ok(Value::Vec4(x)) => Some(x),
-            Ok(Value::Vec3([a, b, c])) => Some([a, b, c, 1.0]),
-            _ => None,
-        }
-    }
-
-    /// Whether static feature `name` has `value`.
-    pub(crate) fn is(&self, name: &str, value: &str) -> bool {
-        self.0.feature(name).ok() == Some(value)
-    }
-
-    /// Whether the material is `name` or extends it.
-    pub(crate) fn family(&self, name: &str) -> bool {
-        self.0.name() == name || self.0.info.extends.iter().any(|e| e == name)
-    }
-}
-
-/// The core glTF material: base colour, metallic, roughness, emission and alpha mode.
-fn core_form(v: &InstanceValues, ext: &mut serde_json::Map<String, Json>, out: &mut ExportedMaterial) -> Json {
-    let color = v.rgba("color").unwrap_or([1.0; 4]);
-    if color.iter().any(|c| !(0.0..=1.0).contains(c)) {
-        out.warnings.push("color clamped into glTF's [0, 1]".to_string());
-    }
-    let mut json = serde_json::json!({
-        "name": v.0.name(),
-        "pbrMetallicRoughness": {
-            "baseColorFactor": color.map(|c| c.clamp(0.0, 1.0)),
-            "metallicFactor": v.f("metallic").unwrap_or(0.0),
-            "roughnessFactor": 1.0 - v.f("smoothness").unwrap_or(0.5),
-        },
-    });
-    if v.is("emission", "on") {
-        let e = v.rgba("emission_color").unwrap_or([0.0; 4]);
-        let peak = e[..3].iter().copied().fold(0.0f32, f32::max);
-        let scale = if peak > 1.0 { peak } else { 1.0 };
-        json["emissiveFactor"] = serde_json::json!([e[0] / scale, e[1] / scale, e[2] / scale]);
-        if scale > 1.0 {
-            ext.insert("KHR_materials_emissive_strength".into(), serde_json::json!({"emissiveStrength": scale}));
-            out.extensions.push("KHR_materials_emissive_strength");
-        }
-    }
-    if v.is("alpha_mode", "cutout") {
-        json["alphaMode"] = "MASK".into();
-        json["alphaCutoff"] = v.f("cutoff").unwrap_or(0.5).into();
-    } else if v.is("alpha_mode", "fade") {
-        json["alphaMode"] = "BLEND".into();
-    } else if v.is("alpha_mode", "transparent") {
-        json["alphaMode"] = "BLEND".into();
-        out.warnings.push("transparent is BLEND in glTF: the reflections it keeps at alpha 0 are lost".into());
-    }
-    json
-}
-
-/// What the material's family adds to the core form: satin's sheen and anisotropy, laser's
-/// thin film, gauze's mean opacity; or the note that its look has no glTF form.
-fn family_form(v: &InstanceValues, ext: &mut serde_json::Map<String, Json>, out: &mut ExportedMaterial) {
-    if v.family("satin") {
-        if v.is("sheen", "on") {
-            let c = v.rgba("sheen_color").unwrap_or([0.0; 4]);
-            let rgb = [c[0], c[1], c[2]].map(|x| x.clamp(0.0, 1.0));
-            let roughness = v.f("sheen_roughness").unwrap_or(0.5);
-            let sheen = serde_json::json!({"sheenColorFactor": rgb, "sheenRoughnessFactor": roughness});
-            ext.insert("KHR_materials_sheen".into(), sheen);
-            out.extensions.push("KHR_materials_sheen");
-        }
-        if let Some(a) = v.f("anisotropy").filter(|a| *a > 0.0) {
-            let rotation = v.f("thread_angle").unwrap_or(0.0).to_radians();
-            let anisotropy = serde_json::json!({"anisotropyStrength": a, "anisotropyRotation": rotation});
-            ext.insert("KHR_materials_anisotropy".into(), anisotropy);
-            out.extensions.push("KHR_materials_anisotropy");
-        }
-        out.warnings.push("satin's warp and weft lobes are one anisotropic GGX lobe in glTF".into());
-    } else if v.family("laser") {
-        let film = serde_json::json!({
-            "iridescenceFactor": v.f("iridescence").unwrap_or(1.0),
-            "iridescenceIor": v.f("film_ior").unwrap_or(1.3),
-            "iridescenceThicknessMinimum": v.f("thickness_min").unwrap_or(100.0),
-            "iridescenceThicknessMaximum": v.f("thickness_max").unwrap_or(400.0),
-        });
-        ext.insert("KHR_materials_iridescence".into(), film);
-        out.extensions.push("KHR_materials_iridescence");
-        if !v.is("control", "thin_film") {
-            out.warnings
-                .push("laser's hue ring is written as glTF's thin film at laser's film values, not as the ring".into());
-        }
-    } else if v.family("glitter") {
-        out.warnings.push("glitter's flakes have no glTF form: a glTF reader shows the base".into());
-    } else if v.family("fur") {
-        out.warnings.push("fur's shells have no glTF form: a glTF reader shows the base surface".into());
-    } else if v.family("gauze") {
-        // Its opacity sin(theta)^denier grows toward grazing angles: glTF's is a constant,
-        // its mean over the hemisphere (the cosine-weighted mean is 2 / (denier + 2)).
-        let opacity = 2.0 / (v.f("denier").unwrap_or(1.5) + 2.0);
-        let alpha = v.rgba("color").map_or(1.0, |c| c[3].clamp(0.0, 1.0));
-        out.json["pbrMetallicRoughness"]["baseColorFactor"][3] = (alpha * opacity).into();
-        out.json["alphaMode"] = "BLEND".into();
-        out.warnings
-            .push("gauze's weave and its view-dependent sheerness: glTF has its mean opacity, 2 / (denier + 2)".into());
-    }
+/// The one warning for a material whose own file declares no rows: the own params and
+/// features only the weft entry carries (none where it declares rows).
+pub(crate) fn unmapped_warning(info: &MaterialInfo, form: &str) -> Option<String> {
+    let list = &info.interchange.unmapped;
+    (!list.is_empty()).then(|| {
+        let base = info.extends.first().map_or("its base".to_string(), |e| format!("`{e}`"));
+        format!(
+            "`{}` declares no {form} rows of its own: exported as {base}, without its {}",
+            info.name,
+            list.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+        )
+    })
 }
 
 /// The [`WEFT_EXTENSION`] entry of `m`: its name, static features and every parameter.

@@ -22,6 +22,7 @@ pub mod error;
 pub mod files;
 pub mod gltf_material;
 pub mod gpu;
+mod interchange;
 pub mod library;
 pub mod lookdev;
 pub mod manifest;

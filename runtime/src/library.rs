@@ -74,6 +74,11 @@ impl Library {
         self.materials.iter().map(|m| m.name.as_str()).collect()
     }
 
+    /// Every material's manifest entry, in the manifest's order.
+    pub fn materials(&self) -> impl Iterator<Item = &Arc<MaterialInfo>> {
+        self.materials.iter()
+    }
+
     pub fn material(&self, name: &str) -> Result<&Arc<MaterialInfo>> {
         self.materials.iter().find(|m| m.name == name).ok_or_else(|| Error::UnknownMaterial {
             name: name.to_string(),

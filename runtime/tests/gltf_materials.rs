@@ -17,7 +17,9 @@ fn map(materials: Json, extra: Json) -> Result<Vec<MappedMaterial>, String> {
     if let (Some(r), Some(e)) = (root.as_object_mut(), extra.as_object()) {
         r.extend(e.clone());
     }
-    map_materials(&root)
+    let lib = common::library();
+    let infos: Vec<&weft_runtime::manifest::MaterialInfo> = lib.materials().map(|m| &**m).collect();
+    map_materials(&root, &infos)
 }
 
 fn param(m: &MappedMaterial, name: &str) -> Value {
@@ -25,7 +27,7 @@ fn param(m: &MappedMaterial, name: &str) -> Value {
 }
 
 fn feature<'a>(m: &'a MappedMaterial, name: &str) -> Option<&'a str> {
-    m.features.iter().rev().find(|(n, _)| *n == name).map(|(_, v)| *v)
+    m.features.iter().rev().find(|(n, _)| *n == name).map(|(_, v)| v.as_str())
 }
 
 #[test]
@@ -60,7 +62,7 @@ fn core_metallic_roughness_maps_onto_the_standard() {
     for (f, v) in [("alpha_mode", "cutout"), ("metallic_map", "on"), ("normal_map", "on"), ("emission", "on")] {
         assert_eq!(feature(m, f), Some(v), "{f}");
     }
-    let slots: Vec<(&str, bool, Bake)> = m.textures.iter().map(|t| (t.slot, t.srgb, t.bake)).collect();
+    let slots: Vec<(&str, bool, Bake)> = m.textures.iter().map(|t| (t.slot.as_str(), t.srgb, t.bake)).collect();
     assert_eq!(
         slots,
         [
@@ -348,12 +350,16 @@ fn an_entry_naming_a_material_the_library_lacks_falls_back_to_the_gltf_form() {
     let mut m = lib.instance("satin").expect("satin");
     m.set_feature("sheen", "on").expect("sheen");
     let mut exported = export_material(&m).expect("exports");
-    exported.json["extensions"][WEFT_EXTENSION]["material"] = "velvet".into();
+    exported.json["extensions"][WEFT_EXTENSION]["material"] = "corduroy".into();
     let dir = tempfile::tempdir().expect("temp dir");
-    let path = dir.path().join("velvet.glb");
+    let path = dir.path().join("corduroy.glb");
     std::fs::write(&path, glb(&Mesh::uv_sphere(8, 4), &exported)).expect("write");
     let file = load_gltf(&gpu, &lib, &path).expect("loads");
     assert_eq!(file.parts[0].1.name(), "satin", "the KHR form, mapped");
     assert_eq!(file.parts[0].1.feature("sheen").ok(), Some("on"));
-    assert!(file.warnings.iter().any(|w| w.contains("names `velvet`, which the library lacks")), "{:?}", file.warnings);
+    assert!(
+        file.warnings.iter().any(|w| w.contains("names `corduroy`, which the library lacks")),
+        "{:?}",
+        file.warnings
+    );
 }

@@ -110,6 +110,12 @@ codes! {
         fix: "Use dimension `2d` or `cube`, colour space `srgb` or `linear`, fallback `white`, `black`, `grey` or `normal`, and a name that is not an engine resource's (`frame`, `environment`, `environment_sampler`, `material`, `draw`).";
     TextureColourSpaceMissing = "E0131", "a texture does not say its colour space",
         fix: "Add `color = \"srgb\"` for colour maps or `color = \"linear\"` for data; an engine must know whether to decode sRGB.";
+    InvalidInterchange = "E0140", "an interchange row is invalid",
+        fix: "Give each `[[gltf]]` or `[[openpbr]]` row a `field` and one of `param`, `expr`, `value`, `feature`, `texture` or `note`, with the keys that kind takes and values of the field's type (docs/manifest.md, \"Interchange\").";
+    UnknownInterchangeField = "E0141", "an interchange row names a glTF field or OpenPBR input weft does not know",
+        fix: "Name a glTF material field by its JSON path (`pbrMetallicRoughness.roughnessFactor`, `extensions.KHR_materials_sheen.sheenColorFactor`) or an OpenPBR Surface input (`fuzz_color`); `weft show interchange` lists them.";
+    UnknownInterchangeName = "E0142", "an interchange row names a param or texture the material lacks",
+        fix: "Name one of the material's params or textures (its own or inherited), or declare it.";
 
     // Shading-code syntax and size limits.
     SyntaxError = "E0201", "syntax error in shading code",

@@ -93,6 +93,7 @@ impl<'s> Loader<'s> {
             code: Vec::new(),
             name_span,
             inherited_groups: Vec::new(),
+            interchange: Default::default(),
         });
         m.inherited_groups = m.groups();
         m.name = name.clone();

@@ -54,11 +54,11 @@ pub(super) struct Cx<'a> {
 }
 
 impl Cx<'_> {
-    fn span<T>(&self, s: &Spanned<T>) -> Span {
+    pub(super) fn span<T>(&self, s: &Spanned<T>) -> Span {
         span_of(self.sources, self.file, s)
     }
 
-    fn err(&mut self, d: Diagnostic) {
+    pub(super) fn err(&mut self, d: Diagnostic) {
         self.diags.push(d);
     }
 
@@ -111,6 +111,8 @@ impl Cx<'_> {
 
     /// Merges `raw` (this file) on top of `m` (its parent's merge, or empty).
     pub(super) fn merge(&mut self, m: &mut Material, raw: &RawMaterialFile) {
+        let inherited: Vec<String> =
+            m.params.iter().map(|p| p.name.clone()).chain(m.features.iter().map(|f| f.name.clone())).collect();
         let mat = raw.material.get_ref();
         if let Some(doc) = &mat.doc {
             m.doc = doc.get_ref().clone();
@@ -145,6 +147,7 @@ impl Cx<'_> {
             }
         }
         self.check_name_clashes(m, raw);
+        self.interchange(m, raw, &inherited);
         match raw.variants.as_ref().and_then(|v| v.get_ref().build.as_ref()) {
             Some(build) => {
                 m.filter = build.get_ref().iter().map(|s| (s.get_ref().clone(), self.span(s))).collect();

@@ -2,6 +2,7 @@
 //! chain merged. Everything that can be checked without the DSL is checked here: types,
 //! ranges, defaults inside ranges, feature values and constraints, render state.
 
+mod interchange;
 mod load;
 mod merge;
 pub(crate) mod schema;
@@ -256,6 +257,8 @@ pub struct Material {
     pub name_span: Span,
     /// The user-interface groups its parents' features, params and textures use.
     pub inherited_groups: Vec<String>,
+    /// How it maps to glTF 2.0 and OpenPBR: its chain's `[[gltf]]` and `[[openpbr]]` rows.
+    pub interchange: weft_interface::interchange::Interchange,
 }
 
 impl Material {

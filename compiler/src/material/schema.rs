@@ -22,6 +22,36 @@ pub struct RawMaterialFile {
     pub variants: Option<Spanned<RawVariants>>,
     #[serde(default)]
     pub code: Map<String>,
+    /// glTF 2.0 rows (`[[gltf]]`).
+    #[serde(default)]
+    pub gltf: Vec<Spanned<RawMapping>>,
+    /// OpenPBR rows (`[[openpbr]]`).
+    #[serde(default)]
+    pub openpbr: Vec<Spanned<RawMapping>>,
+}
+
+/// One `[[gltf]]` or `[[openpbr]]` row, as written; its kind is the one of `param`,
+/// `expr`, `value`, `feature`, `texture` and `note` it gives.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMapping {
+    pub field: Option<Spanned<String>>,
+    pub param: Option<Spanned<String>>,
+    pub expr: Option<Spanned<String>>,
+    pub value: Option<Spanned<toml::Value>>,
+    pub feature: Option<Spanned<String>>,
+    pub texture: Option<Spanned<String>>,
+    pub note: Option<Spanned<String>>,
+    pub scale: Option<Spanned<toml::Value>>,
+    pub offset: Option<Spanned<toml::Value>>,
+    pub strength: Option<Spanned<String>>,
+    pub when: Option<Spanned<toml::Value>>,
+    pub import: Option<Spanned<bool>>,
+    pub values: Option<Spanned<IndexMap<String, Spanned<String>>>>,
+    pub present: Option<Spanned<String>>,
+    pub bake: Option<Spanned<String>>,
+    pub transform: Option<Spanned<String>>,
+    pub set: Option<Spanned<IndexMap<String, Spanned<toml::Value>>>>,
 }
 
 #[derive(Debug, Deserialize)]

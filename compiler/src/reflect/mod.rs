@@ -273,6 +273,7 @@ pub fn material_entry(cm: &CompiledMaterial, files: &[Vec<FileEntry>]) -> wi::Ma
         files: tables.files.names,
         gl_names: tables.gl_names,
         groups: m.display_groups(),
+        interchange: m.interchange.clone(),
         name: m.name.clone(),
         params: param_entries(m, block.as_ref()),
         passes: tables.passes,

@@ -120,7 +120,7 @@ pub struct DrawBytes {
     pub bytes: Vec<u8>,
 }
 
-/// How a shell pass (fur) issues its layers. Both give the same image: the vertex stage
+/// How a shell pass (`instances` > 1) issues its layers. Both give the same image: the vertex stage
 /// takes the layer from the instance index, which counts from `first_instance`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ShellDraws {
