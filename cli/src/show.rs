@@ -7,7 +7,9 @@ use std::io::Write;
 #[derive(clap::Args)]
 pub struct ShowArgs {
     /// A shipped file: `weft:standard`, `weft:prelude` or a module such as `weft:sheen`
-    /// (`weft:` may be left out). Without it, the list of shipped files.
+    /// (`weft:` may be left out); `interchange` for the glTF fields and OpenPBR inputs a
+    /// material's `[[gltf]]` and `[[openpbr]]` rows may name. Without it, the list of
+    /// shipped files.
     pub name: Option<String>,
 }
 
@@ -21,8 +23,16 @@ pub fn run(args: ShowArgs) -> Result<(), Failure> {
             let summary = first.trim_start_matches(['#', '/', ' ']);
             list.push_str(&format!("{name:<16} {summary}\n"));
         }
+        list.push_str(&format!(
+            "{:<16} {}\n",
+            "interchange", "the glTF fields and OpenPBR inputs interchange rows may name"
+        ));
         return out.write_all(list.as_bytes()).map_err(|e| usage(format!("cannot write to stdout: {e}")));
     };
+    if asked == "interchange" {
+        let text = weft_interface::interchange::catalogue_markdown();
+        return out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write to stdout: {e}")));
+    }
     let name = if asked.starts_with("weft:") { asked.clone() } else { format!("weft:{asked}") };
     match files.iter().find(|(n, _)| *n == name) {
         Some((_, text)) => out.write_all(text.as_bytes()).map_err(|e| usage(format!("cannot write to stdout: {e}"))),

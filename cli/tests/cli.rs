@@ -1308,3 +1308,81 @@ fn show_prints_every_shipped_file_and_emit_takes_weft_names() {
     assert_eq!(module.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&module.stderr).contains("weft show weft:sheen"));
 }
+
+/// A user's own material outside the repository, first class (issue 34): `velour` imports
+/// two shipped modules (`weft::sheen`, `weft::math`) and one of its own (`lobes.weft`) and
+/// declares its glTF and OpenPBR interchange. It checks, renders (its pile shows), builds,
+/// exports to a `.glb` the Khronos glTF-Validator passes and a `.mtlx`, and comes back from
+/// the glTF through its declaration alone (no weft entry) with the values it went out with.
+/// A material that declares no rows exports as its base, with one note naming its own
+/// params and features.
+#[test]
+fn a_user_material_with_modules_and_interchange_round_trips_through_gltf() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let src = dir.path().join("velour");
+    std::fs::create_dir(&src).expect("mkdir");
+    for f in ["velour.toml", "lobes.weft"] {
+        std::fs::copy(root().join("cli/tests/fixtures/velour").join(f), src.join(f)).expect("copy the fixture");
+    }
+    std::fs::write(
+        src.join("nap.toml"),
+        "[material]\nname = \"nap\"\nextends = \"weft:standard\"\n\n[params.nap_height]\ntype = \"f32\"\ndefault = 0.5\n\n[features.brushed]\nvalues = [false, true]\n",
+    )
+    .expect("write nap.toml");
+    let path = |p: &Path| p.to_str().expect("utf-8").to_string();
+    let (material, lib) = (path(&src.join("velour.toml")), path(&dir.path().join("lib")));
+    let r = weft(&["check", &material]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    // Rendered with and without its pile: the pile's sheen adds light.
+    let mut means = Vec::new();
+    for pile in ["pile=off", "pile=on"] {
+        let png = path(&dir.path().join(format!("{pile}.png")));
+        let r = weft(&["render", &material, "--feature", pile, "--size", "64", "-o", &png]);
+        assert!(r.status.success(), "{}", text(&r.stderr));
+        let img = weft_runtime::Image::read_png_linear(Path::new(&png)).expect("a picture");
+        let (w, h) = (img.width, img.height);
+        let sum: f32 = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| img.pixel(x, y)[..3].iter().sum::<f32>())
+            .sum();
+        means.push(sum);
+    }
+    assert!(means[1] > means[0] * 1.02, "the pile shows: {means:?}");
+    let r = weft(&["build", &path(&src), "-o", &lib]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let glb = path(&dir.path().join("velour.glb"));
+    let set = ["--feature", "pile=on", "--set", "pile_color=0.7,0.4,0.5", "--set", "pile_roughness=0.6"];
+    let r = weft(&[&["export", "velour", "--lib", &lib, "-o", &glb][..], &set[..]].concat());
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    assert!(text(&r.stderr).contains("velour's rim has no glTF form"), "its note: {}", text(&r.stderr));
+    let script = root().join("web/test/validate_gltf.mjs");
+    let v = Command::new("node").arg(&script).arg(&glb).current_dir(root()).output().expect("run node");
+    assert!(text(&v.stdout).contains(r#""errors":0,"warnings":0"#), "{}{}", text(&v.stdout), text(&v.stderr));
+    let mtlx = path(&dir.path().join("velour.mtlx"));
+    let r = weft(&[&["export", "velour", "--lib", &lib, "-o", &mtlx][..], &set[..]].concat());
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let doc = std::fs::read_to_string(&mtlx).expect("the document");
+    assert!(doc.contains(r#"<input name="fuzz_color" type="color3" value="0.7, 0.4, 0.5" />"#), "{doc}");
+
+    // Back through the declaration alone: the weft entry removed.
+    let library = weft_runtime::Library::open(&lib).expect("the library opens");
+    let infos: Vec<&weft_runtime::manifest::MaterialInfo> = library.materials().map(|m| &**m).collect();
+    let mut json = weft_runtime::gltf_material::gltf_json(&std::fs::read(&glb).expect("read")).expect("glTF JSON");
+    json["materials"][0]["extensions"].as_object_mut().expect("extensions").remove("WEFT_materials_weft");
+    let mapped = weft_runtime::gltf_material::map_materials(&json, &infos).expect("maps");
+    let m = &mapped[0];
+    assert_eq!(m.material, "velour", "{m:?}");
+    assert!(m.features.iter().any(|(f, v)| f == "pile" && v == "on"), "{m:?}");
+    let get = |name: &str| m.params.iter().rev().find(|(n, _)| n == name).map(|(_, v)| *v);
+    assert_eq!(get("pile_color"), Some(weft_runtime::Value::Vec4([0.7, 0.4, 0.5, 1.0])), "{m:?}");
+    assert_eq!(get("pile_roughness"), Some(weft_runtime::Value::F32(0.6)), "{m:?}");
+    assert!(m.warnings.is_empty(), "{:?}", m.warnings);
+
+    // No declaration: its base's form and one note naming what it drops.
+    let r = weft(&["export", "nap", "--lib", &lib, "-o", &path(&dir.path().join("nap.glb"))]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let notes: Vec<String> =
+        text(&r.stderr).lines().filter(|l| l.contains("declares no glTF rows")).map(String::from).collect();
+    assert_eq!(notes.len(), 1, "{}", text(&r.stderr));
+    assert!(notes[0].contains("`nap_height`") && notes[0].contains("`brushed`"), "{}", notes[0]);
+}

@@ -308,6 +308,42 @@ pub const OPENPBR_INPUTS: &[Field] = &[
     object("geometry_thin_walled", FieldType::Bool),
 ];
 
+/// The catalogue as Markdown: one table of the glTF fields and one of the OpenPBR inputs a
+/// row may name, with type, default, range and unit (`docs/manifest.md` and `weft show
+/// interchange` print it).
+pub fn catalogue_markdown() -> String {
+    let mut out = String::new();
+    for (title, table) in [("glTF 2.0 material fields", GLTF_FIELDS), ("OpenPBR Surface inputs", OPENPBR_INPUTS)] {
+        out.push_str(&format!("#### {title}\n\n| field | holds | default | range | unit |\n|---|---|---|---|---|\n"));
+        for f in table {
+            let holds = match f.ty {
+                FieldType::Numbers(1) => "a number".to_string(),
+                FieldType::Numbers(n) => format!("{n} numbers"),
+                FieldType::Choice(c) => {
+                    format!("one of {}", c.iter().map(|x| format!("`{x}`")).collect::<Vec<_>>().join(", "))
+                }
+                FieldType::Bool => "a boolean".into(),
+                FieldType::Texture => "a texture-info object".into(),
+                FieldType::Object => "an extension object".into(),
+            };
+            // Unbounded ends print as `...`.
+            let show = |x: f64| if x.abs() == f64::MAX { "...".to_string() } else { format!("{x}") };
+            let default = match f.default {
+                [] => String::new(),
+                [x] => show(*x),
+                v => format!("[{}]", v.iter().map(|x| show(*x)).collect::<Vec<_>>().join(", ")),
+            };
+            let range = match f.ty {
+                FieldType::Numbers(_) => format!("[{}, {}]", show(f.range[0]), show(f.range[1])),
+                _ => String::new(),
+            };
+            out.push_str(&format!("| `{}` | {holds} | {default} | {range} | {} |\n", f.path, f.unit.unwrap_or("")));
+        }
+        out.push('\n');
+    }
+    out
+}
+
 /// The glTF field or OpenPBR input `path` of `table`.
 pub fn field(table: &[Field], path: &str) -> Option<Field> {
     table.iter().find(|f| f.path == path).copied()

@@ -19,6 +19,8 @@ pub fn reference_markdown() -> String {
         let _ = writeln!(out, "| `{}` | `{}` | `{}` |", o.name(), o.gl(), o.d3d());
     }
     out.push('\n');
+    out.push_str("### Interchange fields\n\nWhat a `[[gltf]]` or `[[openpbr]]` row's `field` may name ([`Mapping`](#mapping)).\n\n");
+    out.push_str(&crate::interchange::catalogue_markdown());
     section(&mut out, "Manifest", &schema);
     if let Some(defs) = schema.get("$defs").and_then(Value::as_object) {
         for (name, def) in defs {
