@@ -5,9 +5,10 @@
 //! was dropped; it neither touches a GPU nor reads a texture. [`load_gltf`] then builds the
 //! drawable parts; [`export_material`] is the way back. No material is known here by name.
 //!
-//! - The material: the one whose rows read the most of the glTF material's extensions,
-//!   then the one that reads the fewest it lacks, then the shorter `extends` chain (so a
-//!   core-only material is the Standard), then the one with fewer rows.
+//! - The material: the one whose rows read the most of what the glTF material says (its
+//!   fields, extension and texture-info objects), then the one that reads the fewest
+//!   extensions it lacks, then the shorter `extends` chain (so a core-only material is the
+//!   Standard), then the one with fewer rows.
 //! - Its rows, in order: feature rows (a glTF string, or a field's presence), texture rows
 //!   (a texture-info object onto a slot, baked, selecting the slot's feature; its
 //!   `KHR_texture_transform` onto the transform param), then param rows whose conditions
@@ -206,13 +207,25 @@ fn reads(m: &MaterialInfo) -> Vec<&str> {
     out
 }
 
-/// The candidate that stands for a glTF material with extensions `present`.
-fn pick<'a>(candidates: &[&'a MaterialInfo], present: &[&str]) -> &'a MaterialInfo {
+/// Whether `m`'s import rows read glTF field `path` (or a field inside it).
+fn reads_field(m: &MaterialInfo, path: &str) -> bool {
+    m.interchange.gltf.iter().filter(|r| r.imports()).any(|row| {
+        let strength = if let Mapping::Param { strength, .. } = row { strength.as_deref() } else { None };
+        [row.field(), strength].into_iter().flatten().any(|f| f == path || f.starts_with(&format!("{path}.")))
+    })
+}
+
+/// The candidate that stands for the glTF material `r` reads, with extensions `present`:
+/// the one that reads the most of what the material says (its fields, extension objects
+/// and texture-info objects), then the one that reads the fewest extensions it lacks, then
+/// the shorter `extends` chain, then fewer import rows.
+fn pick<'a>(candidates: &[&'a MaterialInfo], r: &Reader, present: &[&str]) -> &'a MaterialInfo {
+    let said: Vec<&str> = ic::GLTF_FIELDS.iter().filter(|f| r.says(f)).map(|f| f.path).collect();
     let rank = |m: &MaterialInfo| {
-        let r = reads(m);
-        let hit = r.iter().filter(|e| present.contains(e)).count();
+        let hit = said.iter().filter(|f| reads_field(m, f)).count();
+        let missing = reads(m).iter().filter(|e| !present.contains(e)).count();
         let rows = m.interchange.gltf.iter().filter(|r| r.imports()).count();
-        (std::cmp::Reverse(hit), r.len() - hit, m.extends.len(), rows)
+        (std::cmp::Reverse(hit), missing, m.extends.len(), rows)
     };
     candidates.iter().copied().min_by_key(|m| rank(m)).unwrap_or(candidates[0])
 }
@@ -229,7 +242,7 @@ fn map_one(
         .and_then(Json::as_object)
         .map(|e| e.keys().map(String::as_str).collect())
         .unwrap_or_default();
-    let target = pick(candidates, &present);
+    let target = pick(candidates, &r, &present);
     let name = json.get("name").and_then(Json::as_str).map_or(format!("material {index}"), str::to_string);
     let mut m = MappedMaterial {
         index,
@@ -402,13 +415,7 @@ fn default_value(p: &crate::manifest::ParamInfo) -> Value {
 
 /// The warnings for what the glTF material says and `target` does not read.
 fn dropped(r: &Reader, target: &MaterialInfo, present: &[&str], m: &mut MappedMaterial) {
-    let rows: Vec<&Mapping> = target.interchange.gltf.iter().filter(|x| x.imports()).collect();
-    let read = |path: &str| {
-        rows.iter().any(|row| {
-            let strength = if let Mapping::Param { strength, .. } = row { strength.as_deref() } else { None };
-            [row.field(), strength].into_iter().flatten().any(|f| f == path || f.starts_with(&format!("{path}.")))
-        })
-    };
+    let read = |path: &str| reads_field(target, path);
     let mut gone: Vec<&str> = Vec::new();
     for f in ic::GLTF_FIELDS.iter().filter(|f| r.says(f) && !read(f.path)) {
         if !gone.iter().any(|g| f.path.starts_with(&format!("{g}."))) {

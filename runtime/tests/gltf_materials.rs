@@ -84,10 +84,11 @@ fn core_metallic_roughness_maps_onto_the_standard() {
 }
 
 #[test]
-fn the_cloth_extensions_map_onto_satin_and_laser() {
+fn the_cloth_extensions_map_onto_satin_laser_and_velvet() {
     let mapped = map(
         json!([
-            {"extensions": {"KHR_materials_sheen": {"sheenColorFactor": [0.9, 0.8, 0.7], "sheenRoughnessFactor": 0.1}}},
+            {"extensions": {"KHR_materials_sheen": {"sheenColorFactor": [0.9, 0.8, 0.7], "sheenRoughnessFactor": 0.1},
+                "KHR_materials_anisotropy": {"anisotropyStrength": 0.0}}},
             {"extensions": {"KHR_materials_anisotropy": {"anisotropyStrength": 0.6, "anisotropyRotation": 1.0}}},
             {"extensions": {"KHR_materials_iridescence": {"iridescenceFactor": 0.8, "iridescenceIor": 1.5,
                 "iridescenceThicknessMinimum": 200, "iridescenceThicknessMaximum": 600},
@@ -110,6 +111,17 @@ fn the_cloth_extensions_map_onto_satin_and_laser() {
         assert_eq!(param(film, p), Value::F32(v), "{p}");
     }
     assert!(film.warnings.iter().any(|w| w.contains("KHR_materials_sheen dropped")), "{:?}", film.warnings);
+    // Sheen alone is velvet's: the material whose rows read it and nothing the file lacks.
+    let mapped = map(
+        json!([{"extensions": {"KHR_materials_sheen": {"sheenColorFactor": [0.5, 0.2, 0.3], "sheenRoughnessFactor": 0.1}}}]),
+        json!({}),
+    )
+    .expect("maps");
+    let pile = &mapped[0];
+    assert_eq!(pile.material, "velvet", "{pile:?}");
+    assert_eq!(param(pile, "sheen_color"), Value::Vec4([0.5, 0.2, 0.3, 1.0]));
+    assert_eq!(param(pile, "sheen_roughness"), Value::F32(0.2), "clamped into velvet's range");
+    assert!(pile.warnings.iter().any(|w| w.contains("clamped to 0.2")), "{:?}", pile.warnings);
 }
 
 #[test]
@@ -278,7 +290,7 @@ fn round_trip(gpu: &Gpu, lib: &Library, m: &MaterialInstance, exact: bool) -> Ma
 fn every_material_comes_back_exactly_through_the_weft_entry() {
     let gpu = common::gpu();
     let lib = common::library();
-    for name in ["standard", "satin", "laser", "glitter", "gauze", "fur"] {
+    for name in ["standard", "satin", "laser", "glitter", "gauze", "fur", "velvet", "denim"] {
         let mut m = lib.instance(name).expect("bundled");
         // Off-default values, so that a value left at its default would show.
         for p in m.info.params.clone() {
