@@ -1,8 +1,4 @@
-#version 300 es
-
-precision highp float;
-precision highp int;
-
+#version 450 core
 struct DrawUniforms {
     mat4x4 model;
     mat4x4 normal_matrix;
@@ -113,22 +109,22 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
+layout(std140, binding = 0) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
 
-layout(std140) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
+layout(std140, binding = 1) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
 
-uniform highp sampler2D _group_1_binding_1_fs;
+layout(binding = 1) uniform sampler2D _group_1_binding_1_fs;
 
-uniform highp sampler2D _group_1_binding_7_fs;
+layout(binding = 4) uniform sampler2D _group_1_binding_7_fs;
 
-uniform highp sampler2D _group_0_binding_1_fs;
+layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
-smooth in vec3 _vs2fs_location0;
-smooth in vec3 _vs2fs_location1;
-smooth in vec4 _vs2fs_location2;
-smooth in vec2 _vs2fs_location3;
-smooth in vec2 _vs2fs_location4;
-smooth in float _vs2fs_location5;
+layout(location = 0) smooth in vec3 _vs2fs_location0;
+layout(location = 1) smooth in vec3 _vs2fs_location1;
+layout(location = 2) smooth in vec4 _vs2fs_location2;
+layout(location = 3) smooth in vec2 _vs2fs_location3;
+layout(location = 4) smooth in vec2 _vs2fs_location4;
+layout(location = 5) smooth in float _vs2fs_location5;
 layout(location = 0) out vec4 _fs2p_location0;
 
 void vertex(inout Vertex v) {
@@ -205,7 +201,7 @@ float specular_aa_kernel(vec3 n_1) {
 }
 
 void surface(inout Surface s_1) {
-    s_1.custom.x = 1.0;
+    s_1.custom = vec4(0.0, 0.0, 1.0, 0.0);
     return;
 }
 
@@ -288,6 +284,12 @@ vec3 specular(Surface s_4, Brdf b_2, Light l) {
     return ((_e43 * l.color) * _e49);
 }
 
+vec3 surface_tangent(Surface s_5, vec2 dir) {
+    vec3 t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    vec3 _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
+    return _e18;
+}
+
 float charlie_d(float nh_1, float alpha) {
     float sin2h = max((1.0 - (nh_1 * nh_1)), 0.0078125);
     return (((2.0 + (1.0 / alpha)) * pow(sin2h, (0.5 / alpha))) / (2.0 * 3.1415927));
@@ -304,24 +306,28 @@ float charlie_sheen(float nl_3, float nh_2, float nv_3, float roughness_2) {
     return (_e6 * _e9);
 }
 
-vec3 lighting(Surface s_5, Brdf b_3, Light l_1) {
-    float nl_5 = clamp(dot(s_5.normal, l_1.direction), 0.0, 1.0);
-    vec3 _e13 = safe_normalize((l_1.direction + s_5.view));
-    float nh_4 = clamp(dot(s_5.normal, _e13), 0.0, 1.0);
-    vec4 _e21 = _group_1_binding_0_fs.sheen_color;
-    float _e28 = _group_1_binding_0_fs.sheen_roughness;
-    float _e29 = charlie_sheen(nl_5, nh_4, b_3.nv, _e28);
-    return (((((s_5.custom.x * _e21.xyz) * _e29) * 3.1415927) * nl_5) * l_1.color);
+vec3 lighting(Surface s_6, Brdf b_3, Light l_1) {
+    vec3 _e11 = surface_tangent(s_6, s_6.custom.zw);
+    vec3 _e14 = safe_normalize((s_6.normal + ((1.5 * s_6.custom.x) * _e11)));
+    float nl_5 = clamp(dot(s_6.normal, l_1.direction), 0.0, 1.0);
+    float pl = clamp(dot(_e14, l_1.direction), 0.0, 1.0);
+    vec3 _e30 = safe_normalize((l_1.direction + s_6.view));
+    float ph = clamp(dot(_e14, _e30), 0.0, 1.0);
+    float pv = abs(dot(_e14, s_6.view));
+    vec4 _e39 = _group_1_binding_0_fs.sheen_color;
+    float _e43 = _group_1_binding_0_fs.sheen_roughness;
+    float _e44 = charlie_sheen(pl, ph, pv, _e43);
+    return ((((_e39.xyz * _e44) * 3.1415927) * nl_5) * l_1.color);
 }
 
-vec3 direct(Surface s_6, Brdf b_4, Light l_2) {
-    vec3 _e5 = safe_normalize((l_2.direction + s_6.view));
-    float nl_6 = clamp(dot(s_6.normal, l_2.direction), 0.0, 1.0);
+vec3 direct(Surface s_7, Brdf b_4, Light l_2) {
+    vec3 _e5 = safe_normalize((l_2.direction + s_7.view));
+    float nl_6 = clamp(dot(s_7.normal, l_2.direction), 0.0, 1.0);
     float lh_3 = clamp(dot(l_2.direction, _e5), 0.0, 1.0);
     float _e20 = disney_diffuse(b_4.nv, nl_6, lh_3, b_4.perceptual_roughness);
     float diffuse_term = (_e20 * nl_6);
-    vec3 _e31 = specular(s_6, b_4, l_2);
-    vec3 _e36 = lighting(s_6, b_4, l_2);
+    vec3 _e31 = specular(s_7, b_4, l_2);
+    vec3 _e36 = lighting(s_7, b_4, l_2);
     return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
@@ -353,11 +359,11 @@ vec2 equirect_uv(vec3 d) {
     return vec2(u, v_3);
 }
 
-vec3 environment_radiance(vec3 dir, float perceptual_roughness_1) {
+vec3 environment_radiance(vec3 dir_1, float perceptual_roughness_1) {
     float r = (perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1)));
     float _e11 = _group_0_binding_0_fs.environment_mips;
     float mip = min((r * 6.0), max((_e11 - 1.0), 0.0));
-    vec2 _e20 = equirect_uv(dir);
+    vec2 _e20 = equirect_uv(dir_1);
     vec4 _e21 = textureLod(_group_0_binding_1_fs, vec2(_e20), mip);
     float _e25 = _group_0_binding_0_fs.environment_intensity;
     return (_e21.xyz * _e25);
@@ -368,32 +374,32 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_7, Brdf b_5, float grazing) {
+vec3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing) {
     vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-vec3 indirect(Surface s_8, Brdf b_6) {
+vec3 indirect(Surface s_9, Brdf b_6) {
     vec3 _e2 = _group_0_binding_0_fs.ambient;
-    vec3 _e5 = shade_sh9_(s_8.normal);
-    vec3 gi_diffuse = ((_e2 + _e5) * s_8.occlusion);
-    vec3 r_1 = reflect(-(s_8.view), s_8.normal);
+    vec3 _e5 = shade_sh9_(s_9.normal);
+    vec3 gi_diffuse = ((_e2 + _e5) * s_9.occlusion);
+    vec3 r_1 = reflect(-(s_9.view), s_9.normal);
     vec3 _e18 = environment_radiance(r_1, b_6.perceptual_roughness);
-    vec3 gi_specular = (_e18 * s_8.occlusion);
+    vec3 gi_specular = (_e18 * s_9.occlusion);
     float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
-    float grazing_1 = clamp((s_8.smoothness + (1.0 - b_6.one_minus_reflectivity)), 0.0, 1.0);
-    vec3 _e45 = ambient_fresnel(s_8, b_6, grazing_1);
+    float grazing_1 = clamp((s_9.smoothness + (1.0 - b_6.one_minus_reflectivity)), 0.0, 1.0);
+    vec3 _e45 = ambient_fresnel(s_9, b_6, grazing_1);
     return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
-vec4 shade(Surface s_9) {
+vec4 shade(Surface s_10) {
     vec3 color = vec3(0.0);
     int i = 0;
     float alpha_1 = 0.0;
-    Brdf _e1 = brdf_terms(s_9);
+    Brdf _e1 = brdf_terms(s_10);
     vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
     vec3 _e9 = _group_0_binding_0_fs.main_light_color;
-    vec3 _e11 = direct(s_9, _e1, Light(_e6, _e9));
+    vec3 _e11 = direct(s_10, _e1, Light(_e6, _e9));
     color = _e11;
     i = 0;
     bool loop_init = true;
@@ -413,23 +419,23 @@ vec4 shade(Surface s_9) {
         if ((uint(_e17) < _e21)) {
             int _e25 = i;
             vec3 _e28 = _group_0_binding_0_fs.point_lights[_e25].position;
-            vec3 to_light = (_e28 - s_9.position);
+            vec3 to_light = (_e28 - s_10.position);
             float dist_1 = length(to_light);
             int _e35 = i;
             float _e38 = _group_0_binding_0_fs.point_lights[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             vec3 _e50 = _group_0_binding_0_fs.point_lights[_e47].color;
-            vec3 _e53 = direct(s_9, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
+            vec3 _e53 = direct(s_10, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
             vec3 _e54 = color;
             color = (_e54 + _e53);
         }
     }
-    vec3 _e60 = indirect(s_9, _e1);
+    vec3 _e60 = indirect(s_10, _e1);
     vec3 _e61 = color;
     color = (_e61 + _e60);
     vec3 _e65 = color;
-    color = (_e65 + s_9.emission);
+    color = (_e65 + s_10.emission);
     alpha_1 = 1.0;
     vec3 _e69 = color;
     float _e70 = alpha_1;
@@ -437,26 +443,26 @@ vec4 shade(Surface s_9) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_10 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
+    Surface s_11 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     float kernel_1 = 0.0;
     Surface _e2 = standard_surface(input_4);
-    s_10 = _e2;
+    s_11 = _e2;
     kernel_1 = 0.0;
     float _e7 = _group_1_binding_0_fs.specular_aa;
     if ((_e7 > 0.0)) {
-        vec3 _e11 = s_10.normal;
+        vec3 _e11 = s_11.normal;
         float _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface(s_10);
+    surface(s_11);
     float _e13 = kernel_1;
     if ((_e13 > 0.0)) {
-        float _e18 = s_10.smoothness;
+        float _e18 = s_11.smoothness;
         float _e19 = kernel_1;
         float _e20 = widened_smoothness(_e18, _e19);
-        s_10.smoothness = _e20;
+        s_11.smoothness = _e20;
     }
-    Surface _e21 = s_10;
+    Surface _e21 = s_11;
     vec4 _e22 = shade(_e21);
     uint _e25 = _group_0_binding_0_fs.debug_output;
     if ((_e25 == 1u)) {
@@ -464,12 +470,12 @@ vec4 fragment_main(Varyings input_4) {
     }
     uint _e34 = _group_0_binding_0_fs.debug_output;
     if ((_e34 == 2u)) {
-        vec3 _e38 = s_10.albedo;
+        vec3 _e38 = s_11.albedo;
         return vec4(_e38, 1.0);
     }
     uint _e43 = _group_0_binding_0_fs.debug_output;
     if ((_e43 == 3u)) {
-        vec3 _e47 = s_10.normal;
+        vec3 _e47 = s_11.normal;
         return vec4(((_e47 * 0.5) + vec3(0.5)), 1.0);
     }
     return _e22;

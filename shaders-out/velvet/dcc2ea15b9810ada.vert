@@ -1,8 +1,4 @@
-#version 300 es
-
-precision highp float;
-precision highp int;
-
+#version 450 core
 uniform uint naga_vs_first_instance;
 
 struct DrawUniforms {
@@ -115,21 +111,21 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
+layout(std140, binding = 2) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
 
-layout(std140) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
+layout(std140, binding = 0) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
 
 layout(location = 0) in vec3 _p2vs_location0;
 layout(location = 1) in vec3 _p2vs_location1;
 layout(location = 2) in vec4 _p2vs_location2;
 layout(location = 3) in vec2 _p2vs_location3;
 layout(location = 4) in vec2 _p2vs_location4;
-smooth out vec3 _vs2fs_location0;
-smooth out vec3 _vs2fs_location1;
-smooth out vec4 _vs2fs_location2;
-smooth out vec2 _vs2fs_location3;
-smooth out vec2 _vs2fs_location4;
-smooth out float _vs2fs_location5;
+layout(location = 0) smooth out vec3 _vs2fs_location0;
+layout(location = 1) smooth out vec3 _vs2fs_location1;
+layout(location = 2) smooth out vec4 _vs2fs_location2;
+layout(location = 3) smooth out vec2 _vs2fs_location3;
+layout(location = 4) smooth out vec2 _vs2fs_location4;
+layout(location = 5) smooth out float _vs2fs_location5;
 
 float shell_layer(uint instance) {
     uint _e2 = _group_2_binding_0_vs.shell_count;
@@ -194,7 +190,7 @@ vec3 view_vector(vec3 position) {
 }
 
 void surface(inout Surface s_1) {
-    s_1.custom.x = 1.0;
+    s_1.custom = vec4(0.0, 0.0, 1.0, 0.0);
     return;
 }
 
@@ -277,6 +273,12 @@ vec3 specular(Surface s_4, Brdf b_2, Light l) {
     return ((_e43 * l.color) * _e49);
 }
 
+vec3 surface_tangent(Surface s_5, vec2 dir) {
+    vec3 t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    vec3 _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
+    return _e18;
+}
+
 float charlie_d(float nh_1, float alpha) {
     float sin2h = max((1.0 - (nh_1 * nh_1)), 0.0078125);
     return (((2.0 + (1.0 / alpha)) * pow(sin2h, (0.5 / alpha))) / (2.0 * 3.1415927));
@@ -326,7 +328,7 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_7, Brdf b_5, float grazing) {
+vec3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing) {
     vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }

@@ -189,9 +189,49 @@ vec3 view_vector(vec3 position) {
     return normalize((_e11 - position));
 }
 
-void surface(inout Surface s_1) {
-    s_1.custom.x = 1.0;
-    return;
+uvec2 pcg2d(uvec2 seed) {
+    uvec2 v_2 = uvec2(0u);
+    v_2 = ((seed * 1664525u) + uvec2(1013904223u));
+    uint _e9 = v_2.y;
+    uint _e12 = v_2.x;
+    v_2.x = (_e12 + (_e9 * 1664525u));
+    uint _e16 = v_2.x;
+    uint _e19 = v_2.y;
+    v_2.y = (_e19 + (_e16 * 1664525u));
+    uvec2 _e21 = v_2;
+    uvec2 _e22 = v_2;
+    v_2 = (_e21 ^ (_e22 >> uvec2(16u)));
+    uint _e29 = v_2.y;
+    uint _e32 = v_2.x;
+    v_2.x = (_e32 + (_e29 * 1664525u));
+    uint _e36 = v_2.x;
+    uint _e39 = v_2.y;
+    v_2.y = (_e39 + (_e36 * 1664525u));
+    uvec2 _e41 = v_2;
+    uvec2 _e42 = v_2;
+    v_2 = (_e41 ^ (_e42 >> uvec2(16u)));
+    uvec2 _e47 = v_2;
+    return _e47;
+}
+
+float noise_tile_cell(int x, int y) {
+    uvec2 _e9 = pcg2d(uvec2(uint((x & 127)), uint((y & 127))));
+    return (float((_e9.x >> 8u)) * (1.0 / 16777215.0));
+}
+
+float noise_tile(vec2 uv) {
+    vec2 p = ((uv * 128.0) - vec2(0.5));
+    vec2 cell = floor(p);
+    vec2 f = (p - cell);
+    int x_2 = int(cell.x);
+    int y_1 = int(cell.y);
+    float _e12 = noise_tile_cell(x_2, y_1);
+    float _e15 = noise_tile_cell((x_2 + 1), y_1);
+    float bottom = mix(_e12, _e15, f.x);
+    float _e20 = noise_tile_cell(x_2, (y_1 + 1));
+    float _e25 = noise_tile_cell((x_2 + 1), (y_1 + 1));
+    float top = mix(_e20, _e25, f.x);
+    return mix(bottom, top, f.y);
 }
 
 float widened_smoothness(float smoothness, float kernel) {
@@ -216,13 +256,13 @@ Brdf brdf_terms(Surface s_2) {
     return _e46;
 }
 
-vec3 safe_normalize(vec3 v_2) {
-    return (v_2 * inversesqrt(max(0.001, dot(v_2, v_2))));
+vec3 safe_normalize(vec3 v_3) {
+    return (v_3 * inversesqrt(max(0.001, dot(v_3, v_3))));
 }
 
-float pow5_(float x) {
-    float x2_ = (x * x);
-    return ((x2_ * x2_) * x);
+float pow5_(float x_1) {
+    float x2_ = (x_1 * x_1);
+    return ((x2_ * x2_) * x_1);
 }
 
 float disney_diffuse(float nv, float nl, float lh, float perceptual_roughness) {
@@ -273,6 +313,12 @@ vec3 specular(Surface s_4, Brdf b_2, Light l) {
     return ((_e43 * l.color) * _e49);
 }
 
+vec3 surface_tangent(Surface s_5, vec2 dir) {
+    vec3 t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    vec3 _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
+    return _e18;
+}
+
 float charlie_d(float nh_1, float alpha) {
     float sin2h = max((1.0 - (nh_1 * nh_1)), 0.0078125);
     return (((2.0 + (1.0 / alpha)) * pow(sin2h, (0.5 / alpha))) / (2.0 * 3.1415927));
@@ -290,8 +336,8 @@ float charlie_sheen(float nl_3, float nh_2, float nv_3, float roughness_2) {
 }
 
 float point_attenuation(float dist, float range) {
-    float x_1 = (dist / max(range, 0.0001));
-    float w = clamp((1.0 - (((x_1 * x_1) * x_1) * x_1)), 0.0, 1.0);
+    float x_3 = (dist / max(range, 0.0001));
+    float w = clamp((1.0 - (((x_3 * x_3) * x_3) * x_3)), 0.0, 1.0);
     return ((w * w) / ((dist * dist) + 1.0));
 }
 
@@ -313,8 +359,8 @@ vec3 shade_sh9_(vec3 n_2) {
 
 vec2 equirect_uv(vec3 d) {
     float u = ((atan(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5);
-    float v_3 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
-    return vec2(u, v_3);
+    float v_4 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
+    return vec2(u, v_4);
 }
 
 vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
@@ -322,7 +368,7 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_7, Brdf b_5, float grazing) {
+vec3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing) {
     vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }

@@ -307,12 +307,15 @@ fn noise_tile(uv: vec2<f32>) -> f32 {
 }
 
 fn surface(s_1: ptr<function, Surface>) {
-    (*s_1).custom.x = 1f;
-    let _e10 = material.crush_amount;
-    let _e13 = (*s_1).uv;
-    let _e16 = material.crush_scale;
-    let _e18 = noise_tile((_e13 * _e16));
-    (*s_1).custom.x = (1f - (_e10 * _e18));
+    (*s_1).custom = vec4<f32>(0f, 0f, 1f, 0f);
+    let _e9 = (*s_1).uv;
+    let _e12 = material.crush_scale;
+    let at = (_e9 * (_e12 / 128f));
+    let _e16 = noise_tile(at);
+    let _e22 = noise_tile((at + vec2<f32>(0.37f, 0.61f)));
+    let turn = (6.2832f * _e22);
+    let _e28 = material.crush_amount;
+    (*s_1).custom = vec4<f32>((_e28 * smoothstep(0.35f, 0.65f, _e16)), 0f, cos(turn), sin(turn));
     return;
 }
 
@@ -397,6 +400,12 @@ fn specular(s_4: Surface, b_2: Brdf, l: Light) -> vec3<f32> {
     return ((_e43 * l.color) * _e49);
 }
 
+fn surface_tangent(s_5: Surface, dir: vec2<f32>) -> vec3<f32> {
+    let t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    let _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
+    return _e18;
+}
+
 fn charlie_d(nh_1: f32, alpha: f32) -> f32 {
     let sin2h = max((1f - (nh_1 * nh_1)), 0.0078125f);
     return (((2f + (1f / alpha)) * pow(sin2h, (0.5f / alpha))) / (2f * 3.1415927f));
@@ -413,24 +422,28 @@ fn charlie_sheen(nl_3: f32, nh_2: f32, nv_3: f32, roughness_2: f32) -> f32 {
     return (_e6 * _e9);
 }
 
-fn lighting(s_5: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {
-    let nl_5 = saturate(dot(s_5.normal, l_1.direction));
-    let _e13 = safe_normalize((l_1.direction + s_5.view));
-    let nh_4 = saturate(dot(s_5.normal, _e13));
-    let _e21 = material.sheen_color;
-    let _e28 = material.sheen_roughness;
-    let _e29 = charlie_sheen(nl_5, nh_4, b_3.nv, _e28);
-    return (((((s_5.custom.x * _e21.xyz) * _e29) * 3.1415927f) * nl_5) * l_1.color);
+fn lighting(s_6: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {
+    let _e11 = surface_tangent(s_6, s_6.custom.zw);
+    let _e14 = safe_normalize((s_6.normal + ((1.5f * s_6.custom.x) * _e11)));
+    let nl_5 = saturate(dot(s_6.normal, l_1.direction));
+    let pl = saturate(dot(_e14, l_1.direction));
+    let _e30 = safe_normalize((l_1.direction + s_6.view));
+    let ph = saturate(dot(_e14, _e30));
+    let pv = abs(dot(_e14, s_6.view));
+    let _e39 = material.sheen_color;
+    let _e43 = material.sheen_roughness;
+    let _e44 = charlie_sheen(pl, ph, pv, _e43);
+    return ((((_e39.xyz * _e44) * 3.1415927f) * nl_5) * l_1.color);
 }
 
-fn direct(s_6: Surface, b_4: Brdf, l_2: Light) -> vec3<f32> {
-    let _e5 = safe_normalize((l_2.direction + s_6.view));
-    let nl_6 = saturate(dot(s_6.normal, l_2.direction));
+fn direct(s_7: Surface, b_4: Brdf, l_2: Light) -> vec3<f32> {
+    let _e5 = safe_normalize((l_2.direction + s_7.view));
+    let nl_6 = saturate(dot(s_7.normal, l_2.direction));
     let lh_3 = saturate(dot(l_2.direction, _e5));
     let _e20 = disney_diffuse(b_4.nv, nl_6, lh_3, b_4.perceptual_roughness);
     let diffuse_term = (_e20 * nl_6);
-    let _e31 = specular(s_6, b_4, l_2);
-    let _e36 = lighting(s_6, b_4, l_2);
+    let _e31 = specular(s_7, b_4, l_2);
+    let _e36 = lighting(s_7, b_4, l_2);
     return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
@@ -462,11 +475,11 @@ fn equirect_uv(d: vec3<f32>) -> vec2<f32> {
     return vec2<f32>(u, v_4);
 }
 
-fn environment_radiance(dir: vec3<f32>, perceptual_roughness_1: f32) -> vec3<f32> {
+fn environment_radiance(dir_1: vec3<f32>, perceptual_roughness_1: f32) -> vec3<f32> {
     let r = (perceptual_roughness_1 * (1.7f - (0.7f * perceptual_roughness_1)));
     let _e11 = frame.environment_mips;
     let mip = min((r * 6f), max((_e11 - 1f), 0f));
-    let _e20 = equirect_uv(dir);
+    let _e20 = equirect_uv(dir_1);
     let _e21 = textureSampleLevel(environment, environment_sampler, _e20, mip);
     let _e25 = frame.environment_intensity;
     return (_e21.xyz * _e25);
@@ -477,33 +490,33 @@ fn fresnel_lerp(f0_1: vec3<f32>, f90_: vec3<f32>, cos_theta_1: f32) -> vec3<f32>
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-fn ambient_fresnel(s_7: Surface, b_5: Brdf, grazing: f32) -> vec3<f32> {
+fn ambient_fresnel(s_8: Surface, b_5: Brdf, grazing: f32) -> vec3<f32> {
     let _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-fn indirect(s_8: Surface, b_6: Brdf) -> vec3<f32> {
+fn indirect(s_9: Surface, b_6: Brdf) -> vec3<f32> {
     let _e2 = frame.ambient;
-    let _e5 = shade_sh9_(s_8.normal);
-    let gi_diffuse = ((_e2 + _e5) * s_8.occlusion);
-    let r_1 = reflect(-(s_8.view), s_8.normal);
+    let _e5 = shade_sh9_(s_9.normal);
+    let gi_diffuse = ((_e2 + _e5) * s_9.occlusion);
+    let r_1 = reflect(-(s_9.view), s_9.normal);
     let _e18 = environment_radiance(r_1, b_6.perceptual_roughness);
-    let gi_specular = (_e18 * s_8.occlusion);
+    let gi_specular = (_e18 * s_9.occlusion);
     let surface_reduction = (1f / ((b_6.roughness * b_6.roughness) + 1f));
-    let grazing_1 = saturate((s_8.smoothness + (1f - b_6.one_minus_reflectivity)));
-    let _e45 = ambient_fresnel(s_8, b_6, grazing_1);
+    let grazing_1 = saturate((s_9.smoothness + (1f - b_6.one_minus_reflectivity)));
+    let _e45 = ambient_fresnel(s_9, b_6, grazing_1);
     return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
-fn shade(s_9: Surface) -> vec4<f32> {
+fn shade(s_10: Surface) -> vec4<f32> {
     var color: vec3<f32>;
     var i: i32;
     var alpha_1: f32;
 
-    let _e1 = brdf_terms(s_9);
+    let _e1 = brdf_terms(s_10);
     let _e6 = frame.main_light_direction;
     let _e9 = frame.main_light_color;
-    let _e11 = direct(s_9, _e1, Light(_e6, _e9));
+    let _e11 = direct(s_10, _e1, Light(_e6, _e9));
     color = _e11;
     i = 0i;
     loop {
@@ -517,14 +530,14 @@ fn shade(s_9: Surface) -> vec4<f32> {
         if (u32(_e17) < _e21) {
             let _e25 = i;
             let _e28 = frame.point_lights[_e25].position;
-            let to_light = (_e28 - s_9.position);
+            let to_light = (_e28 - s_10.position);
             let dist_1 = length(to_light);
             let _e35 = i;
             let _e38 = frame.point_lights[_e35].range;
             let _e39 = point_attenuation(dist_1, _e38);
             let _e47 = i;
             let _e50 = frame.point_lights[_e47].color;
-            let _e53 = direct(s_9, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
+            let _e53 = direct(s_10, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
             let _e54 = color;
             color = (_e54 + _e53);
         }
@@ -533,11 +546,11 @@ fn shade(s_9: Surface) -> vec4<f32> {
             i = (_e56 + 1i);
         }
     }
-    let _e60 = indirect(s_9, _e1);
+    let _e60 = indirect(s_10, _e1);
     let _e61 = color;
     color = (_e61 + _e60);
     let _e65 = color;
-    color = (_e65 + s_9.emission);
+    color = (_e65 + s_10.emission);
     alpha_1 = 1f;
     let _e69 = color;
     let _e70 = alpha_1;
@@ -545,27 +558,27 @@ fn shade(s_9: Surface) -> vec4<f32> {
 }
 
 fn fragment_main(input_4: Varyings) -> vec4<f32> {
-    var s_10: Surface;
+    var s_11: Surface;
     var kernel_1: f32;
 
     let _e2 = standard_surface(input_4);
-    s_10 = _e2;
+    s_11 = _e2;
     kernel_1 = 0f;
     let _e7 = material.specular_aa;
     if (_e7 > 0f) {
-        let _e11 = s_10.normal;
+        let _e11 = s_11.normal;
         let _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface((&s_10));
+    surface((&s_11));
     let _e13 = kernel_1;
     if (_e13 > 0f) {
-        let _e18 = s_10.smoothness;
+        let _e18 = s_11.smoothness;
         let _e19 = kernel_1;
         let _e20 = widened_smoothness(_e18, _e19);
-        s_10.smoothness = _e20;
+        s_11.smoothness = _e20;
     }
-    let _e21 = s_10;
+    let _e21 = s_11;
     let _e22 = shade(_e21);
     let _e25 = frame.debug_output;
     if (_e25 == 1u) {
@@ -573,12 +586,12 @@ fn fragment_main(input_4: Varyings) -> vec4<f32> {
     }
     let _e34 = frame.debug_output;
     if (_e34 == 2u) {
-        let _e38 = s_10.albedo;
+        let _e38 = s_11.albedo;
         return vec4<f32>(_e38, 1f);
     }
     let _e43 = frame.debug_output;
     if (_e43 == 3u) {
-        let _e47 = s_10.normal;
+        let _e47 = s_11.normal;
         return vec4<f32>(((_e47 * 0.5f) + vec3(0.5f)), 1f);
     }
     return _e22;

@@ -335,12 +335,15 @@ void surface(
     thread Surface& s_1,
     constant MaterialParams& material
 ) {
-    s_1.custom.x = 1.0;
-    float _e10 = material.crush_amount;
-    metal::float2 _e13 = s_1.uv;
-    float _e16 = material.crush_scale;
-    float _e18 = noise_tile(_e13 * _e16);
-    s_1.custom.x = 1.0 - (_e10 * _e18);
+    s_1.custom = metal::float4(0.0, 0.0, 1.0, 0.0);
+    metal::float2 _e9 = s_1.uv;
+    float _e12 = material.crush_scale;
+    metal::float2 at = _e9 * (_e12 / 128.0);
+    float _e16 = noise_tile(at);
+    float _e22 = noise_tile(at + metal::float2(0.37, 0.61));
+    float turn = 6.2832 * _e22;
+    float _e28 = material.crush_amount;
+    s_1.custom = metal::float4(_e28 * metal::smoothstep(0.35, 0.65, _e16), 0.0, metal::cos(turn), metal::sin(turn));
     return;
 }
 
@@ -455,6 +458,15 @@ metal::float3 specular(
     return (_e43 * l.color) * _e49;
 }
 
+metal::float3 surface_tangent(
+    Surface s_5,
+    metal::float2 dir
+) {
+    metal::float3 t = (s_5.tangent * dir.x) + (s_5.bitangent * dir.y);
+    metal::float3 _e18 = safe_normalize(t - (s_5.normal * metal::dot(s_5.normal, t)));
+    return _e18;
+}
+
 float charlie_d(
     float nh_1,
     float alpha
@@ -483,33 +495,37 @@ float charlie_sheen(
 }
 
 metal::float3 lighting(
-    Surface s_5,
+    Surface s_6,
     Brdf b_3,
     Light l_1,
     constant MaterialParams& material
 ) {
-    float nl_5 = metal::saturate(metal::dot(s_5.normal, l_1.direction));
-    metal::float3 _e13 = safe_normalize(l_1.direction + s_5.view);
-    float nh_4 = metal::saturate(metal::dot(s_5.normal, _e13));
-    metal::float4 _e21 = material.sheen_color;
-    float _e28 = material.sheen_roughness;
-    float _e29 = charlie_sheen(nl_5, nh_4, b_3.nv, _e28);
-    return ((((s_5.custom.x * _e21.xyz) * _e29) * 3.1415927) * nl_5) * l_1.color;
+    metal::float3 _e11 = surface_tangent(s_6, s_6.custom.zw);
+    metal::float3 _e14 = safe_normalize(s_6.normal + ((1.5 * s_6.custom.x) * _e11));
+    float nl_5 = metal::saturate(metal::dot(s_6.normal, l_1.direction));
+    float pl = metal::saturate(metal::dot(_e14, l_1.direction));
+    metal::float3 _e30 = safe_normalize(l_1.direction + s_6.view);
+    float ph = metal::saturate(metal::dot(_e14, _e30));
+    float pv = metal::abs(metal::dot(_e14, s_6.view));
+    metal::float4 _e39 = material.sheen_color;
+    float _e43 = material.sheen_roughness;
+    float _e44 = charlie_sheen(pl, ph, pv, _e43);
+    return (((_e39.xyz * _e44) * 3.1415927) * nl_5) * l_1.color;
 }
 
 metal::float3 direct(
-    Surface s_6,
+    Surface s_7,
     Brdf b_4,
     Light l_2,
     constant MaterialParams& material
 ) {
-    metal::float3 _e5 = safe_normalize(l_2.direction + s_6.view);
-    float nl_6 = metal::saturate(metal::dot(s_6.normal, l_2.direction));
+    metal::float3 _e5 = safe_normalize(l_2.direction + s_7.view);
+    float nl_6 = metal::saturate(metal::dot(s_7.normal, l_2.direction));
     float lh_3 = metal::saturate(metal::dot(l_2.direction, _e5));
     float _e20 = disney_diffuse(b_4.nv, nl_6, lh_3, b_4.perceptual_roughness);
     float diffuse_term = _e20 * nl_6;
-    metal::float3 _e31 = specular(s_6, b_4, l_2);
-    metal::float3 _e36 = lighting(s_6, b_4, l_2, material);
+    metal::float3 _e31 = specular(s_7, b_4, l_2);
+    metal::float3 _e36 = lighting(s_7, b_4, l_2, material);
     return (((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36;
 }
 
@@ -550,7 +566,7 @@ metal::float2 equirect_uv(
 }
 
 metal::float3 environment_radiance(
-    metal::float3 dir,
+    metal::float3 dir_1,
     float perceptual_roughness_1,
     constant FrameUniforms& frame,
     metal::texture2d<float, metal::access::sample> environment,
@@ -559,7 +575,7 @@ metal::float3 environment_radiance(
     float r = perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1));
     float _e11 = frame.environment_mips;
     float mip = metal::min(r * 6.0, metal::max(_e11 - 1.0, 0.0));
-    metal::float2 _e20 = equirect_uv(dir);
+    metal::float2 _e20 = equirect_uv(dir_1);
     metal::float4 _e21 = environment.sample(environment_sampler, _e20, metal::level(mip));
     float _e25 = frame.environment_intensity;
     return _e21.xyz * _e25;
@@ -575,7 +591,7 @@ metal::float3 fresnel_lerp(
 }
 
 metal::float3 ambient_fresnel(
-    Surface s_7,
+    Surface s_8,
     Brdf b_5,
     float grazing
 ) {
@@ -584,26 +600,26 @@ metal::float3 ambient_fresnel(
 }
 
 metal::float3 indirect(
-    Surface s_8,
+    Surface s_9,
     Brdf b_6,
     constant FrameUniforms& frame,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 _e2 = frame.ambient;
-    metal::float3 _e5 = shade_sh9_(s_8.normal, frame);
-    metal::float3 gi_diffuse = (_e2 + _e5) * s_8.occlusion;
-    metal::float3 r_1 = metal::reflect(-(s_8.view), s_8.normal);
+    metal::float3 _e5 = shade_sh9_(s_9.normal, frame);
+    metal::float3 gi_diffuse = (_e2 + _e5) * s_9.occlusion;
+    metal::float3 r_1 = metal::reflect(-(s_9.view), s_9.normal);
     metal::float3 _e18 = environment_radiance(r_1, b_6.perceptual_roughness, frame, environment, environment_sampler);
-    metal::float3 gi_specular = _e18 * s_8.occlusion;
+    metal::float3 gi_specular = _e18 * s_9.occlusion;
     float surface_reduction = 1.0 / ((b_6.roughness * b_6.roughness) + 1.0);
-    float grazing_1 = metal::saturate(s_8.smoothness + (1.0 - b_6.one_minus_reflectivity));
-    metal::float3 _e45 = ambient_fresnel(s_8, b_6, grazing_1);
+    float grazing_1 = metal::saturate(s_9.smoothness + (1.0 - b_6.one_minus_reflectivity));
+    metal::float3 _e45 = ambient_fresnel(s_9, b_6, grazing_1);
     return (b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45);
 }
 
 metal::float4 shade(
-    Surface s_9,
+    Surface s_10,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> environment,
@@ -612,10 +628,10 @@ metal::float4 shade(
     metal::float3 color = {};
     int i = {};
     float alpha_1 = {};
-    Brdf _e1 = brdf_terms(s_9);
+    Brdf _e1 = brdf_terms(s_10);
     metal::float3 _e6 = frame.main_light_direction;
     metal::float3 _e9 = frame.main_light_color;
-    metal::float3 _e11 = direct(s_9, _e1, Light {_e6, _e9}, material);
+    metal::float3 _e11 = direct(s_10, _e1, Light {_e6, _e9}, material);
     color = _e11;
     i = 0;
     uint2 loop_bound = uint2(4294967295u);
@@ -638,23 +654,23 @@ metal::float4 shade(
         if (static_cast<uint>(_e17) < _e21) {
             int _e25 = i;
             metal::float3 _e28 = frame.point_lights.inner[_e25].position;
-            metal::float3 to_light = _e28 - s_9.position;
+            metal::float3 to_light = _e28 - s_10.position;
             float dist_1 = metal::length(to_light);
             int _e35 = i;
             float _e38 = frame.point_lights.inner[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             metal::float3 _e50 = frame.point_lights.inner[_e47].color;
-            metal::float3 _e53 = direct(s_9, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
+            metal::float3 _e53 = direct(s_10, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
             metal::float3 _e54 = color;
             color = _e54 + _e53;
         }
     }
-    metal::float3 _e60 = indirect(s_9, _e1, frame, environment, environment_sampler);
+    metal::float3 _e60 = indirect(s_10, _e1, frame, environment, environment_sampler);
     metal::float3 _e61 = color;
     color = _e61 + _e60;
     metal::float3 _e65 = color;
-    color = _e65 + s_9.emission;
+    color = _e65 + s_10.emission;
     alpha_1 = 1.0;
     metal::float3 _e69 = color;
     float _e70 = alpha_1;
@@ -672,26 +688,26 @@ metal::float4 fragment_main(
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
-    Surface s_10 = {};
+    Surface s_11 = {};
     float kernel_1 = {};
     Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
-    s_10 = _e2;
+    s_11 = _e2;
     kernel_1 = 0.0;
     float _e7 = material.specular_aa;
     if (_e7 > 0.0) {
-        metal::float3 _e11 = s_10.normal;
+        metal::float3 _e11 = s_11.normal;
         float _e12 = specular_aa_kernel(_e11, material);
         kernel_1 = _e12;
     }
-    surface(s_10, material);
+    surface(s_11, material);
     float _e13 = kernel_1;
     if (_e13 > 0.0) {
-        float _e18 = s_10.smoothness;
+        float _e18 = s_11.smoothness;
         float _e19 = kernel_1;
         float _e20 = widened_smoothness(_e18, _e19);
-        s_10.smoothness = _e20;
+        s_11.smoothness = _e20;
     }
-    Surface _e21 = s_10;
+    Surface _e21 = s_11;
     metal::float4 _e22 = shade(_e21, frame, material, environment, environment_sampler);
     uint _e25 = frame.debug_output;
     if (_e25 == 1u) {
@@ -699,12 +715,12 @@ metal::float4 fragment_main(
     }
     uint _e34 = frame.debug_output;
     if (_e34 == 2u) {
-        metal::float3 _e38 = s_10.albedo;
+        metal::float3 _e38 = s_11.albedo;
         return metal::float4(_e38, 1.0);
     }
     uint _e43 = frame.debug_output;
     if (_e43 == 3u) {
-        metal::float3 _e47 = s_10.normal;
+        metal::float3 _e47 = s_11.normal;
         return metal::float4((_e47 * 0.5) + metal::float3(0.5), 1.0);
     }
     return _e22;

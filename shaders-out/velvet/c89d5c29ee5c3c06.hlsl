@@ -324,7 +324,7 @@ float specular_aa_kernel(float3 n_1)
 
 void surface(inout Surface s_1)
 {
-    s_1.custom.x = 1.0;
+    s_1.custom = float4(0.0, 0.0, 1.0, 0.0);
     return;
 }
 
@@ -424,6 +424,13 @@ float3 specular(Surface s_4, Brdf b_2, Light l)
     return ((_e43 * l.color) * _e49);
 }
 
+float3 surface_tangent(Surface s_5, float2 dir)
+{
+    float3 t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    const float3 _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
+    return _e18;
+}
+
 float charlie_d(float nh_1, float alpha)
 {
     float sin2h = max((1.0 - (nh_1 * nh_1)), 0.0078125);
@@ -443,26 +450,30 @@ float charlie_sheen(float nl_3, float nh_2, float nv_3, float roughness_2)
     return (_e6 * _e9);
 }
 
-float3 lighting(Surface s_5, Brdf b_3, Light l_1)
+float3 lighting(Surface s_6, Brdf b_3, Light l_1)
 {
-    float nl_5 = saturate(dot(s_5.normal, l_1.direction));
-    const float3 _e13 = safe_normalize((l_1.direction + s_5.view));
-    float nh_4 = saturate(dot(s_5.normal, _e13));
-    float4 _e21 = material.sheen_color;
-    float _e28 = material.sheen_roughness;
-    const float _e29 = charlie_sheen(nl_5, nh_4, b_3.nv, _e28);
-    return (((((s_5.custom.x * _e21.xyz) * _e29) * 3.1415927) * nl_5) * l_1.color);
+    const float3 _e11 = surface_tangent(s_6, s_6.custom.zw);
+    const float3 _e14 = safe_normalize((s_6.normal + ((1.5 * s_6.custom.x) * _e11)));
+    float nl_5 = saturate(dot(s_6.normal, l_1.direction));
+    float pl = saturate(dot(_e14, l_1.direction));
+    const float3 _e30 = safe_normalize((l_1.direction + s_6.view));
+    float ph = saturate(dot(_e14, _e30));
+    float pv = abs(dot(_e14, s_6.view));
+    float4 _e39 = material.sheen_color;
+    float _e43 = material.sheen_roughness;
+    const float _e44 = charlie_sheen(pl, ph, pv, _e43);
+    return ((((_e39.xyz * _e44) * 3.1415927) * nl_5) * l_1.color);
 }
 
-float3 direct(Surface s_6, Brdf b_4, Light l_2)
+float3 direct(Surface s_7, Brdf b_4, Light l_2)
 {
-    const float3 _e5 = safe_normalize((l_2.direction + s_6.view));
-    float nl_6 = saturate(dot(s_6.normal, l_2.direction));
+    const float3 _e5 = safe_normalize((l_2.direction + s_7.view));
+    float nl_6 = saturate(dot(s_7.normal, l_2.direction));
     float lh_3 = saturate(dot(l_2.direction, _e5));
     const float _e20 = disney_diffuse(b_4.nv, nl_6, lh_3, b_4.perceptual_roughness);
     float diffuse_term = (_e20 * nl_6);
-    const float3 _e31 = specular(s_6, b_4, l_2);
-    const float3 _e36 = lighting(s_6, b_4, l_2);
+    const float3 _e31 = specular(s_7, b_4, l_2);
+    const float3 _e36 = lighting(s_7, b_4, l_2);
     return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
@@ -497,12 +508,12 @@ float2 equirect_uv(float3 d)
     return float2(u, v_3);
 }
 
-float3 environment_radiance(float3 dir, float perceptual_roughness_1)
+float3 environment_radiance(float3 dir_1, float perceptual_roughness_1)
 {
     float r = (perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1)));
     float _e11 = frame.environment_mips;
     float mip = min((r * 6.0), max((_e11 - 1.0), 0.0));
-    const float2 _e20 = equirect_uv(dir);
+    const float2 _e20 = equirect_uv(dir_1);
     float4 _e21 = environment.SampleLevel(environment_sampler, _e20, mip);
     float _e25 = frame.environment_intensity;
     return (_e21.xyz * _e25);
@@ -514,23 +525,23 @@ float3 fresnel_lerp(float3 f0_1, float3 f90_, float cos_theta_1)
     return lerp(f0_1, f90_, (_e5).xxx);
 }
 
-float3 ambient_fresnel(Surface s_7, Brdf b_5, float grazing)
+float3 ambient_fresnel(Surface s_8, Brdf b_5, float grazing)
 {
     const float3 _e6 = fresnel_lerp(b_5.specular_color, (grazing).xxx, b_5.nv);
     return _e6;
 }
 
-float3 indirect(Surface s_8, Brdf b_6)
+float3 indirect(Surface s_9, Brdf b_6)
 {
     float3 _e2 = frame.ambient;
-    const float3 _e5 = shade_sh9_(s_8.normal);
-    float3 gi_diffuse = ((_e2 + _e5) * s_8.occlusion);
-    float3 r_1 = reflect(-(s_8.view), s_8.normal);
+    const float3 _e5 = shade_sh9_(s_9.normal);
+    float3 gi_diffuse = ((_e2 + _e5) * s_9.occlusion);
+    float3 r_1 = reflect(-(s_9.view), s_9.normal);
     const float3 _e18 = environment_radiance(r_1, b_6.perceptual_roughness);
-    float3 gi_specular = (_e18 * s_8.occlusion);
+    float3 gi_specular = (_e18 * s_9.occlusion);
     float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
-    float grazing_1 = saturate((s_8.smoothness + (1.0 - b_6.one_minus_reflectivity)));
-    const float3 _e45 = ambient_fresnel(s_8, b_6, grazing_1);
+    float grazing_1 = saturate((s_9.smoothness + (1.0 - b_6.one_minus_reflectivity)));
+    const float3 _e45 = ambient_fresnel(s_9, b_6, grazing_1);
     return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
@@ -541,16 +552,16 @@ Light ConstructLight(float3 arg0, float3 arg1) {
     return ret;
 }
 
-float4 shade(Surface s_9)
+float4 shade(Surface s_10)
 {
     float3 color = (float3)0;
     int i = (int)0;
     float alpha_1 = (float)0;
 
-    const Brdf _e1 = brdf_terms(s_9);
+    const Brdf _e1 = brdf_terms(s_10);
     float3 _e6 = frame.main_light_direction;
     float3 _e9 = frame.main_light_color;
-    const float3 _e11 = direct(s_9, _e1, ConstructLight(_e6, _e9));
+    const float3 _e11 = direct(s_10, _e1, ConstructLight(_e6, _e9));
     color = _e11;
     i = int(0);
     uint2 loop_bound = uint2(4294967295u, 4294967295u);
@@ -573,23 +584,23 @@ float4 shade(Surface s_9)
         if ((uint(_e17) < _e21)) {
             int _e25 = i;
             float3 _e28 = frame.point_lights[_e25].position;
-            float3 to_light = (_e28 - s_9.position);
+            float3 to_light = (_e28 - s_10.position);
             float dist_1 = length(to_light);
             int _e35 = i;
             float _e38 = frame.point_lights[_e35].range;
             const float _e39 = point_attenuation(dist_1, _e38);
             int _e47 = i;
             float3 _e50 = frame.point_lights[_e47].color;
-            const float3 _e53 = direct(s_9, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
+            const float3 _e53 = direct(s_10, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
             float3 _e54 = color;
             color = (_e54 + _e53);
         }
     }
-    const float3 _e60 = indirect(s_9, _e1);
+    const float3 _e60 = indirect(s_10, _e1);
     float3 _e61 = color;
     color = (_e61 + _e60);
     float3 _e65 = color;
-    color = (_e65 + s_9.emission);
+    color = (_e65 + s_10.emission);
     alpha_1 = 1.0;
     float3 _e69 = color;
     float _e70 = alpha_1;
@@ -598,27 +609,27 @@ float4 shade(Surface s_9)
 
 float4 fragment_main(Varyings input_4)
 {
-    Surface s_10 = (Surface)0;
+    Surface s_11 = (Surface)0;
     float kernel_1 = (float)0;
 
     const Surface _e2 = standard_surface(input_4);
-    s_10 = _e2;
+    s_11 = _e2;
     kernel_1 = 0.0;
     float _e7 = material.specular_aa;
     if ((_e7 > 0.0)) {
-        float3 _e11 = s_10.normal;
+        float3 _e11 = s_11.normal;
         const float _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface(s_10);
+    surface(s_11);
     float _e13 = kernel_1;
     if ((_e13 > 0.0)) {
-        float _e18 = s_10.smoothness;
+        float _e18 = s_11.smoothness;
         float _e19 = kernel_1;
         const float _e20 = widened_smoothness(_e18, _e19);
-        s_10.smoothness = _e20;
+        s_11.smoothness = _e20;
     }
-    Surface _e21 = s_10;
+    Surface _e21 = s_11;
     const float4 _e22 = shade(_e21);
     uint _e25 = frame.debug_output;
     if ((_e25 == 1u)) {
@@ -626,12 +637,12 @@ float4 fragment_main(Varyings input_4)
     }
     uint _e34 = frame.debug_output;
     if ((_e34 == 2u)) {
-        float3 _e38 = s_10.albedo;
+        float3 _e38 = s_11.albedo;
         return float4(_e38, 1.0);
     }
     uint _e43 = frame.debug_output;
     if ((_e43 == 3u)) {
-        float3 _e47 = s_10.normal;
+        float3 _e47 = s_11.normal;
         return float4(((_e47 * 0.5) + (0.5).xxx), 1.0);
     }
     return _e22;
