@@ -1,0 +1,818 @@
+struct DrawUniforms {
+    row_major float4x4 model;
+    row_major float4x4 normal_matrix;
+    uint shell_count;
+    uint _pad0_;
+    uint _pad1_;
+    uint _pad2_;
+};
+
+struct Vertex {
+    float3 position;
+    int _pad1_0;
+    float3 normal;
+    int _pad2_0;
+    float4 tangent;
+    float2 uv0_;
+    float2 uv1_;
+    float layer;
+    int _end_pad_0;
+    int _end_pad_1;
+    int _end_pad_2;
+};
+
+struct VertexInput {
+    float3 position : LOC0;
+    float3 normal : LOC1;
+    float4 tangent : LOC2;
+    float2 uv0_ : LOC3;
+    float2 uv1_ : LOC4;
+    uint instance : SV_InstanceID;
+};
+
+struct Varyings {
+    float4 clip_position : SV_Position;
+    float3 world_position : LOC0;
+    float3 world_normal : LOC1;
+    float4 world_tangent : LOC2;
+    float2 uv0_ : LOC3;
+    float2 uv1_ : LOC4;
+    float layer : LOC5;
+};
+
+struct PointLight {
+    float3 position;
+    float range;
+    float3 color;
+    float _pad;
+};
+
+struct FrameUniforms {
+    row_major float4x4 view_proj;
+    float3 camera_position;
+    float time;
+    float3 camera_direction;
+    uint orthographic;
+    float3 main_light_direction;
+    uint point_light_count;
+    float3 main_light_color;
+    float environment_intensity;
+    float3 ambient;
+    float environment_mips;
+    uint debug_output;
+    uint _pad0_;
+    uint _pad1_;
+    uint _pad2_;
+    PointLight point_lights[4];
+    float4 ambient_sh[7];
+};
+
+struct Surface {
+    float3 albedo;
+    float alpha;
+    float metallic;
+    float smoothness;
+    float occlusion;
+    int _pad5_0;
+    float3 emission;
+    int _pad6_0;
+    float3 normal;
+    int _pad7_0;
+    float3 geometric_normal;
+    int _pad8_0;
+    float3 tangent;
+    int _pad9_0;
+    float3 bitangent;
+    int _pad10_0;
+    float3 view;
+    int _pad11_0;
+    float3 position;
+    int _pad12_0;
+    float2 uv;
+    float2 uv0_;
+    float2 uv1_;
+    float2 detail_uv;
+    float layer;
+    int _pad17_0;
+    int _pad17_1;
+    int _pad17_2;
+    float4 custom;
+};
+
+struct MaterialParams {
+    float4 color;
+    float4 main_tiling;
+    float metallic;
+    float smoothness;
+    float gloss_map_scale;
+    float normal_scale;
+    float occlusion_strength;
+    int _pad7_0;
+    int _pad7_1;
+    int _pad7_2;
+    float4 emission_color;
+    float cutoff;
+    float specular_aa;
+    float specular_aa_threshold;
+    int _pad11_0;
+    float4 detail_tiling;
+    float detail_normal_scale;
+    uint detail_uv;
+    float threads;
+    int _pad15_0;
+    float4 warp_color;
+    float4 weft_color;
+    float slub;
+    float thread_shading;
+    float weave_filter;
+    int _end_pad_0;
+};
+
+struct Brdf {
+    float3 diffuse_color;
+    int _pad1_0;
+    float3 specular_color;
+    float one_minus_reflectivity;
+    float perceptual_roughness;
+    float roughness;
+    float nv;
+    int _end_pad_0;
+};
+
+struct Light {
+    float3 direction;
+    int _pad1_0;
+    float3 color;
+    int _end_pad_0;
+};
+
+struct FragmentOutput {
+    float4 color : SV_Target0;
+    uint sample_mask : SV_Coverage;
+};
+
+cbuffer draw : register(b0, space2) { DrawUniforms draw; }
+cbuffer frame : register(b0) { FrameUniforms frame; }
+cbuffer material : register(b0, space1) { MaterialParams material; }
+Texture2D<float4> albedo_map : register(t1, space1);
+SamplerState nagaSamplerHeap[2048]: register(s0, space0);
+SamplerComparisonState nagaComparisonSamplerHeap[2048]: register(s0, space1);
+StructuredBuffer<uint> nagaGroup1SamplerIndexArray : register(t64, space1);
+static const SamplerState albedo_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[1]];
+Texture2D<float4> normal_map : register(t5, space1);
+static const SamplerState normal_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[3]];
+Texture2D<float4> occlusion_map : register(t7, space1);
+static const SamplerState occlusion_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[4]];
+Texture2D<float4> environment : register(t1);
+StructuredBuffer<uint> nagaGroup0SamplerIndexArray : register(t64, space0);
+static const SamplerState environment_sampler = nagaSamplerHeap[nagaGroup0SamplerIndexArray[1]];
+static uint sample_mask = 4294967295u;
+
+struct VertexOutput_vs_main {
+    float3 world_position : LOC0;
+    float3 world_normal : LOC1;
+    float4 world_tangent : LOC2;
+    float2 uv0_ : LOC3;
+    float2 uv1_ : LOC4;
+    float layer : LOC5;
+    float4 clip_position : SV_Position;
+};
+
+struct FragmentInput_fs_main {
+    float3 world_position_1 : LOC0;
+    float3 world_normal_1 : LOC1;
+    float4 world_tangent_1 : LOC2;
+    float2 uv0_1 : LOC3;
+    float2 uv1_1 : LOC4;
+    float layer_1 : LOC5;
+    float4 clip_position_1 : SV_Position;
+};
+
+float shell_layer(uint instance)
+{
+    uint _e2 = draw.shell_count;
+    if ((_e2 == 0u)) {
+        return 0.0;
+    }
+    uint _e12 = draw.shell_count;
+    return (float((instance + 1u)) / float(_e12));
+}
+
+void vertex(inout Vertex v)
+{
+    return;
+}
+
+Vertex ZeroValueVertex() {
+    return (Vertex)0;
+}
+
+Varyings ZeroValueVaryings() {
+    return (Varyings)0;
+}
+
+Varyings vertex_main(VertexInput input_2)
+{
+    Vertex v_1 = (Vertex)0;
+    Varyings out_ = (Varyings)0;
+
+    v_1 = ZeroValueVertex();
+    v_1.position = input_2.position;
+    v_1.normal = input_2.normal;
+    v_1.tangent = input_2.tangent;
+    v_1.uv0_ = input_2.uv0_;
+    v_1.uv1_ = input_2.uv1_;
+    const float _e20 = shell_layer(input_2.instance);
+    v_1.layer = _e20;
+    vertex(v_1);
+    float4x4 _e23 = draw.model;
+    float3 _e25 = v_1.position;
+    float4 world = mul(float4(_e25, 1.0), _e23);
+    float4 _e32 = draw.normal_matrix[0];
+    float4 _e37 = draw.normal_matrix[1];
+    float4 _e42 = draw.normal_matrix[2];
+    float3x3 nm = float3x3(_e32.xyz, _e37.xyz, _e42.xyz);
+    out_ = ZeroValueVaryings();
+    float4x4 _e50 = frame.view_proj;
+    out_.clip_position = mul(world, _e50);
+    out_.world_position = world.xyz;
+    float3 _e56 = v_1.normal;
+    out_.world_normal = normalize(mul(_e56, nm));
+    float4x4 _e62 = draw.model;
+    float4 _e64 = v_1.tangent;
+    float _e73 = v_1.tangent.w;
+    out_.world_tangent = float4(normalize(mul(float4(_e64.xyz, 0.0), _e62).xyz), _e73);
+    float2 _e77 = v_1.uv0_;
+    out_.uv0_ = _e77;
+    float2 _e80 = v_1.uv1_;
+    out_.uv1_ = _e80;
+    float _e83 = v_1.layer;
+    out_.layer = _e83;
+    Varyings _e84 = out_;
+    const Varyings varyings = _e84;
+    return varyings;
+}
+
+float3 view_vector(float3 position)
+{
+    uint _e2 = frame.orthographic;
+    if ((_e2 == 1u)) {
+        float3 _e7 = frame.camera_direction;
+        return -(_e7);
+    }
+    float3 _e11 = frame.camera_position;
+    return normalize((_e11 - position));
+}
+
+float3 unpack_normal(float4 packed, float scale)
+{
+    float3 n = (float3)0;
+
+    n = ((packed.xyz * 2.0) - (1.0).xxx);
+    float3 _e8 = n;
+    float _e13 = n.z;
+    n = float3((_e8.xy * scale), _e13);
+    float3 _e15 = n;
+    return _e15;
+}
+
+Surface ZeroValueSurface() {
+    return (Surface)0;
+}
+
+Surface standard_surface(Varyings input_3)
+{
+    Surface s = (Surface)0;
+    float3 n_1 = (float3)0;
+
+    s = ZeroValueSurface();
+    s.geometric_normal = normalize(input_3.world_normal);
+    s.tangent = normalize(input_3.world_tangent.xyz);
+    float3 _e13 = s.geometric_normal;
+    float3 _e15 = s.tangent;
+    s.bitangent = (cross(_e13, _e15) * input_3.world_tangent.w);
+    s.position = input_3.world_position;
+    const float3 _e27 = view_vector(input_3.world_position);
+    s.view = _e27;
+    s.uv0_ = input_3.uv0_;
+    s.uv1_ = input_3.uv1_;
+    s.layer = input_3.layer;
+    s.custom = (0.0).xxxx;
+    float4 _e45 = material.main_tiling;
+    float4 _e50 = material.main_tiling;
+    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
+    uint _e59 = material.detail_uv;
+    float2 detail_src = ((_e59 == 1u) ? input_3.uv1_ : input_3.uv0_);
+    float4 _e66 = material.detail_tiling;
+    float4 _e71 = material.detail_tiling;
+    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
+    float2 _e77 = s.uv;
+    float4 base = albedo_map.Sample(albedo_map_sampler, _e77);
+    float4 _e82 = material.color;
+    s.albedo = (_e82.xyz * base.xyz);
+    float _e90 = material.color.w;
+    s.alpha = (_e90 * base.w);
+    float _e96 = material.metallic;
+    s.metallic = _e96;
+    float _e100 = material.smoothness;
+    s.smoothness = _e100;
+    n_1 = float3(0.0, 0.0, 1.0);
+    float2 _e109 = s.uv;
+    float4 _e110 = normal_map.Sample(normal_map_sampler, _e109);
+    float _e113 = material.normal_scale;
+    const float3 _e114 = unpack_normal(_e110, _e113);
+    n_1 = _e114;
+    float3 _e117 = s.tangent;
+    float _e119 = n_1.x;
+    float3 _e122 = s.bitangent;
+    float _e124 = n_1.y;
+    float3 _e128 = s.geometric_normal;
+    float _e130 = n_1.z;
+    s.normal = normalize((((_e117 * _e119) + (_e122 * _e124)) + (_e128 * _e130)));
+    float2 _e139 = s.uv;
+    float4 _e140 = occlusion_map.Sample(occlusion_map_sampler, _e139);
+    float _e144 = material.occlusion_strength;
+    s.occlusion = lerp(1.0, _e140.y, _e144);
+    s.emission = (0.0).xxx;
+    Surface _e149 = s;
+    const Surface surface_1 = _e149;
+    return surface_1;
+}
+
+float specular_aa_kernel(float3 n_2)
+{
+    float3 du = ddx(n_2);
+    float3 dv = ddy(n_2);
+    float _e7 = material.specular_aa;
+    float _e15 = material.specular_aa_threshold;
+    return min(((2.0 * _e7) * (dot(du, du) + dot(dv, dv))), _e15);
+}
+
+bool twill_warp_on_top(int2 cell, int over, int under)
+{
+    float repeat = float(max(asint(asuint(over) + asuint(under)), int(1)));
+    float d_1 = float(asint(asuint(cell.y) - asuint(cell.x)));
+    float k = (d_1 - (repeat * floor((d_1 / repeat))));
+    return (k < float(over));
+}
+
+uint3 pcg3d(uint3 seed)
+{
+    uint3 v_2 = (uint3)0;
+
+    v_2 = ((seed * 1664525u) + (1013904223u).xxx);
+    uint _e9 = v_2.y;
+    uint _e11 = v_2.z;
+    uint _e13 = v_2.x;
+    v_2.x = (_e13 + (_e9 * _e11));
+    uint _e17 = v_2.z;
+    uint _e19 = v_2.x;
+    uint _e21 = v_2.y;
+    v_2.y = (_e21 + (_e17 * _e19));
+    uint _e25 = v_2.x;
+    uint _e27 = v_2.y;
+    uint _e29 = v_2.z;
+    v_2.z = (_e29 + (_e25 * _e27));
+    uint3 _e31 = v_2;
+    uint3 _e32 = v_2;
+    v_2 = (_e31 ^ (_e32 >> (16u).xxx));
+    uint _e39 = v_2.y;
+    uint _e41 = v_2.z;
+    uint _e43 = v_2.x;
+    v_2.x = (_e43 + (_e39 * _e41));
+    uint _e47 = v_2.z;
+    uint _e49 = v_2.x;
+    uint _e51 = v_2.y;
+    v_2.y = (_e51 + (_e47 * _e49));
+    uint _e55 = v_2.x;
+    uint _e57 = v_2.y;
+    uint _e59 = v_2.z;
+    v_2.z = (_e59 + (_e55 * _e57));
+    uint3 _e61 = v_2;
+    return _e61;
+}
+
+int naga_f2i32(float value) {
+    return int(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+float3 cell_random(float2 cell_1, uint stream)
+{
+    int2 c = int2(naga_f2i32(cell_1.x), naga_f2i32(cell_1.y));
+    const uint3 _e13 = pcg3d(uint3(asuint(c.x), asuint(c.y), stream));
+    return (float3((_e13 >> (8u).xxx)) * (1.0 / 16777216.0));
+}
+
+float thread_profile(float x)
+{
+    float c_1 = ((2.0 * frac(x)) - 1.0);
+    return sqrt(max((1.0 - (c_1 * c_1)), 0.0));
+}
+
+int2 naga_f2i32(float2 value) {
+    return int2(clamp(value, -2147483600.0, 2147483500.0));
+}
+
+float3 twill_at(float2 t)
+{
+    float on_top = (float)0;
+    float across = (float)0;
+
+    int2 cell_2 = naga_f2i32(floor(t));
+    const bool _e5 = twill_warp_on_top(cell_2, int(3), int(1));
+    on_top = 0.0;
+    across = frac(t.y);
+    if (_e5) {
+        on_top = 1.0;
+        across = frac(t.x);
+    }
+    const float3 _e26 = cell_random(float2(floor(t.x), floor((t.y / 7.0))), 0u);
+    float r = _e26.x;
+    float _e28 = on_top;
+    float _e29 = across;
+    const float _e30 = thread_profile(_e29);
+    float _e34 = material.slub;
+    return float3(_e28, _e30, (1.0 + (_e34 * ((2.0 * r) - 1.0))));
+}
+
+void surface(inout Surface s_1)
+{
+    float3 p = (float3)0;
+
+    float2 _e2 = s_1.uv;
+    float _e5 = material.threads;
+    float2 t_1 = (_e2 * _e5);
+    float2 _e7 = ddx(t_1);
+    float _e10 = material.weave_filter;
+    float2 dx = (_e7 * _e10);
+    float2 _e12 = ddy(t_1);
+    float _e15 = material.weave_filter;
+    float2 dy = (_e12 * _e15);
+    const float3 _e24 = twill_at(((t_1 + (0.375 * dx)) + (0.125 * dy)));
+    p = _e24;
+    const float3 _e31 = twill_at(((t_1 - (0.125 * dx)) + (0.375 * dy)));
+    float3 _e32 = p;
+    p = (_e32 + _e31);
+    const float3 _e40 = twill_at(((t_1 - (0.375 * dx)) - (0.125 * dy)));
+    float3 _e41 = p;
+    p = (_e41 + _e40);
+    const float3 _e49 = twill_at(((t_1 + (0.125 * dx)) - (0.375 * dy)));
+    float3 _e50 = p;
+    p = (_e50 + _e49);
+    float3 _e53 = p;
+    p = (_e53 * 0.25);
+    float footprint = sqrt((length(dx) * length(dy)));
+    float3 _e59 = p;
+    p = lerp(_e59, float3(0.75, 0.7854, 1.0), (smoothstep(0.5, 1.5, footprint)).xxx);
+    float4 _e71 = material.weft_color;
+    float4 _e75 = material.warp_color;
+    float _e78 = p.z;
+    float _e81 = p.x;
+    float3 yarn = lerp(_e71.xyz, (_e75.xyz * _e78), (_e81).xxx);
+    float _e89 = material.thread_shading;
+    float _e93 = p.y;
+    float3 _e96 = s_1.albedo;
+    s_1.albedo = (_e96 * (yarn * lerp((1.0 - _e89), 1.0, _e93)));
+    return;
+}
+
+float widened_smoothness(float smoothness, float kernel)
+{
+    float perceptual = (1.0 - smoothness);
+    float alpha_2 = (perceptual * perceptual);
+    return (1.0 - sqrt(sqrt(saturate(((alpha_2 * alpha_2) + kernel)))));
+}
+
+uint cutout_coverage_mask(float alpha, float alpha_width)
+{
+    uint mask = (uint)0;
+
+    if ((alpha_width <= 0.0)) {
+        float _e8 = material.cutoff;
+        return ((alpha >= _e8) ? 4294967295u : 0u);
+    }
+    float _e14 = material.cutoff;
+    float c_2 = saturate((((alpha - _e14) / alpha_width) + 0.5));
+    float _e24 = material.cutoff;
+    bool kept = (alpha >= _e24);
+    mask = (kept ? 1u : 0u);
+    uint _e35 = mask;
+    mask = (_e35 | ((c_2 >= 0.125) ? 2u : 0u));
+    uint _e45 = mask;
+    mask = (_e45 | ((kept ? (c_2 >= 0.625) : (c_2 >= 0.375)) ? 4u : 0u));
+    uint _e52 = mask;
+    mask = (_e52 | ((c_2 >= 0.875) ? 8u : 0u));
+    uint _e54 = mask;
+    return (_e54 * 286331153u);
+}
+
+Brdf ZeroValueBrdf() {
+    return (Brdf)0;
+}
+
+Brdf brdf_terms(Surface s_2)
+{
+    Brdf b = (Brdf)0;
+
+    b = ZeroValueBrdf();
+    b.specular_color = lerp((0.04).xxx, s_2.albedo, (s_2.metallic).xxx);
+    b.one_minus_reflectivity = ((1.0 - 0.04) * (1.0 - s_2.metallic));
+    float _e24 = b.one_minus_reflectivity;
+    b.diffuse_color = (s_2.albedo * _e24);
+    b.perceptual_roughness = (1.0 - s_2.smoothness);
+    float _e33 = b.perceptual_roughness;
+    float _e35 = b.perceptual_roughness;
+    b.roughness = max((_e33 * _e35), 0.002);
+    b.nv = abs(dot(s_2.normal, s_2.view));
+    Brdf _e46 = b;
+    const Brdf brdf = _e46;
+    return brdf;
+}
+
+float3 safe_normalize(float3 v_3)
+{
+    return (v_3 * rsqrt(max(0.001, dot(v_3, v_3))));
+}
+
+float pow5_(float x_1)
+{
+    float x2_ = (x_1 * x_1);
+    return ((x2_ * x2_) * x_1);
+}
+
+float disney_diffuse(float nv, float nl, float lh, float perceptual_roughness)
+{
+    float fd90_ = (0.5 + (((2.0 * lh) * lh) * perceptual_roughness));
+    const float _e15 = pow5_((1.0 - nl));
+    float light_scatter = (1.0 + ((fd90_ - 1.0) * _e15));
+    const float _e24 = pow5_((1.0 - nv));
+    float view_scatter = (1.0 + ((fd90_ - 1.0) * _e24));
+    return (light_scatter * view_scatter);
+}
+
+float smith_joint_ggx_visibility(float nl_1, float nv_1, float roughness)
+{
+    float lambda_v = (nl_1 * ((nv_1 * (1.0 - roughness)) + roughness));
+    float lambda_l = (nv_1 * ((nl_1 * (1.0 - roughness)) + roughness));
+    return (0.5 / ((lambda_v + lambda_l) + 1e-5));
+}
+
+float ggx_term(float nh, float roughness_1)
+{
+    float a2_ = (roughness_1 * roughness_1);
+    float d_2 = ((((nh * a2_) - nh) * nh) + 1.0);
+    return (((1.0 / 3.1415927) * a2_) / ((d_2 * d_2) + 1e-7));
+}
+
+float3 fresnel_schlick(float3 f0_, float cos_theta)
+{
+    const float _e8 = pow5_((1.0 - cos_theta));
+    return (f0_ + (((1.0).xxx - f0_) * _e8));
+}
+
+float3 fresnel(Surface s_3, Brdf b_1, float lh_1)
+{
+    const float3 _e3 = fresnel_schlick(b_1.specular_color, lh_1);
+    return _e3;
+}
+
+float3 specular(Surface s_4, Brdf b_2, Light l)
+{
+    float specular_term = (float)0;
+
+    const float3 _e5 = safe_normalize((l.direction + s_4.view));
+    float nl_2 = saturate(dot(s_4.normal, l.direction));
+    float nh_1 = saturate(dot(s_4.normal, _e5));
+    float lh_2 = saturate(dot(l.direction, _e5));
+    const float _e24 = smith_joint_ggx_visibility(nl_2, b_2.nv, b_2.roughness);
+    const float _e27 = ggx_term(nh_1, b_2.roughness);
+    specular_term = max(0.0, (((_e24 * _e27) * 3.1415927) * nl_2));
+    if (!(any((b_2.specular_color != (0.0).xxx)))) {
+        specular_term = 0.0;
+    }
+    float _e43 = specular_term;
+    const float3 _e49 = fresnel(s_4, b_2, lh_2);
+    return ((_e43 * l.color) * _e49);
+}
+
+float3 lighting(Surface s_5, Brdf b_3, Light l_1)
+{
+    return (0.0).xxx;
+}
+
+float3 direct(Surface s_6, Brdf b_4, Light l_2)
+{
+    const float3 _e5 = safe_normalize((l_2.direction + s_6.view));
+    float nl_3 = saturate(dot(s_6.normal, l_2.direction));
+    float lh_3 = saturate(dot(l_2.direction, _e5));
+    const float _e20 = disney_diffuse(b_4.nv, nl_3, lh_3, b_4.perceptual_roughness);
+    float diffuse_term = (_e20 * nl_3);
+    const float3 _e31 = specular(s_6, b_4, l_2);
+    const float3 _e36 = lighting(s_6, b_4, l_2);
+    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
+}
+
+float point_attenuation(float dist, float range)
+{
+    float x_2 = (dist / max(range, 0.0001));
+    float w = saturate((1.0 - (((x_2 * x_2) * x_2) * x_2)));
+    return ((w * w) / ((dist * dist) + 1.0));
+}
+
+float3 shade_sh9_(float3 n_3)
+{
+    float4 n1_ = float4(n_3, 1.0);
+    float4 _e6 = frame.ambient_sh[0];
+    float4 _e11 = frame.ambient_sh[1];
+    float4 _e16 = frame.ambient_sh[2];
+    float3 linear_ = float3(dot(_e6, n1_), dot(_e11, n1_), dot(_e16, n1_));
+    float4 vb = (n_3.xyzz * n_3.yzzx);
+    float4 _e27 = frame.ambient_sh[3];
+    float4 _e32 = frame.ambient_sh[4];
+    float4 _e37 = frame.ambient_sh[5];
+    float3 quadratic = float3(dot(_e27, vb), dot(_e32, vb), dot(_e37, vb));
+    float vc = ((n_3.x * n_3.x) - (n_3.y * n_3.y));
+    float4 _e55 = frame.ambient_sh[6];
+    return max(((linear_ + quadratic) + (_e55.xyz * vc)), (0.0).xxx);
+}
+
+float2 equirect_uv(float3 d)
+{
+    float u = ((atan2(d.x, -(d.z)) / (2.0 * 3.1415927)) + 0.5);
+    float v_4 = (acos(clamp(d.y, -(1.0), 1.0)) / 3.1415927);
+    return float2(u, v_4);
+}
+
+float3 environment_radiance(float3 dir, float perceptual_roughness_1)
+{
+    float r_1 = (perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1)));
+    float _e11 = frame.environment_mips;
+    float mip = min((r_1 * 6.0), max((_e11 - 1.0), 0.0));
+    const float2 _e20 = equirect_uv(dir);
+    float4 _e21 = environment.SampleLevel(environment_sampler, _e20, mip);
+    float _e25 = frame.environment_intensity;
+    return (_e21.xyz * _e25);
+}
+
+float3 fresnel_lerp(float3 f0_1, float3 f90_, float cos_theta_1)
+{
+    const float _e5 = pow5_((1.0 - cos_theta_1));
+    return lerp(f0_1, f90_, (_e5).xxx);
+}
+
+float3 ambient_fresnel(Surface s_7, Brdf b_5, float grazing)
+{
+    const float3 _e6 = fresnel_lerp(b_5.specular_color, (grazing).xxx, b_5.nv);
+    return _e6;
+}
+
+float3 indirect(Surface s_8, Brdf b_6)
+{
+    float3 _e2 = frame.ambient;
+    const float3 _e5 = shade_sh9_(s_8.normal);
+    float3 gi_diffuse = ((_e2 + _e5) * s_8.occlusion);
+    float3 r_2 = reflect(-(s_8.view), s_8.normal);
+    const float3 _e18 = environment_radiance(r_2, b_6.perceptual_roughness);
+    float3 gi_specular = (_e18 * s_8.occlusion);
+    float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
+    float grazing_1 = saturate((s_8.smoothness + (1.0 - b_6.one_minus_reflectivity)));
+    const float3 _e45 = ambient_fresnel(s_8, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
+}
+
+Light ConstructLight(float3 arg0, float3 arg1) {
+    Light ret = (Light)0;
+    ret.direction = arg0;
+    ret.color = arg1;
+    return ret;
+}
+
+float4 shade(Surface s_9)
+{
+    float3 color = (float3)0;
+    int i = (int)0;
+    float alpha_1 = (float)0;
+
+    const Brdf _e1 = brdf_terms(s_9);
+    float3 _e6 = frame.main_light_direction;
+    float3 _e9 = frame.main_light_color;
+    const float3 _e11 = direct(s_9, _e1, ConstructLight(_e6, _e9));
+    color = _e11;
+    i = int(0);
+    uint2 loop_bound = uint2(4294967295u, 4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (all(loop_bound == uint2(0u, 0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            int _e56 = i;
+            i = asint(asuint(_e56) + asuint(int(1)));
+        }
+        loop_init = false;
+        int _e14 = i;
+        if ((_e14 < int(4))) {
+        } else {
+            break;
+        }
+        int _e17 = i;
+        uint _e21 = frame.point_light_count;
+        if ((uint(_e17) < _e21)) {
+            int _e25 = i;
+            float3 _e28 = frame.point_lights[_e25].position;
+            float3 to_light = (_e28 - s_9.position);
+            float dist_1 = length(to_light);
+            int _e35 = i;
+            float _e38 = frame.point_lights[_e35].range;
+            const float _e39 = point_attenuation(dist_1, _e38);
+            int _e47 = i;
+            float3 _e50 = frame.point_lights[_e47].color;
+            const float3 _e53 = direct(s_9, _e1, ConstructLight((to_light / (max(dist_1, 0.0001)).xxx), (_e50 * _e39)));
+            float3 _e54 = color;
+            color = (_e54 + _e53);
+        }
+    }
+    const float3 _e60 = indirect(s_9, _e1);
+    float3 _e61 = color;
+    color = (_e61 + _e60);
+    float3 _e65 = color;
+    color = (_e65 + s_9.emission);
+    alpha_1 = 1.0;
+    float3 _e69 = color;
+    float _e70 = alpha_1;
+    return float4(_e69, _e70);
+}
+
+float4 fragment_main(Varyings input_4)
+{
+    Surface s_10 = (Surface)0;
+    float kernel_1 = (float)0;
+
+    const Surface _e2 = standard_surface(input_4);
+    s_10 = _e2;
+    kernel_1 = 0.0;
+    float _e7 = material.specular_aa;
+    if ((_e7 > 0.0)) {
+        float3 _e11 = s_10.normal;
+        const float _e12 = specular_aa_kernel(_e11);
+        kernel_1 = _e12;
+    }
+    surface(s_10);
+    float _e13 = kernel_1;
+    if ((_e13 > 0.0)) {
+        float _e18 = s_10.smoothness;
+        float _e19 = kernel_1;
+        const float _e20 = widened_smoothness(_e18, _e19);
+        s_10.smoothness = _e20;
+    }
+    float _e22 = s_10.alpha;
+    float _e24 = s_10.alpha;
+    float _e25 = ddx(_e24);
+    float _e27 = s_10.alpha;
+    float _e28 = ddy(_e27);
+    const uint _e31 = cutout_coverage_mask(_e22, length(float2(_e25, _e28)));
+    if ((_e31 == 0u)) {
+        discard;
+    }
+    sample_mask = _e31;
+    Surface _e35 = s_10;
+    const float4 _e36 = shade(_e35);
+    uint _e39 = frame.debug_output;
+    if ((_e39 == 1u)) {
+        return float4((_e36.w).xxx, 1.0);
+    }
+    uint _e48 = frame.debug_output;
+    if ((_e48 == 2u)) {
+        float3 _e52 = s_10.albedo;
+        return float4(_e52, 1.0);
+    }
+    uint _e57 = frame.debug_output;
+    if ((_e57 == 3u)) {
+        float3 _e61 = s_10.normal;
+        return float4(((_e61 * 0.5) + (0.5).xxx), 1.0);
+    }
+    return _e36;
+}
+
+VertexOutput_vs_main vs_main(VertexInput input)
+{
+    const Varyings _e1 = vertex_main(input);
+    const Varyings varyings_1 = _e1;
+    const VertexOutput_vs_main varyings_1_ = { varyings_1.world_position, varyings_1.world_normal, varyings_1.world_tangent, varyings_1.uv0_, varyings_1.uv1_, varyings_1.layer, varyings_1.clip_position };
+    return varyings_1_;
+}
+
+FragmentOutput ConstructFragmentOutput(float4 arg0, uint arg1) {
+    FragmentOutput ret = (FragmentOutput)0;
+    ret.color = arg0;
+    ret.sample_mask = arg1;
+    return ret;
+}
+
+FragmentOutput fs_main(FragmentInput_fs_main fragmentinput_fs_main)
+{
+    Varyings input_1 = { fragmentinput_fs_main.clip_position_1, fragmentinput_fs_main.world_position_1, fragmentinput_fs_main.world_normal_1, fragmentinput_fs_main.world_tangent_1, fragmentinput_fs_main.uv0_1, fragmentinput_fs_main.uv1_1, fragmentinput_fs_main.layer_1 };
+    const float4 _e1 = fragment_main(input_1);
+    uint _e3 = sample_mask;
+    const FragmentOutput fragmentoutput = ConstructFragmentOutput(_e1, _e3);
+    return fragmentoutput;
+}
