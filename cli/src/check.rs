@@ -45,7 +45,10 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
             Ok(fe) => {
                 let options = Options { all_variants, targets: vec![Target::Wgsl], ..Options::default() };
                 match weft_compiler::compile_material(fe, &options) {
-                    Ok(cm) => count += cm.variants.len(),
+                    Ok(cm) => {
+                        count += cm.variants.len();
+                        diags.extend(weft_compiler::look_warnings(&cm));
+                    }
                     Err(d) => diags.extend(d),
                 }
             }
@@ -54,6 +57,7 @@ fn check(sources: &mut SourceMap, files: &[PathBuf], all_variants: bool) -> Resu
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags.into());
     }
+    crate::print_diagnostics(&diags, sources);
     println!("weft: {} file(s) ok, {count} variant(s) validated", files.len());
     Ok(())
 }

@@ -66,7 +66,7 @@ pub(crate) fn message_format() -> MessageFormat {
 }
 
 /// Prints `diags` on stderr in this run's message format.
-fn print_diagnostics(diags: &[Diagnostic], sources: &SourceMap) {
+pub(crate) fn print_diagnostics(diags: &[Diagnostic], sources: &SourceMap) {
     let text = match message_format() {
         MessageFormat::Human => render_all(diags, sources),
         MessageFormat::Json => diags.iter().map(|d| d.to_json_line(sources) + "\n").collect(),

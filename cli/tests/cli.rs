@@ -766,7 +766,7 @@ fn diagnostics_outside_material_files_have_stable_codes_in_both_formats() {
         (vec!["build".into(), t("twins"), "-o".into(), t("out")], "E0702"),
         (vec!["build".into(), "materials".into(), "-o".into(), "materials".into()], "E0703"),
         (vec!["info".into(), t("empty")], "E0705"),
-        (vec!["info".into(), "shaders-out".into(), "--print".into(), "velvet".into()], "E0707"),
+        (vec!["info".into(), "shaders-out".into(), "--print".into(), "corduroy".into()], "E0707"),
         (vec!["build".into(), "materials".into(), "-o".into(), t("out"), "--targets".into(), "dxil".into()], "E0901"),
         (vec!["check".into(), "--no-such-flag".into(), "materials/satin.toml".into()], "E0901"),
         (vec!["emit".into(), "materials/laser.toml".into(), "--variant".into(), "curve sin".into()], "E0604"),
@@ -1385,4 +1385,45 @@ fn a_user_material_with_modules_and_interchange_round_trips_through_gltf() {
         text(&r.stderr).lines().filter(|l| l.contains("declares no glTF rows")).map(String::from).collect();
     assert_eq!(notes.len(), 1, "{}", text(&r.stderr));
     assert!(notes[0].contains("`nap_height`") && notes[0].contains("`brushed`"), "{}", notes[0]);
+}
+
+/// A look that cannot show is a warning of `weft check` (issue 34): `s.alpha` written in an
+/// opaque default variant (E0609, naming the alpha modes under which it shows), and a param
+/// no built variant reads (E0610). Written the way that shows, the same material checks
+/// clean, as does every bundled material.
+#[test]
+fn check_warns_of_a_look_that_cannot_show() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("voile.toml");
+    let body = |alpha_mode: &str, extra: &str| {
+        format!(
+            "[material]\nname = \"voile\"\nextends = \"weft:standard\"\n{alpha_mode}\n[params.sheer]\ntype = \"f32\"\ndefault = 0.5\nrange = [0.0, 1.0]\n{extra}\n[code]\nsurface = '''\nfn surface(s: inout Surface) {{\n    s.alpha = sheer;\n}}\n'''\n"
+        )
+    };
+    std::fs::write(&file, body("", "[params.knob]\ntype = \"f32\"\ndefault = 0.5\n")).expect("write");
+    let r = weft(&["check", file.to_str().expect("utf-8")]);
+    let stderr = text(&r.stderr);
+    assert!(r.status.success(), "warnings do not fail a check: {stderr}");
+    assert!(
+        stderr.contains("warning[E0609]: `s.alpha` is written, but the default variant never reads it"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("voile.toml:16:5"), "located at the write: {stderr}");
+    assert!(stderr.contains("alpha_mode=fade") && stderr.contains("alpha_mode=transparent"), "{stderr}");
+    assert!(stderr.contains("warning[E0610]: param `knob` is read by no built variant"), "{stderr}");
+    assert!(!stderr.contains("`sheer`"), "sheer is read: {stderr}");
+    // Machine-readable too.
+    let r = weft(&["check", "--message-format", "json", file.to_str().expect("utf-8")]);
+    assert!(
+        text(&r.stderr).lines().any(|l| l.contains("\"E0609\"") && l.contains("\"warning\"")),
+        "{}",
+        text(&r.stderr)
+    );
+    std::fs::write(&file, body("\n[features.alpha_mode]\ndefault = \"fade\"\n", "")).expect("write");
+    let r = weft(&["check", file.to_str().expect("utf-8")]);
+    assert!(r.status.success() && !text(&r.stderr).contains("warning"), "{}", text(&r.stderr));
+    for m in ["standard", "gauze", "laser", "glitter", "satin", "fur", "velvet", "denim"] {
+        let r = weft(&["check", &format!("materials/{m}.toml")]);
+        assert!(r.status.success() && !text(&r.stderr).contains("warning"), "{m}: {}", text(&r.stderr));
+    }
 }

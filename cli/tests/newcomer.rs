@@ -118,7 +118,7 @@ fn the_readme_commands_work_in_order_on_a_fresh_copy() {
     let build = weft_lines(section(&text, "## Two commands"));
     assert_eq!(build.first().map(String::as_str), Some("weft build"), "{build:?}");
     let out = user.ok(&repo, &build[0]);
-    assert!(out.contains("6 materials"), "{out}");
+    assert!(out.contains("8 materials"), "{out}");
     assert!(repo.join("shaders-out/manifest.json").is_file());
 
     // The single pictures, then every default-only gallery command, against its picture.
@@ -149,17 +149,20 @@ fn the_readme_commands_work_in_order_on_a_fresh_copy() {
     }
 
     // What the README says each bundled material looks like with its defaults: fur is tan,
-    // glitter purple, gauze pink, satin red, laser colourful; none is a white ball.
-    for m in ["fur", "glitter", "gauze", "satin", "laser"] {
+    // glitter purple, gauze pink, satin red, laser colourful, velvet dark red, denim blue;
+    // none is a white ball.
+    for m in ["fur", "glitter", "gauze", "satin", "laser", "velvet", "denim"] {
         let png = pictures.join(format!("{m}-defaults.png"));
         user.ok(&repo, &format!("weft render materials/{m}.toml --size 128 -o {}", png.display()));
         let [r, g, b] = centre_colour(&Image::read_png_linear(&png).expect("read"));
-        let spread = r.max(g).max(b) - r.min(g).min(b);
-        assert!(spread > 0.08, "{m} with its defaults is grey or white: mean linear ({r:.2}, {g:.2}, {b:.2})");
+        let (hi, lo) = (r.max(g).max(b), r.min(g).min(b));
+        let saturated = hi - lo > 0.08 || (hi > 0.01 && lo < 0.5 * hi);
+        assert!(saturated, "{m} with its defaults is grey or white: mean linear ({r:.2}, {g:.2}, {b:.2})");
         let looks = match m {
             "fur" => r > g && g > b,
             "glitter" => b > g && r > g,
-            "gauze" | "satin" => r > g && r > b,
+            "gauze" | "satin" | "velvet" => r > g && r > b,
+            "denim" => b > r && b > g,
             _ => true,
         };
         assert!(looks, "{m} with its defaults: mean linear ({r:.2}, {g:.2}, {b:.2})");
@@ -178,6 +181,17 @@ fn the_readme_commands_work_in_order_on_a_fresh_copy() {
         user.ok(&elsewhere, line);
     }
     assert!(elsewhere.join("gauze.png").is_file(), "the template renders");
+    // It looks like gauze as written: checked without a warning, sheer where it faces the
+    // camera (the picture's alpha), denser toward its edge, and coloured.
+    let check = user.run(&elsewhere, "weft check gauze.toml");
+    assert!(!String::from_utf8_lossy(&check.stderr).contains("warning"), "{}", String::from_utf8_lossy(&check.stderr));
+    let img = Image::read_png_linear(&elsewhere.join("gauze.png")).expect("the template's picture");
+    let (w, h) = (img.width, img.height);
+    let at = |tenths: u32| img.pixel(w / 2, h / 2 + h * tenths / 20);
+    let (centre, mid, rim) = (at(0), at(3), at(6));
+    assert!(mid[3] > 0.02 && mid[3] < 0.6, "sheer where it faces the camera: alpha {}", mid[3]);
+    assert!(centre[3] <= mid[3] && rim[3] > mid[3] + 0.1, "denser toward the edge: alpha {centre:?} {mid:?} {rim:?}");
+    assert!(mid[0] > mid[1] && mid[0] > mid[2], "coloured: {mid:?}");
     assert!(template.contains("`weft build DIR -o OUT`"), "{template}");
     user.ok(tmp.path(), "weft build elsewhere -o elsewhere-lib");
     let manifest = std::fs::read_to_string(tmp.path().join("elsewhere-lib/manifest.json")).expect("built");

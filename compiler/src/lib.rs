@@ -48,6 +48,18 @@ pub(crate) mod redundant;
 pub(crate) mod reflect;
 #[allow(missing_docs)]
 pub(crate) mod specialize;
+pub(crate) mod unseen;
+
+/// The warnings of a compiled material's built variants that `weft check` prints (a build
+/// gives them too): a texture sampled into nothing (E0608), a `Surface` field its hooks
+/// write that the default variant never reads (E0609), a param no built variant reads
+/// (E0610).
+pub fn look_warnings(cm: &CompiledMaterial) -> Vec<diag::Diagnostic> {
+    let keys: Vec<variants::VariantKey> = cm.variants.iter().map(|v| v.key.clone()).collect();
+    let mut out = redundant::dead_texture_samples(&cm.frontend, &keys);
+    out.extend(unseen::unseen_looks(&cm.frontend, &keys));
+    out
+}
 
 /// The internal stages, for benches, fuzz targets and white-box tests only: no stable API,
 /// not documented for users.

@@ -452,6 +452,7 @@ fn write_outputs(
                 let keys: Vec<crate::variants::VariantKey> = cm.variants.iter().map(|v| v.key.clone()).collect();
                 diags.extend(crate::redundant::redundant_feature_values(&cm.frontend.material, &keys, &files));
                 diags.extend(crate::redundant::dead_texture_samples(&cm.frontend, &keys));
+                diags.extend(crate::unseen::unseen_looks(&cm.frontend, &keys));
                 entries.push(reflect::material_entry(&cm, &files));
                 built.push(Built::Compiled(cm, hash));
             }

@@ -236,6 +236,10 @@ codes! {
         fix: "The variants are duplicates: exclude the combination (`excludes` in `[features.NAME]`) or make the value change the program; a texture it binds does nothing there.";
     DeadTextureSample = "E0608", "a texture is sampled into a value nothing reads (a warning)",
         fix: "Use the value, or sample the texture only where it is read: the variant binds a texture that does nothing, and drivers drop its sampler.";
+    UnseenSurfaceWrite = "E0609", "a hook writes a Surface field its default variant never reads (a warning)",
+        fix: "Choose the feature value the note names (an alpha needs an alpha mode that blends or tests it; an emission needs `emission` on), or remove the write.";
+    UnreadParam = "E0610", "a param is read by no built variant (a warning)",
+        fix: "Read the param in a hook (in the variants it belongs to), or remove it: setting it changes nothing.";
 
     // Builds and output directories.
     NoMaterials = "E0701", "nothing to build",

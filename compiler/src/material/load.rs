@@ -94,12 +94,15 @@ impl<'s> Loader<'s> {
             name_span,
             inherited_groups: Vec::new(),
             interchange: Default::default(),
+            own_file: Span::NONE,
         });
         m.inherited_groups = m.groups();
         m.name = name.clone();
         m.path = path.to_path_buf();
         m.file = file;
         m.name_span = name_span;
+        let text_len = self.sources.text(file).len();
+        m.own_file = self.sources.span(file, 0..text_len);
         // Built-ins appear in the chain as `weft:NAME`.
         let chain_name =
             if path.to_string_lossy().starts_with("weft:") { path.display().to_string() } else { name.clone() };

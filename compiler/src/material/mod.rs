@@ -259,6 +259,15 @@ pub struct Material {
     pub inherited_groups: Vec<String>,
     /// How it maps to glTF 2.0 and OpenPBR: its chain's `[[gltf]]` and `[[openpbr]]` rows.
     pub interchange: weft_interface::interchange::Interchange,
+    /// The span of its own file's whole text (not its parents').
+    pub own_file: Span,
+}
+
+impl Material {
+    /// Whether `span` lies in the material's own file (not a parent's).
+    pub fn own_span(&self, span: Span) -> bool {
+        !span.is_none() && self.own_file.start <= span.start && span.end <= self.own_file.end
+    }
 }
 
 impl Material {
