@@ -123,6 +123,9 @@ pub struct Symbol {
 /// lowered and validated with naga for its default variants, so that every diagnostic
 /// `weft check` gives appears.
 pub fn analyze(path: &Path, text: &str, validate: bool) -> Analysis {
+    if path.extension().is_some_and(|e| e == "weft") {
+        return analyze_module(path, text);
+    }
     let mut sources = SourceMap::new();
     let file = sources.add(path.display().to_string(), text);
     let mut analysis = Analysis { sources, file, diagnostics: Vec::new(), material: None, program: None };
@@ -146,6 +149,53 @@ pub fn analyze(path: &Path, text: &str, validate: bool) -> Analysis {
         }
     }
     analysis.diagnostics = diags;
+    analysis.material = Some(material);
+    analysis.program = Some(program);
+    analysis
+}
+
+/// Analyses the shading-module document `text` at `path` (a `.weft` file): checked as a
+/// material beside it that imports it would check it (its own imports resolved from its
+/// folder and `weft:`), with the document's text, not the file's. The diagnostics are
+/// those that point into the module; hover, go-to-definition and completion see its
+/// functions, structs and constants.
+pub fn analyze_module(path: &Path, text: &str) -> Analysis {
+    let mut sources = SourceMap::new();
+    let file = sources.add(path.display().to_string(), text);
+    let mut analysis = Analysis { sources, file, diagnostics: Vec::new(), material: None, program: None };
+    let stem = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
+    if !material::is_identifier(&stem) {
+        analysis.diagnostics.push(
+            Diagnostic::error(
+                crate::diag::Code::InvalidName,
+                format!("`{stem}.weft` cannot be imported: its name is not an identifier"),
+            )
+            .at(analysis.sources.span(file, 0..0), "rename the file: ASCII letters, digits and `_`"),
+        );
+        return analysis;
+    }
+    let host_path = path.with_file_name(format!("{stem}.module-check.toml"));
+    let host = format!(
+        "[material]\nname = \"module_check\"\nextends = \"weft:standard\"\n\n[code]\nimports = '''\nimport {stem};\n'''\n"
+    );
+    let host_file = analysis.sources.add(host_path.display().to_string(), host);
+    let material = match material::Loader::new(&mut analysis.sources).load_file(host_file, &host_path, &mut Vec::new())
+    {
+        Ok(m) => m,
+        Err(d) => {
+            analysis.diagnostics = d;
+            return analysis;
+        }
+    };
+    let (program, diags) = check::check_partial(&material, &mut analysis.sources, &mut crate::ParseCache::default());
+    // What points into the module (or has no place); not the host's own lines.
+    analysis.diagnostics = diags
+        .into_iter()
+        .filter(|d| {
+            let primary = d.labels.iter().find(|l| l.primary).or(d.labels.first());
+            primary.is_none_or(|l| analysis.sources.locate(l.span).map(|(f, _)| f) != Some(host_file))
+        })
+        .collect();
     analysis.material = Some(material);
     analysis.program = Some(program);
     analysis
@@ -239,13 +289,57 @@ const TYPES: &[&str] = &[
 
 /// Keys of the material schema by table (the header's first part); `""` is the top level.
 const SCHEMA: &[(&str, &[&str])] = &[
-    ("", &["material", "params", "textures", "features", "variants", "code"]),
+    ("", &["material", "params", "textures", "features", "variants", "code", "gltf", "openpbr"]),
     ("material", &["name", "extends", "doc", "queue", "blend", "depth_write", "cull", "passes"]),
     ("material.passes", &["name", "instances", "queue", "blend", "depth_write", "cull"]),
     ("params", &["type", "default", "range", "label", "doc", "group", "unit"]),
     ("textures", &["dimension", "color", "fallback", "feature", "label", "doc", "group"]),
     ("features", &["values", "default", "mode", "label", "doc", "group", "requires", "excludes", "state"]),
     ("variants", &["build"]),
+    (
+        "gltf",
+        &[
+            "field",
+            "param",
+            "expr",
+            "value",
+            "feature",
+            "texture",
+            "note",
+            "scale",
+            "offset",
+            "strength",
+            "when",
+            "import",
+            "values",
+            "present",
+            "bake",
+            "transform",
+            "set",
+        ],
+    ),
+    (
+        "openpbr",
+        &[
+            "field",
+            "param",
+            "expr",
+            "value",
+            "feature",
+            "texture",
+            "note",
+            "scale",
+            "offset",
+            "strength",
+            "when",
+            "import",
+            "values",
+            "present",
+            "bake",
+            "transform",
+            "set",
+        ],
+    ),
 ];
 
 impl Analysis {
@@ -487,6 +581,9 @@ impl Analysis {
     /// material (from `extends`). The place may be in a parent file or a built-in
     /// (`weft:standard`, `weft:prelude`).
     pub fn definition(&self, offset: usize) -> Option<Place> {
+        if let Some(p) = self.import_target(offset) {
+            return Some(p);
+        }
         let g = self.global(offset);
         let m = self.material.as_ref()?;
         let program = self.program.as_ref();
@@ -531,6 +628,49 @@ impl Analysis {
             return Some(Place { file: m.files[1], range: 0..0 });
         }
         None
+    }
+
+    /// On an `import` line: the module a path segment names (its file), or the definition of
+    /// a name in its braces (`import weft::sheen::{charlie_sheen};`).
+    fn import_target(&self, offset: usize) -> Option<Place> {
+        let text = self.text();
+        let line_start = text[..offset.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
+        let line = text[line_start..].lines().next().unwrap_or("");
+        let rest = line.trim_start().strip_prefix("import ")?;
+        let (range, word) = word_at(text, offset)?;
+        let path_text = rest.split(['{', ';']).next().unwrap_or("").trim().trim_end_matches("::");
+        let segments: Vec<&str> = path_text.split("::").map(str::trim).collect();
+        let file = self.module_file(&segments)?;
+        let in_braces = line[..(range.start - line_start).min(line.len())].contains('{');
+        if in_braces {
+            let program = self.program.as_ref()?;
+            let f = program.functions.iter().find(|f| {
+                f.name == word && self.sources.locate(f.name_span).is_some_and(|(in_file, _)| in_file == file)
+            });
+            let s = program
+                .structs
+                .iter()
+                .find(|s| s.name == word && self.sources.locate(s.span).is_some_and(|(in_file, _)| in_file == file));
+            return f.map(|f| f.name_span).or(s.map(|s| s.span)).and_then(|sp| self.place(sp));
+        }
+        Some(Place { file, range: 0..0 })
+    }
+
+    /// The file of the module `segments` names from this document, when it was read.
+    fn module_file(&self, segments: &[&str]) -> Option<FileId> {
+        if segments.first() == Some(&"weft") {
+            return self.sources.find(&format!("weft:{}", segments[1..].join("::")));
+        }
+        let doc = Path::new(self.sources.name(self.file));
+        let mut dir = doc.parent()?.to_path_buf();
+        let mut names = segments;
+        while names.first() == Some(&"super") {
+            dir = dir.parent()?.to_path_buf();
+            names = &names[1..];
+        }
+        let (last, parents) = names.split_last()?;
+        let path = parents.iter().fold(dir, |d, s| d.join(s)).join(format!("{last}.weft"));
+        self.sources.find(&path.display().to_string())
     }
 
     /// The document outline: the material, then its own params, textures, features, passes,
@@ -603,7 +743,32 @@ pub fn completions(known: &Analysis, text: &str, offset: usize) -> Vec<Completio
         let Some(program) = known.program.as_ref() else { return Vec::new() };
         return member_completions(m, program, enclosing, chain);
     }
-    name_completions(m, known.program.as_ref(), enclosing)
+    let document = known.file;
+    let in_document = |f: &Function| known.sources.locate(f.name_span).is_some_and(|(file, _)| file == document);
+    name_completions(m, known.program.as_ref(), enclosing, &in_document)
+}
+
+/// The names the material's code imports by name (`import a::{x, y};`) and the qualifiers
+/// of its whole-module imports (`import weft::sheen;` gives `sheen`), from its chain's code.
+fn imported_names(m: &Material) -> (Vec<String>, Vec<String>) {
+    let (mut named, mut qualifiers) = (Vec::new(), Vec::new());
+    for line in m.code.iter().flat_map(|c| c.text.lines()) {
+        let Some(rest) = line.trim().strip_prefix("import ") else { continue };
+        let rest = rest.trim_end_matches(';').trim();
+        match rest.split_once('{') {
+            Some((_, names)) => named
+                .extend(names.trim_end_matches('}').split(',').map(|n| n.trim().to_string()).filter(|n| !n.is_empty())),
+            None => qualifiers.extend(rest.rsplit("::").next().map(|q| q.trim().to_string())),
+        }
+    }
+    (named, qualifiers)
+}
+
+/// The qualifier a module function is reached by (`sheen` for `weft:sheen`, `lobes` for
+/// `.../lobes.weft`).
+fn module_qualifier(f: &Function) -> &str {
+    let name = f.origin.material.rsplit(['/', '\\', ':']).next().unwrap_or("");
+    name.strip_suffix(".weft").unwrap_or(name)
 }
 
 fn item(label: &str, kind: CompletionKind, detail: String) -> Completion {
@@ -671,7 +836,16 @@ fn member_completions(m: &Material, program: &Program, enclosing: Option<&Functi
 
 /// Every name the cursor may start: locals and parameters of `enclosing`, material params
 /// and textures, functions, structs, builtins, types, keywords and the engine globals.
-fn name_completions(m: &Material, program: Option<&Program>, enclosing: Option<&Function>) -> Vec<Completion> {
+/// The names visible at the cursor: locals, params, textures, the chain's functions and
+/// structs, what it imports from modules (by name, or qualified: `sheen::charlie_d`; a
+/// module's helpers it does not import are not offered), and, in a module document, the
+/// module's own functions; builtins, types, keywords and the engine's globals.
+fn name_completions(
+    m: &Material,
+    program: Option<&Program>,
+    enclosing: Option<&Function>,
+    in_document: &dyn Fn(&Function) -> bool,
+) -> Vec<Completion> {
     let mut out = Vec::new();
     if let (Some(f), Some(program)) = (enclosing, program) {
         for p in &f.params {
@@ -690,10 +864,18 @@ fn name_completions(m: &Material, program: Option<&Program>, enclosing: Option<&
         out.push(item(&t.name, CompletionKind::Texture, "texture".into()));
     }
     if let Some(program) = program {
+        let (named, qualifiers) = imported_names(m);
         for f in &program.functions {
-            out.push(item(&f.name, CompletionKind::Function, signature(program, f)));
+            let label = if f.origin.hook != check::modules::MODULE_HOOK || in_document(f) || named.contains(&f.name) {
+                f.name.clone()
+            } else if qualifiers.iter().any(|q| q == module_qualifier(f)) {
+                format!("{}::{}", module_qualifier(f), f.name)
+            } else {
+                continue;
+            };
+            out.push(item(&label, CompletionKind::Function, signature(program, f)));
         }
-        for s in &program.structs {
+        for s in program.structs.iter().filter(|s| !s.module || named.contains(&s.name)) {
             out.push(item(&s.name, CompletionKind::Type, "struct".into()));
         }
     }
@@ -786,6 +968,7 @@ mod tests {
                     .replace("[material]\nname = \"m\"\nzzz = 1\n", "zzz = 1\n[material]\nname = \"m\"\n"),
                 "material" => format!("{base}zzz = 1\n"),
                 "material.passes" => format!("{base}[[material.passes]]\nname = \"p\"\nzzz = 1\n"),
+                "gltf" | "openpbr" => format!("{base}[[{table}]]\nzzz = 1\n"),
                 t => format!("{base}[{t}{}]\nzzz = 1\n", if t == "variants" { "" } else { ".x" }),
             };
             let mut sources = SourceMap::new();
@@ -807,6 +990,45 @@ mod tests {
             got.sort_unstable();
             assert_eq!(got, want, "table `{table}`:\n{text}\n{label}");
         }
+    }
+
+    /// A `.weft` module opened in the editor is analysed as an importer would check it:
+    /// its errors are its own (not the host's), and its functions are known; in a material,
+    /// an import path leads to the module and a name in its braces to the definition, and
+    /// completion offers what the material imports (by name or qualified), not the
+    /// module's other helpers.
+    #[test]
+    fn modules_are_analysed_and_imports_lead_to_them() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let module = "/// A rim.\nfn rim(nv: f32) -> f32 {\n    return helper(1.0 - nv);\n}\n\nfn helper(x: f32) -> f32 {\n    return x * x;\n}\n";
+        std::fs::write(dir.path().join("lobes.weft"), module).expect("write");
+        let a = analyze(&dir.path().join("lobes.weft"), module, true);
+        assert!(a.diagnostics.is_empty(), "{:?}", a.diagnostics);
+        assert!(a.program.as_ref().is_some_and(|p| p.functions.iter().any(|f| f.name == "helper")));
+        let broken = module.replace("x * x", "x * y");
+        let b = analyze(&dir.path().join("lobes.weft"), &broken, true);
+        let d = b.diagnostics.first().expect("an error in the module");
+        let place = d.labels.first().and_then(|l| b.sources.locate(l.span)).expect("located");
+        assert_eq!(place.0, b.file, "the error is the module's: {d:?}");
+        assert_eq!(&broken[place.1.clone()], "y");
+
+        let text = "[material]\nname = \"m\"\nextends = \"weft:standard\"\n\n[code]\nsurface = '''\nimport lobes::{rim};\nimport weft::sheen;\n\nfn surface(s: inout Surface) {\n    s.albedo *= rim(0.5) + sheen::charlie_d(0.5, 0.2);\n}\n'''\n";
+        let path = dir.path().join("m.toml");
+        let a = analyze(&path, text, true);
+        assert!(a.diagnostics.is_empty(), "{:?}", a.diagnostics);
+        let on = |needle: &str, skip: usize| text.find(needle).expect("needle") + skip;
+        let to_module = a.definition(on("lobes::{", 1)).expect("the path leads to the module");
+        assert_eq!(a.sources.name(to_module.file), dir.path().join("lobes.weft").display().to_string());
+        let to_fn = a.definition(on("{rim}", 2)).expect("a name leads to its definition");
+        assert_eq!(&a.sources.text(to_fn.file)[to_fn.range.clone()], "rim");
+        let to_builtin = a.definition(on("weft::sheen;", 7)).expect("a weft: module");
+        assert_eq!(a.sources.name(to_builtin.file), "weft:sheen");
+        let labels: Vec<String> = completions(&a, text, on("s.albedo", 0)).into_iter().map(|c| c.label).collect();
+        assert!(labels.iter().any(|l| l == "rim") && labels.iter().any(|l| l == "sheen::charlie_d"), "{labels:?}");
+        assert!(
+            !labels.iter().any(|l| l == "helper" || l == "charlie_d"),
+            "private helpers are not offered: {labels:?}"
+        );
     }
 
     /// A function's selection and a call's definition are its name, even one that is a

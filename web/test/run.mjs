@@ -32,6 +32,10 @@ const TOLERANCE = { mean: 0.5, edge: 24, edgeShare: 0.005 };
  * of pixels; between WebGPU and WebGL2 (one rasterizer) the usual tolerance holds. Issue
  * 24's coverage anti-aliasing of the strands is what removes this. */
 const FUR_TOLERANCE = { mean: 1.2, edge: 24, edgeShare: 0.025 };
+/** Denim against lavapipe through the three.js adapter: its twill's cell edges are about a
+ * pixel apart, so the same few-ulp difference in interpolated uv moves an edge to the next
+ * pixel. Measured: mean 0.84, 0.60% of pixels (weft.js on WebGPU and WebGL2: 0.15, 0.02%). */
+const PATTERN_TOLERANCE = { mean: 1.2, edge: 24, edgeShare: 0.012 };
 
 const failures = [];
 const passed = [];
@@ -292,7 +296,7 @@ if (outcome.error) {
 for (const name of [...materials, 'standard+checker', 'standard+msaa', ...SKY.map((n) => `${n}+sky`)]) {
   const ref = references[name];
   const gpu = images[`webgpu/${name}`], gl = images[`webgl2/${name}`], three = images[`three-ortho/${name}`];
-  const againstLavapipe = name === 'fur' ? FUR_TOLERANCE : TOLERANCE;
+  const againstLavapipe = name === 'fur' ? FUR_TOLERANCE : name === 'denim' ? PATTERN_TOLERANCE : TOLERANCE;
   if (!ref || !gpu || !gl) {
     record(`${name}: pictures from all three renderers`, false, `missing: ${[!ref && 'weft render', !gpu && 'WebGPU', !gl && 'WebGL2'].filter(Boolean).join(', ')}`);
     continue;
