@@ -17,15 +17,35 @@ pub(super) struct Reloads {
     pub(super) variants: BTreeMap<String, Loaded>,
     /// Static feature values asked for while their variant compiles (the old one stays shown).
     pub(super) pending: Option<Vec<(String, String)>>,
-    /// One event per change to a `.toml` or `.weft` file of the folders watched.
-    pub(super) changes: Receiver<()>,
+    /// One event per change to a `.toml` or `.weft` file of the folders watched, stamped
+    /// when the watcher saw it.
+    pub(super) changes: Receiver<Instant>,
     _watcher: Option<notify::RecommendedWatcher>,
-    /// When the next reload runs (changes are debounced by 150 ms).
+    /// When the next reload runs (changes are debounced by [`QUIET`]).
     pub(super) due: Option<Instant>,
     /// A background compile is running.
     pub(super) compiling: bool,
     /// Reloads completed so far (the `--screenshot` plan waits for a number of them).
     pub(super) count: u32,
+    /// The reload under way: when its first change was seen and its compile started.
+    pub(super) timing: Option<ReloadTiming>,
+}
+
+/// How long a saved file waits to be quiet before the reload compiles it: editors write a
+/// file in one or a few steps a few milliseconds apart (truncate and write, or write a
+/// temporary file and rename it).
+pub(super) const QUIET: Duration = Duration::from_millis(30);
+
+/// The stages of one reload, from the file change the watcher saw to the frame that shows
+/// it (printed as `weft view: reload N shown ... ms after the change`).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct ReloadTiming {
+    /// The watcher saw the first change of the burst.
+    pub(super) changed: Instant,
+    /// The background compile started (after [`QUIET`]).
+    pub(super) compile: Option<Instant>,
+    /// The compiled, prewarmed material arrived on the UI thread.
+    pub(super) arrived: Option<Instant>,
 }
 
 impl Reloads {
@@ -41,7 +61,7 @@ impl Reloads {
                 if let Ok(e) = event {
                     let relevant = e.kind.is_modify() || e.kind.is_create();
                     if relevant && e.paths.iter().any(|p| crate::watch::is_source(p)) {
-                        let _ = change_tx.send(());
+                        let _ = change_tx.send(Instant::now());
                         repaint.request_repaint();
                     }
                 }
@@ -63,6 +83,7 @@ impl Reloads {
             due: None,
             compiling: false,
             count: 0,
+            timing: None,
         })
     }
 }
@@ -70,20 +91,27 @@ impl Reloads {
 impl Viewer {
     /// File events, finished background compiles, and new compiles when due.
     pub(super) fn poll_reload(&mut self) {
-        let mut changed = false;
-        while self.reload.changes.try_recv().is_ok() {
-            changed = true;
+        let mut last = None;
+        while let Ok(at) = self.reload.changes.try_recv() {
+            if self.reload.timing.is_none_or(|t| t.compile.is_some()) {
+                self.reload.timing = Some(ReloadTiming { changed: at, compile: None, arrived: None });
+            }
+            last = Some(at);
         }
-        if changed {
+        if let Some(at) = last {
             // Editors write in several steps: wait until the file has been quiet briefly.
-            self.reload.due = Some(Instant::now() + Duration::from_millis(150));
+            self.reload.due = Some(at + QUIET);
         }
         if let Some(due) = self.reload.due {
-            if Instant::now() >= due && !self.reload.compiling {
+            let now = Instant::now();
+            if now >= due && !self.reload.compiling {
                 self.reload.due = None;
+                if let Some(t) = &mut self.reload.timing {
+                    t.compile = Some(now);
+                }
                 self.spawn_compile(Compile::Reload, self.static_features(&[]));
             } else {
-                self.ctx.request_repaint_after(Duration::from_millis(50));
+                self.ctx.request_repaint_after(due.saturating_duration_since(now).max(Duration::from_millis(1)));
             }
         }
         while let Ok((what, result)) = self.reload.rx.try_recv() {
@@ -97,6 +125,9 @@ impl Viewer {
                         self.instance = instance;
                         self.error = None;
                         self.reload.count += 1;
+                        if let Some(t) = &mut self.reload.timing {
+                            t.arrived = Some(Instant::now());
+                        }
                         self.status = format!("reloaded ({})", self.reload.count);
                         println!("weft view: reloaded {} ({})", self.path.display(), self.reload.count);
                         self.dirty = true;

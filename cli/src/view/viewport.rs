@@ -59,9 +59,28 @@ impl Viewer {
                     }
                 }
                 self.frame.last_image = Some(hdr);
+                self.report_reload();
             }
             Err(e) => self.status = format!("render failed: {e}"),
         }
+    }
+
+    /// After the frame that shows a reload: how long it took from the file change, by stage
+    /// (stdout; `scripts/author_loop.sh` collects the lines for BENCHMARKS.md).
+    fn report_reload(&mut self) {
+        let Some(t) = self.reload.timing else { return };
+        let (Some(compile), Some(arrived)) = (t.compile, t.arrived) else { return };
+        self.reload.timing = None;
+        let ms = |d: Duration| d.as_secs_f64() * 1000.0;
+        let now = Instant::now();
+        println!(
+            "weft view: reload {} shown {:.1} ms after the change (quiet {:.1}, compile and prewarm {:.1}, frame {:.1})",
+            self.reload.count,
+            ms(now - t.changed),
+            ms(compile - t.changed),
+            ms(arrived - compile),
+            ms(now - arrived)
+        );
     }
 
     /// `--screenshot`: request the capture when ready, write it when it arrives.
