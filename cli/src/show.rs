@@ -13,15 +13,38 @@ pub struct ShowArgs {
     pub name: Option<String>,
 }
 
+/// The first sentence of a file's leading comment (its lines joined), at most about 90
+/// characters: cut at a word with `...` where it runs longer.
+fn summary(text: &str) -> String {
+    let comment: Vec<&str> = text
+        .lines()
+        .skip_while(|l| l.trim().is_empty())
+        .take_while(|l| l.trim_start().starts_with('#') || l.trim_start().starts_with("//"))
+        .map(|l| l.trim_start().trim_start_matches(['#', '/']).trim())
+        .collect();
+    let joined = comment.join(" ");
+    // A sentence ends at ". " before a capital, not after an abbreviation (`et al. 2025`).
+    let end = joined.match_indices(". ").map(|(i, _)| i).find(|&i| {
+        let next = joined[i + 2..].chars().next().is_some_and(char::is_uppercase);
+        next && !["al", "e.g", "i.e", "cf"].iter().any(|a| joined[..i].ends_with(a))
+    });
+    let sentence = end.map_or(joined.as_str(), |end| &joined[..=end]);
+    let sentence = sentence.trim_end_matches(['.', ':']);
+    const MAX: usize = 90;
+    if sentence.chars().count() <= MAX {
+        return sentence.to_string();
+    }
+    let cut: String = sentence.chars().take(MAX).collect();
+    format!("{}...", cut.rsplit_once(' ').map_or(cut.as_str(), |(head, _)| head).trim_end_matches([',', ';', ' ']))
+}
+
 pub fn run(args: ShowArgs) -> Result<(), Failure> {
     let files = weft_compiler::builtin_files();
     let mut out = std::io::stdout();
     let Some(asked) = args.name else {
         let mut list = String::new();
         for (name, text) in &files {
-            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("");
-            let summary = first.trim_start_matches(['#', '/', ' ']);
-            list.push_str(&format!("{name:<16} {summary}\n"));
+            list.push_str(&format!("{name:<16} {}\n", summary(text)));
         }
         list.push_str(&format!(
             "{:<16} {}\n",

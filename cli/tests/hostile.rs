@@ -449,3 +449,36 @@ fn optimize_without_spirv_tools_is_a_user_error() {
     let manifest = std::fs::read_to_string(out.join("manifest.json")).expect("manifest");
     assert!(manifest.contains("\"optimize\": \"size\""), "{manifest}");
 }
+
+/// A module path that is not a regular file (a FIFO, a symbolic-link loop, a dangling link,
+/// a directory) is an error at the import that names it, in bounded time: nothing opens a
+/// FIFO and waits for a writer.
+#[test]
+fn module_paths_that_are_not_regular_files_are_errors_at_the_import() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let d = dir.path();
+    mkfifo(&d.join("pipe.weft"));
+    std::os::unix::fs::symlink("loop.weft", d.join("loop.weft")).expect("symlink");
+    std::os::unix::fs::symlink("/nonexistent/x.weft", d.join("dangling.weft")).expect("symlink");
+    std::fs::create_dir(d.join("folder.weft")).expect("mkdir");
+    for (module, kind) in [
+        ("pipe", "a FIFO"),
+        ("loop", "a symbolic link loop"),
+        ("dangling", "a dangling symbolic link"),
+        ("folder", "a directory"),
+    ] {
+        let material = d.join(format!("m_{module}.toml"));
+        let toml = format!(
+            "[material]\nname = \"m\"\nextends = \"weft:standard\"\n[code]\nsurface = '''\nimport {module}::{{f}};\nfn surface(s: inout Surface) {{}}\n'''\n"
+        );
+        std::fs::write(&material, toml).expect("write");
+        let r = weft_within(&["check", &s(&material)], Duration::from_secs(20));
+        let stderr = text(&r.stderr);
+        assert_eq!(r.status.code(), Some(1), "{module}: {stderr}");
+        assert!(stderr.contains(&format!("{module}.weft` is {kind}, not a module file")), "{module}: {stderr}");
+        assert!(
+            stderr.contains(&format!("m_{module}.toml:6:8")) && stderr.contains("imported here"),
+            "{module}: {stderr}"
+        );
+    }
+}

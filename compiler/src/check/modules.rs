@@ -16,7 +16,7 @@
 
 use crate::diag::{Code, Diagnostic, FileId, SourceMap, Span};
 use crate::dsl::{self, ast};
-use crate::material::{file_kind, read_source_into, Material};
+use crate::material::{file_kind, read_text_into, Material};
 use rustc_hash::FxHashMap as HashMap;
 use std::path::{Component, Path, PathBuf};
 use std::sync::Arc;
@@ -181,11 +181,10 @@ impl Resolver<'_> {
             }
             Source::File(path) => match self.sources.find(&path.display().to_string()) {
                 Some(f) => Some(f),
-                None => match read_source_into(self.sources, path) {
+                None => match read_text_into(self.sources, path, "module file") {
                     Ok(f) => Some(f),
                     Err(ds) => {
                         for mut d in ds {
-                            d.message = d.message.replace("not a material file", "not a module file");
                             if d.labels.is_empty() {
                                 d = d.at(decl.path_span(), "imported here");
                             } else {

@@ -252,13 +252,19 @@ pub fn file_kind(path: &Path) -> Option<&'static str> {
 /// non-UTF-8 files with a diagnostic. The last two point into the file (`FILE:1:1` for
 /// the size, the line and column of the first bad byte for UTF-8).
 pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, Vec<Diagnostic>> {
+    read_text_into(sources, path, "material file")
+}
+
+/// [`read_source_into`] for any source weft reads, `what` naming it in the diagnostics
+/// (`material file`, `module file`).
+pub fn read_text_into(sources: &mut SourceMap, path: &Path, what: &str) -> Result<FileId, Vec<Diagnostic>> {
     use std::io::Read;
     let name = path.display().to_string();
     let cannot =
         |e: std::io::Error| vec![Diagnostic::error(Code::FileUnreadable, format!("cannot read `{name}`: {e}"))];
     // Looked at before opening: opening a FIFO would wait for a writer forever.
     if let Some(kind) = file_kind(path) {
-        return Err(vec![Diagnostic::error(Code::NotAFile, format!("`{name}` is {kind}, not a material file"))]);
+        return Err(vec![Diagnostic::error(Code::NotAFile, format!("`{name}` is {kind}, not a {what}"))]);
     }
     let file = std::fs::File::open(path).map_err(cannot)?;
     // Never read more than the limit (a file may grow, a device never ends).
@@ -276,7 +282,7 @@ pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, 
         let f = sources.add(name.clone(), first);
         return Err(vec![Diagnostic::error(
             Code::FileTooLarge,
-            format!("material file is {size} bytes; the limit is {MAX_FILE_BYTES} bytes"),
+            format!("{what} is {size} bytes; the limit is {MAX_FILE_BYTES} bytes"),
         )
         .at(sources.span(f, 0..len.min(1)), "refused before parsing")]);
     }
@@ -293,7 +299,7 @@ pub fn read_source_into(sources: &mut SourceMap, path: &Path) -> Result<FileId, 
             let at = text.len();
             text.push('\u{FFFD}');
             let f = sources.add(name, text);
-            Err(vec![Diagnostic::error(Code::NotUtf8, "material file is not UTF-8 text")
+            Err(vec![Diagnostic::error(Code::NotUtf8, format!("{what} is not UTF-8 text"))
                 .at(sources.span(f, at..at + '\u{FFFD}'.len_utf8()), format!("invalid byte 0x{bad:02X}"))])
         }
     }

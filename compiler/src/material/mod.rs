@@ -7,7 +7,7 @@ mod load;
 mod merge;
 pub(crate) mod schema;
 
-pub use load::{file_kind, parse_raw, read_source_into, Loader};
+pub use load::{file_kind, parse_raw, read_source_into, read_text_into, Loader};
 pub use merge::{is_identifier, parse_condition};
 use merge::{span_of, Cx};
 
