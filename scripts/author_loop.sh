@@ -2,11 +2,12 @@
 # The author's loop, measured (issue 34): the time from saving a material, or a module it
 # imports, to the frame in `weft view` that shows it, at 512 x 512 on the default device
 # (lavapipe without a GPU), under Xvfb. The viewer prints one line per reload ("reload N
-# shown T ms after the change (quiet Q, compile and prewarm C, frame F)"); this script edits
+# shown T ms after the change", by stage); this script edits
 # the user material of cli/tests/fixtures/velour (velour.toml, which imports weft::sheen,
 # weft::math and its own lobes.weft) EDITS times in three ways each (a default value, a line of
-# the material's code, a line of the module's) and prints every line and the median of each. Usage: scripts/author_loop.sh [WEFT] [EDITS]  (WEFT defaults to
-# target/release/weft; EDITS to 8).
+# the material's code, a line of the module's) and prints every line and the median of each.
+# Usage: scripts/author_loop.sh [WEFT] [EDITS]  (WEFT defaults to target/release/weft; EDITS
+# to 8).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 weft=${1:-target/release/weft}
@@ -29,9 +30,10 @@ for i in $(seq 1 "$edits"); do
     # pile's grazing lift) and one in its module (the rim's strength): new shaders.
     sed -i "s/^default = \[0.9, 0.5, 0.6, 1.0\].*/default = [0.9, 0.5, 0.6, 1.0]  # edit $i/" "$dir/velour.toml"
     sleep 1.5
-    sed -i "s/\* 0\.05[0-9]* \* pile_color/* 0.05$i * pile_color/" "$dir/velour.toml"
+    # New numbers every run: Mesa's shader cache must not have seen the shaders.
+    sed -i "s/\* 0\.05[0-9]* \* pile_color/* 0.05$i$(date +%N) * pile_color/" "$dir/velour.toml"
     sleep 1.5
-    sed -i "s/return k \* k \* k \* k \* 0\.[0-9]*;/return k * k * k * k * 0.2$i;/" "$dir/lobes.weft"
+    sed -i "s/return k \* k \* k \* k \* 0\.[0-9]*;/return k * k * k * k * 0.2$i$(date +%N);/" "$dir/lobes.weft"
     sleep 1.5
 done
 wait "$view" || { cat "$log"; exit 1; }

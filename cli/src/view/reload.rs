@@ -4,7 +4,16 @@
 use super::*;
 
 /// A finished background compile: what was compiled, and the library or the error.
-type Compiled = (Compile, Result<Loaded, String>);
+type Compiled = (Compile, Result<Loaded, String>, CompileTimes);
+
+/// How long a background compile took: the wait for the sources to be quiet, the compile
+/// itself, then the pipelines' creation.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct CompileTimes {
+    pub(super) quiet: Duration,
+    pub(super) compile: Duration,
+    pub(super) prewarm: Duration,
+}
 
 /// Hot reload and background variant compiles: the folder watcher and what the viewer is
 /// waiting for.
@@ -21,8 +30,11 @@ pub(super) struct Reloads {
     /// when the watcher saw it.
     pub(super) changes: Receiver<Instant>,
     _watcher: Option<notify::RecommendedWatcher>,
-    /// When the next reload runs (changes are debounced by [`QUIET`]).
-    pub(super) due: Option<Instant>,
+    /// When the watcher last saw a change: a reload's compile thread waits until this is
+    /// [`QUIET`] old.
+    pub(super) last_change: Arc<Mutex<Instant>>,
+    /// A change arrived that no compile has read yet.
+    pub(super) wanted: bool,
     /// A background compile is running.
     pub(super) compiling: bool,
     /// Reloads completed so far (the `--screenshot` plan waits for a number of them).
@@ -42,10 +54,12 @@ pub(super) const QUIET: Duration = Duration::from_millis(30);
 pub(super) struct ReloadTiming {
     /// The watcher saw the first change of the burst.
     pub(super) changed: Instant,
-    /// The background compile started (after [`QUIET`]).
+    /// The UI thread started the background compile (which first waits for [`QUIET`]).
     pub(super) compile: Option<Instant>,
     /// The compiled, prewarmed material arrived on the UI thread.
     pub(super) arrived: Option<Instant>,
+    /// Its compile's own times.
+    pub(super) times: CompileTimes,
 }
 
 impl Reloads {
@@ -54,14 +68,20 @@ impl Reloads {
     pub(super) fn watch(ctx: &egui::Context, path: &Path) -> Result<Reloads, Box<dyn std::error::Error + Send + Sync>> {
         let (tx, rx) = channel();
         let (change_tx, changes) = channel();
+        let last_change = Arc::new(Mutex::new(Instant::now()));
         let watcher = {
             use notify::Watcher;
             let repaint = ctx.clone();
+            let last = last_change.clone();
             let mut w = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
                 if let Ok(e) = event {
                     let relevant = e.kind.is_modify() || e.kind.is_create();
                     if relevant && e.paths.iter().any(|p| crate::watch::is_source(p)) {
-                        let _ = change_tx.send(Instant::now());
+                        let now = Instant::now();
+                        if let Ok(mut l) = last.lock() {
+                            *l = now;
+                        }
+                        let _ = change_tx.send(now);
                         repaint.request_repaint();
                     }
                 }
@@ -80,7 +100,8 @@ impl Reloads {
             pending: None,
             changes,
             _watcher: watcher,
-            due: None,
+            last_change,
+            wanted: false,
             compiling: false,
             count: 0,
             timing: None,
@@ -91,30 +112,24 @@ impl Reloads {
 impl Viewer {
     /// File events, finished background compiles, and new compiles when due.
     pub(super) fn poll_reload(&mut self) {
-        let mut last = None;
         while let Ok(at) = self.reload.changes.try_recv() {
             if self.reload.timing.is_none_or(|t| t.compile.is_some()) {
-                self.reload.timing = Some(ReloadTiming { changed: at, compile: None, arrived: None });
+                self.reload.timing =
+                    Some(ReloadTiming { changed: at, compile: None, arrived: None, times: CompileTimes::default() });
             }
-            last = Some(at);
+            self.reload.wanted = true;
         }
-        if let Some(at) = last {
-            // Editors write in several steps: wait until the file has been quiet briefly.
-            self.reload.due = Some(at + QUIET);
-        }
-        if let Some(due) = self.reload.due {
-            let now = Instant::now();
-            if now >= due && !self.reload.compiling {
-                self.reload.due = None;
-                if let Some(t) = &mut self.reload.timing {
-                    t.compile = Some(now);
-                }
-                self.spawn_compile(Compile::Reload, self.static_features(&[]));
-            } else {
-                self.ctx.request_repaint_after(due.saturating_duration_since(now).max(Duration::from_millis(1)));
+        // At once: the compile thread waits for the sources to be quiet (editors write in
+        // a few steps), so that wait does not add the UI's frame to it. A change during a
+        // compile reloads again when that one is done.
+        if self.reload.wanted && !self.reload.compiling {
+            self.reload.wanted = false;
+            if let Some(t) = &mut self.reload.timing {
+                t.compile = Some(Instant::now());
             }
+            self.spawn_compile(Compile::Reload, self.static_features(&[]));
         }
-        while let Ok((what, result)) = self.reload.rx.try_recv() {
+        while let Ok((what, result, times)) = self.reload.rx.try_recv() {
             self.reload.compiling = false;
             match (what, result) {
                 (Compile::Reload, Ok(loaded)) => match self.carry_over(&loaded, &[]) {
@@ -127,6 +142,7 @@ impl Viewer {
                         self.reload.count += 1;
                         if let Some(t) = &mut self.reload.timing {
                             t.arrived = Some(Instant::now());
+                            t.times = times;
                         }
                         self.status = format!("reloaded ({})", self.reload.count);
                         println!("weft view: reloaded {} ({})", self.path.display(), self.reload.count);
@@ -224,9 +240,30 @@ impl Viewer {
         }
         let (tx, path, ctx, gpu) = (self.reload.tx.clone(), self.path.clone(), self.ctx.clone(), self.gpu);
         let samples = self.renderer.samples();
+        let last_change = matches!(what, Compile::Reload).then(|| self.reload.last_change.clone());
         std::thread::spawn(move || {
+            let waited = Instant::now();
+            while let Some(last) = last_change.as_ref().and_then(|l| l.lock().ok().map(|l| *l)) {
+                let quiet_at = last + QUIET;
+                let now = Instant::now();
+                if now >= quiet_at {
+                    break;
+                }
+                std::thread::sleep(quiet_at - now);
+            }
+            let quiet = waited.elapsed();
+            let started = Instant::now();
             let compiled = compile_one(&path, &features, &[], false).map_err(|f| f.text);
-            let _ = tx.send((what, compiled.and_then(|loaded| prewarmed(gpu, loaded, samples))));
+            let compiled = compiled.map(|loaded| (loaded, started.elapsed()));
+            let result = compiled.and_then(|(loaded, compile)| {
+                let warm = Instant::now();
+                prewarmed(gpu, loaded, samples).map(|l| (l, CompileTimes { quiet, compile, prewarm: warm.elapsed() }))
+            });
+            let (result, times) = match result {
+                Ok((l, t)) => (Ok(l), t),
+                Err(e) => (Err(e), CompileTimes::default()),
+            };
+            let _ = tx.send((what, result, times));
             ctx.request_repaint();
         });
     }

@@ -16,6 +16,21 @@ pub(super) struct Frame {
     pub(super) viewport_px: Option<egui::Rect>,
 }
 
+/// Steps of [`srgb_table`] over linear [0, 1]: fine enough that a step is under a quarter
+/// of an 8-bit code even at black, where the sRGB curve is steepest (12.92 / 16384 x 255).
+const SRGB_STEPS: usize = 16384;
+
+/// Linear [0, 1] to 8-bit sRGB codes, `SRGB_STEPS + 1` entries (rounded): the viewport's
+/// conversion of a frame without a `powf` per channel.
+fn srgb_table() -> &'static [u8] {
+    static TABLE: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        (0..=SRGB_STEPS)
+            .map(|i| (weft_runtime::texture::linear_to_srgb(i as f32 / SRGB_STEPS as f32) * 255.0).round() as u8)
+            .collect()
+    })
+}
+
 impl Viewer {
     pub(super) fn scene(&self) -> Scene {
         let mut scene = Scene::new(self.orbit.camera());
@@ -42,10 +57,11 @@ impl Viewer {
                 // (colour over the transparent target is premultiplied: MSAA edges, sheer cloth).
                 let mapped = display_beauty(&hdr);
                 let mut rgba = Vec::with_capacity(mapped.rgba.len() * 4);
+                let srgb = srgb_table();
                 for p in &mapped.rgba {
                     let a = p[3].clamp(0.0, 1.0);
                     for (c, bg) in BACKGROUND.iter().enumerate() {
-                        let v = (weft_runtime::texture::linear_to_srgb(p[c]) * 255.0).round().clamp(0.0, 255.0);
+                        let v = f32::from(srgb[(p[c].clamp(0.0, 1.0) * SRGB_STEPS as f32) as usize]);
                         rgba.push((v * a + f32::from(*bg) * (1.0 - a)).round() as u8);
                     }
                     rgba.push(255);
@@ -74,11 +90,14 @@ impl Viewer {
         let ms = |d: Duration| d.as_secs_f64() * 1000.0;
         let now = Instant::now();
         println!(
-            "weft view: reload {} shown {:.1} ms after the change (quiet {:.1}, compile and prewarm {:.1}, frame {:.1})",
+            "weft view: reload {} shown {:.1} ms after the change (to the compile thread {:.1}, quiet {:.1}, compile {:.1}, prewarm {:.1}, back to the window {:.1}, frame {:.1})",
             self.reload.count,
             ms(now - t.changed),
             ms(compile - t.changed),
-            ms(arrived - compile),
+            ms(t.times.quiet),
+            ms(t.times.compile),
+            ms(t.times.prewarm),
+            ms((arrived - compile).saturating_sub(t.times.quiet + t.times.compile + t.times.prewarm)),
             ms(now - arrived)
         );
     }
@@ -86,7 +105,15 @@ impl Viewer {
     /// `--screenshot`: request the capture when ready, write it when it arrives.
     pub(super) fn drive_plan(&mut self, ctx: &egui::Context) {
         let Some(plan) = &mut self.plan else { return };
-        ctx.request_repaint();
+        // Waiting for a reload, the window is idle as a user's is (the watcher and the
+        // compile thread wake it), so a reload's timing is what a user sees; otherwise it
+        // repaints until the frames are shown.
+        let idle = self.reload.count < plan.reloads && !self.reload.compiling && !self.reload.wanted && !self.dirty;
+        if idle {
+            ctx.request_repaint_after(Duration::from_millis(250));
+        } else {
+            ctx.request_repaint();
+        }
         let arrived = plan.image.lock().ok().and_then(|mut i| i.take());
         if let Some(image) = arrived {
             let result = write_color_image(&image, &plan.path).map(|()| {
