@@ -24,7 +24,7 @@ pub struct MaterialValues {
 pub struct RenderArgs {
     /// A material .toml (compiled in memory: the variant drawn) or a material name in --lib;
     /// left out with a glTF `--mesh`, each part is drawn with the file's own material, mapped
-    /// onto --lib's materials by their [[gltf]] rows (README, "Bring your glTF").
+    /// onto --lib's materials by their `[[gltf]]` rows (README, "Bring your glTF").
     pub material: Option<String>,
     #[command(flatten)]
     pub values: MaterialValues,
