@@ -333,7 +333,10 @@ impl<'m> Checker<'m> {
         let span = e.span;
         let mk = |kind, ty| Expr { kind, ty, span };
         match &e.kind {
-            ast::ExprKind::Float(v) => mk(ExprKind::Literal(Literal::F32(*v as f32)), Ty::AbstractFloat),
+            // `1.5f` is an f32, as in WGSL; `1.5` an abstract float that takes its type from
+            // where it is used.
+            ast::ExprKind::Float(v, true) => mk(ExprKind::Literal(Literal::F32(*v as f32)), Ty::F32),
+            ast::ExprKind::Float(v, false) => mk(ExprKind::Literal(Literal::F32(*v as f32)), Ty::AbstractFloat),
             ast::ExprKind::Int(v, suffix) => match suffix {
                 ast::IntSuffix::U => mk(ExprKind::Literal(Literal::U32(*v as u32)), Ty::U32),
                 ast::IntSuffix::I => {

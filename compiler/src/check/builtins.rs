@@ -553,7 +553,14 @@ impl Construct {
         let Ok([a]) = <[Expr; 1]>::try_from(args) else {
             return self.fail(cx, "a conversion takes one argument".into());
         };
-        if a.ty.is_abstract() && s != Scalar::Bool && matches!(a.kind, ExprKind::Literal(_) | ExprKind::Unary(..)) {
+        // An abstract literal takes the type directly, but a float one converted to an
+        // integer is a conversion (WGSL: `i32(1.5)` is 1), of the literal as an f32.
+        let float_to_int = a.ty == Ty::AbstractFloat && s.is_integer();
+        if a.ty.is_abstract()
+            && s != Scalar::Bool
+            && !float_to_int
+            && matches!(a.kind, ExprKind::Literal(_) | ExprKind::Unary(..))
+        {
             return cx.coerce(a, &Ty::Scalar(s), "the conversion");
         }
         let a = cx.concretize(a);

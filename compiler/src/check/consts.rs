@@ -147,8 +147,24 @@ fn node(e: &Expr, budget: u32) -> Option<Vec<f64>> {
             out
         }
         ExprKind::Convert(x) => {
-            let int = matches!(kind_of(&e.ty)?, Kind::I32 | Kind::U32);
-            eval(x)?.into_iter().map(|v| if int { v.trunc() } else { v }).collect()
+            let (from, to) = (kind_of(&x.ty)?, kind_of(&e.ty)?);
+            let concrete = !x.ty.is_abstract();
+            let wrap = 4_294_967_296.0;
+            eval(x)?
+                .into_iter()
+                .map(|v| match (from, to) {
+                    // WGSL converts a concrete i32 to u32, and back, by keeping the bits;
+                    // an abstract integer must fit.
+                    (Kind::I32, Kind::U32) if concrete && v < 0.0 => v + wrap,
+                    (Kind::U32, Kind::I32) if concrete && v > i32::MAX as f64 => v - wrap,
+                    // A float toward zero, clamped into the integer type (naga's evaluator,
+                    // which the build replays, saturates as Rust's `as` does).
+                    (Kind::Float, Kind::I32) => v.trunc().clamp(i32::MIN as f64, i32::MAX as f64),
+                    (Kind::Float, Kind::U32) => v.trunc().clamp(0.0, u32::MAX as f64),
+                    (_, Kind::I32 | Kind::U32) => v.trunc(),
+                    _ => v,
+                })
+                .collect()
         }
         ExprKind::Swizzle(x, comps) => {
             let v = eval(x)?;

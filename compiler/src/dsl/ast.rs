@@ -187,7 +187,9 @@ pub enum IntSuffix {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum ExprKind {
-    Float(f64),
+    /// A float literal: its value, and whether it has the `f` suffix (an `f32`; without it,
+    /// an abstract float).
+    Float(f64, bool),
     Int(u64, IntSuffix),
     Bool(bool),
     Name(String),
@@ -230,7 +232,7 @@ impl Expr {
                     stack.extend([(&**c, d + 1), (&**a, d + 1), (&**b, d + 1)]);
                 }
                 ExprKind::Call { args, .. } => stack.extend(args.iter().map(|a| (a, d + 1))),
-                ExprKind::Float(_)
+                ExprKind::Float(..)
                 | ExprKind::Int(..)
                 | ExprKind::Bool(_)
                 | ExprKind::Name(_)

@@ -718,9 +718,10 @@ impl P<'_> {
         let span = self.span(&pair);
         let kind = match pair.as_rule() {
             Rule::float_lit => {
+                let suffixed = pair.as_str().ends_with('f');
                 let t = pair.as_str().trim_end_matches('f');
                 match t.parse::<f64>() {
-                    Ok(v) if v.is_finite() && v <= f32::MAX as f64 => ExprKind::Float(v),
+                    Ok(v) if v.is_finite() && v <= f32::MAX as f64 => ExprKind::Float(v, suffixed),
                     _ => {
                         return Err(Diagnostic::error(Code::LiteralOutOfRange, "float literal out of range")
                             .at(span, "does not fit in f32"))

@@ -674,6 +674,47 @@ impl FnBuilder {
         self.expr(Expression::Compose { ty, components }, span)
     }
 
+    /// A vector from `components` (scalars and vectors), with the parts that are vectors of
+    /// literals spliced in as their literals: `vec3(vec2(7u, 19u), 9u)` is built as
+    /// `vec3(7u, 19u, 9u)`. The value is the same; naga 30's constant evaluator, which the
+    /// WGSL rules replay ([`crate::emit::wgsl_rules`]), miscounts or panics on a constant
+    /// vector nested in another (in `select`).
+    pub fn compose_vector(
+        &mut self,
+        ty: Handle<Type>,
+        components: Vec<Handle<Expression>>,
+        span: Span,
+    ) -> Handle<Expression> {
+        let literal = |e: &Expression| matches!(e, Expression::Literal(_));
+        let mut flat = Vec::with_capacity(components.len());
+        for c in components {
+            match &self.func.expressions[c] {
+                Expression::Compose { components: inner, .. }
+                    if inner.iter().all(|i| literal(&self.func.expressions[*i])) =>
+                {
+                    flat.extend(inner.iter().copied())
+                }
+                Expression::Splat { size, value } if literal(&self.func.expressions[*value]) => {
+                    flat.extend(std::iter::repeat_n(*value, *size as usize))
+                }
+                _ => flat.push(c),
+            }
+        }
+        self.compose(ty, flat, span)
+    }
+
+    /// The literal `h` is (a literal, or a literal splatted), if it is one.
+    pub fn literal_of(&self, h: Handle<Expression>) -> Option<Literal> {
+        match &self.func.expressions[h] {
+            Expression::Literal(l) => Some(*l),
+            Expression::Splat { value, .. } => match &self.func.expressions[*value] {
+                Expression::Literal(l) => Some(*l),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
     pub fn splat(&mut self, n: u8, value: Handle<Expression>, span: Span) -> Handle<Expression> {
         self.expr(Expression::Splat { size: vector_size(n), value }, span)
     }

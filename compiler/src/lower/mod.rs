@@ -792,13 +792,103 @@ impl Body<'_, '_> {
             let r = self.widen(r, rt, w, span);
             (l, r)
         };
-        let _ = result;
+        if matches!(op, BinOp::Div | BinOp::Rem) {
+            if let Some(s @ (Scalar::I32 | Scalar::U32)) = result.scalar() {
+                let w = lt.width().unwrap_or(1).max(rt.width().unwrap_or(1));
+                return self.integer_div_rem(op, l, r, s, w, span);
+            }
+        }
         Ok(self.fb.binary(nop, l, r, span))
+    }
+
+    /// `select` of `accept` where `c` holds, else `reject`, of type `ty`. An integer or bool
+    /// vector chosen by a vector of conditions is chosen component by component: naga's
+    /// GLSL writes that select as `mix`, whose integer and bool forms GLSL ES 3.0 (and
+    /// WebGL2) only has with `GL_EXT_shader_integer_mix`.
+    fn select_values(&mut self, c: H, accept: H, reject: H, ty: &Ty, by_component: bool, span: naga::Span) -> R<H> {
+        let Ty::Vector(n, s) = ty else { return Ok(self.fb.select(c, accept, reject, span)) };
+        if !by_component || *s == Scalar::F32 {
+            return Ok(self.fb.select(c, accept, reject, span));
+        }
+        let t = self.ty(ty)?;
+        let mut parts = Vec::with_capacity(*n as usize);
+        for i in 0..u32::from(*n) {
+            let ci = self.fb.access_index(c, i, span);
+            let ai = self.fb.access_index(accept, i, span);
+            let ri = self.fb.access_index(reject, i, span);
+            parts.push(self.fb.select(ci, ai, ri, span));
+        }
+        Ok(self.fb.compose(t, parts, span))
+    }
+
+    /// Integer `/` and `%` with WGSL's results on every target: `x / 0` is `x` and `x % 0`
+    /// is 0; `i32::MIN / -1` is `i32::MIN` and `i32::MIN % -1` is 0; otherwise the quotient
+    /// rounds toward zero and the remainder takes the dividend's sign. GLSL leaves `%` of a
+    /// negative operand and both of a zero divisor undefined (llvmpipe: `-4 % 3 = 0`), so the
+    /// divisor is made safe (1 where it is 0 or -1) and the remainder is `x - (x / d) * d`:
+    ///
+    /// ```text
+    /// d = select(y, 1, y == 0 | y == -1);  q = x / d;  x / y = select(q, -q, y == -1);  x % y = x - q * d
+    /// ```
+    ///
+    /// (an unsigned divisor only has 0 to guard, and its quotient is `q`). A literal divisor
+    /// other than 0 and -1 needs no guard: `x / 3` stays as it is, `x % 3` is `x - (x / 3) * 3`.
+    /// `w` is the width of the operands (splatted already).
+    fn integer_div_rem(&mut self, op: BinOp, l: H, r: H, s: Scalar, w: u8, span: naga::Span) -> R<H> {
+        let signed = s == Scalar::I32;
+        let plain = match self.fb.literal_of(r) {
+            Some(naga::Literal::I32(d)) => d != 0 && d != -1,
+            Some(naga::Literal::U32(d)) => d != 0,
+            _ => false,
+        };
+        if plain {
+            let q = self.fb.binary(B::Divide, l, r, span);
+            if op == BinOp::Div {
+                return Ok(q);
+            }
+            let multiple = self.fb.binary(B::Multiply, q, r, span);
+            return Ok(self.fb.binary(B::Subtract, l, multiple, span));
+        }
+        let constant = |this: &mut Self, v: i32| {
+            let literal = if signed { naga::Literal::I32(v) } else { naga::Literal::U32(v as u32) };
+            let h = this.fb.literal(literal, span);
+            if w > 1 {
+                this.fb.splat(w, h, span)
+            } else {
+                h
+            }
+        };
+        let (zero, one) = (constant(self, 0), constant(self, 1));
+        let mut guard = self.fb.binary(B::Equal, r, zero, span);
+        let mut minus_one = None;
+        if signed {
+            let m = constant(self, -1);
+            let is_m = self.fb.binary(B::Equal, r, m, span);
+            guard = self.fb.binary(B::InclusiveOr, guard, is_m, span);
+            minus_one = Some(is_m);
+        }
+        let vector = if w > 1 { Ty::Vector(w, s) } else { Ty::Scalar(s) };
+        let safe = self.select_values(guard, one, r, &vector, w > 1, span)?;
+        let q = self.fb.binary(B::Divide, l, safe, span);
+        Ok(match (op, minus_one) {
+            (BinOp::Div, Some(is_m)) => {
+                let negated = self.fb.unary(naga::UnaryOperator::Negate, q, span);
+                self.select_values(is_m, negated, q, &vector, w > 1, span)?
+            }
+            (BinOp::Div, None) => q,
+            _ => {
+                let multiple = self.fb.binary(B::Multiply, q, safe, span);
+                self.fb.binary(B::Subtract, l, multiple, span)
+            }
+        })
     }
 
     fn builtin(&mut self, b: Builtin, args: &[Expr], e: &Expr) -> R<H> {
         let span = e.span.to_naga();
         match b {
+            // WGSL's `abs` of an unsigned value is the value; naga's GLSL writes
+            // `uint(abs(int(x)))`, which is 2^32 - x from 2^31 on.
+            Builtin::Math(naga::MathFunction::Abs) if args[0].ty.scalar() == Some(Scalar::U32) => self.expr(&args[0]),
             Builtin::Math(f) => {
                 let width = e.ty.width().unwrap_or(1);
                 let componentwise = crate::check::builtins::is_componentwise(f);
@@ -825,7 +915,8 @@ impl Body<'_, '_> {
                 let f = self.expr(&args[0])?;
                 let t = self.expr(&args[1])?;
                 let c = self.expr(&args[2])?;
-                Ok(self.fb.select(c, t, f, span))
+                let by_component = args[2].ty.width().is_some_and(|w| w > 1);
+                self.select_values(c, t, f, &e.ty, by_component, span)
             }
             Builtin::Sample
             | Builtin::SampleLevel
@@ -877,6 +968,9 @@ impl Body<'_, '_> {
         let mut hs = Vec::new();
         for a in args {
             hs.push(self.expr(a)?);
+        }
+        if let Ty::Vector(..) = ty {
+            return Ok(self.fb.compose_vector(t, hs, span));
         }
         Ok(self.fb.compose(t, hs, span))
     }

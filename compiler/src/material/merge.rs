@@ -461,6 +461,17 @@ impl Cx<'_> {
         let name = &param.name;
         let nums: Vec<Option<f64>> = r.get_ref().iter().map(|v| number(v.get_ref())).collect();
         let error = match nums.as_slice() {
+            // TOML writes `nan` and `inf` as floats: a bound must be a finite number.
+            [Some(lo), Some(hi)] if !lo.is_finite() || !hi.is_finite() => {
+                let (i, bad) = if lo.is_finite() { (1, hi) } else { (0, lo) };
+                let at = r.get_ref().get(i).map_or(sp, |v| self.span(v));
+                Diagnostic::error(
+                    Code::InvalidRange,
+                    format!("range of `{name}` has a bound that is not a finite number"),
+                )
+                .at(at, format!("{bad} is not a finite number"))
+                .note("help: give both bounds as finite numbers, `range = [min, max]`")
+            }
             [Some(lo), Some(hi)] if lo > hi => {
                 Diagnostic::error(Code::InvalidRange, format!("range of `{name}` is empty"))
                     .at(sp, format!("min {lo} is greater than max {hi}"))

@@ -608,11 +608,6 @@ float gauss2_(float2 d, float var)
     return (exp((-(dot(d, d)) / (2.0 * var))) / ((2.0 * 3.1415927) * var));
 }
 
-int naga_mod(int lhs, int rhs) {
-    int divisor = ((lhs == int(-2147483647 - 1) & rhs == -1) | (rhs == 0)) ? 1 : rhs;
-    return lhs - (lhs / divisor) * divisor;
-}
-
 int naga_div(int lhs, int rhs) {
     return lhs / (((lhs == int(-2147483647 - 1) & rhs == -1) | (rhs == 0)) ? 1 : rhs);
 }
@@ -653,8 +648,8 @@ float glinty_ndf(float3 h, float2 uv, float4 footprint, float spread, float dens
         if (all(loop_bound_2 == uint2(0u, 0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            int _e224 = m_1;
-            m_1 = asint(asuint(_e224) + asuint(int(1)));
+            int _e228 = m_1;
+            m_1 = asint(asuint(_e228) + asuint(int(1)));
         }
         loop_init_2 = false;
         int _e88 = m_1;
@@ -678,8 +673,8 @@ float glinty_ndf(float3 h, float2 uv, float4 footprint, float spread, float dens
             if (all(loop_bound_3 == uint2(0u, 0u))) { break; }
             loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
             if (!loop_init_3) {
-                int _e190 = is;
-                is = asint(asuint(_e190) + asuint(int(1)));
+                int _e194 = is;
+                is = asint(asuint(_e194) + asuint(int(1)));
             }
             loop_init_3 = false;
             int _e119 = is;
@@ -688,9 +683,9 @@ float glinty_ndf(float3 h, float2 uv, float4 footprint, float spread, float dens
                 break;
             }
             int _e122 = is;
-            int _e126 = is;
-            int2 cell_s = naga_f2i32((cs + float2(float(naga_mod(_e122, int(2))), float(naga_div(_e126, int(2))))));
-            const float2 _e133 = glint_offset(cell_s, li);
+            int _e128 = is;
+            int2 cell_s = naga_f2i32((cs + float2(float(asint(asuint(_e122) - asuint(asint(asuint(naga_div(_e122, int(2))) * asuint(int(2)))))), float(naga_div(_e128, int(2))))));
+            const float2 _e135 = glint_offset(cell_s, li);
             ia = int(0);
             uint2 loop_bound_4 = uint2(4294967295u, 4294967295u);
             bool loop_init_4 = true;
@@ -698,42 +693,42 @@ float glinty_ndf(float3 h, float2 uv, float4 footprint, float spread, float dens
                 if (all(loop_bound_4 == uint2(0u, 0u))) { break; }
                 loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
                 if (!loop_init_4) {
-                    int _e187 = ia;
-                    ia = asint(asuint(_e187) + asuint(int(1)));
+                    int _e191 = ia;
+                    ia = asint(asuint(_e191) + asuint(int(1)));
                 }
                 loop_init_4 = false;
-                int _e136 = ia;
-                if ((_e136 < int(4))) {
+                int _e138 = ia;
+                if ((_e138 < int(4))) {
                 } else {
                     break;
                 }
-                int _e139 = ia;
-                int _e143 = ia;
-                float2 cell_a = (ca + float2(float(naga_mod(_e139, int(2))), float(naga_div(_e143, int(2)))));
+                int _e141 = ia;
+                int _e147 = ia;
+                float2 cell_a = (ca + float2(float(asint(asuint(_e141) - asuint(asint(asuint(naga_div(_e141, int(2))) * asuint(int(2)))))), float(naga_div(_e147, int(2)))));
                 if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
-                    const int2 _e163 = glint_facet_cell(cell_s, naga_f2i32(cell_a), li);
-                    float2 f = float2(_e163);
-                    const float3 _e166 = cell_random(f, 11u);
-                    float2 gs = ((f + _e166.xy) / (res).xx);
-                    float2 ga = ((cell_a + _e133) / (res_a).xx);
-                    const float _e175 = gauss2_((xa - ga), var_a);
-                    const float _e181 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                    float _e185 = evaluated;
-                    evaluated = (_e185 + ((_e175 * _e181) / (res_a * res_a)));
+                    const int2 _e167 = glint_facet_cell(cell_s, naga_f2i32(cell_a), li);
+                    float2 f = float2(_e167);
+                    const float3 _e170 = cell_random(f, 11u);
+                    float2 gs = ((f + _e170.xy) / (res).xx);
+                    float2 ga = ((cell_a + _e135) / (res_a).xx);
+                    const float _e179 = gauss2_((xa - ga), var_a);
+                    const float _e185 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e189 = evaluated;
+                    evaluated = (_e189 + ((_e179 * _e185) / (res_a * res_a)));
                 }
             }
         }
         float2 lo = max((ca / (res_a).xx), (0.0).xx);
         float2 hi = max(min(((ca + (2.0).xx) / (res_a).xx), (1.0).xx), lo);
-        const float _e210 = gauss_mass(xa.x, sd, lo.x, hi.x);
-        const float _e214 = gauss_mass(xa.y, sd, lo.y, hi.y);
-        float window = (_e210 * _e214);
-        float _e216 = evaluated;
-        float _e222 = sum;
-        sum = (_e222 + (w * (_e216 + max((inside - window), 0.0))));
+        const float _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        const float _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e214 * _e218);
+        float _e220 = evaluated;
+        float _e226 = sum;
+        sum = (_e226 + (w * (_e220 + max((inside - window), 0.0))));
     }
-    float _e227 = sum;
-    return ((_e227 * jac) / 3.1415927);
+    float _e231 = sum;
+    return ((_e231 * jac) / 3.1415927);
 }
 
 float3 lighting(Surface s_9, Brdf b_4, Light l_1)

@@ -163,6 +163,8 @@ StructuredBuffer<uint> nagaGroup1SamplerIndexArray : register(t64, space1);
 static const SamplerState albedo_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[1]];
 Texture2D<float4> occlusion_map : register(t7, space1);
 static const SamplerState occlusion_map_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[4]];
+Texture2D<float4> glitter_mask : register(t17, space1);
+static const SamplerState glitter_mask_sampler = nagaSamplerHeap[nagaGroup1SamplerIndexArray[9]];
 Texture2D<float4> environment : register(t1);
 StructuredBuffer<uint> nagaGroup0SamplerIndexArray : register(t64, space0);
 static const SamplerState environment_sampler = nagaSamplerHeap[nagaGroup0SamplerIndexArray[1]];
@@ -382,24 +384,27 @@ void surface(inout Surface s_1)
     float mask = (float)0;
 
     mask = 1.0;
-    float _e7 = mask;
-    s_1.custom = float4(0.0, 0.0, 0.0, _e7);
-    float2 _e11 = s_1.uv;
-    float _e14 = material.flake_density;
-    float2 p = (_e11 * _e14);
+    float2 _e6 = s_1.uv;
+    float4 _e7 = glitter_mask.Sample(glitter_mask_sampler, _e6);
+    mask = _e7.x;
+    float _e14 = mask;
+    s_1.custom = float4(0.0, 0.0, 0.0, _e14);
+    float2 _e18 = s_1.uv;
+    float _e21 = material.flake_density;
+    float2 p = (_e18 * _e21);
     float2 cell_2 = floor(p);
-    const float3 _e18 = cell_random(cell_2, 3u);
-    float _e28 = material.flake_size;
-    float2 center_ = ((0.5).xx + ((_e18.yz - (0.5).xx) * (1.0 - _e28)));
-    float _e38 = material.flake_size;
-    bool inside = (length((frac(p) - center_)) < (0.5 * _e38));
-    float _e46 = material.flake_coverage;
-    float present = (((_e18.x < _e46) && inside) ? 1.0 : 0.0);
-    const float3 _e51 = cell_random(cell_2, 5u);
-    float _e60 = material.flake_spread;
-    float2 tilt = (((_e51.xy * 2.0) - (1.0).xx) * _e60);
-    float _e64 = mask;
-    s_1.custom = float4(tilt, present, _e64);
+    const float3 _e25 = cell_random(cell_2, 3u);
+    float _e35 = material.flake_size;
+    float2 center_ = ((0.5).xx + ((_e25.yz - (0.5).xx) * (1.0 - _e35)));
+    float _e45 = material.flake_size;
+    bool inside = (length((frac(p) - center_)) < (0.5 * _e45));
+    float _e53 = material.flake_coverage;
+    float present = (((_e25.x < _e53) && inside) ? 1.0 : 0.0);
+    const float3 _e58 = cell_random(cell_2, 5u);
+    float _e67 = material.flake_spread;
+    float2 tilt = (((_e58.xy * 2.0) - (1.0).xx) * _e67);
+    float _e71 = mask;
+    s_1.custom = float4(tilt, present, _e71);
     return;
 }
 
@@ -531,11 +536,6 @@ float3 jittered_color(float2 cell_1)
     return _e21;
 }
 
-int naga_mod(int lhs, int rhs) {
-    int divisor = ((lhs == int(-2147483647 - 1) & rhs == -1) | (rhs == 0)) ? 1 : rhs;
-    return lhs - (lhs / divisor) * divisor;
-}
-
 int naga_div(int lhs, int rhs) {
     return lhs / (((lhs == int(-2147483647 - 1) & rhs == -1) | (rhs == 0)) ? 1 : rhs);
 }
@@ -563,8 +563,8 @@ float3 filtered_flakes(Surface s_6, float3 h, float3 t, float3 bt, float4 footpr
         if (all(loop_bound == uint2(0u, 0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            int _e150 = k;
-            k = asint(asuint(_e150) + asuint(int(1)));
+            int _e152 = k;
+            k = asint(asuint(_e152) + asuint(int(1)));
         }
         loop_init = false;
         int _e49 = k;
@@ -573,29 +573,29 @@ float3 filtered_flakes(Surface s_6, float3 h, float3 t, float3 bt, float4 footpr
             break;
         }
         int _e52 = k;
-        int _e58 = k;
-        float2 cell_3 = (base_1 + float2(float(asint(asuint(naga_mod(_e52, int(3))) - asuint(int(1)))), float(asint(asuint(naga_div(_e58, int(3))) - asuint(int(1))))));
-        const float3 _e67 = cell_random(cell_3, 3u);
-        float _e78 = material.flake_size;
-        float2 centre = ((cell_3 + (0.5).xx) + ((_e67.yz - (0.5).xx) * (1.0 - _e78)));
+        int _e60 = k;
+        float2 cell_3 = (base_1 + float2(float(asint(asuint(asint(asuint(_e52) - asuint(asint(asuint(naga_div(_e52, int(3))) * asuint(int(3)))))) - asuint(int(1)))), float(asint(asuint(naga_div(_e60, int(3))) - asuint(int(1))))));
+        const float3 _e69 = cell_random(cell_3, 3u);
+        float _e80 = material.flake_size;
+        float2 centre = ((cell_3 + (0.5).xx) + ((_e69.yz - (0.5).xx) * (1.0 - _e80)));
         float2 o = max((min((centre + half_side), (p_3 + half_px)) - max((centre - half_side), (p_3 - half_px))), (0.0).xx);
         float boxed = ((o.x * o.y) / pixel_area);
         float disc = saturate((((radius - length((p_3 - centre))) / width) + 0.5));
         float share = lerp(disc, boxed, saturate(((width / radius) - 0.5)));
-        float _e112 = material.flake_coverage;
-        float present_1 = ((_e67.x < _e112) ? share : 0.0);
-        const float3 _e116 = cell_random(cell_3, 5u);
-        float _e125 = material.flake_spread;
-        float2 tilt_1 = (((_e116.xy * 2.0) - (1.0).xx) * _e125);
+        float _e114 = material.flake_coverage;
+        float present_1 = ((_e69.x < _e114) ? share : 0.0);
+        const float3 _e118 = cell_random(cell_3, 5u);
+        float _e127 = material.flake_spread;
+        float2 tilt_1 = (((_e118.xy * 2.0) - (1.0).xx) * _e127);
         float3 flake_normal = normalize(((s_6.normal + (t * tilt_1.x)) + (bt * tilt_1.y)));
-        float _e143 = material.flake_roughness;
-        const float _e144 = ggx_term(saturate(dot(flake_normal, h)), _e143);
-        const float3 _e146 = jittered_color(cell_3);
-        float3 _e148 = sum;
-        sum = (_e148 + ((present_1 * _e144) * _e146));
+        float _e145 = material.flake_roughness;
+        const float _e146 = ggx_term(saturate(dot(flake_normal, h)), _e145);
+        const float3 _e148 = jittered_color(cell_3);
+        float3 _e150 = sum;
+        sum = (_e150 + ((present_1 * _e146) * _e148));
     }
-    float3 _e153 = sum;
-    return _e153;
+    float3 _e155 = sum;
+    return _e155;
 }
 
 float3 lighting(Surface s_7, Brdf b_3, Light l_1)

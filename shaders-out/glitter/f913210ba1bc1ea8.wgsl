@@ -140,6 +140,10 @@ var albedo_map_sampler: sampler;
 var occlusion_map: texture_2d<f32>;
 @group(1) @binding(8) 
 var occlusion_map_sampler: sampler;
+@group(1) @binding(17) 
+var glitter_mask: texture_2d<f32>;
+@group(1) @binding(18) 
+var glitter_mask_sampler: sampler;
 @group(0) @binding(1) 
 var environment: texture_2d<f32>;
 @group(0) @binding(2) 
@@ -313,24 +317,27 @@ fn surface(s_1: ptr<function, Surface>) {
     var mask: f32;
 
     mask = 1f;
-    let _e7 = mask;
-    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e7);
-    let _e11 = (*s_1).uv;
-    let _e14 = material.flake_density;
-    let p = (_e11 * _e14);
+    let _e6 = (*s_1).uv;
+    let _e7 = textureSample(glitter_mask, glitter_mask_sampler, _e6);
+    mask = _e7.x;
+    let _e14 = mask;
+    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e14);
+    let _e18 = (*s_1).uv;
+    let _e21 = material.flake_density;
+    let p = (_e18 * _e21);
     let cell_2 = floor(p);
-    let _e18 = cell_random(cell_2, 3u);
-    let _e28 = material.flake_size;
-    let center = (vec2(0.5f) + ((_e18.yz - vec2(0.5f)) * (1f - _e28)));
-    let _e38 = material.flake_size;
-    let inside = (length((fract(p) - center)) < (0.5f * _e38));
-    let _e46 = material.flake_coverage;
-    let present = select(0f, 1f, ((_e18.x < _e46) && inside));
-    let _e51 = cell_random(cell_2, 5u);
-    let _e60 = material.flake_spread;
-    let tilt = (((_e51.xy * 2f) - vec2(1f)) * _e60);
-    let _e64 = mask;
-    (*s_1).custom = vec4<f32>(tilt, present, _e64);
+    let _e25 = cell_random(cell_2, 3u);
+    let _e35 = material.flake_size;
+    let center = (vec2(0.5f) + ((_e25.yz - vec2(0.5f)) * (1f - _e35)));
+    let _e45 = material.flake_size;
+    let inside = (length((fract(p) - center)) < (0.5f * _e45));
+    let _e53 = material.flake_coverage;
+    let present = select(0f, 1f, ((_e25.x < _e53) && inside));
+    let _e58 = cell_random(cell_2, 5u);
+    let _e67 = material.flake_spread;
+    let tilt = (((_e58.xy * 2f) - vec2(1f)) * _e67);
+    let _e71 = mask;
+    (*s_1).custom = vec4<f32>(tilt, present, _e71);
     return;
 }
 
@@ -466,33 +473,33 @@ fn filtered_flakes(s_6: Surface, h: vec3<f32>, t: vec3<f32>, bt: vec3<f32>, foot
             break;
         }
         let _e52 = k;
-        let _e58 = k;
-        let cell_3 = (base_1 + vec2<f32>(f32(((_e52 % 3i) - 1i)), f32(((_e58 / 3i) - 1i))));
-        let _e67 = cell_random(cell_3, 3u);
-        let _e78 = material.flake_size;
-        let centre = ((cell_3 + vec2(0.5f)) + ((_e67.yz - vec2(0.5f)) * (1f - _e78)));
+        let _e60 = k;
+        let cell_3 = (base_1 + vec2<f32>(f32(((_e52 - ((_e52 / 3i) * 3i)) - 1i)), f32(((_e60 / 3i) - 1i))));
+        let _e69 = cell_random(cell_3, 3u);
+        let _e80 = material.flake_size;
+        let centre = ((cell_3 + vec2(0.5f)) + ((_e69.yz - vec2(0.5f)) * (1f - _e80)));
         let o = max((min((centre + half_side), (p_3 + half_px)) - max((centre - half_side), (p_3 - half_px))), vec2(0f));
         let boxed = ((o.x * o.y) / pixel_area);
         let disc = saturate((((radius - length((p_3 - centre))) / width) + 0.5f));
         let share = mix(disc, boxed, saturate(((width / radius) - 0.5f)));
-        let _e112 = material.flake_coverage;
-        let present_1 = select(0f, share, (_e67.x < _e112));
-        let _e116 = cell_random(cell_3, 5u);
-        let _e125 = material.flake_spread;
-        let tilt_1 = (((_e116.xy * 2f) - vec2(1f)) * _e125);
+        let _e114 = material.flake_coverage;
+        let present_1 = select(0f, share, (_e69.x < _e114));
+        let _e118 = cell_random(cell_3, 5u);
+        let _e127 = material.flake_spread;
+        let tilt_1 = (((_e118.xy * 2f) - vec2(1f)) * _e127);
         let flake_normal = normalize(((s_6.normal + (t * tilt_1.x)) + (bt * tilt_1.y)));
-        let _e143 = material.flake_roughness;
-        let _e144 = ggx_term(saturate(dot(flake_normal, h)), _e143);
-        let _e146 = jittered_color(cell_3);
-        let _e148 = sum;
-        sum = (_e148 + ((present_1 * _e144) * _e146));
+        let _e145 = material.flake_roughness;
+        let _e146 = ggx_term(saturate(dot(flake_normal, h)), _e145);
+        let _e148 = jittered_color(cell_3);
+        let _e150 = sum;
+        sum = (_e150 + ((present_1 * _e146) * _e148));
         continuing {
-            let _e150 = k;
-            k = (_e150 + 1i);
+            let _e152 = k;
+            k = (_e152 + 1i);
         }
     }
-    let _e153 = sum;
-    return _e153;
+    let _e155 = sum;
+    return _e155;
 }
 
 fn lighting(s_7: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {

@@ -140,10 +140,6 @@ var albedo_map_sampler: sampler;
 var occlusion_map: texture_2d<f32>;
 @group(1) @binding(8) 
 var occlusion_map_sampler: sampler;
-@group(1) @binding(17) 
-var glitter_mask: texture_2d<f32>;
-@group(1) @binding(18) 
-var glitter_mask_sampler: sampler;
 @group(0) @binding(1) 
 var environment: texture_2d<f32>;
 @group(0) @binding(2) 
@@ -272,15 +268,69 @@ fn specular_aa_kernel(n_1: vec3<f32>) -> f32 {
     return min(((2f * _e7) * (dot(du, du) + dot(dv, dv))), _e15);
 }
 
+fn pcg3d(seed: vec3<u32>) -> vec3<u32> {
+    var v_2: vec3<u32>;
+
+    v_2 = ((seed * 1664525u) + vec3(1013904223u));
+    let _e9 = v_2.y;
+    let _e11 = v_2.z;
+    let _e13 = v_2.x;
+    v_2.x = (_e13 + (_e9 * _e11));
+    let _e17 = v_2.z;
+    let _e19 = v_2.x;
+    let _e21 = v_2.y;
+    v_2.y = (_e21 + (_e17 * _e19));
+    let _e25 = v_2.x;
+    let _e27 = v_2.y;
+    let _e29 = v_2.z;
+    v_2.z = (_e29 + (_e25 * _e27));
+    let _e31 = v_2;
+    let _e32 = v_2;
+    v_2 = (_e31 ^ (_e32 >> vec3(16u)));
+    let _e39 = v_2.y;
+    let _e41 = v_2.z;
+    let _e43 = v_2.x;
+    v_2.x = (_e43 + (_e39 * _e41));
+    let _e47 = v_2.z;
+    let _e49 = v_2.x;
+    let _e51 = v_2.y;
+    v_2.y = (_e51 + (_e47 * _e49));
+    let _e55 = v_2.x;
+    let _e57 = v_2.y;
+    let _e59 = v_2.z;
+    v_2.z = (_e59 + (_e55 * _e57));
+    let _e61 = v_2;
+    return _e61;
+}
+
+fn cell_random(cell: vec2<f32>, stream: u32) -> vec3<f32> {
+    let c_2 = vec2<i32>(i32(cell.x), i32(cell.y));
+    let _e13 = pcg3d(vec3<u32>(bitcast<u32>(c_2.x), bitcast<u32>(c_2.y), stream));
+    return (vec3<f32>((_e13 >> vec3(8u))) * (1f / 16777216f));
+}
+
 fn surface(s_1: ptr<function, Surface>) {
     var mask: f32;
 
     mask = 1f;
-    let _e6 = (*s_1).uv;
-    let _e7 = textureSample(glitter_mask, glitter_mask_sampler, _e6);
-    mask = _e7.x;
-    let _e14 = mask;
-    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e14);
+    let _e7 = mask;
+    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e7);
+    let _e11 = (*s_1).uv;
+    let _e14 = material.flake_density;
+    let p = (_e11 * _e14);
+    let cell_2 = floor(p);
+    let _e18 = cell_random(cell_2, 3u);
+    let _e28 = material.flake_size;
+    let center = (vec2(0.5f) + ((_e18.yz - vec2(0.5f)) * (1f - _e28)));
+    let _e38 = material.flake_size;
+    let inside = (length((fract(p) - center)) < (0.5f * _e38));
+    let _e46 = material.flake_coverage;
+    let present = select(0f, 1f, ((_e18.x < _e46) && inside));
+    let _e51 = cell_random(cell_2, 5u);
+    let _e60 = material.flake_spread;
+    let tilt = (((_e51.xy * 2f) - vec2(1f)) * _e60);
+    let _e64 = mask;
+    (*s_1).custom = vec4<f32>(tilt, present, _e64);
     return;
 }
 
@@ -307,8 +357,8 @@ fn brdf_terms(s_2: Surface) -> Brdf {
     return _e46;
 }
 
-fn safe_normalize(v_2: vec3<f32>) -> vec3<f32> {
-    return (v_2 * inverseSqrt(max(0.001f, dot(v_2, v_2))));
+fn safe_normalize(v_3: vec3<f32>) -> vec3<f32> {
+    return (v_3 * inverseSqrt(max(0.001f, dot(v_3, v_3))));
 }
 
 fn pow5_(x: f32) -> f32 {
@@ -333,8 +383,8 @@ fn smith_joint_ggx_visibility(nl_1: f32, nv_1: f32, roughness: f32) -> f32 {
 
 fn ggx_term(nh: f32, roughness_1: f32) -> f32 {
     let a2_ = (roughness_1 * roughness_1);
-    let d_3 = ((((nh * a2_) - nh) * nh) + 1f);
-    return (((1f / 3.1415927f) * a2_) / ((d_3 * d_3) + 0.0000001f));
+    let d_2 = ((((nh * a2_) - nh) * nh) + 1f);
+    return (((1f / 3.1415927f) * a2_) / ((d_2 * d_2) + 0.0000001f));
 }
 
 fn fresnel_schlick(f0_: vec3<f32>, cos_theta: f32) -> vec3<f32> {
@@ -366,296 +416,155 @@ fn specular(s_4: Surface, b_2: Brdf, l: Light) -> vec3<f32> {
 }
 
 fn surface_tangent(s_5: Surface, dir: vec2<f32>) -> vec3<f32> {
-    let t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
-    let _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
+    let t_1 = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    let _e18 = safe_normalize((t_1 - (s_5.normal * dot(s_5.normal, t_1))));
     return _e18;
 }
 
-fn erf_approx(x_1: f32) -> f32 {
-    let t_1 = (1f / (1f + (0.3275911f * abs(x_1))));
-    let y = (1f - ((((((((((1.0614054f * t_1) - 1.4531521f) * t_1) + 1.4214138f) * t_1) - 0.28449672f) * t_1) + 0.2548296f) * t_1) * exp((-(x_1) * x_1))));
-    return select(-(y), y, (x_1 >= 0f));
+fn rgb_to_hsv(c: vec3<f32>) -> vec3<f32> {
+    let k_1 = vec4<f32>(0f, (-(1f) / 3f), (2f / 3f), -(1f));
+    let p_1 = mix(vec4<f32>(c.zy, k_1.wz), vec4<f32>(c.yz, k_1.xy), vec4(step(c.z, c.y)));
+    let q = mix(vec4<f32>(p_1.xyw, c.x), vec4<f32>(c.x, p_1.yzx), vec4(step(p_1.x, c.x)));
+    let d_3 = (q.x - min(q.w, q.y));
+    return vec3<f32>(abs((q.z + ((q.w - q.y) / ((6f * d_3) + 0.0000000001f)))), (d_3 / (q.x + 0.0000000001f)), q.x);
 }
 
-fn gauss_mass(m: f32, s_6: f32, a: f32, b_3: f32) -> f32 {
-    let k = (1f / (sqrt(2f) * s_6));
-    let _e11 = erf_approx(((b_3 - m) * k));
-    let _e16 = erf_approx(((a - m) * k));
-    return (0.5f * (_e11 - _e16));
+fn hsv_to_rgb(c_1: vec3<f32>) -> vec3<f32> {
+    let p_2 = abs(((fract((vec3(c_1.x) + vec3<f32>(1f, (2f / 3f), (1f / 3f)))) * 6f) - vec3(3f)));
+    return (c_1.z * mix(vec3(1f), saturate((p_2 - vec3(1f))), vec3(c_1.y)));
 }
 
-fn pcg3d(seed: vec3<u32>) -> vec3<u32> {
-    var v_3: vec3<u32>;
-
-    v_3 = ((seed * 1664525u) + vec3(1013904223u));
-    let _e9 = v_3.y;
-    let _e11 = v_3.z;
-    let _e13 = v_3.x;
-    v_3.x = (_e13 + (_e9 * _e11));
-    let _e17 = v_3.z;
-    let _e19 = v_3.x;
-    let _e21 = v_3.y;
-    v_3.y = (_e21 + (_e17 * _e19));
-    let _e25 = v_3.x;
-    let _e27 = v_3.y;
-    let _e29 = v_3.z;
-    v_3.z = (_e29 + (_e25 * _e27));
-    let _e31 = v_3;
-    let _e32 = v_3;
-    v_3 = (_e31 ^ (_e32 >> vec3(16u)));
-    let _e39 = v_3.y;
-    let _e41 = v_3.z;
-    let _e43 = v_3.x;
-    v_3.x = (_e43 + (_e39 * _e41));
-    let _e47 = v_3.z;
-    let _e49 = v_3.x;
-    let _e51 = v_3.y;
-    v_3.y = (_e51 + (_e47 * _e49));
-    let _e55 = v_3.x;
-    let _e57 = v_3.y;
-    let _e59 = v_3.z;
-    v_3.z = (_e59 + (_e55 * _e57));
-    let _e61 = v_3;
-    return _e61;
+fn jittered_color(cell_1: vec2<f32>) -> vec3<f32> {
+    let _e2 = cell_random(cell_1, 7u);
+    let _e5 = material.flake_color;
+    let _e7 = rgb_to_hsv(_e5.xyz);
+    let _e14 = material.hue_jitter;
+    let _e21 = hsv_to_rgb(vec3<f32>(fract((_e7.x + ((_e2.x - 0.5f) * _e14))), _e7.y, _e7.z));
+    return _e21;
 }
 
-fn glint_scramble(cell: vec2<i32>, level: i32) -> u32 {
-    let _e11 = pcg3d(vec3<u32>(bitcast<u32>(cell.x), bitcast<u32>(cell.y), (bitcast<u32>(level) + 101u)));
-    return (_e11.x >> 30u);
-}
+fn filtered_flakes(s_6: Surface, h: vec3<f32>, t: vec3<f32>, bt: vec3<f32>, footprint: vec4<f32>) -> vec3<f32> {
+    var sum: vec3<f32>;
+    var k: i32;
 
-fn glint_offset(s_7: vec2<i32>, level_1: i32) -> vec2<f32> {
-    var offset: vec2<f32>;
-    var scale: f32;
-    var i: i32;
-
-    offset = vec2(0f);
-    scale = 0.5f;
-    i = 0i;
+    let _e4 = material.flake_density;
+    let p_3 = (s_6.uv * _e4);
+    let base_1 = floor(p_3);
+    let px = max(vec2<f32>((abs(footprint.x) + abs(footprint.z)), (abs(footprint.y) + abs(footprint.w))), vec2(0.000001f));
+    let half_px = (0.5f * px);
+    let width = max(px.x, px.y);
+    let pixel_area = (px.x * px.y);
+    let _e36 = material.flake_size;
+    let radius = (0.5f * _e36);
+    let half_side = vec2(((0.5f * sqrt(3.1415927f)) * radius));
+    sum = vec3(0f);
+    k = 0i;
     loop {
-        let _e7 = i;
-        if (_e7 < 12i) {
+        let _e49 = k;
+        if (_e49 < 9i) {
         } else {
             break;
         }
-        let _e13 = i;
-        let j = ((level_1 + 1i) + _e13);
-        if (j > 12i) {
-            break;
-        }
-        let _e19 = i;
-        let _e24 = i;
-        let below = vec2<i32>((s_7.x >> u32(_e19)), (s_7.y >> u32(_e24)));
-        let ancestor = vec2<i32>((below.x >> 1u), (below.y >> 1u));
-        let q = (u32((below.x & 1i)) | (u32((below.y & 1i)) << 1u));
-        let _e46 = glint_scramble(ancestor, j);
-        let d_4 = (q ^ _e46);
-        let _e55 = scale;
-        let _e57 = offset;
-        offset = (_e57 + (vec2<f32>(f32((d_4 & 1u)), f32((d_4 >> 1u))) * _e55));
-        let _e60 = scale;
-        scale = (_e60 * 0.5f);
+        let _e52 = k;
+        let _e60 = k;
+        let cell_3 = (base_1 + vec2<f32>(f32(((_e52 - ((_e52 / 3i) * 3i)) - 1i)), f32(((_e60 / 3i) - 1i))));
+        let _e69 = cell_random(cell_3, 3u);
+        let _e80 = material.flake_size;
+        let centre = ((cell_3 + vec2(0.5f)) + ((_e69.yz - vec2(0.5f)) * (1f - _e80)));
+        let o = max((min((centre + half_side), (p_3 + half_px)) - max((centre - half_side), (p_3 - half_px))), vec2(0f));
+        let boxed = ((o.x * o.y) / pixel_area);
+        let disc = saturate((((radius - length((p_3 - centre))) / width) + 0.5f));
+        let share = mix(disc, boxed, saturate(((width / radius) - 0.5f)));
+        let _e114 = material.flake_coverage;
+        let present_1 = select(0f, share, (_e69.x < _e114));
+        let _e118 = cell_random(cell_3, 5u);
+        let _e127 = material.flake_spread;
+        let tilt_1 = (((_e118.xy * 2f) - vec2(1f)) * _e127);
+        let flake_normal = normalize(((s_6.normal + (t * tilt_1.x)) + (bt * tilt_1.y)));
+        let _e145 = material.flake_roughness;
+        let _e146 = ggx_term(saturate(dot(flake_normal, h)), _e145);
+        let _e148 = jittered_color(cell_3);
+        let _e150 = sum;
+        sum = (_e150 + ((present_1 * _e146) * _e148));
         continuing {
-            let _e62 = i;
-            i = (_e62 + 1i);
+            let _e152 = k;
+            k = (_e152 + 1i);
         }
     }
-    let _e65 = offset;
-    let _e66 = scale;
-    return (_e65 + vec2(_e66));
+    let _e155 = sum;
+    return _e155;
 }
 
-fn glint_facet_cell(s_8: vec2<i32>, c: vec2<i32>, level_2: i32) -> vec2<i32> {
-    var cell_1: vec2<i32>;
-    var i_1: i32;
-
-    cell_1 = s_8;
-    i_1 = 0i;
-    loop {
-        let _e4 = i_1;
-        if (_e4 < 12i) {
-        } else {
-            break;
-        }
-        let _e8 = i_1;
-        let j_1 = (level_2 - _e8);
-        if (j_1 <= 0i) {
-            break;
-        }
-        let _e12 = i_1;
-        let bit = u32(_e12);
-        let digit = (u32(((c.x >> bit) & 1i)) | (u32(((c.y >> bit) & 1i)) << 1u));
-        let _e29 = cell_1;
-        let _e30 = glint_scramble(_e29, j_1);
-        let q_1 = (digit ^ _e30);
-        let _e32 = cell_1;
-        cell_1 = ((_e32 * 2i) + vec2<i32>(i32((q_1 & 1u)), i32((q_1 >> 1u))));
-        continuing {
-            let _e43 = i_1;
-            i_1 = (_e43 + 1i);
-        }
-    }
-    let _e46 = cell_1;
-    return _e46;
-}
-
-fn cell_random(cell_2: vec2<f32>, stream: u32) -> vec3<f32> {
-    let c_1 = vec2<i32>(i32(cell_2.x), i32(cell_2.y));
-    let _e13 = pcg3d(vec3<u32>(bitcast<u32>(c_1.x), bitcast<u32>(c_1.y), stream));
-    return (vec3<f32>((_e13 >> vec3(8u))) * (1f / 16777216f));
-}
-
-fn gauss2_(d: vec2<f32>, var_: f32) -> f32 {
-    return (exp((-(dot(d, d)) / (2f * var_))) / ((2f * 3.1415927f) * var_));
-}
-
-fn glinty_ndf(h: vec3<f32>, uv: vec2<f32>, footprint: vec4<f32>, spread: f32, density: f32, filter_size: f32, roughness_2: f32) -> f32 {
-    var sum: f32;
-    var m_1: i32;
-    var evaluated: f32;
-    var is: i32;
-    var ia: i32;
-
-    let a_1 = max(spread, 0.05f);
-    let hemi = vec3<f32>((h.x / a_1), (h.y / a_1), max(h.z, 0.0001f));
-    let hn = normalize(hemi);
-    let xa = (((0.5f * hn.xy) / vec2(sqrt((1f + hn.z)))) + vec2(0.5f));
-    let hemi2_ = dot(hemi, hemi);
-    let jac = (1f / (((a_1 * a_1) * hemi2_) * hemi2_));
-    let res = sqrt(pow(10f, density));
-    let j0_ = (footprint.xy * filter_size);
-    let j1_ = (footprint.zw * filter_size);
-    let lod = clamp(log2(max(max(length((res * j0_)), length((res * j1_))), 0.000001f)), 0f, f32((12i - 1i)));
-    let var_s_uv = ((max(dot(j0_, j0_), dot(j1_, j1_)) * 0.25f) + 0.000000000001f);
-    let var_a = max((((jac * roughness_2) * roughness_2) * 0.25f), 0.00000001f);
-    let sd = sqrt(var_a);
-    let _e78 = gauss_mass(xa.x, sd, 0f, 1f);
-    let _e82 = gauss_mass(xa.y, sd, 0f, 1f);
-    let inside = (_e78 * _e82);
-    sum = 0f;
-    m_1 = 0i;
-    loop {
-        let _e88 = m_1;
-        if (_e88 < 2i) {
-        } else {
-            break;
-        }
-        let _e92 = m_1;
-        let level_3 = (floor(lod) + f32(_e92));
-        let w = (1f - abs((lod - level_3)));
-        let li = i32(level_3);
-        let res_s = (res * exp2(-(level_3)));
-        let res_a = exp2(level_3);
-        let ca = floor(((xa * res_a) - vec2(0.5f)));
-        let cs = floor(((uv * res_s) - vec2(0.5f)));
-        evaluated = 0f;
-        is = 0i;
-        loop {
-            let _e119 = is;
-            if (_e119 < 4i) {
-            } else {
-                break;
-            }
-            let _e122 = is;
-            let _e126 = is;
-            let cell_s = vec2<i32>((cs + vec2<f32>(f32((_e122 % 2i)), f32((_e126 / 2i)))));
-            let _e133 = glint_offset(cell_s, li);
-            ia = 0i;
-            loop {
-                let _e136 = ia;
-                if (_e136 < 4i) {
-                } else {
-                    break;
-                }
-                let _e139 = ia;
-                let _e143 = ia;
-                let cell_a = (ca + vec2<f32>(f32((_e139 % 2i)), f32((_e143 / 2i))));
-                if ((((cell_a.x >= 0f) && (cell_a.y >= 0f)) && (cell_a.x < res_a)) && (cell_a.y < res_a)) {
-                    let _e163 = glint_facet_cell(cell_s, vec2<i32>(cell_a), li);
-                    let f = vec2<f32>(_e163);
-                    let _e166 = cell_random(f, 11u);
-                    let gs = ((f + _e166.xy) / vec2(res));
-                    let ga = ((cell_a + _e133) / vec2(res_a));
-                    let _e175 = gauss2_((xa - ga), var_a);
-                    let _e181 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                    let _e185 = evaluated;
-                    evaluated = (_e185 + ((_e175 * _e181) / (res_a * res_a)));
-                }
-                continuing {
-                    let _e187 = ia;
-                    ia = (_e187 + 1i);
-                }
-            }
-            continuing {
-                let _e190 = is;
-                is = (_e190 + 1i);
-            }
-        }
-        let lo = max((ca / vec2(res_a)), vec2(0f));
-        let hi = max(min(((ca + vec2(2f)) / vec2(res_a)), vec2(1f)), lo);
-        let _e210 = gauss_mass(xa.x, sd, lo.x, hi.x);
-        let _e214 = gauss_mass(xa.y, sd, lo.y, hi.y);
-        let window = (_e210 * _e214);
-        let _e216 = evaluated;
-        let _e222 = sum;
-        sum = (_e222 + (w * (_e216 + max((inside - window), 0f))));
-        continuing {
-            let _e224 = m_1;
-            m_1 = (_e224 + 1i);
-        }
-    }
-    let _e227 = sum;
-    return ((_e227 * jac) / 3.1415927f);
-}
-
-fn lighting(s_9: Surface, b_4: Brdf, l_1: Light) -> vec3<f32> {
-    var d_1: f32;
+fn lighting(s_7: Surface, b_3: Brdf, l_1: Light) -> vec3<f32> {
+    var d: f32;
     var color: vec3<f32>;
 
-    let nl_3 = saturate(dot(s_9.normal, l_1.direction));
-    let _e11 = safe_normalize((l_1.direction + s_9.view));
+    let nl_3 = saturate(dot(s_7.normal, l_1.direction));
+    let _e11 = safe_normalize((l_1.direction + s_7.view));
     let lh_3 = saturate(dot(l_1.direction, _e11));
-    let _e20 = surface_tangent(s_9, vec2<f32>(1f, 0f));
-    let bt = cross(s_9.normal, _e20);
+    let _e20 = surface_tangent(s_7, vec2<f32>(1f, 0f));
+    let bt_1 = cross(s_7.normal, _e20);
     let _e26 = material.flake_f0_;
     let _e30 = material.flake_f0_;
     let _e34 = pow5_((1f - lh_3));
-    let f_1 = (_e26 + ((1f - _e30) * _e34));
+    let f = (_e26 + ((1f - _e30) * _e34));
     let _e41 = material.flake_roughness;
-    let _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
-    let duv_dx = dpdx(s_9.uv);
-    let duv_dy = dpdy(s_9.uv);
-    d_1 = 0f;
+    let _e42 = smith_joint_ggx_visibility(nl_3, b_3.nv, _e41);
+    let duv_dx = dpdx(s_7.uv);
+    let duv_dy = dpdy(s_7.uv);
+    d = 0f;
     let _e54 = material.flake_color;
     color = _e54.xyz;
-    let ht = vec3<f32>(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_9.normal));
-    let _e67 = material.flake_spread;
-    let _e70 = material.glint_density;
-    let _e73 = material.filter_size;
-    let _e76 = material.flake_roughness;
-    let _e77 = glinty_ndf(ht, s_9.uv, vec4<f32>(duv_dx, duv_dy), _e67, _e70, _e73, _e76);
-    d_1 = _e77;
-    let _e83 = material.flake_intensity;
-    let _e85 = color;
-    let _e87 = d_1;
-    return ((((((((s_9.custom.w * _e83) * _e85) * _e87) * _e42) * f_1) * 3.1415927f) * nl_3) * l_1.color);
+    let _e61 = material.flake_density;
+    let cells_per_pixel = (max(length(duv_dx), length(duv_dy)) * _e61);
+    let _e65 = material.flake_coverage;
+    let _e72 = material.flake_size;
+    let _e76 = material.flake_size;
+    let area = ((((_e65 * 3.1415927f) * 0.25f) * _e72) * _e76);
+    let _e84 = material.flake_spread;
+    let _e87 = material.flake_spread;
+    let _e91 = material.flake_roughness;
+    let _e93 = ggx_term(saturate(dot(s_7.normal, _e11)), max((_e84 * _e87), _e91));
+    let mean = (area * _e93);
+    let _e97 = material.flake_filter;
+    if (_e97 > 0f) {
+        let _e104 = material.flake_density;
+        let _e106 = filtered_flakes(s_7, _e11, _e20, bt_1, (vec4<f32>(duv_dx, duv_dy) * _e104));
+        let resolved = saturate((3f - cells_per_pixel));
+        let _e115 = material.flake_intensity;
+        let _e117 = color;
+        return (((((((s_7.custom.w * _e115) * mix((_e117 * mean), _e106, vec3(resolved))) * _e42) * f) * 3.1415927f) * nl_3) * l_1.color);
+    }
+    let flake_normal_1 = normalize(((s_7.normal + (_e20 * s_7.custom.x)) + (bt_1 * s_7.custom.y)));
+    let _e147 = material.flake_roughness;
+    let _e148 = ggx_term(saturate(dot(flake_normal_1, _e11)), _e147);
+    let sharp = (_e148 * s_7.custom.z);
+    let resolved_1 = saturate((1.5f - (2f * cells_per_pixel)));
+    d = mix(mean, sharp, resolved_1);
+    let _e163 = material.flake_density;
+    let _e166 = jittered_color(floor((s_7.uv * _e163)));
+    color = _e166;
+    let _e172 = material.flake_intensity;
+    let _e174 = color;
+    let _e176 = d;
+    return ((((((((s_7.custom.w * _e172) * _e174) * _e176) * _e42) * f) * 3.1415927f) * nl_3) * l_1.color);
 }
 
-fn direct(s_10: Surface, b_5: Brdf, l_2: Light) -> vec3<f32> {
-    let _e5 = safe_normalize((l_2.direction + s_10.view));
-    let nl_4 = saturate(dot(s_10.normal, l_2.direction));
+fn direct(s_8: Surface, b_4: Brdf, l_2: Light) -> vec3<f32> {
+    let _e5 = safe_normalize((l_2.direction + s_8.view));
+    let nl_4 = saturate(dot(s_8.normal, l_2.direction));
     let lh_4 = saturate(dot(l_2.direction, _e5));
-    let _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
+    let _e20 = disney_diffuse(b_4.nv, nl_4, lh_4, b_4.perceptual_roughness);
     let diffuse_term = (_e20 * nl_4);
-    let _e31 = specular(s_10, b_5, l_2);
-    let _e36 = lighting(s_10, b_5, l_2);
-    return ((((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
+    let _e31 = specular(s_8, b_4, l_2);
+    let _e36 = lighting(s_8, b_4, l_2);
+    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
 fn point_attenuation(dist: f32, range: f32) -> f32 {
-    let x_2 = (dist / max(range, 0.0001f));
-    let w_1 = saturate((1f - (((x_2 * x_2) * x_2) * x_2)));
-    return ((w_1 * w_1) / ((dist * dist) + 1f));
+    let x_1 = (dist / max(range, 0.0001f));
+    let w = saturate((1f - (((x_1 * x_1) * x_1) * x_1)));
+    return ((w * w) / ((dist * dist) + 1f));
 }
 
 fn shade_sh9_(n_2: vec3<f32>) -> vec3<f32> {
@@ -674,9 +583,9 @@ fn shade_sh9_(n_2: vec3<f32>) -> vec3<f32> {
     return max(((linear + quadratic) + (_e55.xyz * vc)), vec3(0f));
 }
 
-fn equirect_uv(d_2: vec3<f32>) -> vec2<f32> {
-    let u = ((atan2(d_2.x, -(d_2.z)) / (2f * 3.1415927f)) + 0.5f);
-    let v_4 = (acos(clamp(d_2.y, -(1f), 1f)) / 3.1415927f);
+fn equirect_uv(d_1: vec3<f32>) -> vec2<f32> {
+    let u = ((atan2(d_1.x, -(d_1.z)) / (2f * 3.1415927f)) + 0.5f);
+    let v_4 = (acos(clamp(d_1.y, -(1f), 1f)) / 3.1415927f);
     return vec2<f32>(u, v_4);
 }
 
@@ -695,67 +604,67 @@ fn fresnel_lerp(f0_1: vec3<f32>, f90_: vec3<f32>, cos_theta_1: f32) -> vec3<f32>
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-fn ambient_fresnel(s_11: Surface, b_6: Brdf, grazing: f32) -> vec3<f32> {
-    let _e6 = fresnel_lerp(b_6.specular_color, vec3(grazing), b_6.nv);
+fn ambient_fresnel(s_9: Surface, b_5: Brdf, grazing: f32) -> vec3<f32> {
+    let _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
     return _e6;
 }
 
-fn indirect(s_12: Surface, b_7: Brdf) -> vec3<f32> {
+fn indirect(s_10: Surface, b_6: Brdf) -> vec3<f32> {
     let _e2 = frame.ambient;
-    let _e5 = shade_sh9_(s_12.normal);
-    let gi_diffuse = ((_e2 + _e5) * s_12.occlusion);
-    let r_1 = reflect(-(s_12.view), s_12.normal);
-    let _e18 = environment_radiance(r_1, b_7.perceptual_roughness);
-    let gi_specular = (_e18 * s_12.occlusion);
-    let surface_reduction = (1f / ((b_7.roughness * b_7.roughness) + 1f));
-    let grazing_1 = saturate((s_12.smoothness + (1f - b_7.one_minus_reflectivity)));
-    let _e45 = ambient_fresnel(s_12, b_7, grazing_1);
-    return ((b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
+    let _e5 = shade_sh9_(s_10.normal);
+    let gi_diffuse = ((_e2 + _e5) * s_10.occlusion);
+    let r_1 = reflect(-(s_10.view), s_10.normal);
+    let _e18 = environment_radiance(r_1, b_6.perceptual_roughness);
+    let gi_specular = (_e18 * s_10.occlusion);
+    let surface_reduction = (1f / ((b_6.roughness * b_6.roughness) + 1f));
+    let grazing_1 = saturate((s_10.smoothness + (1f - b_6.one_minus_reflectivity)));
+    let _e45 = ambient_fresnel(s_10, b_6, grazing_1);
+    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
-fn shade(s_13: Surface) -> vec4<f32> {
+fn shade(s_11: Surface) -> vec4<f32> {
     var color_1: vec3<f32>;
-    var i_2: i32;
+    var i: i32;
     var alpha: f32;
 
-    let _e1 = brdf_terms(s_13);
+    let _e1 = brdf_terms(s_11);
     let _e6 = frame.main_light_direction;
     let _e9 = frame.main_light_color;
-    let _e11 = direct(s_13, _e1, Light(_e6, _e9));
+    let _e11 = direct(s_11, _e1, Light(_e6, _e9));
     color_1 = _e11;
-    i_2 = 0i;
+    i = 0i;
     loop {
-        let _e14 = i_2;
+        let _e14 = i;
         if (_e14 < 4i) {
         } else {
             break;
         }
-        let _e17 = i_2;
+        let _e17 = i;
         let _e21 = frame.point_light_count;
         if (u32(_e17) < _e21) {
-            let _e25 = i_2;
+            let _e25 = i;
             let _e28 = frame.point_lights[_e25].position;
-            let to_light = (_e28 - s_13.position);
+            let to_light = (_e28 - s_11.position);
             let dist_1 = length(to_light);
-            let _e35 = i_2;
+            let _e35 = i;
             let _e38 = frame.point_lights[_e35].range;
             let _e39 = point_attenuation(dist_1, _e38);
-            let _e47 = i_2;
+            let _e47 = i;
             let _e50 = frame.point_lights[_e47].color;
-            let _e53 = direct(s_13, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
+            let _e53 = direct(s_11, _e1, Light((to_light / vec3(max(dist_1, 0.0001f))), (_e50 * _e39)));
             let _e54 = color_1;
             color_1 = (_e54 + _e53);
         }
         continuing {
-            let _e56 = i_2;
-            i_2 = (_e56 + 1i);
+            let _e56 = i;
+            i = (_e56 + 1i);
         }
     }
-    let _e60 = indirect(s_13, _e1);
+    let _e60 = indirect(s_11, _e1);
     let _e61 = color_1;
     color_1 = (_e61 + _e60);
     let _e65 = color_1;
-    color_1 = (_e65 + s_13.emission);
+    color_1 = (_e65 + s_11.emission);
     alpha = 1f;
     let _e69 = color_1;
     let _e70 = alpha;
@@ -763,27 +672,27 @@ fn shade(s_13: Surface) -> vec4<f32> {
 }
 
 fn fragment_main(input_4: Varyings) -> vec4<f32> {
-    var s_14: Surface;
+    var s_12: Surface;
     var kernel_1: f32;
 
     let _e2 = standard_surface(input_4);
-    s_14 = _e2;
+    s_12 = _e2;
     kernel_1 = 0f;
     let _e7 = material.specular_aa;
     if (_e7 > 0f) {
-        let _e11 = s_14.normal;
+        let _e11 = s_12.normal;
         let _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface((&s_14));
+    surface((&s_12));
     let _e13 = kernel_1;
     if (_e13 > 0f) {
-        let _e18 = s_14.smoothness;
+        let _e18 = s_12.smoothness;
         let _e19 = kernel_1;
         let _e20 = widened_smoothness(_e18, _e19);
-        s_14.smoothness = _e20;
+        s_12.smoothness = _e20;
     }
-    let _e21 = s_14;
+    let _e21 = s_12;
     let _e22 = shade(_e21);
     let _e25 = frame.debug_output;
     if (_e25 == 1u) {
@@ -791,12 +700,12 @@ fn fragment_main(input_4: Varyings) -> vec4<f32> {
     }
     let _e34 = frame.debug_output;
     if (_e34 == 2u) {
-        let _e38 = s_14.albedo;
+        let _e38 = s_12.albedo;
         return vec4<f32>(_e38, 1f);
     }
     let _e43 = frame.debug_output;
     if (_e43 == 3u) {
-        let _e47 = s_14.normal;
+        let _e47 = s_12.normal;
         return vec4<f32>(((_e47 * 0.5f) + vec3(0.5f)), 1f);
     }
     return _e22;

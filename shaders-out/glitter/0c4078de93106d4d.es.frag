@@ -1,4 +1,8 @@
-#version 450 core
+#version 300 es
+
+precision highp float;
+precision highp int;
+
 struct DrawUniforms {
     mat4x4 model;
     mat4x4 normal_matrix;
@@ -117,24 +121,22 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140, binding = 0) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
+layout(std140) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
 
-layout(std140, binding = 1) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
+layout(std140) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
 
-layout(binding = 1) uniform sampler2D _group_1_binding_1_fs;
+uniform highp sampler2D _group_1_binding_1_fs;
 
-layout(binding = 4) uniform sampler2D _group_1_binding_7_fs;
+uniform highp sampler2D _group_1_binding_7_fs;
 
-layout(binding = 9) uniform sampler2D _group_1_binding_17_fs;
+uniform highp sampler2D _group_0_binding_1_fs;
 
-layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
-
-layout(location = 0) smooth in vec3 _vs2fs_location0;
-layout(location = 1) smooth in vec3 _vs2fs_location1;
-layout(location = 2) smooth in vec4 _vs2fs_location2;
-layout(location = 3) smooth in vec2 _vs2fs_location3;
-layout(location = 4) smooth in vec2 _vs2fs_location4;
-layout(location = 5) smooth in float _vs2fs_location5;
+smooth in vec3 _vs2fs_location0;
+smooth in vec3 _vs2fs_location1;
+smooth in vec4 _vs2fs_location2;
+smooth in vec2 _vs2fs_location3;
+smooth in vec2 _vs2fs_location4;
+smooth in float _vs2fs_location5;
 layout(location = 0) out vec4 _fs2p_location0;
 
 void vertex(inout Vertex v) {
@@ -253,27 +255,24 @@ vec3 cell_random(vec2 cell, uint stream) {
 void surface(inout Surface s_1) {
     float mask = 0.0;
     mask = 1.0;
-    vec2 _e6 = s_1.uv;
-    vec4 _e7 = texture(_group_1_binding_17_fs, vec2(_e6));
-    mask = _e7.x;
-    float _e14 = mask;
-    s_1.custom = vec4(0.0, 0.0, 0.0, _e14);
-    vec2 _e18 = s_1.uv;
-    float _e21 = _group_1_binding_0_fs.flake_density;
-    vec2 p = (_e18 * _e21);
+    float _e7 = mask;
+    s_1.custom = vec4(0.0, 0.0, 0.0, _e7);
+    vec2 _e11 = s_1.uv;
+    float _e14 = _group_1_binding_0_fs.flake_density;
+    vec2 p = (_e11 * _e14);
     vec2 cell_2 = floor(p);
-    vec3 _e25 = cell_random(cell_2, 3u);
-    float _e35 = _group_1_binding_0_fs.flake_size;
-    vec2 center = (vec2(0.5) + ((_e25.yz - vec2(0.5)) * (1.0 - _e35)));
-    float _e45 = _group_1_binding_0_fs.flake_size;
-    bool inside = (length((fract(p) - center)) < (0.5 * _e45));
-    float _e53 = _group_1_binding_0_fs.flake_coverage;
-    float present = (((_e25.x < _e53) && inside) ? 1.0 : 0.0);
-    vec3 _e58 = cell_random(cell_2, 5u);
-    float _e67 = _group_1_binding_0_fs.flake_spread;
-    vec2 tilt = (((_e58.xy * 2.0) - vec2(1.0)) * _e67);
-    float _e71 = mask;
-    s_1.custom = vec4(tilt, present, _e71);
+    vec3 _e18 = cell_random(cell_2, 3u);
+    float _e28 = _group_1_binding_0_fs.flake_size;
+    vec2 center = (vec2(0.5) + ((_e18.yz - vec2(0.5)) * (1.0 - _e28)));
+    float _e38 = _group_1_binding_0_fs.flake_size;
+    bool inside = (length((fract(p) - center)) < (0.5 * _e38));
+    float _e46 = _group_1_binding_0_fs.flake_coverage;
+    float present = (((_e18.x < _e46) && inside) ? 1.0 : 0.0);
+    vec3 _e51 = cell_random(cell_2, 5u);
+    float _e60 = _group_1_binding_0_fs.flake_spread;
+    vec2 tilt = (((_e51.xy * 2.0) - vec2(1.0)) * _e60);
+    float _e64 = mask;
+    s_1.custom = vec4(tilt, present, _e64);
     return;
 }
 
@@ -402,8 +401,8 @@ vec3 filtered_flakes(Surface s_6, vec3 h, vec3 t, vec3 bt, vec4 footprint) {
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e150 = k;
-            k = (_e150 + 1);
+            int _e152 = k;
+            k = (_e152 + 1);
         }
         loop_init = false;
         int _e49 = k;
@@ -412,29 +411,29 @@ vec3 filtered_flakes(Surface s_6, vec3 h, vec3 t, vec3 bt, vec4 footprint) {
             break;
         }
         int _e52 = k;
-        int _e58 = k;
-        vec2 cell_3 = (base_1 + vec2(float(((_e52 % 3) - 1)), float(((_e58 / 3) - 1))));
-        vec3 _e67 = cell_random(cell_3, 3u);
-        float _e78 = _group_1_binding_0_fs.flake_size;
-        vec2 centre = ((cell_3 + vec2(0.5)) + ((_e67.yz - vec2(0.5)) * (1.0 - _e78)));
+        int _e60 = k;
+        vec2 cell_3 = (base_1 + vec2(float(((_e52 - ((_e52 / 3) * 3)) - 1)), float(((_e60 / 3) - 1))));
+        vec3 _e69 = cell_random(cell_3, 3u);
+        float _e80 = _group_1_binding_0_fs.flake_size;
+        vec2 centre = ((cell_3 + vec2(0.5)) + ((_e69.yz - vec2(0.5)) * (1.0 - _e80)));
         vec2 o = max((min((centre + half_side), (p_3 + half_px)) - max((centre - half_side), (p_3 - half_px))), vec2(0.0));
         float boxed = ((o.x * o.y) / pixel_area);
         float disc = clamp((((radius - length((p_3 - centre))) / width) + 0.5), 0.0, 1.0);
         float share = mix(disc, boxed, clamp(((width / radius) - 0.5), 0.0, 1.0));
-        float _e112 = _group_1_binding_0_fs.flake_coverage;
-        float present_1 = ((_e67.x < _e112) ? share : 0.0);
-        vec3 _e116 = cell_random(cell_3, 5u);
-        float _e125 = _group_1_binding_0_fs.flake_spread;
-        vec2 tilt_1 = (((_e116.xy * 2.0) - vec2(1.0)) * _e125);
+        float _e114 = _group_1_binding_0_fs.flake_coverage;
+        float present_1 = ((_e69.x < _e114) ? share : 0.0);
+        vec3 _e118 = cell_random(cell_3, 5u);
+        float _e127 = _group_1_binding_0_fs.flake_spread;
+        vec2 tilt_1 = (((_e118.xy * 2.0) - vec2(1.0)) * _e127);
         vec3 flake_normal = normalize(((s_6.normal + (t * tilt_1.x)) + (bt * tilt_1.y)));
-        float _e143 = _group_1_binding_0_fs.flake_roughness;
-        float _e144 = ggx_term(clamp(dot(flake_normal, h), 0.0, 1.0), _e143);
-        vec3 _e146 = jittered_color(cell_3);
-        vec3 _e148 = sum;
-        sum = (_e148 + ((present_1 * _e144) * _e146));
+        float _e145 = _group_1_binding_0_fs.flake_roughness;
+        float _e146 = ggx_term(clamp(dot(flake_normal, h), 0.0, 1.0), _e145);
+        vec3 _e148 = jittered_color(cell_3);
+        vec3 _e150 = sum;
+        sum = (_e150 + ((present_1 * _e146) * _e148));
     }
-    vec3 _e153 = sum;
-    return _e153;
+    vec3 _e155 = sum;
+    return _e155;
 }
 
 vec3 lighting(Surface s_7, Brdf b_3, Light l_1) {

@@ -283,84 +283,13 @@ float specular_aa_kernel(
     return metal::min((2.0 * _e7) * (metal::dot(du, du) + metal::dot(dv, dv)), _e15);
 }
 
-metal::uint3 pcg3d(
-    metal::uint3 seed
-) {
-    metal::uint3 v_2 = {};
-    v_2 = (seed * 1664525u) + metal::uint3(1013904223u);
-    uint _e9 = v_2.y;
-    uint _e11 = v_2.z;
-    uint _e13 = v_2.x;
-    v_2.x = _e13 + (_e9 * _e11);
-    uint _e17 = v_2.z;
-    uint _e19 = v_2.x;
-    uint _e21 = v_2.y;
-    v_2.y = _e21 + (_e17 * _e19);
-    uint _e25 = v_2.x;
-    uint _e27 = v_2.y;
-    uint _e29 = v_2.z;
-    v_2.z = _e29 + (_e25 * _e27);
-    metal::uint3 _e31 = v_2;
-    metal::uint3 _e32 = v_2;
-    v_2 = _e31 ^ (_e32 >> metal::uint3(16u));
-    uint _e39 = v_2.y;
-    uint _e41 = v_2.z;
-    uint _e43 = v_2.x;
-    v_2.x = _e43 + (_e39 * _e41);
-    uint _e47 = v_2.z;
-    uint _e49 = v_2.x;
-    uint _e51 = v_2.y;
-    v_2.y = _e51 + (_e47 * _e49);
-    uint _e55 = v_2.x;
-    uint _e57 = v_2.y;
-    uint _e59 = v_2.z;
-    v_2.z = _e59 + (_e55 * _e57);
-    metal::uint3 _e61 = v_2;
-    return _e61;
-}
-
-int naga_f2i32(float value) {
-    return static_cast<int>(metal::clamp(value, -2147483600.0, 2147483500.0));
-}
-
-metal::float3 cell_random(
-    metal::float2 cell,
-    uint stream
-) {
-    metal::int2 c_2 = metal::int2(naga_f2i32(cell.x), naga_f2i32(cell.y));
-    metal::uint3 _e13 = pcg3d(metal::uint3(as_type<uint>(c_2.x), as_type<uint>(c_2.y), stream));
-    return static_cast<metal::float3>(_e13 >> metal::uint3(8u)) * (1.0 / 16777216.0);
-}
-
 void surface(
-    thread Surface& s_1,
-    constant MaterialParams& material,
-    metal::texture2d<float, metal::access::sample> glitter_mask,
-    metal::sampler glitter_mask_sampler
+    thread Surface& s_1
 ) {
     float mask = {};
     mask = 1.0;
-    metal::float2 _e6 = s_1.uv;
-    metal::float4 _e7 = glitter_mask.sample(glitter_mask_sampler, _e6);
-    mask = _e7.x;
-    float _e14 = mask;
-    s_1.custom = metal::float4(0.0, 0.0, 0.0, _e14);
-    metal::float2 _e18 = s_1.uv;
-    float _e21 = material.flake_density;
-    metal::float2 p = _e18 * _e21;
-    metal::float2 cell_2 = metal::floor(p);
-    metal::float3 _e25 = cell_random(cell_2, 3u);
-    float _e35 = material.flake_size;
-    metal::float2 center = metal::float2(0.5) + ((_e25.yz - metal::float2(0.5)) * (1.0 - _e35));
-    float _e45 = material.flake_size;
-    bool inside = metal::length(metal::fract(p) - center) < (0.5 * _e45);
-    float _e53 = material.flake_coverage;
-    float present = ((_e25.x < _e53) && inside) ? 1.0 : 0.0;
-    metal::float3 _e58 = cell_random(cell_2, 5u);
-    float _e67 = material.flake_spread;
-    metal::float2 tilt = ((_e58.xy * 2.0) - metal::float2(1.0)) * _e67;
-    float _e71 = mask;
-    s_1.custom = metal::float4(tilt, present, _e71);
+    float _e7 = mask;
+    s_1.custom = metal::float4(0.0, 0.0, 0.0, _e7);
     return;
 }
 
@@ -392,9 +321,9 @@ Brdf brdf_terms(
 }
 
 metal::float3 safe_normalize(
-    metal::float3 v_3
+    metal::float3 v_2
 ) {
-    return v_3 * metal::rsqrt(metal::max(0.001, metal::dot(v_3, v_3)));
+    return v_2 * metal::rsqrt(metal::max(0.001, metal::dot(v_2, v_2)));
 }
 
 float pow5_(
@@ -433,8 +362,8 @@ float ggx_term(
     float roughness_1
 ) {
     float a2_ = roughness_1 * roughness_1;
-    float d_2 = (((nh * a2_) - nh) * nh) + 1.0;
-    return ((1.0 / 3.1415927) * a2_) / ((d_2 * d_2) + 0.0000001);
+    float d_3 = (((nh * a2_) - nh) * nh) + 1.0;
+    return ((1.0 / 3.1415927) * a2_) / ((d_3 * d_3) + 0.0000001);
 }
 
 metal::float3 fresnel_schlick(
@@ -479,194 +408,374 @@ metal::float3 surface_tangent(
     Surface s_5,
     metal::float2 dir
 ) {
-    metal::float3 t_1 = (s_5.tangent * dir.x) + (s_5.bitangent * dir.y);
-    metal::float3 _e18 = safe_normalize(t_1 - (s_5.normal * metal::dot(s_5.normal, t_1)));
+    metal::float3 t = (s_5.tangent * dir.x) + (s_5.bitangent * dir.y);
+    metal::float3 _e18 = safe_normalize(t - (s_5.normal * metal::dot(s_5.normal, t)));
     return _e18;
 }
 
-metal::float3 rgb_to_hsv(
-    metal::float3 c
+float erf_approx(
+    float x_1
 ) {
-    metal::float4 k_1 = metal::float4(0.0, -(1.0) / 3.0, 2.0 / 3.0, -(1.0));
-    metal::float4 p_1 = metal::mix(metal::float4(c.zy, k_1.wz), metal::float4(c.yz, k_1.xy), metal::float4(metal::step(c.z, c.y)));
-    metal::float4 q = metal::mix(metal::float4(p_1.xyw, c.x), metal::float4(c.x, p_1.yzx), metal::float4(metal::step(p_1.x, c.x)));
-    float d_3 = q.x - metal::min(q.w, q.y);
-    return metal::float3(metal::abs(q.z + ((q.w - q.y) / ((6.0 * d_3) + 0.0000000001))), d_3 / (q.x + 0.0000000001), q.x);
+    float t_1 = 1.0 / (1.0 + (0.3275911 * metal::abs(x_1)));
+    float y = 1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * metal::exp(-(x_1) * x_1));
+    return (x_1 >= 0.0) ? y : -(y);
 }
 
-metal::float3 hsv_to_rgb(
-    metal::float3 c_1
+float gauss_mass(
+    float m,
+    float s_6,
+    float a,
+    float b_3
 ) {
-    metal::float3 p_2 = metal::abs((metal::fract(metal::float3(c_1.x) + metal::float3(1.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0) - metal::float3(3.0));
-    return c_1.z * metal::mix(metal::float3(1.0), metal::saturate(p_2 - metal::float3(1.0)), metal::float3(c_1.y));
+    float k = 1.0 / (metal::sqrt(2.0) * s_6);
+    float _e11 = erf_approx((b_3 - m) * k);
+    float _e16 = erf_approx((a - m) * k);
+    return 0.5 * (_e11 - _e16);
 }
 
-metal::float3 jittered_color(
-    metal::float2 cell_1,
-    constant MaterialParams& material
+metal::uint3 pcg3d(
+    metal::uint3 seed
 ) {
-    metal::float3 _e2 = cell_random(cell_1, 7u);
-    metal::float4 _e5 = material.flake_color;
-    metal::float3 _e7 = rgb_to_hsv(_e5.xyz);
-    float _e14 = material.hue_jitter;
-    metal::float3 _e21 = hsv_to_rgb(metal::float3(metal::fract(_e7.x + ((_e2.x - 0.5) * _e14)), _e7.y, _e7.z));
-    return _e21;
+    metal::uint3 v_3 = {};
+    v_3 = (seed * 1664525u) + metal::uint3(1013904223u);
+    uint _e9 = v_3.y;
+    uint _e11 = v_3.z;
+    uint _e13 = v_3.x;
+    v_3.x = _e13 + (_e9 * _e11);
+    uint _e17 = v_3.z;
+    uint _e19 = v_3.x;
+    uint _e21 = v_3.y;
+    v_3.y = _e21 + (_e17 * _e19);
+    uint _e25 = v_3.x;
+    uint _e27 = v_3.y;
+    uint _e29 = v_3.z;
+    v_3.z = _e29 + (_e25 * _e27);
+    metal::uint3 _e31 = v_3;
+    metal::uint3 _e32 = v_3;
+    v_3 = _e31 ^ (_e32 >> metal::uint3(16u));
+    uint _e39 = v_3.y;
+    uint _e41 = v_3.z;
+    uint _e43 = v_3.x;
+    v_3.x = _e43 + (_e39 * _e41);
+    uint _e47 = v_3.z;
+    uint _e49 = v_3.x;
+    uint _e51 = v_3.y;
+    v_3.y = _e51 + (_e47 * _e49);
+    uint _e55 = v_3.x;
+    uint _e57 = v_3.y;
+    uint _e59 = v_3.z;
+    v_3.z = _e59 + (_e55 * _e57);
+    metal::uint3 _e61 = v_3;
+    return _e61;
 }
 
-int naga_mod(int lhs, int rhs) {
-    int divisor = metal::select(rhs, 1, (lhs == (-2147483647 - 1) & rhs == -1) | (rhs == 0));
-    return lhs - (lhs / divisor) * divisor;
-}
-
-int naga_div(int lhs, int rhs) {
-    return lhs / metal::select(rhs, 1, (lhs == (-2147483647 - 1) & rhs == -1) | (rhs == 0));
-}
-
-metal::float3 filtered_flakes(
-    Surface s_6,
-    metal::float3 h,
-    metal::float3 t,
-    metal::float3 bt,
-    metal::float4 footprint,
-    constant MaterialParams& material
+uint glint_scramble(
+    metal::int2 cell,
+    int level
 ) {
-    metal::float3 sum = {};
-    int k = {};
-    float _e4 = material.flake_density;
-    metal::float2 p_3 = s_6.uv * _e4;
-    metal::float2 base_1 = metal::floor(p_3);
-    metal::float2 px = metal::max(metal::float2(metal::abs(footprint.x) + metal::abs(footprint.z), metal::abs(footprint.y) + metal::abs(footprint.w)), metal::float2(0.000001));
-    metal::float2 half_px = 0.5 * px;
-    float width = metal::max(px.x, px.y);
-    float pixel_area = px.x * px.y;
-    float _e36 = material.flake_size;
-    float radius = 0.5 * _e36;
-    metal::float2 half_side = metal::float2((0.5 * metal::sqrt(3.1415927)) * radius);
-    sum = metal::float3(0.0);
-    k = 0;
+    metal::uint3 _e11 = pcg3d(metal::uint3(as_type<uint>(cell.x), as_type<uint>(cell.y), as_type<uint>(level) + 101u));
+    return _e11.x >> 30u;
+}
+
+metal::float2 glint_offset(
+    metal::int2 s_7,
+    int level_1
+) {
+    metal::float2 offset = {};
+    float scale = {};
+    int i = {};
+    offset = metal::float2(0.0);
+    scale = 0.5;
+    i = 0;
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
     while(true) {
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            int _e150 = k;
-            k = as_type<int>(as_type<uint>(_e150) + as_type<uint>(1));
+            int _e62 = i;
+            i = as_type<int>(as_type<uint>(_e62) + as_type<uint>(1));
         }
         loop_init = false;
-        int _e49 = k;
-        if (_e49 < 9) {
+        int _e7 = i;
+        if (_e7 < 12) {
         } else {
             break;
         }
-        int _e52 = k;
-        int _e58 = k;
-        metal::float2 cell_3 = base_1 + metal::float2(static_cast<float>(as_type<int>(as_type<uint>(naga_mod(_e52, 3)) - as_type<uint>(1))), static_cast<float>(as_type<int>(as_type<uint>(naga_div(_e58, 3)) - as_type<uint>(1))));
-        metal::float3 _e67 = cell_random(cell_3, 3u);
-        float _e78 = material.flake_size;
-        metal::float2 centre = (cell_3 + metal::float2(0.5)) + ((_e67.yz - metal::float2(0.5)) * (1.0 - _e78));
-        metal::float2 o = metal::max(metal::min(centre + half_side, p_3 + half_px) - metal::max(centre - half_side, p_3 - half_px), metal::float2(0.0));
-        float boxed = (o.x * o.y) / pixel_area;
-        float disc = metal::saturate(((radius - metal::length(p_3 - centre)) / width) + 0.5);
-        float share = metal::mix(disc, boxed, metal::saturate((width / radius) - 0.5));
-        float _e112 = material.flake_coverage;
-        float present_1 = (_e67.x < _e112) ? share : 0.0;
-        metal::float3 _e116 = cell_random(cell_3, 5u);
-        float _e125 = material.flake_spread;
-        metal::float2 tilt_1 = ((_e116.xy * 2.0) - metal::float2(1.0)) * _e125;
-        metal::float3 flake_normal = metal::normalize((s_6.normal + (t * tilt_1.x)) + (bt * tilt_1.y));
-        float _e143 = material.flake_roughness;
-        float _e144 = ggx_term(metal::saturate(metal::dot(flake_normal, h)), _e143);
-        metal::float3 _e146 = jittered_color(cell_3, material);
-        metal::float3 _e148 = sum;
-        sum = _e148 + ((present_1 * _e144) * _e146);
+        int _e13 = i;
+        int j = as_type<int>(as_type<uint>(as_type<int>(as_type<uint>(level_1) + as_type<uint>(1))) + as_type<uint>(_e13));
+        if (j > 12) {
+            break;
+        }
+        int _e19 = i;
+        int _e24 = i;
+        metal::int2 below = metal::int2(s_7.x >> static_cast<uint>(_e19), s_7.y >> static_cast<uint>(_e24));
+        metal::int2 ancestor = metal::int2(below.x >> 1u, below.y >> 1u);
+        uint q = static_cast<uint>(below.x & 1) | (static_cast<uint>(below.y & 1) << 1u);
+        uint _e46 = glint_scramble(ancestor, j);
+        uint d_4 = q ^ _e46;
+        float _e55 = scale;
+        metal::float2 _e57 = offset;
+        offset = _e57 + (metal::float2(static_cast<float>(d_4 & 1u), static_cast<float>(d_4 >> 1u)) * _e55);
+        float _e60 = scale;
+        scale = _e60 * 0.5;
     }
-    metal::float3 _e153 = sum;
-    return _e153;
+    metal::float2 _e65 = offset;
+    float _e66 = scale;
+    return _e65 + metal::float2(_e66);
+}
+
+metal::int2 glint_facet_cell(
+    metal::int2 s_8,
+    metal::int2 c,
+    int level_2
+) {
+    metal::int2 cell_1 = {};
+    int i_1 = {};
+    cell_1 = s_8;
+    i_1 = 0;
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            int _e43 = i_1;
+            i_1 = as_type<int>(as_type<uint>(_e43) + as_type<uint>(1));
+        }
+        loop_init_1 = false;
+        int _e4 = i_1;
+        if (_e4 < 12) {
+        } else {
+            break;
+        }
+        int _e8 = i_1;
+        int j_1 = as_type<int>(as_type<uint>(level_2) - as_type<uint>(_e8));
+        if (j_1 <= 0) {
+            break;
+        }
+        int _e12 = i_1;
+        uint bit = static_cast<uint>(_e12);
+        uint digit = static_cast<uint>((c.x >> bit) & 1) | (static_cast<uint>((c.y >> bit) & 1) << 1u);
+        metal::int2 _e29 = cell_1;
+        uint _e30 = glint_scramble(_e29, j_1);
+        uint q_1 = digit ^ _e30;
+        metal::int2 _e32 = cell_1;
+        cell_1 = as_type<metal::int2>(as_type<metal::uint2>(as_type<metal::int2>(as_type<metal::uint2>(_e32) * as_type<uint>(2))) + as_type<metal::uint2>(metal::int2(static_cast<int>(q_1 & 1u), static_cast<int>(q_1 >> 1u))));
+    }
+    metal::int2 _e46 = cell_1;
+    return _e46;
+}
+
+int naga_f2i32(float value) {
+    return static_cast<int>(metal::clamp(value, -2147483600.0, 2147483500.0));
+}
+
+metal::float3 cell_random(
+    metal::float2 cell_2,
+    uint stream
+) {
+    metal::int2 c_1 = metal::int2(naga_f2i32(cell_2.x), naga_f2i32(cell_2.y));
+    metal::uint3 _e13 = pcg3d(metal::uint3(as_type<uint>(c_1.x), as_type<uint>(c_1.y), stream));
+    return static_cast<metal::float3>(_e13 >> metal::uint3(8u)) * (1.0 / 16777216.0);
+}
+
+float gauss2_(
+    metal::float2 d,
+    float var
+) {
+    return metal::exp(-(metal::dot(d, d)) / (2.0 * var)) / ((2.0 * 3.1415927) * var);
+}
+
+int naga_div(int lhs, int rhs) {
+    return lhs / metal::select(rhs, 1, (lhs == (-2147483647 - 1) & rhs == -1) | (rhs == 0));
+}
+
+metal::int2 naga_f2i32(metal::float2 value) {
+    return static_cast<metal::int2>(metal::clamp(value, -2147483600.0, 2147483500.0));
+}
+
+float glinty_ndf(
+    metal::float3 h,
+    metal::float2 uv,
+    metal::float4 footprint,
+    float spread,
+    float density,
+    float filter_size,
+    float roughness_2
+) {
+    float sum = {};
+    int m_1 = {};
+    float evaluated = {};
+    int is = {};
+    int ia = {};
+    float a_1 = metal::max(spread, 0.05);
+    metal::float3 hemi = metal::float3(h.x / a_1, h.y / a_1, metal::max(h.z, 0.0001));
+    metal::float3 hn = metal::normalize(hemi);
+    metal::float2 xa = ((0.5 * hn.xy) / metal::float2(metal::sqrt(1.0 + hn.z))) + metal::float2(0.5);
+    float hemi2_ = metal::dot(hemi, hemi);
+    float jac = 1.0 / (((a_1 * a_1) * hemi2_) * hemi2_);
+    float res = metal::sqrt(metal::pow(10.0, density));
+    metal::float2 j0_ = footprint.xy * filter_size;
+    metal::float2 j1_ = footprint.zw * filter_size;
+    float lod = metal::clamp(metal::log2(metal::max(metal::max(metal::length(res * j0_), metal::length(res * j1_)), 0.000001)), 0.0, static_cast<float>(as_type<int>(as_type<uint>(12) - as_type<uint>(1))));
+    float var_s_uv = (metal::max(metal::dot(j0_, j0_), metal::dot(j1_, j1_)) * 0.25) + 0.000000000001;
+    float var_a = metal::max(((jac * roughness_2) * roughness_2) * 0.25, 0.00000001);
+    float sd = metal::sqrt(var_a);
+    float _e78 = gauss_mass(xa.x, sd, 0.0, 1.0);
+    float _e82 = gauss_mass(xa.y, sd, 0.0, 1.0);
+    float inside = _e78 * _e82;
+    sum = 0.0;
+    m_1 = 0;
+    uint2 loop_bound_2 = uint2(4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            int _e228 = m_1;
+            m_1 = as_type<int>(as_type<uint>(_e228) + as_type<uint>(1));
+        }
+        loop_init_2 = false;
+        int _e88 = m_1;
+        if (_e88 < 2) {
+        } else {
+            break;
+        }
+        int _e92 = m_1;
+        float level_3 = metal::floor(lod) + static_cast<float>(_e92);
+        float w = 1.0 - metal::abs(lod - level_3);
+        int li = naga_f2i32(level_3);
+        float res_s = res * metal::exp2(-(level_3));
+        float res_a = metal::exp2(level_3);
+        metal::float2 ca = metal::floor((xa * res_a) - metal::float2(0.5));
+        metal::float2 cs = metal::floor((uv * res_s) - metal::float2(0.5));
+        evaluated = 0.0;
+        is = 0;
+        uint2 loop_bound_3 = uint2(4294967295u);
+        bool loop_init_3 = true;
+        while(true) {
+            if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+            if (!loop_init_3) {
+                int _e194 = is;
+                is = as_type<int>(as_type<uint>(_e194) + as_type<uint>(1));
+            }
+            loop_init_3 = false;
+            int _e119 = is;
+            if (_e119 < 4) {
+            } else {
+                break;
+            }
+            int _e122 = is;
+            int _e128 = is;
+            metal::int2 cell_s = naga_f2i32(cs + metal::float2(static_cast<float>(as_type<int>(as_type<uint>(_e122) - as_type<uint>(as_type<int>(as_type<uint>(naga_div(_e122, 2)) * as_type<uint>(2))))), static_cast<float>(naga_div(_e128, 2))));
+            metal::float2 _e135 = glint_offset(cell_s, li);
+            ia = 0;
+            uint2 loop_bound_4 = uint2(4294967295u);
+            bool loop_init_4 = true;
+            while(true) {
+                if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                if (!loop_init_4) {
+                    int _e191 = ia;
+                    ia = as_type<int>(as_type<uint>(_e191) + as_type<uint>(1));
+                }
+                loop_init_4 = false;
+                int _e138 = ia;
+                if (_e138 < 4) {
+                } else {
+                    break;
+                }
+                int _e141 = ia;
+                int _e147 = ia;
+                metal::float2 cell_a = ca + metal::float2(static_cast<float>(as_type<int>(as_type<uint>(_e141) - as_type<uint>(as_type<int>(as_type<uint>(naga_div(_e141, 2)) * as_type<uint>(2))))), static_cast<float>(naga_div(_e147, 2)));
+                if ((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a)) {
+                    metal::int2 _e167 = glint_facet_cell(cell_s, naga_f2i32(cell_a), li);
+                    metal::float2 f = static_cast<metal::float2>(_e167);
+                    metal::float3 _e170 = cell_random(f, 11u);
+                    metal::float2 gs = (f + _e170.xy) / metal::float2(res);
+                    metal::float2 ga = (cell_a + _e135) / metal::float2(res_a);
+                    float _e179 = gauss2_(xa - ga, var_a);
+                    float _e185 = gauss2_((uv - gs) * res_s, (var_s_uv * res_s) * res_s);
+                    float _e189 = evaluated;
+                    evaluated = _e189 + ((_e179 * _e185) / (res_a * res_a));
+                }
+            }
+        }
+        metal::float2 lo = metal::max(ca / metal::float2(res_a), metal::float2(0.0));
+        metal::float2 hi = metal::max(metal::min((ca + metal::float2(2.0)) / metal::float2(res_a), metal::float2(1.0)), lo);
+        float _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = _e214 * _e218;
+        float _e220 = evaluated;
+        float _e226 = sum;
+        sum = _e226 + (w * (_e220 + metal::max(inside - window, 0.0)));
+    }
+    float _e231 = sum;
+    return (_e231 * jac) / 3.1415927;
 }
 
 metal::float3 lighting(
-    Surface s_7,
-    Brdf b_3,
+    Surface s_9,
+    Brdf b_4,
     Light l_1,
     constant MaterialParams& material
 ) {
-    float d = {};
+    float d_1 = {};
     metal::float3 color = {};
-    float nl_3 = metal::saturate(metal::dot(s_7.normal, l_1.direction));
-    metal::float3 _e11 = safe_normalize(l_1.direction + s_7.view);
+    float nl_3 = metal::saturate(metal::dot(s_9.normal, l_1.direction));
+    metal::float3 _e11 = safe_normalize(l_1.direction + s_9.view);
     float lh_3 = metal::saturate(metal::dot(l_1.direction, _e11));
-    metal::float3 _e20 = surface_tangent(s_7, metal::float2(1.0, 0.0));
-    metal::float3 bt_1 = metal::cross(s_7.normal, _e20);
+    metal::float3 _e20 = surface_tangent(s_9, metal::float2(1.0, 0.0));
+    metal::float3 bt = metal::cross(s_9.normal, _e20);
     float _e26 = material.flake_f0_;
     float _e30 = material.flake_f0_;
     float _e34 = pow5_(1.0 - lh_3);
-    float f = _e26 + ((1.0 - _e30) * _e34);
+    float f_1 = _e26 + ((1.0 - _e30) * _e34);
     float _e41 = material.flake_roughness;
-    float _e42 = smith_joint_ggx_visibility(nl_3, b_3.nv, _e41);
-    metal::float2 duv_dx = metal::dfdx(s_7.uv);
-    metal::float2 duv_dy = metal::dfdy(s_7.uv);
-    d = 0.0;
+    float _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
+    metal::float2 duv_dx = metal::dfdx(s_9.uv);
+    metal::float2 duv_dy = metal::dfdy(s_9.uv);
+    d_1 = 0.0;
     metal::float4 _e54 = material.flake_color;
     color = _e54.xyz;
-    float _e61 = material.flake_density;
-    float cells_per_pixel = metal::max(metal::length(duv_dx), metal::length(duv_dy)) * _e61;
-    float _e65 = material.flake_coverage;
-    float _e72 = material.flake_size;
-    float _e76 = material.flake_size;
-    float area = (((_e65 * 3.1415927) * 0.25) * _e72) * _e76;
-    float _e84 = material.flake_spread;
-    float _e87 = material.flake_spread;
-    float _e91 = material.flake_roughness;
-    float _e93 = ggx_term(metal::saturate(metal::dot(s_7.normal, _e11)), metal::max(_e84 * _e87, _e91));
-    float mean = area * _e93;
-    float _e97 = material.flake_filter;
-    if (_e97 > 0.0) {
-        float _e104 = material.flake_density;
-        metal::float3 _e106 = filtered_flakes(s_7, _e11, _e20, bt_1, metal::float4(duv_dx, duv_dy) * _e104, material);
-        float resolved = metal::saturate(3.0 - cells_per_pixel);
-        float _e115 = material.flake_intensity;
-        metal::float3 _e117 = color;
-        return ((((((s_7.custom.w * _e115) * metal::mix(_e117 * mean, _e106, metal::float3(resolved))) * _e42) * f) * 3.1415927) * nl_3) * l_1.color;
-    }
-    metal::float3 flake_normal_1 = metal::normalize((s_7.normal + (_e20 * s_7.custom.x)) + (bt_1 * s_7.custom.y));
-    float _e147 = material.flake_roughness;
-    float _e148 = ggx_term(metal::saturate(metal::dot(flake_normal_1, _e11)), _e147);
-    float sharp = _e148 * s_7.custom.z;
-    float resolved_1 = metal::saturate(1.5 - (2.0 * cells_per_pixel));
-    d = metal::mix(mean, sharp, resolved_1);
-    float _e163 = material.flake_density;
-    metal::float3 _e166 = jittered_color(metal::floor(s_7.uv * _e163), material);
-    color = _e166;
-    float _e172 = material.flake_intensity;
-    metal::float3 _e174 = color;
-    float _e176 = d;
-    return (((((((s_7.custom.w * _e172) * _e174) * _e176) * _e42) * f) * 3.1415927) * nl_3) * l_1.color;
+    metal::float3 ht = metal::float3(metal::dot(_e11, _e20), metal::dot(_e11, bt), metal::dot(_e11, s_9.normal));
+    float _e67 = material.flake_spread;
+    float _e70 = material.glint_density;
+    float _e73 = material.filter_size;
+    float _e76 = material.flake_roughness;
+    float _e77 = glinty_ndf(ht, s_9.uv, metal::float4(duv_dx, duv_dy), _e67, _e70, _e73, _e76);
+    d_1 = _e77;
+    float _e83 = material.flake_intensity;
+    metal::float3 _e85 = color;
+    float _e87 = d_1;
+    return (((((((s_9.custom.w * _e83) * _e85) * _e87) * _e42) * f_1) * 3.1415927) * nl_3) * l_1.color;
 }
 
 metal::float3 direct(
-    Surface s_8,
-    Brdf b_4,
+    Surface s_10,
+    Brdf b_5,
     Light l_2,
     constant MaterialParams& material
 ) {
-    metal::float3 _e5 = safe_normalize(l_2.direction + s_8.view);
-    float nl_4 = metal::saturate(metal::dot(s_8.normal, l_2.direction));
+    metal::float3 _e5 = safe_normalize(l_2.direction + s_10.view);
+    float nl_4 = metal::saturate(metal::dot(s_10.normal, l_2.direction));
     float lh_4 = metal::saturate(metal::dot(l_2.direction, _e5));
-    float _e20 = disney_diffuse(b_4.nv, nl_4, lh_4, b_4.perceptual_roughness);
+    float _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
     float diffuse_term = _e20 * nl_4;
-    metal::float3 _e31 = specular(s_8, b_4, l_2);
-    metal::float3 _e36 = lighting(s_8, b_4, l_2, material);
-    return (((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36;
+    metal::float3 _e31 = specular(s_10, b_5, l_2);
+    metal::float3 _e36 = lighting(s_10, b_5, l_2, material);
+    return (((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36;
 }
 
 float point_attenuation(
     float dist,
     float range
 ) {
-    float x_1 = dist / metal::max(range, 0.0001);
-    float w = metal::saturate(1.0 - (((x_1 * x_1) * x_1) * x_1));
-    return (w * w) / ((dist * dist) + 1.0);
+    float x_2 = dist / metal::max(range, 0.0001);
+    float w_1 = metal::saturate(1.0 - (((x_2 * x_2) * x_2) * x_2));
+    return (w_1 * w_1) / ((dist * dist) + 1.0);
 }
 
 metal::float3 shade_sh9_(
@@ -689,10 +798,10 @@ metal::float3 shade_sh9_(
 }
 
 metal::float2 equirect_uv(
-    metal::float3 d_1
+    metal::float3 d_2
 ) {
-    float u = (metal::atan2(d_1.x, -(d_1.z)) / (2.0 * 3.1415927)) + 0.5;
-    float v_4 = metal::acos(metal::clamp(d_1.y, -(1.0), 1.0)) / 3.1415927;
+    float u = (metal::atan2(d_2.x, -(d_2.z)) / (2.0 * 3.1415927)) + 0.5;
+    float v_4 = metal::acos(metal::clamp(d_2.y, -(1.0), 1.0)) / 3.1415927;
     return metal::float2(u, v_4);
 }
 
@@ -722,86 +831,86 @@ metal::float3 fresnel_lerp(
 }
 
 metal::float3 ambient_fresnel(
-    Surface s_9,
-    Brdf b_5,
+    Surface s_11,
+    Brdf b_6,
     float grazing
 ) {
-    metal::float3 _e6 = fresnel_lerp(b_5.specular_color, metal::float3(grazing), b_5.nv);
+    metal::float3 _e6 = fresnel_lerp(b_6.specular_color, metal::float3(grazing), b_6.nv);
     return _e6;
 }
 
 metal::float3 indirect(
-    Surface s_10,
-    Brdf b_6,
+    Surface s_12,
+    Brdf b_7,
     constant FrameUniforms& frame,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 _e2 = frame.ambient;
-    metal::float3 _e5 = shade_sh9_(s_10.normal, frame);
-    metal::float3 gi_diffuse = (_e2 + _e5) * s_10.occlusion;
-    metal::float3 r_1 = metal::reflect(-(s_10.view), s_10.normal);
-    metal::float3 _e18 = environment_radiance(r_1, b_6.perceptual_roughness, frame, environment, environment_sampler);
-    metal::float3 gi_specular = _e18 * s_10.occlusion;
-    float surface_reduction = 1.0 / ((b_6.roughness * b_6.roughness) + 1.0);
-    float grazing_1 = metal::saturate(s_10.smoothness + (1.0 - b_6.one_minus_reflectivity));
-    metal::float3 _e45 = ambient_fresnel(s_10, b_6, grazing_1);
-    return (b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45);
+    metal::float3 _e5 = shade_sh9_(s_12.normal, frame);
+    metal::float3 gi_diffuse = (_e2 + _e5) * s_12.occlusion;
+    metal::float3 r_1 = metal::reflect(-(s_12.view), s_12.normal);
+    metal::float3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness, frame, environment, environment_sampler);
+    metal::float3 gi_specular = _e18 * s_12.occlusion;
+    float surface_reduction = 1.0 / ((b_7.roughness * b_7.roughness) + 1.0);
+    float grazing_1 = metal::saturate(s_12.smoothness + (1.0 - b_7.one_minus_reflectivity));
+    metal::float3 _e45 = ambient_fresnel(s_12, b_7, grazing_1);
+    return (b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45);
 }
 
 metal::float4 shade(
-    Surface s_11,
+    Surface s_13,
     constant FrameUniforms& frame,
     constant MaterialParams& material,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
     metal::float3 color_1 = {};
-    int i = {};
+    int i_2 = {};
     float alpha = {};
-    Brdf _e1 = brdf_terms(s_11);
+    Brdf _e1 = brdf_terms(s_13);
     metal::float3 _e6 = frame.main_light_direction;
     metal::float3 _e9 = frame.main_light_color;
-    metal::float3 _e11 = direct(s_11, _e1, Light {_e6, _e9}, material);
+    metal::float3 _e11 = direct(s_13, _e1, Light {_e6, _e9}, material);
     color_1 = _e11;
-    i = 0;
-    uint2 loop_bound_1 = uint2(4294967295u);
-    bool loop_init_1 = true;
+    i_2 = 0;
+    uint2 loop_bound_5 = uint2(4294967295u);
+    bool loop_init_5 = true;
     while(true) {
-        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
-            int _e56 = i;
-            i = as_type<int>(as_type<uint>(_e56) + as_type<uint>(1));
+        if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+        loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+        if (!loop_init_5) {
+            int _e56 = i_2;
+            i_2 = as_type<int>(as_type<uint>(_e56) + as_type<uint>(1));
         }
-        loop_init_1 = false;
-        int _e14 = i;
+        loop_init_5 = false;
+        int _e14 = i_2;
         if (_e14 < 4) {
         } else {
             break;
         }
-        int _e17 = i;
+        int _e17 = i_2;
         uint _e21 = frame.point_light_count;
         if (static_cast<uint>(_e17) < _e21) {
-            int _e25 = i;
+            int _e25 = i_2;
             metal::float3 _e28 = frame.point_lights.inner[_e25].position;
-            metal::float3 to_light = _e28 - s_11.position;
+            metal::float3 to_light = _e28 - s_13.position;
             float dist_1 = metal::length(to_light);
-            int _e35 = i;
+            int _e35 = i_2;
             float _e38 = frame.point_lights.inner[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
-            int _e47 = i;
+            int _e47 = i_2;
             metal::float3 _e50 = frame.point_lights.inner[_e47].color;
-            metal::float3 _e53 = direct(s_11, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
+            metal::float3 _e53 = direct(s_13, _e1, Light {to_light / metal::float3(metal::max(dist_1, 0.0001)), _e50 * _e39}, material);
             metal::float3 _e54 = color_1;
             color_1 = _e54 + _e53;
         }
     }
-    metal::float3 _e60 = indirect(s_11, _e1, frame, environment, environment_sampler);
+    metal::float3 _e60 = indirect(s_13, _e1, frame, environment, environment_sampler);
     metal::float3 _e61 = color_1;
     color_1 = _e61 + _e60;
     metal::float3 _e65 = color_1;
-    color_1 = _e65 + s_11.emission;
+    color_1 = _e65 + s_13.emission;
     alpha = 1.0;
     metal::float3 _e69 = color_1;
     float _e70 = alpha;
@@ -816,31 +925,29 @@ metal::float4 fragment_main(
     metal::sampler albedo_map_sampler,
     metal::texture2d<float, metal::access::sample> occlusion_map,
     metal::sampler occlusion_map_sampler,
-    metal::texture2d<float, metal::access::sample> glitter_mask,
-    metal::sampler glitter_mask_sampler,
     metal::texture2d<float, metal::access::sample> environment,
     metal::sampler environment_sampler
 ) {
-    Surface s_12 = {};
+    Surface s_14 = {};
     float kernel_1 = {};
     Surface _e2 = standard_surface(input_4, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler);
-    s_12 = _e2;
+    s_14 = _e2;
     kernel_1 = 0.0;
     float _e7 = material.specular_aa;
     if (_e7 > 0.0) {
-        metal::float3 _e11 = s_12.normal;
+        metal::float3 _e11 = s_14.normal;
         float _e12 = specular_aa_kernel(_e11, material);
         kernel_1 = _e12;
     }
-    surface(s_12, material, glitter_mask, glitter_mask_sampler);
+    surface(s_14);
     float _e13 = kernel_1;
     if (_e13 > 0.0) {
-        float _e18 = s_12.smoothness;
+        float _e18 = s_14.smoothness;
         float _e19 = kernel_1;
         float _e20 = widened_smoothness(_e18, _e19);
-        s_12.smoothness = _e20;
+        s_14.smoothness = _e20;
     }
-    Surface _e21 = s_12;
+    Surface _e21 = s_14;
     metal::float4 _e22 = shade(_e21, frame, material, environment, environment_sampler);
     uint _e25 = frame.debug_output;
     if (_e25 == 1u) {
@@ -848,12 +955,12 @@ metal::float4 fragment_main(
     }
     uint _e34 = frame.debug_output;
     if (_e34 == 2u) {
-        metal::float3 _e38 = s_12.albedo;
+        metal::float3 _e38 = s_14.albedo;
         return metal::float4(_e38, 1.0);
     }
     uint _e43 = frame.debug_output;
     if (_e43 == 3u) {
-        metal::float3 _e47 = s_12.normal;
+        metal::float3 _e47 = s_14.normal;
         return metal::float4((_e47 * 0.5) + metal::float3(0.5), 1.0);
     }
     return _e22;
@@ -908,12 +1015,10 @@ fragment fs_mainOutput fs_main(
 , metal::sampler albedo_map_sampler [[sampler(1)]]
 , metal::texture2d<float, metal::access::sample> occlusion_map [[texture(4)]]
 , metal::sampler occlusion_map_sampler [[sampler(4)]]
-, metal::texture2d<float, metal::access::sample> glitter_mask [[texture(9)]]
-, metal::sampler glitter_mask_sampler [[sampler(9)]]
 , metal::texture2d<float, metal::access::sample> environment [[texture(0)]]
 , metal::sampler environment_sampler [[sampler(0)]]
 ) {
     const Varyings input_1 = { clip_position, varyings_1.world_position, varyings_1.world_normal, varyings_1.world_tangent, varyings_1.uv0_, varyings_1.uv1_, varyings_1.layer };
-    metal::float4 _e1 = fragment_main(input_1, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler, glitter_mask, glitter_mask_sampler, environment, environment_sampler);
+    metal::float4 _e1 = fragment_main(input_1, frame, material, albedo_map, albedo_map_sampler, occlusion_map, occlusion_map_sampler, environment, environment_sampler);
     return fs_mainOutput { _e1 };
 }

@@ -1,4 +1,8 @@
-#version 450 core
+#version 300 es
+
+precision highp float;
+precision highp int;
+
 uniform uint naga_vs_first_instance;
 
 struct DrawUniforms {
@@ -119,21 +123,21 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140, binding = 2) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
+layout(std140) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
 
-layout(std140, binding = 0) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
+layout(std140) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
 
 layout(location = 0) in vec3 _p2vs_location0;
 layout(location = 1) in vec3 _p2vs_location1;
 layout(location = 2) in vec4 _p2vs_location2;
 layout(location = 3) in vec2 _p2vs_location3;
 layout(location = 4) in vec2 _p2vs_location4;
-layout(location = 0) smooth out vec3 _vs2fs_location0;
-layout(location = 1) smooth out vec3 _vs2fs_location1;
-layout(location = 2) smooth out vec4 _vs2fs_location2;
-layout(location = 3) smooth out vec2 _vs2fs_location3;
-layout(location = 4) smooth out vec2 _vs2fs_location4;
-layout(location = 5) smooth out float _vs2fs_location5;
+smooth out vec3 _vs2fs_location0;
+smooth out vec3 _vs2fs_location1;
+smooth out vec4 _vs2fs_location2;
+smooth out vec2 _vs2fs_location3;
+smooth out vec2 _vs2fs_location4;
+smooth out float _vs2fs_location5;
 
 float shell_layer(uint instance) {
     uint _e2 = _group_2_binding_0_vs.shell_count;
@@ -195,6 +199,14 @@ vec3 view_vector(vec3 position) {
     }
     vec3 _e11 = _group_0_binding_0_vs.camera_position;
     return normalize((_e11 - position));
+}
+
+void surface(inout Surface s_1) {
+    float mask = 0.0;
+    mask = 1.0;
+    float _e7 = mask;
+    s_1.custom = vec4(0.0, 0.0, 0.0, _e7);
+    return;
 }
 
 float widened_smoothness(float smoothness, float kernel) {
@@ -448,8 +460,8 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            int _e224 = m_1;
-            m_1 = (_e224 + 1);
+            int _e228 = m_1;
+            m_1 = (_e228 + 1);
         }
         loop_init_2 = false;
         int _e88 = m_1;
@@ -470,8 +482,8 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
         bool loop_init_3 = true;
         while(true) {
             if (!loop_init_3) {
-                int _e190 = is;
-                is = (_e190 + 1);
+                int _e194 = is;
+                is = (_e194 + 1);
             }
             loop_init_3 = false;
             int _e119 = is;
@@ -480,49 +492,49 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
                 break;
             }
             int _e122 = is;
-            int _e126 = is;
-            ivec2 cell_s = ivec2((cs + vec2(float((_e122 % 2)), float((_e126 / 2)))));
-            vec2 _e133 = glint_offset(cell_s, li);
+            int _e128 = is;
+            ivec2 cell_s = ivec2((cs + vec2(float((_e122 - ((_e122 / 2) * 2))), float((_e128 / 2)))));
+            vec2 _e135 = glint_offset(cell_s, li);
             ia = 0;
             bool loop_init_4 = true;
             while(true) {
                 if (!loop_init_4) {
-                    int _e187 = ia;
-                    ia = (_e187 + 1);
+                    int _e191 = ia;
+                    ia = (_e191 + 1);
                 }
                 loop_init_4 = false;
-                int _e136 = ia;
-                if ((_e136 < 4)) {
+                int _e138 = ia;
+                if ((_e138 < 4)) {
                 } else {
                     break;
                 }
-                int _e139 = ia;
-                int _e143 = ia;
-                vec2 cell_a = (ca + vec2(float((_e139 % 2)), float((_e143 / 2))));
+                int _e141 = ia;
+                int _e147 = ia;
+                vec2 cell_a = (ca + vec2(float((_e141 - ((_e141 / 2) * 2))), float((_e147 / 2))));
                 if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
-                    ivec2 _e163 = glint_facet_cell(cell_s, ivec2(cell_a), li);
-                    vec2 f = vec2(_e163);
-                    vec3 _e166 = cell_random(f, 11u);
-                    vec2 gs = ((f + _e166.xy) / vec2(res));
-                    vec2 ga = ((cell_a + _e133) / vec2(res_a));
-                    float _e175 = gauss2_((xa - ga), var_a);
-                    float _e181 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                    float _e185 = evaluated;
-                    evaluated = (_e185 + ((_e175 * _e181) / (res_a * res_a)));
+                    ivec2 _e167 = glint_facet_cell(cell_s, ivec2(cell_a), li);
+                    vec2 f = vec2(_e167);
+                    vec3 _e170 = cell_random(f, 11u);
+                    vec2 gs = ((f + _e170.xy) / vec2(res));
+                    vec2 ga = ((cell_a + _e135) / vec2(res_a));
+                    float _e179 = gauss2_((xa - ga), var_a);
+                    float _e185 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e189 = evaluated;
+                    evaluated = (_e189 + ((_e179 * _e185) / (res_a * res_a)));
                 }
             }
         }
         vec2 lo = max((ca / vec2(res_a)), vec2(0.0));
         vec2 hi = max(min(((ca + vec2(2.0)) / vec2(res_a)), vec2(1.0)), lo);
-        float _e210 = gauss_mass(xa.x, sd, lo.x, hi.x);
-        float _e214 = gauss_mass(xa.y, sd, lo.y, hi.y);
-        float window = (_e210 * _e214);
-        float _e216 = evaluated;
-        float _e222 = sum;
-        sum = (_e222 + (w * (_e216 + max((inside - window), 0.0))));
+        float _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e214 * _e218);
+        float _e220 = evaluated;
+        float _e226 = sum;
+        sum = (_e226 + (w * (_e220 + max((inside - window), 0.0))));
     }
-    float _e227 = sum;
-    return ((_e227 * jac) / 3.1415927);
+    float _e231 = sum;
+    return ((_e231 * jac) / 3.1415927);
 }
 
 float point_attenuation(float dist, float range) {

@@ -125,6 +125,8 @@ layout(binding = 1) uniform sampler2D _group_1_binding_1_fs;
 
 layout(binding = 4) uniform sampler2D _group_1_binding_7_fs;
 
+layout(binding = 9) uniform sampler2D _group_1_binding_17_fs;
+
 layout(binding = 0) uniform sampler2D _group_0_binding_1_fs;
 
 layout(location = 0) smooth in vec3 _vs2fs_location0;
@@ -211,8 +213,11 @@ float specular_aa_kernel(vec3 n_1) {
 void surface(inout Surface s_1) {
     float mask = 0.0;
     mask = 1.0;
-    float _e7 = mask;
-    s_1.custom = vec4(0.0, 0.0, 0.0, _e7);
+    vec2 _e6 = s_1.uv;
+    vec4 _e7 = texture(_group_1_binding_17_fs, vec2(_e6));
+    mask = _e7.x;
+    float _e14 = mask;
+    s_1.custom = vec4(0.0, 0.0, 0.0, _e14);
     return;
 }
 
@@ -467,8 +472,8 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            int _e224 = m_1;
-            m_1 = (_e224 + 1);
+            int _e228 = m_1;
+            m_1 = (_e228 + 1);
         }
         loop_init_2 = false;
         int _e88 = m_1;
@@ -489,8 +494,8 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
         bool loop_init_3 = true;
         while(true) {
             if (!loop_init_3) {
-                int _e190 = is;
-                is = (_e190 + 1);
+                int _e194 = is;
+                is = (_e194 + 1);
             }
             loop_init_3 = false;
             int _e119 = is;
@@ -499,49 +504,49 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
                 break;
             }
             int _e122 = is;
-            int _e126 = is;
-            ivec2 cell_s = ivec2((cs + vec2(float((_e122 % 2)), float((_e126 / 2)))));
-            vec2 _e133 = glint_offset(cell_s, li);
+            int _e128 = is;
+            ivec2 cell_s = ivec2((cs + vec2(float((_e122 - ((_e122 / 2) * 2))), float((_e128 / 2)))));
+            vec2 _e135 = glint_offset(cell_s, li);
             ia = 0;
             bool loop_init_4 = true;
             while(true) {
                 if (!loop_init_4) {
-                    int _e187 = ia;
-                    ia = (_e187 + 1);
+                    int _e191 = ia;
+                    ia = (_e191 + 1);
                 }
                 loop_init_4 = false;
-                int _e136 = ia;
-                if ((_e136 < 4)) {
+                int _e138 = ia;
+                if ((_e138 < 4)) {
                 } else {
                     break;
                 }
-                int _e139 = ia;
-                int _e143 = ia;
-                vec2 cell_a = (ca + vec2(float((_e139 % 2)), float((_e143 / 2))));
+                int _e141 = ia;
+                int _e147 = ia;
+                vec2 cell_a = (ca + vec2(float((_e141 - ((_e141 / 2) * 2))), float((_e147 / 2))));
                 if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
-                    ivec2 _e163 = glint_facet_cell(cell_s, ivec2(cell_a), li);
-                    vec2 f = vec2(_e163);
-                    vec3 _e166 = cell_random(f, 11u);
-                    vec2 gs = ((f + _e166.xy) / vec2(res));
-                    vec2 ga = ((cell_a + _e133) / vec2(res_a));
-                    float _e175 = gauss2_((xa - ga), var_a);
-                    float _e181 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                    float _e185 = evaluated;
-                    evaluated = (_e185 + ((_e175 * _e181) / (res_a * res_a)));
+                    ivec2 _e167 = glint_facet_cell(cell_s, ivec2(cell_a), li);
+                    vec2 f = vec2(_e167);
+                    vec3 _e170 = cell_random(f, 11u);
+                    vec2 gs = ((f + _e170.xy) / vec2(res));
+                    vec2 ga = ((cell_a + _e135) / vec2(res_a));
+                    float _e179 = gauss2_((xa - ga), var_a);
+                    float _e185 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e189 = evaluated;
+                    evaluated = (_e189 + ((_e179 * _e185) / (res_a * res_a)));
                 }
             }
         }
         vec2 lo = max((ca / vec2(res_a)), vec2(0.0));
         vec2 hi = max(min(((ca + vec2(2.0)) / vec2(res_a)), vec2(1.0)), lo);
-        float _e210 = gauss_mass(xa.x, sd, lo.x, hi.x);
-        float _e214 = gauss_mass(xa.y, sd, lo.y, hi.y);
-        float window = (_e210 * _e214);
-        float _e216 = evaluated;
-        float _e222 = sum;
-        sum = (_e222 + (w * (_e216 + max((inside - window), 0.0))));
+        float _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e214 * _e218);
+        float _e220 = evaluated;
+        float _e226 = sum;
+        sum = (_e226 + (w * (_e220 + max((inside - window), 0.0))));
     }
-    float _e227 = sum;
-    return ((_e227 * jac) / 3.1415927);
+    float _e231 = sum;
+    return ((_e231 * jac) / 3.1415927);
 }
 
 vec3 lighting(Surface s_9, Brdf b_4, Light l_1) {

@@ -214,46 +214,6 @@ float specular_aa_kernel(vec3 n_1) {
     return min(((2.0 * _e7) * (dot(du, du) + dot(dv, dv))), _e15);
 }
 
-uvec3 pcg3d(uvec3 seed) {
-    uvec3 v_2 = uvec3(0u);
-    v_2 = ((seed * 1664525u) + uvec3(1013904223u));
-    uint _e9 = v_2.y;
-    uint _e11 = v_2.z;
-    uint _e13 = v_2.x;
-    v_2.x = (_e13 + (_e9 * _e11));
-    uint _e17 = v_2.z;
-    uint _e19 = v_2.x;
-    uint _e21 = v_2.y;
-    v_2.y = (_e21 + (_e17 * _e19));
-    uint _e25 = v_2.x;
-    uint _e27 = v_2.y;
-    uint _e29 = v_2.z;
-    v_2.z = (_e29 + (_e25 * _e27));
-    uvec3 _e31 = v_2;
-    uvec3 _e32 = v_2;
-    v_2 = (_e31 ^ (_e32 >> uvec3(16u)));
-    uint _e39 = v_2.y;
-    uint _e41 = v_2.z;
-    uint _e43 = v_2.x;
-    v_2.x = (_e43 + (_e39 * _e41));
-    uint _e47 = v_2.z;
-    uint _e49 = v_2.x;
-    uint _e51 = v_2.y;
-    v_2.y = (_e51 + (_e47 * _e49));
-    uint _e55 = v_2.x;
-    uint _e57 = v_2.y;
-    uint _e59 = v_2.z;
-    v_2.z = (_e59 + (_e55 * _e57));
-    uvec3 _e61 = v_2;
-    return _e61;
-}
-
-vec3 cell_random(vec2 cell, uint stream) {
-    ivec2 c_2 = ivec2(int(cell.x), int(cell.y));
-    uvec3 _e13 = pcg3d(uvec3(uint(c_2.x), uint(c_2.y), stream));
-    return (vec3((_e13 >> uvec3(8u))) * (1.0 / 16777216.0));
-}
-
 void surface(inout Surface s_1) {
     float mask = 0.0;
     mask = 1.0;
@@ -262,22 +222,6 @@ void surface(inout Surface s_1) {
     mask = _e7.x;
     float _e14 = mask;
     s_1.custom = vec4(0.0, 0.0, 0.0, _e14);
-    vec2 _e18 = s_1.uv;
-    float _e21 = _group_1_binding_0_fs.flake_density;
-    vec2 p = (_e18 * _e21);
-    vec2 cell_2 = floor(p);
-    vec3 _e25 = cell_random(cell_2, 3u);
-    float _e35 = _group_1_binding_0_fs.flake_size;
-    vec2 center = (vec2(0.5) + ((_e25.yz - vec2(0.5)) * (1.0 - _e35)));
-    float _e45 = _group_1_binding_0_fs.flake_size;
-    bool inside = (length((fract(p) - center)) < (0.5 * _e45));
-    float _e53 = _group_1_binding_0_fs.flake_coverage;
-    float present = (((_e25.x < _e53) && inside) ? 1.0 : 0.0);
-    vec3 _e58 = cell_random(cell_2, 5u);
-    float _e67 = _group_1_binding_0_fs.flake_spread;
-    vec2 tilt = (((_e58.xy * 2.0) - vec2(1.0)) * _e67);
-    float _e71 = mask;
-    s_1.custom = vec4(tilt, present, _e71);
     return;
 }
 
@@ -303,8 +247,8 @@ Brdf brdf_terms(Surface s_2) {
     return _e46;
 }
 
-vec3 safe_normalize(vec3 v_3) {
-    return (v_3 * inversesqrt(max(0.001, dot(v_3, v_3))));
+vec3 safe_normalize(vec3 v_2) {
+    return (v_2 * inversesqrt(max(0.001, dot(v_2, v_2))));
 }
 
 float pow5_(float x) {
@@ -329,8 +273,8 @@ float smith_joint_ggx_visibility(float nl_1, float nv_1, float roughness) {
 
 float ggx_term(float nh, float roughness_1) {
     float a2_ = (roughness_1 * roughness_1);
-    float d_2 = ((((nh * a2_) - nh) * nh) + 1.0);
-    return (((1.0 / 3.1415927) * a2_) / ((d_2 * d_2) + 1e-7));
+    float d_3 = ((((nh * a2_) - nh) * nh) + 1.0);
+    return (((1.0 / 3.1415927) * a2_) / ((d_3 * d_3) + 1e-7));
 }
 
 vec3 fresnel_schlick(vec3 f0_, float cos_theta) {
@@ -361,155 +305,301 @@ vec3 specular(Surface s_4, Brdf b_2, Light l) {
 }
 
 vec3 surface_tangent(Surface s_5, vec2 dir) {
-    vec3 t_1 = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
-    vec3 _e18 = safe_normalize((t_1 - (s_5.normal * dot(s_5.normal, t_1))));
+    vec3 t = ((s_5.tangent * dir.x) + (s_5.bitangent * dir.y));
+    vec3 _e18 = safe_normalize((t - (s_5.normal * dot(s_5.normal, t))));
     return _e18;
 }
 
-vec3 rgb_to_hsv(vec3 c) {
-    vec4 k_1 = vec4(0.0, (-(1.0) / 3.0), (2.0 / 3.0), -(1.0));
-    vec4 p_1 = mix(vec4(c.zy, k_1.wz), vec4(c.yz, k_1.xy), vec4(step(c.z, c.y)));
-    vec4 q = mix(vec4(p_1.xyw, c.x), vec4(c.x, p_1.yzx), vec4(step(p_1.x, c.x)));
-    float d_3 = (q.x - min(q.w, q.y));
-    return vec3(abs((q.z + ((q.w - q.y) / ((6.0 * d_3) + 1e-10)))), (d_3 / (q.x + 1e-10)), q.x);
+float erf_approx(float x_1) {
+    float t_1 = (1.0 / (1.0 + (0.3275911 * abs(x_1))));
+    float y = (1.0 - ((((((((((1.0614054 * t_1) - 1.4531521) * t_1) + 1.4214138) * t_1) - 0.28449672) * t_1) + 0.2548296) * t_1) * exp((-(x_1) * x_1))));
+    return ((x_1 >= 0.0) ? y : -(y));
 }
 
-vec3 hsv_to_rgb(vec3 c_1) {
-    vec3 p_2 = abs(((fract((vec3(c_1.x) + vec3(1.0, (2.0 / 3.0), (1.0 / 3.0)))) * 6.0) - vec3(3.0)));
-    return (c_1.z * mix(vec3(1.0), clamp((p_2 - vec3(1.0)), vec3(0.0), vec3(1.0)), vec3(c_1.y)));
+float gauss_mass(float m, float s_6, float a, float b_3) {
+    float k = (1.0 / (sqrt(2.0) * s_6));
+    float _e11 = erf_approx(((b_3 - m) * k));
+    float _e16 = erf_approx(((a - m) * k));
+    return (0.5 * (_e11 - _e16));
 }
 
-vec3 jittered_color(vec2 cell_1) {
-    vec3 _e2 = cell_random(cell_1, 7u);
-    vec4 _e5 = _group_1_binding_0_fs.flake_color;
-    vec3 _e7 = rgb_to_hsv(_e5.xyz);
-    float _e14 = _group_1_binding_0_fs.hue_jitter;
-    vec3 _e21 = hsv_to_rgb(vec3(fract((_e7.x + ((_e2.x - 0.5) * _e14))), _e7.y, _e7.z));
-    return _e21;
+uvec3 pcg3d(uvec3 seed) {
+    uvec3 v_3 = uvec3(0u);
+    v_3 = ((seed * 1664525u) + uvec3(1013904223u));
+    uint _e9 = v_3.y;
+    uint _e11 = v_3.z;
+    uint _e13 = v_3.x;
+    v_3.x = (_e13 + (_e9 * _e11));
+    uint _e17 = v_3.z;
+    uint _e19 = v_3.x;
+    uint _e21 = v_3.y;
+    v_3.y = (_e21 + (_e17 * _e19));
+    uint _e25 = v_3.x;
+    uint _e27 = v_3.y;
+    uint _e29 = v_3.z;
+    v_3.z = (_e29 + (_e25 * _e27));
+    uvec3 _e31 = v_3;
+    uvec3 _e32 = v_3;
+    v_3 = (_e31 ^ (_e32 >> uvec3(16u)));
+    uint _e39 = v_3.y;
+    uint _e41 = v_3.z;
+    uint _e43 = v_3.x;
+    v_3.x = (_e43 + (_e39 * _e41));
+    uint _e47 = v_3.z;
+    uint _e49 = v_3.x;
+    uint _e51 = v_3.y;
+    v_3.y = (_e51 + (_e47 * _e49));
+    uint _e55 = v_3.x;
+    uint _e57 = v_3.y;
+    uint _e59 = v_3.z;
+    v_3.z = (_e59 + (_e55 * _e57));
+    uvec3 _e61 = v_3;
+    return _e61;
 }
 
-vec3 filtered_flakes(Surface s_6, vec3 h, vec3 t, vec3 bt, vec4 footprint) {
-    vec3 sum = vec3(0.0);
-    int k = 0;
-    float _e4 = _group_1_binding_0_fs.flake_density;
-    vec2 p_3 = (s_6.uv * _e4);
-    vec2 base_1 = floor(p_3);
-    vec2 px = max(vec2((abs(footprint.x) + abs(footprint.z)), (abs(footprint.y) + abs(footprint.w))), vec2(1e-6));
-    vec2 half_px = (0.5 * px);
-    float width = max(px.x, px.y);
-    float pixel_area = (px.x * px.y);
-    float _e36 = _group_1_binding_0_fs.flake_size;
-    float radius = (0.5 * _e36);
-    vec2 half_side = vec2(((0.5 * sqrt(3.1415927)) * radius));
-    sum = vec3(0.0);
-    k = 0;
+uint glint_scramble(ivec2 cell, int level) {
+    uvec3 _e11 = pcg3d(uvec3(uint(cell.x), uint(cell.y), (uint(level) + 101u)));
+    return (_e11.x >> 30u);
+}
+
+vec2 glint_offset(ivec2 s_7, int level_1) {
+    vec2 offset = vec2(0.0);
+    float scale = 0.0;
+    int i = 0;
+    offset = vec2(0.0);
+    scale = 0.5;
+    i = 0;
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            int _e150 = k;
-            k = (_e150 + 1);
+            int _e62 = i;
+            i = (_e62 + 1);
         }
         loop_init = false;
-        int _e49 = k;
-        if ((_e49 < 9)) {
+        int _e7 = i;
+        if ((_e7 < 12)) {
         } else {
             break;
         }
-        int _e52 = k;
-        int _e58 = k;
-        vec2 cell_3 = (base_1 + vec2(float(((_e52 % 3) - 1)), float(((_e58 / 3) - 1))));
-        vec3 _e67 = cell_random(cell_3, 3u);
-        float _e78 = _group_1_binding_0_fs.flake_size;
-        vec2 centre = ((cell_3 + vec2(0.5)) + ((_e67.yz - vec2(0.5)) * (1.0 - _e78)));
-        vec2 o = max((min((centre + half_side), (p_3 + half_px)) - max((centre - half_side), (p_3 - half_px))), vec2(0.0));
-        float boxed = ((o.x * o.y) / pixel_area);
-        float disc = clamp((((radius - length((p_3 - centre))) / width) + 0.5), 0.0, 1.0);
-        float share = mix(disc, boxed, clamp(((width / radius) - 0.5), 0.0, 1.0));
-        float _e112 = _group_1_binding_0_fs.flake_coverage;
-        float present_1 = ((_e67.x < _e112) ? share : 0.0);
-        vec3 _e116 = cell_random(cell_3, 5u);
-        float _e125 = _group_1_binding_0_fs.flake_spread;
-        vec2 tilt_1 = (((_e116.xy * 2.0) - vec2(1.0)) * _e125);
-        vec3 flake_normal = normalize(((s_6.normal + (t * tilt_1.x)) + (bt * tilt_1.y)));
-        float _e143 = _group_1_binding_0_fs.flake_roughness;
-        float _e144 = ggx_term(clamp(dot(flake_normal, h), 0.0, 1.0), _e143);
-        vec3 _e146 = jittered_color(cell_3);
-        vec3 _e148 = sum;
-        sum = (_e148 + ((present_1 * _e144) * _e146));
+        int _e13 = i;
+        int j = ((level_1 + 1) + _e13);
+        if ((j > 12)) {
+            break;
+        }
+        int _e19 = i;
+        int _e24 = i;
+        ivec2 below = ivec2((s_7.x >> uint(_e19)), (s_7.y >> uint(_e24)));
+        ivec2 ancestor = ivec2((below.x >> 1u), (below.y >> 1u));
+        uint q = (uint((below.x & 1)) | (uint((below.y & 1)) << 1u));
+        uint _e46 = glint_scramble(ancestor, j);
+        uint d_4 = (q ^ _e46);
+        float _e55 = scale;
+        vec2 _e57 = offset;
+        offset = (_e57 + (vec2(float((d_4 & 1u)), float((d_4 >> 1u))) * _e55));
+        float _e60 = scale;
+        scale = (_e60 * 0.5);
     }
-    vec3 _e153 = sum;
-    return _e153;
+    vec2 _e65 = offset;
+    float _e66 = scale;
+    return (_e65 + vec2(_e66));
 }
 
-vec3 lighting(Surface s_7, Brdf b_3, Light l_1) {
-    float d = 0.0;
+ivec2 glint_facet_cell(ivec2 s_8, ivec2 c, int level_2) {
+    ivec2 cell_1 = ivec2(0);
+    int i_1 = 0;
+    cell_1 = s_8;
+    i_1 = 0;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            int _e43 = i_1;
+            i_1 = (_e43 + 1);
+        }
+        loop_init_1 = false;
+        int _e4 = i_1;
+        if ((_e4 < 12)) {
+        } else {
+            break;
+        }
+        int _e8 = i_1;
+        int j_1 = (level_2 - _e8);
+        if ((j_1 <= 0)) {
+            break;
+        }
+        int _e12 = i_1;
+        uint bit = uint(_e12);
+        uint digit = (uint(((c.x >> bit) & 1)) | (uint(((c.y >> bit) & 1)) << 1u));
+        ivec2 _e29 = cell_1;
+        uint _e30 = glint_scramble(_e29, j_1);
+        uint q_1 = (digit ^ _e30);
+        ivec2 _e32 = cell_1;
+        cell_1 = ((_e32 * 2) + ivec2(int((q_1 & 1u)), int((q_1 >> 1u))));
+    }
+    ivec2 _e46 = cell_1;
+    return _e46;
+}
+
+vec3 cell_random(vec2 cell_2, uint stream) {
+    ivec2 c_1 = ivec2(int(cell_2.x), int(cell_2.y));
+    uvec3 _e13 = pcg3d(uvec3(uint(c_1.x), uint(c_1.y), stream));
+    return (vec3((_e13 >> uvec3(8u))) * (1.0 / 16777216.0));
+}
+
+float gauss2_(vec2 d, float var) {
+    return (exp((-(dot(d, d)) / (2.0 * var))) / ((2.0 * 3.1415927) * var));
+}
+
+float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, float filter_size, float roughness_2) {
+    float sum = 0.0;
+    int m_1 = 0;
+    float evaluated = 0.0;
+    int is = 0;
+    int ia = 0;
+    float a_1 = max(spread, 0.05);
+    vec3 hemi = vec3((h.x / a_1), (h.y / a_1), max(h.z, 0.0001));
+    vec3 hn = normalize(hemi);
+    vec2 xa = (((0.5 * hn.xy) / vec2(sqrt((1.0 + hn.z)))) + vec2(0.5));
+    float hemi2_ = dot(hemi, hemi);
+    float jac = (1.0 / (((a_1 * a_1) * hemi2_) * hemi2_));
+    float res = sqrt(pow(10.0, density));
+    vec2 j0_ = (footprint.xy * filter_size);
+    vec2 j1_ = (footprint.zw * filter_size);
+    float lod = clamp(log2(max(max(length((res * j0_)), length((res * j1_))), 1e-6)), 0.0, float((12 - 1)));
+    float var_s_uv = ((max(dot(j0_, j0_), dot(j1_, j1_)) * 0.25) + 1e-12);
+    float var_a = max((((jac * roughness_2) * roughness_2) * 0.25), 1e-8);
+    float sd = sqrt(var_a);
+    float _e78 = gauss_mass(xa.x, sd, 0.0, 1.0);
+    float _e82 = gauss_mass(xa.y, sd, 0.0, 1.0);
+    float inside = (_e78 * _e82);
+    sum = 0.0;
+    m_1 = 0;
+    bool loop_init_2 = true;
+    while(true) {
+        if (!loop_init_2) {
+            int _e228 = m_1;
+            m_1 = (_e228 + 1);
+        }
+        loop_init_2 = false;
+        int _e88 = m_1;
+        if ((_e88 < 2)) {
+        } else {
+            break;
+        }
+        int _e92 = m_1;
+        float level_3 = (floor(lod) + float(_e92));
+        float w = (1.0 - abs((lod - level_3)));
+        int li = int(level_3);
+        float res_s = (res * exp2(-(level_3)));
+        float res_a = exp2(level_3);
+        vec2 ca = floor(((xa * res_a) - vec2(0.5)));
+        vec2 cs = floor(((uv * res_s) - vec2(0.5)));
+        evaluated = 0.0;
+        is = 0;
+        bool loop_init_3 = true;
+        while(true) {
+            if (!loop_init_3) {
+                int _e194 = is;
+                is = (_e194 + 1);
+            }
+            loop_init_3 = false;
+            int _e119 = is;
+            if ((_e119 < 4)) {
+            } else {
+                break;
+            }
+            int _e122 = is;
+            int _e128 = is;
+            ivec2 cell_s = ivec2((cs + vec2(float((_e122 - ((_e122 / 2) * 2))), float((_e128 / 2)))));
+            vec2 _e135 = glint_offset(cell_s, li);
+            ia = 0;
+            bool loop_init_4 = true;
+            while(true) {
+                if (!loop_init_4) {
+                    int _e191 = ia;
+                    ia = (_e191 + 1);
+                }
+                loop_init_4 = false;
+                int _e138 = ia;
+                if ((_e138 < 4)) {
+                } else {
+                    break;
+                }
+                int _e141 = ia;
+                int _e147 = ia;
+                vec2 cell_a = (ca + vec2(float((_e141 - ((_e141 / 2) * 2))), float((_e147 / 2))));
+                if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
+                    ivec2 _e167 = glint_facet_cell(cell_s, ivec2(cell_a), li);
+                    vec2 f = vec2(_e167);
+                    vec3 _e170 = cell_random(f, 11u);
+                    vec2 gs = ((f + _e170.xy) / vec2(res));
+                    vec2 ga = ((cell_a + _e135) / vec2(res_a));
+                    float _e179 = gauss2_((xa - ga), var_a);
+                    float _e185 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e189 = evaluated;
+                    evaluated = (_e189 + ((_e179 * _e185) / (res_a * res_a)));
+                }
+            }
+        }
+        vec2 lo = max((ca / vec2(res_a)), vec2(0.0));
+        vec2 hi = max(min(((ca + vec2(2.0)) / vec2(res_a)), vec2(1.0)), lo);
+        float _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e214 * _e218);
+        float _e220 = evaluated;
+        float _e226 = sum;
+        sum = (_e226 + (w * (_e220 + max((inside - window), 0.0))));
+    }
+    float _e231 = sum;
+    return ((_e231 * jac) / 3.1415927);
+}
+
+vec3 lighting(Surface s_9, Brdf b_4, Light l_1) {
+    float d_1 = 0.0;
     vec3 color = vec3(0.0);
-    float nl_3 = clamp(dot(s_7.normal, l_1.direction), 0.0, 1.0);
-    vec3 _e11 = safe_normalize((l_1.direction + s_7.view));
+    float nl_3 = clamp(dot(s_9.normal, l_1.direction), 0.0, 1.0);
+    vec3 _e11 = safe_normalize((l_1.direction + s_9.view));
     float lh_3 = clamp(dot(l_1.direction, _e11), 0.0, 1.0);
-    vec3 _e20 = surface_tangent(s_7, vec2(1.0, 0.0));
-    vec3 bt_1 = cross(s_7.normal, _e20);
+    vec3 _e20 = surface_tangent(s_9, vec2(1.0, 0.0));
+    vec3 bt = cross(s_9.normal, _e20);
     float _e26 = _group_1_binding_0_fs.flake_f0_;
     float _e30 = _group_1_binding_0_fs.flake_f0_;
     float _e34 = pow5_((1.0 - lh_3));
-    float f = (_e26 + ((1.0 - _e30) * _e34));
+    float f_1 = (_e26 + ((1.0 - _e30) * _e34));
     float _e41 = _group_1_binding_0_fs.flake_roughness;
-    float _e42 = smith_joint_ggx_visibility(nl_3, b_3.nv, _e41);
-    vec2 duv_dx = dFdx(s_7.uv);
-    vec2 duv_dy = dFdy(s_7.uv);
-    d = 0.0;
+    float _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
+    vec2 duv_dx = dFdx(s_9.uv);
+    vec2 duv_dy = dFdy(s_9.uv);
+    d_1 = 0.0;
     vec4 _e54 = _group_1_binding_0_fs.flake_color;
     color = _e54.xyz;
-    float _e61 = _group_1_binding_0_fs.flake_density;
-    float cells_per_pixel = (max(length(duv_dx), length(duv_dy)) * _e61);
-    float _e65 = _group_1_binding_0_fs.flake_coverage;
-    float _e72 = _group_1_binding_0_fs.flake_size;
-    float _e76 = _group_1_binding_0_fs.flake_size;
-    float area = ((((_e65 * 3.1415927) * 0.25) * _e72) * _e76);
-    float _e84 = _group_1_binding_0_fs.flake_spread;
-    float _e87 = _group_1_binding_0_fs.flake_spread;
-    float _e91 = _group_1_binding_0_fs.flake_roughness;
-    float _e93 = ggx_term(clamp(dot(s_7.normal, _e11), 0.0, 1.0), max((_e84 * _e87), _e91));
-    float mean = (area * _e93);
-    float _e97 = _group_1_binding_0_fs.flake_filter;
-    if ((_e97 > 0.0)) {
-        float _e104 = _group_1_binding_0_fs.flake_density;
-        vec3 _e106 = filtered_flakes(s_7, _e11, _e20, bt_1, (vec4(duv_dx, duv_dy) * _e104));
-        float resolved = clamp((3.0 - cells_per_pixel), 0.0, 1.0);
-        float _e115 = _group_1_binding_0_fs.flake_intensity;
-        vec3 _e117 = color;
-        return (((((((s_7.custom.w * _e115) * mix((_e117 * mean), _e106, vec3(resolved))) * _e42) * f) * 3.1415927) * nl_3) * l_1.color);
-    }
-    vec3 flake_normal_1 = normalize(((s_7.normal + (_e20 * s_7.custom.x)) + (bt_1 * s_7.custom.y)));
-    float _e147 = _group_1_binding_0_fs.flake_roughness;
-    float _e148 = ggx_term(clamp(dot(flake_normal_1, _e11), 0.0, 1.0), _e147);
-    float sharp = (_e148 * s_7.custom.z);
-    float resolved_1 = clamp((1.5 - (2.0 * cells_per_pixel)), 0.0, 1.0);
-    d = mix(mean, sharp, resolved_1);
-    float _e163 = _group_1_binding_0_fs.flake_density;
-    vec3 _e166 = jittered_color(floor((s_7.uv * _e163)));
-    color = _e166;
-    float _e172 = _group_1_binding_0_fs.flake_intensity;
-    vec3 _e174 = color;
-    float _e176 = d;
-    return ((((((((s_7.custom.w * _e172) * _e174) * _e176) * _e42) * f) * 3.1415927) * nl_3) * l_1.color);
+    vec3 ht = vec3(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_9.normal));
+    float _e67 = _group_1_binding_0_fs.flake_spread;
+    float _e70 = _group_1_binding_0_fs.glint_density;
+    float _e73 = _group_1_binding_0_fs.filter_size;
+    float _e76 = _group_1_binding_0_fs.flake_roughness;
+    float _e77 = glinty_ndf(ht, s_9.uv, vec4(duv_dx, duv_dy), _e67, _e70, _e73, _e76);
+    d_1 = _e77;
+    float _e83 = _group_1_binding_0_fs.flake_intensity;
+    vec3 _e85 = color;
+    float _e87 = d_1;
+    return ((((((((s_9.custom.w * _e83) * _e85) * _e87) * _e42) * f_1) * 3.1415927) * nl_3) * l_1.color);
 }
 
-vec3 direct(Surface s_8, Brdf b_4, Light l_2) {
-    vec3 _e5 = safe_normalize((l_2.direction + s_8.view));
-    float nl_4 = clamp(dot(s_8.normal, l_2.direction), 0.0, 1.0);
+vec3 direct(Surface s_10, Brdf b_5, Light l_2) {
+    vec3 _e5 = safe_normalize((l_2.direction + s_10.view));
+    float nl_4 = clamp(dot(s_10.normal, l_2.direction), 0.0, 1.0);
     float lh_4 = clamp(dot(l_2.direction, _e5), 0.0, 1.0);
-    float _e20 = disney_diffuse(b_4.nv, nl_4, lh_4, b_4.perceptual_roughness);
+    float _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
     float diffuse_term = (_e20 * nl_4);
-    vec3 _e31 = specular(s_8, b_4, l_2);
-    vec3 _e36 = lighting(s_8, b_4, l_2);
-    return ((((b_4.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
+    vec3 _e31 = specular(s_10, b_5, l_2);
+    vec3 _e36 = lighting(s_10, b_5, l_2);
+    return ((((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
 }
 
 float point_attenuation(float dist, float range) {
-    float x_1 = (dist / max(range, 0.0001));
-    float w = clamp((1.0 - (((x_1 * x_1) * x_1) * x_1)), 0.0, 1.0);
-    return ((w * w) / ((dist * dist) + 1.0));
+    float x_2 = (dist / max(range, 0.0001));
+    float w_1 = clamp((1.0 - (((x_2 * x_2) * x_2) * x_2)), 0.0, 1.0);
+    return ((w_1 * w_1) / ((dist * dist) + 1.0));
 }
 
 vec3 shade_sh9_(vec3 n_2) {
@@ -528,9 +618,9 @@ vec3 shade_sh9_(vec3 n_2) {
     return max(((linear + quadratic) + (_e55.xyz * vc)), vec3(0.0));
 }
 
-vec2 equirect_uv(vec3 d_1) {
-    float u = ((atan(d_1.x, -(d_1.z)) / (2.0 * 3.1415927)) + 0.5);
-    float v_4 = (acos(clamp(d_1.y, -(1.0), 1.0)) / 3.1415927);
+vec2 equirect_uv(vec3 d_2) {
+    float u = ((atan(d_2.x, -(d_2.z)) / (2.0 * 3.1415927)) + 0.5);
+    float v_4 = (acos(clamp(d_2.y, -(1.0), 1.0)) / 3.1415927);
     return vec2(u, v_4);
 }
 
@@ -549,68 +639,68 @@ vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
     return mix(f0_1, f90_, vec3(_e5));
 }
 
-vec3 ambient_fresnel(Surface s_9, Brdf b_5, float grazing) {
-    vec3 _e6 = fresnel_lerp(b_5.specular_color, vec3(grazing), b_5.nv);
+vec3 ambient_fresnel(Surface s_11, Brdf b_6, float grazing) {
+    vec3 _e6 = fresnel_lerp(b_6.specular_color, vec3(grazing), b_6.nv);
     return _e6;
 }
 
-vec3 indirect(Surface s_10, Brdf b_6) {
+vec3 indirect(Surface s_12, Brdf b_7) {
     vec3 _e2 = _group_0_binding_0_fs.ambient;
-    vec3 _e5 = shade_sh9_(s_10.normal);
-    vec3 gi_diffuse = ((_e2 + _e5) * s_10.occlusion);
-    vec3 r_1 = reflect(-(s_10.view), s_10.normal);
-    vec3 _e18 = environment_radiance(r_1, b_6.perceptual_roughness);
-    vec3 gi_specular = (_e18 * s_10.occlusion);
-    float surface_reduction = (1.0 / ((b_6.roughness * b_6.roughness) + 1.0));
-    float grazing_1 = clamp((s_10.smoothness + (1.0 - b_6.one_minus_reflectivity)), 0.0, 1.0);
-    vec3 _e45 = ambient_fresnel(s_10, b_6, grazing_1);
-    return ((b_6.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
+    vec3 _e5 = shade_sh9_(s_12.normal);
+    vec3 gi_diffuse = ((_e2 + _e5) * s_12.occlusion);
+    vec3 r_1 = reflect(-(s_12.view), s_12.normal);
+    vec3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness);
+    vec3 gi_specular = (_e18 * s_12.occlusion);
+    float surface_reduction = (1.0 / ((b_7.roughness * b_7.roughness) + 1.0));
+    float grazing_1 = clamp((s_12.smoothness + (1.0 - b_7.one_minus_reflectivity)), 0.0, 1.0);
+    vec3 _e45 = ambient_fresnel(s_12, b_7, grazing_1);
+    return ((b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
 }
 
-vec4 shade(Surface s_11) {
+vec4 shade(Surface s_13) {
     vec3 color_1 = vec3(0.0);
-    int i = 0;
+    int i_2 = 0;
     float alpha = 0.0;
-    Brdf _e1 = brdf_terms(s_11);
+    Brdf _e1 = brdf_terms(s_13);
     vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
     vec3 _e9 = _group_0_binding_0_fs.main_light_color;
-    vec3 _e11 = direct(s_11, _e1, Light(_e6, _e9));
+    vec3 _e11 = direct(s_13, _e1, Light(_e6, _e9));
     color_1 = _e11;
-    i = 0;
-    bool loop_init_1 = true;
+    i_2 = 0;
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_1) {
-            int _e56 = i;
-            i = (_e56 + 1);
+        if (!loop_init_5) {
+            int _e56 = i_2;
+            i_2 = (_e56 + 1);
         }
-        loop_init_1 = false;
-        int _e14 = i;
+        loop_init_5 = false;
+        int _e14 = i_2;
         if ((_e14 < 4)) {
         } else {
             break;
         }
-        int _e17 = i;
+        int _e17 = i_2;
         uint _e21 = _group_0_binding_0_fs.point_light_count;
         if ((uint(_e17) < _e21)) {
-            int _e25 = i;
+            int _e25 = i_2;
             vec3 _e28 = _group_0_binding_0_fs.point_lights[_e25].position;
-            vec3 to_light = (_e28 - s_11.position);
+            vec3 to_light = (_e28 - s_13.position);
             float dist_1 = length(to_light);
-            int _e35 = i;
+            int _e35 = i_2;
             float _e38 = _group_0_binding_0_fs.point_lights[_e35].range;
             float _e39 = point_attenuation(dist_1, _e38);
-            int _e47 = i;
+            int _e47 = i_2;
             vec3 _e50 = _group_0_binding_0_fs.point_lights[_e47].color;
-            vec3 _e53 = direct(s_11, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
+            vec3 _e53 = direct(s_13, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
             vec3 _e54 = color_1;
             color_1 = (_e54 + _e53);
         }
     }
-    vec3 _e60 = indirect(s_11, _e1);
+    vec3 _e60 = indirect(s_13, _e1);
     vec3 _e61 = color_1;
     color_1 = (_e61 + _e60);
     vec3 _e65 = color_1;
-    color_1 = (_e65 + s_11.emission);
+    color_1 = (_e65 + s_13.emission);
     alpha = 1.0;
     vec3 _e69 = color_1;
     float _e70 = alpha;
@@ -618,26 +708,26 @@ vec4 shade(Surface s_11) {
 }
 
 vec4 fragment_main(Varyings input_4) {
-    Surface s_12 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
+    Surface s_14 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
     float kernel_1 = 0.0;
     Surface _e2 = standard_surface(input_4);
-    s_12 = _e2;
+    s_14 = _e2;
     kernel_1 = 0.0;
     float _e7 = _group_1_binding_0_fs.specular_aa;
     if ((_e7 > 0.0)) {
-        vec3 _e11 = s_12.normal;
+        vec3 _e11 = s_14.normal;
         float _e12 = specular_aa_kernel(_e11);
         kernel_1 = _e12;
     }
-    surface(s_12);
+    surface(s_14);
     float _e13 = kernel_1;
     if ((_e13 > 0.0)) {
-        float _e18 = s_12.smoothness;
+        float _e18 = s_14.smoothness;
         float _e19 = kernel_1;
         float _e20 = widened_smoothness(_e18, _e19);
-        s_12.smoothness = _e20;
+        s_14.smoothness = _e20;
     }
-    Surface _e21 = s_12;
+    Surface _e21 = s_14;
     vec4 _e22 = shade(_e21);
     uint _e25 = _group_0_binding_0_fs.debug_output;
     if ((_e25 == 1u)) {
@@ -645,12 +735,12 @@ vec4 fragment_main(Varyings input_4) {
     }
     uint _e34 = _group_0_binding_0_fs.debug_output;
     if ((_e34 == 2u)) {
-        vec3 _e38 = s_12.albedo;
+        vec3 _e38 = s_14.albedo;
         return vec4(_e38, 1.0);
     }
     uint _e43 = _group_0_binding_0_fs.debug_output;
     if ((_e43 == 3u)) {
-        vec3 _e47 = s_12.normal;
+        vec3 _e47 = s_14.normal;
         return vec4(((_e47 * 0.5) + vec3(0.5)), 1.0);
     }
     return _e22;

@@ -1,7 +1,5 @@
-#version 300 es
-
-precision highp float;
-precision highp int;
+#version 450 core
+uniform uint naga_vs_first_instance;
 
 struct DrawUniforms {
     mat4x4 model;
@@ -121,95 +119,82 @@ struct Light {
     vec3 direction;
     vec3 color;
 };
-layout(std140) uniform FrameUniforms_block_0Fragment { FrameUniforms _group_0_binding_0_fs; };
+layout(std140, binding = 2) uniform DrawUniforms_block_0Vertex { DrawUniforms _group_2_binding_0_vs; };
 
-layout(std140) uniform MaterialParams_block_1Fragment { MaterialParams _group_1_binding_0_fs; };
+layout(std140, binding = 0) uniform FrameUniforms_block_1Vertex { FrameUniforms _group_0_binding_0_vs; };
 
-uniform highp sampler2D _group_1_binding_1_fs;
+layout(location = 0) in vec3 _p2vs_location0;
+layout(location = 1) in vec3 _p2vs_location1;
+layout(location = 2) in vec4 _p2vs_location2;
+layout(location = 3) in vec2 _p2vs_location3;
+layout(location = 4) in vec2 _p2vs_location4;
+layout(location = 0) smooth out vec3 _vs2fs_location0;
+layout(location = 1) smooth out vec3 _vs2fs_location1;
+layout(location = 2) smooth out vec4 _vs2fs_location2;
+layout(location = 3) smooth out vec2 _vs2fs_location3;
+layout(location = 4) smooth out vec2 _vs2fs_location4;
+layout(location = 5) smooth out float _vs2fs_location5;
 
-uniform highp sampler2D _group_1_binding_7_fs;
-
-uniform highp sampler2D _group_0_binding_1_fs;
-
-smooth in vec3 _vs2fs_location0;
-smooth in vec3 _vs2fs_location1;
-smooth in vec4 _vs2fs_location2;
-smooth in vec2 _vs2fs_location3;
-smooth in vec2 _vs2fs_location4;
-smooth in float _vs2fs_location5;
-layout(location = 0) out vec4 _fs2p_location0;
+float shell_layer(uint instance) {
+    uint _e2 = _group_2_binding_0_vs.shell_count;
+    if ((_e2 == 0u)) {
+        return 0.0;
+    }
+    uint _e12 = _group_2_binding_0_vs.shell_count;
+    return (float((instance + 1u)) / float(_e12));
+}
 
 void vertex(inout Vertex v) {
     return;
 }
 
+Varyings vertex_main(VertexInput input_2) {
+    Vertex v_1 = Vertex(vec3(0.0), vec3(0.0), vec4(0.0), vec2(0.0), vec2(0.0), 0.0);
+    Varyings out_ = Varyings(vec4(0.0), vec3(0.0), vec3(0.0), vec4(0.0), vec2(0.0), vec2(0.0), 0.0);
+    v_1 = Vertex(vec3(0.0), vec3(0.0), vec4(0.0), vec2(0.0), vec2(0.0), 0.0);
+    v_1.position = input_2.position;
+    v_1.normal = input_2.normal;
+    v_1.tangent = input_2.tangent;
+    v_1.uv0_ = input_2.uv0_;
+    v_1.uv1_ = input_2.uv1_;
+    float _e20 = shell_layer(input_2.instance);
+    v_1.layer = _e20;
+    vertex(v_1);
+    mat4x4 _e23 = _group_2_binding_0_vs.model;
+    vec3 _e25 = v_1.position;
+    vec4 world = (_e23 * vec4(_e25, 1.0));
+    vec4 _e32 = _group_2_binding_0_vs.normal_matrix[0];
+    vec4 _e37 = _group_2_binding_0_vs.normal_matrix[1];
+    vec4 _e42 = _group_2_binding_0_vs.normal_matrix[2];
+    mat3x3 nm = mat3x3(_e32.xyz, _e37.xyz, _e42.xyz);
+    out_ = Varyings(vec4(0.0), vec3(0.0), vec3(0.0), vec4(0.0), vec2(0.0), vec2(0.0), 0.0);
+    mat4x4 _e50 = _group_0_binding_0_vs.view_proj;
+    out_.clip_position = (_e50 * world);
+    out_.world_position = world.xyz;
+    vec3 _e56 = v_1.normal;
+    out_.world_normal = normalize((nm * _e56));
+    mat4x4 _e62 = _group_2_binding_0_vs.model;
+    vec4 _e64 = v_1.tangent;
+    float _e73 = v_1.tangent.w;
+    out_.world_tangent = vec4(normalize((_e62 * vec4(_e64.xyz, 0.0)).xyz), _e73);
+    vec2 _e77 = v_1.uv0_;
+    out_.uv0_ = _e77;
+    vec2 _e80 = v_1.uv1_;
+    out_.uv1_ = _e80;
+    float _e83 = v_1.layer;
+    out_.layer = _e83;
+    Varyings _e84 = out_;
+    return _e84;
+}
+
 vec3 view_vector(vec3 position) {
-    uint _e2 = _group_0_binding_0_fs.orthographic;
+    uint _e2 = _group_0_binding_0_vs.orthographic;
     if ((_e2 == 1u)) {
-        vec3 _e7 = _group_0_binding_0_fs.camera_direction;
+        vec3 _e7 = _group_0_binding_0_vs.camera_direction;
         return -(_e7);
     }
-    vec3 _e11 = _group_0_binding_0_fs.camera_position;
+    vec3 _e11 = _group_0_binding_0_vs.camera_position;
     return normalize((_e11 - position));
-}
-
-Surface standard_surface(Varyings input_3) {
-    Surface s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
-    vec3 n = vec3(0.0);
-    s = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
-    s.geometric_normal = normalize(input_3.world_normal);
-    s.tangent = normalize(input_3.world_tangent.xyz);
-    vec3 _e13 = s.geometric_normal;
-    vec3 _e15 = s.tangent;
-    s.bitangent = (cross(_e13, _e15) * input_3.world_tangent.w);
-    s.position = input_3.world_position;
-    vec3 _e27 = view_vector(input_3.world_position);
-    s.view = _e27;
-    s.uv0_ = input_3.uv0_;
-    s.uv1_ = input_3.uv1_;
-    s.layer = input_3.layer;
-    s.custom = vec4(0.0);
-    vec4 _e45 = _group_1_binding_0_fs.main_tiling;
-    vec4 _e50 = _group_1_binding_0_fs.main_tiling;
-    s.uv = ((input_3.uv0_ * _e45.xy) + _e50.zw);
-    uint _e59 = _group_1_binding_0_fs.detail_uv;
-    vec2 detail_src = ((_e59 == 1u) ? input_3.uv1_ : input_3.uv0_);
-    vec4 _e66 = _group_1_binding_0_fs.detail_tiling;
-    vec4 _e71 = _group_1_binding_0_fs.detail_tiling;
-    s.detail_uv = ((detail_src * _e66.xy) + _e71.zw);
-    vec2 _e77 = s.uv;
-    vec4 base = texture(_group_1_binding_1_fs, vec2(_e77));
-    vec4 _e82 = _group_1_binding_0_fs.color;
-    s.albedo = (_e82.xyz * base.xyz);
-    float _e90 = _group_1_binding_0_fs.color.w;
-    s.alpha = (_e90 * base.w);
-    float _e96 = _group_1_binding_0_fs.metallic;
-    s.metallic = _e96;
-    float _e100 = _group_1_binding_0_fs.smoothness;
-    s.smoothness = _e100;
-    n = vec3(0.0, 0.0, 1.0);
-    vec3 _e108 = s.tangent;
-    float _e110 = n.x;
-    vec3 _e113 = s.bitangent;
-    float _e115 = n.y;
-    vec3 _e119 = s.geometric_normal;
-    float _e121 = n.z;
-    s.normal = normalize((((_e108 * _e110) + (_e113 * _e115)) + (_e119 * _e121)));
-    vec2 _e130 = s.uv;
-    vec4 _e131 = texture(_group_1_binding_7_fs, vec2(_e130));
-    float _e135 = _group_1_binding_0_fs.occlusion_strength;
-    s.occlusion = mix(1.0, _e131.y, _e135);
-    s.emission = vec3(0.0);
-    Surface _e140 = s;
-    return _e140;
-}
-
-float specular_aa_kernel(vec3 n_1) {
-    vec3 du = dFdx(n_1);
-    vec3 dv = dFdy(n_1);
-    float _e7 = _group_1_binding_0_fs.specular_aa;
-    float _e15 = _group_1_binding_0_fs.specular_aa_threshold;
-    return min(((2.0 * _e7) * (dot(du, du) + dot(dv, dv))), _e15);
 }
 
 void surface(inout Surface s_1) {
@@ -471,8 +456,8 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            int _e224 = m_1;
-            m_1 = (_e224 + 1);
+            int _e228 = m_1;
+            m_1 = (_e228 + 1);
         }
         loop_init_2 = false;
         int _e88 = m_1;
@@ -493,8 +478,8 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
         bool loop_init_3 = true;
         while(true) {
             if (!loop_init_3) {
-                int _e190 = is;
-                is = (_e190 + 1);
+                int _e194 = is;
+                is = (_e194 + 1);
             }
             loop_init_3 = false;
             int _e119 = is;
@@ -503,92 +488,49 @@ float glinty_ndf(vec3 h, vec2 uv, vec4 footprint, float spread, float density, f
                 break;
             }
             int _e122 = is;
-            int _e126 = is;
-            ivec2 cell_s = ivec2((cs + vec2(float((_e122 % 2)), float((_e126 / 2)))));
-            vec2 _e133 = glint_offset(cell_s, li);
+            int _e128 = is;
+            ivec2 cell_s = ivec2((cs + vec2(float((_e122 - ((_e122 / 2) * 2))), float((_e128 / 2)))));
+            vec2 _e135 = glint_offset(cell_s, li);
             ia = 0;
             bool loop_init_4 = true;
             while(true) {
                 if (!loop_init_4) {
-                    int _e187 = ia;
-                    ia = (_e187 + 1);
+                    int _e191 = ia;
+                    ia = (_e191 + 1);
                 }
                 loop_init_4 = false;
-                int _e136 = ia;
-                if ((_e136 < 4)) {
+                int _e138 = ia;
+                if ((_e138 < 4)) {
                 } else {
                     break;
                 }
-                int _e139 = ia;
-                int _e143 = ia;
-                vec2 cell_a = (ca + vec2(float((_e139 % 2)), float((_e143 / 2))));
+                int _e141 = ia;
+                int _e147 = ia;
+                vec2 cell_a = (ca + vec2(float((_e141 - ((_e141 / 2) * 2))), float((_e147 / 2))));
                 if (((((cell_a.x >= 0.0) && (cell_a.y >= 0.0)) && (cell_a.x < res_a)) && (cell_a.y < res_a))) {
-                    ivec2 _e163 = glint_facet_cell(cell_s, ivec2(cell_a), li);
-                    vec2 f = vec2(_e163);
-                    vec3 _e166 = cell_random(f, 11u);
-                    vec2 gs = ((f + _e166.xy) / vec2(res));
-                    vec2 ga = ((cell_a + _e133) / vec2(res_a));
-                    float _e175 = gauss2_((xa - ga), var_a);
-                    float _e181 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                    float _e185 = evaluated;
-                    evaluated = (_e185 + ((_e175 * _e181) / (res_a * res_a)));
+                    ivec2 _e167 = glint_facet_cell(cell_s, ivec2(cell_a), li);
+                    vec2 f = vec2(_e167);
+                    vec3 _e170 = cell_random(f, 11u);
+                    vec2 gs = ((f + _e170.xy) / vec2(res));
+                    vec2 ga = ((cell_a + _e135) / vec2(res_a));
+                    float _e179 = gauss2_((xa - ga), var_a);
+                    float _e185 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    float _e189 = evaluated;
+                    evaluated = (_e189 + ((_e179 * _e185) / (res_a * res_a)));
                 }
             }
         }
         vec2 lo = max((ca / vec2(res_a)), vec2(0.0));
         vec2 hi = max(min(((ca + vec2(2.0)) / vec2(res_a)), vec2(1.0)), lo);
-        float _e210 = gauss_mass(xa.x, sd, lo.x, hi.x);
-        float _e214 = gauss_mass(xa.y, sd, lo.y, hi.y);
-        float window = (_e210 * _e214);
-        float _e216 = evaluated;
-        float _e222 = sum;
-        sum = (_e222 + (w * (_e216 + max((inside - window), 0.0))));
+        float _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        float _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        float window = (_e214 * _e218);
+        float _e220 = evaluated;
+        float _e226 = sum;
+        sum = (_e226 + (w * (_e220 + max((inside - window), 0.0))));
     }
-    float _e227 = sum;
-    return ((_e227 * jac) / 3.1415927);
-}
-
-vec3 lighting(Surface s_9, Brdf b_4, Light l_1) {
-    float d_1 = 0.0;
-    vec3 color = vec3(0.0);
-    float nl_3 = clamp(dot(s_9.normal, l_1.direction), 0.0, 1.0);
-    vec3 _e11 = safe_normalize((l_1.direction + s_9.view));
-    float lh_3 = clamp(dot(l_1.direction, _e11), 0.0, 1.0);
-    vec3 _e20 = surface_tangent(s_9, vec2(1.0, 0.0));
-    vec3 bt = cross(s_9.normal, _e20);
-    float _e26 = _group_1_binding_0_fs.flake_f0_;
-    float _e30 = _group_1_binding_0_fs.flake_f0_;
-    float _e34 = pow5_((1.0 - lh_3));
-    float f_1 = (_e26 + ((1.0 - _e30) * _e34));
-    float _e41 = _group_1_binding_0_fs.flake_roughness;
-    float _e42 = smith_joint_ggx_visibility(nl_3, b_4.nv, _e41);
-    vec2 duv_dx = dFdx(s_9.uv);
-    vec2 duv_dy = dFdy(s_9.uv);
-    d_1 = 0.0;
-    vec4 _e54 = _group_1_binding_0_fs.flake_color;
-    color = _e54.xyz;
-    vec3 ht = vec3(dot(_e11, _e20), dot(_e11, bt), dot(_e11, s_9.normal));
-    float _e67 = _group_1_binding_0_fs.flake_spread;
-    float _e70 = _group_1_binding_0_fs.glint_density;
-    float _e73 = _group_1_binding_0_fs.filter_size;
-    float _e76 = _group_1_binding_0_fs.flake_roughness;
-    float _e77 = glinty_ndf(ht, s_9.uv, vec4(duv_dx, duv_dy), _e67, _e70, _e73, _e76);
-    d_1 = _e77;
-    float _e83 = _group_1_binding_0_fs.flake_intensity;
-    vec3 _e85 = color;
-    float _e87 = d_1;
-    return ((((((((s_9.custom.w * _e83) * _e85) * _e87) * _e42) * f_1) * 3.1415927) * nl_3) * l_1.color);
-}
-
-vec3 direct(Surface s_10, Brdf b_5, Light l_2) {
-    vec3 _e5 = safe_normalize((l_2.direction + s_10.view));
-    float nl_4 = clamp(dot(s_10.normal, l_2.direction), 0.0, 1.0);
-    float lh_4 = clamp(dot(l_2.direction, _e5), 0.0, 1.0);
-    float _e20 = disney_diffuse(b_5.nv, nl_4, lh_4, b_5.perceptual_roughness);
-    float diffuse_term = (_e20 * nl_4);
-    vec3 _e31 = specular(s_10, b_5, l_2);
-    vec3 _e36 = lighting(s_10, b_5, l_2);
-    return ((((b_5.diffuse_color * l_2.color) * diffuse_term) + _e31) + _e36);
+    float _e231 = sum;
+    return ((_e231 * jac) / 3.1415927);
 }
 
 float point_attenuation(float dist, float range) {
@@ -599,17 +541,17 @@ float point_attenuation(float dist, float range) {
 
 vec3 shade_sh9_(vec3 n_2) {
     vec4 n1_ = vec4(n_2, 1.0);
-    vec4 _e6 = _group_0_binding_0_fs.ambient_sh[0];
-    vec4 _e11 = _group_0_binding_0_fs.ambient_sh[1];
-    vec4 _e16 = _group_0_binding_0_fs.ambient_sh[2];
+    vec4 _e6 = _group_0_binding_0_vs.ambient_sh[0];
+    vec4 _e11 = _group_0_binding_0_vs.ambient_sh[1];
+    vec4 _e16 = _group_0_binding_0_vs.ambient_sh[2];
     vec3 linear = vec3(dot(_e6, n1_), dot(_e11, n1_), dot(_e16, n1_));
     vec4 vb = (n_2.xyzz * n_2.yzzx);
-    vec4 _e27 = _group_0_binding_0_fs.ambient_sh[3];
-    vec4 _e32 = _group_0_binding_0_fs.ambient_sh[4];
-    vec4 _e37 = _group_0_binding_0_fs.ambient_sh[5];
+    vec4 _e27 = _group_0_binding_0_vs.ambient_sh[3];
+    vec4 _e32 = _group_0_binding_0_vs.ambient_sh[4];
+    vec4 _e37 = _group_0_binding_0_vs.ambient_sh[5];
     vec3 quadratic = vec3(dot(_e27, vb), dot(_e32, vb), dot(_e37, vb));
     float vc = ((n_2.x * n_2.x) - (n_2.y * n_2.y));
-    vec4 _e55 = _group_0_binding_0_fs.ambient_sh[6];
+    vec4 _e55 = _group_0_binding_0_vs.ambient_sh[6];
     return max(((linear + quadratic) + (_e55.xyz * vc)), vec3(0.0));
 }
 
@@ -617,16 +559,6 @@ vec2 equirect_uv(vec3 d_2) {
     float u = ((atan(d_2.x, -(d_2.z)) / (2.0 * 3.1415927)) + 0.5);
     float v_4 = (acos(clamp(d_2.y, -(1.0), 1.0)) / 3.1415927);
     return vec2(u, v_4);
-}
-
-vec3 environment_radiance(vec3 dir_1, float perceptual_roughness_1) {
-    float r = (perceptual_roughness_1 * (1.7 - (0.7 * perceptual_roughness_1)));
-    float _e11 = _group_0_binding_0_fs.environment_mips;
-    float mip = min((r * 6.0), max((_e11 - 1.0), 0.0));
-    vec2 _e20 = equirect_uv(dir_1);
-    vec4 _e21 = textureLod(_group_0_binding_1_fs, vec2(_e20), mip);
-    float _e25 = _group_0_binding_0_fs.environment_intensity;
-    return (_e21.xyz * _e25);
 }
 
 vec3 fresnel_lerp(vec3 f0_1, vec3 f90_, float cos_theta_1) {
@@ -639,112 +571,17 @@ vec3 ambient_fresnel(Surface s_11, Brdf b_6, float grazing) {
     return _e6;
 }
 
-vec3 indirect(Surface s_12, Brdf b_7) {
-    vec3 _e2 = _group_0_binding_0_fs.ambient;
-    vec3 _e5 = shade_sh9_(s_12.normal);
-    vec3 gi_diffuse = ((_e2 + _e5) * s_12.occlusion);
-    vec3 r_1 = reflect(-(s_12.view), s_12.normal);
-    vec3 _e18 = environment_radiance(r_1, b_7.perceptual_roughness);
-    vec3 gi_specular = (_e18 * s_12.occlusion);
-    float surface_reduction = (1.0 / ((b_7.roughness * b_7.roughness) + 1.0));
-    float grazing_1 = clamp((s_12.smoothness + (1.0 - b_7.one_minus_reflectivity)), 0.0, 1.0);
-    vec3 _e45 = ambient_fresnel(s_12, b_7, grazing_1);
-    return ((b_7.diffuse_color * gi_diffuse) + ((surface_reduction * gi_specular) * _e45));
-}
-
-vec4 shade(Surface s_13) {
-    vec3 color_1 = vec3(0.0);
-    int i_2 = 0;
-    float alpha = 0.0;
-    Brdf _e1 = brdf_terms(s_13);
-    vec3 _e6 = _group_0_binding_0_fs.main_light_direction;
-    vec3 _e9 = _group_0_binding_0_fs.main_light_color;
-    vec3 _e11 = direct(s_13, _e1, Light(_e6, _e9));
-    color_1 = _e11;
-    i_2 = 0;
-    bool loop_init_5 = true;
-    while(true) {
-        if (!loop_init_5) {
-            int _e56 = i_2;
-            i_2 = (_e56 + 1);
-        }
-        loop_init_5 = false;
-        int _e14 = i_2;
-        if ((_e14 < 4)) {
-        } else {
-            break;
-        }
-        int _e17 = i_2;
-        uint _e21 = _group_0_binding_0_fs.point_light_count;
-        if ((uint(_e17) < _e21)) {
-            int _e25 = i_2;
-            vec3 _e28 = _group_0_binding_0_fs.point_lights[_e25].position;
-            vec3 to_light = (_e28 - s_13.position);
-            float dist_1 = length(to_light);
-            int _e35 = i_2;
-            float _e38 = _group_0_binding_0_fs.point_lights[_e35].range;
-            float _e39 = point_attenuation(dist_1, _e38);
-            int _e47 = i_2;
-            vec3 _e50 = _group_0_binding_0_fs.point_lights[_e47].color;
-            vec3 _e53 = direct(s_13, _e1, Light((to_light / vec3(max(dist_1, 0.0001))), (_e50 * _e39)));
-            vec3 _e54 = color_1;
-            color_1 = (_e54 + _e53);
-        }
-    }
-    vec3 _e60 = indirect(s_13, _e1);
-    vec3 _e61 = color_1;
-    color_1 = (_e61 + _e60);
-    vec3 _e65 = color_1;
-    color_1 = (_e65 + s_13.emission);
-    alpha = 1.0;
-    vec3 _e69 = color_1;
-    float _e70 = alpha;
-    return vec4(_e69, _e70);
-}
-
-vec4 fragment_main(Varyings input_4) {
-    Surface s_14 = Surface(vec3(0.0), 0.0, 0.0, 0.0, 0.0, vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), vec2(0.0), vec2(0.0), vec2(0.0), vec2(0.0), 0.0, vec4(0.0));
-    float kernel_1 = 0.0;
-    Surface _e2 = standard_surface(input_4);
-    s_14 = _e2;
-    kernel_1 = 0.0;
-    float _e7 = _group_1_binding_0_fs.specular_aa;
-    if ((_e7 > 0.0)) {
-        vec3 _e11 = s_14.normal;
-        float _e12 = specular_aa_kernel(_e11);
-        kernel_1 = _e12;
-    }
-    surface(s_14);
-    float _e13 = kernel_1;
-    if ((_e13 > 0.0)) {
-        float _e18 = s_14.smoothness;
-        float _e19 = kernel_1;
-        float _e20 = widened_smoothness(_e18, _e19);
-        s_14.smoothness = _e20;
-    }
-    Surface _e21 = s_14;
-    vec4 _e22 = shade(_e21);
-    uint _e25 = _group_0_binding_0_fs.debug_output;
-    if ((_e25 == 1u)) {
-        return vec4(vec3(_e22.w), 1.0);
-    }
-    uint _e34 = _group_0_binding_0_fs.debug_output;
-    if ((_e34 == 2u)) {
-        vec3 _e38 = s_14.albedo;
-        return vec4(_e38, 1.0);
-    }
-    uint _e43 = _group_0_binding_0_fs.debug_output;
-    if ((_e43 == 3u)) {
-        vec3 _e47 = s_14.normal;
-        return vec4(((_e47 * 0.5) + vec3(0.5)), 1.0);
-    }
-    return _e22;
-}
-
 void main() {
-    Varyings input_1 = Varyings(gl_FragCoord, _vs2fs_location0, _vs2fs_location1, _vs2fs_location2, _vs2fs_location3, _vs2fs_location4, _vs2fs_location5);
-    vec4 _e1 = fragment_main(input_1);
-    _fs2p_location0 = _e1;
+    VertexInput input_ = VertexInput(_p2vs_location0, _p2vs_location1, _p2vs_location2, _p2vs_location3, _p2vs_location4, (uint(gl_InstanceID) + naga_vs_first_instance));
+    Varyings _e1 = vertex_main(input_);
+    gl_Position = _e1.clip_position;
+    _vs2fs_location0 = _e1.world_position;
+    _vs2fs_location1 = _e1.world_normal;
+    _vs2fs_location2 = _e1.world_tangent;
+    _vs2fs_location3 = _e1.uv0_;
+    _vs2fs_location4 = _e1.uv1_;
+    _vs2fs_location5 = _e1.layer;
+    gl_Position.yz = vec2(-gl_Position.y, gl_Position.z * 2.0 - gl_Position.w);
     return;
 }
 

@@ -140,6 +140,10 @@ var albedo_map_sampler: sampler;
 var occlusion_map: texture_2d<f32>;
 @group(1) @binding(8) 
 var occlusion_map_sampler: sampler;
+@group(1) @binding(17) 
+var glitter_mask: texture_2d<f32>;
+@group(1) @binding(18) 
+var glitter_mask_sampler: sampler;
 @group(0) @binding(1) 
 var environment: texture_2d<f32>;
 @group(0) @binding(2) 
@@ -272,8 +276,11 @@ fn surface(s_1: ptr<function, Surface>) {
     var mask: f32;
 
     mask = 1f;
-    let _e7 = mask;
-    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e7);
+    let _e6 = (*s_1).uv;
+    let _e7 = textureSample(glitter_mask, glitter_mask_sampler, _e6);
+    mask = _e7.x;
+    let _e14 = mask;
+    (*s_1).custom = vec4<f32>(0f, 0f, 0f, _e14);
     return;
 }
 
@@ -550,55 +557,55 @@ fn glinty_ndf(h: vec3<f32>, uv: vec2<f32>, footprint: vec4<f32>, spread: f32, de
                 break;
             }
             let _e122 = is;
-            let _e126 = is;
-            let cell_s = vec2<i32>((cs + vec2<f32>(f32((_e122 % 2i)), f32((_e126 / 2i)))));
-            let _e133 = glint_offset(cell_s, li);
+            let _e128 = is;
+            let cell_s = vec2<i32>((cs + vec2<f32>(f32((_e122 - ((_e122 / 2i) * 2i))), f32((_e128 / 2i)))));
+            let _e135 = glint_offset(cell_s, li);
             ia = 0i;
             loop {
-                let _e136 = ia;
-                if (_e136 < 4i) {
+                let _e138 = ia;
+                if (_e138 < 4i) {
                 } else {
                     break;
                 }
-                let _e139 = ia;
-                let _e143 = ia;
-                let cell_a = (ca + vec2<f32>(f32((_e139 % 2i)), f32((_e143 / 2i))));
+                let _e141 = ia;
+                let _e147 = ia;
+                let cell_a = (ca + vec2<f32>(f32((_e141 - ((_e141 / 2i) * 2i))), f32((_e147 / 2i))));
                 if ((((cell_a.x >= 0f) && (cell_a.y >= 0f)) && (cell_a.x < res_a)) && (cell_a.y < res_a)) {
-                    let _e163 = glint_facet_cell(cell_s, vec2<i32>(cell_a), li);
-                    let f = vec2<f32>(_e163);
-                    let _e166 = cell_random(f, 11u);
-                    let gs = ((f + _e166.xy) / vec2(res));
-                    let ga = ((cell_a + _e133) / vec2(res_a));
-                    let _e175 = gauss2_((xa - ga), var_a);
-                    let _e181 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
-                    let _e185 = evaluated;
-                    evaluated = (_e185 + ((_e175 * _e181) / (res_a * res_a)));
+                    let _e167 = glint_facet_cell(cell_s, vec2<i32>(cell_a), li);
+                    let f = vec2<f32>(_e167);
+                    let _e170 = cell_random(f, 11u);
+                    let gs = ((f + _e170.xy) / vec2(res));
+                    let ga = ((cell_a + _e135) / vec2(res_a));
+                    let _e179 = gauss2_((xa - ga), var_a);
+                    let _e185 = gauss2_(((uv - gs) * res_s), ((var_s_uv * res_s) * res_s));
+                    let _e189 = evaluated;
+                    evaluated = (_e189 + ((_e179 * _e185) / (res_a * res_a)));
                 }
                 continuing {
-                    let _e187 = ia;
-                    ia = (_e187 + 1i);
+                    let _e191 = ia;
+                    ia = (_e191 + 1i);
                 }
             }
             continuing {
-                let _e190 = is;
-                is = (_e190 + 1i);
+                let _e194 = is;
+                is = (_e194 + 1i);
             }
         }
         let lo = max((ca / vec2(res_a)), vec2(0f));
         let hi = max(min(((ca + vec2(2f)) / vec2(res_a)), vec2(1f)), lo);
-        let _e210 = gauss_mass(xa.x, sd, lo.x, hi.x);
-        let _e214 = gauss_mass(xa.y, sd, lo.y, hi.y);
-        let window = (_e210 * _e214);
-        let _e216 = evaluated;
-        let _e222 = sum;
-        sum = (_e222 + (w * (_e216 + max((inside - window), 0f))));
+        let _e214 = gauss_mass(xa.x, sd, lo.x, hi.x);
+        let _e218 = gauss_mass(xa.y, sd, lo.y, hi.y);
+        let window = (_e214 * _e218);
+        let _e220 = evaluated;
+        let _e226 = sum;
+        sum = (_e226 + (w * (_e220 + max((inside - window), 0f))));
         continuing {
-            let _e224 = m_1;
-            m_1 = (_e224 + 1i);
+            let _e228 = m_1;
+            m_1 = (_e228 + 1i);
         }
     }
-    let _e227 = sum;
-    return ((_e227 * jac) / 3.1415927f);
+    let _e231 = sum;
+    return ((_e231 * jac) / 3.1415927f);
 }
 
 fn lighting(s_9: Surface, b_4: Brdf, l_1: Light) -> vec3<f32> {
