@@ -269,8 +269,7 @@ impl Gen<'_> {
                     let op = *self.r.pick(&["&&", "||"]);
                     x(ty, E::Logic(op, b(self.value(ty, d)), b(self.value(ty, d))))
                 }
-                // `&` and `|` of bools: scalars only (the DSL has no `&` of bool vectors yet).
-                3 | 4 if ty.n == 1 => {
+                3 | 4 => {
                     let op = *self.r.pick(&["&", "|"]);
                     x(ty, E::Bin(op, b(self.value(ty, d)), b(self.value(ty, d))))
                 }

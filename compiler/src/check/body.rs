@@ -936,7 +936,7 @@ fn binary_type(op: ast::BinOp, a: &Ty, b: &Ty) -> Option<Ty> {
 }
 
 /// Bitwise operators and shifts: integers of one width (a shift's amount is `u32`); `&` and
-/// `|` also on bools.
+/// `|` also on bools and bool vectors (component-wise, both sides evaluated, as WGSL).
 fn bitwise_type(op: ast::BinOp, a: &Ty, b: &Ty) -> Option<Ty> {
     use ast::BinOp::*;
     let ints = |t: &Ty| matches!(t.scalar(), Some(Scalar::I32 | Scalar::U32)) && t.width().is_some();
@@ -944,10 +944,11 @@ fn bitwise_type(op: ast::BinOp, a: &Ty, b: &Ty) -> Option<Ty> {
         let amount = b.scalar() == Some(Scalar::U32) || b.is_abstract();
         return (ints(a) && amount && a.width() == b.width()).then(|| a.clone());
     }
+    let bools = |t: &Ty| t.scalar() == Some(Scalar::Bool) && t.width().is_some();
     if a == b && ints(a) {
         Some(a.clone())
     } else {
-        (*a == Ty::BOOL && *b == Ty::BOOL && op != BitXor).then_some(Ty::BOOL)
+        (a == b && bools(a) && op != BitXor).then(|| a.clone())
     }
 }
 

@@ -782,6 +782,18 @@ impl Body<'_, '_> {
             BinOp::Shl => B::ShiftLeft,
             BinOp::Shr => B::ShiftRight,
         };
+        // `&` and `|` of bool vectors, component by component: naga's GLSL has no `&` of a
+        // `bvec`.
+        if let (BinOp::BitAnd | BinOp::BitOr, Ty::Vector(n, Scalar::Bool)) = (op, lt) {
+            let scalar = if op == BinOp::BitAnd { B::LogicalAnd } else { B::LogicalOr };
+            let t = self.ty(lt)?;
+            let mut parts = Vec::with_capacity(*n as usize);
+            for i in 0..u32::from(*n) {
+                let (a, b) = (self.fb.access_index(l, i, span), self.fb.access_index(r, i, span));
+                parts.push(self.fb.binary(scalar, a, b, span));
+            }
+            return Ok(self.fb.compose(t, parts, span));
+        }
         // naga takes vector-scalar mixes only for `*`; splat the scalar for the rest.
         let matrices = matches!(lt, Ty::Matrix(..)) || matches!(rt, Ty::Matrix(..));
         let (l, r) = if nop == B::Multiply || matrices {
