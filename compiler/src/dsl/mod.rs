@@ -577,6 +577,8 @@ impl P<'_> {
             "&=" => Some(BinOp::BitAnd),
             "|=" => Some(BinOp::BitOr),
             "^=" => Some(BinOp::BitXor),
+            "<<=" => Some(BinOp::Shl),
+            ">>=" => Some(BinOp::Shr),
             other => return Err(Diagnostic::internal(format!("unknown assignment operator `{other}`"))),
         };
         let value = self.expr(part(inner.next(), "value")?)?;
