@@ -1300,6 +1300,18 @@ fn show_prints_every_shipped_file_and_emit_takes_weft_names() {
     let typo = weft(&["show", "weft:shen"]);
     assert_eq!(typo.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&typo.stderr).contains("did you mean `weft:sheen`?"));
+    // The fields interchange rows may name, as the catalogue gives them.
+    let catalogue = weft(&["show", "interchange"]);
+    assert!(catalogue.status.success() && listed.lines().any(|l| l.starts_with("interchange ")), "{listed}");
+    let text = String::from_utf8_lossy(&catalogue.stdout).to_string();
+    assert_eq!(text, weft_interface::interchange::catalogue_markdown());
+    for field in ["`extensions.KHR_materials_sheen.sheenColorFactor`", "`fuzz_color`", "`alphaMode`"] {
+        assert!(text.contains(field), "{field} in:\n{text}");
+    }
+    // Each summary is a sentence or cut at a word, never mid-word.
+    for line in listed.lines() {
+        assert!(line.ends_with("...") || !line.ends_with(|c: char| c == ','), "{line}");
+    }
 
     let standard = weft(&["emit", "weft:standard"]);
     assert!(standard.status.success(), "{}", String::from_utf8_lossy(&standard.stderr));
