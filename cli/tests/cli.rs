@@ -1310,7 +1310,7 @@ fn show_prints_every_shipped_file_and_emit_takes_weft_names() {
     }
     // Each summary is a sentence or cut at a word, never mid-word.
     for line in listed.lines() {
-        assert!(line.ends_with("...") || !line.ends_with(|c: char| c == ','), "{line}");
+        assert!(line.ends_with("...") || !line.ends_with(','), "{line}");
     }
 
     let standard = weft(&["emit", "weft:standard"]);
