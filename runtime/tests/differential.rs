@@ -107,6 +107,37 @@ impl Rng {
     }
 }
 
+/// The bit counts and scans, as the DSL spells them.
+const BIT_FUNCTIONS: [&str; 6] = [
+    "count_one_bits",
+    "reverse_bits",
+    "count_leading_zeros",
+    "count_trailing_zeros",
+    "first_leading_bit",
+    "first_trailing_bit",
+];
+
+/// WGSL's bit function `f` of `v`'s 32 bits; `signed` for an i32 (`first_leading_bit` then
+/// scans for the highest bit unlike the sign).
+fn bit_function(f: &str, v: u32, signed: bool) -> u32 {
+    match f {
+        "count_one_bits" => v.count_ones(),
+        "reverse_bits" => v.reverse_bits(),
+        "count_leading_zeros" => v.leading_zeros(),
+        "count_trailing_zeros" => v.trailing_zeros(),
+        "first_leading_bit" => {
+            let y = if signed && (v as i32) < 0 { !v } else { v };
+            if y == 0 {
+                u32::MAX
+            } else {
+                31 - y.leading_zeros()
+            }
+        }
+        _ if v == 0 => u32::MAX,
+        _ => v.trailing_zeros(),
+    }
+}
+
 /// The params every program has (`p0` ..): scalars.
 const PARAMS: &[K] = &[K::I, K::I, K::I, K::U, K::U, K::F, K::F];
 
@@ -226,7 +257,11 @@ impl Gen<'_> {
                     let other = if ty.k == K::I { *self.r.pick(&[K::U, K::F]) } else { *self.r.pick(&[K::I, K::F]) };
                     x(ty, E::Cast(b(self.value(t(other, ty.n), d))))
                 }
-                8 => x(ty, E::Call("abs", vec![self.value(ty, d)])),
+                8 if self.r.chance(50) => x(ty, E::Call("abs", vec![self.value(ty, d)])),
+                8 => {
+                    let f = *self.r.pick(&BIT_FUNCTIONS);
+                    x(ty, E::Call(f, vec![self.value(ty, d)]))
+                }
                 9 => {
                     let f = *self.r.pick(&["min", "max"]);
                     x(ty, E::Call(f, vec![self.value(ty, d), self.operand(ty, d)]))
@@ -512,6 +547,14 @@ fn eval(e: &X, params: &[S], lets: &[V]) -> V {
             match (*f, a.as_slice()) {
                 ("any", [v]) => vec![S::B(v.contains(&S::B(true)))],
                 ("all", [v]) => vec![S::B(v.iter().all(|s| *s == S::B(true)))],
+                (f, [v]) if BIT_FUNCTIONS.contains(&f) => v
+                    .iter()
+                    .map(|s| match *s {
+                        S::I(x) => S::I(bit_function(f, x as u32, true) as i32),
+                        S::U(x) => S::U(bit_function(f, x, false)),
+                        s => s,
+                    })
+                    .collect(),
                 ("abs" | "floor", [v]) => v
                     .iter()
                     .map(|s| match (*f, *s) {
@@ -913,6 +956,11 @@ fn the_evaluation_is_wgsl() {
     let big = x(t(K::U, 1), E::Lit(vec![S::U(0x9000_0000)]));
     assert_eq!(eval(&x(t(K::U, 1), E::Call("abs", vec![big])), &[], &[]), vec![S::U(0x9000_0000)]);
     assert_eq!(text(&i(i32::MIN)), "(-2147483647i - 1i)");
+    assert_eq!(bit_function("first_leading_bit", (-1i32) as u32, true), u32::MAX);
+    assert_eq!(bit_function("first_leading_bit", (-8i32) as u32, true), 2);
+    assert_eq!(bit_function("first_leading_bit", 0x10, false), 4);
+    assert_eq!(bit_function("first_trailing_bit", 0, false), u32::MAX);
+    assert_eq!(bit_function("count_leading_zeros", 0, false), 32);
     // A vector by a scalar, component-wise.
     let v = x(t(K::I, 2), E::Lit(vec![S::I(-7), S::I(7)]));
     assert_eq!(eval(&x(t(K::I, 2), E::Bin("%", Box::new(v), Box::new(i(2)))), &[], &[]), vec![S::I(-1), S::I(1)]);

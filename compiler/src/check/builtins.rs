@@ -25,6 +25,8 @@ pub(crate) enum Rule {
     },
     /// A signed number or vector (`abs` also unsigned), and the same type out.
     Signed,
+    /// An `i32` or `u32` scalar or vector, and the same type out (the bit counts and scans).
+    Integer,
     /// A float scalar or vector (`normalize`: a vector); `length` gives `f32`, the others
     /// the same type.
     FloatVector,
@@ -109,6 +111,42 @@ pub(crate) const SIGNATURES: &[Signature] = &[
     math("saturate", M::Saturate, 1, UNARY, UNARY_SHAPE),
     math("abs", M::Abs, 1, Rule::Signed, "(x: T) -> T, T a numeric scalar or vector"),
     math("sign", M::Sign, 1, Rule::Signed, "(x: T) -> T, T a numeric scalar or vector"),
+    math(
+        "count_one_bits",
+        M::CountOneBits,
+        1,
+        Rule::Integer,
+        "(x: T) -> T: the number of 1 bits, T = i32, u32 or a vector of them",
+    ),
+    math("reverse_bits", M::ReverseBits, 1, Rule::Integer, "(x: T) -> T: the bits in reverse order"),
+    math(
+        "count_leading_zeros",
+        M::CountLeadingZeros,
+        1,
+        Rule::Integer,
+        "(x: T) -> T: 0 bits above the highest 1 (32 for 0)",
+    ),
+    math(
+        "count_trailing_zeros",
+        M::CountTrailingZeros,
+        1,
+        Rule::Integer,
+        "(x: T) -> T: 0 bits below the lowest 1 (32 for 0)",
+    ),
+    math(
+        "first_leading_bit",
+        M::FirstLeadingBit,
+        1,
+        Rule::Integer,
+        "(x: T) -> T: index of the highest bit unlike the sign (u32: the highest 1); -1 for 0 (and -1)",
+    ),
+    math(
+        "first_trailing_bit",
+        M::FirstTrailingBit,
+        1,
+        Rule::Integer,
+        "(x: T) -> T: index of the lowest 1 bit; -1 for 0",
+    ),
     math("normalize", M::Normalize, 1, Rule::FloatVector, "(v: vecN<f32>) -> vecN<f32>"),
     math("length", M::Length, 1, Rule::FloatVector, "(v: T) -> f32"),
     math("dot", M::Dot, 2, Rule::VectorPair, "(a: vecN<T>, b: vecN<T>) -> T"),
@@ -271,6 +309,7 @@ pub(super) fn call(
             Rule::FloatUnary => float_unary(&mut c, &mut args),
             Rule::Componentwise { floats } => unify_componentwise(&mut c, &mut args, floats),
             Rule::Signed => signed(&mut c, &mut args),
+            Rule::Integer => integer(&mut c, &mut args),
             Rule::FloatVector => float_vector(&mut c, &mut args),
             Rule::VectorPair => vector_pair(&mut c, &mut args),
             Rule::Refract => refract(&mut c, &mut args),
@@ -312,6 +351,16 @@ fn signed(c: &mut Call, args: &mut [Expr]) -> Ty {
         t
     } else {
         c.fail(format!("expected a number or vector, found {}", c.cx.ty_name(&t)))
+    }
+}
+
+fn integer(c: &mut Call, args: &mut [Expr]) -> Ty {
+    map_arg(args, 0, |a| c.cx.concretize(a));
+    let t = args[0].ty.clone();
+    if t.width().is_some() && matches!(t.scalar(), Some(Scalar::I32 | Scalar::U32)) {
+        t
+    } else {
+        c.fail(format!("expected an i32 or u32 scalar or vector, found {}", c.cx.ty_name(&t)))
     }
 }
 

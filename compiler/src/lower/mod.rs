@@ -813,6 +813,129 @@ impl Body<'_, '_> {
         Ok(self.fb.binary(nop, l, r, span))
     }
 
+    /// The bit counts and scans, written out in `u32` arithmetic for every target: naga's
+    /// GLSL writes them as `bitCount`, `findMSB`, `bitfieldReverse`..., which GLSL ES 3.00
+    /// (WebGL2) does not have. `x` is an `i32` or `u32` scalar or vector (`ty`); an `i32` is
+    /// computed on its bits. WGSL's results: `count_leading_zeros(0)` and
+    /// `count_trailing_zeros(0)` are 32, `first_trailing_bit(0)` and `first_leading_bit(0)`
+    /// -1 (all ones), `first_leading_bit` of a negative `i32` the highest 0 bit.
+    fn bit_function(&mut self, f: naga::MathFunction, x: H, ty: &Ty, span: naga::Span) -> H {
+        use naga::MathFunction as Mf;
+        let w = ty.width().unwrap_or(1);
+        let signed = ty.scalar() == Some(Scalar::I32);
+        let k = |this: &mut Self, v: u32| {
+            let h = this.fb.literal(naga::Literal::U32(v), span);
+            if w > 1 {
+                this.fb.splat(w, h, span)
+            } else {
+                h
+            }
+        };
+        let bits = |this: &mut Self, v: H, to: naga::ScalarKind| this.fb.cast(v, to, None, span);
+        let op = |this: &mut Self, o: B, a: H, b: H| this.fb.binary(o, a, b, span);
+        let shr = |this: &mut Self, a: H, n: u32| {
+            let n = k(this, n);
+            op(this, B::ShiftRight, a, n)
+        };
+        let shl = |this: &mut Self, a: H, n: u32| {
+            let n = k(this, n);
+            op(this, B::ShiftLeft, a, n)
+        };
+        let and = |this: &mut Self, a: H, m: u32| {
+            let m = k(this, m);
+            op(this, B::And, a, m)
+        };
+        // Hamming weight (the classic SWAR form), of a u32 value.
+        let popcount = |this: &mut Self, v: H| {
+            let s1 = shr(this, v, 1);
+            let m1 = and(this, s1, 0x5555_5555);
+            let v = op(this, B::Subtract, v, m1);
+            let lo = and(this, v, 0x3333_3333);
+            let s2 = shr(this, v, 2);
+            let hi = and(this, s2, 0x3333_3333);
+            let v = op(this, B::Add, lo, hi);
+            let s4 = shr(this, v, 4);
+            let v = op(this, B::Add, v, s4);
+            let v = and(this, v, 0x0F0F_0F0F);
+            let m = k(this, 0x0101_0101);
+            let v = op(this, B::Multiply, v, m);
+            shr(this, v, 24)
+        };
+        // Every bit below the highest 1 set: leading zeros are 32 minus its ones.
+        let smear = |this: &mut Self, mut v: H| {
+            for n in [1, 2, 4, 8, 16] {
+                let s = shr(this, v, n);
+                v = op(this, B::InclusiveOr, v, s);
+            }
+            v
+        };
+        let u = if signed { bits(self, x, naga::ScalarKind::Uint) } else { x };
+        let result = match f {
+            Mf::CountOneBits => popcount(self, u),
+            Mf::ReverseBits => {
+                let mut v = u;
+                for (n, m) in [(1, 0x5555_5555u32), (2, 0x3333_3333), (4, 0x0F0F_0F0F), (8, 0x00FF_00FF)] {
+                    let s = shr(self, v, n);
+                    let a = and(self, s, m);
+                    let b = and(self, v, m);
+                    let b = shl(self, b, n);
+                    v = op(self, B::InclusiveOr, a, b);
+                }
+                let a = shr(self, v, 16);
+                let b = shl(self, v, 16);
+                op(self, B::InclusiveOr, a, b)
+            }
+            Mf::CountLeadingZeros | Mf::FirstLeadingBit => {
+                // A negative i32's highest 0 bit is the highest 1 of its complement.
+                let scanned = if signed && f == Mf::FirstLeadingBit {
+                    let zero = self.fb.literal(naga::Literal::I32(0), span);
+                    let zero = if w > 1 { self.fb.splat(w, zero, span) } else { zero };
+                    let negative = self.fb.binary(B::Less, x, zero, span);
+                    let complement = self.fb.unary(naga::UnaryOperator::BitwiseNot, u, span);
+                    let uty = if w > 1 { Ty::Vector(w, Scalar::U32) } else { Ty::Scalar(Scalar::U32) };
+                    self.select_values(negative, complement, u, &uty, w > 1, span).unwrap_or(u)
+                } else {
+                    u
+                };
+                // With every bit below the highest 1 set, count_leading_zeros is 32 minus the
+                // ones and first_leading_bit the ones minus 1 (no ones: all ones, -1).
+                let smeared = smear(self, scanned);
+                let ones = popcount(self, smeared);
+                if f == Mf::CountLeadingZeros {
+                    let all = k(self, 32);
+                    op(self, B::Subtract, all, ones)
+                } else {
+                    let one = k(self, 1);
+                    op(self, B::Subtract, ones, one)
+                }
+            }
+            _ => {
+                // Trailing zeros: the ones below the lowest 1, (x & -x) - 1 (all 32 for 0).
+                let zero = k(self, 0);
+                let negated = op(self, B::Subtract, zero, u);
+                let lowest = op(self, B::And, u, negated);
+                let one = k(self, 1);
+                let below = op(self, B::Subtract, lowest, one);
+                let tz = popcount(self, below);
+                if f == Mf::CountTrailingZeros {
+                    tz
+                } else {
+                    // first_trailing_bit: -1 (all ones) for 0, where tz is 32.
+                    let thirty_two = k(self, 32);
+                    let none = op(self, B::Equal, tz, thirty_two);
+                    let all = k(self, u32::MAX);
+                    let uty = if w > 1 { Ty::Vector(w, Scalar::U32) } else { Ty::Scalar(Scalar::U32) };
+                    self.select_values(none, all, tz, &uty, w > 1, span).unwrap_or(tz)
+                }
+            }
+        };
+        if signed {
+            bits(self, result, naga::ScalarKind::Sint)
+        } else {
+            result
+        }
+    }
+
     /// `select` of `accept` where `c` holds, else `reject`, of type `ty`. An integer or bool
     /// vector chosen by a vector of conditions is chosen component by component: naga's
     /// GLSL writes that select as `mix`, whose integer and bool forms GLSL ES 3.0 (and
@@ -901,6 +1024,17 @@ impl Body<'_, '_> {
             // WGSL's `abs` of an unsigned value is the value; naga's GLSL writes
             // `uint(abs(int(x)))`, which is 2^32 - x from 2^31 on.
             Builtin::Math(naga::MathFunction::Abs) if args[0].ty.scalar() == Some(Scalar::U32) => self.expr(&args[0]),
+            Builtin::Math(
+                f @ (naga::MathFunction::CountOneBits
+                | naga::MathFunction::ReverseBits
+                | naga::MathFunction::CountLeadingZeros
+                | naga::MathFunction::CountTrailingZeros
+                | naga::MathFunction::FirstLeadingBit
+                | naga::MathFunction::FirstTrailingBit),
+            ) => {
+                let v = self.expr(&args[0])?;
+                Ok(self.bit_function(f, v, &e.ty, span))
+            }
             Builtin::Math(f) => {
                 let width = e.ty.width().unwrap_or(1);
                 let componentwise = crate::check::builtins::is_componentwise(f);
