@@ -138,6 +138,24 @@ fn bit_function(f: &str, v: u32, signed: bool) -> u32 {
     }
 }
 
+/// WGSL's `extractBits` (`newbits` None) or `insertBits` on 32 bits.
+fn bit_field(e: u32, newbits: Option<u32>, offset: u32, count: u32, signed: bool) -> u32 {
+    let o = offset.min(32);
+    let c = count.min(32 - o);
+    if c == 0 {
+        return newbits.map_or(0, |_| e);
+    }
+    let low = u32::MAX >> (32 - c);
+    match newbits {
+        None if signed => (((e << (32 - o - c)) as i32) >> (32 - c)) as u32,
+        None => (e >> o) & low,
+        Some(n) => {
+            let mask = low << o;
+            (e & !mask) | ((n << o) & mask)
+        }
+    }
+}
+
 /// The params every program has (`p0` ..): scalars.
 const PARAMS: &[K] = &[K::I, K::I, K::I, K::U, K::U, K::F, K::F];
 
@@ -257,7 +275,20 @@ impl Gen<'_> {
                     let other = if ty.k == K::I { *self.r.pick(&[K::U, K::F]) } else { *self.r.pick(&[K::I, K::F]) };
                     x(ty, E::Cast(b(self.value(t(other, ty.n), d))))
                 }
-                8 if self.r.chance(50) => x(ty, E::Call("abs", vec![self.value(ty, d)])),
+                8 if self.r.chance(40) => x(ty, E::Call("abs", vec![self.value(ty, d)])),
+                8 if self.r.chance(40) => {
+                    // Offsets and counts mostly in 0..40, where the fields are.
+                    let mut small = |g: &mut Self| match g.r.chance(70) {
+                        true => x(t(K::U, 1), E::Lit(vec![S::U(g.r.below(41) as u32)])),
+                        false => g.value(t(K::U, 1), d),
+                    };
+                    let (o, c) = (small(self), small(self));
+                    if self.r.chance(50) {
+                        x(ty, E::Call("extract_bits", vec![self.value(ty, d), o, c]))
+                    } else {
+                        x(ty, E::Call("insert_bits", vec![self.value(ty, d), self.operand(ty, d), o, c]))
+                    }
+                }
                 8 => {
                     let f = *self.r.pick(&BIT_FUNCTIONS);
                     x(ty, E::Call(f, vec![self.value(ty, d)]))
@@ -547,6 +578,22 @@ fn eval(e: &X, params: &[S], lets: &[V]) -> V {
             match (*f, a.as_slice()) {
                 ("any", [v]) => vec![S::B(v.contains(&S::B(true)))],
                 ("all", [v]) => vec![S::B(v.iter().all(|s| *s == S::B(true)))],
+                ("extract_bits" | "insert_bits", [v, rest @ ..]) => {
+                    let (new, o, c) = match rest {
+                        [n, o, c] => (Some(n), o[0].bits(), c[0].bits()),
+                        [o, c] => (None, o[0].bits(), c[0].bits()),
+                        _ => (None, 0, 0),
+                    };
+                    (0..v.len())
+                        .map(|i| {
+                            let n = new.map(|n| at(n, i).bits());
+                            match at(v, i) {
+                                S::I(x) => S::I(bit_field(x as u32, n, o, c, true) as i32),
+                                s => S::U(bit_field(s.bits(), n, o, c, false)),
+                            }
+                        })
+                        .collect()
+                }
                 (f, [v]) if BIT_FUNCTIONS.contains(&f) => v
                     .iter()
                     .map(|s| match *s {
@@ -961,6 +1008,11 @@ fn the_evaluation_is_wgsl() {
     assert_eq!(bit_function("first_leading_bit", 0x10, false), 4);
     assert_eq!(bit_function("first_trailing_bit", 0, false), u32::MAX);
     assert_eq!(bit_function("count_leading_zeros", 0, false), 32);
+    assert_eq!(bit_field(0xF0, None, 4, 4, false), 0xF);
+    assert_eq!(bit_field(0x80, None, 4, 4, true), 0xFFFF_FFF8, "sign-extended");
+    assert_eq!(bit_field(0, Some(0xFFF), 4, 100, false), 0xFFF0, "the count clamped to 28");
+    assert_eq!(bit_field(0xFFFF_FFFF, Some(0), 28, 8, false), 0x0FFF_FFFF, "the field ends at bit 31");
+    assert_eq!(bit_field(7, None, 40, 3, false), 0, "the offset clamped to 32: an empty field");
     // A vector by a scalar, component-wise.
     let v = x(t(K::I, 2), E::Lit(vec![S::I(-7), S::I(7)]));
     assert_eq!(eval(&x(t(K::I, 2), E::Bin("%", Box::new(v), Box::new(i(2)))), &[], &[]), vec![S::I(-1), S::I(1)]);

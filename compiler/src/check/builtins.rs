@@ -27,6 +27,9 @@ pub(crate) enum Rule {
     Signed,
     /// An `i32` or `u32` scalar or vector, and the same type out (the bit counts and scans).
     Integer,
+    /// `extract_bits(e: T, offset: u32, count: u32)`, `insert_bits(e: T, newbits: T, offset:
+    /// u32, count: u32)`: T an `i32` or `u32` scalar or vector, and T out.
+    BitField,
     /// A float scalar or vector (`normalize`: a vector); `length` gives `f32`, the others
     /// the same type.
     FloatVector,
@@ -146,6 +149,20 @@ pub(crate) const SIGNATURES: &[Signature] = &[
         1,
         Rule::Integer,
         "(x: T) -> T: index of the lowest 1 bit; -1 for 0",
+    ),
+    math(
+        "extract_bits",
+        M::ExtractBits,
+        3,
+        Rule::BitField,
+        "(e: T, offset: u32, count: u32) -> T: bits offset.. of e, sign-extended for i32 (offset and count clamped to 32)",
+    ),
+    math(
+        "insert_bits",
+        M::InsertBits,
+        4,
+        Rule::BitField,
+        "(e: T, newbits: T, offset: u32, count: u32) -> T: e with bits offset.. replaced by newbits' low bits",
     ),
     math("normalize", M::Normalize, 1, Rule::FloatVector, "(v: vecN<f32>) -> vecN<f32>"),
     math("length", M::Length, 1, Rule::FloatVector, "(v: T) -> f32"),
@@ -310,6 +327,7 @@ pub(super) fn call(
             Rule::Componentwise { floats } => unify_componentwise(&mut c, &mut args, floats),
             Rule::Signed => signed(&mut c, &mut args),
             Rule::Integer => integer(&mut c, &mut args),
+            Rule::BitField => bit_field(&mut c, &mut args),
             Rule::FloatVector => float_vector(&mut c, &mut args),
             Rule::VectorPair => vector_pair(&mut c, &mut args),
             Rule::Refract => refract(&mut c, &mut args),
@@ -361,6 +379,26 @@ fn integer(c: &mut Call, args: &mut [Expr]) -> Ty {
         t
     } else {
         c.fail(format!("expected an i32 or u32 scalar or vector, found {}", c.cx.ty_name(&t)))
+    }
+}
+
+fn bit_field(c: &mut Call, args: &mut [Expr]) -> Ty {
+    let t = integer(c, args);
+    if t.is_error() {
+        return t;
+    }
+    let values = args.len() - 2;
+    for i in 1..values {
+        map_arg(args, i, |a| c.cx.coerce(a, &t, "`newbits`"));
+    }
+    for i in values..args.len() {
+        let what = if i == values { "the offset" } else { "the count" };
+        map_arg(args, i, |a| c.cx.coerce(a, &Ty::U32, what));
+    }
+    if args.iter().any(|a| a.ty.is_error()) {
+        Ty::Error
+    } else {
+        t
     }
 }
 

@@ -936,6 +936,71 @@ impl Body<'_, '_> {
         }
     }
 
+    /// `extract_bits(e, offset, count)` and `insert_bits(e, newbits, offset, count)` with
+    /// WGSL's results, written out in `u32` arithmetic with no shift by 32 (naga's GLSL writes
+    /// `bitfieldExtract`/`bitfieldInsert`, which GLSL ES 3.00 lacks): `o = min(offset, 32)`,
+    /// `c = min(count, 32 - o)`, the field `mask = c == 0 ? 0 : (!0 >> (32 - c)) << o`;
+    /// extract gives `(e >> o) & (!0 >> (32 - c))`, an `i32` sign-extended as
+    /// `(e << (32 - o - c)) >> (32 - c)`; insert gives `(e & !mask) | ((newbits << o) & mask)`.
+    fn bit_field(&mut self, f: naga::MathFunction, args: &[H], ty: &Ty, span: naga::Span) -> H {
+        let w = ty.width().unwrap_or(1);
+        let signed = ty.scalar() == Some(Scalar::I32);
+        let uty = if w > 1 { Ty::Vector(w, Scalar::U32) } else { Ty::Scalar(Scalar::U32) };
+        let splat = |this: &mut Self, h: H| if w > 1 { this.fb.splat(w, h, span) } else { h };
+        let k = |this: &mut Self, v: u32| {
+            let h = this.fb.literal(naga::Literal::U32(v), span);
+            splat(this, h)
+        };
+        let op = |this: &mut Self, o: B, a: H, b: H| this.fb.binary(o, a, b, span);
+        let to_u = |this: &mut Self, v: H| if signed { this.fb.cast(v, naga::ScalarKind::Uint, None, span) } else { v };
+        let (offset, count) = (args[args.len() - 2], args[args.len() - 1]);
+        let offset = splat(self, offset);
+        let count = splat(self, count);
+        let thirty_two = k(self, 32);
+        let o = self.fb.math(naga::MathFunction::Min, &[offset, thirty_two], span);
+        let room = op(self, B::Subtract, thirty_two, o);
+        let c = self.fb.math(naga::MathFunction::Min, &[count, room], span);
+        let zero = k(self, 0);
+        let empty = op(self, B::Equal, c, zero);
+        // Shift amounts kept below 32: where they would not be, the field is empty.
+        let thirty_one = k(self, 31);
+        let o_safe = self.fb.math(naga::MathFunction::Min, &[o, thirty_one], span);
+        let one = k(self, 1);
+        let c_safe = self.fb.math(naga::MathFunction::Max, &[c, one], span);
+        let all = k(self, u32::MAX);
+        let gap = op(self, B::Subtract, thirty_two, c_safe);
+        let low_mask = op(self, B::ShiftRight, all, gap);
+        let e = to_u(self, args[0]);
+        let result = if f == naga::MathFunction::ExtractBits {
+            let field = if signed {
+                // (e << (32 - o - c)) >> (32 - c), arithmetic, on the i32.
+                let lead = op(self, B::Subtract, gap, o_safe);
+                let raised = op(self, B::ShiftLeft, e, lead);
+                let raised = self.fb.cast(raised, naga::ScalarKind::Sint, None, span);
+                let back = op(self, B::ShiftRight, raised, gap);
+                self.fb.cast(back, naga::ScalarKind::Uint, None, span)
+            } else {
+                let shifted = op(self, B::ShiftRight, e, o_safe);
+                op(self, B::And, shifted, low_mask)
+            };
+            self.select_values(empty, zero, field, &uty, w > 1, span).unwrap_or(field)
+        } else {
+            let placed = op(self, B::ShiftLeft, low_mask, o_safe);
+            let mask = self.select_values(empty, zero, placed, &uty, w > 1, span).unwrap_or(placed);
+            let keep = self.fb.unary(naga::UnaryOperator::BitwiseNot, mask, span);
+            let kept = op(self, B::And, e, keep);
+            let new = to_u(self, args[1]);
+            let moved = op(self, B::ShiftLeft, new, o_safe);
+            let moved = op(self, B::And, moved, mask);
+            op(self, B::InclusiveOr, kept, moved)
+        };
+        if signed {
+            self.fb.cast(result, naga::ScalarKind::Sint, None, span)
+        } else {
+            result
+        }
+    }
+
     /// `select` of `accept` where `c` holds, else `reject`, of type `ty`. An integer or bool
     /// vector chosen by a vector of conditions is chosen component by component: naga's
     /// GLSL writes that select as `mix`, whose integer and bool forms GLSL ES 3.0 (and
@@ -1034,6 +1099,13 @@ impl Body<'_, '_> {
             ) => {
                 let v = self.expr(&args[0])?;
                 Ok(self.bit_function(f, v, &e.ty, span))
+            }
+            Builtin::Math(f @ (naga::MathFunction::ExtractBits | naga::MathFunction::InsertBits)) => {
+                let mut hs = Vec::new();
+                for a in args {
+                    hs.push(self.expr(a)?);
+                }
+                Ok(self.bit_field(f, &hs, &e.ty, span))
             }
             Builtin::Math(f) => {
                 let width = e.ty.width().unwrap_or(1);
