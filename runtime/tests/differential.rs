@@ -278,7 +278,7 @@ impl Gen<'_> {
                 8 if self.r.chance(40) => x(ty, E::Call("abs", vec![self.value(ty, d)])),
                 8 if self.r.chance(40) => {
                     // Offsets and counts mostly in 0..40, where the fields are.
-                    let mut small = |g: &mut Self| match g.r.chance(70) {
+                    let small = |g: &mut Self| match g.r.chance(70) {
                         true => x(t(K::U, 1), E::Lit(vec![S::U(g.r.below(41) as u32)])),
                         false => g.value(t(K::U, 1), d),
                     };
