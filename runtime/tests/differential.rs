@@ -1,9 +1,10 @@
 //! The targets compute the same values (issue 39). A seeded generator writes random valid
-//! programs over the DSL's scalar expression language (i32, u32, f32 and bool arithmetic,
-//! `/` and `%`, bit operations and shifts, comparisons, logic, `select`, conversions, `abs`,
-//! `min`, `max`, `floor`), each a material whose `fragment_main` computes up to 64 values
-//! from its params (uniforms, so nothing folds at compile time) and writes value `x` to the
-//! pixels of column `x` as its four bytes. Every program is drawn through Vulkan (lavapipe:
+//! programs over the DSL's expressions on i32, u32, f32 and bool scalars and vec2 to vec4
+//! (arithmetic, `/` and `%`, bit operations and shifts, comparisons, logic, `select`,
+//! conversions, constructors, splats, swizzles, `abs`, `min`, `max`, `floor`, `any`, `all`,
+//! the bit counts and scans, `extract_bits`, `insert_bits`), each a material whose
+//! `fragment_main` computes up to 64 components from its params (uniforms, so nothing folds
+//! at compile time) and writes component `x` to the pixels of column `x` as its four bytes. Every program is drawn through Vulkan (lavapipe:
 //! weft-runtime, WGSL through wgpu to SPIR-V) and desktop GL 4.5 (llvmpipe: the golden path
 //! of `tests/gl_draw.py`, GLSL 450 from the manifest alone), and both are compared with an
 //! evaluation of the program with WGSL's semantics in Rust: integers and bools bit-exact,
