@@ -2,7 +2,7 @@
 //! programs over the DSL's expressions on i32, u32, f32 and bool scalars and vec2 to vec4
 //! (arithmetic, `/` and `%`, bit operations and shifts, comparisons, logic, `select`,
 //! conversions, constructors, splats, swizzles, `abs`, `min`, `max`, `floor`, `any`, `all`,
-//! the bit counts and scans, `extract_bits`, `insert_bits`), each a material whose
+//! `face_forward`, the bit counts and scans, `extract_bits`, `insert_bits`), each a material whose
 //! `fragment_main` computes up to 64 components from its params (uniforms, so nothing folds
 //! at compile time) and writes component `x` to the pixels of column `x` as its four bytes. Every program is drawn through Vulkan (lavapipe:
 //! weft-runtime, WGSL through wgpu to SPIR-V) and desktop GL 4.5 (llvmpipe: the golden path
@@ -311,6 +311,10 @@ impl Gen<'_> {
                     let other = *self.r.pick(&[K::I, K::U]);
                     x(ty, E::Cast(b(self.value(t(other, ty.n), d))))
                 }
+                6 if ty.n > 1 && self.r.chance(40) => {
+                    let args = vec![self.value(ty, d), self.value(ty, d), self.value(ty, d)];
+                    x(ty, E::Call("face_forward", args))
+                }
                 6 => {
                     let f = *self.r.pick(&["abs", "floor"]);
                     x(ty, E::Call(f, vec![self.value(ty, d)]))
@@ -579,6 +583,23 @@ fn eval(e: &X, params: &[S], lets: &[V]) -> V {
             match (*f, a.as_slice()) {
                 ("any", [v]) => vec![S::B(v.contains(&S::B(true)))],
                 ("all", [v]) => vec![S::B(v.iter().all(|s| *s == S::B(true)))],
+                ("face_forward", [n, i, r]) => {
+                    let d = i.iter().zip(r).fold(0.0f32, |s, (a, b)| match (a, b) {
+                        (S::F(a), S::F(b)) => s + a * b,
+                        _ => s,
+                    });
+                    n.iter()
+                        .map(|s| {
+                            if d < 0.0 {
+                                *s
+                            } else if let S::F(v) = s {
+                                S::F(-v)
+                            } else {
+                                *s
+                            }
+                        })
+                        .collect()
+                }
                 ("extract_bits" | "insert_bits", [v, rest @ ..]) => {
                     let (new, o, c) = match rest {
                         [n, o, c] => (Some(n), o[0].bits(), c[0].bits()),
@@ -718,6 +739,19 @@ fn bound(e: &X, params: &[S], lets: &[V], bounds: &[Vec<B>]) -> Vec<B> {
             let bs: Vec<Vec<B>> = args.iter().map(bd).collect();
             match *f {
                 "any" | "all" => vec![B { err: 0.0, unsure: unsure_all(&bs) }],
+                // The sign of dot(i, nref) picks the result: unsure near 0.
+                "face_forward" => {
+                    let (i, r) = (val(&args[1]), val(&args[2]));
+                    let (mut d, mut scale, mut err) = (0.0f64, 0.0f64, 0.0f64);
+                    for c in 0..n {
+                        let (a, b) = (float(at(&i, c)), float(at(&r, c)));
+                        d += a * b;
+                        scale += (a * b).abs();
+                        err += a.abs() * get(&bs[2], c).err + b.abs() * get(&bs[1], c).err;
+                    }
+                    let unsure = unsure_all(&bs) || d.abs() <= err + scale * 1e-5;
+                    out(&|c| B { err: get(&bs[0], c).err, unsure })
+                }
                 "floor" => {
                     let v = val(&args[0]);
                     out(&|i| {

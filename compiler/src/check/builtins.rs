@@ -38,6 +38,8 @@ pub(crate) enum Rule {
     VectorPair,
     /// `refract(vecN<f32>, vecN<f32>, f32)`.
     Refract,
+    /// `face_forward(vecN<f32>, vecN<f32>, vecN<f32>)`: the first vector's type out.
+    FaceForward,
     /// A matrix: `transpose` (its transpose), `determinant` (square; `f32`).
     Matrix,
     /// A bool scalar or vector reduced to one bool.
@@ -179,6 +181,13 @@ pub(crate) const SIGNATURES: &[Signature] = &[
     math("atan2", M::Atan2, 2, FLOATS, "(a: T, b: T) -> T, T = f32 or vecN<f32>"),
     math("fma", M::Fma, 3, FLOATS, "(a: T, b: T, c: T) -> T: a * b + c"),
     math("reflect", M::Reflect, 2, Rule::VectorPair, "(i: vecN<f32>, n: vecN<f32>) -> vecN<f32>"),
+    math(
+        "face_forward",
+        M::FaceForward,
+        3,
+        Rule::FaceForward,
+        "(n: vecN<f32>, i: vecN<f32>, nref: vecN<f32>) -> vecN<f32>: n where dot(i, nref) < 0, else -n",
+    ),
     math("refract", M::Refract, 3, Rule::Refract, "(i: vecN<f32>, n: vecN<f32>, eta: f32) -> vecN<f32>"),
     math("transpose", M::Transpose, 1, Rule::Matrix, "(m: matCxR<f32>) -> matRxC<f32>"),
     math("determinant", M::Determinant, 1, Rule::Matrix, "(m: matNxN<f32>) -> f32"),
@@ -331,6 +340,7 @@ pub(super) fn call(
             Rule::FloatVector => float_vector(&mut c, &mut args),
             Rule::VectorPair => vector_pair(&mut c, &mut args),
             Rule::Refract => refract(&mut c, &mut args),
+            Rule::FaceForward => face_forward(&mut c, &mut args),
             Rule::Matrix => matrix(&mut c, &args),
             Rule::BoolReduce => bool_reduce(&mut c, &args),
             Rule::Select => select(&mut c, &mut args),
@@ -399,6 +409,22 @@ fn bit_field(c: &mut Call, args: &mut [Expr]) -> Ty {
         Ty::Error
     } else {
         t
+    }
+}
+
+fn face_forward(c: &mut Call, args: &mut [Expr]) -> Ty {
+    for i in 0..args.len() {
+        map_arg(args, i, |a| float_arg(c.cx, a));
+    }
+    let t = args[0].ty.clone();
+    let vectors = matches!(t, Ty::Vector(_, Scalar::F32)) && args.iter().all(|a| a.ty == t);
+    if vectors {
+        t
+    } else if args.iter().any(|a| a.ty.is_error()) {
+        Ty::Error
+    } else {
+        let found: Vec<String> = args.iter().map(|a| c.cx.ty_name(&a.ty)).collect();
+        c.fail(format!("expected three float vectors of one size, found {}", found.join(", ")))
     }
 }
 
