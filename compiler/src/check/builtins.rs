@@ -315,13 +315,17 @@ pub(super) fn call(
         return Expr { kind: ExprKind::Builtin(Builtin::Select, args), ty: c.fail("unknown builtin".into()), span };
     };
     let mut op = s.op;
+    let mut bitcast_width = None;
     if s.rule == Rule::Bitcast {
         match bitcast_target(generics) {
-            Some(scalar) => op = Builtin::Bitcast(scalar),
+            Some((scalar, width)) => {
+                op = Builtin::Bitcast(scalar);
+                bitcast_width = width;
+            }
             None => {
                 c.cx.err(
                     Diagnostic::error(Code::InvalidCall, "`bitcast` needs a target type")
-                        .at(callee, "write `bitcast<u32>(x)`, `bitcast<i32>(x)` or `bitcast<f32>(x)`"),
+                        .at(callee, "write `bitcast<u32>(x)`, `bitcast<i32>(x)`, `bitcast<f32>(x)` or a vector of them, `bitcast<vec3<u32>>(v)`"),
                 );
                 return Expr { kind: ExprKind::Builtin(op, args), ty: Ty::Error, span };
             }
@@ -346,7 +350,7 @@ pub(super) fn call(
             Rule::Select => select(&mut c, &mut args),
             Rule::Sample => sample(&mut c, &mut args, op),
             Rule::TextureSize => texture_size(&mut c, &args),
-            Rule::Bitcast => bitcast(&mut c, &mut args, op),
+            Rule::Bitcast => bitcast(&mut c, &mut args, op, bitcast_width),
             Rule::SampleMask => sample_mask(&mut c, &mut args),
         }
     };
@@ -543,23 +547,40 @@ fn sample_mask(c: &mut Call, args: &mut [Expr]) -> Ty {
 }
 
 /// The scalar of `bitcast<T>`: `f32`, `i32` or `u32`.
-fn bitcast_target(generics: &[ast::TypeExpr]) -> Option<Scalar> {
-    match generics {
-        [t] => match t.name.name.as_str() {
-            "f32" => Some(Scalar::F32),
-            "i32" => Some(Scalar::I32),
-            "u32" => Some(Scalar::U32),
-            _ => None,
-        },
+/// The target of `bitcast<T>`: `f32`, `i32` or `u32`, or a vector of one (`vec3<u32>`,
+/// WGSL's spelling for a vector argument), as its scalar and width.
+fn bitcast_target(generics: &[ast::TypeExpr]) -> Option<(Scalar, Option<u8>)> {
+    let scalar = |name: &str| match name {
+        "f32" => Some(Scalar::F32),
+        "i32" => Some(Scalar::I32),
+        "u32" => Some(Scalar::U32),
+        _ => None,
+    };
+    let [t] = generics else { return None };
+    let name = t.name.name.as_str();
+    let width = match name {
+        "vec2" => 2,
+        "vec3" => 3,
+        "vec4" => 4,
+        _ => return scalar(name).map(|s| (s, None)),
+    };
+    match t.args.as_slice() {
+        [ast::TypeArg::Type(inner)] if inner.args.is_empty() => scalar(&inner.name.name).map(|s| (s, Some(width))),
         _ => None,
     }
 }
 
-fn bitcast(c: &mut Call, args: &mut [Expr], op: Builtin) -> Ty {
+/// `bitcast<T>(x)`: T a scalar (the argument's width is kept) or a vector of the
+/// argument's width.
+fn bitcast(c: &mut Call, args: &mut [Expr], op: Builtin, target_width: Option<u8>) -> Ty {
     let Builtin::Bitcast(s) = op else { return c.fail("bitcast without a target type".into()) };
     map_arg(args, 0, |a| c.cx.concretize(a));
-    match args[0].ty.width() {
-        Some(w) if args[0].ty.scalar() != Some(Scalar::Bool) => Ty::with_width(s, w),
+    match (args[0].ty.width(), target_width) {
+        (Some(w), Some(t)) if w != t && args[0].ty.scalar() != Some(Scalar::Bool) => {
+            let found = c.cx.ty_name(&args[0].ty);
+            c.fail(format!("a vec{t} target needs a vec{t} argument, found {found}"))
+        }
+        (Some(w), _) if args[0].ty.scalar() != Some(Scalar::Bool) => Ty::with_width(s, w),
         _ => c.fail("expected a 32-bit scalar or vector".into()),
     }
 }
