@@ -418,9 +418,13 @@ pub struct ExprError {
 const FUNCTIONS: &[(&str, usize, usize)] =
     &[("min", 2, 2), ("max", 2, 2), ("clamp", 3, 3), ("abs", 1, 1), ("mean", 1, 8), ("vec", 1, 4)];
 
+/// The deepest an expression may nest (parentheses, calls, unary minus): the parser recurses.
+pub const MAX_EXPR_DEPTH: usize = 32;
+
 struct Parser<'a> {
     text: &'a str,
     at: usize,
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -467,10 +471,13 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<Expr, ExprError> {
-        if self.eat('-') {
-            return Ok(Expr::Neg(Box::new(self.unary()?)));
+        self.depth += 1;
+        if self.depth > MAX_EXPR_DEPTH {
+            return self.error(format!("the expression nests deeper than {MAX_EXPR_DEPTH} levels"));
         }
-        self.atom()
+        let e = if self.eat('-') { Expr::Neg(Box::new(self.unary()?)) } else { self.atom()? };
+        self.depth -= 1;
+        Ok(e)
     }
 
     fn word(&mut self, ok: fn(char) -> bool) -> &str {
@@ -546,19 +553,15 @@ impl Parser<'_> {
     }
 }
 
-fn component(c: char) -> usize {
-    match c {
-        'x' | 'r' => 0,
-        'y' | 'g' => 1,
-        'z' | 'b' => 2,
-        _ => 3,
-    }
+/// The component a swizzle letter names: `x`/`r` 0, `y`/`g` 1, `z`/`b` 2, `w`/`a` 3.
+pub fn component_index(c: char) -> Option<usize> {
+    "xyzwrgba".find(c).map(|i| i % 4)
 }
 
 impl Expr {
     /// Parses `text`.
     pub fn parse(text: &str) -> Result<Expr, ExprError> {
-        let mut p = Parser { text, at: 0 };
+        let mut p = Parser { text, at: 0, depth: 0 };
         let e = p.sum()?;
         match p.peek() {
             None => Ok(e),
@@ -595,7 +598,12 @@ impl Expr {
                 let v = param(name).ok_or_else(|| format!("no param `{name}`"))?;
                 let Some(s) = swizzle else { return Ok(v) };
                 s.chars()
-                    .map(|c| v.get(component(c)).copied().ok_or_else(|| format!("`{name}` has no component `{c}`")))
+                    .map(|c| {
+                        component_index(c)
+                            .and_then(|i| v.get(i))
+                            .copied()
+                            .ok_or_else(|| format!("`{name}` has no component `{c}`"))
+                    })
                     .collect()
             }
             Expr::Neg(e) => Ok(e.eval(param)?.into_iter().map(|x| -x).collect()),
@@ -661,6 +669,9 @@ mod tests {
         assert!(eval("sqrt(denier)").is_err_and(|e| e.contains("unknown function `sqrt`") && e.ends_with("at 0")));
         assert!(eval("denier +").is_err_and(|e| e.contains("found the end")));
         assert!(eval("min(denier)").is_err_and(|e| e.contains("takes 2 arguments, found 1")));
+        let deep = format!("{}denier{}", "(".repeat(100_000), ")".repeat(100_000));
+        assert!(eval(&deep).is_err_and(|e| e.contains("nests deeper than 32")));
+        assert!(eval(&"-".repeat(100_000)).is_err_and(|e| e.contains("nests deeper")));
     }
 
     #[test]
