@@ -113,16 +113,7 @@ fn combination(m: &Material, values: &[(usize, usize)]) -> String {
 
 /// Every expression of `body`, depth first.
 fn each_expr<'a>(body: &'a [Stmt], f: &mut dyn FnMut(&'a Expr)) {
-    fn expr<'a>(e: &'a Expr, f: &mut dyn FnMut(&'a Expr)) {
-        f(e);
-        e.for_each_child(|c| expr(c, f));
-    }
-    for s in body {
-        s.for_each_part(|part| match part {
-            StmtPart::Expr(e) => expr(e, f),
-            StmtPart::Block(b) => each_expr(b, f),
-        });
-    }
+    crate::unseen::each_expr(body, &mut |e, _| f(e));
 }
 
 /// Where a texture sample or a local's read sits in one function.

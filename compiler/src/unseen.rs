@@ -28,7 +28,7 @@ pub fn unseen_looks(fe: &crate::Frontend, keys: &[VariantKey]) -> Vec<Diagnostic
 
 /// Visits every expression of `body`, with whether it is the place of a plain assignment
 /// (written, not read).
-fn each_expr<'a>(body: &'a [Stmt], f: &mut dyn FnMut(&'a Expr, bool)) {
+pub(crate) fn each_expr<'a>(body: &'a [Stmt], f: &mut dyn FnMut(&'a Expr, bool)) {
     fn expr<'a>(e: &'a Expr, place: bool, f: &mut dyn FnMut(&'a Expr, bool)) {
         f(e, place);
         // Below a written place: `s.custom.x = v` writes `s.custom`; an index is read.

@@ -377,40 +377,23 @@ fn imported(
         }
     }
     let current = m.params.iter().rev().find(|(n, _)| n == param).map(|(_, v)| *v);
-    let like = current.unwrap_or_else(|| default_value(p));
+    let like = match current {
+        Some(v) => v,
+        None => Value::default_of(p).map_err(|e| format!("{e:?}"))?,
+    };
     let placed: Vec<f64> = match swizzle {
         None => v,
         Some(s) => {
             let mut all = like.components();
             for (c, x) in s.chars().zip(v) {
-                if let Some(i) = "xyzwrgba".find(c) {
-                    all[i % 4] = x;
+                if let Some(i) = ic::component_index(c) {
+                    all[i] = x;
                 }
             }
             all
         }
     };
     Ok(value_like(like, &placed))
-}
-
-/// A param's default as a [`Value`].
-fn default_value(p: &crate::manifest::ParamInfo) -> Value {
-    use weft_interface::ParamDefault as D;
-    let f = |v: &[f64], i: usize| v.get(i).copied().unwrap_or(0.0) as f32;
-    let c: Vec<f64> = match &p.default {
-        D::Float(x) => vec![*x],
-        D::Int(x) => vec![*x as f64],
-        D::Vector(v) => v.clone(),
-        D::Bool(b) => vec![f64::from(u8::from(*b))],
-    };
-    match p.ty {
-        weft_interface::ParamType::Vec2 => Value::Vec2([f(&c, 0), f(&c, 1)]),
-        weft_interface::ParamType::Vec3 => Value::Vec3([f(&c, 0), f(&c, 1), f(&c, 2)]),
-        weft_interface::ParamType::Vec4 | weft_interface::ParamType::Color => {
-            Value::Vec4([f(&c, 0), f(&c, 1), f(&c, 2), f(&c, 3)])
-        }
-        _ => Value::F32(f(&c, 0)),
-    }
 }
 
 /// The warnings for what the glTF material says and `target` does not read.
@@ -633,25 +616,11 @@ pub fn export_material(m: &crate::MaterialInstance) -> Result<ExportedMaterial> 
         set_path(&mut json, &field, value);
     }
     set_path(&mut json, &format!("extensions.{WEFT_EXTENSION}"), weft_entry(m));
-    if let Some(w) = unmapped_warning(&m.info, "glTF") {
+    if let Some(w) = crate::interchange::unmapped_warning(&m.info, "glTF") {
         warnings.push(w);
     }
     let extensions = json["extensions"].as_object().map(|e| e.keys().cloned().collect()).unwrap_or_default();
     Ok(ExportedMaterial { json, extensions, warnings })
-}
-
-/// The one warning for a material whose own file declares no rows: the own params and
-/// features only the weft entry carries (none where it declares rows).
-pub(crate) fn unmapped_warning(info: &MaterialInfo, form: &str) -> Option<String> {
-    let list = &info.interchange.unmapped;
-    (!list.is_empty()).then(|| {
-        let base = info.extends.first().map_or("its base".to_string(), |e| format!("`{e}`"));
-        format!(
-            "`{}` declares no {form} rows of its own: exported as {base}, without its {}",
-            info.name,
-            list.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
-        )
-    })
 }
 
 /// The [`WEFT_EXTENSION`] entry of `m`: its name, static features and every parameter.

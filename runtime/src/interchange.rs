@@ -20,7 +20,7 @@ pub(crate) fn holds<'a>(when: &[String], feature: impl Fn(&str) -> Option<&'a st
 pub(crate) fn param_components(m: &MaterialInstance, name: &str, swizzle: Option<&str>) -> Option<Vec<f64>> {
     let all = m.get(name).ok()?.components();
     let Some(s) = swizzle else { return Some(all) };
-    s.chars().map(|c| all.get("xyzwrgba".find(c)? % 4).copied()).collect()
+    s.chars().map(|c| all.get(ic::component_index(c)?).copied()).collect()
 }
 
 /// One value an export writes: the field and its JSON (a number, numbers, a string).
@@ -155,4 +155,18 @@ pub(crate) fn value_like(like: Value, v: &[f64]) -> Value {
         Value::Vec4(_) => Value::Vec4([f(0), f(1), f(2), f(3)]),
         other => other,
     }
+}
+
+/// The one warning for a material whose own file declares no rows: the own params and
+/// features only the weft entry carries (none where it declares rows).
+pub(crate) fn unmapped_warning(info: &crate::manifest::MaterialInfo, form: &str) -> Option<String> {
+    let list = &info.interchange.unmapped;
+    (!list.is_empty()).then(|| {
+        let base = info.extends.first().map_or("its base".to_string(), |e| format!("`{e}`"));
+        format!(
+            "`{}` declares no {form} rows of its own: exported as {base}, without its {}",
+            info.name,
+            list.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+        )
+    })
 }

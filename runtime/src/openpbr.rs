@@ -43,7 +43,7 @@ pub fn openpbr(m: &MaterialInstance) -> OpenPbr {
             None => inputs.push((field, ty, text)),
         }
     }
-    if let Some(w) = crate::gltf_material::unmapped_warning(&m.info, "OpenPBR") {
+    if let Some(w) = crate::interchange::unmapped_warning(&m.info, "OpenPBR") {
         warnings.push(w);
     }
     OpenPbr { inputs, warnings }

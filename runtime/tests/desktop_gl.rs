@@ -34,31 +34,8 @@ fn desktop_gl_draws_what_weft_runtime_draws() {
         scene.environment = Environment::off();
         scene.ambient = Vec3::splat(0.2);
         scene.add(mesh.clone(), m);
-        let bytes = renderer.uniform_bytes(&lib, &scene, SIZE, SIZE).expect("uniform bytes");
+        jobs.push(common::gl_job(dir.path(), &mut renderer, &lib, &scene, &name, &key, &block, SIZE));
         let image = renderer.render(&lib, &scene, SIZE, SIZE).expect("render");
-        let write = |file: String, data: &[u8]| {
-            std::fs::write(dir.path().join(&file), data).expect("write");
-            file
-        };
-        let draws: Vec<_> = bytes
-            .draws
-            .iter()
-            .enumerate()
-            .map(|(i, d)| {
-                json!({ "pass": d.pass, "instances": d.instances, "bytes": write(format!("{name}.draw{i}.bin"), &d.bytes) })
-            })
-            .collect();
-        jobs.push(json!({
-            "name": name,
-            "material": name,
-            "key": key,
-            "size": SIZE,
-            "vertices": "vertices.bin",
-            "indices": "indices.bin",
-            "frame": write(format!("{name}.frame.bin"), &bytes.frame),
-            "block": write(format!("{name}.block.bin"), &block),
-            "draws": draws,
-        }));
         references.push((name, image));
     }
     let packet = json!({ "library": common::root().join("shaders-out"), "jobs": jobs });

@@ -948,25 +948,8 @@ fn vulkan_and_desktop_gl_compute_what_wgsl_says() {
         let mut scene = Scene::new(Camera::ortho_front());
         scene.environment = Environment::off();
         scene.add(mesh.clone(), m);
-        let bytes = renderer.uniform_bytes(&lib, &scene, SIZE, SIZE).expect("uniform bytes");
+        jobs.push(common::gl_job(dir.path(), &mut renderer, &lib, &scene, &p.name, &key, &block, SIZE));
         vulkan.push(renderer.render(&lib, &scene, SIZE, SIZE).expect("render").rgba);
-        let write = |file: String, data: &[u8]| {
-            std::fs::write(dir.path().join(&file), data).expect("write");
-            file
-        };
-        let draws: Vec<_> = bytes
-            .draws
-            .iter()
-            .enumerate()
-            .map(|(i, d)| serde_json::json!({ "pass": d.pass, "instances": d.instances, "bytes": write(format!("{}.draw{i}.bin", p.name), &d.bytes) }))
-            .collect();
-        jobs.push(serde_json::json!({
-            "name": p.name, "material": p.name, "key": key, "size": SIZE,
-            "vertices": "vertices.bin", "indices": "indices.bin",
-            "frame": write(format!("{}.frame.bin", p.name), &bytes.frame),
-            "block": write(format!("{}.block.bin", p.name), &block),
-            "draws": draws,
-        }));
     }
     let vulkan_done = started.elapsed();
     let packet = serde_json::json!({ "library": lib_dir, "jobs": jobs });

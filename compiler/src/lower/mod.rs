@@ -823,14 +823,7 @@ impl Body<'_, '_> {
         use naga::MathFunction as Mf;
         let w = ty.width().unwrap_or(1);
         let signed = ty.scalar() == Some(Scalar::I32);
-        let k = |this: &mut Self, v: u32| {
-            let h = this.fb.literal(naga::Literal::U32(v), span);
-            if w > 1 {
-                this.fb.splat(w, h, span)
-            } else {
-                h
-            }
-        };
+        let k = |this: &mut Self, v: u32| this.literal_of_width(naga::Literal::U32(v), w, span);
         let bits = |this: &mut Self, v: H, to: naga::ScalarKind| this.fb.cast(v, to, None, span);
         let op = |this: &mut Self, o: B, a: H, b: H| this.fb.binary(o, a, b, span);
         let shr = |this: &mut Self, a: H, n: u32| {
@@ -888,8 +881,7 @@ impl Body<'_, '_> {
             Mf::CountLeadingZeros | Mf::FirstLeadingBit => {
                 // A negative i32's highest 0 bit is the highest 1 of its complement.
                 let scanned = if signed && f == Mf::FirstLeadingBit {
-                    let zero = self.fb.literal(naga::Literal::I32(0), span);
-                    let zero = if w > 1 { self.fb.splat(w, zero, span) } else { zero };
+                    let zero = self.literal_of_width(naga::Literal::I32(0), w, span);
                     let negative = self.fb.binary(B::Less, x, zero, span);
                     let complement = self.fb.unary(naga::UnaryOperator::BitwiseNot, u, span);
                     let uty = if w > 1 { Ty::Vector(w, Scalar::U32) } else { Ty::Scalar(Scalar::U32) };
@@ -947,10 +939,7 @@ impl Body<'_, '_> {
         let signed = ty.scalar() == Some(Scalar::I32);
         let uty = if w > 1 { Ty::Vector(w, Scalar::U32) } else { Ty::Scalar(Scalar::U32) };
         let splat = |this: &mut Self, h: H| if w > 1 { this.fb.splat(w, h, span) } else { h };
-        let k = |this: &mut Self, v: u32| {
-            let h = this.fb.literal(naga::Literal::U32(v), span);
-            splat(this, h)
-        };
+        let k = |this: &mut Self, v: u32| this.literal_of_width(naga::Literal::U32(v), w, span);
         let op = |this: &mut Self, o: B, a: H, b: H| this.fb.binary(o, a, b, span);
         let to_u = |this: &mut Self, v: H| if signed { this.fb.cast(v, naga::ScalarKind::Uint, None, span) } else { v };
         let (offset, count) = (args[args.len() - 2], args[args.len() - 1]);
@@ -998,6 +987,16 @@ impl Body<'_, '_> {
             self.fb.cast(result, naga::ScalarKind::Sint, None, span)
         } else {
             result
+        }
+    }
+
+    /// The literal `l`, splatted to `w` components where `w` > 1.
+    fn literal_of_width(&mut self, l: naga::Literal, w: u8, span: naga::Span) -> H {
+        let h = self.fb.literal(l, span);
+        if w > 1 {
+            self.fb.splat(w, h, span)
+        } else {
+            h
         }
     }
 
@@ -1051,12 +1050,7 @@ impl Body<'_, '_> {
         }
         let constant = |this: &mut Self, v: i32| {
             let literal = if signed { naga::Literal::I32(v) } else { naga::Literal::U32(v as u32) };
-            let h = this.fb.literal(literal, span);
-            if w > 1 {
-                this.fb.splat(w, h, span)
-            } else {
-                h
-            }
+            this.literal_of_width(literal, w, span)
         };
         let (zero, one) = (constant(self, 0), constant(self, 1));
         let mut guard = self.fb.binary(B::Equal, r, zero, span);

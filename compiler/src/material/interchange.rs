@@ -219,7 +219,7 @@ impl Cx<'_> {
         let width = p.ty.components();
         if let Some(s) = &swizzle {
             let ok =
-                !s.is_empty() && s.len() <= 4 && s.chars().all(|c| "xyzwrgba".find(c).is_some_and(|i| i % 4 < width));
+                !s.is_empty() && s.len() <= 4 && s.chars().all(|c| ic::component_index(c).is_some_and(|i| i < width));
             if !ok {
                 self.invalid(
                     sp,

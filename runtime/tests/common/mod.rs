@@ -112,3 +112,38 @@ pub fn compare_images(want: &Image, got: &Image) -> Comparison {
     let mean = sum / (got.rgba.len() * 4) as f64;
     Comparison { mean, worst, flip: Flip::between(want, got) }
 }
+
+/// One job of a `tests/gl_draw.py` packet: the scene's uniform bytes as weft-runtime uploads
+/// them (`Renderer::uniform_bytes`) and the material block, written into `dir` under `name`,
+/// for the variant `key` of `material`, drawn at `size` squared. The mesh is the packet's
+/// `vertices.bin` and `indices.bin`.
+#[allow(clippy::too_many_arguments)]
+pub fn gl_job(
+    dir: &Path,
+    renderer: &mut weft_runtime::Renderer,
+    lib: &Library,
+    scene: &weft_runtime::Scene,
+    name: &str,
+    key: &str,
+    block: &[u8],
+    size: u32,
+) -> serde_json::Value {
+    let bytes = renderer.uniform_bytes(lib, scene, size, size).expect("uniform bytes");
+    let write = |file: String, data: &[u8]| {
+        std::fs::write(dir.join(&file), data).expect("write");
+        file
+    };
+    let draws: Vec<_> = bytes
+        .draws
+        .iter()
+        .enumerate()
+        .map(|(i, d)| serde_json::json!({ "pass": d.pass, "instances": d.instances, "bytes": write(format!("{name}.draw{i}.bin"), &d.bytes) }))
+        .collect();
+    serde_json::json!({
+        "name": name, "material": name, "key": key, "size": size,
+        "vertices": "vertices.bin", "indices": "indices.bin",
+        "frame": write(format!("{name}.frame.bin"), &bytes.frame),
+        "block": write(format!("{name}.block.bin"), block),
+        "draws": draws,
+    })
+}
